@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(HybridCal VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(HYBRIDCAL_WERROR "Treat warnings as errors (CI)" OFF)
+
+# Standard, warnings and Qt defines for every target of the project.
+add_library(hybridcal_options INTERFACE)
+target_compile_options(hybridcal_options INTERFACE
+  -Wall -Wextra -pedantic -Wold-style-cast -Wnon-virtual-dtor
+  $<$<BOOL:${HYBRIDCAL_WERROR}>:-Werror>)
+target_compile_definitions(hybridcal_options INTERFACE
+  QT_NO_CAST_FROM_ASCII QT_NO_CONTEXTLESS_CONNECT
+  HYBRIDCAL_VERSION="${PROJECT_VERSION}")
+target_include_directories(hybridcal_options INTERFACE ${CMAKE_SOURCE_DIR})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(Qt6 REQUIRED COMPONENTS Core Sql Widgets PrintSupport Concurrent Test)
+find_package(QCustomPlotQt6 REQUIRED)
+find_package(benchmark QUIET)
+
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+
+enable_testing()
+
+add_subdirectory(model)
+add_subdirectory(solver)
+add_subdirectory(storage)
+add_subdirectory(ui)
+add_subdirectory(app)
+add_subdirectory(tests)

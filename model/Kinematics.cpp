@@ -1,0 +1,359 @@
+#include "model/Kinematics.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <cmath>
+#include "model/TextFormat.h"
+
+namespace hc::model {
+
+namespace {
+
+const double* serialData(const Machine& m) { return m.errors.serial.data(); }
+const double* legData(const Machine& m) { return m.errors.legs.data(); }
+
+bool allFinite(const Eigen::Vector3d& v) { return v.allFinite(); }
+
+/// Leg-length agreement at which parallel forward kinematics has converged (mm).
+constexpr double kParallelTolerance = 1e-10;
+
+ModelError invalid(std::string message) { return {ModelError::Code::InvalidInput, std::move(message)}; }
+
+/// Space-frame screw axes of joints 1..k at the current configuration: direction ω_k = F_{k-1} s_k
+/// through the point F_{k-1}(s0_k).
+struct CurrentAxes {
+    std::array<Eigen::Vector3d, 5> direction;
+    std::array<Eigen::Vector3d, 5> point;
+    std::array<bool, 5> prismatic{};
+};
+
+CurrentAxes currentAxes(const std::array<JointAxis<double>, 5>& axes,
+                        const std::array<RigidTransform<double>, 6>& frames, int joints)
+{
+    CurrentAxes c;
+    for (int k = 0; k < joints; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        c.direction[i] = frames[i].R * axes[i].s;
+        c.point[i] = frames[i].apply(axes[i].s0);
+        c.prismatic[i] = axes[i].prismatic;
+    }
+    return c;
+}
+
+} // namespace
+
+ToolPose forwardKinematics(const Machine& machine, const JointReadings& readings)
+{
+    const RigidTransform<double> t = toolPose(machine.geometry, serialData(machine), readings.data());
+    return {t.p, t.R.col(2), t.R};
+}
+
+RigidTransform<double> platformPose(const Machine& machine, const JointReadings& readings)
+{
+    return hc::model::platformPose(machine.geometry, serialData(machine), readings.data());
+}
+
+Eigen::Vector3d actuatorReadings(const Machine& machine, const RigidTransform<double>& platform)
+{
+    Eigen::Vector3d d;
+    for (int i = 0; i < 3; ++i)
+        d[i] = actuatorReading(machine.geometry, platform, legData(machine), i);
+    return d;
+}
+
+Eigen::Vector3d actuatorReadings(const Machine& machine, const JointReadings& readings)
+{
+    return actuatorReadings(machine, platformPose(machine, readings));
+}
+
+double wrapAngle(double angle)
+{
+    double a = std::remainder(angle, 2.0 * std::numbers::pi); // [−π, π]
+    if (a <= -std::numbers::pi)
+        a += 2.0 * std::numbers::pi;
+    return a;
+}
+
+std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineGeometry& g,
+                                                                  const Eigen::Vector3d& q,
+                                                                  const Eigen::Vector3d& w,
+                                                                  const IkOptions& options)
+{
+    if (!allFinite(q))
+        return std::unexpected(invalid("tool position is not a finite number (NaN or infinity)"));
+    if (!allFinite(w))
+        return std::unexpected(invalid("approach vector is not a finite number (NaN or infinity)"));
+    const double wn = w.norm();
+    if (wn < 1e-12)
+        return std::unexpected(invalid("approach vector is zero"));
+    if (std::abs(wn - 1.0) > 1e-6)
+        return std::unexpected(invalid(formatText("approach vector is not a unit vector (norm %.9g)", wn)));
+    const Eigen::Vector3d wu = w / wn;
+
+    // Eq. 3–4: the wrist centre M depends on θ1, θ2, t3 only.
+    const Eigen::Vector3d m = q - g.L2 * wu;
+    const double mn = m.norm();
+    if (mn < 1e-9)
+        return std::unexpected(ModelError{ModelError::Code::Unreachable,
+                                          "wrist centre coincides with the central U joint"});
+    const Eigen::Vector3d s3 = m / mn;
+    if (s3.z() <= 0.0)
+        return std::unexpected(ModelError{
+            ModelError::Code::Unreachable,
+            formatText("wrist centre z = %.6g mm is not in front of the base (z > 0 required)", m.z())});
+    JointReadings j;
+    j[T3] = mn - g.wristCentreHeight();
+    // Eq. 6–7. With s3z > 0, cθ2 > 0, so atan2(−s3y, s3z) equals Atan2[−s3y/cθ2, s3z/cθ2].
+    j[Theta2] = std::asin(std::clamp(s3.x(), -1.0, 1.0));
+    j[Theta1] = std::atan2(-s3.y(), s3.z());
+
+    // Eq. 9–11: ³w = R2ᵀ R1ᵀ w (R3 = I for the prismatic joint).
+    const double c1 = std::cos(j[Theta1]), s1 = std::sin(j[Theta1]);
+    const double c2 = std::cos(j[Theta2]), s2 = std::sin(j[Theta2]);
+    Eigen::Matrix3d R1, R2;
+    R1 << 1, 0, 0, 0, c1, -s1, 0, s1, c1;
+    R2 << c2, 0, s2, 0, 1, 0, -s2, 0, c2;
+    const Eigen::Vector3d w3 = (R1 * R2).transpose() * wu;
+    const double sin5 = std::hypot(w3.x(), w3.y());
+    double theta5 = std::atan2(sin5, w3.z());
+    double theta4 = sin5 < 1e-12 ? options.preferredTheta4 : std::atan2(w3.y(), w3.x());
+    if (options.branch == Branch::Negative && sin5 >= 1e-12) {
+        theta5 = -theta5;
+        theta4 += std::numbers::pi;
+    }
+    j[Theta4] = sin5 < 1e-12 ? theta4 : wrapAngle(theta4);
+    j[Theta5] = theta5;
+    return j;
+}
+
+Eigen::Matrix<double, 6, 5> jointJacobian(const Machine& machine, const JointReadings& readings)
+{
+    const auto axes = actualAxes(machine.geometry, serialData(machine));
+    const auto values = actualJointValues<double>(readings.data(), serialData(machine));
+    const auto frames = chainFrames(axes, values);
+    const Eigen::Vector3d q = frames[5].apply(Eigen::Vector3d(0, 0, machine.geometry.toolLengthFromBase()));
+    const Eigen::Vector3d w = frames[5].R.col(2);
+    const CurrentAxes c = currentAxes(axes, frames, 5);
+    Eigen::Matrix<double, 6, 5> J;
+    for (int k = 0; k < 5; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        if (c.prismatic[i]) {
+            J.block<3, 1>(0, k) = c.direction[i];
+            J.block<3, 1>(3, k).setZero();
+        } else {
+            J.block<3, 1>(0, k) = c.direction[i].cross(q - c.point[i]);
+            J.block<3, 1>(3, k) = c.direction[i].cross(w);
+        }
+    }
+    return J;
+}
+
+Eigen::Matrix<double, 6, kSerialCount> serialParameterJacobian(const Machine& machine,
+                                                               const JointReadings& readings)
+{
+    using Derivatives = Eigen::Matrix<double, kSerialCount, 1>;
+    using AD = Eigen::AutoDiffScalar<Derivatives>;
+    std::array<AD, kSerialCount> e;
+    for (int i = 0; i < kSerialCount; ++i)
+        e[static_cast<std::size_t>(i)] =
+            AD(machine.errors.serial[static_cast<std::size_t>(i)], kSerialCount, i);
+    const RigidTransform<AD> t = toolPose(machine.geometry, e.data(), readings.data());
+    Eigen::Matrix<double, 6, kSerialCount> J;
+    for (int r = 0; r < 3; ++r) {
+        J.row(r) = t.p[r].derivatives().transpose();
+        J.row(3 + r) = t.R(r, 2).derivatives().transpose();
+    }
+    return J;
+}
+
+Eigen::Matrix<double, 3, kLegCount> legParameterJacobian(const Machine& machine, const JointReadings& readings)
+{
+    using Derivatives = Eigen::Matrix<double, kLegCount, 1>;
+    using AD = Eigen::AutoDiffScalar<Derivatives>;
+    std::array<AD, kLegCount> e;
+    for (int i = 0; i < kLegCount; ++i)
+        e[static_cast<std::size_t>(i)] = AD(machine.errors.legs[static_cast<std::size_t>(i)], kLegCount, i);
+    const RigidTransform<AD> pose = platformPose(machine, readings).cast<AD>();
+    Eigen::Matrix<double, 3, kLegCount> J;
+    for (int leg = 0; leg < 3; ++leg)
+        J.row(leg) = actuatorReading(machine.geometry, pose, e.data(), leg).derivatives().transpose();
+    return J;
+}
+
+std::vector<LimitViolation> checkLimits(const MachineGeometry& g, const JointReadings& readings,
+                                        const Eigen::Vector3d& actuators)
+{
+    std::vector<LimitViolation> v;
+    for (int i = 0; i < 3; ++i) {
+        const double d = actuators[i];
+        if (d < g.actuatorMin() || d > g.actuatorMax())
+            v.push_back({formatText("d%d", i + 1), d, g.actuatorMin(), g.actuatorMax(),
+                         d < g.actuatorMin() ? g.actuatorMin() - d : d - g.actuatorMax()});
+    }
+    const double t5 = readings[Theta5] * kDegPerRad;
+    if (std::abs(t5) > g.wristLimitDeg)
+        v.push_back({"theta5", t5, -g.wristLimitDeg, g.wristLimitDeg, std::abs(t5) - g.wristLimitDeg});
+    return v;
+}
+
+std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine& machine,
+                                                                   const Eigen::Vector3d& q,
+                                                                   const Eigen::Vector3d& w,
+                                                                   const IkOptions& options)
+{
+    auto seed = nominalInverseKinematics(machine.geometry, q, w, options);
+    if (!seed)
+        return std::unexpected(seed.error());
+    const Eigen::Vector3d wt = w.normalized();
+    // Approach residuals are weighted by the tool length so both rows are in mm.
+    const double wScale = machine.geometry.L2;
+    IkSolution s;
+    JointReadings x = *seed;
+    for (int it = 0; it <= options.maxIterations; ++it) {
+        const ToolPose pose = forwardKinematics(machine, x);
+        const Eigen::Vector3d dq = pose.q - q;
+        const Eigen::Vector3d dw = pose.w - wt;
+        s.positionError = dq.norm();
+        s.approachError = dw.norm();
+        s.iterations = it;
+        if (s.positionError <= options.positionTolerance && s.approachError <= options.approachTolerance) {
+            s.joints = x;
+            s.joints[Theta4] = wrapAngle(x[Theta4]);
+            s.actuators = actuatorReadings(machine, x);
+            s.violations = checkLimits(machine.geometry, s.joints, s.actuators);
+            return s;
+        }
+        if (it == options.maxIterations)
+            break;
+        Eigen::Matrix<double, 6, 5> J = jointJacobian(machine, x);
+        J.bottomRows<3>() *= wScale;
+        Eigen::Matrix<double, 6, 1> r;
+        r << dq, wScale * dw;
+        // Levenberg-style tiny damping keeps the step defined where θ4 is free (sin θ5 ≈ 0).
+        Eigen::Matrix<double, 5, 5> N = J.transpose() * J;
+        N.diagonal().array() += 1e-14 * N.diagonal().maxCoeff();
+        x -= N.ldlt().solve(J.transpose() * r);
+        if (!x.allFinite())
+            break;
+    }
+    return std::unexpected(ModelError{
+        ModelError::Code::NoConvergence,
+        formatText("compensated inverse kinematics did not converge in %d iterations "
+                   "(position error %.3g mm, approach error %.3g)",
+                    options.maxIterations, s.positionError, s.approachError)});
+}
+
+std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Machine& machine,
+                                                                      const Eigen::Vector3d& actuators,
+                                                                      const std::optional<Eigen::Vector3d>& seed,
+                                                                      bool allowOutOfStroke)
+{
+    const MachineGeometry& g = machine.geometry;
+    if (!actuators.allFinite())
+        return std::unexpected(invalid("actuator readings are not finite numbers"));
+    if (!allowOutOfStroke) {
+        for (int i = 0; i < 3; ++i)
+            if (actuators[i] < g.actuatorMin() - 1e-9 || actuators[i] > g.actuatorMax() + 1e-9)
+                return std::unexpected(ModelError{
+                    ModelError::Code::OutsideWorkspace,
+                    formatText("actuator d%d = %.6f mm is outside its stroke [%g, %g] mm", i + 1,
+                                actuators[i], g.actuatorMin(), g.actuatorMax())});
+    }
+    const auto axes = actualAxes(g, serialData(machine));
+    JointReadings x = JointReadings::Zero();
+    if (seed) {
+        x.head<3>() = *seed;
+    } else {
+        // Near the reference pose d ≈ d0 + t3·L0/d0: a seed on the central axis.
+        x[T3] = (actuators.mean() - g.d0) * g.d0 / g.L0;
+    }
+
+    auto residual = [&](const JointReadings& r) -> Eigen::Vector3d {
+        return actuatorReadings(machine, r) - actuators;
+    };
+    Eigen::Vector3d f = residual(x);
+    ParallelSolution s;
+    constexpr int kMaxIterations = 50;
+    for (int it = 0; it < kMaxIterations; ++it) {
+        s.iterations = it;
+        s.residual = f.cwiseAbs().maxCoeff();
+        if (!std::isfinite(s.residual))
+            break;
+        if (s.residual <= kParallelTolerance) {
+            s.centralLeg = x.head<3>();
+            return s;
+        }
+        // Jacobian of the leg lengths with respect to θ1, θ2, t3 from the current screw axes.
+        const auto values = actualJointValues<double>(x.data(), serialData(machine));
+        const auto frames = chainFrames(axes, values, 3);
+        const CurrentAxes c = currentAxes(axes, frames, 3);
+        RigidTransform<double> pose;
+        pose.R = frames[3].R;
+        pose.p = frames[3].apply(Eigen::Vector3d(0, 0, g.L0));
+        Eigen::Matrix3d J;
+        for (int leg = 0; leg < 3; ++leg) {
+            const double* da = legData(machine) + legBaseIndex(leg);
+            const double* db = legData(machine) + legPlatformIndex(leg);
+            const Eigen::Vector3d a = g.baseJoint(leg) + kMmPerUm * Eigen::Vector3d(da[0], da[1], da[2]);
+            const Eigen::Vector3d b = g.platformJoint(leg) + kMmPerUm * Eigen::Vector3d(db[0], db[1], db[2]);
+            const Eigen::Vector3d P = pose.apply(b);
+            const Eigen::Vector3d n = (P - a).normalized();
+            for (int k = 0; k < 3; ++k) {
+                const auto i = static_cast<std::size_t>(k);
+                const Eigen::Vector3d dP = c.prismatic[i] ? c.direction[i] : c.direction[i].cross(P - c.point[i]);
+                J(leg, k) = n.dot(dP);
+            }
+        }
+        const Eigen::FullPivLU<Eigen::Matrix3d> lu(J);
+        if (lu.rank() < 3 || std::abs(lu.determinant()) < 1e-12)
+            return std::unexpected(ModelError{ModelError::Code::OutsideWorkspace,
+                                              "the legs are at a singular configuration for these actuator readings"});
+        const Eigen::Vector3d step = lu.solve(f);
+        // Backtracking keeps Newton from jumping out of the workspace far from the solution.
+        double lambda = 1.0;
+        JointReadings trial = x;
+        Eigen::Vector3d ft;
+        for (int k = 0; k < 20; ++k) {
+            trial.head<3>() = x.head<3>() - lambda * step;
+            ft = residual(trial);
+            if (ft.allFinite() && ft.norm() < (1.0 - 1e-4 * lambda) * f.norm())
+                break;
+            lambda *= 0.5;
+        }
+        if (!ft.allFinite() || ft.norm() >= f.norm()) {
+            break;
+        }
+        x = trial;
+        f = ft;
+    }
+    return std::unexpected(ModelError{
+        ModelError::Code::OutsideWorkspace,
+        formatText("no platform pose reaches actuator readings (%.6f, %.6f, %.6f) mm "
+                   "(parallel forward kinematics stopped at residual %.3g mm)",
+                    actuators[0], actuators[1], actuators[2], s.residual)});
+}
+
+JointReadings readingsFromDegrees(const Eigen::Matrix<double, 5, 1>& d)
+{
+    JointReadings r = d;
+    r[Theta1] *= kRadPerDeg;
+    r[Theta2] *= kRadPerDeg;
+    r[Theta4] *= kRadPerDeg;
+    r[Theta5] *= kRadPerDeg;
+    return r;
+}
+
+Eigen::Matrix<double, 5, 1> readingsToDegrees(const JointReadings& r)
+{
+    Eigen::Matrix<double, 5, 1> d = r;
+    d[Theta1] *= kDegPerRad;
+    d[Theta2] *= kDegPerRad;
+    d[Theta4] *= kDegPerRad;
+    d[Theta5] *= kDegPerRad;
+    return d;
+}
+
+} // namespace hc::model

@@ -1,0 +1,8 @@
+# storage: QtCore + QtSql. File formats (conventions §4) and repositories. Depends on model.
+add_library(hybridcal_storage STATIC
+  FileError.h NumberFormat.h
+  CsvReader.cpp CsvReader.h
+  SessionFile.cpp SessionFile.h
+  TraceFile.cpp TraceFile.h
+  ParameterFile.cpp ParameterFile.h)
+target_link_libraries(hybridcal_storage PUBLIC hybridcal_model Qt6::Core Qt6::Sql)

@@ -1,0 +1,128 @@
+#include "storage/SessionFile.h"
+
+#include "storage/CsvReader.h"
+#include "storage/NumberFormat.h"
+
+#include <QFile>
+#include <QSaveFile>
+
+#include <map>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::storage {
+
+const std::vector<std::string_view>& sessionColumns()
+{
+    static const std::vector<std::string_view> columns{"theta1_deg", "theta2_deg", "t3_mm", "theta4_deg", "theta5_deg",
+                                                       "d1_mm", "d2_mm", "d3_mm", "length_mm"};
+    return columns;
+}
+
+std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName)
+{
+    auto csv = parseCsv(bytes, fileName, sessionColumns());
+    if (!csv)
+        return std::unexpected(csv.error());
+    model::MeasurementSession session;
+    bool haveCentre = false;
+    for (const CsvContent::Meta& m : csv->metadata) {
+        if (m.key == "centre_mm") {
+            const auto c = parseTriple(m.value);
+            if (!c)
+                return std::unexpected(FileError{fileName, m.line, 0, u"centre_mm: "_s + c.error()});
+            session.centre = Eigen::Vector3d((*c)[0], (*c)[1], (*c)[2]);
+            haveCentre = true;
+        } else if (m.key == "ballbar_nominal_mm") {
+            const auto v = parseNumber(m.value);
+            if (!v || *v <= 0)
+                return std::unexpected(FileError{fileName, m.line, 0,
+                                                 u"ballbar_nominal_mm: '%1' is not a positive length in mm"_s.arg(
+                                                     QString::fromStdString(m.value))});
+            session.nominalLength = *v;
+        } else {
+            session.notes.emplace_back(m.key, m.value);
+        }
+    }
+    if (!haveCentre)
+        return std::unexpected(FileError{fileName, 0, 0, u"missing required metadata '# centre_mm: x,y,z' (nominal ball-bar centre)"_s});
+
+    const auto& names = sessionColumns();
+    std::map<std::array<double, 5>, int> seen;
+    session.measurements.reserve(csv->rows.size());
+    for (const CsvContent::Row& row : csv->rows) {
+        std::array<double, 9> v{};
+        for (std::size_t k = 0; k < 9; ++k) {
+            const auto n = csv->number(row, k, names[k]);
+            if (!n)
+                return std::unexpected(n.error());
+            v[k] = *n;
+        }
+        if (v[8] <= 0)
+            return std::unexpected(csv->errorAt(row, 8, u"column 'length_mm': the ball-bar length must be positive"_s));
+        const std::array<double, 5> pose{v[0], v[1], v[2], v[3], v[4]};
+        if (const auto [it, inserted] = seen.emplace(pose, row.line); !inserted)
+            return std::unexpected(FileError{fileName, row.line, 0,
+                                             u"duplicate pose: the same encoder readings as line %1"_s.arg(it->second)});
+        model::Measurement meas;
+        meas.encodersDeg << v[0], v[1], v[2], v[3], v[4];
+        meas.actuators = Eigen::Vector3d(v[5], v[6], v[7]);
+        meas.length = v[8];
+        session.measurements.push_back(meas);
+    }
+    return session;
+}
+
+std::expected<model::MeasurementSession, FileError> readSessionFile(const QString& path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(file.errorString())});
+    constexpr qint64 kMaxBytes = 64 * 1024 * 1024;
+    if (file.size() > kMaxBytes)
+        return std::unexpected(FileError{path, 0, 0, u"file is %1 bytes, larger than the %2-byte limit"_s.arg(file.size()).arg(kMaxBytes)});
+    return parseSession(file.readAll(), path);
+}
+
+QByteArray formatSession(const model::MeasurementSession& s)
+{
+    QByteArray out = "# hybridcal session\n";
+    out += "# centre_mm: " + formatNumber(s.centre.x()) + ',' + formatNumber(s.centre.y()) + ',' + formatNumber(s.centre.z()) + '\n';
+    if (s.nominalLength > 0)
+        out += "# ballbar_nominal_mm: " + formatNumber(s.nominalLength) + '\n';
+    for (const auto& [key, value] : s.notes)
+        out += "# " + QByteArray::fromStdString(key) + ": " + QByteArray::fromStdString(value) + '\n';
+    bool first = true;
+    for (const std::string_view c : sessionColumns()) {
+        if (!first)
+            out += ',';
+        out += QByteArray(c.data(), static_cast<qsizetype>(c.size()));
+        first = false;
+    }
+    out += '\n';
+    for (const model::Measurement& m : s.measurements) {
+        for (int k = 0; k < 5; ++k)
+            out += formatNumber(m.encodersDeg[k]) + ',';
+        for (int k = 0; k < 3; ++k)
+            out += formatNumber(m.actuators[k]) + ',';
+        out += formatNumber(m.length) + '\n';
+    }
+    return out;
+}
+
+std::expected<void, FileError> writeFileAtomically(const QString& path, const QByteArray& bytes)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return std::unexpected(FileError{path, 0, 0, u"cannot write: %1"_s.arg(file.errorString())});
+    if (file.write(bytes) != bytes.size() || !file.commit())
+        return std::unexpected(FileError{path, 0, 0, u"cannot write: %1"_s.arg(file.errorString())});
+    return {};
+}
+
+std::expected<void, FileError> writeSessionFile(const QString& path, const model::MeasurementSession& session)
+{
+    return writeFileAtomically(path, formatSession(session));
+}
+
+} // namespace hc::storage

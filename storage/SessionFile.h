@@ -1,0 +1,29 @@
+#pragma once
+
+#include "model/Measurement.h"
+#include "storage/FileError.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <expected>
+
+namespace hc::storage {
+
+/// Columns of a measurement session (conventions §4), in file order.
+const std::vector<std::string_view>& sessionColumns();
+
+/// Parse a session CSV. Every malformed cell, row or metadata value is refused with its file,
+/// line and column; duplicate poses and non-positive lengths are refused too.
+std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName);
+std::expected<model::MeasurementSession, FileError> readSessionFile(const QString& path);
+
+/// Session CSV text; reading it back gives numerically identical values.
+QByteArray formatSession(const model::MeasurementSession& session);
+/// Write atomically (temporary file, then rename): a failed write leaves the old file intact.
+std::expected<void, FileError> writeSessionFile(const QString& path, const model::MeasurementSession& session);
+
+/// Write `bytes` to `path` atomically (QSaveFile).
+std::expected<void, FileError> writeFileAtomically(const QString& path, const QByteArray& bytes);
+
+} // namespace hc::storage

@@ -1,0 +1,138 @@
+#include "storage/TraceFile.h"
+
+#include "storage/CsvReader.h"
+#include "storage/NumberFormat.h"
+#include "storage/SessionFile.h"
+
+#include <QFile>
+
+#include <cmath>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::storage {
+
+namespace {
+
+const std::vector<std::string_view>& traceColumns()
+{
+    static const std::vector<std::string_view> columns{"angle_deg", "radial_deviation_um", "direction"};
+    return columns;
+}
+
+} // namespace
+
+std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& bytes, const QString& fileName)
+{
+    CsvLimits limits;
+    limits.maxRows = kMaxTraceSamples;
+    auto csv = parseCsv(bytes, fileName, traceColumns(), limits);
+    if (!csv)
+        return std::unexpected(csv.error());
+    model::CircularTrace trace;
+    bool haveCentre = false, haveRadius = false, havePlane = false;
+    for (const CsvContent::Meta& m : csv->metadata) {
+        const QString value = QString::fromStdString(m.value);
+        if (m.key == "centre_mm") {
+            const auto c = parseTriple(m.value);
+            if (!c)
+                return std::unexpected(FileError{fileName, m.line, 0, u"centre_mm: "_s + c.error()});
+            trace.centre = Eigen::Vector3d((*c)[0], (*c)[1], (*c)[2]);
+            haveCentre = true;
+        } else if (m.key == "radius_mm") {
+            const auto r = parseNumber(m.value);
+            if (!r || *r <= 0)
+                return std::unexpected(FileError{fileName, m.line, 0, u"radius_mm: '%1' is not a positive length in mm"_s.arg(value)});
+            trace.radius = *r;
+            haveRadius = true;
+        } else if (m.key == "plane") {
+            if (m.value == "XY")
+                trace.plane = model::TestPlane::XY;
+            else if (m.value == "YZ")
+                trace.plane = model::TestPlane::YZ;
+            else if (m.value == "ZX")
+                trace.plane = model::TestPlane::ZX;
+            else
+                return std::unexpected(FileError{fileName, m.line, 0, u"plane: '%1' is not XY, YZ or ZX"_s.arg(value)});
+            havePlane = true;
+        } else if (m.key == "feed_mm_per_min") {
+            const auto f = parseNumber(m.value);
+            if (!f || *f <= 0)
+                return std::unexpected(FileError{fileName, m.line, 0, u"feed_mm_per_min: '%1' is not a positive feed"_s.arg(value)});
+            trace.feed = *f;
+        } else {
+            trace.notes.emplace_back(m.key, m.value);
+        }
+    }
+    if (!haveCentre)
+        return std::unexpected(FileError{fileName, 0, 0, u"missing required metadata '# centre_mm: x,y,z'"_s});
+    if (!haveRadius)
+        return std::unexpected(FileError{fileName, 0, 0, u"missing required metadata '# radius_mm: R'"_s});
+    if (!havePlane)
+        return std::unexpected(FileError{fileName, 0, 0, u"missing required metadata '# plane: XY|YZ|ZX'"_s});
+
+    trace.samples.reserve(csv->rows.size());
+    for (const CsvContent::Row& row : csv->rows) {
+        model::CircularTrace::Sample s;
+        const auto angle = csv->number(row, 0, "angle_deg");
+        if (!angle)
+            return std::unexpected(angle.error());
+        const auto dev = csv->number(row, 1, "radial_deviation_um");
+        if (!dev)
+            return std::unexpected(dev.error());
+        if (std::abs(*dev) >= trace.radius * 1000.0)
+            return std::unexpected(csv->errorAt(row, 1, u"column 'radial_deviation_um': %1 µm is not smaller than the radius"_s.arg(*dev)));
+        const std::string_view d = row.cells[2];
+        if (d == "ccw")
+            s.direction = model::Direction::Ccw;
+        else if (d == "cw")
+            s.direction = model::Direction::Cw;
+        else
+            return std::unexpected(csv->errorAt(row, 2, u"column 'direction': '%1' is not ccw or cw"_s.arg(
+                                                            QString::fromUtf8(d.data(), static_cast<qsizetype>(d.size())))));
+        s.angleDeg = *angle;
+        s.deviationUm = *dev;
+        trace.samples.push_back(s);
+    }
+    return trace;
+}
+
+std::expected<model::CircularTrace, FileError> readTraceFile(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(f.errorString())});
+    constexpr qint64 kMaxBytes = 64 * 1024 * 1024;
+    if (f.size() > kMaxBytes)
+        return std::unexpected(FileError{path, 0, 0, u"file is %1 bytes, larger than the %2-byte limit"_s.arg(f.size()).arg(kMaxBytes)});
+    return parseTrace(f.readAll(), path);
+}
+
+QByteArray formatTrace(const model::CircularTrace& t)
+{
+    QByteArray out = "# hybridcal circular test\n";
+    out += "# centre_mm: " + formatNumber(t.centre.x()) + ',' + formatNumber(t.centre.y()) + ',' + formatNumber(t.centre.z()) + '\n';
+    out += "# radius_mm: " + formatNumber(t.radius) + '\n';
+    out += "# plane: ";
+    out += model::planeName(t.plane);
+    out += '\n';
+    if (t.feed)
+        out += "# feed_mm_per_min: " + formatNumber(*t.feed) + '\n';
+    for (const auto& [key, value] : t.notes)
+        out += "# " + QByteArray::fromStdString(key) + ": " + QByteArray::fromStdString(value) + '\n';
+    out += "angle_deg,radial_deviation_um,direction\n";
+    out.reserve(out.size() + static_cast<qsizetype>(t.samples.size()) * 48);
+    for (const auto& s : t.samples) {
+        out += formatNumber(s.angleDeg) + ',' + formatNumber(s.deviationUm) + ',';
+        out += model::directionName(s.direction);
+        out += '\n';
+    }
+    return out;
+}
+
+std::expected<void, FileError> writeTraceFile(const QString& path, const model::CircularTrace& trace)
+{
+    return writeFileAtomically(path, formatTrace(trace));
+}
+
+} // namespace hc::storage

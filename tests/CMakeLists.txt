@@ -1,0 +1,19 @@
+# One Qt Test executable per file: tests/<layer>/tst_<thing>.cpp.
+set(HYBRIDCAL_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(hybridcal_add_test source)
+  cmake_parse_arguments(ARG "GUI" "" "LIBS" ${ARGN})
+  get_filename_component(name ${source} NAME_WE)
+  get_filename_component(dir ${source} DIRECTORY)
+  set(target ${dir}_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} Qt6::Test hybridcal_options)
+  target_compile_definitions(${target} PRIVATE HYBRIDCAL_TEST_DATA="${HYBRIDCAL_TEST_DATA}")
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ${dir}/${name} COMMAND ${target})
+  set_tests_properties(${dir}/${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endfunction()
+
+hybridcal_add_test(model/tst_forwardkinematics.cpp LIBS hybridcal_model hybridcal_storage)
+
+add_subdirectory(bench)
