@@ -1,0 +1,75 @@
+#include "app/cli/Commands.h"
+
+#include "storage/ParameterFile.h"
+
+#include <QJsonDocument>
+
+#include <cstdio>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::app {
+
+const QList<CommandInfo>& commandTable()
+{
+    static const QList<CommandInfo> table{
+        {u"fk"_s, u"fk --joints θ1,θ2,t3,θ4,θ5 [--params P.json]"_s, &runForwardKinematics},
+        {u"ik"_s, u"ik --pose x,y,z,wx,wy,wz [--params P.json] [--branch positive|negative]"_s, &runInverseKinematics},
+    };
+    return table;
+}
+
+const CommandInfo* findCommand(const QString& name)
+{
+    for (const CommandInfo& c : commandTable())
+        if (c.name == name)
+            return &c;
+    return nullptr;
+}
+
+QString usage()
+{
+    QString text = u"usage: hybridcal [COMMAND [OPTIONS]]\nWithout a command the workstation window opens. Commands:\n"_s;
+    for (const CommandInfo& c : commandTable())
+        text += u"  "_s + c.synopsis + u'\n';
+    return text;
+}
+
+int runCommand(const CommandInfo& command, const QStringList& words)
+{
+    if (words.contains(u"--help"_s) || words.contains(u"-h"_s)) {
+        std::fprintf(stdout, "usage: hybridcal %s\n", qPrintable(command.synopsis));
+        return 0;
+    }
+    const CommandResult result = command.run(words);
+    if (!result) {
+        std::fprintf(stderr, "hybridcal %s: %s\n", qPrintable(command.name), qPrintable(result.error().message));
+        return result.error().exitCode;
+    }
+    const QByteArray json = QJsonDocument(*result).toJson(QJsonDocument::Indented);
+    std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), stdout);
+    std::fflush(stdout);
+    return 0;
+}
+
+QJsonArray jsonArray(const Eigen::VectorXd& v)
+{
+    QJsonArray a;
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        a.append(v[i]);
+    return a;
+}
+
+std::expected<model::Machine, CommandError> machineFromParams(const QString& paramsPath)
+{
+    model::Machine machine;
+    if (paramsPath.isEmpty())
+        return machine;
+    const auto content = storage::readParameterFile(paramsPath);
+    if (!content)
+        return std::unexpected(CommandError{content.error().toString()});
+    machine.errors = content->values;
+    return machine;
+}
+
+} // namespace hc::app

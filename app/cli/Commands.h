@@ -1,0 +1,46 @@
+#pragma once
+
+#include "app/cli/Arguments.h"
+#include "model/Kinematics.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QStringList>
+
+#include <expected>
+
+namespace hc::app {
+
+/// A headless command: arguments after the command name in, JSON for stdout out.
+using CommandResult = std::expected<QJsonObject, CommandError>;
+using CommandFunction = CommandResult (*)(const QStringList& words);
+
+struct CommandInfo {
+    QString name;
+    QString synopsis;
+    CommandFunction run = nullptr;
+};
+
+const QList<CommandInfo>& commandTable();
+const CommandInfo* findCommand(const QString& name);
+/// Run a command: its JSON on stdout, a one-line reason on stderr and a non-zero exit on failure.
+int runCommand(const CommandInfo& command, const QStringList& words);
+QString usage();
+
+// Kinematics (KinematicsCommands.cpp)
+CommandResult runForwardKinematics(const QStringList& words);
+CommandResult runInverseKinematics(const QStringList& words);
+// Calibration engine (CalibrationCommands.cpp)
+CommandResult runSimulate(const QStringList& words);
+CommandResult runCalibrate(const QStringList& words);
+CommandResult runCircle(const QStringList& words);
+CommandResult runMonteCarlo(const QStringList& words);
+// GUI (SnapshotCommand.cpp)
+CommandResult runSnapshot(const QStringList& words);
+
+// Shared helpers
+QJsonArray jsonArray(const Eigen::VectorXd& v);
+/// Nominal machine, or the nominal geometry with the error parameters of `paramsPath`.
+std::expected<model::Machine, CommandError> machineFromParams(const QString& paramsPath);
+
+} // namespace hc::app

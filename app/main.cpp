@@ -1,0 +1,50 @@
+#include "app/cli/Commands.h"
+
+#include <QApplication>
+#include <QCoreApplication>
+
+#include <cstdio>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::app {
+int runWorkstation(QApplication& app);
+}
+
+int main(int argc, char* argv[])
+{
+    QCoreApplication::setOrganizationName(u"HybridCal"_s);
+    QCoreApplication::setApplicationName(u"HybridCal"_s);
+    QCoreApplication::setApplicationVersion(QStringLiteral(HYBRIDCAL_VERSION));
+
+    if (argc > 1) {
+        const QString name = QString::fromLocal8Bit(argv[1]);
+        if (name == u"--help" || name == u"-h" || name == u"help") {
+            std::fputs(qPrintable(hc::app::usage()), stdout);
+            return 0;
+        }
+        if (name == u"--version") {
+            std::fprintf(stdout, "hybridcal %s\n", HYBRIDCAL_VERSION);
+            return 0;
+        }
+        const hc::app::CommandInfo* command = hc::app::findCommand(name);
+        if (!command) {
+            std::fprintf(stderr, "hybridcal: unknown command '%s'\n%s", argv[1], qPrintable(hc::app::usage()));
+            return 2;
+        }
+        QStringList words;
+        for (int i = 2; i < argc; ++i)
+            words << QString::fromLocal8Bit(argv[i]);
+        if (name == u"snapshot") {
+            // Renders widgets without a display.
+            if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+                qputenv("QT_QPA_PLATFORM", "offscreen");
+            QApplication app(argc, argv);
+            return hc::app::runCommand(*command, words);
+        }
+        QCoreApplication app(argc, argv);
+        return hc::app::runCommand(*command, words);
+    }
+    QApplication app(argc, argv);
+    return hc::app::runWorkstation(app);
+}
