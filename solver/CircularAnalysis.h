@@ -1,0 +1,74 @@
+#pragma once
+
+// ISO 230-4 analysis of a circular-test trace (analysis.md, "Circular test").
+
+#include "model/CircularTrace.h"
+#include "solver/SolverError.h"
+
+#include <Eigen/Core>
+
+#include <expected>
+#include <span>
+#include <vector>
+
+namespace hc::solver {
+
+/// Geometric least-squares circle: minimise Σ (‖p_k − c‖ − r)² (Gauss–Newton from the
+/// algebraic fit). Correct on arcs from 180° to 360°.
+struct CircleFit {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    double radius = 0;
+    int iterations = 0;
+    bool converged = false;
+};
+std::expected<CircleFit, SolverError> fitCircle(std::span<const Eigen::Vector2d> points);
+
+/// Minimum-zone circular deviation: the centre minimising max − min of the radii (≤ the
+/// least-squares G). Returns the deviation in the units of the points, and the centre.
+struct MinimumZone {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    double deviation = 0;
+};
+MinimumZone minimumZone(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& start);
+
+/// Figures of one direction (µm).
+struct DirectionFigures {
+    model::Direction direction = model::Direction::Ccw;
+    int samples = 0;
+    double spanDeg = 0;             ///< angular span covered
+    double G_um = 0;                ///< circular deviation about the LSQ centre
+    double minimumZoneG_um = 0;
+    double F_max_um = 0, F_min_um = 0; ///< radial deviation about the nominal centre
+    Eigen::Vector2d centreOffsetUm = Eigen::Vector2d::Zero(); ///< LSQ centre − nominal centre
+    double fittedRadiusMm = 0;
+};
+
+/// ISO 230-4 figures of a trace.
+struct CircularAnalysis {
+    std::vector<DirectionFigures> directions;  ///< ccw first, then cw (those present)
+    double G_um = 0;                 ///< the larger of the directions' G
+    double G_bidirectional_um = 0;   ///< about one LSQ centre of both directions
+    double minimumZoneG_um = 0;      ///< the larger of the directions' minimum-zone G
+    double F_max_um = 0, F_min_um = 0;
+    Eigen::Vector2d centreOffsetUm = Eigen::Vector2d::Zero(); ///< common LSQ centre − nominal
+    double hysteresis_um = 0;        ///< H, 0 when only one direction
+    int samples = 0;
+};
+
+/// Analyse a trace; needs at least 8 samples per direction over ≥ 180°.
+std::expected<CircularAnalysis, SolverError> analyseTrace(const model::CircularTrace& trace);
+
+/// In-plane points (mm, relative to the nominal centre) of the samples of one direction.
+std::vector<Eigen::Vector2d> tracePoints(const model::CircularTrace& trace, model::Direction direction);
+
+/// Best rigid motion (Kabsch, no scaling) of `actual` onto `commanded`; returns the largest
+/// remaining distance (same units) and the rotation/translation.
+struct RigidAlignment {
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    double maxError = 0;
+    double rmsError = 0;
+};
+RigidAlignment alignRigidly(std::span<const Eigen::Vector3d> actual, std::span<const Eigen::Vector3d> commanded);
+
+} // namespace hc::solver

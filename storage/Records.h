@@ -1,0 +1,125 @@
+#pragma once
+
+// Value structs of what the workstation stores (issue: workstation data). Repositories take and
+// return these; the UI's table models list them.
+
+#include "model/CircularTrace.h"
+#include "model/ErrorParameters.h"
+#include "model/Geometry.h"
+#include "model/Measurement.h"
+
+#include <QByteArray>
+#include <QDateTime>
+#include <QList>
+#include <QPair>
+#include <QString>
+
+#include <optional>
+
+namespace hc::storage {
+
+struct BallbarInstrument {
+    QString model = QStringLiteral("Renishaw QC10");
+    double accuracyUm = 0.5;
+    QList<double> nominalLengthsMm{100.0, 150.0, 300.0};
+    bool operator==(const BallbarInstrument&) const = default;
+};
+
+struct MachineProfile {
+    qint64 id = 0;                 ///< 0 = not stored yet
+    QString name;                  ///< unique
+    model::MachineGeometry geometry;
+    BallbarInstrument ballbar;
+    QString notes;
+    QDateTime created, updated;    ///< UTC
+};
+
+/// Where a session's measurements came from.
+struct SessionSource {
+    enum class Kind { Imported, Simulated };
+    Kind kind = Kind::Imported;
+    QString fileName;              ///< imported: the file's name
+    QString sha256;                ///< imported: checksum of the file's bytes (hex)
+    quint64 seed = 0;              ///< simulated
+    std::optional<model::ErrorParameters> truth; ///< simulated: the prototype's true errors
+};
+
+struct PlanningSettings {
+    QString plan = QStringLiteral("paper"); ///< paper | optimal | imported
+    int points = 32;
+    double radiusMm = 150.0;
+    double tiltLimitDeg = 30.0;
+};
+
+struct MeasurementRow {
+    model::Measurement measurement;
+    bool excluded = false;
+    QString excludedReason;
+};
+
+struct SessionRecord {
+    qint64 id = 0;
+    qint64 profileId = 0;
+    QString profileName;           ///< filled on read
+    QDateTime created;             ///< UTC
+    QString operatorName;
+    Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500); ///< nominal ball-bar centre c̄ (mm)
+    double barLengthMm = 150.0;
+    std::optional<double> temperatureC;
+    PlanningSettings planning;
+    SessionSource source;
+    QList<MeasurementRow> rows;
+    QList<QPair<QString, QString>> notes;
+};
+
+/// One line of the session list.
+struct SessionSummary {
+    qint64 id = 0;
+    QString profileName;
+    QDateTime created;
+    QString operatorName;
+    QString source;                ///< "imported: file.csv" or "simulated: seed 7"
+    int measurements = 0;
+    std::optional<qint64> latestCalibrationId;
+    std::optional<QDateTime> latestCalibrationAt;
+};
+
+/// A calibration result stored with its session. `reportJson` is the full `calibrate` report
+/// (conventions §5: both stages' singular values, unidentifiable combinations, residuals per
+/// measurement, solver summary); the estimates are also kept as values for querying.
+struct CalibrationRecord {
+    qint64 id = 0;
+    qint64 sessionId = 0;
+    QDateTime created;
+    QString softwareVersion;
+    model::ErrorParameters estimate;
+    model::ErrorParameters sigma;
+    int stage1Rank = 0;
+    int stage2Rank = 0;
+    double stage1ResidualRmsUm = 0;
+    double stage2ResidualRmsUm = 0;
+    QByteArray reportJson;
+};
+
+/// ISO 230-4 figures stored with a test (µm).
+struct CircularFigures {
+    double G_um = 0, G_bidirectional_um = 0, minimumZoneG_um = 0;
+    double F_max_um = 0, F_min_um = 0;
+    double centreOffsetXUm = 0, centreOffsetYUm = 0;
+    double hysteresis_um = 0;
+};
+
+struct CircularTestRecord {
+    qint64 id = 0;
+    qint64 profileId = 0;
+    std::optional<qint64> calibrationId; ///< the calibration it verifies ("after"), if any
+    QString label;                 ///< "before", "after", or the imported file's name
+    QDateTime created;
+    QString mode;                  ///< "measured", "actuators", "central-leg"
+    std::optional<double> temperatureC;
+    QString instrument;
+    model::CircularTrace trace;    ///< radius, plane, centre, feed, samples (≤ 200 000)
+    CircularFigures figures;
+};
+
+} // namespace hc::storage
