@@ -1,0 +1,11 @@
+# solver: C++ + Ceres + Eigen. Virtual prototype, planning, identification, identifiability,
+# compensation, circular tests and their ISO 230-4 analysis. No Qt. Depends on model only.
+add_library(hybridcal_solver STATIC
+  SolverError.h
+  Prototype.cpp Prototype.h
+  Planning.cpp Planning.h
+  Identification.cpp Identification.h
+  CircularAnalysis.cpp CircularAnalysis.h
+  CircularTest.cpp CircularTest.h
+  MonteCarlo.cpp MonteCarlo.h)
+target_link_libraries(hybridcal_solver PUBLIC hybridcal_model PRIVATE Ceres::ceres)
