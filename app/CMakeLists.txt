@@ -1,9 +1,15 @@
 # app: main(), the headless command line, and the jobs that run solver work off the UI thread.
+
+# Job objects and result JSON, shared by the command line and the UI.
+add_library(hybridcal_jobs STATIC
+  jobs/ReportJson.cpp jobs/ReportJson.h)
+target_link_libraries(hybridcal_jobs PUBLIC hybridcal_solver hybridcal_storage Qt6::Core Qt6::Concurrent)
+
 add_library(hybridcal_cli STATIC
   cli/Arguments.cpp cli/Arguments.h
   cli/Commands.cpp cli/Commands.h
   cli/KinematicsCommands.cpp)
-target_link_libraries(hybridcal_cli PUBLIC hybridcal_solver hybridcal_storage Qt6::Core)
+target_link_libraries(hybridcal_cli PUBLIC hybridcal_jobs)
 
 add_executable(hybridcal main.cpp Workstation.cpp)
 target_link_libraries(hybridcal PRIVATE hybridcal_cli hybridcal_ui)

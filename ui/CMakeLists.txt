@@ -1,5 +1,5 @@
 # ui: QtWidgets + QCustomPlot. Views, models, wizard, report viewer. Depends on all layers below.
 add_library(hybridcal_ui STATIC
   MainWindow.cpp MainWindow.h)
-target_link_libraries(hybridcal_ui PUBLIC hybridcal_solver hybridcal_storage Qt6::Widgets Qt6::PrintSupport
+target_link_libraries(hybridcal_ui PUBLIC hybridcal_jobs Qt6::Widgets Qt6::PrintSupport
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)

@@ -1,0 +1,1 @@
+#include "app/jobs/ReportJson.h"

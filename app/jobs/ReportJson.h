@@ -1,0 +1,22 @@
+#pragma once
+
+// JSON of solver results, shared by the command line (stdout, --report files), the database
+// (CalibrationRecord::reportJson) and the UI's exports.
+
+#include "solver/CircularTest.h"
+#include "solver/Identification.h"
+#include "solver/MonteCarlo.h"
+#include "solver/Planning.h"
+
+#include <QJsonObject>
+
+namespace hc::app {
+
+/// The `calibrate` report of conventions §5: {"stage1": {...}, "stage2": {...}, ...}.
+QJsonObject calibrationReportJson(const solver::CalibrationSummary& summary);
+/// The `circle` output of conventions §5 plus test conditions.
+QJsonObject circleJson(const solver::CircleSimulation& simulation, const solver::CircleOptions& options);
+QJsonObject observabilityJson(const solver::ObservabilityIndices& indices);
+QJsonObject monteCarloJson(const solver::MonteCarloSummary& summary);
+
+} // namespace hc::app
