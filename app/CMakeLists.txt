@@ -2,13 +2,17 @@
 
 # Job objects and result JSON, shared by the command line and the UI.
 add_library(hybridcal_jobs STATIC
-  jobs/ReportJson.cpp jobs/ReportJson.h)
+  jobs/ReportJson.cpp jobs/ReportJson.h
+  jobs/CalibrationJob.cpp jobs/CalibrationJob.h
+  jobs/MonteCarloJob.cpp jobs/MonteCarloJob.h)
 target_link_libraries(hybridcal_jobs PUBLIC hybridcal_solver hybridcal_storage Qt6::Core Qt6::Concurrent)
 
 add_library(hybridcal_cli STATIC
   cli/Arguments.cpp cli/Arguments.h
   cli/Commands.cpp cli/Commands.h
-  cli/KinematicsCommands.cpp)
+  cli/KinematicsCommands.cpp
+  cli/CalibrationCommands.cpp
+  cli/StoredCalibrationCommand.cpp)
 target_link_libraries(hybridcal_cli PUBLIC hybridcal_jobs)
 
 add_executable(hybridcal main.cpp Workstation.cpp)

@@ -16,4 +16,6 @@ endfunction()
 
 hybridcal_add_test(model/tst_forwardkinematics.cpp LIBS hybridcal_model hybridcal_storage)
 
+hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
+
 add_subdirectory(bench)

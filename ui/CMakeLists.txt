@@ -1,5 +1,9 @@
 # ui: QtWidgets + QCustomPlot. Views, models, wizard, report viewer. Depends on all layers below.
 add_library(hybridcal_ui STATIC
-  MainWindow.cpp MainWindow.h)
+  MainWindow.cpp MainWindow.h
+  PolarDeviationPlot.cpp PolarDeviationPlot.h
+  CircularFiguresModel.cpp CircularFiguresModel.h
+  CircularReportPdf.cpp CircularReportPdf.h
+  CircularReportViewer.cpp CircularReportViewer.h)
 target_link_libraries(hybridcal_ui PUBLIC hybridcal_jobs Qt6::Widgets Qt6::PrintSupport
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)

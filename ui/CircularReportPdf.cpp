@@ -1,0 +1,107 @@
+#include "ui/CircularReportPdf.h"
+
+#include "ui/PolarDeviationPlot.h"
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QLocale>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("hc::ui::CircularReportPdf", text); }
+} // namespace
+
+std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDeviationPlot& plot,
+                                                    const CircularReportContent& content)
+{
+    QPdfWriter writer(path);
+    writer.setPageSize(QPageSize(QPageSize::A4));
+    writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
+    writer.setResolution(300);
+    writer.setTitle(content.title);
+    writer.setCreator(u"HybridCal "_s + QStringLiteral(HYBRIDCAL_VERSION));
+
+    QPainter painter;
+    if (!painter.begin(&writer))
+        return std::unexpected(tr("cannot write the PDF report '%1' (is the folder writable?)").arg(QDir::toNativeSeparators(path)));
+
+    const QRect page = painter.viewport();
+    const double px = page.width() / 180.0; // device pixels per mm of the printable width
+    int y = 0;
+    auto font = [&](double pt, bool bold) {
+        QFont f(u"DejaVu Sans"_s);
+        f.setPointSizeF(pt);
+        f.setBold(bold);
+        painter.setFont(f);
+        return QFontMetrics(f, &writer).height();
+    };
+
+    int h = font(16, true);
+    painter.drawText(QRect(0, y, page.width(), h), Qt::AlignLeft, content.title);
+    y += h;
+    h = font(9, false);
+    painter.drawText(QRect(0, y, page.width(), h), Qt::AlignLeft,
+                     tr("Machine: %1 · generated %2 · ISO 230-4 circular test")
+                         .arg(content.machine.isEmpty() ? tr("not named") : content.machine,
+                              QLocale().toString(QDateTime::currentDateTime(), QLocale::ShortFormat)));
+    y += h + int(3 * px);
+
+    const int plotHeight = int(120 * px);
+    plot.render(painter, QRectF(0, y, page.width(), plotHeight));
+    y += plotHeight + int(4 * px);
+
+    // Figures and conditions table: one column per test.
+    CircularFiguresModel model;
+    model.setEntries(content.entries);
+    const int columns = model.columnCount();
+    const int nameWidth = int(62 * px);
+    const int columnWidth = columns > 0 ? (page.width() - nameWidth) / columns : 0;
+    h = font(10, true);
+    const int rowHeight = int(h * 1.25);
+    painter.drawText(QRect(0, y, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter, tr("Figure / condition"));
+    for (int c = 0; c < columns; ++c)
+        painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
+                         model.headerData(c, Qt::Horizontal).toString());
+    y += rowHeight;
+    painter.drawLine(0, y, page.width(), y);
+    font(9, false);
+    for (int r = 0; r < model.rowCount(); ++r) {
+        if (r % 2 == 1)
+            painter.fillRect(QRect(0, y, page.width(), rowHeight), QColor(242, 242, 242));
+        painter.drawText(QRect(int(px), y, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter, CircularFiguresModel::rowName(r));
+        for (int c = 0; c < columns; ++c)
+            painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth - int(px), rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
+                             model.cellText(r, c));
+        y += rowHeight;
+    }
+
+    if (!content.calibrationSummary.isEmpty()) {
+        y += int(4 * px);
+        h = font(11, true);
+        if (y + 4 * h > page.height()) {
+            writer.newPage();
+            y = 0;
+        }
+        painter.drawText(QRect(0, y, page.width(), h), Qt::AlignLeft, tr("Calibration summary"));
+        y += h;
+        font(9, false);
+        const QRect box(0, y, page.width(), page.height() - y);
+        painter.drawText(box, Qt::AlignLeft | Qt::TextWordWrap, content.calibrationSummary);
+    }
+    if (!painter.end())
+        return std::unexpected(tr("the PDF report '%1' could not be completed").arg(QDir::toNativeSeparators(path)));
+    if (QFileInfo(path).size() == 0)
+        return std::unexpected(tr("the PDF report '%1' is empty (disk full?)").arg(QDir::toNativeSeparators(path)));
+    return {};
+}
+
+} // namespace hc::ui

@@ -1,0 +1,260 @@
+#include "ui/CircularReportViewer.h"
+
+#include "solver/CircularAnalysis.h"
+#include "storage/TraceFile.h"
+#include "ui/CircularReportPdf.h"
+#include "ui/PolarDeviationPlot.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QSplitter>
+#include <QTableView>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+std::expected<CircularReportEntry, QString> makeReportEntry(const storage::CircularTestRecord& record)
+{
+    auto analysis = solver::analyseTrace(record.trace);
+    if (!analysis)
+        return std::unexpected(QCoreApplication::translate("hc::ui::CircularReportViewer", "%1: %2")
+                                   .arg(record.label, QString::fromStdString(analysis.error().message)));
+    return CircularReportEntry{record, *analysis};
+}
+
+CircularReportViewer::CircularReportViewer(QWidget* parent)
+    : QWidget(parent), m_plot(new PolarDeviationPlot(this)), m_figures(new CircularFiguresModel(this))
+{
+    auto* toolbar = new QToolBar(this);
+    toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    m_importAction = toolbar->addAction(QIcon::fromTheme(u"document-open"_s), tr("Import trace…"));
+    m_importAction->setToolTip(tr("Load a measured circular-test trace (CSV, conventions §4)"));
+    toolbar->addSeparator();
+    m_centreToggle = new QCheckBox(tr("Remove least-squares centre"), this);
+    m_centreToggle->setChecked(true);
+    m_centreToggle->setToolTip(tr("Plot the deviation about each direction's least-squares centre instead of the instrument centre"));
+    toolbar->addWidget(m_centreToggle);
+    toolbar->addWidget(new QLabel(tr("  Scale:"), this));
+    m_scale = new QDoubleSpinBox(this);
+    m_scale->setRange(0, 1000);
+    m_scale->setDecimals(1);
+    m_scale->setSpecialValueText(tr("auto"));
+    m_scale->setSuffix(tr(" µm/div"));
+    m_scale->setValue(0);
+    m_scale->setToolTip(tr("Micrometres per division of the polar plot (auto: fits the largest deviation)"));
+    toolbar->addWidget(m_scale);
+    toolbar->addSeparator();
+    m_exportPngAction = toolbar->addAction(QIcon::fromTheme(u"image-x-generic"_s), tr("Export PNG…"));
+    m_exportPdfAction = toolbar->addAction(QIcon::fromTheme(u"document-export"_s), tr("Export PDF report…"));
+
+    m_list = new QListWidget(this);
+    m_list->setToolTip(tr("Tick the tests to overlay (any two to compare)"));
+    m_table = new QTableView(this);
+    m_table->setModel(m_figures);
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->setAlternatingRowColors(true);
+    m_table->setSelectionMode(QAbstractItemView::NoSelection);
+
+    auto* side = new QWidget(this);
+    auto* sideLayout = new QVBoxLayout(side);
+    sideLayout->setContentsMargins(0, 0, 0, 0);
+    sideLayout->addWidget(new QLabel(tr("Tests shown"), side));
+    sideLayout->addWidget(m_list, 1);
+    sideLayout->addWidget(new QLabel(tr("ISO 230-4 figures and test conditions"), side));
+    sideLayout->addWidget(m_table, 4);
+
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    splitter->addWidget(m_plot);
+    splitter->addWidget(side);
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 2);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(toolbar);
+    layout->addWidget(splitter, 1);
+
+    connect(m_centreToggle, &QCheckBox::toggled, m_plot, &PolarDeviationPlot::setCentreRemoved);
+    connect(m_scale, &QDoubleSpinBox::valueChanged, m_plot, &PolarDeviationPlot::setMicronsPerDivision);
+    connect(m_importAction, &QAction::triggered, this, &CircularReportViewer::importInteractively);
+    connect(m_exportPngAction, &QAction::triggered, this, &CircularReportViewer::exportPngInteractively);
+    connect(m_exportPdfAction, &QAction::triggered, this, &CircularReportViewer::exportPdfInteractively);
+    connect(m_list, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+        const int row = m_list->row(item);
+        if (row >= 0 && row < m_shown.size() && m_shown[row] != (item->checkState() == Qt::Checked)) {
+            m_shown[row] = item->checkState() == Qt::Checked;
+            refresh();
+        }
+    });
+    refresh();
+}
+
+std::expected<void, QString> CircularReportViewer::setTests(const QList<storage::CircularTestRecord>& tests)
+{
+    m_entries.clear();
+    m_shown.clear();
+    QStringList errors;
+    for (const auto& t : tests) {
+        auto entry = makeReportEntry(t);
+        if (!entry) {
+            errors << entry.error();
+            continue;
+        }
+        m_entries.append(*entry);
+        m_shown.append(true);
+    }
+    refresh();
+    if (!errors.isEmpty())
+        return std::unexpected(errors.join(u'\n'));
+    return {};
+}
+
+std::expected<void, QString> CircularReportViewer::addTest(const storage::CircularTestRecord& test)
+{
+    auto entry = makeReportEntry(test);
+    if (!entry)
+        return std::unexpected(entry.error());
+    m_entries.append(*entry);
+    m_shown.append(true);
+    refresh();
+    return {};
+}
+
+std::expected<void, QString> CircularReportViewer::importTrace(const QString& path)
+{
+    auto trace = storage::readTraceFile(path);
+    if (!trace)
+        return std::unexpected(trace.error().toString());
+    storage::CircularTestRecord record;
+    record.label = QFileInfo(path).fileName();
+    record.created = QFileInfo(path).lastModified().toUTC();
+    record.mode = u"measured"_s;
+    record.trace = *trace;
+    for (const auto& [key, value] : trace->notes) {
+        if (key == "instrument")
+            record.instrument = QString::fromStdString(value);
+        if (key == "temperature_c") {
+            bool ok = false;
+            const double t = QString::fromStdString(value).toDouble(&ok);
+            if (ok)
+                record.temperatureC = t;
+        }
+    }
+    if (auto added = addTest(record); !added)
+        return added;
+    emit traceImported(record);
+    return {};
+}
+
+void CircularReportViewer::setShown(int index, bool shown)
+{
+    if (index < 0 || index >= m_shown.size())
+        return;
+    m_shown[index] = shown;
+    refresh();
+}
+
+void CircularReportViewer::refresh()
+{
+    QList<PolarSeries> series;
+    QList<CircularReportEntry> shown;
+    {
+        const QSignalBlocker blocker(m_list);
+        m_list->clear();
+        for (int i = 0; i < m_entries.size(); ++i) {
+            const CircularReportEntry& e = m_entries[i];
+            auto* item = new QListWidgetItem(e.record.label, m_list);
+            item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsSelectable);
+            item->setCheckState(m_shown[i] ? Qt::Checked : Qt::Unchecked);
+            item->setForeground(PolarDeviationPlot::paletteColour(i));
+            if (!m_shown[i])
+                continue;
+            PolarSeries s;
+            s.label = e.record.label;
+            s.trace = e.record.trace;
+            s.colour = PolarDeviationPlot::paletteColour(i);
+            for (const auto& d : e.analysis.directions)
+                (d.direction == model::Direction::Ccw ? s.ccwCentreOffsetUm : s.cwCentreOffsetUm) = d.centreOffsetUm;
+            series.append(s);
+            shown.append(e);
+        }
+    }
+    m_plot->setSeries(series);
+    QStringList labels;
+    for (const auto& e : shown)
+        labels << e.record.label;
+    m_plot->setTitle(labels.isEmpty() ? tr("Circular test") : tr("Circular test: %1").arg(labels.join(tr(" vs "))));
+    m_figures->setEntries(shown);
+    const bool any = !shown.isEmpty();
+    m_exportPngAction->setEnabled(any);
+    m_exportPdfAction->setEnabled(any);
+}
+
+std::expected<void, QString> CircularReportViewer::exportPng(const QString& path, int width, int height)
+{
+    if (!m_plot->savePng(path, width, height))
+        return std::unexpected(tr("cannot write the image '%1'").arg(QDir::toNativeSeparators(path)));
+    return {};
+}
+
+std::expected<void, QString> CircularReportViewer::exportPdf(const QString& path)
+{
+    CircularReportContent content;
+    content.title = tr("Circular test report");
+    content.machine = m_machineName;
+    content.entries = m_figures->entries();
+    content.calibrationSummary = m_calibrationSummary;
+    return writeCircularReportPdf(path, *m_plot, content);
+}
+
+void CircularReportViewer::report(const std::expected<void, QString>& result, const QString& success)
+{
+    if (!result) {
+        QMessageBox::warning(this, tr("Circular test"), result.error());
+        emit statusMessage(result.error());
+        return;
+    }
+    emit statusMessage(success);
+}
+
+void CircularReportViewer::importInteractively()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import circular-test trace"), QString(),
+                                                      tr("Trace files (*.csv);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    report(importTrace(path), tr("Imported %1").arg(QFileInfo(path).fileName()));
+}
+
+void CircularReportViewer::exportPngInteractively()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export polar plot"), u"circular-test.png"_s, tr("PNG images (*.png)"));
+    if (path.isEmpty())
+        return;
+    report(exportPng(path), tr("Saved %1").arg(QDir::toNativeSeparators(path)));
+}
+
+void CircularReportViewer::exportPdfInteractively()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export PDF report"), u"circular-test.pdf"_s, tr("PDF documents (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    report(exportPdf(path), tr("Saved %1").arg(QDir::toNativeSeparators(path)));
+}
+
+} // namespace hc::ui

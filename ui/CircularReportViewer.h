@@ -1,0 +1,79 @@
+#pragma once
+
+#include "ui/CircularFiguresModel.h"
+
+#include <QWidget>
+
+#include <expected>
+
+class QAction;
+class QCheckBox;
+class QDoubleSpinBox;
+class QListWidget;
+class QTableView;
+
+namespace hc::ui {
+
+class PolarDeviationPlot;
+
+/// Analyse a stored or imported test for display (ISO 230-4 figures).
+std::expected<CircularReportEntry, QString> makeReportEntry(const storage::CircularTestRecord& record);
+
+/// Circular-test report viewer: the polar plot of the checked tests (before/after or any two),
+/// their figures and conditions, trace import and PNG/PDF export.
+class CircularReportViewer final : public QWidget {
+    Q_OBJECT
+public:
+    explicit CircularReportViewer(QWidget* parent = nullptr);
+
+    /// Replace the loaded tests; all are shown. A test that cannot be analysed is skipped and
+    /// named in the error.
+    std::expected<void, QString> setTests(const QList<storage::CircularTestRecord>& tests);
+    std::expected<void, QString> addTest(const storage::CircularTestRecord& test);
+    /// Load a measured trace file (conventions §4) as a new test.
+    std::expected<void, QString> importTrace(const QString& path);
+    void setMachineName(const QString& name) { m_machineName = name; }
+    void setCalibrationSummary(const QString& text) { m_calibrationSummary = text; }
+
+    std::expected<void, QString> exportPng(const QString& path, int width = 1600, int height = 1400);
+    std::expected<void, QString> exportPdf(const QString& path);
+
+    /// Show only the tests whose list rows are checked.
+    void setShown(int index, bool shown);
+    int testCount() const { return int(m_entries.size()); }
+
+    PolarDeviationPlot* plot() const { return m_plot; }
+    CircularFiguresModel* figuresModel() const { return m_figures; }
+    QCheckBox* centreToggle() const { return m_centreToggle; }
+    QAction* importAction() const { return m_importAction; }
+    QAction* exportPngAction() const { return m_exportPngAction; }
+    QAction* exportPdfAction() const { return m_exportPdfAction; }
+
+signals:
+    void statusMessage(const QString& message);
+    /// A test was imported from a file (the main window may store it).
+    void traceImported(const hc::storage::CircularTestRecord& record);
+
+private:
+    void refresh();
+    void importInteractively();
+    void exportPngInteractively();
+    void exportPdfInteractively();
+    void report(const std::expected<void, QString>& result, const QString& success);
+
+    QList<CircularReportEntry> m_entries;
+    QList<bool> m_shown;
+    PolarDeviationPlot* m_plot = nullptr;
+    CircularFiguresModel* m_figures = nullptr;
+    QTableView* m_table = nullptr;
+    QListWidget* m_list = nullptr;
+    QCheckBox* m_centreToggle = nullptr;
+    QDoubleSpinBox* m_scale = nullptr;
+    QAction* m_importAction = nullptr;
+    QAction* m_exportPngAction = nullptr;
+    QAction* m_exportPdfAction = nullptr;
+    QString m_machineName;
+    QString m_calibrationSummary;
+};
+
+} // namespace hc::ui

@@ -1,0 +1,273 @@
+#include "ui/PolarDeviationPlot.h"
+
+#include <qcustomplot.h>
+
+#include <QPicture>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+namespace {
+constexpr int kDivisions = 4; // each side of the nominal circle
+} // namespace
+
+double deviationAbout(double angleDeg, double deviationUm, double radiusMm, const std::optional<Eigen::Vector2d>& centreOffsetUm,
+                      double* angleOutDeg)
+{
+    if (!centreOffsetUm) {
+        if (angleOutDeg)
+            *angleOutDeg = angleDeg;
+        return deviationUm;
+    }
+    // Work in µm relative to the removed centre; the radius stays the nominal one so that the
+    // curve is still read against the nominal circle.
+    const double a = angleDeg * std::numbers::pi / 180.0;
+    const double r = radiusMm * 1000.0 + deviationUm;
+    const Eigen::Vector2d p(r * std::cos(a) - centreOffsetUm->x(), r * std::sin(a) - centreOffsetUm->y());
+    if (angleOutDeg) {
+        double deg = std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi;
+        // Keep the angle on the same turn as the input so that curves stay sorted.
+        while (deg - angleDeg > 180.0)
+            deg -= 360.0;
+        while (deg - angleDeg < -180.0)
+            deg += 360.0;
+        *angleOutDeg = deg;
+    }
+    return p.norm() - radiusMm * 1000.0;
+}
+
+double niceMicronsPerDivision(double maxAbsUm)
+{
+    const double needed = std::max(maxAbsUm, 1e-3) / (kDivisions - 0.5);
+    const double decade = std::pow(10.0, std::floor(std::log10(needed)));
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (m * decade >= needed * (1 - 1e-12))
+            return m * decade;
+    return 10.0 * decade;
+}
+
+QColor PolarDeviationPlot::paletteColour(int index)
+{
+    // Before in warm red, after in blue, further tests green and purple (colour-blind safe order).
+    static const QColor colours[] = {QColor(0xd6, 0x27, 0x28), QColor(0x1f, 0x77, 0xb4), QColor(0x2c, 0xa0, 0x2c),
+                                     QColor(0x94, 0x67, 0xbd)};
+    return colours[index % 4];
+}
+
+PolarDeviationPlot::PolarDeviationPlot(QWidget* parent) : QWidget(parent), m_plot(new QCustomPlot(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+    setMinimumSize(360, 320);
+
+    m_plot->plotLayout()->clear();
+    m_plot->setAntialiasedElements(QCP::aeAll);
+    m_title = new QCPTextElement(m_plot, tr("Radial deviation"), QFont(font().family(), 12, QFont::Bold));
+    m_plot->plotLayout()->addElement(0, 0, m_title);
+
+    m_angular = new QCPPolarAxisAngular(m_plot);
+    m_plot->plotLayout()->addElement(1, 0, m_angular);
+    // Machine-tool convention: 0° along the plane's first axis (right), angles counter-clockwise.
+    m_angular->setRange(0, 360);
+    m_angular->setAngle(0);
+    m_angular->setRangeReversed(true);
+    m_angular->setRangeDrag(false);
+    m_angular->setRangeZoom(false);
+    m_angular->setTickLabelMode(QCPPolarAxisAngular::lmUpright);
+    auto angularTicker = QSharedPointer<QCPAxisTickerFixed>::create();
+    angularTicker->setTickStep(30.0);
+    angularTicker->setScaleStrategy(QCPAxisTickerFixed::ssNone);
+    m_angular->setTicker(angularTicker);
+    m_angular->setSubTicks(false);
+    m_angular->setNumberFormat(u"f"_s);
+    m_angular->setNumberPrecision(0);
+    m_angular->grid()->setAngularPen(QPen(QColor(210, 210, 210), 0, Qt::SolidLine));
+    m_angular->grid()->setRadialPen(QPen(QColor(200, 200, 200), 0, Qt::DotLine));
+    m_angular->grid()->setRadialZeroLinePen(QPen(QColor(90, 90, 90), 1.5, Qt::SolidLine));
+    m_angular->grid()->setSubGridType(QCPPolarGrid::gtNone);
+
+    QCPPolarAxisRadial* radial = m_angular->radialAxis();
+    radial->setTickLabelMode(QCPPolarAxisRadial::lmUpright);
+    radial->setTickLabelRotation(0);
+    radial->setAngle(15);
+    radial->setRangeDrag(false);
+    radial->setRangeZoom(false);
+    radial->setSubTicks(false);
+    radial->setNumberFormat(u"g"_s);
+
+    // Legend and scale caption under the polar axis.
+    m_scale = new QCPTextElement(m_plot, QString(), QFont(font().family(), 10));
+    m_plot->plotLayout()->addElement(2, 0, m_scale);
+    m_legend = new QCPLegend;
+    m_plot->plotLayout()->addElement(3, 0, m_legend);
+    // One row per test: CCW, CW.
+    m_legend->setFillOrder(QCPLegend::foRowsFirst);
+    m_legend->setWrap(2);
+    m_legend->setBorderPen(QPen(QColor(180, 180, 180)));
+    m_legend->setLayer(u"legend"_s);
+    m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
+    m_plot->plotLayout()->setRowStretchFactor(2, 0.001);
+    m_plot->plotLayout()->setRowStretchFactor(3, 0.001);
+    rebuild();
+}
+
+void PolarDeviationPlot::setSeries(const QList<PolarSeries>& series)
+{
+    m_series = series;
+    rebuild();
+}
+
+void PolarDeviationPlot::setTitle(const QString& title)
+{
+    m_title->setText(title);
+    m_plot->replot();
+}
+
+void PolarDeviationPlot::setMicronsPerDivision(double umPerDivision)
+{
+    m_requestedUmPerDiv = std::max(0.0, umPerDivision);
+    rebuild();
+}
+
+void PolarDeviationPlot::setCentreRemoved(bool removed)
+{
+    if (removed == m_centreRemoved)
+        return;
+    m_centreRemoved = removed;
+    rebuild();
+}
+
+int PolarDeviationPlot::curveCount() const { return int(m_curveValues.size()); }
+QStringList PolarDeviationPlot::curveNames() const { return m_curveNames; }
+QList<double> PolarDeviationPlot::curveValues(int index) const { return m_curveValues.value(index); }
+
+QString PolarDeviationPlot::scaleText() const { return m_scale->text(); }
+
+void PolarDeviationPlot::rebuild()
+{
+    // Remove old curves (the nominal circle is the grid's zero line).
+    m_legend->clearItems();
+    qDeleteAll(m_graphs);
+    m_graphs.clear();
+    m_curveValues.clear();
+    m_curveNames.clear();
+
+    struct Curve {
+        QString name;
+        QVector<double> keys, values;
+        QColor colour;
+        bool cw = false;
+    };
+    QList<Curve> curves;
+    double maxAbs = 0;
+    double radiusMm = 150;
+    for (int s = 0; s < m_series.size(); ++s) {
+        const PolarSeries& series = m_series[s];
+        radiusMm = series.trace.radius;
+        const QColor colour = series.colour.isValid() ? series.colour : paletteColour(s);
+        for (model::Direction dir : {model::Direction::Ccw, model::Direction::Cw}) {
+            const auto& offset = dir == model::Direction::Ccw ? series.ccwCentreOffsetUm : series.cwCentreOffsetUm;
+            Curve c;
+            c.colour = colour;
+            c.cw = dir == model::Direction::Cw;
+            c.name = series.label + u" · "_s + (c.cw ? tr("CW") : tr("CCW"));
+            QList<std::pair<double, double>> points;
+            for (const auto& sample : series.trace.samples) {
+                if (sample.direction != dir)
+                    continue;
+                double angle = sample.angleDeg;
+                const double value = deviationAbout(sample.angleDeg, sample.deviationUm, series.trace.radius,
+                                                    m_centreRemoved ? offset : std::nullopt, &angle);
+                angle = std::fmod(angle, 360.0);
+                if (angle < 0)
+                    angle += 360.0;
+                points.append({angle, value});
+                maxAbs = std::max(maxAbs, std::abs(value));
+            }
+            if (points.isEmpty())
+                continue;
+            std::sort(points.begin(), points.end());
+            for (const auto& [a, v] : points) {
+                c.keys.append(a);
+                c.values.append(v);
+            }
+            // Close the loop when the trace covers the full turn.
+            if (points.size() > 2 && points.back().first - points.front().first > 300.0) {
+                c.keys.append(points.front().first + 360.0);
+                c.values.append(points.front().second);
+            }
+            curves.append(c);
+        }
+    }
+
+    m_effectiveUmPerDiv = m_requestedUmPerDiv > 0 ? m_requestedUmPerDiv : niceMicronsPerDivision(maxAbs);
+    QCPPolarAxisRadial* radial = m_angular->radialAxis();
+    auto ticker = QSharedPointer<QCPAxisTickerFixed>::create();
+    ticker->setTickStep(m_effectiveUmPerDiv);
+    ticker->setScaleStrategy(QCPAxisTickerFixed::ssNone);
+    radial->setTicker(ticker);
+    radial->setRange(-kDivisions * m_effectiveUmPerDiv, kDivisions * m_effectiveUmPerDiv);
+
+    for (const Curve& c : curves) {
+        auto* graph = new QCPPolarGraph(m_angular, radial);
+        QPen pen(c.colour, 2.0, c.cw ? Qt::DashLine : Qt::SolidLine);
+        graph->setPen(pen);
+        graph->setName(c.name);
+        graph->setLineStyle(QCPPolarGraph::lsLine);
+        // Values outside the scale are clamped to the rim so the curve stays readable.
+        QVector<double> clamped = c.values;
+        for (double& v : clamped)
+            v = std::clamp(v, -kDivisions * m_effectiveUmPerDiv, kDivisions * m_effectiveUmPerDiv);
+        graph->setData(c.keys, clamped, true);
+        graph->addToLegend(m_legend);
+        m_graphs.append(graph);
+        m_curveNames.append(c.name);
+        m_curveValues.append(QList<double>(c.values.begin(), c.values.end()));
+    }
+    m_legend->setVisible(!curves.isEmpty());
+
+    const QString umDiv = QString::number(m_effectiveUmPerDiv, 'g', 3);
+    m_scale->setText(curves.isEmpty()
+                         ? tr("No trace loaded")
+                         : tr("Scale %1 µm/div · nominal circle R %2 mm (bold) · %3")
+                               .arg(umDiv, QString::number(radiusMm, 'f', 1),
+                                    m_centreRemoved ? tr("least-squares centre removed") : tr("centre offset included")));
+    m_plot->replot();
+    emit replotted();
+}
+
+QPixmap PolarDeviationPlot::toPixmap(int width, int height)
+{
+    return m_plot->toPixmap(width, height);
+}
+
+bool PolarDeviationPlot::savePng(const QString& path, int width, int height)
+{
+    return m_plot->savePng(path, width, height);
+}
+
+void PolarDeviationPlot::render(QPainter& painter, const QRectF& rect)
+{
+    const int w = 900;
+    const int h = int(w * rect.height() / std::max(1.0, rect.width()));
+    QPicture picture;
+    {
+        QCPPainter p(&picture);
+        m_plot->toPainter(&p, w, h);
+    }
+    painter.save();
+    painter.translate(rect.topLeft());
+    painter.scale(rect.width() / w, rect.height() / h);
+    painter.drawPicture(0, 0, picture);
+    painter.restore();
+    m_plot->replot();
+}
+
+} // namespace hc::ui
