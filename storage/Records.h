@@ -64,7 +64,7 @@ struct SessionRecord {
     QDateTime created;             ///< UTC
     QString operatorName;
     Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500); ///< nominal ball-bar centre c̄ (mm)
-    double barLengthMm = 150.0;
+    double barLengthMm = 150.0;    ///< nominal bar length; 0 = not recorded (file without ballbar_nominal_mm)
     std::optional<double> temperatureC;
     PlanningSettings planning;
     SessionSource source;
@@ -120,6 +120,9 @@ struct CircularTestRecord {
     QString instrument;
     model::CircularTrace trace;    ///< radius, plane, centre, feed, samples (≤ 200 000)
     CircularFigures figures;
+    QString sourceFileName;        ///< imported: the trace file's name
+    QString sha256;                ///< imported: checksum of the file's bytes (hex)
+    int sampleCount = 0;           ///< filled on read (list() leaves `trace.samples` empty)
 };
 
 } // namespace hc::storage

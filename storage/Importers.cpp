@@ -1,0 +1,168 @@
+#include "storage/Importers.h"
+
+#include "storage/SessionFile.h"
+#include "storage/SessionRepository.h"
+#include "storage/TraceFile.h"
+
+#include <QCryptographicHash>
+#include <QFile>
+#include <QFileInfo>
+
+#include <algorithm>
+#include <tuple>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::storage {
+
+namespace {
+
+std::expected<QByteArray, FileError> readLimited(const QString& path, const ImportLimits& limits)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(file.errorString())});
+    if (file.size() > limits.maxBytes)
+        return std::unexpected(FileError{path, 0, 0, u"file is %1 bytes, larger than the %2-byte import limit"_s.arg(file.size()).arg(limits.maxBytes)});
+    QByteArray bytes = file.read(limits.maxBytes + 1);
+    if (bytes.size() > limits.maxBytes)
+        return std::unexpected(FileError{path, 0, 0, u"file is larger than the %1-byte import limit"_s.arg(limits.maxBytes)});
+    return bytes;
+}
+
+std::expected<void, FileError> checkCommon(const QByteArray& bytes, const QString& fileName, const ImportLimits& limits)
+{
+    if (bytes.size() > limits.maxBytes)
+        return std::unexpected(FileError{fileName, 0, 0, u"file is %1 bytes, larger than the %2-byte import limit"_s.arg(bytes.size()).arg(limits.maxBytes)});
+    if (bytes.trimmed().isEmpty())
+        return std::unexpected(FileError{fileName, 0, 0, u"file is empty"_s});
+    return {};
+}
+
+} // namespace
+
+QString sha256Hex(const QByteArray& bytes)
+{
+    return QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+}
+
+StorageError fileRefused(const FileError& error)
+{
+    return {StorageError::Code::InvalidInput, error.toString() + u" (nothing was stored)"_s, error};
+}
+
+std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes, const QString& fileName, const ImportLimits& limits)
+{
+    if (auto ok = checkCommon(bytes, fileName, limits); !ok)
+        return std::unexpected(ok.error());
+    auto parsed = parseSession(bytes, fileName);
+    if (!parsed)
+        return std::unexpected(parsed.error());
+    if (parsed->measurements.size() > limits.maxMeasurements)
+        return std::unexpected(FileError{fileName, 0, 0, u"%1 measurements, more than the %2 a session may hold"_s.arg(parsed->measurements.size()).arg(limits.maxMeasurements)});
+    SessionRecord s;
+    s.centre = parsed->centre;
+    s.barLengthMm = parsed->nominalLength;
+    s.planning.plan = u"imported"_s;
+    s.planning.points = static_cast<int>(parsed->measurements.size());
+    s.source.kind = SessionSource::Kind::Imported;
+    s.source.fileName = QFileInfo(fileName).fileName();
+    s.source.sha256 = sha256Hex(bytes);
+    s.rows.reserve(static_cast<qsizetype>(parsed->measurements.size()));
+    for (const model::Measurement& m : parsed->measurements)
+        s.rows.append(MeasurementRow{m, false, QString()});
+    for (const auto& [key, value] : parsed->notes) {
+        s.notes.append({QString::fromStdString(key), QString::fromStdString(value)});
+        if (key == "operator" && s.operatorName.isEmpty())
+            s.operatorName = QString::fromStdString(value);
+    }
+    return s;
+}
+
+std::expected<SessionRecord, FileError> readSessionForImport(const QString& path, const ImportLimits& limits)
+{
+    auto bytes = readLimited(path, limits);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    return sessionFromBytes(*bytes, path, limits);
+}
+
+std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& bytes, const QString& fileName, const ImportLimits& limits)
+{
+    if (auto ok = checkCommon(bytes, fileName, limits); !ok)
+        return std::unexpected(ok.error());
+    auto parsed = parseTrace(bytes, fileName);
+    if (!parsed)
+        return std::unexpected(parsed.error());
+    // A ball-bar records one radius per angle and direction: a repeated pair is a duplicated row.
+    std::vector<std::tuple<int, double, std::size_t>> keys;
+    keys.reserve(parsed->samples.size());
+    for (std::size_t i = 0; i < parsed->samples.size(); ++i)
+        keys.emplace_back(parsed->samples[i].direction == model::Direction::Cw ? 1 : 0, parsed->samples[i].angleDeg, i);
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t i = 1; i < keys.size(); ++i)
+        if (std::get<0>(keys[i]) == std::get<0>(keys[i - 1]) && std::get<1>(keys[i]) == std::get<1>(keys[i - 1])) {
+            const auto [a, b] = std::minmax(std::get<2>(keys[i]), std::get<2>(keys[i - 1]));
+            return std::unexpected(FileError{fileName, 0, 0,
+                                             u"duplicate rows: samples %1 and %2 have the same angle %3° and direction"_s.arg(a + 1).arg(b + 1).arg(std::get<1>(keys[i]))});
+        }
+    CircularTestRecord t;
+    t.trace = std::move(*parsed);
+    t.label = QFileInfo(fileName).fileName();
+    t.mode = u"measured"_s;
+    t.sourceFileName = QFileInfo(fileName).fileName();
+    t.sha256 = sha256Hex(bytes);
+    t.sampleCount = static_cast<int>(t.trace.samples.size());
+    for (const auto& [key, value] : t.trace.notes)
+        if (key == "instrument")
+            t.instrument = QString::fromStdString(value);
+    return t;
+}
+
+std::expected<CircularTestRecord, FileError> readTraceForImport(const QString& path, const ImportLimits& limits)
+{
+    auto bytes = readLimited(path, limits);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    return traceFromBytes(*bytes, path, limits);
+}
+
+model::MeasurementSession toMeasurementSession(const SessionRecord& s)
+{
+    model::MeasurementSession m;
+    m.centre = s.centre;
+    m.nominalLength = s.barLengthMm;
+    m.measurements.reserve(static_cast<std::size_t>(s.rows.size()));
+    for (const MeasurementRow& r : s.rows)
+        m.measurements.push_back(r.measurement);
+    for (const auto& [key, value] : s.notes)
+        m.notes.emplace_back(key.toStdString(), value.toStdString());
+    return m;
+}
+
+std::expected<SessionImport, StorageError> importSessionFile(Database& db, const QString& path, qint64 profileId,
+                                                             const QString& operatorName, const ImportLimits& limits)
+{
+    auto record = readSessionForImport(path, limits);
+    if (!record)
+        return std::unexpected(fileRefused(record.error()));
+    record->profileId = profileId;
+    if (!operatorName.isEmpty())
+        record->operatorName = operatorName;
+    auto id = SessionRepository(db).add(*record);
+    if (!id)
+        return std::unexpected(id.error());
+    return SessionImport{*id, static_cast<int>(record->rows.size())};
+}
+
+std::expected<int, StorageError> exportSessionFile(Database& db, qint64 sessionId, const QString& path)
+{
+    auto session = SessionRepository(db).get(sessionId);
+    if (!session)
+        return std::unexpected(session.error());
+    if (auto written = writeSessionFile(path, toMeasurementSession(*session)); !written)
+        return std::unexpected(StorageError{StorageError::Code::CannotOpen, written.error().toString(), written.error()});
+    return static_cast<int>(session->rows.size());
+}
+
+} // namespace hc::storage

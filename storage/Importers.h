@@ -1,0 +1,56 @@
+#pragma once
+
+// Validated import and export of session and trace files (conventions §4). Importers check
+// everything before anything is written: a refused file changes nothing.
+
+#include "model/Measurement.h"
+#include "storage/FileError.h"
+#include "storage/Records.h"
+#include "storage/StorageError.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <expected>
+
+namespace hc::storage {
+
+class Database;
+
+struct ImportLimits {
+    qint64 maxBytes = 32 * 1024 * 1024;     ///< larger files are refused unread
+    std::size_t maxMeasurements = 100'000;  ///< rows of a session file
+};
+
+/// SHA-256 of `bytes`, lower-case hex.
+QString sha256Hex(const QByteArray& bytes);
+
+/// A session record (profile not set) from the bytes of a session CSV: rows, centre, bar length,
+/// notes, and the source (file name, checksum). `# operator:` metadata fills the operator.
+std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes, const QString& fileName,
+                                                         const ImportLimits& limits = {});
+std::expected<SessionRecord, FileError> readSessionForImport(const QString& path, const ImportLimits& limits = {});
+
+/// A circular-test record (profile not set, figures zero) from the bytes of a trace CSV. Two
+/// samples of one direction at the same angle are refused as duplicate rows.
+std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& bytes, const QString& fileName,
+                                                            const ImportLimits& limits = {});
+std::expected<CircularTestRecord, FileError> readTraceForImport(const QString& path, const ImportLimits& limits = {});
+
+/// The stored session as the file model; formatSession() of it is the export.
+model::MeasurementSession toMeasurementSession(const SessionRecord& session);
+
+struct SessionImport {
+    qint64 sessionId = 0;
+    int measurements = 0;
+};
+/// Read, validate and store a session file for `profileId` in one transaction.
+std::expected<SessionImport, StorageError> importSessionFile(Database& db, const QString& path, qint64 profileId,
+                                                             const QString& operatorName = {}, const ImportLimits& limits = {});
+/// Write session `sessionId` as a session CSV (atomically).
+std::expected<int, StorageError> exportSessionFile(Database& db, qint64 sessionId, const QString& path);
+
+/// A refused file as a storage error (code InvalidInput, with the location).
+StorageError fileRefused(const FileError& error);
+
+} // namespace hc::storage

@@ -1,0 +1,446 @@
+// Repositories on SQLite and PostgreSQL: profiles, sessions, calibrations, circular tests, and
+// the clear errors of unusable databases.
+
+#include "storage/CalibrationRepository.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/Database.h"
+#include "storage/Importers.h"
+#include "storage/ProfileRepository.h"
+#include "storage/Schema.h"
+#include "storage/SessionFile.h"
+#include "storage/SessionRepository.h"
+#include "storage/TraceFile.h"
+#include "tests/storage/StorageTestSupport.h"
+#include "tests/storage/TraceSamples.h"
+
+#include <QFile>
+#include <QSqlQuery>
+#include <QTest>
+
+using namespace hc;
+using namespace hc::storage;
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+const QString kSession = hc::test::testDataPath(u"reference/session-paper-32.csv"_s);
+
+qint64 prototypeId(Database& db)
+{
+    auto p = ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName));
+    return p ? p->id : 0;
+}
+
+qint64 count(Database& db, const QString& table)
+{
+    auto q = db.run(u"SELECT count(*) FROM "_s + table);
+    return q && q->next() ? q->value(0).toLongLong() : -1;
+}
+
+CalibrationRecord someCalibration(qint64 sessionId, double scale)
+{
+    CalibrationRecord c;
+    c.sessionId = sessionId;
+    for (int i = 0; i < model::kParameterCount; ++i) {
+        c.estimate.at(i) = scale * (i + 1) / 3.0;
+        c.sigma.at(i) = 0.1 / (i + 7);
+    }
+    c.stage1Rank = 18;
+    c.stage2Rank = 21;
+    c.stage1ResidualRmsUm = 0.29;
+    c.stage2ResidualRmsUm = 0.31;
+    c.reportJson = R"({"stage1":{"rank":18}})";
+    return c;
+}
+
+} // namespace
+
+class TestRepositories final : public QObject {
+    Q_OBJECT
+private slots:
+    void prototypeInEveryNewDatabase_data() { test::addBackendRows(); }
+    void prototypeInEveryNewDatabase();
+    void profiles_data() { test::addBackendRows(); }
+    void profiles();
+    void removeProfileRefusedWhileUsed_data() { test::addBackendRows(); }
+    void removeProfileRefusedWhileUsed();
+    void sessionImportExportIdentical_data() { test::addBackendRows(); }
+    void sessionImportExportIdentical();
+    void sessionListWithLatestCalibration_data() { test::addBackendRows(); }
+    void sessionListWithLatestCalibration();
+    void calibrations_data() { test::addBackendRows(); }
+    void calibrations();
+    void circularTests_data() { test::addBackendRows(); }
+    void circularTests();
+    void reopenKeepsData_data() { test::addBackendRows(); }
+    void reopenKeepsData();
+    void notADatabase_data();
+    void notADatabase();
+    void newerSchemaRefused();
+    void unreachableServer();
+};
+
+void TestRepositories::prototypeInEveryNewDatabase()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    QCOMPARE(*db.schemaVersion(), Database::kSchemaVersion);
+    auto profiles = ProfileRepository(db).list();
+    QVERIFY(profiles);
+    QCOMPARE(profiles->size(), 1);
+    const MachineProfile& p = profiles->front();
+    QCOMPARE(p.name, u"Paper prototype (Table 3)"_s);
+    QCOMPARE(p.geometry.ra, 600.0);
+    QCOMPARE(p.geometry.rb, 250.0);
+    QCOMPARE(p.geometry.L0, 840.0);
+    QCOMPARE(p.geometry.L1, 291.0);
+    QCOMPARE(p.geometry.L2, 340.0);
+    QCOMPARE(p.geometry.d0, 910.0);
+    QCOMPARE(p.geometry.stroke, 800.0);
+    QCOMPARE(p.ballbar.model, u"Renishaw QC10"_s);
+    QCOMPARE(p.ballbar.accuracyUm, 0.5);
+    QCOMPARE(p.ballbar.nominalLengthsMm, (QList<double>{100.0, 150.0, 300.0}));
+    QVERIFY(p.created.isValid());
+}
+
+void TestRepositories::profiles()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    ProfileRepository repo(db);
+    MachineProfile shop = paperPrototypeProfile();
+    shop.name = u"Shop floor machine 2"_s;
+    shop.geometry.ra = 600.0125;
+    shop.ballbar.nominalLengthsMm = {150.0};
+    shop.notes = u"recommissioned 2024; 'quotes' and ; semicolons"_s;
+    const auto id = repo.add(shop);
+    QVERIFY2(id, id ? "" : qPrintable(id.error().message));
+    auto got = repo.get(*id);
+    QVERIFY(got);
+    QCOMPARE(got->name, shop.name);
+    QCOMPARE(got->geometry, shop.geometry);
+    QCOMPARE(got->ballbar, shop.ballbar);
+    QCOMPARE(got->notes, shop.notes);
+
+    // Unique names.
+    const auto again = repo.add(shop);
+    QVERIFY(!again);
+    QCOMPARE(again.error().code, StorageError::Code::Conflict);
+    QVERIFY(again.error().message.contains(u"already exists"_s));
+
+    got->geometry.stroke = 750;
+    got->name = u"Shop floor machine 2b"_s;
+    QVERIFY(repo.update(*got));
+    QCOMPARE(repo.get(*id)->geometry.stroke, 750.0);
+    QCOMPARE(repo.findByName(u"Shop floor machine 2b"_s)->id, *id);
+
+    const auto copy = repo.duplicate(*id, u"Copy"_s);
+    QVERIFY(copy);
+    QCOMPARE(repo.get(*copy)->geometry, got->geometry);
+    QCOMPARE(repo.list()->size(), 3);
+
+    const auto missing = repo.findByName(u"nope"_s);
+    QVERIFY(!missing);
+    QCOMPARE(missing.error().code, StorageError::Code::NotFound);
+    QVERIFY(missing.error().message.contains(u"Paper prototype"_s)); // names what exists
+
+    MachineProfile bad = shop;
+    bad.name = u"bad"_s;
+    bad.geometry.rb = -1;
+    QCOMPARE(repo.add(bad).error().code, StorageError::Code::InvalidInput);
+
+    QVERIFY(repo.remove(*copy));
+    QCOMPARE(repo.list()->size(), 2);
+    QCOMPARE(repo.get(*copy).error().code, StorageError::Code::NotFound);
+}
+
+void TestRepositories::removeProfileRefusedWhileUsed()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    ProfileRepository profiles(db);
+    const qint64 pid = prototypeId(db);
+    const auto imported = importSessionFile(db, kSession, pid);
+    QVERIFY2(imported, imported ? "" : qPrintable(imported.error().message));
+    QVERIFY(CalibrationRepository(db).add(someCalibration(imported->sessionId, 1)));
+
+    const auto refused = profiles.remove(pid);
+    QVERIFY(!refused);
+    QCOMPARE(refused.error().code, StorageError::Code::InUse);
+    QVERIFY(refused.error().message.contains(u"1 session"_s));
+    QCOMPARE(count(db, u"sessions"_s), 1);
+    QCOMPARE(count(db, u"profiles"_s), 1);
+
+    QVERIFY(profiles.remove(pid, ProfileRepository::Removal::Cascade));
+    QCOMPARE(count(db, u"profiles"_s), 0);
+    QCOMPARE(count(db, u"sessions"_s), 0);
+    QCOMPARE(count(db, u"measurements"_s), 0);
+    QCOMPARE(count(db, u"calibrations"_s), 0);
+    QCOMPARE(count(db, u"session_notes"_s), 0);
+}
+
+void TestRepositories::sessionImportExportIdentical()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const auto imported = importSessionFile(db, kSession, prototypeId(db), u"A. Operator"_s);
+    QVERIFY2(imported, imported ? "" : qPrintable(imported.error().message));
+    QCOMPARE(imported->measurements, 32);
+
+    auto session = SessionRepository(db).get(imported->sessionId);
+    QVERIFY(session);
+    QCOMPARE(session->operatorName, u"A. Operator"_s);
+    QCOMPARE(session->profileName, QString::fromUtf16(kPaperPrototypeName));
+    QCOMPARE(session->rows.size(), 32);
+    QCOMPARE(session->source.fileName, u"session-paper-32.csv"_s);
+    QFile file(kSession);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray original = file.readAll();
+    QCOMPARE(session->source.sha256, sha256Hex(original));
+    QCOMPARE(session->source.sha256.size(), 64);
+
+    const QString out = scratch.filePath(u"export.csv"_s);
+    QCOMPARE(*exportSessionFile(db, imported->sessionId, out), 32);
+    const auto a = parseSession(original, kSession);
+    const auto b = readSessionFile(out);
+    QVERIFY(a && b);
+    QCOMPARE(b->centre, a->centre);
+    QCOMPARE(b->nominalLength, a->nominalLength);
+    QCOMPARE(b->notes, a->notes);
+    QCOMPARE(b->measurements.size(), a->measurements.size());
+    for (std::size_t i = 0; i < a->measurements.size(); ++i) {
+        QCOMPARE(b->measurements[i].encodersDeg, a->measurements[i].encodersDeg); // bit for bit
+        QCOMPARE(b->measurements[i].actuators, a->measurements[i].actuators);
+        QCOMPARE(b->measurements[i].length, a->measurements[i].length);
+    }
+    // Exporting again gives the same bytes.
+    QCOMPARE(formatSession(toMeasurementSession(*session)), formatSession(*a));
+
+    QVERIFY(SessionRepository(db).setExcluded(imported->sessionId, 3, true, u"ball slipped"_s));
+    QCOMPARE(SessionRepository(db).get(imported->sessionId)->rows[3].excludedReason, u"ball slipped"_s);
+    QVERIFY(!SessionRepository(db).setExcluded(imported->sessionId, 99, true, u"x"_s));
+}
+
+void TestRepositories::sessionListWithLatestCalibration()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 pid = prototypeId(db);
+    const auto s1 = importSessionFile(db, kSession, pid);
+    const auto s2 = importSessionFile(db, kSession, pid, u"B"_s);
+    QVERIFY(s1 && s2);
+    CalibrationRepository calibrations(db);
+    QVERIFY(calibrations.add(someCalibration(s2->sessionId, 1)));
+    const auto latest = calibrations.add(someCalibration(s2->sessionId, 2));
+    QVERIFY(latest);
+
+    const auto list = SessionRepository(db).list();
+    QVERIFY(list);
+    QCOMPARE(list->size(), 2);
+    QCOMPARE(list->at(0).id, s1->sessionId);
+    QCOMPARE(list->at(0).measurements, 32);
+    QVERIFY(!list->at(0).latestCalibrationId);
+    QCOMPARE(list->at(0).source, u"imported: session-paper-32.csv"_s);
+    QCOMPARE(list->at(1).latestCalibrationId, std::optional<qint64>(*latest));
+    QVERIFY(list->at(1).latestCalibrationAt && list->at(1).latestCalibrationAt->isValid());
+    QCOMPARE(list->at(1).operatorName, u"B"_s);
+    QCOMPARE(SessionRepository(db).list(pid + 1000)->size(), 0);
+
+    QVERIFY(SessionRepository(db).remove(s1->sessionId));
+    QCOMPARE(SessionRepository(db).list()->size(), 1);
+    QCOMPARE(SessionRepository(db).get(s1->sessionId).error().code, StorageError::Code::NotFound);
+}
+
+void TestRepositories::calibrations()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const auto s = importSessionFile(db, kSession, prototypeId(db));
+    QVERIFY(s);
+    CalibrationRepository repo(db);
+    QVERIFY(!repo.latest(s->sessionId)->has_value());
+    const CalibrationRecord first = someCalibration(s->sessionId, 1);
+    const auto id1 = repo.add(first);
+    const auto id2 = repo.add(someCalibration(s->sessionId, -3.3));
+    QVERIFY(id1 && id2);
+    const auto got = repo.get(*id1);
+    QVERIFY(got);
+    QCOMPARE(got->estimate, first.estimate); // exact round trip of all 47 values
+    QCOMPARE(got->sigma, first.sigma);
+    QCOMPARE(got->stage1Rank, 18);
+    QCOMPARE(got->stage2ResidualRmsUm, 0.31);
+    QCOMPARE(got->reportJson, first.reportJson);
+    QCOMPARE(got->softwareVersion, QStringLiteral(HYBRIDCAL_VERSION));
+    QCOMPARE(repo.listForSession(s->sessionId)->size(), 2);
+    QCOMPARE(repo.latest(s->sessionId)->value().id, *id2);
+
+    CalibrationRecord orphan = first;
+    orphan.sessionId = 4242;
+    QCOMPARE(repo.add(orphan).error().code, StorageError::Code::NotFound);
+    QCOMPARE(count(db, u"calibrations"_s), 2);
+}
+
+void TestRepositories::circularTests()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 pid = prototypeId(db);
+    const auto s = importSessionFile(db, kSession, pid);
+    QVERIFY(s);
+    CircularTestRepository repo(db);
+
+    CircularTestRecord before;
+    before.profileId = pid;
+    before.label = u"before"_s;
+    before.mode = u"measured"_s;
+    before.instrument = u"QC10 #1234"_s;
+    before.temperatureC = 20.5;
+    before.trace = test::syntheticTrace(100'000); // 200 000 samples
+    before.figures.G_um = 12.5;
+    before.figures.hysteresis_um = 0.5;
+    const auto beforeId = repo.add(before);
+    QVERIFY2(beforeId, beforeId ? "" : qPrintable(beforeId.error().message));
+
+    const auto calibration = CalibrationRepository(db).add(someCalibration(s->sessionId, 1));
+    QVERIFY(calibration);
+    CircularTestRecord after = before;
+    after.label = u"after"_s;
+    after.calibrationId = *calibration;
+    after.trace = test::syntheticTrace(360);
+    after.figures.G_um = 2.25;
+    const auto afterId = repo.add(after);
+    QVERIFY(afterId);
+
+    const auto got = repo.get(*beforeId);
+    QVERIFY(got);
+    QCOMPARE(got->trace.samples.size(), std::size_t(200'000));
+    QCOMPARE(got->sampleCount, 200'000);
+    for (std::size_t i = 0; i < got->trace.samples.size(); i += 997) {
+        QCOMPARE(got->trace.samples[i].angleDeg, before.trace.samples[i].angleDeg);
+        QCOMPARE(got->trace.samples[i].deviationUm, before.trace.samples[i].deviationUm);
+        QCOMPARE(got->trace.samples[i].direction, before.trace.samples[i].direction);
+    }
+    QCOMPARE(formatTrace(got->trace), formatTrace(before.trace));
+    QCOMPARE(got->figures.G_um, 12.5);
+    QCOMPARE(got->temperatureC, std::optional<double>(20.5));
+    QCOMPARE(got->instrument, before.instrument);
+    QVERIFY(!got->calibrationId);
+
+    const auto list = repo.list(pid);
+    QVERIFY(list);
+    QCOMPARE(list->size(), 2);
+    QVERIFY(list->at(0).trace.samples.empty());
+    QCOMPARE(list->at(0).sampleCount, 200'000);
+
+    const auto pair = repo.pairForCalibration(*calibration);
+    QVERIFY(pair);
+    QVERIFY(pair->before && pair->after);
+    QCOMPARE(pair->before->id, *beforeId);
+    QCOMPARE(pair->after->id, *afterId);
+    QCOMPARE(pair->after->figures.G_um, 2.25);
+
+    CircularTestRecord empty = before;
+    empty.trace.samples.clear();
+    QCOMPARE(repo.add(empty).error().code, StorageError::Code::InvalidInput);
+    CircularTestRecord wrongCalibration = after;
+    wrongCalibration.calibrationId = 999;
+    QCOMPARE(repo.add(wrongCalibration).error().code, StorageError::Code::NotFound);
+    QCOMPARE(repo.list()->size(), 2);
+}
+
+void TestRepositories::reopenKeepsData()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    qint64 id = 0;
+    {
+        HC_OPEN(db, scratch.location());
+        const auto s = importSessionFile(db, kSession, prototypeId(db));
+        QVERIFY(s);
+        id = s->sessionId;
+    }
+    HC_OPEN(db, scratch.location());
+    QCOMPARE(ProfileRepository(db).list()->size(), 1); // the prototype is not added twice
+    QCOMPARE(SessionRepository(db).get(id)->rows.size(), 32);
+}
+
+void TestRepositories::notADatabase_data()
+{
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<int>("code");
+    QTest::newRow("text file") << QByteArray("theta1_deg,theta2_deg\n1,2\n") << int(StorageError::Code::NotADatabase);
+    QTest::newRow("random bytes") << QByteArray(8192, '\x5a') << int(StorageError::Code::NotADatabase);
+    QByteArray header("SQLite format 3\0", 16);
+    QByteArray truncated = header + QByteArray(84, '\xff') + QByteArray(4000, '\x01');
+    QTest::newRow("damaged sqlite header") << truncated << int(StorageError::Code::NotADatabase);
+}
+
+void TestRepositories::notADatabase()
+{
+    QFETCH(QByteArray, content);
+    QFETCH(int, code);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"bad.sqlite"_s);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(content);
+    f.close();
+    const auto db = Database::open(path);
+    QVERIFY(!db);
+    QCOMPARE(int(db.error().code), code);
+    QVERIFY2(db.error().message.contains(path), qPrintable(db.error().message));
+    QVERIFY2(db.error().message.contains(u"not"_s), qPrintable(db.error().message));
+    // The file was not touched.
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), content);
+
+    const auto folder = Database::open(dir.path());
+    QVERIFY(!folder);
+    QVERIFY(folder.error().message.contains(u"folder"_s));
+
+    // An SQLite database of another program is not taken over.
+    const QString foreign = dir.filePath(u"foreign.sqlite"_s);
+    {
+        QSqlDatabase other = QSqlDatabase::addDatabase(u"QSQLITE"_s, u"foreign"_s);
+        other.setDatabaseName(foreign);
+        QVERIFY(other.open());
+        QSqlQuery q(other);
+        QVERIFY(q.exec(u"CREATE TABLE things (x INTEGER)"_s));
+        other.close();
+    }
+    QSqlDatabase::removeDatabase(u"foreign"_s);
+    const auto taken = Database::open(foreign);
+    QVERIFY(!taken);
+    QCOMPARE(taken.error().code, StorageError::Code::NotADatabase);
+    QVERIFY(taken.error().message.contains(u"another program"_s));
+}
+
+void TestRepositories::newerSchemaRefused()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"newer.sqlite"_s);
+    {
+        auto db = Database::open(path);
+        QVERIFY(db);
+        QSqlQuery q(db->connection());
+        QVERIFY(q.exec(u"PRAGMA user_version = 99"_s));
+    }
+    const auto db = Database::open(path);
+    QVERIFY(!db);
+    QCOMPARE(db.error().code, StorageError::Code::NewerSchema);
+    QVERIFY(db.error().message.contains(u"newer HybridCal"_s));
+}
+
+void TestRepositories::unreachableServer()
+{
+    // Port 1 on the loopback: nothing listens there.
+    const auto db = Database::open(u"postgresql://nobody@127.0.0.1:1/hybridcal"_s);
+    QVERIFY(!db);
+    QCOMPARE(db.error().code, StorageError::Code::CannotOpen);
+    QVERIFY2(db.error().message.contains(u"127.0.0.1:1"_s), qPrintable(db.error().message));
+    const auto malformed = Database::open(u"postgresql://"_s);
+    QVERIFY(!malformed);
+    QCOMPARE(malformed.error().code, StorageError::Code::CannotOpen);
+}
+
+QTEST_GUILESS_MAIN(TestRepositories)
+#include "tst_repositories.moc"
