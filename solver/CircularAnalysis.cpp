@@ -1,1 +1,558 @@
 #include "solver/CircularAnalysis.h"
+
+#include "model/Units.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace hc::solver {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kMinimumSamplesPerDirection = 8;
+constexpr double kMinimumSpanDeg = 180.0;
+// Angles closer than this are the same angle (a trace that closes at 0° and 360°).
+constexpr double kSameAngleDeg = 1e-9;
+
+bool allFinite(std::span<const Eigen::Vector2d> points)
+{
+    return std::ranges::all_of(points, [](const Eigen::Vector2d& p) { return p.allFinite(); });
+}
+
+/// max − min of ‖p_k − c‖: the circular deviation of the points about c.
+double radialSpread(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& centre)
+{
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    for (const Eigen::Vector2d& p : points) {
+        const double r = (p - centre).norm();
+        lo = std::min(lo, r);
+        hi = std::max(hi, r);
+    }
+    return points.empty() ? 0.0 : hi - lo;
+}
+
+double sumSquaredResiduals(std::span<const Eigen::Vector2d> q, const Eigen::Vector3d& x)
+{
+    double s = 0;
+    for (const Eigen::Vector2d& p : q) {
+        const double e = (p - x.head<2>()).norm() - x[2];
+        s += e * e;
+    }
+    return s;
+}
+
+// ---------------------------------------------------------------------------------------
+// Minimum zone: the linearised problem at a centre c is the LP
+//     min a − b  s.t.  b ≤ r_k − u_k·δ ≤ a   (u_k = (p_k − c)/r_k),
+// solved through its dual, which has only four equality rows:
+//     min Σ μ_k ρ_k − Σ λ_k ρ_k  s.t.  Σ λ_k u_k − Σ μ_k u_k = 0, Σ λ = 1, Σ μ = 1, λ, μ ≥ 0.
+// Four rows make a revised simplex with a 4×4 basis, refactorised every pivot, both exact
+// and numerically quiet; δ is read from the simplex multipliers (δ = −y₀₁).
+
+struct LinearisedZone {
+    Eigen::Vector2d step = Eigen::Vector2d::Zero(); ///< in the units of ρ
+    bool solved = false;
+};
+
+LinearisedZone solveLinearisedZone(const std::vector<Eigen::Vector2d>& u, const std::vector<double>& rho)
+{
+    const int n = static_cast<int>(u.size());
+    const int columns = 2 * n;
+    auto column = [&](int j) {
+        const int k = j < n ? j : j - n;
+        const double sign = j < n ? 1.0 : -1.0;
+        return Eigen::Vector4d(sign * u[k].x(), sign * u[k].y(), j < n ? 1.0 : 0.0, j < n ? 0.0 : 1.0);
+    };
+    auto cost = [&](int j) { return j < n ? -rho[j] : rho[j - n]; };
+
+    // Feasible (degenerate) start λ_0 = μ_0 = 1, completed by two λ columns whose directions
+    // are not collinear with u_0 so that the basis is regular.
+    int j1 = -1, j2 = -1;
+    double best = 0;
+    for (int k = 1; k < n; ++k) {
+        const double d = (u[k] - u[0]).squaredNorm();
+        if (d > best) { best = d; j1 = k; }
+    }
+    if (j1 < 0)
+        return {};
+    best = 0;
+    const Eigen::Vector2d e1 = u[j1] - u[0];
+    for (int k = 1; k < n; ++k) {
+        const Eigen::Vector2d e2 = u[k] - u[0];
+        const double area = std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+        if (area > best) { best = area; j2 = k; }
+    }
+    if (j2 < 0 || best < 1e-10)
+        return {};
+    std::array<int, 4> basis{0, n, j1, j2};
+
+    const Eigen::Vector4d b(0, 0, 1, 1);
+    constexpr double kReducedCostTolerance = 1e-12;
+    constexpr double kPivotTolerance = 1e-9;
+    const int maxPivots = 50 * columns + 100;
+    Eigen::Vector4d y = Eigen::Vector4d::Zero();
+    for (int pivot = 0; pivot < maxPivots; ++pivot) {
+        Eigen::Matrix4d B;
+        Eigen::Vector4d cB;
+        for (int i = 0; i < 4; ++i) {
+            B.col(i) = column(basis[i]);
+            cB[i] = cost(basis[i]);
+        }
+        const Eigen::FullPivLU<Eigen::Matrix4d> lu(B);
+        if (!lu.isInvertible())
+            return {};
+        const Eigen::Vector4d xB = lu.solve(b);
+        y = lu.transpose().solve(cB);
+
+        // Bland's rule (lowest index enters, lowest index leaves) cannot cycle, and the
+        // symmetric traces this sees are highly degenerate.
+        int entering = -1;
+        for (int j = 0; j < columns && entering < 0; ++j) {
+            if (std::ranges::find(basis, j) != basis.end())
+                continue;
+            if (cost(j) - column(j).dot(y) < -kReducedCostTolerance)
+                entering = j;
+        }
+        if (entering < 0)
+            return {Eigen::Vector2d(-y[0], -y[1]), true};
+
+        const Eigen::Vector4d w = lu.solve(column(entering));
+        int leaving = -1;
+        double ratio = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 4; ++i) {
+            if (w[i] <= kPivotTolerance)
+                continue;
+            const double t = std::max(xB[i], 0.0) / w[i];
+            if (t < ratio - 1e-15 || (t <= ratio + 1e-15 && leaving >= 0 && basis[i] < basis[leaving])) {
+                ratio = t;
+                leaving = i;
+            }
+        }
+        if (leaving < 0)
+            return {}; // unbounded: impossible for this dual, so numerical trouble
+        basis[leaving] = entering;
+    }
+    return {};
+}
+
+// ---------------------------------------------------------------------------------------
+// Angular profile of one direction: the radial deviation as a piecewise-linear function of the
+// angle over the arc the samples cover (the circle minus its largest gap between samples).
+
+struct AngularProfile {
+    double startDeg = 0;
+    double spanDeg = 0;
+    std::vector<double> offsetsDeg; ///< from startDeg, ascending, within [0, spanDeg]
+    std::vector<double> values;
+
+    static AngularProfile build(std::vector<std::pair<double, double>> samples)
+    {
+        AngularProfile profile;
+        for (auto& [angle, value] : samples) {
+            angle = std::fmod(angle, 360.0);
+            if (angle < 0)
+                angle += 360.0;
+        }
+        std::ranges::sort(samples);
+        // Merge repeated angles (0° and 360°, a second pass) into their mean.
+        std::vector<double> angles, values;
+        for (std::size_t i = 0; i < samples.size();) {
+            std::size_t j = i;
+            double sum = 0;
+            while (j < samples.size() && samples[j].first - samples[i].first <= kSameAngleDeg)
+                sum += samples[j++].second;
+            angles.push_back(samples[i].first);
+            values.push_back(sum / static_cast<double>(j - i));
+            i = j;
+        }
+        if (angles.size() > 1 && angles.front() + 360.0 - angles.back() <= kSameAngleDeg) {
+            values.front() = 0.5 * (values.front() + values.back());
+            angles.pop_back();
+            values.pop_back();
+        }
+        const std::size_t m = angles.size();
+        if (m == 0)
+            return profile;
+
+        std::size_t gapAfter = m - 1; // the wrap-around gap
+        double largestGap = angles.front() + 360.0 - angles.back();
+        for (std::size_t i = 0; i + 1 < m; ++i) {
+            if (angles[i + 1] - angles[i] > largestGap) {
+                largestGap = angles[i + 1] - angles[i];
+                gapAfter = i;
+            }
+        }
+        const std::size_t first = (gapAfter + 1) % m;
+        profile.startDeg = angles[first];
+        profile.spanDeg = m == 1 ? 0.0 : 360.0 - largestGap;
+        for (std::size_t i = 0; i < m; ++i) {
+            const std::size_t k = (first + i) % m;
+            double offset = angles[k] - profile.startDeg;
+            if (offset < 0)
+                offset += 360.0;
+            profile.offsetsDeg.push_back(offset);
+            profile.values.push_back(values[k]);
+        }
+        return profile;
+    }
+
+    /// Linear interpolation at angleDeg; nothing outside the covered arc.
+    std::optional<double> valueAt(double angleDeg) const
+    {
+        if (offsetsDeg.empty())
+            return std::nullopt;
+        double t = std::fmod(angleDeg - startDeg, 360.0);
+        if (t < 0)
+            t += 360.0;
+        if (t > spanDeg + kSameAngleDeg) {
+            if (t < 360.0 - kSameAngleDeg)
+                return std::nullopt;
+            t = 0; // just below the start, by rounding
+        }
+        t = std::min(t, spanDeg);
+        const auto upper = std::ranges::upper_bound(offsetsDeg, t);
+        if (upper == offsetsDeg.begin())
+            return values.front();
+        if (upper == offsetsDeg.end())
+            return values.back();
+        const auto i = static_cast<std::size_t>(upper - offsetsDeg.begin());
+        const double w = (t - offsetsDeg[i - 1]) / (offsetsDeg[i] - offsetsDeg[i - 1]);
+        return (1 - w) * values[i - 1] + w * values[i];
+    }
+
+    std::vector<double> anglesDeg() const
+    {
+        std::vector<double> a;
+        a.reserve(offsetsDeg.size());
+        for (double o : offsetsDeg)
+            a.push_back(startDeg + o);
+        return a;
+    }
+};
+
+AngularProfile directionProfile(const model::CircularTrace& trace, model::Direction direction)
+{
+    std::vector<std::pair<double, double>> samples;
+    for (const auto& s : trace.samples)
+        if (s.direction == direction)
+            samples.emplace_back(s.angleDeg, s.deviationUm);
+    return AngularProfile::build(std::move(samples));
+}
+
+/// Largest |F_cw − F_ccw| over the arc both cover. Both profiles are piecewise linear, so their
+/// difference peaks at one of the sample angles: the union of both grids is the common grid.
+double hysteresis(const AngularProfile& ccw, const AngularProfile& cw)
+{
+    double h = 0;
+    for (const AngularProfile* grid : {&ccw, &cw}) {
+        for (double angle : grid->anglesDeg()) {
+            const auto a = ccw.valueAt(angle);
+            const auto b = cw.valueAt(angle);
+            if (a && b)
+                h = std::max(h, std::abs(*b - *a));
+        }
+    }
+    return h;
+}
+
+} // namespace
+
+std::expected<CircleFit, SolverError> fitCircle(std::span<const Eigen::Vector2d> points)
+{
+    const auto n = static_cast<Eigen::Index>(points.size());
+    if (n < 3)
+        return std::unexpected(SolverError{"a circle fit needs at least 3 points, got " + std::to_string(n)});
+    if (!allFinite(points))
+        return std::unexpected(SolverError{"a circle fit was given a point that is not a finite number"});
+
+    // Work about the centroid and in units of the point spread: the radius is then ≈ 1 and the
+    // µm-sized deviations of a 150 mm circle keep their digits.
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : points)
+        mean += p;
+    mean /= static_cast<double>(n);
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (const Eigen::Vector2d& p : points)
+        scatter += (p - mean) * (p - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> spread(scatter);
+    const double largest = spread.eigenvalues()[1];
+    // Collinear points (or all in one place) have no circle; a ratio this small is rounding.
+    if (!(largest > 0) || spread.eigenvalues()[0] <= 1e-24 * largest)
+        return std::unexpected(SolverError{"the points of a circle fit are collinear or coincide"});
+    const double scale = std::sqrt(scatter.trace() / static_cast<double>(n));
+
+    std::vector<Eigen::Vector2d> q;
+    q.reserve(points.size());
+    for (const Eigen::Vector2d& p : points)
+        q.emplace_back((p - mean) / scale);
+
+    // Algebraic (Kåsa) fit: x² + y² = 2 a x + 2 b y + c, linear in (a, b, c). Biased on partial
+    // arcs with noise, but close enough to start the geometric iteration.
+    Eigen::MatrixXd A(n, 3);
+    Eigen::VectorXd rhs(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const Eigen::Vector2d& p = q[static_cast<std::size_t>(k)];
+        A.row(k) << 2 * p.x(), 2 * p.y(), 1.0;
+        rhs[k] = p.squaredNorm();
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    if (qr.rank() < 3)
+        return std::unexpected(SolverError{"the points of a circle fit are collinear or coincide"});
+    const Eigen::Vector3d abc = qr.solve(rhs);
+    const double r2 = abc[2] + abc.head<2>().squaredNorm();
+    if (!(r2 > 0) || !std::isfinite(r2))
+        return std::unexpected(SolverError{"the points of a circle fit do not determine a circle"});
+
+    // Geometric fit by Levenberg–Marquardt: residual e_k = ‖q_k − c‖ − r. The damping only
+    // matters far from the solution; near it the steps are Gauss–Newton steps.
+    Eigen::Vector3d x(abc[0], abc[1], std::sqrt(r2));
+    double cost = sumSquaredResiduals(q, x);
+    double lambda = 1e-6;
+    CircleFit fit;
+    constexpr int kMaxIterations = 200;
+    for (int iteration = 1; iteration <= kMaxIterations; ++iteration) {
+        fit.iterations = iteration;
+        Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d Jte = Eigen::Vector3d::Zero();
+        for (const Eigen::Vector2d& p : q) {
+            const Eigen::Vector2d d = p - x.head<2>();
+            const double dist = d.norm();
+            // A point on the centre has no radial direction; it still pulls on the radius.
+            const Eigen::Vector2d unit = dist > 0 ? Eigen::Vector2d(d / dist) : Eigen::Vector2d::Zero();
+            const Eigen::Vector3d row(-unit.x(), -unit.y(), -1.0);
+            JtJ += row * row.transpose();
+            Jte += row * (dist - x[2]);
+        }
+        bool accepted = false;
+        bool roundingStep = false;
+        while (lambda < 1e12) {
+            Eigen::Matrix3d damped = JtJ;
+            damped.diagonal() *= 1 + lambda;
+            const Eigen::Vector3d step = damped.ldlt().solve(-Jte);
+            roundingStep = step.norm() <= 1e-13 * (1 + x.norm());
+            const Eigen::Vector3d candidate = x + step;
+            const double candidateCost = sumSquaredResiduals(q, candidate);
+            // Near the minimum a cost decrease drowns in rounding long before the step does;
+            // a step this short lies where the Gauss–Newton model is exact, so take it.
+            if (candidateCost <= cost || step.norm() <= 1e-8 * (1 + x.norm())) {
+                x = candidate;
+                cost = candidateCost;
+                lambda = std::max(lambda * 0.1, 1e-12);
+                accepted = true;
+                break;
+            }
+            if (roundingStep)
+                break;
+            lambda *= 10;
+        }
+        // Either the steps have shrunk to rounding size, or no step, however short, lowers
+        // the cost: both mean the minimum has been reached.
+        if (roundingStep || !accepted) {
+            fit.converged = true;
+            break;
+        }
+    }
+
+    fit.centre = mean + scale * x.head<2>();
+    fit.radius = scale * std::abs(x[2]);
+    return fit;
+}
+
+MinimumZone minimumZone(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& start)
+{
+    MinimumZone zone{start, radialSpread(points, start)};
+    if (points.size() < 3 || !allFinite(points) || !start.allFinite())
+        return zone;
+
+    const std::size_t n = points.size();
+    std::vector<Eigen::Vector2d> u(n);
+    std::vector<double> rho(n);
+    constexpr int kMaxOuterIterations = 50;
+    for (int iteration = 0; iteration < kMaxOuterIterations; ++iteration) {
+        double lo = std::numeric_limits<double>::infinity(), hi = 0, sum = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const Eigen::Vector2d d = points[k] - zone.centre;
+            const double r = d.norm();
+            if (!(r > 0))
+                return zone; // a point on the centre: the linearisation does not exist
+            u[k] = d / r;
+            rho[k] = r;
+            lo = std::min(lo, r);
+            hi = std::max(hi, r);
+            sum += r;
+        }
+        const double spread = hi - lo;
+        // Nothing left but rounding.
+        if (spread <= 1e-15 * hi)
+            return zone;
+        const double meanRadius = sum / static_cast<double>(n);
+        for (double& r : rho)
+            r = (r - meanRadius) / spread;
+
+        const LinearisedZone lp = solveLinearisedZone(u, rho);
+        if (!lp.solved)
+            return zone;
+        Eigen::Vector2d step = spread * lp.step;
+        if (step.norm() <= 1e-14 * hi)
+            return zone;
+        // The linearisation is exact to O(|δ|²/r); shorten the step if that still matters.
+        bool improved = false;
+        for (int halving = 0; halving < 40 && !improved; ++halving, step *= 0.5) {
+            const Eigen::Vector2d candidate = zone.centre + step;
+            const double deviation = radialSpread(points, candidate);
+            if (deviation < zone.deviation) {
+                zone = {candidate, deviation};
+                improved = true;
+            }
+        }
+        if (!improved)
+            return zone;
+    }
+    return zone;
+}
+
+std::vector<Eigen::Vector2d> tracePoints(const model::CircularTrace& trace, model::Direction direction)
+{
+    std::vector<Eigen::Vector2d> points;
+    for (const auto& s : trace.samples) {
+        if (s.direction != direction)
+            continue;
+        const double phi = s.angleDeg * model::kRadPerDeg;
+        const double r = trace.radius + s.deviationUm * model::kMmPerUm;
+        points.emplace_back(r * std::cos(phi), r * std::sin(phi));
+    }
+    return points;
+}
+
+std::expected<CircularAnalysis, SolverError> analyseTrace(const model::CircularTrace& trace)
+{
+    if (trace.samples.empty())
+        return std::unexpected(SolverError{"the circular-test trace has no samples"});
+    if (!std::isfinite(trace.radius) || !(trace.radius > 0))
+        return std::unexpected(SolverError{"the circular-test trace has no positive finite nominal radius"});
+    for (std::size_t i = 0; i < trace.samples.size(); ++i) {
+        const auto& s = trace.samples[i];
+        if (!std::isfinite(s.angleDeg) || !std::isfinite(s.deviationUm))
+            return std::unexpected(SolverError{"sample " + std::to_string(i + 1)
+                                               + " of the circular-test trace is not a finite number"});
+    }
+
+    CircularAnalysis result;
+    result.samples = static_cast<int>(trace.samples.size());
+    result.F_max_um = -std::numeric_limits<double>::infinity();
+    result.F_min_um = std::numeric_limits<double>::infinity();
+    for (const auto& s : trace.samples) {
+        result.F_max_um = std::max(result.F_max_um, s.deviationUm);
+        result.F_min_um = std::min(result.F_min_um, s.deviationUm);
+    }
+
+    std::vector<AngularProfile> profiles;
+    std::vector<Eigen::Vector2d> allPoints;
+    constexpr double kUmPerMm = 1.0 / model::kMmPerUm;
+    for (const model::Direction direction : {model::Direction::Ccw, model::Direction::Cw}) {
+        const std::vector<Eigen::Vector2d> points = tracePoints(trace, direction);
+        if (points.empty())
+            continue;
+        const std::string name = model::directionName(direction);
+        if (points.size() < static_cast<std::size_t>(kMinimumSamplesPerDirection))
+            return std::unexpected(SolverError{"the " + name + " trace has " + std::to_string(points.size())
+                                               + " samples; the analysis needs at least "
+                                               + std::to_string(kMinimumSamplesPerDirection)});
+        AngularProfile profile = directionProfile(trace, direction);
+        if (profile.spanDeg < kMinimumSpanDeg - kSameAngleDeg)
+            return std::unexpected(SolverError{"the " + name + " trace spans " + std::to_string(profile.spanDeg)
+                                               + "°; the analysis needs at least 180°"});
+        const auto fit = fitCircle(points);
+        if (!fit)
+            return std::unexpected(SolverError{"the " + name + " trace: " + fit.error().message});
+        if (!fit->converged)
+            return std::unexpected(SolverError{"the least-squares circle of the " + name + " trace did not converge"});
+
+        DirectionFigures figures;
+        figures.direction = direction;
+        figures.samples = static_cast<int>(points.size());
+        figures.spanDeg = profile.spanDeg;
+        const double g = radialSpread(points, fit->centre);
+        figures.G_um = g * kUmPerMm;
+        // Started at the least-squares centre and only ever improved, so never above G.
+        figures.minimumZoneG_um = std::min(minimumZone(points, fit->centre).deviation, g) * kUmPerMm;
+        figures.F_max_um = -std::numeric_limits<double>::infinity();
+        figures.F_min_um = std::numeric_limits<double>::infinity();
+        for (const auto& s : trace.samples) {
+            if (s.direction != direction)
+                continue;
+            figures.F_max_um = std::max(figures.F_max_um, s.deviationUm);
+            figures.F_min_um = std::min(figures.F_min_um, s.deviationUm);
+        }
+        figures.centreOffsetUm = fit->centre * kUmPerMm;
+        figures.fittedRadiusMm = fit->radius;
+
+        result.G_um = std::max(result.G_um, figures.G_um);
+        result.minimumZoneG_um = std::max(result.minimumZoneG_um, figures.minimumZoneG_um);
+        result.directions.push_back(figures);
+        profiles.push_back(std::move(profile));
+        allPoints.insert(allPoints.end(), points.begin(), points.end());
+    }
+
+    const auto common = fitCircle(allPoints);
+    if (!common)
+        return std::unexpected(SolverError{"the bi-directional trace: " + common.error().message});
+    if (!common->converged)
+        return std::unexpected(SolverError{"the least-squares circle of both directions did not converge"});
+    result.G_bidirectional_um = radialSpread(allPoints, common->centre) * kUmPerMm;
+    result.centreOffsetUm = common->centre * kUmPerMm;
+    result.hysteresis_um = profiles.size() == 2 ? hysteresis(profiles[0], profiles[1]) : 0.0;
+    return result;
+}
+
+RigidAlignment alignRigidly(std::span<const Eigen::Vector3d> actual, std::span<const Eigen::Vector3d> commanded)
+{
+    RigidAlignment alignment;
+    // Unpaired paths have no alignment to report; NaN says so without an error channel.
+    if (actual.empty() || actual.size() != commanded.size()) {
+        alignment.maxError = kNaN;
+        alignment.rmsError = kNaN;
+        return alignment;
+    }
+    const double n = static_cast<double>(actual.size());
+    Eigen::Vector3d meanActual = Eigen::Vector3d::Zero(), meanCommanded = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < actual.size(); ++k) {
+        meanActual += actual[k];
+        meanCommanded += commanded[k];
+    }
+    meanActual /= n;
+    meanCommanded /= n;
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    for (std::size_t k = 0; k < actual.size(); ++k)
+        H += (actual[k] - meanActual) * (commanded[k] - meanCommanded).transpose();
+
+    // Kabsch: R = V diag(1, 1, d) Uᵀ with d = det(V Uᵀ), so that a reflection (det −1), the best
+    // orthogonal fit of mirrored or flat noisy data, becomes the best proper rotation instead.
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Matrix3d& U = svd.matrixU();
+    const Eigen::Matrix3d& V = svd.matrixV();
+    Eigen::Vector3d d(1, 1, (V * U.transpose()).determinant() < 0 ? -1.0 : 1.0);
+    alignment.R = V * d.asDiagonal() * U.transpose();
+    alignment.t = meanCommanded - alignment.R * meanActual;
+
+    double sumSquares = 0;
+    for (std::size_t k = 0; k < actual.size(); ++k) {
+        const double e = (alignment.R * actual[k] + alignment.t - commanded[k]).norm();
+        alignment.maxError = std::max(alignment.maxError, e);
+        sumSquares += e * e;
+    }
+    alignment.rmsError = std::sqrt(sumSquares / n);
+    return alignment;
+}
+
+} // namespace hc::solver

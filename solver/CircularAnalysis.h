@@ -25,6 +25,9 @@ std::expected<CircleFit, SolverError> fitCircle(std::span<const Eigen::Vector2d>
 
 /// Minimum-zone circular deviation: the centre minimising max − min of the radii (≤ the
 /// least-squares G). Returns the deviation in the units of the points, and the centre.
+/// Iterates a linear programme in the radii linearised about the current centre, from `start`,
+/// and only ever accepts a centre that lowers max − min: the result is never above the spread
+/// about `start`. Fewer than 3 points or non-finite input: `start` and the spread about it.
 struct MinimumZone {
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     double deviation = 0;
@@ -35,7 +38,7 @@ MinimumZone minimumZone(std::span<const Eigen::Vector2d> points, const Eigen::Ve
 struct DirectionFigures {
     model::Direction direction = model::Direction::Ccw;
     int samples = 0;
-    double spanDeg = 0;             ///< angular span covered
+    double spanDeg = 0;             ///< angular span covered: 360° − the largest gap between sample angles
     double G_um = 0;                ///< circular deviation about the LSQ centre
     double minimumZoneG_um = 0;
     double F_max_um = 0, F_min_um = 0; ///< radial deviation about the nominal centre
@@ -55,14 +58,19 @@ struct CircularAnalysis {
     int samples = 0;
 };
 
-/// Analyse a trace; needs at least 8 samples per direction over ≥ 180°.
+/// Analyse a trace; needs at least 8 samples per direction over ≥ 180°. Hysteresis compares the
+/// radial readings (about the nominal centre) of both directions, each interpolated linearly
+/// over the arc both cover, at every sample angle of either.
 std::expected<CircularAnalysis, SolverError> analyseTrace(const model::CircularTrace& trace);
 
 /// In-plane points (mm, relative to the nominal centre) of the samples of one direction.
 std::vector<Eigen::Vector2d> tracePoints(const model::CircularTrace& trace, model::Direction direction);
 
 /// Best rigid motion (Kabsch, no scaling) of `actual` onto `commanded`; returns the largest
-/// remaining distance (same units) and the rotation/translation.
+/// remaining distance (same units) and the rotation/translation, R·actual + t ≈ commanded.
+/// A reflection is never returned (det R = +1). Empty or unequal-sized inputs: identity and
+/// NaN errors. With fewer than 3 non-collinear points the rotation is not unique; one minimiser
+/// is returned and the errors are still the smallest possible.
 struct RigidAlignment {
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
     Eigen::Vector3d t = Eigen::Vector3d::Zero();

@@ -15,6 +15,7 @@ function(hybridcal_add_test source)
 endfunction()
 
 hybridcal_add_test(model/tst_forwardkinematics.cpp LIBS hybridcal_model hybridcal_storage)
+hybridcal_add_test(solver/tst_circularanalysis.cpp LIBS hybridcal_solver)
 
 hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
 
