@@ -1,0 +1,233 @@
+// Schema migrations: the shipped version-1 database (tests/data/storage/v1.sqlite) upgrades to
+// every later version with nothing lost, on SQLite and PostgreSQL.
+//
+// Regenerate the fixture (only when the version-1 schema itself is meant to change, which it
+// never should once released):  HYBRIDCAL_WRITE_V1_FIXTURE=tests/data/storage/v1.sqlite storage_tst_migrations
+
+#include "storage/CalibrationRepository.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/Database.h"
+#include "storage/ProfileRepository.h"
+#include "storage/Schema.h"
+#include "storage/SessionRepository.h"
+#include "tests/storage/StorageTestSupport.h"
+
+#include <QFile>
+#include <QSqlQuery>
+#include <QTest>
+
+using namespace hc;
+using namespace hc::storage;
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+// Version-1 content written with version-1 SQL (the repositories only know the latest schema).
+constexpr double kTheta[3][9] = {
+    {-0.045714416485, -2.377968351831, 74.628868512233, -63.387568951315, 29.697181914814, 990.546702678665,
+     955.983318989486, 991.248827991595, 150.155155370408},
+    {0.144323504020, -2.308214656590, 62.346121993471, -133.768643904928, 16.817296965055, 980.323461080942,
+     945.249506451647, 977.831518422295, 149.986823283081},
+    {0.1 + 0.2, 1e-300, -0.0, 123456789.123456789, 5e-324, 1000.0 / 3.0, 910.0, 1710.0, 150.0},
+};
+
+bool insertV1Data(Database& db)
+{
+    auto profile = db.insert(
+        u"INSERT INTO profiles (name, ra_mm, rb_mm, l0_mm, l1_mm, l2_mm, d0_mm, stroke_mm, wrist_limit_deg, ballbar_model, "
+        "ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+        {u"Workshop 7 (v1)"_s, 600.5, 250.25, 840.0, 291.0, 340.0, 910.0, 750.0, 85.0, u"QC20-W"_s, 1.25, u"100,150"_s,
+         u"commissioned under schema 1"_s, u"2023-04-01T08:00:00.000Z"_s, u"2023-04-02T09:30:00.000Z"_s});
+    if (!profile)
+        return false;
+    auto session = db.insert(
+        u"INSERT INTO sessions (profile_id, created, operator_name, centre_x_mm, centre_y_mm, centre_z_mm, bar_length_mm, "
+        "temperature_c, plan, plan_points, plan_radius_mm, plan_tilt_limit_deg, source_kind, source_file, source_sha256, "
+        "source_seed, source_truth, notes_text, measurement_count) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+        {*profile, u"2023-04-03T10:00:00.000Z"_s, u"M. Müller"_s, 0.5, -0.25, 1500.0, 150.0, 20.7, u"imported"_s, 3, 150.0, 30.0,
+         u"imported"_s, u"run-1.csv"_s, u"ab"_s.repeated(32), u"0"_s, QVariant(QMetaType::fromType<QString>()),
+         u"note: first run\noperator: M. Müller\nempty: \n"_s, 3});
+    if (!session)
+        return false;
+    for (int i = 0; i < 3; ++i) {
+        const auto& v = kTheta[i];
+        if (!db.run(u"INSERT INTO measurements (session_id, idx, theta1_deg, theta2_deg, t3_mm, theta4_deg, theta5_deg, d1_mm, "
+                    "d2_mm, d3_mm, length_mm, excluded, excluded_reason) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+                    {*session, i, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], i == 1 ? 1 : 0,
+                     i == 1 ? u"ball slipped"_s : u""_s}))
+            return false;
+    }
+    QStringList estimate, sigma;
+    for (int i = 0; i < model::kParameterCount; ++i) {
+        estimate << QString::number(i * 0.5 - 3, 'g', 17);
+        sigma << QString::number(0.01 * (i + 1), 'g', 17);
+    }
+    return db.insert(u"INSERT INTO calibrations (session_id, created, software_version, estimate, sigma, stage1_rank, stage2_rank, "
+                     "stage1_rms_um, stage2_rms_um, report_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+                     {*session, u"2023-04-03T11:00:00.000Z"_s, u"0.0.9"_s, estimate.join(u','), sigma.join(u','), 18, 21, 0.3,
+                      0.4, u"{\"stage1\":{\"rank\":18}}"_s})
+        .has_value();
+}
+
+/// Everything insertV1Data wrote, read through the current repositories.
+void verifyV1Data(Database& db)
+{
+    const auto profile = ProfileRepository(db).findByName(u"Workshop 7 (v1)"_s);
+    QVERIFY2(profile, profile ? "" : qPrintable(profile.error().message));
+    QCOMPARE(profile->geometry.ra, 600.5);
+    QCOMPARE(profile->geometry.rb, 250.25);
+    QCOMPARE(profile->geometry.stroke, 750.0);
+    QCOMPARE(profile->geometry.wristLimitDeg, 85.0);
+    QCOMPARE(profile->ballbar.model, u"QC20-W"_s);
+    QCOMPARE(profile->ballbar.nominalLengthsMm, (QList<double>{100, 150}));
+    QCOMPARE(profile->created, QDateTime(QDate(2023, 4, 1), QTime(8, 0), Qt::UTC));
+    QVERIFY(ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName)));
+
+    const auto sessions = SessionRepository(db).list();
+    QVERIFY(sessions);
+    QCOMPARE(sessions->size(), 1);
+    QCOMPARE(sessions->front().measurements, 3);
+    QVERIFY(sessions->front().latestCalibrationId);
+    const auto session = SessionRepository(db).get(sessions->front().id);
+    QVERIFY2(session, session ? "" : qPrintable(session.error().message));
+    QCOMPARE(session->operatorName, u"M. Müller"_s);
+    QCOMPARE(session->centre, Eigen::Vector3d(0.5, -0.25, 1500.0));
+    QCOMPARE(session->temperatureC, std::optional<double>(20.7));
+    QCOMPARE(session->source.sha256, u"ab"_s.repeated(32));
+    QCOMPARE(session->rows.size(), 3);
+    for (int i = 0; i < 3; ++i) {
+        const auto& m = session->rows[i].measurement;
+        for (int k = 0; k < 5; ++k)
+            QCOMPARE(m.encodersDeg[k], kTheta[i][k]);
+        for (int k = 0; k < 3; ++k)
+            QCOMPARE(m.actuators[k], kTheta[i][5 + k]);
+        QCOMPARE(m.length, kTheta[i][8]);
+    }
+    QVERIFY(session->rows[1].excluded);
+    QCOMPARE(session->rows[1].excludedReason, u"ball slipped"_s);
+    // Version 3 moved the notes into their own table, in order.
+    const QList<QPair<QString, QString>> notes{{u"note"_s, u"first run"_s}, {u"operator"_s, u"M. Müller"_s}, {u"empty"_s, u""_s}};
+    QCOMPARE(session->notes, notes);
+
+    const auto calibration = CalibrationRepository(db).latest(session->id);
+    QVERIFY(calibration && calibration->has_value());
+    const CalibrationRecord& c = **calibration;
+    QCOMPARE(c.softwareVersion, u"0.0.9"_s);
+    for (int i = 0; i < model::kParameterCount; ++i) {
+        QCOMPARE(c.estimate.at(i), i * 0.5 - 3);
+        QCOMPARE(c.sigma.at(i), 0.01 * (i + 1));
+    }
+    QCOMPARE(c.stage2Rank, 21);
+    QCOMPARE(c.reportJson, QByteArray("{\"stage1\":{\"rank\":18}}"));
+    QCOMPARE(CircularTestRepository(db).list()->size(), 0); // table from version 2
+}
+
+} // namespace
+
+class TestMigrations final : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void upgradesShippedV1Fixture();
+    void stepwise_data() { test::addBackendRows(); }
+    void stepwise();
+    void eachStepIsOneTransaction();
+};
+
+void TestMigrations::initTestCase()
+{
+    const QString target = qEnvironmentVariable("HYBRIDCAL_WRITE_V1_FIXTURE");
+    if (target.isEmpty())
+        return;
+    QFile::remove(target);
+    {
+        Database::Options v1;
+        v1.targetVersion = 1;
+        auto db = Database::open(target, v1);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QVERIFY(insertV1Data(*db));
+        QVERIFY(db->executeFixed(u"PRAGMA wal_checkpoint(TRUNCATE)"_s));
+        QVERIFY(db->executeFixed(u"PRAGMA journal_mode = DELETE"_s)); // one self-contained file
+    }
+    qInfo("wrote %s", qPrintable(target));
+}
+
+void TestMigrations::upgradesShippedV1Fixture()
+{
+    const QString fixture = test::testDataPath(u"storage/v1.sqlite"_s);
+    QVERIFY2(QFile::exists(fixture), qPrintable(fixture));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"v1.sqlite"_s);
+    QVERIFY(QFile::copy(fixture, path));
+    QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    {
+        QSqlDatabase raw = QSqlDatabase::addDatabase(u"QSQLITE"_s, u"raw"_s);
+        raw.setDatabaseName(path);
+        QVERIFY(raw.open());
+        QSqlQuery q(raw);
+        QVERIFY(q.exec(u"PRAGMA user_version"_s) && q.next());
+        QCOMPARE(q.value(0).toInt(), 1);
+        q.finish();
+        raw.close();
+    }
+    QSqlDatabase::removeDatabase(u"raw"_s);
+
+    HC_OPEN(db, path);
+    QCOMPARE(*db.schemaVersion(), Database::kSchemaVersion);
+    verifyV1Data(db);
+    auto check = db.run(u"PRAGMA integrity_check"_s);
+    QVERIFY(check && check->next());
+    QCOMPARE(check->value(0).toString(), u"ok"_s);
+}
+
+void TestMigrations::stepwise()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    for (int version = 1; version <= Database::kSchemaVersion; ++version) {
+        Database::Options options;
+        options.targetVersion = version;
+        auto db = Database::open(scratch.location(), options);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QCOMPARE(*db->schemaVersion(), version);
+        if (version == 1)
+            QVERIFY(insertV1Data(*db));
+    }
+    HC_OPEN(db, scratch.location());
+    verifyV1Data(db);
+}
+
+void TestMigrations::eachStepIsOneTransaction()
+{
+    // A version-2 database whose session notes cannot move (a session_notes table already
+    // exists): the step to 3 fails and leaves version 2 exactly as it was.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"blocked.sqlite"_s);
+    {
+        Database::Options v1;
+        v1.targetVersion = 1;
+        auto db = Database::open(path, v1);
+        QVERIFY(db && insertV1Data(*db));
+    }
+    {
+        Database::Options v2;
+        v2.targetVersion = 2;
+        auto db = Database::open(path, v2);
+        QVERIFY(db);
+        QVERIFY(db->executeFixed(u"CREATE TABLE session_notes (x INTEGER)"_s));
+    }
+    const auto failed = Database::open(path);
+    QVERIFY(!failed);
+    QVERIFY2(failed.error().message.contains(u"from schema version 2"_s), qPrintable(failed.error().message));
+    QVERIFY(failed.error().message.contains(u"nothing was changed"_s));
+    Database::Options v2;
+    v2.targetVersion = 2;
+    auto db = Database::open(path, v2);
+    QVERIFY(db);
+    QCOMPARE(*db->schemaVersion(), 2);
+    auto notes = db->run(u"SELECT notes_text FROM sessions"_s);
+    QVERIFY(notes && notes->next());
+    QCOMPARE(notes->value(0).toString(), u"note: first run\noperator: M. Müller\nempty: \n"_s);
+}
+
+QTEST_GUILESS_MAIN(TestMigrations)
+#include "tst_migrations.moc"
