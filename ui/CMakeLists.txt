@@ -1,9 +1,12 @@
 # ui: QtWidgets + QCustomPlot. Views, models, wizard, report viewer. Depends on all layers below.
 add_library(hybridcal_ui STATIC
-  MainWindow.cpp MainWindow.h
   PolarDeviationPlot.cpp PolarDeviationPlot.h
   CircularFiguresModel.cpp CircularFiguresModel.h
   CircularReportPdf.cpp CircularReportPdf.h
-  CircularReportViewer.cpp CircularReportViewer.h)
+  CircularReportViewer.cpp CircularReportViewer.h
+  CalibrationWizard.cpp CalibrationWizard.h
+  MainWindow.cpp MainWindow.h
+  ProfileEditor.cpp ProfileEditor.h
+  RecordBrowser.cpp RecordBrowser.h RecordTableModel.h)
 target_link_libraries(hybridcal_ui PUBLIC hybridcal_jobs Qt6::Widgets Qt6::PrintSupport
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)

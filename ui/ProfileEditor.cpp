@@ -1,0 +1,267 @@
+#include "ui/ProfileEditor.h"
+
+#include <QCoreApplication>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+namespace {
+QString trProfile(const char* text) { return QCoreApplication::translate("hc::ui::ProfileEditor", text); }
+
+QList<double> parseLengths(const QString& text, bool* ok)
+{
+    QList<double> values;
+    *ok = true;
+    for (const QString& part : text.split(u',', Qt::SkipEmptyParts)) {
+        bool good = false;
+        const double v = QLocale::c().toDouble(part.trimmed(), &good);
+        if (!good || !(v > 0)) {
+            *ok = false;
+            return {};
+        }
+        values << v;
+    }
+    return values;
+}
+} // namespace
+
+QMap<QString, QString> validateProfile(const storage::MachineProfile& profile)
+{
+    QMap<QString, QString> errors;
+    const model::MachineGeometry& g = profile.geometry;
+    if (profile.name.trimmed().isEmpty())
+        errors[QString::fromLatin1(ProfileField::Name)] = trProfile("Give the profile a name.");
+    const auto positive = [&](const char* key, double v, const QString& what) {
+        if (!(v > 0) || !std::isfinite(v))
+            errors[QString::fromLatin1(key)] = trProfile("%1 must be a positive length in mm.").arg(what);
+    };
+    positive(ProfileField::Ra, g.ra, trProfile("The base radius r_a"));
+    positive(ProfileField::Rb, g.rb, trProfile("The platform radius r_b"));
+    positive(ProfileField::L0, g.L0, trProfile("L0"));
+    positive(ProfileField::L1, g.L1, trProfile("L1"));
+    positive(ProfileField::L2, g.L2, trProfile("L2"));
+    positive(ProfileField::D0, g.d0, trProfile("The retracted actuator length"));
+    if (!(g.stroke > 0))
+        errors[QString::fromLatin1(ProfileField::Stroke)] = trProfile("The stroke must be greater than 0 mm.");
+    if (!(g.wristLimitDeg > 0) || g.wristLimitDeg > 180)
+        errors[QString::fromLatin1(ProfileField::WristLimit)] = trProfile("The wrist limit must be between 0° and 180°.");
+    if (!(profile.ballbar.accuracyUm > 0))
+        errors[QString::fromLatin1(ProfileField::Accuracy)] = trProfile("The ball-bar accuracy must be a positive number of µm.");
+    if (profile.ballbar.nominalLengthsMm.isEmpty())
+        errors[QString::fromLatin1(ProfileField::BarLengths)] = trProfile("List at least one bar length in mm, e.g. 100, 150, 300.");
+    // Reference pose: platform at p0 = (0, 0, L0), every leg at its retracted length d_i0.
+    if (!errors.contains(QString::fromLatin1(ProfileField::D0)) && !errors.contains(QString::fromLatin1(ProfileField::L0)) &&
+        !errors.contains(QString::fromLatin1(ProfileField::Ra)) && !errors.contains(QString::fromLatin1(ProfileField::Rb))) {
+        const double leg = std::hypot(g.ra - g.rb, g.L0);
+        if (std::abs(leg - g.d0) > 0.01)
+            errors[QString::fromLatin1(ProfileField::D0)] =
+                trProfile("The reference pose is not reachable: with these radii and L0 the legs measure %1 mm there, "
+                          "not %2 mm.")
+                    .arg(QLocale().toString(leg, 'f', 3), QLocale().toString(g.d0, 'f', 3));
+    }
+    return errors;
+}
+
+ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
+{
+    auto* content = new QWidget;
+    auto* form = new QFormLayout(content);
+    form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
+
+    m_name = new QLineEdit(content);
+    m_name->setPlaceholderText(tr("e.g. Prototype, cell 3"));
+    auto* nameMessage = new QLabel(content);
+    m_messages.insert(QString::fromLatin1(ProfileField::Name), nameMessage);
+    form->addRow(tr("&Name:"), m_name);
+    form->addRow(QString(), nameMessage);
+
+    auto* geometryTitle = new QLabel(tr("<b>Geometry (paper Table 3)</b>"), content);
+    form->addRow(geometryTitle);
+    addLength(form, QString::fromLatin1(ProfileField::Ra), tr("Base radius r_a:"), tr("Radius of the base joints a_i"), 5000);
+    addLength(form, QString::fromLatin1(ProfileField::Rb), tr("Platform radius r_b:"), tr("Radius of the platform joints b_i"), 5000);
+    addLength(form, QString::fromLatin1(ProfileField::L0), tr("L0:"), tr("Central U joint to platform centre"), 5000);
+    addLength(form, QString::fromLatin1(ProfileField::L1), tr("L1:"), tr("Platform centre to wrist centre"), 5000);
+    addLength(form, QString::fromLatin1(ProfileField::L2), tr("L2:"), tr("Wrist centre to tool tip"), 5000);
+    form->addRow(new QLabel(tr("<b>Strokes and limits</b>"), content));
+    addLength(form, QString::fromLatin1(ProfileField::D0), tr("Retracted actuator length d_i0:"), tr("Actuator length at the reference pose"), 10000);
+    addLength(form, QString::fromLatin1(ProfileField::Stroke), tr("Stroke:"), tr("Actuator travel beyond d_i0"), 10000);
+    QDoubleSpinBox* wrist = addLength(form, QString::fromLatin1(ProfileField::WristLimit), tr("Wrist limit |θ5|:"), tr("Largest tilt of the wrist"), 360);
+    wrist->setSuffix(tr(" °"));
+    m_reference = new QLabel(content);
+    m_reference->setWordWrap(true);
+    form->addRow(tr("Reference pose:"), m_reference);
+
+    form->addRow(new QLabel(tr("<b>Ball-bar instrument</b>"), content));
+    m_instrument = new QLineEdit(content);
+    form->addRow(tr("&Model:"), m_instrument);
+    QDoubleSpinBox* accuracy = addLength(form, QString::fromLatin1(ProfileField::Accuracy), tr("Accuracy:"), tr("± length accuracy of the bar"), 100);
+    accuracy->setSuffix(tr(" µm"));
+    accuracy->setDecimals(2);
+    m_barLengths = new QLineEdit(content);
+    m_barLengths->setToolTip(tr("Nominal bar lengths available, comma separated"));
+    auto* lengthsMessage = new QLabel(content);
+    m_messages.insert(QString::fromLatin1(ProfileField::BarLengths), lengthsMessage);
+    form->addRow(tr("Bar lengths (mm):"), m_barLengths);
+    form->addRow(QString(), lengthsMessage);
+    m_notes = new QPlainTextEdit(content);
+    m_notes->setMaximumHeight(70);
+    form->addRow(tr("N&otes:"), m_notes);
+
+    for (QLabel* label : std::as_const(m_messages)) {
+        label->setStyleSheet(u"color: #b00020;"_s);
+        label->setWordWrap(true);
+        label->hide();
+    }
+
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+
+    m_new = new QPushButton(QIcon::fromTheme(u"document-new"_s), tr("&New"), this);
+    m_save = new QPushButton(QIcon::fromTheme(u"document-save"_s), tr("&Save"), this);
+    m_duplicate = new QPushButton(QIcon::fromTheme(u"edit-copy"_s), tr("D&uplicate"), this);
+    m_delete = new QPushButton(QIcon::fromTheme(u"edit-delete"_s), tr("&Delete…"), this);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(m_new);
+    buttons->addStretch(1);
+    buttons->addWidget(m_duplicate);
+    buttons->addWidget(m_delete);
+    buttons->addWidget(m_save);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 0, 0, 0);
+    layout->addWidget(scroll, 1);
+    layout->addLayout(buttons);
+
+    connect(m_name, &QLineEdit::textChanged, this, &ProfileEditor::revalidate);
+    connect(m_instrument, &QLineEdit::textChanged, this, &ProfileEditor::revalidate);
+    connect(m_barLengths, &QLineEdit::textChanged, this, &ProfileEditor::revalidate);
+    connect(m_notes, &QPlainTextEdit::textChanged, this, &ProfileEditor::revalidate);
+    connect(m_save, &QPushButton::clicked, this, [this]() {
+        if (isValid())
+            emit saveRequested(profile());
+    });
+    connect(m_duplicate, &QPushButton::clicked, this, [this]() { emit duplicateRequested(m_loaded); });
+    connect(m_delete, &QPushButton::clicked, this, [this]() { emit deleteRequested(m_loaded); });
+    connect(m_new, &QPushButton::clicked, this, [this]() { emit newRequested(); });
+    setProfile(storage::MachineProfile{});
+}
+
+QDoubleSpinBox* ProfileEditor::addLength(QFormLayout* form, const QString& key, const QString& label, const QString& tip, double max)
+{
+    auto* box = new QDoubleSpinBox(form->parentWidget());
+    box->setRange(-max, max);
+    box->setDecimals(3);
+    box->setSuffix(tr(" mm"));
+    box->setToolTip(tip);
+    box->setKeyboardTracking(true);
+    auto* message = new QLabel(form->parentWidget());
+    form->addRow(label, box);
+    form->addRow(QString(), message);
+    m_fields.insert(key, box);
+    m_messages.insert(key, message);
+    connect(box, &QDoubleSpinBox::valueChanged, this, &ProfileEditor::revalidate);
+    return box;
+}
+
+void ProfileEditor::setProfile(const storage::MachineProfile& profile)
+{
+    m_loading = true;
+    m_loaded = profile;
+    m_name->setText(profile.name);
+    const auto& g = profile.geometry;
+    m_fields[QString::fromLatin1(ProfileField::Ra)]->setValue(g.ra);
+    m_fields[QString::fromLatin1(ProfileField::Rb)]->setValue(g.rb);
+    m_fields[QString::fromLatin1(ProfileField::L0)]->setValue(g.L0);
+    m_fields[QString::fromLatin1(ProfileField::L1)]->setValue(g.L1);
+    m_fields[QString::fromLatin1(ProfileField::L2)]->setValue(g.L2);
+    m_fields[QString::fromLatin1(ProfileField::D0)]->setValue(g.d0);
+    m_fields[QString::fromLatin1(ProfileField::Stroke)]->setValue(g.stroke);
+    m_fields[QString::fromLatin1(ProfileField::WristLimit)]->setValue(g.wristLimitDeg);
+    m_fields[QString::fromLatin1(ProfileField::Accuracy)]->setValue(profile.ballbar.accuracyUm);
+    m_instrument->setText(profile.ballbar.model);
+    QStringList lengths;
+    for (double l : profile.ballbar.nominalLengthsMm)
+        lengths << QLocale::c().toString(l, 'g', 12);
+    m_barLengths->setText(lengths.join(u", "_s));
+    m_notes->setPlainText(profile.notes);
+    m_delete->setEnabled(profile.id != 0);
+    m_duplicate->setEnabled(profile.id != 0);
+    m_loading = false;
+    revalidate();
+    setModified(false);
+}
+
+storage::MachineProfile ProfileEditor::profile() const
+{
+    storage::MachineProfile p = m_loaded;
+    p.name = m_name->text().trimmed();
+    auto value = [this](const char* key) { return m_fields.value(QString::fromLatin1(key))->value(); };
+    p.geometry.ra = value(ProfileField::Ra);
+    p.geometry.rb = value(ProfileField::Rb);
+    p.geometry.L0 = value(ProfileField::L0);
+    p.geometry.L1 = value(ProfileField::L1);
+    p.geometry.L2 = value(ProfileField::L2);
+    p.geometry.d0 = value(ProfileField::D0);
+    p.geometry.stroke = value(ProfileField::Stroke);
+    p.geometry.wristLimitDeg = value(ProfileField::WristLimit);
+    p.ballbar.accuracyUm = value(ProfileField::Accuracy);
+    p.ballbar.model = m_instrument->text().trimmed();
+    bool ok = false;
+    p.ballbar.nominalLengthsMm = parseLengths(m_barLengths->text(), &ok);
+    p.notes = m_notes->toPlainText();
+    return p;
+}
+
+void ProfileEditor::setModified(bool modified)
+{
+    m_modified = modified;
+    m_save->setEnabled(isValid() && (modified || m_loaded.id == 0));
+}
+
+QString ProfileEditor::message(const QString& field) const
+{
+    const QLabel* label = m_messages.value(field);
+    return label && !label->isHidden() ? label->text() : QString();
+}
+
+void ProfileEditor::revalidate()
+{
+    if (m_loading)
+        return;
+    const storage::MachineProfile p = profile();
+    m_errors = validateProfile(p);
+    bool lengthsOk = false;
+    parseLengths(m_barLengths->text(), &lengthsOk);
+    if (!lengthsOk)
+        m_errors[QString::fromLatin1(ProfileField::BarLengths)] = tr("Bar lengths must be positive numbers in mm separated by commas.");
+    for (auto it = m_messages.begin(); it != m_messages.end(); ++it) {
+        const QString text = m_errors.value(it.key());
+        it.value()->setText(text);
+        it.value()->setVisible(!text.isEmpty());
+        if (QDoubleSpinBox* box = m_fields.value(it.key()))
+            box->setStyleSheet(text.isEmpty() ? QString() : u"QDoubleSpinBox { border: 1px solid #b00020; }"_s);
+    }
+    const auto& g = p.geometry;
+    m_reference->setText(tr("actuators %1–%2 mm; tool tip at (0, 0, %3) mm")
+                             .arg(QLocale().toString(g.actuatorMin(), 'f', 1), QLocale().toString(g.actuatorMax(), 'f', 1),
+                                  QLocale().toString(g.toolLengthFromBase(), 'f', 1)));
+    setModified(true);
+}
+
+} // namespace hc::ui
