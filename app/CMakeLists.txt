@@ -12,7 +12,8 @@ add_library(hybridcal_cli STATIC
   cli/Commands.cpp cli/Commands.h
   cli/KinematicsCommands.cpp
   cli/CalibrationCommands.cpp
-  cli/StoredCalibrationCommand.cpp)
+  cli/StoredCalibrationCommand.cpp
+  cli/StorageCommands.cpp)
 target_link_libraries(hybridcal_cli PUBLIC hybridcal_jobs)
 
 add_executable(hybridcal main.cpp Workstation.cpp)

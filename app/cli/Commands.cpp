@@ -15,6 +15,11 @@ const QList<CommandInfo>& commandTable()
     static const QList<CommandInfo> table{
         {u"fk"_s, u"fk --joints θ1,θ2,t3,θ4,θ5 [--params P.json]"_s, &runForwardKinematics},
         {u"ik"_s, u"ik --pose x,y,z,wx,wy,wz [--params P.json] [--branch positive|negative]"_s, &runInverseKinematics},
+        {u"profiles"_s, u"profiles [--db FILE.sqlite|postgresql://user@host:port/name]"_s, &runProfiles},
+        {u"import"_s, u"import S.csv --profile NAME [--operator X] [--db DB]"_s, &runImportSession},
+        {u"sessions"_s, u"sessions [--profile NAME] [--db DB]"_s, &runSessions},
+        {u"export"_s, u"export --session ID --out S.csv [--db DB]"_s, &runExportSession},
+        {u"import-trace"_s, u"import-trace T.csv --profile NAME [--calibration ID] [--label L] [--db DB]"_s, &runImportTrace},
     };
     return table;
 }

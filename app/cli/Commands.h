@@ -35,6 +35,12 @@ CommandResult runSimulate(const QStringList& words);
 CommandResult runCalibrate(const QStringList& words);
 CommandResult runCircle(const QStringList& words);
 CommandResult runMonteCarlo(const QStringList& words);
+// Storage (StorageCommands.cpp); each takes --db FILE.sqlite|postgresql://… (default $HYBRIDCAL_DB or the app-data file)
+CommandResult runProfiles(const QStringList& words);
+CommandResult runImportSession(const QStringList& words);
+CommandResult runSessions(const QStringList& words);
+CommandResult runExportSession(const QStringList& words);
+CommandResult runImportTrace(const QStringList& words);
 // GUI (SnapshotCommand.cpp)
 CommandResult runSnapshot(const QStringList& words);
 

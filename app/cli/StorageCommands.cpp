@@ -1,0 +1,234 @@
+// Storage commands (conventions §5): profiles, import, sessions, export, import-trace.
+
+#include "app/cli/Commands.h"
+
+#include "solver/CircularAnalysis.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/Database.h"
+#include "storage/Importers.h"
+#include "storage/ProfileRepository.h"
+#include "storage/SessionRepository.h"
+
+#include <QFileInfo>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::app {
+
+namespace {
+
+CommandError storageFailure(const QString& command, const storage::StorageError& e)
+{
+    using Code = storage::StorageError::Code;
+    const int exitCode = e.code == Code::Sql || e.code == Code::Busy ? 1 : 2;
+    return CommandError{command + u": "_s + e.message, exitCode};
+}
+
+std::expected<storage::Database, CommandError> openDatabase(const QString& command, const Arguments& args)
+{
+    const QString location = args.value(u"db"_s, storage::Database::defaultLocation());
+    auto db = storage::Database::open(location);
+    if (!db)
+        return std::unexpected(storageFailure(command, db.error()));
+    return std::move(*db);
+}
+
+std::expected<qint64, CommandError> positiveId(const QString& command, const Arguments& args, const QString& name)
+{
+    const auto text = args.required(name);
+    if (!text)
+        return std::unexpected(text.error());
+    bool ok = false;
+    const qint64 id = text->toLongLong(&ok);
+    if (!ok || id <= 0)
+        return std::unexpected(CommandError{u"%1: --%2 '%3' is not a record id (a positive integer)"_s.arg(command, name, *text)});
+    return id;
+}
+
+QString timeText(const QDateTime& t) { return t.toUTC().toString(Qt::ISODateWithMs); }
+
+QJsonObject profileJson(const storage::MachineProfile& p)
+{
+    const auto& g = p.geometry;
+    QJsonArray lengths;
+    for (const double l : p.ballbar.nominalLengthsMm)
+        lengths.append(l);
+    return QJsonObject{
+        {u"id"_s, p.id},
+        {u"name"_s, p.name},
+        {u"geometry"_s, QJsonObject{{u"ra_mm"_s, g.ra}, {u"rb_mm"_s, g.rb}, {u"L0_mm"_s, g.L0}, {u"L1_mm"_s, g.L1},
+                                    {u"L2_mm"_s, g.L2}, {u"d0_mm"_s, g.d0}, {u"stroke_mm"_s, g.stroke},
+                                    {u"wrist_limit_deg"_s, g.wristLimitDeg}}},
+        {u"ballbar"_s, QJsonObject{{u"model"_s, p.ballbar.model}, {u"accuracy_um"_s, p.ballbar.accuracyUm},
+                                   {u"nominal_lengths_mm"_s, lengths}}},
+        {u"notes"_s, p.notes},
+        {u"created"_s, timeText(p.created)},
+        {u"updated"_s, timeText(p.updated)},
+    };
+}
+
+storage::CircularFigures figuresFrom(const solver::CircularAnalysis& a)
+{
+    storage::CircularFigures f;
+    f.G_um = a.G_um;
+    f.G_bidirectional_um = a.G_bidirectional_um;
+    f.minimumZoneG_um = a.minimumZoneG_um;
+    f.F_max_um = a.F_max_um;
+    f.F_min_um = a.F_min_um;
+    f.centreOffsetXUm = a.centreOffsetUm.x();
+    f.centreOffsetYUm = a.centreOffsetUm.y();
+    f.hysteresis_um = a.hysteresis_um;
+    return f;
+}
+
+} // namespace
+
+CommandResult runProfiles(const QStringList& words)
+{
+    const auto args = Arguments::parse(u"profiles"_s, words, {u"db"_s});
+    if (!args)
+        return std::unexpected(args.error());
+    auto db = openDatabase(u"profiles"_s, *args);
+    if (!db)
+        return std::unexpected(db.error());
+    const auto profiles = storage::ProfileRepository(*db).list();
+    if (!profiles)
+        return std::unexpected(storageFailure(u"profiles"_s, profiles.error()));
+    QJsonArray list;
+    for (const storage::MachineProfile& p : *profiles)
+        list.append(profileJson(p));
+    return QJsonObject{{u"profiles"_s, list}};
+}
+
+CommandResult runImportSession(const QStringList& words)
+{
+    const auto args = Arguments::parse(u"import"_s, words, {u"db"_s, u"profile"_s, u"operator"_s}, {}, 1);
+    if (!args)
+        return std::unexpected(args.error());
+    if (args->positionals().size() != 1)
+        return std::unexpected(CommandError{u"import: give one session file: import S.csv --profile NAME"_s});
+    const auto profileName = args->required(u"profile"_s);
+    if (!profileName)
+        return std::unexpected(profileName.error());
+    auto db = openDatabase(u"import"_s, *args);
+    if (!db)
+        return std::unexpected(db.error());
+    const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
+    if (!profile)
+        return std::unexpected(storageFailure(u"import"_s, profile.error()));
+    const auto imported = storage::importSessionFile(*db, args->positionals().front(), profile->id, args->value(u"operator"_s));
+    if (!imported)
+        return std::unexpected(storageFailure(u"import"_s, imported.error()));
+    return QJsonObject{{u"session_id"_s, imported->sessionId}, {u"measurements"_s, imported->measurements}};
+}
+
+CommandResult runSessions(const QStringList& words)
+{
+    const auto args = Arguments::parse(u"sessions"_s, words, {u"db"_s, u"profile"_s});
+    if (!args)
+        return std::unexpected(args.error());
+    auto db = openDatabase(u"sessions"_s, *args);
+    if (!db)
+        return std::unexpected(db.error());
+    std::optional<qint64> profileId;
+    if (args->has(u"profile"_s)) {
+        const auto profile = storage::ProfileRepository(*db).findByName(args->value(u"profile"_s));
+        if (!profile)
+            return std::unexpected(storageFailure(u"sessions"_s, profile.error()));
+        profileId = profile->id;
+    }
+    const auto sessions = storage::SessionRepository(*db).list(profileId);
+    if (!sessions)
+        return std::unexpected(storageFailure(u"sessions"_s, sessions.error()));
+    QJsonArray list;
+    for (const storage::SessionSummary& s : *sessions) {
+        QJsonObject o{{u"id"_s, s.id},
+                      {u"profile"_s, s.profileName},
+                      {u"created"_s, timeText(s.created)},
+                      {u"operator"_s, s.operatorName},
+                      {u"source"_s, s.source},
+                      {u"measurements"_s, s.measurements}};
+        if (s.latestCalibrationId)
+            o.insert(u"latest_calibration"_s, QJsonObject{{u"id"_s, *s.latestCalibrationId},
+                                                          {u"created"_s, timeText(s.latestCalibrationAt.value_or(QDateTime()))}});
+        else
+            o.insert(u"latest_calibration"_s, QJsonValue::Null);
+        list.append(o);
+    }
+    return QJsonObject{{u"sessions"_s, list}};
+}
+
+CommandResult runExportSession(const QStringList& words)
+{
+    const auto args = Arguments::parse(u"export"_s, words, {u"db"_s, u"session"_s, u"out"_s});
+    if (!args)
+        return std::unexpected(args.error());
+    const auto id = positiveId(u"export"_s, *args, u"session"_s);
+    if (!id)
+        return std::unexpected(id.error());
+    const auto out = args->required(u"out"_s);
+    if (!out)
+        return std::unexpected(out.error());
+    auto db = openDatabase(u"export"_s, *args);
+    if (!db)
+        return std::unexpected(db.error());
+    const auto written = storage::exportSessionFile(*db, *id, *out);
+    if (!written)
+        return std::unexpected(storageFailure(u"export"_s, written.error()));
+    return QJsonObject{{u"session_id"_s, *id}, {u"measurements"_s, *written}, {u"out"_s, *out}};
+}
+
+CommandResult runImportTrace(const QStringList& words)
+{
+    const auto args = Arguments::parse(u"import-trace"_s, words, {u"db"_s, u"profile"_s, u"calibration"_s, u"label"_s}, {}, 1);
+    if (!args)
+        return std::unexpected(args.error());
+    if (args->positionals().size() != 1)
+        return std::unexpected(CommandError{u"import-trace: give one trace file: import-trace T.csv --profile NAME"_s});
+    const auto profileName = args->required(u"profile"_s);
+    if (!profileName)
+        return std::unexpected(profileName.error());
+    std::optional<qint64> calibrationId;
+    if (args->has(u"calibration"_s)) {
+        const auto id = positiveId(u"import-trace"_s, *args, u"calibration"_s);
+        if (!id)
+            return std::unexpected(id.error());
+        calibrationId = *id;
+    }
+    // Validate and analyse before opening the database: a refused trace changes nothing.
+    const QString path = args->positionals().front();
+    auto record = storage::readTraceForImport(path);
+    if (!record)
+        return std::unexpected(storageFailure(u"import-trace"_s, storage::fileRefused(record.error())));
+    const auto analysis = solver::analyseTrace(record->trace);
+    if (!analysis)
+        return std::unexpected(CommandError{u"import-trace: %1: cannot compute the ISO 230-4 figures: %2 (nothing was stored)"_s.arg(
+            path, QString::fromStdString(analysis.error().message))});
+    record->figures = figuresFrom(*analysis);
+    record->calibrationId = calibrationId;
+    if (args->has(u"label"_s))
+        record->label = args->value(u"label"_s);
+
+    auto db = openDatabase(u"import-trace"_s, *args);
+    if (!db)
+        return std::unexpected(db.error());
+    const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
+    if (!profile)
+        return std::unexpected(storageFailure(u"import-trace"_s, profile.error()));
+    record->profileId = profile->id;
+    const auto id = storage::CircularTestRepository(*db).add(*record);
+    if (!id)
+        return std::unexpected(storageFailure(u"import-trace"_s, id.error()));
+    const storage::CircularFigures& f = record->figures;
+    return QJsonObject{{u"test_id"_s, *id},
+                       {u"samples"_s, record->sampleCount},
+                       {u"G_um"_s, f.G_um},
+                       {u"G_bidirectional_um"_s, f.G_bidirectional_um},
+                       {u"minimum_zone_G_um"_s, f.minimumZoneG_um},
+                       {u"F_max_um"_s, f.F_max_um},
+                       {u"F_min_um"_s, f.F_min_um},
+                       {u"centre_offset_um"_s, QJsonArray{f.centreOffsetXUm, f.centreOffsetYUm}},
+                       {u"hysteresis_um"_s, f.hysteresis_um}};
+}
+
+} // namespace hc::app
