@@ -4,4 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/setup.sh
 export QT_QPA_PLATFORM=offscreen
-ctest --test-dir build --output-on-failure -j "$(nproc)"
+# The storage tests run against SQLite and, through a private throw-away PostgreSQL server
+# (scripts/postgres.sh exports HYBRIDCAL_TEST_PG), against PostgreSQL too.
+bash scripts/postgres.sh ctest --test-dir build --output-on-failure -j "$(nproc)"
