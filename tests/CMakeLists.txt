@@ -22,5 +22,6 @@ hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
 # storage: every repository test runs on SQLite, and on PostgreSQL when HYBRIDCAL_TEST_PG is set.
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_migrations.cpp LIBS hybridcal_storage)
+hybridcal_add_test(storage/tst_importers.cpp LIBS hybridcal_storage)
 
 add_subdirectory(bench)

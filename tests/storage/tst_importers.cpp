@@ -1,0 +1,213 @@
+// Importers refuse malformed files with file, line and column, and a refused import changes
+// nothing in the database (SQLite and PostgreSQL).
+
+#include "storage/CircularTestRepository.h"
+#include "storage/Database.h"
+#include "storage/Importers.h"
+#include "storage/ProfileRepository.h"
+#include "storage/Schema.h"
+#include "storage/SessionRepository.h"
+#include "tests/storage/StorageTestSupport.h"
+
+#include <QFile>
+#include <QTest>
+
+using namespace hc;
+using namespace hc::storage;
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+const QByteArray kHeader = "theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm\n";
+const QByteArray kMeta = "# centre_mm: 0,0,1500\n# ballbar_nominal_mm: 150\n";
+const QByteArray kRow1 = "0.1,-2.3,74.6,-63.4,29.7,990.5,955.9,991.2,150.15\n";
+const QByteArray kRow2 = "0.2,-2.4,62.3,-133.8,16.8,980.3,945.2,977.8,149.98\n";
+const QByteArray kTraceMeta = "# centre_mm: 0,0,1550\n# radius_mm: 150\n# plane: XY\n";
+const QByteArray kTraceHeader = "angle_deg,radial_deviation_um,direction\n";
+
+QByteArray validTrace()
+{
+    QByteArray t = kTraceMeta + kTraceHeader;
+    for (int k = 0; k < 36; ++k)
+        t += QByteArray::number(k * 10) + ',' + QByteArray::number(0.1 * k) + ",ccw\n";
+    return t;
+}
+
+/// The database content a refused import must not touch.
+QList<qint64> counts(Database& db)
+{
+    QList<qint64> out;
+    for (const QString& table : {u"profiles"_s, u"sessions"_s, u"measurements"_s, u"session_notes"_s, u"calibrations"_s, u"circular_tests"_s}) {
+        auto q = db.run(u"SELECT count(*) FROM "_s + table);
+        out.append(q && q->next() ? q->value(0).toLongLong() : -1);
+    }
+    return out;
+}
+
+ImportLimits smallLimits()
+{
+    ImportLimits l;
+    l.maxBytes = 4096;
+    l.maxMeasurements = 20;
+    return l;
+}
+
+} // namespace
+
+class TestImporters final : public QObject {
+    Q_OBJECT
+private slots:
+    void refused_data();
+    void refused();
+    void acceptedAfterRefusals_data() { test::addBackendRows(); }
+    void acceptedAfterRefusals();
+    void checksumIsOfTheFileBytes();
+};
+
+void TestImporters::refused_data()
+{
+    QTest::addColumn<QString>("backend");
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<int>("line");        ///< expected line (0 = the whole file)
+    QTest::addColumn<QByteArray>("cell"); ///< the text the column must point at ("" = whole row/file)
+    QTest::addColumn<QString>("reason");
+
+    struct Case {
+        const char* name;
+        const char* kind;
+        QByteArray content;
+        int line;
+        QByteArray cell;
+        QString reason;
+    };
+    QByteArray rowCells8 = "0.1,-2.3,74.6,-63.4,29.7,990.5,955.9,991.2\n";
+    QByteArray longComment = "# " + QByteArray(5000, 'x') + '\n';
+    QByteArray tooMany = kMeta + kHeader;
+    for (int i = 0; i < 21; ++i)
+        tooMany += QByteArray::number(i) + ",0,0,0,0,1000,1000,1000,150\n";
+    const QList<Case> cases{
+        {"session: empty", "session", "", 0, "", u"empty"_s},
+        {"session: blank lines", "session", "\n  \n\t\n", 0, "", u"empty"_s},
+        {"session: only metadata", "session", kMeta, 2, "", u"no header"_s},
+        {"session: header, no rows", "session", kMeta + kHeader, 3, "", u"no data rows"_s},
+        {"session: unknown column", "session", kMeta + QByteArray(kHeader).replace("d3_mm", "d4_mm") + kRow1, 3, "d4_mm", u"unknown column"_s},
+        {"session: missing column", "session", kMeta + QByteArray(kHeader).replace(",length_mm", "") + rowCells8, 3, "", u"missing column"_s},
+        {"session: repeated column", "session", kMeta + QByteArray(kHeader).replace("d2_mm", "d1_mm") + kRow1, 3, "d1_mm,d3", u"twice"_s},
+        {"session: too few cells", "session", kMeta + kHeader + kRow1 + rowCells8, 5, "", u"cells"_s},
+        {"session: NaN", "session", kMeta + kHeader + kRow1 + QByteArray(kRow2).replace("62.3", "nan"), 5, "nan", u"finite"_s},
+        {"session: infinity", "session", kMeta + kHeader + QByteArray(kRow1).replace("990.5", "-inf") + kRow2, 4, "-inf", u"finite"_s},
+        {"session: overflow", "session", kMeta + kHeader + QByteArray(kRow1).replace("955.9", "1e999") + kRow2, 4, "1e999", u"finite"_s},
+        {"session: text in a cell", "session", kMeta + kHeader + QByteArray(kRow1).replace("74.6", "74,6x") + kRow2, 4, "", u"cells"_s},
+        {"session: unit suffix", "session", kMeta + kHeader + QByteArray(kRow1).replace("74.6", "74.6mm") + kRow2, 4, "74.6mm", u"finite"_s},
+        {"session: empty cell", "session", kMeta + kHeader + QByteArray(kRow1).replace("-63.4", "") + kRow2, 4, ",29.7", u"empty cell"_s},
+        {"session: duplicate rows", "session", kMeta + kHeader + kRow1 + kRow2 + kRow1, 6, "", u"duplicate"_s},
+        {"session: zero length", "session", kMeta + kHeader + QByteArray(kRow1).replace("150.15", "0") + kRow2, 4, "0\n", u"positive"_s},
+        {"session: bad centre", "session", "# centre_mm: 0,0\n" + kHeader + kRow1, 1, "", u"centre_mm"_s},
+        {"session: missing centre", "session", "# ballbar_nominal_mm: 150\n" + kHeader + kRow1, 0, "", u"centre_mm"_s},
+        {"session: bad bar length", "session", "# centre_mm: 0,0,1500\n# ballbar_nominal_mm: -3\n" + kHeader + kRow1, 2, "", u"ballbar_nominal_mm"_s},
+        {"session: NUL byte", "session", kMeta + kHeader + kRow1 + QByteArray("\0", 1), 0, "", u"not text"_s},
+        {"session: over the size limit", "session", longComment + kMeta + kHeader + kRow1, 0, "", u"limit"_s},
+        {"session: too many rows", "session", tooMany, 0, "", u"more than"_s},
+        {"trace: empty", "trace", "", 0, "", u"empty"_s},
+        {"trace: unknown direction", "trace", validTrace() + "5,0.1,up\n", 41, "up", u"ccw or cw"_s},
+        {"trace: duplicate angle", "trace", validTrace() + "10,0.7,ccw\n", 0, "", u"duplicate"_s},
+        {"trace: NaN deviation", "trace", validTrace() + "5,NaN,cw\n", 41, "NaN", u"finite"_s},
+        {"trace: deviation beyond radius", "trace", validTrace() + "5,150000,cw\n", 41, "150000", u"radius"_s},
+        {"trace: missing radius", "trace", QByteArray(validTrace()).replace("# radius_mm: 150\n", ""), 0, "", u"radius_mm"_s},
+        {"trace: unknown plane", "trace", QByteArray(validTrace()).replace("XY", "XZ"), 3, "", u"plane"_s},
+        {"trace: unknown column", "trace", QByteArray(validTrace()).replace("direction\n", "dir\n"), 4, "dir", u"unknown column"_s},
+    };
+    for (const char* backend : {"sqlite", "postgresql"})
+        for (const Case& c : cases)
+            QTest::addRow("%s: %s", backend, c.name) << QString::fromLatin1(backend) << QString::fromLatin1(c.kind) << c.content
+                                                     << c.line << c.cell << c.reason;
+}
+
+void TestImporters::refused()
+{
+    QFETCH(QString, kind);
+    QFETCH(QByteArray, content);
+    QFETCH(int, line);
+    QFETCH(QByteArray, cell);
+    QFETCH(QString, reason);
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 profileId = ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName))->id;
+    const QList<qint64> before = counts(db);
+
+    const QString path = scratch.filePath(u"input.csv"_s);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(content);
+    f.close();
+
+    std::optional<StorageError> error;
+    if (kind == u"session") {
+        const auto imported = importSessionFile(db, path, profileId, {}, smallLimits());
+        QVERIFY2(!imported, "a malformed session file was imported");
+        error = imported.error();
+    } else {
+        auto record = readTraceForImport(path, smallLimits());
+        QVERIFY2(!record, "a malformed trace file was accepted");
+        error = fileRefused(record.error());
+    }
+    QCOMPARE(error->code, StorageError::Code::InvalidInput);
+    QVERIFY(error->file);
+    const FileError& where = *error->file;
+    QVERIFY2(where.message.contains(reason, Qt::CaseInsensitive), qPrintable(where.toString()));
+    QCOMPARE(where.file, path);
+    QCOMPARE(where.line, line);
+    if (!cell.isEmpty()) {
+        const QByteArray text = content.split('\n').value(line - 1) + '\n';
+        const int column = int(text.indexOf(cell)) + 1;
+        QVERIFY(column > 0);
+        QCOMPARE(where.column, column);
+    }
+    QVERIFY2(error->message.contains(path), qPrintable(error->message));
+    QVERIFY(error->message.contains(u"nothing was stored"_s));
+    QCOMPARE(counts(db), before);
+}
+
+void TestImporters::acceptedAfterRefusals()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 profileId = ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName))->id;
+    const QString path = scratch.filePath(u"good.csv"_s);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(kMeta + "# operator: J. Doe\n# note: after refusals\n" + kHeader + kRow1 + kRow2);
+    f.close();
+    const auto imported = importSessionFile(db, path, profileId, {}, smallLimits());
+    QVERIFY2(imported, imported ? "" : qPrintable(imported.error().message));
+    QCOMPARE(imported->measurements, 2);
+    const auto s = SessionRepository(db).get(imported->sessionId);
+    QCOMPARE(s->operatorName, u"J. Doe"_s); // from the metadata when --operator is not given
+    QCOMPARE(s->notes.size(), 2);
+
+    const QString trace = scratch.filePath(u"trace.csv"_s);
+    QFile t(trace);
+    QVERIFY(t.open(QIODevice::WriteOnly));
+    t.write(validTrace());
+    t.close();
+    auto record = readTraceForImport(trace);
+    QVERIFY(record);
+    record->profileId = profileId;
+    QVERIFY(CircularTestRepository(db).add(*record));
+    QCOMPARE(CircularTestRepository(db).list()->front().sampleCount, 36);
+}
+
+void TestImporters::checksumIsOfTheFileBytes()
+{
+    // SHA-256 of "abc" (FIPS 180-2 test vector).
+    QCOMPARE(sha256Hex("abc"), u"ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"_s);
+    const auto a = sessionFromBytes(kMeta + kHeader + kRow1, u"a.csv"_s);
+    const auto b = sessionFromBytes(kMeta + "# note: x\n" + kHeader + kRow1, u"a.csv"_s);
+    QVERIFY(a && b);
+    QCOMPARE(a->source.sha256, sha256Hex(kMeta + kHeader + kRow1));
+    QVERIFY(a->source.sha256 != b->source.sha256);
+}
+
+QTEST_GUILESS_MAIN(TestImporters)
+#include "tst_importers.moc"
