@@ -22,23 +22,22 @@ constexpr double kParallelTolerance = 1e-10;
 
 ModelError invalid(std::string message) { return {ModelError::Code::InvalidInput, std::move(message)}; }
 
-/// Space-frame screw axes of joints 1..k at the current configuration: direction ω_k = F_{k-1} s_k
-/// through the point F_{k-1}(s0_k).
+/// Space-frame screw axes of joints 1..k at the current configuration: direction
+/// ω_k = A1 ⋯ A_{k−1} s_k through the point A1 ⋯ A_{k−1} s0_k.
 struct CurrentAxes {
     std::array<Eigen::Vector3d, 5> direction;
     std::array<Eigen::Vector3d, 5> point;
     std::array<bool, 5> prismatic{};
 };
 
-CurrentAxes currentAxes(const std::array<JointAxis<double>, 5>& axes,
-                        const std::array<RigidTransform<double>, 6>& frames, int joints)
+CurrentAxes currentAxes(const std::array<JointMotion<double>, 5>& m, int joints)
 {
     CurrentAxes c;
     for (int k = 0; k < joints; ++k) {
         const auto i = static_cast<std::size_t>(k);
-        c.direction[i] = frames[i].R * axes[i].s;
-        c.point[i] = frames[i].apply(axes[i].s0);
-        c.prismatic[i] = axes[i].prismatic;
+        c.direction[i] = carryVector(m, 0, k - 1, m[i].axis.s);
+        c.point[i] = carryPoint(m, 0, k - 1, m[i].axis.s0);
+        c.prismatic[i] = m[i].axis.prismatic;
     }
     return c;
 }
@@ -131,12 +130,10 @@ std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineG
 
 Eigen::Matrix<double, 6, 5> jointJacobian(const Machine& machine, const JointReadings& readings)
 {
-    const auto axes = actualAxes(machine.geometry, serialData(machine));
-    const auto values = actualJointValues<double>(readings.data(), serialData(machine));
-    const auto frames = chainFrames(axes, values);
-    const Eigen::Vector3d q = frames[5].apply(Eigen::Vector3d(0, 0, machine.geometry.toolLengthFromBase()));
-    const Eigen::Vector3d w = frames[5].R.col(2);
-    const CurrentAxes c = currentAxes(axes, frames, 5);
+    const auto motions = jointMotions(machine.geometry, serialData(machine), readings.data());
+    const Eigen::Vector3d q = carryPoint(motions, 0, 4, Eigen::Vector3d(0, 0, machine.geometry.toolLengthFromBase()));
+    const Eigen::Vector3d w = carryVector(motions, 0, 4, Eigen::Vector3d(Eigen::Vector3d::UnitZ()));
+    const CurrentAxes c = currentAxes(motions, 5);
     Eigen::Matrix<double, 6, 5> J;
     for (int k = 0; k < 5; ++k) {
         const auto i = static_cast<std::size_t>(k);
@@ -262,7 +259,6 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
                     formatText("actuator d%d = %.6f mm is outside its stroke [%g, %g] mm", i + 1,
                                 actuators[i], g.actuatorMin(), g.actuatorMax())});
     }
-    const auto axes = actualAxes(g, serialData(machine));
     JointReadings x = JointReadings::Zero();
     if (seed) {
         x.head<3>() = *seed;
@@ -287,12 +283,9 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
             return s;
         }
         // Jacobian of the leg lengths with respect to θ1, θ2, t3 from the current screw axes.
-        const auto values = actualJointValues<double>(x.data(), serialData(machine));
-        const auto frames = chainFrames(axes, values, 3);
-        const CurrentAxes c = currentAxes(axes, frames, 3);
-        RigidTransform<double> pose;
-        pose.R = frames[3].R;
-        pose.p = frames[3].apply(Eigen::Vector3d(0, 0, g.L0));
+        const auto motions = jointMotions(g, serialData(machine), x.data());
+        const CurrentAxes c = currentAxes(motions, 3);
+        const RigidTransform<double> pose = carryFrame(motions, 0, 2, Eigen::Vector3d(0, 0, g.L0));
         Eigen::Matrix3d J;
         for (int leg = 0; leg < 3; ++leg) {
             const double* da = legData(machine) + legBaseIndex(leg);

@@ -93,60 +93,92 @@ std::array<T, 5> actualJointValues(const R* readings, const T* e)
             T(readings[3]) + e[DTH4] * a, T(readings[4]) + e[DTH5] * a};
 }
 
-/// Screw displacement of one joint: revolute [R(s,θ), (I − R) s0; 0 1] (Rodrigues) or
-/// prismatic [I, t s; 0 1].
+/// One joint's screw displacement, ready to apply: axis, joint value and its cosine/sine.
 template <typename T>
-RigidTransform<T> screwDisplacement(const JointAxis<T>& axis, const T& value)
+struct JointMotion {
+    JointAxis<T> axis;
+    T value;
+    T c, s;
+};
+
+/// The five actual joint motions for the given readings (rad / mm) and serial errors.
+template <typename T, typename R>
+std::array<JointMotion<T>, 5> jointMotions(const MachineGeometry& g, const T* serialErrors, const R* readings)
 {
     using std::cos;
     using std::sin;
-    RigidTransform<T> t;
-    if (axis.prismatic) {
-        t.p = axis.s * value;
-        return t;
+    const auto axes = actualAxes(g, serialErrors);
+    const auto values = actualJointValues<T>(readings, serialErrors);
+    std::array<JointMotion<T>, 5> m;
+    for (std::size_t k = 0; k < 5; ++k) {
+        m[k].axis = axes[k];
+        m[k].value = values[k];
+        m[k].c = axes[k].prismatic ? T(1.0) : T(cos(values[k]));
+        m[k].s = axes[k].prismatic ? T(0.0) : T(sin(values[k]));
     }
-    const T c = cos(value);
-    const T s = sin(value);
-    const T v = T(1.0) - c;
-    const Vec3<T>& k = axis.s;
-    t.R << c + v * k.x() * k.x(), v * k.x() * k.y() - s * k.z(), v * k.x() * k.z() + s * k.y(),
-        v * k.x() * k.y() + s * k.z(), c + v * k.y() * k.y(), v * k.y() * k.z() - s * k.x(),
-        v * k.x() * k.z() - s * k.y(), v * k.y() * k.z() + s * k.x(), c + v * k.z() * k.z();
-    t.p = axis.s0 - t.R * axis.s0;
-    return t;
+    return m;
 }
 
-/// Cumulative products F_k = A1 ⋯ A_k for k = 0..5 (F_0 = I).
+/// A free vector under one joint's displacement: R(s, θ) v by Rodrigues (identity for a
+/// prismatic joint).
 template <typename T>
-std::array<RigidTransform<T>, 6> chainFrames(const std::array<JointAxis<T>, 5>& axes,
-                                             const std::array<T, 5>& values, int joints = 5)
+Vec3<T> displaceVector(const JointMotion<T>& m, const Vec3<T>& v)
 {
-    std::array<RigidTransform<T>, 6> f;
-    for (int k = 0; k < joints; ++k)
-        f[static_cast<std::size_t>(k + 1)] =
-            f[static_cast<std::size_t>(k)] * screwDisplacement(axes[static_cast<std::size_t>(k)],
-                                                               values[static_cast<std::size_t>(k)]);
-    return f;
+    if (m.axis.prismatic)
+        return v;
+    const Vec3<T>& k = m.axis.s;
+    return v * m.c + k.cross(v) * m.s + k * (k.dot(v) * (T(1.0) - m.c));
+}
+
+/// A point under one joint's screw displacement: revolute [R(s,θ), (I − R) s0; 0 1] (Rodrigues)
+/// or prismatic [I, t s; 0 1] (conventions §2).
+template <typename T>
+Vec3<T> displacePoint(const JointMotion<T>& m, const Vec3<T>& x)
+{
+    if (m.axis.prismatic)
+        return x + m.axis.s * m.value;
+    return m.axis.s0 + displaceVector(m, Vec3<T>(x - m.axis.s0));
+}
+
+/// A_first ⋯ A_last applied to a point or a vector (innermost joint first), 0-based joints.
+template <typename T>
+Vec3<T> carryPoint(const std::array<JointMotion<T>, 5>& m, int first, int last, Vec3<T> x)
+{
+    for (int k = last; k >= first; --k)
+        x = displacePoint(m[static_cast<std::size_t>(k)], x);
+    return x;
+}
+template <typename T>
+Vec3<T> carryVector(const std::array<JointMotion<T>, 5>& m, int first, int last, Vec3<T> v)
+{
+    for (int k = last; k >= first; --k)
+        v = displaceVector(m[static_cast<std::size_t>(k)], v);
+    return v;
+}
+
+/// The frame [I x0; 0 1] carried through joints first..last: rotation and origin.
+template <typename T>
+RigidTransform<T> carryFrame(const std::array<JointMotion<T>, 5>& m, int first, int last, const Vec3<T>& x0)
+{
+    RigidTransform<T> t;
+    t.p = carryPoint(m, first, last, x0);
+    for (int i = 0; i < 3; ++i)
+        t.R.col(i) = carryVector(m, first, last, Vec3<T>(Vec3<T>::Unit(i)));
+    return t;
 }
 
 /// Tool pose: A1 A2 A3 A4 A5 [I q0; 0 1] (Eq. 2); q = p, approach w = R e_z.
 template <typename T, typename R>
 RigidTransform<T> toolPose(const MachineGeometry& g, const T* serialErrors, const R* readings)
 {
-    const auto axes = actualAxes(g, serialErrors);
-    const auto values = actualJointValues<T>(readings, serialErrors);
-    const auto f = chainFrames(axes, values);
-    RigidTransform<T> tool;
-    tool.R = f[5].R;
-    tool.p = f[5].apply(Vec3<T>(T(0.0), T(0.0), T(g.toolLengthFromBase())));
-    return tool;
+    return carryFrame(jointMotions(g, serialErrors, readings), 0, 4, Vec3<T>(T(0.0), T(0.0), T(g.toolLengthFromBase())));
 }
 
-/// Tool tip q only (Eq. 13's q(θ^m + δθ, β)).
+/// Tool tip q only (Eq. 13's q(θ^m + δθ, β)): the point q0 carried through the chain.
 template <typename T, typename R>
 Vec3<T> toolTip(const MachineGeometry& g, const T* serialErrors, const R* readings)
 {
-    return toolPose(g, serialErrors, readings).p;
+    return carryPoint(jointMotions(g, serialErrors, readings), 0, 4, Vec3<T>(T(0.0), T(0.0), T(g.toolLengthFromBase())));
 }
 
 /// Platform pose [R_p p; 0 1] = A1 A2 A3 [I p0; 0 1], p0 = (0, 0, L0) (Eq. 12), from the
@@ -154,13 +186,7 @@ Vec3<T> toolTip(const MachineGeometry& g, const T* serialErrors, const R* readin
 template <typename T, typename R>
 RigidTransform<T> platformPose(const MachineGeometry& g, const T* serialErrors, const R* readings)
 {
-    const auto axes = actualAxes(g, serialErrors);
-    const auto values = actualJointValues<T>(readings, serialErrors);
-    const auto f = chainFrames(axes, values, 3);
-    RigidTransform<T> pose;
-    pose.R = f[3].R;
-    pose.p = f[3].apply(Vec3<T>(T(0.0), T(0.0), T(g.L0)));
-    return pose;
+    return carryFrame(jointMotions(g, serialErrors, readings), 0, 2, Vec3<T>(T(0.0), T(0.0), T(g.L0)));
 }
 
 /// Actual length of leg i (mm) for a platform pose, with leg errors (µm): ‖R_p b_i' + p − a_i'‖

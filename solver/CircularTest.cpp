@@ -1,1 +1,102 @@
 #include "solver/CircularTest.h"
+
+#include "model/TextFormat.h"
+#include "model/Units.h"
+
+#include <cmath>
+
+namespace hc::solver {
+
+std::string CircleOptions::validate() const
+{
+    if (!centre.allFinite())
+        return "the test centre is not finite";
+    if (!(radius > 0 && radius <= 1000))
+        return model::formatText("radius must be in (0, 1000] mm (got %g)", radius);
+    if (points < 8 || points > 100000)
+        return model::formatText("points per direction must be between 8 and 100000 (got %d)", points);
+    return {};
+}
+
+std::expected<CircleSimulation, SolverError> simulateCircle(const model::Machine& truth, const model::Machine* compensation,
+                                                            const CircleOptions& options)
+{
+    if (const std::string why = options.validate(); !why.empty())
+        return std::unexpected(SolverError{why});
+    const model::Machine nominal{truth.geometry, {}};
+    const Eigen::Vector3d w(0, 0, 1); // tool vertical
+    CircleSimulation sim;
+    sim.trace.centre = options.centre;
+    sim.trace.radius = options.radius;
+    sim.trace.plane = model::TestPlane::XY;
+    sim.trace.notes.emplace_back("mode", options.mode == ServoMode::Actuators ? "actuators" : "central-leg");
+    sim.trace.notes.emplace_back("commands", compensation ? "compensated" : "nominal");
+    const int n = options.points;
+    const std::size_t total = 2 * static_cast<std::size_t>(n);
+    sim.trace.samples.reserve(total);
+    sim.commanded.reserve(total);
+    sim.actual.reserve(total);
+    bool violated = false;
+    std::optional<Eigen::Vector3d> seed;
+    for (const model::Direction direction : {model::Direction::Ccw, model::Direction::Cw}) {
+        for (int k = 0; k < n; ++k) {
+            // CCW runs 0° → 360°, CW runs back from 360° (ISO 230-4: both directions over the full circle).
+            const double deg = direction == model::Direction::Ccw ? 360.0 * k / n : 360.0 * (n - k) / n;
+            const double phi = deg * model::kRadPerDeg;
+            const Eigen::Vector3d q = options.centre + options.radius * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0);
+            model::JointReadings command;
+            Eigen::Vector3d actuators;
+            if (compensation) {
+                const auto c = model::compensatedInverseKinematics(*compensation, q, w);
+                if (!c)
+                    return std::unexpected(SolverError{model::formatText("at %.2f°: %s", deg, c.error().message.c_str())});
+                command = c->joints;
+                actuators = c->actuators;
+            } else {
+                const auto c = model::nominalInverseKinematics(truth.geometry, q, w);
+                if (!c)
+                    return std::unexpected(SolverError{model::formatText("at %.2f°: %s", deg, c.error().message.c_str())});
+                command = *c;
+                actuators = model::actuatorReadings(nominal, command);
+            }
+            const auto violations = model::checkLimits(truth.geometry, command, actuators);
+            if (!violations.empty()) {
+                if (!options.allowOutOfStroke)
+                    return std::unexpected(SolverError{model::formatText(
+                        "the circle leaves the machine's limits at %.2f° (%s): %s = %.3f, allowed [%g, %g]", deg,
+                        model::directionName(direction), violations.front().limit.c_str(), violations.front().value,
+                        violations.front().min, violations.front().max)});
+                if (!violated) {
+                    sim.firstViolationDeg = deg;
+                    violated = true;
+                }
+                sim.violations.insert(sim.violations.end(), violations.begin(), violations.end());
+            }
+            const auto actual = driveMachine(truth, command, actuators, options.mode, seed);
+            if (!actual)
+                return std::unexpected(SolverError{model::formatText("at %.2f°: %s", deg, actual.error().message.c_str())});
+            seed = actual->readings.head<3>();
+            // The sample in the test plane (analysis.md): the actual tool tip about the nominal
+            // centre, by its own polar angle and radius, so the trace holds the in-plane path exactly.
+            const Eigen::Vector2d inPlane = (actual->tool.q - options.centre).head<2>();
+            double angle = std::atan2(inPlane.y(), inPlane.x()) * model::kDegPerRad;
+            if (angle < 0)
+                angle += 360.0;
+            sim.trace.samples.push_back({angle, (inPlane.norm() - options.radius) / model::kMmPerUm, direction});
+            sim.commanded.push_back(q);
+            sim.actual.push_back(actual->tool.q);
+        }
+    }
+    double raw = 0;
+    for (std::size_t k = 0; k < sim.actual.size(); ++k)
+        raw = std::max(raw, (sim.actual[k] - sim.commanded[k]).norm());
+    sim.rawMaxUm = raw / model::kMmPerUm;
+    sim.rigidMaxUm = alignRigidly(sim.actual, sim.commanded).maxError / model::kMmPerUm;
+    auto analysis = analyseTrace(sim.trace);
+    if (!analysis)
+        return std::unexpected(analysis.error());
+    sim.analysis = *analysis;
+    return sim;
+}
+
+} // namespace hc::solver

@@ -1,1 +1,495 @@
 #include "solver/Identification.h"
+
+#include "model/Kinematics.h"
+#include "model/SerialChain.h"
+#include "model/TextFormat.h"
+#include "model/Units.h"
+
+#include <ceres/ceres.h>
+#include <ceres/covariance.h>
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+
+namespace hc::solver {
+
+namespace {
+
+using model::kMmPerUm;
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Stage-1 residual (Eq. 13): ‖q(θ^m + δθ, β) − (c̄ + δc)‖ − l^m, in µm. Parameters: the 23 serial
+/// errors then δc (arcsec, µm).
+struct BallbarResidual {
+    const model::MachineGeometry* geometry = nullptr;
+    std::array<double, 5> readings{};
+    Eigen::Vector3d centre;
+    double length = 0;
+
+    template <typename T>
+    bool operator()(const T* p, T* residual) const
+    {
+        using std::sqrt;
+        const model::Vec3<T> q = model::toolTip(*geometry, p, readings.data());
+        const T mm(kMmPerUm);
+        const model::Vec3<T> c(T(centre.x()) + p[model::kSerialCount + 0] * mm, T(centre.y()) + p[model::kSerialCount + 1] * mm,
+                               T(centre.z()) + p[model::kSerialCount + 2] * mm);
+        residual[0] = (sqrt((q - c).squaredNorm()) - T(length)) / mm;
+        return true;
+    }
+};
+
+/// Stage-2 residuals (Eq. 12): the legs' actuator readings for the platform pose that the
+/// stage-1 model gives, minus the measured readings, in µm. Parameters: the 21 leg errors.
+struct LegResidual {
+    const model::MachineGeometry* geometry = nullptr;
+    model::RigidTransform<double> platform;
+    Eigen::Vector3d actuators;
+
+    template <typename T>
+    bool operator()(const T* legs, T* residual) const
+    {
+        const model::RigidTransform<T> pose = platform.cast<T>();
+        for (int i = 0; i < 3; ++i)
+            residual[i] = (model::actuatorReading(*geometry, pose, legs, i) - T(actuators[i])) / T(kMmPerUm);
+        return true;
+    }
+};
+
+/// Steps restricted to span(B): the minimum-norm solution in arcsec/µm never moves along the
+/// unidentifiable combinations (analysis.md).
+class SubspaceManifold final : public ceres::Manifold {
+public:
+    explicit SubspaceManifold(Eigen::MatrixXd basis) : m_basis(std::move(basis)) {}
+    int AmbientSize() const override { return static_cast<int>(m_basis.rows()); }
+    int TangentSize() const override { return static_cast<int>(m_basis.cols()); }
+    bool Plus(const double* x, const double* delta, double* out) const override
+    {
+        Eigen::Map<Eigen::VectorXd>(out, m_basis.rows()) =
+            Eigen::Map<const Eigen::VectorXd>(x, m_basis.rows()) + m_basis * Eigen::Map<const Eigen::VectorXd>(delta, m_basis.cols());
+        return true;
+    }
+    bool PlusJacobian(const double*, double* jacobian) const override
+    {
+        Eigen::Map<RowMajorMatrix>(jacobian, m_basis.rows(), m_basis.cols()) = m_basis;
+        return true;
+    }
+    bool Minus(const double* y, const double* x, double* out) const override
+    {
+        Eigen::Map<Eigen::VectorXd>(out, m_basis.cols()) =
+            m_basis.transpose() * (Eigen::Map<const Eigen::VectorXd>(y, m_basis.rows()) - Eigen::Map<const Eigen::VectorXd>(x, m_basis.rows()));
+        return true;
+    }
+    bool MinusJacobian(const double*, double* jacobian) const override
+    {
+        Eigen::Map<RowMajorMatrix>(jacobian, m_basis.cols(), m_basis.rows()) = m_basis.transpose();
+        return true;
+    }
+
+private:
+    Eigen::MatrixXd m_basis; // n × L, orthonormal columns
+};
+
+class ProgressCallback final : public ceres::IterationCallback {
+public:
+    ProgressCallback(int stage, const IdentificationOptions& options) : m_stage(stage), m_options(options) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override
+    {
+        if (m_options.progress)
+            m_options.progress({m_stage, s.iteration, s.cost});
+        if (m_options.cancel && m_options.cancel->load())
+            return ceres::SOLVER_ABORT;
+        return ceres::SOLVER_CONTINUE;
+    }
+
+private:
+    int m_stage;
+    const IdentificationOptions& m_options;
+};
+
+/// Residuals and dense Jacobian (unweighted) of all blocks at x.
+void evaluate(const std::vector<ceres::CostFunction*>& costs, const std::vector<double>& x, Eigen::VectorXd& r,
+              Eigen::MatrixXd& J)
+{
+    const int n = static_cast<int>(x.size());
+    int m = 0;
+    for (const ceres::CostFunction* c : costs)
+        m += c->num_residuals();
+    r.resize(m);
+    J.resize(m, n);
+    RowMajorMatrix block;
+    int row = 0;
+    const double* params[] = {x.data()};
+    for (const ceres::CostFunction* c : costs) {
+        const int k = c->num_residuals();
+        block.resize(k, n);
+        double* jacobians[] = {block.data()};
+        c->Evaluate(params, r.data() + row, jacobians);
+        J.middleRows(row, k) = block;
+        row += k;
+    }
+}
+
+int numericalRank(const Eigen::VectorXd& s, double tolerance)
+{
+    int L = 0;
+    while (L < s.size() && s[0] > 0 && s[L] > s[0] * tolerance)
+        ++L;
+    return L;
+}
+
+std::vector<WeightedName> heaviest(const Eigen::VectorXd& v, const std::vector<std::string>& names)
+{
+    std::vector<int> order(static_cast<std::size_t>(v.size()));
+    for (int i = 0; i < v.size(); ++i)
+        order[static_cast<std::size_t>(i)] = i;
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(v[a]) > std::abs(v[b]); });
+    // Sign convention: the heaviest component is positive.
+    const double sign = v[order.front()] < 0 ? -1.0 : 1.0;
+    std::vector<WeightedName> out;
+    for (const int i : order) {
+        if (out.size() >= 6 || (std::abs(v[i]) < 0.1 && !out.empty()))
+            break;
+        out.push_back({names[static_cast<std::size_t>(i)], sign * v[i]});
+    }
+    return out;
+}
+
+const char* terminationName(ceres::TerminationType t, bool cancelled)
+{
+    if (cancelled)
+        return "CANCELLED";
+    switch (t) {
+    case ceres::CONVERGENCE:
+        return "CONVERGENCE";
+    case ceres::NO_CONVERGENCE:
+        return "NO_CONVERGENCE";
+    case ceres::FAILURE:
+        return "FAILURE";
+    case ceres::USER_SUCCESS:
+        return "USER_SUCCESS";
+    case ceres::USER_FAILURE:
+        return "USER_FAILURE";
+    }
+    return "FAILURE";
+}
+
+/// Solve one stage from zero on the identifiable subspace and report identifiability and
+/// uncertainty. Takes ownership of `costs`.
+StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int poses, std::vector<std::string> names,
+                       const IdentificationOptions& options, std::vector<double>& x, bool& cancelled)
+{
+    const int n = static_cast<int>(names.size());
+    StageReport report;
+    report.parameters = n;
+    report.measurements = poses;
+    report.names = names;
+    x.assign(static_cast<std::size_t>(n), 0.0);
+
+    ceres::Problem::Options problemOptions;
+    problemOptions.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(problemOptions);
+    std::unique_ptr<ceres::LossFunction> loss;
+    if (options.loss == RobustLoss::Huber)
+        loss = std::make_unique<ceres::HuberLoss>(options.lossScaleUm);
+    else if (options.loss == RobustLoss::Cauchy)
+        loss = std::make_unique<ceres::CauchyLoss>(options.lossScaleUm);
+
+    Eigen::VectorXd r;
+    Eigen::MatrixXd J;
+    evaluate(costs, x, r, J);
+    report.residuals = static_cast<int>(r.size());
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd0(J, Eigen::ComputeFullV);
+    const int L0 = numericalRank(svd0.singularValues(), options.rankTolerance);
+    report.initialCostUm2 = 0.5 * r.squaredNorm();
+    if (L0 == 0) {
+        report.termination = "FAILURE";
+        report.message = "the Jacobian is zero: the measurements carry no information";
+        for (ceres::CostFunction* c : costs)
+            delete c;
+        return report;
+    }
+    problem.AddParameterBlock(x.data(), n, new SubspaceManifold(svd0.matrixV().leftCols(L0)));
+    for (ceres::CostFunction* c : costs)
+        problem.AddResidualBlock(c, loss.get(), x.data());
+
+    ceres::Solver::Options solverOptions;
+    solverOptions.minimizer_type = ceres::TRUST_REGION;
+    solverOptions.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    solverOptions.linear_solver_type = ceres::DENSE_QR;
+    solverOptions.max_num_iterations = options.maxIterations;
+    // The problem is small, smooth and well scaled on its subspace: start as Gauss–Newton
+    // (large trust region) and stop once a step no longer changes the cost or the estimate.
+    solverOptions.initial_trust_region_radius = 1e12;
+    // Lengths of ~1.5 m in double carry ~2e-10 µm of rounding, so the cost is only known to
+    // ~1e-9 relative: tighter tolerances would only wander in that noise.
+    solverOptions.function_tolerance = 1e-9;
+    solverOptions.gradient_tolerance = 1e-16;
+    solverOptions.parameter_tolerance = 1e-10;
+    solverOptions.num_threads = 1;
+    solverOptions.logging_type = ceres::SILENT;
+    ProgressCallback callback(stage, options);
+    solverOptions.callbacks.push_back(&callback);
+    solverOptions.update_state_every_iteration = false;
+
+    ceres::Solver::Summary summary;
+    const auto t0 = std::chrono::steady_clock::now();
+    ceres::Solve(solverOptions, &problem, &summary);
+    report.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cancelled = options.cancel && options.cancel->load();
+    report.termination = terminationName(summary.termination_type, cancelled);
+    report.message = summary.message;
+    report.iterations = static_cast<int>(summary.iterations.size()) - 1;
+    report.finalCostUm2 = summary.final_cost;
+    report.estimate = x;
+    if (cancelled)
+        return report;
+
+    // Identifiability at the solution.
+    evaluate(costs, x, r, J);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    report.singularValues.assign(s.data(), s.data() + s.size());
+    const int L = numericalRank(s, options.rankTolerance);
+    report.rank = L;
+    report.rankThreshold = s[0] * options.rankTolerance;
+    report.gap = L < s.size() && s[L] > 0 ? s[L - 1] / s[L] : 0.0;
+    for (int k = L; k < n; ++k)
+        report.unidentifiable.push_back(heaviest(svd.matrixV().col(k), names));
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
+    for (int k = 0; k < L; ++k)
+        report.baseParameters.push_back(names[static_cast<std::size_t>(qr.colsPermutation().indices()[k])]);
+
+    report.residualsUm.assign(r.data(), r.data() + r.size());
+    const int m = static_cast<int>(r.size());
+    report.residualRmsUm = std::sqrt(r.squaredNorm() / m);
+    const double dof = m - L;
+    report.sigmaHat = dof > 0 ? std::sqrt(2.0 * summary.final_cost / dof) : std::numeric_limits<double>::quiet_NaN();
+
+    // Outliers: a residual beyond k σ̂ (analysis.md), or beyond k as an externally studentised
+    // residual r_i / (σ̂_(i) √(1 − h_ii)). The second matters: with m − L degrees of freedom no
+    // residual can exceed √(m − L) σ̂, so for 32 poses and rank 18 the plain rule alone never fires.
+    const Eigen::MatrixXd UL = svd.matrixU().leftCols(L);
+    const double sumSq = r.squaredNorm();
+    const int perPose = poses > 0 ? m / poses : 1;
+    for (int p = 0; p < poses; ++p) {
+        bool flagged = false;
+        for (int k = 0; k < perPose; ++k) {
+            const int i = p * perPose + k;
+            const double v = std::abs(r[i]);
+            if (dof > 0 && v > options.outlierSigmas * report.sigmaHat)
+                flagged = true;
+            const double h = UL.row(i).squaredNorm();
+            if (dof > 1 && h < 1.0 - 1e-9) {
+                const double s2 = (sumSq - r[i] * r[i] / (1.0 - h)) / (dof - 1);
+                if (s2 > 0 && v / std::sqrt(s2 * (1.0 - h)) > options.outlierSigmas)
+                    flagged = true;
+            }
+            if (loss) {
+                double rho[3];
+                loss->Evaluate(v * v, rho);
+                if (rho[1] < 0.5)
+                    flagged = true;
+            }
+        }
+        if (flagged)
+            report.outliers.push_back(p + 1);
+    }
+
+    // Covariance σ̂² · V_L Σ_L⁻² V_Lᵀ, computed by Ceres on the subspace and lifted to the
+    // ambient parameters.
+    report.sigma.assign(static_cast<std::size_t>(n), 0.0);
+    if (dof > 0 && options.computeUncertainty) {
+        ceres::Covariance::Options covOptions;
+        covOptions.algorithm_type = ceres::DENSE_SVD;
+        covOptions.null_space_rank = -1;
+        covOptions.min_reciprocal_condition_number = options.rankTolerance * options.rankTolerance;
+        covOptions.num_threads = 1;
+        ceres::Covariance covariance(covOptions);
+        std::vector<std::pair<const double*, const double*>> blocks{{x.data(), x.data()}};
+        if (covariance.Compute(blocks, &problem)) {
+            RowMajorMatrix C(n, n);
+            covariance.GetCovarianceBlock(x.data(), x.data(), C.data());
+            C *= report.sigmaHat * report.sigmaHat;
+            for (int i = 0; i < n; ++i)
+                report.sigma[static_cast<std::size_t>(i)] = std::sqrt(std::max(0.0, C(i, i)));
+            for (int i = 0; i < n; ++i)
+                for (int j = i + 1; j < n; ++j) {
+                    const double d = std::sqrt(C(i, i) * C(j, j));
+                    if (d > 0 && std::abs(C(i, j) / d) > 0.9)
+                        report.strongCorrelations.push_back({names[static_cast<std::size_t>(i)], names[static_cast<std::size_t>(j)], C(i, j) / d});
+                }
+            std::sort(report.strongCorrelations.begin(), report.strongCorrelations.end(),
+                      [](const Correlation& a, const Correlation& b) { return std::abs(a.coefficient) > std::abs(b.coefficient); });
+            if (report.strongCorrelations.size() > 20)
+                report.strongCorrelations.resize(20);
+        } else {
+            report.message += "; covariance could not be computed";
+        }
+    }
+    return report;
+}
+
+std::vector<std::string> namesOf(std::span<const model::ParameterInfo> infos)
+{
+    std::vector<std::string> names;
+    for (const auto& p : infos)
+        names.emplace_back(p.name);
+    return names;
+}
+
+bool converged(const StageReport& s)
+{
+    return s.termination == "CONVERGENCE" || s.termination == "USER_SUCCESS" || s.termination == "NO_CONVERGENCE";
+}
+
+} // namespace
+
+std::string IdentificationOptions::validate() const
+{
+    if (maxIterations < 1 || maxIterations > 10000)
+        return model::formatText("maximum iterations must be between 1 and 10000 (got %d)", maxIterations);
+    if (!(rankTolerance > 0 && rankTolerance < 1))
+        return model::formatText("rank tolerance must be in (0, 1) (got %g)", rankTolerance);
+    if (loss != RobustLoss::None && !(lossScaleUm > 0))
+        return model::formatText("robust loss scale must be positive (got %g µm)", lossScaleUm);
+    if (!(outlierSigmas > 0))
+        return "outlier threshold must be positive";
+    if (!(maxLengthDeviationMm > 0))
+        return "length tolerance must be positive";
+    return {};
+}
+
+std::string validateSession(const model::MeasurementSession& session, const IdentificationOptions& options)
+{
+    constexpr int kMinimum = 19; // one centre identifies 18 stage-1 parameters; σ̂ needs one more
+    const auto& rows = session.measurements;
+    if (!session.centre.allFinite())
+        return "the session has no valid nominal ball-bar centre";
+    if (static_cast<int>(rows.size()) < kMinimum)
+        return model::formatText("%zu measurements are too few: one ball-bar centre identifies 18 parameters, so at "
+                                 "least %d poses are needed",
+                                 rows.size(), kMinimum);
+    std::vector<double> lengths;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto& m = rows[k];
+        if (!m.encodersDeg.allFinite() || !m.actuators.allFinite() || !std::isfinite(m.length))
+            return model::formatText("measurement %zu holds a value that is not a finite number", k + 1);
+        if (m.length <= 0)
+            return model::formatText("measurement %zu: ball-bar length %g mm is not positive", k + 1, m.length);
+        lengths.push_back(m.length);
+    }
+    double reference = session.nominalLength;
+    const char* what = "nominal bar length";
+    if (!(reference > 0)) {
+        std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+        reference = lengths[lengths.size() / 2];
+        what = "median length";
+    }
+    for (std::size_t k = 0; k < rows.size(); ++k)
+        if (std::abs(rows[k].length - reference) > options.maxLengthDeviationMm)
+            return model::formatText("measurement %zu: ball-bar length %.6f mm is %.3f mm from the %s %.3f mm "
+                                     "(more than %.3g mm): wrong bar or a misread",
+                                     k + 1, rows[k].length, rows[k].length - reference, what, reference, options.maxLengthDeviationMm);
+    std::map<std::array<double, 5>, std::size_t> seen;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto& e = rows[k].encodersDeg;
+        const auto [it, inserted] = seen.emplace(std::array<double, 5>{e[0], e[1], e[2], e[3], e[4]}, k);
+        if (!inserted)
+            return model::formatText("measurements %zu and %zu are the same pose (identical encoder readings)", it->second + 1, k + 1);
+    }
+    return {};
+}
+
+CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
+                             const IdentificationOptions& options)
+{
+    CalibrationSummary result;
+    if (std::string why = options.validate(); !why.empty()) {
+        result.message = "invalid options: " + why;
+        return result;
+    }
+    if (std::string why = validateSession(session, options); !why.empty()) {
+        result.message = why;
+        return result;
+    }
+    const int poses = static_cast<int>(session.measurements.size());
+    std::vector<model::JointReadings> readings;
+    readings.reserve(session.measurements.size());
+    for (const auto& m : session.measurements)
+        readings.push_back(m.readings());
+
+    // Stage 1: serial chain + ball-bar centre, 26 parameters.
+    std::vector<ceres::CostFunction*> costs;
+    for (int k = 0; k < poses; ++k) {
+        auto* f = new BallbarResidual;
+        f->geometry = &geometry;
+        for (int j = 0; j < 5; ++j)
+            f->readings[static_cast<std::size_t>(j)] = readings[static_cast<std::size_t>(k)][j];
+        f->centre = session.centre;
+        f->length = session.measurements[static_cast<std::size_t>(k)].length;
+        costs.push_back(new ceres::AutoDiffCostFunction<BallbarResidual, 1, model::kStage1Count>(f));
+    }
+    std::vector<std::string> names1 = namesOf(model::serialParameters());
+    for (const auto& p : model::centreParameters())
+        names1.emplace_back(p.name);
+    std::vector<double> x1;
+    result.stage1 = solveStage(1, std::move(costs), poses, names1, options, x1, result.cancelled);
+    for (int i = 0; i < model::kStage1Count && i < static_cast<int>(x1.size()); ++i) {
+        result.estimate.at(i) = x1[static_cast<std::size_t>(i)];
+        if (i < static_cast<int>(result.stage1.sigma.size()))
+            result.sigma.at(i) = result.stage1.sigma[static_cast<std::size_t>(i)];
+    }
+    if (result.cancelled) {
+        result.message = "cancelled during stage 1";
+        return result;
+    }
+    if (!converged(result.stage1)) {
+        result.message = "stage 1 (serial chain and centre) failed: " + result.stage1.message;
+        return result;
+    }
+
+    if (options.identifyLegs) {
+        // Stage 2: the legs, from the actuator readings and the platform pose the stage-1 model
+        // gives for the central-leg readings (Eq. 12).
+        const model::Machine stage1Model{geometry, result.estimate};
+        costs.clear();
+        for (int k = 0; k < poses; ++k) {
+            auto* f = new LegResidual;
+            f->geometry = &geometry;
+            f->platform = model::platformPose(stage1Model, readings[static_cast<std::size_t>(k)]);
+            f->actuators = session.measurements[static_cast<std::size_t>(k)].actuators;
+            costs.push_back(new ceres::AutoDiffCostFunction<LegResidual, 3, model::kLegCount>(f));
+        }
+        std::vector<double> x2;
+        result.stage2 = solveStage(2, std::move(costs), poses, namesOf(model::legParameters()), options, x2, result.cancelled);
+        for (int i = 0; i < model::kLegCount && i < static_cast<int>(x2.size()); ++i) {
+            result.estimate.legs[static_cast<std::size_t>(i)] = x2[static_cast<std::size_t>(i)];
+            if (i < static_cast<int>(result.stage2.sigma.size()))
+                result.sigma.legs[static_cast<std::size_t>(i)] = result.stage2.sigma[static_cast<std::size_t>(i)];
+        }
+        if (result.cancelled) {
+            result.message = "cancelled during stage 2";
+            return result;
+        }
+        if (!converged(result.stage2)) {
+            result.message = "stage 2 (legs) failed: " + result.stage2.message;
+            return result;
+        }
+    }
+    result.ok = true;
+    result.message = model::formatText("stage 1: rank %d of %d, residual RMS %.3g µm", result.stage1.rank,
+                                       result.stage1.parameters, result.stage1.residualRmsUm);
+    if (options.identifyLegs)
+        result.message += model::formatText("; stage 2: rank %d of %d, residual RMS %.3g µm", result.stage2.rank,
+                                            result.stage2.parameters, result.stage2.residualRmsUm);
+    return result;
+}
+
+} // namespace hc::solver

@@ -30,6 +30,7 @@ struct IdentificationOptions {
     double outlierSigmas = 4.0;    ///< residual > k σ̂ flags a measurement
     double maxLengthDeviationMm = 5.0; ///< a length this far from the median is refused as bad input
     bool identifyLegs = true;      ///< run stage 2
+    bool computeUncertainty = true; ///< covariance (1σ, correlations); off for Monte Carlo
     const std::atomic_bool* cancel = nullptr;
     std::function<void(const IterationProgress&)> progress; ///< called from the solving thread
     std::string validate() const;  ///< empty when valid

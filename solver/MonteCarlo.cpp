@@ -1,1 +1,155 @@
 #include "solver/MonteCarlo.h"
+
+#include "model/TextFormat.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace hc::solver {
+
+namespace {
+
+/// Independent, reproducible stream per run whatever the thread count (SplitMix64).
+std::uint64_t runSeed(std::uint64_t seed, int run)
+{
+    std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(run + 1);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+struct RunResult {
+    bool ok = false;
+    double gBefore = 0, gAfter = 0, rigidBefore = 0, rigidAfter = 0;
+};
+
+RunResult runOnce(const model::MachineGeometry& geometry, const MeasurementPlan& plan, const MonteCarloOptions& o, int run)
+{
+    RunResult result;
+    std::mt19937_64 rng(runSeed(o.seed, run));
+    const model::Machine truth{geometry, randomErrors(rng, o.bounds)};
+    SimulationOptions sim;
+    sim.noise = o.noise;
+    sim.seed = rng();
+    const auto session = simulateSession(truth, o.plan.centre, plan.poses, sim);
+    if (!session)
+        return result;
+    IdentificationOptions id;
+    id.computeUncertainty = false;
+    id.cancel = o.cancel;
+    const CalibrationSummary calibration = calibrate(geometry, *session, id);
+    if (!calibration.ok)
+        return result;
+    const model::Machine identified{geometry, calibration.estimate};
+    const auto before = simulateCircle(truth, nullptr, o.circle);
+    const auto after = simulateCircle(truth, &identified, o.circle);
+    if (!before || !after)
+        return result;
+    result.ok = true;
+    result.gBefore = before->analysis.G_um;
+    result.gAfter = after->analysis.G_um;
+    result.rigidBefore = before->rigidMaxUm;
+    result.rigidAfter = after->rigidMaxUm;
+    return result;
+}
+
+} // namespace
+
+std::string MonteCarloOptions::validate() const
+{
+    if (runs < 1)
+        return model::formatText("runs must be at least 1 (got %d)", runs);
+    if (threads < 1 || threads > 256)
+        return model::formatText("threads must be between 1 and 256 (got %d)", threads);
+    if (std::string why = plan.validate(); !why.empty())
+        return "plan: " + why;
+    if (std::string why = circle.validate(); !why.empty())
+        return "circle: " + why;
+    return {};
+}
+
+Distribution distributionOf(std::vector<double> v)
+{
+    Distribution d;
+    if (v.empty())
+        return d;
+    std::sort(v.begin(), v.end());
+    auto quantile = [&](double p) {
+        // Linear interpolation between order statistics.
+        const double pos = p * static_cast<double>(v.size() - 1);
+        const auto lo = static_cast<std::size_t>(std::floor(pos));
+        const std::size_t hi = std::min(lo + 1, v.size() - 1);
+        return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+    };
+    d.median = quantile(0.5);
+    d.p95 = quantile(0.95);
+    d.max = v.back();
+    return d;
+}
+
+MonteCarloSummary runMonteCarlo(const model::MachineGeometry& geometry, const MonteCarloOptions& o)
+{
+    MonteCarloSummary summary;
+    if (std::string why = o.validate(); !why.empty()) {
+        summary.message = why;
+        return summary;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto plan = planMeasurements(geometry, o.plan);
+    if (!plan) {
+        summary.message = plan.error().message;
+        return summary;
+    }
+    summary.planIndices = plan->indices;
+    std::vector<RunResult> results(static_cast<std::size_t>(o.runs));
+    std::atomic_int next{0};
+    std::atomic_int done{0};
+    auto worker = [&] {
+        while (true) {
+            if (o.cancel && o.cancel->load())
+                return;
+            const int run = next.fetch_add(1);
+            if (run >= o.runs)
+                return;
+            results[static_cast<std::size_t>(run)] = runOnce(geometry, *plan, o, run);
+            const int finished = done.fetch_add(1) + 1;
+            if (o.progress)
+                o.progress(finished, o.runs);
+        }
+    };
+    const int threads = std::min(o.threads, o.runs);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t)
+        pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool)
+        t.join();
+
+    summary.cancelled = o.cancel && o.cancel->load();
+    std::vector<double> gb, ga, rb, ra;
+    const int completed = std::min(next.load(), o.runs); // every run taken was finished before join
+    for (int r = 0; r < completed; ++r) {
+        const RunResult& x = results[static_cast<std::size_t>(r)];
+        if (!x.ok) {
+            ++summary.failures;
+            continue;
+        }
+        gb.push_back(x.gBefore);
+        ga.push_back(x.gAfter);
+        rb.push_back(x.rigidBefore);
+        ra.push_back(x.rigidAfter);
+    }
+    summary.runs = static_cast<int>(gb.size());
+    summary.gBefore = distributionOf(gb);
+    summary.gAfter = distributionOf(ga);
+    summary.rigidBefore = distributionOf(rb);
+    summary.rigidAfter = distributionOf(ra);
+    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    summary.message = model::formatText("%d prototypes calibrated (%d failed)%s", summary.runs, summary.failures,
+                                        summary.cancelled ? ", cancelled" : "");
+    return summary;
+}
+
+} // namespace hc::solver

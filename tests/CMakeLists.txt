@@ -3,6 +3,9 @@ set(HYBRIDCAL_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(hybridcal_add_test source)
   cmake_parse_arguments(ARG "GUI" "" "LIBS" ${ARGN})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+    message(FATAL_ERROR "test source ${source} is missing")
+  endif()
   get_filename_component(name ${source} NAME_WE)
   get_filename_component(dir ${source} DIRECTORY)
   set(target ${dir}_${name})
@@ -16,6 +19,7 @@ endfunction()
 
 hybridcal_add_test(model/tst_forwardkinematics.cpp LIBS hybridcal_model hybridcal_storage)
 hybridcal_add_test(solver/tst_circularanalysis.cpp LIBS hybridcal_solver)
+hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal_storage)
 
 hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
 
@@ -23,5 +27,6 @@ hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_migrations.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_importers.cpp LIBS hybridcal_storage)
+hybridcal_add_test(storage/tst_reliability.cpp LIBS hybridcal_storage)
 
 add_subdirectory(bench)

@@ -47,4 +47,13 @@ private:
     QStringList m_positionals;
 };
 
+/// The first error among several parsed values, if any.
+template <typename... Expected>
+std::optional<CommandError> firstError(const Expected&... values)
+{
+    std::optional<CommandError> error;
+    ((error = error ? error : (values.has_value() ? std::nullopt : std::optional<CommandError>(values.error()))), ...);
+    return error;
+}
+
 } // namespace hc::app

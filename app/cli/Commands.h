@@ -2,6 +2,7 @@
 
 #include "app/cli/Arguments.h"
 #include "model/Kinematics.h"
+#include "solver/Identification.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -35,6 +36,12 @@ CommandResult runSimulate(const QStringList& words);
 CommandResult runCalibrate(const QStringList& words);
 CommandResult runCircle(const QStringList& words);
 CommandResult runMonteCarlo(const QStringList& words);
+std::expected<solver::IdentificationOptions, CommandError> identificationOptions(const Arguments& args);
+/// Calibrate `repeat` times; the stages' solve_seconds become the medians.
+solver::CalibrationSummary calibrateRepeated(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
+                                             const solver::IdentificationOptions& options, int repeat);
+/// `calibrate --session ID`: calibrate a stored session and store the result (StorageCommands.cpp).
+CommandResult runCalibrateStored(const Arguments& args);
 // Storage (StorageCommands.cpp); each takes --db FILE.sqlite|postgresql://… (default $HYBRIDCAL_DB or the app-data file)
 CommandResult runProfiles(const QStringList& words);
 CommandResult runImportSession(const QStringList& words);

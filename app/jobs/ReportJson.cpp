@@ -1,1 +1,155 @@
 #include "app/jobs/ReportJson.h"
+
+#include "model/ErrorParameters.h"
+
+#include <QJsonArray>
+#include <QString>
+
+#include <cmath>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::app {
+
+namespace {
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+/// NaN and infinity are not JSON: they are written as null.
+QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
+
+QJsonArray numbers(const std::vector<double>& v)
+{
+    QJsonArray a;
+    for (const double x : v)
+        a.append(number(x));
+    return a;
+}
+
+QJsonObject named(const std::vector<std::string>& names, const std::vector<double>& values)
+{
+    QJsonObject o;
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
+        o.insert(qs(names[i]), number(values[i]));
+    return o;
+}
+
+QJsonObject stageJson(const solver::StageReport& s)
+{
+    QJsonArray unidentifiable;
+    for (const auto& combination : s.unidentifiable) {
+        QJsonArray c;
+        for (const auto& w : combination)
+            c.append(QJsonObject{{u"name"_s, qs(w.name)}, {u"weight"_s, w.weight}});
+        unidentifiable.append(c);
+    }
+    QJsonArray base;
+    for (const auto& b : s.baseParameters)
+        base.append(qs(b));
+    QJsonArray correlations;
+    for (const auto& c : s.strongCorrelations)
+        correlations.append(QJsonObject{{u"a"_s, qs(c.a)}, {u"b"_s, qs(c.b)}, {u"rho"_s, c.coefficient}});
+    QJsonArray outliers;
+    for (const int o : s.outliers)
+        outliers.append(o);
+    return QJsonObject{
+        {u"parameters"_s, s.parameters},
+        {u"measurements"_s, s.measurements},
+        {u"residual_count"_s, s.residuals},
+        {u"rank"_s, s.rank},
+        {u"rank_threshold"_s, number(s.rankThreshold)},
+        {u"gap"_s, number(s.gap)},
+        {u"singular_values"_s, numbers(s.singularValues)},
+        {u"unidentifiable"_s, unidentifiable},
+        {u"base_parameters"_s, base},
+        {u"estimate"_s, named(s.names, s.estimate)},
+        {u"sigma"_s, named(s.names, s.sigma)},
+        {u"strong_correlations"_s, correlations},
+        {u"residuals_um"_s, numbers(s.residualsUm)},
+        {u"residual_rms_um"_s, number(s.residualRmsUm)},
+        {u"sigma_hat_um"_s, number(s.sigmaHat)},
+        {u"outliers"_s, outliers},
+        {u"termination"_s, qs(s.termination)},
+        {u"message"_s, qs(s.message)},
+        {u"iterations"_s, s.iterations},
+        {u"initial_cost_um2"_s, number(s.initialCostUm2)},
+        {u"final_cost_um2"_s, number(s.finalCostUm2)},
+        {u"solve_seconds"_s, s.solveSeconds},
+        {u"solution"_s, u"minimum-norm: unidentifiable combinations held at zero (arcsec and µm weighted equally)"_s},
+    };
+}
+
+} // namespace
+
+QJsonObject calibrationReportJson(const solver::CalibrationSummary& summary)
+{
+    QJsonObject o{{u"ok"_s, summary.ok}, {u"cancelled"_s, summary.cancelled}, {u"message"_s, qs(summary.message)},
+                  {u"stage1"_s, stageJson(summary.stage1)}};
+    if (summary.stage2.parameters > 0)
+        o.insert(u"stage2"_s, stageJson(summary.stage2));
+    return o;
+}
+
+QJsonObject observabilityJson(const solver::ObservabilityIndices& i)
+{
+    return QJsonObject{{u"rank"_s, i.rank},       {u"O1"_s, number(i.O1)}, {u"O2"_s, number(i.O2)}, {u"O3"_s, number(i.O3)},
+                       {u"O4"_s, number(i.O4)},   {u"O5"_s, number(i.O5)}, {u"singular_values"_s, numbers(i.singularValues)}};
+}
+
+QJsonObject circleJson(const solver::CircleSimulation& sim, const solver::CircleOptions& options)
+{
+    const solver::CircularAnalysis& a = sim.analysis;
+    QJsonArray directions;
+    for (const auto& d : a.directions)
+        directions.append(QJsonObject{{u"direction"_s, QLatin1StringView(model::directionName(d.direction))},
+                                      {u"samples"_s, d.samples},
+                                      {u"span_deg"_s, d.spanDeg},
+                                      {u"G_um"_s, d.G_um},
+                                      {u"minimum_zone_G_um"_s, d.minimumZoneG_um},
+                                      {u"F_max_um"_s, d.F_max_um},
+                                      {u"F_min_um"_s, d.F_min_um},
+                                      {u"centre_offset_um"_s, QJsonArray{d.centreOffsetUm.x(), d.centreOffsetUm.y()}}});
+    QJsonObject o{{u"G_um"_s, a.G_um},
+                  {u"G_bidirectional_um"_s, a.G_bidirectional_um},
+                  {u"F_max_um"_s, a.F_max_um},
+                  {u"F_min_um"_s, a.F_min_um},
+                  {u"centre_offset_um"_s, QJsonArray{a.centreOffsetUm.x(), a.centreOffsetUm.y()}},
+                  {u"raw_max_um"_s, sim.rawMaxUm},
+                  {u"rigid_max_um"_s, sim.rigidMaxUm},
+                  {u"minimum_zone_G_um"_s, a.minimumZoneG_um},
+                  {u"hysteresis_um"_s, a.hysteresis_um},
+                  {u"directions"_s, directions},
+                  {u"radius_mm"_s, options.radius},
+                  {u"plane"_s, u"XY"_s},
+                  {u"centre_mm"_s, QJsonArray{options.centre.x(), options.centre.y(), options.centre.z()}},
+                  {u"points_per_direction"_s, options.points},
+                  {u"samples"_s, a.samples},
+                  {u"mode"_s, options.mode == solver::ServoMode::Actuators ? u"actuators"_s : u"central-leg"_s}};
+    if (!sim.violations.empty()) {
+        QJsonArray v;
+        for (const auto& x : sim.violations)
+            v.append(QJsonObject{{u"limit"_s, qs(x.limit)}, {u"value"_s, x.value}, {u"excess"_s, x.excess}});
+        o.insert(u"violations"_s, v);
+        o.insert(u"first_violation_deg"_s, sim.firstViolationDeg);
+    }
+    return o;
+}
+
+QJsonObject monteCarloJson(const solver::MonteCarloSummary& s)
+{
+    auto dist = [](const solver::Distribution& d) {
+        return QJsonObject{{u"median"_s, number(d.median)}, {u"p95"_s, number(d.p95)}, {u"max"_s, number(d.max)}};
+    };
+    return QJsonObject{{u"runs"_s, s.runs},
+                       {u"failures"_s, s.failures},
+                       {u"cancelled"_s, s.cancelled},
+                       {u"seconds"_s, s.seconds},
+                       {u"G_before_um"_s, dist(s.gBefore)},
+                       {u"G_after_um"_s, dist(s.gAfter)},
+                       {u"rigid_before_um"_s, dist(s.rigidBefore)},
+                       {u"rigid_after_um"_s, dist(s.rigidAfter)},
+                       {u"plan_observability"_s, observabilityJson(s.planIndices)},
+                       {u"message"_s, qs(s.message)}};
+}
+
+} // namespace hc::app

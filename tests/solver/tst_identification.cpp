@@ -1,0 +1,350 @@
+// Reproduces ../shared/reference (README): identification ranks and residuals, compensation on
+// fresh poses, and the circular tests before/after compensation.
+
+#include "model/Units.h"
+#include "solver/CircularTest.h"
+#include "solver/Identification.h"
+#include "solver/Planning.h"
+#include "solver/Prototype.h"
+#include "storage/SessionFile.h"
+#include "tests/TestData.h"
+
+#include <Eigen/SVD>
+
+#include <QTest>
+
+using namespace hc;
+using namespace Qt::Literals::StringLiterals;
+
+class TestIdentification final : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void ranksAndResiduals_data();
+    void ranksAndResiduals();
+    void noiseFreeEstimateIsProjectionOfTruth();
+    void compensationOnFreshPoses_data();
+    void compensationOnFreshPoses();
+    void circleBeforeAndAfter_data();
+    void circleBeforeAndAfter();
+    void estimateDoesNotDependOnPoseOrder();
+    void badSessionsAreRefused_data();
+    void badSessionsAreRefused();
+    void outlierIsFlagged();
+    void robustLossDownweightsOutlier();
+    void cancelStopsTheSolve();
+    void progressIsReported();
+
+private:
+    model::Machine m_truth;
+    model::MeasurementSession m_noiseFree, m_noisy;
+    solver::CalibrationSummary m_fitNoiseFree, m_fitNoisy;
+};
+
+namespace {
+
+model::MeasurementSession loadSession(const char* name)
+{
+    auto s = storage::readSessionFile(referencePath(name));
+    if (!s)
+        qFatal("%s", qPrintable(s.error().toString()));
+    return *s;
+}
+
+/// Fresh poses, away from the calibration plan: a different seed of the optimal plan's pool.
+std::vector<model::JointReadings> freshReadings()
+{
+    solver::PlanOptions o;
+    o.kind = solver::PlanKind::Optimal;
+    o.points = 40;
+    o.candidates = 200;
+    o.seed = 99;
+    auto plan = solver::planMeasurements(model::MachineGeometry{}, o);
+    if (!plan)
+        qFatal("%s", plan.error().message.c_str());
+    return plan->readings;
+}
+
+} // namespace
+
+void TestIdentification::initTestCase()
+{
+    m_truth = paperTruth();
+    m_noiseFree = loadSession("session-paper-32-noisefree.csv");
+    m_noisy = loadSession("session-paper-32.csv");
+    m_fitNoiseFree = solver::calibrate(m_truth.geometry, m_noiseFree);
+    m_fitNoisy = solver::calibrate(m_truth.geometry, m_noisy);
+    QVERIFY2(m_fitNoiseFree.ok, m_fitNoiseFree.message.c_str());
+    QVERIFY2(m_fitNoisy.ok, m_fitNoisy.message.c_str());
+}
+
+void TestIdentification::ranksAndResiduals_data()
+{
+    QTest::addColumn<bool>("noisy");
+    QTest::addColumn<double>("rms1Min");
+    QTest::addColumn<double>("rms1Max");
+    QTest::newRow("noise-free") << false << 0.0 << 1e-6;
+    QTest::newRow("±0.5 µm") << true << 0.20 << 0.24; // reference 0.22 µm
+}
+
+void TestIdentification::ranksAndResiduals()
+{
+    QFETCH(bool, noisy);
+    QFETCH(double, rms1Min);
+    QFETCH(double, rms1Max);
+    const solver::CalibrationSummary& fit = noisy ? m_fitNoisy : m_fitNoiseFree;
+    QCOMPARE(fit.stage1.parameters, 26);
+    QCOMPARE(fit.stage1.measurements, 32);
+    QCOMPARE(fit.stage1.rank, 18);
+    QCOMPARE(fit.stage2.parameters, 21);
+    QCOMPARE(fit.stage2.rank, 20);
+    QCOMPARE(fit.stage1.unidentifiable.size(), 8u);
+    QCOMPARE(fit.stage2.unidentifiable.size(), 1u);
+    QCOMPARE(fit.stage1.baseParameters.size(), 18u);
+    QVERIFY2(fit.stage1.residualRmsUm >= rms1Min && fit.stage1.residualRmsUm <= rms1Max,
+             qPrintable(u"stage-1 RMS %1 µm"_s.arg(fit.stage1.residualRmsUm)));
+    QCOMPARE(QString::fromStdString(fit.stage1.termination), u"CONVERGENCE"_s);
+    // A clear gap between the identifiable and the unidentifiable singular values.
+    QVERIFY(fit.stage1.gap > 1e4);
+    if (noisy) {
+        for (int i = 0; i < model::kStage1Count; ++i)
+            QVERIFY(fit.stage1.sigma[static_cast<std::size_t>(i)] > 0 || fit.stage1.estimate[static_cast<std::size_t>(i)] == 0);
+        QVERIFY(fit.stage1.sigmaHat > 0.15 && fit.stage1.sigmaHat < 0.35);
+    } else {
+        QVERIFY(fit.stage2.residualRmsUm < 1e-4);
+    }
+}
+
+void TestIdentification::noiseFreeEstimateIsProjectionOfTruth()
+{
+    // Conventions §3: on noise-free data the estimate is the orthogonal projection of the true
+    // errors onto the identifiable subspace (up to the curvature of the gauge orbit, ~1e-2).
+    const std::vector<model::JointReadings> readings = [&] {
+        std::vector<model::JointReadings> r;
+        for (const auto& m : m_noiseFree.measurements)
+            r.push_back(m.readings());
+        return r;
+    }();
+    // Scaled Jacobian at zero errors, as the planner computes it.
+    const solver::ObservabilityIndices idx = solver::observability(m_truth.geometry, readings, m_noiseFree.centre);
+    QCOMPARE(idx.rank, 18);
+    Eigen::VectorXd truth(model::kStage1Count), estimate(model::kStage1Count);
+    for (int i = 0; i < model::kStage1Count; ++i) {
+        truth[i] = m_truth.errors.at(i);
+        estimate[i] = m_fitNoiseFree.estimate.at(i);
+    }
+    // The difference truth − estimate must lie (almost) entirely in the unidentifiable subspace:
+    // the estimate reproduces every length, and it is orthogonal to that subspace.
+    Eigen::MatrixXd J(static_cast<Eigen::Index>(readings.size()), model::kStage1Count);
+    {
+        const model::Machine nominal{m_truth.geometry, {}};
+        for (std::size_t k = 0; k < readings.size(); ++k) {
+            const model::ToolPose p = model::forwardKinematics(nominal, readings[k]);
+            const Eigen::Vector3d n = (p.q - m_noiseFree.centre).normalized();
+            const auto Jp = model::serialParameterJacobian(nominal, readings[k]);
+            J.row(static_cast<Eigen::Index>(k)).head<23>() = n.transpose() * Jp.topRows<3>() / model::kMmPerUm;
+            J.row(static_cast<Eigen::Index>(k)).tail<3>() = -n.transpose();
+        }
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+    const Eigen::MatrixXd VL = svd.matrixV().leftCols(18);
+    const Eigen::VectorXd projection = VL * (VL.transpose() * truth);
+    const double err = (estimate - projection).norm();
+    QVERIFY2(err < 0.05 * projection.norm() && err < 1.0, qPrintable(u"|estimate − P·truth| = %1 (|P·truth| %2)"_s.arg(err).arg(projection.norm())));
+    // And the part of the estimate outside the identifiable subspace is tiny.
+    QVERIFY((estimate - VL * (VL.transpose() * estimate)).norm() < 1e-6);
+}
+
+void TestIdentification::compensationOnFreshPoses_data()
+{
+    QTest::addColumn<bool>("noisy");
+    QTest::addColumn<double>("lengthRmsMax");
+    QTest::addColumn<double>("actuatorRmsMax");
+    QTest::newRow("noise-free") << false << 1e-6 << 1e-4;
+    QTest::newRow("±0.5 µm") << true << 0.35 << 0.30; // reference 0.23 and 0.17 µm
+}
+
+void TestIdentification::compensationOnFreshPoses()
+{
+    QFETCH(bool, noisy);
+    QFETCH(double, lengthRmsMax);
+    QFETCH(double, actuatorRmsMax);
+    const model::Machine identified{m_truth.geometry, (noisy ? m_fitNoisy : m_fitNoiseFree).estimate};
+    const Eigen::Vector3d trueCentre =
+        m_noiseFree.centre + model::kMmPerUm * Eigen::Vector3d(m_truth.errors.centre[0], m_truth.errors.centre[1], m_truth.errors.centre[2]);
+    const Eigen::Vector3d modelCentre = m_noiseFree.centre + model::kMmPerUm * Eigen::Vector3d(identified.errors.centre[0],
+                                                                                                identified.errors.centre[1],
+                                                                                                identified.errors.centre[2]);
+    double sumLength = 0, sumActuator = 0;
+    int n = 0;
+    for (const model::JointReadings& r : freshReadings()) {
+        const double trueLength = (model::forwardKinematics(m_truth, r).q - trueCentre).norm();
+        const double modelLength = (model::forwardKinematics(identified, r).q - modelCentre).norm();
+        sumLength += std::pow((modelLength - trueLength) / model::kMmPerUm, 2);
+        const Eigen::Vector3d da = model::actuatorReadings(identified, r) - model::actuatorReadings(m_truth, r);
+        sumActuator += (da / model::kMmPerUm).squaredNorm() / 3.0;
+        ++n;
+    }
+    const double lengthRms = std::sqrt(sumLength / n), actuatorRms = std::sqrt(sumActuator / n);
+    qInfo("fresh poses: length RMS %.3g µm, actuator RMS %.3g µm", lengthRms, actuatorRms);
+    QVERIFY2(lengthRms < lengthRmsMax, qPrintable(u"length RMS %1 µm"_s.arg(lengthRms)));
+    QVERIFY2(actuatorRms < actuatorRmsMax, qPrintable(u"actuator RMS %1 µm"_s.arg(actuatorRms)));
+}
+
+void TestIdentification::circleBeforeAndAfter_data()
+{
+    QTest::addColumn<int>("model"); // 0 none, 1 noise-free fit, 2 noisy fit
+    QTest::addColumn<bool>("centralLeg");
+    QTest::addColumn<double>("G");
+    QTest::addColumn<double>("rigid");
+    QTest::addColumn<double>("raw");
+    QTest::addColumn<double>("tolerance"); // relative, or absolute µm below 0.01
+    // ../shared/reference/README.md, 150 mm XY circle through (0, 0, 1550), tool vertical.
+    QTest::newRow("before, actuators") << 0 << false << 4.27 << 41.7 << 241.8 << 0.03;
+    QTest::newRow("after noise-free, actuators") << 1 << false << 0.0 << 0.0 << 27.9 << 0.03;
+    QTest::newRow("after ±0.5 µm, actuators") << 2 << false << 0.59 << 0.46 << 27.4 << 0.15;
+    QTest::newRow("before, central leg") << 0 << true << 26.4 << 52.7 << 368.3 << 0.03;
+    QTest::newRow("after ±0.5 µm, central leg") << 2 << true << 0.33 << 0.36 << 27.0 << 0.15;
+}
+
+void TestIdentification::circleBeforeAndAfter()
+{
+    QFETCH(int, model);
+    QFETCH(bool, centralLeg);
+    QFETCH(double, G);
+    QFETCH(double, rigid);
+    QFETCH(double, raw);
+    QFETCH(double, tolerance);
+    solver::CircleOptions o;
+    o.mode = centralLeg ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
+    const model::Machine identified{m_truth.geometry, (model == 1 ? m_fitNoiseFree : m_fitNoisy).estimate};
+    const auto sim = solver::simulateCircle(m_truth, model == 0 ? nullptr : &identified, o);
+    QVERIFY2(sim.has_value(), sim ? "" : sim.error().message.c_str());
+    qInfo("G %.4f µm, G(b) %.4f µm, rigid %.4f µm, raw %.4f µm", sim->analysis.G_um, sim->analysis.G_bidirectional_um,
+          sim->rigidMaxUm, sim->rawMaxUm);
+    auto near = [&](double value, double expected) {
+        return expected == 0 ? value < 0.001 : std::abs(value - expected) <= tolerance * expected + 0.02;
+    };
+    QVERIFY2(near(sim->analysis.G_um, G), qPrintable(u"G %1 µm, reference %2"_s.arg(sim->analysis.G_um).arg(G)));
+    QVERIFY2(near(sim->rigidMaxUm, rigid), qPrintable(u"rigid %1 µm, reference %2"_s.arg(sim->rigidMaxUm).arg(rigid)));
+    QVERIFY2(near(sim->rawMaxUm, raw), qPrintable(u"raw %1 µm, reference %2"_s.arg(sim->rawMaxUm).arg(raw)));
+    if (model == 2) { // acceptance: ≤ 1.0 µm after compensation on the ±0.5 µm session
+        QVERIFY(sim->analysis.G_um <= 1.0);
+        QVERIFY(sim->rigidMaxUm <= 1.0);
+    }
+}
+
+void TestIdentification::estimateDoesNotDependOnPoseOrder()
+{
+    model::MeasurementSession reversed = m_noisy;
+    std::reverse(reversed.measurements.begin(), reversed.measurements.end());
+    const auto fit = solver::calibrate(m_truth.geometry, reversed);
+    QVERIFY(fit.ok);
+    for (int i = 0; i < model::kParameterCount; ++i)
+        QVERIFY2(std::abs(fit.estimate.at(i) - m_fitNoisy.estimate.at(i)) < 1e-4,
+                 qPrintable(u"%1: %2 vs %3"_s.arg(QLatin1StringView(model::parameterCatalogue()[static_cast<std::size_t>(i)].name.data()))
+                                .arg(fit.estimate.at(i))
+                                .arg(m_fitNoisy.estimate.at(i))));
+}
+
+void TestIdentification::badSessionsAreRefused_data()
+{
+    QTest::addColumn<int>("kind");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("too few") << 0 << u"too few"_s;
+    QTest::newRow("NaN") << 1 << u"not a finite number"_s;
+    QTest::newRow("wrong bar") << 2 << u"from the nominal bar length"_s;
+    QTest::newRow("duplicate") << 3 << u"same pose"_s;
+    QTest::newRow("no centre") << 4 << u"centre"_s;
+}
+
+void TestIdentification::badSessionsAreRefused()
+{
+    QFETCH(int, kind);
+    QFETCH(QString, expected);
+    model::MeasurementSession s = m_noisy;
+    s.nominalLength = 150;
+    switch (kind) {
+    case 0:
+        s.measurements.resize(12);
+        break;
+    case 1:
+        s.measurements[5].actuators[1] = std::numeric_limits<double>::quiet_NaN();
+        break;
+    case 2:
+        s.measurements[7].length = 300.0;
+        break;
+    case 3:
+        s.measurements[9] = s.measurements[3];
+        break;
+    case 4:
+        s.centre = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+        break;
+    }
+    const auto fit = solver::calibrate(m_truth.geometry, s);
+    QVERIFY(!fit.ok);
+    QVERIFY2(QString::fromStdString(fit.message).contains(expected), fit.message.c_str());
+}
+
+void TestIdentification::outlierIsFlagged()
+{
+    model::MeasurementSession s = m_noisy;
+    s.measurements[11].length += 0.010; // a 10 µm misread
+    const auto fit = solver::calibrate(m_truth.geometry, s);
+    QVERIFY(fit.ok);
+    QVERIFY2(std::find(fit.stage1.outliers.begin(), fit.stage1.outliers.end(), 12) != fit.stage1.outliers.end(),
+             "row 12 should be flagged");
+}
+
+void TestIdentification::robustLossDownweightsOutlier()
+{
+    model::MeasurementSession s = m_noisy;
+    s.measurements[11].length += 0.010;
+    solver::IdentificationOptions o;
+    o.loss = solver::RobustLoss::Cauchy;
+    o.lossScaleUm = 0.5;
+    const auto robust = solver::calibrate(m_truth.geometry, s, o);
+    const auto plain = solver::calibrate(m_truth.geometry, s);
+    QVERIFY(robust.ok && plain.ok);
+    double dRobust = 0, dPlain = 0;
+    for (int i = 0; i < model::kStage1Count; ++i) {
+        dRobust += std::pow(robust.estimate.at(i) - m_fitNoisy.estimate.at(i), 2);
+        dPlain += std::pow(plain.estimate.at(i) - m_fitNoisy.estimate.at(i), 2);
+    }
+    QVERIFY2(dRobust < 0.25 * dPlain, qPrintable(u"robust %1, plain %2"_s.arg(std::sqrt(dRobust)).arg(std::sqrt(dPlain))));
+    QVERIFY(std::find(robust.stage1.outliers.begin(), robust.stage1.outliers.end(), 12) != robust.stage1.outliers.end());
+}
+
+void TestIdentification::cancelStopsTheSolve()
+{
+    std::atomic_bool cancel{true};
+    solver::IdentificationOptions o;
+    o.cancel = &cancel;
+    const auto fit = solver::calibrate(m_truth.geometry, m_noisy, o);
+    QVERIFY(!fit.ok);
+    QVERIFY(fit.cancelled);
+    QCOMPARE(QString::fromStdString(fit.stage1.termination), u"CANCELLED"_s);
+}
+
+void TestIdentification::progressIsReported()
+{
+    int calls1 = 0, calls2 = 0;
+    double lastCost = 1e300;
+    bool decreasing = true;
+    solver::IdentificationOptions o;
+    o.progress = [&](const solver::IterationProgress& p) {
+        (p.stage == 1 ? calls1 : calls2)++;
+        if (p.stage == 1) {
+            decreasing = decreasing && p.cost <= lastCost * (1 + 1e-8); // cost is known to ~1e-9
+            lastCost = p.cost;
+        }
+    };
+    const auto fit = solver::calibrate(m_truth.geometry, m_noisy, o);
+    QVERIFY(fit.ok);
+    QVERIFY(calls1 >= 2);
+    QVERIFY(calls2 >= 2);
+    QVERIFY(decreasing);
+}
+
+QTEST_GUILESS_MAIN(TestIdentification)
+#include "tst_identification.moc"
