@@ -1,0 +1,260 @@
+// Crash safety and concurrency on one SQLite file: a writer killed with SIGKILL mid-import
+// leaves an intact database holding each session whole or not at all; readers keep reading
+// while a writer imports (WAL); two writers serialise without "database is locked" failures.
+//
+// The test runs itself as the child writer: `storage_tst_reliability --child-writer DB FILE`.
+
+#include "storage/CalibrationRepository.h"
+#include "storage/Database.h"
+#include "storage/Importers.h"
+#include "storage/ProfileRepository.h"
+#include "storage/Schema.h"
+#include "storage/SessionFile.h"
+#include "storage/SessionRepository.h"
+#include "tests/storage/StorageTestSupport.h"
+
+#include <QFile>
+#include <QMutex>
+#include <QProcess>
+#include <QRandomGenerator>
+#include <QTest>
+#include <QThread>
+
+#include <atomic>
+#include <cstdio>
+
+using namespace hc;
+using namespace hc::storage;
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+/// A valid session of `rows` distinct poses.
+QByteArray bigSession(int rows)
+{
+    model::MeasurementSession s;
+    s.centre = Eigen::Vector3d(0, 0, 1500);
+    s.nominalLength = 150;
+    for (int i = 0; i < rows; ++i) {
+        model::Measurement m;
+        m.encodersDeg << 0.001 * i, -0.002 * i, 50 + 1e-4 * i, 0.5 * (i % 720), 10 + 1e-3 * (i % 997);
+        m.actuators = Eigen::Vector3d(950 + 1e-3 * i, 960, 970);
+        m.length = 150 + 1e-6 * i;
+        s.measurements.push_back(m);
+    }
+    return formatSession(s);
+}
+
+QString writeFile(const QString& path, const QByteArray& bytes)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size())
+        qFatal("cannot write %s", qPrintable(path));
+    return path;
+}
+
+qint64 prototype(Database& db) { return ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName))->id; }
+
+/// Child process: import the file again and again, announcing each commit.
+int childWriter(const QString& dbPath, const QString& file)
+{
+    auto db = Database::open(dbPath);
+    if (!db) {
+        std::fprintf(stderr, "child: %s\n", qPrintable(db.error().message));
+        return 3;
+    }
+    const qint64 profile = prototype(*db);
+    for (int n = 1;; ++n) {
+        const auto imported = importSessionFile(*db, file, profile);
+        if (!imported) {
+            std::fprintf(stderr, "child: %s\n", qPrintable(imported.error().message));
+            return 4;
+        }
+        std::fprintf(stdout, "committed %d\n", n);
+        std::fflush(stdout);
+    }
+}
+
+/// Integrity of the file and all-or-nothing sessions.
+void verifyIntact(const QString& path, int expectedRows, qint64 atLeastSessions)
+{
+    HC_OPEN(db, path);
+    auto check = db.run(u"PRAGMA integrity_check"_s);
+    QVERIFY(check && check->next());
+    QCOMPARE(check->value(0).toString(), u"ok"_s);
+    check->finish();
+    auto partial = db.run(u"SELECT count(*) FROM sessions s WHERE measurement_count <> ? OR measurement_count <> "
+                          "(SELECT count(*) FROM measurements m WHERE m.session_id = s.id)"_s,
+                          {expectedRows});
+    QVERIFY(partial && partial->next());
+    QCOMPARE(partial->value(0).toLongLong(), 0);
+    partial->finish();
+    auto orphans = db.run(u"SELECT count(*) FROM measurements m WHERE NOT EXISTS (SELECT 1 FROM sessions s WHERE s.id = m.session_id)"_s);
+    QVERIFY(orphans && orphans->next());
+    QCOMPARE(orphans->value(0).toLongLong(), 0);
+    orphans->finish();
+    const auto sessions = SessionRepository(db).list();
+    QVERIFY(sessions);
+    QVERIFY2(sessions->size() >= atLeastSessions, qPrintable(u"%1 sessions, %2 were committed"_s.arg(sessions->size()).arg(atLeastSessions)));
+}
+
+} // namespace
+
+class TestReliability final : public QObject {
+    Q_OBJECT
+private slots:
+    void killedWriterLeavesWholeSessions();
+    void readersWhileWriterImports();
+    void twoWritersSerialise();
+};
+
+void TestReliability::killedWriterLeavesWholeSessions()
+{
+    QTemporaryDir dir;
+    const QString dbPath = dir.filePath(u"crash.sqlite"_s);
+    constexpr int kRows = 20000;
+    const QString file = writeFile(dir.filePath(u"big.csv"_s), bigSession(kRows));
+    QVERIFY(Database::open(dbPath).has_value()); // create the schema before the writers start
+
+    QRandomGenerator random(4242); // fixed seed: the same kill moments every run
+    qint64 committed = 0;
+    for (int round = 0; round < 6; ++round) {
+        QProcess child;
+        child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        child.start(QCoreApplication::applicationFilePath(), {u"--child-writer"_s, dbPath, file});
+        QVERIFY(child.waitForStarted());
+        // Wait for the first commit of this round, then kill somewhere inside a later import.
+        QByteArray out;
+        while (!out.contains('\n') && child.waitForReadyRead(30000))
+            out += child.readAllStandardOutput();
+        QVERIFY2(out.contains("committed"), "the child writer did not commit");
+        QThread::msleep(random.bounded(5, 120));
+        child.kill(); // SIGKILL
+        QVERIFY(child.waitForFinished(10000));
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+        out += child.readAllStandardOutput();
+        committed += out.count("committed");
+        verifyIntact(dbPath, kRows, committed);
+        if (QTest::currentTestFailed())
+            return;
+    }
+}
+
+void TestReliability::readersWhileWriterImports()
+{
+    QTemporaryDir dir;
+    const QString dbPath = dir.filePath(u"readers.sqlite"_s);
+    const QString file = writeFile(dir.filePath(u"s.csv"_s), bigSession(2000));
+    QVERIFY(Database::open(dbPath).has_value()); // create the schema before the writers start
+
+    std::atomic_bool writing{true};
+    QMutex mutex;
+    QStringList failures;
+    auto fail = [&](const QString& f) {
+        QMutexLocker lock(&mutex);
+        failures << f;
+    };
+    constexpr int kImports = 25;
+    QThread* writer = QThread::create([&] {
+        auto db = Database::open(dbPath); // this thread's own connection
+        if (!db)
+            return fail(db.error().message);
+        const qint64 profile = prototype(*db);
+        for (int i = 0; i < kImports; ++i)
+            if (auto r = importSessionFile(*db, file, profile); !r)
+                fail(r.error().message);
+        writing = false;
+    });
+    std::atomic_int reads{0};
+    QThread* reader = QThread::create([&] {
+        auto db = Database::open(dbPath);
+        if (!db)
+            return fail(db.error().message);
+        SessionRepository sessions(*db);
+        do {
+            const auto list = sessions.list();
+            if (!list)
+                return fail(list.error().message);
+            if (!list->isEmpty()) {
+                const auto s = sessions.get(list->back().id);
+                if (!s)
+                    return fail(s.error().message);
+                if (s->rows.size() != 2000)
+                    return fail(u"a reader saw a partial session"_s);
+            }
+            ++reads;
+        } while (writing);
+    });
+    writer->start();
+    reader->start();
+    QVERIFY(writer->wait(120000));
+    QVERIFY(reader->wait(120000));
+    delete writer;
+    delete reader;
+    QVERIFY2(failures.isEmpty(), qPrintable(failures.join(u"; "_s)));
+    QVERIFY(reads > 1);
+    HC_OPEN(db, dbPath);
+    QCOMPARE(SessionRepository(db).list()->size(), kImports);
+}
+
+void TestReliability::twoWritersSerialise()
+{
+    QTemporaryDir dir;
+    const QString dbPath = dir.filePath(u"writers.sqlite"_s);
+    const QString file = writeFile(dir.filePath(u"s.csv"_s), bigSession(500));
+    QVERIFY(Database::open(dbPath).has_value()); // create the schema before the writers start
+
+    QMutex mutex;
+    QStringList failures;
+    constexpr int kPerWriter = 20;
+    auto work = [&] {
+        auto db = Database::open(dbPath);
+        if (!db) {
+            QMutexLocker lock(&mutex);
+            failures << db.error().message;
+            return;
+        }
+        const qint64 profile = prototype(*db);
+        for (int i = 0; i < kPerWriter; ++i) {
+            const auto r = importSessionFile(*db, file, profile);
+            std::optional<StorageError> error = r ? std::nullopt : std::optional<StorageError>(r.error());
+            if (r) {
+                CalibrationRecord c;
+                c.sessionId = r->sessionId;
+                if (auto cal = CalibrationRepository(*db).add(c); !cal)
+                    error = cal.error();
+            }
+            if (error) {
+                QMutexLocker lock(&mutex);
+                failures << error->message;
+            }
+        }
+    };
+    QThread* a = QThread::create(work);
+    QThread* b = QThread::create(work);
+    a->start();
+    b->start();
+    QVERIFY(a->wait(120000));
+    QVERIFY(b->wait(120000));
+    delete a;
+    delete b;
+    QVERIFY2(failures.isEmpty(), qPrintable(failures.join(u"; "_s)));
+    HC_OPEN(db, dbPath);
+    const auto sessions = SessionRepository(db).list();
+    QCOMPARE(sessions->size(), 2 * kPerWriter);
+    for (const SessionSummary& s : *sessions) {
+        QCOMPARE(s.measurements, 500);
+        QVERIFY(s.latestCalibrationId);
+    }
+}
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv);
+    if (argc == 4 && qstrcmp(argv[1], "--child-writer") == 0)
+        return childWriter(QString::fromLocal8Bit(argv[2]), QString::fromLocal8Bit(argv[3]));
+    TestReliability test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_reliability.moc"
