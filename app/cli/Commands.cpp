@@ -10,16 +10,41 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
+// runSnapshot lives in the executable (it needs QtWidgets, which this library must not link);
+// weak, so that programs linking only hybridcal_cli still link and report it as unavailable.
+[[gnu::weak]] CommandResult runSnapshot(const QStringList& words);
+
+namespace {
+CommandResult snapshotCommand(const QStringList& words)
+{
+    if (!&runSnapshot)
+        return std::unexpected(CommandError{QStringLiteral("snapshot is only available in the hybridcal executable")});
+    return runSnapshot(words);
+}
+} // namespace
+
 const QList<CommandInfo>& commandTable()
 {
     static const QList<CommandInfo> table{
         {u"fk"_s, u"fk --joints θ1,θ2,t3,θ4,θ5 [--params P.json]"_s, &runForwardKinematics},
         {u"ik"_s, u"ik --pose x,y,z,wx,wy,wz [--params P.json] [--branch positive|negative]"_s, &runInverseKinematics},
+        {u"simulate"_s,
+         u"simulate --errors paper|random|P.json [--seed N] [--points N] [--radius mm] [--centre x,y,z] [--tilt-deg deg] "
+         "[--noise-um a] [--noise uniform|gaussian] [--plan paper|optimal] --out S.csv [--truth-out T.json]"_s,
+         &runSimulate},
+        {u"calibrate"_s, u"calibrate S.csv --out M.json [--report R.json] [--repeat N] [--loss none|huber|cauchy] | calibrate --session ID [--db DB]"_s,
+         &runCalibrate},
+        {u"circle"_s,
+         u"circle --truth T.json [--model M.json] [--centre x,y,z] [--radius mm] [--points N] [--mode actuators|central-leg] "
+         "[--out trace.csv] [--allow-out-of-stroke]"_s,
+         &runCircle},
+        {u"montecarlo"_s, u"montecarlo --runs N [--threads T] [--seed N] [--points N] [--plan paper|optimal] [--circle-points N]"_s, &runMonteCarlo},
         {u"profiles"_s, u"profiles [--db FILE.sqlite|postgresql://user@host:port/name]"_s, &runProfiles},
         {u"import"_s, u"import S.csv --profile NAME [--operator X] [--db DB]"_s, &runImportSession},
         {u"sessions"_s, u"sessions [--profile NAME] [--db DB]"_s, &runSessions},
         {u"export"_s, u"export --session ID --out S.csv [--db DB]"_s, &runExportSession},
         {u"import-trace"_s, u"import-trace T.csv --profile NAME [--calibration ID] [--label L] [--db DB]"_s, &runImportTrace},
+        {u"snapshot"_s, u"snapshot --out DIR"_s, &snapshotCommand},
     };
     return table;
 }
