@@ -28,5 +28,6 @@ hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_migrations.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_importers.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_reliability.cpp LIBS hybridcal_storage)
+hybridcal_add_test(storage/tst_fuzz.cpp LIBS hybridcal_storage)
 
 add_subdirectory(bench)
