@@ -29,5 +29,7 @@ hybridcal_add_test(storage/tst_migrations.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_importers.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_reliability.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_fuzz.cpp LIBS hybridcal_storage)
+hybridcal_add_test(storage/tst_cli.cpp LIBS hybridcal_storage)
+add_dependencies(storage_tst_cli hybridcal) # runs build/bin/hybridcal
 
 add_subdirectory(bench)

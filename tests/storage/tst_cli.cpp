@@ -1,0 +1,136 @@
+// The storage commands end to end: build/bin/hybridcal import, sessions, export, import-trace,
+// profiles, run as a separate process on a scratch database.
+
+#include "storage/SessionFile.h"
+#include "storage/TraceFile.h"
+#include "tests/storage/StorageTestSupport.h"
+#include "tests/storage/TraceSamples.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTest>
+
+using namespace hc;
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QJsonObject json;
+    QString errors;
+};
+
+QString executable() { return QCoreApplication::applicationDirPath() + u"/../bin/hybridcal"_s; }
+
+Run hybridcal(const QStringList& arguments)
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(u"HYBRIDCAL_DB"_s);
+    p.setProcessEnvironment(env);
+    p.start(executable(), arguments);
+    Run r;
+    if (!p.waitForFinished(60000))
+        return r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    r.errors = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+} // namespace
+
+class TestCli final : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QVERIFY2(QFile::exists(executable()), qPrintable(executable() + u" is not built"_s)); }
+    void importExportRoundTrip_data() { test::addBackendRows(); }
+    void importExportRoundTrip();
+    void refusals();
+};
+
+void TestCli::importExportRoundTrip()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    const QString db = scratch.location();
+    const QString input = test::testDataPath(u"reference/session-paper-32.csv"_s);
+
+    const Run profiles = hybridcal({u"profiles"_s, u"--db"_s, db});
+    QCOMPARE(profiles.exitCode, 0);
+    QCOMPARE(profiles.json[u"profiles"_s].toArray().first()[u"name"_s].toString(), u"Paper prototype (Table 3)"_s);
+    QCOMPARE(profiles.json[u"profiles"_s].toArray().first()[u"geometry"_s][u"stroke_mm"_s].toDouble(), 800.0);
+
+    const Run imported = hybridcal({u"import"_s, input, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--operator"_s, u"QA"_s, u"--db"_s, db});
+    QVERIFY2(imported.exitCode == 0, qPrintable(imported.errors));
+    QCOMPARE(imported.json[u"measurements"_s].toInt(), 32);
+    const qint64 id = imported.json[u"session_id"_s].toInteger();
+    QVERIFY(id > 0);
+
+    const Run sessions = hybridcal({u"sessions"_s, u"--db"_s, db});
+    QCOMPARE(sessions.exitCode, 0);
+    const QJsonObject first = sessions.json[u"sessions"_s].toArray().first().toObject();
+    QCOMPARE(first[u"id"_s].toInteger(), id);
+    QCOMPARE(first[u"measurements"_s].toInt(), 32);
+    QCOMPARE(first[u"operator"_s].toString(), u"QA"_s);
+    QCOMPARE(first[u"source"_s].toString(), u"imported: session-paper-32.csv"_s);
+    QVERIFY(first[u"latest_calibration"_s].isNull());
+
+    const QString out = scratch.filePath(u"exported.csv"_s);
+    const Run exported = hybridcal({u"export"_s, u"--session"_s, QString::number(id), u"--out"_s, out, u"--db"_s, db});
+    QVERIFY2(exported.exitCode == 0, qPrintable(exported.errors));
+    const auto a = storage::readSessionFile(input);
+    const auto b = storage::readSessionFile(out);
+    QVERIFY(a && b);
+    QCOMPARE(b->centre, a->centre);
+    QCOMPARE(b->nominalLength, a->nominalLength);
+    QCOMPARE(b->measurements.size(), a->measurements.size());
+    for (std::size_t i = 0; i < a->measurements.size(); ++i) {
+        QCOMPARE(b->measurements[i].encodersDeg, a->measurements[i].encodersDeg);
+        QCOMPARE(b->measurements[i].actuators, a->measurements[i].actuators);
+        QCOMPARE(b->measurements[i].length, a->measurements[i].length);
+    }
+
+    const QString trace = scratch.filePath(u"trace.csv"_s);
+    QVERIFY(storage::writeTraceFile(trace, test::syntheticTrace(360)));
+    const Run stored = hybridcal({u"import-trace"_s, trace, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--db"_s, db});
+    QVERIFY2(stored.exitCode == 0, qPrintable(stored.errors));
+    QVERIFY(stored.json[u"test_id"_s].toInteger() > 0);
+    QCOMPARE(stored.json[u"samples"_s].toInt(), 720);
+    QVERIFY(stored.json[u"G_um"_s].toDouble() > 1.0); // a 3 µm ellipse is not round
+}
+
+void TestCli::refusals()
+{
+    QTemporaryDir dir;
+    const QString db = dir.filePath(u"cli.sqlite"_s);
+    const QString bad = dir.filePath(u"bad.csv"_s);
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("# centre_mm: 0,0,1500\ntheta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm\n"
+            "0,0,0,0,0,1000,1000,nan,150\n");
+    f.close();
+    const Run refused = hybridcal({u"import"_s, bad, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--db"_s, db});
+    QCOMPARE(refused.exitCode, 2);
+    QVERIFY2(refused.errors.contains(bad + u":3:21"_s), qPrintable(refused.errors));
+    QCOMPARE(hybridcal({u"sessions"_s, u"--db"_s, db}).json[u"sessions"_s].toArray().size(), 0);
+
+    const Run unknownProfile = hybridcal({u"import"_s, bad, u"--profile"_s, u"nope"_s, u"--db"_s, db});
+    QCOMPARE(unknownProfile.exitCode, 2);
+    QVERIFY(unknownProfile.errors.contains(u"no machine profile named 'nope'"_s));
+
+    const Run missing = hybridcal({u"export"_s, u"--session"_s, u"77"_s, u"--out"_s, dir.filePath(u"x.csv"_s), u"--db"_s, db});
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY(missing.errors.contains(u"no session with id 77"_s));
+
+    const Run notADatabase = hybridcal({u"sessions"_s, u"--db"_s, bad});
+    QCOMPARE(notADatabase.exitCode, 2);
+    QVERIFY2(notADatabase.errors.contains(u"not a HybridCal database"_s), qPrintable(notADatabase.errors));
+    QCOMPARE(notADatabase.errors.count(u'\n'), 1); // one line
+}
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
