@@ -18,6 +18,9 @@ function(hybridcal_add_test source)
 endfunction()
 
 hybridcal_add_test(model/tst_forwardkinematics.cpp LIBS hybridcal_model hybridcal_storage)
+hybridcal_add_test(model/tst_inversekinematics.cpp LIBS hybridcal_solver)
+hybridcal_add_test(model/tst_parallelkinematics.cpp LIBS hybridcal_solver)
+hybridcal_add_test(model/tst_jacobians.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_circularanalysis.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal_storage)
 
