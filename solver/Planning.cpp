@@ -7,12 +7,13 @@
 #include <Eigen/SVD>
 
 #include <cmath>
-#include <numbers>
 #include <random>
 
 namespace hc::solver {
 
 namespace {
+
+using model::kPi;
 
 /// Tool pose on the hemisphere: polar angle α from +z and azimuth φ of the tip about the centre,
 /// tool tilt τ from vertical towards azimuth ψ.
@@ -77,32 +78,42 @@ ObservabilityIndices indicesOf(const Eigen::MatrixXd& J, double tolerance)
 
 std::expected<MeasurementPlan, SolverError> paperPlan(const model::MachineGeometry& g, const PlanOptions& o)
 {
-    // Spherical Fibonacci points on the hemisphere z ≥ c̄_z (the other side is out of stroke),
-    // tool tilts cycling through 0, ⅓, ⅔ and 1 of the limit, towards changing azimuths.
+    // Spherical Fibonacci points on the hemisphere z ≥ c̄_z (the other side is out of stroke).
+    // The tool tilts by ⅓, ⅔ or all of the limit, mostly outwards (so that the wrist centre stays
+    // near the machine axis) but turned by up to ±90° from pose to pose for observability.
     MeasurementPlan plan;
-    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    const double golden = kPi * (3.0 - std::sqrt(5.0));
     const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
     for (int k = 0; k < o.points; ++k) {
-        const double cosAlpha = 1.0 - (k + 0.5) / o.points;
-        const double alpha = std::acos(cosAlpha);
+        const double alpha = std::acos(1.0 - (k + 0.5) / o.points);
         const double phi = k * golden;
-        const double tau = tiltMax * (k % 4) / 3.0;
-        const double psi = phi + std::numbers::pi * (k % 2) + 0.7 * k;
-        std::optional<model::JointReadings> r;
-        TargetPose pose;
-        // An unreachable pose is replaced by the nearest variant that is reachable: the tilt
-        // turned by quarter turns, then reduced. Never silently dropped.
-        for (int shrink = 0; shrink <= 3 && !r; ++shrink)
-            for (int turn = 0; turn < 4 && !r; ++turn) {
-                pose = hemispherePose(o, alpha, phi, tau * (1.0 - shrink / 3.0), psi + turn * std::numbers::pi / 2);
-                r = reachable(g, pose);
+        const double tau = tiltMax * (1 + k % 3) / 3.0;
+        const double psi = phi + 0.5 * kPi * std::sin(2.4 * k);
+        const TargetPose designed = hemispherePose(o, alpha, phi, tau, psi);
+        // Variants of the tool direction, nearest to the designed one first; the first within
+        // every limit is taken, and any change is reported in the plan's notes.
+        std::vector<std::pair<double, TargetPose>> variants;
+        for (const double t : {tau, tiltMax, tiltMax * 2.0 / 3.0, tiltMax / 3.0, 0.0})
+            for (int j = 0; j < 8; ++j) {
+                const TargetPose v = hemispherePose(o, alpha, phi, t, psi + j * kPi / 4.0);
+                variants.emplace_back(std::acos(std::clamp(v.w.dot(designed.w), -1.0, 1.0)), v);
             }
+        std::stable_sort(variants.begin(), variants.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::optional<model::JointReadings> r;
+        for (const auto& [angle, pose] : variants) {
+            if ((r = reachable(g, pose))) {
+                plan.poses.push_back(pose);
+                if (angle > 1e-9)
+                    plan.notes.push_back(model::formatText("pose %d: tool direction turned by %.1f° to stay within the limits", k + 1,
+                                                           angle * model::kDegPerRad));
+                break;
+            }
+        }
         if (!r)
             return std::unexpected(SolverError{model::formatText(
                 "plan pose %d (polar %.1f°, azimuth %.1f° on the %.0f mm hemisphere) is outside the strokes "
-                "or wrist limits for every tool tilt",
-                k + 1, alpha * model::kDegPerRad, std::remainder(phi, 2 * std::numbers::pi) * model::kDegPerRad, o.radius)});
-        plan.poses.push_back(pose);
+                "or wrist limits for every tool direction within %.0f° of vertical",
+                k + 1, alpha * model::kDegPerRad, std::remainder(phi, 2 * kPi) * model::kDegPerRad, o.radius, o.tiltLimitDeg)});
         plan.readings.push_back(*r);
     }
     return plan;
@@ -118,8 +129,8 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
     Eigen::MatrixXd rows(o.candidates, model::kStage1Count);
     const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
     for (int attempts = 0; static_cast<int>(pool.size()) < o.candidates && attempts < 20 * o.candidates; ++attempts) {
-        const TargetPose pose = hemispherePose(o, std::acos(u01(rng)), 2 * std::numbers::pi * u01(rng),
-                                               tiltMax * std::sqrt(u01(rng)), 2 * std::numbers::pi * u01(rng));
+        const TargetPose pose = hemispherePose(o, std::acos(u01(rng)), 2 * kPi * u01(rng),
+                                               tiltMax * std::sqrt(u01(rng)), 2 * kPi * u01(rng));
         if (const auto r = reachable(g, pose)) {
             rows.row(static_cast<Eigen::Index>(pool.size())) = jacobianRow(nominal, *r, o.centre);
             pool.push_back(pose);

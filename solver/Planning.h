@@ -37,6 +37,7 @@ struct MeasurementPlan {
     std::vector<TargetPose> poses;
     std::vector<model::JointReadings> readings; ///< nominal IK of each pose
     ObservabilityIndices indices;
+    std::vector<std::string> notes; ///< poses adjusted to stay within the limits, and why
 };
 
 /// Every pose is within the strokes and wrist limits; a plan that cannot be filled is an error.

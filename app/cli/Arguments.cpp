@@ -23,12 +23,12 @@ std::expected<Arguments, CommandError> Arguments::parse(const QString& command, 
             }
             if (valued.contains(name)) {
                 if (a.m_values.contains(name))
-                    return std::unexpected(CommandError{u"%1: option --%2 given twice"_s.arg(command, name)});
+                    return std::unexpected(CommandError{u"option --%1 given twice"_s.arg(name)});
                 if (inlineValue) {
                     a.m_values.insert(name, *inlineValue);
                 } else {
                     if (i + 1 >= words.size())
-                        return std::unexpected(CommandError{u"%1: option --%2 needs a value"_s.arg(command, name)});
+                        return std::unexpected(CommandError{u"option --%1 needs a value"_s.arg(name)});
                     a.m_values.insert(name, words[++i]);
                 }
             } else if (flags.contains(name) && !inlineValue) {
@@ -39,11 +39,11 @@ std::expected<Arguments, CommandError> Arguments::parse(const QString& command, 
                     known << u"--"_s + v;
                 for (const QString& f : flags)
                     known << u"--"_s + f;
-                return std::unexpected(CommandError{u"%1: unknown option --%2 (known: %3)"_s.arg(command, name, known.join(u", "))});
+                return std::unexpected(CommandError{u"unknown option --%1 (known: %2)"_s.arg(name, known.join(u", "))});
             }
         } else {
             if (a.m_positionals.size() >= maxPositionals)
-                return std::unexpected(CommandError{u"%1: unexpected argument '%2'"_s.arg(command, w)});
+                return std::unexpected(CommandError{u"unexpected argument '%1'"_s.arg(w)});
             a.m_positionals << w;
         }
     }
@@ -53,7 +53,7 @@ std::expected<Arguments, CommandError> Arguments::parse(const QString& command, 
 std::expected<QString, CommandError> Arguments::required(const QString& name) const
 {
     if (!m_values.contains(name))
-        return std::unexpected(CommandError{u"%1: --%2 is required"_s.arg(m_command, name)});
+        return std::unexpected(CommandError{u"--%1 is required"_s.arg(name)});
     return m_values.value(name);
 }
 
@@ -64,13 +64,13 @@ std::expected<Eigen::VectorXd, CommandError> Arguments::numbers(const QString& n
         return std::unexpected(text.error());
     const QStringList parts = text->split(u',');
     if (parts.size() != count)
-        return std::unexpected(CommandError{u"%1: --%2 needs %3 comma-separated numbers, got %4 ('%5')"_s.arg(m_command, name).arg(count).arg(parts.size()).arg(*text)});
+        return std::unexpected(CommandError{u"--%1 needs %2 comma-separated numbers, got %3 ('%4')"_s.arg(name).arg(count).arg(parts.size()).arg(*text)});
     Eigen::VectorXd v(count);
     for (int i = 0; i < count; ++i) {
         const QByteArray cell = parts[i].toUtf8();
         const auto n = storage::parseNumber(std::string_view(cell.constData(), static_cast<std::size_t>(cell.size())));
         if (!n)
-            return std::unexpected(CommandError{u"%1: --%2 value %3 ('%4') is not a finite number"_s.arg(m_command, name).arg(i + 1).arg(parts[i])});
+            return std::unexpected(CommandError{u"--%1 value %2 ('%3') is not a finite number"_s.arg(name).arg(i + 1).arg(parts[i])});
         v[i] = *n;
     }
     return v;
@@ -83,9 +83,9 @@ std::expected<double, CommandError> Arguments::number(const QString& name, doubl
     const QByteArray cell = m_values.value(name).toUtf8();
     const auto n = storage::parseNumber(std::string_view(cell.constData(), static_cast<std::size_t>(cell.size())));
     if (!n)
-        return std::unexpected(CommandError{u"%1: --%2 '%3' is not a finite number"_s.arg(m_command, name, m_values.value(name))});
+        return std::unexpected(CommandError{u"--%1 '%2' is not a finite number"_s.arg(name, m_values.value(name))});
     if (*n < min || *n > max)
-        return std::unexpected(CommandError{u"%1: --%2 %3 is outside [%4, %5]"_s.arg(m_command, name).arg(*n).arg(min).arg(max)});
+        return std::unexpected(CommandError{u"--%1 %2 is outside [%3, %4]"_s.arg(name).arg(*n).arg(min).arg(max)});
     return *n;
 }
 
@@ -96,9 +96,9 @@ std::expected<int, CommandError> Arguments::integer(const QString& name, int fal
     bool ok = false;
     const int v = m_values.value(name).toInt(&ok);
     if (!ok)
-        return std::unexpected(CommandError{u"%1: --%2 '%3' is not an integer"_s.arg(m_command, name, m_values.value(name))});
+        return std::unexpected(CommandError{u"--%1 '%2' is not an integer"_s.arg(name, m_values.value(name))});
     if (v < min || v > max)
-        return std::unexpected(CommandError{u"%1: --%2 %3 is outside [%4, %5]"_s.arg(m_command, name).arg(v).arg(min).arg(max)});
+        return std::unexpected(CommandError{u"--%1 %2 is outside [%3, %4]"_s.arg(name).arg(v).arg(min).arg(max)});
     return v;
 }
 
@@ -109,7 +109,7 @@ std::expected<quint64, CommandError> Arguments::seed(const QString& name, quint6
     bool ok = false;
     const quint64 v = m_values.value(name).toULongLong(&ok);
     if (!ok)
-        return std::unexpected(CommandError{u"%1: --%2 '%3' is not a non-negative integer"_s.arg(m_command, name, m_values.value(name))});
+        return std::unexpected(CommandError{u"--%1 '%2' is not a non-negative integer"_s.arg(name, m_values.value(name))});
     return v;
 }
 
@@ -119,7 +119,7 @@ std::expected<QString, CommandError> Arguments::choice(const QString& name, cons
         return choices.front();
     const QString v = m_values.value(name);
     if (!choices.contains(v))
-        return std::unexpected(CommandError{u"%1: --%2 must be one of %3, not '%4'"_s.arg(m_command, name, choices.join(u'|'), v)});
+        return std::unexpected(CommandError{u"--%1 must be one of %2, not '%3'"_s.arg(name, choices.join(u'|'), v)});
     return v;
 }
 

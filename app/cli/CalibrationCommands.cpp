@@ -134,6 +134,10 @@ CommandResult runSimulate(const QStringList& words)
                        {u"measurements"_s, static_cast<int>(session->measurements.size())},
                        {u"plan"_s, planOpts.kind == solver::PlanKind::Paper ? u"paper"_s : u"optimal"_s},
                        {u"observability"_s, observabilityJson(measurementPlan->indices)}};
+    QJsonArray planNotes;
+    for (const std::string& note : measurementPlan->notes)
+        planNotes.append(QString::fromStdString(note));
+    result.insert(u"plan_notes"_s, planNotes);
     if (args->has(u"truth-out"_s)) {
         storage::ParameterFileContent truthFile;
         truthFile.values = truth.errors;
@@ -155,7 +159,7 @@ CommandResult runCalibrate(const QStringList& words)
     if (args->has(u"session"_s))
         return runCalibrateStored(*args);
     if (args->positionals().size() != 1)
-        return std::unexpected(CommandError{u"calibrate: give a session file (calibrate S.csv --out M.json) or --session ID"_s});
+        return std::unexpected(CommandError{u"give a session file (calibrate S.csv --out M.json) or --session ID"_s});
     const auto out = args->required(u"out"_s);
     if (!out)
         return std::unexpected(out.error());

@@ -17,23 +17,23 @@ namespace hc::app {
 
 namespace {
 
-CommandError storageFailure(const QString& command, const storage::StorageError& e)
+CommandError storageFailure(const storage::StorageError& e)
 {
     using Code = storage::StorageError::Code;
     const int exitCode = e.code == Code::Sql || e.code == Code::Busy ? 1 : 2;
-    return CommandError{command + u": "_s + e.message, exitCode};
+    return CommandError{e.message, exitCode};
 }
 
-std::expected<storage::Database, CommandError> openDatabase(const QString& command, const Arguments& args)
+std::expected<storage::Database, CommandError> openDatabase(const Arguments& args)
 {
     const QString location = args.value(u"db"_s, storage::Database::defaultLocation());
     auto db = storage::Database::open(location);
     if (!db)
-        return std::unexpected(storageFailure(command, db.error()));
+        return std::unexpected(storageFailure(db.error()));
     return std::move(*db);
 }
 
-std::expected<qint64, CommandError> positiveId(const QString& command, const Arguments& args, const QString& name)
+std::expected<qint64, CommandError> positiveId(const Arguments& args, const QString& name)
 {
     const auto text = args.required(name);
     if (!text)
@@ -41,7 +41,7 @@ std::expected<qint64, CommandError> positiveId(const QString& command, const Arg
     bool ok = false;
     const qint64 id = text->toLongLong(&ok);
     if (!ok || id <= 0)
-        return std::unexpected(CommandError{u"%1: --%2 '%3' is not a record id (a positive integer)"_s.arg(command, name, *text)});
+        return std::unexpected(CommandError{u"--%1 '%2' is not a record id (a positive integer)"_s.arg(name, *text)});
     return id;
 }
 
@@ -88,12 +88,12 @@ CommandResult runProfiles(const QStringList& words)
     const auto args = Arguments::parse(u"profiles"_s, words, {u"db"_s});
     if (!args)
         return std::unexpected(args.error());
-    auto db = openDatabase(u"profiles"_s, *args);
+    auto db = openDatabase(*args);
     if (!db)
         return std::unexpected(db.error());
     const auto profiles = storage::ProfileRepository(*db).list();
     if (!profiles)
-        return std::unexpected(storageFailure(u"profiles"_s, profiles.error()));
+        return std::unexpected(storageFailure(profiles.error()));
     QJsonArray list;
     for (const storage::MachineProfile& p : *profiles)
         list.append(profileJson(p));
@@ -106,19 +106,19 @@ CommandResult runImportSession(const QStringList& words)
     if (!args)
         return std::unexpected(args.error());
     if (args->positionals().size() != 1)
-        return std::unexpected(CommandError{u"import: give one session file: import S.csv --profile NAME"_s});
+        return std::unexpected(CommandError{u"give one session file: import S.csv --profile NAME"_s});
     const auto profileName = args->required(u"profile"_s);
     if (!profileName)
         return std::unexpected(profileName.error());
-    auto db = openDatabase(u"import"_s, *args);
+    auto db = openDatabase(*args);
     if (!db)
         return std::unexpected(db.error());
     const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
     if (!profile)
-        return std::unexpected(storageFailure(u"import"_s, profile.error()));
+        return std::unexpected(storageFailure(profile.error()));
     const auto imported = storage::importSessionFile(*db, args->positionals().front(), profile->id, args->value(u"operator"_s));
     if (!imported)
-        return std::unexpected(storageFailure(u"import"_s, imported.error()));
+        return std::unexpected(storageFailure(imported.error()));
     return QJsonObject{{u"session_id"_s, imported->sessionId}, {u"measurements"_s, imported->measurements}};
 }
 
@@ -127,19 +127,19 @@ CommandResult runSessions(const QStringList& words)
     const auto args = Arguments::parse(u"sessions"_s, words, {u"db"_s, u"profile"_s});
     if (!args)
         return std::unexpected(args.error());
-    auto db = openDatabase(u"sessions"_s, *args);
+    auto db = openDatabase(*args);
     if (!db)
         return std::unexpected(db.error());
     std::optional<qint64> profileId;
     if (args->has(u"profile"_s)) {
         const auto profile = storage::ProfileRepository(*db).findByName(args->value(u"profile"_s));
         if (!profile)
-            return std::unexpected(storageFailure(u"sessions"_s, profile.error()));
+            return std::unexpected(storageFailure(profile.error()));
         profileId = profile->id;
     }
     const auto sessions = storage::SessionRepository(*db).list(profileId);
     if (!sessions)
-        return std::unexpected(storageFailure(u"sessions"_s, sessions.error()));
+        return std::unexpected(storageFailure(sessions.error()));
     QJsonArray list;
     for (const storage::SessionSummary& s : *sessions) {
         QJsonObject o{{u"id"_s, s.id},
@@ -163,18 +163,18 @@ CommandResult runExportSession(const QStringList& words)
     const auto args = Arguments::parse(u"export"_s, words, {u"db"_s, u"session"_s, u"out"_s});
     if (!args)
         return std::unexpected(args.error());
-    const auto id = positiveId(u"export"_s, *args, u"session"_s);
+    const auto id = positiveId(*args, u"session"_s);
     if (!id)
         return std::unexpected(id.error());
     const auto out = args->required(u"out"_s);
     if (!out)
         return std::unexpected(out.error());
-    auto db = openDatabase(u"export"_s, *args);
+    auto db = openDatabase(*args);
     if (!db)
         return std::unexpected(db.error());
     const auto written = storage::exportSessionFile(*db, *id, *out);
     if (!written)
-        return std::unexpected(storageFailure(u"export"_s, written.error()));
+        return std::unexpected(storageFailure(written.error()));
     return QJsonObject{{u"session_id"_s, *id}, {u"measurements"_s, *written}, {u"out"_s, *out}};
 }
 
@@ -184,13 +184,13 @@ CommandResult runImportTrace(const QStringList& words)
     if (!args)
         return std::unexpected(args.error());
     if (args->positionals().size() != 1)
-        return std::unexpected(CommandError{u"import-trace: give one trace file: import-trace T.csv --profile NAME"_s});
+        return std::unexpected(CommandError{u"give one trace file: import-trace T.csv --profile NAME"_s});
     const auto profileName = args->required(u"profile"_s);
     if (!profileName)
         return std::unexpected(profileName.error());
     std::optional<qint64> calibrationId;
     if (args->has(u"calibration"_s)) {
-        const auto id = positiveId(u"import-trace"_s, *args, u"calibration"_s);
+        const auto id = positiveId(*args, u"calibration"_s);
         if (!id)
             return std::unexpected(id.error());
         calibrationId = *id;
@@ -199,26 +199,26 @@ CommandResult runImportTrace(const QStringList& words)
     const QString path = args->positionals().front();
     auto record = storage::readTraceForImport(path);
     if (!record)
-        return std::unexpected(storageFailure(u"import-trace"_s, storage::fileRefused(record.error())));
+        return std::unexpected(storageFailure(storage::fileRefused(record.error())));
     const auto analysis = solver::analyseTrace(record->trace);
     if (!analysis)
-        return std::unexpected(CommandError{u"import-trace: %1: cannot compute the ISO 230-4 figures: %2 (nothing was stored)"_s.arg(
+        return std::unexpected(CommandError{u"%1: cannot compute the ISO 230-4 figures: %2 (nothing was stored)"_s.arg(
             path, QString::fromStdString(analysis.error().message))});
     record->figures = figuresFrom(*analysis);
     record->calibrationId = calibrationId;
     if (args->has(u"label"_s))
         record->label = args->value(u"label"_s);
 
-    auto db = openDatabase(u"import-trace"_s, *args);
+    auto db = openDatabase(*args);
     if (!db)
         return std::unexpected(db.error());
     const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
     if (!profile)
-        return std::unexpected(storageFailure(u"import-trace"_s, profile.error()));
+        return std::unexpected(storageFailure(profile.error()));
     record->profileId = profile->id;
     const auto id = storage::CircularTestRepository(*db).add(*record);
     if (!id)
-        return std::unexpected(storageFailure(u"import-trace"_s, id.error()));
+        return std::unexpected(storageFailure(id.error()));
     const storage::CircularFigures& f = record->figures;
     return QJsonObject{{u"test_id"_s, *id},
                        {u"samples"_s, record->sampleCount},

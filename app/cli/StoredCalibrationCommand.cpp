@@ -19,9 +19,9 @@ CommandResult runCalibrateStored(const Arguments& args)
     bool ok = false;
     const qint64 sessionId = args.value(u"session"_s).toLongLong(&ok);
     if (!ok || sessionId <= 0)
-        return std::unexpected(CommandError{u"calibrate: --session '%1' is not a session id"_s.arg(args.value(u"session"_s))});
+        return std::unexpected(CommandError{u"--session '%1' is not a session id"_s.arg(args.value(u"session"_s))});
     if (!args.positionals().isEmpty())
-        return std::unexpected(CommandError{u"calibrate: give either a session file or --session ID, not both"_s});
+        return std::unexpected(CommandError{u"give either a session file or --session ID, not both"_s});
     auto db = storage::Database::open(args.value(u"db"_s, storage::Database::defaultLocation()));
     if (!db)
         return std::unexpected(CommandError{db.error().message});
