@@ -4,6 +4,7 @@
 #include "model/Units.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <cmath>
@@ -96,7 +97,7 @@ std::expected<MeasurementPlan, SolverError> paperPlan(const model::MachineGeomet
         for (const double t : {tau, tiltMax, tiltMax * 2.0 / 3.0, tiltMax / 3.0, 0.0})
             for (int j = 0; j < 8; ++j) {
                 const TargetPose v = hemispherePose(o, alpha, phi, t, psi + j * kPi / 4.0);
-                variants.emplace_back(std::acos(std::clamp(v.w.dot(designed.w), -1.0, 1.0)), v);
+                variants.emplace_back(std::atan2(v.w.cross(designed.w).norm(), v.w.dot(designed.w)), v);
             }
         std::stable_sort(variants.begin(), variants.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
         std::optional<model::JointReadings> r;
