@@ -16,5 +16,5 @@ add_library(hybridcal_cli STATIC
   cli/StorageCommands.cpp)
 target_link_libraries(hybridcal_cli PUBLIC hybridcal_jobs)
 
-add_executable(hybridcal main.cpp Workstation.cpp)
+add_executable(hybridcal main.cpp Workstation.cpp cli/SnapshotCommand.cpp)
 target_link_libraries(hybridcal PRIVATE hybridcal_cli hybridcal_ui)

@@ -4,6 +4,8 @@
 
 namespace hc::app {
 
+/// The workstation window on the default database (conventions §5: $HYBRIDCAL_DB or the
+/// SQLite file in the user's application-data folder, created with the paper's prototype).
 int runWorkstation(QApplication& app)
 {
     ui::MainWindow window;

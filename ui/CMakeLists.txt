@@ -7,6 +7,7 @@ add_library(hybridcal_ui STATIC
   CalibrationWizard.cpp CalibrationWizard.h
   MainWindow.cpp MainWindow.h
   ProfileEditor.cpp ProfileEditor.h
-  RecordBrowser.cpp RecordBrowser.h RecordTableModel.h)
+  RecordBrowser.cpp RecordBrowser.h RecordTableModel.h
+  Snapshot.cpp Snapshot.h)
 target_link_libraries(hybridcal_ui PUBLIC hybridcal_jobs Qt6::Widgets Qt6::PrintSupport
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)

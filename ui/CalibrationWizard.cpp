@@ -84,7 +84,12 @@ QString explainCombination(const std::vector<solver::WeightedName>& combination)
     QStringList terms, meanings;
     for (std::size_t i = 0; i < combination.size() && i < 4; ++i) {
         const auto& w = combination[i];
-        terms << u"%1 %2"_s.arg(num(w.weight, 2), QString::fromStdString(w.name));
+        const QString magnitude = num(std::abs(w.weight), 2);
+        const QString name = QString::fromStdString(w.name);
+        if (i == 0)
+            terms << (w.weight < 0 ? u"−%1 %2"_s : u"%1 %2"_s).arg(magnitude, name);
+        else
+            terms << (w.weight < 0 ? u"− %1 %2"_s : u"+ %1 %2"_s).arg(magnitude, name);
         if (const auto* info = infoOf(w.name))
             meanings << u"%1 (%2)"_s.arg(qs(info->meaning), QString::fromStdString(w.name));
         else
@@ -94,7 +99,7 @@ QString explainCombination(const std::vector<solver::WeightedName>& combination)
                                              : meanings.first();
     return trw("The ball-bar readings cannot tell %1 apart: moving them together as %2 changes no measured length. "
                "This combination is left at zero (minimum-norm solution); measure with another centre to determine it.")
-        .arg(list, terms.join(u" + "_s));
+        .arg(list, terms.join(u' '));
 }
 
 /// A page of the guided calibration, with access to the wizard's shared state.
@@ -195,6 +200,8 @@ public:
         m_paper = new QRadioButton(tr("&Paper's hemisphere plan"), this);
         m_optimal = new QRadioButton(tr("&Optimal (D-optimal) plan"), this);
         m_paper->setChecked(true);
+        m_paper->setObjectName(u"paperPlan"_s);
+        m_optimal->setObjectName(u"optimalPlan"_s);
         controls->addWidget(m_paper);
         controls->addWidget(m_optimal);
         controls->addSpacing(12);
@@ -208,6 +215,7 @@ public:
         m_tilt = spin(this, 0, 90, 30, 1, tr(" °"), u"tiltLimit"_s);
         controls->addWidget(m_tilt);
         m_update = new QPushButton(tr("&Update plan"), this);
+        m_update->setObjectName(u"updatePlan"_s);
         controls->addWidget(m_update);
         controls->addStretch(1);
 
@@ -298,12 +306,14 @@ public:
             centre->setData({s.centre.x()}, {i == 0 ? s.centre.y() : s.centre.z()});
             centre->setLineStyle(QCPGraph::lsNone);
             centre->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCrossCircle, QColor(0xd6, 0x27, 0x28), 12));
-            poses->rescaleAxes();
-            centre->rescaleAxes(true);
-            const double margin = s.barLengthMm * 0.15;
-            for (QCPAxis* axis : {rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft)})
-                axis->setRange(axis->range().lower - margin, axis->range().upper + margin);
-            rect->axis(QCPAxis::atBottom)->setScaleRatio(rect->axis(QCPAxis::atLeft), 1.0);
+            // Equal spans on both axes (around the centre ball) so the hemisphere is not distorted.
+            const Eigen::Vector2d c(s.centre.x(), i == 0 ? s.centre.y() : s.centre.z());
+            double half = 0;
+            for (int k = 0; k < x.size(); ++k)
+                half = std::max({half, std::abs(x[k] - c.x()), std::abs((i == 0 ? y[k] : z[k]) - c.y())});
+            half = half * 1.12 + 1.0;
+            rect->axis(QCPAxis::atBottom)->setRange(c.x() - half, c.x() + half);
+            rect->axis(QCPAxis::atLeft)->setRange(i == 0 ? c.y() - half : c.y() - 0.15 * half, i == 0 ? c.y() + half : c.y() + 1.85 * half);
         }
         m_preview->replot();
         const auto& o = plan->indices;
@@ -531,12 +541,29 @@ public:
         buttons->addWidget(m_cancel);
         buttons->addWidget(m_restart);
         buttons->addStretch(1);
+        m_costPlot = new QCustomPlot(this);
+        m_costPlot->setMinimumHeight(260);
+        m_costPlot->xAxis->setLabel(tr("Iteration"));
+        m_costPlot->yAxis->setLabel(tr("Cost ½Σr² (µm²)"));
+        m_costPlot->yAxis->setScaleType(QCPAxis::stLogarithmic);
+        m_costPlot->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+        m_costPlot->yAxis->setNumberFormat(u"eb"_s);
+        m_costPlot->yAxis->setNumberPrecision(0);
+        for (int stage = 0; stage < 2; ++stage) {
+            QCPGraph* g = m_costPlot->addGraph();
+            g->setName(stage == 0 ? tr("Stage 1: serial chain and centre") : tr("Stage 2: legs"));
+            g->setPen(QPen(PolarDeviationPlot::paletteColour(stage == 0 ? 1 : 2), 2));
+            g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 6));
+        }
+        m_costPlot->legend->setVisible(true);
+        m_costPlot->xAxis->setRange(0, 10);
+        m_costPlot->yAxis->setRange(1e-3, 1e6);
         auto* layout = new QVBoxLayout(this);
         layout->addWidget(m_status);
         layout->addWidget(m_progress);
         layout->addWidget(m_cost);
         layout->addLayout(buttons);
-        layout->addStretch(1);
+        layout->addWidget(m_costPlot, 1);
         connect(m_cancel, &QPushButton::clicked, this, [this]() {
             if (m_job) {
                 m_job->requestCancel();
@@ -575,6 +602,14 @@ public:
         m_job = new app::CalibrationJob(std::move(params), this);
         connect(m_job, &app::CalibrationJob::progress, this, [this](int stage, int iteration, double cost) {
             m_cost->setText(tr("Stage %1 · iteration %2 · cost %3 µm²").arg(stage).arg(iteration).arg(QLocale().toString(cost, 'g', 6)));
+            if (stage >= 1 && stage <= 2 && cost > 0) {
+                m_costPlot->graph(stage - 1)->addData(iteration, cost);
+                m_costPlot->rescaleAxes();
+                m_costPlot->xAxis->setRange(-0.5, std::max(10.0, m_costPlot->xAxis->range().upper + 0.5));
+                const QCPRange y = m_costPlot->yAxis->range();
+                m_costPlot->yAxis->setRange(y.lower / 3, y.upper * 3);
+                m_costPlot->replot(QCustomPlot::rpQueuedReplot);
+            }
         });
         connect(m_job, &app::CalibrationJob::finished, this, [this](const solver::CalibrationSummary& summary) {
             cw()->state().summary = summary;
@@ -584,6 +619,9 @@ public:
         connect(m_job, &app::CalibrationJob::cancelled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });
         connect(m_job, &app::CalibrationJob::failed, this, [this](const QString& message) { done(tr("The solve failed: %1").arg(message)); });
         m_status->setText(tr("Solving %1 measurements…").arg(s.session->measurements.size()));
+        for (int g = 0; g < m_costPlot->graphCount(); ++g)
+            m_costPlot->graph(g)->data()->clear();
+        m_costPlot->replot();
         m_cost->clear();
         m_progress->show();
         m_cancel->setEnabled(true);
@@ -608,6 +646,7 @@ public:
     app::CalibrationJob* job() const { return m_job; }
 
     QPointer<app::CalibrationJob> m_job;
+    QCustomPlot* m_costPlot;
     QLabel *m_status, *m_cost;
     QProgressBar* m_progress;
     QPushButton *m_cancel, *m_restart;

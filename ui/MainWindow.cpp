@@ -137,7 +137,8 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     m_navigation = new QListWidget;
     m_navigation->setObjectName(u"navigation"_s);
     m_navigation->addItems({tr("Machine profiles"), tr("Sessions"), tr("Calibrations"), tr("Circular tests")});
-    m_navigation->setMaximumWidth(190);
+    m_navigation->setMaximumWidth(200);
+    m_navigation->setMinimumWidth(150);
     m_navigation->setIconSize(QSize(22, 22));
     const char* icons[] = {"preferences-system", "view-list-details", "applications-science", "view-statistics"};
     for (int i = 0; i < 4; ++i)
@@ -153,6 +154,7 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     splitter->addWidget(m_navigation);
     splitter->addWidget(m_pages);
     splitter->setStretchFactor(1, 1);
+    splitter->setSizes({170, 1100});
     setCentralWidget(splitter);
 
     m_databaseLabel = new QLabel(this);

@@ -68,6 +68,7 @@ PolarDeviationPlot::PolarDeviationPlot(QWidget* parent) : QWidget(parent), m_plo
     setMinimumSize(360, 320);
 
     m_plot->plotLayout()->clear();
+    m_plot->setAutoAddPlottableToLegend(false); // curves go into our own legend below the plot
     m_plot->setAntialiasedElements(QCP::aeAll);
     m_title = new QCPTextElement(m_plot, tr("Radial deviation"), QFont(font().family(), 12, QFont::Bold));
     m_plot->plotLayout()->addElement(0, 0, m_title);
@@ -145,6 +146,7 @@ void PolarDeviationPlot::setCentreRemoved(bool removed)
 }
 
 int PolarDeviationPlot::curveCount() const { return int(m_curveValues.size()); }
+int PolarDeviationPlot::legendItemCount() const { return m_legend->itemCount(); }
 QStringList PolarDeviationPlot::curveNames() const { return m_curveNames; }
 QList<double> PolarDeviationPlot::curveValues(int index) const { return m_curveValues.value(index); }
 
@@ -236,7 +238,7 @@ void PolarDeviationPlot::rebuild()
     const QString umDiv = QString::number(m_effectiveUmPerDiv, 'g', 3);
     m_scale->setText(curves.isEmpty()
                          ? tr("No trace loaded")
-                         : tr("Scale %1 µm/div · nominal circle R %2 mm (bold) · %3")
+                         : tr("Scale %1 µm/div (radial ticks in µm)\nnominal circle R %2 mm (bold) · %3")
                                .arg(umDiv, QString::number(radiusMm, 'f', 1),
                                     m_centreRemoved ? tr("least-squares centre removed") : tr("centre offset included")));
     m_plot->replot();

@@ -56,6 +56,7 @@ public:
 
     /// Curves currently drawn (one per test and direction) and their legend names.
     int curveCount() const;
+    int legendItemCount() const;
     QStringList curveNames() const;
     /// Radial values (µm) of curve `index` as drawn.
     QList<double> curveValues(int index) const;

@@ -84,10 +84,15 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
 
     m_name = new QLineEdit(content);
     m_name->setPlaceholderText(tr("e.g. Prototype, cell 3"));
-    auto* nameMessage = new QLabel(content);
+    auto* nameRow = new QWidget(content);
+    auto* nameLayout = new QHBoxLayout(nameRow);
+    nameLayout->setContentsMargins(0, 0, 0, 0);
+    auto* nameMessage = new QLabel(nameRow);
+    m_name->setParent(nameRow);
+    nameLayout->addWidget(m_name, 1);
+    nameLayout->addWidget(nameMessage, 1);
     m_messages.insert(QString::fromLatin1(ProfileField::Name), nameMessage);
-    form->addRow(tr("&Name:"), m_name);
-    form->addRow(QString(), nameMessage);
+    form->addRow(tr("&Name:"), nameRow);
 
     auto* geometryTitle = new QLabel(tr("<b>Geometry (paper Table 3)</b>"), content);
     form->addRow(geometryTitle);
@@ -113,10 +118,15 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
     accuracy->setDecimals(2);
     m_barLengths = new QLineEdit(content);
     m_barLengths->setToolTip(tr("Nominal bar lengths available, comma separated"));
-    auto* lengthsMessage = new QLabel(content);
+    auto* lengthsRow = new QWidget(content);
+    auto* lengthsLayout = new QHBoxLayout(lengthsRow);
+    lengthsLayout->setContentsMargins(0, 0, 0, 0);
+    auto* lengthsMessage = new QLabel(lengthsRow);
+    m_barLengths->setParent(lengthsRow);
+    lengthsLayout->addWidget(m_barLengths, 1);
+    lengthsLayout->addWidget(lengthsMessage, 1);
     m_messages.insert(QString::fromLatin1(ProfileField::BarLengths), lengthsMessage);
-    form->addRow(tr("Bar lengths (mm):"), m_barLengths);
-    form->addRow(QString(), lengthsMessage);
+    form->addRow(tr("Bar lengths (mm):"), lengthsRow);
     m_notes = new QPlainTextEdit(content);
     m_notes->setMaximumHeight(70);
     form->addRow(tr("N&otes:"), m_notes);
@@ -124,6 +134,7 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
     for (QLabel* label : std::as_const(m_messages)) {
         label->setStyleSheet(u"color: #b00020;"_s);
         label->setWordWrap(true);
+        label->setMinimumWidth(200);
         label->hide();
     }
 
@@ -170,9 +181,16 @@ QDoubleSpinBox* ProfileEditor::addLength(QFormLayout* form, const QString& key, 
     box->setSuffix(tr(" mm"));
     box->setToolTip(tip);
     box->setKeyboardTracking(true);
-    auto* message = new QLabel(form->parentWidget());
-    form->addRow(label, box);
-    form->addRow(QString(), message);
+    // The message sits next to its field, so the technician sees what to fix where.
+    auto* row = new QWidget(form->parentWidget());
+    auto* rowLayout = new QHBoxLayout(row);
+    rowLayout->setContentsMargins(0, 0, 0, 0);
+    auto* message = new QLabel(row);
+    box->setParent(row);
+    box->setMinimumWidth(130);
+    rowLayout->addWidget(box);
+    rowLayout->addWidget(message, 1);
+    form->addRow(label, row);
     m_fields.insert(key, box);
     m_messages.insert(key, message);
     connect(box, &QDoubleSpinBox::valueChanged, this, &ProfileEditor::revalidate);
@@ -254,8 +272,6 @@ void ProfileEditor::revalidate()
         const QString text = m_errors.value(it.key());
         it.value()->setText(text);
         it.value()->setVisible(!text.isEmpty());
-        if (QDoubleSpinBox* box = m_fields.value(it.key()))
-            box->setStyleSheet(text.isEmpty() ? QString() : u"QDoubleSpinBox { border: 1px solid #b00020; }"_s);
     }
     const auto& g = p.geometry;
     m_reference->setText(tr("actuators %1–%2 mm; tool tip at (0, 0, %3) mm")

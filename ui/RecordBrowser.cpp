@@ -48,6 +48,7 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
         m_splitter->addWidget(detail);
     m_splitter->setStretchFactor(0, 2);
     m_splitter->setStretchFactor(1, 3);
+    m_splitter->setSizes({520, 700});
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_splitter);

@@ -1,0 +1,178 @@
+#include "ui/Snapshot.h"
+
+#include "ui/CalibrationWizard.h"
+#include "ui/CircularReportViewer.h"
+#include "ui/MainWindow.h"
+#include "ui/PolarDeviationPlot.h"
+#include "ui/ProfileEditor.h"
+#include "ui/RecordBrowser.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QThread>
+#include <QWidget>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+namespace {
+
+/// Let queued signals, layouts and replots settle.
+void settle(int ms = 50)
+{
+    QDeadlineTimer deadline(ms);
+    while (!deadline.hasExpired()) {
+        QApplication::processEvents(QEventLoop::AllEvents, 10);
+        QThread::msleep(2);
+    }
+}
+
+/// Process events until `done()` or the timeout.
+bool waitFor(const std::function<bool()>& done, int timeoutMs)
+{
+    QDeadlineTimer deadline(timeoutMs);
+    while (!done()) {
+        if (deadline.hasExpired())
+            return false;
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+        QThread::msleep(5);
+    }
+    return true;
+}
+
+} // namespace
+
+std::expected<QStringList, QString> renderSnapshots(const QString& directory)
+{
+    QDir dir(directory);
+    if (!dir.mkpath(u"."_s))
+        return std::unexpected(QApplication::translate("hc::ui::Snapshot", "cannot create the folder %1").arg(directory));
+    QTemporaryDir temp;
+    if (!temp.isValid())
+        return std::unexpected(QApplication::translate("hc::ui::Snapshot", "cannot create a temporary folder"));
+    QStringList files;
+    QStringList problems;
+    auto save = [&](QWidget* widget, const QString& name) {
+        settle();
+        const QString path = dir.filePath(name);
+        if (widget->grab().save(path))
+            files << path;
+        else
+            problems << path;
+    };
+
+    MainWindow window(temp.filePath(u"snapshot.sqlite"_s));
+    window.setConfirmation([](const QString&) { return true; });
+    window.resize(1400, 860);
+    window.show();
+    window.showPage(MainWindow::Page::Profiles);
+    // A second profile so that the list is a list.
+    if (window.profilesModel()->rowCount() > 0)
+        (void)window.duplicateProfile(window.profilesModel()->record(0).id);
+    window.browser(MainWindow::Page::Profiles)->selectSourceRow(0);
+    save(&window, u"01-profiles.png"_s);
+
+    // The editor with one refused field, to show the message next to it.
+    ProfileEditor editor;
+    editor.resize(620, 900);
+    if (window.profilesModel()->rowCount() > 0)
+        editor.setProfile(window.profilesModel()->record(0));
+    editor.show();
+    save(&editor, u"02-profile-editor.png"_s);
+    editor.field(QString::fromLatin1(ProfileField::Stroke))->setValue(0);
+    editor.field(QString::fromLatin1(ProfileField::D0))->setValue(900);
+    save(&editor, u"03-profile-editor-validation.png"_s);
+    editor.hide();
+
+    // The wizard on a simulated session of the paper's prototype.
+    CalibrationWizard wizard(window.profilesModel()->records(), window.database(), &window);
+    wizard.resize(1150, 800);
+    wizard.show();
+    const char* pageNames[] = {"04-wizard-1-setup.png", "05-wizard-2-plan.png", "06-wizard-3-acquire.png", "07-wizard-4-identify.png",
+                               "08-wizard-5-review.png", "09-wizard-6-verify.png", "10-wizard-7-save.png"};
+    for (int page = CalibrationWizard::SetupPage; page <= CalibrationWizard::SavePage; ++page) {
+        QWizardPage* current = wizard.currentPage();
+        if (page == CalibrationWizard::AcquirePage) {
+            if (auto* acquire = current->findChild<QPushButton*>(u"acquire"_s))
+                acquire->click();
+        }
+        bool complete = waitFor([&]() { return current->isComplete(); }, page == CalibrationWizard::PlanPage ? 30000 : 120000);
+        if (!complete && page == CalibrationWizard::PlanPage) {
+            // The paper's plan can be out of reach on a modified profile: show the optimal one.
+            auto* optimal = current->findChild<QRadioButton*>(u"optimalPlan"_s);
+            auto* update = current->findChild<QPushButton*>(u"updatePlan"_s);
+            if (optimal && update) {
+                optimal->setChecked(true);
+                update->click();
+                complete = waitFor([&]() { return current->isComplete(); }, 120000);
+            }
+        }
+        if (!complete) {
+            problems << QApplication::translate("hc::ui::Snapshot", "wizard page %1 did not complete").arg(page + 1);
+            save(&wizard, QString::fromLatin1(pageNames[page]));
+            break;
+        }
+        save(&wizard, QString::fromLatin1(pageNames[page]));
+        if (page < CalibrationWizard::SavePage) {
+            wizard.next();
+            if (wizard.currentId() != page + 1) {
+                problems << QApplication::translate("hc::ui::Snapshot", "wizard stopped at page %1").arg(page + 1);
+                break;
+            }
+        }
+    }
+
+    // The report viewer with the wizard's before/after tests.
+    CircularReportViewer viewer;
+    viewer.resize(1400, 860);
+    const auto& state = wizard.state();
+    if (state.verification) {
+        auto record = [](const solver::CircleSimulation& sim, const QString& label) {
+            storage::CircularTestRecord r;
+            r.label = label;
+            r.created = QDateTime::currentDateTimeUtc();
+            r.mode = u"actuators"_s;
+            r.instrument = QApplication::translate("hc::ui::Snapshot", "virtual ball-bar");
+            r.temperatureC = 20.0;
+            r.trace = sim.trace;
+            return r;
+        };
+        if (auto set = viewer.setTests({record(state.verification->before, QApplication::translate("hc::ui::Snapshot", "Before")),
+                                         record(state.verification->after, QApplication::translate("hc::ui::Snapshot", "After"))});
+            !set)
+            problems << set.error();
+    } else {
+        problems << QApplication::translate("hc::ui::Snapshot", "no before/after circular tests to show");
+    }
+    viewer.show();
+    save(&viewer, u"11-report-viewer.png"_s);
+    const QString polar = dir.filePath(u"12-polar-before-after.png"_s);
+    if (viewer.exportPng(polar, 1200, 1100))
+        files << polar;
+    viewer.centreToggle()->setChecked(false);
+    save(&viewer, u"13-report-viewer-centre-included.png"_s);
+
+    window.showPage(MainWindow::Page::CircularTests);
+    window.reload();
+    save(&window, u"14-circular-tests.png"_s);
+    window.showPage(MainWindow::Page::Sessions);
+    window.browser(MainWindow::Page::Sessions)->selectSourceRow(0);
+    save(&window, u"15-sessions.png"_s);
+    window.showPage(MainWindow::Page::Calibrations);
+    window.browser(MainWindow::Page::Calibrations)->selectSourceRow(0);
+    save(&window, u"16-calibrations.png"_s);
+
+    if (!problems.isEmpty())
+        return std::unexpected(problems.join(u"; "_s));
+    return files;
+}
+
+} // namespace hc::ui
