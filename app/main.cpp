@@ -29,7 +29,7 @@ int main(int argc, char* argv[])
         }
         const hc::app::CommandInfo* command = hc::app::findCommand(name);
         if (!command) {
-            std::fprintf(stderr, "hybridcal: unknown command '%s'\n%s", argv[1], qPrintable(hc::app::usage()));
+            std::fprintf(stderr, "hybridcal: unknown command '%s' (hybridcal --help lists the commands)\n", argv[1]);
             return 2;
         }
         QStringList words;

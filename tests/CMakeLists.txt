@@ -23,6 +23,9 @@ hybridcal_add_test(model/tst_parallelkinematics.cpp LIBS hybridcal_solver)
 hybridcal_add_test(model/tst_jacobians.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_circularanalysis.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal_storage)
+hybridcal_add_test(storage/tst_parameterfile.cpp LIBS hybridcal_storage)
+hybridcal_add_test(app/tst_commandline.cpp LIBS hybridcal_storage)
+add_dependencies(app_tst_commandline hybridcal)
 
 hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/Kinematics.h"
 #include "storage/ParameterFile.h"
 
 #include <QString>

@@ -1,0 +1,206 @@
+// The headless command line (conventions §5), run as a user would: the executable, its JSON on
+// stdout, its one-line reasons on stderr and its exit codes.
+
+#include "tests/TestData.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace Qt::Literals::StringLiterals;
+
+class TestCommandLine final : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void forwardKinematicsMatchesReference();
+    void inverseKinematicsRoundTrip();
+    void inverseKinematicsReportsViolations();
+    void badInput_data();
+    void badInput();
+    void paperExperiment();
+    void calibrateReportHoldsTheSpecKeys();
+    void monteCarloSmall();
+
+private:
+    struct Run {
+        int exitCode = -1;
+        QJsonObject json;
+        QString stderrText;
+    };
+    Run run(const QStringList& arguments);
+    QString m_exe;
+    QTemporaryDir m_dir;
+};
+
+TestCommandLine::Run TestCommandLine::run(const QStringList& arguments)
+{
+    QProcess p;
+    p.start(m_exe, arguments);
+    if (!p.waitForFinished(120000))
+        qFatal("hybridcal %s did not finish", qPrintable(arguments.join(u' ')));
+    Run r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    r.stderrText = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+void TestCommandLine::initTestCase()
+{
+    m_exe = QCoreApplication::applicationDirPath() + u"/../bin/hybridcal"_s;
+    QVERIFY2(QFile::exists(m_exe), qPrintable(m_exe));
+    QVERIFY(m_dir.isValid());
+}
+
+void TestCommandLine::forwardKinematicsMatchesReference()
+{
+    // Row 2 of fk-cases.csv.
+    const Run r = run({u"fk"_s, u"--joints"_s, u"14.720810613965,-14.767852771216,51.909579759719,154.123969255481,13.966830918248"_s,
+                       u"--params"_s, referencePath("truth-paper.json")});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonArray q = r.json.value(u"q_mm"_s).toArray(), w = r.json.value(u"w"_s).toArray(), d = r.json.value(u"actuators_mm"_s).toArray();
+    QCOMPARE(q.size(), 3);
+    QVERIFY(std::abs(q[0].toDouble() - -456.998123948442) < 1e-9);
+    QVERIFY(std::abs(q[2].toDouble() - 1405.709667846694) < 1e-9);
+    QVERIFY(std::abs(w[2].toDouble() - 0.880763302366) < 1e-12);
+    QVERIFY(std::abs(d[1].toDouble() - 809.465375832861) < 1e-9);
+}
+
+void TestCommandLine::inverseKinematicsRoundTrip()
+{
+    const Run r = run({u"ik"_s, u"--pose"_s, u"30,-20,1550,0,0,1"_s, u"--params"_s, referencePath("truth-paper.json")});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonArray j = r.json.value(u"joints"_s).toArray();
+    QCOMPARE(j.size(), 5);
+    QVERIFY(r.json.value(u"within_limits"_s).toBool());
+    QStringList joints;
+    for (const auto& v : j)
+        joints << QString::number(v.toDouble(), 'g', 17);
+    const Run back = run({u"fk"_s, u"--joints"_s, joints.join(u','), u"--params"_s, referencePath("truth-paper.json")});
+    QCOMPARE(back.exitCode, 0);
+    const QJsonArray q = back.json.value(u"q_mm"_s).toArray();
+    QVERIFY(std::abs(q[0].toDouble() - 30) < 1e-9 && std::abs(q[1].toDouble() + 20) < 1e-9 && std::abs(q[2].toDouble() - 1550) < 1e-9);
+    const Run negative = run({u"ik"_s, u"--pose"_s, u"30,-20,1550,0.6,0,0.8"_s, u"--branch"_s, u"negative"_s});
+    QCOMPARE(negative.exitCode, 0);
+    QVERIFY(negative.json.value(u"joints"_s).toArray()[4].toDouble() < 0);
+}
+
+void TestCommandLine::inverseKinematicsReportsViolations()
+{
+    const Run r = run({u"ik"_s, u"--pose"_s, u"0,0,1200,0,0,1"_s});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(!r.json.value(u"within_limits"_s).toBool());
+    const QJsonArray v = r.json.value(u"violations"_s).toArray();
+    QCOMPARE(v.size(), 3);
+    QCOMPARE(v[0].toObject().value(u"limit"_s).toString(), u"d1"_s);
+    QVERIFY(v[0].toObject().value(u"excess"_s).toDouble() > 0);
+}
+
+void TestCommandLine::badInput_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("unknown command") << QStringList{u"frobnicate"_s} << u"unknown command"_s;
+    QTest::newRow("NaN joint") << QStringList{u"fk"_s, u"--joints"_s, u"0,nan,0,0,0"_s} << u"not a finite number"_s;
+    QTest::newRow("too few joints") << QStringList{u"fk"_s, u"--joints"_s, u"0,0"_s} << u"needs 5"_s;
+    QTest::newRow("unknown option") << QStringList{u"fk"_s, u"--joint"_s, u"0,0,0,0,0"_s} << u"unknown option --joint"_s;
+    QTest::newRow("missing params file") << QStringList{u"fk"_s, u"--joints"_s, u"0,0,0,0,0"_s, u"--params"_s, u"/nonexistent/p.json"_s}
+                                         << u"cannot open"_s;
+    QTest::newRow("zero approach") << QStringList{u"ik"_s, u"--pose"_s, u"0,0,1471,0,0,0"_s} << u"zero"_s;
+    QTest::newRow("non-unit approach") << QStringList{u"ik"_s, u"--pose"_s, u"0,0,1471,0,0.5,0.5"_s} << u"unit"_s;
+    QTest::newRow("unreachable") << QStringList{u"ik"_s, u"--pose"_s, u"0,0,-900,0,0,1"_s} << u"base"_s;
+    QTest::newRow("bad branch") << QStringList{u"ik"_s, u"--pose"_s, u"0,0,1471,0,0,1"_s, u"--branch"_s, u"up"_s} << u"positive|negative"_s;
+    QTest::newRow("calibrate missing file") << QStringList{u"calibrate"_s, u"/nonexistent.csv"_s, u"--out"_s, u"/tmp/x.json"_s} << u"cannot open"_s;
+    QTest::newRow("simulate too few points") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--points"_s, u"5"_s, u"--out"_s, u"/tmp/x.csv"_s}
+                                             << u"outside [20, 2000]"_s;
+    QTest::newRow("circle out of stroke") << QStringList{u"circle"_s, u"--truth"_s, referencePath("truth-paper.json"), u"--centre"_s, u"0,0,1500"_s}
+                                          << u"leaves the machine's limits"_s;
+}
+
+void TestCommandLine::badInput()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, message);
+    const Run r = run(arguments);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.json.isEmpty());
+    QVERIFY2(r.stderrText.contains(message), qPrintable(r.stderrText));
+    QCOMPARE(r.stderrText.trimmed().count(u'\n'), 0); // one line
+}
+
+void TestCommandLine::paperExperiment()
+{
+    // The README's command sequence: simulate the paper's prototype, calibrate, circle before/after.
+    const QString session = m_dir.filePath(u"paper.csv"_s), truth = m_dir.filePath(u"truth.json"_s), model = m_dir.filePath(u"model.json"_s);
+    const Run sim = run({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--seed"_s, u"1"_s, u"--out"_s, session, u"--truth-out"_s, truth});
+    QCOMPARE(sim.exitCode, 0);
+    QCOMPARE(sim.json.value(u"measurements"_s).toInt(), 32);
+    const Run cal = run({u"calibrate"_s, session, u"--out"_s, model});
+    QCOMPARE(cal.exitCode, 0);
+    QCOMPARE(cal.json.value(u"stage1"_s).toObject().value(u"rank"_s).toInt(), 18);
+    QCOMPARE(cal.json.value(u"stage2"_s).toObject().value(u"rank"_s).toInt(), 20);
+    const Run before = run({u"circle"_s, u"--truth"_s, truth});
+    const Run after = run({u"circle"_s, u"--truth"_s, truth, u"--model"_s, model, u"--out"_s, m_dir.filePath(u"after.csv"_s)});
+    QCOMPARE(before.exitCode, 0);
+    QCOMPARE(after.exitCode, 0);
+    for (const char* key : {"G_um", "G_bidirectional_um", "F_max_um", "F_min_um", "raw_max_um", "rigid_max_um"}) {
+        QVERIFY2(before.json.contains(QLatin1StringView(key)), key);
+        QVERIFY2(after.json.contains(QLatin1StringView(key)), key);
+    }
+    QCOMPARE(before.json.value(u"centre_offset_um"_s).toArray().size(), 2);
+    const double rawBefore = before.json.value(u"raw_max_um"_s).toDouble(), rawAfter = after.json.value(u"raw_max_um"_s).toDouble();
+    QVERIFY2(rawAfter < 0.2 * rawBefore, qPrintable(u"raw %1 → %2 µm"_s.arg(rawBefore).arg(rawAfter)));
+    QVERIFY(after.json.value(u"rigid_max_um"_s).toDouble() < 0.1 * before.json.value(u"rigid_max_um"_s).toDouble());
+    QVERIFY(after.json.value(u"G_um"_s).toDouble() < before.json.value(u"G_um"_s).toDouble());
+    QVERIFY(QFile::exists(m_dir.filePath(u"after.csv"_s)));
+}
+
+void TestCommandLine::calibrateReportHoldsTheSpecKeys()
+{
+    const QString report = m_dir.filePath(u"report.json"_s);
+    const Run r = run({u"calibrate"_s, referencePath("session-paper-32.csv"), u"--out"_s, m_dir.filePath(u"m.json"_s), u"--report"_s, report,
+                       u"--repeat"_s, u"3"_s});
+    QCOMPARE(r.exitCode, 0);
+    for (const char* stage : {"stage1", "stage2"}) {
+        const QJsonObject s = r.json.value(QLatin1StringView(stage)).toObject();
+        for (const char* key : {"parameters", "measurements", "rank", "singular_values", "unidentifiable", "residual_rms_um", "termination",
+                                "iterations", "solve_seconds"})
+            QVERIFY2(s.contains(QLatin1StringView(key)), key);
+        QCOMPARE(s.value(u"termination"_s).toString(), u"CONVERGENCE"_s);
+        QCOMPARE(s.value(u"measurements"_s).toInt(), 32);
+    }
+    const QJsonArray combos = r.json.value(u"stage1"_s).toObject().value(u"unidentifiable"_s).toArray();
+    QCOMPARE(combos.size(), 8);
+    QVERIFY(combos[0].toArray()[0].toObject().contains(u"weight"_s));
+    QFile f(report);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(QJsonDocument::fromJson(f.readAll()).object().value(u"stage1"_s).toObject().value(u"rank"_s).toInt(), 18);
+    // The model file carries estimates and 1σ.
+    QFile m(m_dir.filePath(u"m.json"_s));
+    QVERIFY(m.open(QIODevice::ReadOnly));
+    const QJsonObject model = QJsonDocument::fromJson(m.readAll()).object();
+    QCOMPARE(model.value(u"format"_s).toString(), u"hybridcal-params/1"_s);
+    QVERIFY(model.value(u"uncertainty"_s).toObject().value(u"serial"_s).toObject().contains(u"u1y"_s));
+}
+
+void TestCommandLine::monteCarloSmall()
+{
+    const Run r = run({u"montecarlo"_s, u"--runs"_s, u"8"_s, u"--threads"_s, u"2"_s, u"--seed"_s, u"3"_s});
+    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(r.json.value(u"runs"_s).toInt(), 8);
+    const double before = r.json.value(u"G_before_um"_s).toObject().value(u"median"_s).toDouble();
+    const double after = r.json.value(u"G_after_um"_s).toObject().value(u"median"_s).toDouble();
+    QVERIFY2(after < before, qPrintable(u"G %1 → %2"_s.arg(before).arg(after)));
+    // The same seed gives the same distribution whatever the thread count.
+    const Run single = run({u"montecarlo"_s, u"--runs"_s, u"8"_s, u"--threads"_s, u"1"_s, u"--seed"_s, u"3"_s});
+    QCOMPARE(single.json.value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble(),
+             r.json.value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble());
+}
+
+QTEST_GUILESS_MAIN(TestCommandLine)
+#include "tst_commandline.moc"
