@@ -1,8 +1,14 @@
-# Benchmarks (Google Benchmark): build/bin/hybridcal-bench-*. Never run as timed unit tests.
-if(benchmark_FOUND)
-  add_executable(hybridcal-bench-storage bench_storage.cpp)
-  target_link_libraries(hybridcal-bench-storage PRIVATE hybridcal_storage benchmark::benchmark hybridcal_options)
-  target_compile_definitions(hybridcal-bench-storage PRIVATE HYBRIDCAL_TEST_DATA="${HYBRIDCAL_TEST_DATA}")
-else()
+# Benchmarks (Google Benchmark): build/bin/hybridcal-bench*. Figures quoted in README; never run
+# as timed unit tests.
+if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: no benchmarks (Debian package libbenchmark-dev)")
+  return()
 endif()
+
+add_executable(hybridcal-bench bench_kinematics.cpp)
+target_link_libraries(hybridcal-bench PRIVATE hybridcal_solver hybridcal_storage benchmark::benchmark hybridcal_options)
+target_compile_definitions(hybridcal-bench PRIVATE HYBRIDCAL_TEST_DATA="${HYBRIDCAL_TEST_DATA}")
+
+add_executable(hybridcal-bench-storage bench_storage.cpp)
+target_link_libraries(hybridcal-bench-storage PRIVATE hybridcal_storage benchmark::benchmark hybridcal_options)
+target_compile_definitions(hybridcal-bench-storage PRIVATE HYBRIDCAL_TEST_DATA="${HYBRIDCAL_TEST_DATA}")
