@@ -71,6 +71,18 @@ std::expected<solver::NoiseOptions, CommandError> noiseOptions(const Arguments& 
     return n;
 }
 
+std::expected<solver::ErrorBounds, CommandError> errorBounds(const Arguments& args)
+{
+    solver::ErrorBounds b;
+    const auto angle = args.number(u"error-bound-arcsec"_s, b.angleArcsec, 0, 3600);
+    const auto length = args.number(u"error-bound-um"_s, b.lengthUm, 0, 10000);
+    if (const auto e = firstError(angle, length))
+        return std::unexpected(*e);
+    b.angleArcsec = *angle;
+    b.lengthUm = *length;
+    return b;
+}
+
 QString errorsLabel(const QString& errors) { return errors == u"paper" || errors == u"random" ? errors : QFileInfo(errors).fileName(); }
 
 } // namespace
@@ -79,7 +91,8 @@ CommandResult runSimulate(const QStringList& words)
 {
     const auto args = Arguments::parse(u"simulate"_s, words,
                                        {u"errors"_s, u"seed"_s, u"points"_s, u"radius"_s, u"centre"_s, u"tilt-deg"_s, u"noise-um"_s,
-                                        u"noise"_s, u"encoder-noise-arcsec"_s, u"plan"_s, u"out"_s, u"truth-out"_s, u"mode"_s});
+                                        u"noise"_s, u"encoder-noise-arcsec"_s, u"plan"_s, u"out"_s, u"truth-out"_s, u"mode"_s,
+                                        u"error-bound-arcsec"_s, u"error-bound-um"_s});
     if (!args)
         return std::unexpected(args.error());
     const auto errors = args->required(u"errors"_s);
@@ -88,17 +101,18 @@ CommandResult runSimulate(const QStringList& words)
     const auto plan = planOptions(*args);
     const auto noise = noiseOptions(*args);
     const auto mode = args->choice(u"mode"_s, {u"actuators"_s, u"central-leg"_s});
-    if (const auto e = firstError(errors, out, plan, noise, mode))
+    const auto bounds = errorBounds(*args);
+    if (const auto e = firstError(errors, out, plan, noise, mode, bounds))
         return std::unexpected(*e);
     if (!seed)
         return std::unexpected(seed.error());
 
     model::Machine truth;
     if (*errors == u"paper") {
-        truth.errors = solver::paperErrors(*seed);
+        truth.errors = solver::paperErrors(*seed, *bounds);
     } else if (*errors == u"random") {
         std::mt19937_64 rng(*seed);
-        truth.errors = solver::randomErrors(rng);
+        truth.errors = solver::randomErrors(rng, *bounds);
     } else {
         const auto content = storage::readParameterFile(*errors);
         if (!content)
@@ -272,7 +286,8 @@ CommandResult runMonteCarlo(const QStringList& words)
 {
     const auto args = Arguments::parse(u"montecarlo"_s, words,
                                        {u"runs"_s, u"threads"_s, u"seed"_s, u"points"_s, u"plan"_s, u"radius"_s, u"centre"_s, u"tilt-deg"_s,
-                                        u"noise-um"_s, u"noise"_s, u"encoder-noise-arcsec"_s, u"circle-points"_s, u"mode"_s});
+                                        u"noise-um"_s, u"noise"_s, u"encoder-noise-arcsec"_s, u"circle-points"_s, u"mode"_s,
+                                        u"error-bound-arcsec"_s, u"error-bound-um"_s});
     if (!args)
         return std::unexpected(args.error());
     solver::MonteCarloOptions o;
@@ -283,7 +298,8 @@ CommandResult runMonteCarlo(const QStringList& words)
     const auto noise = noiseOptions(*args);
     const auto circlePoints = args->integer(u"circle-points"_s, 72, 8, 100000);
     const auto mode = args->choice(u"mode"_s, {u"actuators"_s, u"central-leg"_s});
-    if (const auto e = firstError(runs, threads, plan, noise, circlePoints, mode))
+    const auto bounds = errorBounds(*args);
+    if (const auto e = firstError(runs, threads, plan, noise, circlePoints, mode, bounds))
         return std::unexpected(*e);
     if (!seed)
         return std::unexpected(seed.error());
@@ -292,6 +308,7 @@ CommandResult runMonteCarlo(const QStringList& words)
     o.seed = *seed;
     o.plan = *plan;
     o.noise = *noise;
+    o.bounds = *bounds;
     o.circle.points = *circlePoints;
     o.circle.mode = *mode == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
     const auto summary = solver::runMonteCarlo(model::MachineGeometry{}, o);

@@ -30,7 +30,7 @@ const QList<CommandInfo>& commandTable()
         {u"ik"_s, u"ik --pose x,y,z,wx,wy,wz [--params P.json] [--branch positive|negative]"_s, &runInverseKinematics},
         {u"simulate"_s,
          u"simulate --errors paper|random|P.json [--seed N] [--points N] [--radius mm] [--centre x,y,z] [--tilt-deg deg] "
-         "[--noise-um a] [--noise uniform|gaussian] [--plan paper|optimal] --out S.csv [--truth-out T.json]"_s,
+         "[--noise-um a] [--noise uniform|gaussian] [--plan paper|optimal] [--error-bound-arcsec a] [--error-bound-um a] --out S.csv [--truth-out T.json]"_s,
          &runSimulate},
         {u"calibrate"_s, u"calibrate S.csv --out M.json [--report R.json] [--repeat N] [--loss none|huber|cauchy] | calibrate --session ID [--db DB]"_s,
          &runCalibrate},
