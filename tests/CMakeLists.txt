@@ -27,8 +27,6 @@ hybridcal_add_test(storage/tst_parameterfile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(app/tst_commandline.cpp LIBS hybridcal_storage)
 add_dependencies(app_tst_commandline hybridcal)
 
-hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
-
 # storage: every repository test runs on SQLite, and on PostgreSQL when HYBRIDCAL_TEST_PG is set.
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_migrations.cpp LIBS hybridcal_storage)
@@ -37,5 +35,8 @@ hybridcal_add_test(storage/tst_reliability.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_fuzz.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_cli.cpp LIBS hybridcal_storage)
 add_dependencies(storage_tst_cli hybridcal) # runs build/bin/hybridcal
+
+hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_reportviewer.cpp LIBS hybridcal_ui)
 
 add_subdirectory(bench)

@@ -89,11 +89,11 @@ QString CircularFiguresModel::cellText(int row, int column) const
     case Samples: {
         QStringList parts;
         for (const auto& f : a.directions)
-            parts << tr("%1 %2 over %3°")
-                         .arg(f.samples)
+            parts << tr("%1 %2 (%3°)")
                          .arg(f.direction == model::Direction::Ccw ? tr("CCW") : tr("CW"))
+                         .arg(f.samples)
                          .arg(locale.toString(f.spanDeg, 'f', 0));
-        return parts.join(u", "_s);
+        return parts.join(u" · "_s);
     }
     case Mode: {
         const QString& m = e.record.mode;

@@ -10,6 +10,8 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
+
+#include <qcustomplot.h>
 #include <QPdfWriter>
 
 using namespace Qt::Literals::StringLiterals;
@@ -26,11 +28,13 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
     QPdfWriter writer(path);
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
-    writer.setResolution(300);
+    // 96 dpi: QCustomPlot lays out its fonts for screen resolution (as its own savePdf does);
+    // the output is vector graphics either way.
+    writer.setResolution(96);
     writer.setTitle(content.title);
     writer.setCreator(u"HybridCal "_s + QStringLiteral(HYBRIDCAL_VERSION));
 
-    QPainter painter;
+    QCPPainter painter;
     if (!painter.begin(&writer))
         return std::unexpected(tr("cannot write the PDF report '%1' (is the folder writable?)").arg(QDir::toNativeSeparators(path)));
 
@@ -72,7 +76,7 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
         painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
                          model.headerData(c, Qt::Horizontal).toString());
     y += rowHeight;
-    painter.drawLine(0, y, page.width(), y);
+    painter.drawLine(QLineF(0, y, page.width(), y));
     font(9, false);
     for (int r = 0; r < model.rowCount(); ++r) {
         if (r % 2 == 1)

@@ -2,7 +2,6 @@
 
 #include <qcustomplot.h>
 
-#include <QPicture>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -155,9 +154,11 @@ QString PolarDeviationPlot::scaleText() const { return m_scale->text(); }
 void PolarDeviationPlot::rebuild()
 {
     // Remove old curves (the nominal circle is the grid's zero line).
+    // QCPPolarGraph (QCustomPlot 2.1) does not unregister from its axis when deleted, so the
+    // curves are pooled: reused when the data changes, hidden when not needed.
     m_legend->clearItems();
-    qDeleteAll(m_graphs);
-    m_graphs.clear();
+    for (QCPPolarGraph* g : std::as_const(m_graphs))
+        g->setVisible(false);
     m_curveValues.clear();
     m_curveNames.clear();
 
@@ -217,8 +218,12 @@ void PolarDeviationPlot::rebuild()
     radial->setTicker(ticker);
     radial->setRange(-kDivisions * m_effectiveUmPerDiv, kDivisions * m_effectiveUmPerDiv);
 
-    for (const Curve& c : curves) {
-        auto* graph = new QCPPolarGraph(m_angular, radial);
+    for (int index = 0; index < curves.size(); ++index) {
+        const Curve& c = curves[index];
+        if (index >= m_graphs.size())
+            m_graphs.append(new QCPPolarGraph(m_angular, radial));
+        QCPPolarGraph* graph = m_graphs[index];
+        graph->setVisible(true);
         QPen pen(c.colour, 2.0, c.cw ? Qt::DashLine : Qt::SolidLine);
         graph->setPen(pen);
         graph->setName(c.name);
@@ -229,7 +234,6 @@ void PolarDeviationPlot::rebuild()
             v = std::clamp(v, -kDivisions * m_effectiveUmPerDiv, kDivisions * m_effectiveUmPerDiv);
         graph->setData(c.keys, clamped, true);
         graph->addToLegend(m_legend);
-        m_graphs.append(graph);
         m_curveNames.append(c.name);
         m_curveValues.append(QList<double>(c.values.begin(), c.values.end()));
     }
@@ -255,19 +259,15 @@ bool PolarDeviationPlot::savePng(const QString& path, int width, int height)
     return m_plot->savePng(path, width, height);
 }
 
-void PolarDeviationPlot::render(QPainter& painter, const QRectF& rect)
+void PolarDeviationPlot::render(QCPPainter& painter, const QRectF& rect)
 {
     const int w = 900;
     const int h = int(w * rect.height() / std::max(1.0, rect.width()));
-    QPicture picture;
-    {
-        QCPPainter p(&picture);
-        m_plot->toPainter(&p, w, h);
-    }
     painter.save();
     painter.translate(rect.topLeft());
     painter.scale(rect.width() / w, rect.height() / h);
-    painter.drawPicture(0, 0, picture);
+    painter.setClipRect(QRect(0, 0, w, h));
+    m_plot->toPainter(&painter, w, h);
     painter.restore();
     m_plot->replot();
 }

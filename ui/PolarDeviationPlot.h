@@ -16,7 +16,7 @@ class QCPPolarAxisAngular;
 class QCPTextElement;
 class QCPLegend;
 class QCPPolarGraph;
-class QPainter;
+class QCPPainter;
 
 namespace hc::ui {
 
@@ -64,8 +64,9 @@ public:
 
     QPixmap toPixmap(int width, int height);
     bool savePng(const QString& path, int width = 1000, int height = 800);
-    /// Draw the plot into `rect` of `painter` (PDF reports), vector graphics.
-    void render(QPainter& painter, const QRectF& rect);
+    /// Draw the plot into `rect` of `painter` (PDF reports), vector graphics. The plot is laid
+    /// out at 900 px width and scaled; the device should be 96 dpi for the fonts to match.
+    void render(QCPPainter& painter, const QRectF& rect);
 
     static QColor paletteColour(int index);
 

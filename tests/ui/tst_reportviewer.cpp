@@ -1,0 +1,148 @@
+#include "UiTestSupport.h"
+
+#include "storage/TraceFile.h"
+#include "ui/CircularFiguresModel.h"
+#include "ui/CircularReportViewer.h"
+#include "ui/PolarDeviationPlot.h"
+
+#include <QAbstractItemModelTester>
+#include <QCheckBox>
+#include <QFile>
+#include <QListWidget>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace Qt::Literals::StringLiterals;
+using hc::ui::CircularFiguresModel;
+using hc::ui::CircularReportViewer;
+
+class TestReportViewer final : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir m_dir;
+    QString writeTrace(const QString& name, double ox, double oy, double lobe)
+    {
+        const QString path = m_dir.filePath(name);
+        auto written = hc::storage::writeTraceFile(path, hc::uitest::trace(ox, oy, lobe));
+        if (!written)
+            qFatal("cannot write %s", qPrintable(written.error().toString()));
+        return path;
+    }
+
+private slots:
+    void importShowsCurvesAndFigures()
+    {
+        CircularReportViewer viewer;
+        QAbstractItemModelTester tester(viewer.figuresModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QSignalSpy imported(&viewer, &CircularReportViewer::traceImported);
+        QVERIFY(viewer.importTrace(writeTrace(u"before.csv"_s, 12, -7, 4)).has_value());
+        QCOMPARE(imported.count(), 1);
+        QCOMPARE(viewer.testCount(), 1);
+        QCOMPARE(viewer.plot()->curveCount(), 2);
+        QCOMPARE(viewer.plot()->legendItemCount(), 2);
+        auto* figures = viewer.figuresModel();
+        QCOMPARE(figures->columnCount(), 1);
+        QCOMPARE(figures->headerData(0, Qt::Horizontal).toString(), u"before.csv"_s);
+        // Centre offset of the trace is (12, −7) µm; G about the LSQ centre is the 2×4 µm lobe.
+        const QString offsetX = figures->data(figures->index(CircularFiguresModel::CentreOffsetX, 0)).toString();
+        QVERIFY2(offsetX.startsWith(u"12.0"_s) && offsetX.endsWith(u" µm"_s), qPrintable(offsetX));
+        const QString g = figures->data(figures->index(CircularFiguresModel::GCcw, 0)).toString();
+        QVERIFY2(g.startsWith(u"8.0"_s) || g.startsWith(u"7.9"_s), qPrintable(g));
+        QVERIFY(figures->data(figures->index(CircularFiguresModel::Radius, 0)).toString().contains(u"mm"_s));
+        QVERIFY(figures->data(figures->index(CircularFiguresModel::Feed, 0)).toString().contains(u"mm/min"_s));
+        QVERIFY(figures->data(figures->index(CircularFiguresModel::Hysteresis, 0)).toString().startsWith(u"0.8"_s));
+    }
+
+    void badFileGivesMessageAndKeepsData()
+    {
+        CircularReportViewer viewer;
+        QVERIFY(viewer.importTrace(writeTrace(u"good.csv"_s, 1, 1, 1)).has_value());
+        const QString bad = m_dir.filePath(u"bad.csv"_s);
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("# centre_mm: 0,0,1550\n# radius_mm: 150\n# plane: XY\nangle_deg,radial_deviation_um,direction\n0,abc,ccw\n");
+        f.close();
+        const auto result = viewer.importTrace(bad);
+        QVERIFY(!result.has_value());
+        QVERIFY2(result.error().contains(u"bad.csv"_s), qPrintable(result.error()));
+        QCOMPARE(viewer.testCount(), 1);
+        QVERIFY(!viewer.importTrace(m_dir.filePath(u"missing.csv"_s)).has_value());
+        QCOMPARE(viewer.plot()->curveCount(), 2);
+    }
+
+    void compareTwoAndToggle()
+    {
+        CircularReportViewer viewer;
+        viewer.resize(1200, 800);
+        viewer.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&viewer));
+        QVERIFY(viewer.importTrace(writeTrace(u"before.csv"_s, 12, -7, 4)).has_value());
+        QVERIFY(viewer.importTrace(writeTrace(u"after.csv"_s, 1, 0.5, 0.8)).has_value());
+        QCOMPARE(viewer.plot()->curveCount(), 4);
+        QCOMPARE(viewer.plot()->legendItemCount(), 4);
+        QCOMPARE(viewer.figuresModel()->columnCount(), 2);
+
+        const double removed = viewer.plot()->micronsPerDivision();
+        QVERIFY(viewer.centreToggle()->isChecked());
+        QTest::mouseClick(viewer.centreToggle(), Qt::LeftButton, {}, QPoint(8, viewer.centreToggle()->height() / 2));
+        QVERIFY(!viewer.plot()->centreRemoved());
+        // With the 14 µm centre offset included the scale has to grow.
+        QVERIFY(viewer.plot()->micronsPerDivision() > removed);
+
+        // Untick "after": only the "before" curves remain.
+        auto* list = viewer.findChild<QListWidget*>();
+        QVERIFY(list);
+        list->item(1)->setCheckState(Qt::Unchecked);
+        QCOMPARE(viewer.plot()->curveCount(), 2);
+        QCOMPARE(viewer.figuresModel()->columnCount(), 1);
+    }
+
+    void exportPngAndPdf()
+    {
+        CircularReportViewer viewer;
+        QVERIFY(viewer.importTrace(writeTrace(u"before.csv"_s, 12, -7, 4)).has_value());
+        QVERIFY(viewer.importTrace(writeTrace(u"after.csv"_s, 1, 0.5, 0.8)).has_value());
+        viewer.setMachineName(u"Prototype"_s);
+        viewer.setCalibrationSummary(u"Stage 1: rank 18 of 26."_s);
+
+        const QString png = m_dir.filePath(u"plot.png"_s);
+        QVERIFY(viewer.exportPng(png, 800, 700).has_value());
+        const QImage image(png);
+        QCOMPARE(image.size(), QSize(800, 700));
+        QVERIFY(hc::uitest::countColour(image, hc::ui::PolarDeviationPlot::paletteColour(0)) > 200);
+        QVERIFY(hc::uitest::countColour(image, hc::ui::PolarDeviationPlot::paletteColour(1)) > 200);
+
+        const QString pdf = m_dir.filePath(u"report.pdf"_s);
+        QVERIFY(viewer.exportPdf(pdf).has_value());
+        QFile file(pdf);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.read(5) == "%PDF-");
+        QVERIFY(file.size() > 5000);
+        file.close();
+
+        QVERIFY(!viewer.exportPdf(m_dir.filePath(u"no/such/folder/report.pdf"_s)).has_value());
+
+        const QString pdftoppm = QStandardPaths::findExecutable(u"pdftoppm"_s);
+        if (pdftoppm.isEmpty())
+            QSKIP("pdftoppm is not installed: the PDF was not rendered");
+        QProcess render;
+        render.start(pdftoppm, {u"-png"_s, u"-r"_s, u"100"_s, u"-f"_s, u"1"_s, u"-l"_s, u"1"_s, pdf, m_dir.filePath(u"page"_s)});
+        QVERIFY(render.waitForFinished(60000));
+        QCOMPARE(render.exitCode(), 0);
+        QImage page(m_dir.filePath(u"page-1.png"_s));
+        if (qEnvironmentVariableIsSet("HYBRIDCAL_TEST_OUT"))
+            page.save(qEnvironmentVariable("HYBRIDCAL_TEST_OUT") + u"/report-page.png"_s);
+        QVERIFY2(!page.isNull(), "pdftoppm produced no page");
+        // A4 at 100 dpi, and the plot's curves in both colours on it.
+        QVERIFY2(std::abs(page.width() - 827) < 4, qPrintable(QString::number(page.width())));
+        QVERIFY(hc::uitest::countColour(page, hc::ui::PolarDeviationPlot::paletteColour(0), 60) > 50);
+        QVERIFY(hc::uitest::countColour(page, hc::ui::PolarDeviationPlot::paletteColour(1), 60) > 50);
+        QVERIFY(hc::uitest::countColour(page, Qt::black, 80) > 500); // the figures table's text
+    }
+};
+
+QTEST_MAIN(TestReportViewer)
+#include "tst_reportviewer.moc"
