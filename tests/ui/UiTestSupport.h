@@ -28,6 +28,15 @@ inline model::CircularTrace trace(double ox, double oy, double lobeUm, int perDi
     return t;
 }
 
+/// The error text of an expected, or nothing (QVERIFY2 evaluates its message eagerly).
+template <class Expected>
+QString errorOf(const Expected& e)
+{
+    if (e)
+        return {};
+    return e.error();
+}
+
 /// Pixels of `image` within `tolerance` of `colour` in every channel.
 inline int countColour(const QImage& image, const QColor& colour, int tolerance = 40)
 {

@@ -1,0 +1,202 @@
+#include "UiTestSupport.h"
+
+#include "storage/TraceFile.h"
+#include "ui/CircularReportViewer.h"
+#include "ui/MainWindow.h"
+#include "ui/ProfileEditor.h"
+#include "ui/RecordBrowser.h"
+
+#include <QAbstractItemModelTester>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace Qt::Literals::StringLiterals;
+using hc::ui::MainWindow;
+using hc::ui::ProfileEditor;
+namespace ProfileField = hc::ui::ProfileField;
+
+class TestMainWindow final : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir m_dir;
+    int rowOf(MainWindow& w, const QString& name)
+    {
+        for (int r = 0; r < w.profilesModel()->rowCount(); ++r)
+            if (w.profilesModel()->record(r).name == name)
+                return r;
+        return -1;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QCoreApplication::setOrganizationName(u"HybridCal-tests"_s);
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_dir.filePath(u"settings"_s));
+    }
+
+    void firstStartHasPrototypeAndModelsPassTester()
+    {
+        MainWindow w(m_dir.filePath(u"first.sqlite"_s));
+        QVERIFY(w.database());
+        QCOMPARE(w.profilesModel()->rowCount(), 1);
+        QVERIFY(w.profilesModel()->record(0).name.contains(u"rototype"_s));
+        QAbstractItemModelTester t1(w.profilesModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester t2(w.sessionsModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester t3(w.calibrationsModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester t4(w.circularTestsModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester t5(w.browser(MainWindow::Page::Profiles)->proxy(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        w.reload();
+        // Every number carries its unit.
+        QCOMPARE(w.profilesModel()->data(w.profilesModel()->index(0, 1)).toString(), u"600.0 mm"_s);
+        // The editor shows the selected profile.
+        QCOMPARE(w.profileEditor()->nameEdit()->text(), w.profilesModel()->record(0).name);
+    }
+
+    void createProfileWithKeyboard()
+    {
+        MainWindow w(m_dir.filePath(u"create.sqlite"_s));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        ProfileEditor* editor = w.profileEditor();
+        QTest::mouseClick(editor->newButton(), Qt::LeftButton);
+        QLineEdit* name = editor->nameEdit();
+        name->selectAll();
+        QTest::keyClicks(name, u"Cell 3 hexapod"_s);
+        QDoubleSpinBox* stroke = editor->field(QString::fromLatin1(ProfileField::Stroke));
+        stroke->selectAll();
+        QTest::keyClicks(stroke, u"0"_s);
+        QVERIFY(!editor->message(QString::fromLatin1(ProfileField::Stroke)).isEmpty());
+        QVERIFY(!editor->saveButton()->isEnabled());
+        stroke->selectAll();
+        QTest::keyClicks(stroke, u"650"_s);
+        QVERIFY(editor->message(QString::fromLatin1(ProfileField::Stroke)).isEmpty());
+        QVERIFY(editor->saveButton()->isEnabled());
+        QTest::mouseClick(editor->saveButton(), Qt::LeftButton);
+        QCOMPARE(w.profilesModel()->rowCount(), 2);
+        const int row = rowOf(w, u"Cell 3 hexapod"_s);
+        QVERIFY(row >= 0);
+        QCOMPARE(w.profilesModel()->record(row).geometry.stroke, 650.0);
+    }
+
+    void validationMessagesNextToFields()
+    {
+        ProfileEditor editor;
+        editor.setProfile(hc::storage::MachineProfile{0, u"x"_s, {}, {}, {}, {}, {}});
+        QVERIFY(editor.isValid());
+        editor.field(QString::fromLatin1(ProfileField::Ra))->setValue(-5);
+        QVERIFY(editor.message(QString::fromLatin1(ProfileField::Ra)).contains(u"positive"_s));
+        editor.field(QString::fromLatin1(ProfileField::Ra))->setValue(600);
+        editor.field(QString::fromLatin1(ProfileField::D0))->setValue(900);
+        QVERIFY(editor.message(QString::fromLatin1(ProfileField::D0)).contains(u"not reachable"_s));
+        QVERIFY(!editor.isValid());
+        editor.nameEdit()->clear();
+        QVERIFY(!editor.message(QString::fromLatin1(ProfileField::Name)).isEmpty());
+        QVERIFY(!editor.saveButton()->isEnabled());
+    }
+
+    void duplicateDeleteAndFilter()
+    {
+        MainWindow w(m_dir.filePath(u"dup.sqlite"_s));
+        bool answer = false;
+        int asked = 0;
+        w.setConfirmation([&](const QString&) {
+            ++asked;
+            return answer;
+        });
+        const qint64 original = w.profilesModel()->record(0).id;
+        auto copy = w.duplicateProfile(original);
+        QVERIFY2(copy.has_value(), qPrintable(hc::uitest::errorOf(copy)));
+        QCOMPARE(w.profilesModel()->rowCount(), 2);
+        auto copy2 = w.duplicateProfile(original);
+        QVERIFY(copy2.has_value());
+        QCOMPARE(w.profilesModel()->rowCount(), 3);
+
+        // Filter and sort through the proxy.
+        auto* browser = w.browser(MainWindow::Page::Profiles);
+        QTest::keyClicks(browser->filterEdit(), u"copy 2"_s);
+        QCOMPARE(browser->proxy()->rowCount(), 1);
+        browser->filterEdit()->clear();
+        QCOMPARE(browser->proxy()->rowCount(), 3);
+        browser->table()->sortByColumn(0, Qt::DescendingOrder);
+        QVERIFY(browser->proxy()->index(0, 0).data().toString() >= browser->proxy()->index(2, 0).data().toString());
+
+        // Delete through the editor's button: refused when the user says no.
+        browser->selectSourceRow(rowOf(w, w.profilesModel()->record(0).name));
+        for (int r = 0; r < w.profilesModel()->rowCount(); ++r)
+            if (w.profilesModel()->record(r).id == *copy)
+                browser->selectSourceRow(r);
+        QCOMPARE(w.profileEditor()->profile().id, *copy);
+        QTest::mouseClick(w.profileEditor()->deleteButton(), Qt::LeftButton);
+        QCOMPARE(asked, 1);
+        QCOMPARE(w.profilesModel()->rowCount(), 3);
+        answer = true;
+        QTest::mouseClick(w.profileEditor()->deleteButton(), Qt::LeftButton);
+        QCOMPARE(asked, 2);
+        QCOMPARE(w.profilesModel()->rowCount(), 2);
+    }
+
+    void badDatabaseKeepsCurrent()
+    {
+        MainWindow w(m_dir.filePath(u"keep.sqlite"_s));
+        QSignalSpy changed(&w, &MainWindow::databaseChanged);
+        const QString junk = m_dir.filePath(u"junk.sqlite"_s);
+        QFile f(junk);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not a database at all, just some text that is long enough to be a header......");
+        f.close();
+        const auto opened = w.openDatabase(junk);
+        QVERIFY(!opened.has_value());
+        QVERIFY(!opened.error().isEmpty());
+        QCOMPARE(changed.count(), 0);
+        QVERIFY(w.database());
+        QVERIFY(w.database()->location().endsWith(u"keep.sqlite"_s));
+        QCOMPARE(w.profilesModel()->rowCount(), 1);
+        QVERIFY(w.openDatabase(m_dir.filePath(u"other.sqlite"_s)).has_value());
+        QCOMPARE(changed.count(), 1);
+    }
+
+    void importTraceAndOpenReport()
+    {
+        MainWindow w(m_dir.filePath(u"trace.sqlite"_s));
+        const QString path = m_dir.filePath(u"t.csv"_s);
+        QVERIFY(hc::storage::writeTraceFile(path, hc::uitest::trace(5, 3, 2)).has_value());
+        auto id = w.importTrace(path, w.profilesModel()->record(0).id);
+        QVERIFY2(id.has_value(), qPrintable(hc::uitest::errorOf(id)));
+        QCOMPARE(w.circularTestsModel()->rowCount(), 1);
+        QVERIFY(w.circularTestsModel()->record(0).figures.G_um > 3.9);
+        w.showPage(MainWindow::Page::CircularTests);
+        QCOMPARE(w.currentPage(), MainWindow::Page::CircularTests);
+        w.browser(MainWindow::Page::CircularTests)->selectSourceRow(0);
+        QCOMPARE(w.reportViewer()->testCount(), 1);
+        QVERIFY(!w.importTrace(m_dir.filePath(u"missing.csv"_s), w.profilesModel()->record(0).id).has_value());
+        QCOMPARE(w.circularTestsModel()->rowCount(), 1);
+    }
+
+    void navigationShortcutsAndWindowState()
+    {
+        {
+            MainWindow w(m_dir.filePath(u"state.sqlite"_s));
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            QTest::keyClick(&w, Qt::Key_3, Qt::ControlModifier);
+            QCOMPARE(w.currentPage(), MainWindow::Page::Calibrations);
+            QTest::keyClick(&w, Qt::Key_2, Qt::ControlModifier);
+            QCOMPARE(w.currentPage(), MainWindow::Page::Sessions);
+            w.close();
+        }
+        MainWindow again(m_dir.filePath(u"state.sqlite"_s));
+        QCOMPARE(again.currentPage(), MainWindow::Page::Sessions);
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"
