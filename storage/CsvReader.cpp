@@ -159,18 +159,45 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
     return content;
 }
 
-std::expected<CsvContent, FileError> readCsvFile(const QString& path, const std::vector<std::string_view>& columns,
-                                                 const CsvLimits& limits)
+std::expected<QByteArray, FileError> readWholeFile(const QString& path, qint64 maxBytes)
 {
-    const QString name = QFileInfo(path).fileName();
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(file.errorString())});
-    if (file.size() > limits.maxBytes)
-        return std::unexpected(FileError{path, 0, 0,
-                                         u"file is %1 bytes, larger than the %2-byte limit"_s.arg(file.size()).arg(limits.maxBytes)});
-    QByteArray bytes = file.read(limits.maxBytes + 1);
-    return parseCsv(std::move(bytes), path, columns, limits);
+    if (file.size() > maxBytes)
+        return std::unexpected(FileError{path, 0, 0, u"file is %1 bytes, larger than the %2-byte limit"_s.arg(file.size()).arg(maxBytes)});
+    // Read one byte past the limit: a file that grows while it is read is refused too.
+    QByteArray bytes = file.read(maxBytes + 1);
+    if (bytes.size() > maxBytes)
+        return std::unexpected(FileError{path, 0, 0, u"file is larger than the %1-byte limit"_s.arg(maxBytes)});
+    return bytes;
+}
+
+std::expected<CsvContent, FileError> readCsvFile(const QString& path, const std::vector<std::string_view>& columns,
+                                                 const CsvLimits& limits)
+{
+    auto bytes = readWholeFile(path, limits.maxBytes);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    return parseCsv(std::move(*bytes), path, columns, limits);
+}
+
+QByteArray metadataLine(const char* key, const QByteArray& value)
+{
+    return QByteArray("# ") + key + ": " + value + '\n';
+}
+
+QByteArray centreMetadata(const Eigen::Vector3d& c)
+{
+    return metadataLine("centre_mm", formatNumber(c.x()) + ',' + formatNumber(c.y()) + ',' + formatNumber(c.z()));
+}
+
+QByteArray notesMetadata(const std::vector<std::pair<std::string, std::string>>& notes)
+{
+    QByteArray out;
+    for (const auto& [key, value] : notes)
+        out += metadataLine(key.c_str(), QByteArray::fromStdString(value));
+    return out;
 }
 
 std::expected<std::array<double, 3>, QString> parseTriple(std::string_view text)

@@ -5,7 +5,11 @@
 #include <QByteArray>
 #include <QString>
 
+#include <Eigen/Core>
+
+#include <array>
 #include <expected>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,6 +54,14 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
 /// Read a file (refusing it when over `limits.maxBytes`) and parse it.
 std::expected<CsvContent, FileError> readCsvFile(const QString& path, const std::vector<std::string_view>& columns,
                                                  const CsvLimits& limits = {});
+
+/// The whole of a file no larger than `maxBytes`, or why it cannot be read.
+std::expected<QByteArray, FileError> readWholeFile(const QString& path, qint64 maxBytes = 64 * 1024 * 1024);
+
+/// `# key: value` metadata lines: the centre as x,y,z, and notes kept as they were read.
+QByteArray metadataLine(const char* key, const QByteArray& value);
+QByteArray centreMetadata(const Eigen::Vector3d& centre);
+QByteArray notesMetadata(const std::vector<std::pair<std::string, std::string>>& notes);
 
 /// Parse "x,y,z" (metadata value) as three finite numbers.
 std::expected<std::array<double, 3>, QString> parseTriple(std::string_view text);

@@ -1,9 +1,9 @@
 #include "storage/ParameterFile.h"
 
+#include "storage/CsvReader.h"
 #include "storage/NumberFormat.h"
 #include "storage/SessionFile.h"
 
-#include <QFile>
 #include <QJsonDocument>
 #include <QJsonParseError>
 
@@ -172,12 +172,10 @@ std::expected<ParameterFileContent, FileError> parseParameters(const QByteArray&
 
 std::expected<ParameterFileContent, FileError> readParameterFile(const QString& path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(f.errorString())});
-    if (f.size() > 16 * 1024 * 1024)
-        return std::unexpected(FileError{path, 0, 0, u"file is larger than 16 MiB; not a parameter file"_s});
-    return parseParameters(f.readAll(), path);
+    const auto bytes = readWholeFile(path, 16 * 1024 * 1024);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    return parseParameters(*bytes, path);
 }
 
 QByteArray formatParameters(const ParameterFileContent& c)

@@ -3,7 +3,6 @@
 #include "storage/CsvReader.h"
 #include "storage/NumberFormat.h"
 
-#include <QFile>
 #include <QSaveFile>
 
 #include <map>
@@ -75,23 +74,19 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
 
 std::expected<model::MeasurementSession, FileError> readSessionFile(const QString& path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(file.errorString())});
-    constexpr qint64 kMaxBytes = 64 * 1024 * 1024;
-    if (file.size() > kMaxBytes)
-        return std::unexpected(FileError{path, 0, 0, u"file is %1 bytes, larger than the %2-byte limit"_s.arg(file.size()).arg(kMaxBytes)});
-    return parseSession(file.readAll(), path);
+    const auto bytes = readWholeFile(path);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    return parseSession(*bytes, path);
 }
 
 QByteArray formatSession(const model::MeasurementSession& s)
 {
     QByteArray out = "# hybridcal session\n";
-    out += "# centre_mm: " + formatNumber(s.centre.x()) + ',' + formatNumber(s.centre.y()) + ',' + formatNumber(s.centre.z()) + '\n';
+    out += centreMetadata(s.centre);
     if (s.nominalLength > 0)
-        out += "# ballbar_nominal_mm: " + formatNumber(s.nominalLength) + '\n';
-    for (const auto& [key, value] : s.notes)
-        out += "# " + QByteArray::fromStdString(key) + ": " + QByteArray::fromStdString(value) + '\n';
+        out += metadataLine("ballbar_nominal_mm", formatNumber(s.nominalLength));
+    out += notesMetadata(s.notes);
     bool first = true;
     for (const std::string_view c : sessionColumns()) {
         if (!first)

@@ -4,7 +4,6 @@
 #include "storage/NumberFormat.h"
 #include "storage/SessionFile.h"
 
-#include <QFile>
 
 #include <cmath>
 
@@ -99,27 +98,21 @@ std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& byte
 
 std::expected<model::CircularTrace, FileError> readTraceFile(const QString& path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(f.errorString())});
-    constexpr qint64 kMaxBytes = 64 * 1024 * 1024;
-    if (f.size() > kMaxBytes)
-        return std::unexpected(FileError{path, 0, 0, u"file is %1 bytes, larger than the %2-byte limit"_s.arg(f.size()).arg(kMaxBytes)});
-    return parseTrace(f.readAll(), path);
+    const auto bytes = readWholeFile(path);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    return parseTrace(*bytes, path);
 }
 
 QByteArray formatTrace(const model::CircularTrace& t)
 {
     QByteArray out = "# hybridcal circular test\n";
-    out += "# centre_mm: " + formatNumber(t.centre.x()) + ',' + formatNumber(t.centre.y()) + ',' + formatNumber(t.centre.z()) + '\n';
-    out += "# radius_mm: " + formatNumber(t.radius) + '\n';
-    out += "# plane: ";
-    out += model::planeName(t.plane);
-    out += '\n';
+    out += centreMetadata(t.centre);
+    out += metadataLine("radius_mm", formatNumber(t.radius));
+    out += metadataLine("plane", model::planeName(t.plane));
     if (t.feed)
-        out += "# feed_mm_per_min: " + formatNumber(*t.feed) + '\n';
-    for (const auto& [key, value] : t.notes)
-        out += "# " + QByteArray::fromStdString(key) + ": " + QByteArray::fromStdString(value) + '\n';
+        out += metadataLine("feed_mm_per_min", formatNumber(*t.feed));
+    out += notesMetadata(t.notes);
     out += "angle_deg,radial_deviation_um,direction\n";
     out.reserve(out.size() + static_cast<qsizetype>(t.samples.size()) * 48);
     for (const auto& s : t.samples) {
