@@ -346,7 +346,8 @@ std::vector<std::string> namesOf(std::span<const model::ParameterInfo> infos)
 
 bool converged(const StageReport& s)
 {
-    return s.termination == "CONVERGENCE" || s.termination == "USER_SUCCESS" || s.termination == "NO_CONVERGENCE";
+    // NO_CONVERGENCE (iteration limit) is not a result to compensate a machine with.
+    return s.termination == "CONVERGENCE" || s.termination == "USER_SUCCESS";
 }
 
 } // namespace
