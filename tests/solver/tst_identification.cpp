@@ -33,6 +33,7 @@ private slots:
     void outlierIsFlagged();
     void robustLossDownweightsOutlier();
     void cancelStopsTheSolve();
+    void iterationLimitIsNotAResult();
     void progressIsReported();
 
 private:
@@ -324,6 +325,18 @@ void TestIdentification::cancelStopsTheSolve()
     QVERIFY(!fit.ok);
     QVERIFY(fit.cancelled);
     QCOMPARE(QString::fromStdString(fit.stage1.termination), u"CANCELLED"_s);
+}
+
+void TestIdentification::iterationLimitIsNotAResult()
+{
+    solver::IdentificationOptions o;
+    o.maxIterations = 1;
+    const auto fit = solver::calibrate(m_truth.geometry, m_noisy, o);
+    QVERIFY(!fit.ok);
+    QCOMPARE(QString::fromStdString(fit.stage1.termination), u"NO_CONVERGENCE"_s);
+    QVERIFY2(QString::fromStdString(fit.message).contains(u"stage 1"_s), fit.message.c_str());
+    o.maxIterations = 0;
+    QVERIFY(QString::fromStdString(solver::calibrate(m_truth.geometry, m_noisy, o).message).contains(u"invalid options"_s));
 }
 
 void TestIdentification::progressIsReported()
