@@ -27,7 +27,7 @@ void CalibrationJob::start()
     params.options.cancel = m_cancel.get();
     // Signals are emitted from the worker thread; Qt queues them to this object's thread.
     params.options.progress = [this](const solver::IterationProgress& p) { emit progress(p.stage, p.iteration, p.cost); };
-    m_future = QtConcurrent::run([this, params = std::move(params), cancel = m_cancel]() {
+    m_future = QtConcurrent::run([this, params = std::move(params)]() {
         QString error;
         solver::CalibrationSummary summary;
         try {
@@ -40,11 +40,13 @@ void CalibrationJob::start()
         } catch (const std::exception& e) {
             error = tr("the solver stopped unexpectedly: %1").arg(QString::fromLocal8Bit(e.what()));
         }
-        QMetaObject::invokeMethod(this, [this, summary = std::move(summary), error, wasCancelled = cancel->load()]() {
+        QMetaObject::invokeMethod(this, [this, summary = std::move(summary), error]() {
             m_running = false;
+            // A result that arrives after the user pressed Cancel is discarded: what the user
+            // asked for last wins, even if the solver had just finished.
             if (!error.isEmpty())
                 emit failed(error);
-            else if (summary.cancelled || wasCancelled)
+            else if (summary.cancelled || m_cancel->load())
                 emit cancelled();
             else
                 emit finished(summary);

@@ -1,0 +1,193 @@
+#include "UiTestSupport.h"
+
+#include "app/jobs/CalibrationJob.h"
+#include "storage/CalibrationRepository.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/Database.h"
+#include "storage/ParameterFile.h"
+#include "storage/ProfileRepository.h"
+#include "storage/SessionRepository.h"
+#include "ui/CalibrationWizard.h"
+#include "ui/CircularReportViewer.h"
+#include "ui/PolarDeviationPlot.h"
+
+#include <QAbstractButton>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+
+using namespace Qt::Literals::StringLiterals;
+using hc::ui::CalibrationWizard;
+
+class TestWizard final : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir m_dir;
+
+    static hc::storage::Database openDb(const QString& path)
+    {
+        auto db = hc::storage::Database::open(path);
+        if (!db)
+            qFatal("cannot open %s", qPrintable(db.error().toString()));
+        return std::move(*db);
+    }
+
+    /// Walk to the identify page on a simulated session.
+    static void toIdentify(CalibrationWizard& wizard)
+    {
+        QElapsedTimer clock;
+        clock.start();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::SetupPage));
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::PlanPage));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 60000);
+        QVERIFY(wizard.state().plan.has_value());
+        QCOMPARE(int(wizard.state().plan->poses.size()), 32);
+        qDebug("plan after %lld ms", clock.elapsed());
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::AcquirePage));
+        QVERIFY(!wizard.currentPage()->isComplete());
+        auto* acquire = wizard.currentPage()->findChild<QPushButton*>(u"acquire"_s);
+        QVERIFY(acquire);
+        QTest::mouseClick(acquire, Qt::LeftButton);
+        QVERIFY2(wizard.currentPage()->isComplete(), qPrintable(wizard.currentPage()->findChild<QLabel*>(u"acquireMessage"_s)->text()));
+        QCOMPARE(int(wizard.state().session->measurements.size()), 32);
+        QVERIFY(wizard.state().source.truth.has_value());
+        auto* table = wizard.currentPage()->findChild<QTableView*>();
+        QCOMPARE(table->model()->rowCount(), 32);
+        qDebug("acquired after %lld ms", clock.elapsed());
+    }
+
+private slots:
+    void endToEndOnSimulatedSession()
+    {
+        auto db = openDb(m_dir.filePath(u"wizard.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        QVERIFY(profiles.has_value() && !profiles->isEmpty());
+        CalibrationWizard wizard(*profiles, &db);
+        QSignalSpy saved(&wizard, &CalibrationWizard::saved);
+        wizard.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+        toIdentify(wizard);
+
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        QVERIFY(wizard.state().summary.has_value());
+        const auto& summary = *wizard.state().summary;
+        QVERIFY2(summary.ok, summary.message.c_str());
+        QCOMPARE(summary.stage1.rank, 18);
+        QVERIFY(!wizard.currentPage()->findChild<QLabel*>(u"solveCost"_s)->text().isEmpty());
+
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::ReviewPage));
+        auto* parameters = wizard.currentPage()->findChild<QTableView*>();
+        QCOMPARE(parameters->model()->rowCount(), 47);
+        const QString first = parameters->model()->index(0, 2).data().toString();
+        QVERIFY2(first.contains(u"±"_s) && first.contains(u"arcsec"_s), qPrintable(first));
+        const QString identifiability = wizard.currentPage()->findChild<QTextBrowser*>(u"identifiability"_s)->toPlainText();
+        QVERIFY(identifiability.contains(u"rank 18 of 26"_s));
+        QVERIFY2(identifiability.contains(u"cannot tell"_s), qPrintable(identifiability));
+
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.state().verification.has_value(), 120000);
+        QTRY_VERIFY(wizard.currentPage()->isComplete());
+        const auto& v = *wizard.state().verification;
+        QVERIFY2(v.after.analysis.G_um < v.before.analysis.G_um, "compensation must improve the circular test");
+        auto* viewer = wizard.currentPage()->findChild<hc::ui::CircularReportViewer*>();
+        QCOMPARE(viewer->testCount(), 2);
+        QCOMPARE(viewer->plot()->curveCount(), 4);
+
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::SavePage));
+        const QString params = m_dir.filePath(u"model.json"_s);
+        const QString pdf = m_dir.filePath(u"report.pdf"_s);
+        wizard.currentPage()->findChild<QLineEdit*>(u"paramsPath"_s)->setText(params);
+        wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->setText(pdf);
+        QTest::mouseClick(wizard.button(QWizard::FinishButton), Qt::LeftButton);
+        QCOMPARE(saved.count(), 1);
+        QCOMPARE(wizard.result(), int(QDialog::Accepted));
+
+        auto content = hc::storage::readParameterFile(params);
+        QVERIFY(content.has_value());
+        QCOMPARE(content->values, summary.estimate);
+        QVERIFY(content->uncertainty.has_value());
+        QFile report(pdf);
+        QVERIFY(report.open(QIODevice::ReadOnly));
+        QVERIFY(report.read(5) == "%PDF-");
+
+        auto sessions = hc::storage::SessionRepository(db).list();
+        QVERIFY(sessions.has_value());
+        QCOMPARE(sessions->size(), 1);
+        QCOMPARE(sessions->first().measurements, 32);
+        auto calibrations = hc::storage::CalibrationRepository(db).listForSession(sessions->first().id);
+        QVERIFY(calibrations.has_value());
+        QCOMPARE(calibrations->size(), 1);
+        QCOMPARE(calibrations->first().stage1Rank, 18);
+        auto pair = hc::storage::CircularTestRepository(db).pairForCalibration(calibrations->first().id);
+        QVERIFY(pair.has_value() && pair->after.has_value());
+    }
+
+    void cancelSolve()
+    {
+        auto db = openDb(m_dir.filePath(u"cancel.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        toIdentify(wizard);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        // The job was started by initializePage; cancel before it can report.
+        auto* cancel = wizard.currentPage()->findChild<QPushButton*>(u"cancelSolve"_s);
+        QVERIFY(cancel->isEnabled());
+        QVERIFY(!wizard.currentPage()->isComplete());
+        // click() rather than a mouse event: nothing may process the solver's queued result
+        // between the page start and the press, or the (fast) solve could be delivered first.
+        cancel->click();
+        auto* status = wizard.currentPage()->findChild<QLabel*>(u"solveStatus"_s);
+        QTRY_VERIFY2_WITH_TIMEOUT(status->text().contains(u"Cancelled"_s), qPrintable(status->text()), 20000);
+        QVERIFY(!wizard.state().summary.has_value());
+        QVERIFY(!wizard.currentPage()->isComplete());
+        // And it can be solved again afterwards.
+        QTest::mouseClick(wizard.currentPage()->findChild<QPushButton*>(u"restartSolve"_s), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        QVERIFY(wizard.state().summary->ok);
+    }
+
+    void jobCancelDirectly()
+    {
+        auto session = hc::uitest::trace(0, 0, 0); // unused; keeps the helper header used
+        Q_UNUSED(session);
+        hc::app::CalibrationJobParams params;
+        params.session.centre = Eigen::Vector3d(0, 0, 1500);
+        // An empty session is refused with a message, not a crash.
+        hc::app::CalibrationJob job(params);
+        QSignalSpy failed(&job, &hc::app::CalibrationJob::failed);
+        QSignalSpy finished(&job, &hc::app::CalibrationJob::finished);
+        job.start();
+        QTRY_COMPARE(failed.count(), 1);
+        QCOMPARE(finished.count(), 0);
+        QVERIFY(!failed.first().first().toString().isEmpty());
+        QVERIFY(!job.isRunning());
+    }
+
+    void explainsCombination()
+    {
+        const QString text = hc::ui::explainCombination({{"dcx", 0.66}, {"dx2", -0.52}});
+        QVERIFY(text.contains(u"dcx"_s));
+        QVERIFY(text.contains(u"− 0.52 dx2"_s));
+        QVERIFY(text.contains(u"minimum-norm"_s));
+    }
+};
+
+QTEST_MAIN(TestWizard)
+#include "tst_wizard.moc"
