@@ -40,5 +40,7 @@ hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_reportviewer.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_mainwindow.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_wizard.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_responsiveness.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_snapshot.cpp LIBS hybridcal_ui)
 
 add_subdirectory(bench)

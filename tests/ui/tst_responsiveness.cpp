@@ -1,0 +1,83 @@
+// The UI thread stays free during long solver work (architecture.md): a timer probe measures
+// the event-loop latency while a 1 000-run Monte Carlo runs in a MonteCarloJob.
+
+#include "app/jobs/MonteCarloJob.h"
+
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTimer>
+
+#include <algorithm>
+#include <cstdio>
+
+class TestResponsiveness final : public QObject {
+    Q_OBJECT
+private slots:
+    void eventLoopLatencyDuringMonteCarlo()
+    {
+        hc::app::MonteCarloJobParams params;
+        params.options.runs = 1000;
+        params.options.threads = 2;
+        params.options.seed = 7;
+        params.options.circle.points = 72;
+        hc::app::MonteCarloJob job(params);
+        QSignalSpy finished(&job, &hc::app::MonteCarloJob::finished);
+        QSignalSpy failed(&job, &hc::app::MonteCarloJob::failed);
+        int progressEvents = 0;
+        int lastDone = 0;
+        connect(&job, &hc::app::MonteCarloJob::progress, this, [&](int done, int total) {
+            ++progressEvents;
+            QVERIFY(done > lastDone); // forwarded in order, never repeated
+            QCOMPARE(total, 1000);
+            lastDone = done;
+        });
+
+        // A 10 ms timer: the gap between two timeouts beyond 10 ms is the latency.
+        QElapsedTimer clock;
+        qint64 last = 0;
+        qint64 worst = 0;
+        int ticks = 0;
+        QTimer probe;
+        probe.setTimerType(Qt::PreciseTimer);
+        probe.setInterval(10);
+        connect(&probe, &QTimer::timeout, this, [&]() {
+            const qint64 now = clock.elapsed();
+            worst = std::max(worst, now - last - 10);
+            last = now;
+            ++ticks;
+        });
+        clock.start();
+        probe.start();
+        job.start();
+        QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty() || !failed.isEmpty(), 280000);
+        probe.stop();
+        QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.first().first().toString()));
+        const auto summary = finished.first().first().value<hc::solver::MonteCarloSummary>();
+        QCOMPARE(summary.runs + summary.failures, 1000);
+        QVERIFY(progressEvents > 0);
+        QVERIFY(ticks > 5);
+        std::fprintf(stderr, "event-loop latency during a 1000-run Monte Carlo: worst %lld ms over %d ticks (%.1f s)\n",
+                     static_cast<long long>(worst), ticks, clock.elapsed() / 1000.0);
+        QVERIFY2(worst < 100, qPrintable(QStringLiteral("worst event-loop latency %1 ms").arg(worst)));
+    }
+
+    void cancelMonteCarlo()
+    {
+        hc::app::MonteCarloJobParams params;
+        params.options.runs = 100000;
+        params.options.threads = 2;
+        params.options.circle.points = 72;
+        hc::app::MonteCarloJob job(params);
+        QSignalSpy finished(&job, &hc::app::MonteCarloJob::finished);
+        connect(&job, &hc::app::MonteCarloJob::progress, &job, &hc::app::MonteCarloJob::requestCancel);
+        job.start();
+        QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 60000);
+        const auto summary = finished.first().first().value<hc::solver::MonteCarloSummary>();
+        QVERIFY(summary.cancelled);
+        QVERIFY(summary.runs < 100000);
+    }
+};
+
+QTEST_MAIN(TestResponsiveness)
+#include "tst_responsiveness.moc"

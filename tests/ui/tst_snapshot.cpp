@@ -1,0 +1,41 @@
+#include "UiTestSupport.h"
+
+#include "ui/PolarDeviationPlot.h"
+#include "ui/Snapshot.h"
+
+#include <QFileInfo>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace Qt::Literals::StringLiterals;
+
+class TestSnapshot final : public QObject {
+    Q_OBJECT
+private slots:
+    void rendersEveryView()
+    {
+        QTemporaryDir dir;
+        QCoreApplication::setOrganizationName(u"HybridCal-tests"_s);
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.filePath(u"settings"_s));
+        const auto files = hc::ui::renderSnapshots(dir.filePath(u"out"_s));
+        QVERIFY2(files.has_value(), qPrintable(hc::uitest::errorOf(files)));
+        QVERIFY(files->size() >= 14);
+        for (const char* name : {"01-profiles.png", "02-profile-editor.png", "04-wizard-1-setup.png", "05-wizard-2-plan.png",
+                                 "06-wizard-3-acquire.png", "07-wizard-4-identify.png", "08-wizard-5-review.png",
+                                 "09-wizard-6-verify.png", "10-wizard-7-save.png", "11-report-viewer.png"}) {
+            const QString path = dir.filePath(u"out/"_s + QLatin1StringView(name));
+            const QImage image(path);
+            QVERIFY2(!image.isNull(), name);
+            QVERIFY(image.width() >= 600 && image.height() >= 600);
+        }
+        // The report viewer shows the before (red) and after (blue) curves.
+        const QImage report(dir.filePath(u"out/12-polar-before-after.png"_s));
+        QVERIFY(hc::uitest::countColour(report, hc::ui::PolarDeviationPlot::paletteColour(0)) > 300);
+        QVERIFY(hc::uitest::countColour(report, hc::ui::PolarDeviationPlot::paletteColour(1)) > 300);
+    }
+};
+
+QTEST_MAIN(TestSnapshot)
+#include "tst_snapshot.moc"
