@@ -76,7 +76,8 @@ int runCommand(const CommandInfo& command, const QStringList& words)
         std::fprintf(stderr, "hybridcal %s: %s\n", qPrintable(command.name), qPrintable(result.error().message));
         return result.error().exitCode;
     }
-    const QByteArray json = QJsonDocument(*result).toJson(QJsonDocument::Indented);
+    const QJsonDocument document = result->isArray() ? QJsonDocument(result->toArray()) : QJsonDocument(result->toObject());
+    const QByteArray json = document.toJson(QJsonDocument::Indented);
     std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), stdout);
     std::fflush(stdout);
     return 0;

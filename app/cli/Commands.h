@@ -12,8 +12,9 @@
 
 namespace hc::app {
 
-/// A headless command: arguments after the command name in, JSON for stdout out.
-using CommandResult = std::expected<QJsonObject, CommandError>;
+/// A headless command: arguments after the command name in, JSON for stdout out (an object, or
+/// a list for the listing commands).
+using CommandResult = std::expected<QJsonValue, CommandError>;
 using CommandFunction = CommandResult (*)(const QStringList& words);
 
 struct CommandInfo {

@@ -97,7 +97,7 @@ CommandResult runProfiles(const QStringList& words)
     QJsonArray list;
     for (const storage::MachineProfile& p : *profiles)
         list.append(profileJson(p));
-    return QJsonObject{{u"profiles"_s, list}};
+    return list;
 }
 
 CommandResult runImportSession(const QStringList& words)
@@ -155,7 +155,7 @@ CommandResult runSessions(const QStringList& words)
             o.insert(u"latest_calibration"_s, QJsonValue::Null);
         list.append(o);
     }
-    return QJsonObject{{u"sessions"_s, list}};
+    return list;
 }
 
 CommandResult runExportSession(const QStringList& words)

@@ -25,11 +25,13 @@ private slots:
     void paperExperiment();
     void calibrateReportHoldsTheSpecKeys();
     void monteCarloSmall();
+    void calibrateStoredSession();
 
 private:
     struct Run {
         int exitCode = -1;
         QJsonObject json;
+        QJsonArray list;
         QString stderrText;
     };
     Run run(const QStringList& arguments);
@@ -45,7 +47,9 @@ TestCommandLine::Run TestCommandLine::run(const QStringList& arguments)
         qFatal("hybridcal %s did not finish", qPrintable(arguments.join(u' ')));
     Run r;
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    const QJsonDocument document = QJsonDocument::fromJson(p.readAllStandardOutput());
+    r.json = document.object();
+    r.list = document.array();
     r.stderrText = QString::fromUtf8(p.readAllStandardError());
     return r;
 }
@@ -200,6 +204,27 @@ void TestCommandLine::monteCarloSmall()
     const Run single = run({u"montecarlo"_s, u"--runs"_s, u"8"_s, u"--threads"_s, u"1"_s, u"--seed"_s, u"3"_s});
     QCOMPARE(single.json.value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble(),
              r.json.value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble());
+}
+
+void TestCommandLine::calibrateStoredSession()
+{
+    const QString db = m_dir.filePath(u"stored.sqlite"_s);
+    const Run imported = run({u"import"_s, referencePath("session-paper-32.csv"), u"--profile"_s, u"Paper prototype (Table 3)"_s,
+                              u"--db"_s, db});
+    QCOMPARE(imported.exitCode, 0);
+    const QString id = QString::number(imported.json.value(u"session_id"_s).toInteger());
+    const Run cal = run({u"calibrate"_s, u"--session"_s, id, u"--db"_s, db, u"--out"_s, m_dir.filePath(u"stored-model.json"_s)});
+    QCOMPARE(cal.exitCode, 0);
+    QCOMPARE(cal.json.value(u"stage1"_s).toObject().value(u"rank"_s).toInt(), 18);
+    const qint64 calibration = cal.json.value(u"calibration_id"_s).toInteger();
+    QVERIFY(calibration > 0);
+    const Run sessions = run({u"sessions"_s, u"--db"_s, db});
+    QCOMPARE(sessions.list.size(), 1);
+    QCOMPARE(sessions.list[0].toObject().value(u"latest_calibration"_s).toObject().value(u"id"_s).toInteger(), calibration);
+    // A session that does not exist is a clear error, and nothing is stored.
+    const Run missing = run({u"calibrate"_s, u"--session"_s, u"99"_s, u"--db"_s, db});
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY2(missing.stderrText.contains(u"99"_s), qPrintable(missing.stderrText));
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)

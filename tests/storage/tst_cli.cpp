@@ -21,6 +21,7 @@ namespace {
 struct Run {
     int exitCode = -1;
     QJsonObject json;
+    QJsonArray list; ///< for the listing commands (profiles, sessions)
     QString errors;
 };
 
@@ -37,7 +38,9 @@ Run hybridcal(const QStringList& arguments)
     if (!p.waitForFinished(60000))
         return r;
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    const QJsonDocument document = QJsonDocument::fromJson(p.readAllStandardOutput());
+    r.json = document.object();
+    r.list = document.array();
     r.errors = QString::fromUtf8(p.readAllStandardError());
     return r;
 }
@@ -61,8 +64,8 @@ void TestCli::importExportRoundTrip()
 
     const Run profiles = hybridcal({u"profiles"_s, u"--db"_s, db});
     QCOMPARE(profiles.exitCode, 0);
-    QCOMPARE(profiles.json[u"profiles"_s].toArray().first()[u"name"_s].toString(), u"Paper prototype (Table 3)"_s);
-    QCOMPARE(profiles.json[u"profiles"_s].toArray().first()[u"geometry"_s][u"stroke_mm"_s].toDouble(), 800.0);
+    QCOMPARE(profiles.list.first()[u"name"_s].toString(), u"Paper prototype (Table 3)"_s);
+    QCOMPARE(profiles.list.first()[u"geometry"_s][u"stroke_mm"_s].toDouble(), 800.0);
 
     const Run imported = hybridcal({u"import"_s, input, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--operator"_s, u"QA"_s, u"--db"_s, db});
     QVERIFY2(imported.exitCode == 0, qPrintable(imported.errors));
@@ -72,7 +75,7 @@ void TestCli::importExportRoundTrip()
 
     const Run sessions = hybridcal({u"sessions"_s, u"--db"_s, db});
     QCOMPARE(sessions.exitCode, 0);
-    const QJsonObject first = sessions.json[u"sessions"_s].toArray().first().toObject();
+    const QJsonObject first = sessions.list.first().toObject();
     QCOMPARE(first[u"id"_s].toInteger(), id);
     QCOMPARE(first[u"measurements"_s].toInt(), 32);
     QCOMPARE(first[u"operator"_s].toString(), u"QA"_s);
@@ -116,7 +119,7 @@ void TestCli::refusals()
     const Run refused = hybridcal({u"import"_s, bad, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--db"_s, db});
     QCOMPARE(refused.exitCode, 2);
     QVERIFY2(refused.errors.contains(bad + u":3:21"_s), qPrintable(refused.errors));
-    QCOMPARE(hybridcal({u"sessions"_s, u"--db"_s, db}).json[u"sessions"_s].toArray().size(), 0);
+    QCOMPARE(hybridcal({u"sessions"_s, u"--db"_s, db}).list.size(), 0);
 
     const Run unknownProfile = hybridcal({u"import"_s, bad, u"--profile"_s, u"nope"_s, u"--db"_s, db});
     QCOMPARE(unknownProfile.exitCode, 2);
