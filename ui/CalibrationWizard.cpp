@@ -903,6 +903,13 @@ public:
         setButtonText(QWizard::FinishButton, tr("&Save and finish"));
     }
 
+    void initializePage() override
+    {
+        const auto& s = cw()->state();
+        if (s.summary)
+            m_status->setText(tr("<b>To be saved</b><br>%1").arg(summaryText(s).toHtmlEscaped()));
+    }
+
     bool validatePage() override
     {
         auto* w = cw();

@@ -63,6 +63,7 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
 
     m_list = new QListWidget(this);
     m_list->setToolTip(tr("Tick the tests to overlay (any two to compare)"));
+    m_list->setMaximumHeight(m_list->fontMetrics().height() * 6);
     m_table = new QTableView(this);
     m_table->setModel(m_figures);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);

@@ -218,6 +218,18 @@ void PolarDeviationPlot::rebuild()
     radial->setTicker(ticker);
     radial->setRange(-kDivisions * m_effectiveUmPerDiv, kDivisions * m_effectiveUmPerDiv);
 
+    // The nominal circle (deviation 0), drawn explicitly: the polar grid has no zero line.
+    if (!m_nominal) {
+        m_nominal = new QCPPolarGraph(m_angular, radial);
+        m_nominal->setPen(QPen(QColor(60, 60, 60), 1.6));
+        m_nominal->setName(tr("Nominal circle"));
+        QVector<double> keys, zeros;
+        for (int k = 0; k <= 360; k += 2) {
+            keys << k;
+            zeros << 0.0;
+        }
+        m_nominal->setData(keys, zeros, true);
+    }
     for (int index = 0; index < curves.size(); ++index) {
         const Curve& c = curves[index];
         if (index >= m_graphs.size())

@@ -82,6 +82,7 @@ private:
     QCPTextElement* m_scale = nullptr;
     QCPLegend* m_legend = nullptr;
     QList<QCPPolarGraph*> m_graphs;
+    QCPPolarGraph* m_nominal = nullptr;
     QList<PolarSeries> m_series;
     double m_requestedUmPerDiv = 0;
     double m_effectiveUmPerDiv = 1;

@@ -11,7 +11,9 @@
 #include <QCheckBox>
 #include <QDeadlineTimer>
 #include <QDir>
+#include <QAbstractButton>
 #include <QDoubleSpinBox>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QTableView>
@@ -129,6 +131,18 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
             }
         }
     }
+
+    // Save into the temporary database (files into the temporary folder) so that the lists
+    // below show a session, its calibration and its circular tests.
+    if (wizard.currentId() == CalibrationWizard::SavePage) {
+        if (auto* params = wizard.currentPage()->findChild<QLineEdit*>(u"paramsPath"_s))
+            params->setText(temp.filePath(u"model.json"_s));
+        if (auto* pdf = wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s))
+            pdf->setText(temp.filePath(u"report.pdf"_s));
+        wizard.button(QWizard::FinishButton)->click();
+        settle();
+    }
+    window.reload();
 
     // The report viewer with the wizard's before/after tests.
     CircularReportViewer viewer;
