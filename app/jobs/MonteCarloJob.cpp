@@ -22,13 +22,22 @@ void MonteCarloJob::start()
     m_cancel->store(false);
     MonteCarloJobParams params = m_params;
     params.options.cancel = m_cancel.get();
-    // Workers report every run; forward only increases so that the UI queue stays short.
+    // Workers report every run, from several threads. Only increases are queued (the UI queue
+    // stays short), and the job's own thread drops any that arrive out of order.
+    m_lastReported->store(-1);
+    m_lastDelivered = -1;
     params.options.progress = [this, last = m_lastReported](int done, int total) {
         int previous = last->load();
         while (done > previous && !last->compare_exchange_weak(previous, done)) {
         }
-        if (done > previous)
-            emit progress(done, total);
+        if (done <= previous)
+            return;
+        QMetaObject::invokeMethod(this, [this, done, total]() {
+            if (done > m_lastDelivered) {
+                m_lastDelivered = done;
+                emit progress(done, total);
+            }
+        }, Qt::QueuedConnection);
     };
     m_future = QtConcurrent::run([this, params = std::move(params)]() {
         QString error;

@@ -39,6 +39,7 @@ private:
     MonteCarloJobParams m_params;
     std::shared_ptr<std::atomic_bool> m_cancel = std::make_shared<std::atomic_bool>(false);
     std::shared_ptr<std::atomic_int> m_lastReported = std::make_shared<std::atomic_int>(-1);
+    int m_lastDelivered = -1; ///< job thread only
     QFuture<void> m_future;
     bool m_running = false;
 };
