@@ -3,6 +3,7 @@
 #include "app/jobs/CalibrationJob.h"
 #include "app/jobs/ReportJson.h"
 #include "model/ErrorParameters.h"
+#include "solver/CircularAnalysis.h"
 #include "solver/Prototype.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
@@ -442,6 +443,7 @@ public:
         s.session.reset();
         s.summary.reset();
         s.verification.reset();
+        s.measuredTests.clear();
         m_model->setRecords({});
         if (m_import->isChecked()) {
             auto record = storage::readSessionForImport(m_path->text());
@@ -803,6 +805,14 @@ public:
         auto* layout = new QVBoxLayout(this);
         layout->addWidget(m_status);
         layout->addWidget(m_viewer, 1);
+        connect(m_viewer, &CircularReportViewer::traceImported, this, [this](const storage::CircularTestRecord& record) {
+            auto& tests = cw()->state().measuredTests;
+            tests.append(record);
+            m_status->setText(tests.size() == 1 ? tr("Imported “%1” as the test before compensation. Import the test after "
+                                                     "compensation to compare.")
+                                                      .arg(record.label)
+                                                : tr("Comparing “%1” (before) with “%2” (after).").arg(tests.first().label, tests.last().label));
+        });
     }
 
     void initializePage() override
@@ -1025,6 +1035,18 @@ public:
                              if (auto id = storage::CircularTestRepository(db).add(t); !id)
                                  return std::unexpected(id.error());
                          }
+                     }
+                     for (int i = 0; i < s.measuredTests.size(); ++i) {
+                         storage::CircularTestRecord t = s.measuredTests[i];
+                         t.profileId = s.profile.id;
+                         const bool after = i > 0 && i == s.measuredTests.size() - 1;
+                         if (after)
+                             t.calibrationId = *calId;
+                         if (auto a = solver::analyseTrace(t.trace))
+                             t.figures = {a->G_um, a->G_bidirectional_um, a->minimumZoneG_um, a->F_max_um, a->F_min_um,
+                                          a->centreOffsetUm.x(), a->centreOffsetUm.y(), a->hysteresis_um};
+                         if (auto id = storage::CircularTestRepository(db).add(t); !id)
+                             return std::unexpected(id.error());
                      }
                      s.savedSessionId = *sessionId;
                      s.savedCalibrationId = *calId;

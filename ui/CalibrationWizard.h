@@ -31,7 +31,9 @@ struct CalibrationState {
     storage::SessionSource source;
     QString rejectedRows;                 ///< why rows of an import were refused
     std::optional<solver::CalibrationSummary> summary;
-    std::optional<app::VerificationResult> verification;
+    std::optional<app::VerificationResult> verification;  ///< simulated sessions
+    QList<storage::CircularTestRecord> measuredTests;      ///< traces imported on the verify page
+                                                            ///< (first = before, last = after)
     qint64 savedSessionId = 0, savedCalibrationId = 0;
 };
 

@@ -1,7 +1,7 @@
 #include "ui/CircularReportViewer.h"
 
 #include "solver/CircularAnalysis.h"
-#include "storage/TraceFile.h"
+#include "storage/Importers.h"
 #include "ui/CircularReportPdf.h"
 #include "ui/PolarDeviationPlot.h"
 
@@ -140,17 +140,13 @@ std::expected<void, QString> CircularReportViewer::addTest(const storage::Circul
 
 std::expected<void, QString> CircularReportViewer::importTrace(const QString& path)
 {
-    auto trace = storage::readTraceFile(path);
-    if (!trace)
-        return std::unexpected(trace.error().toString());
-    storage::CircularTestRecord record;
-    record.label = QFileInfo(path).fileName();
+    // The same validation as the database import (duplicate rows, size limits, checksum).
+    auto imported = storage::readTraceForImport(path);
+    if (!imported)
+        return std::unexpected(imported.error().toString());
+    storage::CircularTestRecord record = std::move(*imported);
     record.created = QFileInfo(path).lastModified().toUTC();
-    record.mode = u"measured"_s;
-    record.trace = *trace;
-    for (const auto& [key, value] : trace->notes) {
-        if (key == "instrument")
-            record.instrument = QString::fromStdString(value);
+    for (const auto& [key, value] : record.trace.notes) {
         if (key == "temperature_c") {
             bool ok = false;
             const double t = QString::fromStdString(value).toDouble(&ok);

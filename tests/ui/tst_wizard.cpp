@@ -7,6 +7,7 @@
 #include "storage/ParameterFile.h"
 #include "storage/ProfileRepository.h"
 #include "storage/SessionRepository.h"
+#include "storage/TraceFile.h"
 #include "ui/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/PolarDeviationPlot.h"
@@ -161,6 +162,61 @@ private slots:
         QTest::mouseClick(wizard.currentPage()->findChild<QPushButton*>(u"restartSolve"_s), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
         QVERIFY(wizard.state().summary->ok);
+    }
+
+    void importedSessionAndMeasuredTraces()
+    {
+        auto db = openDb(m_dir.filePath(u"imported.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        wizard.next();
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 60000);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::AcquirePage));
+        auto* page = wizard.currentPage();
+        page->findChild<QRadioButton*>()->setChecked(true); // "Import a session file" comes first
+        auto* path = page->findChild<QLineEdit*>(u"sessionPath"_s);
+        auto* acquire = page->findChild<QPushButton*>(u"acquire"_s);
+        auto* message = page->findChild<QLabel*>(u"acquireMessage"_s);
+
+        // An unreadable file: a message naming it, and nothing acquired.
+        path->setText(m_dir.filePath(u"nope.csv"_s));
+        QTest::mouseClick(acquire, Qt::LeftButton);
+        QVERIFY(!page->isComplete());
+        QVERIFY2(message->text().contains(u"nope.csv"_s), qPrintable(message->text()));
+
+        path->setText(QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"));
+        QTest::mouseClick(acquire, Qt::LeftButton);
+        QVERIFY2(page->isComplete(), qPrintable(message->text()));
+        QCOMPARE(wizard.state().source.kind, hc::storage::SessionSource::Kind::Imported);
+        QVERIFY(!wizard.state().source.sha256.isEmpty());
+
+        wizard.next();
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        QVERIFY(wizard.state().summary->ok);
+        wizard.next();
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
+        QVERIFY(wizard.currentPage()->findChild<QLabel*>(u"verifyStatus"_s)->text().contains(u"measured"_s));
+        auto* viewer = wizard.currentPage()->findChild<hc::ui::CircularReportViewer*>();
+        const QString before = m_dir.filePath(u"before.csv"_s), after = m_dir.filePath(u"after.csv"_s);
+        QVERIFY(hc::storage::writeTraceFile(before, hc::uitest::trace(20, -9, 6)).has_value());
+        QVERIFY(hc::storage::writeTraceFile(after, hc::uitest::trace(2, 1, 1)).has_value());
+        QVERIFY(viewer->importTrace(before).has_value());
+        QVERIFY(viewer->importTrace(after).has_value());
+        QCOMPARE(wizard.state().measuredTests.size(), 2);
+
+        wizard.next();
+        wizard.currentPage()->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"imported.json"_s));
+        wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"imported.pdf"_s));
+        wizard.button(QWizard::FinishButton)->click();
+        QCOMPARE(wizard.result(), int(QDialog::Accepted));
+        auto pair = hc::storage::CircularTestRepository(db).pairForCalibration(wizard.state().savedCalibrationId);
+        QVERIFY(pair.has_value());
+        QVERIFY(pair->after.has_value());
+        QCOMPARE(pair->after->label, u"after.csv"_s);
+        QVERIFY(pair->after->figures.G_um > 1.5);
     }
 
     void jobCancelDirectly()
