@@ -144,6 +144,35 @@ private slots:
         QCOMPARE(w.profilesModel()->rowCount(), 2);
     }
 
+    void deleteRefusedWhileSessionsExist()
+    {
+        MainWindow w(m_dir.filePath(u"cascade.sqlite"_s));
+        QStringList questions;
+        bool answer = false;
+        w.setConfirmation([&](const QString& q) {
+            questions << q;
+            return answer;
+        });
+        const qint64 profile = w.profilesModel()->record(0).id;
+        auto session = w.importSession(QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"), profile);
+        QVERIFY2(session.has_value(), qPrintable(hc::uitest::errorOf(session)));
+        QCOMPARE(w.sessionsModel()->rowCount(), 1);
+        QCOMPARE(w.sessionsModel()->record(0).measurements, 32);
+        // A refused import changes nothing.
+        QVERIFY(!w.importSession(m_dir.filePath(u"missing.csv"_s), profile).has_value());
+        QCOMPARE(w.sessionsModel()->rowCount(), 1);
+
+        const auto kept = w.deleteProfile(profile);
+        QVERIFY(!kept.has_value());
+        QCOMPARE(questions.size(), 1); // "delete with its sessions?" — answered no
+        QCOMPARE(w.profilesModel()->rowCount(), 1);
+        QCOMPARE(w.sessionsModel()->rowCount(), 1);
+        answer = true;
+        QVERIFY(w.deleteProfile(profile).has_value());
+        QCOMPARE(w.profilesModel()->rowCount(), 0);
+        QCOMPARE(w.sessionsModel()->rowCount(), 0);
+    }
+
     void badDatabaseKeepsCurrent()
     {
         MainWindow w(m_dir.filePath(u"keep.sqlite"_s));
