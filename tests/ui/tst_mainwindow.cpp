@@ -1,4 +1,5 @@
 #include "UiTestSupport.h"
+#include "../storage/StorageTestSupport.h"
 
 #include "storage/TraceFile.h"
 #include "ui/CircularReportViewer.h"
@@ -171,6 +172,22 @@ private slots:
         QVERIFY(w.deleteProfile(profile).has_value());
         QCOMPARE(w.profilesModel()->rowCount(), 0);
         QCOMPARE(w.sessionsModel()->rowCount(), 0);
+    }
+
+    void bothBackends_data() { hc::test::addBackendRows(); }
+    void bothBackends()
+    {
+        // The same workstation on an SQLite file and on a PostgreSQL server (HYBRIDCAL_TEST_PG).
+        HC_SCRATCH_DATABASE(scratch);
+        MainWindow w(m_dir.filePath(u"start.sqlite"_s));
+        const auto opened = w.openDatabase(scratch.location());
+        QVERIFY2(opened.has_value(), qPrintable(hc::uitest::errorOf(opened)));
+        QCOMPARE(w.profilesModel()->rowCount(), 1);
+        auto p = w.profilesModel()->record(0);
+        p.id = 0;
+        p.name = u"Second machine"_s;
+        QVERIFY(w.saveProfile(p).has_value());
+        QCOMPARE(w.profilesModel()->rowCount(), 2);
     }
 
     void badDatabaseKeepsCurrent()
