@@ -449,6 +449,26 @@ std::expected<void, QString> MainWindow::openTests(const QList<qint64>& ids)
             return std::unexpected(t.error().toString());
         tests << *t;
     }
+    // The report names the machine and, for a test that verifies a calibration, summarises it.
+    QString machine, summary;
+    for (const auto& t : tests) {
+        for (const auto& p : m_profiles->records())
+            if (p.id == t.profileId)
+                machine = p.name;
+        if (t.calibrationId)
+            if (auto c = storage::CalibrationRepository(*m_db).get(*t.calibrationId))
+                summary = tr("Calibration %1 of session %2 (%3): stage 1 rank %4 of 26, residual %5 RMS; stage 2 rank %6 of 21, "
+                             "residual %7 RMS.")
+                              .arg(c->id)
+                              .arg(c->sessionId)
+                              .arg(when(c->created))
+                              .arg(c->stage1Rank)
+                              .arg(um(c->stage1ResidualRmsUm))
+                              .arg(c->stage2Rank)
+                              .arg(um(c->stage2ResidualRmsUm));
+    }
+    m_viewer->setMachineName(machine);
+    m_viewer->setCalibrationSummary(summary);
     return m_viewer->setTests(tests);
 }
 
