@@ -3,6 +3,8 @@
 #include "storage/Database.h"
 #include "storage/SqlValues.h"
 
+#include <cmath>
+
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::storage {
@@ -12,27 +14,62 @@ namespace {
 const QString kSelect = u"SELECT id, session_id, created, software_version, estimate, sigma, stage1_rank, stage2_rank, "
                         "stage1_rms_um, stage2_rms_um, report_json FROM calibrations "_s;
 
-CalibrationRecord recordFrom(const QSqlQuery& q)
+StorageError damaged(qint64 id, const QString& what)
+{
+    return {StorageError::Code::Sql, u"calibration %1 is damaged: %2; restore a backup or calibrate the session again"_s.arg(id).arg(what),
+            std::nullopt};
+}
+
+/// A stored calibration, or why it cannot be read: an unreadable estimate or σ is an error,
+/// never a model of zeros that would pass for "nominal".
+std::expected<CalibrationRecord, StorageError> recordFrom(const QSqlQuery& q)
 {
     CalibrationRecord r;
     r.id = q.value(0).toLongLong();
     r.sessionId = q.value(1).toLongLong();
     r.created = sql::timestamp(q.value(2));
     r.softwareVersion = q.value(3).toString();
-    r.estimate = sql::parameters(q.value(4).toString()).value_or(model::ErrorParameters{});
-    r.sigma = sql::parameters(q.value(5).toString()).value_or(model::ErrorParameters{});
+    const auto estimate = sql::parameters(q.value(4).toString());
+    if (!estimate)
+        return std::unexpected(damaged(r.id, u"the estimate: "_s + estimate.error()));
+    const auto sigma = sql::parameters(q.value(5).toString());
+    if (!sigma)
+        return std::unexpected(damaged(r.id, u"the 1σ uncertainty: "_s + sigma.error()));
+    r.estimate = *estimate;
+    r.sigma = *sigma;
     r.stage1Rank = q.value(6).toInt();
     r.stage2Rank = q.value(7).toInt();
     r.stage1ResidualRmsUm = q.value(8).toDouble();
     r.stage2ResidualRmsUm = q.value(9).toDouble();
     r.reportJson = q.value(10).toString().toUtf8();
+    if (!std::isfinite(r.stage1ResidualRmsUm) || !std::isfinite(r.stage2ResidualRmsUm))
+        return std::unexpected(damaged(r.id, u"a residual RMS is not a finite number"_s));
     return r;
+}
+
+std::expected<void, StorageError> validate(const CalibrationRecord& r)
+{
+    auto refused = [](const QString& field) {
+        return std::unexpected(StorageError{StorageError::Code::InvalidInput,
+                                            u"the calibration was not stored: %1 is not a finite number"_s.arg(field), std::nullopt});
+    };
+    if (const auto bad = sql::firstNonFinite(r.estimate))
+        return refused(u"estimate of %1"_s.arg(*bad));
+    if (const auto bad = sql::firstNonFinite(r.sigma))
+        return refused(u"1σ of %1"_s.arg(*bad));
+    if (!std::isfinite(r.stage1ResidualRmsUm))
+        return refused(u"stage1 residual RMS"_s);
+    if (!std::isfinite(r.stage2ResidualRmsUm))
+        return refused(u"stage2 residual RMS"_s);
+    return {};
 }
 
 } // namespace
 
 std::expected<qint64, StorageError> CalibrationRepository::add(const CalibrationRecord& r)
 {
+    if (auto valid = validate(r); !valid)
+        return std::unexpected(valid.error());
     return m_db.write([&]() -> std::expected<qint64, StorageError> {
         auto session = m_db.run(u"SELECT id FROM sessions WHERE id = ?"_s, {r.sessionId});
         if (!session)
@@ -56,8 +93,12 @@ std::expected<QList<CalibrationRecord>, StorageError> CalibrationRepository::lis
     if (!q)
         return std::unexpected(q.error());
     QList<CalibrationRecord> out;
-    while (q->next())
-        out.append(recordFrom(*q));
+    while (q->next()) {
+        auto r = recordFrom(*q);
+        if (!r)
+            return std::unexpected(r.error());
+        out.append(std::move(*r));
+    }
     return out;
 }
 
@@ -68,7 +109,10 @@ std::expected<std::optional<CalibrationRecord>, StorageError> CalibrationReposit
         return std::unexpected(q.error());
     if (!q->next())
         return std::optional<CalibrationRecord>();
-    return std::optional<CalibrationRecord>(recordFrom(*q));
+    auto r = recordFrom(*q);
+    if (!r)
+        return std::unexpected(r.error());
+    return std::optional<CalibrationRecord>(std::move(*r));
 }
 
 std::expected<CalibrationRecord, StorageError> CalibrationRepository::get(qint64 id)

@@ -66,6 +66,23 @@ std::expected<void, StorageError> validate(const CircularTestRecord& t)
             return std::unexpected(StorageError{Code::InvalidInput, u"a circular-test sample holds a non-finite number"_s, std::nullopt});
     if (!(t.trace.radius > 0) || !t.trace.centre.allFinite())
         return std::unexpected(StorageError{Code::InvalidInput, u"a circular test needs a positive radius and a finite centre"_s, std::nullopt});
+    auto refused = [](const QString& field) {
+        return std::unexpected(StorageError{Code::InvalidInput, u"the circular test was not stored: %1 is not a finite number"_s.arg(field), std::nullopt});
+    };
+    if (!std::isfinite(t.trace.radius))
+        return refused(u"the radius"_s);
+    if (t.trace.feed && !std::isfinite(*t.trace.feed))
+        return refused(u"the feed"_s);
+    if (t.temperatureC && !std::isfinite(*t.temperatureC))
+        return refused(u"the temperature"_s);
+    const CircularFigures& f = t.figures;
+    const std::pair<const char16_t*, double> figures[] = {
+        {u"G_um", f.G_um}, {u"G_bidirectional_um", f.G_bidirectional_um}, {u"minimum_zone_G_um", f.minimumZoneG_um},
+        {u"F_max_um", f.F_max_um}, {u"F_min_um", f.F_min_um}, {u"centre_offset_x_um", f.centreOffsetXUm},
+        {u"centre_offset_y_um", f.centreOffsetYUm}, {u"hysteresis_um", f.hysteresis_um}};
+    for (const auto& [name, value] : figures)
+        if (!std::isfinite(value))
+            return refused(u"the figure "_s + QString::fromUtf16(name));
     return {};
 }
 

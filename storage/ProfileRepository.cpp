@@ -14,7 +14,7 @@ namespace {
 const QString kColumns = u"id, name, ra_mm, rb_mm, l0_mm, l1_mm, l2_mm, d0_mm, stroke_mm, wrist_limit_deg, "
                          "ballbar_model, ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated"_s;
 
-MachineProfile profileFrom(const QSqlQuery& q)
+std::expected<MachineProfile, StorageError> profileFrom(const QSqlQuery& q)
 {
     MachineProfile p;
     p.id = q.value(0).toLongLong();
@@ -29,7 +29,12 @@ MachineProfile profileFrom(const QSqlQuery& q)
     p.geometry.wristLimitDeg = q.value(9).toDouble();
     p.ballbar.model = q.value(10).toString();
     p.ballbar.accuracyUm = q.value(11).toDouble();
-    p.ballbar.nominalLengthsMm = sql::numberList(q.value(12).toString());
+    auto lengths = sql::numberList(q.value(12).toString());
+    if (!lengths)
+        return std::unexpected(StorageError{StorageError::Code::Sql,
+                                            u"machine profile %1 is damaged: its ball-bar lengths: %2; edit the profile or restore a backup"_s.arg(p.id).arg(lengths.error()),
+                                            std::nullopt});
+    p.ballbar.nominalLengthsMm = *lengths;
     p.notes = q.value(13).toString();
     p.created = sql::timestamp(q.value(14));
     p.updated = sql::timestamp(q.value(15));
@@ -47,6 +52,11 @@ std::expected<void, StorageError> validate(const MachineProfile& p)
             return std::unexpected(StorageError{Code::InvalidInput,
                                                 u"profile '%1': lengths, stroke, wrist limit and ball-bar accuracy must be positive finite numbers"_s.arg(p.name),
                                                 std::nullopt});
+    for (const double l : p.ballbar.nominalLengthsMm)
+        if (!(l > 0) || l > 1e9)
+            return std::unexpected(StorageError{Code::InvalidInput,
+                                                u"profile '%1': the ball-bar nominal lengths must be positive finite numbers"_s.arg(p.name),
+                                                std::nullopt});
     return {};
 }
 
@@ -63,8 +73,12 @@ std::expected<QList<MachineProfile>, StorageError> ProfileRepository::list()
     if (!q)
         return std::unexpected(q.error());
     QList<MachineProfile> profiles;
-    while (q->next())
-        profiles.append(profileFrom(*q));
+    while (q->next()) {
+        auto p = profileFrom(*q);
+        if (!p)
+            return std::unexpected(p.error());
+        profiles.append(std::move(*p));
+    }
     return profiles;
 }
 

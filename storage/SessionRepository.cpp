@@ -29,8 +29,22 @@ std::expected<void, StorageError> validate(const SessionRecord& s)
     if (s.rows.isEmpty())
         return std::unexpected(StorageError{Code::InvalidInput, u"a session needs at least one measurement"_s, std::nullopt});
     auto finite = [](double v) { return std::isfinite(v); };
-    if (!finite(s.centre.x()) || !finite(s.centre.y()) || !finite(s.centre.z()) || !finite(s.barLengthMm))
-        return std::unexpected(StorageError{Code::InvalidInput, u"the session's centre and bar length must be finite"_s, std::nullopt});
+    auto refused = [](const QString& field) {
+        return std::unexpected(StorageError{Code::InvalidInput, u"the session was not stored: %1 is not a finite number"_s.arg(field), std::nullopt});
+    };
+    if (!finite(s.centre.x()) || !finite(s.centre.y()) || !finite(s.centre.z()))
+        return refused(u"the centre"_s);
+    if (!finite(s.barLengthMm))
+        return refused(u"the bar length"_s);
+    if (s.temperatureC && !finite(*s.temperatureC))
+        return refused(u"the temperature"_s);
+    if (!finite(s.planning.radiusMm))
+        return refused(u"the planning radius"_s);
+    if (!finite(s.planning.tiltLimitDeg))
+        return refused(u"the planning tilt limit"_s);
+    if (s.source.truth)
+        if (const auto bad = sql::firstNonFinite(*s.source.truth))
+            return refused(u"the simulated truth of %1"_s.arg(*bad));
     for (qsizetype i = 0; i < s.rows.size(); ++i) {
         const model::Measurement& m = s.rows[i].measurement;
         if (!m.encodersDeg.allFinite() || !m.actuators.allFinite() || !finite(m.length))
@@ -150,8 +164,14 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
     s.source.fileName = q->value(14).toString();
     s.source.sha256 = q->value(15).toString();
     s.source.seed = q->value(16).toString().toULongLong();
-    if (!q->value(17).isNull())
-        s.source.truth = sql::parameters(q->value(17).toString());
+    if (!q->value(17).isNull()) {
+        auto truth = sql::parameters(q->value(17).toString());
+        if (!truth)
+            return std::unexpected(StorageError{StorageError::Code::Sql,
+                                                u"session %1 is damaged: its simulated truth: %2; restore a backup"_s.arg(id).arg(truth.error()),
+                                                std::nullopt});
+        s.source.truth = *truth;
+    }
     const int expected = q->value(18).toInt();
     q->finish();
 

@@ -5,6 +5,7 @@
 #include <QStringList>
 #include <QtEndian>
 
+#include <cmath>
 #include <cstring>
 
 using namespace Qt::Literals::StringLiterals;
@@ -55,15 +56,18 @@ QString numberList(const QList<double>& values)
     return QString::fromLatin1(out);
 }
 
-QList<double> numberList(const QString& text)
+std::expected<QList<double>, QString> numberList(const QString& text)
 {
     QList<double> values;
     if (text.isEmpty())
         return values;
-    const QByteArray bytes = text.toLatin1();
-    for (const QByteArray& cell : bytes.split(',')) {
+    const QStringList cells = text.split(u',');
+    for (qsizetype i = 0; i < cells.size(); ++i) {
+        const QByteArray cell = cells[i].toUtf8();
         const auto v = parseNumber(std::string_view(cell.constData(), static_cast<std::size_t>(cell.size())));
-        values.append(v.value_or(0.0));
+        if (!v)
+            return std::unexpected(u"number %1 of %2 ('%3') is not a finite number"_s.arg(i + 1).arg(cells.size()).arg(cells[i].left(40)));
+        values.append(*v);
     }
     return values;
 }
@@ -77,15 +81,28 @@ QString parameters(const model::ErrorParameters& p)
     return numberList(values);
 }
 
-std::optional<model::ErrorParameters> parameters(const QString& text)
+std::expected<model::ErrorParameters, QString> parameters(const QString& text)
 {
-    const QList<double> values = numberList(text);
-    if (values.size() != model::kParameterCount)
-        return std::nullopt;
+    const auto values = numberList(text);
+    if (!values)
+        return std::unexpected(values.error());
+    if (values->size() != model::kParameterCount)
+        return std::unexpected(u"%1 numbers instead of %2"_s.arg(values->size()).arg(model::kParameterCount));
     model::ErrorParameters p;
     for (int i = 0; i < model::kParameterCount; ++i)
-        p.at(i) = values[i];
+        p.at(i) = (*values)[i];
     return p;
+}
+
+std::optional<QString> firstNonFinite(const model::ErrorParameters& p)
+{
+    for (int i = 0; i < model::kParameterCount; ++i)
+        if (!std::isfinite(p.at(i)))
+        {
+            const std::string_view name = model::parameterCatalogue()[static_cast<std::size_t>(i)].name;
+            return QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size()));
+        }
+    return std::nullopt;
 }
 
 QString notes(const std::vector<std::pair<std::string, std::string>>& notes)

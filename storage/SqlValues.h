@@ -12,6 +12,7 @@
 #include <QString>
 #include <QVariant>
 
+#include <expected>
 #include <optional>
 #include <string>
 #include <utility>
@@ -35,9 +36,14 @@ QString now();
 
 /// Numbers as comma-separated shortest round-trip text (reads back bit for bit).
 QString numberList(const QList<double>& values);
-QList<double> numberList(const QString& text);
+/// The numbers of `text`, or why they cannot be read (a cell that is not a finite number):
+/// a damaged value is an error, never silently 0.
+std::expected<QList<double>, QString> numberList(const QString& text);
 QString parameters(const model::ErrorParameters& p);
-std::optional<model::ErrorParameters> parameters(const QString& text);
+/// Exactly kParameterCount finite numbers, or why not.
+std::expected<model::ErrorParameters, QString> parameters(const QString& text);
+/// The name of the first non-finite parameter of `p`, or nullopt when all are finite.
+std::optional<QString> firstNonFinite(const model::ErrorParameters& p);
 
 /// `key: value` lines.
 QString notes(const std::vector<std::pair<std::string, std::string>>& notes);

@@ -17,6 +17,8 @@
 #include <QSqlQuery>
 #include <QTest>
 
+#include <limits>
+
 using namespace hc;
 using namespace hc::storage;
 using namespace Qt::Literals::StringLiterals;
@@ -72,6 +74,10 @@ private slots:
     void calibrations();
     void circularTests_data() { test::addBackendRows(); }
     void circularTests();
+    void damagedNumbersAreErrors_data() { test::addBackendRows(); }
+    void damagedNumbersAreErrors();
+    void nonFiniteValuesRefused_data() { test::addBackendRows(); }
+    void nonFiniteValuesRefused();
     void reopenKeepsData_data() { test::addBackendRows(); }
     void reopenKeepsData();
     void notADatabase_data();
@@ -346,6 +352,79 @@ void TestRepositories::circularTests()
     wrongCalibration.calibrationId = 999;
     QCOMPARE(repo.add(wrongCalibration).error().code, StorageError::Code::NotFound);
     QCOMPARE(repo.list()->size(), 2);
+}
+
+void TestRepositories::damagedNumbersAreErrors()
+{
+    // A stored number that no longer reads back is an error naming the record, never a 0.
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const auto s = importSessionFile(db, kSession, prototypeId(db));
+    QVERIFY(s);
+    CalibrationRepository calibrations(db);
+    const auto id = calibrations.add(someCalibration(s->sessionId, 1));
+    QVERIFY(id);
+
+    QStringList estimate;
+    for (int i = 0; i < model::kParameterCount; ++i)
+        estimate << (i == 5 ? u"0.5x"_s : u"1.5"_s);
+    QVERIFY(db.run(u"UPDATE calibrations SET estimate = ? WHERE id = ?"_s, {estimate.join(u','), *id}));
+    for (const auto& failed : {calibrations.get(*id).error(), calibrations.latest(s->sessionId).error(),
+                               calibrations.listForSession(s->sessionId).error()}) {
+        QVERIFY2(failed.message.contains(u"calibration %1 is damaged"_s.arg(*id)), qPrintable(failed.message));
+        QVERIFY2(failed.message.contains(u"estimate"_s) && failed.message.contains(u"0.5x"_s), qPrintable(failed.message));
+    }
+    QVERIFY(db.run(u"UPDATE calibrations SET estimate = sigma, sigma = '1,2,3' WHERE id = ?"_s, {*id}));
+    QVERIFY2(calibrations.get(*id).error().message.contains(u"σ"_s), qPrintable(calibrations.get(*id).error().message));
+
+    QVERIFY(db.run(u"UPDATE sessions SET source_kind = 'simulated', source_truth = '1,2,nan' WHERE id = ?"_s, {s->sessionId}));
+    const auto session = SessionRepository(db).get(s->sessionId);
+    QVERIFY(!session);
+    QVERIFY2(session.error().message.contains(u"session %1 is damaged"_s.arg(s->sessionId)), qPrintable(session.error().message));
+
+    QVERIFY(db.run(u"UPDATE profiles SET ballbar_lengths_mm = '100,,150' WHERE id = ?"_s, {prototypeId(db)}));
+    const auto profiles = ProfileRepository(db).list();
+    QVERIFY(!profiles);
+    QVERIFY2(profiles.error().message.contains(u"is damaged"_s), qPrintable(profiles.error().message));
+}
+
+void TestRepositories::nonFiniteValuesRefused()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const auto s = importSessionFile(db, kSession, prototypeId(db));
+    QVERIFY(s);
+    CalibrationRepository calibrations(db);
+    CalibrationRecord c = someCalibration(s->sessionId, 1);
+    c.estimate.at(model::kSerialCount + model::DCY) = std::numeric_limits<double>::quiet_NaN();
+    auto refused = calibrations.add(c);
+    QVERIFY(!refused);
+    QCOMPARE(refused.error().code, StorageError::Code::InvalidInput);
+    QVERIFY2(refused.error().message.contains(u"estimate of dcy"_s), qPrintable(refused.error().message));
+    c = someCalibration(s->sessionId, 1);
+    c.sigma.at(0) = std::numeric_limits<double>::infinity();
+    QVERIFY2(calibrations.add(c).error().message.contains(u"1σ of u1y"_s), qPrintable(calibrations.add(c).error().message));
+    c = someCalibration(s->sessionId, 1);
+    c.stage2ResidualRmsUm = -std::numeric_limits<double>::infinity();
+    QVERIFY(calibrations.add(c).error().message.contains(u"stage2 residual RMS"_s));
+    QCOMPARE(count(db, u"calibrations"_s), 0);
+
+    auto session = SessionRepository(db).get(s->sessionId);
+    QVERIFY(session);
+    session->temperatureC = std::numeric_limits<double>::quiet_NaN();
+    QVERIFY(SessionRepository(db).add(*session).error().message.contains(u"temperature"_s));
+    session->temperatureC.reset();
+    session->source.truth = model::ErrorParameters{};
+    session->source.truth->at(model::kStage1Count) = std::numeric_limits<double>::quiet_NaN();
+    QVERIFY(SessionRepository(db).add(*session).error().message.contains(u"truth"_s));
+    QCOMPARE(count(db, u"sessions"_s), 1);
+
+    CircularTestRecord t;
+    t.profileId = prototypeId(db);
+    t.trace = test::syntheticTrace(36);
+    t.figures.F_max_um = std::numeric_limits<double>::quiet_NaN();
+    QVERIFY(CircularTestRepository(db).add(t).error().message.contains(u"F_max_um"_s));
+    QCOMPARE(count(db, u"circular_tests"_s), 0);
 }
 
 void TestRepositories::reopenKeepsData()
