@@ -133,6 +133,7 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     m_calibrationBrowser = new RecordBrowser(m_calibrations, m_calibrationDetail);
     m_viewer = new CircularReportViewer;
     m_testBrowser = new RecordBrowser(m_tests, m_viewer);
+    m_testBrowser->setPaneSizes(380, 1100); // the report viewer needs the room
 
     m_navigation = new QListWidget;
     m_navigation->setObjectName(u"navigation"_s);

@@ -2,6 +2,7 @@
 
 #include <qcustomplot.h>
 
+#include <QLocale>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -210,11 +211,15 @@ void PolarDeviationPlot::rebuild()
         }
     }
 
-    m_effectiveUmPerDiv = m_requestedUmPerDiv > 0 ? m_requestedUmPerDiv : niceMicronsPerDivision(maxAbs);
+    // Without data (or a perfect trace) keep a readable 1 µm/div grid instead of a vanishing scale.
+    const double automatic = maxAbs > 0.01 ? niceMicronsPerDivision(maxAbs) : 1.0;
+    m_effectiveUmPerDiv = m_requestedUmPerDiv > 0 ? m_requestedUmPerDiv : automatic;
     QCPPolarAxisRadial* radial = m_angular->radialAxis();
-    auto ticker = QSharedPointer<QCPAxisTickerFixed>::create();
-    ticker->setTickStep(m_effectiveUmPerDiv);
-    ticker->setScaleStrategy(QCPAxisTickerFixed::ssNone);
+    // One grid circle per division; the innermost labels are left out, they would overlap
+    // near the pole.
+    auto ticker = QSharedPointer<QCPAxisTickerText>::create();
+    for (int k = -kDivisions; k <= kDivisions; ++k)
+        ticker->addTick(k * m_effectiveUmPerDiv, k <= -kDivisions + 1 ? QString() : QLocale().toString(k * m_effectiveUmPerDiv, 'g', 4));
     radial->setTicker(ticker);
     radial->setRange(-kDivisions * m_effectiveUmPerDiv, kDivisions * m_effectiveUmPerDiv);
 
@@ -254,9 +259,9 @@ void PolarDeviationPlot::rebuild()
     const QString umDiv = QString::number(m_effectiveUmPerDiv, 'g', 3);
     m_scale->setText(curves.isEmpty()
                          ? tr("No trace loaded")
-                         : tr("Scale %1 µm/div (radial ticks in µm)\nnominal circle R %2 mm (bold) · %3")
+                         : tr("Scale %1 µm/div (radial ticks in µm)\nnominal R %2 mm (bold circle) · %3")
                                .arg(umDiv, QString::number(radiusMm, 'f', 1),
-                                    m_centreRemoved ? tr("least-squares centre removed") : tr("centre offset included")));
+                                    m_centreRemoved ? tr("LSQ centre removed") : tr("centre offset included")));
     m_plot->replot();
     emit replotted();
 }

@@ -54,6 +54,8 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     layout->addWidget(m_splitter);
 }
 
+void RecordBrowser::setPaneSizes(int table, int detail) { m_splitter->setSizes({table, detail}); }
+
 int RecordBrowser::currentSourceRow() const
 {
     const QModelIndex current = m_table->selectionModel()->currentIndex();

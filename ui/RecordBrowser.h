@@ -24,6 +24,8 @@ public:
     int currentSourceRow() const;
     QList<int> selectedSourceRows() const;
     void selectSourceRow(int row);
+    /// Widths of the table and the detail pane.
+    void setPaneSizes(int table, int detail);
 
 signals:
     void currentRowChanged(int sourceRow);

@@ -176,6 +176,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
 
     window.showPage(MainWindow::Page::CircularTests);
     window.reload();
+    window.browser(MainWindow::Page::CircularTests)->table()->selectAll(); // compare before and after
     save(&window, u"14-circular-tests.png"_s);
     window.showPage(MainWindow::Page::Sessions);
     window.browser(MainWindow::Page::Sessions)->selectSourceRow(0);
