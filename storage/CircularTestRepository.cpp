@@ -103,26 +103,36 @@ std::expected<qint64, StorageError> CircularTestRepository::add(const CircularTe
                                                 u"there is no machine profile with id %1"_s.arg(t.profileId), std::nullopt});
         profile->finish();
         if (t.calibrationId) {
-            auto cal = m_db.run(u"SELECT id FROM calibrations WHERE id = ?"_s, {*t.calibrationId});
+            // A test verifies a calibration of its own machine only.
+            auto cal = m_db.run(u"SELECT s.profile_id FROM calibrations c JOIN sessions s ON s.id = c.session_id WHERE c.id = ?"_s,
+                                {*t.calibrationId});
             if (!cal)
                 return std::unexpected(cal.error());
             if (!cal->next())
                 return std::unexpected(StorageError{StorageError::Code::NotFound,
                                                     u"there is no calibration with id %1 for the test to verify"_s.arg(*t.calibrationId), std::nullopt});
+            const qint64 calibrationProfile = cal->value(0).toLongLong();
             cal->finish();
+            if (calibrationProfile != t.profileId)
+                return std::unexpected(StorageError{StorageError::Code::InvalidInput,
+                                                    u"calibration %1 belongs to another machine profile (id %2), not to the test's profile (id %3)"_s.arg(
+                                                        *t.calibrationId)
+                                                        .arg(calibrationProfile)
+                                                        .arg(t.profileId),
+                                                    std::nullopt});
         }
         return m_db.insert(
             u"INSERT INTO circular_tests (profile_id, calibration_id, label, created, mode, temperature_c, instrument, "
             "centre_x_mm, centre_y_mm, centre_z_mm, radius_mm, plane, feed_mm_per_min, notes, source_file, source_sha256, "
             "sample_count, samples, g_um, g_bidirectional_um, minimum_zone_g_um, f_max_um, f_min_um, centre_offset_x_um, "
-            "centre_offset_y_um, hysteresis_um) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+            "centre_offset_y_um, hysteresis_um, role) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
             {t.profileId, sql::optionalId(t.calibrationId), sql::text(t.label),
              t.created.isValid() ? sql::timestamp(t.created) : sql::now(), sql::text(t.mode), sql::optionalNumber(t.temperatureC),
              sql::text(t.instrument), t.trace.centre.x(), t.trace.centre.y(), t.trace.centre.z(), t.trace.radius,
              QString::fromLatin1(model::planeName(t.trace.plane)), sql::optionalNumber(t.trace.feed),
              sql::text(sql::notes(t.trace.notes)), sql::text(t.sourceFileName), sql::text(t.sha256),
              static_cast<int>(t.trace.samples.size()), blob, f.G_um, f.G_bidirectional_um, f.minimumZoneG_um, f.F_max_um,
-             f.F_min_um, f.centreOffsetXUm, f.centreOffsetYUm, f.hysteresis_um});
+             f.F_min_um, f.centreOffsetXUm, f.centreOffsetYUm, f.hysteresis_um, t.calibrationId ? u"after"_s : u"before"_s});
     });
 }
 
@@ -186,7 +196,7 @@ std::expected<CircularTestPair, StorageError> CircularTestRepository::pairForCal
     if (!after)
         return std::unexpected(after.error());
     pair.after = std::move(*after);
-    auto before = first(u"profile_id = ? AND calibration_id IS NULL AND created <= ?"_s, {profileId, created});
+    auto before = first(u"profile_id = ? AND role = 'before' AND created <= ?"_s, {profileId, created});
     if (!before)
         return std::unexpected(before.error());
     pair.before = std::move(*before);

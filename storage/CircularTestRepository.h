@@ -12,8 +12,10 @@ namespace hc::storage {
 
 class Database;
 
-/// A calibration's circular tests: the latest one before it (no calibration, same profile, not
-/// newer than the calibration) and the latest one that verifies it.
+/// A calibration's circular tests: the latest "before" test of the same profile not newer than
+/// the calibration, and the latest test that verifies it. The role is stored with each test
+/// (schema 4): a test stored with a calibration stays an "after" test when that calibration is
+/// deleted (its calibration_id becomes NULL, the test and its samples are kept).
 struct CircularTestPair {
     std::optional<CircularTestRecord> before;
     std::optional<CircularTestRecord> after;
@@ -25,6 +27,8 @@ class CircularTestRepository final {
 public:
     explicit CircularTestRepository(Database& db) : m_db(db) {}
 
+    /// Store a test; with `calibrationId` it is an "after" test of that calibration, which must
+    /// belong to a session of the test's profile.
     std::expected<qint64, StorageError> add(const CircularTestRecord& test);
     /// Tests (of one profile if given), oldest first, without their samples.
     std::expected<QList<CircularTestRecord>, StorageError> list(std::optional<qint64> profileId = std::nullopt);

@@ -26,7 +26,7 @@ enum class Backend { Sqlite, Postgres };
 /// transaction; a new database gets the paper's prototype profile.
 class Database final {
 public:
-    static constexpr int kSchemaVersion = 3;
+    static constexpr int kSchemaVersion = 4;
 
     struct Options {
         int targetVersion = kSchemaVersion; ///< migrate up to this version (fixtures, tests)

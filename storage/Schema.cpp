@@ -158,6 +158,18 @@ std::expected<void, StorageError> migrateTo3(Database& db)
     return {};
 }
 
+std::expected<void, StorageError> migrateTo4(Database& db)
+{
+    // Version 2 told "before" from "after" by calibration_id IS NULL, so deleting a calibration
+    // (ON DELETE SET NULL) turned its verification tests into "before" tests. The role is now
+    // stored: a test keeps being an "after" test, and its samples, when its calibration goes.
+    return runAll(db, {
+        u"ALTER TABLE circular_tests ADD COLUMN role TEXT NOT NULL DEFAULT 'before' CHECK (role IN ('before', 'after'))"_s,
+        u"UPDATE circular_tests SET role = 'after' WHERE calibration_id IS NOT NULL"_s,
+        u"CREATE INDEX circular_tests_profile_role ON circular_tests(profile_id, role, id)"_s,
+    });
+}
+
 } // namespace
 
 MachineProfile paperPrototypeProfile()
@@ -176,6 +188,7 @@ std::expected<void, StorageError> applyMigration(Database& db, int version)
     case 1: return migrateTo1(db);
     case 2: return migrateTo2(db);
     case 3: return migrateTo3(db);
+    case 4: return migrateTo4(db);
     default:
         return std::unexpected(StorageError{StorageError::Code::Sql, u"no migration to schema version %1"_s.arg(version)});
     }

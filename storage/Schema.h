@@ -16,7 +16,9 @@ MachineProfile paperPrototypeProfile();
 
 /// Apply the migration that brings the schema from `version − 1` to `version`, inside the
 /// caller's transaction. Version 1 is the first schema (with the prototype profile); 2 adds
-/// circular tests; 3 moves session notes from one text column into their own table.
+/// circular tests; 3 moves session notes from one text column into their own table; 4 stores
+/// each circular test's role ('before', or 'after' = verifies a calibration) so that deleting
+/// a calibration does not turn its verification tests into "before" tests.
 std::expected<void, StorageError> applyMigration(Database& db, int version);
 
 } // namespace hc::storage

@@ -10,10 +10,12 @@
 #include "storage/ProfileRepository.h"
 #include "storage/Schema.h"
 #include "storage/SessionRepository.h"
+#include "storage/SqlValues.h"
 #include "tests/storage/StorageTestSupport.h"
 
 #include <QFile>
 #include <QSqlQuery>
+#include <QSqlRecord>
 #include <QTest>
 
 using namespace hc;
@@ -69,6 +71,63 @@ bool insertV1Data(Database& db)
         .has_value();
 }
 
+/// Two version-2 circular tests of the v1 profile: one "before" (no calibration) and one that
+/// verifies the v1 calibration.
+bool insertV2Data(Database& db)
+{
+    std::vector<model::CircularTrace::Sample> samples(4);
+    for (std::size_t i = 0; i < samples.size(); ++i)
+        samples[i] = {90.0 * static_cast<double>(i), 0.25 * static_cast<double>(i), model::Direction::Ccw};
+    for (const bool after : {false, true}) {
+        auto inserted = db.run(
+            u"INSERT INTO circular_tests (profile_id, calibration_id, label, created, mode, temperature_c, instrument, "
+            "centre_x_mm, centre_y_mm, centre_z_mm, radius_mm, plane, feed_mm_per_min, notes, source_file, source_sha256, "
+            "sample_count, samples, g_um, g_bidirectional_um, minimum_zone_g_um, f_max_um, f_min_um, centre_offset_x_um, "
+            "centre_offset_y_um, hysteresis_um) SELECT p.id, "_s
+                + (after ? u"(SELECT max(id) FROM calibrations)"_s : u"NULL"_s)
+                + u", ?, ?, 'measured', NULL, 'QC20-W', 0, 0, 1550, 150, 'XY', NULL, '', 't.csv', '', 4, ?, ?, 0, 0, 0, 0, 0, 0, 0 "
+                  "FROM profiles p WHERE p.name = 'Workshop 7 (v1)'"_s,
+            {after ? u"after"_s : u"before"_s, after ? u"2023-04-03T12:00:00.000Z"_s : u"2023-04-03T09:00:00.000Z"_s,
+             sql::samples(samples), after ? 2.5 : 9.5});
+        if (!inserted || inserted->numRowsAffected() != 1)
+            return false;
+    }
+    return true;
+}
+
+/// The version-1 columns of every version-1 table as text, in a fixed order: whatever a
+/// migration does, these stay exactly as they were (notes_text moves in version 3, see below).
+QString v1Content(Database& db)
+{
+    const QStringList queries{
+        u"SELECT id, name, ra_mm, rb_mm, l0_mm, l1_mm, l2_mm, d0_mm, stroke_mm, wrist_limit_deg, ballbar_model, "
+        "ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated FROM profiles ORDER BY id"_s,
+        u"SELECT id, profile_id, created, operator_name, centre_x_mm, centre_y_mm, centre_z_mm, bar_length_mm, temperature_c, "
+        "plan, plan_points, plan_radius_mm, plan_tilt_limit_deg, source_kind, source_file, source_sha256, source_seed, "
+        "source_truth, measurement_count FROM sessions ORDER BY id"_s,
+        u"SELECT session_id, idx, theta1_deg, theta2_deg, t3_mm, theta4_deg, theta5_deg, d1_mm, d2_mm, d3_mm, length_mm, "
+        "excluded, excluded_reason FROM measurements ORDER BY session_id, idx"_s,
+        u"SELECT id, session_id, created, software_version, estimate, sigma, stage1_rank, stage2_rank, stage1_rms_um, "
+        "stage2_rms_um, report_json FROM calibrations ORDER BY id"_s,
+    };
+    QString out;
+    for (const QString& sql : queries) {
+        auto q = db.run(sql);
+        if (!q)
+            return u"query failed: "_s + q.error().message;
+        while (q->next()) {
+            for (int i = 0; i < q->record().count(); ++i) {
+                const QVariant v = q->value(i);
+                out += v.isNull() ? u"NULL"_s : v.typeId() == QMetaType::Double ? QString::number(v.toDouble(), 'g', 17) : v.toString();
+                out += u'|';
+            }
+            out += u'\n';
+        }
+        out += u"--\n"_s;
+    }
+    return out;
+}
+
 /// Everything insertV1Data wrote, read through the current repositories.
 void verifyV1Data(Database& db)
 {
@@ -119,7 +178,7 @@ void verifyV1Data(Database& db)
     }
     QCOMPARE(c.stage2Rank, 21);
     QCOMPARE(c.reportJson, QByteArray("{\"stage1\":{\"rank\":18}}"));
-    QCOMPARE(CircularTestRepository(db).list()->size(), 0); // table from version 2
+    QVERIFY(CircularTestRepository(db).list()); // table from version 2
 }
 
 } // namespace
@@ -128,6 +187,7 @@ class TestMigrations final : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase();
+    void upgradesShippedV1Fixture_data();
     void upgradesShippedV1Fixture();
     void stepwise_data() { test::addBackendRows(); }
     void stepwise();
@@ -152,8 +212,18 @@ void TestMigrations::initTestCase()
     qInfo("wrote %s", qPrintable(target));
 }
 
+void TestMigrations::upgradesShippedV1Fixture_data()
+{
+    QTest::addColumn<int>("target");
+    for (int version = 2; version <= Database::kSchemaVersion; ++version)
+        QTest::addRow("v1 to v%d", version) << version;
+}
+
 void TestMigrations::upgradesShippedV1Fixture()
 {
+    // The shipped version-1 file upgrades to every later version with nothing lost, and from
+    // there on to the latest.
+    QFETCH(int, target);
     const QString fixture = test::testDataPath(u"storage/v1.sqlite"_s);
     QVERIFY2(QFile::exists(fixture), qPrintable(fixture));
     QTemporaryDir dir;
@@ -172,8 +242,38 @@ void TestMigrations::upgradesShippedV1Fixture()
     }
     QSqlDatabase::removeDatabase(u"raw"_s);
 
+    QString original;
+    {
+        Database::Options v1;
+        v1.targetVersion = 1;
+        auto db = Database::open(path, v1);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QCOMPARE(*db->schemaVersion(), 1);
+        original = v1Content(*db);
+        QVERIFY(original.count(u'\n') > 8);
+    }
+    {
+        Database::Options options;
+        options.targetVersion = target;
+        auto db = Database::open(path, options);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QCOMPARE(*db->schemaVersion(), target);
+        QCOMPARE(v1Content(*db), original);
+        auto notes = db->run(u"SELECT notes_text FROM sessions"_s);
+        QVERIFY(notes && notes->next());
+        // Version 3 moved the notes into session_notes; before it they are still in the column.
+        QCOMPARE(notes->value(0).toString(), target < 3 ? u"note: first run\noperator: M. Müller\nempty: \n"_s : u""_s);
+        notes->finish();
+        if (target >= 3) {
+            auto moved = db->run(u"SELECT count(*) FROM session_notes"_s);
+            QVERIFY(moved && moved->next());
+            QCOMPARE(moved->value(0).toInt(), 3);
+        }
+    }
+
     HC_OPEN(db, path);
     QCOMPARE(*db.schemaVersion(), Database::kSchemaVersion);
+    QCOMPARE(v1Content(db), original);
     verifyV1Data(db);
     auto check = db.run(u"PRAGMA integrity_check"_s);
     QVERIFY(check && check->next());
@@ -191,9 +291,21 @@ void TestMigrations::stepwise()
         QCOMPARE(*db->schemaVersion(), version);
         if (version == 1)
             QVERIFY(insertV1Data(*db));
+        if (version == 2)
+            QVERIFY(insertV2Data(*db));
     }
     HC_OPEN(db, scratch.location());
     verifyV1Data(db);
+    // Version 4 stored the roles the version-2 tests had by their calibration_id.
+    const auto calibration = SessionRepository(db).list()->front().latestCalibrationId;
+    QVERIFY(calibration);
+    auto pair = CircularTestRepository(db).pairForCalibration(*calibration);
+    QVERIFY2(pair, pair ? "" : qPrintable(pair.error().message));
+    QVERIFY(pair->before && pair->after);
+    QCOMPARE(pair->before->label, u"before"_s);
+    QCOMPARE(pair->after->label, u"after"_s);
+    QCOMPARE(pair->after->figures.G_um, 2.5);
+    QCOMPARE(pair->after->trace.samples.size(), std::size_t(4));
 }
 
 void TestMigrations::eachStepIsOneTransaction()

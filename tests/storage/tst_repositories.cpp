@@ -352,6 +352,34 @@ void TestRepositories::circularTests()
     wrongCalibration.calibrationId = 999;
     QCOMPARE(repo.add(wrongCalibration).error().code, StorageError::Code::NotFound);
     QCOMPARE(repo.list()->size(), 2);
+
+    // A test verifies calibrations of its own machine only.
+    MachineProfile other = ProfileRepository(db).get(pid).value();
+    other.name = u"Other machine"_s;
+    const auto otherId = ProfileRepository(db).add(other);
+    QVERIFY(otherId);
+    CircularTestRecord foreign = after;
+    foreign.profileId = *otherId;
+    const auto refused = repo.add(foreign);
+    QVERIFY(!refused);
+    QVERIFY2(refused.error().message.contains(u"another machine profile"_s), qPrintable(refused.error().message));
+    QCOMPARE(repo.list()->size(), 2);
+
+    // Deleting the calibration (with its session) keeps its "after" test, and the test does
+    // not turn into a "before" test of a later calibration.
+    QVERIFY(SessionRepository(db).remove(s->sessionId));
+    const auto kept = repo.get(*afterId);
+    QVERIFY(kept);
+    QVERIFY(!kept->calibrationId);
+    const auto s2 = importSessionFile(db, kSession, pid);
+    QVERIFY(s2);
+    const auto calibration2 = CalibrationRepository(db).add(someCalibration(s2->sessionId, 2));
+    QVERIFY(calibration2);
+    const auto pair2 = repo.pairForCalibration(*calibration2);
+    QVERIFY(pair2);
+    QVERIFY(pair2->before);
+    QCOMPARE(pair2->before->id, *beforeId);
+    QVERIFY(!pair2->after);
 }
 
 void TestRepositories::damagedNumbersAreErrors()
