@@ -3,6 +3,7 @@
 #include "solver/CircularAnalysis.h"
 #include "storage/Importers.h"
 #include "ui/CircularReportPdf.h"
+#include "ui/Icons.h"
 #include "ui/PolarDeviationPlot.h"
 
 #include <QAction>
@@ -41,7 +42,7 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
 {
     auto* toolbar = new QToolBar(this);
     toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    m_importAction = toolbar->addAction(QIcon::fromTheme(u"document-open"_s), tr("Import trace…"));
+    m_importAction = toolbar->addAction(workstationIcon(IconKind::ImportTrace), tr("Import trace…"));
     m_importAction->setToolTip(tr("Load a measured circular-test trace (CSV, conventions §4)"));
     toolbar->addSeparator();
     m_centreToggle = new QCheckBox(tr("Remove least-squares centre"), this);
@@ -58,8 +59,8 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     m_scale->setToolTip(tr("Micrometres per division of the polar plot (auto: fits the largest deviation)"));
     toolbar->addWidget(m_scale);
     toolbar->addSeparator();
-    m_exportPngAction = toolbar->addAction(QIcon::fromTheme(u"image-x-generic"_s), tr("Export PNG…"));
-    m_exportPdfAction = toolbar->addAction(QIcon::fromTheme(u"document-export"_s), tr("Export PDF report…"));
+    m_exportPngAction = toolbar->addAction(workstationIcon(IconKind::ExportPng), tr("Export PNG…"));
+    m_exportPdfAction = toolbar->addAction(workstationIcon(IconKind::ExportPdf), tr("Export PDF report…"));
 
     m_list = new QListWidget(this);
     m_list->setToolTip(tr("Tick the tests to overlay (any two to compare)"));

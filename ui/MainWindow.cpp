@@ -8,6 +8,7 @@
 #include "storage/SessionRepository.h"
 #include "ui/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
+#include "ui/Icons.h"
 #include "ui/ProfileEditor.h"
 #include "ui/RecordBrowser.h"
 
@@ -116,6 +117,7 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
 {
     setWindowTitle(tr("HybridCal — calibration workstation"));
     setObjectName(u"MainWindow"_s);
+    setWindowIcon(workstationIcon(IconKind::Application));
     m_confirm = [this](const QString& question) {
         return QMessageBox::question(this, tr("HybridCal"), question, QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
     };
@@ -219,14 +221,14 @@ void MainWindow::createActions()
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* newDb = file->addAction(QIcon::fromTheme(u"document-new"_s), tr("&New database…"), this, &MainWindow::newDatabaseInteractively);
     newDb->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
-    QAction* openDb = file->addAction(QIcon::fromTheme(u"document-open"_s), tr("&Open database…"), this, &MainWindow::openDatabaseInteractively);
+    QAction* openDb = file->addAction(workstationIcon(IconKind::OpenDatabase), tr("&Open database…"), this, &MainWindow::openDatabaseInteractively);
     openDb->setShortcut(QKeySequence::Open);
     file->addAction(QIcon::fromTheme(u"network-server"_s), tr("Connect to &PostgreSQL…"), this, &MainWindow::connectPostgresInteractively);
     file->addSeparator();
-    QAction* importSession = file->addAction(QIcon::fromTheme(u"document-import"_s), tr("&Import session…"), this,
+    QAction* importSession = file->addAction(workstationIcon(IconKind::ImportSession), tr("&Import session…"), this,
                                              &MainWindow::importSessionInteractively);
     importSession->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
-    QAction* importTrace = file->addAction(tr("Import circular-test &trace…"), this, &MainWindow::importTraceInteractively);
+    QAction* importTrace = file->addAction(workstationIcon(IconKind::ImportTrace), tr("Import circular-test &trace…"), this, &MainWindow::importTraceInteractively);
     importTrace->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
     file->addAction(m_viewer->exportPdfAction());
     file->addSeparator();
@@ -234,10 +236,10 @@ void MainWindow::createActions()
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* calibration = menuBar()->addMenu(tr("&Calibration"));
-    m_calibrate = calibration->addAction(QIcon::fromTheme(u"system-run"_s), tr("&Guided calibration…"), this, &MainWindow::startCalibration);
+    m_calibrate = calibration->addAction(workstationIcon(IconKind::Calibrate), tr("&Guided calibration…"), this, &MainWindow::startCalibration);
     m_calibrate->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
     m_calibrate->setStatusTip(tr("Set up, plan, measure, identify, verify and save a calibration step by step"));
-    QAction* refresh = calibration->addAction(QIcon::fromTheme(u"view-refresh"_s), tr("&Reload"), this, &MainWindow::reload);
+    QAction* refresh = calibration->addAction(workstationIcon(IconKind::Reload), tr("&Reload"), this, &MainWindow::reload);
     refresh->setShortcut(QKeySequence::Refresh);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -262,6 +264,7 @@ void MainWindow::createActions()
     toolbar->addAction(importSession);
     toolbar->addAction(m_calibrate);
     toolbar->addAction(refresh);
+    toolbar->setIconSize(QSize(22, 22));
 }
 
 std::expected<void, QString> MainWindow::openDatabase(const QString& location)
@@ -492,12 +495,13 @@ void MainWindow::showSessionDetail(int row)
                 .arg(session->barLengthMm > 0 ? mm(session->barLengthMm, 3) : tr("not recorded"))
                 .arg(session->operatorName.isEmpty() ? tr("not recorded") : session->operatorName.toHtmlEscaped())
                 .arg(session->rows.size());
-    html += u"<table border=0 cellspacing=2 cellpadding=2><tr><th>#</th><th>θ1 (°)</th><th>θ2 (°)</th><th>t3 (mm)</th><th>θ4 (°)</th>"
+    html += u"<table border=0 cellspacing=0 cellpadding=3><tr><th>#</th><th>θ1 (°)</th><th>θ2 (°)</th><th>t3 (mm)</th><th>θ4 (°)</th>"
             "<th>θ5 (°)</th><th>length (mm)</th><th></th></tr>"_s;
     int n = 0;
     for (const auto& r : session->rows) {
         const auto& e = r.measurement.encodersDeg;
-        html += u"<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td><td>%7</td><td>%8</td></tr>"_s.arg(++n)
+        html += u"<tr><td align=right>%1</td><td align=right>%2</td><td align=right>%3</td><td align=right>%4</td><td align=right>%5</td>"
+                 "<td align=right>%6</td><td align=right>%7</td><td>%8</td></tr>"_s.arg(++n)
                     .arg(e[0], 0, 'f', 4)
                     .arg(e[1], 0, 'f', 4)
                     .arg(e[2], 0, 'f', 4)
@@ -526,7 +530,7 @@ void MainWindow::showCalibrationDetail(int row)
                        .arg(c.stage2Rank)
                        .arg(um(c.stage2ResidualRmsUm))
                        .arg(c.softwareVersion.toHtmlEscaped());
-    html += tr("<table><tr><th align=left>Parameter</th><th align=right>Estimate</th><th align=right>1σ</th><th align=left>Meaning</th></tr>");
+    html += tr("<table cellspacing=0 cellpadding=3><tr><th align=left>Parameter</th><th align=right>Estimate</th><th align=right>1σ</th><th align=left>Meaning</th></tr>");
     const auto catalogue = model::parameterCatalogue();
     for (int i = 0; i < int(catalogue.size()); ++i) {
         const auto& info = catalogue[i];

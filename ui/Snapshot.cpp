@@ -100,6 +100,8 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     wizard.show();
     const char* pageNames[] = {"04-wizard-1-setup.png", "05-wizard-2-plan.png", "06-wizard-3-acquire.png", "07-wizard-4-identify.png",
                                "08-wizard-5-review.png", "09-wizard-6-verify.png", "10-wizard-7-save.png"};
+    if (auto* operatorEdit = wizard.currentPage()->findChild<QLineEdit*>(u"operator"_s))
+        operatorEdit->setText(QApplication::translate("hc::ui::Snapshot", "A. Technician"));
     for (int page = CalibrationWizard::SetupPage; page <= CalibrationWizard::SavePage; ++page) {
         QWizardPage* current = wizard.currentPage();
         if (page == CalibrationWizard::AcquirePage) {

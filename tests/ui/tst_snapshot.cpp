@@ -19,6 +19,9 @@ private slots:
         QCoreApplication::setOrganizationName(u"HybridCal-tests"_s);
         QSettings::setDefaultFormat(QSettings::IniFormat);
         QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.filePath(u"settings"_s));
+        // HYBRIDCAL_TEST_OUT keeps a copy of the pictures for a look.
+        if (qEnvironmentVariableIsSet("HYBRIDCAL_TEST_OUT"))
+            (void)hc::ui::renderSnapshots(qEnvironmentVariable("HYBRIDCAL_TEST_OUT"));
         const auto files = hc::ui::renderSnapshots(dir.filePath(u"out"_s));
         QVERIFY2(files.has_value(), qPrintable(hc::uitest::errorOf(files)));
         QVERIFY(files->size() >= 14);
