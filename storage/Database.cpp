@@ -107,6 +107,8 @@ std::expected<Database, StorageError> Database::open(const QString& location, co
                 return std::unexpected(StorageError{Code::NotADatabase,
                                                     u"'%1' is not a HybridCal database (not an SQLite file); give another --db or move the file away"_s.arg(location)});
         } else if (!info.exists()) {
+            if (!options.createIfMissing)
+                return std::unexpected(StorageError{Code::NotFound, u"no HybridCal database at %1; check --db"_s.arg(location)});
             if (!QDir().mkpath(info.absolutePath()))
                 return std::unexpected(StorageError{Code::CannotOpen, u"cannot create the folder '%1'"_s.arg(info.absolutePath())});
         }

@@ -31,6 +31,9 @@ public:
     struct Options {
         int targetVersion = kSchemaVersion; ///< migrate up to this version (fixtures, tests)
         int busyTimeoutMs = 30000;          ///< how long a writer waits for another (SQLite)
+        /// false: a missing SQLite file is refused instead of created (commands that only
+        /// read or add to an existing history, so that a mistyped --db creates nothing).
+        bool createIfMissing = true;
     };
 
     static std::expected<Database, StorageError> open(const QString& location);

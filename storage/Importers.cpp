@@ -146,13 +146,18 @@ std::expected<SessionImport, StorageError> importSessionFile(Database& db, const
     auto record = readSessionForImport(path, limits);
     if (!record)
         return std::unexpected(fileRefused(record.error()));
-    record->profileId = profileId;
+    return storeSession(db, std::move(*record), profileId, operatorName);
+}
+
+std::expected<SessionImport, StorageError> storeSession(Database& db, SessionRecord record, qint64 profileId, const QString& operatorName)
+{
+    record.profileId = profileId;
     if (!operatorName.isEmpty())
-        record->operatorName = operatorName;
-    auto id = SessionRepository(db).add(*record);
+        record.operatorName = operatorName;
+    auto id = SessionRepository(db).add(record);
     if (!id)
         return std::unexpected(id.error());
-    return SessionImport{*id, static_cast<int>(record->rows.size())};
+    return SessionImport{*id, static_cast<int>(record.rows.size())};
 }
 
 std::expected<int, StorageError> exportSessionFile(Database& db, qint64 sessionId, const QString& path)

@@ -47,6 +47,10 @@ struct SessionImport {
 /// Read, validate and store a session file for `profileId` in one transaction.
 std::expected<SessionImport, StorageError> importSessionFile(Database& db, const QString& path, qint64 profileId,
                                                              const QString& operatorName = {}, const ImportLimits& limits = {});
+/// Store an already validated session record (readSessionForImport) for `profileId` in one
+/// transaction; `operatorName`, when given, replaces the file's `# operator:`.
+std::expected<SessionImport, StorageError> storeSession(Database& db, SessionRecord record, qint64 profileId,
+                                                        const QString& operatorName = {});
 /// Write session `sessionId` as a session CSV (atomically).
 std::expected<int, StorageError> exportSessionFile(Database& db, qint64 sessionId, const QString& path);
 

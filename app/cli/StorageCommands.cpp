@@ -24,10 +24,19 @@ CommandError storageFailure(const storage::StorageError& e)
     return CommandError{e.message, exitCode};
 }
 
-std::expected<storage::Database, CommandError> openDatabase(const Arguments& args)
+enum class DatabaseCreation { MustExist, MayCreate };
+
+/// Only the importers may create the database they are given (that is how a user starts a
+/// history), and only after the file was validated; every other command refuses a missing
+/// SQLite file, so that a mistyped --db creates nothing. The built-in default location (no
+/// --db, no $HYBRIDCAL_DB) is created on first use, so that `profiles` lists the prototype on a
+/// new workstation.
+std::expected<storage::Database, CommandError> openDatabase(const Arguments& args, DatabaseCreation creation = DatabaseCreation::MustExist)
 {
-    const QString location = args.value(u"db"_s, storage::Database::defaultLocation());
-    auto db = storage::Database::open(location);
+    const bool explicitLocation = args.has(u"db"_s) || !qEnvironmentVariableIsEmpty("HYBRIDCAL_DB");
+    storage::Database::Options options;
+    options.createIfMissing = creation == DatabaseCreation::MayCreate || !explicitLocation;
+    auto db = storage::Database::open(args.value(u"db"_s, storage::Database::defaultLocation()), options);
     if (!db)
         return std::unexpected(storageFailure(db.error()));
     return std::move(*db);
@@ -110,13 +119,17 @@ CommandResult runImportSession(const QStringList& words)
     const auto profileName = args->required(u"profile"_s);
     if (!profileName)
         return std::unexpected(profileName.error());
-    auto db = openDatabase(*args);
+    // Validate before opening the database: a refused file creates and changes nothing.
+    auto record = storage::readSessionForImport(args->positionals().front());
+    if (!record)
+        return std::unexpected(storageFailure(storage::fileRefused(record.error())));
+    auto db = openDatabase(*args, DatabaseCreation::MayCreate);
     if (!db)
         return std::unexpected(db.error());
     const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
     if (!profile)
         return std::unexpected(storageFailure(profile.error()));
-    const auto imported = storage::importSessionFile(*db, args->positionals().front(), profile->id, args->value(u"operator"_s));
+    const auto imported = storage::storeSession(*db, std::move(*record), profile->id, args->value(u"operator"_s));
     if (!imported)
         return std::unexpected(storageFailure(imported.error()));
     return QJsonObject{{u"session_id"_s, imported->sessionId}, {u"measurements"_s, imported->measurements}};
@@ -209,7 +222,7 @@ CommandResult runImportTrace(const QStringList& words)
     if (args->has(u"label"_s))
         record->label = args->value(u"label"_s);
 
-    auto db = openDatabase(*args);
+    auto db = openDatabase(*args, calibrationId ? DatabaseCreation::MustExist : DatabaseCreation::MayCreate);
     if (!db)
         return std::unexpected(db.error());
     const auto profile = storage::ProfileRepository(*db).findByName(*profileName);

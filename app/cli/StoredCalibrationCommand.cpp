@@ -22,7 +22,11 @@ CommandResult runCalibrateStored(const Arguments& args)
         return std::unexpected(CommandError{u"--session '%1' is not a session id"_s.arg(args.value(u"session"_s))});
     if (!args.positionals().isEmpty())
         return std::unexpected(CommandError{u"give either a session file or --session ID, not both"_s});
-    auto db = storage::Database::open(args.value(u"db"_s, storage::Database::defaultLocation()));
+    // A mistyped --db must not create an empty database (as the storage commands: only the
+    // built-in default location is created on first use).
+    storage::Database::Options openOptions;
+    openOptions.createIfMissing = !args.has(u"db"_s) && qEnvironmentVariableIsEmpty("HYBRIDCAL_DB");
+    auto db = storage::Database::open(args.value(u"db"_s, storage::Database::defaultLocation()), openOptions);
     if (!db)
         return std::unexpected(CommandError{db.error().message});
     const auto options = identificationOptions(args);

@@ -62,16 +62,24 @@ void TestCli::importExportRoundTrip()
     const QString db = scratch.location();
     const QString input = test::testDataPath(u"reference/session-paper-32.csv"_s);
 
-    const Run profiles = hybridcal({u"profiles"_s, u"--db"_s, db});
-    QCOMPARE(profiles.exitCode, 0);
-    QCOMPARE(profiles.list.first()[u"name"_s].toString(), u"Paper prototype (Table 3)"_s);
-    QCOMPARE(profiles.list.first()[u"geometry"_s][u"stroke_mm"_s].toDouble(), 800.0);
+    if (backend == u"sqlite") {
+        // Only an import creates a new database file.
+        const Run none = hybridcal({u"profiles"_s, u"--db"_s, db});
+        QCOMPARE(none.exitCode, 2);
+        QVERIFY2(none.errors.contains(u"no HybridCal database at "_s + db + u"; check --db"_s), qPrintable(none.errors));
+        QVERIFY(!QFile::exists(db));
+    }
 
     const Run imported = hybridcal({u"import"_s, input, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--operator"_s, u"QA"_s, u"--db"_s, db});
     QVERIFY2(imported.exitCode == 0, qPrintable(imported.errors));
     QCOMPARE(imported.json[u"measurements"_s].toInt(), 32);
     const qint64 id = imported.json[u"session_id"_s].toInteger();
     QVERIFY(id > 0);
+
+    const Run profiles = hybridcal({u"profiles"_s, u"--db"_s, db});
+    QCOMPARE(profiles.exitCode, 0);
+    QCOMPARE(profiles.list.first()[u"name"_s].toString(), u"Paper prototype (Table 3)"_s);
+    QCOMPARE(profiles.list.first()[u"geometry"_s][u"stroke_mm"_s].toDouble(), 800.0);
 
     const Run sessions = hybridcal({u"sessions"_s, u"--db"_s, db});
     QCOMPARE(sessions.exitCode, 0);
@@ -119,9 +127,27 @@ void TestCli::refusals()
     const Run refused = hybridcal({u"import"_s, bad, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--db"_s, db});
     QCOMPARE(refused.exitCode, 2);
     QVERIFY2(refused.errors.contains(bad + u":3:21"_s), qPrintable(refused.errors));
-    QCOMPARE(hybridcal({u"sessions"_s, u"--db"_s, db}).list.size(), 0);
+    QVERIFY2(!QFile::exists(db), "a refused import created the database");
 
-    const Run unknownProfile = hybridcal({u"import"_s, bad, u"--profile"_s, u"nope"_s, u"--db"_s, db});
+    // Commands other than the importers never create a database: a mistyped --db is an error.
+    const QString typo = dir.filePath(u"typo.sqlite"_s);
+    for (const QStringList& command : {QStringList{u"sessions"_s}, QStringList{u"profiles"_s},
+                                       QStringList{u"export"_s, u"--session"_s, u"1"_s, u"--out"_s, dir.filePath(u"y.csv"_s)},
+                                       QStringList{u"calibrate"_s, u"--session"_s, u"1"_s}}) {
+        const Run r = hybridcal(command + QStringList{u"--db"_s, typo});
+        QVERIFY2(r.exitCode != 0, qPrintable(command.join(u' ')));
+        QVERIFY2(r.errors.contains(u"no HybridCal database at "_s + typo + u"; check --db"_s), qPrintable(r.errors));
+        QVERIFY2(!QFile::exists(typo), qPrintable(command.join(u' ') + u" created "_s + typo));
+    }
+
+    // A valid import is how a history starts.
+    const Run started = hybridcal({u"import"_s, test::testDataPath(u"reference/session-paper-32.csv"_s), u"--profile"_s,
+                                   u"Paper prototype (Table 3)"_s, u"--db"_s, db});
+    QCOMPARE(started.exitCode, 0);
+    QCOMPARE(hybridcal({u"sessions"_s, u"--db"_s, db}).list.size(), 1);
+
+    const Run unknownProfile = hybridcal({u"import"_s, test::testDataPath(u"reference/session-paper-32.csv"_s), u"--profile"_s,
+                                          u"nope"_s, u"--db"_s, db});
     QCOMPARE(unknownProfile.exitCode, 2);
     QVERIFY(unknownProfile.errors.contains(u"no machine profile named 'nope'"_s));
 
