@@ -120,8 +120,10 @@ public:
         setTitle(tr("Machine and set-up"));
         setSubTitle(tr("Choose the machine profile and describe how the ball-bar is mounted."));
         auto* form = new QFormLayout(this);
+        form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
         m_profile = new QComboBox(this);
         m_profile->setObjectName(u"profile"_s);
+        m_profile->setMinimumWidth(360);
         form->addRow(tr("Machine &profile:"), m_profile);
         auto* centre = new QHBoxLayout;
         m_cx = spin(this, -5000, 5000, 0, 3, tr(" mm"), u"centreX"_s);
@@ -133,7 +135,8 @@ public:
         centre->addWidget(m_cy);
         centre->addWidget(new QLabel(tr("z"), this));
         centre->addWidget(m_cz);
-        form->addRow(tr("Ball-bar &centre (nominal):"), centre);
+        centre->addStretch(1);
+        form->addRow(tr("Ball-bar centre (nominal):"), centre);
         m_bar = spin(this, 1, 2000, 150, 3, tr(" mm"), u"barLength"_s);
         form->addRow(tr("&Bar length:"), m_bar);
         m_accuracy = spin(this, 0.01, 100, 0.5, 2, tr(" µm"), u"accuracy"_s);
@@ -144,9 +147,11 @@ public:
         auto* t = new QHBoxLayout;
         t->addWidget(m_temperature);
         t->addWidget(m_temperatureKnown);
-        form->addRow(tr("Air &temperature:"), t);
+        t->addStretch(1);
+        form->addRow(tr("Air temperature:"), t);
         m_operator = new QLineEdit(this);
         m_operator->setObjectName(u"operator"_s);
+        m_operator->setMinimumWidth(360);
         form->addRow(tr("&Operator:"), m_operator);
         auto* hint = new QLabel(tr("The paper's set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm)."), this);
         hint->setWordWrap(true);

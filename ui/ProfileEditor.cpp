@@ -81,6 +81,7 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
     auto* content = new QWidget;
     auto* form = new QFormLayout(content);
     form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
+    form->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
 
     m_name = new QLineEdit(content);
     m_name->setPlaceholderText(tr("e.g. Prototype, cell 3"));
@@ -188,8 +189,10 @@ QDoubleSpinBox* ProfileEditor::addLength(QFormLayout* form, const QString& key, 
     auto* message = new QLabel(row);
     box->setParent(row);
     box->setMinimumWidth(130);
-    rowLayout->addWidget(box);
+    box->setMaximumWidth(200);
+    rowLayout->addWidget(box, 0, Qt::AlignLeft);
     rowLayout->addWidget(message, 1);
+    rowLayout->addStretch(0);
     form->addRow(label, row);
     m_fields.insert(key, box);
     m_messages.insert(key, message);
