@@ -2,7 +2,6 @@
 
 #include <Eigen/Core>
 
-#include <array>
 #include <numbers>
 
 namespace hc::model {
@@ -23,11 +22,7 @@ struct MachineGeometry {
     double wristCentreHeight() const { return L0 + L1; }
     double toolLengthFromBase() const { return L0 + L1 + L2; }
 
-    /// Angular positions of the legs, φ1 = +60°, φ2 = 180°, φ3 = −60° (Eq. 12).
-    static constexpr std::array<double, 3> legAngles() {
-        return {std::numbers::pi / 3.0, std::numbers::pi, -std::numbers::pi / 3.0};
-    }
-    /// Nominal base joint a_i in the fixed frame (mm).
+    /// Nominal base joint a_i in the fixed frame (mm); legs at φ1 = +60°, φ2 = 180°, φ3 = −60° (Eq. 12).
     Eigen::Vector3d baseJoint(int i) const;
     /// Nominal platform joint b_i in the platform frame (mm).
     Eigen::Vector3d platformJoint(int i) const;

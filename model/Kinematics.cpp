@@ -1,12 +1,13 @@
 #include "model/Kinematics.h"
 
+#include "model/TextFormat.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <unsupported/Eigen/AutoDiff>
 
 #include <cmath>
-#include "model/TextFormat.h"
 
 namespace hc::model {
 
@@ -88,13 +89,16 @@ std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineG
     const double wn = w.norm();
     if (wn < 1e-12)
         return std::unexpected(invalid("approach vector is zero"));
-    if (std::abs(wn - 1.0) > 1e-6)
+    // Typed with six digits a unit vector is off by ~1e-5: accept that and normalise, refuse more.
+    if (std::abs(wn - 1.0) > 1e-4)
         return std::unexpected(invalid(formatText("approach vector is not a unit vector (norm %.9g)", wn)));
     const Eigen::Vector3d wu = w / wn;
 
     // Eq. 3–4: the wrist centre M depends on θ1, θ2, t3 only.
     const Eigen::Vector3d m = q - g.L2 * wu;
     const double mn = m.norm();
+    if (!std::isfinite(mn))
+        return std::unexpected(invalid("tool position is too large to be a machine position"));
     if (mn < 1e-9)
         return std::unexpected(ModelError{ModelError::Code::Unreachable,
                                           "wrist centre coincides with the central U joint"});
@@ -196,19 +200,15 @@ std::vector<LimitViolation> checkLimits(const MachineGeometry& g, const JointRea
     return v;
 }
 
-std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine& machine,
-                                                                   const Eigen::Vector3d& q,
-                                                                   const Eigen::Vector3d& w,
-                                                                   const IkOptions& options)
+namespace {
+
+/// Gauss–Newton on the five readings from `seed` until the model's tool pose meets the target.
+std::expected<IkSolution, ModelError> refineInverse(const Machine& machine, const Eigen::Vector3d& q, const Eigen::Vector3d& wt,
+                                                    JointReadings x, const IkOptions& options)
 {
-    auto seed = nominalInverseKinematics(machine.geometry, q, w, options);
-    if (!seed)
-        return std::unexpected(seed.error());
-    const Eigen::Vector3d wt = w.normalized();
     // Approach residuals are weighted by the tool length so both rows are in mm.
     const double wScale = machine.geometry.L2;
     IkSolution s;
-    JointReadings x = *seed;
     for (int it = 0; it <= options.maxIterations; ++it) {
         const ToolPose pose = forwardKinematics(machine, x);
         const Eigen::Vector3d dq = pose.q - q;
@@ -240,7 +240,36 @@ std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine
         ModelError::Code::NoConvergence,
         formatText("compensated inverse kinematics did not converge in %d iterations "
                    "(position error %.3g mm, approach error %.3g)",
-                    options.maxIterations, s.positionError, s.approachError)});
+                   options.maxIterations, s.positionError, s.approachError)});
+}
+
+bool onBranch(const JointReadings& j, Branch branch)
+{
+    return branch == Branch::Positive ? j[Theta5] >= 0.0 : j[Theta5] < 0.0;
+}
+
+} // namespace
+
+std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine& machine,
+                                                                   const Eigen::Vector3d& q,
+                                                                   const Eigen::Vector3d& w,
+                                                                   const IkOptions& options)
+{
+    const auto seed = nominalInverseKinematics(machine.geometry, q, w, options);
+    if (!seed)
+        return std::unexpected(seed.error());
+    const Eigen::Vector3d wt = w.normalized();
+    auto solution = refineInverse(machine, q, wt, *seed, options);
+    // Near sin θ5 ≈ 0 the errors decide θ4 and Newton may land on the mirrored solution
+    // (θ4 + 180°, −θ5): start again from the mirror of that answer to keep the requested branch.
+    if (solution && !onBranch(solution->joints, options.branch)) {
+        JointReadings mirrored = solution->joints;
+        mirrored[Theta4] += kPi;
+        mirrored[Theta5] = -mirrored[Theta5];
+        if (auto again = refineInverse(machine, q, wt, mirrored, options); again && onBranch(again->joints, options.branch))
+            solution = again;
+    }
+    return solution;
 }
 
 std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Machine& machine,

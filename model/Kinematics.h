@@ -89,6 +89,8 @@ std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineG
 
 /// Inverse kinematics on the erroneous model: Gauss–Newton from the closed-form seed, then
 /// the actuator readings from the model's legs. Fails rather than returning a wrong answer.
+/// The requested branch is kept (θ5 ≥ 0 or < 0). With errors θ4 is no longer free at
+/// sin θ5 ≈ 0: the errors fix it, so `preferredTheta4` only seeds the iteration there.
 std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine& machine,
                                                                    const Eigen::Vector3d& q,
                                                                    const Eigen::Vector3d& w,

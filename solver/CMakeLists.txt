@@ -1,7 +1,7 @@
 # solver: C++ + Ceres + Eigen. Virtual prototype, planning, identification, identifiability,
 # compensation, circular tests and their ISO 230-4 analysis. No Qt. Depends on model only.
 add_library(hybridcal_solver STATIC
-  SolverError.h
+  SolverError.h NumericalRank.h
   Prototype.cpp Prototype.h
   Planning.cpp Planning.h
   Identification.cpp Identification.h

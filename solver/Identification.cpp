@@ -4,6 +4,7 @@
 #include "model/SerialChain.h"
 #include "model/TextFormat.h"
 #include "model/Units.h"
+#include "solver/NumericalRank.h"
 
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
@@ -23,6 +24,15 @@ namespace {
 
 using model::kMmPerUm;
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// A residual smaller than this is never an outlier (a tenth of the QC10's ±0.5 µm).
+constexpr double kOutlierFloorUm = 0.05;
+/// Identifiable combinations one ball-bar centre determines (26 − 6 rigid-motion − 2 internal),
+/// and leg combinations the actuator readings determine.
+constexpr int kExpectedStage1Rank = 18;
+constexpr int kExpectedStage2Rank = 20;
+/// A fit this far above any ball-bar noise means wrong data, not a machine to compensate.
+constexpr double kImplausibleRmsUm = 50.0;
 
 /// Stage-1 residual (Eq. 13): ‖q(θ^m + δθ, β) − (c̄ + δc)‖ − l^m, in µm. Parameters: the 23 serial
 /// errors then δc (arcsec, µm).
@@ -113,8 +123,8 @@ private:
     const IdentificationOptions& m_options;
 };
 
-/// Residuals and dense Jacobian (unweighted) of all blocks at x.
-void evaluate(const std::vector<ceres::CostFunction*>& costs, const std::vector<double>& x, Eigen::VectorXd& r,
+/// Residuals and dense Jacobian (unweighted) of all blocks at x; false when any value is not finite.
+bool evaluate(const std::vector<ceres::CostFunction*>& costs, const std::vector<double>& x, Eigen::VectorXd& r,
               Eigen::MatrixXd& J)
 {
     const int n = static_cast<int>(x.size());
@@ -130,18 +140,12 @@ void evaluate(const std::vector<ceres::CostFunction*>& costs, const std::vector<
         const int k = c->num_residuals();
         block.resize(k, n);
         double* jacobians[] = {block.data()};
-        c->Evaluate(params, r.data() + row, jacobians);
+        if (!c->Evaluate(params, r.data() + row, jacobians))
+            return false;
         J.middleRows(row, k) = block;
         row += k;
     }
-}
-
-int numericalRank(const Eigen::VectorXd& s, double tolerance)
-{
-    int L = 0;
-    while (L < s.size() && s[0] > 0 && s[L] > s[0] * tolerance)
-        ++L;
-    return L;
+    return r.allFinite() && J.allFinite();
 }
 
 std::vector<WeightedName> heaviest(const Eigen::VectorXd& v, const std::vector<std::string>& names)
@@ -203,8 +207,15 @@ StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int p
 
     Eigen::VectorXd r;
     Eigen::MatrixXd J;
-    evaluate(costs, x, r, J);
+    const bool finite = evaluate(costs, x, r, J);
     report.residuals = static_cast<int>(r.size());
+    if (!finite) {
+        report.termination = "FAILURE";
+        report.message = "the model gives non-finite residuals for these measurements (readings outside any real pose)";
+        for (ceres::CostFunction* c : costs)
+            delete c;
+        return report;
+    }
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd0(J, Eigen::ComputeFullV);
     const int L0 = numericalRank(svd0.singularValues(), options.rankTolerance);
     report.initialCostUm2 = 0.5 * r.squaredNorm();
@@ -248,11 +259,15 @@ StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int p
     report.iterations = static_cast<int>(summary.iterations.size()) - 1;
     report.finalCostUm2 = summary.final_cost;
     report.estimate = x;
-    if (cancelled)
+    if (cancelled || summary.termination_type != ceres::CONVERGENCE)
         return report;
 
     // Identifiability at the solution.
-    evaluate(costs, x, r, J);
+    if (!evaluate(costs, x, r, J)) {
+        report.termination = "FAILURE";
+        report.message = "the solution gives non-finite residuals";
+        return report;
+    }
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeFullV);
     const Eigen::VectorXd s = svd.singularValues();
     report.singularValues.assign(s.data(), s.data() + s.size());
@@ -270,7 +285,9 @@ StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int p
     const int m = static_cast<int>(r.size());
     report.residualRmsUm = std::sqrt(r.squaredNorm() / m);
     const double dof = m - L;
-    report.sigmaHat = dof > 0 ? std::sqrt(2.0 * summary.final_cost / dof) : std::numeric_limits<double>::quiet_NaN();
+    // σ̂² = Σ r² / (m − L) (analysis.md) from the plain residuals: with a robust loss Ceres' cost
+    // is ½ Σ ρ(r²), not ½ Σ r².
+    report.sigmaHat = dof > 0 ? std::sqrt(r.squaredNorm() / dof) : std::numeric_limits<double>::quiet_NaN();
 
     // Outliers: a residual beyond k σ̂ (analysis.md), or beyond k as an externally studentised
     // residual r_i / (σ̂_(i) √(1 − h_ii)). The second matters: with m − L degrees of freedom no
@@ -286,7 +303,8 @@ StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int p
             if (dof > 0 && v > options.outlierSigmas * report.sigmaHat)
                 flagged = true;
             const double h = UL.row(i).squaredNorm();
-            if (dof > 1 && h < 1.0 - 1e-9) {
+            // Below kOutlierFloorUm a residual is rounding or instrument noise whatever its ratio.
+            if (dof > 1 && h < 1.0 - 1e-9 && v > kOutlierFloorUm) {
                 const double s2 = (sumSq - r[i] * r[i] / (1.0 - h)) / (dof - 1);
                 if (s2 > 0 && v / std::sqrt(s2 * (1.0 - h)) > options.outlierSigmas)
                     flagged = true;
@@ -350,6 +368,25 @@ bool converged(const StageReport& s)
     return s.termination == "CONVERGENCE" || s.termination == "USER_SUCCESS";
 }
 
+/// Why a converged stage is still no model to compensate with: the poses determine fewer
+/// combinations than they should (a degenerate plan), or the fit is far above any noise.
+std::string implausible(const StageReport& s, int expectedRank, const char* stage)
+{
+    if (s.rank < expectedRank)
+        return model::formatText("%s: the poses determine only %d of the %d parameter combinations they should (rank %d "
+                                 "of %d): the plan is degenerate; spread the poses over the hemisphere and vary the tool tilt",
+                                 stage, s.rank, expectedRank, s.rank, s.parameters);
+    if (s.residualRmsUm > kImplausibleRmsUm) {
+        std::string rows;
+        for (const int o : s.outliers)
+            rows += (rows.empty() ? "" : ", ") + std::to_string(o);
+        return model::formatText("%s: residual RMS %.3g µm is far above ball-bar noise: wrong bar length, wrong centre or "
+                                 "misread rows%s%s",
+                                 stage, s.residualRmsUm, rows.empty() ? "" : " (suspect rows: ", rows.empty() ? "" : (rows + ")").c_str());
+    }
+    return {};
+}
+
 } // namespace
 
 std::string IdentificationOptions::validate() const
@@ -384,6 +421,17 @@ std::string validateSession(const model::MeasurementSession& session, const Iden
             return model::formatText("measurement %zu holds a value that is not a finite number", k + 1);
         if (m.length <= 0)
             return model::formatText("measurement %zu: ball-bar length %g mm is not positive", k + 1, m.length);
+        // Readings no real pose gives: an angle beyond a full turn, a length beyond any machine.
+        for (const int j : {0, 1, 3, 4})
+            if (std::abs(m.encodersDeg[j]) > 360.0)
+                return model::formatText("measurement %zu: encoder θ%d reads %g°, beyond a full turn", k + 1, j + 1,
+                                         m.encodersDeg[j]);
+        if (std::abs(m.encodersDeg[2]) > 5000.0)
+            return model::formatText("measurement %zu: central-leg reading t3 = %g mm is not a real travel", k + 1, m.encodersDeg[2]);
+        for (int i = 0; i < 3; ++i)
+            if (!(m.actuators[i] > 0.0 && m.actuators[i] < 10000.0))
+                return model::formatText("measurement %zu: actuator d%d reads %g mm, not a real actuator length", k + 1, i + 1,
+                                         m.actuators[i]);
         lengths.push_back(m.length);
     }
     double reference = session.nominalLength;
@@ -414,10 +462,12 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
     CalibrationSummary result;
     if (std::string why = options.validate(); !why.empty()) {
         result.message = "invalid options: " + why;
+        result.inputRejected = true;
         return result;
     }
     if (std::string why = validateSession(session, options); !why.empty()) {
         result.message = why;
+        result.inputRejected = true;
         return result;
     }
     const int poses = static_cast<int>(session.measurements.size());
@@ -455,6 +505,10 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
         result.message = "stage 1 (serial chain and centre) failed: " + result.stage1.message;
         return result;
     }
+    if (std::string why = implausible(result.stage1, kExpectedStage1Rank, "stage 1 (serial chain and centre)"); !why.empty()) {
+        result.message = why;
+        return result;
+    }
 
     if (options.identifyLegs) {
         // Stage 2: the legs, from the actuator readings and the platform pose the stage-1 model
@@ -481,6 +535,10 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
         }
         if (!converged(result.stage2)) {
             result.message = "stage 2 (legs) failed: " + result.stage2.message;
+            return result;
+        }
+        if (std::string why = implausible(result.stage2, kExpectedStage2Rank, "stage 2 (legs)"); !why.empty()) {
+            result.message = why;
             return result;
         }
     }

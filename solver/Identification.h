@@ -65,7 +65,7 @@ struct StageReport {
     double residualRmsUm = 0;
     double sigmaHat = 0;            ///< √(Σ r² / (m − L)), µm
     std::vector<int> outliers;      ///< 1-based measurement rows
-    std::string termination;        ///< CONVERGENCE, NO_CONVERGENCE, USER_ABORT, FAILURE
+    std::string termination;        ///< CONVERGENCE, NO_CONVERGENCE, CANCELLED, FAILURE
     std::string message;
     int iterations = 0;
     double initialCostUm2 = 0;
@@ -77,6 +77,7 @@ struct StageReport {
 struct CalibrationSummary {
     bool ok = false;                ///< both requested stages converged
     bool cancelled = false;
+    bool inputRejected = false;     ///< the options or the session were refused before solving
     std::string message;            ///< why not ok, or a one-line summary
     StageReport stage1, stage2;
     model::ErrorParameters estimate; ///< identified model (serial, centre, legs)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <thread>
 
 namespace hc::solver {
@@ -22,6 +23,8 @@ std::uint64_t runSeed(std::uint64_t seed, int run)
 
 struct RunResult {
     bool ok = false;
+    bool cancelled = false;
+    std::string failure; ///< why the run gave no figures
     double gBefore = 0, gAfter = 0, rigidBefore = 0, rigidAfter = 0;
 };
 
@@ -34,19 +37,26 @@ RunResult runOnce(const model::MachineGeometry& geometry, const MeasurementPlan&
     sim.noise = o.noise;
     sim.seed = rng();
     const auto session = simulateSession(truth, o.plan.centre, plan.poses, sim);
-    if (!session)
+    if (!session) {
+        result.failure = "simulation: " + session.error().message;
         return result;
+    }
     IdentificationOptions id;
     id.computeUncertainty = false;
     id.cancel = o.cancel;
     const CalibrationSummary calibration = calibrate(geometry, *session, id);
-    if (!calibration.ok)
+    if (!calibration.ok) {
+        result.cancelled = calibration.cancelled;
+        result.failure = "calibration: " + calibration.message;
         return result;
+    }
     const model::Machine identified{geometry, calibration.estimate};
     const auto before = simulateCircle(truth, nullptr, o.circle);
     const auto after = simulateCircle(truth, &identified, o.circle);
-    if (!before || !after)
+    if (!before || !after) {
+        result.failure = "circular test: " + (before ? after.error() : before.error()).message;
         return result;
+    }
     result.ok = true;
     result.gBefore = before->analysis.G_um;
     result.gAfter = after->analysis.G_um;
@@ -113,7 +123,12 @@ MonteCarloSummary runMonteCarlo(const model::MachineGeometry& geometry, const Mo
             const int run = next.fetch_add(1);
             if (run >= o.runs)
                 return;
-            results[static_cast<std::size_t>(run)] = runOnce(geometry, *plan, o, run);
+            RunResult& slot = results[static_cast<std::size_t>(run)];
+            try {
+                slot = runOnce(geometry, *plan, o, run);
+            } catch (const std::exception& e) { // an escaping exception would end the process
+                slot.failure = e.what();
+            }
             const int finished = done.fetch_add(1) + 1;
             if (o.progress)
                 o.progress(finished, o.runs);
@@ -129,11 +144,15 @@ MonteCarloSummary runMonteCarlo(const model::MachineGeometry& geometry, const Mo
 
     summary.cancelled = o.cancel && o.cancel->load();
     std::vector<double> gb, ga, rb, ra;
+    std::string firstFailure;
     const int completed = std::min(next.load(), o.runs); // every run taken was finished before join
     for (int r = 0; r < completed; ++r) {
         const RunResult& x = results[static_cast<std::size_t>(r)];
+        if (x.cancelled)
+            continue;
         if (!x.ok) {
-            ++summary.failures;
+            if (summary.failures++ == 0)
+                firstFailure = model::formatText("run %d: %s", r + 1, x.failure.c_str());
             continue;
         }
         gb.push_back(x.gBefore);
@@ -147,8 +166,9 @@ MonteCarloSummary runMonteCarlo(const model::MachineGeometry& geometry, const Mo
     summary.rigidBefore = distributionOf(rb);
     summary.rigidAfter = distributionOf(ra);
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    summary.message = model::formatText("%d prototypes calibrated (%d failed)%s", summary.runs, summary.failures,
-                                        summary.cancelled ? ", cancelled" : "");
+    summary.message = model::formatText("%d prototypes calibrated (%d failed)%s%s%s", summary.runs, summary.failures,
+                                        summary.cancelled ? ", cancelled" : "", firstFailure.empty() ? "" : "; first failure: ",
+                                        firstFailure.c_str());
     return summary;
 }
 

@@ -1,5 +1,7 @@
 #include "solver/Planning.h"
 
+#include "solver/NumericalRank.h"
+
 #include "model/TextFormat.h"
 #include "model/Units.h"
 
@@ -59,10 +61,10 @@ ObservabilityIndices indicesOf(const Eigen::MatrixXd& J, double tolerance)
     o.singularValues.assign(s.data(), s.data() + s.size());
     if (s.size() == 0 || s[0] <= 0)
         return o;
-    int L = 0;
-    while (L < s.size() && s[L] > s[0] * tolerance)
-        ++L;
+    const int L = numericalRank(s, tolerance);
     o.rank = L;
+    if (L == 0)
+        return o;
     double logSum = 0, inverseSum = 0;
     for (int i = 0; i < L; ++i) {
         logSum += std::log(s[i]);
@@ -148,9 +150,7 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
     // gauge directions carry no information in any plan).
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(rows, Eigen::ComputeThinV);
     const Eigen::VectorXd s = svd.singularValues();
-    int L = 0;
-    while (L < s.size() && s[L] > s[0] * 1e-6)
-        ++L;
+    const int L = numericalRank(s, 1e-6);
     const Eigen::MatrixXd A = rows * svd.matrixV().leftCols(L); // n × L
     const double ridge = 1e-9 * s[0] * s[0] / static_cast<double>(n);
     Eigen::MatrixXd M = ridge * Eigen::MatrixXd::Identity(L, L);

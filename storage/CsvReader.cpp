@@ -59,6 +59,16 @@ std::expected<double, FileError> CsvContent::number(const Row& row, std::size_t 
                                    u"column '%1': %2 is not a finite number"_s.arg(qs(columnName), what)));
 }
 
+std::optional<FileError> CsvContent::repeatedKey(const std::vector<std::string_view>& known) const
+{
+    for (std::size_t i = 0; i < metadata.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (metadata[i].key == metadata[j].key && std::find(known.begin(), known.end(), metadata[i].key) != known.end())
+                return FileError{fileName, metadata[i].line, 1,
+                                 u"metadata '%1' given twice (first on line %2)"_s.arg(qs(metadata[i].key)).arg(metadata[j].line)};
+    return std::nullopt;
+}
+
 const CsvContent::Meta* CsvContent::meta(std::string_view key) const
 {
     for (const Meta& m : metadata)
@@ -195,8 +205,12 @@ QByteArray centreMetadata(const Eigen::Vector3d& c)
 QByteArray notesMetadata(const std::vector<std::pair<std::string, std::string>>& notes)
 {
     QByteArray out;
-    for (const auto& [key, value] : notes)
-        out += metadataLine(key.c_str(), QByteArray::fromStdString(value));
+    for (const auto& [key, value] : notes) {
+        // A note is one line: a line break inside it would end the metadata early.
+        QByteArray text = QByteArray::fromStdString(value);
+        text.replace('\n', ' ').replace('\r', ' ');
+        out += metadataLine(key.c_str(), text);
+    }
     return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <expected>
+#include <optional>
 #include <utility>
 #include <string>
 #include <string_view>
@@ -39,6 +40,8 @@ struct CsvContent {
     /// The number in cell `index`, or an error naming file, line, column and the column name.
     std::expected<double, FileError> number(const Row& row, std::size_t index, std::string_view columnName) const;
     const Meta* meta(std::string_view key) const;
+    /// An error for a known metadata key given twice (notes may repeat).
+    std::optional<FileError> repeatedKey(const std::vector<std::string_view>& known) const;
 };
 
 struct CsvLimits {

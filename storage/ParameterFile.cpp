@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonParseError>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace Qt::Literals::StringLiterals;
@@ -14,6 +15,9 @@ using namespace Qt::Literals::StringLiterals;
 namespace hc::storage {
 
 namespace {
+
+constexpr double kMaxAngleArcsec = 3600.0;
+constexpr double kMaxLengthUm = 10000.0;
 
 /// Line and column (1-based) of byte offset `offset`.
 std::pair<int, int> lineColumn(const QByteArray& bytes, qsizetype offset)
@@ -44,6 +48,48 @@ FileError errorAtKey(const QByteArray& bytes, const QString& file, const QString
         return {file, 0, 0, message};
     const auto [line, column] = lineColumn(bytes, at);
     return {file, line, column, message};
+}
+
+/// Offset of the first key that repeats within one JSON object (QJsonDocument keeps only the
+/// last), or −1. `bytes` is already known to be valid JSON.
+qsizetype repeatedKey(const QByteArray& bytes, QString* key)
+{
+    std::vector<std::vector<QByteArray>> objects; // keys seen, per open object
+    std::vector<char> nesting;
+    for (qsizetype i = 0; i < bytes.size(); ++i) {
+        const char c = bytes[i];
+        if (c == '{' || c == '[') {
+            nesting.push_back(c);
+            if (c == '{')
+                objects.emplace_back();
+        } else if (c == '}' || c == ']') {
+            if (c == '}' && !objects.empty())
+                objects.pop_back();
+            if (!nesting.empty())
+                nesting.pop_back();
+        } else if (c == '"') {
+            const qsizetype start = i;
+            QByteArray text;
+            for (++i; i < bytes.size() && bytes[i] != '"'; ++i) {
+                if (bytes[i] == '\\' && i + 1 < bytes.size())
+                    text += bytes[i++];
+                text += bytes[i];
+            }
+            qsizetype j = i + 1;
+            while (j < bytes.size() && (bytes[j] == ' ' || bytes[j] == '\t' || bytes[j] == '\n' || bytes[j] == '\r'))
+                ++j;
+            const bool isKey = j < bytes.size() && bytes[j] == ':' && !nesting.empty() && nesting.back() == '{';
+            if (isKey) {
+                auto& seen = objects.back();
+                if (std::find(seen.begin(), seen.end(), text) != seen.end()) {
+                    *key = QString::fromUtf8(text);
+                    return start;
+                }
+                seen.push_back(text);
+            }
+        }
+    }
+    return -1;
 }
 
 std::optional<model::ParameterGroup> groupOf(const QString& name)
@@ -77,6 +123,18 @@ std::expected<model::ErrorParameters, FileError> readGroups(const QJsonObject& o
             if (!v.value().isDouble() || !std::isfinite(v.value().toDouble()))
                 return std::unexpected(errorAtKey(bytes, file, v.key(),
                                                   u"%1parameter '%2' must be a finite number"_s.arg(context, v.key()), it.key()));
+            // Kinematic errors are small: beyond 1° or 10 mm the file is not in arcsec / µm.
+            const auto& info = model::parameterCatalogue()[static_cast<std::size_t>(*index)];
+            const bool angle = info.unit == model::ParameterUnit::Arcsec;
+            const double limit = angle ? kMaxAngleArcsec : kMaxLengthUm;
+            if (std::abs(v.value().toDouble()) > limit)
+                return std::unexpected(errorAtKey(bytes, file, v.key(),
+                                                  u"%1parameter '%2' = %3 %4 is beyond ±%5 %4: not a kinematic error in these units"_s.arg(
+                                                      context, v.key())
+                                                      .arg(v.value().toDouble())
+                                                      .arg(angle ? u"arcsec"_s : u"µm"_s)
+                                                      .arg(limit),
+                                                  it.key()));
             p.at(*index) = v.value().toDouble();
         }
     }
@@ -118,6 +176,11 @@ std::expected<ParameterFileContent, FileError> parseParameters(const QByteArray&
     }
     if (!doc.isObject())
         return std::unexpected(FileError{file, 1, 1, u"top level must be a JSON object"_s});
+    QString repeated;
+    if (const qsizetype at = repeatedKey(bytes, &repeated); at >= 0) {
+        const auto [line, column] = lineColumn(bytes, at);
+        return std::unexpected(FileError{file, line, column, u"key '%1' appears twice in one object"_s.arg(repeated)});
+    }
     const QJsonObject root = doc.object();
     const QJsonValue format = root.value(u"format");
     if (format.isUndefined())

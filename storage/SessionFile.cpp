@@ -6,6 +6,7 @@
 #include <QSaveFile>
 
 #include <map>
+#include <memory>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -23,6 +24,8 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
     auto csv = parseCsv(bytes, fileName, sessionColumns());
     if (!csv)
         return std::unexpected(csv.error());
+    if (const auto repeated = csv->repeatedKey({"centre_mm", "ballbar_nominal_mm"}))
+        return std::unexpected(*repeated);
     model::MeasurementSession session;
     bool haveCentre = false;
     for (const CsvContent::Meta& m : csv->metadata) {
@@ -112,6 +115,21 @@ std::expected<void, FileError> writeFileAtomically(const QString& path, const QB
         return std::unexpected(FileError{path, 0, 0, u"cannot write: %1"_s.arg(file.errorString())});
     if (file.write(bytes) != bytes.size() || !file.commit())
         return std::unexpected(FileError{path, 0, 0, u"cannot write: %1"_s.arg(file.errorString())});
+    return {};
+}
+
+std::expected<void, FileError> writeFilesAtomically(const QList<QPair<QString, QByteArray>>& files)
+{
+    std::vector<std::unique_ptr<QSaveFile>> pending;
+    for (const auto& [path, bytes] : files) {
+        auto file = std::make_unique<QSaveFile>(path);
+        if (!file->open(QIODevice::WriteOnly) || file->write(bytes) != bytes.size())
+            return std::unexpected(FileError{path, 0, 0, u"cannot write: %1 (no file was written)"_s.arg(file->errorString())});
+        pending.push_back(std::move(file));
+    }
+    for (auto& file : pending)
+        if (!file->commit())
+            return std::unexpected(FileError{file->fileName(), 0, 0, u"cannot write: %1"_s.arg(file->errorString())});
     return {};
 }
 

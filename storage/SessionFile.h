@@ -4,6 +4,8 @@
 #include "storage/FileError.h"
 
 #include <QByteArray>
+#include <QList>
+#include <QPair>
 #include <QString>
 
 #include <expected>
@@ -25,5 +27,8 @@ std::expected<void, FileError> writeSessionFile(const QString& path, const model
 
 /// Write `bytes` to `path` atomically (QSaveFile).
 std::expected<void, FileError> writeFileAtomically(const QString& path, const QByteArray& bytes);
+/// Write several files together: all are written to temporary files first, and none replaces
+/// its target unless every one was written.
+std::expected<void, FileError> writeFilesAtomically(const QList<QPair<QString, QByteArray>>& files);
 
 } // namespace hc::storage

@@ -28,6 +28,8 @@ std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& byte
     auto csv = parseCsv(bytes, fileName, traceColumns(), limits);
     if (!csv)
         return std::unexpected(csv.error());
+    if (const auto repeated = csv->repeatedKey({"centre_mm", "radius_mm", "plane", "feed_mm_per_min"}))
+        return std::unexpected(*repeated);
     model::CircularTrace trace;
     bool haveCentre = false, haveRadius = false, havePlane = false;
     for (const CsvContent::Meta& m : csv->metadata) {

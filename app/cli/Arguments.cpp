@@ -31,7 +31,9 @@ std::expected<Arguments, CommandError> Arguments::parse(const QString& command, 
                         return std::unexpected(CommandError{u"option --%1 needs a value"_s.arg(name)});
                     a.m_values.insert(name, words[++i]);
                 }
-            } else if (flags.contains(name) && !inlineValue) {
+            } else if (flags.contains(name)) {
+                if (inlineValue)
+                    return std::unexpected(CommandError{u"option --%1 takes no value"_s.arg(name)});
                 a.m_flags.insert(name);
             } else {
                 QStringList known;

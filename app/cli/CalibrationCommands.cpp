@@ -142,8 +142,6 @@ CommandResult runSimulate(const QStringList& words)
                                             .toStdString());
     session->notes.emplace_back("errors", errorsLabel(*errors).toStdString());
     session->notes.emplace_back("seed", std::to_string(*seed));
-    if (const auto written = storage::writeSessionFile(*out, *session); !written)
-        return std::unexpected(CommandError{written.error().toString()});
     QJsonObject result{{u"session"_s, *out},
                        {u"measurements"_s, static_cast<int>(session->measurements.size())},
                        {u"plan"_s, planOpts.kind == solver::PlanKind::Paper ? u"paper"_s : u"optimal"_s},
@@ -152,15 +150,18 @@ CommandResult runSimulate(const QStringList& words)
     for (const std::string& note : measurementPlan->notes)
         planNotes.append(QString::fromStdString(note));
     result.insert(u"plan_notes"_s, planNotes);
+    // The session and the truth are written together or not at all.
+    QList<QPair<QString, QByteArray>> files{{*out, storage::formatSession(*session)}};
     if (args->has(u"truth-out"_s)) {
         storage::ParameterFileContent truthFile;
         truthFile.values = truth.errors;
         truthFile.metadata = QJsonObject{{u"kind"_s, u"virtual prototype truth"_s}, {u"errors"_s, errorsLabel(*errors)},
                                          {u"seed"_s, QString::number(*seed)}};
-        if (const auto written = storage::writeParameterFile(args->value(u"truth-out"_s), truthFile); !written)
-            return std::unexpected(CommandError{written.error().toString()});
+        files.append({args->value(u"truth-out"_s), storage::formatParameters(truthFile)});
         result.insert(u"truth"_s, args->value(u"truth-out"_s));
     }
+    if (const auto written = storage::writeFilesAtomically(files); !written)
+        return std::unexpected(CommandError{written.error().toString()});
     return result;
 }
 
@@ -172,6 +173,8 @@ CommandResult runCalibrate(const QStringList& words)
         return std::unexpected(args.error());
     if (args->has(u"session"_s))
         return runCalibrateStored(*args);
+    if (args->has(u"db"_s))
+        return std::unexpected(CommandError{u"--db goes with --session ID; a session file is calibrated without a database"_s});
     if (args->positionals().size() != 1)
         return std::unexpected(CommandError{u"give a session file (calibrate S.csv --out M.json) or --session ID"_s});
     const auto out = args->required(u"out"_s);
@@ -188,24 +191,42 @@ CommandResult runCalibrate(const QStringList& words)
         return std::unexpected(repeat.error());
     const auto summary = calibrateRepeated(model::MachineGeometry{}, *session, *options, *repeat);
     if (!summary.ok)
-        return std::unexpected(CommandError{QString::fromStdString(summary.message), summary.cancelled ? 1 : 2});
+        return std::unexpected(calibrationFailure(summary));
     const QJsonObject report = calibrationReportJson(summary);
+    if (const auto written = writeCalibrationOutputs(*args, summary, report,
+                                                     QJsonObject{{u"session"_s, QFileInfo(args->positionals().front()).fileName()}});
+        !written)
+        return std::unexpected(written.error());
+    return report;
+}
+
+CommandError calibrationFailure(const solver::CalibrationSummary& summary)
+{
+    return CommandError{QString::fromStdString(summary.message), summary.inputRejected ? 2 : 1};
+}
+
+std::expected<void, CommandError> writeCalibrationOutputs(const Arguments& args, const solver::CalibrationSummary& summary,
+                                                          const QJsonObject& report, const QJsonObject& source)
+{
     storage::ParameterFileContent model;
     model.values = summary.estimate;
     model.uncertainty = summary.sigma;
     model.metadata = QJsonObject{{u"kind"_s, u"identified model"_s},
-                                 {u"session"_s, QFileInfo(args->positionals().front()).fileName()},
                                  {u"created"_s, QDateTime::currentDateTimeUtc().toString(Qt::ISODate)},
                                  {u"software"_s, u"hybridcal " HYBRIDCAL_VERSION ""_s},
                                  {u"stage1_rank"_s, summary.stage1.rank},
                                  {u"stage2_rank"_s, summary.stage2.rank},
                                  {u"solution"_s, u"minimum-norm"_s}};
-    if (const auto written = storage::writeParameterFile(*out, model); !written)
+    for (auto it = source.begin(); it != source.end(); ++it)
+        model.metadata.insert(it.key(), it.value());
+    QList<QPair<QString, QByteArray>> files;
+    if (args.has(u"out"_s))
+        files.append({args.value(u"out"_s), storage::formatParameters(model)});
+    if (args.has(u"report"_s))
+        files.append({args.value(u"report"_s), QJsonDocument(report).toJson()});
+    if (const auto written = storage::writeFilesAtomically(files); !written)
         return std::unexpected(CommandError{written.error().toString()});
-    if (args->has(u"report"_s))
-        if (const auto written = storage::writeFileAtomically(args->value(u"report"_s), QJsonDocument(report).toJson()); !written)
-            return std::unexpected(CommandError{written.error().toString()});
-    return report;
+    return {};
 }
 
 std::expected<solver::IdentificationOptions, CommandError> identificationOptions(const Arguments& args)
@@ -261,8 +282,8 @@ CommandResult runCircle(const QStringList& words)
     }
     solver::CircleOptions o;
     const auto centre = vector3<Eigen::Vector3d>(*args, u"centre"_s, o.centre);
-    const auto radius = args->number(u"radius"_s, o.radius, 1e-3, 1000);
-    const auto points = args->integer(u"points"_s, o.points, 8, 200000);
+    const auto radius = args->number(u"radius"_s, o.radius, 10, 1000);
+    const auto points = args->integer(u"points"_s, o.points, 8, 100000);
     const auto mode = args->choice(u"mode"_s, {u"actuators"_s, u"central-leg"_s});
     if (const auto e = firstError(centre, radius, points, mode))
         return std::unexpected(*e);
@@ -291,6 +312,8 @@ CommandResult runMonteCarlo(const QStringList& words)
     if (!args)
         return std::unexpected(args.error());
     solver::MonteCarloOptions o;
+    if (!args->has(u"runs"_s))
+        return std::unexpected(CommandError{u"--runs is required"_s});
     const auto runs = args->integer(u"runs"_s, 100, 1, 1000000);
     const auto threads = args->integer(u"threads"_s, 2, 1, 256);
     const auto seed = args->seed(u"seed"_s, 1);

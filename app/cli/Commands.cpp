@@ -5,6 +5,7 @@
 #include <QJsonDocument>
 
 #include <cstdio>
+#include <exception>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -71,7 +72,13 @@ int runCommand(const CommandInfo& command, const QStringList& words)
         std::fprintf(stdout, "usage: hybridcal %s\n", qPrintable(command.synopsis));
         return 0;
     }
-    const CommandResult result = command.run(words);
+    CommandResult result = std::unexpected(CommandError{});
+    try {
+        result = command.run(words);
+    } catch (const std::exception& e) {
+        // Nothing below should throw; if it does (memory exhausted), say so in one line.
+        result = std::unexpected(CommandError{QStringLiteral("internal error: %1").arg(QString::fromLocal8Bit(e.what())), 1});
+    }
     if (!result) {
         std::fprintf(stderr, "hybridcal %s: %s\n", qPrintable(command.name), qPrintable(result.error().message));
         return result.error().exitCode;

@@ -41,6 +41,11 @@ std::expected<solver::IdentificationOptions, CommandError> identificationOptions
 /// Calibrate `repeat` times; the stages' solve_seconds become the medians.
 solver::CalibrationSummary calibrateRepeated(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
                                              const solver::IdentificationOptions& options, int repeat);
+/// Exit 2 when the input was refused before solving, 1 when the computation failed.
+CommandError calibrationFailure(const solver::CalibrationSummary& summary);
+/// `--out` (model with 1σ and `source` metadata) and `--report`, written together or not at all.
+std::expected<void, CommandError> writeCalibrationOutputs(const Arguments& args, const solver::CalibrationSummary& summary,
+                                                          const QJsonObject& report, const QJsonObject& source);
 /// `calibrate --session ID`: calibrate a stored session and store the result (StorageCommands.cpp).
 CommandResult runCalibrateStored(const Arguments& args);
 // Storage (StorageCommands.cpp); each takes --db FILE.sqlite|postgresql://… (default $HYBRIDCAL_DB or the app-data file)

@@ -37,6 +37,8 @@ CommandResult runForwardKinematics(const QStringList& words)
     const model::JointReadings readings = model::readingsFromDegrees(*joints);
     const model::ToolPose pose = model::forwardKinematics(*machine, readings);
     const Eigen::Vector3d d = model::actuatorReadings(*machine, readings);
+    if (!pose.q.allFinite() || !pose.w.allFinite() || !d.allFinite())
+        return std::unexpected(CommandError{u"these joint readings give no finite pose (values far outside the machine)"_s});
     return QJsonObject{{u"q_mm"_s, jsonArray(pose.q)}, {u"w"_s, jsonArray(pose.w)}, {u"actuators_mm"_s, jsonArray(d)}};
 }
 

@@ -3,11 +3,10 @@
 #include "app/jobs/ReportJson.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/Database.h"
-#include "storage/ParameterFile.h"
-#include "storage/SessionFile.h"
 #include "storage/ProfileRepository.h"
 #include "storage/SessionRepository.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 
 using namespace Qt::Literals::StringLiterals;
@@ -22,6 +21,13 @@ CommandResult runCalibrateStored(const Arguments& args)
         return std::unexpected(CommandError{u"--session '%1' is not a session id"_s.arg(args.value(u"session"_s))});
     if (!args.positionals().isEmpty())
         return std::unexpected(CommandError{u"give either a session file or --session ID, not both"_s});
+    // Options first: a bad option must not touch the database.
+    const auto options = identificationOptions(args);
+    if (!options)
+        return std::unexpected(options.error());
+    const auto repeat = args.integer(u"repeat"_s, 1, 1, 100000);
+    if (!repeat)
+        return std::unexpected(repeat.error());
     // A mistyped --db must not create an empty database (as the storage commands: only the
     // built-in default location is created on first use).
     storage::Database::Options openOptions;
@@ -29,12 +35,6 @@ CommandResult runCalibrateStored(const Arguments& args)
     auto db = storage::Database::open(args.value(u"db"_s, storage::Database::defaultLocation()), openOptions);
     if (!db)
         return std::unexpected(CommandError{db.error().message});
-    const auto options = identificationOptions(args);
-    if (!options)
-        return std::unexpected(options.error());
-    const auto repeat = args.integer(u"repeat"_s, 1, 1, 100000);
-    if (!repeat)
-        return std::unexpected(repeat.error());
 
     storage::SessionRepository sessions(*db);
     const auto record = sessions.get(sessionId);
@@ -45,19 +45,30 @@ CommandResult runCalibrateStored(const Arguments& args)
     if (!profile)
         return std::unexpected(CommandError{profile.error().message});
 
-    // Excluded rows stay in the database with their reason but take no part in the fit.
+    // Excluded rows stay in the database with their reason but take no part in the fit; the
+    // report's row numbers are the session's own.
     model::MeasurementSession session;
     session.centre = record->centre;
     session.nominalLength = record->barLengthMm;
-    for (const storage::MeasurementRow& row : record->rows)
-        if (!row.excluded)
-            session.measurements.push_back(row.measurement);
+    std::vector<int> sessionRow;
+    for (qsizetype i = 0; i < record->rows.size(); ++i)
+        if (!record->rows[i].excluded) {
+            session.measurements.push_back(record->rows[i].measurement);
+            sessionRow.push_back(static_cast<int>(i) + 1);
+        }
 
-    const auto summary = calibrateRepeated(profile->geometry, session, *options, *repeat);
+    auto summary = calibrateRepeated(profile->geometry, session, *options, *repeat);
     if (!summary.ok)
-        return std::unexpected(CommandError{QString::fromStdString(summary.message), summary.cancelled ? 1 : 2});
+        return std::unexpected(calibrationFailure(summary));
+    for (solver::StageReport* stage : {&summary.stage1, &summary.stage2})
+        for (int& row : stage->outliers)
+            row = sessionRow[static_cast<std::size_t>(row - 1)];
     QJsonObject report = calibrationReportJson(summary);
+    report.insert(u"session_id"_s, sessionId);
 
+    // Files before the database: a calibration is stored only once everything asked for is written.
+    if (const auto written = writeCalibrationOutputs(args, summary, report, QJsonObject{{u"session_id"_s, sessionId}}); !written)
+        return std::unexpected(written.error());
     storage::CalibrationRecord result;
     result.sessionId = sessionId;
     result.estimate = summary.estimate;
@@ -72,18 +83,6 @@ CommandResult runCalibrateStored(const Arguments& args)
     if (!id)
         return std::unexpected(CommandError{id.error().message, 1});
     report.insert(u"calibration_id"_s, *id);
-    report.insert(u"session_id"_s, sessionId);
-
-    if (args.has(u"out"_s)) {
-        storage::ParameterFileContent model{summary.estimate, summary.sigma,
-                                            QJsonObject{{u"kind"_s, u"identified model"_s}, {u"session_id"_s, sessionId},
-                                                        {u"calibration_id"_s, *id}, {u"solution"_s, u"minimum-norm"_s}}};
-        if (const auto written = storage::writeParameterFile(args.value(u"out"_s), model); !written)
-            return std::unexpected(CommandError{written.error().toString()});
-    }
-    if (args.has(u"report"_s))
-        if (const auto written = storage::writeFileAtomically(args.value(u"report"_s), QJsonDocument(report).toJson()); !written)
-            return std::unexpected(CommandError{written.error().toString()});
     return report;
 }
 
