@@ -173,7 +173,7 @@ Database::Database(Database&& other) noexcept
       m_db(std::exchange(other.m_db, QSqlDatabase())),
       m_thread(other.m_thread),
       m_transactionDepth(other.m_transactionDepth),
-      m_rollbackOnly(other.m_rollbackOnly)
+      m_firstNestedError(std::move(other.m_firstNestedError))
 {
 }
 
@@ -187,7 +187,7 @@ Database& Database::operator=(Database&& other) noexcept
         m_db = std::exchange(other.m_db, QSqlDatabase());
         m_thread = other.m_thread;
         m_transactionDepth = other.m_transactionDepth;
-        m_rollbackOnly = other.m_rollbackOnly;
+        m_firstNestedError = std::move(other.m_firstNestedError);
     }
     return *this;
 }

@@ -11,6 +11,8 @@
 
 #include <expected>
 #include <initializer_list>
+#include <optional>
+#include <utility>
 #include <type_traits>
 
 namespace hc::storage {
@@ -78,23 +80,26 @@ public:
     {
         using Result = std::invoke_result_t<Body&>;
         if (m_transactionDepth > 0) {
-            ++m_transactionDepth;
+            // Nested: join the outer transaction. The guard restores the depth even when
+            // `body` throws, and a failure (or exception) dooms the outer transaction.
+            NestedGuard guard(*this);
             Result r = body();
-            --m_transactionDepth;
             if (!r)
-                m_rollbackOnly = true;
+                guard.failed(r.error());
+            guard.done();
             return r;
         }
         if (auto begun = beginWrite(); !begun)
             return std::unexpected(begun.error());
-        m_transactionDepth = 1;
-        m_rollbackOnly = false;
+        // Rolls back and resets the state if `body` throws: the connection never stays inside
+        // a transaction nobody will finish.
+        OuterGuard guard(*this);
         Result r = body();
-        m_transactionDepth = 0;
-        if (!r || m_rollbackOnly) {
+        std::optional<StorageError> nestedError = guard.finish();
+        if (!r || nestedError) {
             rollback();
-            if (r)
-                return std::unexpected(StorageError{StorageError::Code::Sql, QStringLiteral("a nested write failed; nothing was written")});
+            if (r) // the body ignored a failed nested write: report that write's own error
+                return std::unexpected(std::move(*nestedError));
             return r;
         }
         if (auto committed = commit(); !committed)
@@ -106,6 +111,62 @@ public:
     StorageError sqlError(const QSqlError& error, const QString& what) const;
 
 private:
+    /// Depth bookkeeping of a nested write(), exception-safe.
+    class NestedGuard final {
+    public:
+        explicit NestedGuard(Database& db) : m_db(db) { ++m_db.m_transactionDepth; }
+        ~NestedGuard()
+        {
+            --m_db.m_transactionDepth;
+            if (!m_done) // body threw
+                m_db.markRollbackOnly(StorageError{StorageError::Code::Sql, QStringLiteral("a nested write was interrupted by an exception")});
+        }
+        NestedGuard(const NestedGuard&) = delete;
+        NestedGuard& operator=(const NestedGuard&) = delete;
+        void failed(const StorageError& e) { m_db.markRollbackOnly(e); }
+        void done() { m_done = true; }
+
+    private:
+        Database& m_db;
+        bool m_done = false;
+    };
+    /// The outermost write(): resets depth and the doomed flag, rolls back when body threw.
+    class OuterGuard final {
+    public:
+        explicit OuterGuard(Database& db) : m_db(db)
+        {
+            m_db.m_transactionDepth = 1;
+            m_db.m_firstNestedError.reset();
+        }
+        ~OuterGuard()
+        {
+            if (m_active) { // body threw
+                m_db.m_transactionDepth = 0;
+                m_db.m_firstNestedError.reset();
+                m_db.rollback();
+            }
+        }
+        OuterGuard(const OuterGuard&) = delete;
+        OuterGuard& operator=(const OuterGuard&) = delete;
+        /// Leave the transaction state; the first error of a failed nested write, if any.
+        std::optional<StorageError> finish()
+        {
+            m_active = false;
+            m_db.m_transactionDepth = 0;
+            return std::exchange(m_db.m_firstNestedError, std::nullopt);
+        }
+
+    private:
+        Database& m_db;
+        bool m_active = true;
+    };
+    /// The first failure of a nested write is the one the outer write reports.
+    void markRollbackOnly(const StorageError& e)
+    {
+        if (!m_firstNestedError)
+            m_firstNestedError = e;
+    }
+
     Database() = default;
     std::expected<void, StorageError> configure(const Options& options);
     std::expected<void, StorageError> migrateStep(int from);
@@ -121,7 +182,7 @@ private:
     QSqlDatabase m_db;
     QThread* m_thread = nullptr;
     int m_transactionDepth = 0;
-    bool m_rollbackOnly = false;
+    std::optional<StorageError> m_firstNestedError; ///< set: the outer write must roll back
 };
 
 } // namespace hc::storage

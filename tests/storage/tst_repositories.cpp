@@ -18,6 +18,7 @@
 #include <QTest>
 
 #include <limits>
+#include <stdexcept>
 
 using namespace hc;
 using namespace hc::storage;
@@ -78,6 +79,8 @@ private slots:
     void damagedNumbersAreErrors();
     void nonFiniteValuesRefused_data() { test::addBackendRows(); }
     void nonFiniteValuesRefused();
+    void writeIsExceptionSafe_data() { test::addBackendRows(); }
+    void writeIsExceptionSafe();
     void reopenKeepsData_data() { test::addBackendRows(); }
     void reopenKeepsData();
     void notADatabase_data();
@@ -453,6 +456,51 @@ void TestRepositories::nonFiniteValuesRefused()
     t.figures.F_max_um = std::numeric_limits<double>::quiet_NaN();
     QVERIFY(CircularTestRepository(db).add(t).error().message.contains(u"F_max_um"_s));
     QCOMPARE(count(db, u"circular_tests"_s), 0);
+}
+
+void TestRepositories::writeIsExceptionSafe()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 profiles = count(db, u"profiles"_s);
+    MachineProfile p = ProfileRepository(db).get(prototypeId(db)).value();
+    p.name = u"Thrown away"_s;
+
+    // A body that throws leaves no transaction open: the next write commits normally.
+    bool thrown = false;
+    try {
+        (void)db.write([&]() -> std::expected<qint64, StorageError> {
+            if (auto id = ProfileRepository(db).add(p); !id)
+                return id;
+            throw std::runtime_error("out of memory (test)");
+        });
+    } catch (const std::runtime_error&) {
+        thrown = true;
+    }
+    QVERIFY(thrown);
+    QCOMPARE(count(db, u"profiles"_s), profiles);
+    p.name = u"Kept"_s;
+    const auto kept = ProfileRepository(db).add(p);
+    QVERIFY2(kept, kept ? "" : qPrintable(kept.error().message));
+    QCOMPARE(count(db, u"profiles"_s), profiles + 1);
+
+    // A nested write that fails dooms the outer one, which reports the first nested error even
+    // when the body carries on as if nothing happened.
+    p.name = u"Never stored"_s;
+    const auto outer = db.write([&]() -> std::expected<void, StorageError> {
+        (void)ProfileRepository(db).add(p);
+        MachineProfile duplicate = p;
+        (void)ProfileRepository(db).add(duplicate); // Conflict: the first failure
+        (void)CalibrationRepository(db).add(someCalibration(987654, 1)); // NotFound: a later one
+        return {};
+    });
+    QVERIFY(!outer);
+    QCOMPARE(outer.error().code, StorageError::Code::Conflict);
+    QVERIFY2(outer.error().message.contains(u"already taken"_s), qPrintable(outer.error().message));
+    QCOMPARE(count(db, u"profiles"_s), profiles + 1);
+    p.name = u"After the failed one"_s;
+    QVERIFY(ProfileRepository(db).add(p));
+    QCOMPARE(count(db, u"profiles"_s), profiles + 2);
 }
 
 void TestRepositories::reopenKeepsData()
