@@ -36,6 +36,23 @@ bool isBusy(const QSqlError& e)
 
 } // namespace
 
+QString Database::displayLocation(const QString& location)
+{
+    if (!isPostgresUrl(location))
+        return location;
+    const QUrl url(location);
+    if (url.isValid() && !url.host().isEmpty())
+        return url.toString(QUrl::RemovePassword);
+    // Not a URL Qt can take apart: drop anything between "user:" and "@" by hand.
+    QString text = location;
+    const qsizetype scheme = text.indexOf(u"://"_s) + 3;
+    const qsizetype at = text.lastIndexOf(u'@');
+    const qsizetype colon = text.indexOf(u':', scheme);
+    if (at > scheme && colon > 0 && colon < at)
+        text.remove(colon, at - colon);
+    return text;
+}
+
 bool Database::isPostgresUrl(const QString& location)
 {
     return location.startsWith(u"postgresql://"_s) || location.startsWith(u"postgres://"_s);
@@ -66,7 +83,7 @@ std::expected<Database, StorageError> Database::open(const QString& location, co
         return std::unexpected(StorageError{Code::CannotOpen, u"schema version %1 does not exist"_s.arg(options.targetVersion)});
 
     Database db;
-    db.m_location = location;
+    db.m_displayLocation = displayLocation(location); // never the password: it goes into messages
     db.m_thread = QThread::currentThread();
     db.m_name = newConnectionName();
 
@@ -76,7 +93,7 @@ std::expected<Database, StorageError> Database::open(const QString& location, co
         const QString name = url.path().mid(1);
         if (!url.isValid() || url.host().isEmpty() || name.isEmpty())
             return std::unexpected(StorageError{Code::CannotOpen,
-                                                u"'%1' is not a PostgreSQL URL of the form postgresql://user@host:port/name"_s.arg(location)});
+                                                u"'%1' is not a PostgreSQL URL of the form postgresql://user@host:port/name"_s.arg(db.m_displayLocation)});
         if (!QSqlDatabase::isDriverAvailable(u"QPSQL"_s))
             return std::unexpected(StorageError{Code::CannotOpen, u"the Qt PostgreSQL driver (QPSQL, Debian package libqt6sql6-psql) is not installed"_s});
         db.m_db = QSqlDatabase::addDatabase(u"QPSQL"_s, db.m_name);
@@ -134,7 +151,7 @@ std::expected<void, StorageError> Database::configure(const Options& options)
         if (!probe.exec(u"SELECT count(*) FROM sqlite_master WHERE name NOT LIKE 'sqlite_%'"_s) || !probe.next())
             return std::unexpected(StorageError{Code::NotADatabase,
                                                 u"'%1' is not a usable HybridCal database (%2); give another --db or restore a backup"_s.arg(
-                                                    m_location, probe.lastError().text())});
+                                                    m_displayLocation, probe.lastError().text())});
         const qint64 tables = probe.value(0).toLongLong();
         probe.finish();
         for (const QString& pragma : {u"PRAGMA foreign_keys = ON"_s, u"PRAGMA busy_timeout = %1"_s.arg(options.busyTimeoutMs),
@@ -142,14 +159,14 @@ std::expected<void, StorageError> Database::configure(const Options& options)
             QSqlQuery q(m_db);
             if (!q.exec(pragma))
                 return std::unexpected(StorageError{isBusy(q.lastError()) ? Code::Busy : Code::NotADatabase,
-                                                    u"cannot use '%1' as a database (%2): %3"_s.arg(m_location, pragma, q.lastError().text())});
+                                                    u"cannot use '%1' as a database (%2): %3"_s.arg(m_displayLocation, pragma, q.lastError().text())});
         }
         const auto version = schemaVersion();
         if (!version)
             return std::unexpected(version.error());
         if (*version == 0 && tables > 0)
             return std::unexpected(StorageError{Code::NotADatabase,
-                                                u"'%1' is an SQLite database of another program, not a HybridCal one"_s.arg(m_location)});
+                                                u"'%1' is an SQLite database of another program, not a HybridCal one"_s.arg(m_displayLocation)});
     } else {
         QSqlQuery q(m_db);
         q.exec(u"SET client_min_messages TO WARNING"_s);
@@ -160,7 +177,7 @@ std::expected<void, StorageError> Database::configure(const Options& options)
     if (*version > kSchemaVersion)
         return std::unexpected(StorageError{Code::NewerSchema,
                                             u"'%1' was written by a newer HybridCal (schema version %2, this one knows up to %3); update HybridCal"_s.arg(
-                                                m_location)
+                                                m_displayLocation)
                                                 .arg(*version)
                                                 .arg(kSchemaVersion)});
     return migrate(options.targetVersion);
@@ -168,7 +185,7 @@ std::expected<void, StorageError> Database::configure(const Options& options)
 
 Database::Database(Database&& other) noexcept
     : m_name(std::exchange(other.m_name, QString())),
-      m_location(std::move(other.m_location)),
+      m_displayLocation(std::move(other.m_displayLocation)),
       m_backend(other.m_backend),
       m_db(std::exchange(other.m_db, QSqlDatabase())),
       m_thread(other.m_thread),
@@ -182,7 +199,7 @@ Database& Database::operator=(Database&& other) noexcept
     if (this != &other) {
         close();
         m_name = std::exchange(other.m_name, QString());
-        m_location = std::move(other.m_location);
+        m_displayLocation = std::move(other.m_displayLocation);
         m_backend = other.m_backend;
         m_db = std::exchange(other.m_db, QSqlDatabase());
         m_thread = other.m_thread;
@@ -279,15 +296,15 @@ std::expected<int, StorageError> Database::schemaVersion()
     QSqlQuery q(connection());
     if (m_backend == Backend::Sqlite) {
         if (!q.exec(u"PRAGMA user_version"_s) || !q.next())
-            return std::unexpected(sqlError(q.lastError(), u"reading the schema version of '%1'"_s.arg(m_location)));
+            return std::unexpected(sqlError(q.lastError(), u"reading the schema version of '%1'"_s.arg(m_displayLocation)));
         return q.value(0).toInt();
     }
     if (!q.exec(u"SELECT to_regclass('hybridcal_schema') IS NOT NULL"_s) || !q.next())
-        return std::unexpected(sqlError(q.lastError(), u"reading the schema version of '%1'"_s.arg(m_location)));
+        return std::unexpected(sqlError(q.lastError(), u"reading the schema version of '%1'"_s.arg(m_displayLocation)));
     if (!q.value(0).toBool())
         return 0;
     if (!q.exec(u"SELECT version FROM hybridcal_schema"_s))
-        return std::unexpected(sqlError(q.lastError(), u"reading the schema version of '%1'"_s.arg(m_location)));
+        return std::unexpected(sqlError(q.lastError(), u"reading the schema version of '%1'"_s.arg(m_displayLocation)));
     return q.next() ? q.value(0).toInt() : 0;
 }
 
@@ -335,7 +352,7 @@ std::expected<void, StorageError> Database::migrate(int target)
         if (!stepped)
             return std::unexpected(StorageError{stepped.error().code,
                                                 u"upgrading '%1' from schema version %2 failed, nothing was changed: %3"_s.arg(
-                                                    m_location)
+                                                    m_displayLocation)
                                                     .arg(*current)
                                                     .arg(stepped.error().message)});
     }
@@ -355,7 +372,7 @@ std::expected<void, StorageError> Database::beginWrite()
         if (!isBusy(last))
             break;
     }
-    return std::unexpected(sqlError(last, u"starting a write transaction on '%1'"_s.arg(m_location)));
+    return std::unexpected(sqlError(last, u"starting a write transaction on '%1'"_s.arg(m_displayLocation)));
 }
 
 std::expected<void, StorageError> Database::commit()
@@ -363,7 +380,7 @@ std::expected<void, StorageError> Database::commit()
     QSqlQuery q(connection());
     if (q.exec(u"COMMIT"_s))
         return {};
-    const StorageError error = sqlError(q.lastError(), u"committing to '%1'"_s.arg(m_location));
+    const StorageError error = sqlError(q.lastError(), u"committing to '%1'"_s.arg(m_displayLocation));
     rollback();
     return std::unexpected(error);
 }

@@ -51,7 +51,10 @@ public:
     ~Database();
 
     Backend backend() const { return m_backend; }
-    const QString& location() const { return m_location; }
+    /// Where the database is, for messages: the file, or the URL without its password.
+    const QString& location() const { return m_displayLocation; }
+    /// `location` as shown to a user: a PostgreSQL URL loses its password.
+    static QString displayLocation(const QString& location);
     QSqlDatabase& connection();
 
     /// Current schema version (PRAGMA user_version; a one-row table on PostgreSQL).
@@ -177,7 +180,7 @@ private:
     void close();
 
     QString m_name;
-    QString m_location;
+    QString m_displayLocation;
     Backend m_backend = Backend::Sqlite;
     QSqlDatabase m_db;
     QThread* m_thread = nullptr;

@@ -595,6 +595,15 @@ void TestRepositories::unreachableServer()
     const auto malformed = Database::open(u"postgresql://"_s);
     QVERIFY(!malformed);
     QCOMPARE(malformed.error().code, StorageError::Code::CannotOpen);
+
+    // The password never appears in a message.
+    for (const QString& location : {u"postgresql://nobody:s3cret-pw@127.0.0.1:1/hybridcal"_s, u"postgresql://nobody:s3cret-pw@/hybridcal"_s,
+                                    u"postgres://nobody:s3cret-pw@127.0.0.1:1"_s}) {
+        const auto refused = Database::open(location);
+        QVERIFY(!refused);
+        QVERIFY2(!refused.error().message.contains(u"s3cret"_s), qPrintable(refused.error().message));
+    }
+    QCOMPARE(Database::displayLocation(u"postgresql://u:pw@db.example:5433/shop"_s), u"postgresql://u@db.example:5433/shop"_s);
 }
 
 QTEST_GUILESS_MAIN(TestRepositories)
