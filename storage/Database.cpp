@@ -170,6 +170,20 @@ std::expected<void, StorageError> Database::configure(const Options& options)
     } else {
         QSqlQuery q(m_db);
         q.exec(u"SET client_min_messages TO WARNING"_s);
+        // As on SQLite: a database that already holds another program's tables is never taken
+        // over (migration 1 would mix our tables into it).
+        if (!q.exec(u"SELECT count(*) FROM information_schema.tables WHERE table_schema = current_schema()"_s) || !q.next())
+            return std::unexpected(sqlError(q.lastError(), u"listing the tables of '%1'"_s.arg(m_displayLocation)));
+        const qint64 tables = q.value(0).toLongLong();
+        q.finish();
+        const auto version = schemaVersion();
+        if (!version)
+            return std::unexpected(version.error());
+        if (*version == 0 && tables > 0)
+            return std::unexpected(StorageError{Code::NotADatabase,
+                                                u"the PostgreSQL database '%1' already holds %2 table(s) of another program, not a HybridCal "
+                                                "history; give an empty database or another --db"_s.arg(m_displayLocation)
+                                                    .arg(tables)});
     }
     const auto version = schemaVersion();
     if (!version)

@@ -87,6 +87,8 @@ private slots:
     void notADatabase();
     void newerSchemaRefused();
     void unreachableServer();
+    void postgresForeignDatabaseRefused_data() { test::addBackendRows(); }
+    void postgresForeignDatabaseRefused();
 };
 
 void TestRepositories::prototypeInEveryNewDatabase()
@@ -604,6 +606,48 @@ void TestRepositories::unreachableServer()
         QVERIFY2(!refused.error().message.contains(u"s3cret"_s), qPrintable(refused.error().message));
     }
     QCOMPARE(Database::displayLocation(u"postgresql://u:pw@db.example:5433/shop"_s), u"postgresql://u@db.example:5433/shop"_s);
+}
+
+void TestRepositories::postgresForeignDatabaseRefused()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    if (backend != u"postgresql")
+        QSKIP("PostgreSQL only (the SQLite case is notADatabase)");
+    QUrl url(scratch.location());
+    url.setPassword(u"s3cret-pw"_s); // trust authentication ignores it; messages must too
+    {
+        QSqlDatabase raw = QSqlDatabase::addDatabase(u"QPSQL"_s, u"foreign"_s);
+        raw.setHostName(url.host());
+        raw.setPort(url.port(5432));
+        raw.setUserName(url.userName());
+        raw.setDatabaseName(url.path().mid(1));
+        QVERIFY(raw.open());
+        QSqlQuery q(raw);
+        QVERIFY(q.exec(u"CREATE TABLE invoices (id INTEGER PRIMARY KEY, amount NUMERIC)"_s));
+        QVERIFY(q.exec(u"INSERT INTO invoices VALUES (1, 99.5)"_s));
+        q.finish();
+        raw.close();
+    }
+    QSqlDatabase::removeDatabase(u"foreign"_s);
+    const auto db = Database::open(url.toString());
+    QVERIFY(!db);
+    QCOMPARE(db.error().code, StorageError::Code::NotADatabase);
+    QVERIFY2(db.error().message.contains(u"another program"_s), qPrintable(db.error().message));
+    QVERIFY2(!db.error().message.contains(u"s3cret"_s), qPrintable(db.error().message));
+    {
+        QSqlDatabase raw = QSqlDatabase::addDatabase(u"QPSQL"_s, u"foreign"_s);
+        raw.setHostName(url.host());
+        raw.setPort(url.port(5432));
+        raw.setUserName(url.userName());
+        raw.setDatabaseName(url.path().mid(1));
+        QVERIFY(raw.open());
+        QSqlQuery q(raw);
+        QVERIFY(q.exec(u"SELECT count(*) FROM information_schema.tables WHERE table_schema = current_schema()"_s) && q.next());
+        QCOMPARE(q.value(0).toInt(), 1); // untouched: no HybridCal table was added
+        q.finish();
+        raw.close();
+    }
+    QSqlDatabase::removeDatabase(u"foreign"_s);
 }
 
 QTEST_GUILESS_MAIN(TestRepositories)
