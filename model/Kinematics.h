@@ -89,8 +89,10 @@ std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineG
 
 /// Inverse kinematics on the erroneous model: Gauss–Newton from the closed-form seed, then
 /// the actuator readings from the model's legs. Fails rather than returning a wrong answer.
-/// The requested branch is kept (θ5 ≥ 0 or < 0). With errors θ4 is no longer free at
-/// sin θ5 ≈ 0: the errors fix it, so `preferredTheta4` only seeds the iteration there.
+/// The requested branch is kept (θ5 ≥ 0 or < 0) wherever a solution on it exists. Within the
+/// errors' reach of the singularity (|θ5| of a few arc seconds to arc minutes) the errors fix θ4
+/// and the sign of θ5: there `preferredTheta4` only seeds the iteration, and the solution
+/// returned is the converged one nearest the seed.
 std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine& machine,
                                                                    const Eigen::Vector3d& q,
                                                                    const Eigen::Vector3d& w,

@@ -122,6 +122,13 @@ void TestCommandLine::badInput_data()
     QTest::newRow("calibrate missing file") << QStringList{u"calibrate"_s, u"/nonexistent.csv"_s, u"--out"_s, u"/tmp/x.json"_s} << u"cannot open"_s;
     QTest::newRow("simulate too few points") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--points"_s, u"5"_s, u"--out"_s, u"/tmp/x.csv"_s}
                                              << u"outside [20, 2000]"_s;
+    QTest::newRow("truth to an unwritable place") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, u"/tmp/hc-never-written.csv"_s,
+                                                                 u"--truth-out"_s, u"/nonexistent/t.json"_s}
+                                                  << u"no file was written"_s;
+    QTest::newRow("db without session") << QStringList{u"calibrate"_s, referencePath("session-paper-32.csv"), u"--db"_s, u"/tmp/x.sqlite"_s}
+                                        << u"--db goes with --session"_s;
+    QTest::newRow("flag with a value") << QStringList{u"circle"_s, u"--truth"_s, referencePath("truth-paper.json"), u"--allow-out-of-stroke=yes"_s}
+                                       << u"takes no value"_s;
     QTest::newRow("circle out of stroke") << QStringList{u"circle"_s, u"--truth"_s, referencePath("truth-paper.json"), u"--centre"_s, u"0,0,1500"_s}
                                           << u"leaves the machine's limits"_s;
 }
@@ -135,6 +142,7 @@ void TestCommandLine::badInput()
     QVERIFY(r.json.isEmpty());
     QVERIFY2(r.stderrText.contains(message), qPrintable(r.stderrText));
     QCOMPARE(r.stderrText.trimmed().count(u'\n'), 0); // one line
+    QVERIFY(!QFile::exists(u"/tmp/hc-never-written.csv"_s));
 }
 
 void TestCommandLine::paperExperiment()

@@ -20,6 +20,7 @@ private slots:
     void badInput();
     void compensatedConverges_data();
     void compensatedConverges();
+    void compensatedKeepsTheBranch();
     void compensatedFailsInsteadOfLying();
     void limitsReportWhatAndHowMuch();
 };
@@ -113,6 +114,16 @@ void TestInverseKinematics::singularWristKeepsPreferredTheta4()
         const auto c = model::compensatedInverseKinematics(erroneous, pose.q, pose.w, o);
         QVERIFY2(c.has_value(), c ? "" : c.error().message.c_str());
         QVERIFY(c->positionError <= 1e-9);
+        // At the singularity the errors, not the caller, decide θ4 and the sign of θ5; whichever
+        // branch is asked for, the answer is a converged solution just off the singularity.
+        for (const auto branch : {model::Branch::Positive, model::Branch::Negative}) {
+            o.branch = branch;
+            const auto b = model::compensatedInverseKinematics(erroneous, pose.q, pose.w, o);
+            QVERIFY(b.has_value());
+            QVERIFY(std::abs(b->joints[model::Theta5]) < 1e-3);
+            QVERIFY((model::forwardKinematics(erroneous, b->joints).q - pose.q).norm() <= 1e-9);
+        }
+        o.branch = model::Branch::Positive;
     }
 }
 
@@ -174,6 +185,24 @@ void TestInverseKinematics::compensatedConverges()
         QVERIFY((reached.w - target.w).norm() <= 1e-10);
         QVERIFY(c->iterations <= 10);
         QVERIFY((c->actuators - model::actuatorReadings(machine, c->joints)).norm() < 1e-12);
+    }
+}
+
+void TestInverseKinematics::compensatedKeepsTheBranch()
+{
+    std::mt19937_64 rng(17);
+    const model::Machine erroneous{model::MachineGeometry{}, solver::randomErrors(rng, {100, 100})};
+    for (int i = 0; i < 200; ++i) {
+        const model::JointReadings r = randomReadings(rng, i % 2 == 1);
+        const model::ToolPose target = model::forwardKinematics(erroneous, r);
+        for (const auto branch : {model::Branch::Positive, model::Branch::Negative}) {
+            model::IkOptions o;
+            o.branch = branch;
+            const auto c = model::compensatedInverseKinematics(erroneous, target.q, target.w, o);
+            QVERIFY2(c.has_value(), c ? "" : c.error().message.c_str());
+            QCOMPARE(c->joints[model::Theta5] >= 0, branch == model::Branch::Positive);
+            QVERIFY((model::forwardKinematics(erroneous, c->joints).q - target.q).norm() <= 1e-9);
+        }
     }
 }
 

@@ -31,6 +31,8 @@ private slots:
     void badSessionsAreRefused_data();
     void badSessionsAreRefused();
     void outlierIsFlagged();
+    void degeneratePlanIsNotAResult();
+    void sigmaHatIgnoresTheRobustLoss();
     void robustLossDownweightsOutlier();
     void cancelStopsTheSolve();
     void iterationLimitIsNotAResult();
@@ -257,6 +259,9 @@ void TestIdentification::badSessionsAreRefused_data()
     QTest::newRow("wrong bar") << 2 << u"from the nominal bar length"_s;
     QTest::newRow("duplicate") << 3 << u"same pose"_s;
     QTest::newRow("no centre") << 4 << u"centre"_s;
+    QTest::newRow("huge t3") << 5 << u"not a real travel"_s;
+    QTest::newRow("actuator 1e6") << 6 << u"not a real actuator length"_s;
+    QTest::newRow("angle beyond a turn") << 7 << u"beyond a full turn"_s;
 }
 
 void TestIdentification::badSessionsAreRefused()
@@ -281,9 +286,19 @@ void TestIdentification::badSessionsAreRefused()
     case 4:
         s.centre = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
         break;
+    case 5:
+        s.measurements[2].encodersDeg[2] = 1e200;
+        break;
+    case 6:
+        s.measurements[2].actuators[0] = 1e6;
+        break;
+    case 7:
+        s.measurements[2].encodersDeg[3] = 400;
+        break;
     }
     const auto fit = solver::calibrate(m_truth.geometry, s);
     QVERIFY(!fit.ok);
+    QVERIFY(fit.inputRejected);
     QVERIFY2(QString::fromStdString(fit.message).contains(expected), fit.message.c_str());
 }
 
@@ -295,6 +310,46 @@ void TestIdentification::outlierIsFlagged()
     QVERIFY(fit.ok);
     QVERIFY2(std::find(fit.stage1.outliers.begin(), fit.stage1.outliers.end(), 12) != fit.stage1.outliers.end(),
              "row 12 should be flagged");
+}
+
+void TestIdentification::degeneratePlanIsNotAResult()
+{
+    // Poses on a 1 mm circle at the top of the sphere, tool vertical: the data determine little.
+    std::vector<solver::TargetPose> plan;
+    for (int k = 0; k < 24; ++k) {
+        const double a = 2 * model::kPi * k / 24;
+        plan.push_back({Eigen::Vector3d(std::cos(a), std::sin(a), 1500 + std::sqrt(150.0 * 150.0 - 1.0)), Eigen::Vector3d(0, 0, 1)});
+    }
+    solver::SimulationOptions o;
+    o.noise.ballbarUm = 0;
+    o.noise.actuatorUm = 0;
+    auto session = solver::simulateSession(m_truth, {0, 0, 1500}, plan, o);
+    QVERIFY(session.has_value());
+    const auto fit = solver::calibrate(m_truth.geometry, *session);
+    QVERIFY(!fit.ok);
+    QVERIFY(!fit.inputRejected);
+    QVERIFY2(QString::fromStdString(fit.message).contains(u"degenerate"_s), fit.message.c_str());
+    QVERIFY(fit.stage1.rank < 18);
+}
+
+void TestIdentification::sigmaHatIgnoresTheRobustLoss()
+{
+    model::MeasurementSession s = m_noisy;
+    s.measurements[11].length += 0.010;
+    solver::IdentificationOptions o;
+    o.loss = solver::RobustLoss::Huber;
+    const auto fit = solver::calibrate(m_truth.geometry, s, o);
+    QVERIFY(fit.ok);
+    double sum = 0;
+    for (const double r : fit.stage1.residualsUm)
+        sum += r * r;
+    const double expected = std::sqrt(sum / (fit.stage1.residuals - fit.stage1.rank));
+    QVERIFY2(std::abs(fit.stage1.sigmaHat - expected) < 1e-9 * expected,
+             qPrintable(u"σ̂ %1, Σr²/(m−L) gives %2"_s.arg(fit.stage1.sigmaHat).arg(expected)));
+    // No rounding-level residual is ever an outlier.
+    const auto clean = solver::calibrate(m_truth.geometry, m_noiseFree);
+    QVERIFY(clean.stage1.outliers.empty());
+    QVERIFY(clean.stage2.outliers.empty());
 }
 
 void TestIdentification::robustLossDownweightsOutlier()

@@ -71,6 +71,9 @@ void TestParameterFile::refused_data()
     QTest::newRow("radian units") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"units\": {\"angle\": \"rad\", \"length\": \"um\"}}") << 2 << u"angle unit must be"_s;
     QTest::newRow("mm units") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"units\": {\"angle\": \"arcsec\",\n\"length\": \"mm\"}}") << 3 << u"length unit must be"_s;
     QTest::newRow("array top level") << QByteArray("[1, 2]") << 1 << u"object"_s;
+    QTest::newRow("repeated key") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\"u1y\": 1,\n\"u1y\": 2}}") << 3 << u"appears twice"_s;
+    QTest::newRow("angle in degrees") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\"u1y\": 1e9}}") << 2 << u"beyond"_s;
+    QTest::newRow("length in mm?") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"legs\": {\"dd1\": 25000}}") << 2 << u"beyond"_s;
 }
 
 void TestParameterFile::refused()
