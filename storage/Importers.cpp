@@ -8,8 +8,6 @@
 #include <QFile>
 #include <QFileInfo>
 
-#include <algorithm>
-#include <tuple>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -39,6 +37,16 @@ std::expected<void, FileError> checkCommon(const QByteArray& bytes, const QStrin
     return {};
 }
 
+/// The parser's limits for an import: checked while parsing, so that an error names the
+/// first row too many.
+CsvLimits csvLimits(const ImportLimits& limits, std::size_t maxRows)
+{
+    CsvLimits l;
+    l.maxBytes = limits.maxBytes;
+    l.maxRows = maxRows;
+    return l;
+}
+
 } // namespace
 
 QString sha256Hex(const QByteArray& bytes)
@@ -55,11 +63,9 @@ std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes
 {
     if (auto ok = checkCommon(bytes, fileName, limits); !ok)
         return std::unexpected(ok.error());
-    auto parsed = parseSession(bytes, fileName);
+    auto parsed = parseSession(bytes, fileName, csvLimits(limits, limits.maxMeasurements));
     if (!parsed)
         return std::unexpected(parsed.error());
-    if (parsed->measurements.size() > limits.maxMeasurements)
-        return std::unexpected(FileError{fileName, 0, 0, u"%1 measurements, more than the %2 a session may hold"_s.arg(parsed->measurements.size()).arg(limits.maxMeasurements)});
     SessionRecord s;
     s.centre = parsed->centre;
     s.barLengthMm = parsed->nominalLength;
@@ -91,21 +97,9 @@ std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& by
 {
     if (auto ok = checkCommon(bytes, fileName, limits); !ok)
         return std::unexpected(ok.error());
-    auto parsed = parseTrace(bytes, fileName);
+    auto parsed = parseTrace(bytes, fileName, csvLimits(limits, limits.maxTraceSamples));
     if (!parsed)
         return std::unexpected(parsed.error());
-    // A ball-bar records one radius per angle and direction: a repeated pair is a duplicated row.
-    std::vector<std::tuple<int, double, std::size_t>> keys;
-    keys.reserve(parsed->samples.size());
-    for (std::size_t i = 0; i < parsed->samples.size(); ++i)
-        keys.emplace_back(parsed->samples[i].direction == model::Direction::Cw ? 1 : 0, parsed->samples[i].angleDeg, i);
-    std::sort(keys.begin(), keys.end());
-    for (std::size_t i = 1; i < keys.size(); ++i)
-        if (std::get<0>(keys[i]) == std::get<0>(keys[i - 1]) && std::get<1>(keys[i]) == std::get<1>(keys[i - 1])) {
-            const auto [a, b] = std::minmax(std::get<2>(keys[i]), std::get<2>(keys[i - 1]));
-            return std::unexpected(FileError{fileName, 0, 0,
-                                             u"duplicate rows: samples %1 and %2 have the same angle %3° and direction"_s.arg(a + 1).arg(b + 1).arg(std::get<1>(keys[i]))});
-        }
     CircularTestRecord t;
     t.trace = std::move(*parsed);
     t.label = QFileInfo(fileName).fileName();

@@ -20,6 +20,7 @@ class Database;
 struct ImportLimits {
     qint64 maxBytes = 32 * 1024 * 1024;     ///< larger files are refused unread
     std::size_t maxMeasurements = 100'000;  ///< rows of a session file
+    std::size_t maxTraceSamples = 200'000;  ///< rows of a trace file (never above kMaxTraceSamples)
 };
 
 /// SHA-256 of `bytes`, lower-case hex.

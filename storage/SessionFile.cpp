@@ -19,9 +19,9 @@ const std::vector<std::string_view>& sessionColumns()
     return columns;
 }
 
-std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName)
+std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName, const CsvLimits& limits)
 {
-    auto csv = parseCsv(bytes, fileName, sessionColumns());
+    auto csv = parseCsv(bytes, fileName, sessionColumns(), limits);
     if (!csv)
         return std::unexpected(csv.error());
     if (const auto repeated = csv->repeatedKey({"centre_mm", "ballbar_nominal_mm"}))
@@ -65,7 +65,7 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
         const std::array<double, 5> pose{v[0], v[1], v[2], v[3], v[4]};
         if (const auto [it, inserted] = seen.emplace(pose, row.line); !inserted)
             return std::unexpected(FileError{fileName, row.line, 0,
-                                             u"duplicate pose: the same encoder readings as line %1"_s.arg(it->second)});
+                                             u"duplicate pose: line %1 repeats line %2 (the same encoder readings)"_s.arg(row.line).arg(it->second)});
         model::Measurement meas;
         meas.encodersDeg << v[0], v[1], v[2], v[3], v[4];
         meas.actuators = Eigen::Vector3d(v[5], v[6], v[7]);

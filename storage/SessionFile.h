@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/Measurement.h"
+#include "storage/CsvReader.h"
 #include "storage/FileError.h"
 
 #include <QByteArray>
@@ -16,8 +17,10 @@ namespace hc::storage {
 const std::vector<std::string_view>& sessionColumns();
 
 /// Parse a session CSV. Every malformed cell, row or metadata value is refused with its file,
-/// line and column; duplicate poses and non-positive lengths are refused too.
-std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName);
+/// line and column; duplicate poses ("line N repeats line M"), non-positive lengths and more
+/// than `limits.maxRows` measurements are refused too.
+std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName,
+                                                                 const CsvLimits& limits = {});
 std::expected<model::MeasurementSession, FileError> readSessionFile(const QString& path);
 
 /// Session CSV text; reading it back gives numerically identical values.

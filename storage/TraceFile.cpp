@@ -5,7 +5,10 @@
 #include "storage/SessionFile.h"
 
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -21,11 +24,11 @@ const std::vector<std::string_view>& traceColumns()
 
 } // namespace
 
-std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& bytes, const QString& fileName)
+std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& bytes, const QString& fileName, const CsvLimits& limits)
 {
-    CsvLimits limits;
-    limits.maxRows = kMaxTraceSamples;
-    auto csv = parseCsv(bytes, fileName, traceColumns(), limits);
+    CsvLimits traceLimits = limits;
+    traceLimits.maxRows = std::min(limits.maxRows, kMaxTraceSamples);
+    auto csv = parseCsv(bytes, fileName, traceColumns(), traceLimits);
     if (!csv)
         return std::unexpected(csv.error());
     if (const auto repeated = csv->repeatedKey({"centre_mm", "radius_mm", "plane", "feed_mm_per_min"}))
@@ -72,6 +75,8 @@ std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& byte
     if (!havePlane)
         return std::unexpected(FileError{fileName, 0, 0, u"missing required metadata '# plane: XY|YZ|ZX'"_s});
 
+    // A ball-bar records one radius per angle and direction: a repeated pair is a duplicated row.
+    std::map<std::pair<int, double>, int> seen;
     trace.samples.reserve(csv->rows.size());
     for (const CsvContent::Row& row : csv->rows) {
         model::CircularTrace::Sample s;
@@ -91,6 +96,11 @@ std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& byte
         else
             return std::unexpected(csv->errorAt(row, 2, u"column 'direction': '%1' is not ccw or cw"_s.arg(
                                                             QString::fromUtf8(d.data(), static_cast<qsizetype>(d.size())))));
+        if (const auto [it, inserted] = seen.emplace(std::pair(s.direction == model::Direction::Cw ? 1 : 0, *angle), row.line); !inserted)
+            return std::unexpected(csv->errorAt(row, 0, u"duplicate row: line %1 repeats line %2 (the same angle %3° and direction %4)"_s.arg(row.line)
+                                                            .arg(it->second)
+                                                            .arg(*angle)
+                                                            .arg(QString::fromUtf8(d.data(), static_cast<qsizetype>(d.size())))));
         s.angleDeg = *angle;
         s.deviationUm = *dev;
         trace.samples.push_back(s);
