@@ -191,6 +191,7 @@ private slots:
     void upgradesShippedV1Fixture();
     void stepwise_data() { test::addBackendRows(); }
     void stepwise();
+    void eachStepIsOneTransaction_data() { test::addBackendRows(); }
     void eachStepIsOneTransaction();
 };
 
@@ -310,35 +311,61 @@ void TestMigrations::stepwise()
 
 void TestMigrations::eachStepIsOneTransaction()
 {
-    // A version-2 database whose session notes cannot move (a session_notes table already
-    // exists): the step to 3 fails and leaves version 2 exactly as it was.
-    QTemporaryDir dir;
-    const QString path = dir.filePath(u"blocked.sqlite"_s);
+    // The step to version 3 creates session_notes, moves the notes into it and then clears
+    // sessions.notes_text. A trigger makes that last statement fail, after the table was created
+    // and filled: all of the step must be rolled back, leaving version 2 exactly as it was.
+    HC_SCRATCH_DATABASE(scratch);
+    const bool pg = backend == u"postgresql";
     {
         Database::Options v1;
         v1.targetVersion = 1;
-        auto db = Database::open(path, v1);
-        QVERIFY(db && insertV1Data(*db));
+        auto db = Database::open(scratch.location(), v1);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QVERIFY(insertV1Data(*db));
     }
     {
         Database::Options v2;
         v2.targetVersion = 2;
-        auto db = Database::open(path, v2);
+        auto db = Database::open(scratch.location(), v2);
         QVERIFY(db);
-        QVERIFY(db->executeFixed(u"CREATE TABLE session_notes (x INTEGER)"_s));
+        if (pg) {
+            QVERIFY(db->executeFixed(u"CREATE FUNCTION hc_test_block() RETURNS trigger LANGUAGE plpgsql AS "
+                                     "$$ BEGIN RAISE EXCEPTION 'blocked by the test'; END $$"_s));
+            QVERIFY(db->executeFixed(u"CREATE TRIGGER block_notes_move BEFORE UPDATE OF notes_text ON sessions "
+                                     "FOR EACH ROW EXECUTE FUNCTION hc_test_block()"_s));
+        } else {
+            QVERIFY(db->executeFixed(u"CREATE TRIGGER block_notes_move BEFORE UPDATE OF notes_text ON sessions "
+                                     "BEGIN SELECT RAISE(ABORT, 'blocked by the test'); END"_s));
+        }
     }
-    const auto failed = Database::open(path);
+    const auto failed = Database::open(scratch.location());
     QVERIFY(!failed);
     QVERIFY2(failed.error().message.contains(u"from schema version 2"_s), qPrintable(failed.error().message));
     QVERIFY(failed.error().message.contains(u"nothing was changed"_s));
+    QVERIFY2(failed.error().message.contains(u"blocked by the test"_s), qPrintable(failed.error().message)); // it failed mid-step
+
     Database::Options v2;
     v2.targetVersion = 2;
-    auto db = Database::open(path, v2);
-    QVERIFY(db);
-    QCOMPARE(*db->schemaVersion(), 2);
-    auto notes = db->run(u"SELECT notes_text FROM sessions"_s);
-    QVERIFY(notes && notes->next());
-    QCOMPARE(notes->value(0).toString(), u"note: first run\noperator: M. Müller\nempty: \n"_s);
+    {
+        auto db = Database::open(scratch.location(), v2);
+        QVERIFY(db);
+        QCOMPARE(*db->schemaVersion(), 2);
+        // The table the step created and filled before it failed is gone again.
+        auto created = db->run(pg ? u"SELECT count(*) FROM information_schema.tables WHERE table_name = 'session_notes'"_s
+                                  : u"SELECT count(*) FROM sqlite_master WHERE name = 'session_notes'"_s);
+        QVERIFY(created && created->next());
+        QCOMPARE(created->value(0).toInt(), 0);
+        created->finish();
+        auto notes = db->run(u"SELECT notes_text FROM sessions"_s);
+        QVERIFY(notes && notes->next());
+        QCOMPARE(notes->value(0).toString(), u"note: first run\noperator: M. Müller\nempty: \n"_s);
+        notes->finish();
+        QVERIFY(db->executeFixed(pg ? u"DROP TRIGGER block_notes_move ON sessions"_s : u"DROP TRIGGER block_notes_move"_s));
+    }
+    // Without the obstacle the same database upgrades with nothing lost.
+    HC_OPEN(db, scratch.location());
+    QCOMPARE(*db.schemaVersion(), Database::kSchemaVersion);
+    verifyV1Data(db);
 }
 
 QTEST_GUILESS_MAIN(TestMigrations)
