@@ -62,6 +62,8 @@ private slots:
     void acceptedAfterRefusals_data() { test::addBackendRows(); }
     void acceptedAfterRefusals();
     void checksumIsOfTheFileBytes();
+    void failureMidWriteChangesNothing_data() { test::addBackendRows(); }
+    void failureMidWriteChangesNothing();
 };
 
 void TestImporters::refused_data()
@@ -208,6 +210,47 @@ void TestImporters::checksumIsOfTheFileBytes()
     QVERIFY(a && b);
     QCOMPARE(a->source.sha256, sha256Hex(kMeta + kHeader + kRow1));
     QVERIFY(a->source.sha256 != b->source.sha256);
+}
+
+void TestImporters::failureMidWriteChangesNothing()
+{
+    // A valid file whose write fails half-way (a trigger refuses the 10th measurement row, as a
+    // full disk or a lost server would): the session row and the first 9 measurements are
+    // already written in the transaction and must all be rolled back.
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 profileId = ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName))->id;
+    const bool pg = backend == u"postgresql";
+    if (pg) {
+        QVERIFY(db.executeFixed(u"CREATE FUNCTION hc_test_fail_10th() RETURNS trigger LANGUAGE plpgsql AS "
+                                "$$ BEGIN IF NEW.idx = 9 THEN RAISE EXCEPTION 'disk full (test)'; END IF; RETURN NEW; END $$"_s));
+        QVERIFY(db.executeFixed(u"CREATE TRIGGER fail_10th BEFORE INSERT ON measurements FOR EACH ROW EXECUTE FUNCTION hc_test_fail_10th()"_s));
+    } else {
+        QVERIFY(db.executeFixed(u"CREATE TRIGGER fail_10th BEFORE INSERT ON measurements WHEN NEW.idx = 9 "
+                                "BEGIN SELECT RAISE(ABORT, 'disk full (test)'); END"_s));
+    }
+    const QList<qint64> before = counts(db);
+    QByteArray content = kMeta + "# note: written half-way\n" + kHeader;
+    for (int i = 0; i < 20; ++i)
+        content += QByteArray::number(0.01 * i) + ",-2.3,74.6,-63.4,29.7,990.5,955.9,991.2,150.15\n";
+    const QString path = scratch.filePath(u"half.csv"_s);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(content);
+    f.close();
+    QVERIFY(sessionFromBytes(content, path)); // the file itself is valid
+
+    const auto imported = importSessionFile(db, path, profileId);
+    QVERIFY2(!imported, "the import succeeded despite the failing write");
+    QVERIFY2(imported.error().message.contains(u"disk full (test)"_s), qPrintable(imported.error().message));
+    QCOMPARE(counts(db), before);
+
+    // The connection is usable afterwards, and the same file imports once the obstacle is gone.
+    QVERIFY(db.executeFixed(pg ? u"DROP TRIGGER fail_10th ON measurements"_s : u"DROP TRIGGER fail_10th"_s));
+    const auto again = importSessionFile(db, path, profileId);
+    QVERIFY2(again, again ? "" : qPrintable(again.error().message));
+    QCOMPARE(again->measurements, 20);
+    QCOMPARE(counts(db)[2], before[2] + 20);
 }
 
 QTEST_GUILESS_MAIN(TestImporters)
