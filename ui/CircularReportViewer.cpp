@@ -45,9 +45,9 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     m_importAction = toolbar->addAction(workstationIcon(IconKind::ImportTrace), tr("Import trace…"));
     m_importAction->setToolTip(tr("Load a measured circular-test trace (CSV, conventions §4)"));
     toolbar->addSeparator();
-    m_centreToggle = new QCheckBox(tr("Remove least-squares centre"), this);
+    m_centreToggle = new QCheckBox(tr("Remove least-squares circle"), this);
     m_centreToggle->setChecked(true);
-    m_centreToggle->setToolTip(tr("Plot the deviation about each direction's least-squares centre instead of the instrument centre"));
+    m_centreToggle->setToolTip(tr("Plot the deviation from each direction's least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre"));
     toolbar->addWidget(m_centreToggle);
     toolbar->addWidget(new QLabel(tr("  Scale:"), this));
     m_scale = new QDoubleSpinBox(this);
@@ -188,8 +188,11 @@ void CircularReportViewer::refresh()
             s.label = e.record.label;
             s.trace = e.record.trace;
             s.colour = PolarDeviationPlot::paletteColour(i);
-            for (const auto& d : e.analysis.directions)
-                (d.direction == model::Direction::Ccw ? s.ccwCentreOffsetUm : s.cwCentreOffsetUm) = d.centreOffsetUm;
+            for (const auto& d : e.analysis.directions) {
+                const bool ccw = d.direction == model::Direction::Ccw;
+                (ccw ? s.ccwCentreOffsetUm : s.cwCentreOffsetUm) = d.centreOffsetUm;
+                (ccw ? s.ccwRadiusOffsetUm : s.cwRadiusOffsetUm) = (d.fittedRadiusMm - e.record.trace.radius) * 1000.0;
+            }
             series.append(s);
             shown.append(e);
         }

@@ -178,6 +178,7 @@ void PolarDeviationPlot::rebuild()
         const QColor colour = series.colour.isValid() ? series.colour : paletteColour(s);
         for (model::Direction dir : {model::Direction::Ccw, model::Direction::Cw}) {
             const auto& offset = dir == model::Direction::Ccw ? series.ccwCentreOffsetUm : series.cwCentreOffsetUm;
+            const auto& radiusOffset = dir == model::Direction::Ccw ? series.ccwRadiusOffsetUm : series.cwRadiusOffsetUm;
             Curve c;
             c.colour = colour;
             c.cw = dir == model::Direction::Cw;
@@ -187,8 +188,10 @@ void PolarDeviationPlot::rebuild()
                 if (sample.direction != dir)
                     continue;
                 double angle = sample.angleDeg;
-                const double value = deviationAbout(sample.angleDeg, sample.deviationUm, series.trace.radius,
-                                                    m_centreRemoved ? offset : std::nullopt, &angle);
+                double value = deviationAbout(sample.angleDeg, sample.deviationUm, series.trace.radius,
+                                              m_centreRemoved ? offset : std::nullopt, &angle);
+                if (m_centreRemoved && offset && radiusOffset)
+                    value -= *radiusOffset;
                 angle = std::fmod(angle, 360.0);
                 if (angle < 0)
                     angle += 360.0;
@@ -259,9 +262,11 @@ void PolarDeviationPlot::rebuild()
     const QString umDiv = QString::number(m_effectiveUmPerDiv, 'g', 3);
     m_scale->setText(curves.isEmpty()
                          ? tr("No trace loaded")
-                         : tr("Scale %1 µm/div (radial ticks in µm)\nnominal R %2 mm (bold circle) · %3")
-                               .arg(umDiv, QString::number(radiusMm, 'f', 1),
-                                    m_centreRemoved ? tr("LSQ centre removed") : tr("centre offset included")));
+                         : m_centreRemoved
+                               ? tr("Scale %1 µm/div (radial ticks in µm)\nbold circle: each direction's least-squares circle (centre and radius removed), R %2 mm nominal")
+                                     .arg(umDiv, QString::number(radiusMm, 'f', 1))
+                               : tr("Scale %1 µm/div (radial ticks in µm)\nbold circle: nominal R %2 mm about the instrument centre")
+                                     .arg(umDiv, QString::number(radiusMm, 'f', 1)));
     m_plot->replot();
     emit replotted();
 }

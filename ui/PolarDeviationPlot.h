@@ -27,6 +27,10 @@ struct PolarSeries {
     model::CircularTrace trace;
     std::optional<Eigen::Vector2d> ccwCentreOffsetUm; ///< LSQ centre − nominal centre
     std::optional<Eigen::Vector2d> cwCentreOffsetUm;
+    /// LSQ radius − nominal radius (µm), removed with the centre so that the curve shows the
+    /// circular deviation G itself rather than a circle shrunk by the radius error.
+    std::optional<double> ccwRadiusOffsetUm;
+    std::optional<double> cwRadiusOffsetUm;
     QColor colour;                                   ///< invalid: chosen from the palette
 };
 

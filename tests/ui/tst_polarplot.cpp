@@ -5,6 +5,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 
@@ -63,12 +65,31 @@ private slots:
         }
     }
 
+    void radiusErrorIsRemovedWithTheCentre()
+    {
+        // A trace 60 µm inside the nominal circle with a ±3 µm two-lobe form error: with the
+        // least-squares circle removed the curve spans the form error alone (G = 6 µm).
+        hc::model::CircularTrace trace = offsetTrace(0, 0, 3.0);
+        for (auto& sample : trace.samples)
+            sample.deviationUm -= sample.direction == hc::model::Direction::Cw ? 60.5 : 60.0;
+        PolarDeviationPlot plot;
+        PolarSeries series{u"Before"_s, trace, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), -60.0, -60.0, {}};
+        plot.setSeries({series});
+        const QList<double> ccw = plot.curveValues(0);
+        QVERIFY(!ccw.isEmpty());
+        const auto [lo, hi] = std::minmax_element(ccw.begin(), ccw.end());
+        QVERIFY2(std::abs(*hi - 3.0) < 1e-6 && std::abs(*lo + 3.0) < 1e-6, qPrintable(u"%1 … %2"_s.arg(*lo).arg(*hi)));
+        plot.setCentreRemoved(false);
+        const QList<double> raw = plot.curveValues(0);
+        QVERIFY(*std::max_element(raw.begin(), raw.end()) < -50.0);
+    }
+
     void beforeAfterCurvesAndToggle()
     {
         PolarDeviationPlot plot;
         QSignalSpy spy(&plot, &PolarDeviationPlot::replotted);
-        PolarSeries before{tr("Before"), offsetTrace(8.0, -5.0, 6.0), Eigen::Vector2d(8.0, -5.0), Eigen::Vector2d(8.0, -5.0), {}};
-        PolarSeries after{tr("After"), offsetTrace(0.5, 0.2, 0.8), Eigen::Vector2d(0.5, 0.2), Eigen::Vector2d(0.5, 0.2), {}};
+        PolarSeries before{tr("Before"), offsetTrace(8.0, -5.0, 6.0), Eigen::Vector2d(8.0, -5.0), Eigen::Vector2d(8.0, -5.0), {}, {}, {}};
+        PolarSeries after{tr("After"), offsetTrace(0.5, 0.2, 0.8), Eigen::Vector2d(0.5, 0.2), Eigen::Vector2d(0.5, 0.2), {}, {}, {}};
         plot.setSeries({before, after});
         QCOMPARE(plot.curveCount(), 4);
         QCOMPARE(plot.curveNames().at(0), u"Before · CCW"_s);
@@ -97,7 +118,7 @@ private slots:
     void pngHasCurveColours()
     {
         PolarDeviationPlot plot;
-        plot.setSeries({PolarSeries{u"Before"_s, offsetTrace(0, 0, 6.0), {}, {}, {}}});
+        plot.setSeries({PolarSeries{u"Before"_s, offsetTrace(0, 0, 6.0), {}, {}, {}, {}, {}}});
         QTemporaryDir dir;
         const QString path = dir.filePath(u"polar.png"_s);
         QVERIFY(plot.savePng(path, 600, 500));
