@@ -1,8 +1,9 @@
-// Crash safety and concurrency on one SQLite file: a writer killed with SIGKILL mid-import
-// leaves an intact database holding each session whole or not at all; readers keep reading
-// while a writer imports (WAL); two writers serialise without "database is locked" failures.
+// Crash safety and concurrency on one SQLite file: a writer killed with SIGKILL inside an open
+// import transaction leaves an intact database holding each session whole or not at all;
+// readers keep reading while a writer holds the write lock (WAL); two writers serialise without
+// "database is locked" failures.
 //
-// The test runs itself as the child writer: `storage_tst_reliability --child-writer DB FILE`.
+// The test runs itself as the child writer: `storage_tst_reliability --child-writer DB FILE N`.
 
 #include "storage/CalibrationRepository.h"
 #include "storage/Database.h"
@@ -22,6 +23,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 
 using namespace hc;
 using namespace hc::storage;
@@ -55,8 +57,10 @@ QString writeFile(const QString& path, const QByteArray& bytes)
 
 qint64 prototype(Database& db) { return ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName))->id; }
 
-/// Child process: import the file again and again, announcing each commit.
-int childWriter(const QString& dbPath, const QString& file)
+/// Child process: commit `commits` imports of the file, announcing each ("committed N"); then
+/// import it once more inside an open transaction, say "mid" with all its rows written but not
+/// committed, and wait there to be killed.
+int childWriter(const QString& dbPath, const QString& file, int commits)
 {
     auto db = Database::open(dbPath);
     if (!db) {
@@ -64,7 +68,7 @@ int childWriter(const QString& dbPath, const QString& file)
         return 3;
     }
     const qint64 profile = prototype(*db);
-    for (int n = 1;; ++n) {
+    for (int n = 1; n <= commits; ++n) {
         const auto imported = importSessionFile(*db, file, profile);
         if (!imported) {
             std::fprintf(stderr, "child: %s\n", qPrintable(imported.error().message));
@@ -73,6 +77,17 @@ int childWriter(const QString& dbPath, const QString& file)
         std::fprintf(stdout, "committed %d\n", n);
         std::fflush(stdout);
     }
+    const auto never = db->write([&]() -> std::expected<void, StorageError> {
+        const auto imported = importSessionFile(*db, file, profile); // joins the open transaction
+        if (!imported)
+            return std::unexpected(imported.error());
+        std::fprintf(stdout, "mid\n");
+        std::fflush(stdout);
+        QThread::sleep(600); // the parent kills us here, inside the transaction
+        return {};
+    });
+    std::fprintf(stderr, "child: not killed (%s)\n", never ? "committed" : qPrintable(never.error().message));
+    return 5;
 }
 
 /// Integrity of the file and all-or-nothing sessions.
@@ -116,27 +131,30 @@ void TestReliability::killedWriterLeavesWholeSessions()
     const QString file = writeFile(dir.filePath(u"big.csv"_s), bigSession(kRows));
     QVERIFY(Database::open(dbPath).has_value()); // create the schema before the writers start
 
-    QRandomGenerator random(4242); // fixed seed: the same kill moments every run
+    QRandomGenerator random(4242); // fixed seed: the same rounds every run
     qint64 committed = 0;
-    for (int round = 0; round < 6; ++round) {
+    for (int round = 0; round < 4; ++round) {
+        const int commits = random.bounded(0, 3);
         QProcess child;
         child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        child.start(QCoreApplication::applicationFilePath(), {u"--child-writer"_s, dbPath, file});
+        child.start(QCoreApplication::applicationFilePath(), {u"--child-writer"_s, dbPath, file, QString::number(commits)});
         QVERIFY(child.waitForStarted());
-        // Wait for the first commit of this round, then kill somewhere inside a later import.
+        // Kill only once the child says it is inside the open transaction with its rows written.
         QByteArray out;
-        while (!out.contains('\n') && child.waitForReadyRead(30000))
+        while (!out.contains("mid\n") && child.state() == QProcess::Running && child.waitForReadyRead(60000))
             out += child.readAllStandardOutput();
-        QVERIFY2(out.contains("committed"), "the child writer did not commit");
-        QThread::msleep(random.bounded(5, 120));
+        QVERIFY2(out.contains("mid\n"), "the child writer never reached the middle of its transaction");
         child.kill(); // SIGKILL
         QVERIFY(child.waitForFinished(10000));
         QCOMPARE(child.exitStatus(), QProcess::CrashExit);
-        out += child.readAllStandardOutput();
-        committed += out.count("committed");
+        QCOMPARE(out.count("committed"), commits);
+        committed += commits;
         verifyIntact(dbPath, kRows, committed);
         if (QTest::currentTestFailed())
             return;
+        // Exactly the committed sessions: none of the killed transaction is left.
+        HC_OPEN(db, dbPath);
+        QCOMPARE(SessionRepository(db).list()->size(), committed);
     }
 }
 
@@ -251,8 +269,8 @@ void TestReliability::twoWritersSerialise()
 int main(int argc, char** argv)
 {
     QCoreApplication app(argc, argv);
-    if (argc == 4 && qstrcmp(argv[1], "--child-writer") == 0)
-        return childWriter(QString::fromLocal8Bit(argv[2]), QString::fromLocal8Bit(argv[3]));
+    if (argc == 5 && qstrcmp(argv[1], "--child-writer") == 0)
+        return childWriter(QString::fromLocal8Bit(argv[2]), QString::fromLocal8Bit(argv[3]), std::atoi(argv[4]));
     TestReliability test;
     return QTest::qExec(&test, argc, argv);
 }
