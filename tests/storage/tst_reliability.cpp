@@ -21,9 +21,9 @@
 #include <QTest>
 #include <QThread>
 
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 using namespace hc;
 using namespace hc::storage;
@@ -160,59 +160,57 @@ void TestReliability::killedWriterLeavesWholeSessions()
 
 void TestReliability::readersWhileWriterImports()
 {
+    // Deterministic: connection A holds the write lock (BEGIN IMMEDIATE) with a whole session's
+    // rows inserted but not committed; connection B must still read, at once, the committed
+    // state (WAL) and never the uncommitted rows.
     QTemporaryDir dir;
     const QString dbPath = dir.filePath(u"readers.sqlite"_s);
-    const QString file = writeFile(dir.filePath(u"s.csv"_s), bigSession(2000));
-    QVERIFY(Database::open(dbPath).has_value()); // create the schema before the writers start
+    constexpr int kRows = 2000;
+    const QString file = writeFile(dir.filePath(u"s.csv"_s), bigSession(kRows));
+    HC_OPEN(writer, dbPath);
+    const qint64 profile = prototype(writer);
+    const auto first = importSessionFile(writer, file, profile);
+    QVERIFY(first);
 
-    std::atomic_bool writing{true};
-    QMutex mutex;
-    QStringList failures;
-    auto fail = [&](const QString& f) {
-        QMutexLocker lock(&mutex);
-        failures << f;
-    };
-    constexpr int kImports = 25;
-    QThread* writer = QThread::create([&] {
-        auto db = Database::open(dbPath); // this thread's own connection
-        if (!db)
-            return fail(db.error().message);
-        const qint64 profile = prototype(*db);
-        for (int i = 0; i < kImports; ++i)
-            if (auto r = importSessionFile(*db, file, profile); !r)
-                fail(r.error().message);
-        writing = false;
-    });
-    std::atomic_int reads{0};
-    QThread* reader = QThread::create([&] {
-        auto db = Database::open(dbPath);
-        if (!db)
-            return fail(db.error().message);
-        SessionRepository sessions(*db);
-        do {
-            const auto list = sessions.list();
+    Database::Options impatient;
+    impatient.busyTimeoutMs = 100; // a reader that had to wait for the writer would fail here
+    auto readerOpened = Database::open(dbPath, impatient);
+    QVERIFY2(readerOpened, readerOpened ? "" : qPrintable(readerOpened.error().message));
+    Database& reader = *readerOpened;
+    SessionRepository readerSessions(reader);
+
+    int readsDuringWrite = 0;
+    const auto written = writer.write([&]() -> std::expected<void, StorageError> {
+        const auto second = importSessionFile(writer, file, profile); // inside A's open transaction
+        if (!second)
+            return std::unexpected(second.error());
+        for (int i = 0; i < 3; ++i) {
+            const auto list = readerSessions.list();
             if (!list)
-                return fail(list.error().message);
-            if (!list->isEmpty()) {
-                const auto s = sessions.get(list->back().id);
-                if (!s)
-                    return fail(s.error().message);
-                if (s->rows.size() != 2000)
-                    return fail(u"a reader saw a partial session"_s);
-            }
-            ++reads;
-        } while (writing);
+                return std::unexpected(list.error());
+            if (list->size() != 1)
+                return std::unexpected(StorageError{StorageError::Code::Sql, u"the reader saw %1 sessions, 1 is committed"_s.arg(list->size())});
+            const auto s = readerSessions.get(first->sessionId);
+            if (!s)
+                return std::unexpected(s.error());
+            if (s->rows.size() != kRows)
+                return std::unexpected(StorageError{StorageError::Code::Sql, u"the reader saw a partial session"_s});
+            auto rows = reader.run(u"SELECT count(*) FROM measurements"_s);
+            if (!rows || !rows->next() || rows->value(0).toInt() != kRows)
+                return std::unexpected(StorageError{StorageError::Code::Sql, u"the reader saw uncommitted measurements"_s});
+            ++readsDuringWrite;
+        }
+        return {};
     });
-    writer->start();
-    reader->start();
-    QVERIFY(writer->wait(120000));
-    QVERIFY(reader->wait(120000));
-    delete writer;
-    delete reader;
-    QVERIFY2(failures.isEmpty(), qPrintable(failures.join(u"; "_s)));
-    QVERIFY(reads > 1);
-    HC_OPEN(db, dbPath);
-    QCOMPARE(SessionRepository(db).list()->size(), kImports);
+    QVERIFY2(written, written ? "" : qPrintable(written.error().message));
+    QCOMPARE(readsDuringWrite, 3);
+
+    // After the commit the reader sees both sessions, whole.
+    const auto list = readerSessions.list();
+    QVERIFY(list);
+    QCOMPARE(list->size(), 2);
+    for (const SessionSummary& summary : *list)
+        QCOMPARE(readerSessions.get(summary.id)->rows.size(), kRows);
 }
 
 void TestReliability::twoWritersSerialise()
@@ -248,14 +246,14 @@ void TestReliability::twoWritersSerialise()
             }
         }
     };
-    QThread* a = QThread::create(work);
-    QThread* b = QThread::create(work);
+    // Waited for without a timeout (CTest's timeout bounds a hang): returning early would destroy
+    // running threads whose work refers to this frame.
+    const std::unique_ptr<QThread> a(QThread::create(work));
+    const std::unique_ptr<QThread> b(QThread::create(work));
     a->start();
     b->start();
-    QVERIFY(a->wait(120000));
-    QVERIFY(b->wait(120000));
-    delete a;
-    delete b;
+    a->wait();
+    b->wait();
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join(u"; "_s)));
     HC_OPEN(db, dbPath);
     const auto sessions = SessionRepository(db).list();
