@@ -4,7 +4,9 @@
 add_library(hybridcal_jobs STATIC
   jobs/ReportJson.cpp jobs/ReportJson.h
   jobs/CalibrationJob.cpp jobs/CalibrationJob.h
-  jobs/MonteCarloJob.cpp jobs/MonteCarloJob.h)
+  jobs/MonteCarloJob.cpp jobs/MonteCarloJob.h
+  jobs/ImportJob.cpp jobs/ImportJob.h
+  jobs/TraceImport.cpp jobs/TraceImport.h)
 target_link_libraries(hybridcal_jobs PUBLIC hybridcal_solver hybridcal_storage Qt6::Core Qt6::Concurrent)
 
 add_library(hybridcal_cli STATIC

@@ -1,5 +1,7 @@
 #include "ui/MainWindow.h"
 
+#include "app/jobs/TraceImport.h"
+
 #include "solver/CircularAnalysis.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
@@ -424,15 +426,10 @@ std::expected<qint64, QString> MainWindow::importTrace(const QString& path, qint
 {
     if (!m_db)
         return std::unexpected(tr("No database is open."));
-    auto record = storage::readTraceForImport(path);
+    auto record = app::prepareTraceImport(path);
     if (!record)
-        return std::unexpected(record.error().toString());
-    auto analysis = solver::analyseTrace(record->trace);
-    if (!analysis)
-        return std::unexpected(tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(analysis.error().message)));
+        return std::unexpected(record.error());
     record->profileId = profileId;
-    record->figures = {analysis->G_um, analysis->G_bidirectional_um, analysis->minimumZoneG_um, analysis->F_max_um, analysis->F_min_um,
-                       analysis->centreOffsetUm.x(), analysis->centreOffsetUm.y(), analysis->hysteresis_um};
     auto id = storage::CircularTestRepository(*m_db).add(*record);
     if (!id)
         return std::unexpected(id.error().toString());
@@ -604,10 +601,36 @@ void MainWindow::importSessionInteractively()
     const QString path = QFileDialog::getOpenFileName(this, tr("Import measurement session"), QString(), tr("Session files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
-    if (auto r = importSession(path, profile); !r)
-        warn(r.error());
-    else
-        showPage(Page::Sessions);
+    startImport(app::ImportJobParams::Kind::Session, path, profile);
+}
+
+void MainWindow::startImport(app::ImportJobParams::Kind kind, const QString& path, qint64 profileId)
+{
+    if (!m_db) {
+        warn(tr("No database is open."));
+        return;
+    }
+    if (m_import && m_import->isRunning()) {
+        warn(tr("An import is still running; wait for it to finish."));
+        return;
+    }
+    // Off the UI thread, on its own connection: a large trace or session never stalls the window.
+    delete m_import;
+    m_import = new app::ImportJob({kind, m_db->location(), path, profileId}, this);
+    showMessage(tr("Importing %1…").arg(QFileInfo(path).fileName()));
+    connect(m_import, &app::ImportJob::finished, this, [this, kind](const app::ImportJobResult& r) {
+        reload();
+        showMessage(kind == app::ImportJobParams::Kind::Session ? tr("Imported %1 poses from %2").arg(r.rows).arg(r.fileName)
+                                                                : tr("Imported circular test %1 (%2 samples)").arg(r.fileName).arg(r.rows));
+        showPage(kind == app::ImportJobParams::Kind::Session ? Page::Sessions : Page::CircularTests);
+        emit importFinished(r.id);
+    });
+    connect(m_import, &app::ImportJob::failed, this, [this](const QString& message) {
+        showMessage(tr("Import refused; nothing was stored"));
+        warn(message);
+        emit importFailed(message);
+    });
+    m_import->start();
 }
 
 void MainWindow::importTraceInteractively()
@@ -620,10 +643,7 @@ void MainWindow::importTraceInteractively()
     const QString path = QFileDialog::getOpenFileName(this, tr("Import circular-test trace"), QString(), tr("Trace files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
-    if (auto r = importTrace(path, profile); !r)
-        warn(r.error());
-    else
-        showPage(Page::CircularTests);
+    startImport(app::ImportJobParams::Kind::Trace, path, profile);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -1,10 +1,12 @@
 #pragma once
 
+#include "app/jobs/ImportJob.h"
 #include "storage/Database.h"
 #include "storage/Records.h"
 #include "ui/RecordTableModel.h"
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include <functional>
 #include <optional>
@@ -68,6 +70,9 @@ public:
     std::expected<void, QString> deleteProfile(qint64 id);
     std::expected<qint64, QString> importSession(const QString& path, qint64 profileId);
     std::expected<qint64, QString> importTrace(const QString& path, qint64 profileId);
+    /// The same imports off the UI thread (what the File menu uses): importFinished(id) or
+    /// importFailed(reason) follows.
+    void startImport(app::ImportJobParams::Kind kind, const QString& path, qint64 profileId);
     /// Show stored tests in the report viewer (loads their samples).
     std::expected<void, QString> openTests(const QList<qint64>& ids);
     /// The guided calibration for the selected profile.
@@ -75,6 +80,8 @@ public:
 
 signals:
     void databaseChanged(const QString& location);
+    void importFinished(qint64 id);
+    void importFailed(const QString& message);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -93,6 +100,7 @@ private:
     void importTraceInteractively();
 
     std::optional<storage::Database> m_db;
+    QPointer<app::ImportJob> m_import;
     QListWidget* m_navigation = nullptr;
     QStackedWidget* m_pages = nullptr;
     ProfileTableModel* m_profiles = nullptr;

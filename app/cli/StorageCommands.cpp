@@ -2,6 +2,8 @@
 
 #include "app/cli/Commands.h"
 
+#include "app/jobs/TraceImport.h"
+
 #include "solver/CircularAnalysis.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
@@ -76,19 +78,6 @@ QJsonObject profileJson(const storage::MachineProfile& p)
     };
 }
 
-storage::CircularFigures figuresFrom(const solver::CircularAnalysis& a)
-{
-    storage::CircularFigures f;
-    f.G_um = a.G_um;
-    f.G_bidirectional_um = a.G_bidirectional_um;
-    f.minimumZoneG_um = a.minimumZoneG_um;
-    f.F_max_um = a.F_max_um;
-    f.F_min_um = a.F_min_um;
-    f.centreOffsetXUm = a.centreOffsetUm.x();
-    f.centreOffsetYUm = a.centreOffsetUm.y();
-    f.hysteresis_um = a.hysteresis_um;
-    return f;
-}
 
 } // namespace
 
@@ -210,14 +199,9 @@ CommandResult runImportTrace(const QStringList& words)
     }
     // Validate and analyse before opening the database: a refused trace changes nothing.
     const QString path = args->positionals().front();
-    auto record = storage::readTraceForImport(path);
+    auto record = prepareTraceImport(path);
     if (!record)
-        return std::unexpected(storageFailure(storage::fileRefused(record.error())));
-    const auto analysis = solver::analyseTrace(record->trace);
-    if (!analysis)
-        return std::unexpected(CommandError{u"%1: cannot compute the ISO 230-4 figures: %2 (nothing was stored)"_s.arg(
-            path, QString::fromStdString(analysis.error().message))});
-    record->figures = figuresFrom(*analysis);
+        return std::unexpected(CommandError{record.error()});
     record->calibrationId = calibrationId;
     if (args->has(u"label"_s))
         record->label = args->value(u"label"_s);

@@ -17,6 +17,8 @@
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QApplication>
+#include <QTimer>
 #include <QTest>
 
 using namespace Qt::Literals::StringLiterals;
@@ -225,6 +227,35 @@ private slots:
         QCOMPARE(w.reportViewer()->testCount(), 1);
         QVERIFY(!w.importTrace(m_dir.filePath(u"missing.csv"_s), w.profilesModel()->record(0).id).has_value());
         QCOMPARE(w.circularTestsModel()->rowCount(), 1);
+    }
+
+    void importsRunOffTheUiThread()
+    {
+        MainWindow w(m_dir.filePath(u"async.sqlite"_s));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        QSignalSpy done(&w, &MainWindow::importFinished);
+        QSignalSpy failed(&w, &MainWindow::importFailed);
+        w.startImport(hc::app::ImportJobParams::Kind::Session, QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"), profile);
+        QVERIFY(done.wait(30000));
+        QCOMPARE(w.sessionsModel()->rowCount(), 1);
+        QCOMPARE(w.currentPage(), MainWindow::Page::Sessions);
+        const QString trace = m_dir.filePath(u"async-trace.csv"_s);
+        QVERIFY(hc::storage::writeTraceFile(trace, hc::uitest::trace(5, 3, 2)).has_value());
+        w.startImport(hc::app::ImportJobParams::Kind::Trace, trace, profile);
+        QVERIFY(done.wait(30000));
+        QCOMPARE(w.circularTestsModel()->rowCount(), 1);
+        QVERIFY(w.circularTestsModel()->record(0).figures.G_um > 3.9);
+        // A refused file: the reason is shown (the message box is dismissed here) and nothing is stored.
+        QTimer dismiss;
+        connect(&dismiss, &QTimer::timeout, &w, [] {
+            if (QWidget* box = QApplication::activeModalWidget())
+                box->close();
+        });
+        dismiss.start(20);
+        w.startImport(hc::app::ImportJobParams::Kind::Session, m_dir.filePath(u"missing.csv"_s), profile);
+        QVERIFY(failed.wait(30000));
+        QVERIFY(failed.first().first().toString().contains(u"missing.csv"_s));
+        QCOMPARE(w.sessionsModel()->rowCount(), 1);
     }
 
     void navigationShortcutsAndWindowState()

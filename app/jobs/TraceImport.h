@@ -1,0 +1,19 @@
+#pragma once
+
+#include "storage/Records.h"
+#include "solver/CircularAnalysis.h"
+
+#include <QString>
+
+#include <expected>
+
+namespace hc::app {
+
+/// The ISO 230-4 figures stored with a circular test.
+storage::CircularFigures circularFigures(const solver::CircularAnalysis& analysis);
+
+/// A trace file read, validated and analysed, ready to store (profile and calibration still to
+/// set). Nothing touches a database, so a refused file changes nothing.
+std::expected<storage::CircularTestRecord, QString> prepareTraceImport(const QString& path);
+
+} // namespace hc::app
