@@ -95,14 +95,22 @@ private:
     QString m_adminName;
 };
 
+/// Whether PostgreSQL variants must run (./test.sh, CI): then a missing server fails them.
+inline bool postgresRequired() { return qEnvironmentVariable("HYBRIDCAL_REQUIRE_PG") == QStringLiteral("1"); }
+
 } // namespace hc::test
 
-/// Declare `scratch` for the row's backend, skipping PostgreSQL rows without a server.
+/// Declare `scratch` for the row's backend, skipping PostgreSQL rows without a server (failing
+/// them when HYBRIDCAL_REQUIRE_PG=1).
 #define HC_SCRATCH_DATABASE(scratch)                                                              \
     QFETCH(QString, backend);                                                                     \
     hc::test::ScratchDatabase scratch(backend);                                                   \
-    if (!scratch.available())                                                                     \
-        QSKIP("PostgreSQL variant: set HYBRIDCAL_TEST_PG=postgresql://user@host:port/db (./test.sh does)")
+    if (!scratch.available()) {                                                                   \
+        if (hc::test::postgresRequired())                                                         \
+            QFAIL("PostgreSQL variant: HYBRIDCAL_REQUIRE_PG=1 but HYBRIDCAL_TEST_PG is not set "  \
+                  "(run through scripts/postgres.sh)");                                           \
+        QSKIP("PostgreSQL variant: set HYBRIDCAL_TEST_PG=postgresql://user@host:port/db (./test.sh does)"); \
+    }
 
 /// Open `location` or fail the test with the storage error.
 #define HC_OPEN(var, location)                                                                    \
