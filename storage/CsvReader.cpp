@@ -171,6 +171,10 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
 
 std::expected<QByteArray, FileError> readWholeFile(const QString& path, qint64 maxBytes)
 {
+    // A FIFO, device or socket would block or never end: only regular files are read.
+    const QFileInfo info(path);
+    if (info.exists() && !info.isFile())
+        return std::unexpected(FileError{path, 0, 0, info.isDir() ? u"is a folder, not a file"_s : u"is not a regular file (a pipe or device?)"_s});
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(file.errorString())});

@@ -58,7 +58,8 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
 std::expected<CsvContent, FileError> readCsvFile(const QString& path, const std::vector<std::string_view>& columns,
                                                  const CsvLimits& limits = {});
 
-/// The whole of a file no larger than `maxBytes`, or why it cannot be read.
+/// The whole of a regular file no larger than `maxBytes`, or why it cannot be read (FIFOs,
+/// devices and folders are refused before they are opened).
 std::expected<QByteArray, FileError> readWholeFile(const QString& path, qint64 maxBytes = 64 * 1024 * 1024);
 
 /// `# key: value` metadata lines: the centre as x,y,z, and notes kept as they were read.

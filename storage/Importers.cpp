@@ -1,5 +1,6 @@
 #include "storage/Importers.h"
 
+#include "storage/CsvReader.h"
 #include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
 #include "storage/TraceFile.h"
@@ -14,28 +15,6 @@ using namespace Qt::Literals::StringLiterals;
 namespace hc::storage {
 
 namespace {
-
-std::expected<QByteArray, FileError> readLimited(const QString& path, const ImportLimits& limits)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return std::unexpected(FileError{path, 0, 0, u"cannot open: %1"_s.arg(file.errorString())});
-    if (file.size() > limits.maxBytes)
-        return std::unexpected(FileError{path, 0, 0, u"file is %1 bytes, larger than the %2-byte import limit"_s.arg(file.size()).arg(limits.maxBytes)});
-    QByteArray bytes = file.read(limits.maxBytes + 1);
-    if (bytes.size() > limits.maxBytes)
-        return std::unexpected(FileError{path, 0, 0, u"file is larger than the %1-byte import limit"_s.arg(limits.maxBytes)});
-    return bytes;
-}
-
-std::expected<void, FileError> checkCommon(const QByteArray& bytes, const QString& fileName, const ImportLimits& limits)
-{
-    if (bytes.size() > limits.maxBytes)
-        return std::unexpected(FileError{fileName, 0, 0, u"file is %1 bytes, larger than the %2-byte import limit"_s.arg(bytes.size()).arg(limits.maxBytes)});
-    if (bytes.trimmed().isEmpty())
-        return std::unexpected(FileError{fileName, 0, 0, u"file is empty"_s});
-    return {};
-}
 
 /// The parser's limits for an import: checked while parsing, so that an error names the
 /// first row too many.
@@ -61,8 +40,6 @@ StorageError fileRefused(const FileError& error)
 
 std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes, const QString& fileName, const ImportLimits& limits)
 {
-    if (auto ok = checkCommon(bytes, fileName, limits); !ok)
-        return std::unexpected(ok.error());
     auto parsed = parseSession(bytes, fileName, csvLimits(limits, limits.maxMeasurements));
     if (!parsed)
         return std::unexpected(parsed.error());
@@ -87,7 +64,9 @@ std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes
 
 std::expected<SessionRecord, FileError> readSessionForImport(const QString& path, const ImportLimits& limits)
 {
-    auto bytes = readLimited(path, limits);
+    // One reader and one set of limits for every file: size, emptiness and rows are checked by
+    // readWholeFile and parseCsv.
+    auto bytes = readWholeFile(path, limits.maxBytes);
     if (!bytes)
         return std::unexpected(bytes.error());
     return sessionFromBytes(*bytes, path, limits);
@@ -95,8 +74,6 @@ std::expected<SessionRecord, FileError> readSessionForImport(const QString& path
 
 std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& bytes, const QString& fileName, const ImportLimits& limits)
 {
-    if (auto ok = checkCommon(bytes, fileName, limits); !ok)
-        return std::unexpected(ok.error());
     auto parsed = parseTrace(bytes, fileName, csvLimits(limits, limits.maxTraceSamples));
     if (!parsed)
         return std::unexpected(parsed.error());
@@ -115,7 +92,7 @@ std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& by
 
 std::expected<CircularTestRecord, FileError> readTraceForImport(const QString& path, const ImportLimits& limits)
 {
-    auto bytes = readLimited(path, limits);
+    auto bytes = readWholeFile(path, limits.maxBytes);
     if (!bytes)
         return std::unexpected(bytes.error());
     return traceFromBytes(*bytes, path, limits);

@@ -11,6 +11,9 @@
 
 #include <QFile>
 #include <QTest>
+#include <QTemporaryDir>
+
+#include <sys/stat.h>
 
 using namespace hc;
 using namespace hc::storage;
@@ -62,6 +65,7 @@ private slots:
     void acceptedAfterRefusals_data() { test::addBackendRows(); }
     void acceptedAfterRefusals();
     void checksumIsOfTheFileBytes();
+    void notARegularFileRefused();
     void failureMidWriteChangesNothing_data() { test::addBackendRows(); }
     void failureMidWriteChangesNothing();
 };
@@ -210,6 +214,21 @@ void TestImporters::checksumIsOfTheFileBytes()
     QVERIFY(a && b);
     QCOMPARE(a->source.sha256, sha256Hex(kMeta + kHeader + kRow1));
     QVERIFY(a->source.sha256 != b->source.sha256);
+}
+
+void TestImporters::notARegularFileRefused()
+{
+    // A FIFO would block the reader for ever; a folder is no file either.
+    QTemporaryDir dir;
+    const QString fifo = dir.filePath(u"pipe.csv"_s);
+    QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    for (const QString& path : {fifo, dir.path()}) {
+        const auto session = readSessionForImport(path);
+        QVERIFY(!session);
+        QVERIFY2(session.error().message.contains(u"not a regular file"_s) || session.error().message.contains(u"folder"_s),
+                 qPrintable(session.error().toString()));
+        QVERIFY(!readTraceForImport(path));
+    }
 }
 
 void TestImporters::failureMidWriteChangesNothing()
