@@ -17,6 +17,7 @@ int main(int argc, char* argv[])
     QCoreApplication::setApplicationName(u"HybridCal"_s);
     QCoreApplication::setApplicationVersion(QStringLiteral(HYBRIDCAL_VERSION));
 
+    hc::app::registerCommand({u"snapshot"_s, u"snapshot --out DIR"_s, &hc::app::runSnapshot});
     if (argc > 1) {
         const QString name = QString::fromLocal8Bit(argv[1]);
         if (name == u"--help" || name == u"-h" || name == u"help") {

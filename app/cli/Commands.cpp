@@ -11,22 +11,12 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
-// runSnapshot lives in the executable (it needs QtWidgets, which this library must not link);
-// weak, so that programs linking only hybridcal_cli still link and report it as unavailable.
-[[gnu::weak]] CommandResult runSnapshot(const QStringList& words);
 
 namespace {
-CommandResult snapshotCommand(const QStringList& words)
-{
-    if (!&runSnapshot)
-        return std::unexpected(CommandError{QStringLiteral("snapshot is only available in the hybridcal executable")});
-    return runSnapshot(words);
-}
-} // namespace
 
-const QList<CommandInfo>& commandTable()
+QList<CommandInfo>& mutableTable()
 {
-    static const QList<CommandInfo> table{
+    static QList<CommandInfo> table{
         {u"fk"_s, u"fk --joints θ1,θ2,t3,θ4,θ5 [--params P.json]"_s, &runForwardKinematics},
         {u"ik"_s, u"ik --pose x,y,z,wx,wy,wz [--params P.json] [--branch positive|negative]"_s, &runInverseKinematics},
         {u"simulate"_s,
@@ -45,9 +35,20 @@ const QList<CommandInfo>& commandTable()
         {u"sessions"_s, u"sessions [--profile NAME] [--db DB]"_s, &runSessions},
         {u"export"_s, u"export --session ID --out S.csv [--db DB]"_s, &runExportSession},
         {u"import-trace"_s, u"import-trace T.csv --profile NAME [--calibration ID] [--label L] [--db DB]"_s, &runImportTrace},
-        {u"snapshot"_s, u"snapshot --out DIR"_s, &snapshotCommand},
     };
     return table;
+}
+
+} // namespace
+
+const QList<CommandInfo>& commandTable()
+{
+    return mutableTable();
+}
+
+void registerCommand(const CommandInfo& command)
+{
+    mutableTable().append(command);
 }
 
 const CommandInfo* findCommand(const QString& name)

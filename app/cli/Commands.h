@@ -24,6 +24,9 @@ struct CommandInfo {
 };
 
 const QList<CommandInfo>& commandTable();
+/// Add a command that lives outside this library (the executable's `snapshot`, which needs
+/// QtWidgets): registered by main() before the command line is read.
+void registerCommand(const CommandInfo& command);
 const CommandInfo* findCommand(const QString& name);
 /// Run a command: its JSON on stdout, a one-line reason on stderr and a non-zero exit on failure.
 int runCommand(const CommandInfo& command, const QStringList& words);
