@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QStringList>
 #include <QSqlError>
 #include <QStandardPaths>
 #include <QUrl>
@@ -31,7 +32,9 @@ constexpr qint64 kMigrationLockKey = 0x4879627269644361; // "HybridCa"
 bool isBusy(const QSqlError& e)
 {
     const QString code = e.nativeErrorCode();
-    return code == u"5" || code == u"6" || e.text().contains(u"database is locked"_s) || e.text().contains(u"is busy"_s);
+    // SQLITE_BUSY (5) only: another connection holds the lock. SQLITE_LOCKED (6) is a conflict
+    // on the same connection, which no waiting resolves.
+    return code == u"5" || e.text().contains(u"database is locked"_s) || e.text().contains(u"is busy"_s);
 }
 
 } // namespace
@@ -238,9 +241,30 @@ void Database::close()
 
 QSqlDatabase& Database::connection()
 {
-    Q_ASSERT_X(QThread::currentThread() == m_thread, "Database", "a connection is used only by the thread that opened it");
     return m_db;
 }
+
+std::expected<void, StorageError> Database::checkThread() const
+{
+    // Qt's SQL connections belong to the thread that opened them; using one elsewhere corrupts
+    // driver state. A returned error (not an assertion, absent in release builds) says so.
+    if (QThread::currentThread() != m_thread)
+        return std::unexpected(StorageError{StorageError::Code::Sql,
+                                            u"the database connection to '%1' was used from a thread that did not open it; "
+                                            "each thread must open its own (Database::open)"_s.arg(m_displayLocation)});
+    return {};
+}
+
+namespace {
+/// "INSERT INTO measurements …": what a statement was doing, for its error message.
+QString statementSummary(const QString& sql)
+{
+    const QString simple = sql.simplified();
+    const QStringList words = simple.split(u' ');
+    QString head = words.mid(0, 4).join(u' ');
+    return words.size() > 4 ? head + u" …"_s : head;
+}
+} // namespace
 
 StorageError Database::sqlError(const QSqlError& error, const QString& what) const
 {
@@ -258,10 +282,12 @@ StorageError Database::sqlError(const QSqlError& error, const QString& what) con
 
 std::expected<QSqlQuery, StorageError> Database::prepare(const QString& sql)
 {
-    QSqlQuery query(connection());
+    if (auto owned = checkThread(); !owned)
+        return std::unexpected(owned.error());
+    QSqlQuery query(m_db);
     query.setForwardOnly(true);
     if (!query.prepare(sql))
-        return std::unexpected(sqlError(query.lastError(), u"preparing a statement"_s));
+        return std::unexpected(sqlError(query.lastError(), u"preparing %1 on '%2'"_s.arg(statementSummary(sql), m_displayLocation)));
     return query;
 }
 
@@ -270,8 +296,10 @@ std::expected<void, StorageError> Database::exec(QSqlQuery& query, std::initiali
     int i = 0;
     for (const QVariant& v : values)
         query.bindValue(i++, v);
+    if (auto owned = checkThread(); !owned)
+        return owned;
     if (!query.exec())
-        return std::unexpected(sqlError(query.lastError(), u"database statement failed"_s));
+        return std::unexpected(sqlError(query.lastError(), u"%1 on '%2' failed"_s.arg(statementSummary(query.lastQuery()), m_displayLocation)));
     return {};
 }
 
@@ -287,9 +315,11 @@ std::expected<QSqlQuery, StorageError> Database::run(const QString& sql, std::in
 
 std::expected<void, StorageError> Database::executeFixed(const QString& sql)
 {
-    QSqlQuery query(connection());
+    if (auto owned = checkThread(); !owned)
+        return owned;
+    QSqlQuery query(m_db);
     if (!query.exec(sql))
-        return std::unexpected(sqlError(query.lastError(), u"database statement failed"_s));
+        return std::unexpected(sqlError(query.lastError(), u"%1 on '%2' failed"_s.arg(statementSummary(sql), m_displayLocation)));
     return {};
 }
 
@@ -307,7 +337,9 @@ std::expected<qint64, StorageError> Database::insert(const QString& sql, std::in
 
 std::expected<int, StorageError> Database::schemaVersion()
 {
-    QSqlQuery q(connection());
+    if (auto owned = checkThread(); !owned)
+        return std::unexpected(owned.error());
+    QSqlQuery q(m_db);
     if (m_backend == Backend::Sqlite) {
         if (!q.exec(u"PRAGMA user_version"_s) || !q.next())
             return std::unexpected(sqlError(q.lastError(), u"reading the schema version of '%1'"_s.arg(m_displayLocation)));
@@ -374,19 +406,15 @@ std::expected<void, StorageError> Database::migrate(int target)
 
 std::expected<void, StorageError> Database::beginWrite()
 {
+    if (auto owned = checkThread(); !owned)
+        return owned;
+    // One attempt: the busy timeout already waits up to busyTimeoutMs for another writer, and
+    // SQLITE_LOCKED (a conflict on this very connection) would only fail again.
     const QString begin = m_backend == Backend::Sqlite ? u"BEGIN IMMEDIATE"_s : u"BEGIN"_s;
-    QSqlError last;
-    // The busy timeout already waits for another writer; a few more tries cover a writer that
-    // keeps the lock for very long transactions.
-    for (int attempt = 0; attempt < 4; ++attempt) {
-        QSqlQuery q(connection());
-        if (q.exec(begin))
-            return {};
-        last = q.lastError();
-        if (!isBusy(last))
-            break;
-    }
-    return std::unexpected(sqlError(last, u"starting a write transaction on '%1'"_s.arg(m_displayLocation)));
+    QSqlQuery q(m_db);
+    if (q.exec(begin))
+        return {};
+    return std::unexpected(sqlError(q.lastError(), u"starting a write transaction on '%1'"_s.arg(m_displayLocation)));
 }
 
 std::expected<void, StorageError> Database::commit()

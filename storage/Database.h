@@ -55,6 +55,8 @@ public:
     const QString& location() const { return m_displayLocation; }
     /// `location` as shown to a user: a PostgreSQL URL loses its password.
     static QString displayLocation(const QString& location);
+    /// The Qt connection, for tests and diagnostics; only the opening thread may use it (the
+    /// statement functions below return an error when another thread calls them).
     QSqlDatabase& connection();
 
     /// Current schema version (PRAGMA user_version; a one-row table on PostgreSQL).
@@ -175,6 +177,7 @@ private:
     std::expected<void, StorageError> migrateStep(int from);
     std::expected<void, StorageError> setSchemaVersion(int version);
     std::expected<void, StorageError> beginWrite();
+    std::expected<void, StorageError> checkThread() const;
     std::expected<void, StorageError> commit();
     void rollback();
     void close();

@@ -16,8 +16,10 @@
 #include <QFile>
 #include <QSqlQuery>
 #include <QTest>
+#include <QThread>
 
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 using namespace hc;
@@ -81,6 +83,7 @@ private slots:
     void nonFiniteValuesRefused();
     void writeIsExceptionSafe_data() { test::addBackendRows(); }
     void writeIsExceptionSafe();
+    void otherThreadGetsAnError();
     void reopenKeepsData_data() { test::addBackendRows(); }
     void reopenKeepsData();
     void notADatabase_data();
@@ -503,6 +506,29 @@ void TestRepositories::writeIsExceptionSafe()
     p.name = u"After the failed one"_s;
     QVERIFY(ProfileRepository(db).add(p));
     QCOMPARE(count(db, u"profiles"_s), profiles + 2);
+}
+
+void TestRepositories::otherThreadGetsAnError()
+{
+    // A connection used from a thread that did not open it is an error value, in release
+    // builds too (it was a Q_ASSERT), and nothing is done on the connection.
+    QTemporaryDir dir;
+    HC_OPEN(db, dir.filePath(u"threads.sqlite"_s));
+    std::optional<StorageError> error;
+    const std::unique_ptr<QThread> other(QThread::create([&] {
+        const auto list = ProfileRepository(db).list();
+        if (!list)
+            error = list.error();
+    }));
+    other->start();
+    other->wait();
+    QVERIFY(error);
+    QVERIFY2(error->message.contains(u"thread that did not open it"_s), qPrintable(error->message));
+    QVERIFY(ProfileRepository(db).list()); // the owner still can
+    // Statement errors say what was being done.
+    const auto failed = db.run(u"INSERT INTO profiles (name) VALUES (?)"_s, {u"x"_s});
+    QVERIFY(!failed);
+    QVERIFY2(failed.error().message.contains(u"INSERT INTO profiles"_s), qPrintable(failed.error().message));
 }
 
 void TestRepositories::reopenKeepsData()
