@@ -4,10 +4,20 @@
 #include <QtConcurrent>
 
 #include <exception>
+#include <mutex>
+#include <utility>
 
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
+
+/// The latest iteration reported by the worker, waiting for the job's thread. Only one
+/// delivery is queued at a time, so a fast solver cannot flood the UI's event queue.
+struct CalibrationJob::ProgressMailbox {
+    std::mutex mutex;
+    solver::IterationProgress latest;
+    bool queued = false;
+};
 
 CalibrationJob::CalibrationJob(CalibrationJobParams params, QObject* parent) : QObject(parent), m_params(std::move(params)) {}
 
@@ -25,9 +35,33 @@ void CalibrationJob::start()
     m_cancel->store(false);
     CalibrationJobParams params = m_params;
     params.options.cancel = m_cancel.get();
-    // Signals are emitted from the worker thread; Qt queues them to this object's thread.
-    params.options.progress = [this](const solver::IterationProgress& p) { emit progress(p.stage, p.iteration, p.cost); };
-    m_future = QtConcurrent::run([this, params = std::move(params)]() {
+    m_progress = std::make_shared<ProgressMailbox>();
+    auto chained = std::move(params.options.progress);
+    params.options.progress = [this, mailbox = m_progress, chained = std::move(chained)](const solver::IterationProgress& p) {
+        bool queue = false;
+        {
+            const std::lock_guard lock(mailbox->mutex);
+            mailbox->latest = p;
+            queue = !std::exchange(mailbox->queued, true);
+        }
+        // Emitted on the job's thread; the destructor waits for the worker, so `this` is alive
+        // here, and Qt drops the queued call if the job is deleted before it runs.
+        if (queue) {
+            QMetaObject::invokeMethod(this, [this, mailbox]() {
+                solver::IterationProgress latest;
+                {
+                    const std::lock_guard lock(mailbox->mutex);
+                    latest = mailbox->latest;
+                    mailbox->queued = false;
+                }
+                if (mailbox == m_progress)
+                    emit progress(latest.stage, latest.iteration, latest.cost);
+            }, Qt::QueuedConnection);
+        }
+        if (chained)
+            chained(p);
+    };
+    m_future = QtConcurrent::run([this, cancel = m_cancel, params = std::move(params)]() {
         QString error;
         solver::CalibrationSummary summary;
         try {
@@ -40,14 +74,14 @@ void CalibrationJob::start()
         } catch (const std::exception& e) {
             error = tr("the solver stopped unexpectedly: %1").arg(QString::fromLocal8Bit(e.what()));
         }
-        QMetaObject::invokeMethod(this, [this, summary = std::move(summary), error]() {
+        QMetaObject::invokeMethod(this, [this, summary = std::move(summary), error, cancelRequested = cancel->load()]() {
             m_running = false;
             // A result that arrives after the user pressed Cancel is discarded: what the user
             // asked for last wins, even if the solver had just finished.
             if (!error.isEmpty())
                 emit failed(error);
-            else if (summary.cancelled || m_cancel->load())
-                emit cancelled();
+            else if (summary.cancelled || cancelRequested || m_cancel->load())
+                emit cancelled(summary);
             else
                 emit finished(summary);
         }, Qt::QueuedConnection);

@@ -1,6 +1,8 @@
 #include "UiTestSupport.h"
 
 #include "app/jobs/CalibrationJob.h"
+#include "solver/Planning.h"
+#include "solver/Prototype.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
@@ -13,6 +15,7 @@
 #include "ui/PolarDeviationPlot.h"
 
 #include <QAbstractButton>
+#include <QDeadlineTimer>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
@@ -24,6 +27,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QThread>
+
+#include <atomic>
 
 using namespace Qt::Literals::StringLiterals;
 using hc::ui::CalibrationWizard;
@@ -219,7 +225,53 @@ private slots:
         QVERIFY(pair->after->figures.G_um > 1.5);
     }
 
-    void jobCancelDirectly()
+    void jobHonoursCancel()
+    {
+        auto db = openDb(m_dir.filePath(u"jobcancel.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        QVERIFY(profiles.has_value() && !profiles->isEmpty());
+        const auto geometry = profiles->first().geometry;
+        auto plan = hc::solver::planMeasurements(geometry, {});
+        QVERIFY(plan.has_value());
+        const hc::model::Machine truth{geometry, hc::solver::paperErrors(3)};
+        auto session = hc::solver::simulateSession(truth, Eigen::Vector3d(0, 0, 1500), plan->poses, {});
+        QVERIFY(session.has_value());
+
+        // The solve takes milliseconds: the worker waits at its first iteration until the
+        // progress signal has reached this thread and the slot has asked to cancel, so the
+        // cancel is requested while the solver is still running.
+        std::atomic_bool cancelRequested = false;
+        hc::app::CalibrationJobParams params{geometry, *session, {}};
+        params.options.progress = [&cancelRequested](const hc::solver::IterationProgress&) {
+            QDeadlineTimer deadline(10000);
+            while (!cancelRequested.load() && !deadline.hasExpired())
+                QThread::msleep(1);
+        };
+        hc::app::CalibrationJob job(std::move(params));
+        QSignalSpy cancelled(&job, &hc::app::CalibrationJob::cancelled);
+        QSignalSpy finished(&job, &hc::app::CalibrationJob::finished);
+        int progressCalls = 0;
+        bool onJobThread = true;
+        connect(&job, &hc::app::CalibrationJob::progress, &job, [&]() {
+            ++progressCalls;
+            onJobThread = onJobThread && QThread::currentThread() == job.thread();
+            job.requestCancel();
+            cancelRequested.store(true);
+        }, Qt::DirectConnection);
+        QElapsedTimer clock;
+        clock.start();
+        job.start();
+        QTRY_COMPARE_WITH_TIMEOUT(cancelled.count(), 1, 20000);
+        QCOMPARE(finished.count(), 0);
+        QVERIFY(progressCalls >= 1);
+        QVERIFY2(onJobThread, "progress must be emitted on the job's thread");
+        const auto summary = cancelled.first().first().value<hc::solver::CalibrationSummary>();
+        QVERIFY2(summary.cancelled, "the solver must have stopped on the request, not run to the end");
+        QVERIFY(!job.isRunning());
+        QVERIFY2(clock.elapsed() < 10000, qPrintable(QString::number(clock.elapsed())));
+    }
+
+    void jobRefusesEmptySession()
     {
         auto session = hc::uitest::trace(0, 0, 0); // unused; keeps the helper header used
         Q_UNUSED(session);
