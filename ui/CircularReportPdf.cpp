@@ -10,6 +10,7 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
+#include <QSaveFile>
 
 #include <qcustomplot.h>
 #include <QPdfWriter>
@@ -25,7 +26,12 @@ QString tr(const char* text) { return QCoreApplication::translate("hc::ui::Circu
 std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDeviationPlot& plot,
                                                     const CircularReportContent& content)
 {
-    QPdfWriter writer(path);
+    // Written to a temporary file and renamed over `path` only when complete: an existing report
+    // survives a failed export, and nobody sees a half-written one.
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return std::unexpected(tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+    QPdfWriter writer(&file);
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
     // 96 dpi: QCustomPlot lays out its fonts for screen resolution (as its own savePdf does);
@@ -103,8 +109,10 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
     }
     if (!painter.end())
         return std::unexpected(tr("the PDF report '%1' could not be completed").arg(QDir::toNativeSeparators(path)));
-    if (QFileInfo(path).size() == 0)
+    if (file.size() == 0)
         return std::unexpected(tr("the PDF report '%1' is empty (disk full?)").arg(QDir::toNativeSeparators(path)));
+    if (!file.commit())
+        return std::unexpected(tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), file.errorString()));
     return {};
 }
 
