@@ -70,6 +70,29 @@ QDoubleSpinBox* spin(QWidget* parent, double min, double max, double value, int 
 }
 
 
+/// The bar length the session was measured with: the file's own when it gives one.
+double sessionBarLength(const CalibrationState& s)
+{
+    return s.session && s.session->nominalLength > 0 ? s.session->nominalLength : s.barLengthMm;
+}
+
+/// A default output name that does not overwrite the previous calibration's files.
+QString defaultOutputName(const QString& profile, const QString& suffix)
+{
+    QStringList words;
+    QString word;
+    for (const QChar c : profile + u' ') {
+        if (c.isLetterOrNumber() || c == u'_')
+            word += c;
+        else if (!word.isEmpty())
+            words << std::exchange(word, QString());
+    }
+    QString name = words.join(u'-');
+    if (name.isEmpty())
+        name = u"machine"_s;
+    return u"hybridcal-%1-%2.%3"_s.arg(name, QDateTime::currentDateTime().toString(u"yyyyMMdd-HHmmss"_s), suffix);
+}
+
 const model::ParameterInfo* infoOf(const std::string& name)
 {
     const auto index = model::parameterIndex(name);
@@ -178,15 +201,31 @@ public:
     {
         auto& s = cw()->state();
         const auto& profiles = cw()->profiles();
-        s.profile = profiles.value(m_profile->currentIndex());
-        s.centre = Eigen::Vector3d(m_cx->value(), m_cy->value(), m_cz->value());
-        s.barLengthMm = m_bar->value();
+        const storage::MachineProfile profile = profiles.value(m_profile->currentIndex());
+        const Eigen::Vector3d centre(m_cx->value(), m_cy->value(), m_cz->value());
+        // Compared with what this page set last (an imported session may have moved s.centre):
+        // a new machine, centre or bar invalidates the plan and everything computed from it.
+        const Committed now{profile.id, centre, m_bar->value()};
+        if (!m_committed || m_committed->profileId != now.profileId || m_committed->centre != now.centre
+            || m_committed->barLengthMm != now.barLengthMm || s.profile.id != profile.id) {
+            s.clearPlan();
+            s.profile = profile;
+            s.centre = centre;
+            s.barLengthMm = now.barLengthMm;
+        }
+        m_committed = now;
         s.accuracyUm = m_accuracy->value();
         s.temperatureC = m_temperatureKnown->isChecked() ? std::optional<double>(m_temperature->value()) : std::nullopt;
         s.operatorName = m_operator->text().trimmed();
         return true;
     }
 
+    struct Committed {
+        qint64 profileId = 0;
+        Eigen::Vector3d centre;
+        double barLengthMm = 0;
+    };
+    std::optional<Committed> m_committed;
     QComboBox* m_profile;
     QDoubleSpinBox *m_cx, *m_cy, *m_cz, *m_bar, *m_accuracy, *m_temperature;
     QCheckBox* m_temperatureKnown;
@@ -263,7 +302,7 @@ public:
     void computePlan()
     {
         auto& s = cw()->state();
-        s.plan.reset();
+        s.clearPlan();
         s.planOptions.kind = m_optimal->isChecked() ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
         s.planOptions.points = m_points->value();
         s.planOptions.tiltLimitDeg = m_tilt->value();
@@ -323,12 +362,13 @@ public:
         }
         m_preview->replot();
         const auto& o = plan->indices;
-        m_indices->setText(tr("%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of 26. "
+        m_indices->setText(tr("%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. "
                               "Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).")
                                .arg(plan->poses.size())
                                .arg(o.rank)
                                .arg(QLocale().toString(o.O1, 'g', 4), QLocale().toString(o.O2, 'g', 4), QLocale().toString(o.O3, 'g', 4),
-                                    QLocale().toString(o.O4, 'g', 4)));
+                                    QLocale().toString(o.O4, 'g', 4))
+                               .arg(model::kStage1Count));
         emit completeChanged();
     }
 
@@ -432,7 +472,13 @@ public:
 
     void initializePage() override
     {
-        m_noise->setValue(cw()->state().accuracyUm);
+        const auto& s = cw()->state();
+        m_noise->setValue(s.accuracyUm);
+        if (!s.session) {
+            // Discarded by a change on an earlier page: show nothing stale.
+            m_model->setRecords({});
+            m_message->clear();
+        }
     }
 
     bool isComplete() const override { return cw()->state().session.has_value(); }
@@ -445,10 +491,7 @@ public:
     void acquire()
     {
         auto& s = cw()->state();
-        s.session.reset();
-        s.summary.reset();
-        s.verification.reset();
-        s.measuredTests.clear();
+        s.clearSession();
         m_model->setRecords({});
         if (m_import->isChecked()) {
             auto record = storage::readSessionForImport(m_path->text());
@@ -461,9 +504,11 @@ public:
             s.session = storage::toMeasurementSession(*record);
             s.source = record->source;
             s.centre = s.session->centre;
+            s.rejectedRows.clear();
         } else {
             if (!s.plan) {
                 fail(tr("Go back and compute a plan first."));
+                emit completeChanged();
                 return;
             }
             model::Machine truth{s.profile.geometry, {}};
@@ -603,9 +648,8 @@ public:
         auto& s = cw()->state();
         if (m_job || !s.session)
             return;
-        s.summary.reset();
-        s.verification.reset();
-        app::CalibrationJobParams params{s.profile.geometry, *s.session, {}};
+        s.clearResults();
+        app::CalibrationJobParams params{s.profile.geometry, *s.session, s.identification};
         m_job = new app::CalibrationJob(std::move(params), this);
         connect(m_job, &app::CalibrationJob::progress, this, [this](int stage, int iteration, double cost) {
             m_cost->setText(tr("Stage %1 · iteration %2 · cost %3 µm²").arg(stage).arg(iteration).arg(QLocale().toString(cost, 'g', 6)));
@@ -761,7 +805,7 @@ public:
                 for (int o : stage.outliers)
                     list << QString::number(o);
                 html += tr("<p style='color:#b00020'>Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.</p>")
-                            .arg(4)
+                            .arg(QLocale().toString(cw()->state().identification.outlierSigmas, 'g', 3))
                             .arg(list.join(u", "_s));
             }
         };
@@ -896,16 +940,15 @@ public:
     {
         setTitle(tr("Save and export"));
         setSubTitle(tr("Store the session and its calibration in the database, write the parameter file and the PDF report."));
-        const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
         m_store = new QCheckBox(tr("Store session, calibration and circular tests in the &database"), this);
         m_store->setChecked(true);
         m_writeParams = new QCheckBox(tr("Write the &parameter file (hybridcal-params/1):"), this);
         m_writeParams->setChecked(true);
-        m_paramsPath = new QLineEdit(QDir(docs).filePath(u"hybridcal-model.json"_s), this);
+        m_paramsPath = new QLineEdit(this);
         m_paramsPath->setObjectName(u"paramsPath"_s);
         m_writePdf = new QCheckBox(tr("Write the PDF &report:"), this);
         m_writePdf->setChecked(true);
-        m_pdfPath = new QLineEdit(QDir(docs).filePath(u"hybridcal-report.pdf"_s), this);
+        m_pdfPath = new QLineEdit(this);
         m_pdfPath->setObjectName(u"pdfPath"_s);
         m_status = new QLabel(this);
         m_status->setWordWrap(true);
@@ -921,8 +964,23 @@ public:
     void initializePage() override
     {
         const auto& s = cw()->state();
+        // Named after the profile and the time, so the previous calibration's files survive;
+        // a path the user typed is kept.
+        const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+        if (!m_paramsPath->isModified())
+            m_paramsPath->setText(QDir(docs).filePath(defaultOutputName(s.profile.name, u"json"_s)));
+        if (!m_pdfPath->isModified())
+            m_pdfPath->setText(QDir(docs).filePath(defaultOutputName(s.profile.name, u"pdf"_s)));
+        const bool haveDb = cw()->database() != nullptr;
+        m_store->setEnabled(haveDb);
+        if (!haveDb) {
+            m_store->setChecked(false);
+            m_store->setToolTip(tr("No database is open: the calibration can only be written to files."));
+        }
         if (s.summary)
-            m_status->setText(tr("<b>To be saved</b><br>%1").arg(summaryText(s).toHtmlEscaped()));
+            m_status->setText(tr("<b>To be saved</b><br>%1%2")
+                                  .arg(summaryText(s).toHtmlEscaped(),
+                                       haveDb ? QString() : tr("<br>No database is open: nothing will be stored in a database.")));
     }
 
     bool validatePage() override
@@ -934,12 +992,17 @@ public:
             m_status->setText(tr("Nothing to save: the identification has not finished."));
             return false;
         }
-        if (m_store->isChecked() && w->database() && s.savedCalibrationId == 0) {
+        if (m_store->isChecked() && !w->database())
+            problems << tr("no database is open, so the session and calibration were not stored");
+        else if (m_store->isChecked() && s.savedCalibrationId == 0) {
             if (auto r = store(*w->database(), s); r)
                 done << tr("stored as session %1, calibration %2").arg(s.savedSessionId).arg(s.savedCalibrationId);
             else
                 problems << r.error();
-        }
+        } else if (m_store->isChecked())
+            done << tr("already stored as session %1, calibration %2").arg(s.savedSessionId).arg(s.savedCalibrationId);
+        else if (!w->database())
+            done << tr("not stored in a database (none is open)");
         if (m_writeParams->isChecked()) {
             storage::ParameterFileContent content;
             content.values = s.summary->estimate;
@@ -975,11 +1038,12 @@ public:
     {
         const auto& a = s.summary->stage1;
         const auto& b = s.summary->stage2;
+        const Eigen::Vector3d centre = s.session ? s.session->centre : s.centre;
         return trw("Session of %1 poses on “%2”, centre (%3, %4, %5) mm, bar %6 mm. Stage 1: rank %7 of %8, residual %9 µm RMS. "
                    "Stage 2: rank %10 of %11, residual %12 µm RMS. %13")
             .arg(s.session ? int(s.session->measurements.size()) : 0)
             .arg(s.profile.name)
-            .arg(num(s.centre.x(), 1), num(s.centre.y(), 1), num(s.centre.z(), 1), num(s.barLengthMm, 3))
+            .arg(num(centre.x(), 1), num(centre.y(), 1), num(centre.z(), 1), num(sessionBarLength(s), 3))
             .arg(a.rank)
             .arg(a.parameters)
             .arg(num(a.residualRmsUm, 3))
@@ -991,19 +1055,26 @@ public:
 
     static std::expected<void, QString> store(storage::Database& db, CalibrationState& s)
     {
+        qint64 sessionIdWritten = 0, calibrationIdWritten = 0;
         auto written = db.write([&]() -> std::expected<void, storage::StorageError> {
                      storage::SessionRecord session;
                      session.profileId = s.profile.id;
                      session.operatorName = s.operatorName;
-                     session.centre = s.centre;
-                     session.barLengthMm = s.barLengthMm;
+                     session.centre = s.session->centre;
+                     session.barLengthMm = sessionBarLength(s);
                      session.temperatureC = s.temperatureC;
-                     session.planning.plan = s.source.kind == storage::SessionSource::Kind::Imported
-                                                 ? u"imported"_s
-                                                 : (s.planOptions.kind == solver::PlanKind::Optimal ? u"optimal"_s : u"paper"_s);
-                     session.planning.points = s.planOptions.points;
-                     session.planning.radiusMm = s.planOptions.radius;
-                     session.planning.tiltLimitDeg = s.planOptions.tiltLimitDeg;
+                     if (s.source.kind == storage::SessionSource::Kind::Imported) {
+                         // The file describes the session; the plan page had no part in it.
+                         session.planning.plan = u"imported"_s;
+                         session.planning.points = int(s.session->measurements.size());
+                         session.planning.radiusMm = session.barLengthMm;
+                         session.planning.tiltLimitDeg = 0;
+                     } else {
+                         session.planning.plan = s.planOptions.kind == solver::PlanKind::Optimal ? u"optimal"_s : u"paper"_s;
+                         session.planning.points = s.planOptions.points;
+                         session.planning.radiusMm = s.planOptions.radius;
+                         session.planning.tiltLimitDeg = s.planOptions.tiltLimitDeg;
+                     }
                      session.source = s.source;
                      for (const auto& m : s.session->measurements)
                          session.rows.append({m, false, {}});
@@ -1053,12 +1124,15 @@ public:
                          if (auto id = storage::CircularTestRepository(db).add(t); !id)
                              return std::unexpected(id.error());
                      }
-                     s.savedSessionId = *sessionId;
-                     s.savedCalibrationId = *calId;
+                     sessionIdWritten = *sessionId;
+                     calibrationIdWritten = *calId;
                      return {};
                  });
         if (!written)
             return std::unexpected(written.error().toString());
+        // Only once committed: a rolled-back write must be retried on the next press.
+        s.savedSessionId = sessionIdWritten;
+        s.savedCalibrationId = calibrationIdWritten;
         return {};
     }
 

@@ -27,6 +27,7 @@ struct CalibrationState {
     QString operatorName;
     solver::PlanOptions planOptions;
     std::optional<solver::MeasurementPlan> plan;
+    solver::IdentificationOptions identification;  ///< what the identify page solves with
     std::optional<model::MeasurementSession> session;
     storage::SessionSource source;
     QString rejectedRows;                 ///< why rows of an import were refused
@@ -35,6 +36,28 @@ struct CalibrationState {
     QList<storage::CircularTestRecord> measuredTests;      ///< traces imported on the verify page
                                                             ///< (first = before, last = after)
     qint64 savedSessionId = 0, savedCalibrationId = 0;
+    int resultsGeneration = 0;            ///< changes whenever the results are discarded
+
+    /// Forget everything computed from what changed: each clears its stage and all after it.
+    void clearPlan()
+    {
+        plan.reset();
+        clearSession();
+    }
+    void clearSession()
+    {
+        session.reset();
+        source = {};
+        clearResults();
+    }
+    void clearResults()
+    {
+        summary.reset();
+        verification.reset();
+        measuredTests.clear();
+        savedSessionId = savedCalibrationId = 0;
+        ++resultsGeneration;
+    }
 };
 
 /// Plain sentence for one unidentifiable combination of parameters (review page).

@@ -15,9 +15,13 @@
 #include "ui/PolarDeviationPlot.h"
 
 #include <QAbstractButton>
-#include <QDeadlineTimer>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QDate>
+#include <QDeadlineTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -27,9 +31,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
-#include <QThread>
 
 #include <atomic>
+#include <QThread>
 
 using namespace Qt::Literals::StringLiterals;
 using hc::ui::CalibrationWizard;
@@ -71,6 +75,23 @@ private:
         auto* table = wizard.currentPage()->findChild<QTableView*>();
         QCOMPARE(table->model()->rowCount(), 32);
         qDebug("acquired after %lld ms", clock.elapsed());
+    }
+
+    /// Walk from Setup to a finished identification.
+    static void toSolved(CalibrationWizard& wizard)
+    {
+        toIdentify(wizard);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        QVERIFY(wizard.state().summary.has_value());
+    }
+
+    static void backTo(CalibrationWizard& wizard, int id)
+    {
+        while (wizard.currentId() != id && wizard.currentId() != int(CalibrationWizard::SetupPage))
+            wizard.back();
+        QCOMPARE(wizard.currentId(), id);
     }
 
 private slots:
@@ -116,6 +137,12 @@ private slots:
 
         wizard.next();
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::SavePage));
+        // Default names carry the time, so they do not overwrite the previous calibration's.
+        const QString defaultPdf = wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->text();
+        QVERIFY2(QFileInfo(defaultPdf).fileName().startsWith(u"hybridcal-"_s) && defaultPdf.endsWith(u".pdf"_s)
+                     && QFileInfo(defaultPdf).fileName() != u"hybridcal-report.pdf"_s,
+                 qPrintable(defaultPdf));
+        QVERIFY(QFileInfo(defaultPdf).fileName().contains(QDate::currentDate().toString(u"yyyyMMdd"_s)));
         const QString params = m_dir.filePath(u"model.json"_s);
         const QString pdf = m_dir.filePath(u"report.pdf"_s);
         wizard.currentPage()->findChild<QLineEdit*>(u"paramsPath"_s)->setText(params);
@@ -176,6 +203,8 @@ private slots:
         auto profiles = hc::storage::ProfileRepository(db).list();
         CalibrationWizard wizard(*profiles, &db);
         wizard.show();
+        // Setup and plan say otherwise; the file (150 mm, 32 poses) must win.
+        wizard.currentPage()->findChild<QDoubleSpinBox*>(u"barLength"_s)->setValue(100);
         wizard.next();
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 60000);
         wizard.next();
@@ -223,6 +252,105 @@ private slots:
         QVERIFY(pair->after.has_value());
         QCOMPARE(pair->after->label, u"after.csv"_s);
         QVERIFY(pair->after->figures.G_um > 1.5);
+        auto stored = hc::storage::SessionRepository(db).get(wizard.state().savedSessionId);
+        QVERIFY(stored.has_value());
+        QCOMPARE(stored->barLengthMm, 150.0);
+        QCOMPARE(stored->planning.plan, u"imported"_s);
+        QCOMPARE(stored->planning.points, 32);
+    }
+
+    void changingSetupDiscardsResults()
+    {
+        auto db = openDb(m_dir.filePath(u"reset.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        toSolved(wizard);
+        wizard.state().savedSessionId = 7; // as if stored already
+        wizard.state().savedCalibrationId = 8;
+        backTo(wizard, CalibrationWizard::SetupPage);
+
+        // Back and Next without a change keeps everything.
+        wizard.next();
+        QVERIFY(wizard.state().summary.has_value());
+        QVERIFY(wizard.state().session.has_value());
+        backTo(wizard, CalibrationWizard::SetupPage);
+
+        wizard.currentPage()->findChild<QDoubleSpinBox*>(u"centreZ"_s)->setValue(1490);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::PlanPage));
+        const auto& s = wizard.state();
+        QVERIFY(!s.summary.has_value());
+        QVERIFY(!s.session.has_value());
+        QVERIFY(!s.verification.has_value());
+        QCOMPARE(s.savedSessionId, qint64(0));
+        QCOMPARE(s.savedCalibrationId, qint64(0));
+        QCOMPARE(s.centre.z(), 1490.0);
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 60000);
+        QCOMPARE(s.plan->poses.size(), std::size_t(32));
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::AcquirePage));
+        QVERIFY(!wizard.currentPage()->isComplete());
+        QCOMPARE(wizard.currentPage()->findChild<QTableView*>()->model()->rowCount(), 0);
+    }
+
+    void secondCalibrationIsStored()
+    {
+        auto db = openDb(m_dir.filePath(u"second.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        toSolved(wizard);
+        wizard.next(); // review
+        wizard.next(); // verify
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::SavePage));
+        auto* page = wizard.currentPage();
+        page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"second.json"_s));
+        page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"second.pdf"_s));
+        QVERIFY(page->validatePage());
+        const qint64 first = wizard.state().savedCalibrationId;
+        QVERIFY(first > 0);
+
+        // Acquire another session and solve it: it is a new calibration and must be stored too.
+        backTo(wizard, CalibrationWizard::AcquirePage);
+        QTest::mouseClick(wizard.currentPage()->findChild<QPushButton*>(u"acquire"_s), Qt::LeftButton);
+        QVERIFY(wizard.currentPage()->isComplete());
+        QCOMPARE(wizard.state().savedCalibrationId, qint64(0));
+        wizard.next();
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        wizard.next();
+        wizard.next();
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::SavePage));
+        page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"second.json"_s));
+        page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"second.pdf"_s));
+        QVERIFY2(wizard.currentPage()->validatePage(), qPrintable(wizard.currentPage()->findChild<QLabel*>(u"saveStatus"_s)->text()));
+        QVERIFY(wizard.state().savedCalibrationId > first);
+        auto sessions = hc::storage::SessionRepository(db).list();
+        QVERIFY(sessions.has_value());
+        QCOMPARE(sessions->size(), 2);
+    }
+
+    void saveWithoutDatabaseSaysSo()
+    {
+        auto db = openDb(m_dir.filePath(u"nodb.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, nullptr);
+        wizard.show();
+        toSolved(wizard);
+        wizard.next();
+        wizard.next();
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        wizard.next();
+        auto* page = wizard.currentPage();
+        page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"nodb.json"_s));
+        page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"nodb.pdf"_s));
+        QVERIFY(page->validatePage());
+        const QString status = page->findChild<QLabel*>(u"saveStatus"_s)->text();
+        QVERIFY2(status.contains(u"database"_s), qPrintable(status));
     }
 
     void jobHonoursCancel()
