@@ -34,6 +34,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <QMessageBox>
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
@@ -69,6 +70,21 @@ QDoubleSpinBox* spin(QWidget* parent, double min, double max, double value, int 
     return box;
 }
 
+
+/// Detach a job from its page and let it delete itself when its worker returns: nothing of the
+/// page is called any more, and no destructor waits for the worker on the UI thread.
+template <class Job>
+void retireJob(Job* job, QObject* owner)
+{
+    QObject::disconnect(job, nullptr, owner, nullptr);
+    job->setParent(nullptr);
+    QObject::connect(job, &Job::finished, job, &QObject::deleteLater);
+    QObject::connect(job, &Job::failed, job, &QObject::deleteLater);
+    if constexpr (requires { &Job::cancelled; }) {
+        QObject::connect(job, &Job::cancelled, job, &QObject::deleteLater);
+        job->requestCancel();
+    }
+}
 
 /// The bar length the session was measured with: the file's own when it gives one.
 double sessionBarLength(const CalibrationState& s)
@@ -646,8 +662,13 @@ public:
     void start()
     {
         auto& s = cw()->state();
-        if (m_job || !s.session)
+        if (!s.session)
             return;
+        if (m_job) {
+            // Still cancelling (the user went Back and came again): let it finish on its own.
+            retireJob(m_job.data(), this);
+            m_job = nullptr;
+        }
         s.clearResults();
         app::CalibrationJobParams params{s.profile.geometry, *s.session, s.identification};
         m_job = new app::CalibrationJob(std::move(params), this);
@@ -878,32 +899,43 @@ public:
                                  "parameter file, and import both traces here (Import trace…)."));
             return;
         }
+        if (m_job) {
+            // Back and Next again while the tests run: the running job is for this very result.
+            if (m_jobGeneration == s.resultsGeneration) {
+                m_status->setText(tr("Running the circular tests on the virtual prototype…"));
+                return;
+            }
+            retireJob(m_job.data(), this);
+            m_job = nullptr;
+        }
         app::VerificationJobParams params;
         params.truth = {s.profile.geometry, *s.source.truth};
         params.compensation = {s.profile.geometry, s.summary->estimate};
-        m_job = new app::VerificationJob(params, this);
-        connect(m_job, &app::VerificationJob::finished, this, [this](const app::VerificationResult& result) {
+        auto* job = new app::VerificationJob(params, this);
+        m_job = job;
+        m_jobGeneration = s.resultsGeneration;
+        connect(job, &app::VerificationJob::finished, this, [this, job](const app::VerificationResult& result) {
             cw()->state().verification = result;
             show(result);
-            finish();
+            finish(job);
         });
-        connect(m_job, &app::VerificationJob::failed, this, [this](const QString& message) {
+        connect(job, &app::VerificationJob::failed, this, [this, job](const QString& message) {
             m_status->setText(tr("<span style='color:#b00020'>%1</span>").arg(message.toHtmlEscaped()));
-            finish();
+            finish(job);
         });
         m_status->setText(tr("Running the circular tests on the virtual prototype…"));
-        m_job->start();
+        job->start();
         emit completeChanged();
     }
 
     bool isComplete() const override { return !m_job; }
 
-    void finish()
+    /// Each job deletes only itself: a newer one may already be running.
+    void finish(app::VerificationJob* job)
     {
-        if (m_job) {
-            m_job->deleteLater();
+        job->deleteLater();
+        if (m_job == job)
             m_job = nullptr;
-        }
         emit completeChanged();
     }
 
@@ -929,6 +961,7 @@ public:
     CircularReportViewer* m_viewer;
     QLabel* m_status;
     QPointer<app::VerificationJob> m_job;
+    int m_jobGeneration = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -1163,6 +1196,28 @@ CalibrationWizard::CalibrationWizard(const QList<storage::MachineProfile>& profi
     if (!m_profiles.isEmpty())
         m_state.profile = m_profiles.first();
     resize(1100, 760);
+}
+
+void CalibrationWizard::reject()
+{
+    if (m_state.hasUnsavedCalibration()) {
+        const QString question = tr("The calibration has not been saved. Close the wizard and discard it?");
+        const bool discard = m_confirm ? m_confirm(question)
+                                       : QMessageBox::question(this, windowTitle(), question, QMessageBox::Discard | QMessageBox::Cancel,
+                                                               QMessageBox::Cancel)
+                                             == QMessageBox::Discard;
+        if (!discard)
+            return;
+    }
+    if (auto* identify = dynamic_cast<IdentifyPageW*>(page(IdentifyPage)); identify && identify->m_job) {
+        retireJob(identify->m_job.data(), identify);
+        identify->m_job = nullptr;
+    }
+    if (auto* verify = dynamic_cast<VerifyPageW*>(page(VerifyPage)); verify && verify->m_job) {
+        retireJob(verify->m_job.data(), verify);
+        verify->m_job = nullptr;
+    }
+    QWizard::reject();
 }
 
 void CalibrationWizard::selectProfile(qint64 id)

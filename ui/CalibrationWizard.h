@@ -7,6 +7,7 @@
 
 #include <QWizard>
 
+#include <functional>
 #include <optional>
 
 namespace hc::storage {
@@ -58,6 +59,8 @@ struct CalibrationState {
         savedSessionId = savedCalibrationId = 0;
         ++resultsGeneration;
     }
+    /// A calibration exists that is not in the database yet.
+    bool hasUnsavedCalibration() const { return summary.has_value() && savedCalibrationId == 0; }
 };
 
 /// Plain sentence for one unidentifiable combination of parameters (review page).
@@ -75,6 +78,12 @@ public:
     CalibrationState& state() { return m_state; }
     const QList<storage::MachineProfile>& profiles() const { return m_profiles; }
     storage::Database* database() const { return m_db; }
+    /// Asks before an unsaved calibration is thrown away (tests replace the message box).
+    void setConfirmation(std::function<bool(const QString&)> confirm) { m_confirm = std::move(confirm); }
+
+    /// Closing never blocks: a running solve is cancelled and its job deletes itself when the
+    /// worker returns; an unsaved calibration is discarded only after the user confirms.
+    void reject() override;
 
 signals:
     void saved(qint64 sessionId, qint64 calibrationId);
@@ -83,6 +92,7 @@ private:
     QList<storage::MachineProfile> m_profiles;
     storage::Database* m_db = nullptr;
     CalibrationState m_state;
+    std::function<bool(const QString&)> m_confirm;
 };
 
 } // namespace hc::ui

@@ -33,6 +33,7 @@
 #include <QTextBrowser>
 
 #include <atomic>
+#include <QPointer>
 #include <QThread>
 
 using namespace Qt::Literals::StringLiterals;
@@ -351,6 +352,90 @@ private slots:
         QVERIFY(page->validatePage());
         const QString status = page->findChild<QLabel*>(u"saveStatus"_s)->text();
         QVERIFY2(status.contains(u"database"_s), qPrintable(status));
+    }
+
+    void identifyRestartsAfterBack()
+    {
+        auto db = openDb(m_dir.filePath(u"restart.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        toIdentify(wizard);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        // Back cancels the running solve; Next again must start a new one, not wait on the old.
+        wizard.back();
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        auto* status = wizard.currentPage()->findChild<QLabel*>(u"solveStatus"_s);
+        QVERIFY2(status->text().contains(u"Solving"_s), qPrintable(status->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        QVERIFY(wizard.state().summary.has_value() && wizard.state().summary->ok);
+        QVERIFY2(!status->text().contains(u"Cancelled"_s), qPrintable(status->text()));
+    }
+
+    void verifyStartsOneJob()
+    {
+        auto db = openDb(m_dir.filePath(u"verify.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        toSolved(wizard);
+        wizard.next();
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
+        wizard.back();
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
+        QCOMPARE(wizard.currentPage()->findChildren<hc::app::VerificationJob*>().size(), 1);
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.state().verification.has_value(), 120000);
+        QTRY_VERIFY(wizard.currentPage()->isComplete());
+    }
+
+    void closeAsksBeforeDiscardingUnsaved()
+    {
+        auto db = openDb(m_dir.filePath(u"close.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        QStringList asked;
+        bool answer = false;
+        wizard.setConfirmation([&](const QString& question) {
+            asked << question;
+            return answer;
+        });
+        wizard.show();
+        toSolved(wizard);
+        wizard.reject();
+        QCOMPARE(asked.size(), 1);
+        QVERIFY(wizard.isVisible());
+        answer = true;
+        wizard.reject();
+        QCOMPARE(asked.size(), 2);
+        QVERIFY(!wizard.isVisible());
+        QCOMPARE(wizard.result(), int(QDialog::Rejected));
+    }
+
+    void closeDuringSolveDoesNotBlock()
+    {
+        auto db = openDb(m_dir.filePath(u"closesolve.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        auto* wizard = new CalibrationWizard(*profiles, &db);
+        int asked = 0;
+        wizard->setConfirmation([&](const QString&) { return ++asked, true; });
+        wizard->show();
+        toIdentify(*wizard);
+        wizard->next();
+        QPointer<hc::app::CalibrationJob> job = wizard->currentPage()->findChild<hc::app::CalibrationJob*>();
+        QVERIFY(job && job->isRunning());
+        QElapsedTimer clock;
+        clock.start();
+        wizard->reject();
+        QCOMPARE(asked, 0); // nothing to lose yet
+        QVERIFY(!wizard->isVisible());
+        delete wizard;
+        QVERIFY2(clock.elapsed() < 1000, qPrintable(QString::number(clock.elapsed())));
+        QVERIFY(job); // outlives the wizard until the worker returns
+        QTRY_VERIFY_WITH_TIMEOUT(job.isNull(), 20000);
     }
 
     void jobHonoursCancel()
