@@ -157,6 +157,7 @@ std::expected<void, QString> CircularReportViewer::importTrace(const QString& pa
     }
     if (auto added = addTest(record); !added)
         return added;
+    m_lastImportedPath = path;
     emit traceImported(record);
     return {};
 }

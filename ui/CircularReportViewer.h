@@ -32,6 +32,8 @@ public:
     std::expected<void, QString> addTest(const storage::CircularTestRecord& test);
     /// Load a measured trace file (conventions §4) as a new test.
     std::expected<void, QString> importTrace(const QString& path);
+    /// The file of the last successful importTrace (what traceImported refers to).
+    const QString& lastImportedPath() const { return m_lastImportedPath; }
     void setMachineName(const QString& name) { m_machineName = name; }
     void setCalibrationSummary(const QString& text) { m_calibrationSummary = text; }
 
@@ -62,6 +64,7 @@ private:
     void report(const std::expected<void, QString>& result, const QString& success);
 
     QList<CircularReportEntry> m_entries;
+    QString m_lastImportedPath;
     QList<bool> m_shown;
     PolarDeviationPlot* m_plot = nullptr;
     CircularFiguresModel* m_figures = nullptr;

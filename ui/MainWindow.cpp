@@ -167,8 +167,19 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     createActions();
 
     connect(m_profileBrowser, &RecordBrowser::currentRowChanged, this, [this](int row) {
-        if (row >= 0 && row < m_profiles->rowCount())
-            m_profileEditor->setProfile(m_profiles->record(row));
+        if (row < 0 || row >= m_profiles->rowCount())
+            return;
+        const storage::MachineProfile& chosen = m_profiles->record(row);
+        if (m_profileEditor->isModified()) {
+            // The same profile again (a reload): keep the edits as they are.
+            if (chosen.id != 0 && chosen.id == m_profileEditor->profile().id)
+                return;
+            if (!discardProfileEdits()) {
+                selectProfile(m_profileEditor->profile().id);
+                return;
+            }
+        }
+        m_profileEditor->setProfile(chosen);
     });
     connect(m_profileEditor, &ProfileEditor::saveRequested, this, [this](const storage::MachineProfile& p) {
         if (auto r = saveProfile(p); !r)
@@ -185,6 +196,8 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
             warn(r.error());
     });
     connect(m_profileEditor, &ProfileEditor::newRequested, this, [this]() {
+        if (!discardProfileEdits())
+            return;
         storage::MachineProfile fresh;
         fresh.name = tr("New machine");
         m_profileBrowser->table()->clearSelection();
@@ -203,6 +216,17 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
                 showMessage(r.error());
     });
     connect(m_viewer, &CircularReportViewer::statusMessage, this, &MainWindow::showMessage);
+    // A trace imported from the viewer's toolbar is stored like one from the File menu; the
+    // viewer shows the stored test once the import job has finished.
+    connect(m_viewer, &CircularReportViewer::traceImported, this, [this](const storage::CircularTestRecord& record) {
+        const qint64 profile = currentProfileId();
+        Q_UNUSED(record);
+        if (profile == 0) {
+            showMessage(tr("Trace shown but not stored: select a machine profile to store imported traces"));
+            return;
+        }
+        startImport(app::ImportJobParams::Kind::Trace, m_viewer->lastImportedPath(), profile);
+    });
 
     QSettings settings;
     restoreGeometry(settings.value(u"mainWindow/geometry"_s).toByteArray());
@@ -271,12 +295,16 @@ void MainWindow::createActions()
 
 std::expected<void, QString> MainWindow::openDatabase(const QString& location)
 {
+    if (m_import && m_import->isRunning())
+        return std::unexpected(tr("An import into %1 is still running; open another database when it has finished.")
+                                   .arg(m_db ? m_db->location() : QString()));
     auto db = storage::Database::open(location);
     if (!db)
-        return std::unexpected(tr("Cannot open the database %1: %2").arg(location, db.error().toString()));
+        return std::unexpected(tr("Cannot open the database %1: %2").arg(storage::Database::displayLocation(location), db.error().toString()));
     m_db.reset();
     m_db.emplace(std::move(*db));
-    const QString shown = storage::Database::isPostgresUrl(location) ? location : QDir::toNativeSeparators(location);
+    m_connectionLocation = location; // with its password: worker threads open their own connections
+    const QString shown = storage::Database::isPostgresUrl(location) ? m_db->location() : QDir::toNativeSeparators(location);
     m_databaseLabel->setText(tr("Database: %1").arg(shown));
     reload();
     showMessage(tr("Opened %1").arg(shown));
@@ -362,6 +390,8 @@ std::expected<qint64, QString> MainWindow::saveProfile(const storage::MachinePro
     } else if (auto updated = repo.update(profile); !updated) {
         return std::unexpected(updated.error().toString());
     }
+    // Stored: the editor holds nothing unsaved any more.
+    m_profileEditor->setModified(false);
     reload();
     for (int r = 0; r < m_profiles->rowCount(); ++r)
         if (m_profiles->record(r).id == id)
@@ -408,34 +438,6 @@ std::expected<void, QString> MainWindow::deleteProfile(qint64 id)
     reload();
     showMessage(tr("Profile deleted"));
     return {};
-}
-
-std::expected<qint64, QString> MainWindow::importSession(const QString& path, qint64 profileId)
-{
-    if (!m_db)
-        return std::unexpected(tr("No database is open."));
-    auto imported = storage::importSessionFile(*m_db, path, profileId);
-    if (!imported)
-        return std::unexpected(imported.error().toString());
-    reload();
-    showMessage(tr("Imported %1 poses from %2").arg(imported->measurements).arg(QFileInfo(path).fileName()));
-    return imported->sessionId;
-}
-
-std::expected<qint64, QString> MainWindow::importTrace(const QString& path, qint64 profileId)
-{
-    if (!m_db)
-        return std::unexpected(tr("No database is open."));
-    auto record = app::prepareTraceImport(path);
-    if (!record)
-        return std::unexpected(record.error());
-    record->profileId = profileId;
-    auto id = storage::CircularTestRepository(*m_db).add(*record);
-    if (!id)
-        return std::unexpected(id.error().toString());
-    reload();
-    showMessage(tr("Imported circular test %1").arg(QFileInfo(path).fileName()));
-    return *id;
 }
 
 std::expected<void, QString> MainWindow::openTests(const QList<qint64>& ids)
@@ -616,7 +618,7 @@ void MainWindow::startImport(app::ImportJobParams::Kind kind, const QString& pat
     }
     // Off the UI thread, on its own connection: a large trace or session never stalls the window.
     delete m_import;
-    m_import = new app::ImportJob({kind, m_db->location(), path, profileId}, this);
+    m_import = new app::ImportJob({kind, m_connectionLocation, path, profileId}, this);
     showMessage(tr("Importing %1…").arg(QFileInfo(path).fileName()));
     connect(m_import, &app::ImportJob::finished, this, [this, kind](const app::ImportJobResult& r) {
         reload();
@@ -646,8 +648,33 @@ void MainWindow::importTraceInteractively()
     startImport(app::ImportJobParams::Kind::Trace, path, profile);
 }
 
+bool MainWindow::discardProfileEdits()
+{
+    if (!m_profileEditor->isModified())
+        return true;
+    if (!m_confirm(tr("The machine profile “%1” has unsaved changes. Discard them?").arg(m_profileEditor->profile().name)))
+        return false;
+    m_profileEditor->setModified(false);
+    return true;
+}
+
+void MainWindow::selectProfile(qint64 id)
+{
+    const QSignalBlocker block(m_profileBrowser);
+    for (int row = 0; row < m_profiles->rowCount(); ++row)
+        if (m_profiles->record(row).id == id) {
+            m_profileBrowser->selectSourceRow(row);
+            return;
+        }
+    m_profileBrowser->table()->clearSelection();
+}
+
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (!discardProfileEdits()) {
+        event->ignore();
+        return;
+    }
     QSettings settings;
     settings.setValue(u"mainWindow/geometry"_s, saveGeometry());
     settings.setValue(u"mainWindow/state"_s, saveState());

@@ -68,10 +68,8 @@ public:
     std::expected<qint64, QString> saveProfile(const storage::MachineProfile& profile);
     std::expected<qint64, QString> duplicateProfile(qint64 id);
     std::expected<void, QString> deleteProfile(qint64 id);
-    std::expected<qint64, QString> importSession(const QString& path, qint64 profileId);
-    std::expected<qint64, QString> importTrace(const QString& path, qint64 profileId);
-    /// The same imports off the UI thread (what the File menu uses): importFinished(id) or
-    /// importFailed(reason) follows.
+    /// Import a session or trace file off the UI thread (ImportJob, its own connection):
+    /// importFinished(id) or importFailed(reason) follows.
     void startImport(app::ImportJobParams::Kind kind, const QString& path, qint64 profileId);
     /// Show stored tests in the report viewer (loads their samples).
     std::expected<void, QString> openTests(const QList<qint64>& ids);
@@ -98,8 +96,12 @@ private:
     void connectPostgresInteractively();
     void importSessionInteractively();
     void importTraceInteractively();
+    /// Ask before unsaved profile edits are lost; true when there are none left to lose.
+    bool discardProfileEdits();
+    void selectProfile(qint64 id);
 
     std::optional<storage::Database> m_db;
+    QString m_connectionLocation; ///< as opened, including a PostgreSQL password (never shown)
     QPointer<app::ImportJob> m_import;
     QListWidget* m_navigation = nullptr;
     QStackedWidget* m_pages = nullptr;

@@ -26,6 +26,27 @@ using hc::ui::MainWindow;
 using hc::ui::ProfileEditor;
 namespace ProfileField = hc::ui::ProfileField;
 
+namespace {
+
+/// Import through the window's ImportJob and wait: true when stored. A refusal's message box is
+/// dismissed so the test does not block on it.
+bool importAndWait(hc::ui::MainWindow& w, hc::app::ImportJobParams::Kind kind, const QString& path, qint64 profile)
+{
+    QSignalSpy done(&w, &hc::ui::MainWindow::importFinished);
+    QSignalSpy failed(&w, &hc::ui::MainWindow::importFailed);
+    QTimer dismiss;
+    QObject::connect(&dismiss, &QTimer::timeout, &w, [] {
+        if (QWidget* box = QApplication::activeModalWidget())
+            box->close();
+    });
+    dismiss.start(20);
+    w.startImport(kind, path, profile);
+    QTest::qWaitFor([&] { return done.size() + failed.size() > 0; }, 30000);
+    return done.size() == 1;
+}
+
+} // namespace
+
 class TestMainWindow final : public QObject {
     Q_OBJECT
 private:
@@ -157,12 +178,12 @@ private slots:
             return answer;
         });
         const qint64 profile = w.profilesModel()->record(0).id;
-        auto session = w.importSession(QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"), profile);
-        QVERIFY2(session.has_value(), qPrintable(hc::uitest::errorOf(session)));
+        QVERIFY(importAndWait(w, hc::app::ImportJobParams::Kind::Session, QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"),
+                              profile));
         QCOMPARE(w.sessionsModel()->rowCount(), 1);
         QCOMPARE(w.sessionsModel()->record(0).measurements, 32);
         // A refused import changes nothing.
-        QVERIFY(!w.importSession(m_dir.filePath(u"missing.csv"_s), profile).has_value());
+        QVERIFY(!importAndWait(w, hc::app::ImportJobParams::Kind::Session, m_dir.filePath(u"missing.csv"_s), profile));
         QCOMPARE(w.sessionsModel()->rowCount(), 1);
 
         const auto kept = w.deleteProfile(profile);
@@ -217,16 +238,47 @@ private slots:
         MainWindow w(m_dir.filePath(u"trace.sqlite"_s));
         const QString path = m_dir.filePath(u"t.csv"_s);
         QVERIFY(hc::storage::writeTraceFile(path, hc::uitest::trace(5, 3, 2)).has_value());
-        auto id = w.importTrace(path, w.profilesModel()->record(0).id);
-        QVERIFY2(id.has_value(), qPrintable(hc::uitest::errorOf(id)));
+        QVERIFY(importAndWait(w, hc::app::ImportJobParams::Kind::Trace, path, w.profilesModel()->record(0).id));
         QCOMPARE(w.circularTestsModel()->rowCount(), 1);
         QVERIFY(w.circularTestsModel()->record(0).figures.G_um > 3.9);
         w.showPage(MainWindow::Page::CircularTests);
         QCOMPARE(w.currentPage(), MainWindow::Page::CircularTests);
         w.browser(MainWindow::Page::CircularTests)->selectSourceRow(0);
         QCOMPARE(w.reportViewer()->testCount(), 1);
-        QVERIFY(!w.importTrace(m_dir.filePath(u"missing.csv"_s), w.profilesModel()->record(0).id).has_value());
+        QVERIFY(!importAndWait(w, hc::app::ImportJobParams::Kind::Trace, m_dir.filePath(u"missing.csv"_s), w.profilesModel()->record(0).id));
         QCOMPARE(w.circularTestsModel()->rowCount(), 1);
+    }
+
+    void unsavedProfileEditsAreNotLostSilently()
+    {
+        MainWindow w(m_dir.filePath(u"edits.sqlite"_s));
+        QVERIFY(w.duplicateProfile(w.profilesModel()->record(0).id).has_value());
+        QCOMPARE(w.profilesModel()->rowCount(), 2);
+        QStringList questions;
+        bool discard = false;
+        w.setConfirmation([&](const QString& q) {
+            questions << q;
+            return discard;
+        });
+        w.browser(MainWindow::Page::Profiles)->selectSourceRow(0);
+        const qint64 edited = w.profilesModel()->record(0).id;
+        w.profileEditor()->nameEdit()->setText(u"Edited but not saved"_s);
+        QVERIFY(w.profileEditor()->isModified());
+        // Another row: asked, answered "keep", so the edits and the selection stay.
+        w.browser(MainWindow::Page::Profiles)->selectSourceRow(1);
+        QCOMPARE(questions.size(), 1);
+        QCOMPARE(w.profileEditor()->nameEdit()->text(), u"Edited but not saved"_s);
+        QCOMPARE(w.profileEditor()->profile().id, edited);
+        // A reload (after an import, say) keeps them without asking.
+        w.reload();
+        QCOMPARE(questions.size(), 1);
+        QCOMPARE(w.profileEditor()->nameEdit()->text(), u"Edited but not saved"_s);
+        // Answered "discard": the other profile is shown.
+        discard = true;
+        w.browser(MainWindow::Page::Profiles)->selectSourceRow(1);
+        QCOMPARE(questions.size(), 2);
+        QVERIFY(w.profileEditor()->nameEdit()->text() != u"Edited but not saved"_s);
+        QVERIFY(!w.profileEditor()->isModified());
     }
 
     void importsRunOffTheUiThread()
@@ -256,6 +308,13 @@ private slots:
         QVERIFY(failed.wait(30000));
         QVERIFY(failed.first().first().toString().contains(u"missing.csv"_s));
         QCOMPARE(w.sessionsModel()->rowCount(), 1);
+        // A trace imported with the report viewer's own toolbar is stored too.
+        const QString second = m_dir.filePath(u"viewer-trace.csv"_s);
+        QVERIFY(hc::storage::writeTraceFile(second, hc::uitest::trace(2, 1, 1)).has_value());
+        w.browser(MainWindow::Page::Profiles)->selectSourceRow(0);
+        QVERIFY(w.reportViewer()->importTrace(second).has_value());
+        QVERIFY(done.wait(30000));
+        QCOMPARE(w.circularTestsModel()->rowCount(), 2);
     }
 
     void navigationShortcutsAndWindowState()
