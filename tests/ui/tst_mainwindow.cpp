@@ -41,7 +41,8 @@ bool importAndWait(hc::ui::MainWindow& w, hc::app::ImportJobParams::Kind kind, c
     });
     dismiss.start(20);
     w.startImport(kind, path, profile);
-    QTest::qWaitFor([&] { return done.size() + failed.size() > 0; }, 30000);
+    if (!QTest::qWaitFor([&] { return done.size() + failed.size() > 0; }, 30000))
+        return false;
     return done.size() == 1;
 }
 
