@@ -89,7 +89,18 @@ std::expected<qint64, StorageError> CalibrationRepository::add(const Calibration
 
 std::expected<QList<CalibrationRecord>, StorageError> CalibrationRepository::listForSession(qint64 sessionId)
 {
-    auto q = m_db.run(kSelect + u"WHERE session_id = ? ORDER BY id"_s, {sessionId});
+    return listWhere(u"WHERE session_id = ? ORDER BY id"_s, {sessionId});
+}
+
+std::expected<QList<CalibrationRecord>, StorageError> CalibrationRepository::list()
+{
+    return listWhere(u"ORDER BY session_id, id"_s, {});
+}
+
+std::expected<QList<CalibrationRecord>, StorageError> CalibrationRepository::listWhere(const QString& clause,
+                                                                                      std::initializer_list<QVariant> values)
+{
+    auto q = m_db.run(kSelect + clause, values);
     if (!q)
         return std::unexpected(q.error());
     QList<CalibrationRecord> out;

@@ -4,8 +4,10 @@
 #include "storage/StorageError.h"
 
 #include <QList>
+#include <QVariant>
 
 #include <expected>
+#include <initializer_list>
 #include <optional>
 
 namespace hc::storage {
@@ -22,11 +24,16 @@ public:
     std::expected<qint64, StorageError> add(const CalibrationRecord& record);
     /// The results of one session, oldest first.
     std::expected<QList<CalibrationRecord>, StorageError> listForSession(qint64 sessionId);
+    /// Every result, by session then oldest first: one query however many sessions there are.
+    std::expected<QList<CalibrationRecord>, StorageError> list();
     /// The newest result of a session, if any.
     std::expected<std::optional<CalibrationRecord>, StorageError> latest(qint64 sessionId);
     std::expected<CalibrationRecord, StorageError> get(qint64 id);
 
 private:
+    /// `clause` is fixed text of this class (never user input); values are bound.
+    std::expected<QList<CalibrationRecord>, StorageError> listWhere(const QString& clause, std::initializer_list<QVariant> values);
+
     Database& m_db;
 };
 

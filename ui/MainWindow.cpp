@@ -321,18 +321,14 @@ void MainWindow::reload()
         m_profiles->setRecords(*profiles);
     else
         problems << profiles.error().toString();
-    QList<storage::CalibrationRecord> calibrations;
-    if (auto sessions = storage::SessionRepository(*m_db).list()) {
+    if (auto sessions = storage::SessionRepository(*m_db).list())
         m_sessions->setRecords(*sessions);
-        storage::CalibrationRepository repo(*m_db);
-        for (const auto& s : *sessions)
-            if (s.latestCalibrationId)
-                if (auto list = repo.listForSession(s.id))
-                    calibrations << *list;
-    } else {
+    else
         problems << sessions.error().toString();
-    }
-    m_calibrations->setRecords(calibrations);
+    if (auto calibrations = storage::CalibrationRepository(*m_db).list())
+        m_calibrations->setRecords(*calibrations);
+    else
+        problems << calibrations.error().toString();
     if (auto tests = storage::CircularTestRepository(*m_db).list())
         m_tests->setRecords(*tests);
     else

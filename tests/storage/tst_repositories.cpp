@@ -287,11 +287,23 @@ void TestRepositories::calibrations()
     QCOMPARE(got->softwareVersion, QStringLiteral(HYBRIDCAL_VERSION));
     QCOMPARE(repo.listForSession(s->sessionId)->size(), 2);
     QCOMPARE(repo.latest(s->sessionId)->value().id, *id2);
+    // All results in one query, by session then oldest first.
+    const auto s2 = importSessionFile(db, kSession, prototypeId(db));
+    QVERIFY(s2);
+    const auto id3 = repo.add(someCalibration(s2->sessionId, 2.2));
+    QVERIFY(id3);
+    const auto all = repo.list();
+    QVERIFY(all);
+    QCOMPARE(all->size(), 3);
+    QCOMPARE(all->at(0).id, *id1);
+    QCOMPARE(all->at(1).id, *id2);
+    QCOMPARE(all->at(2).id, *id3);
+    QCOMPARE(all->at(2).sessionId, s2->sessionId);
 
     CalibrationRecord orphan = first;
     orphan.sessionId = 4242;
     QCOMPARE(repo.add(orphan).error().code, StorageError::Code::NotFound);
-    QCOMPARE(count(db, u"calibrations"_s), 2);
+    QCOMPARE(count(db, u"calibrations"_s), 3);
 }
 
 void TestRepositories::circularTests()
