@@ -33,14 +33,18 @@ find_package(Qt6 REQUIRED COMPONENTS Core Sql Widgets PrintSupport Concurrent Te
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(benchmark QUIET)
 
-set(CMAKE_AUTOMOC ON)
-set(CMAKE_AUTORCC ON)
+# moc and rcc only where Qt is (model and solver have no Qt): hybridcal_qt_target(T).
+function(hybridcal_qt_target target)
+  set_target_properties(${target} PROPERTIES AUTOMOC ON AUTORCC ON)
+endfunction()
 
 enable_testing()
 
 add_subdirectory(model)
 add_subdirectory(solver)
 add_subdirectory(storage)
+add_subdirectory(core)
+add_subdirectory(cli)
 add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(tests)

@@ -1,4 +1,4 @@
-#include "app/cli/Commands.h"
+#include "cli/Commands.h"
 
 #include <QApplication>
 #include <QCoreApplication>
@@ -17,18 +17,18 @@ int main(int argc, char* argv[])
     QCoreApplication::setApplicationName(u"HybridCal"_s);
     QCoreApplication::setApplicationVersion(QStringLiteral(HYBRIDCAL_VERSION));
 
-    hc::app::registerCommand({u"snapshot"_s, u"snapshot --out DIR"_s, &hc::app::runSnapshot});
+    hc::cli::registerCommand({u"snapshot"_s, u"snapshot --out DIR"_s, &hc::app::runSnapshot});
     if (argc > 1) {
         const QString name = QString::fromLocal8Bit(argv[1]);
         if (name == u"--help" || name == u"-h" || name == u"help") {
-            std::fputs(qPrintable(hc::app::usage()), stdout);
+            std::fputs(qPrintable(hc::cli::usage()), stdout);
             return 0;
         }
         if (name == u"--version") {
             std::fprintf(stdout, "hybridcal %s\n", HYBRIDCAL_VERSION);
             return 0;
         }
-        const hc::app::CommandInfo* command = hc::app::findCommand(name);
+        const hc::cli::CommandInfo* command = hc::cli::findCommand(name);
         if (!command) {
             std::fprintf(stderr, "hybridcal: unknown command '%s' (hybridcal --help lists the commands)\n", argv[1]);
             return 2;
@@ -41,10 +41,10 @@ int main(int argc, char* argv[])
             if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
                 qputenv("QT_QPA_PLATFORM", "offscreen");
             QApplication app(argc, argv);
-            return hc::app::runCommand(*command, words);
+            return hc::cli::runCommand(*command, words);
         }
         QCoreApplication app(argc, argv);
-        return hc::app::runCommand(*command, words);
+        return hc::cli::runCommand(*command, words);
     }
     QApplication app(argc, argv);
     return hc::app::runWorkstation(app);

@@ -8,7 +8,7 @@ add_library(hybridcal_ui STATIC
   MainWindow.cpp MainWindow.h
   ProfileEditor.cpp ProfileEditor.h
   RecordBrowser.cpp RecordBrowser.h RecordTableModel.h
-  Icons.cpp Icons.h
-  Snapshot.cpp Snapshot.h)
-target_link_libraries(hybridcal_ui PUBLIC hybridcal_jobs Qt6::Widgets Qt6::PrintSupport
+  Icons.cpp Icons.h)
+target_link_libraries(hybridcal_ui PUBLIC hybridcal_core Qt6::Widgets Qt6::PrintSupport
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)
+hybridcal_qt_target(hybridcal_ui)

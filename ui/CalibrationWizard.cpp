@@ -1,7 +1,7 @@
 #include "ui/CalibrationWizard.h"
 
-#include "app/jobs/CalibrationJob.h"
-#include "app/jobs/ReportJson.h"
+#include "core/CalibrationJob.h"
+#include "core/ReportJson.h"
 #include "model/ErrorParameters.h"
 #include "solver/CircularAnalysis.h"
 #include "solver/Prototype.h"
@@ -670,9 +670,9 @@ public:
             m_job = nullptr;
         }
         s.clearResults();
-        app::CalibrationJobParams params{s.profile.geometry, *s.session, s.identification};
-        m_job = new app::CalibrationJob(std::move(params), this);
-        connect(m_job, &app::CalibrationJob::progress, this, [this](int stage, int iteration, double cost) {
+        core::CalibrationJobParams params{s.profile.geometry, *s.session, s.identification};
+        m_job = new core::CalibrationJob(std::move(params), this);
+        connect(m_job, &core::CalibrationJob::progress, this, [this](int stage, int iteration, double cost) {
             m_cost->setText(tr("Stage %1 · iteration %2 · cost %3 µm²").arg(stage).arg(iteration).arg(QLocale().toString(cost, 'g', 6)));
             if (stage >= 1 && stage <= 2 && cost > 0) {
                 m_costPlot->graph(stage - 1)->addData(iteration, cost);
@@ -683,13 +683,13 @@ public:
                 m_costPlot->replot(QCustomPlot::rpQueuedReplot);
             }
         });
-        connect(m_job, &app::CalibrationJob::finished, this, [this](const solver::CalibrationSummary& summary) {
+        connect(m_job, &core::CalibrationJob::finished, this, [this](const solver::CalibrationSummary& summary) {
             cw()->state().summary = summary;
             done(summary.ok ? tr("Done: %1").arg(QString::fromStdString(summary.message))
                             : tr("Finished with problems: %1").arg(QString::fromStdString(summary.message)));
         });
-        connect(m_job, &app::CalibrationJob::cancelled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });
-        connect(m_job, &app::CalibrationJob::failed, this, [this](const QString& message) { done(tr("The solve failed: %1").arg(message)); });
+        connect(m_job, &core::CalibrationJob::cancelled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });
+        connect(m_job, &core::CalibrationJob::failed, this, [this](const QString& message) { done(tr("The solve failed: %1").arg(message)); });
         m_status->setText(tr("Solving %1 measurements…").arg(s.session->measurements.size()));
         for (int g = 0; g < m_costPlot->graphCount(); ++g)
             m_costPlot->graph(g)->data()->clear();
@@ -715,9 +715,9 @@ public:
         emit completeChanged();
     }
 
-    app::CalibrationJob* job() const { return m_job; }
+    core::CalibrationJob* job() const { return m_job; }
 
-    QPointer<app::CalibrationJob> m_job;
+    QPointer<core::CalibrationJob> m_job;
     QCustomPlot* m_costPlot;
     QLabel *m_status, *m_cost;
     QProgressBar* m_progress;
@@ -908,18 +908,18 @@ public:
             retireJob(m_job.data(), this);
             m_job = nullptr;
         }
-        app::VerificationJobParams params;
+        core::VerificationJobParams params;
         params.truth = {s.profile.geometry, *s.source.truth};
         params.compensation = {s.profile.geometry, s.summary->estimate};
-        auto* job = new app::VerificationJob(params, this);
+        auto* job = new core::VerificationJob(params, this);
         m_job = job;
         m_jobGeneration = s.resultsGeneration;
-        connect(job, &app::VerificationJob::finished, this, [this, job](const app::VerificationResult& result) {
+        connect(job, &core::VerificationJob::finished, this, [this, job](const core::VerificationResult& result) {
             cw()->state().verification = result;
             show(result);
             finish(job);
         });
-        connect(job, &app::VerificationJob::failed, this, [this, job](const QString& message) {
+        connect(job, &core::VerificationJob::failed, this, [this, job](const QString& message) {
             m_status->setText(tr("<span style='color:#b00020'>%1</span>").arg(message.toHtmlEscaped()));
             finish(job);
         });
@@ -931,7 +931,7 @@ public:
     bool isComplete() const override { return !m_job; }
 
     /// Each job deletes only itself: a newer one may already be running.
-    void finish(app::VerificationJob* job)
+    void finish(core::VerificationJob* job)
     {
         job->deleteLater();
         if (m_job == job)
@@ -939,7 +939,7 @@ public:
         emit completeChanged();
     }
 
-    void show(const app::VerificationResult& result)
+    void show(const core::VerificationResult& result)
     {
         auto record = [](const solver::CircleSimulation& sim, const QString& label) {
             storage::CircularTestRecord r;
@@ -960,7 +960,7 @@ public:
 
     CircularReportViewer* m_viewer;
     QLabel* m_status;
-    QPointer<app::VerificationJob> m_job;
+    QPointer<core::VerificationJob> m_job;
     int m_jobGeneration = 0;
 };
 
@@ -1122,7 +1122,7 @@ public:
                      cal.stage2Rank = s.summary->stage2.rank;
                      cal.stage1ResidualRmsUm = s.summary->stage1.residualRmsUm;
                      cal.stage2ResidualRmsUm = s.summary->stage2.residualRmsUm;
-                     cal.reportJson = QJsonDocument(app::calibrationReportJson(*s.summary)).toJson(QJsonDocument::Compact);
+                     cal.reportJson = QJsonDocument(core::calibrationReportJson(*s.summary)).toJson(QJsonDocument::Compact);
                      auto calId = storage::CalibrationRepository(db).add(cal);
                      if (!calId)
                          return std::unexpected(calId.error());

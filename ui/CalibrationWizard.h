@@ -1,6 +1,6 @@
 #pragma once
 
-#include "app/jobs/MonteCarloJob.h"
+#include "core/MonteCarloJob.h"
 #include "solver/Identification.h"
 #include "solver/Planning.h"
 #include "storage/Records.h"
@@ -33,7 +33,7 @@ struct CalibrationState {
     storage::SessionSource source;
     QString rejectedRows;                 ///< why rows of an import were refused
     std::optional<solver::CalibrationSummary> summary;
-    std::optional<app::VerificationResult> verification;  ///< simulated sessions
+    std::optional<core::VerificationResult> verification;  ///< simulated sessions
     QList<storage::CircularTestRecord> measuredTests;      ///< traces imported on the verify page
                                                             ///< (first = before, last = after)
     qint64 savedSessionId = 0, savedCalibrationId = 0;

@@ -1,6 +1,6 @@
 #include "ui/MainWindow.h"
 
-#include "app/jobs/TraceImport.h"
+#include "core/TraceImport.h"
 
 #include "solver/CircularAnalysis.h"
 #include "storage/CalibrationRepository.h"
@@ -225,7 +225,7 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
             showMessage(tr("Trace shown but not stored: select a machine profile to store imported traces"));
             return;
         }
-        startImport(app::ImportJobParams::Kind::Trace, m_viewer->lastImportedPath(), profile);
+        startImport(core::ImportJobParams::Kind::Trace, m_viewer->lastImportedPath(), profile);
     });
 
     QSettings settings;
@@ -599,10 +599,10 @@ void MainWindow::importSessionInteractively()
     const QString path = QFileDialog::getOpenFileName(this, tr("Import measurement session"), QString(), tr("Session files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
-    startImport(app::ImportJobParams::Kind::Session, path, profile);
+    startImport(core::ImportJobParams::Kind::Session, path, profile);
 }
 
-void MainWindow::startImport(app::ImportJobParams::Kind kind, const QString& path, qint64 profileId)
+void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId)
 {
     if (!m_db) {
         warn(tr("No database is open."));
@@ -614,16 +614,16 @@ void MainWindow::startImport(app::ImportJobParams::Kind kind, const QString& pat
     }
     // Off the UI thread, on its own connection: a large trace or session never stalls the window.
     delete m_import;
-    m_import = new app::ImportJob({kind, m_connectionLocation, path, profileId}, this);
+    m_import = new core::ImportJob({kind, m_connectionLocation, path, profileId}, this);
     showMessage(tr("Importing %1…").arg(QFileInfo(path).fileName()));
-    connect(m_import, &app::ImportJob::finished, this, [this, kind](const app::ImportJobResult& r) {
+    connect(m_import, &core::ImportJob::finished, this, [this, kind](const core::ImportJobResult& r) {
         reload();
-        showMessage(kind == app::ImportJobParams::Kind::Session ? tr("Imported %1 poses from %2").arg(r.rows).arg(r.fileName)
+        showMessage(kind == core::ImportJobParams::Kind::Session ? tr("Imported %1 poses from %2").arg(r.rows).arg(r.fileName)
                                                                 : tr("Imported circular test %1 (%2 samples)").arg(r.fileName).arg(r.rows));
-        showPage(kind == app::ImportJobParams::Kind::Session ? Page::Sessions : Page::CircularTests);
+        showPage(kind == core::ImportJobParams::Kind::Session ? Page::Sessions : Page::CircularTests);
         emit importFinished(r.id);
     });
-    connect(m_import, &app::ImportJob::failed, this, [this](const QString& message) {
+    connect(m_import, &core::ImportJob::failed, this, [this](const QString& message) {
         showMessage(tr("Import refused; nothing was stored"));
         warn(message);
         emit importFailed(message);
@@ -641,7 +641,7 @@ void MainWindow::importTraceInteractively()
     const QString path = QFileDialog::getOpenFileName(this, tr("Import circular-test trace"), QString(), tr("Trace files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
-    startImport(app::ImportJobParams::Kind::Trace, path, profile);
+    startImport(core::ImportJobParams::Kind::Trace, path, profile);
 }
 
 bool MainWindow::discardProfileEdits()

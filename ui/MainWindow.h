@@ -1,6 +1,6 @@
 #pragma once
 
-#include "app/jobs/ImportJob.h"
+#include "core/ImportJob.h"
 #include "storage/Database.h"
 #include "storage/Records.h"
 #include "ui/RecordTableModel.h"
@@ -70,7 +70,7 @@ public:
     std::expected<void, QString> deleteProfile(qint64 id);
     /// Import a session or trace file off the UI thread (ImportJob, its own connection):
     /// importFinished(id) or importFailed(reason) follows.
-    void startImport(app::ImportJobParams::Kind kind, const QString& path, qint64 profileId);
+    void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId);
     /// Show stored tests in the report viewer (loads their samples).
     std::expected<void, QString> openTests(const QList<qint64>& ids);
     /// The guided calibration for the selected profile.
@@ -102,7 +102,7 @@ private:
 
     std::optional<storage::Database> m_db;
     QString m_connectionLocation; ///< as opened, including a PostgreSQL password (never shown)
-    QPointer<app::ImportJob> m_import;
+    QPointer<core::ImportJob> m_import;
     QListWidget* m_navigation = nullptr;
     QStackedWidget* m_pages = nullptr;
     ProfileTableModel* m_profiles = nullptr;

@@ -30,7 +30,7 @@ namespace {
 
 /// Import through the window's ImportJob and wait: true when stored. A refusal's message box is
 /// dismissed so the test does not block on it.
-bool importAndWait(hc::ui::MainWindow& w, hc::app::ImportJobParams::Kind kind, const QString& path, qint64 profile)
+bool importAndWait(hc::ui::MainWindow& w, hc::core::ImportJobParams::Kind kind, const QString& path, qint64 profile)
 {
     QSignalSpy done(&w, &hc::ui::MainWindow::importFinished);
     QSignalSpy failed(&w, &hc::ui::MainWindow::importFailed);
@@ -179,12 +179,12 @@ private slots:
             return answer;
         });
         const qint64 profile = w.profilesModel()->record(0).id;
-        QVERIFY(importAndWait(w, hc::app::ImportJobParams::Kind::Session, QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"),
+        QVERIFY(importAndWait(w, hc::core::ImportJobParams::Kind::Session, QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"),
                               profile));
         QCOMPARE(w.sessionsModel()->rowCount(), 1);
         QCOMPARE(w.sessionsModel()->record(0).measurements, 32);
         // A refused import changes nothing.
-        QVERIFY(!importAndWait(w, hc::app::ImportJobParams::Kind::Session, m_dir.filePath(u"missing.csv"_s), profile));
+        QVERIFY(!importAndWait(w, hc::core::ImportJobParams::Kind::Session, m_dir.filePath(u"missing.csv"_s), profile));
         QCOMPARE(w.sessionsModel()->rowCount(), 1);
 
         const auto kept = w.deleteProfile(profile);
@@ -239,14 +239,14 @@ private slots:
         MainWindow w(m_dir.filePath(u"trace.sqlite"_s));
         const QString path = m_dir.filePath(u"t.csv"_s);
         QVERIFY(hc::storage::writeTraceFile(path, hc::uitest::trace(5, 3, 2)).has_value());
-        QVERIFY(importAndWait(w, hc::app::ImportJobParams::Kind::Trace, path, w.profilesModel()->record(0).id));
+        QVERIFY(importAndWait(w, hc::core::ImportJobParams::Kind::Trace, path, w.profilesModel()->record(0).id));
         QCOMPARE(w.circularTestsModel()->rowCount(), 1);
         QVERIFY(w.circularTestsModel()->record(0).figures.G_um > 3.9);
         w.showPage(MainWindow::Page::CircularTests);
         QCOMPARE(w.currentPage(), MainWindow::Page::CircularTests);
         w.browser(MainWindow::Page::CircularTests)->selectSourceRow(0);
         QCOMPARE(w.reportViewer()->testCount(), 1);
-        QVERIFY(!importAndWait(w, hc::app::ImportJobParams::Kind::Trace, m_dir.filePath(u"missing.csv"_s), w.profilesModel()->record(0).id));
+        QVERIFY(!importAndWait(w, hc::core::ImportJobParams::Kind::Trace, m_dir.filePath(u"missing.csv"_s), w.profilesModel()->record(0).id));
         QCOMPARE(w.circularTestsModel()->rowCount(), 1);
     }
 
@@ -288,13 +288,13 @@ private slots:
         const qint64 profile = w.profilesModel()->record(0).id;
         QSignalSpy done(&w, &MainWindow::importFinished);
         QSignalSpy failed(&w, &MainWindow::importFailed);
-        w.startImport(hc::app::ImportJobParams::Kind::Session, QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"), profile);
+        w.startImport(hc::core::ImportJobParams::Kind::Session, QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"), profile);
         QVERIFY(done.wait(30000));
         QCOMPARE(w.sessionsModel()->rowCount(), 1);
         QCOMPARE(w.currentPage(), MainWindow::Page::Sessions);
         const QString trace = m_dir.filePath(u"async-trace.csv"_s);
         QVERIFY(hc::storage::writeTraceFile(trace, hc::uitest::trace(5, 3, 2)).has_value());
-        w.startImport(hc::app::ImportJobParams::Kind::Trace, trace, profile);
+        w.startImport(hc::core::ImportJobParams::Kind::Trace, trace, profile);
         QVERIFY(done.wait(30000));
         QCOMPARE(w.circularTestsModel()->rowCount(), 1);
         QVERIFY(w.circularTestsModel()->record(0).figures.G_um > 3.9);
@@ -305,7 +305,7 @@ private slots:
                 box->close();
         });
         dismiss.start(20);
-        w.startImport(hc::app::ImportJobParams::Kind::Session, m_dir.filePath(u"missing.csv"_s), profile);
+        w.startImport(hc::core::ImportJobParams::Kind::Session, m_dir.filePath(u"missing.csv"_s), profile);
         QVERIFY(failed.wait(30000));
         QVERIFY(failed.first().first().toString().contains(u"missing.csv"_s));
         QCOMPARE(w.sessionsModel()->rowCount(), 1);

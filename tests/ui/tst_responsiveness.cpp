@@ -1,7 +1,7 @@
 // The UI thread stays free during long solver work (architecture.md): a timer probe measures
 // the event-loop latency while a 1 000-run Monte Carlo runs in a MonteCarloJob.
 
-#include "app/jobs/MonteCarloJob.h"
+#include "core/MonteCarloJob.h"
 
 #include <QElapsedTimer>
 #include <QSignalSpy>
@@ -16,17 +16,17 @@ class TestResponsiveness final : public QObject {
 private slots:
     void eventLoopLatencyDuringMonteCarlo()
     {
-        hc::app::MonteCarloJobParams params;
+        hc::core::MonteCarloJobParams params;
         params.options.runs = 1000;
         params.options.threads = 2;
         params.options.seed = 7;
         params.options.circle.points = 72;
-        hc::app::MonteCarloJob job(params);
-        QSignalSpy finished(&job, &hc::app::MonteCarloJob::finished);
-        QSignalSpy failed(&job, &hc::app::MonteCarloJob::failed);
+        hc::core::MonteCarloJob job(params);
+        QSignalSpy finished(&job, &hc::core::MonteCarloJob::finished);
+        QSignalSpy failed(&job, &hc::core::MonteCarloJob::failed);
         int progressEvents = 0;
         int lastDone = 0;
-        connect(&job, &hc::app::MonteCarloJob::progress, this, [&](int done, int total) {
+        connect(&job, &hc::core::MonteCarloJob::progress, this, [&](int done, int total) {
             ++progressEvents;
             QVERIFY(done > lastDone); // forwarded in order, never repeated
             QCOMPARE(total, 1000);
@@ -64,13 +64,13 @@ private slots:
 
     void cancelMonteCarlo()
     {
-        hc::app::MonteCarloJobParams params;
+        hc::core::MonteCarloJobParams params;
         params.options.runs = 100000;
         params.options.threads = 2;
         params.options.circle.points = 72;
-        hc::app::MonteCarloJob job(params);
-        QSignalSpy finished(&job, &hc::app::MonteCarloJob::finished);
-        connect(&job, &hc::app::MonteCarloJob::progress, &job, &hc::app::MonteCarloJob::requestCancel);
+        hc::core::MonteCarloJob job(params);
+        QSignalSpy finished(&job, &hc::core::MonteCarloJob::finished);
+        connect(&job, &hc::core::MonteCarloJob::progress, &job, &hc::core::MonteCarloJob::requestCancel);
         job.start();
         QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 60000);
         const auto summary = finished.first().first().value<hc::solver::MonteCarloSummary>();

@@ -1,7 +1,7 @@
 #include "UiTestSupport.h"
 
 #include "ui/PolarDeviationPlot.h"
-#include "ui/Snapshot.h"
+#include "app/Snapshot.h"
 
 #include <QFileInfo>
 #include <QSettings>
@@ -21,8 +21,8 @@ private slots:
         QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.filePath(u"settings"_s));
         // HYBRIDCAL_TEST_OUT keeps a copy of the pictures for a look.
         if (qEnvironmentVariableIsSet("HYBRIDCAL_TEST_OUT"))
-            (void)hc::ui::renderSnapshots(qEnvironmentVariable("HYBRIDCAL_TEST_OUT"));
-        const auto files = hc::ui::renderSnapshots(dir.filePath(u"out"_s));
+            (void)hc::app::renderSnapshots(qEnvironmentVariable("HYBRIDCAL_TEST_OUT"));
+        const auto files = hc::app::renderSnapshots(dir.filePath(u"out"_s));
         QVERIFY2(files.has_value(), qPrintable(hc::uitest::errorOf(files)));
         QVERIFY(files->size() >= 14);
         for (const char* name : {"01-profiles.png", "02-profile-editor.png", "04-wizard-1-setup.png", "05-wizard-2-plan.png",

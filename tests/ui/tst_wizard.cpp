@@ -1,6 +1,6 @@
 #include "UiTestSupport.h"
 
-#include "app/jobs/CalibrationJob.h"
+#include "core/CalibrationJob.h"
 #include "solver/Planning.h"
 #include "solver/Prototype.h"
 #include "storage/CalibrationRepository.h"
@@ -387,7 +387,7 @@ private slots:
         wizard.back();
         wizard.next();
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
-        QCOMPARE(wizard.currentPage()->findChildren<hc::app::VerificationJob*>().size(), 1);
+        QCOMPARE(wizard.currentPage()->findChildren<hc::core::VerificationJob*>().size(), 1);
         QTRY_VERIFY_WITH_TIMEOUT(wizard.state().verification.has_value(), 120000);
         QTRY_VERIFY(wizard.currentPage()->isComplete());
     }
@@ -425,7 +425,7 @@ private slots:
         wizard->show();
         toIdentify(*wizard);
         wizard->next();
-        QPointer<hc::app::CalibrationJob> job = wizard->currentPage()->findChild<hc::app::CalibrationJob*>();
+        QPointer<hc::core::CalibrationJob> job = wizard->currentPage()->findChild<hc::core::CalibrationJob*>();
         QVERIFY(job && job->isRunning());
         QElapsedTimer clock;
         clock.start();
@@ -454,18 +454,18 @@ private slots:
         // progress signal has reached this thread and the slot has asked to cancel, so the
         // cancel is requested while the solver is still running.
         std::atomic_bool cancelRequested = false;
-        hc::app::CalibrationJobParams params{geometry, *session, {}};
+        hc::core::CalibrationJobParams params{geometry, *session, {}};
         params.options.progress = [&cancelRequested](const hc::solver::IterationProgress&) {
             QDeadlineTimer deadline(10000);
             while (!cancelRequested.load() && !deadline.hasExpired())
                 QThread::msleep(1);
         };
-        hc::app::CalibrationJob job(std::move(params));
-        QSignalSpy cancelled(&job, &hc::app::CalibrationJob::cancelled);
-        QSignalSpy finished(&job, &hc::app::CalibrationJob::finished);
+        hc::core::CalibrationJob job(std::move(params));
+        QSignalSpy cancelled(&job, &hc::core::CalibrationJob::cancelled);
+        QSignalSpy finished(&job, &hc::core::CalibrationJob::finished);
         int progressCalls = 0;
         bool onJobThread = true;
-        connect(&job, &hc::app::CalibrationJob::progress, &job, [&]() {
+        connect(&job, &hc::core::CalibrationJob::progress, &job, [&]() {
             ++progressCalls;
             onJobThread = onJobThread && QThread::currentThread() == job.thread();
             job.requestCancel();
@@ -488,12 +488,12 @@ private slots:
     {
         auto session = hc::uitest::trace(0, 0, 0); // unused; keeps the helper header used
         Q_UNUSED(session);
-        hc::app::CalibrationJobParams params;
+        hc::core::CalibrationJobParams params;
         params.session.centre = Eigen::Vector3d(0, 0, 1500);
         // An empty session is refused with a message, not a crash.
-        hc::app::CalibrationJob job(params);
-        QSignalSpy failed(&job, &hc::app::CalibrationJob::failed);
-        QSignalSpy finished(&job, &hc::app::CalibrationJob::finished);
+        hc::core::CalibrationJob job(params);
+        QSignalSpy failed(&job, &hc::core::CalibrationJob::failed);
+        QSignalSpy finished(&job, &hc::core::CalibrationJob::finished);
         job.start();
         QTRY_COMPARE(failed.count(), 1);
         QCOMPARE(finished.count(), 0);

@@ -1,10 +1,10 @@
-#include "app/cli/Arguments.h"
+#include "cli/Arguments.h"
 
 #include "storage/NumberFormat.h"
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::cli {
 
 std::expected<Arguments, CommandError> Arguments::parse(const QString& command, const QStringList& words,
                                                         const QStringList& valued, const QStringList& flags,
@@ -125,4 +125,4 @@ std::expected<QString, CommandError> Arguments::choice(const QString& name, cons
     return v;
 }
 
-} // namespace hc::app
+} // namespace hc::cli

@@ -4,7 +4,7 @@
 #include <QObject>
 #include <QString>
 
-namespace hc::app {
+namespace hc::core {
 
 /// A file to import into the database at `databaseLocation` (an SQLite file or a
 /// postgresql:// URL): a measurement session or a circular-test trace.
@@ -37,7 +37,7 @@ public:
     void wait();
 
 signals:
-    void finished(const hc::app::ImportJobResult& result);
+    void finished(const hc::core::ImportJobResult& result);
     void failed(const QString& message);
 
 private:
@@ -46,4 +46,4 @@ private:
     bool m_running = false;
 };
 
-} // namespace hc::app
+} // namespace hc::core

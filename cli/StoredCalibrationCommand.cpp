@@ -1,6 +1,6 @@
-#include "app/cli/Commands.h"
+#include "cli/Commands.h"
 
-#include "app/jobs/ReportJson.h"
+#include "core/ReportJson.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/Database.h"
 #include "storage/ProfileRepository.h"
@@ -11,7 +11,7 @@
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::cli {
 
 CommandResult runCalibrateStored(const Arguments& args)
 {
@@ -63,7 +63,7 @@ CommandResult runCalibrateStored(const Arguments& args)
     for (solver::StageReport* stage : {&summary.stage1, &summary.stage2})
         for (int& row : stage->outliers)
             row = sessionRow[static_cast<std::size_t>(row - 1)];
-    QJsonObject report = calibrationReportJson(summary);
+    QJsonObject report = core::calibrationReportJson(summary);
     report.insert(u"session_id"_s, sessionId);
 
     // Files before the database: a calibration is stored only once everything asked for is written.
@@ -86,4 +86,4 @@ CommandResult runCalibrateStored(const Arguments& args)
     return report;
 }
 
-} // namespace hc::app
+} // namespace hc::cli

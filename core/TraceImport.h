@@ -7,7 +7,7 @@
 
 #include <expected>
 
-namespace hc::app {
+namespace hc::core {
 
 /// The ISO 230-4 figures stored with a circular test.
 storage::CircularFigures circularFigures(const solver::CircularAnalysis& analysis);
@@ -16,4 +16,4 @@ storage::CircularFigures circularFigures(const solver::CircularAnalysis& analysi
 /// set). Nothing touches a database, so a refused file changes nothing.
 std::expected<storage::CircularTestRecord, QString> prepareTraceImport(const QString& path);
 
-} // namespace hc::app
+} // namespace hc::core

@@ -1,10 +1,10 @@
-#include "app/jobs/MonteCarloJob.h"
+#include "core/MonteCarloJob.h"
 
 #include <QtConcurrent>
 
 #include <exception>
 
-namespace hc::app {
+namespace hc::core {
 
 MonteCarloJob::MonteCarloJob(MonteCarloJobParams params, QObject* parent) : QObject(parent), m_params(std::move(params)) {}
 
@@ -99,4 +99,4 @@ void VerificationJob::start()
 
 void VerificationJob::wait() { m_future.waitForFinished(); }
 
-} // namespace hc::app
+} // namespace hc::core

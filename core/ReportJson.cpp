@@ -1,4 +1,4 @@
-#include "app/jobs/ReportJson.h"
+#include "core/ReportJson.h"
 
 #include "model/ErrorParameters.h"
 
@@ -9,7 +9,7 @@
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::core {
 
 namespace {
 
@@ -152,4 +152,4 @@ QJsonObject monteCarloJson(const solver::MonteCarloSummary& s)
                        {u"message"_s, qs(s.message)}};
 }
 
-} // namespace hc::app
+} // namespace hc::core

@@ -5,11 +5,17 @@
 
 #include <expected>
 
-namespace hc::ui {
+#include "cli/Commands.h"
+
+namespace hc::app {
 
 /// Render the main views (profile list, profile editor, each wizard page on a simulated session,
 /// the report viewer with a before/after polar plot) to PNG files in `directory`, without a
 /// display. Uses a temporary database so that the user's data is not touched. Returns the files.
 std::expected<QStringList, QString> renderSnapshots(const QString& directory);
 
-} // namespace hc::ui
+/// `hybridcal snapshot --out DIR`: registered by main(), so that the command-line library does
+/// not depend on QtWidgets.
+cli::CommandResult runSnapshot(const QStringList& words);
+
+} // namespace hc::app

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "app/cli/Arguments.h"
+#include "cli/Arguments.h"
 #include "model/Kinematics.h"
 #include "solver/Identification.h"
 
@@ -10,7 +10,7 @@
 
 #include <expected>
 
-namespace hc::app {
+namespace hc::cli {
 
 /// A headless command: arguments after the command name in, JSON for stdout out (an object, or
 /// a list for the listing commands).
@@ -57,12 +57,10 @@ CommandResult runImportSession(const QStringList& words);
 CommandResult runSessions(const QStringList& words);
 CommandResult runExportSession(const QStringList& words);
 CommandResult runImportTrace(const QStringList& words);
-// GUI (SnapshotCommand.cpp)
-CommandResult runSnapshot(const QStringList& words);
 
 // Shared helpers
 QJsonArray jsonArray(const Eigen::VectorXd& v);
 /// Nominal machine, or the nominal geometry with the error parameters of `paramsPath`.
 std::expected<model::Machine, CommandError> machineFromParams(const QString& paramsPath);
 
-} // namespace hc::app
+} // namespace hc::cli

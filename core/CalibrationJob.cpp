@@ -1,4 +1,4 @@
-#include "app/jobs/CalibrationJob.h"
+#include "core/CalibrationJob.h"
 
 #include <QPointer>
 #include <QtConcurrent>
@@ -9,7 +9,7 @@
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::core {
 
 /// The latest iteration reported by the worker, waiting for the job's thread. Only one
 /// delivery is queued at a time, so a fast solver cannot flood the UI's event queue.
@@ -98,4 +98,4 @@ void CalibrationJob::requestCancel()
     m_cancel->store(true);
 }
 
-} // namespace hc::app
+} // namespace hc::core

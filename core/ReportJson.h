@@ -10,7 +10,7 @@
 
 #include <QJsonObject>
 
-namespace hc::app {
+namespace hc::core {
 
 /// The `calibrate` report of conventions §5: {"stage1": {...}, "stage2": {...}, ...}.
 QJsonObject calibrationReportJson(const solver::CalibrationSummary& summary);
@@ -19,4 +19,4 @@ QJsonObject circleJson(const solver::CircleSimulation& simulation, const solver:
 QJsonObject observabilityJson(const solver::ObservabilityIndices& indices);
 QJsonObject monteCarloJson(const solver::MonteCarloSummary& summary);
 
-} // namespace hc::app
+} // namespace hc::core

@@ -1,8 +1,8 @@
 // Storage commands (conventions §5): profiles, import, sessions, export, import-trace.
 
-#include "app/cli/Commands.h"
+#include "cli/Commands.h"
 
-#include "app/jobs/TraceImport.h"
+#include "core/TraceImport.h"
 
 #include "solver/CircularAnalysis.h"
 #include "storage/CircularTestRepository.h"
@@ -15,7 +15,7 @@
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::cli {
 
 namespace {
 
@@ -199,7 +199,7 @@ CommandResult runImportTrace(const QStringList& words)
     }
     // Validate and analyse before opening the database: a refused trace changes nothing.
     const QString path = args->positionals().front();
-    auto record = prepareTraceImport(path);
+    auto record = core::prepareTraceImport(path);
     if (!record)
         return std::unexpected(CommandError{record.error()});
     record->calibrationId = calibrationId;
@@ -228,4 +228,4 @@ CommandResult runImportTrace(const QStringList& words)
                        {u"hysteresis_um"_s, f.hysteresis_um}};
 }
 
-} // namespace hc::app
+} // namespace hc::cli

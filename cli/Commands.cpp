@@ -1,4 +1,4 @@
-#include "app/cli/Commands.h"
+#include "cli/Commands.h"
 
 #include "storage/ParameterFile.h"
 
@@ -9,7 +9,7 @@
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::cli {
 
 
 namespace {
@@ -111,4 +111,4 @@ std::expected<model::Machine, CommandError> machineFromParams(const QString& par
     return machine;
 }
 
-} // namespace hc::app
+} // namespace hc::cli

@@ -1,8 +1,8 @@
 // `hybridcal snapshot --out DIR` (conventions §5). Compiled into the executable, not into
 // hybridcal_cli, so that the command-line library does not depend on QtWidgets.
 
-#include "app/cli/Commands.h"
-#include "ui/Snapshot.h"
+#include "cli/Commands.h"
+#include "app/Snapshot.h"
 
 #include <QDir>
 
@@ -10,20 +10,20 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
-CommandResult runSnapshot(const QStringList& words)
+cli::CommandResult runSnapshot(const QStringList& words)
 {
     QString out;
     for (int i = 0; i < words.size(); ++i) {
         if (words[i] == u"--out" && i + 1 < words.size())
             out = words[++i];
         else
-            return std::unexpected(CommandError{u"unexpected argument '%1' (usage: snapshot --out DIR)"_s.arg(words[i])});
+            return std::unexpected(cli::CommandError{u"unexpected argument '%1' (usage: snapshot --out DIR)"_s.arg(words[i])});
     }
     if (out.isEmpty())
-        return std::unexpected(CommandError{u"--out DIR is required"_s});
-    auto files = ui::renderSnapshots(out);
+        return std::unexpected(cli::CommandError{u"--out DIR is required"_s});
+    auto files = renderSnapshots(out);
     if (!files)
-        return std::unexpected(CommandError{files.error()});
+        return std::unexpected(cli::CommandError{files.error()});
     QJsonArray list;
     for (const QString& f : *files)
         list.append(QDir::toNativeSeparators(f));

@@ -9,7 +9,7 @@
 #include <atomic>
 #include <memory>
 
-namespace hc::app {
+namespace hc::core {
 
 struct MonteCarloJobParams {
     model::MachineGeometry geometry;
@@ -66,7 +66,7 @@ public:
     void wait();
 
 signals:
-    void finished(const hc::app::VerificationResult& result);
+    void finished(const hc::core::VerificationResult& result);
     void failed(const QString& message);
 
 private:
@@ -75,4 +75,4 @@ private:
     bool m_running = false;
 };
 
-} // namespace hc::app
+} // namespace hc::core

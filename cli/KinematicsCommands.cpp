@@ -1,10 +1,10 @@
-#include "app/cli/Commands.h"
+#include "cli/Commands.h"
 
 #include "model/Units.h"
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::cli {
 
 namespace {
 
@@ -77,4 +77,4 @@ CommandResult runInverseKinematics(const QStringList& words)
                        {u"violations"_s, violationsJson(solution->violations)}};
 }
 
-} // namespace hc::app
+} // namespace hc::cli

@@ -1,6 +1,6 @@
-#include "app/jobs/ImportJob.h"
+#include "core/ImportJob.h"
 
-#include "app/jobs/TraceImport.h"
+#include "core/TraceImport.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
 #include "storage/Importers.h"
@@ -12,7 +12,7 @@
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::core {
 
 namespace {
 
@@ -83,4 +83,4 @@ void ImportJob::wait()
     m_future.waitForFinished();
 }
 
-} // namespace hc::app
+} // namespace hc::core

@@ -1,6 +1,6 @@
-#include "app/cli/Commands.h"
+#include "cli/Commands.h"
 
-#include "app/jobs/ReportJson.h"
+#include "core/ReportJson.h"
 #include "model/Units.h"
 #include "solver/CircularTest.h"
 #include "solver/Identification.h"
@@ -19,7 +19,7 @@
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::cli {
 
 namespace {
 
@@ -145,7 +145,7 @@ CommandResult runSimulate(const QStringList& words)
     QJsonObject result{{u"session"_s, *out},
                        {u"measurements"_s, static_cast<int>(session->measurements.size())},
                        {u"plan"_s, planOpts.kind == solver::PlanKind::Paper ? u"paper"_s : u"optimal"_s},
-                       {u"observability"_s, observabilityJson(measurementPlan->indices)}};
+                       {u"observability"_s, core::observabilityJson(measurementPlan->indices)}};
     QJsonArray planNotes;
     for (const std::string& note : measurementPlan->notes)
         planNotes.append(QString::fromStdString(note));
@@ -192,7 +192,7 @@ CommandResult runCalibrate(const QStringList& words)
     const auto summary = calibrateRepeated(model::MachineGeometry{}, *session, *options, *repeat);
     if (!summary.ok)
         return std::unexpected(calibrationFailure(summary));
-    const QJsonObject report = calibrationReportJson(summary);
+    const QJsonObject report = core::calibrationReportJson(summary);
     if (const auto written = writeCalibrationOutputs(*args, summary, report,
                                                      QJsonObject{{u"session"_s, QFileInfo(args->positionals().front()).fileName()}});
         !written)
@@ -298,7 +298,7 @@ CommandResult runCircle(const QStringList& words)
     if (args->has(u"out"_s))
         if (const auto written = storage::writeTraceFile(args->value(u"out"_s), sim->trace); !written)
             return std::unexpected(CommandError{written.error().toString()});
-    QJsonObject result = circleJson(*sim, o);
+    QJsonObject result = core::circleJson(*sim, o);
     result.insert(u"compensated"_s, compensation.has_value());
     return result;
 }
@@ -337,7 +337,7 @@ CommandResult runMonteCarlo(const QStringList& words)
     const auto summary = solver::runMonteCarlo(model::MachineGeometry{}, o);
     if (summary.runs == 0)
         return std::unexpected(CommandError{QString::fromStdString(summary.message), 1});
-    return monteCarloJson(summary);
+    return core::monteCarloJson(summary);
 }
 
-} // namespace hc::app
+} // namespace hc::cli

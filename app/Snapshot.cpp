@@ -1,4 +1,4 @@
-#include "ui/Snapshot.h"
+#include "app/Snapshot.h"
 
 #include "ui/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
@@ -23,7 +23,7 @@
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::ui {
+namespace hc::app {
 
 namespace {
 
@@ -56,10 +56,10 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
 {
     QDir dir(directory);
     if (!dir.mkpath(u"."_s))
-        return std::unexpected(QApplication::translate("hc::ui::Snapshot", "cannot create the folder %1").arg(directory));
+        return std::unexpected(QApplication::translate("hc::app::Snapshot", "cannot create the folder %1").arg(directory));
     QTemporaryDir temp;
     if (!temp.isValid())
-        return std::unexpected(QApplication::translate("hc::ui::Snapshot", "cannot create a temporary folder"));
+        return std::unexpected(QApplication::translate("hc::app::Snapshot", "cannot create a temporary folder"));
     QStringList files;
     QStringList problems;
     auto save = [&](QWidget* widget, const QString& name) {
@@ -101,7 +101,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     const char* pageNames[] = {"04-wizard-1-setup.png", "05-wizard-2-plan.png", "06-wizard-3-acquire.png", "07-wizard-4-identify.png",
                                "08-wizard-5-review.png", "09-wizard-6-verify.png", "10-wizard-7-save.png"};
     if (auto* operatorEdit = wizard.currentPage()->findChild<QLineEdit*>(u"operator"_s))
-        operatorEdit->setText(QApplication::translate("hc::ui::Snapshot", "A. Technician"));
+        operatorEdit->setText(QApplication::translate("hc::app::Snapshot", "A. Technician"));
     for (int page = CalibrationWizard::SetupPage; page <= CalibrationWizard::SavePage; ++page) {
         QWizardPage* current = wizard.currentPage();
         if (page == CalibrationWizard::AcquirePage) {
@@ -120,7 +120,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
             }
         }
         if (!complete) {
-            problems << QApplication::translate("hc::ui::Snapshot", "wizard page %1 did not complete").arg(page + 1);
+            problems << QApplication::translate("hc::app::Snapshot", "wizard page %1 did not complete").arg(page + 1);
             save(&wizard, QString::fromLatin1(pageNames[page]));
             break;
         }
@@ -128,7 +128,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
         if (page < CalibrationWizard::SavePage) {
             wizard.next();
             if (wizard.currentId() != page + 1) {
-                problems << QApplication::translate("hc::ui::Snapshot", "wizard stopped at page %1").arg(page + 1);
+                problems << QApplication::translate("hc::app::Snapshot", "wizard stopped at page %1").arg(page + 1);
                 break;
             }
         }
@@ -156,17 +156,17 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
             r.label = label;
             r.created = QDateTime::currentDateTimeUtc();
             r.mode = u"actuators"_s;
-            r.instrument = QApplication::translate("hc::ui::Snapshot", "virtual ball-bar");
+            r.instrument = QApplication::translate("hc::app::Snapshot", "virtual ball-bar");
             r.temperatureC = 20.0;
             r.trace = sim.trace;
             return r;
         };
-        if (auto set = viewer.setTests({record(state.verification->before, QApplication::translate("hc::ui::Snapshot", "Before")),
-                                         record(state.verification->after, QApplication::translate("hc::ui::Snapshot", "After"))});
+        if (auto set = viewer.setTests({record(state.verification->before, QApplication::translate("hc::app::Snapshot", "Before")),
+                                         record(state.verification->after, QApplication::translate("hc::app::Snapshot", "After"))});
             !set)
             problems << set.error();
     } else {
-        problems << QApplication::translate("hc::ui::Snapshot", "no before/after circular tests to show");
+        problems << QApplication::translate("hc::app::Snapshot", "no before/after circular tests to show");
     }
     viewer.show();
     save(&viewer, u"11-report-viewer.png"_s);
@@ -192,4 +192,4 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     return files;
 }
 
-} // namespace hc::ui
+} // namespace hc::app

@@ -1,10 +1,10 @@
-#include "app/jobs/TraceImport.h"
+#include "core/TraceImport.h"
 
 #include "storage/Importers.h"
 
 using namespace Qt::Literals::StringLiterals;
 
-namespace hc::app {
+namespace hc::core {
 
 storage::CircularFigures circularFigures(const solver::CircularAnalysis& a)
 {
@@ -33,4 +33,4 @@ std::expected<storage::CircularTestRecord, QString> prepareTraceImport(const QSt
     return std::move(*record);
 }
 
-} // namespace hc::app
+} // namespace hc::core

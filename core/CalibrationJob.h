@@ -9,7 +9,7 @@
 #include <atomic>
 #include <memory>
 
-namespace hc::app {
+namespace hc::core {
 
 /// What a calibration job solves: the nominal geometry, the session and the solver options
 /// (their `cancel` member is set by the job; a `progress` given here is still called, on the
@@ -55,4 +55,4 @@ private:
     bool m_running = false;
 };
 
-} // namespace hc::app
+} // namespace hc::core

@@ -10,7 +10,7 @@
 #include <expected>
 #include <optional>
 
-namespace hc::app {
+namespace hc::cli {
 
 /// A command-line failure: the one-line reason printed on stderr and the exit code
 /// (2 = bad input, 1 = the computation itself failed).
@@ -56,4 +56,4 @@ std::optional<CommandError> firstError(const Expected&... values)
     return error;
 }
 
-} // namespace hc::app
+} // namespace hc::cli

@@ -1,0 +1,11 @@
+# core: QtCore. The application's use cases between model/solver/storage below and cli/ui
+# above: the jobs that run solver and storage work off the UI thread, storing a calibration,
+# presets, report data.
+add_library(hybridcal_core STATIC
+  ReportJson.cpp ReportJson.h
+  CalibrationJob.cpp CalibrationJob.h
+  MonteCarloJob.cpp MonteCarloJob.h
+  ImportJob.cpp ImportJob.h
+  TraceImport.cpp TraceImport.h)
+target_link_libraries(hybridcal_core PUBLIC hybridcal_solver hybridcal_storage Qt6::Core Qt6::Concurrent)
+hybridcal_qt_target(hybridcal_core)
