@@ -2,6 +2,7 @@
 # above: the jobs that run solver and storage work off the UI thread, storing a calibration,
 # presets, report data.
 add_library(hybridcal_core STATIC
+  Job.cpp Job.h
   ReportJson.cpp ReportJson.h
   CalibrationJob.cpp CalibrationJob.h
   MonteCarloJob.cpp MonteCarloJob.h

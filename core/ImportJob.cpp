@@ -1,34 +1,37 @@
 #include "core/ImportJob.h"
 
 #include "core/TraceImport.h"
+#include "core/Tr.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
 #include "storage/Importers.h"
 
 #include <QFileInfo>
-#include <QtConcurrent>
-
-#include <exception>
-
-using namespace Qt::Literals::StringLiterals;
 
 namespace hc::core {
 
 namespace {
 
-std::expected<ImportJobResult, QString> runImport(const ImportJobParams& p)
+Result<ImportJobResult> runImport(const ImportJobParams& p, JobContext<JobProgress>& context)
 {
     ImportJobResult result;
     result.fileName = QFileInfo(p.path).fileName();
+    const auto canceled = []() { return std::unexpected(Tr::tr("the import was canceled; nothing was stored")); };
+    context.report({0, 2, Tr::tr("reading %1").arg(result.fileName)});
     if (p.kind == ImportJobParams::Kind::Trace) {
         // Parse and analyse before connecting: a refused trace never touches the database.
         auto record = prepareTraceImport(p.path);
         if (!record)
             return std::unexpected(record.error());
+        if (context.isCanceled())
+            return canceled();
         record->profileId = p.profileId;
         auto db = storage::Database::open(p.databaseLocation);
         if (!db)
             return std::unexpected(db.error().message);
+        if (context.isCanceled())
+            return canceled();
+        context.report({1, 2, Tr::tr("storing %1").arg(result.fileName)});
         const auto id = storage::CircularTestRepository(*db).add(*record);
         if (!id)
             return std::unexpected(id.error().toString());
@@ -36,10 +39,18 @@ std::expected<ImportJobResult, QString> runImport(const ImportJobParams& p)
         result.rows = static_cast<int>(record->trace.samples.size());
         return result;
     }
+    auto record = storage::readSessionForImport(p.path);
+    if (!record)
+        return std::unexpected(storage::fileRefused(record.error()).toString());
+    if (context.isCanceled())
+        return canceled();
     auto db = storage::Database::open(p.databaseLocation);
     if (!db)
         return std::unexpected(db.error().message);
-    const auto imported = storage::importSessionFile(*db, p.path, p.profileId);
+    if (context.isCanceled())
+        return canceled();
+    context.report({1, 2, Tr::tr("storing %1").arg(result.fileName)});
+    const auto imported = storage::storeSession(*db, std::move(*record), p.profileId);
     if (!imported)
         return std::unexpected(imported.error().toString());
     result.id = imported->sessionId;
@@ -49,38 +60,12 @@ std::expected<ImportJobResult, QString> runImport(const ImportJobParams& p)
 
 } // namespace
 
-ImportJob::ImportJob(ImportJobParams params, QObject* parent) : QObject(parent), m_params(std::move(params)) {}
-
-ImportJob::~ImportJob()
+ImportJob* makeImportJob(ImportJobParams params, QObject* parent)
 {
-    wait();
-}
-
-void ImportJob::start()
-{
-    if (m_running)
-        return;
-    m_running = true;
-    m_future = QtConcurrent::run([this, params = m_params]() {
-        std::expected<ImportJobResult, QString> result = std::unexpected(QString());
-        try {
-            result = runImport(params);
-        } catch (const std::exception& e) {
-            result = std::unexpected(tr("the import stopped unexpectedly: %1").arg(QString::fromLocal8Bit(e.what())));
-        }
-        QMetaObject::invokeMethod(this, [this, result]() {
-            m_running = false;
-            if (result)
-                emit finished(*result);
-            else
-                emit failed(result.error());
-        }, Qt::QueuedConnection);
-    });
-}
-
-void ImportJob::wait()
-{
-    m_future.waitForFinished();
+    auto* job = new ImportJob([params = std::move(params)](JobContext<JobProgress>& context) { return runImport(params, context); },
+                              JobBase::CancelPolicy::KeepCommitted, parent);
+    job->setObjectName(QStringLiteral("importJob"));
+    return job;
 }
 
 } // namespace hc::core

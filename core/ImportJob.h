@@ -1,7 +1,7 @@
 #pragma once
 
-#include <QFuture>
-#include <QObject>
+#include "core/Job.h"
+
 #include <QString>
 
 namespace hc::core {
@@ -23,27 +23,11 @@ struct ImportJobResult {
 };
 
 /// An import on a worker thread with its own database connection (each thread its own named
-/// connection), so that a 200 000-sample trace never stalls the window. The result or the
-/// reason arrives as a queued signal; the import is one transaction, so a refused file changes
-/// nothing.
-class ImportJob final : public QObject {
-    Q_OBJECT
-public:
-    explicit ImportJob(ImportJobParams params, QObject* parent = nullptr);
-    ~ImportJob() override;
-
-    void start();
-    bool isRunning() const { return m_running; }
-    void wait();
-
-signals:
-    void finished(const hc::core::ImportJobResult& result);
-    void failed(const QString& message);
-
-private:
-    ImportJobParams m_params;
-    QFuture<void> m_future;
-    bool m_running = false;
-};
+/// connection), so that a 200 000-sample trace never stalls the window. The file is read,
+/// validated (and a trace analysed) before the database is opened, and stored in one
+/// transaction: a refused file changes nothing. Cancel stops it before that transaction; once
+/// the transaction has committed the import is reported as done (CancelPolicy::KeepCommitted).
+using ImportJob = Job<ImportJobResult, JobProgress>;
+ImportJob* makeImportJob(ImportJobParams params, QObject* parent = nullptr);
 
 } // namespace hc::core

@@ -2,6 +2,7 @@
 add_library(hybridcal_storage STATIC
   FileError.h NumberFormat.h
   CsvReader.cpp CsvReader.h
+  AtomicFile.cpp AtomicFile.h
   SessionFile.cpp SessionFile.h
   TraceFile.cpp TraceFile.h
   ParameterFile.cpp ParameterFile.h
@@ -13,5 +14,8 @@ add_library(hybridcal_storage STATIC
   SessionRepository.cpp SessionRepository.h
   CalibrationRepository.cpp CalibrationRepository.h
   CircularTestRepository.cpp CircularTestRepository.h
-  Importers.cpp Importers.h)
+  Importers.cpp Importers.h
+  ProfileFile.cpp ProfileFile.h
+  ${CMAKE_SOURCE_DIR}/resources/profiles.qrc)
 target_link_libraries(hybridcal_storage PUBLIC hybridcal_model Qt6::Core Qt6::Sql)
+hybridcal_qt_target(hybridcal_storage) # rcc for resources/profiles.qrc

@@ -1,5 +1,7 @@
 #include "storage/Schema.h"
 
+#include "storage/ProfileFile.h"
+
 #include "storage/Database.h"
 #include "storage/SqlValues.h"
 
@@ -80,7 +82,10 @@ std::expected<void, StorageError> migrateTo1(Database& db)
     };
     if (auto r = runAll(db, statements); !r)
         return r;
-    const MachineProfile p = paperPrototypeProfile();
+    const auto profile = defaultMachineProfile();
+    if (!profile)
+        return std::unexpected(StorageError{StorageError::Code::Sql, u"the default machine profile: %1"_s.arg(profile.error().toString())});
+    const MachineProfile& p = *profile;
     const QString now = sql::now();
     auto inserted = db.run(
         uR"(INSERT INTO profiles (name, ra_mm, rb_mm, l0_mm, l1_mm, l2_mm, d0_mm, stroke_mm, wrist_limit_deg,
@@ -171,16 +176,6 @@ std::expected<void, StorageError> migrateTo4(Database& db)
 }
 
 } // namespace
-
-MachineProfile paperPrototypeProfile()
-{
-    MachineProfile p;
-    p.name = QString::fromUtf16(kPaperPrototypeName);
-    p.geometry = model::MachineGeometry{}; // Table 3: ra 600, rb 250, L0 840, L1 291, L2 340, d0 910, stroke 800
-    p.ballbar = BallbarInstrument{};       // Renishaw QC10, ±0.5 µm
-    p.notes = u"The prototype of the paper (Table 3): nominal geometry, 800 mm actuator stroke, Renishaw QC10 ball-bar."_s;
-    return p;
-}
 
 std::expected<void, StorageError> applyMigration(Database& db, int version)
 {

@@ -9,10 +9,9 @@ namespace hc::storage {
 
 class Database;
 
-/// Name of the profile every new database holds.
+/// Name of the profile every new database holds (resources/profiles/paper-prototype.json:
+/// Table 3 geometry, stroke 800 mm, Renishaw QC10 ball-bar ±0.5 µm; see defaultMachineProfile()).
 inline constexpr const char16_t* kPaperPrototypeName = u"Paper prototype (Table 3)";
-/// The paper's prototype: Table 3 geometry, stroke 800 mm, Renishaw QC10 ball-bar ±0.5 µm.
-MachineProfile paperPrototypeProfile();
 
 /// Apply the migration that brings the schema from `version − 1` to `version`, inside the
 /// caller's transaction. Version 1 is the first schema (with the prototype profile); 2 adds

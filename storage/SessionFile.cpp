@@ -1,9 +1,10 @@
 #include "storage/SessionFile.h"
 
+#include "storage/AtomicFile.h"
+
 #include "storage/CsvReader.h"
 #include "storage/NumberFormat.h"
 
-#include <QSaveFile>
 
 #include <map>
 #include <memory>
@@ -106,31 +107,6 @@ QByteArray formatSession(const model::MeasurementSession& s)
         out += formatNumber(m.length) + '\n';
     }
     return out;
-}
-
-std::expected<void, FileError> writeFileAtomically(const QString& path, const QByteArray& bytes)
-{
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return std::unexpected(FileError{path, 0, 0, u"cannot write: %1"_s.arg(file.errorString())});
-    if (file.write(bytes) != bytes.size() || !file.commit())
-        return std::unexpected(FileError{path, 0, 0, u"cannot write: %1"_s.arg(file.errorString())});
-    return {};
-}
-
-std::expected<void, FileError> writeFilesAtomically(const QList<QPair<QString, QByteArray>>& files)
-{
-    std::vector<std::unique_ptr<QSaveFile>> pending;
-    for (const auto& [path, bytes] : files) {
-        auto file = std::make_unique<QSaveFile>(path);
-        if (!file->open(QIODevice::WriteOnly) || file->write(bytes) != bytes.size())
-            return std::unexpected(FileError{path, 0, 0, u"cannot write: %1 (no file was written)"_s.arg(file->errorString())});
-        pending.push_back(std::move(file));
-    }
-    for (auto& file : pending)
-        if (!file->commit())
-            return std::unexpected(FileError{file->fileName(), 0, 0, u"cannot write: %1"_s.arg(file->errorString())});
-    return {};
 }
 
 std::expected<void, FileError> writeSessionFile(const QString& path, const model::MeasurementSession& session)

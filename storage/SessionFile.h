@@ -2,6 +2,7 @@
 
 #include "model/Measurement.h"
 #include "storage/CsvReader.h"
+#include "storage/AtomicFile.h" // writeFileAtomically, for the writers of every file kind
 #include "storage/FileError.h"
 
 #include <QByteArray>
@@ -27,11 +28,5 @@ std::expected<model::MeasurementSession, FileError> readSessionFile(const QStrin
 QByteArray formatSession(const model::MeasurementSession& session);
 /// Write atomically (temporary file, then rename): a failed write leaves the old file intact.
 std::expected<void, FileError> writeSessionFile(const QString& path, const model::MeasurementSession& session);
-
-/// Write `bytes` to `path` atomically (QSaveFile).
-std::expected<void, FileError> writeFileAtomically(const QString& path, const QByteArray& bytes);
-/// Write several files together: all are written to temporary files first, and none replaces
-/// its target unless every one was written.
-std::expected<void, FileError> writeFilesAtomically(const QList<QPair<QString, QByteArray>>& files);
 
 } // namespace hc::storage

@@ -8,7 +8,10 @@ add_library(hybridcal_ui STATIC
   MainWindow.cpp MainWindow.h
   ProfileEditor.cpp ProfileEditor.h
   RecordBrowser.cpp RecordBrowser.h RecordTableModel.h
-  Icons.cpp Icons.h)
+  Icons.cpp Icons.h
+  Language.cpp Language.h
+  HelpBrowser.cpp HelpBrowser.h
+  ${CMAKE_SOURCE_DIR}/resources/ui.qrc)
 target_link_libraries(hybridcal_ui PUBLIC hybridcal_core Qt6::Widgets Qt6::PrintSupport
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)
 hybridcal_qt_target(hybridcal_ui)

@@ -1,6 +1,7 @@
 // Repositories on SQLite and PostgreSQL: profiles, sessions, calibrations, circular tests, and
 // the clear errors of unusable databases.
 
+#include "storage/ProfileFile.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
@@ -122,7 +123,7 @@ void TestRepositories::profiles()
     HC_SCRATCH_DATABASE(scratch);
     HC_OPEN(db, scratch.location());
     ProfileRepository repo(db);
-    MachineProfile shop = paperPrototypeProfile();
+    MachineProfile shop = *defaultMachineProfile();
     shop.name = u"Shop floor machine 2"_s;
     shop.geometry.ra = 600.0125;
     shop.ballbar.nominalLengthsMm = {150.0};

@@ -1,0 +1,15 @@
+# resources: profiles.qrc (storage: the default machine profile), ui.qrc (ui: icons, help
+# pages), and the translations of every user-visible string of the window (ui, core, app).
+#
+#   cmake --build build --target update_translations   # lupdate: refresh translations/*.ts
+#   (the .qm files are made by lrelease at every build and compiled into hybridcal_ui as :/i18n)
+file(GLOB_RECURSE hybridcal_translated_sources CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/ui/*.cpp ${CMAKE_SOURCE_DIR}/ui/*.h
+  ${CMAKE_SOURCE_DIR}/core/*.cpp ${CMAKE_SOURCE_DIR}/core/*.h
+  ${CMAKE_SOURCE_DIR}/app/*.cpp ${CMAKE_SOURCE_DIR}/app/*.h)
+qt_add_translations(hybridcal_ui
+  TS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/translations/hybridcal_de.ts
+  SOURCES ${hybridcal_translated_sources}
+  INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete -locations none)

@@ -1,0 +1,161 @@
+#include "storage/ProfileFile.h"
+
+#include <optional>
+
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
+
+#include <cmath>
+
+using namespace Qt::Literals::StringLiterals;
+
+// Q_INIT_RESOURCE must be used outside a namespace; calling it also keeps the resource's object
+// file in the static library's link.
+static void initProfileResources()
+{
+    Q_INIT_RESOURCE(profiles);
+}
+
+namespace hc::storage {
+
+namespace {
+
+struct Reader {
+    QString file;
+    std::optional<FileError> error;
+
+    void fail(const QString& message)
+    {
+        if (!error)
+            error = FileError{file, 0, 0, message};
+    }
+    void onlyKeys(const QJsonObject& o, const QString& where, const QStringList& keys)
+    {
+        for (auto it = o.begin(); it != o.end(); ++it)
+            if (!keys.contains(it.key()))
+                fail(u"unknown key '%1'%2 (expected %3)"_s.arg(it.key(), where, keys.join(u", "_s)));
+    }
+    double positive(const QJsonObject& o, const QString& key, const QString& where, double max = 1e6)
+    {
+        const QJsonValue v = o.value(key);
+        if (!v.isDouble()) {
+            fail(u"'%1'%2 must be a number"_s.arg(key, where));
+            return 0;
+        }
+        const double x = v.toDouble();
+        if (!std::isfinite(x) || !(x > 0) || x > max)
+            fail(u"'%1'%2 must be a positive number up to %3"_s.arg(key, where).arg(max));
+        return x;
+    }
+    QString text(const QJsonObject& o, const QString& key, bool required)
+    {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() && !required)
+            return {};
+        if (!v.isString()) {
+            fail(u"'%1' must be text"_s.arg(key));
+            return {};
+        }
+        return v.toString();
+    }
+};
+
+} // namespace
+
+std::expected<MachineProfile, FileError> parseProfile(const QByteArray& bytes, const QString& fileName)
+{
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
+    if (parseError.error != QJsonParseError::NoError)
+        return std::unexpected(FileError{fileName, 0, 0, u"not valid JSON: %1 at byte %2"_s.arg(parseError.errorString()).arg(parseError.offset)});
+    if (!doc.isObject())
+        return std::unexpected(FileError{fileName, 0, 0, u"a profile file holds one JSON object"_s});
+    const QJsonObject root = doc.object();
+    Reader r{fileName, {}};
+    if (root.value(u"format"_s).toString() != QLatin1String(kProfileFormat))
+        return std::unexpected(FileError{fileName, 0, 0, u"not a profile file: 'format' must be \"%1\""_s.arg(QLatin1String(kProfileFormat))});
+    r.onlyKeys(root, {}, {u"format"_s, u"name"_s, u"geometry_mm"_s, u"wrist_limit_deg"_s, u"ballbar"_s, u"notes"_s});
+
+    MachineProfile p;
+    p.name = r.text(root, u"name"_s, true).trimmed();
+    if (!r.error && p.name.isEmpty())
+        r.fail(u"'name' must not be empty"_s);
+    const QJsonObject g = root.value(u"geometry_mm"_s).toObject();
+    if (!root.value(u"geometry_mm"_s).isObject())
+        r.fail(u"'geometry_mm' must be an object"_s);
+    const QString inGeometry = u" in geometry_mm"_s;
+    r.onlyKeys(g, inGeometry, {u"ra"_s, u"rb"_s, u"L0"_s, u"L1"_s, u"L2"_s, u"d0"_s, u"stroke"_s});
+    p.geometry.ra = r.positive(g, u"ra"_s, inGeometry);
+    p.geometry.rb = r.positive(g, u"rb"_s, inGeometry);
+    p.geometry.L0 = r.positive(g, u"L0"_s, inGeometry);
+    p.geometry.L1 = r.positive(g, u"L1"_s, inGeometry);
+    p.geometry.L2 = r.positive(g, u"L2"_s, inGeometry);
+    p.geometry.d0 = r.positive(g, u"d0"_s, inGeometry);
+    p.geometry.stroke = r.positive(g, u"stroke"_s, inGeometry);
+    p.geometry.wristLimitDeg = r.positive(root, u"wrist_limit_deg"_s, {}, 180);
+
+    const QJsonObject b = root.value(u"ballbar"_s).toObject();
+    if (!root.value(u"ballbar"_s).isObject())
+        r.fail(u"'ballbar' must be an object"_s);
+    const QString inBallbar = u" in ballbar"_s;
+    r.onlyKeys(b, inBallbar, {u"model"_s, u"accuracy_um"_s, u"nominal_lengths_mm"_s});
+    p.ballbar.model = r.text(b, u"model"_s, true);
+    p.ballbar.accuracyUm = r.positive(b, u"accuracy_um"_s, inBallbar, 1000);
+    p.ballbar.nominalLengthsMm.clear();
+    const QJsonValue lengths = b.value(u"nominal_lengths_mm"_s);
+    if (!lengths.isArray() || lengths.toArray().isEmpty())
+        r.fail(u"'nominal_lengths_mm' in ballbar must be a list of at least one length"_s);
+    for (const QJsonValue& v : lengths.toArray()) {
+        const double x = v.toDouble(-1);
+        if (!v.isDouble() || !std::isfinite(x) || !(x > 0) || x > 10000)
+            r.fail(u"'nominal_lengths_mm' in ballbar must hold positive lengths in mm"_s);
+        p.ballbar.nominalLengthsMm.append(x);
+    }
+    p.notes = r.text(root, u"notes"_s, false);
+    if (r.error)
+        return std::unexpected(*r.error);
+    return p;
+}
+
+std::expected<MachineProfile, FileError> readProfileFile(const QString& path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return std::unexpected(FileError{path, 0, 0, u"cannot read: %1"_s.arg(file.errorString())});
+    constexpr qint64 kMaxBytes = 1 << 20;
+    const QByteArray bytes = file.read(kMaxBytes + 1);
+    if (bytes.size() > kMaxBytes)
+        return std::unexpected(FileError{path, 0, 0, u"larger than 1 MiB: not a profile file"_s});
+    return parseProfile(bytes, path);
+}
+
+QByteArray formatProfile(const MachineProfile& p)
+{
+    QJsonArray lengths;
+    for (double x : p.ballbar.nominalLengthsMm)
+        lengths.append(x);
+    const model::MachineGeometry& g = p.geometry;
+    const QJsonObject root{
+        {u"format"_s, QLatin1String(kProfileFormat)},
+        {u"name"_s, p.name},
+        {u"geometry_mm"_s, QJsonObject{{u"ra"_s, g.ra}, {u"rb"_s, g.rb}, {u"L0"_s, g.L0}, {u"L1"_s, g.L1},
+                                       {u"L2"_s, g.L2}, {u"d0"_s, g.d0}, {u"stroke"_s, g.stroke}}},
+        {u"wrist_limit_deg"_s, g.wristLimitDeg},
+        {u"ballbar"_s, QJsonObject{{u"model"_s, p.ballbar.model}, {u"accuracy_um"_s, p.ballbar.accuracyUm},
+                                   {u"nominal_lengths_mm"_s, lengths}}},
+        {u"notes"_s, p.notes},
+    };
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+std::expected<MachineProfile, FileError> defaultMachineProfile()
+{
+    initProfileResources();
+    return readProfileFile(u":/profiles/paper-prototype.json"_s);
+}
+
+} // namespace hc::storage

@@ -1,0 +1,278 @@
+// The application's jobs on core::Job: each gives what the layer below computes when called
+// directly, refuses bad input with a reason, and cancels within 100 ms.
+
+#include "TestData.h"
+#include "core/CalibrationJob.h"
+#include "core/ImportJob.h"
+#include "core/MonteCarloJob.h"
+#include "core/VerificationJob.h"
+#include "solver/Planning.h"
+#include "solver/Prototype.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/Database.h"
+#include "storage/ProfileRepository.h"
+#include "storage/SessionFile.h"
+#include "storage/SessionRepository.h"
+#include "storage/TraceFile.h"
+
+#include <QDeadlineTimer>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThread>
+
+#include <atomic>
+
+using namespace Qt::Literals::StringLiterals;
+using hc::core::JobBase;
+
+namespace {
+
+hc::model::MeasurementSession paperSession()
+{
+    const auto session = hc::storage::readSessionFile(referencePath("session-paper-32.csv"));
+    if (!session)
+        qFatal("cannot read the reference session: %s", qPrintable(session.error().toString()));
+    return *session;
+}
+
+/// Waits for `signal` and returns how long it took from `clock`'s start.
+qint64 elapsedUntil(QSignalSpy& spy, const QElapsedTimer& clock, int timeoutMs = 5000)
+{
+    if (spy.isEmpty() && !spy.wait(timeoutMs))
+        return -1;
+    return clock.elapsed();
+}
+
+} // namespace
+
+class TestJobs final : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QVERIFY(m_dir.isValid()); }
+
+    void calibrationGivesTheSolversResult()
+    {
+        const hc::model::MachineGeometry geometry;
+        const auto session = paperSession();
+        const auto direct = hc::solver::calibrate(geometry, session, {});
+        std::unique_ptr<hc::core::CalibrationJob> job(hc::core::makeCalibrationJob({geometry, session, {}}));
+        QSignalSpy succeeded(job.get(), &JobBase::succeeded);
+        int progressSignals = 0;
+        connect(job.get(), &JobBase::progressChanged, this, [&]() {
+            ++progressSignals;
+            const auto p = job->progress();
+            QVERIFY(p.latest() != nullptr);
+            QVERIFY(p.latest()->stage == 1 || p.latest()->stage == 2);
+        });
+        job->start();
+        QVERIFY(succeeded.wait(20000));
+        QVERIFY(job->result().has_value());
+        const auto& summary = *job->result();
+        QCOMPARE(summary.stage1.rank, direct.stage1.rank);
+        QCOMPARE(summary.stage2.rank, direct.stage2.rank);
+        QCOMPARE(summary.stage1.residualRmsUm, direct.stage1.residualRmsUm);
+        for (std::size_t i = 0; i < summary.stage1.estimate.size(); ++i)
+            QCOMPARE(summary.stage1.estimate[i], direct.stage1.estimate[i]);
+        QVERIFY(progressSignals >= 1);
+        // Every iteration of both stages is in the progress, however few signals got through.
+        const auto progress = job->progress();
+        int stage1 = 0, stage2 = 0;
+        for (const auto& it : progress.iterations)
+            (it.stage == 1 ? stage1 : stage2)++;
+        QVERIFY(stage1 >= summary.stage1.iterations);
+        QVERIFY(stage2 >= 1);
+    }
+
+    void calibrationCancelsWithin100ms()
+    {
+        // The solve takes milliseconds: the worker waits at its first iteration until the cancel
+        // has been requested, so the request arrives while the solver is running.
+        std::atomic_bool cancelRequested = false;
+        hc::core::CalibrationJobParams params{hc::model::MachineGeometry{}, paperSession(), {}};
+        params.options.progress = [&cancelRequested](const hc::solver::IterationProgress&) {
+            QDeadlineTimer deadline(10000);
+            while (!cancelRequested.load() && !deadline.hasExpired())
+                QThread::msleep(1);
+        };
+        std::unique_ptr<hc::core::CalibrationJob> job(hc::core::makeCalibrationJob(std::move(params)));
+        QSignalSpy canceled(job.get(), &JobBase::canceled);
+        QSignalSpy succeeded(job.get(), &JobBase::succeeded);
+        QElapsedTimer clock;
+        connect(job.get(), &JobBase::progressChanged, this, [&]() {
+            if (clock.isValid())
+                return;
+            clock.start();
+            job->cancel();
+            cancelRequested.store(true);
+        });
+        job->start();
+        QTRY_VERIFY_WITH_TIMEOUT(clock.isValid(), 10000);
+        const qint64 ms = elapsedUntil(canceled, clock);
+        QVERIFY2(ms >= 0 && ms < 100, qPrintable(u"canceled after %1 ms"_s.arg(ms)));
+        QCOMPARE(succeeded.size(), 0);
+        QVERIFY(job->result().has_value());
+        QVERIFY2(job->result()->cancelled, "the solver must have stopped on the request, not run to the end");
+    }
+
+    void calibrationRefusesAnEmptySession()
+    {
+        hc::core::CalibrationJobParams params;
+        params.session.centre = Eigen::Vector3d(0, 0, 1500);
+        std::unique_ptr<hc::core::CalibrationJob> job(hc::core::makeCalibrationJob(params));
+        QSignalSpy failed(job.get(), &JobBase::failed);
+        job->start();
+        QVERIFY(failed.wait(5000));
+        QVERIFY(!failed.first().first().toString().isEmpty());
+        QVERIFY(!job->result().has_value());
+    }
+
+    void monteCarloProgressInOrderAndCancelWithin100ms()
+    {
+        hc::core::MonteCarloJobParams params;
+        params.options.runs = 100000;
+        params.options.threads = 2;
+        params.options.circle.points = 72;
+        std::unique_ptr<hc::core::MonteCarloJob> job(hc::core::makeMonteCarloJob(params));
+        QSignalSpy canceled(job.get(), &JobBase::canceled);
+        int lastDone = 0;
+        bool inOrder = true;
+        QElapsedTimer clock;
+        connect(job.get(), &JobBase::progressChanged, this, [&]() {
+            const auto p = job->progress();
+            inOrder = inOrder && p.done > lastDone && p.total == 100000;
+            lastDone = p.done;
+            if (p.done >= 20 && !clock.isValid()) {
+                clock.start();
+                job->cancel();
+            }
+        });
+        job->start();
+        QTRY_VERIFY_WITH_TIMEOUT(clock.isValid(), 60000);
+        const qint64 ms = elapsedUntil(canceled, clock);
+        QVERIFY2(ms >= 0 && ms < 100, qPrintable(u"canceled after %1 ms"_s.arg(ms)));
+        QVERIFY(inOrder);
+        QVERIFY(job->result().has_value());
+        QVERIFY(job->result()->cancelled);
+        QVERIFY(job->result()->runs < 100000);
+    }
+
+    void verificationGivesTheSimulation()
+    {
+        const hc::model::Machine truth = paperTruth();
+        const hc::model::Machine nominal{truth.geometry, {}};
+        hc::solver::CircleOptions circle;
+        circle.points = 90;
+        const auto before = hc::solver::simulateCircle(truth, nullptr, circle);
+        QVERIFY(before.has_value());
+        std::unique_ptr<hc::core::VerificationJob> job(hc::core::makeVerificationJob({truth, nominal, circle}));
+        QSignalSpy succeeded(job.get(), &JobBase::succeeded);
+        job->start();
+        QVERIFY(succeeded.wait(20000));
+        QCOMPARE(job->result()->before.analysis.G_um, before->analysis.G_um);
+        // Compensating with the nominal model changes nothing.
+        QCOMPARE(job->result()->after.analysis.G_um, before->analysis.G_um);
+    }
+
+    void verificationCancels()
+    {
+        const hc::model::Machine truth = paperTruth();
+        hc::solver::CircleOptions circle;
+        std::unique_ptr<hc::core::VerificationJob> job(hc::core::makeVerificationJob({truth, truth, circle}));
+        QSignalSpy canceled(job.get(), &JobBase::canceled);
+        QSignalSpy succeeded(job.get(), &JobBase::succeeded);
+        QElapsedTimer clock;
+        clock.start();
+        job->start();
+        job->cancel();
+        const qint64 ms = elapsedUntil(canceled, clock);
+        QVERIFY2(ms >= 0 && ms < 100, qPrintable(u"canceled after %1 ms"_s.arg(ms)));
+        QCOMPARE(succeeded.size(), 0);
+    }
+
+    void importStoresSessionAndTrace()
+    {
+        const QString location = m_dir.filePath(u"import.sqlite"_s);
+        const qint64 profile = firstProfile(location);
+        QVERIFY(profile > 0);
+        std::unique_ptr<hc::core::ImportJob> job(hc::core::makeImportJob(
+            {hc::core::ImportJobParams::Kind::Session, location, referencePath("session-paper-32.csv"), profile}));
+        QSignalSpy succeeded(job.get(), &JobBase::succeeded);
+        job->start();
+        QVERIFY(succeeded.wait(10000));
+        QCOMPARE(job->result()->rows, 32);
+        QCOMPARE(job->result()->fileName, u"session-paper-32.csv"_s);
+        auto db = hc::storage::Database::open(location);
+        QVERIFY(db.has_value());
+        const auto stored = hc::storage::SessionRepository(*db).get(job->result()->id);
+        QVERIFY(stored.has_value());
+        QCOMPARE(stored->rows.size(), 32);
+        QCOMPARE(stored->rows.front().measurement.length, paperSession().measurements.front().length);
+
+        // A trace made by the circle simulation.
+        const auto sim = hc::solver::simulateCircle(paperTruth(), nullptr, {});
+        QVERIFY(sim.has_value());
+        const QString tracePath = m_dir.filePath(u"trace.csv"_s);
+        QVERIFY(hc::storage::writeTraceFile(tracePath, sim->trace).has_value());
+        std::unique_ptr<hc::core::ImportJob> traceJob(
+            hc::core::makeImportJob({hc::core::ImportJobParams::Kind::Trace, location, tracePath, profile}));
+        QSignalSpy traceDone(traceJob.get(), &JobBase::succeeded);
+        traceJob->start();
+        QVERIFY(traceDone.wait(10000));
+        const auto test = hc::storage::CircularTestRepository(*db).get(traceJob->result()->id);
+        QVERIFY(test.has_value());
+        QCOMPARE(test->figures.G_um, sim->analysis.G_um);
+    }
+
+    void refusedOrCanceledImportStoresNothing()
+    {
+        const QString location = m_dir.filePath(u"refused.sqlite"_s);
+        const qint64 profile = firstProfile(location);
+        QVERIFY(profile > 0);
+        const QString broken = m_dir.filePath(u"broken.csv"_s);
+        {
+            QFile f(broken);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("# centre_mm: 0,0,1500\ntheta1_deg,theta2_deg\n1,2\n");
+        }
+        std::unique_ptr<hc::core::ImportJob> refused(
+            hc::core::makeImportJob({hc::core::ImportJobParams::Kind::Session, location, broken, profile}));
+        QSignalSpy failed(refused.get(), &JobBase::failed);
+        refused->start();
+        QVERIFY(failed.wait(10000));
+        QVERIFY2(failed.first().first().toString().contains(u"broken.csv"_s), qPrintable(failed.first().first().toString()));
+
+        // Canceled before it started: it reads the file, sees the request and stores nothing.
+        std::unique_ptr<hc::core::ImportJob> canceledJob(hc::core::makeImportJob(
+            {hc::core::ImportJobParams::Kind::Session, location, referencePath("session-paper-32.csv"), profile}));
+        QSignalSpy canceled(canceledJob.get(), &JobBase::canceled);
+        canceledJob->cancel();
+        QElapsedTimer clock;
+        clock.start();
+        canceledJob->start();
+        const qint64 ms = elapsedUntil(canceled, clock);
+        QVERIFY2(ms >= 0 && ms < 100, qPrintable(u"canceled after %1 ms"_s.arg(ms)));
+
+        auto db = hc::storage::Database::open(location);
+        QVERIFY(db.has_value());
+        const auto sessions = hc::storage::SessionRepository(*db).list();
+        QVERIFY(sessions.has_value());
+        QCOMPARE(sessions->size(), 0);
+    }
+
+private:
+    qint64 firstProfile(const QString& location)
+    {
+        auto db = hc::storage::Database::open(location);
+        if (!db)
+            return 0;
+        const auto profiles = hc::storage::ProfileRepository(*db).list();
+        return profiles && !profiles->isEmpty() ? profiles->first().id : 0;
+    }
+
+    QTemporaryDir m_dir;
+};
+
+QTEST_GUILESS_MAIN(TestJobs)
+#include "tst_jobs.moc"

@@ -1,0 +1,86 @@
+// hybridcal-profile/1: the default profile resource, round trips, and refusals with the key named.
+
+#include "storage/ProfileFile.h"
+#include "storage/Schema.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace Qt::Literals::StringLiterals;
+using namespace hc::storage;
+
+class TestProfileFile final : public QObject {
+    Q_OBJECT
+private slots:
+    void defaultProfileIsThePapersPrototype()
+    {
+        const auto p = defaultMachineProfile();
+        QVERIFY2(p, p ? "" : qPrintable(p.error().toString()));
+        QCOMPARE(p->name, QString::fromUtf16(kPaperPrototypeName));
+        // Table 3 and conventions §1.
+        QCOMPARE(p->geometry, hc::model::MachineGeometry{});
+        QCOMPARE(p->ballbar, BallbarInstrument{});
+        QVERIFY(p->notes.contains(u"Table 3"_s));
+    }
+
+    void roundTrip()
+    {
+        MachineProfile p = *defaultMachineProfile();
+        p.name = u"Shop \"2\" — hall B"_s;
+        p.geometry.ra = 600.0125;
+        p.geometry.stroke = 812.5;
+        p.geometry.wristLimitDeg = 37.25;
+        p.ballbar.model = u"QC20-W"_s;
+        p.ballbar.accuracyUm = 1.25;
+        p.ballbar.nominalLengthsMm = {100.0, 0.1 + 0.2};
+        p.notes = u"line 1\nline 2"_s;
+        const auto back = parseProfile(formatProfile(p), u"p.json"_s);
+        QVERIFY2(back, back ? "" : qPrintable(back.error().toString()));
+        QCOMPARE(back->name, p.name);
+        QCOMPARE(back->geometry, p.geometry);
+        QCOMPARE(back->ballbar, p.ballbar);
+        QCOMPARE(back->notes, p.notes);
+    }
+
+    void refusals_data()
+    {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("expected");
+        const QByteArray good = formatProfile(*defaultMachineProfile());
+        QTest::newRow("not json") << QByteArray("{\"format\": ") << u"not valid JSON"_s;
+        QTest::newRow("array") << QByteArray("[1]") << u"one JSON object"_s;
+        QByteArray wrongFormat = good;
+        wrongFormat.replace("hybridcal-profile/1", "hybridcal-params/1");
+        QTest::newRow("format") << wrongFormat << u"'format' must be"_s;
+        QByteArray unknown = good;
+        unknown.replace("\"ra\":", "\"rx\": 1, \"ra\":");
+        QTest::newRow("unknown geometry key") << unknown << u"unknown key 'rx' in geometry_mm"_s;
+        QByteArray negative = good;
+        negative.replace("\"stroke\": 800", "\"stroke\": -800");
+        QTest::newRow("negative stroke") << negative << u"'stroke' in geometry_mm must be a positive number"_s;
+        QByteArray text = good;
+        text.replace("\"L0\": 840", "\"L0\": \"840\"");
+        QTest::newRow("text for a number") << text << u"'L0' in geometry_mm must be a number"_s;
+        QByteArray wrist = good;
+        wrist.replace("\"wrist_limit_deg\": 90", "\"wrist_limit_deg\": 270");
+        QTest::newRow("wrist limit") << wrist << u"'wrist_limit_deg' must be a positive number up to 180"_s;
+        QByteArray noLengths = good;
+        noLengths.replace("100,", "").replace("150,", "").replace("300", "");
+        QTest::newRow("no bar lengths") << noLengths << u"at least one length"_s;
+        QByteArray noName = good;
+        noName.replace("\"Paper prototype (Table 3)\"", "\"  \"");
+        QTest::newRow("empty name") << noName << u"'name' must not be empty"_s;
+    }
+    void refusals()
+    {
+        QFETCH(QByteArray, json);
+        QFETCH(QString, expected);
+        const auto p = parseProfile(json, u"shop.json"_s);
+        QVERIFY2(!p, json.constData());
+        QVERIFY2(p.error().toString().startsWith(u"shop.json"_s), qPrintable(p.error().toString()));
+        QVERIFY2(p.error().message.contains(expected), qPrintable(p.error().toString()));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestProfileFile)
+#include "tst_profilefile.moc"
