@@ -6,6 +6,8 @@ add_library(hybridcal_core STATIC
   ReportJson.cpp ReportJson.h
   CalibrationJob.cpp CalibrationJob.h
   MonteCarloJob.cpp MonteCarloJob.h
+  VerificationJob.cpp VerificationJob.h
+  Tr.h
   ImportJob.cpp ImportJob.h
   TraceImport.cpp TraceImport.h)
 target_link_libraries(hybridcal_core PUBLIC hybridcal_solver hybridcal_storage Qt6::Core Qt6::Concurrent)

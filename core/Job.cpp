@@ -32,6 +32,9 @@ void JobBase::waitForWorker()
 
 void JobBase::deliver(Outcome workOutcome, const QString& error)
 {
+    // The watcher may say "finished" twice (a future that finished before setFuture()).
+    if (!m_running)
+        return;
     m_running = false;
     const bool committed = m_policy == CancelPolicy::KeepCommitted && workOutcome == Outcome::Succeeded;
     m_outcome = isCancelRequested() && !committed ? Outcome::Canceled : workOutcome;

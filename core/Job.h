@@ -144,7 +144,11 @@ public:
     Job(Work work, CancelPolicy policy, QObject* parent = nullptr)
         : JobBase(policy, parent), m_work(std::move(work)), m_state(std::make_shared<detail::JobState<P>>())
     {
-        connect(&m_watcher, &QFutureWatcherBase::progressValueChanged, this, [this]() { emit progressChanged(); });
+        // Value 0 is the watcher's own start notice, not a report of the work.
+        connect(&m_watcher, &QFutureWatcherBase::progressValueChanged, this, [this](int value) {
+            if (value > 0)
+                emit progressChanged();
+        });
         connect(&m_watcher, &QFutureWatcherBase::finished, this, [this]() { onWorkerReturned(); });
     }
     ~Job() override

@@ -1,7 +1,7 @@
 // The application's jobs on core::Job: each gives what the layer below computes when called
 // directly, refuses bad input with a reason, and cancels within 100 ms.
 
-#include "TestData.h"
+#include "tests/TestData.h"
 #include "core/CalibrationJob.h"
 #include "core/ImportJob.h"
 #include "core/MonteCarloJob.h"

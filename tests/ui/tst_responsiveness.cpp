@@ -1,5 +1,6 @@
 // The UI thread stays free during long solver work (architecture.md): a timer probe measures
-// the event-loop latency while a 1 000-run Monte Carlo runs in a MonteCarloJob.
+// the event-loop latency while a 1 000-run Monte Carlo runs in a MonteCarloJob (cancelling it:
+// tests/core/tst_jobs).
 
 #include "core/MonteCarloJob.h"
 
@@ -21,16 +22,17 @@ private slots:
         params.options.threads = 2;
         params.options.seed = 7;
         params.options.circle.points = 72;
-        hc::core::MonteCarloJob job(params);
-        QSignalSpy finished(&job, &hc::core::MonteCarloJob::finished);
-        QSignalSpy failed(&job, &hc::core::MonteCarloJob::failed);
+        std::unique_ptr<hc::core::MonteCarloJob> job(hc::core::makeMonteCarloJob(params));
+        QSignalSpy finished(job.get(), &hc::core::JobBase::succeeded);
+        QSignalSpy failed(job.get(), &hc::core::JobBase::failed);
         int progressEvents = 0;
         int lastDone = 0;
-        connect(&job, &hc::core::MonteCarloJob::progress, this, [&](int done, int total) {
+        connect(job.get(), &hc::core::JobBase::progressChanged, this, [&]() {
+            const auto p = job->progress();
             ++progressEvents;
-            QVERIFY(done > lastDone); // forwarded in order, never repeated
-            QCOMPARE(total, 1000);
-            lastDone = done;
+            QVERIFY(p.done > lastDone); // forwarded in order, never repeated
+            QCOMPARE(p.total, 1000);
+            lastDone = p.done;
         });
 
         // A 10 ms timer: the gap between two timeouts beyond 10 ms is the latency.
@@ -49,33 +51,17 @@ private slots:
         });
         clock.start();
         probe.start();
-        job.start();
+        job->start();
         QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty() || !failed.isEmpty(), 280000);
         probe.stop();
         QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.first().first().toString()));
-        const auto summary = finished.first().first().value<hc::solver::MonteCarloSummary>();
+        const auto& summary = *job->result();
         QCOMPARE(summary.runs + summary.failures, 1000);
         QVERIFY(progressEvents > 0);
         QVERIFY(ticks > 5);
         std::fprintf(stderr, "event-loop latency during a 1000-run Monte Carlo: worst %lld ms over %d ticks (%.1f s)\n",
                      static_cast<long long>(worst), ticks, clock.elapsed() / 1000.0);
         QVERIFY2(worst < 100, qPrintable(QStringLiteral("worst event-loop latency %1 ms").arg(worst)));
-    }
-
-    void cancelMonteCarlo()
-    {
-        hc::core::MonteCarloJobParams params;
-        params.options.runs = 100000;
-        params.options.threads = 2;
-        params.options.circle.points = 72;
-        hc::core::MonteCarloJob job(params);
-        QSignalSpy finished(&job, &hc::core::MonteCarloJob::finished);
-        connect(&job, &hc::core::MonteCarloJob::progress, &job, &hc::core::MonteCarloJob::requestCancel);
-        job.start();
-        QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 60000);
-        const auto summary = finished.first().first().value<hc::solver::MonteCarloSummary>();
-        QVERIFY(summary.cancelled);
-        QVERIFY(summary.runs < 100000);
     }
 };
 
