@@ -7,6 +7,7 @@ add_library(hybridcal_core STATIC
   CalibrationJob.cpp CalibrationJob.h
   MonteCarloJob.cpp MonteCarloJob.h
   VerificationJob.cpp VerificationJob.h
+  PlanJob.cpp PlanJob.h
   Tr.h
   ImportJob.cpp ImportJob.h
   TraceImport.cpp TraceImport.h)

@@ -131,7 +131,11 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
     std::vector<model::JointReadings> poolReadings;
     Eigen::MatrixXd rows(o.candidates, model::kStage1Count);
     const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
+    const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
+    const SolverError cancelError{"cancelled"};
     for (int attempts = 0; static_cast<int>(pool.size()) < o.candidates && attempts < 20 * o.candidates; ++attempts) {
+        if (attempts % 64 == 0 && cancelled())
+            return std::unexpected(cancelError);
         const TargetPose pose = hemispherePose(o, std::acos(u01(rng)), 2 * kPi * u01(rng),
                                                tiltMax * std::sqrt(u01(rng)), 2 * kPi * u01(rng));
         if (const auto r = reachable(g, pose)) {
@@ -158,6 +162,8 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
     std::vector<bool> used(static_cast<std::size_t>(n), false);
     // Greedy: each pick maximises the determinant gain 1 + aᵀ M⁻¹ a.
     for (int k = 0; k < o.points; ++k) {
+        if (cancelled())
+            return std::unexpected(cancelError);
         const Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
         const Eigen::MatrixXd X = ldlt.solve(A.transpose()); // L × n
         int best = -1;
@@ -179,6 +185,8 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
     for (int pass = 0; pass < 20; ++pass) {
         bool improved = false;
         for (int& c : chosen) {
+            if (cancelled())
+                return std::unexpected(cancelError);
             const Eigen::MatrixXd Mi = M - A.row(c).transpose() * A.row(c);
             const Eigen::LDLT<Eigen::MatrixXd> ldlt(Mi);
             const Eigen::MatrixXd X = ldlt.solve(A.transpose());

@@ -7,6 +7,7 @@
 #include "solver/Prototype.h"
 #include "solver/SolverError.h"
 
+#include <atomic>
 #include <cstdint>
 #include <expected>
 #include <vector>
@@ -23,6 +24,7 @@ struct PlanOptions {
     double tiltLimitDeg = 30.0;
     int candidates = 2000;                          ///< pool size for the optimal plan
     std::uint64_t seed = 1;                         ///< candidate pool
+    const std::atomic_bool* cancel = nullptr;       ///< the optimal plan stops when set (error "cancelled")
     std::string validate() const;                   ///< empty when valid
 };
 

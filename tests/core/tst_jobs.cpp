@@ -5,6 +5,7 @@
 #include "core/CalibrationJob.h"
 #include "core/ImportJob.h"
 #include "core/MonteCarloJob.h"
+#include "core/PlanJob.h"
 #include "core/VerificationJob.h"
 #include "solver/Planning.h"
 #include "solver/Prototype.h"
@@ -156,6 +157,34 @@ private slots:
         QVERIFY(job->result().has_value());
         QVERIFY(job->result()->cancelled);
         QVERIFY(job->result()->runs < 100000);
+    }
+
+    void planGivesTheSolversPlanAndCancels()
+    {
+        const hc::model::MachineGeometry geometry;
+        hc::solver::PlanOptions options;
+        options.kind = hc::solver::PlanKind::Optimal;
+        const auto direct = hc::solver::planMeasurements(geometry, options);
+        QVERIFY(direct.has_value());
+        std::unique_ptr<hc::core::PlanJob> job(hc::core::makePlanJob({geometry, options}));
+        QSignalSpy succeeded(job.get(), &JobBase::succeeded);
+        job->start();
+        QVERIFY(succeeded.wait(60000));
+        QCOMPARE(job->result()->poses.size(), direct->poses.size());
+        QCOMPARE(job->result()->indices.O1, direct->indices.O1);
+
+        // The optimal search with a large pool takes seconds; a cancel ends it within 100 ms.
+        options.candidates = 20000;
+        std::unique_ptr<hc::core::PlanJob> big(hc::core::makePlanJob({geometry, options}));
+        QSignalSpy canceled(big.get(), &JobBase::canceled);
+        big->start();
+        QTest::qWait(50);
+        QVERIFY(big->isRunning());
+        QElapsedTimer clock;
+        clock.start();
+        big->cancel();
+        const qint64 ms = elapsedUntil(canceled, clock);
+        QVERIFY2(ms >= 0 && ms < 100, qPrintable(u"canceled after %1 ms"_s.arg(ms)));
     }
 
     void verificationGivesTheSimulation()
