@@ -16,6 +16,7 @@ add_library(hybridcal_storage STATIC
   CircularTestRepository.cpp CircularTestRepository.h
   Importers.cpp Importers.h
   ProfileFile.cpp ProfileFile.h
+  StrictJson.cpp StrictJson.h
   ${CMAKE_SOURCE_DIR}/resources/profiles.qrc)
 target_link_libraries(hybridcal_storage PUBLIC hybridcal_model Qt6::Core Qt6::Sql)
 hybridcal_qt_target(hybridcal_storage) # rcc for resources/profiles.qrc

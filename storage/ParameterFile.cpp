@@ -3,6 +3,7 @@
 #include "storage/CsvReader.h"
 #include "storage/NumberFormat.h"
 #include "storage/SessionFile.h"
+#include "storage/StrictJson.h"
 
 #include <QJsonDocument>
 #include <QJsonParseError>
@@ -19,77 +20,27 @@ namespace {
 constexpr double kMaxAngleArcsec = 3600.0;
 constexpr double kMaxLengthUm = 10000.0;
 
-/// Line and column (1-based) of byte offset `offset`.
-std::pair<int, int> lineColumn(const QByteArray& bytes, qsizetype offset)
-{
-    offset = std::clamp<qsizetype>(offset, 0, bytes.size());
-    int line = 1;
-    qsizetype lineStart = 0;
-    for (qsizetype i = 0; i < offset; ++i)
-        if (bytes[i] == '\n') {
-            ++line;
-            lineStart = i + 1;
-        }
-    return {line, static_cast<int>(offset - lineStart) + 1};
-}
-
-/// Error located at the first occurrence of "key" (after `after`, if given) in the text.
+/// Error located at the first occurrence of "key" (after `after`, if given, which itself is
+/// looked for after `within`: "uncertainty" for the 1σ groups) in the text.
 FileError errorAtKey(const QByteArray& bytes, const QString& file, const QString& key, const QString& message,
-                     const QString& after = {})
+                     const QString& after = {}, const QString& within = {})
 {
     qsizetype from = 0;
+    if (!within.isEmpty()) {
+        const qsizetype w = bytes.indexOf('"' + within.toUtf8() + '"');
+        if (w >= 0)
+            from = w;
+    }
     if (!after.isEmpty()) {
-        const qsizetype a = bytes.indexOf('"' + after.toUtf8() + '"');
+        const qsizetype a = bytes.indexOf('"' + after.toUtf8() + '"', from);
         if (a >= 0)
             from = a;
     }
     const qsizetype at = bytes.indexOf('"' + key.toUtf8() + '"', from);
     if (at < 0)
         return {file, 0, 0, message};
-    const auto [line, column] = lineColumn(bytes, at);
+    const auto [line, column] = textPosition(bytes, at);
     return {file, line, column, message};
-}
-
-/// Offset of the first key that repeats within one JSON object (QJsonDocument keeps only the
-/// last), or −1. `bytes` is already known to be valid JSON.
-qsizetype repeatedKey(const QByteArray& bytes, QString* key)
-{
-    std::vector<std::vector<QByteArray>> objects; // keys seen, per open object
-    std::vector<char> nesting;
-    for (qsizetype i = 0; i < bytes.size(); ++i) {
-        const char c = bytes[i];
-        if (c == '{' || c == '[') {
-            nesting.push_back(c);
-            if (c == '{')
-                objects.emplace_back();
-        } else if (c == '}' || c == ']') {
-            if (c == '}' && !objects.empty())
-                objects.pop_back();
-            if (!nesting.empty())
-                nesting.pop_back();
-        } else if (c == '"') {
-            const qsizetype start = i;
-            QByteArray text;
-            for (++i; i < bytes.size() && bytes[i] != '"'; ++i) {
-                if (bytes[i] == '\\' && i + 1 < bytes.size())
-                    text += bytes[i++];
-                text += bytes[i];
-            }
-            qsizetype j = i + 1;
-            while (j < bytes.size() && (bytes[j] == ' ' || bytes[j] == '\t' || bytes[j] == '\n' || bytes[j] == '\r'))
-                ++j;
-            const bool isKey = j < bytes.size() && bytes[j] == ':' && !nesting.empty() && nesting.back() == '{';
-            if (isKey) {
-                auto& seen = objects.back();
-                if (std::find(seen.begin(), seen.end(), text) != seen.end()) {
-                    *key = QString::fromUtf8(text);
-                    return start;
-                }
-                seen.push_back(text);
-            }
-        }
-    }
-    return -1;
 }
 
 std::optional<model::ParameterGroup> groupOf(const QString& name)
@@ -135,6 +86,10 @@ std::expected<model::ErrorParameters, FileError> readGroups(const QJsonObject& o
                                                       .arg(angle ? u"arcsec"_s : u"µm"_s)
                                                       .arg(limit),
                                                   it.key()));
+            if (context == u"uncertainty: " && v.value().toDouble() < 0)
+                return std::unexpected(errorAtKey(bytes, file, v.key(),
+                                                  u"%1parameter '%2': a 1σ uncertainty cannot be negative"_s.arg(context, v.key()), it.key(),
+                                                  u"uncertainty"_s));
             p.at(*index) = v.value().toDouble();
         }
     }
@@ -168,19 +123,17 @@ std::expected<ParameterFileContent, FileError> parseParameters(const QByteArray&
 {
     if (bytes.trimmed().isEmpty())
         return std::unexpected(FileError{file, 0, 0, u"file is empty"_s});
+    // Strict JSON first: QJsonDocument would accept .5 and 1., and keep the last of two keys.
+    if (auto strict = checkStrictJson(bytes, file))
+        return std::unexpected(*strict);
     QJsonParseError perr;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &perr);
     if (perr.error != QJsonParseError::NoError) {
-        const auto [line, column] = lineColumn(bytes, perr.offset);
+        const auto [line, column] = textPosition(bytes, perr.offset);
         return std::unexpected(FileError{file, line, column, u"invalid JSON: %1"_s.arg(perr.errorString())});
     }
     if (!doc.isObject())
         return std::unexpected(FileError{file, 1, 1, u"top level must be a JSON object"_s});
-    QString repeated;
-    if (const qsizetype at = repeatedKey(bytes, &repeated); at >= 0) {
-        const auto [line, column] = lineColumn(bytes, at);
-        return std::unexpected(FileError{file, line, column, u"key '%1' appears twice in one object"_s.arg(repeated)});
-    }
     const QJsonObject root = doc.object();
     const QJsonValue format = root.value(u"format");
     if (format.isUndefined())

@@ -1,5 +1,7 @@
 #include "storage/ProfileFile.h"
 
+#include "storage/StrictJson.h"
+
 #include <optional>
 
 
@@ -68,6 +70,8 @@ struct Reader {
 
 std::expected<MachineProfile, FileError> parseProfile(const QByteArray& bytes, const QString& fileName)
 {
+    if (auto strict = checkStrictJson(bytes, fileName))
+        return std::unexpected(*strict);
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError)

@@ -3,6 +3,8 @@
 
 #include <QTest>
 
+#include <cmath>
+
 using namespace hc;
 using namespace Qt::Literals::StringLiterals;
 
@@ -44,6 +46,8 @@ void TestParameterFile::roundTripIsExact()
     for (int i = 0; i < model::kParameterCount; ++i)
         c.values.at(i) = (i + 1) * 0.1 / 3.0 - 7.0 / (i + 2);
     c.uncertainty = c.values;
+    for (int i = 0; i < model::kParameterCount; ++i)
+        c.uncertainty->at(i) = std::abs(c.values.at(i)); // 1σ is never negative
     c.uncertainty->at(5) = 1e-300;
     c.metadata = QJsonObject{{u"note"_s, u"test"_s}};
     const QByteArray text = storage::formatParameters(c);
@@ -60,8 +64,8 @@ void TestParameterFile::refused_data()
     QTest::addColumn<int>("line");
     QTest::addColumn<QString>("message");
     QTest::newRow("empty") << QByteArray("  \n") << 0 << u"empty"_s;
-    QTest::newRow("not JSON") << QByteArray("{\"format\": \"hybridcal-params/1\",\n \"serial\": {\"u1y\": 1,}}") << 2 << u"invalid JSON"_s;
-    QTest::newRow("NaN literal") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\"u1y\": NaN}}") << 2 << u"invalid JSON"_s;
+    QTest::newRow("not JSON") << QByteArray("{\"format\": \"hybridcal-params/1\",\n \"serial\": {\"u1y\": 1,}}") << 2 << u"trailing commas are not JSON"_s;
+    QTest::newRow("NaN literal") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\"u1y\": NaN}}") << 2 << u"unexpected character 'N'"_s;
     QTest::newRow("string value") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\n\"u1y\": \"nan\"}}") << 3 << u"finite number"_s;
     QTest::newRow("unknown key") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\"u1y\": 1,\n \"u9q\": 2}}") << 3 << u"unknown parameter 'u9q'"_s;
     QTest::newRow("key in wrong group") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"legs\": {\"dcx\": 2}}") << 2 << u"unknown parameter 'dcx' in group 'legs'"_s;

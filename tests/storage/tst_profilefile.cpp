@@ -47,7 +47,7 @@ private slots:
         QTest::addColumn<QByteArray>("json");
         QTest::addColumn<QString>("expected");
         const QByteArray good = formatProfile(*defaultMachineProfile());
-        QTest::newRow("not json") << QByteArray("{\"format\": ") << u"not valid JSON"_s;
+        QTest::newRow("not json") << QByteArray("{\"format\": ") << u"a value is missing"_s;
         QTest::newRow("array") << QByteArray("[1]") << u"one JSON object"_s;
         QByteArray wrongFormat = good;
         wrongFormat.replace("hybridcal-profile/1", "hybridcal-params/1");
