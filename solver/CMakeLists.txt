@@ -2,6 +2,7 @@
 # compensation, circular tests and their ISO 230-4 analysis. No Qt. Depends on model only.
 add_library(hybridcal_solver STATIC
   SolverError.h NumericalRank.h
+  CeresLogging.cpp CeresLogging.h
   Prototype.cpp Prototype.h
   Planning.cpp Planning.h
   Identification.cpp Identification.h

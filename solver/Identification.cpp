@@ -4,6 +4,7 @@
 #include "model/SerialChain.h"
 #include "model/TextFormat.h"
 #include "model/Units.h"
+#include "solver/CeresLogging.h"
 #include "solver/NumericalRank.h"
 
 #include <ceres/ceres.h>
@@ -459,6 +460,7 @@ std::string validateSession(const model::MeasurementSession& session, const Iden
 CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
                              const IdentificationOptions& options)
 {
+    silenceCeresLogging();
     CalibrationSummary result;
     if (std::string why = options.validate(); !why.empty()) {
         result.message = "invalid options: " + why;
