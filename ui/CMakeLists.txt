@@ -8,6 +8,11 @@ add_library(hybridcal_ui STATIC
   MainWindow.cpp MainWindow.h
   ProfileEditor.cpp ProfileEditor.h
   RecordBrowser.cpp RecordBrowser.h RecordTableModel.h
+  records/ProfilesPage.cpp records/ProfilesPage.h
+  records/SessionsPage.cpp records/SessionsPage.h
+  records/CalibrationsPage.cpp records/CalibrationsPage.h
+  records/CircularTestsPage.cpp records/CircularTestsPage.h
+  records/RecordFormat.h
   Icons.cpp Icons.h)
 target_link_libraries(hybridcal_ui PUBLIC hybridcal_core Qt6::Widgets Qt6::PrintSupport
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)

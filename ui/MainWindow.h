@@ -3,7 +3,10 @@
 #include "core/ImportJob.h"
 #include "storage/Database.h"
 #include "storage/Records.h"
-#include "ui/RecordTableModel.h"
+#include "ui/records/CalibrationsPage.h"
+#include "ui/records/CircularTestsPage.h"
+#include "ui/records/ProfilesPage.h"
+#include "ui/records/SessionsPage.h"
 
 #include <QMainWindow>
 #include <QPointer>
@@ -15,7 +18,6 @@ class QAction;
 class QLabel;
 class QListWidget;
 class QStackedWidget;
-class QTextBrowser;
 
 namespace hc::ui {
 
@@ -23,18 +25,9 @@ class CircularReportViewer;
 class ProfileEditor;
 class RecordBrowser;
 
-using ProfileTableModel = RecordTableModel<storage::MachineProfile>;
-using SessionTableModel = RecordTableModel<storage::SessionSummary>;
-using CalibrationTableModel = RecordTableModel<storage::CalibrationRecord>;
-using CircularTestTableModel = RecordTableModel<storage::CircularTestRecord>;
-
-ProfileTableModel* makeProfileTableModel(QObject* parent);
-SessionTableModel* makeSessionTableModel(QObject* parent);
-CalibrationTableModel* makeCalibrationTableModel(QObject* parent);
-CircularTestTableModel* makeCircularTestTableModel(QObject* parent);
-
-/// The workstation: machine profiles, sessions, calibrations and circular tests, each a
-/// filterable table with a detail pane; the guided calibration and the report viewer.
+/// The workstation: navigation between the record pages (machine profiles, sessions,
+/// calibrations, circular tests; each owns its table and detail view), the menus, the open
+/// database, imports and the status bar; the guided calibration is started from here.
 class MainWindow final : public QMainWindow {
     Q_OBJECT
 public:
@@ -52,17 +45,22 @@ public:
     void showPage(Page page);
     Page currentPage() const;
 
-    ProfileEditor* profileEditor() const { return m_profileEditor; }
-    ProfileTableModel* profilesModel() const { return m_profiles; }
-    SessionTableModel* sessionsModel() const { return m_sessions; }
-    CalibrationTableModel* calibrationsModel() const { return m_calibrations; }
-    CircularTestTableModel* circularTestsModel() const { return m_tests; }
+    ProfilesPage* profilesPage() const { return m_profilesPage; }
+    SessionsPage* sessionsPage() const { return m_sessionsPage; }
+    CalibrationsPage* calibrationsPage() const { return m_calibrationsPage; }
+    CircularTestsPage* circularTestsPage() const { return m_testsPage; }
+
+    ProfileEditor* profileEditor() const;
+    ProfileTableModel* profilesModel() const { return m_profilesPage->model(); }
+    SessionTableModel* sessionsModel() const { return m_sessionsPage->model(); }
+    CalibrationTableModel* calibrationsModel() const { return m_calibrationsPage->model(); }
+    CircularTestTableModel* circularTestsModel() const { return m_testsPage->model(); }
     RecordBrowser* browser(Page page) const;
-    CircularReportViewer* reportViewer() const { return m_viewer; }
+    CircularReportViewer* reportViewer() const { return m_testsPage->viewer(); }
     QAction* calibrationAction() const { return m_calibrate; }
 
     /// Asked before destructive actions; tests replace it (default: a message box).
-    void setConfirmation(std::function<bool(const QString&)> confirm) { m_confirm = std::move(confirm); }
+    void setConfirmation(std::function<bool(const QString&)> confirm);
 
     /// Store operations behind the editor buttons (also used by tests).
     std::expected<qint64, QString> saveProfile(const storage::MachineProfile& profile);
@@ -88,35 +86,24 @@ private:
     void createActions();
     void showMessage(const QString& text);
     void warn(const QString& text);
-    void showSessionDetail(int row);
-    void showCalibrationDetail(int row);
-    qint64 currentProfileId() const;
+    /// Reload the pages that show records of profiles (after a profile was stored or removed).
+    void reloadDependentPages();
+    void setPagesDatabase(storage::Database* database);
     void newDatabaseInteractively();
     void openDatabaseInteractively();
     void connectPostgresInteractively();
     void importSessionInteractively();
     void importTraceInteractively();
-    /// Ask before unsaved profile edits are lost; true when there are none left to lose.
-    bool discardProfileEdits();
-    void selectProfile(qint64 id);
 
     std::optional<storage::Database> m_db;
     QString m_connectionLocation; ///< as opened, including a PostgreSQL password (never shown)
     QPointer<core::ImportJob> m_import;
     QListWidget* m_navigation = nullptr;
     QStackedWidget* m_pages = nullptr;
-    ProfileTableModel* m_profiles = nullptr;
-    SessionTableModel* m_sessions = nullptr;
-    CalibrationTableModel* m_calibrations = nullptr;
-    CircularTestTableModel* m_tests = nullptr;
-    RecordBrowser* m_profileBrowser = nullptr;
-    RecordBrowser* m_sessionBrowser = nullptr;
-    RecordBrowser* m_calibrationBrowser = nullptr;
-    RecordBrowser* m_testBrowser = nullptr;
-    ProfileEditor* m_profileEditor = nullptr;
-    QTextBrowser* m_sessionDetail = nullptr;
-    QTextBrowser* m_calibrationDetail = nullptr;
-    CircularReportViewer* m_viewer = nullptr;
+    ProfilesPage* m_profilesPage = nullptr;
+    SessionsPage* m_sessionsPage = nullptr;
+    CalibrationsPage* m_calibrationsPage = nullptr;
+    CircularTestsPage* m_testsPage = nullptr;
     QLabel* m_databaseLabel = nullptr;
     QAction* m_calibrate = nullptr;
     std::function<bool(const QString&)> m_confirm;

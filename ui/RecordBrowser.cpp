@@ -2,8 +2,10 @@
 
 #include "ui/RecordTableModel.h"
 
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
@@ -13,7 +15,8 @@
 namespace hc::ui {
 
 RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget* parent)
-    : QWidget(parent), m_filter(new QLineEdit(this)), m_table(new QTableView(this)), m_proxy(new QSortFilterProxyModel(this))
+    : QWidget(parent), m_caption(tr("Records")), m_filter(new QLineEdit(this)), m_count(new QLabel(this)), m_table(new QTableView(this)),
+      m_proxy(new QSortFilterProxyModel(this))
 {
     m_proxy->setSourceModel(model);
     m_proxy->setSortRole(kSortRole);
@@ -35,11 +38,23 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex&, const QModelIndex&) { emit currentRowChanged(currentSourceRow()); });
     connect(m_proxy, &QAbstractItemModel::modelReset, this, [this]() { emit currentRowChanged(currentSourceRow()); });
+    // The count follows the models: a reload resets them, the filter removes and inserts rows.
+    m_count->setObjectName(QStringLiteral("recordCount"));
+    m_count->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    m_count->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
+    connect(m_proxy, &QAbstractItemModel::modelReset, this, &RecordBrowser::updateCount);
+    connect(m_proxy, &QAbstractItemModel::rowsInserted, this, &RecordBrowser::updateCount);
+    connect(m_proxy, &QAbstractItemModel::rowsRemoved, this, &RecordBrowser::updateCount);
+    connect(m_proxy, &QAbstractItemModel::layoutChanged, this, &RecordBrowser::updateCount);
+    updateCount();
 
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
-    leftLayout->addWidget(m_filter);
+    auto* filterRow = new QHBoxLayout;
+    filterRow->addWidget(m_filter, 1);
+    filterRow->addWidget(m_count);
+    leftLayout->addLayout(filterRow);
     leftLayout->addWidget(m_table, 1);
 
     m_splitter = new QSplitter(Qt::Horizontal, this);
@@ -55,6 +70,19 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
 }
 
 void RecordBrowser::setPaneSizes(int table, int detail) { m_splitter->setSizes({table, detail}); }
+
+void RecordBrowser::setCountCaption(const QString& caption)
+{
+    m_caption = caption;
+    updateCount();
+}
+
+void RecordBrowser::updateCount()
+{
+    const int total = m_proxy->sourceModel() ? m_proxy->sourceModel()->rowCount() : 0;
+    const int shown = m_proxy->rowCount();
+    m_count->setText(shown == total ? tr("%1: %2").arg(m_caption).arg(total) : tr("%1: %2 of %3").arg(m_caption).arg(shown).arg(total));
+}
 
 int RecordBrowser::currentSourceRow() const
 {

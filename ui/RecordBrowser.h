@@ -3,6 +3,7 @@
 #include <QWidget>
 
 class QAbstractItemModel;
+class QLabel;
 class QLineEdit;
 class QSortFilterProxyModel;
 class QTableView;
@@ -11,7 +12,8 @@ class QSplitter;
 namespace hc::ui {
 
 /// A filterable, sortable table with a detail pane beside it: the layout of every list page of
-/// the main window.
+/// the main window. Beside the filter it counts the records, as the models hold them: all of
+/// them, or the rows the filter lets through of all of them.
 class RecordBrowser final : public QWidget {
     Q_OBJECT
 public:
@@ -26,12 +28,19 @@ public:
     void selectSourceRow(int row);
     /// Widths of the table and the detail pane.
     void setPaneSizes(int table, int detail);
+    /// What is counted, e.g. "Machine profiles" (translated by the page).
+    void setCountCaption(const QString& caption);
+    QLabel* countLabel() const { return m_count; }
 
 signals:
     void currentRowChanged(int sourceRow);
 
 private:
+    void updateCount();
+
+    QString m_caption;
     QLineEdit* m_filter = nullptr;
+    QLabel* m_count = nullptr;
     QTableView* m_table = nullptr;
     QSortFilterProxyModel* m_proxy = nullptr;
     QSplitter* m_splitter = nullptr;

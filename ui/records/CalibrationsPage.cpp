@@ -1,0 +1,111 @@
+#include "ui/records/CalibrationsPage.h"
+
+#include "model/ErrorParameters.h"
+#include "storage/CalibrationRepository.h"
+#include "storage/Database.h"
+#include "ui/RecordBrowser.h"
+#include "ui/records/RecordFormat.h"
+
+#include <QTextBrowser>
+#include <QVBoxLayout>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+namespace {
+QString fromView(std::string_view text, bool utf8 = true)
+{
+    return utf8 ? QString::fromUtf8(text.data(), qsizetype(text.size())) : QString::fromLatin1(text.data(), qsizetype(text.size()));
+}
+} // namespace
+
+CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
+{
+    using C = storage::CalibrationRecord;
+    const Qt::Alignment left = Qt::AlignLeft | Qt::AlignVCenter;
+    const Qt::Alignment right = Qt::AlignRight | Qt::AlignVCenter;
+    m_model = new CalibrationTableModel(
+        {
+            {tr("Id"), [](const C& c) { return QString::number(c.id); }, [](const C& c) { return c.id; }, right},
+            {tr("Session"), [](const C& c) { return QString::number(c.sessionId); }, [](const C& c) { return c.sessionId; }, right},
+            {tr("Created"), [](const C& c) { return formatWhen(c.created); }, [](const C& c) { return c.created; }, left},
+            {tr("Rank 1 / 2"), [](const C& c) { return u"%1 / %2"_s.arg(c.stage1Rank).arg(c.stage2Rank); }, [](const C& c) { return c.stage1Rank; },
+             right},
+            {tr("Residual 1"), [](const C& c) { return formatMicrometres(c.stage1ResidualRmsUm); }, [](const C& c) { return c.stage1ResidualRmsUm; },
+             right},
+            {tr("Residual 2"), [](const C& c) { return formatMicrometres(c.stage2ResidualRmsUm); }, [](const C& c) { return c.stage2ResidualRmsUm; },
+             right},
+            {tr("Version"), [](const C& c) { return c.softwareVersion; }, {}, left},
+        },
+        this);
+    m_detail = new QTextBrowser;
+    m_detail->setObjectName(u"calibrationDetail"_s);
+    m_browser = new RecordBrowser(m_model, m_detail, this);
+    m_browser->setCountCaption(tr("Calibrations"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_browser);
+    connect(m_browser, &RecordBrowser::currentRowChanged, this, &CalibrationsPage::showDetail);
+}
+
+std::expected<void, QString> CalibrationsPage::reload()
+{
+    if (!m_db)
+        return {};
+    auto calibrations = storage::CalibrationRepository(*m_db).list();
+    if (!calibrations)
+        return std::unexpected(calibrations.error().toString());
+    m_model->setRecords(*calibrations);
+    return {};
+}
+
+QString CalibrationsPage::summary(const storage::CalibrationRecord& c)
+{
+    // Stage 1 identifies the serial and centre parameters (Eq. 13), stage 2 the legs (Eq. 12).
+    return tr("Calibration %1 of session %2 (%3): stage 1 rank %4 of %5, residual %6 RMS; stage 2 rank %7 of %8, residual %9 RMS.")
+        .arg(c.id)
+        .arg(c.sessionId)
+        .arg(formatWhen(c.created))
+        .arg(c.stage1Rank)
+        .arg(model::kStage1Count)
+        .arg(formatMicrometres(c.stage1ResidualRmsUm))
+        .arg(c.stage2Rank)
+        .arg(model::kLegCount)
+        .arg(formatMicrometres(c.stage2ResidualRmsUm));
+}
+
+void CalibrationsPage::showDetail(int row)
+{
+    if (row < 0 || row >= m_model->rowCount()) {
+        m_detail->clear();
+        return;
+    }
+    const auto& c = m_model->record(row);
+    QString html = tr("<h3>Calibration %1 of session %2</h3><p>Stage 1 rank %3 of %4, residual %5 RMS; stage 2 rank %6 of %7, "
+                      "residual %8 RMS. HybridCal %9.</p>")
+                       .arg(c.id)
+                       .arg(c.sessionId)
+                       .arg(c.stage1Rank)
+                       .arg(model::kStage1Count)
+                       .arg(formatMicrometres(c.stage1ResidualRmsUm))
+                       .arg(c.stage2Rank)
+                       .arg(model::kLegCount)
+                       .arg(formatMicrometres(c.stage2ResidualRmsUm))
+                       .arg(c.softwareVersion.toHtmlEscaped());
+    html += tr("<table cellspacing=0 cellpadding=3><tr><th align=left>Parameter</th><th align=right>Estimate</th><th align=right>1σ</th><th "
+               "align=left>Meaning</th></tr>");
+    const auto catalogue = model::parameterCatalogue();
+    for (int i = 0; i < int(catalogue.size()); ++i) {
+        const auto& info = catalogue[i];
+        html += u"<tr><td>%1</td><td align=right>%2 %4</td><td align=right>± %3 %4</td><td>%5</td></tr>"_s
+                    .arg(fromView(info.name, false))
+                    .arg(c.estimate.at(i), 0, 'f', 2)
+                    .arg(c.sigma.at(i), 0, 'f', 2)
+                    .arg(fromView(model::unitSymbol(info.unit)), fromView(info.meaning).toHtmlEscaped());
+    }
+    html += u"</table>"_s;
+    m_detail->setHtml(html);
+}
+
+} // namespace hc::ui

@@ -1,0 +1,49 @@
+#pragma once
+
+#include "storage/Records.h"
+#include "ui/RecordTableModel.h"
+
+#include <QWidget>
+
+#include <expected>
+
+class QTextBrowser;
+
+namespace hc::storage {
+class Database;
+}
+
+namespace hc::ui {
+
+class RecordBrowser;
+
+using CalibrationTableModel = RecordTableModel<storage::CalibrationRecord>;
+
+/// The stored calibrations: their table and, beside it, the selected one's ranks, residuals and
+/// the 47 estimates with their standard deviations.
+class CalibrationsPage final : public QWidget {
+    Q_OBJECT
+public:
+    explicit CalibrationsPage(QWidget* parent = nullptr);
+
+    /// The database the page reads (not owned; null: none open).
+    void setDatabase(storage::Database* database) { m_db = database; }
+    std::expected<void, QString> reload();
+
+    CalibrationTableModel* model() const { return m_model; }
+    RecordBrowser* browser() const { return m_browser; }
+    QTextBrowser* detail() const { return m_detail; }
+
+    /// One sentence on a calibration: its session, ranks of the two stages and residuals.
+    static QString summary(const storage::CalibrationRecord& calibration);
+
+private:
+    void showDetail(int row);
+
+    storage::Database* m_db = nullptr;
+    CalibrationTableModel* m_model = nullptr;
+    QTextBrowser* m_detail = nullptr;
+    RecordBrowser* m_browser = nullptr;
+};
+
+} // namespace hc::ui

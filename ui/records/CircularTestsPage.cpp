@@ -1,0 +1,100 @@
+#include "ui/records/CircularTestsPage.h"
+
+#include "storage/CalibrationRepository.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/Database.h"
+#include "ui/CircularReportViewer.h"
+#include "ui/RecordBrowser.h"
+#include "ui/records/CalibrationsPage.h"
+#include "ui/records/RecordFormat.h"
+
+#include <QItemSelectionModel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+namespace hc::ui {
+
+CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
+{
+    using T = storage::CircularTestRecord;
+    const Qt::Alignment left = Qt::AlignLeft | Qt::AlignVCenter;
+    const Qt::Alignment right = Qt::AlignRight | Qt::AlignVCenter;
+    const QString none = tr("—");
+    m_model = new CircularTestTableModel(
+        {
+            {tr("Id"), [](const T& t) { return QString::number(t.id); }, [](const T& t) { return t.id; }, right},
+            {tr("Label"), [](const T& t) { return t.label; }, {}, left},
+            {tr("Created"), [](const T& t) { return formatWhen(t.created); }, [](const T& t) { return t.created; }, left},
+            {tr("Mode"), [](const T& t) { return t.mode; }, {}, left},
+            {tr("Radius"), [](const T& t) { return formatMillimetres(t.trace.radius); }, [](const T& t) { return t.trace.radius; }, right},
+            {tr("G"), [](const T& t) { return formatMicrometres(t.figures.G_um); }, [](const T& t) { return t.figures.G_um; }, right},
+            {tr("G(b)"), [](const T& t) { return formatMicrometres(t.figures.G_bidirectional_um); }, [](const T& t) { return t.figures.G_bidirectional_um; },
+             right},
+            {tr("Calibration"), [none](const T& t) { return t.calibrationId ? QString::number(*t.calibrationId) : none; },
+             [](const T& t) { return t.calibrationId.value_or(0); }, right},
+        },
+        this);
+    m_viewer = new CircularReportViewer;
+    m_browser = new RecordBrowser(m_model, m_viewer, this);
+    m_browser->setCountCaption(tr("Circular tests"));
+    m_browser->setPaneSizes(380, 1100); // the report viewer needs the room
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_browser);
+
+    connect(m_browser->table()->selectionModel(), &QItemSelectionModel::selectionChanged, this, &CircularTestsPage::openSelected);
+    connect(m_viewer, &CircularReportViewer::statusMessage, this, &CircularTestsPage::statusMessage);
+    // A trace imported from the viewer's toolbar is stored like one from the File menu; the
+    // viewer shows the stored test once the import has finished.
+    connect(m_viewer, &CircularReportViewer::traceImported, this, [this]() { emit traceImported(m_viewer->lastImportedPath()); });
+}
+
+std::expected<void, QString> CircularTestsPage::reload()
+{
+    if (!m_db)
+        return {};
+    auto tests = storage::CircularTestRepository(*m_db).list();
+    if (!tests)
+        return std::unexpected(tests.error().toString());
+    m_model->setRecords(*tests);
+    return {};
+}
+
+void CircularTestsPage::openSelected()
+{
+    QList<qint64> ids;
+    for (int row : m_browser->selectedSourceRows())
+        ids << m_model->record(row).id;
+    if (!ids.isEmpty())
+        if (auto r = openTests(ids.mid(0, kMaxShown)); !r)
+            emit statusMessage(r.error());
+}
+
+std::expected<void, QString> CircularTestsPage::openTests(const QList<qint64>& ids)
+{
+    if (!m_db)
+        return std::unexpected(tr("No database is open."));
+    QList<storage::CircularTestRecord> tests;
+    storage::CircularTestRepository repo(*m_db);
+    for (qint64 id : ids) {
+        auto t = repo.get(id);
+        if (!t)
+            return std::unexpected(t.error().toString());
+        tests << *t;
+    }
+    // The report names the machine and, for a test that verifies a calibration, summarises it.
+    QString machine, summary;
+    for (const auto& t : tests) {
+        if (m_machineName)
+            if (const QString name = m_machineName(t.profileId); !name.isEmpty())
+                machine = name;
+        if (t.calibrationId)
+            if (auto c = storage::CalibrationRepository(*m_db).get(*t.calibrationId))
+                summary = CalibrationsPage::summary(*c);
+    }
+    m_viewer->setMachineName(machine);
+    m_viewer->setCalibrationSummary(summary);
+    return m_viewer->setTests(tests);
+}
+
+} // namespace hc::ui

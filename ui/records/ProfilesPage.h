@@ -1,0 +1,70 @@
+#pragma once
+
+#include "storage/Records.h"
+#include "ui/RecordTableModel.h"
+
+#include <QWidget>
+
+#include <expected>
+#include <functional>
+
+namespace hc::storage {
+class Database;
+}
+
+namespace hc::ui {
+
+class ProfileEditor;
+class RecordBrowser;
+
+using ProfileTableModel = RecordTableModel<storage::MachineProfile>;
+
+/// The machine profiles: their table and, beside it, the editor of the selected one with its
+/// save, duplicate, delete and new buttons. Unsaved edits are never dropped without asking.
+class ProfilesPage final : public QWidget {
+    Q_OBJECT
+public:
+    explicit ProfilesPage(QWidget* parent = nullptr);
+
+    /// The database the page reads and writes (not owned; null: none open).
+    void setDatabase(storage::Database* database) { m_db = database; }
+    /// Read the profiles again; the selection (or the first profile) stays shown.
+    std::expected<void, QString> reload();
+    /// Asked before destructive actions (default: a message box).
+    void setConfirmation(std::function<bool(const QString&)> confirm) { m_confirm = std::move(confirm); }
+
+    ProfileTableModel* model() const { return m_model; }
+    RecordBrowser* browser() const { return m_browser; }
+    ProfileEditor* editor() const { return m_editor; }
+    /// The selected profile, or the first one; 0 when there is none.
+    qint64 currentProfileId() const;
+    /// Name of the profile `id`, empty when it is not listed.
+    QString profileName(qint64 id) const;
+
+    std::expected<qint64, QString> saveProfile(const storage::MachineProfile& profile);
+    std::expected<qint64, QString> duplicateProfile(qint64 id);
+    /// A profile in use is deleted with its sessions, calibrations and tests only when confirmed.
+    std::expected<void, QString> deleteProfile(qint64 id);
+    /// Ask before unsaved profile edits are lost; true when there are none left to lose.
+    bool discardEdits();
+
+signals:
+    void statusMessage(const QString& text);
+    /// Profiles were stored or removed (a cascade also removes the records of other pages).
+    void profilesChanged();
+
+private:
+    void showRow(int row);
+    void newProfile();
+    void selectProfile(qint64 id);
+    void selectStored(qint64 id);
+    void warn(const QString& text);
+
+    storage::Database* m_db = nullptr;
+    ProfileTableModel* m_model = nullptr;
+    ProfileEditor* m_editor = nullptr;
+    RecordBrowser* m_browser = nullptr;
+    std::function<bool(const QString&)> m_confirm;
+};
+
+} // namespace hc::ui

@@ -1,0 +1,46 @@
+#pragma once
+
+#include "storage/Records.h"
+#include "ui/RecordTableModel.h"
+
+#include <QWidget>
+
+#include <expected>
+
+class QTextBrowser;
+
+namespace hc::storage {
+class Database;
+}
+
+namespace hc::ui {
+
+class RecordBrowser;
+
+using SessionTableModel = RecordTableModel<storage::SessionSummary>;
+
+/// The measurement sessions: their table and, beside it, the selected session with its poses
+/// and the lengths measured there.
+class SessionsPage final : public QWidget {
+    Q_OBJECT
+public:
+    explicit SessionsPage(QWidget* parent = nullptr);
+
+    /// The database the page reads (not owned; null: none open).
+    void setDatabase(storage::Database* database) { m_db = database; }
+    std::expected<void, QString> reload();
+
+    SessionTableModel* model() const { return m_model; }
+    RecordBrowser* browser() const { return m_browser; }
+    QTextBrowser* detail() const { return m_detail; }
+
+private:
+    void showDetail(int row);
+
+    storage::Database* m_db = nullptr;
+    SessionTableModel* m_model = nullptr;
+    QTextBrowser* m_detail = nullptr;
+    RecordBrowser* m_browser = nullptr;
+};
+
+} // namespace hc::ui
