@@ -6,10 +6,15 @@
 #include "ui/MainWindow.h"
 #include "ui/ProfileEditor.h"
 #include "ui/RecordBrowser.h"
+#include "ui/records/CalibrationsPage.h"
+#include "ui/records/CircularTestsPage.h"
+#include "ui/records/ProfilesPage.h"
+#include "ui/records/SessionsPage.h"
 
 #include <QAbstractItemModelTester>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
@@ -17,6 +22,7 @@
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QApplication>
 #include <QTimer>
 #include <QTest>
@@ -198,6 +204,89 @@ private slots:
         QCOMPARE(w.sessionsModel()->rowCount(), 0);
     }
 
+    void recordCountsComeFromTheModels()
+    {
+        MainWindow w(m_dir.filePath(u"counts.sqlite"_s));
+        w.setConfirmation([](const QString&) { return true; });
+        auto* browser = w.browser(MainWindow::Page::Profiles);
+        QCOMPARE(browser->countLabel()->text(), u"Machine profiles: 1"_s);
+        QVERIFY(w.duplicateProfile(w.profilesModel()->record(0).id).has_value());
+        QVERIFY(w.duplicateProfile(w.profilesModel()->record(0).id).has_value());
+        QCOMPARE(w.profilesModel()->rowCount(), 3);
+        QCOMPARE(browser->countLabel()->text(), u"Machine profiles: 3"_s);
+        // Filtered: the rows the proxy lets through, of all the model holds.
+        QTest::keyClicks(browser->filterEdit(), u"copy"_s);
+        QCOMPARE(browser->proxy()->rowCount(), 2);
+        QCOMPARE(browser->countLabel()->text(), u"Machine profiles: 2 of 3"_s);
+        QTest::keyClicks(browser->filterEdit(), u" 2"_s);
+        QCOMPARE(browser->countLabel()->text(), u"Machine profiles: 1 of 3"_s);
+        browser->filterEdit()->clear();
+        QCOMPARE(browser->countLabel()->text(), u"Machine profiles: 3"_s);
+        // Every page counts its own records.
+        QCOMPARE(w.browser(MainWindow::Page::Sessions)->countLabel()->text(), u"Sessions: 0"_s);
+        QCOMPARE(w.browser(MainWindow::Page::Calibrations)->countLabel()->text(), u"Calibrations: 0"_s);
+        QCOMPARE(w.browser(MainWindow::Page::CircularTests)->countLabel()->text(), u"Circular tests: 0"_s);
+        const QString trace = m_dir.filePath(u"counts-trace.csv"_s);
+        QVERIFY(hc::storage::writeTraceFile(trace, hc::uitest::trace(5, 3, 2)).has_value());
+        QVERIFY(importAndWait(w, hc::core::ImportJobParams::Kind::Trace, trace, w.profilesModel()->record(0).id));
+        QCOMPARE(w.browser(MainWindow::Page::CircularTests)->countLabel()->text(), u"Circular tests: 1"_s);
+        // A cascade from the profiles page empties the other pages, and their counts follow.
+        QVERIFY(w.deleteProfile(w.circularTestsModel()->record(0).profileId).has_value());
+        QCOMPARE(w.profilesModel()->rowCount(), 2);
+        QCOMPARE(w.circularTestsModel()->rowCount(), 0);
+        QCOMPARE(w.browser(MainWindow::Page::CircularTests)->countLabel()->text(), u"Circular tests: 0"_s);
+        QCOMPARE(browser->countLabel()->text(), u"Machine profiles: 2"_s);
+    }
+
+    void sessionDetailShowsTheSelectedSession()
+    {
+        MainWindow w(m_dir.filePath(u"session-detail.sqlite"_s));
+        QAbstractItemModelTester tester(w.sessionsModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester proxyTester(w.browser(MainWindow::Page::Sessions)->proxy(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QVERIFY(importAndWait(w, hc::core::ImportJobParams::Kind::Session, QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"),
+                              w.profilesModel()->record(0).id));
+        QTextBrowser* detail = w.sessionsPage()->detail();
+        w.browser(MainWindow::Page::Sessions)->selectSourceRow(0);
+        const QString text = detail->toPlainText();
+        QVERIFY2(text.contains(u"Session %1"_s.arg(w.sessionsModel()->record(0).id)), qPrintable(text));
+        QVERIFY2(text.contains(u"32 poses"_s), qPrintable(text));
+        QCOMPARE(w.browser(MainWindow::Page::Sessions)->countLabel()->text(), u"Sessions: 1"_s);
+        // No selection, no detail.
+        QTest::keyClicks(w.browser(MainWindow::Page::Sessions)->filterEdit(), u"no such session"_s);
+        QCOMPARE(w.browser(MainWindow::Page::Sessions)->countLabel()->text(), u"Sessions: 0 of 1"_s);
+        QVERIFY(detail->toPlainText().isEmpty());
+    }
+
+    void calibrationDetailNamesStageSizes()
+    {
+        hc::ui::CalibrationsPage page;
+        QAbstractItemModelTester tester(page.model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        hc::storage::CalibrationRecord c;
+        c.id = 7;
+        c.sessionId = 3;
+        c.created = QDateTime::currentDateTimeUtc();
+        c.softwareVersion = u"9.9"_s;
+        c.stage1Rank = 24;
+        c.stage2Rank = 21;
+        c.stage1ResidualRmsUm = 1.5;
+        c.stage2ResidualRmsUm = 0.75;
+        c.estimate.serial[0] = 12.34;
+        c.sigma.serial[0] = 0.56;
+        page.model()->setRecords({c});
+        QCOMPARE(page.browser()->countLabel()->text(), u"Calibrations: 1"_s);
+        QCOMPARE(page.model()->data(page.model()->index(0, 3)).toString(), u"24 / 21"_s);
+        page.browser()->selectSourceRow(0);
+        const QString text = page.detail()->toPlainText();
+        // Stage 1: 23 serial + 3 centre parameters; stage 2: the 21 leg parameters.
+        QVERIFY2(text.contains(u"Stage 1 rank 24 of 26"_s), qPrintable(text));
+        QVERIFY2(text.contains(u"stage 2 rank 21 of 21"_s), qPrintable(text));
+        QVERIFY2(text.contains(u"12.34"_s) && text.contains(u"0.56"_s), qPrintable(text));
+        QVERIFY(hc::ui::CalibrationsPage::summary(c).contains(u"stage 1 rank 24 of 26"_s));
+        page.model()->setRecords({});
+        QVERIFY(page.detail()->toPlainText().isEmpty());
+        QCOMPARE(page.browser()->countLabel()->text(), u"Calibrations: 0"_s);
+    }
+
     void bothBackends_data() { hc::test::addBackendRows(); }
     void bothBackends()
     {
@@ -237,6 +326,9 @@ private slots:
     void importTraceAndOpenReport()
     {
         MainWindow w(m_dir.filePath(u"trace.sqlite"_s));
+        QAbstractItemModelTester tester(w.circularTestsModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester proxyTester(w.browser(MainWindow::Page::CircularTests)->proxy(),
+                                             QAbstractItemModelTester::FailureReportingMode::QtTest);
         const QString path = m_dir.filePath(u"t.csv"_s);
         QVERIFY(hc::storage::writeTraceFile(path, hc::uitest::trace(5, 3, 2)).has_value());
         QVERIFY(importAndWait(w, hc::core::ImportJobParams::Kind::Trace, path, w.profilesModel()->record(0).id));
