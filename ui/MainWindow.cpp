@@ -16,6 +16,7 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStackedWidget>
@@ -83,10 +84,14 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     });
 
     QSettings settings;
-    restoreGeometry(settings.value(u"mainWindow/geometry"_s).toByteArray());
     restoreState(settings.value(u"mainWindow/state"_s).toByteArray());
-    if (!restoreGeometry(settings.value(u"mainWindow/geometry"_s).toByteArray()))
-        resize(1280, 820);
+    if (!restoreGeometry(settings.value(u"mainWindow/geometry"_s).toByteArray())) {
+        // First start: the usual size, but never more than the screen offers (a 1024×700 panel).
+        QSize size(1280, 820);
+        if (const QScreen* shown = screen())
+            size = size.boundedTo(shown->availableGeometry().size());
+        resize(size);
+    }
     m_navigation->setCurrentRow(settings.value(u"mainWindow/page"_s, 0).toInt());
 
     const QString location = databaseLocation.isEmpty() ? storage::Database::defaultLocation() : databaseLocation;

@@ -2,7 +2,6 @@
 
 #include "ui/RecordTableModel.h"
 
-#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
@@ -40,8 +39,7 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     connect(m_proxy, &QAbstractItemModel::modelReset, this, [this]() { emit currentRowChanged(currentSourceRow()); });
     // The count follows the models: a reload resets them, the filter removes and inserts rows.
     m_count->setObjectName(QStringLiteral("recordCount"));
-    m_count->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    m_count->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
+    m_count->setAlignment(Qt::AlignLeft | Qt::AlignVCenter);
     connect(m_proxy, &QAbstractItemModel::modelReset, this, &RecordBrowser::updateCount);
     connect(m_proxy, &QAbstractItemModel::rowsInserted, this, &RecordBrowser::updateCount);
     connect(m_proxy, &QAbstractItemModel::rowsRemoved, this, &RecordBrowser::updateCount);
@@ -51,11 +49,9 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
-    auto* filterRow = new QHBoxLayout;
-    filterRow->addWidget(m_filter, 1);
-    filterRow->addWidget(m_count);
-    leftLayout->addLayout(filterRow);
+    leftLayout->addWidget(m_filter);
     leftLayout->addWidget(m_table, 1);
+    leftLayout->addWidget(m_count); // below the table: the filter keeps its width on narrow screens
 
     m_splitter = new QSplitter(Qt::Horizontal, this);
     m_splitter->addWidget(left);

@@ -12,7 +12,7 @@ class QSplitter;
 namespace hc::ui {
 
 /// A filterable, sortable table with a detail pane beside it: the layout of every list page of
-/// the main window. Beside the filter it counts the records, as the models hold them: all of
+/// the main window. Below the table it counts the records, as the models hold them: all of
 /// them, or the rows the filter lets through of all of them.
 class RecordBrowser final : public QWidget {
     Q_OBJECT
