@@ -25,7 +25,11 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
-using namespace hc::ui;
+using ui::CalibrationWizard;
+using ui::CircularReportViewer;
+using ui::MainWindow;
+using ui::ProfileEditor;
+namespace ProfileField = ui::ProfileField;
 
 namespace {
 

@@ -4,6 +4,7 @@
 
 #include <QHeaderView>
 #include <QItemSelectionModel>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
@@ -13,7 +14,8 @@
 namespace hc::ui {
 
 RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget* parent)
-    : QWidget(parent), m_filter(new QLineEdit(this)), m_table(new QTableView(this)), m_proxy(new QSortFilterProxyModel(this))
+    : QWidget(parent), m_caption(tr("Records")), m_filter(new QLineEdit(this)), m_count(new QLabel(this)), m_table(new QTableView(this)),
+      m_proxy(new QSortFilterProxyModel(this))
 {
     m_proxy->setSourceModel(model);
     m_proxy->setSortRole(kSortRole);
@@ -35,12 +37,21 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex&, const QModelIndex&) { emit currentRowChanged(currentSourceRow()); });
     connect(m_proxy, &QAbstractItemModel::modelReset, this, [this]() { emit currentRowChanged(currentSourceRow()); });
+    // The count follows the models: a reload resets them, the filter removes and inserts rows.
+    m_count->setObjectName(QStringLiteral("recordCount"));
+    m_count->setAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+    connect(m_proxy, &QAbstractItemModel::modelReset, this, &RecordBrowser::updateCount);
+    connect(m_proxy, &QAbstractItemModel::rowsInserted, this, &RecordBrowser::updateCount);
+    connect(m_proxy, &QAbstractItemModel::rowsRemoved, this, &RecordBrowser::updateCount);
+    connect(m_proxy, &QAbstractItemModel::layoutChanged, this, &RecordBrowser::updateCount);
+    updateCount();
 
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
     leftLayout->addWidget(m_filter);
     leftLayout->addWidget(m_table, 1);
+    leftLayout->addWidget(m_count); // below the table: the filter keeps its width on narrow screens
 
     m_splitter = new QSplitter(Qt::Horizontal, this);
     m_splitter->addWidget(left);
@@ -55,6 +66,19 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
 }
 
 void RecordBrowser::setPaneSizes(int table, int detail) { m_splitter->setSizes({table, detail}); }
+
+void RecordBrowser::setCountCaption(const QString& caption)
+{
+    m_caption = caption;
+    updateCount();
+}
+
+void RecordBrowser::updateCount()
+{
+    const int total = m_proxy->sourceModel() ? m_proxy->sourceModel()->rowCount() : 0;
+    const int shown = m_proxy->rowCount();
+    m_count->setText(shown == total ? tr("%1: %2").arg(m_caption).arg(total) : tr("%1: %2 of %3").arg(m_caption).arg(shown).arg(total));
+}
 
 int RecordBrowser::currentSourceRow() const
 {
