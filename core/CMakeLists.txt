@@ -8,6 +8,7 @@ add_library(hybridcal_core STATIC
   MonteCarloJob.cpp MonteCarloJob.h
   VerificationJob.cpp VerificationJob.h
   PlanJob.cpp PlanJob.h
+  LoadTestsJob.cpp LoadTestsJob.h
   Tr.h
   ImportJob.cpp ImportJob.h
   TraceImport.cpp TraceImport.h)

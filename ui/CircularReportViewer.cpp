@@ -139,7 +139,7 @@ std::expected<void, QString> CircularReportViewer::addTest(const storage::Circul
     return {};
 }
 
-std::expected<void, QString> CircularReportViewer::importTrace(const QString& path)
+std::expected<storage::CircularTestRecord, QString> CircularReportViewer::readTrace(const QString& path)
 {
     // The same validation as the database import (duplicate rows, size limits, checksum).
     auto imported = storage::readTraceForImport(path);
@@ -155,11 +155,24 @@ std::expected<void, QString> CircularReportViewer::importTrace(const QString& pa
                 record.temperatureC = t;
         }
     }
+    return record;
+}
+
+std::expected<void, QString> CircularReportViewer::addImportedTrace(const storage::CircularTestRecord& record, const QString& path)
+{
     if (auto added = addTest(record); !added)
         return added;
     m_lastImportedPath = path;
     emit traceImported(record);
     return {};
+}
+
+std::expected<void, QString> CircularReportViewer::importTrace(const QString& path)
+{
+    auto record = readTrace(path);
+    if (!record)
+        return std::unexpected(record.error());
+    return addImportedTrace(*record, path);
 }
 
 void CircularReportViewer::setShown(int index, bool shown)
@@ -242,7 +255,17 @@ void CircularReportViewer::importInteractively()
                                                       tr("Trace files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
-    report(importTrace(path), tr("Imported %1").arg(QFileInfo(path).fileName()));
+    // Read and validated on a worker: a 200 000-sample trace is megabytes of text.
+    delete m_reading;
+    m_reading = new core::Job<storage::CircularTestRecord>(
+        [path](core::JobContext<core::JobProgress>&) -> core::Result<storage::CircularTestRecord> { return readTrace(path); }, this);
+    m_reading->setObjectName(u"readTraceJob"_s);
+    auto* job = m_reading.data();
+    connect(job, &core::JobBase::succeeded, this,
+            [this, job, path]() { report(addImportedTrace(*job->result(), path), tr("Imported %1").arg(QFileInfo(path).fileName())); });
+    connect(job, &core::JobBase::failed, this, [this](const QString& message) { report(std::unexpected(message), {}); });
+    emit statusMessage(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+    job->start();
 }
 
 void CircularReportViewer::exportPngInteractively()

@@ -1,7 +1,9 @@
 #pragma once
 
+#include "core/Job.h"
 #include "ui/CircularFiguresModel.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <expected>
@@ -30,7 +32,12 @@ public:
     /// named in the error.
     std::expected<void, QString> setTests(const QList<storage::CircularTestRecord>& tests);
     std::expected<void, QString> addTest(const storage::CircularTestRecord& test);
-    /// Load a measured trace file (conventions §4) as a new test.
+    /// Read and validate a measured trace file (conventions §4); any thread.
+    static std::expected<storage::CircularTestRecord, QString> readTrace(const QString& path);
+    /// Show a trace read by readTrace() as a new test and announce it (traceImported).
+    std::expected<void, QString> addImportedTrace(const storage::CircularTestRecord& record, const QString& path);
+    /// readTrace() and addImportedTrace() in one call, blocking (scripts and tests; the toolbar's
+    /// Import reads on a worker).
     std::expected<void, QString> importTrace(const QString& path);
     /// The file of the last successful importTrace (what traceImported refers to).
     const QString& lastImportedPath() const { return m_lastImportedPath; }
@@ -64,6 +71,7 @@ private:
     void report(const std::expected<void, QString>& result, const QString& success);
 
     QList<CircularReportEntry> m_entries;
+    QPointer<core::Job<storage::CircularTestRecord>> m_reading;
     QString m_lastImportedPath;
     QList<bool> m_shown;
     PolarDeviationPlot* m_plot = nullptr;

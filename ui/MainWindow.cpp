@@ -21,6 +21,7 @@
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QToolButton>
 #include <QToolBar>
 
 using namespace Qt::Literals::StringLiterals;
@@ -67,6 +68,16 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     setCentralWidget(splitter);
 
     m_databaseLabel = new QLabel(this);
+    m_cancelImport = new QToolButton(this);
+    m_cancelImport->setObjectName(u"cancelImport"_s);
+    m_cancelImport->setText(tr("Cancel import"));
+    m_cancelImport->setToolTip(tr("Stop the running import before it stores anything"));
+    m_cancelImport->hide();
+    connect(m_cancelImport, &QToolButton::clicked, this, [this]() {
+        if (m_import)
+            m_import->cancel();
+    });
+    statusBar()->addPermanentWidget(m_cancelImport);
     statusBar()->addPermanentWidget(m_databaseLabel);
     createActions();
 
@@ -163,8 +174,8 @@ std::expected<void, QString> MainWindow::openDatabase(const QString& location)
     setPagesDatabase(nullptr);
     m_db.reset();
     m_db.emplace(std::move(*db));
-    setPagesDatabase(&*m_db);
     m_connectionLocation = location; // with its password: worker threads open their own connections
+    setPagesDatabase(&*m_db);
     const QString shown = storage::Database::isPostgresUrl(location) ? m_db->location() : QDir::toNativeSeparators(location);
     m_databaseLabel->setText(tr("Database: %1").arg(shown));
     reload();
@@ -178,7 +189,7 @@ void MainWindow::setPagesDatabase(storage::Database* database)
     m_profilesPage->setDatabase(database);
     m_sessionsPage->setDatabase(database);
     m_calibrationsPage->setDatabase(database);
-    m_testsPage->setDatabase(database);
+    m_testsPage->setDatabase(database, database ? m_connectionLocation : QString());
 }
 
 void MainWindow::reload()
@@ -236,7 +247,7 @@ void MainWindow::warn(const QString& text)
 std::expected<qint64, QString> MainWindow::saveProfile(const storage::MachineProfile& profile) { return m_profilesPage->saveProfile(profile); }
 std::expected<qint64, QString> MainWindow::duplicateProfile(qint64 id) { return m_profilesPage->duplicateProfile(id); }
 std::expected<void, QString> MainWindow::deleteProfile(qint64 id) { return m_profilesPage->deleteProfile(id); }
-std::expected<void, QString> MainWindow::openTests(const QList<qint64>& ids) { return m_testsPage->openTests(ids); }
+void MainWindow::openTests(const QList<qint64>& ids) { m_testsPage->openTests(ids); }
 
 void MainWindow::startCalibration()
 {
@@ -311,22 +322,31 @@ void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& pa
         return;
     }
     // Off the UI thread, on its own connection: a large trace or session never stalls the window.
-    delete m_import;
-    m_import = new core::ImportJob({kind, m_connectionLocation, path, profileId}, this);
+    delete m_import; // a finished one; deleting never waits
+    m_import = core::makeImportJob({kind, m_connectionLocation, path, profileId}, this);
+    core::ImportJob* job = m_import;
     showMessage(tr("Importing %1…").arg(QFileInfo(path).fileName()));
-    connect(m_import, &core::ImportJob::finished, this, [this, kind](const core::ImportJobResult& r) {
+    m_cancelImport->show();
+    connect(job, &core::JobBase::succeeded, this, [this, kind, job]() {
+        const core::ImportJobResult& r = *job->result();
         reload();
         showMessage(kind == core::ImportJobParams::Kind::Session ? tr("Imported %1 poses from %2").arg(r.rows).arg(r.fileName)
                                                                 : tr("Imported circular test %1 (%2 samples)").arg(r.fileName).arg(r.rows));
         showPage(kind == core::ImportJobParams::Kind::Session ? Page::Sessions : Page::CircularTests);
         emit importFinished(r.id);
     });
-    connect(m_import, &core::ImportJob::failed, this, [this](const QString& message) {
+    connect(job, &core::JobBase::failed, this, [this](const QString& message) {
         showMessage(tr("Import refused; nothing was stored"));
         warn(message);
         emit importFailed(message);
     });
-    m_import->start();
+    connect(job, &core::JobBase::canceled, this, [this]() {
+        const QString message = tr("Import canceled; nothing was stored");
+        showMessage(message);
+        emit importFailed(message);
+    });
+    connect(job, &core::JobBase::finished, m_cancelImport, &QWidget::hide);
+    job->start();
 }
 
 void MainWindow::importTraceInteractively()

@@ -16,6 +16,7 @@
 
 class QAction;
 class QLabel;
+class QToolButton;
 class QListWidget;
 class QStackedWidget;
 
@@ -70,7 +71,7 @@ public:
     /// importFinished(id) or importFailed(reason) follows.
     void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId);
     /// Show stored tests in the report viewer (loads their samples).
-    std::expected<void, QString> openTests(const QList<qint64>& ids);
+    void openTests(const QList<qint64>& ids);
     /// The guided calibration for the selected profile.
     void startCalibration();
 
@@ -98,6 +99,7 @@ private:
     std::optional<storage::Database> m_db;
     QString m_connectionLocation; ///< as opened, including a PostgreSQL password (never shown)
     QPointer<core::ImportJob> m_import;
+    QToolButton* m_cancelImport = nullptr;
     QListWidget* m_navigation = nullptr;
     QStackedWidget* m_pages = nullptr;
     ProfilesPage* m_profilesPage = nullptr;

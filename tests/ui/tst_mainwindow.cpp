@@ -337,7 +337,8 @@ private slots:
         w.showPage(MainWindow::Page::CircularTests);
         QCOMPARE(w.currentPage(), MainWindow::Page::CircularTests);
         w.browser(MainWindow::Page::CircularTests)->selectSourceRow(0);
-        QCOMPARE(w.reportViewer()->testCount(), 1);
+        // The samples are loaded off the UI thread.
+        QTRY_COMPARE(w.reportViewer()->testCount(), 1);
         QVERIFY(!importAndWait(w, hc::core::ImportJobParams::Kind::Trace, m_dir.filePath(u"missing.csv"_s), w.profilesModel()->record(0).id));
         QCOMPARE(w.circularTestsModel()->rowCount(), 1);
     }

@@ -1,6 +1,5 @@
 #include "ui/records/CircularTestsPage.h"
 
-#include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
 #include "ui/CircularReportViewer.h"
@@ -66,35 +65,41 @@ void CircularTestsPage::openSelected()
     for (int row : m_browser->selectedSourceRows())
         ids << m_model->record(row).id;
     if (!ids.isEmpty())
-        if (auto r = openTests(ids.mid(0, kMaxShown)); !r)
-            emit statusMessage(r.error());
+        openTests(ids.mid(0, kMaxShown));
 }
 
-std::expected<void, QString> CircularTestsPage::openTests(const QList<qint64>& ids)
+void CircularTestsPage::openTests(const QList<qint64>& ids)
 {
-    if (!m_db)
-        return std::unexpected(tr("No database is open."));
-    QList<storage::CircularTestRecord> tests;
-    storage::CircularTestRepository repo(*m_db);
-    for (qint64 id : ids) {
-        auto t = repo.get(id);
-        if (!t)
-            return std::unexpected(t.error().toString());
-        tests << *t;
+    if (!m_db) {
+        emit statusMessage(tr("No database is open."));
+        return;
     }
+    // The samples are read on a worker's own connection; a newer selection replaces an older one.
+    delete m_loading;
+    m_loading = core::makeLoadTestsJob({m_location, ids}, this);
+    core::LoadTestsJob* job = m_loading;
+    connect(job, &core::JobBase::succeeded, this, [this, job]() { show(*job->result()); });
+    connect(job, &core::JobBase::failed, this, [this](const QString& message) { emit statusMessage(message); });
+    job->start();
+}
+
+void CircularTestsPage::show(const core::LoadedTests& loaded)
+{
     // The report names the machine and, for a test that verifies a calibration, summarises it.
     QString machine, summary;
-    for (const auto& t : tests) {
+    for (qsizetype i = 0; i < loaded.tests.size(); ++i) {
         if (m_machineName)
-            if (const QString name = m_machineName(t.profileId); !name.isEmpty())
+            if (const QString name = m_machineName(loaded.tests[i].profileId); !name.isEmpty())
                 machine = name;
-        if (t.calibrationId)
-            if (auto c = storage::CalibrationRepository(*m_db).get(*t.calibrationId))
-                summary = CalibrationsPage::summary(*c);
+        if (loaded.calibrations[i])
+            summary = CalibrationsPage::summary(*loaded.calibrations[i]);
     }
     m_viewer->setMachineName(machine);
     m_viewer->setCalibrationSummary(summary);
-    return m_viewer->setTests(tests);
+    if (auto shown = m_viewer->setTests(loaded.tests); !shown)
+        emit statusMessage(shown.error());
+    else
+        emit testsOpened(int(loaded.tests.size()));
 }
 
 } // namespace hc::ui

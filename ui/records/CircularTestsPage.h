@@ -1,8 +1,10 @@
 #pragma once
 
+#include "core/LoadTestsJob.h"
 #include "storage/Records.h"
 #include "ui/RecordTableModel.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <expected>
@@ -29,14 +31,20 @@ public:
 
     explicit CircularTestsPage(QWidget* parent = nullptr);
 
-    /// The database the page reads (not owned; null: none open).
-    void setDatabase(storage::Database* database) { m_db = database; }
+    /// The database the page reads (not owned; null: none open) and its location, where the
+    /// workers that load samples open their own connections.
+    void setDatabase(storage::Database* database, const QString& location)
+    {
+        m_db = database;
+        m_location = location;
+    }
     std::expected<void, QString> reload();
     /// The machine named in a report, by profile id (the profiles page knows them).
     void setMachineNames(std::function<QString(qint64)> machineName) { m_machineName = std::move(machineName); }
 
-    /// Show stored tests in the report viewer (loads their samples).
-    std::expected<void, QString> openTests(const QList<qint64>& ids);
+    /// Show stored tests in the report viewer: their samples are loaded off the UI thread, then
+    /// testsOpened(count) or statusMessage(reason) follows.
+    void openTests(const QList<qint64>& ids);
 
     CircularTestTableModel* model() const { return m_model; }
     RecordBrowser* browser() const { return m_browser; }
@@ -46,11 +54,15 @@ signals:
     void statusMessage(const QString& text);
     /// The viewer's toolbar imported the trace file `path`; the owner stores it.
     void traceImported(const QString& path);
+    void testsOpened(int count);
 
 private:
     void openSelected();
+    void show(const core::LoadedTests& loaded);
 
     storage::Database* m_db = nullptr;
+    QString m_location;
+    QPointer<core::LoadTestsJob> m_loading;
     CircularTestTableModel* m_model = nullptr;
     CircularReportViewer* m_viewer = nullptr;
     RecordBrowser* m_browser = nullptr;
