@@ -1,6 +1,7 @@
 #include "cli/Commands.h"
 
 #include "core/ReportJson.h"
+#include "core/TruthPresets.h"
 #include "model/Units.h"
 #include "solver/CircularTest.h"
 #include "solver/Identification.h"
@@ -108,11 +109,8 @@ CommandResult runSimulate(const QStringList& words)
         return std::unexpected(seed.error());
 
     model::Machine truth;
-    if (*errors == u"paper") {
-        truth.errors = solver::paperErrors(*seed, *bounds);
-    } else if (*errors == u"random") {
-        std::mt19937_64 rng(*seed);
-        truth.errors = solver::randomErrors(rng, *bounds);
+    if (*errors == u"paper" || *errors == u"random") {
+        truth.errors = core::truthPresetErrors(*errors == u"paper" ? core::TruthPreset::Paper : core::TruthPreset::Random, *seed, *bounds);
     } else {
         const auto content = storage::readParameterFile(*errors);
         if (!content)

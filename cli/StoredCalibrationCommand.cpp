@@ -1,13 +1,12 @@
 #include "cli/Commands.h"
 
+#include "core/CalibrationStore.h"
 #include "core/ReportJson.h"
-#include "storage/CalibrationRepository.h"
 #include "storage/Database.h"
 #include "storage/ProfileRepository.h"
 #include "storage/SessionRepository.h"
 
 #include <QJsonArray>
-#include <QJsonDocument>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -69,20 +68,10 @@ CommandResult runCalibrateStored(const Arguments& args)
     // Files before the database: a calibration is stored only once everything asked for is written.
     if (const auto written = writeCalibrationOutputs(args, summary, report, QJsonObject{{u"session_id"_s, sessionId}}); !written)
         return std::unexpected(written.error());
-    storage::CalibrationRecord result;
-    result.sessionId = sessionId;
-    result.estimate = summary.estimate;
-    result.sigma = summary.sigma;
-    result.stage1Rank = summary.stage1.rank;
-    result.stage2Rank = summary.stage2.rank;
-    result.stage1ResidualRmsUm = summary.stage1.residualRmsUm;
-    result.stage2ResidualRmsUm = summary.stage2.residualRmsUm;
-    result.reportJson = QJsonDocument(report).toJson(QJsonDocument::Compact);
-    storage::CalibrationRepository calibrations(*db);
-    const auto id = calibrations.add(result);
-    if (!id)
-        return std::unexpected(CommandError{id.error().message, 1});
-    report.insert(u"calibration_id"_s, *id);
+    const auto stored = core::storeCalibration(*db, record->profileId, sessionId, summary, report);
+    if (!stored)
+        return std::unexpected(CommandError{stored.error(), 1});
+    report.insert(u"calibration_id"_s, stored->calibrationId);
     return report;
 }
 

@@ -25,6 +25,8 @@ hybridcal_add_test(model/tst_jacobians.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_circularanalysis.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal_storage)
 hybridcal_add_test(storage/tst_parameterfile.cpp LIBS hybridcal_storage)
+hybridcal_add_test(core/tst_truthpresets.cpp LIBS hybridcal_core)
+hybridcal_add_test(core/tst_calibrationstore.cpp LIBS hybridcal_core)
 hybridcal_add_test(cli/tst_commandline.cpp LIBS hybridcal_storage)
 add_dependencies(cli_tst_commandline hybridcal)
 
