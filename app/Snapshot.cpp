@@ -25,6 +25,12 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
+using ui::CalibrationWizard;
+using ui::CircularReportViewer;
+using ui::MainWindow;
+using ui::ProfileEditor;
+namespace ProfileField = ui::ProfileField;
+
 namespace {
 
 /// Let queued signals, layouts and replots settle.
