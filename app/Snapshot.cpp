@@ -1,11 +1,11 @@
 #include "app/Snapshot.h"
 
-#include "ui/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/MainWindow.h"
 #include "ui/PolarDeviationPlot.h"
 #include "ui/ProfileEditor.h"
 #include "ui/RecordBrowser.h"
+#include "ui/wizard/CalibrationWizard.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -108,14 +108,14 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
                                "08-wizard-5-review.png", "09-wizard-6-verify.png", "10-wizard-7-save.png"};
     if (auto* operatorEdit = wizard.currentPage()->findChild<QLineEdit*>(u"operator"_s))
         operatorEdit->setText(QApplication::translate("hc::app::Snapshot", "A. Technician"));
-    for (int page = CalibrationWizard::SetupPage; page <= CalibrationWizard::SavePage; ++page) {
+    for (int page = CalibrationWizard::Setup; page <= CalibrationWizard::Save; ++page) {
         QWizardPage* current = wizard.currentPage();
-        if (page == CalibrationWizard::AcquirePage) {
+        if (page == CalibrationWizard::Acquire) {
             if (auto* acquire = current->findChild<QPushButton*>(u"acquire"_s))
                 acquire->click();
         }
-        bool complete = waitFor([&]() { return current->isComplete(); }, page == CalibrationWizard::PlanPage ? 30000 : 120000);
-        if (!complete && page == CalibrationWizard::PlanPage) {
+        bool complete = waitFor([&]() { return current->isComplete(); }, page == CalibrationWizard::Plan ? 30000 : 120000);
+        if (!complete && page == CalibrationWizard::Plan) {
             // The paper's plan can be out of reach on a modified profile: show the optimal one.
             auto* optimal = current->findChild<QRadioButton*>(u"optimalPlan"_s);
             auto* update = current->findChild<QPushButton*>(u"updatePlan"_s);
@@ -131,7 +131,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
             break;
         }
         save(&wizard, QString::fromLatin1(pageNames[page]));
-        if (page < CalibrationWizard::SavePage) {
+        if (page < CalibrationWizard::Save) {
             wizard.next();
             if (wizard.currentId() != page + 1) {
                 problems << QApplication::translate("hc::app::Snapshot", "wizard stopped at page %1").arg(page + 1);
@@ -142,7 +142,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
 
     // Save into the temporary database (files into the temporary folder) so that the lists
     // below show a session, its calibration and its circular tests.
-    if (wizard.currentId() == CalibrationWizard::SavePage) {
+    if (wizard.currentId() == CalibrationWizard::Save) {
         if (auto* params = wizard.currentPage()->findChild<QLineEdit*>(u"paramsPath"_s))
             params->setText(temp.filePath(u"model.json"_s));
         if (auto* pdf = wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s))

@@ -4,7 +4,16 @@ add_library(hybridcal_ui STATIC
   CircularFiguresModel.cpp CircularFiguresModel.h
   CircularReportPdf.cpp CircularReportPdf.h
   CircularReportViewer.cpp CircularReportViewer.h
-  CalibrationWizard.cpp CalibrationWizard.h
+  wizard/CalibrationWizard.cpp wizard/CalibrationWizard.h
+  wizard/CalibrationState.cpp wizard/CalibrationState.h
+  wizard/WizardSupport.cpp wizard/WizardSupport.h
+  wizard/SetupPage.cpp wizard/SetupPage.h
+  wizard/PlanPage.cpp wizard/PlanPage.h
+  wizard/AcquirePage.cpp wizard/AcquirePage.h
+  wizard/IdentifyPage.cpp wizard/IdentifyPage.h
+  wizard/ReviewPage.cpp wizard/ReviewPage.h
+  wizard/VerifyPage.cpp wizard/VerifyPage.h
+  wizard/SavePage.cpp wizard/SavePage.h
   MainWindow.cpp MainWindow.h
   ProfileEditor.cpp ProfileEditor.h
   RecordBrowser.cpp RecordBrowser.h RecordTableModel.h

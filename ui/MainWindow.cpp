@@ -8,7 +8,7 @@
 #include "storage/Importers.h"
 #include "storage/ProfileRepository.h"
 #include "storage/SessionRepository.h"
-#include "ui/CalibrationWizard.h"
+#include "ui/wizard/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/Icons.h"
 #include "ui/ProfileEditor.h"

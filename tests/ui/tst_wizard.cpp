@@ -10,9 +10,10 @@
 #include "storage/ProfileRepository.h"
 #include "storage/SessionRepository.h"
 #include "storage/TraceFile.h"
-#include "ui/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/PolarDeviationPlot.h"
+#include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
 
 #include <QAbstractButton>
 #include <QComboBox>
@@ -57,15 +58,15 @@ private:
     {
         QElapsedTimer clock;
         clock.start();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::SetupPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Setup));
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::PlanPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Plan));
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 60000);
         QVERIFY(wizard.state().plan.has_value());
         QCOMPARE(int(wizard.state().plan->poses.size()), 32);
         qDebug("plan after %lld ms", clock.elapsed());
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::AcquirePage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Acquire));
         QVERIFY(!wizard.currentPage()->isComplete());
         auto* acquire = wizard.currentPage()->findChild<QPushButton*>(u"acquire"_s);
         QVERIFY(acquire);
@@ -83,14 +84,14 @@ private:
     {
         toIdentify(wizard);
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Identify));
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
         QVERIFY(wizard.state().summary.has_value());
     }
 
     static void backTo(CalibrationWizard& wizard, int id)
     {
-        while (wizard.currentId() != id && wizard.currentId() != int(CalibrationWizard::SetupPage))
+        while (wizard.currentId() != id && wizard.currentId() != int(CalibrationWizard::Setup))
             wizard.back();
         QCOMPARE(wizard.currentId(), id);
     }
@@ -108,7 +109,7 @@ private slots:
         toIdentify(wizard);
 
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Identify));
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
         QVERIFY(wizard.state().summary.has_value());
         const auto& summary = *wizard.state().summary;
@@ -117,7 +118,7 @@ private slots:
         QVERIFY(!wizard.currentPage()->findChild<QLabel*>(u"solveCost"_s)->text().isEmpty());
 
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::ReviewPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Review));
         auto* parameters = wizard.currentPage()->findChild<QTableView*>();
         QCOMPARE(parameters->model()->rowCount(), 47);
         const QString first = parameters->model()->index(0, 2).data().toString();
@@ -127,7 +128,7 @@ private slots:
         QVERIFY2(identifiability.contains(u"cannot tell"_s), qPrintable(identifiability));
 
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Verify));
         QTRY_VERIFY_WITH_TIMEOUT(wizard.state().verification.has_value(), 120000);
         QTRY_VERIFY(wizard.currentPage()->isComplete());
         const auto& v = *wizard.state().verification;
@@ -137,7 +138,7 @@ private slots:
         QCOMPARE(viewer->plot()->curveCount(), 4);
 
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::SavePage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
         // Default names carry the time, so they do not overwrite the previous calibration's.
         const QString defaultPdf = wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->text();
         QVERIFY2(QFileInfo(defaultPdf).fileName().startsWith(u"hybridcal-"_s) && defaultPdf.endsWith(u".pdf"_s)
@@ -180,7 +181,7 @@ private slots:
         wizard.show();
         toIdentify(wizard);
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Identify));
         // The job was started by initializePage; cancel before it can report.
         auto* cancel = wizard.currentPage()->findChild<QPushButton*>(u"cancelSolve"_s);
         QVERIFY(cancel->isEnabled());
@@ -209,7 +210,7 @@ private slots:
         wizard.next();
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 60000);
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::AcquirePage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Acquire));
         auto* page = wizard.currentPage();
         page->findChild<QRadioButton*>()->setChecked(true); // "Import a session file" comes first
         auto* path = page->findChild<QLineEdit*>(u"sessionPath"_s);
@@ -233,7 +234,7 @@ private slots:
         QVERIFY(wizard.state().summary->ok);
         wizard.next();
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Verify));
         QVERIFY(wizard.currentPage()->findChild<QLabel*>(u"verifyStatus"_s)->text().contains(u"measured"_s));
         auto* viewer = wizard.currentPage()->findChild<hc::ui::CircularReportViewer*>();
         const QString before = m_dir.filePath(u"before.csv"_s), after = m_dir.filePath(u"after.csv"_s);
@@ -269,17 +270,17 @@ private slots:
         toSolved(wizard);
         wizard.state().savedSessionId = 7; // as if stored already
         wizard.state().savedCalibrationId = 8;
-        backTo(wizard, CalibrationWizard::SetupPage);
+        backTo(wizard, CalibrationWizard::Setup);
 
         // Back and Next without a change keeps everything.
         wizard.next();
         QVERIFY(wizard.state().summary.has_value());
         QVERIFY(wizard.state().session.has_value());
-        backTo(wizard, CalibrationWizard::SetupPage);
+        backTo(wizard, CalibrationWizard::Setup);
 
         wizard.currentPage()->findChild<QDoubleSpinBox*>(u"centreZ"_s)->setValue(1490);
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::PlanPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Plan));
         const auto& s = wizard.state();
         QVERIFY(!s.summary.has_value());
         QVERIFY(!s.session.has_value());
@@ -290,7 +291,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 60000);
         QCOMPARE(s.plan->poses.size(), std::size_t(32));
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::AcquirePage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Acquire));
         QVERIFY(!wizard.currentPage()->isComplete());
         QCOMPARE(wizard.currentPage()->findChild<QTableView*>()->model()->rowCount(), 0);
     }
@@ -306,7 +307,7 @@ private slots:
         wizard.next(); // verify
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::SavePage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
         auto* page = wizard.currentPage();
         page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"second.json"_s));
         page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"second.pdf"_s));
@@ -315,7 +316,7 @@ private slots:
         QVERIFY(first > 0);
 
         // Acquire another session and solve it: it is a new calibration and must be stored too.
-        backTo(wizard, CalibrationWizard::AcquirePage);
+        backTo(wizard, CalibrationWizard::Acquire);
         QTest::mouseClick(wizard.currentPage()->findChild<QPushButton*>(u"acquire"_s), Qt::LeftButton);
         QVERIFY(wizard.currentPage()->isComplete());
         QCOMPARE(wizard.state().savedCalibrationId, qint64(0));
@@ -325,7 +326,7 @@ private slots:
         wizard.next();
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::SavePage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
         page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"second.json"_s));
         page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"second.pdf"_s));
         QVERIFY2(wizard.currentPage()->validatePage(), qPrintable(wizard.currentPage()->findChild<QLabel*>(u"saveStatus"_s)->text()));
@@ -362,11 +363,11 @@ private slots:
         wizard.show();
         toIdentify(wizard);
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Identify));
         // Back cancels the running solve; Next again must start a new one, not wait on the old.
         wizard.back();
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::IdentifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Identify));
         auto* status = wizard.currentPage()->findChild<QLabel*>(u"solveStatus"_s);
         QVERIFY2(status->text().contains(u"Solving"_s), qPrintable(status->text()));
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
@@ -383,10 +384,10 @@ private slots:
         toSolved(wizard);
         wizard.next();
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Verify));
         wizard.back();
         wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Verify));
         QCOMPARE(wizard.currentPage()->findChildren<hc::core::VerificationJob*>().size(), 1);
         QTRY_VERIFY_WITH_TIMEOUT(wizard.state().verification.has_value(), 120000);
         QTRY_VERIFY(wizard.currentPage()->isComplete());

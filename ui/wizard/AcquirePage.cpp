@@ -1,0 +1,186 @@
+#include "ui/wizard/AcquirePage.h"
+
+#include "core/TruthPresets.h"
+#include "solver/Prototype.h"
+#include "storage/Importers.h"
+#include "ui/RecordTableModel.h"
+#include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QTableView>
+#include <QVBoxLayout>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+AcquirePage::AcquirePage(CalibrationWizard& wizard, QWidget* parent) : QWizardPage(parent), m_wizard(wizard)
+{
+    setTitle(tr("Acquire measurements"));
+    setSubTitle(tr("Import the session recorded on the machine, or simulate one on a virtual prototype."));
+    using MV = MeasurementView;
+    auto deg = [](int j) { return [j](const MV& v) { return formatNumber(v.m.encodersDeg[j], 4); }; };
+    const Qt::Alignment right = Qt::AlignRight | Qt::AlignVCenter;
+    m_model = new RecordTableModel<MV>(
+        {
+            {tr("#"), [](const MV& v) { return QString::number(v.index); }, [](const MV& v) { return v.index; }, right},
+            {tr("θ1 (°)"), deg(0), {}, right},
+            {tr("θ2 (°)"), deg(1), {}, right},
+            {tr("t3 (mm)"), deg(2), {}, right},
+            {tr("θ4 (°)"), deg(3), {}, right},
+            {tr("θ5 (°)"), deg(4), {}, right},
+            {tr("d1 (mm)"), [](const MV& v) { return formatNumber(v.m.actuators[0], 4); }, {}, right},
+            {tr("d2 (mm)"), [](const MV& v) { return formatNumber(v.m.actuators[1], 4); }, {}, right},
+            {tr("d3 (mm)"), [](const MV& v) { return formatNumber(v.m.actuators[2], 4); }, {}, right},
+            {tr("Length (mm)"), [](const MV& v) { return formatNumber(v.m.length, 5); }, {}, right},
+        },
+        this);
+
+    m_import = new QRadioButton(tr("&Import a session file"), this);
+    m_simulate = new QRadioButton(tr("&Simulate on a virtual prototype"), this);
+    m_simulate->setChecked(true);
+    m_path = new QLineEdit(this);
+    m_path->setObjectName(u"sessionPath"_s);
+    m_path->setPlaceholderText(tr("session.csv"));
+    auto* browse = new QPushButton(tr("Browse…"), this);
+    m_preset = new QComboBox(this);
+    m_preset->setObjectName(u"errorPreset"_s);
+    m_preset->addItem(tr("Paper's assumed errors (Table 4)"), int(core::TruthPreset::Paper));
+    m_preset->addItem(tr("Random errors (±25″, ±25 µm)"), int(core::TruthPreset::Random));
+    m_preset->addItem(tr("No errors (nominal machine)"), int(core::TruthPreset::Nominal));
+    m_seed = new QSpinBox(this);
+    m_seed->setRange(1, 1'000'000);
+    m_seed->setValue(1);
+    m_seed->setObjectName(u"seed"_s);
+    m_noise = doubleSpinBox(this, 0, 50, 0.5, 2, tr(" µm"), u"noise"_s);
+    m_acquire = new QPushButton(tr("&Acquire"), this);
+    m_acquire->setObjectName(u"acquire"_s);
+    m_message = new QLabel(this);
+    m_message->setWordWrap(true);
+    m_message->setObjectName(u"acquireMessage"_s);
+
+    auto* grid = new QGridLayout;
+    grid->addWidget(m_import, 0, 0);
+    grid->addWidget(m_path, 0, 1, 1, 4);
+    grid->addWidget(browse, 0, 5);
+    grid->addWidget(m_simulate, 1, 0);
+    grid->addWidget(m_preset, 1, 1);
+    grid->addWidget(new QLabel(tr("Seed:"), this), 1, 2);
+    grid->addWidget(m_seed, 1, 3);
+    grid->addWidget(new QLabel(tr("Noise ±:"), this), 1, 4);
+    grid->addWidget(m_noise, 1, 5);
+    grid->setColumnStretch(1, 1);
+    auto* table = new QTableView(this);
+    table->setModel(m_model);
+    table->verticalHeader()->hide();
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(grid);
+    auto* row = new QHBoxLayout;
+    row->addWidget(m_acquire);
+    row->addWidget(m_message, 1);
+    layout->addLayout(row);
+    layout->addWidget(table, 1);
+
+    connect(browse, &QPushButton::clicked, this, [this]() {
+        const QString p = QFileDialog::getOpenFileName(this, tr("Import measurement session"), QString(), tr("Session files (*.csv)"));
+        if (!p.isEmpty()) {
+            m_path->setText(p);
+            m_import->setChecked(true);
+        }
+    });
+    connect(m_acquire, &QPushButton::clicked, this, [this]() { acquire(); });
+}
+
+void AcquirePage::initializePage()
+{
+    const auto& s = m_wizard.state();
+    m_noise->setValue(s.accuracyUm);
+    if (!s.session) {
+        // Discarded by a change on an earlier page: show nothing stale.
+        m_model->setRecords({});
+        m_message->clear();
+    }
+}
+
+bool AcquirePage::isComplete() const { return m_wizard.state().session.has_value(); }
+
+void AcquirePage::fail(const QString& text)
+{
+    m_message->setText(u"<span style='color:#b00020'>%1</span>"_s.arg(text.toHtmlEscaped()));
+}
+
+void AcquirePage::acquire()
+{
+    auto& s = m_wizard.state();
+    s.clearSession();
+    m_model->setRecords({});
+    if (m_import->isChecked()) {
+        auto record = storage::readSessionForImport(m_path->text());
+        if (!record) {
+            s.rejectedRows = record.error().toString();
+            fail(tr("The file was refused, nothing was imported: %1").arg(s.rejectedRows));
+            emit completeChanged();
+            return;
+        }
+        s.session = storage::toMeasurementSession(*record);
+        s.source = record->source;
+        s.centre = s.session->centre;
+        s.rejectedRows.clear();
+    } else {
+        if (!s.plan) {
+            fail(tr("Go back and compute a plan first."));
+            emit completeChanged();
+            return;
+        }
+        const auto preset = static_cast<core::TruthPreset>(m_preset->currentData().toInt());
+        const auto seed = std::uint64_t(m_seed->value());
+        const model::Machine truth{s.profile.geometry, core::truthPresetErrors(preset, seed)};
+        solver::SimulationOptions options;
+        options.seed = seed;
+        options.noise.ballbarUm = m_noise->value();
+        options.noise.actuatorUm = m_noise->value();
+        auto session = solver::simulateSession(truth, s.centre, s.plan->poses, options);
+        if (!session) {
+            fail(tr("Simulation failed: %1").arg(QString::fromStdString(session.error().message)));
+            emit completeChanged();
+            return;
+        }
+        session->nominalLength = s.barLengthMm;
+        s.session = *session;
+        s.source = {};
+        s.source.kind = storage::SessionSource::Kind::Simulated;
+        s.source.seed = seed;
+        s.source.truth = truth.errors;
+    }
+    QList<MeasurementView> rows;
+    for (std::size_t i = 0; i < s.session->measurements.size(); ++i)
+        rows.append({int(i) + 1, s.session->measurements[i]});
+    m_model->setRecords(rows);
+    solver::IdentificationOptions check;
+    const std::string problem = solver::validateSession(*s.session, check);
+    if (!problem.empty()) {
+        fail(tr("%1 poses read, but the session cannot be identified: %2").arg(rows.size()).arg(QString::fromStdString(problem)));
+        s.session.reset();
+    } else {
+        m_message->setText(tr("%1 poses ready (%2).")
+                               .arg(rows.size())
+                               .arg(s.source.kind == storage::SessionSource::Kind::Simulated
+                                        ? tr("simulated, seed %1").arg(s.source.seed)
+                                        : tr("imported from %1").arg(s.source.fileName)));
+    }
+    emit completeChanged();
+}
+
+} // namespace hc::ui

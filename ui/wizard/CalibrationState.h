@@ -1,0 +1,49 @@
+#pragma once
+
+#include "core/MonteCarloJob.h"
+#include "solver/Identification.h"
+#include "solver/Planning.h"
+#include "storage/Records.h"
+
+#include <QList>
+#include <QString>
+
+#include <optional>
+
+namespace hc::ui {
+
+/// What the guided calibration has gathered so far; each page fills its part. The wizard owns
+/// it and hands it to its pages.
+struct CalibrationState {
+    storage::MachineProfile profile;
+    Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500); ///< nominal ball-bar centre (mm)
+    double barLengthMm = 150.0;
+    double accuracyUm = 0.5;
+    std::optional<double> temperatureC;
+    QString operatorName;
+    solver::PlanOptions planOptions;
+    std::optional<solver::MeasurementPlan> plan;
+    solver::IdentificationOptions identification;  ///< what the identify page solves with
+    std::optional<model::MeasurementSession> session;
+    storage::SessionSource source;
+    QString rejectedRows;                 ///< why rows of an import were refused
+    std::optional<solver::CalibrationSummary> summary;
+    std::optional<core::VerificationResult> verification;  ///< simulated sessions
+    QList<storage::CircularTestRecord> measuredTests;      ///< traces imported on the verify page
+                                                            ///< (first = before, last = after)
+    qint64 savedSessionId = 0, savedCalibrationId = 0;
+    int resultsGeneration = 0;            ///< changes whenever the results are discarded
+
+    /// Forget everything computed from what changed: each clears its stage and all after it.
+    void clearPlan();
+    void clearSession();
+    void clearResults();
+    /// A calibration exists that is not in the database yet.
+    bool hasUnsavedCalibration() const { return summary.has_value() && savedCalibrationId == 0; }
+    /// The bar length the session was measured with: the file's own when it gives one.
+    double sessionBarLengthMm() const;
+    /// The session as it is stored: set-up, planning (or "imported") and source.
+    storage::SessionRecord sessionRecord() const;
+};
+
+} // namespace hc::ui

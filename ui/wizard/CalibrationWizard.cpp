@@ -1,0 +1,64 @@
+#include "ui/wizard/CalibrationWizard.h"
+
+#include "ui/wizard/AcquirePage.h"
+#include "ui/wizard/IdentifyPage.h"
+#include "ui/wizard/PlanPage.h"
+#include "ui/wizard/ReviewPage.h"
+#include "ui/wizard/SavePage.h"
+#include "ui/wizard/SetupPage.h"
+#include "ui/wizard/VerifyPage.h"
+
+#include <QMessageBox>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+CalibrationWizard::CalibrationWizard(const QList<storage::MachineProfile>& profiles, storage::Database* db, QWidget* parent)
+    : QWizard(parent), m_profiles(profiles), m_db(db)
+{
+    setWindowTitle(tr("Guided calibration"));
+    setObjectName(u"CalibrationWizard"_s);
+    setWizardStyle(QWizard::ModernStyle);
+    setOption(QWizard::NoBackButtonOnLastPage, false);
+    setOption(QWizard::HaveHelpButton, false);
+    if (!m_profiles.isEmpty())
+        m_state.profile = m_profiles.first();
+    setPage(Setup, new SetupPage(*this));
+    setPage(Plan, new PlanPage(*this));
+    setPage(Acquire, new AcquirePage(*this));
+    m_identifyPage = new IdentifyPage(*this);
+    setPage(Identify, m_identifyPage);
+    setPage(Review, new ReviewPage(*this));
+    m_verifyPage = new VerifyPage(*this);
+    setPage(Verify, m_verifyPage);
+    auto* save = new SavePage(*this, m_verifyPage->viewer());
+    setPage(Save, save);
+    connect(save, &SavePage::saved, this, &CalibrationWizard::saved);
+    resize(1100, 760);
+}
+
+void CalibrationWizard::reject()
+{
+    if (m_state.hasUnsavedCalibration()) {
+        const QString question = tr("The calibration has not been saved. Close the wizard and discard it?");
+        const bool discard = m_confirm ? m_confirm(question)
+                                       : QMessageBox::question(this, windowTitle(), question, QMessageBox::Discard | QMessageBox::Cancel,
+                                                               QMessageBox::Cancel)
+                                             == QMessageBox::Discard;
+        if (!discard)
+            return;
+    }
+    m_identifyPage->retireRunningJob();
+    m_verifyPage->retireRunningJob();
+    QWizard::reject();
+}
+
+void CalibrationWizard::selectProfile(qint64 id)
+{
+    for (const auto& p : m_profiles)
+        if (p.id == id)
+            m_state.profile = p;
+}
+
+} // namespace hc::ui

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "storage/Records.h"
+#include "ui/wizard/CalibrationState.h"
+
+#include <QList>
+#include <QWizard>
+
+#include <functional>
+
+namespace hc::storage {
+class Database;
+}
+
+namespace hc::ui {
+
+class IdentifyPage;
+class VerifyPage;
+
+/// The guided calibration (QWizard): set-up, plan, acquire, identify, review, verify, save.
+/// It holds the state the pages share and their order; each page is its own class.
+class CalibrationWizard final : public QWizard {
+    Q_OBJECT
+public:
+    /// The pages in their order (QWizard page ids).
+    enum PageId { Setup, Plan, Acquire, Identify, Review, Verify, Save };
+
+    CalibrationWizard(const QList<storage::MachineProfile>& profiles, storage::Database* db, QWidget* parent = nullptr);
+
+    void selectProfile(qint64 id);
+    CalibrationState& state() { return m_state; }
+    const CalibrationState& state() const { return m_state; }
+    const QList<storage::MachineProfile>& profiles() const { return m_profiles; }
+    storage::Database* database() const { return m_db; }
+    /// Asks before an unsaved calibration is thrown away (tests replace the message box).
+    void setConfirmation(std::function<bool(const QString&)> confirm) { m_confirm = std::move(confirm); }
+
+    /// Closing never blocks: a running solve is cancelled and its job deletes itself when the
+    /// worker returns; an unsaved calibration is discarded only after the user confirms.
+    void reject() override;
+
+signals:
+    void saved(qint64 sessionId, qint64 calibrationId);
+
+private:
+    QList<storage::MachineProfile> m_profiles;
+    storage::Database* m_db = nullptr;
+    CalibrationState m_state;
+    std::function<bool(const QString&)> m_confirm;
+    IdentifyPage* m_identifyPage = nullptr;
+    VerifyPage* m_verifyPage = nullptr;
+};
+
+} // namespace hc::ui

@@ -1,0 +1,156 @@
+#include "ui/wizard/IdentifyPage.h"
+
+#include "core/CalibrationJob.h"
+#include "ui/PolarDeviationPlot.h"
+#include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
+
+#include <qcustomplot.h>
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+IdentifyPage::IdentifyPage(CalibrationWizard& wizard, QWidget* parent) : QWizardPage(parent), m_wizard(wizard)
+{
+    setTitle(tr("Identify"));
+    setSubTitle(tr("Stage 1 identifies the serial chain and the ball-bar centre, stage 2 the legs. "
+                   "The solver runs in the background; you can cancel at any time."));
+    m_status = new QLabel(tr("Waiting to start."), this);
+    m_status->setObjectName(u"solveStatus"_s);
+    m_status->setWordWrap(true);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 0);
+    m_progress->hide();
+    m_cost = new QLabel(this);
+    m_cost->setObjectName(u"solveCost"_s);
+    m_cancel = new QPushButton(tr("&Cancel solve"), this);
+    m_cancel->setObjectName(u"cancelSolve"_s);
+    m_cancel->setEnabled(false);
+    m_restart = new QPushButton(tr("&Solve again"), this);
+    m_restart->setObjectName(u"restartSolve"_s);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(m_cancel);
+    buttons->addWidget(m_restart);
+    buttons->addStretch(1);
+    m_costPlot = new QCustomPlot(this);
+    m_costPlot->setMinimumHeight(260);
+    m_costPlot->xAxis->setLabel(tr("Iteration"));
+    m_costPlot->yAxis->setLabel(tr("Cost ½Σr² (µm²)"));
+    m_costPlot->yAxis->setScaleType(QCPAxis::stLogarithmic);
+    m_costPlot->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+    m_costPlot->yAxis->setNumberFormat(u"eb"_s);
+    m_costPlot->yAxis->setNumberPrecision(0);
+    for (int stage = 0; stage < 2; ++stage) {
+        QCPGraph* g = m_costPlot->addGraph();
+        g->setName(stage == 0 ? tr("Stage 1: serial chain and centre") : tr("Stage 2: legs"));
+        g->setPen(QPen(PolarDeviationPlot::paletteColour(stage == 0 ? 1 : 2), 2));
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 6));
+    }
+    m_costPlot->legend->setVisible(true);
+    m_costPlot->xAxis->setRange(0, 10);
+    m_costPlot->yAxis->setRange(1e-3, 1e6);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(m_status);
+    layout->addWidget(m_progress);
+    layout->addWidget(m_cost);
+    layout->addLayout(buttons);
+    layout->addWidget(m_costPlot, 1);
+    connect(m_cancel, &QPushButton::clicked, this, [this]() {
+        if (m_job) {
+            m_job->requestCancel();
+            m_status->setText(tr("Cancelling…"));
+        }
+    });
+    connect(m_restart, &QPushButton::clicked, this, [this]() { start(); });
+}
+
+void IdentifyPage::initializePage()
+{
+    if (!m_wizard.state().summary)
+        start();
+}
+
+void IdentifyPage::cleanupPage()
+{
+    if (m_job)
+        m_job->requestCancel();
+}
+
+bool IdentifyPage::isComplete() const
+{
+    const auto& s = m_wizard.state();
+    return s.summary.has_value() && !m_job;
+}
+
+void IdentifyPage::retireRunningJob()
+{
+    if (m_job) {
+        retireJob(m_job.data(), this);
+        m_job = nullptr;
+    }
+}
+
+void IdentifyPage::start()
+{
+    auto& s = m_wizard.state();
+    if (!s.session)
+        return;
+    // Still cancelling (the user went Back and came again): let it finish on its own.
+    retireRunningJob();
+    s.clearResults();
+    core::CalibrationJobParams params{s.profile.geometry, *s.session, s.identification};
+    m_job = new core::CalibrationJob(std::move(params), this);
+    connect(m_job, &core::CalibrationJob::progress, this, [this](int stage, int iteration, double cost) {
+        m_cost->setText(tr("Stage %1 · iteration %2 · cost %3 µm²").arg(stage).arg(iteration).arg(QLocale().toString(cost, 'g', 6)));
+        if (stage >= 1 && stage <= 2 && cost > 0) {
+            m_costPlot->graph(stage - 1)->addData(iteration, cost);
+            m_costPlot->rescaleAxes();
+            m_costPlot->xAxis->setRange(-0.5, std::max(10.0, m_costPlot->xAxis->range().upper + 0.5));
+            const QCPRange y = m_costPlot->yAxis->range();
+            m_costPlot->yAxis->setRange(y.lower / 3, y.upper * 3);
+            m_costPlot->replot(QCustomPlot::rpQueuedReplot);
+        }
+    });
+    connect(m_job, &core::CalibrationJob::finished, this, [this](const solver::CalibrationSummary& summary) {
+        m_wizard.state().summary = summary;
+        done(summary.ok ? tr("Done: %1").arg(QString::fromStdString(summary.message))
+                        : tr("Finished with problems: %1").arg(QString::fromStdString(summary.message)));
+    });
+    connect(m_job, &core::CalibrationJob::cancelled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });
+    connect(m_job, &core::CalibrationJob::failed, this, [this](const QString& message) { done(tr("The solve failed: %1").arg(message)); });
+    m_status->setText(tr("Solving %1 measurements…").arg(s.session->measurements.size()));
+    for (int g = 0; g < m_costPlot->graphCount(); ++g)
+        m_costPlot->graph(g)->data()->clear();
+    m_costPlot->replot();
+    m_cost->clear();
+    m_progress->show();
+    m_cancel->setEnabled(true);
+    m_restart->setEnabled(false);
+    m_job->start();
+    emit completeChanged();
+}
+
+void IdentifyPage::done(const QString& text)
+{
+    m_status->setText(text);
+    m_progress->hide();
+    m_cancel->setEnabled(false);
+    m_restart->setEnabled(true);
+    if (m_job) {
+        m_job->deleteLater();
+        m_job = nullptr;
+    }
+    emit completeChanged();
+}
+
+} // namespace hc::ui

@@ -1,0 +1,161 @@
+#include "ui/wizard/PlanPage.h"
+
+#include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
+
+#include <qcustomplot.h>
+
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
+    : QWizardPage(parent), m_wizard(wizard), m_preview(new QCustomPlot(this))
+{
+    setTitle(tr("Measurement plan"));
+    setSubTitle(tr("Where the tool ball goes around the centre ball. More spread gives better observability."));
+    auto* controls = new QHBoxLayout;
+    m_paper = new QRadioButton(tr("&Paper's hemisphere plan"), this);
+    m_optimal = new QRadioButton(tr("&Optimal (D-optimal) plan"), this);
+    m_paper->setChecked(true);
+    m_paper->setObjectName(u"paperPlan"_s);
+    m_optimal->setObjectName(u"optimalPlan"_s);
+    controls->addWidget(m_paper);
+    controls->addWidget(m_optimal);
+    controls->addSpacing(12);
+    controls->addWidget(new QLabel(tr("Poses:"), this));
+    m_points = new QSpinBox(this);
+    m_points->setRange(8, 400);
+    m_points->setValue(32);
+    m_points->setObjectName(u"points"_s);
+    controls->addWidget(m_points);
+    controls->addWidget(new QLabel(tr("Tilt limit:"), this));
+    m_tilt = doubleSpinBox(this, 0, 90, 30, 1, tr(" °"), u"tiltLimit"_s);
+    controls->addWidget(m_tilt);
+    m_update = new QPushButton(tr("&Update plan"), this);
+    m_update->setObjectName(u"updatePlan"_s);
+    controls->addWidget(m_update);
+    controls->addStretch(1);
+
+    m_indices = new QLabel(this);
+    m_indices->setObjectName(u"indices"_s);
+    m_indices->setWordWrap(true);
+    m_indices->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    m_preview->setMinimumHeight(300);
+    m_preview->plotLayout()->clear();
+    for (int i = 0; i < 2; ++i) {
+        auto* rect = new QCPAxisRect(m_preview);
+        m_preview->plotLayout()->addElement(1, i, rect);
+        rect->axis(QCPAxis::atBottom)->setLabel(i == 0 ? tr("x (mm)") : tr("x (mm)"));
+        rect->axis(QCPAxis::atLeft)->setLabel(i == 0 ? tr("y (mm)") : tr("z (mm)"));
+        m_rects[i] = rect;
+    }
+    m_preview->plotLayout()->addElement(0, 0, new QCPTextElement(m_preview, tr("Top view (XY)"), QFont(font().family(), 10, QFont::Bold)));
+    m_preview->plotLayout()->addElement(0, 1, new QCPTextElement(m_preview, tr("Side view (XZ)"), QFont(font().family(), 10, QFont::Bold)));
+    m_preview->plotLayout()->setRowStretchFactor(0, 0.001);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(controls);
+    layout->addWidget(m_preview, 1);
+    layout->addWidget(m_indices);
+    connect(m_update, &QPushButton::clicked, this, [this]() { computePlan(); });
+    connect(&m_watcher, &QFutureWatcher<PlanResult>::finished, this,
+            [this]() { showPlan(m_watcher.result()); });
+}
+
+void PlanPage::initializePage()
+{
+    if (!m_wizard.state().plan)
+        computePlan();
+}
+
+bool PlanPage::isComplete() const { return m_wizard.state().plan.has_value() && !m_watcher.isRunning(); }
+
+void PlanPage::computePlan()
+{
+    auto& s = m_wizard.state();
+    s.clearPlan();
+    s.planOptions.kind = m_optimal->isChecked() ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
+    s.planOptions.points = m_points->value();
+    s.planOptions.tiltLimitDeg = m_tilt->value();
+    s.planOptions.radius = s.barLengthMm;
+    s.planOptions.centre = s.centre;
+    if (const std::string invalid = s.planOptions.validate(); !invalid.empty()) {
+        m_indices->setText(tr("<span style='color:#b00020'>%1</span>").arg(QString::fromStdString(invalid).toHtmlEscaped()));
+        emit completeChanged();
+        return;
+    }
+    m_indices->setText(tr("Computing the plan…"));
+    m_update->setEnabled(false);
+    m_watcher.setFuture(QtConcurrent::run([geometry = s.profile.geometry, options = s.planOptions]() {
+        return solver::planMeasurements(geometry, options);
+    }));
+    emit completeChanged();
+}
+
+void PlanPage::showPlan(const PlanResult& plan)
+{
+    m_update->setEnabled(true);
+    auto& s = m_wizard.state();
+    for (QCPAxisRect* rect : m_rects)
+        for (QCPGraph* g : rect->graphs())
+            m_preview->removeGraph(g);
+    if (!plan) {
+        m_indices->setText(tr("<span style='color:#b00020'>No plan: %1</span>").arg(QString::fromStdString(plan.error().message).toHtmlEscaped()));
+        m_preview->replot();
+        emit completeChanged();
+        return;
+    }
+    s.plan = *plan;
+    QVector<double> x, y, z;
+    for (const auto& p : plan->poses) {
+        x << p.q.x();
+        y << p.q.y();
+        z << p.q.z();
+    }
+    for (int i = 0; i < 2; ++i) {
+        QCPAxisRect* rect = m_rects[i];
+        auto* poses = m_preview->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        poses->setData(x, i == 0 ? y : z, true);
+        poses->setLineStyle(QCPGraph::lsNone);
+        poses->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(0x1f, 0x77, 0xb4), 7));
+        auto* centre = m_preview->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        centre->setData({s.centre.x()}, {i == 0 ? s.centre.y() : s.centre.z()});
+        centre->setLineStyle(QCPGraph::lsNone);
+        centre->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCrossCircle, QColor(0xd6, 0x27, 0x28), 12));
+        // Equal spans on both axes (around the centre ball) so the hemisphere is not distorted.
+        const Eigen::Vector2d c(s.centre.x(), i == 0 ? s.centre.y() : s.centre.z());
+        double half = 0;
+        for (int k = 0; k < x.size(); ++k)
+            half = std::max({half, std::abs(x[k] - c.x()), std::abs((i == 0 ? y[k] : z[k]) - c.y())});
+        half = half * 1.12 + 1.0;
+        rect->axis(QCPAxis::atBottom)->setRange(c.x() - half, c.x() + half);
+        rect->axis(QCPAxis::atLeft)->setRange(i == 0 ? c.y() - half : c.y() - 0.15 * half, i == 0 ? c.y() + half : c.y() + 1.85 * half);
+    }
+    m_preview->replot();
+    const auto& o = plan->indices;
+    m_indices->setText(tr("%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. "
+                          "Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).")
+                           .arg(plan->poses.size())
+                           .arg(o.rank)
+                           .arg(QLocale().toString(o.O1, 'g', 4), QLocale().toString(o.O2, 'g', 4), QLocale().toString(o.O3, 'g', 4),
+                                QLocale().toString(o.O4, 'g', 4))
+                           .arg(model::kStage1Count));
+    emit completeChanged();
+}
+
+} // namespace hc::ui

@@ -1,0 +1,143 @@
+#include "ui/wizard/ReviewPage.h"
+
+#include "ui/RecordTableModel.h"
+#include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
+
+#include <qcustomplot.h>
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLocale>
+#include <QTableView>
+#include <QTextBrowser>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+ReviewPage::ReviewPage(CalibrationWizard& wizard, QWidget* parent)
+    : QWizardPage(parent), m_wizard(wizard), m_residuals(new QCustomPlot(this))
+{
+    setTitle(tr("Review the result"));
+    setSubTitle(tr("Estimates with their 1σ uncertainty, what the data can and cannot determine, and the fit per measurement."));
+    using P = ParameterRow;
+    const Qt::Alignment right = Qt::AlignRight | Qt::AlignVCenter;
+    m_model = new RecordTableModel<P>(
+        {
+            {tr("Stage"), [](const P& p) { return QString::number(p.stage); }, [](const P& p) { return p.stage; }, right},
+            {tr("Parameter"), [](const P& p) { return p.name; }, {}, Qt::AlignLeft | Qt::AlignVCenter},
+            {tr("Estimate ± 1σ"),
+             [](const P& p) { return u"%1 ± %2 %3"_s.arg(formatNumber(p.estimate, 2), formatNumber(p.sigma, 2), p.unit); },
+             [](const P& p) { return p.estimate; }, right},
+            {tr("Meaning"), [](const P& p) { return p.meaning; }, {}, Qt::AlignLeft | Qt::AlignVCenter},
+        },
+        this);
+    m_table = new QTableView(this);
+    m_table->setModel(m_model);
+    m_table->verticalHeader()->hide();
+    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->setSortingEnabled(false);
+    m_identifiability = new QTextBrowser(this);
+    m_identifiability->setObjectName(u"identifiability"_s);
+    m_residuals->setMinimumHeight(170);
+    m_bars = new QCPBars(m_residuals->xAxis, m_residuals->yAxis);
+    m_bars->setBrush(QColor(0x1f, 0x77, 0xb4));
+    m_bars->setPen(Qt::NoPen);
+    m_bars->setName(tr("residual"));
+    m_outlierBars = new QCPBars(m_residuals->xAxis, m_residuals->yAxis);
+    m_outlierBars->setBrush(QColor(0xd6, 0x27, 0x28));
+    m_outlierBars->setPen(Qt::NoPen);
+    m_outlierBars->setName(tr("outlier"));
+    m_residuals->xAxis->setLabel(tr("Measurement"));
+    m_residuals->yAxis->setLabel(tr("Stage-1 residual (µm)"));
+    m_residuals->legend->setVisible(true);
+    m_residuals->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(m_table, 3);
+    top->addWidget(m_identifiability, 2);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top, 3);
+    layout->addWidget(m_residuals, 2);
+}
+
+void ReviewPage::initializePage()
+{
+    const auto& s = m_wizard.state();
+    if (!s.summary)
+        return;
+    const auto& sum = *s.summary;
+    QList<ParameterRow> rows;
+    auto addStage = [&](const solver::StageReport& stage, int number) {
+        for (std::size_t i = 0; i < stage.names.size(); ++i) {
+            ParameterRow r;
+            r.stage = number;
+            r.name = QString::fromStdString(stage.names[i]);
+            r.estimate = i < stage.estimate.size() ? stage.estimate[i] : 0;
+            r.sigma = i < stage.sigma.size() ? stage.sigma[i] : 0;
+            if (const auto* info = parameterInfo(stage.names[i])) {
+                r.unit = fromUtf8View(model::unitSymbol(info->unit));
+                r.meaning = fromUtf8View(info->meaning);
+            }
+            rows << r;
+        }
+    };
+    addStage(sum.stage1, 1);
+    addStage(sum.stage2, 2);
+    m_model->setRecords(rows);
+    m_table->resizeColumnsToContents();
+
+    QString html;
+    auto describe = [&](const solver::StageReport& stage, int number) {
+        html += tr("<p><b>Stage %1</b>: rank %2 of %3 parameters from %4 measurements; residual %5 µm RMS; %6 after %7 iterations.</p>")
+                    .arg(number)
+                    .arg(stage.rank)
+                    .arg(stage.parameters)
+                    .arg(stage.measurements)
+                    .arg(formatNumber(stage.residualRmsUm, 3))
+                    .arg(QString::fromStdString(stage.termination))
+                    .arg(stage.iterations);
+        if (!stage.unidentifiable.empty()) {
+            html += tr("<p>%1 combinations cannot be identified from this data:</p><ol>").arg(stage.unidentifiable.size());
+            for (const auto& c : stage.unidentifiable)
+                html += u"<li>"_s + explainCombination(c).toHtmlEscaped() + u"</li>"_s;
+            html += u"</ol>"_s;
+        }
+        if (!stage.outliers.empty()) {
+            QStringList list;
+            for (int o : stage.outliers)
+                list << QString::number(o);
+            html += tr("<p style='color:#b00020'>Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.</p>")
+                        .arg(QLocale().toString(m_wizard.state().identification.outlierSigmas, 'g', 3))
+                        .arg(list.join(u", "_s));
+        }
+    };
+    describe(sum.stage1, 1);
+    if (sum.stage2.parameters > 0)
+        describe(sum.stage2, 2);
+    m_identifiability->setHtml(html);
+
+    QVector<double> keys, values, outlierKeys, outlierValues;
+    const auto& r = sum.stage1.residualsUm;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const int row = int(i) + 1;
+        const bool outlier = std::find(sum.stage1.outliers.begin(), sum.stage1.outliers.end(), row) != sum.stage1.outliers.end();
+        (outlier ? outlierKeys : keys) << row;
+        (outlier ? outlierValues : values) << r[i];
+    }
+    m_bars->setData(keys, values);
+    m_outlierBars->setData(outlierKeys, outlierValues);
+    m_residuals->rescaleAxes();
+    m_residuals->xAxis->setRange(0, double(r.size()) + 1);
+    const QCPRange y = m_residuals->yAxis->range();
+    const double span = std::max({std::abs(y.lower), std::abs(y.upper), 1e-3});
+    m_residuals->yAxis->setRange(-1.15 * span, 1.15 * span);
+    m_residuals->replot();
+}
+
+} // namespace hc::ui

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <QString>
+#include <QWizardPage>
+
+class QCPBars;
+class QCustomPlot;
+class QTableView;
+class QTextBrowser;
+
+namespace hc::ui {
+
+class CalibrationWizard;
+template <class Record>
+class RecordTableModel;
+
+/// 5. Review: the estimates with their 1σ uncertainty, what the data can and cannot determine,
+/// and the stage-1 residual per measurement (outliers marked).
+class ReviewPage final : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit ReviewPage(CalibrationWizard& wizard, QWidget* parent = nullptr);
+
+    void initializePage() override;
+
+private:
+    /// One line of the parameter table.
+    struct ParameterRow {
+        int stage = 1;
+        QString name, unit, meaning;
+        double estimate = 0, sigma = 0;
+    };
+
+    CalibrationWizard& m_wizard;
+    QCustomPlot* m_residuals;
+    RecordTableModel<ParameterRow>* m_model;
+    QTableView* m_table;
+    QTextBrowser* m_identifiability;
+    QCPBars *m_bars, *m_outlierBars;
+};
+
+} // namespace hc::ui

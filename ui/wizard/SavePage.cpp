@@ -1,0 +1,168 @@
+#include "ui/wizard/SavePage.h"
+
+#include "core/CalibrationStore.h"
+#include "core/ReportJson.h"
+#include "core/TraceImport.h"
+#include "solver/CircularAnalysis.h"
+#include "storage/ParameterFile.h"
+#include "ui/CircularReportViewer.h"
+#include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
+
+#include <QCheckBox>
+#include <QDateTime>
+#include <QDir>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QStandardPaths>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+SavePage::SavePage(CalibrationWizard& wizard, CircularReportViewer* viewer, QWidget* parent)
+    : QWizardPage(parent), m_wizard(wizard), m_viewer(viewer)
+{
+    setTitle(tr("Save and export"));
+    setSubTitle(tr("Store the session and its calibration in the database, write the parameter file and the PDF report."));
+    m_store = new QCheckBox(tr("Store session, calibration and circular tests in the &database"), this);
+    m_store->setChecked(true);
+    m_writeParams = new QCheckBox(tr("Write the &parameter file (hybridcal-params/1):"), this);
+    m_writeParams->setChecked(true);
+    m_paramsPath = new QLineEdit(this);
+    m_paramsPath->setObjectName(u"paramsPath"_s);
+    m_writePdf = new QCheckBox(tr("Write the PDF &report:"), this);
+    m_writePdf->setChecked(true);
+    m_pdfPath = new QLineEdit(this);
+    m_pdfPath->setObjectName(u"pdfPath"_s);
+    m_status = new QLabel(this);
+    m_status->setWordWrap(true);
+    m_status->setObjectName(u"saveStatus"_s);
+    auto* form = new QFormLayout(this);
+    form->addRow(m_store);
+    form->addRow(m_writeParams, m_paramsPath);
+    form->addRow(m_writePdf, m_pdfPath);
+    form->addRow(m_status);
+    setButtonText(QWizard::FinishButton, tr("&Save and finish"));
+}
+
+void SavePage::initializePage()
+{
+    const auto& s = m_wizard.state();
+    // Named after the profile and the time, so the previous calibration's files survive;
+    // a path the user typed is kept.
+    const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    if (!m_paramsPath->isModified())
+        m_paramsPath->setText(QDir(docs).filePath(defaultOutputName(s.profile.name, u"json"_s)));
+    if (!m_pdfPath->isModified())
+        m_pdfPath->setText(QDir(docs).filePath(defaultOutputName(s.profile.name, u"pdf"_s)));
+    const bool haveDb = m_wizard.database() != nullptr;
+    m_store->setEnabled(haveDb);
+    if (!haveDb) {
+        m_store->setChecked(false);
+        m_store->setToolTip(tr("No database is open: the calibration can only be written to files."));
+    }
+    if (s.summary)
+        m_status->setText(tr("<b>To be saved</b><br>%1%2")
+                              .arg(summaryText(s).toHtmlEscaped(),
+                                   haveDb ? QString() : tr("<br>No database is open: nothing will be stored in a database.")));
+}
+
+bool SavePage::validatePage()
+{
+    auto& s = m_wizard.state();
+    storage::Database* db = m_wizard.database();
+    QStringList done, problems;
+    if (!s.summary) {
+        m_status->setText(tr("Nothing to save: the identification has not finished."));
+        return false;
+    }
+    if (m_store->isChecked() && !db)
+        problems << tr("no database is open, so the session and calibration were not stored");
+    else if (m_store->isChecked() && s.savedCalibrationId == 0) {
+        if (auto r = store(*db); r)
+            done << tr("stored as session %1, calibration %2").arg(s.savedSessionId).arg(s.savedCalibrationId);
+        else
+            problems << r.error();
+    } else if (m_store->isChecked())
+        done << tr("already stored as session %1, calibration %2").arg(s.savedSessionId).arg(s.savedCalibrationId);
+    else if (!db)
+        done << tr("not stored in a database (none is open)");
+    if (m_writeParams->isChecked()) {
+        storage::ParameterFileContent content;
+        content.values = s.summary->estimate;
+        content.uncertainty = s.summary->sigma;
+        content.metadata.insert(u"profile"_s, s.profile.name);
+        content.metadata.insert(u"created"_s, QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
+        if (auto r = storage::writeParameterFile(m_paramsPath->text(), content); r)
+            done << tr("parameters written to %1").arg(QDir::toNativeSeparators(m_paramsPath->text()));
+        else
+            problems << r.error().toString();
+    }
+    if (m_writePdf->isChecked()) {
+        m_viewer->setMachineName(s.profile.name);
+        m_viewer->setCalibrationSummary(summaryText(s));
+        if (m_viewer->testCount() == 0)
+            problems << tr("the PDF report needs the circular tests of the Verify page");
+        else if (auto r = m_viewer->exportPdf(m_pdfPath->text()); r)
+            done << tr("report written to %1").arg(QDir::toNativeSeparators(m_pdfPath->text()));
+        else
+            problems << r.error();
+    }
+    if (!problems.isEmpty()) {
+        m_status->setText(u"<span style='color:#b00020'>%1</span><br>%2"_s.arg(problems.join(u"; "_s).toHtmlEscaped(), done.join(u"; "_s)));
+        return false;
+    }
+    m_status->setText(done.join(u"; "_s));
+    if (s.savedCalibrationId)
+        emit saved(s.savedSessionId, s.savedCalibrationId);
+    return true;
+}
+
+QString SavePage::summaryText(const CalibrationState& s)
+{
+    const auto& a = s.summary->stage1;
+    const auto& b = s.summary->stage2;
+    const Eigen::Vector3d centre = s.session ? s.session->centre : s.centre;
+    return tr("Session of %1 poses on “%2”, centre (%3, %4, %5) mm, bar %6 mm. Stage 1: rank %7 of %8, residual %9 µm RMS. "
+              "Stage 2: rank %10 of %11, residual %12 µm RMS. %13")
+        .arg(s.session ? int(s.session->measurements.size()) : 0)
+        .arg(s.profile.name)
+        .arg(formatNumber(centre.x(), 1), formatNumber(centre.y(), 1), formatNumber(centre.z(), 1), formatNumber(s.sessionBarLengthMm(), 3))
+        .arg(a.rank)
+        .arg(a.parameters)
+        .arg(formatNumber(a.residualRmsUm, 3))
+        .arg(b.rank)
+        .arg(b.parameters)
+        .arg(formatNumber(b.residualRmsUm, 3))
+        .arg(QString::fromStdString(s.summary->message));
+}
+
+std::expected<void, QString> SavePage::store(storage::Database& db)
+{
+    auto& s = m_wizard.state();
+    QList<core::CircularTestToStore> tests;
+    if (s.verification) {
+        tests.append({virtualBallbarTest(s.verification->before, tr("before")), false});
+        tests.append({virtualBallbarTest(s.verification->after, tr("after")), true});
+    }
+    for (int i = 0; i < s.measuredTests.size(); ++i) {
+        storage::CircularTestRecord test = s.measuredTests[i];
+        if (const auto analysis = solver::analyseTrace(test.trace))
+            test.figures = core::circularFigures(*analysis);
+        // The first is the test before compensation, the last (of two or more) the one after.
+        const bool after = i > 0 && i == s.measuredTests.size() - 1;
+        tests.append({std::move(test), after});
+    }
+    const auto stored =
+        core::storeCalibration(db, s.profile.id, s.sessionRecord(), *s.summary, core::calibrationReportJson(*s.summary), tests);
+    if (!stored)
+        return std::unexpected(stored.error());
+    // Only once committed: a rolled-back write must be retried on the next press.
+    s.savedSessionId = stored->sessionId;
+    s.savedCalibrationId = stored->calibrationId;
+    return {};
+}
+
+} // namespace hc::ui

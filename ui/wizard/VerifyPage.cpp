@@ -1,0 +1,105 @@
+#include "ui/wizard/VerifyPage.h"
+
+#include "core/MonteCarloJob.h"
+#include "ui/CircularReportViewer.h"
+#include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
+
+#include <QLabel>
+#include <QVBoxLayout>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+VerifyPage::VerifyPage(CalibrationWizard& wizard, QWidget* parent)
+    : QWizardPage(parent), m_wizard(wizard), m_viewer(new CircularReportViewer(this))
+{
+    setTitle(tr("Verify with circular tests"));
+    setSubTitle(tr("ISO 230-4 circular test before and after compensation, overlaid."));
+    m_status = new QLabel(this);
+    m_status->setWordWrap(true);
+    m_status->setObjectName(u"verifyStatus"_s);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(m_status);
+    layout->addWidget(m_viewer, 1);
+    connect(m_viewer, &CircularReportViewer::traceImported, this, [this](const storage::CircularTestRecord& record) {
+        auto& tests = m_wizard.state().measuredTests;
+        tests.append(record);
+        m_status->setText(tests.size() == 1 ? tr("Imported “%1” as the test before compensation. Import the test after "
+                                                 "compensation to compare.")
+                                                  .arg(record.label)
+                                            : tr("Comparing “%1” (before) with “%2” (after).").arg(tests.first().label, tests.last().label));
+    });
+}
+
+void VerifyPage::initializePage()
+{
+    auto& s = m_wizard.state();
+    if (s.verification) {
+        showResult(*s.verification);
+        return;
+    }
+    if (!s.summary)
+        return;
+    if (!s.source.truth) {
+        m_status->setText(tr("This session was measured on the machine: run the circular test there before and after loading the "
+                             "parameter file, and import both traces here (Import trace…)."));
+        return;
+    }
+    if (m_job) {
+        // Back and Next again while the tests run: the running job is for this very result.
+        if (m_jobGeneration == s.resultsGeneration) {
+            m_status->setText(tr("Running the circular tests on the virtual prototype…"));
+            return;
+        }
+        retireRunningJob();
+    }
+    core::VerificationJobParams params;
+    params.truth = {s.profile.geometry, *s.source.truth};
+    params.compensation = {s.profile.geometry, s.summary->estimate};
+    auto* job = new core::VerificationJob(params, this);
+    m_job = job;
+    m_jobGeneration = s.resultsGeneration;
+    connect(job, &core::VerificationJob::finished, this, [this, job](const core::VerificationResult& result) {
+        m_wizard.state().verification = result;
+        showResult(result);
+        finish(job);
+    });
+    connect(job, &core::VerificationJob::failed, this, [this, job](const QString& message) {
+        m_status->setText(tr("<span style='color:#b00020'>%1</span>").arg(message.toHtmlEscaped()));
+        finish(job);
+    });
+    m_status->setText(tr("Running the circular tests on the virtual prototype…"));
+    job->start();
+    emit completeChanged();
+}
+
+bool VerifyPage::isComplete() const { return !m_job; }
+
+void VerifyPage::retireRunningJob()
+{
+    if (m_job) {
+        retireJob(m_job.data(), this);
+        m_job = nullptr;
+    }
+}
+
+void VerifyPage::finish(core::VerificationJob* job)
+{
+    job->deleteLater();
+    if (m_job == job)
+        m_job = nullptr;
+    emit completeChanged();
+}
+
+void VerifyPage::showResult(const core::VerificationResult& result)
+{
+    const auto set = m_viewer->setTests({virtualBallbarTest(result.before, tr("Before")), virtualBallbarTest(result.after, tr("After"))});
+    m_status->setText(set ? tr("G before %1 µm, after %2 µm; largest tool-tip error after rigid alignment %3 µm → %4 µm.")
+                                .arg(formatNumber(result.before.analysis.G_um, 2), formatNumber(result.after.analysis.G_um, 2),
+                                     formatNumber(result.before.rigidMaxUm, 2), formatNumber(result.after.rigidMaxUm, 2))
+                          : set.error());
+}
+
+} // namespace hc::ui
