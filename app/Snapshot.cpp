@@ -6,6 +6,7 @@
 #include "ui/ProfileEditor.h"
 #include "ui/RecordBrowser.h"
 #include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -158,13 +159,8 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     const auto& state = wizard.state();
     if (state.verification) {
         auto record = [](const solver::CircleSimulation& sim, const QString& label) {
-            storage::CircularTestRecord r;
-            r.label = label;
-            r.created = QDateTime::currentDateTimeUtc();
-            r.mode = u"actuators"_s;
-            r.instrument = QApplication::translate("hc::app::Snapshot", "virtual ball-bar");
-            r.temperatureC = 20.0;
-            r.trace = sim.trace;
+            storage::CircularTestRecord r = ui::virtualBallbarTest(sim, label);
+            r.temperatureC = 20.0; // so that the viewer shows a recorded temperature
             return r;
         };
         if (auto set = viewer.setTests({record(state.verification->before, QApplication::translate("hc::app::Snapshot", "Before")),
