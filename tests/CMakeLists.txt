@@ -29,6 +29,8 @@ hybridcal_add_test(storage/tst_profilefile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_strictjson.cpp LIBS hybridcal_storage)
 hybridcal_add_test(core/tst_job.cpp LIBS hybridcal_core)
 hybridcal_add_test(core/tst_jobs.cpp LIBS hybridcal_core)
+hybridcal_add_test(core/tst_truthpresets.cpp LIBS hybridcal_core)
+hybridcal_add_test(core/tst_calibrationstore.cpp LIBS hybridcal_core)
 hybridcal_add_test(cli/tst_commandline.cpp LIBS hybridcal_storage)
 add_dependencies(cli_tst_commandline hybridcal)
 

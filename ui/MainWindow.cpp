@@ -1,6 +1,6 @@
 #include "ui/MainWindow.h"
 
-#include "ui/CalibrationWizard.h"
+#include "ui/wizard/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/Icons.h"
 #include "ui/ProfileEditor.h"
