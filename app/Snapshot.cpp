@@ -149,6 +149,9 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
         if (auto* pdf = wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s))
             pdf->setText(temp.filePath(u"report.pdf"_s));
         wizard.button(QWizard::FinishButton)->click();
+        // Stored in the background; the wizard closes once everything is written.
+        if (!waitFor([&]() { return wizard.result() == QDialog::Accepted; }, 60000))
+            problems << QApplication::translate("hc::app::Snapshot", "the wizard did not save");
         settle();
     }
     window.reload();

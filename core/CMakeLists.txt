@@ -9,6 +9,8 @@ add_library(hybridcal_core STATIC
   VerificationJob.cpp VerificationJob.h
   PlanJob.cpp PlanJob.h
   LoadTestsJob.cpp LoadTestsJob.h
+  AcquireJob.cpp AcquireJob.h
+  StoreCalibrationJob.cpp StoreCalibrationJob.h
   Tr.h
   ImportJob.cpp ImportJob.h
   TraceImport.cpp TraceImport.h

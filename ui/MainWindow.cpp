@@ -256,6 +256,7 @@ void MainWindow::startCalibration()
         return;
     }
     auto* wizard = new CalibrationWizard(m_profilesPage->model()->records(), &*m_db, this);
+    wizard->setDatabaseLocation(m_connectionLocation);
     wizard->setAttribute(Qt::WA_DeleteOnClose);
     const qint64 id = m_profilesPage->currentProfileId();
     wizard->selectProfile(id);

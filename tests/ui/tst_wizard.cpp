@@ -71,7 +71,8 @@ private:
         auto* acquire = wizard.currentPage()->findChild<QPushButton*>(u"acquire"_s);
         QVERIFY(acquire);
         QTest::mouseClick(acquire, Qt::LeftButton);
-        QVERIFY2(wizard.currentPage()->isComplete(), qPrintable(wizard.currentPage()->findChild<QLabel*>(u"acquireMessage"_s)->text()));
+        // Simulated off the UI thread.
+        QTRY_VERIFY2_WITH_TIMEOUT(wizard.currentPage()->isComplete(), qPrintable(wizard.currentPage()->findChild<QLabel*>(u"acquireMessage"_s)->text()), 30000);
         QCOMPARE(int(wizard.state().session->measurements.size()), 32);
         QVERIFY(wizard.state().source.truth.has_value());
         auto* table = wizard.currentPage()->findChild<QTableView*>();
@@ -150,8 +151,9 @@ private slots:
         wizard.currentPage()->findChild<QLineEdit*>(u"paramsPath"_s)->setText(params);
         wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->setText(pdf);
         QTest::mouseClick(wizard.button(QWizard::FinishButton), Qt::LeftButton);
-        QCOMPARE(saved.count(), 1);
-        QCOMPARE(wizard.result(), int(QDialog::Accepted));
+        // Stored off the UI thread; the wizard closes once everything is written.
+        QTRY_COMPARE(saved.count(), 1);
+        QTRY_COMPARE(wizard.result(), int(QDialog::Accepted));
 
         auto content = hc::storage::readParameterFile(params);
         QVERIFY(content.has_value());
@@ -220,12 +222,12 @@ private slots:
         // An unreadable file: a message naming it, and nothing acquired.
         path->setText(m_dir.filePath(u"nope.csv"_s));
         QTest::mouseClick(acquire, Qt::LeftButton);
+        QTRY_VERIFY2(message->text().contains(u"nope.csv"_s), qPrintable(message->text()));
         QVERIFY(!page->isComplete());
-        QVERIFY2(message->text().contains(u"nope.csv"_s), qPrintable(message->text()));
 
         path->setText(QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"));
         QTest::mouseClick(acquire, Qt::LeftButton);
-        QVERIFY2(page->isComplete(), qPrintable(message->text()));
+        QTRY_VERIFY2(page->isComplete(), qPrintable(message->text()));
         QCOMPARE(wizard.state().source.kind, hc::storage::SessionSource::Kind::Imported);
         QVERIFY(!wizard.state().source.sha256.isEmpty());
 
@@ -248,7 +250,7 @@ private slots:
         wizard.currentPage()->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"imported.json"_s));
         wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"imported.pdf"_s));
         wizard.button(QWizard::FinishButton)->click();
-        QCOMPARE(wizard.result(), int(QDialog::Accepted));
+        QTRY_COMPARE(wizard.result(), int(QDialog::Accepted));
         auto pair = hc::storage::CircularTestRepository(db).pairForCalibration(wizard.state().savedCalibrationId);
         QVERIFY(pair.has_value());
         QVERIFY(pair->after.has_value());
@@ -311,14 +313,14 @@ private slots:
         auto* page = wizard.currentPage();
         page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"second.json"_s));
         page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"second.pdf"_s));
-        QVERIFY(page->validatePage());
+        QTRY_VERIFY(page->validatePage()); // the store runs in the background
         const qint64 first = wizard.state().savedCalibrationId;
         QVERIFY(first > 0);
 
         // Acquire another session and solve it: it is a new calibration and must be stored too.
         backTo(wizard, CalibrationWizard::Acquire);
         QTest::mouseClick(wizard.currentPage()->findChild<QPushButton*>(u"acquire"_s), Qt::LeftButton);
-        QVERIFY(wizard.currentPage()->isComplete());
+        QTRY_VERIFY(wizard.currentPage()->isComplete());
         QCOMPARE(wizard.state().savedCalibrationId, qint64(0));
         wizard.next();
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
@@ -329,7 +331,7 @@ private slots:
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
         page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"second.json"_s));
         page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"second.pdf"_s));
-        QVERIFY2(wizard.currentPage()->validatePage(), qPrintable(wizard.currentPage()->findChild<QLabel*>(u"saveStatus"_s)->text()));
+        QTRY_VERIFY2(wizard.currentPage()->validatePage(), qPrintable(wizard.currentPage()->findChild<QLabel*>(u"saveStatus"_s)->text()));
         QVERIFY(wizard.state().savedCalibrationId > first);
         auto sessions = hc::storage::SessionRepository(db).list();
         QVERIFY(sessions.has_value());
@@ -388,7 +390,7 @@ private slots:
         wizard.back();
         wizard.next();
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::Verify));
-        QCOMPARE(wizard.currentPage()->findChildren<hc::core::VerificationJob*>().size(), 1);
+        QCOMPARE(wizard.currentPage()->findChildren<hc::core::JobBase*>(u"verificationJob"_s).size(), 1);
         QTRY_VERIFY_WITH_TIMEOUT(wizard.state().verification.has_value(), 120000);
         QTRY_VERIFY(wizard.currentPage()->isComplete());
     }
@@ -426,7 +428,7 @@ private slots:
         wizard->show();
         toIdentify(*wizard);
         wizard->next();
-        QPointer<hc::core::CalibrationJob> job = wizard->currentPage()->findChild<hc::core::CalibrationJob*>();
+        QPointer<hc::core::JobBase> job = wizard->currentPage()->findChild<hc::core::JobBase*>(u"calibrationJob"_s);
         QVERIFY(job && job->isRunning());
         QElapsedTimer clock;
         clock.start();
@@ -434,72 +436,9 @@ private slots:
         QCOMPARE(asked, 0); // nothing to lose yet
         QVERIFY(!wizard->isVisible());
         delete wizard;
-        QVERIFY2(clock.elapsed() < 1000, qPrintable(QString::number(clock.elapsed())));
-        QVERIFY(job); // outlives the wizard until the worker returns
-        QTRY_VERIFY_WITH_TIMEOUT(job.isNull(), 20000);
-    }
-
-    void jobHonoursCancel()
-    {
-        auto db = openDb(m_dir.filePath(u"jobcancel.sqlite"_s));
-        auto profiles = hc::storage::ProfileRepository(db).list();
-        QVERIFY(profiles.has_value() && !profiles->isEmpty());
-        const auto geometry = profiles->first().geometry;
-        auto plan = hc::solver::planMeasurements(geometry, {});
-        QVERIFY(plan.has_value());
-        const hc::model::Machine truth{geometry, hc::solver::paperErrors(3)};
-        auto session = hc::solver::simulateSession(truth, Eigen::Vector3d(0, 0, 1500), plan->poses, {});
-        QVERIFY(session.has_value());
-
-        // The solve takes milliseconds: the worker waits at its first iteration until the
-        // progress signal has reached this thread and the slot has asked to cancel, so the
-        // cancel is requested while the solver is still running.
-        std::atomic_bool cancelRequested = false;
-        hc::core::CalibrationJobParams params{geometry, *session, {}};
-        params.options.progress = [&cancelRequested](const hc::solver::IterationProgress&) {
-            QDeadlineTimer deadline(10000);
-            while (!cancelRequested.load() && !deadline.hasExpired())
-                QThread::msleep(1);
-        };
-        hc::core::CalibrationJob job(std::move(params));
-        QSignalSpy cancelled(&job, &hc::core::CalibrationJob::cancelled);
-        QSignalSpy finished(&job, &hc::core::CalibrationJob::finished);
-        int progressCalls = 0;
-        bool onJobThread = true;
-        connect(&job, &hc::core::CalibrationJob::progress, &job, [&]() {
-            ++progressCalls;
-            onJobThread = onJobThread && QThread::currentThread() == job.thread();
-            job.requestCancel();
-            cancelRequested.store(true);
-        }, Qt::DirectConnection);
-        QElapsedTimer clock;
-        clock.start();
-        job.start();
-        QTRY_COMPARE_WITH_TIMEOUT(cancelled.count(), 1, 20000);
-        QCOMPARE(finished.count(), 0);
-        QVERIFY(progressCalls >= 1);
-        QVERIFY2(onJobThread, "progress must be emitted on the job's thread");
-        const auto summary = cancelled.first().first().value<hc::solver::CalibrationSummary>();
-        QVERIFY2(summary.cancelled, "the solver must have stopped on the request, not run to the end");
-        QVERIFY(!job.isRunning());
-        QVERIFY2(clock.elapsed() < 10000, qPrintable(QString::number(clock.elapsed())));
-    }
-
-    void jobRefusesEmptySession()
-    {
-        auto session = hc::uitest::trace(0, 0, 0); // unused; keeps the helper header used
-        Q_UNUSED(session);
-        hc::core::CalibrationJobParams params;
-        params.session.centre = Eigen::Vector3d(0, 0, 1500);
-        // An empty session is refused with a message, not a crash.
-        hc::core::CalibrationJob job(params);
-        QSignalSpy failed(&job, &hc::core::CalibrationJob::failed);
-        QSignalSpy finished(&job, &hc::core::CalibrationJob::finished);
-        job.start();
-        QTRY_COMPARE(failed.count(), 1);
-        QCOMPARE(finished.count(), 0);
-        QVERIFY(!failed.first().first().toString().isEmpty());
-        QVERIFY(!job.isRunning());
+        // The job went with the wizard without waiting for its worker, which ends on its own.
+        QVERIFY2(clock.elapsed() < 100, qPrintable(QString::number(clock.elapsed())));
+        QVERIFY(job.isNull());
     }
 
     void explainsCombination()

@@ -126,52 +126,70 @@ void AcquirePage::acquire()
     auto& s = m_wizard.state();
     s.clearSession();
     m_model->setRecords({});
+    core::AcquireJobParams params;
     if (m_import->isChecked()) {
-        auto record = storage::readSessionForImport(m_path->text());
-        if (!record) {
-            s.rejectedRows = record.error().toString();
-            fail(tr("The file was refused, nothing was imported: %1").arg(s.rejectedRows));
-            emit completeChanged();
-            return;
-        }
-        s.session = storage::toMeasurementSession(*record);
-        s.source = record->source;
-        s.centre = s.session->centre;
-        s.rejectedRows.clear();
+        params.kind = core::AcquireJobParams::Kind::Import;
+        params.path = m_path->text();
     } else {
         if (!s.plan) {
             fail(tr("Go back and compute a plan first."));
             emit completeChanged();
             return;
         }
-        const auto preset = static_cast<core::TruthPreset>(m_preset->currentData().toInt());
-        const auto seed = std::uint64_t(m_seed->value());
-        const model::Machine truth{s.profile.geometry, core::truthPresetErrors(preset, seed)};
-        solver::SimulationOptions options;
-        options.seed = seed;
-        options.noise.ballbarUm = m_noise->value();
-        options.noise.actuatorUm = m_noise->value();
-        auto session = solver::simulateSession(truth, s.centre, s.plan->poses, options);
-        if (!session) {
-            fail(tr("Simulation failed: %1").arg(QString::fromStdString(session.error().message)));
-            emit completeChanged();
-            return;
+        params.kind = core::AcquireJobParams::Kind::Simulate;
+        params.geometry = s.profile.geometry;
+        params.centre = s.centre;
+        params.poses = s.plan->poses;
+        params.preset = static_cast<core::TruthPreset>(m_preset->currentData().toInt());
+        params.seed = std::uint64_t(m_seed->value());
+        params.noiseUm = m_noise->value();
+        params.barLengthMm = s.barLengthMm;
+    }
+    // Read or simulated on a worker; a newer request replaces one still running.
+    delete m_job;
+    m_job = core::makeAcquireJob(std::move(params), this);
+    core::AcquireJob* job = m_job;
+    const bool importing = m_import->isChecked();
+    connect(job, &core::JobBase::succeeded, this, [this, job]() { show(*job->result()); });
+    connect(job, &core::JobBase::failed, this, [this, importing](const QString& message) {
+        auto& state = m_wizard.state();
+        if (importing) {
+            state.rejectedRows = message;
+            fail(tr("The file was refused, nothing was imported: %1").arg(message));
+        } else {
+            fail(tr("Simulation failed: %1").arg(message));
         }
-        session->nominalLength = s.barLengthMm;
-        s.session = *session;
-        s.source = {};
-        s.source.kind = storage::SessionSource::Kind::Simulated;
-        s.source.seed = seed;
-        s.source.truth = truth.errors;
+        m_acquire->setEnabled(true);
+        emit completeChanged();
+    });
+    m_acquire->setEnabled(false);
+    m_message->setText(importing ? tr("Reading %1…").arg(m_path->text()) : tr("Simulating the session…"));
+    job->start();
+    emit completeChanged();
+}
+
+void AcquirePage::cleanupPage()
+{
+    delete m_job; // going Back: a read or simulation still running is not wanted any more
+    m_acquire->setEnabled(true);
+}
+
+void AcquirePage::show(const core::AcquiredSession& acquired)
+{
+    m_acquire->setEnabled(true);
+    auto& s = m_wizard.state();
+    s.session = acquired.session;
+    s.source = acquired.source;
+    if (acquired.source.kind == storage::SessionSource::Kind::Imported) {
+        s.centre = s.session->centre;
+        s.rejectedRows.clear();
     }
     QList<MeasurementView> rows;
     for (std::size_t i = 0; i < s.session->measurements.size(); ++i)
         rows.append({int(i) + 1, s.session->measurements[i]});
     m_model->setRecords(rows);
-    solver::IdentificationOptions check;
-    const std::string problem = solver::validateSession(*s.session, check);
-    if (!problem.empty()) {
-        fail(tr("%1 poses read, but the session cannot be identified: %2").arg(rows.size()).arg(QString::fromStdString(problem)));
+    if (!acquired.problem.isEmpty()) {
+        fail(tr("%1 poses read, but the session cannot be identified: %2").arg(rows.size()).arg(acquired.problem));
         s.session.reset();
     } else {
         m_message->setText(tr("%1 poses ready (%2).")

@@ -1,7 +1,9 @@
 #pragma once
 
+#include "core/AcquireJob.h"
 #include "model/Measurement.h"
 
+#include <QPointer>
 #include <QWizardPage>
 
 class QComboBox;
@@ -26,6 +28,7 @@ public:
     explicit AcquirePage(CalibrationWizard& wizard, QWidget* parent = nullptr);
 
     void initializePage() override;
+    void cleanupPage() override;
     bool isComplete() const override;
 
 private:
@@ -37,6 +40,7 @@ private:
 
     void fail(const QString& text);
     void acquire();
+    void show(const core::AcquiredSession& acquired);
 
     CalibrationWizard& m_wizard;
     RecordTableModel<MeasurementView>* m_model;
@@ -47,6 +51,7 @@ private:
     QDoubleSpinBox* m_noise;
     QPushButton* m_acquire;
     QLabel* m_message;
+    QPointer<core::AcquireJob> m_job;
 };
 
 } // namespace hc::ui

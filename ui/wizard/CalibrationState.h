@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/MonteCarloJob.h"
+#include "core/VerificationJob.h"
 #include "solver/Identification.h"
 #include "solver/Planning.h"
 #include "storage/Records.h"

@@ -7,6 +7,7 @@
 #include "ui/wizard/SavePage.h"
 #include "ui/wizard/SetupPage.h"
 #include "ui/wizard/VerifyPage.h"
+#include "storage/Database.h"
 
 #include <QMessageBox>
 
@@ -15,7 +16,7 @@ using namespace Qt::Literals::StringLiterals;
 namespace hc::ui {
 
 CalibrationWizard::CalibrationWizard(const QList<storage::MachineProfile>& profiles, storage::Database* db, QWidget* parent)
-    : QWizard(parent), m_profiles(profiles), m_db(db)
+    : QWizard(parent), m_profiles(profiles), m_db(db), m_databaseLocation(db ? db->location() : QString())
 {
     setWindowTitle(tr("Guided calibration"));
     setObjectName(u"CalibrationWizard"_s);

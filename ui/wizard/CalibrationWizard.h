@@ -32,6 +32,10 @@ public:
     const CalibrationState& state() const { return m_state; }
     const QList<storage::MachineProfile>& profiles() const { return m_profiles; }
     storage::Database* database() const { return m_db; }
+    /// Where the workers that store the calibration open their own connection (default: the
+    /// database's own location; the main window sets the full connection string).
+    const QString& databaseLocation() const { return m_databaseLocation; }
+    void setDatabaseLocation(const QString& location) { m_databaseLocation = location; }
     /// Asks before an unsaved calibration is thrown away (tests replace the message box).
     void setConfirmation(std::function<bool(const QString&)> confirm) { m_confirm = std::move(confirm); }
 
@@ -45,6 +49,7 @@ signals:
 private:
     QList<storage::MachineProfile> m_profiles;
     storage::Database* m_db = nullptr;
+    QString m_databaseLocation;
     CalibrationState m_state;
     std::function<bool(const QString&)> m_confirm;
     IdentifyPage* m_identifyPage = nullptr;

@@ -83,7 +83,7 @@ void IdentifyPage::initializePage()
 void IdentifyPage::cleanupPage()
 {
     if (m_job)
-        m_job->requestCancel();
+        m_job->cancel();
 }
 
 bool IdentifyPage::isComplete() const
@@ -95,9 +95,30 @@ bool IdentifyPage::isComplete() const
 void IdentifyPage::retireRunningJob()
 {
     if (m_job) {
-        retireJob(m_job.data(), this);
+        // Deleting a job cancels it and never waits for its worker, which ends on its own.
+        m_job->disconnect(this);
+        m_job->deleteLater();
         m_job = nullptr;
     }
+}
+
+void IdentifyPage::showProgress(const core::CalibrationProgress& progress)
+{
+    const solver::IterationProgress* latest = progress.latest();
+    if (!latest)
+        return;
+    m_cost->setText(tr("Stage %1 · iteration %2 · cost %3 µm²").arg(latest->stage).arg(latest->iteration).arg(QLocale().toString(latest->cost, 'g', 6)));
+    // Every iteration so far, however few progress signals got through.
+    for (int g = 0; g < m_costPlot->graphCount(); ++g)
+        m_costPlot->graph(g)->data()->clear();
+    for (const solver::IterationProgress& it : progress.iterations)
+        if (it.stage >= 1 && it.stage <= 2 && it.cost > 0)
+            m_costPlot->graph(it.stage - 1)->addData(it.iteration, it.cost);
+    m_costPlot->rescaleAxes();
+    m_costPlot->xAxis->setRange(-0.5, std::max(10.0, m_costPlot->xAxis->range().upper + 0.5));
+    const QCPRange y = m_costPlot->yAxis->range();
+    m_costPlot->yAxis->setRange(y.lower / 3, y.upper * 3);
+    m_costPlot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void IdentifyPage::start()
@@ -109,25 +130,18 @@ void IdentifyPage::start()
     retireRunningJob();
     s.clearResults();
     core::CalibrationJobParams params{s.profile.geometry, *s.session, s.identification};
-    m_job = new core::CalibrationJob(std::move(params), this);
-    connect(m_job, &core::CalibrationJob::progress, this, [this](int stage, int iteration, double cost) {
-        m_cost->setText(tr("Stage %1 · iteration %2 · cost %3 µm²").arg(stage).arg(iteration).arg(QLocale().toString(cost, 'g', 6)));
-        if (stage >= 1 && stage <= 2 && cost > 0) {
-            m_costPlot->graph(stage - 1)->addData(iteration, cost);
-            m_costPlot->rescaleAxes();
-            m_costPlot->xAxis->setRange(-0.5, std::max(10.0, m_costPlot->xAxis->range().upper + 0.5));
-            const QCPRange y = m_costPlot->yAxis->range();
-            m_costPlot->yAxis->setRange(y.lower / 3, y.upper * 3);
-            m_costPlot->replot(QCustomPlot::rpQueuedReplot);
-        }
-    });
-    connect(m_job, &core::CalibrationJob::finished, this, [this](const solver::CalibrationSummary& summary) {
+    m_job = core::makeCalibrationJob(std::move(params), this);
+    core::CalibrationJob* job = m_job;
+    connect(job, &core::JobBase::progressChanged, this, [this, job]() { showProgress(job->progress()); });
+    connect(job, &core::JobBase::succeeded, this, [this, job]() {
+        showProgress(job->progress());
+        const solver::CalibrationSummary& summary = *job->result();
         m_wizard.state().summary = summary;
         done(summary.ok ? tr("Done: %1").arg(QString::fromStdString(summary.message))
                         : tr("Finished with problems: %1").arg(QString::fromStdString(summary.message)));
     });
-    connect(m_job, &core::CalibrationJob::cancelled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });
-    connect(m_job, &core::CalibrationJob::failed, this, [this](const QString& message) { done(tr("The solve failed: %1").arg(message)); });
+    connect(job, &core::JobBase::canceled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });
+    connect(job, &core::JobBase::failed, this, [this](const QString& message) { done(tr("The solve failed: %1").arg(message)); });
     m_status->setText(tr("Solving %1 measurements…").arg(s.session->measurements.size()));
     for (int g = 0; g < m_costPlot->graphCount(); ++g)
         m_costPlot->graph(g)->data()->clear();

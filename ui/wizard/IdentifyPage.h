@@ -8,9 +8,7 @@ class QLabel;
 class QProgressBar;
 class QPushButton;
 
-namespace hc::core {
-class CalibrationJob;
-}
+#include "core/CalibrationJob.h"
 
 namespace hc::ui {
 
@@ -34,6 +32,7 @@ public:
 private:
     void start();
     void done(const QString& text);
+    void showProgress(const core::CalibrationProgress& progress);
 
     CalibrationWizard& m_wizard;
     QPointer<core::CalibrationJob> m_job;

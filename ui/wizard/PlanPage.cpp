@@ -13,7 +13,6 @@
 #include <QRadioButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 #include <algorithm>
 #include <cmath>
@@ -73,8 +72,8 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     layout->addWidget(m_preview, 1);
     layout->addWidget(m_indices);
     connect(m_update, &QPushButton::clicked, this, [this]() { computePlan(); });
-    connect(&m_watcher, &QFutureWatcher<PlanResult>::finished, this,
-            [this]() { showPlan(m_watcher.result()); });
+    // Choosing the other plan shows it at once (a newer plan replaces one still being computed).
+    connect(m_optimal, &QRadioButton::toggled, this, [this]() { computePlan(); });
 }
 
 void PlanPage::initializePage()
@@ -83,7 +82,7 @@ void PlanPage::initializePage()
         computePlan();
 }
 
-bool PlanPage::isComplete() const { return m_wizard.state().plan.has_value() && !m_watcher.isRunning(); }
+bool PlanPage::isComplete() const { return m_wizard.state().plan.has_value() && !(m_job && m_job->isRunning()); }
 
 void PlanPage::computePlan()
 {
@@ -101,13 +100,16 @@ void PlanPage::computePlan()
     }
     m_indices->setText(tr("Computing the plan…"));
     m_update->setEnabled(false);
-    m_watcher.setFuture(QtConcurrent::run([geometry = s.profile.geometry, options = s.planOptions]() {
-        return solver::planMeasurements(geometry, options);
-    }));
+    delete m_job; // cancels a search still running; never waits for it
+    m_job = core::makePlanJob({s.profile.geometry, s.planOptions}, this);
+    core::PlanJob* job = m_job;
+    connect(job, &core::JobBase::succeeded, this, [this, job]() { showPlan(*job->result()); });
+    connect(job, &core::JobBase::failed, this, [this](const QString& message) { showPlan(std::unexpected(message)); });
+    job->start();
     emit completeChanged();
 }
 
-void PlanPage::showPlan(const PlanResult& plan)
+void PlanPage::showPlan(const core::Result<solver::MeasurementPlan>& plan)
 {
     m_update->setEnabled(true);
     auto& s = m_wizard.state();
@@ -115,7 +117,7 @@ void PlanPage::showPlan(const PlanResult& plan)
         for (QCPGraph* g : rect->graphs())
             m_preview->removeGraph(g);
     if (!plan) {
-        m_indices->setText(tr("<span style='color:#b00020'>No plan: %1</span>").arg(QString::fromStdString(plan.error().message).toHtmlEscaped()));
+        m_indices->setText(tr("<span style='color:#b00020'>No plan: %1</span>").arg(plan.error().toHtmlEscaped()));
         m_preview->replot();
         emit completeChanged();
         return;

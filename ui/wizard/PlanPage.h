@@ -1,12 +1,9 @@
 #pragma once
 
-#include "solver/Planning.h"
-#include "solver/SolverError.h"
+#include "core/PlanJob.h"
 
-#include <QFutureWatcher>
+#include <QPointer>
 #include <QWizardPage>
-
-#include <expected>
 
 class QCPAxisRect;
 class QCustomPlot;
@@ -31,10 +28,8 @@ public:
     bool isComplete() const override;
 
 private:
-    using PlanResult = std::expected<solver::MeasurementPlan, solver::SolverError>;
-
     void computePlan();
-    void showPlan(const PlanResult& plan);
+    void showPlan(const core::Result<solver::MeasurementPlan>& plan);
 
     CalibrationWizard& m_wizard;
     QCustomPlot* m_preview;
@@ -44,7 +39,7 @@ private:
     QDoubleSpinBox* m_tilt;
     QPushButton* m_update;
     QLabel* m_indices;
-    QFutureWatcher<PlanResult> m_watcher;
+    QPointer<core::PlanJob> m_job;
 };
 
 } // namespace hc::ui

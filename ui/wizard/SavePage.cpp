@@ -1,6 +1,6 @@
 #include "ui/wizard/SavePage.h"
 
-#include "core/CalibrationStore.h"
+#include "core/StoreCalibrationJob.h"
 #include "core/ReportJson.h"
 #include "core/TraceImport.h"
 #include "solver/CircularAnalysis.h"
@@ -9,6 +9,7 @@
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
 
+#include <QAbstractButton>
 #include <QCheckBox>
 #include <QDateTime>
 #include <QDir>
@@ -16,6 +17,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QStandardPaths>
+
+#include <utility>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -45,10 +48,19 @@ SavePage::SavePage(CalibrationWizard& wizard, CircularReportViewer* viewer, QWid
     form->addRow(m_writePdf, m_pdfPath);
     form->addRow(m_status);
     setButtonText(QWizard::FinishButton, tr("&Save and finish"));
+    // Pressing Finish saves in the background and closes the wizard once all is written; a
+    // validatePage() called otherwise (tests) saves without closing.
+    connect(&m_wizard, &QWizard::currentIdChanged, this, [this](int) {
+        if (QAbstractButton* finish = m_wizard.button(QWizard::FinishButton); finish && !m_finishHooked) {
+            m_finishHooked = true;
+            connect(finish, &QAbstractButton::pressed, this, [this]() { m_finishPressed = true; });
+        }
+    });
 }
 
 void SavePage::initializePage()
 {
+    m_saved = false;
     const auto& s = m_wizard.state();
     // Named after the profile and the time, so the previous calibration's files survive;
     // a path the user typed is kept.
@@ -71,24 +83,77 @@ void SavePage::initializePage()
 
 bool SavePage::validatePage()
 {
+    // The background save has ended with everything written: the page may be left.
+    if (std::exchange(m_saved, false))
+        return true;
+    if (m_job)
+        return false; // still storing
     auto& s = m_wizard.state();
-    storage::Database* db = m_wizard.database();
-    QStringList done, problems;
     if (!s.summary) {
         m_status->setText(tr("Nothing to save: the identification has not finished."));
         return false;
     }
-    if (m_store->isChecked() && !db)
+    const bool finishPressed = std::exchange(m_finishPressed, false);
+    QStringList done, problems;
+    if (m_store->isChecked() && !m_wizard.database())
         problems << tr("no database is open, so the session and calibration were not stored");
     else if (m_store->isChecked() && s.savedCalibrationId == 0) {
-        if (auto r = store(*db); r)
-            done << tr("stored as session %1, calibration %2").arg(s.savedSessionId).arg(s.savedCalibrationId);
-        else
-            problems << r.error();
+        // Stored off the UI thread on the worker's own connection; the files follow.
+        startStore(finishPressed);
+        return false;
     } else if (m_store->isChecked())
         done << tr("already stored as session %1, calibration %2").arg(s.savedSessionId).arg(s.savedCalibrationId);
-    else if (!db)
+    else if (!m_wizard.database())
         done << tr("not stored in a database (none is open)");
+    return writeFiles(done, problems);
+}
+
+void SavePage::startStore(bool finishWhenDone)
+{
+    auto& s = m_wizard.state();
+    QList<core::CircularTestToStore> tests;
+    if (s.verification) {
+        tests.append({virtualBallbarTest(s.verification->before, tr("before")), false});
+        tests.append({virtualBallbarTest(s.verification->after, tr("after")), true});
+    }
+    for (int i = 0; i < s.measuredTests.size(); ++i) {
+        storage::CircularTestRecord test = s.measuredTests[i];
+        if (const auto analysis = solver::analyseTrace(test.trace))
+            test.figures = core::circularFigures(*analysis);
+        // The first is the test before compensation, the last (of two or more) the one after.
+        const bool after = i > 0 && i == s.measuredTests.size() - 1;
+        tests.append({std::move(test), after});
+    }
+    core::StoreCalibrationJobParams params{m_wizard.databaseLocation(), s.profile.id, s.sessionRecord(), *s.summary,
+                                           core::calibrationReportJson(*s.summary), tests};
+    m_job = core::makeStoreCalibrationJob(std::move(params), this);
+    core::StoreCalibrationJob* job = m_job;
+    const int generation = s.resultsGeneration;
+    connect(job, &core::JobBase::succeeded, this, [this, job, generation, finishWhenDone]() {
+        job->deleteLater();
+        auto& state = m_wizard.state();
+        if (state.resultsGeneration != generation)
+            return; // the results were discarded meanwhile
+        // Only once committed: a rolled-back write is retried on the next press.
+        state.savedSessionId = job->result()->sessionId;
+        state.savedCalibrationId = job->result()->calibrationId;
+        const bool ok = writeFiles({tr("stored as session %1, calibration %2").arg(state.savedSessionId).arg(state.savedCalibrationId)}, {});
+        m_saved = ok;
+        if (ok && finishWhenDone)
+            m_wizard.accept();
+    });
+    connect(job, &core::JobBase::failed, this, [this, job](const QString& message) {
+        job->deleteLater();
+        m_status->setText(u"<span style='color:#b00020'>%1</span>"_s.arg(message.toHtmlEscaped()));
+    });
+    connect(job, &core::JobBase::canceled, job, &QObject::deleteLater);
+    m_status->setText(tr("Storing the session, the calibration and the circular tests…"));
+    job->start();
+}
+
+bool SavePage::writeFiles(QStringList done, QStringList problems)
+{
+    auto& s = m_wizard.state();
     if (m_writeParams->isChecked()) {
         storage::ParameterFileContent content;
         content.values = s.summary->estimate;
@@ -101,6 +166,7 @@ bool SavePage::validatePage()
             problems << r.error().toString();
     }
     if (m_writePdf->isChecked()) {
+        // The report is drawn from the viewer's widgets, so it is made on the UI thread.
         m_viewer->setMachineName(s.profile.name);
         m_viewer->setCalibrationSummary(summaryText(s));
         if (m_viewer->testCount() == 0)
@@ -137,32 +203,6 @@ QString SavePage::summaryText(const CalibrationState& s)
         .arg(b.parameters)
         .arg(formatNumber(b.residualRmsUm, 3))
         .arg(QString::fromStdString(s.summary->message));
-}
-
-std::expected<void, QString> SavePage::store(storage::Database& db)
-{
-    auto& s = m_wizard.state();
-    QList<core::CircularTestToStore> tests;
-    if (s.verification) {
-        tests.append({virtualBallbarTest(s.verification->before, tr("before")), false});
-        tests.append({virtualBallbarTest(s.verification->after, tr("after")), true});
-    }
-    for (int i = 0; i < s.measuredTests.size(); ++i) {
-        storage::CircularTestRecord test = s.measuredTests[i];
-        if (const auto analysis = solver::analyseTrace(test.trace))
-            test.figures = core::circularFigures(*analysis);
-        // The first is the test before compensation, the last (of two or more) the one after.
-        const bool after = i > 0 && i == s.measuredTests.size() - 1;
-        tests.append({std::move(test), after});
-    }
-    const auto stored =
-        core::storeCalibration(db, s.profile.id, s.sessionRecord(), *s.summary, core::calibrationReportJson(*s.summary), tests);
-    if (!stored)
-        return std::unexpected(stored.error());
-    // Only once committed: a rolled-back write must be retried on the next press.
-    s.savedSessionId = stored->sessionId;
-    s.savedCalibrationId = stored->calibrationId;
-    return {};
 }
 
 } // namespace hc::ui

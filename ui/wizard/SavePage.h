@@ -1,6 +1,9 @@
 #pragma once
 
 #include <QString>
+#include "core/StoreCalibrationJob.h"
+
+#include <QPointer>
 #include <QWizardPage>
 
 #include <expected>
@@ -35,14 +38,21 @@ signals:
 
 private:
     static QString summaryText(const CalibrationState& s);
-    /// Store session, calibration and tests; the state learns the ids once committed.
-    std::expected<void, QString> store(storage::Database& db);
+    /// Store session, calibration and tests on a worker; the state learns the ids once committed,
+    /// then the files are written.
+    void startStore(bool finishWhenDone);
+    /// The parameter file and the PDF report; true (and saved()) when everything asked is done.
+    bool writeFiles(QStringList done, QStringList problems);
 
     CalibrationWizard& m_wizard;
     CircularReportViewer* m_viewer;
     QCheckBox *m_store, *m_writeParams, *m_writePdf;
     QLineEdit *m_paramsPath, *m_pdfPath;
     QLabel* m_status;
+    QPointer<core::StoreCalibrationJob> m_job;
+    bool m_saved = false;         ///< everything asked for is stored and written
+    bool m_finishPressed = false; ///< the user pressed Finish (close once saved)
+    bool m_finishHooked = false;
 };
 
 } // namespace hc::ui

@@ -1,6 +1,6 @@
 #include "ui/wizard/VerifyPage.h"
 
-#include "core/MonteCarloJob.h"
+#include "core/VerificationJob.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
@@ -58,15 +58,16 @@ void VerifyPage::initializePage()
     core::VerificationJobParams params;
     params.truth = {s.profile.geometry, *s.source.truth};
     params.compensation = {s.profile.geometry, s.summary->estimate};
-    auto* job = new core::VerificationJob(params, this);
+    core::VerificationJob* job = core::makeVerificationJob(params, this);
     m_job = job;
     m_jobGeneration = s.resultsGeneration;
-    connect(job, &core::VerificationJob::finished, this, [this, job](const core::VerificationResult& result) {
-        m_wizard.state().verification = result;
-        showResult(result);
+    connect(job, &core::JobBase::succeeded, this, [this, job]() {
+        m_wizard.state().verification = *job->result();
+        showResult(*job->result());
         finish(job);
     });
-    connect(job, &core::VerificationJob::failed, this, [this, job](const QString& message) {
+    connect(job, &core::JobBase::canceled, this, [this, job]() { finish(job); });
+    connect(job, &core::JobBase::failed, this, [this, job](const QString& message) {
         m_status->setText(tr("<span style='color:#b00020'>%1</span>").arg(message.toHtmlEscaped()));
         finish(job);
     });
@@ -80,7 +81,9 @@ bool VerifyPage::isComplete() const { return !m_job; }
 void VerifyPage::retireRunningJob()
 {
     if (m_job) {
-        retireJob(m_job.data(), this);
+        // Deleting a job cancels it and never waits for its worker, which ends on its own.
+        m_job->disconnect(this);
+        m_job->deleteLater();
         m_job = nullptr;
     }
 }

@@ -5,10 +5,7 @@
 
 class QLabel;
 
-namespace hc::core {
-class VerificationJob;
-struct VerificationResult;
-}
+#include "core/VerificationJob.h"
 
 namespace hc::ui {
 

@@ -47,19 +47,5 @@ QString defaultOutputName(const QString& profile, const QString& suffix);
 /// A circular test simulated on the virtual prototype, as shown and stored (figures included).
 storage::CircularTestRecord virtualBallbarTest(const solver::CircleSimulation& simulation, const QString& label);
 
-/// Detach a job from its page and let it delete itself when its worker returns: nothing of the
-/// page is called any more, and no destructor waits for the worker on the UI thread.
-template <class Job>
-void retireJob(Job* job, QObject* owner)
-{
-    QObject::disconnect(job, nullptr, owner, nullptr);
-    job->setParent(nullptr);
-    QObject::connect(job, &Job::finished, job, &QObject::deleteLater);
-    QObject::connect(job, &Job::failed, job, &QObject::deleteLater);
-    if constexpr (requires { &Job::cancelled; }) {
-        QObject::connect(job, &Job::cancelled, job, &QObject::deleteLater);
-        job->requestCancel();
-    }
-}
 
 } // namespace hc::ui
