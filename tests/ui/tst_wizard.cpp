@@ -222,7 +222,8 @@ private slots:
         // An unreadable file: a message naming it, and nothing acquired.
         path->setText(m_dir.filePath(u"nope.csv"_s));
         QTest::mouseClick(acquire, Qt::LeftButton);
-        QTRY_VERIFY2(message->text().contains(u"nope.csv"_s), qPrintable(message->text()));
+        QTRY_VERIFY2(message->text().contains(u"refused"_s), qPrintable(message->text()));
+        QVERIFY2(message->text().contains(u"nope.csv"_s), qPrintable(message->text()));
         QVERIFY(!page->isComplete());
 
         path->setText(QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"));

@@ -67,7 +67,7 @@ IdentifyPage::IdentifyPage(CalibrationWizard& wizard, QWidget* parent) : QWizard
     layout->addWidget(m_costPlot, 1);
     connect(m_cancel, &QPushButton::clicked, this, [this]() {
         if (m_job) {
-            m_job->requestCancel();
+            m_job->cancel();
             m_status->setText(tr("Cancelling…"));
         }
     });
