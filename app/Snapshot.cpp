@@ -25,6 +25,8 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
+using namespace hc::ui;
+
 namespace {
 
 /// Let queued signals, layouts and replots settle.
