@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <utility>
@@ -52,18 +53,30 @@ double sumSquaredResiduals(std::span<const Eigen::Vector2d> q, const Eigen::Vect
 }
 
 // ---------------------------------------------------------------------------------------
-// Minimum zone: the linearised problem at a centre c is the LP
-//     min a − b  s.t.  b ≤ r_k − u_k·δ ≤ a   (u_k = (p_k − c)/r_k),
-// solved through its dual, which has only four equality rows:
-//     min Σ μ_k ρ_k − Σ λ_k ρ_k  s.t.  Σ λ_k u_k − Σ μ_k u_k = 0, Σ λ = 1, Σ μ = 1, λ, μ ≥ 0.
-// Four rows make a revised simplex with a 4×4 basis, refactorised every pivot, both exact
-// and numerically quiet; δ is read from the simplex multipliers (δ = −y₀₁).
+// Minimum zone. About a centre c the radii are r_k(c + δ) = r_k − u_k·δ + O(|δ|²/r_k), with
+// u_k = (p_k − c)/r_k, so the zone about c + δ is, to that order, the LP
+//     min a − b  s.t.  b ≤ ρ_k − u_k·δ ≤ a   for every k                               (P)
+// (ρ_k: r_k shifted and scaled, see minimumZone). It is solved through its dual, which has only
+// four equality rows:
+//     min Σ μ_k ρ_k − Σ λ_k ρ_k  s.t.  Σ λ_k u_k − Σ μ_k u_k = 0, Σ λ = 1, Σ μ = 1, λ, μ ≥ 0,
+// by a revised simplex with a 4×4 basis (refactorised every pivot, Bland's rule); δ, a and b are
+// the simplex multipliers. Only a handful of the n points matter at the optimum (two outer and
+// two inner ones, generically), so (P) is solved by constraint generation: solve it exactly on a
+// small working set, check every point against the solution (O(n)), add the violated ones and
+// solve again. A solution of the restricted problem that satisfies every constraint solves the
+// whole problem. The outer iteration re-linearises about the new centre (sequential LP); at a
+// centre where (P) offers no improvement, the KKT conditions of the true minimax problem hold:
+// the convex hulls of the outer and of the inner radial directions intersect.
 
 struct LinearisedZone {
-    Eigen::Vector2d step = Eigen::Vector2d::Zero(); ///< in the units of ρ
+    Eigen::Vector2d step = Eigen::Vector2d::Zero(); ///< δ, in the units of ρ
+    double upper = 0;                               ///< a
+    double lower = 0;                               ///< b
+    std::array<int, 4> basis{};                     ///< working-set indices of the basic columns (λ: k, μ: m + k)
     bool solved = false;
 };
 
+/// Solves (P) on the working set `u`, `rho` (m points) exactly.
 LinearisedZone solveLinearisedZone(const std::vector<Eigen::Vector2d>& u, const std::vector<double>& rho)
 {
     const int n = static_cast<int>(u.size());
@@ -100,7 +113,6 @@ LinearisedZone solveLinearisedZone(const std::vector<Eigen::Vector2d>& u, const 
     constexpr double kReducedCostTolerance = 1e-12;
     constexpr double kPivotTolerance = 1e-9;
     const int maxPivots = 50 * columns + 100;
-    Eigen::Vector4d y = Eigen::Vector4d::Zero();
     for (int pivot = 0; pivot < maxPivots; ++pivot) {
         Eigen::Matrix4d B;
         Eigen::Vector4d cB;
@@ -112,7 +124,7 @@ LinearisedZone solveLinearisedZone(const std::vector<Eigen::Vector2d>& u, const 
         if (!lu.isInvertible())
             return {};
         const Eigen::Vector4d xB = lu.solve(b);
-        y = lu.transpose().solve(cB);
+        const Eigen::Vector4d y = lu.transpose().solve(cB);
 
         // Bland's rule (lowest index enters, lowest index leaves) cannot cycle, and the
         // symmetric traces this sees are highly degenerate.
@@ -123,8 +135,17 @@ LinearisedZone solveLinearisedZone(const std::vector<Eigen::Vector2d>& u, const 
             if (cost(j) - column(j).dot(y) < -kReducedCostTolerance)
                 entering = j;
         }
-        if (entering < 0)
-            return {Eigen::Vector2d(-y[0], -y[1]), true};
+        if (entering < 0) {
+            // Reduced costs ≥ 0 are the primal constraints: λ_k: ρ_k − δ·u_k ≤ −y₂ = a,
+            // μ_k: ρ_k − δ·u_k ≥ y₃ = b, with δ = −(y₀, y₁).
+            LinearisedZone zone;
+            zone.step = Eigen::Vector2d(-y[0], -y[1]);
+            zone.upper = -y[2];
+            zone.lower = y[3];
+            zone.basis = basis;
+            zone.solved = true;
+            return zone;
+        }
 
         const Eigen::Vector4d w = lu.solve(column(entering));
         int leaving = -1;
@@ -141,6 +162,90 @@ LinearisedZone solveLinearisedZone(const std::vector<Eigen::Vector2d>& u, const 
         if (leaving < 0)
             return {}; // unbounded: impossible for this dual, so numerical trouble
         basis[leaving] = entering;
+    }
+    return {};
+}
+
+/// The linearised zone (P) over all points by constraint generation. `sector` assigns every
+/// point to one of `sectors` angular sectors; `working` holds the indices to start from and
+/// returns the points of the final basis (a warm start for the next linearisation).
+LinearisedZone solveZoneOverAll(const std::vector<Eigen::Vector2d>& u, const std::vector<double>& rho,
+                          const std::vector<int>& sector, int sectors, std::vector<std::size_t>& working)
+{
+    const std::size_t n = u.size();
+    // Seeds: the outermost and innermost point of every sector, so that the working set spans
+    // the arc the trace covers from the first solve on.
+    std::vector<std::size_t> outer(static_cast<std::size_t>(sectors), n), inner(static_cast<std::size_t>(sectors), n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto s = static_cast<std::size_t>(sector[k]);
+        if (outer[s] == n || rho[k] > rho[outer[s]])
+            outer[s] = k;
+        if (inner[s] == n || rho[k] < rho[inner[s]])
+            inner[s] = k;
+    }
+    std::vector<char> inSet(n, 0);
+    std::vector<std::size_t> set;
+    auto add = [&](std::size_t k) {
+        if (k < n && !inSet[k]) {
+            inSet[k] = 1;
+            set.push_back(k);
+        }
+    };
+    for (const std::size_t k : working)
+        add(k);
+    for (int s = 0; s < sectors; ++s) {
+        add(outer[static_cast<std::size_t>(s)]);
+        add(inner[static_cast<std::size_t>(s)]);
+    }
+
+    // As the simplex's own reduced-cost tolerance, in units of the current spread.
+    constexpr double kFeasibilityTolerance = 1e-12;
+    std::vector<Eigen::Vector2d> uSet;
+    std::vector<double> rhoSet;
+    for (std::size_t round = 0; round <= n; ++round) {
+        uSet.clear();
+        rhoSet.clear();
+        for (const std::size_t k : set) {
+            uSet.push_back(u[k]);
+            rhoSet.push_back(rho[k]);
+        }
+        const LinearisedZone lp = solveLinearisedZone(uSet, rhoSet);
+        if (!lp.solved)
+            return {};
+
+        // The most violated point of every sector, above and below the zone.
+        std::ranges::fill(outer, n);
+        std::ranges::fill(inner, n);
+        std::vector<double> above(static_cast<std::size_t>(sectors), kFeasibilityTolerance);
+        std::vector<double> below(static_cast<std::size_t>(sectors), kFeasibilityTolerance);
+        bool violated = false;
+        for (std::size_t k = 0; k < n; ++k) {
+            if (inSet[k])
+                continue;
+            const double v = rho[k] - u[k].dot(lp.step);
+            const auto s = static_cast<std::size_t>(sector[k]);
+            if (v - lp.upper > above[s]) {
+                above[s] = v - lp.upper;
+                outer[s] = k;
+                violated = true;
+            }
+            if (lp.lower - v > below[s]) {
+                below[s] = lp.lower - v;
+                inner[s] = k;
+                violated = true;
+            }
+        }
+        if (!violated) {
+            working.clear();
+            const int m = static_cast<int>(set.size());
+            for (const int j : lp.basis)
+                working.push_back(set[static_cast<std::size_t>(j < m ? j : j - m)]);
+            return lp;
+        }
+        for (int s = 0; s < sectors; ++s) {
+            add(outer[static_cast<std::size_t>(s)]);
+            add(inner[static_cast<std::size_t>(s)]);
+        }
     }
     return {};
 }
@@ -375,10 +480,25 @@ MinimumZone minimumZone(std::span<const Eigen::Vector2d> points, const Eigen::Ve
         return zone;
 
     const std::size_t n = points.size();
+    // Sectors of the directions seen from the start (the centre moves by micrometres, so they
+    // stay put). They only choose which points to try first; the checks do not depend on them.
+    constexpr int kSectors = 32;
+    std::vector<int> sector(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const Eigen::Vector2d d = points[k] - start;
+        const double turn = (std::atan2(d.y(), d.x()) + std::numbers::pi) / (2 * std::numbers::pi);
+        sector[k] = std::clamp(static_cast<int>(turn * kSectors), 0, kSectors - 1);
+    }
+
     std::vector<Eigen::Vector2d> u(n);
     std::vector<double> rho(n);
-    constexpr int kMaxOuterIterations = 50;
-    for (int iteration = 0; iteration < kMaxOuterIterations; ++iteration) {
+    std::vector<std::size_t> working;
+    // Relative gain of the linearised problem below which the centre is optimal: the zone is
+    // then within this fraction (plus O(|c − c*|²/r)) of the minimum.
+    constexpr double kOptimalityTolerance = 1e-10;
+    constexpr int kMaxIterations = 100;
+    for (int iteration = 1; iteration <= kMaxIterations; ++iteration) {
+        zone.iterations = iteration;
         double lo = std::numeric_limits<double>::infinity(), hi = 0, sum = 0;
         for (std::size_t k = 0; k < n; ++k) {
             const Eigen::Vector2d d = points[k] - zone.centre;
@@ -392,32 +512,45 @@ MinimumZone minimumZone(std::span<const Eigen::Vector2d> points, const Eigen::Ve
             sum += r;
         }
         const double spread = hi - lo;
-        // Nothing left but rounding.
-        if (spread <= 1e-15 * hi)
+        zone.deviation = spread;
+        // Nothing left but rounding: every point is on one circle.
+        if (spread <= 1e-15 * hi) {
+            zone.optimal = true;
             return zone;
+        }
         const double meanRadius = sum / static_cast<double>(n);
         for (double& r : rho)
             r = (r - meanRadius) / spread;
 
-        const LinearisedZone lp = solveLinearisedZone(u, rho);
+        const LinearisedZone lp = solveZoneOverAll(u, rho, sector, kSectors, working);
         if (!lp.solved)
             return zone;
-        Eigen::Vector2d step = spread * lp.step;
-        if (step.norm() <= 1e-14 * hi)
+        // The linearised zone about the centre is 1 (in units of the spread) at δ = 0; what the
+        // LP finds below that is the gain on offer.
+        const double gain = 1.0 - (lp.upper - lp.lower);
+        zone.gain = gain;
+        if (gain <= kOptimalityTolerance) {
+            zone.optimal = true;
             return zone;
-        // The linearisation is exact to O(|δ|²/r); shorten the step if that still matters.
-        bool improved = false;
-        for (int halving = 0; halving < 40 && !improved; ++halving, step *= 0.5) {
-            const Eigen::Vector2d candidate = zone.centre + step;
-            const double deviation = radialSpread(points, candidate);
-            if (deviation < zone.deviation) {
-                zone = {candidate, deviation};
-                improved = true;
+        }
+        // The model is exact to O(|δ|²/r): take the step, shortened if the curvature still
+        // matters (a far step on a half arc).
+        Eigen::Vector2d delta = spread * lp.step;
+        bool moved = false;
+        for (int halving = 0; halving < 60 && !moved; ++halving, delta *= 0.5) {
+            const Eigen::Vector2d candidate = zone.centre + delta;
+            if (radialSpread(points, candidate) < spread) {
+                zone.centre = candidate;
+                moved = true;
             }
         }
-        if (!improved)
+        if (!moved) {
+            // The gain on offer is lost in rounding of the radii: as good as it gets.
+            zone.optimal = gain <= 1e-9;
             return zone;
+        }
     }
+    zone.deviation = radialSpread(points, zone.centre);
     return zone;
 }
 
@@ -484,8 +617,10 @@ std::expected<CircularAnalysis, SolverError> analyseTrace(const model::CircularT
         figures.spanDeg = profile.spanDeg;
         const double g = radialSpread(points, fit->centre);
         figures.G_um = g * kUmPerMm;
-        // Started at the least-squares centre and only ever improved, so never above G.
-        figures.minimumZoneG_um = std::min(minimumZone(points, fit->centre).deviation, g) * kUmPerMm;
+        const MinimumZone zone = minimumZone(points, fit->centre);
+        if (!zone.optimal)
+            return std::unexpected(SolverError{"the minimum-zone circle of the " + name + " trace was not found"});
+        figures.minimumZoneG_um = zone.deviation * kUmPerMm;
         figures.F_max_um = -std::numeric_limits<double>::infinity();
         figures.F_min_um = std::numeric_limits<double>::infinity();
         for (const auto& s : trace.samples) {

@@ -23,14 +23,21 @@ struct CircleFit {
 };
 std::expected<CircleFit, SolverError> fitCircle(std::span<const Eigen::Vector2d> points);
 
-/// Minimum-zone circular deviation: the centre minimising max − min of the radii (≤ the
-/// least-squares G). Returns the deviation in the units of the points, and the centre.
-/// Iterates a linear programme in the radii linearised about the current centre, from `start`,
-/// and only ever accepts a centre that lowers max − min: the result is never above the spread
-/// about `start`. Fewer than 3 points or non-finite input: `start` and the spread about it.
+/// Minimum-zone circular deviation: the centre minimising max − min of the radii, i.e. the two
+/// concentric circles of least radial separation that enclose the points. Returns the
+/// deviation in the units of the points, and the centre. Sequential linear programming from
+/// `start`: each step solves the linear programme in the radii linearised about the current
+/// centre exactly, by constraint generation over a small working set of extreme points (linear
+/// time per step in practice), and the iteration ends where that programme offers no further
+/// gain, which is the optimality (KKT) condition of the minimum zone itself. `optimal` says
+/// that it ended there. Fewer than 3 points, non-finite input or a point on a centre:
+/// `start`, the spread about it and `optimal` false.
 struct MinimumZone {
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     double deviation = 0;
+    bool optimal = false;
+    int iterations = 0;  ///< linearisations
+    double gain = 0;     ///< relative gain the last linearisation offered (≤ 1e-10 when optimal)
 };
 MinimumZone minimumZone(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& start);
 

@@ -3,14 +3,17 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include <QElapsedTimer>
 #include <QTest>
 
 #include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <numbers>
 #include <random>
+#include <ranges>
 #include <vector>
 
 using namespace hc;
@@ -33,6 +36,9 @@ private slots:
     void minimumZoneMatchesGridSearch_data();
     void minimumZoneMatchesGridSearch();
     void minimumZoneNeverAboveLeastSquares();
+    void minimumZoneMatchesIndependentLp_data();
+    void minimumZoneMatchesIndependentLp();
+    void minimumZoneOfLargeTrace();
 
     void tracePointsFollowTheReading();
     void exactCircleHasNoDeviation();
@@ -171,6 +177,157 @@ std::vector<Eigen::Vector3d> commandedPath(bool flat)
         path.emplace_back(150 * std::cos(a), 150 * std::sin(a), z);
     }
     return path;
+}
+
+// ------------------------------------------------------------- independent minimum-zone solver
+// Written for the test only, sharing nothing with solver/: the minimum-zone LP in its primal
+// form, min R1 − R2 over (δ, R1, R2) s.t. R2 ≤ ρ_k − u_k·δ ≤ R1, solved by a dense-tableau
+// simplex and re-linearised about the new centre until the step vanishes.
+
+/// max cᵀx s.t. A x ≤ b, x ≥ 0, for b ≥ 0 (the origin is a vertex): dense tableau, Bland's rule.
+std::optional<Eigen::VectorXd> tableauSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c)
+{
+    const Eigen::Index m = A.rows(), nv = A.cols(), width = nv + m + 1;
+    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m + 1, width);
+    T.topLeftCorner(m, nv) = A;
+    T.block(0, nv, m, m).setIdentity();
+    T.col(width - 1).head(m) = b;
+    T.row(m).head(nv) = -c.transpose();
+    std::vector<Eigen::Index> basis(static_cast<std::size_t>(m));
+    for (Eigen::Index i = 0; i < m; ++i)
+        basis[static_cast<std::size_t>(i)] = nv + i;
+    for (int pivot = 0; pivot < 100000; ++pivot) {
+        Eigen::Index entering = -1;
+        for (Eigen::Index j = 0; j + 1 < width && entering < 0; ++j)
+            if (T(m, j) < -1e-12)
+                entering = j;
+        if (entering < 0) {
+            Eigen::VectorXd x = Eigen::VectorXd::Zero(nv);
+            for (Eigen::Index i = 0; i < m; ++i)
+                if (basis[static_cast<std::size_t>(i)] < nv)
+                    x[basis[static_cast<std::size_t>(i)]] = T(i, width - 1);
+            return x;
+        }
+        Eigen::Index leaving = -1;
+        double ratio = std::numeric_limits<double>::infinity();
+        for (Eigen::Index i = 0; i < m; ++i) {
+            if (T(i, entering) <= 1e-12)
+                continue;
+            const double t = T(i, width - 1) / T(i, entering);
+            if (t < ratio - 1e-15
+                || (t <= ratio + 1e-15 && basis[static_cast<std::size_t>(i)] < basis[static_cast<std::size_t>(leaving)])) {
+                ratio = t;
+                leaving = i;
+            }
+        }
+        if (leaving < 0)
+            return std::nullopt; // unbounded
+        T.row(leaving) /= T(leaving, entering);
+        for (Eigen::Index i = 0; i <= m; ++i)
+            if (i != leaving && T(i, entering) != 0)
+                T.row(i) -= T(i, entering) * T.row(leaving);
+        basis[static_cast<std::size_t>(leaving)] = entering;
+    }
+    return std::nullopt;
+}
+
+struct ReferenceZone {
+    Eigen::Vector2d centre;
+    double deviation = 0;
+    bool converged = false;
+};
+
+ReferenceZone referenceMinimumZone(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d centre)
+{
+    const auto n = static_cast<Eigen::Index>(points.size());
+    for (int iteration = 0; iteration < 60; ++iteration) {
+        std::vector<double> r;
+        std::vector<Eigen::Vector2d> u;
+        for (const auto& p : points) {
+            r.push_back((p - centre).norm());
+            u.push_back((p - centre) / r.back());
+        }
+        const auto [lo, hi] = std::ranges::minmax(r);
+        const double spread = hi - lo;
+        // Scaled: ρ = (r − min)/spread ∈ [0, 1]. Variables (δx⁺, δx⁻, δy⁺, δy⁻, s⁺, s⁻, t⁺, t⁻)
+        // with R1 = 1 + s⁺ − s⁻ and R2 = t⁺ − t⁻, so that the origin is feasible.
+        Eigen::MatrixXd A(2 * n, 8);
+        Eigen::VectorXd b(2 * n);
+        for (Eigen::Index k = 0; k < n; ++k) {
+            const auto& uk = u[static_cast<std::size_t>(k)];
+            const double rho = (r[static_cast<std::size_t>(k)] - lo) / spread;
+            A.row(k) << -uk.x(), uk.x(), -uk.y(), uk.y(), -1, 1, 0, 0; // ρ − u·δ ≤ R1
+            b[k] = 1 - rho;
+            A.row(n + k) << uk.x(), -uk.x(), uk.y(), -uk.y(), 0, 0, 1, -1; // ρ − u·δ ≥ R2
+            b[n + k] = rho;
+        }
+        Eigen::VectorXd c(8);
+        c << 0, 0, 0, 0, -1, 1, 1, -1; // max −(R1 − R2)
+        const auto x = tableauSimplex(A, b, c);
+        if (!x)
+            return {centre, spread, false};
+        const Eigen::Vector2d delta = spread * Eigen::Vector2d((*x)[0] - (*x)[1], (*x)[2] - (*x)[3]);
+        centre += delta;
+        if (delta.norm() <= 1e-9 * spread) {
+            double lo2 = std::numeric_limits<double>::infinity(), hi2 = -lo2;
+            for (const auto& p : points) {
+                lo2 = std::min(lo2, (p - centre).norm());
+                hi2 = std::max(hi2, (p - centre).norm());
+            }
+            return {centre, hi2 - lo2, true};
+        }
+    }
+    return {centre, 0, false};
+}
+
+/// Checks the optimality condition of a minimum zone about `centre` directly: the directions
+/// of the points on the outer circle and those on the inner circle (within `tolerance` of the
+/// extremes) must not be separable by a line through the origin (their convex hulls meet), or
+/// moving the centre across that line would narrow the zone. By the separating-axis theorem
+/// for two convex polygons a separating line, if any, is parallel to an edge of one hull, or
+/// (one hull a point) perpendicular to the line between the sets.
+bool zoneIsCertified(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& centre, double tolerance)
+{
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : points) {
+        lo = std::min(lo, (p - centre).norm());
+        hi = std::max(hi, (p - centre).norm());
+    }
+    std::vector<Eigen::Vector2d> outer, inner;
+    for (const auto& p : points) {
+        const double r = (p - centre).norm();
+        if (r >= hi - tolerance)
+            outer.push_back((p - centre) / r);
+        if (r <= lo + tolerance)
+            inner.push_back((p - centre) / r);
+    }
+    if (outer.size() > 50 || inner.size() > 50)
+        return false; // the tolerance is too wide to identify the contacts
+    std::vector<Eigen::Vector2d> axes;
+    for (const auto* set : {&outer, &inner})
+        for (std::size_t i = 0; i < set->size(); ++i)
+            for (std::size_t j = i + 1; j < set->size(); ++j) {
+                const Eigen::Vector2d e = (*set)[j] - (*set)[i];
+                axes.emplace_back(-e.y(), e.x());
+            }
+    for (const auto& o : outer)
+        for (const auto& i : inner)
+            axes.push_back(o - i);
+    for (Eigen::Vector2d w : axes) {
+        if (w.norm() < 1e-15)
+            continue;
+        w.normalize();
+        for (const double sign : {1.0, -1.0}) {
+            double outerMin = std::numeric_limits<double>::infinity(), innerMax = -outerMin;
+            for (const auto& o : outer)
+                outerMin = std::min(outerMin, sign * w.dot(o));
+            for (const auto& i : inner)
+                innerMax = std::max(innerMax, sign * w.dot(i));
+            if (outerMin > innerMax + 1e-9)
+                return false;
+        }
+    }
+    return !outer.empty() && !inner.empty();
 }
 
 } // namespace
@@ -403,6 +560,157 @@ void TestCircularAnalysis::minimumZoneNeverAboveLeastSquares()
     }
     // A minimum zone that merely echoed the least-squares G would pass the checks above.
     QCOMPARE_GE(strictlyBetter, 2 * cases * 9 / 10);
+}
+
+void TestCircularAnalysis::minimumZoneMatchesIndependentLp_data()
+{
+    QTest::addColumn<std::vector<Eigen::Vector2d>>("points");
+    QTest::addColumn<double>("centreMovesMm"); ///< least distance of the zone's centre from the LSQ one
+
+    // Radial form f(φ) (µm) about a centre, sampled at `count` angles from startDeg over spanDeg.
+    auto trace = [](Eigen::Vector2d centreMm, double startDeg, double spanDeg, int count, const auto& formUm) {
+        std::vector<Eigen::Vector2d> points;
+        for (int k = 0; k < count; ++k) {
+            const double a = startDeg + spanDeg * k / count;
+            points.push_back(centreMm + (150.0 + formUm(a) * 1e-3) * Eigen::Vector2d(std::cos(a * kDeg), std::sin(a * kDeg)));
+        }
+        return points;
+    };
+    {
+        std::mt19937 rng(11);
+        const Profile form = randomForm(rng, 4.0);
+        QTest::newRow("random lobes, full circle") << trace({0.012, -0.007}, 0, 360, 360, form) << 0.0;
+    }
+    {
+        std::mt19937 rng(12);
+        const Profile form = randomForm(rng, 6.0);
+        std::uniform_real_distribution<double> noise(-0.3, 0.3);
+        QTest::newRow("random lobes and noise, 270 degrees")
+            << trace({-0.02, 0.01}, -45, 270, 300, [&](double a) { return form(a) + noise(rng); }) << 0.0;
+    }
+    {
+        std::mt19937 rng(13);
+        const Profile form = randomForm(rng, 3.0);
+        QTest::newRow("random lobes, 180 degrees") << trace({0.004, 0.003}, 30, 180, 181, form) << 0.0;
+    }
+    {
+        // An ellipse, turned and off the origin: its zone is the difference of the semi-axes.
+        std::vector<Eigen::Vector2d> points;
+        const Eigen::Rotation2Dd turn(0.4);
+        for (int k = 0; k < 240; ++k)
+            points.push_back(Eigen::Vector2d(5.0, -3.0)
+                             + turn * Eigen::Vector2d(150.004 * std::cos(1.5 * k * kDeg), 149.997 * std::sin(1.5 * k * kDeg)));
+        QTest::newRow("ellipse") << points << 0.0;
+    }
+    {
+        std::mt19937 rng(14);
+        std::uniform_real_distribution<double> noise(-0.5, 0.5);
+        QTest::newRow("noise only, 400 points")
+            << trace({0.0, 0.0}, 0, 360, 400, [&](double) { return noise(rng); }) << 0.0;
+    }
+    {
+        std::mt19937 rng(15);
+        const Profile form = randomForm(rng, 5.0);
+        std::normal_distribution<double> noise(0, 0.2);
+        QTest::newRow("lobes and noise, 400 points, far from the origin")
+            << trace({1200.0, -800.0}, 10, 360, 400, [&](double a) { return form(a) + noise(rng); }) << 0.0;
+    }
+    {
+        // Two lobes and one bump: the least-squares centre follows the bump part of the way,
+        // the minimum zone is decided by the bump's top against the two lobes' troughs.
+        auto twoLobes = [](double a) {
+            const double bump = std::abs(a - 60.0) < 15.0 ? 4.0 * std::cos((a - 60.0) * 6.0 * kDeg) : 0.0;
+            return 3.0 * std::cos(2 * a * kDeg) + bump;
+        };
+        QTest::newRow("two lobes and a bump, the centre moves") << trace({0.003, -0.001}, 0, 360, 360, twoLobes) << 2e-4;
+    }
+}
+
+void TestCircularAnalysis::minimumZoneMatchesIndependentLp()
+{
+    QFETCH(std::vector<Eigen::Vector2d>, points);
+    QFETCH(double, centreMovesMm);
+    const auto fit = solver::fitCircle(points);
+    QVERIFY(fit.has_value());
+    const double leastSquaresG = spreadAbout(points, fit->centre);
+
+    const ReferenceZone reference = referenceMinimumZone(points, fit->centre);
+    QVERIFY(reference.converged);
+    QVERIFY(std::abs(spreadAbout(points, reference.centre) - reference.deviation) < 1e-15);
+
+    // From the least-squares centre, and from a start 30 µm away whose spread is several times
+    // G: agreeing there shows the result is the optimum, not the start improved a little.
+    const Eigen::Vector2d farStart = fit->centre + Eigen::Vector2d(0.030, -0.020);
+    QVERIFY(spreadAbout(points, farStart) > 2 * leastSquaresG);
+    for (const Eigen::Vector2d& start : {fit->centre, farStart}) {
+        const auto zone = solver::minimumZone(points, start);
+        QVERIFY(zone.optimal);
+        QVERIFY2(std::abs(zone.deviation - reference.deviation) <= 1e-9 * reference.deviation,
+                 qPrintable(QStringLiteral("zone %1 µm, independent LP %2 µm, relative difference %3")
+                                .arg(zone.deviation * 1e3, 0, 'g', 15)
+                                .arg(reference.deviation * 1e3, 0, 'g', 15)
+                                .arg(std::abs(zone.deviation - reference.deviation) / reference.deviation)));
+        QVERIFY2((zone.centre - reference.centre).norm() < 1e-9,
+                 qPrintable(QStringLiteral("centres %1 nm apart").arg((zone.centre - reference.centre).norm() * 1e6)));
+        QCOMPARE(zone.deviation, spreadAbout(points, zone.centre));
+        QVERIFY(zoneIsCertified(points, zone.centre, 1e-9 * zone.deviation));
+        // Optimal, hence no wider than the zone about any other centre, the LSQ one included.
+        QCOMPARE_LE(zone.deviation, leastSquaresG);
+        QCOMPARE_GE((zone.centre - fit->centre).norm(), centreMovesMm);
+    }
+    if (centreMovesMm > 0)
+        QCOMPARE_LT(reference.deviation, leastSquaresG - 1e-4); // the case does differ from LSQ
+    QVERIFY(!zoneIsCertified(points, fit->centre, 1e-9 * leastSquaresG) || leastSquaresG - reference.deviation < 1e-12);
+}
+
+void TestCircularAnalysis::minimumZoneOfLargeTrace()
+{
+    // The documented worst case's size: 100 000 samples per direction, here with lobes and
+    // noise. A quadratic method took minutes; the zone must come out certified in moments.
+    std::mt19937 rng(2026);
+    const Profile form = randomForm(rng, 4.0);
+    std::normal_distribution<double> noise(0, 0.05);
+    const Profile circle = offsetCircle(150.0, {7.0, -4.0});
+    CircularTrace trace;
+    trace.radius = 150.0;
+    addSweep(trace, Direction::Ccw, 0, 360, 100'000, [&](double a) { return circle(a) + form(a) + noise(rng); });
+    addSweep(trace, Direction::Cw, 0, 360, 100'000, [&](double a) { return circle(a) + form(a) + 0.3 + noise(rng); });
+    QElapsedTimer timer;
+    timer.start();
+    const auto result = solver::analyseTrace(trace);
+    const qint64 ms = timer.elapsed();
+    QVERIFY2(result.has_value(), result ? "" : result.error().message.c_str());
+    qInfo("analysis of %zu samples: %lld ms", trace.samples.size(), ms);
+    QCOMPARE_LT(ms, 5000); // generous: about 100 ms in a release build; minutes before
+
+    for (const auto& d : result->directions) {
+        const auto points = solver::tracePoints(trace, d.direction);
+        const auto fit = solver::fitCircle(points);
+        const auto zone = solver::minimumZone(points, fit->centre);
+        QVERIFY(zone.optimal);
+        QCOMPARE(d.minimumZoneG_um, zone.deviation * 1e3);
+        QVERIFY(zoneIsCertified(points, zone.centre, 1e-9 * zone.deviation));
+        QCOMPARE_LT(d.minimumZoneG_um, d.G_um);
+        // The independent LP on a subset, every 500th sample plus the points on the zone's
+        // circles: the full trace's spread is the subset's about the zone's centre and never
+        // below it elsewhere, so the subset's minimum equalling it proves the full optimum.
+        std::vector<Eigen::Vector2d> subset;
+        const auto [lo, hi] = std::ranges::minmax(points | std::views::transform([&](const Eigen::Vector2d& p) {
+                                                      return (p - zone.centre).norm();
+                                                  }));
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const double r = (points[k] - zone.centre).norm();
+            if (k % 500 == 0 || r >= hi - 1e-9 * zone.deviation || r <= lo + 1e-9 * zone.deviation)
+                subset.push_back(points[k]);
+        }
+        QCOMPARE_LT(subset.size(), std::size_t(260));
+        const auto reference = referenceMinimumZone(subset, fit->centre);
+        QVERIFY(reference.converged);
+        QVERIFY2(std::abs(reference.deviation - zone.deviation) <= 1e-9 * zone.deviation,
+                 qPrintable(QStringLiteral("zone %1 µm, independent LP on the subset %2 µm")
+                                .arg(zone.deviation * 1e3, 0, 'g', 15)
+                                .arg(reference.deviation * 1e3, 0, 'g', 15)));
+    }
 }
 
 // -------------------------------------------------------------------------------- analyseTrace
