@@ -12,3 +12,7 @@ target_compile_definitions(hybridcal-bench PRIVATE HYBRIDCAL_TEST_DATA="${HYBRID
 add_executable(hybridcal-bench-storage bench_storage.cpp)
 target_link_libraries(hybridcal-bench-storage PRIVATE hybridcal_storage benchmark::benchmark hybridcal_options)
 target_compile_definitions(hybridcal-bench-storage PRIVATE HYBRIDCAL_TEST_DATA="${HYBRIDCAL_TEST_DATA}")
+
+# The documented worst case of the trace import (issue 13): 200 000 simulated samples.
+add_executable(hybridcal-bench-trace bench_trace.cpp)
+target_link_libraries(hybridcal-bench-trace PRIVATE hybridcal_core benchmark::benchmark hybridcal_options)

@@ -1,6 +1,8 @@
-// Storage benchmarks (issue: workstation data, "Performance"): import a 200 000-sample trace
-// (≤ 0.5 s), import a 32-pose session (≤ 10 ms), list 10 000 sessions (≤ 50 ms), open one
-// session with its latest calibration (≤ 5 ms). On SQLite files in a temporary folder.
+// Storage benchmarks (issue: workstation data, "Performance"): the storage share of a
+// 200 000-sample trace import (read, validate, SHA-256, store; no ISO 230-4 analysis: the whole
+// import of the documented worst case is in bench_trace.cpp), import a 32-pose session
+// (≤ 10 ms), list 10 000 sessions (≤ 50 ms), open one session with its latest calibration
+// (≤ 5 ms). On SQLite files in a temporary folder.
 
 #include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
@@ -65,7 +67,8 @@ QString traceFile()
 
 const QString kSession = QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv");
 
-/// Read, validate, checksum and store a 200 000-sample trace file.
+/// Read, validate, checksum and store a 200 000-sample trace file (a smooth synthetic trace,
+/// without the analysis that `import-trace` adds: see bench_trace.cpp for the whole import).
 void importTrace200k(benchmark::State& state)
 {
     Database db = openFresh(u"trace.sqlite"_s);
