@@ -529,7 +529,11 @@ MinimumZone minimumZone(std::span<const Eigen::Vector2d> points, const Eigen::Ve
         // LP finds below that is the gain on offer.
         const double gain = 1.0 - (lp.upper - lp.lower);
         zone.gain = gain;
-        if (gain <= kOptimalityTolerance) {
+        // Optimal when the gain is negligible against the zone, or against the rounding of the
+        // radii themselves (a zone of a few nanometres about a 150 mm circle cannot be narrowed
+        // by less than that).
+        const double radiusRounding = 16 * std::numeric_limits<double>::epsilon() * hi;
+        if (gain <= kOptimalityTolerance || gain * spread <= radiusRounding) {
             zone.optimal = true;
             return zone;
         }
@@ -545,8 +549,9 @@ MinimumZone minimumZone(std::span<const Eigen::Vector2d> points, const Eigen::Ve
             }
         }
         if (!moved) {
-            // The gain on offer is lost in rounding of the radii: as good as it gets.
-            zone.optimal = gain <= 1e-9;
+            // No step, however short, realises the gain on offer: it is rounding of the radii,
+            // which only passes as optimal while it stays below the accuracy promised.
+            zone.optimal = gain <= 1e-9 || gain * spread <= 64 * radiusRounding;
             return zone;
         }
     }

@@ -39,6 +39,7 @@ private slots:
     void minimumZoneMatchesIndependentLp_data();
     void minimumZoneMatchesIndependentLp();
     void minimumZoneOfLargeTrace();
+    void minimumZoneAtRoundingLevel();
 
     void tracePointsFollowTheReading();
     void exactCircleHasNoDeviation();
@@ -234,12 +235,13 @@ std::optional<Eigen::VectorXd> tableauSimplex(const Eigen::MatrixXd& A, const Ei
 struct ReferenceZone {
     Eigen::Vector2d centre;
     double deviation = 0;
-    bool converged = false;
+    bool converged = false;   ///< the step vanished; otherwise centre and deviation are the best seen
 };
 
 ReferenceZone referenceMinimumZone(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d centre)
 {
     const auto n = static_cast<Eigen::Index>(points.size());
+    ReferenceZone best{centre, std::numeric_limits<double>::infinity(), false};
     for (int iteration = 0; iteration < 60; ++iteration) {
         std::vector<double> r;
         std::vector<Eigen::Vector2d> u;
@@ -249,6 +251,8 @@ ReferenceZone referenceMinimumZone(const std::vector<Eigen::Vector2d>& points, E
         }
         const auto [lo, hi] = std::ranges::minmax(r);
         const double spread = hi - lo;
+        if (spread < best.deviation)
+            best = {centre, spread, false};
         // Scaled: ρ = (r − min)/spread ∈ [0, 1]. Variables (δx⁺, δx⁻, δy⁺, δy⁻, s⁺, s⁻, t⁺, t⁻)
         // with R1 = 1 + s⁺ − s⁻ and R2 = t⁺ − t⁻, so that the origin is feasible.
         Eigen::MatrixXd A(2 * n, 8);
@@ -265,7 +269,7 @@ ReferenceZone referenceMinimumZone(const std::vector<Eigen::Vector2d>& points, E
         c << 0, 0, 0, 0, -1, 1, 1, -1; // max −(R1 − R2)
         const auto x = tableauSimplex(A, b, c);
         if (!x)
-            return {centre, spread, false};
+            return best;
         const Eigen::Vector2d delta = spread * Eigen::Vector2d((*x)[0] - (*x)[1], (*x)[2] - (*x)[3]);
         centre += delta;
         if (delta.norm() <= 1e-9 * spread) {
@@ -277,7 +281,7 @@ ReferenceZone referenceMinimumZone(const std::vector<Eigen::Vector2d>& points, E
             return {centre, hi2 - lo2, true};
         }
     }
-    return {centre, 0, false};
+    return best;
 }
 
 /// Checks the optimality condition of a minimum zone about `centre` directly: the directions
@@ -710,6 +714,33 @@ void TestCircularAnalysis::minimumZoneOfLargeTrace()
                  qPrintable(QStringLiteral("zone %1 µm, independent LP on the subset %2 µm")
                                 .arg(zone.deviation * 1e3, 0, 'g', 15)
                                 .arg(reference.deviation * 1e3, 0, 'g', 15)));
+    }
+}
+
+void TestCircularAnalysis::minimumZoneAtRoundingLevel()
+{
+    // A nearly perfect circle: radii scattered by 1 pm on 150 mm, a zone of a few hundred ulps
+    // of the radius, where no step can realise what the linearisation still offers. That is
+    // the optimum to the rounding of the radii, and the analysis must not refuse the trace.
+    std::mt19937 rng(8);
+    std::normal_distribution<double> noise(0, 1e-6);
+    CircularTrace trace;
+    trace.radius = 150.0;
+    addFullCircle(trace, Direction::Ccw, [&](double) { return noise(rng); });
+    addFullCircle(trace, Direction::Cw, [&](double) { return noise(rng); });
+    const auto result = solver::analyseTrace(trace);
+    QVERIFY2(result.has_value(), result ? "" : result.error().message.c_str());
+    for (const auto& d : result->directions) {
+        QVERIFY(d.minimumZoneG_um > 0);
+        QCOMPARE_LE(d.minimumZoneG_um, d.G_um + 1e-8);
+        const auto points = solver::tracePoints(trace, d.direction);
+        const auto zone = solver::minimumZone(points, solver::fitCircle(points)->centre);
+        QVERIFY(zone.optimal);
+        // The independent SLP does not settle here (its steps chase the rounding); the best
+        // centre it visits is no better than the zone beyond the rounding of 150 mm radii
+        // (3e-14 mm each).
+        const ReferenceZone reference = referenceMinimumZone(points, solver::fitCircle(points)->centre);
+        QCOMPARE_LE(zone.deviation, reference.deviation + 1e-13);
     }
 }
 
