@@ -29,6 +29,7 @@ target_include_directories(hybridcal_options INTERFACE ${CMAKE_SOURCE_DIR})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
+find_package(fmt REQUIRED) # compile-time checked messages in model/ and solver/
 find_package(Qt6 REQUIRED COMPONENTS Core Sql Widgets PrintSupport Concurrent Test)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(benchmark QUIET)

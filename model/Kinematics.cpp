@@ -1,6 +1,6 @@
 #include "model/Kinematics.h"
 
-#include "model/TextFormat.h"
+#include <fmt/format.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -8,6 +8,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include <cmath>
+#include <numbers>
 
 namespace hc::model {
 
@@ -91,7 +92,7 @@ std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineG
         return std::unexpected(invalid("approach vector is zero"));
     // Typed with six digits a unit vector is off by ~1e-5: accept that and normalise, refuse more.
     if (std::abs(wn - 1.0) > 1e-4)
-        return std::unexpected(invalid(formatText("approach vector is not a unit vector (norm %.9g)", wn)));
+        return std::unexpected(invalid(fmt::format("approach vector is not a unit vector (norm {:.9g})", wn)));
     const Eigen::Vector3d wu = w / wn;
 
     // Eq. 3–4: the wrist centre M depends on θ1, θ2, t3 only.
@@ -106,7 +107,7 @@ std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineG
     if (s3.z() <= 0.0)
         return std::unexpected(ModelError{
             ModelError::Code::Unreachable,
-            formatText("wrist centre z = %.6g mm is not in front of the base (z > 0 required)", m.z())});
+            fmt::format("wrist centre z = {:.6g} mm is not in front of the base (z > 0 required)", m.z())});
     JointReadings j;
     j[T3] = mn - g.wristCentreHeight();
     // Eq. 6–7. With s3z > 0, cθ2 > 0, so atan2(−s3y, s3z) equals Atan2[−s3y/cθ2, s3z/cθ2].
@@ -191,7 +192,7 @@ std::vector<LimitViolation> checkLimits(const MachineGeometry& g, const JointRea
     for (int i = 0; i < 3; ++i) {
         const double d = actuators[i];
         if (d < g.actuatorMin() || d > g.actuatorMax())
-            v.push_back({formatText("d%d", i + 1), d, g.actuatorMin(), g.actuatorMax(),
+            v.push_back({fmt::format("d{}", i + 1), d, g.actuatorMin(), g.actuatorMax(),
                          d < g.actuatorMin() ? g.actuatorMin() - d : d - g.actuatorMax()});
     }
     const double t5 = readings[Theta5] * kDegPerRad;
@@ -238,9 +239,9 @@ std::expected<IkSolution, ModelError> refineInverse(const Machine& machine, cons
     }
     return std::unexpected(ModelError{
         ModelError::Code::NoConvergence,
-        formatText("compensated inverse kinematics did not converge in %d iterations "
-                   "(position error %.3g mm, approach error %.3g)",
-                   options.maxIterations, s.positionError, s.approachError)});
+        fmt::format("compensated inverse kinematics did not converge in {} iterations "
+                    "(position error {:.3g} mm, approach error {:.3g})",
+                    options.maxIterations, s.positionError, s.approachError)});
 }
 
 bool onBranch(const JointReadings& j, Branch branch)
@@ -264,7 +265,7 @@ std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine
     // (θ4 + 180°, −θ5): start again from the mirror of that answer to keep the requested branch.
     if (solution && !onBranch(solution->joints, options.branch)) {
         JointReadings mirrored = solution->joints;
-        mirrored[Theta4] += kPi;
+        mirrored[Theta4] += std::numbers::pi;
         mirrored[Theta5] = -mirrored[Theta5];
         if (auto again = refineInverse(machine, q, wt, mirrored, options); again && onBranch(again->joints, options.branch))
             solution = again;
@@ -285,8 +286,8 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
             if (actuators[i] < g.actuatorMin() - 1e-9 || actuators[i] > g.actuatorMax() + 1e-9)
                 return std::unexpected(ModelError{
                     ModelError::Code::OutsideWorkspace,
-                    formatText("actuator d%d = %.6f mm is outside its stroke [%g, %g] mm", i + 1,
-                                actuators[i], g.actuatorMin(), g.actuatorMax())});
+                    fmt::format("actuator d{} = {:.6f} mm is outside its stroke [{:g}, {:g}] mm", i + 1,
+                                 actuators[i], g.actuatorMin(), g.actuatorMax())});
     }
     JointReadings x = JointReadings::Zero();
     if (seed) {
@@ -353,9 +354,9 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
     }
     return std::unexpected(ModelError{
         ModelError::Code::OutsideWorkspace,
-        formatText("no platform pose reaches actuator readings (%.6f, %.6f, %.6f) mm "
-                   "(parallel forward kinematics stopped at residual %.3g mm)",
-                    actuators[0], actuators[1], actuators[2], s.residual)});
+        fmt::format("no platform pose reaches actuator readings ({:.6f}, {:.6f}, {:.6f}) mm "
+                    "(parallel forward kinematics stopped at residual {:.3g} mm)",
+                     actuators[0], actuators[1], actuators[2], s.residual)});
 }
 
 JointReadings readingsFromDegrees(const Eigen::Matrix<double, 5, 1>& d)

@@ -1,13 +1,13 @@
 #pragma once
 
+#include <numbers>
+
 namespace hc::model {
 
-inline constexpr double kPi = 3.14159265358979323846264338327950288;
-
 /// Error parameters are kept in the units of conventions §3: arc seconds and micrometres.
-inline constexpr double kRadPerArcsec = kPi / 648000.0;
+inline constexpr double kRadPerArcsec = std::numbers::pi / 648000.0;
 inline constexpr double kMmPerUm = 1e-3;
-inline constexpr double kRadPerDeg = kPi / 180.0;
-inline constexpr double kDegPerRad = 180.0 / kPi;
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 } // namespace hc::model

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(g++ cmake ninja-build ccache qt6-base-dev libqt6sql6-sqlite libqt6sql6-psql
-  libeigen3-dev libceres-dev libqcustomplot-dev libbenchmark-dev
+  libeigen3-dev libceres-dev libfmt-dev libqcustomplot-dev libbenchmark-dev
   xvfb xauth fonts-dejavu-core poppler-utils postgresql ${HYBRIDCAL_EXTRA_PACKAGES:-})
 
 missing=()

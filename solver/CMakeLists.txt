@@ -8,4 +8,4 @@ add_library(hybridcal_solver STATIC
   CircularAnalysis.cpp CircularAnalysis.h
   CircularTest.cpp CircularTest.h
   MonteCarlo.cpp MonteCarlo.h)
-target_link_libraries(hybridcal_solver PUBLIC hybridcal_model PRIVATE Ceres::ceres)
+target_link_libraries(hybridcal_solver PUBLIC hybridcal_model PRIVATE Ceres::ceres fmt::fmt)

@@ -1,6 +1,6 @@
 #include "solver/CircularTest.h"
 
-#include "model/TextFormat.h"
+#include <fmt/format.h>
 #include "model/Units.h"
 
 #include <cmath>
@@ -12,9 +12,9 @@ std::string CircleOptions::validate() const
     if (!centre.allFinite())
         return "the test centre is not finite";
     if (!(radius > 0 && radius <= 1000))
-        return model::formatText("radius must be in (0, 1000] mm (got %g)", radius);
+        return fmt::format("radius must be in (0, 1000] mm (got {:g})", radius);
     if (points < 8 || points > 100000)
-        return model::formatText("points per direction must be between 8 and 100000 (got %d)", points);
+        return fmt::format("points per direction must be between 8 and 100000 (got {})", points);
     return {};
 }
 
@@ -49,22 +49,22 @@ std::expected<CircleSimulation, SolverError> simulateCircle(const model::Machine
             if (compensation) {
                 const auto c = model::compensatedInverseKinematics(*compensation, q, w);
                 if (!c)
-                    return std::unexpected(SolverError{model::formatText("at %.2f°: %s", deg, c.error().message.c_str())});
+                    return std::unexpected(SolverError{fmt::format("at {:.2f}°: {}", deg, c.error().message)});
                 command = c->joints;
                 actuators = c->actuators;
             } else {
                 const auto c = model::nominalInverseKinematics(truth.geometry, q, w);
                 if (!c)
-                    return std::unexpected(SolverError{model::formatText("at %.2f°: %s", deg, c.error().message.c_str())});
+                    return std::unexpected(SolverError{fmt::format("at {:.2f}°: {}", deg, c.error().message)});
                 command = *c;
                 actuators = model::actuatorReadings(nominal, command);
             }
             const auto violations = model::checkLimits(truth.geometry, command, actuators);
             if (!violations.empty()) {
                 if (!options.allowOutOfStroke)
-                    return std::unexpected(SolverError{model::formatText(
-                        "the circle leaves the machine's limits at %.2f° (%s): %s = %.3f, allowed [%g, %g]", deg,
-                        model::directionName(direction), violations.front().limit.c_str(), violations.front().value,
+                    return std::unexpected(SolverError{fmt::format(
+                        "the circle leaves the machine's limits at {:.2f}° ({}): {} = {:.3f}, allowed [{:g}, {:g}]", deg,
+                        model::directionName(direction), violations.front().limit, violations.front().value,
                         violations.front().min, violations.front().max)});
                 if (!violated) {
                     sim.firstViolationDeg = deg;
@@ -74,7 +74,7 @@ std::expected<CircleSimulation, SolverError> simulateCircle(const model::Machine
             }
             const auto actual = driveMachine(truth, command, actuators, options.mode, seed);
             if (!actual)
-                return std::unexpected(SolverError{model::formatText("at %.2f°: %s", deg, actual.error().message.c_str())});
+                return std::unexpected(SolverError{fmt::format("at {:.2f}°: {}", deg, actual.error().message)});
             seed = actual->readings.head<3>();
             // The sample in the test plane (analysis.md): the actual tool tip about the nominal
             // centre, by its own polar angle and radius, so the trace holds the in-plane path exactly.

@@ -2,7 +2,7 @@
 
 #include "model/Kinematics.h"
 #include "model/SerialChain.h"
-#include "model/TextFormat.h"
+#include <fmt/format.h>
 #include "model/Units.h"
 #include "solver/NumericalRank.h"
 
@@ -373,16 +373,16 @@ bool converged(const StageReport& s)
 std::string implausible(const StageReport& s, int expectedRank, const char* stage)
 {
     if (s.rank < expectedRank)
-        return model::formatText("%s: the poses determine only %d of the %d parameter combinations they should (rank %d "
-                                 "of %d): the plan is degenerate; spread the poses over the hemisphere and vary the tool tilt",
-                                 stage, s.rank, expectedRank, s.rank, s.parameters);
+        return fmt::format("{}: the poses determine only {} of the {} parameter combinations they should (rank {} "
+                           "of {}): the plan is degenerate; spread the poses over the hemisphere and vary the tool tilt",
+                           stage, s.rank, expectedRank, s.rank, s.parameters);
     if (s.residualRmsUm > kImplausibleRmsUm) {
         std::string rows;
         for (const int o : s.outliers)
             rows += (rows.empty() ? "" : ", ") + std::to_string(o);
-        return model::formatText("%s: residual RMS %.3g µm is far above ball-bar noise: wrong bar length, wrong centre or "
-                                 "misread rows%s%s",
-                                 stage, s.residualRmsUm, rows.empty() ? "" : " (suspect rows: ", rows.empty() ? "" : (rows + ")").c_str());
+        return fmt::format("{}: residual RMS {:.3g} µm is far above ball-bar noise: wrong bar length, wrong centre or "
+                           "misread rows{}",
+                           stage, s.residualRmsUm, rows.empty() ? std::string() : " (suspect rows: " + rows + ")");
     }
     return {};
 }
@@ -392,11 +392,11 @@ std::string implausible(const StageReport& s, int expectedRank, const char* stag
 std::string IdentificationOptions::validate() const
 {
     if (maxIterations < 1 || maxIterations > 10000)
-        return model::formatText("maximum iterations must be between 1 and 10000 (got %d)", maxIterations);
+        return fmt::format("maximum iterations must be between 1 and 10000 (got {})", maxIterations);
     if (!(rankTolerance > 0 && rankTolerance < 1))
-        return model::formatText("rank tolerance must be in (0, 1) (got %g)", rankTolerance);
+        return fmt::format("rank tolerance must be in (0, 1) (got {:g})", rankTolerance);
     if (loss != RobustLoss::None && !(lossScaleUm > 0))
-        return model::formatText("robust loss scale must be positive (got %g µm)", lossScaleUm);
+        return fmt::format("robust loss scale must be positive (got {:g} µm)", lossScaleUm);
     if (!(outlierSigmas > 0))
         return "outlier threshold must be positive";
     if (!(maxLengthDeviationMm > 0))
@@ -411,27 +411,27 @@ std::string validateSession(const model::MeasurementSession& session, const Iden
     if (!session.centre.allFinite())
         return "the session has no valid nominal ball-bar centre";
     if (static_cast<int>(rows.size()) < kMinimum)
-        return model::formatText("%zu measurements are too few: one ball-bar centre identifies 18 parameters, so at "
-                                 "least %d poses are needed",
-                                 rows.size(), kMinimum);
+        return fmt::format("{} measurements are too few: one ball-bar centre identifies 18 parameters, so at "
+                           "least {} poses are needed",
+                           rows.size(), kMinimum);
     std::vector<double> lengths;
     for (std::size_t k = 0; k < rows.size(); ++k) {
         const auto& m = rows[k];
         if (!m.encodersDeg.allFinite() || !m.actuators.allFinite() || !std::isfinite(m.length))
-            return model::formatText("measurement %zu holds a value that is not a finite number", k + 1);
+            return fmt::format("measurement {} holds a value that is not a finite number", k + 1);
         if (m.length <= 0)
-            return model::formatText("measurement %zu: ball-bar length %g mm is not positive", k + 1, m.length);
+            return fmt::format("measurement {}: ball-bar length {:g} mm is not positive", k + 1, m.length);
         // Readings no real pose gives: an angle beyond a full turn, a length beyond any machine.
         for (const int j : {0, 1, 3, 4})
             if (std::abs(m.encodersDeg[j]) > 360.0)
-                return model::formatText("measurement %zu: encoder θ%d reads %g°, beyond a full turn", k + 1, j + 1,
-                                         m.encodersDeg[j]);
+                return fmt::format("measurement {}: encoder θ{} reads {:g}°, beyond a full turn", k + 1, j + 1,
+                                   m.encodersDeg[j]);
         if (std::abs(m.encodersDeg[2]) > 5000.0)
-            return model::formatText("measurement %zu: central-leg reading t3 = %g mm is not a real travel", k + 1, m.encodersDeg[2]);
+            return fmt::format("measurement {}: central-leg reading t3 = {:g} mm is not a real travel", k + 1, m.encodersDeg[2]);
         for (int i = 0; i < 3; ++i)
             if (!(m.actuators[i] > 0.0 && m.actuators[i] < 10000.0))
-                return model::formatText("measurement %zu: actuator d%d reads %g mm, not a real actuator length", k + 1, i + 1,
-                                         m.actuators[i]);
+                return fmt::format("measurement {}: actuator d{} reads {:g} mm, not a real actuator length", k + 1, i + 1,
+                                   m.actuators[i]);
         lengths.push_back(m.length);
     }
     double reference = session.nominalLength;
@@ -443,15 +443,15 @@ std::string validateSession(const model::MeasurementSession& session, const Iden
     }
     for (std::size_t k = 0; k < rows.size(); ++k)
         if (std::abs(rows[k].length - reference) > options.maxLengthDeviationMm)
-            return model::formatText("measurement %zu: ball-bar length %.6f mm is %.3f mm from the %s %.3f mm "
-                                     "(more than %.3g mm): wrong bar or a misread",
-                                     k + 1, rows[k].length, rows[k].length - reference, what, reference, options.maxLengthDeviationMm);
+            return fmt::format("measurement {}: ball-bar length {:.6f} mm is {:.3f} mm from the {} {:.3f} mm "
+                               "(more than {:.3g} mm): wrong bar or a misread",
+                               k + 1, rows[k].length, rows[k].length - reference, what, reference, options.maxLengthDeviationMm);
     std::map<std::array<double, 5>, std::size_t> seen;
     for (std::size_t k = 0; k < rows.size(); ++k) {
         const auto& e = rows[k].encodersDeg;
         const auto [it, inserted] = seen.emplace(std::array<double, 5>{e[0], e[1], e[2], e[3], e[4]}, k);
         if (!inserted)
-            return model::formatText("measurements %zu and %zu are the same pose (identical encoder readings)", it->second + 1, k + 1);
+            return fmt::format("measurements {} and {} are the same pose (identical encoder readings)", it->second + 1, k + 1);
     }
     return {};
 }
@@ -543,11 +543,11 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
         }
     }
     result.ok = true;
-    result.message = model::formatText("stage 1: rank %d of %d, residual RMS %.3g µm", result.stage1.rank,
-                                       result.stage1.parameters, result.stage1.residualRmsUm);
+    result.message = fmt::format("stage 1: rank {} of {}, residual RMS {:.3g} µm", result.stage1.rank,
+                                 result.stage1.parameters, result.stage1.residualRmsUm);
     if (options.identifyLegs)
-        result.message += model::formatText("; stage 2: rank %d of %d, residual RMS %.3g µm", result.stage2.rank,
-                                            result.stage2.parameters, result.stage2.residualRmsUm);
+        result.message += fmt::format("; stage 2: rank {} of {}, residual RMS {:.3g} µm", result.stage2.rank,
+                                      result.stage2.parameters, result.stage2.residualRmsUm);
     return result;
 }
 

@@ -1,6 +1,6 @@
 #include "solver/MonteCarlo.h"
 
-#include "model/TextFormat.h"
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -70,9 +70,9 @@ RunResult runOnce(const model::MachineGeometry& geometry, const MeasurementPlan&
 std::string MonteCarloOptions::validate() const
 {
     if (runs < 1)
-        return model::formatText("runs must be at least 1 (got %d)", runs);
+        return fmt::format("runs must be at least 1 (got {})", runs);
     if (threads < 1 || threads > 256)
-        return model::formatText("threads must be between 1 and 256 (got %d)", threads);
+        return fmt::format("threads must be between 1 and 256 (got {})", threads);
     if (std::string why = plan.validate(); !why.empty())
         return "plan: " + why;
     if (std::string why = circle.validate(); !why.empty())
@@ -152,7 +152,7 @@ MonteCarloSummary runMonteCarlo(const model::MachineGeometry& geometry, const Mo
             continue;
         if (!x.ok) {
             if (summary.failures++ == 0)
-                firstFailure = model::formatText("run %d: %s", r + 1, x.failure.c_str());
+                firstFailure = fmt::format("run {}: {}", r + 1, x.failure);
             continue;
         }
         gb.push_back(x.gBefore);
@@ -166,9 +166,9 @@ MonteCarloSummary runMonteCarlo(const model::MachineGeometry& geometry, const Mo
     summary.rigidBefore = distributionOf(rb);
     summary.rigidAfter = distributionOf(ra);
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    summary.message = model::formatText("%d prototypes calibrated (%d failed)%s%s%s", summary.runs, summary.failures,
-                                        summary.cancelled ? ", cancelled" : "", firstFailure.empty() ? "" : "; first failure: ",
-                                        firstFailure.c_str());
+    summary.message = fmt::format("{} prototypes calibrated ({} failed){}{}{}", summary.runs, summary.failures,
+                                  summary.cancelled ? ", cancelled" : "", firstFailure.empty() ? "" : "; first failure: ",
+                                  firstFailure);
     return summary;
 }
 

@@ -2,7 +2,7 @@
 
 #include "solver/NumericalRank.h"
 
-#include "model/TextFormat.h"
+#include <fmt/format.h>
 #include "model/Units.h"
 
 #include <Eigen/Cholesky>
@@ -10,13 +10,13 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 namespace hc::solver {
 
 namespace {
 
-using model::kPi;
 
 /// Tool pose on the hemisphere: polar angle α from +z and azimuth φ of the tip about the centre,
 /// tool tilt τ from vertical towards azimuth ψ.
@@ -85,20 +85,20 @@ std::expected<MeasurementPlan, SolverError> paperPlan(const model::MachineGeomet
     // The tool tilts by ⅓, ⅔ or all of the limit, mostly outwards (so that the wrist centre stays
     // near the machine axis) but turned by up to ±90° from pose to pose for observability.
     MeasurementPlan plan;
-    const double golden = kPi * (3.0 - std::sqrt(5.0));
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
     const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
     for (int k = 0; k < o.points; ++k) {
         const double alpha = std::acos(1.0 - (k + 0.5) / o.points);
         const double phi = k * golden;
         const double tau = tiltMax * (1 + k % 3) / 3.0;
-        const double psi = phi + 0.5 * kPi * std::sin(2.4 * k);
+        const double psi = phi + 0.5 * std::numbers::pi * std::sin(2.4 * k);
         const TargetPose designed = hemispherePose(o, alpha, phi, tau, psi);
         // Variants of the tool direction, nearest to the designed one first; the first within
         // every limit is taken, and any change is reported in the plan's notes.
         std::vector<std::pair<double, TargetPose>> variants;
         for (const double t : {tau, tiltMax, tiltMax * 2.0 / 3.0, tiltMax / 3.0, 0.0})
             for (int j = 0; j < 8; ++j) {
-                const TargetPose v = hemispherePose(o, alpha, phi, t, psi + j * kPi / 4.0);
+                const TargetPose v = hemispherePose(o, alpha, phi, t, psi + j * std::numbers::pi / 4.0);
                 variants.emplace_back(std::atan2(v.w.cross(designed.w).norm(), v.w.dot(designed.w)), v);
             }
         std::stable_sort(variants.begin(), variants.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -107,16 +107,16 @@ std::expected<MeasurementPlan, SolverError> paperPlan(const model::MachineGeomet
             if ((r = reachable(g, pose))) {
                 plan.poses.push_back(pose);
                 if (angle > 1e-9)
-                    plan.notes.push_back(model::formatText("pose %d: tool direction turned by %.1f° to stay within the limits", k + 1,
-                                                           angle * model::kDegPerRad));
+                    plan.notes.push_back(fmt::format("pose {}: tool direction turned by {:.1f}° to stay within the limits", k + 1,
+                                                     angle * model::kDegPerRad));
                 break;
             }
         }
         if (!r)
-            return std::unexpected(SolverError{model::formatText(
-                "plan pose %d (polar %.1f°, azimuth %.1f° on the %.0f mm hemisphere) is outside the strokes "
-                "or wrist limits for every tool direction within %.0f° of vertical",
-                k + 1, alpha * model::kDegPerRad, std::remainder(phi, 2 * kPi) * model::kDegPerRad, o.radius, o.tiltLimitDeg)});
+            return std::unexpected(SolverError{fmt::format(
+                "plan pose {} (polar {:.1f}°, azimuth {:.1f}° on the {:.0f} mm hemisphere) is outside the strokes "
+                "or wrist limits for every tool direction within {:.0f}° of vertical",
+                k + 1, alpha * model::kDegPerRad, std::remainder(phi, 2 * std::numbers::pi) * model::kDegPerRad, o.radius, o.tiltLimitDeg)});
         plan.readings.push_back(*r);
     }
     return plan;
@@ -132,8 +132,8 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
     Eigen::MatrixXd rows(o.candidates, model::kStage1Count);
     const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
     for (int attempts = 0; static_cast<int>(pool.size()) < o.candidates && attempts < 20 * o.candidates; ++attempts) {
-        const TargetPose pose = hemispherePose(o, std::acos(u01(rng)), 2 * kPi * u01(rng),
-                                               tiltMax * std::sqrt(u01(rng)), 2 * kPi * u01(rng));
+        const TargetPose pose = hemispherePose(o, std::acos(u01(rng)), 2 * std::numbers::pi * u01(rng),
+                                               tiltMax * std::sqrt(u01(rng)), 2 * std::numbers::pi * u01(rng));
         if (const auto r = reachable(g, pose)) {
             rows.row(static_cast<Eigen::Index>(pool.size())) = jacobianRow(nominal, *r, o.centre);
             pool.push_back(pose);
@@ -142,8 +142,8 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
     }
     const auto n = static_cast<Eigen::Index>(pool.size());
     if (n < o.points)
-        return std::unexpected(SolverError{model::formatText("only %d reachable candidate poses found for %d points",
-                                                             static_cast<int>(n), o.points)});
+        return std::unexpected(SolverError{fmt::format("only {} reachable candidate poses found for {} points",
+                                                       static_cast<int>(n), o.points)});
     rows.conservativeResize(n, Eigen::NoChange);
 
     // D-optimal design on the identifiable subspace of the whole pool (the rank-deficient
@@ -218,17 +218,17 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
 std::string PlanOptions::validate() const
 {
     if (points < 20 || points > 2000)
-        return model::formatText("points must be between 20 and 2000 (got %d): one centre identifies 18 parameters "
-                                 "and the noise estimate needs more measurements than that",
-                                 points);
+        return fmt::format("points must be between 20 and 2000 (got {}): one centre identifies 18 parameters "
+                           "and the noise estimate needs more measurements than that",
+                           points);
     if (!(radius > 0 && radius <= 1000))
-        return model::formatText("radius must be in (0, 1000] mm (got %g)", radius);
+        return fmt::format("radius must be in (0, 1000] mm (got {:g})", radius);
     if (!centre.allFinite())
         return "the ball-bar centre is not finite";
     if (!(tiltLimitDeg >= 0 && tiltLimitDeg <= 80))
-        return model::formatText("tilt limit must be in [0, 80]° (got %g)", tiltLimitDeg);
+        return fmt::format("tilt limit must be in [0, 80]° (got {:g})", tiltLimitDeg);
     if (kind == PlanKind::Optimal && candidates < 2 * points)
-        return model::formatText("the candidate pool (%d) must hold at least twice the points (%d)", candidates, points);
+        return fmt::format("the candidate pool ({}) must hold at least twice the points ({})", candidates, points);
     return {};
 }
 

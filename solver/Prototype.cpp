@@ -1,6 +1,6 @@
 #include "solver/Prototype.h"
 
-#include "model/TextFormat.h"
+#include <fmt/format.h>
 #include "model/Units.h"
 
 #include <cmath>
@@ -91,15 +91,15 @@ std::expected<model::MeasurementSession, SolverError> simulateSession(const mode
         const TargetPose& target = plan[k];
         const auto command = model::nominalInverseKinematics(truth.geometry, target.q, target.w);
         if (!command)
-            return std::unexpected(SolverError{model::formatText("pose %zu: %s", k + 1, command.error().message.c_str())});
+            return std::unexpected(SolverError{fmt::format("pose {}: {}", k + 1, command.error().message)});
         const Eigen::Vector3d actuators = model::actuatorReadings(nominal, *command);
         const auto violations = model::checkLimits(truth.geometry, *command, actuators);
         if (!violations.empty())
-            return std::unexpected(SolverError{model::formatText("pose %zu is outside the machine's limits (%s = %.3f)", k + 1,
-                                                                 violations.front().limit.c_str(), violations.front().value)});
+            return std::unexpected(SolverError{fmt::format("pose {} is outside the machine's limits ({} = {:.3f})", k + 1,
+                                                           violations.front().limit, violations.front().value)});
         const auto actual = driveMachine(truth, *command, actuators, options.mode);
         if (!actual)
-            return std::unexpected(SolverError{model::formatText("pose %zu: %s", k + 1, actual.error().message.c_str())});
+            return std::unexpected(SolverError{fmt::format("pose {}: {}", k + 1, actual.error().message)});
 
         model::Measurement m;
         model::JointReadings readings = actual->readings;

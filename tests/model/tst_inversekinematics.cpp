@@ -4,6 +4,7 @@
 
 #include <QTest>
 
+#include <numbers>
 #include <random>
 
 using namespace hc;
@@ -32,7 +33,7 @@ model::JointReadings randomReadings(std::mt19937_64& rng, bool negativeWrist)
 {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     model::JointReadings r;
-    r << 0.35 * u(rng), 0.35 * u(rng), 200 + 200 * u(rng), model::kPi * u(rng), (0.05 + 1.45 * (0.5 + 0.5 * u(rng)));
+    r << 0.35 * u(rng), 0.35 * u(rng), 200 + 200 * u(rng), std::numbers::pi * u(rng), (0.05 + 1.45 * (0.5 + 0.5 * u(rng)));
     if (negativeWrist)
         r[model::Theta5] = -r[model::Theta5];
     return r;

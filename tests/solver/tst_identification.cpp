@@ -317,7 +317,7 @@ void TestIdentification::degeneratePlanIsNotAResult()
     // Poses on a 1 mm circle at the top of the sphere, tool vertical: the data determine little.
     std::vector<solver::TargetPose> plan;
     for (int k = 0; k < 24; ++k) {
-        const double a = 2 * model::kPi * k / 24;
+        const double a = 2 * std::numbers::pi * k / 24;
         plan.push_back({Eigen::Vector3d(std::cos(a), std::sin(a), 1500 + std::sqrt(150.0 * 150.0 - 1.0)), Eigen::Vector3d(0, 0, 1)});
     }
     solver::SimulationOptions o;
