@@ -3,6 +3,7 @@
 #include "model/Units.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -525,25 +526,15 @@ RigidAlignment alignRigidly(std::span<const Eigen::Vector3d> actual, std::span<c
         return alignment;
     }
     const double n = static_cast<double>(actual.size());
-    Eigen::Vector3d meanActual = Eigen::Vector3d::Zero(), meanCommanded = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < actual.size(); ++k) {
-        meanActual += actual[k];
-        meanCommanded += commanded[k];
-    }
-    meanActual /= n;
-    meanCommanded /= n;
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    for (std::size_t k = 0; k < actual.size(); ++k)
-        H += (actual[k] - meanActual) * (commanded[k] - meanCommanded).transpose();
-
-    // Kabsch: R = V diag(1, 1, d) Uᵀ with d = det(V Uᵀ), so that a reflection (det −1), the best
-    // orthogonal fit of mirrored or flat noisy data, becomes the best proper rotation instead.
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::Matrix3d& U = svd.matrixU();
-    const Eigen::Matrix3d& V = svd.matrixV();
-    Eigen::Vector3d d(1, 1, (V * U.transpose()).determinant() < 0 ? -1.0 : 1.0);
-    alignment.R = V * d.asDiagonal() * U.transpose();
-    alignment.t = meanCommanded - alignment.R * meanActual;
+    const auto columns = static_cast<Eigen::Index>(actual.size());
+    using Points = Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>>;
+    static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "a span of points is a 3 × n column-major matrix");
+    // Umeyama (1991) without scaling: Kabsch with the reflection case turned into the best proper
+    // rotation (det R = +1), which is what mirrored or flat noisy data need.
+    const Eigen::Matrix4d T = Eigen::umeyama(Points(actual.front().data(), 3, columns),
+                                             Points(commanded.front().data(), 3, columns), false);
+    alignment.R = T.topLeftCorner<3, 3>();
+    alignment.t = T.topRightCorner<3, 1>();
 
     double sumSquares = 0;
     for (std::size_t k = 0; k < actual.size(); ++k) {

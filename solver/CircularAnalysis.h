@@ -66,7 +66,7 @@ std::expected<CircularAnalysis, SolverError> analyseTrace(const model::CircularT
 /// In-plane points (mm, relative to the nominal centre) of the samples of one direction.
 std::vector<Eigen::Vector2d> tracePoints(const model::CircularTrace& trace, model::Direction direction);
 
-/// Best rigid motion (Kabsch, no scaling) of `actual` onto `commanded`; returns the largest
+/// Best rigid motion (Eigen::umeyama without scaling) of `actual` onto `commanded`; returns the largest
 /// remaining distance (same units) and the rotation/translation, R·actual + t ≈ commanded.
 /// A reflection is never returned (det R = +1). Empty or unequal-sized inputs: identity and
 /// NaN errors. With fewer than 3 non-collinear points the rotation is not unique; one minimiser
