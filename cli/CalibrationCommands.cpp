@@ -190,7 +190,7 @@ CommandResult runCalibrate(const QStringList& words)
     if (!repeat)
         return std::unexpected(repeat.error());
     const auto summary = calibrateRepeated(model::MachineGeometry{}, *session, *options, *repeat);
-    if (!summary.ok)
+    if (!summary.ok())
         return std::unexpected(calibrationFailure(summary));
     const QJsonObject report = core::calibrationReportJson(summary);
     if (const auto written = writeCalibrationOutputs(*args, summary, report,
@@ -202,7 +202,7 @@ CommandResult runCalibrate(const QStringList& words)
 
 CommandError calibrationFailure(const solver::CalibrationSummary& summary)
 {
-    return CommandError{QString::fromStdString(summary.message), summary.inputRejected ? 2 : 1};
+    return CommandError{QString::fromStdString(summary.message), summary.status == solver::CalibrationStatus::InputRejected ? 2 : 1};
 }
 
 std::expected<void, CommandError> writeCalibrationOutputs(const Arguments& args, const solver::CalibrationSummary& summary,
@@ -248,7 +248,7 @@ solver::CalibrationSummary calibrateRepeated(const model::MachineGeometry& geome
                                              const solver::IdentificationOptions& options, int repeat)
 {
     solver::CalibrationSummary summary = solver::calibrate(geometry, session, options);
-    if (repeat <= 1 || !summary.ok)
+    if (repeat <= 1 || !summary.ok())
         return summary;
     std::vector<double> t1{summary.stage1.solveSeconds}, t2{summary.stage2.solveSeconds};
     for (int i = 1; i < repeat; ++i) {

@@ -58,7 +58,7 @@ CommandResult runCalibrateStored(const Arguments& args)
         }
 
     auto summary = calibrateRepeated(profile->geometry, session, *options, *repeat);
-    if (!summary.ok)
+    if (!summary.ok())
         return std::unexpected(calibrationFailure(summary));
     for (solver::StageReport* stage : {&summary.stage1, &summary.stage2})
         for (int& row : stage->outliers)

@@ -80,7 +80,7 @@ void CalibrationJob::start()
             // asked for last wins, even if the solver had just finished.
             if (!error.isEmpty())
                 emit failed(error);
-            else if (summary.cancelled || cancelRequested || m_cancel->load())
+            else if (summary.status == solver::CalibrationStatus::Cancelled || cancelRequested || m_cancel->load())
                 emit cancelled(summary);
             else
                 emit finished(summary);

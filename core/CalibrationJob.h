@@ -23,7 +23,7 @@ struct CalibrationJobParams {
 /// Both identification stages on a worker thread (QtConcurrent). Progress, the result and
 /// errors are emitted in the thread that owns the job (progress coalesced to the latest
 /// iteration); requestCancel() stops the solver at its next iteration. cancelled() carries
-/// what the solver returned (summary.cancelled is set when it stopped on the request).
+/// what the solver returned (status Cancelled when it stopped on the request).
 class CalibrationJob final : public QObject {
     Q_OBJECT
 public:

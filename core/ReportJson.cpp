@@ -15,6 +15,15 @@ namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
+/// A stage never solved has no termination: "" in the report, as it always had.
+QString terminationText(const std::optional<solver::Termination>& termination)
+{
+    if (!termination)
+        return {};
+    const std::string_view name = solver::terminationName(*termination);
+    return QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size()));
+}
+
 /// NaN and infinity are not JSON: they are written as null.
 QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
 
@@ -69,7 +78,7 @@ QJsonObject stageJson(const solver::StageReport& s)
         {u"residual_rms_um"_s, number(s.residualRmsUm)},
         {u"sigma_hat_um"_s, number(s.sigmaHat)},
         {u"outliers"_s, outliers},
-        {u"termination"_s, qs(s.termination)},
+        {u"termination"_s, terminationText(s.termination)},
         {u"message"_s, qs(s.message)},
         {u"iterations"_s, s.iterations},
         {u"initial_cost_um2"_s, number(s.initialCostUm2)},
@@ -83,7 +92,9 @@ QJsonObject stageJson(const solver::StageReport& s)
 
 QJsonObject calibrationReportJson(const solver::CalibrationSummary& summary)
 {
-    QJsonObject o{{u"ok"_s, summary.ok}, {u"cancelled"_s, summary.cancelled}, {u"message"_s, qs(summary.message)},
+    QJsonObject o{{u"ok"_s, summary.ok()},
+                  {u"cancelled"_s, summary.status == solver::CalibrationStatus::Cancelled},
+                  {u"message"_s, qs(summary.message)},
                   {u"stage1"_s, stageJson(summary.stage1)}};
     if (summary.stage2.parameters > 0)
         o.insert(u"stage2"_s, stageJson(summary.stage2));

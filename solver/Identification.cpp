@@ -123,20 +123,32 @@ private:
     const IdentificationOptions& m_options;
 };
 
+using CostFunctions = std::vector<std::unique_ptr<ceres::CostFunction>>;
+
+/// An automatically differentiated cost function owning `functor`, without a leak if the
+/// allocation of the cost function itself throws.
+template <typename Functor, int Residuals, int Parameters>
+std::unique_ptr<ceres::CostFunction> autoDiffCost(Functor functor)
+{
+    auto owned = std::make_unique<Functor>(std::move(functor));
+    auto cost = std::make_unique<ceres::AutoDiffCostFunction<Functor, Residuals, Parameters>>(owned.get());
+    owned.release(); // the cost function owns it now
+    return cost;
+}
+
 /// Residuals and dense Jacobian (unweighted) of all blocks at x; false when any value is not finite.
-bool evaluate(const std::vector<ceres::CostFunction*>& costs, const std::vector<double>& x, Eigen::VectorXd& r,
-              Eigen::MatrixXd& J)
+bool evaluate(const CostFunctions& costs, const std::vector<double>& x, Eigen::VectorXd& r, Eigen::MatrixXd& J)
 {
     const int n = static_cast<int>(x.size());
     int m = 0;
-    for (const ceres::CostFunction* c : costs)
+    for (const auto& c : costs)
         m += c->num_residuals();
     r.resize(m);
     J.resize(m, n);
     RowMajorMatrix block;
     int row = 0;
     const double* params[] = {x.data()};
-    for (const ceres::CostFunction* c : costs) {
+    for (const auto& c : costs) {
         const int k = c->num_residuals();
         block.resize(k, n);
         double* jacobians[] = {block.data()};
@@ -165,28 +177,29 @@ std::vector<WeightedName> heaviest(const Eigen::VectorXd& v, const std::vector<s
     return out;
 }
 
-const char* terminationName(ceres::TerminationType t, bool cancelled)
+Termination terminationOf(ceres::TerminationType t, bool cancelled)
 {
     if (cancelled)
-        return "CANCELLED";
+        return Termination::Cancelled;
     switch (t) {
     case ceres::CONVERGENCE:
-        return "CONVERGENCE";
+        return Termination::Convergence;
     case ceres::NO_CONVERGENCE:
-        return "NO_CONVERGENCE";
+        return Termination::NoConvergence;
     case ceres::FAILURE:
-        return "FAILURE";
+        return Termination::Failure;
     case ceres::USER_SUCCESS:
-        return "USER_SUCCESS";
+        return Termination::UserSuccess;
     case ceres::USER_FAILURE:
-        return "USER_FAILURE";
+        return Termination::UserFailure;
     }
-    return "FAILURE";
+    return Termination::Failure;
 }
 
 /// Solve one stage from zero on the identifiable subspace and report identifiability and
-/// uncertainty. Takes ownership of `costs`.
-StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int poses, std::vector<std::string> names,
+/// uncertainty. `costs` outlive the problem, which only borrows them (the identifiability at
+/// the solution evaluates them again).
+StageReport solveStage(int stage, const CostFunctions& costs, int poses, std::vector<std::string> names,
                        const IdentificationOptions& options, std::vector<double>& x, bool& cancelled)
 {
     const int n = static_cast<int>(names.size());
@@ -196,39 +209,40 @@ StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int p
     report.names = names;
     x.assign(static_cast<std::size_t>(n), 0.0);
 
-    ceres::Problem::Options problemOptions;
-    problemOptions.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem problem(problemOptions);
+    // Declared before the problem, so they outlive it: the problem only borrows them.
     std::unique_ptr<ceres::LossFunction> loss;
     if (options.loss == RobustLoss::Huber)
         loss = std::make_unique<ceres::HuberLoss>(options.lossScaleUm);
     else if (options.loss == RobustLoss::Cauchy)
         loss = std::make_unique<ceres::CauchyLoss>(options.lossScaleUm);
+    std::unique_ptr<ceres::Manifold> subspace;
+    ceres::Problem::Options problemOptions;
+    problemOptions.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    problemOptions.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    problemOptions.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(problemOptions);
 
     Eigen::VectorXd r;
     Eigen::MatrixXd J;
     const bool finite = evaluate(costs, x, r, J);
     report.residuals = static_cast<int>(r.size());
     if (!finite) {
-        report.termination = "FAILURE";
+        report.termination = Termination::Failure;
         report.message = "the model gives non-finite residuals for these measurements (readings outside any real pose)";
-        for (ceres::CostFunction* c : costs)
-            delete c;
         return report;
     }
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd0(J, Eigen::ComputeFullV);
     const int L0 = numericalRank(svd0.singularValues(), options.rankTolerance);
     report.initialCostUm2 = 0.5 * r.squaredNorm();
     if (L0 == 0) {
-        report.termination = "FAILURE";
+        report.termination = Termination::Failure;
         report.message = "the Jacobian is zero: the measurements carry no information";
-        for (ceres::CostFunction* c : costs)
-            delete c;
         return report;
     }
-    problem.AddParameterBlock(x.data(), n, new SubspaceManifold(svd0.matrixV().leftCols(L0)));
-    for (ceres::CostFunction* c : costs)
-        problem.AddResidualBlock(c, loss.get(), x.data());
+    subspace = std::make_unique<SubspaceManifold>(svd0.matrixV().leftCols(L0));
+    problem.AddParameterBlock(x.data(), n, subspace.get());
+    for (const auto& c : costs)
+        problem.AddResidualBlock(c.get(), loss.get(), x.data());
 
     ceres::Solver::Options solverOptions;
     solverOptions.minimizer_type = ceres::TRUST_REGION;
@@ -254,7 +268,7 @@ StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int p
     ceres::Solve(solverOptions, &problem, &summary);
     report.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cancelled = options.cancel && options.cancel->load();
-    report.termination = terminationName(summary.termination_type, cancelled);
+    report.termination = terminationOf(summary.termination_type, cancelled);
     report.message = summary.message;
     report.iterations = static_cast<int>(summary.iterations.size()) - 1;
     report.finalCostUm2 = summary.final_cost;
@@ -264,7 +278,7 @@ StageReport solveStage(int stage, std::vector<ceres::CostFunction*> costs, int p
 
     // Identifiability at the solution.
     if (!evaluate(costs, x, r, J)) {
-        report.termination = "FAILURE";
+        report.termination = Termination::Failure;
         report.message = "the solution gives non-finite residuals";
         return report;
     }
@@ -365,7 +379,7 @@ std::vector<std::string> namesOf(std::span<const model::ParameterInfo> infos)
 bool converged(const StageReport& s)
 {
     // NO_CONVERGENCE (iteration limit) is not a result to compensate a machine with.
-    return s.termination == "CONVERGENCE" || s.termination == "USER_SUCCESS";
+    return s.termination == Termination::Convergence || s.termination == Termination::UserSuccess;
 }
 
 /// Why a converged stage is still no model to compensate with: the poses determine fewer
@@ -388,6 +402,25 @@ std::string implausible(const StageReport& s, int expectedRank, const char* stag
 }
 
 } // namespace
+
+std::string_view terminationName(Termination termination)
+{
+    switch (termination) {
+    case Termination::Convergence:
+        return "CONVERGENCE";
+    case Termination::NoConvergence:
+        return "NO_CONVERGENCE";
+    case Termination::Failure:
+        return "FAILURE";
+    case Termination::UserSuccess:
+        return "USER_SUCCESS";
+    case Termination::UserFailure:
+        return "USER_FAILURE";
+    case Termination::Cancelled:
+        return "CANCELLED";
+    }
+    return "FAILURE";
+}
 
 std::string IdentificationOptions::validate() const
 {
@@ -462,12 +495,12 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
     CalibrationSummary result;
     if (std::string why = options.validate(); !why.empty()) {
         result.message = "invalid options: " + why;
-        result.inputRejected = true;
+        result.status = CalibrationStatus::InputRejected;
         return result;
     }
     if (std::string why = validateSession(session, options); !why.empty()) {
         result.message = why;
-        result.inputRejected = true;
+        result.status = CalibrationStatus::InputRejected;
         return result;
     }
     const int poses = static_cast<int>(session.measurements.size());
@@ -477,27 +510,29 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
         readings.push_back(m.readings());
 
     // Stage 1: serial chain + ball-bar centre, 26 parameters.
-    std::vector<ceres::CostFunction*> costs;
+    CostFunctions costs;
     for (int k = 0; k < poses; ++k) {
-        auto* f = new BallbarResidual;
-        f->geometry = &geometry;
+        BallbarResidual f;
+        f.geometry = &geometry;
         for (int j = 0; j < 5; ++j)
-            f->readings[static_cast<std::size_t>(j)] = readings[static_cast<std::size_t>(k)][j];
-        f->centre = session.centre;
-        f->length = session.measurements[static_cast<std::size_t>(k)].length;
-        costs.push_back(new ceres::AutoDiffCostFunction<BallbarResidual, 1, model::kStage1Count>(f));
+            f.readings[static_cast<std::size_t>(j)] = readings[static_cast<std::size_t>(k)][j];
+        f.centre = session.centre;
+        f.length = session.measurements[static_cast<std::size_t>(k)].length;
+        costs.push_back(autoDiffCost<BallbarResidual, 1, model::kStage1Count>(f));
     }
     std::vector<std::string> names1 = namesOf(model::serialParameters());
     for (const auto& p : model::centreParameters())
         names1.emplace_back(p.name);
     std::vector<double> x1;
-    result.stage1 = solveStage(1, std::move(costs), poses, names1, options, x1, result.cancelled);
+    bool cancelled = false;
+    result.stage1 = solveStage(1, costs, poses, names1, options, x1, cancelled);
     for (int i = 0; i < model::kStage1Count && i < static_cast<int>(x1.size()); ++i) {
         result.estimate.at(i) = x1[static_cast<std::size_t>(i)];
         if (i < static_cast<int>(result.stage1.sigma.size()))
             result.sigma.at(i) = result.stage1.sigma[static_cast<std::size_t>(i)];
     }
-    if (result.cancelled) {
+    if (cancelled) {
+        result.status = CalibrationStatus::Cancelled;
         result.message = "cancelled during stage 1";
         return result;
     }
@@ -516,20 +551,21 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
         const model::Machine stage1Model{geometry, result.estimate};
         costs.clear();
         for (int k = 0; k < poses; ++k) {
-            auto* f = new LegResidual;
-            f->geometry = &geometry;
-            f->platform = model::platformPose(stage1Model, readings[static_cast<std::size_t>(k)]);
-            f->actuators = session.measurements[static_cast<std::size_t>(k)].actuators;
-            costs.push_back(new ceres::AutoDiffCostFunction<LegResidual, 3, model::kLegCount>(f));
+            LegResidual f;
+            f.geometry = &geometry;
+            f.platform = model::platformPose(stage1Model, readings[static_cast<std::size_t>(k)]);
+            f.actuators = session.measurements[static_cast<std::size_t>(k)].actuators;
+            costs.push_back(autoDiffCost<LegResidual, 3, model::kLegCount>(f));
         }
         std::vector<double> x2;
-        result.stage2 = solveStage(2, std::move(costs), poses, namesOf(model::legParameters()), options, x2, result.cancelled);
+        result.stage2 = solveStage(2, costs, poses, namesOf(model::legParameters()), options, x2, cancelled);
         for (int i = 0; i < model::kLegCount && i < static_cast<int>(x2.size()); ++i) {
             result.estimate.legs[static_cast<std::size_t>(i)] = x2[static_cast<std::size_t>(i)];
             if (i < static_cast<int>(result.stage2.sigma.size()))
                 result.sigma.legs[static_cast<std::size_t>(i)] = result.stage2.sigma[static_cast<std::size_t>(i)];
         }
-        if (result.cancelled) {
+        if (cancelled) {
+            result.status = CalibrationStatus::Cancelled;
             result.message = "cancelled during stage 2";
             return result;
         }
@@ -542,7 +578,7 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
             return result;
         }
     }
-    result.ok = true;
+    result.status = CalibrationStatus::Ok;
     result.message = fmt::format("stage 1: rank {} of {}, residual RMS {:.3g} µm", result.stage1.rank,
                                  result.stage1.parameters, result.stage1.residualRmsUm);
     if (options.identifyLegs)

@@ -9,7 +9,9 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hc::solver {
@@ -46,6 +48,13 @@ struct Correlation {
     double coefficient = 0;
 };
 
+/// How a stage's solve ended: ceres::TerminationType, plus a stop on the caller's cancel request.
+enum class Termination { Convergence, NoConvergence, Failure, UserSuccess, UserFailure, Cancelled };
+
+/// The report's spelling: "CONVERGENCE", "NO_CONVERGENCE", "FAILURE", "USER_SUCCESS",
+/// "USER_FAILURE", "CANCELLED" (Ceres' TerminationTypeToString, conventions §5).
+std::string_view terminationName(Termination termination);
+
 /// One identification stage, as reported (conventions §5 `calibrate` report).
 struct StageReport {
     int parameters = 0;
@@ -65,7 +74,7 @@ struct StageReport {
     double residualRmsUm = 0;
     double sigmaHat = 0;            ///< √(Σ r² / (m − L)), µm
     std::vector<int> outliers;      ///< 1-based measurement rows
-    std::string termination;        ///< CONVERGENCE, NO_CONVERGENCE, CANCELLED, FAILURE
+    std::optional<Termination> termination; ///< empty: the stage was never solved
     std::string message;
     int iterations = 0;
     double initialCostUm2 = 0;
@@ -73,15 +82,23 @@ struct StageReport {
     double solveSeconds = 0;
 };
 
+/// How a calibration ended.
+enum class CalibrationStatus {
+    Ok,            ///< every requested stage converged to a plausible model
+    Cancelled,     ///< stopped on the caller's cancel request
+    InputRejected, ///< the options or the session were refused before solving
+    Failed,        ///< a stage did not converge, or its result is no model to compensate with
+};
+
 /// The whole calibration: a summary value, never an exception.
 struct CalibrationSummary {
-    bool ok = false;                ///< both requested stages converged
-    bool cancelled = false;
-    bool inputRejected = false;     ///< the options or the session were refused before solving
+    CalibrationStatus status = CalibrationStatus::Failed;
     std::string message;            ///< why not ok, or a one-line summary
     StageReport stage1, stage2;
     model::ErrorParameters estimate; ///< identified model (serial, centre, legs)
     model::ErrorParameters sigma;    ///< 1σ
+
+    bool ok() const { return status == CalibrationStatus::Ok; }
 };
 
 /// Check a session before solving: enough poses for the rank, finite values, lengths near

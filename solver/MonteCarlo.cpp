@@ -45,8 +45,8 @@ RunResult runOnce(const model::MachineGeometry& geometry, const MeasurementPlan&
     id.computeUncertainty = false;
     id.cancel = o.cancel;
     const CalibrationSummary calibration = calibrate(geometry, *session, id);
-    if (!calibration.ok) {
-        result.cancelled = calibration.cancelled;
+    if (!calibration.ok()) {
+        result.cancelled = calibration.status == CalibrationStatus::Cancelled;
         result.failure = "calibration: " + calibration.message;
         return result;
     }

@@ -685,7 +685,7 @@ public:
         });
         connect(m_job, &core::CalibrationJob::finished, this, [this](const solver::CalibrationSummary& summary) {
             cw()->state().summary = summary;
-            done(summary.ok ? tr("Done: %1").arg(QString::fromStdString(summary.message))
+            done(summary.ok() ? tr("Done: %1").arg(QString::fromStdString(summary.message))
                             : tr("Finished with problems: %1").arg(QString::fromStdString(summary.message)));
         });
         connect(m_job, &core::CalibrationJob::cancelled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });
@@ -813,7 +813,7 @@ public:
                         .arg(stage.parameters)
                         .arg(stage.measurements)
                         .arg(num(stage.residualRmsUm, 3))
-                        .arg(QString::fromStdString(stage.termination))
+                        .arg(stage.termination ? QString::fromLatin1(solver::terminationName(*stage.termination)) : QString())
                         .arg(stage.iterations);
             if (!stage.unidentifiable.empty()) {
                 html += tr("<p>%1 combinations cannot be identified from this data:</p><ol>").arg(stage.unidentifiable.size());

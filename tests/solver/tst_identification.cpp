@@ -1,8 +1,8 @@
 // Reproduces ../shared/reference (README): identification ranks and residuals, compensation on
 // fresh poses, and the circular tests before/after compensation.
 
-#include "model/Units.h"
 #include "solver/CircularTest.h"
+#include "model/Units.h" // after a header with standard includes: Qt 6.4's moc cannot parse <numbers> first
 #include "solver/Identification.h"
 #include "solver/Planning.h"
 #include "solver/Prototype.h"
@@ -15,6 +15,19 @@
 
 using namespace hc;
 using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+/// The report's spelling of how a stage ended ("(not solved)" when it never ran).
+QString terminationOf(const solver::StageReport& stage)
+{
+    if (!stage.termination)
+        return u"(not solved)"_s;
+    const std::string_view name = solver::terminationName(*stage.termination);
+    return QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size()));
+}
+
+} // namespace
 
 class TestIdentification final : public QObject {
     Q_OBJECT
@@ -77,8 +90,8 @@ void TestIdentification::initTestCase()
     m_noisy = loadSession("session-paper-32.csv");
     m_fitNoiseFree = solver::calibrate(m_truth.geometry, m_noiseFree);
     m_fitNoisy = solver::calibrate(m_truth.geometry, m_noisy);
-    QVERIFY2(m_fitNoiseFree.ok, m_fitNoiseFree.message.c_str());
-    QVERIFY2(m_fitNoisy.ok, m_fitNoisy.message.c_str());
+    QVERIFY2(m_fitNoiseFree.ok(), m_fitNoiseFree.message.c_str());
+    QVERIFY2(m_fitNoisy.ok(), m_fitNoisy.message.c_str());
 }
 
 void TestIdentification::ranksAndResiduals_data()
@@ -106,7 +119,7 @@ void TestIdentification::ranksAndResiduals()
     QCOMPARE(fit.stage1.baseParameters.size(), 18u);
     QVERIFY2(fit.stage1.residualRmsUm >= rms1Min && fit.stage1.residualRmsUm <= rms1Max,
              qPrintable(u"stage-1 RMS %1 µm"_s.arg(fit.stage1.residualRmsUm)));
-    QCOMPARE(QString::fromStdString(fit.stage1.termination), u"CONVERGENCE"_s);
+    QCOMPARE(terminationOf(fit.stage1), u"CONVERGENCE"_s);
     // A clear gap between the identifiable and the unidentifiable singular values.
     QVERIFY(fit.stage1.gap > 1e4);
     if (noisy) {
@@ -242,7 +255,7 @@ void TestIdentification::estimateDoesNotDependOnPoseOrder()
     model::MeasurementSession reversed = m_noisy;
     std::reverse(reversed.measurements.begin(), reversed.measurements.end());
     const auto fit = solver::calibrate(m_truth.geometry, reversed);
-    QVERIFY(fit.ok);
+    QVERIFY(fit.ok());
     for (int i = 0; i < model::kParameterCount; ++i)
         QVERIFY2(std::abs(fit.estimate.at(i) - m_fitNoisy.estimate.at(i)) < 1e-4,
                  qPrintable(u"%1: %2 vs %3"_s.arg(QLatin1StringView(model::parameterCatalogue()[static_cast<std::size_t>(i)].name.data()))
@@ -297,8 +310,9 @@ void TestIdentification::badSessionsAreRefused()
         break;
     }
     const auto fit = solver::calibrate(m_truth.geometry, s);
-    QVERIFY(!fit.ok);
-    QVERIFY(fit.inputRejected);
+    QVERIFY(!fit.ok());
+    QVERIFY(fit.status == solver::CalibrationStatus::InputRejected);
+    QCOMPARE(terminationOf(fit.stage1), u"(not solved)"_s);
     QVERIFY2(QString::fromStdString(fit.message).contains(expected), fit.message.c_str());
 }
 
@@ -307,7 +321,7 @@ void TestIdentification::outlierIsFlagged()
     model::MeasurementSession s = m_noisy;
     s.measurements[11].length += 0.010; // a 10 µm misread
     const auto fit = solver::calibrate(m_truth.geometry, s);
-    QVERIFY(fit.ok);
+    QVERIFY(fit.ok());
     QVERIFY2(std::find(fit.stage1.outliers.begin(), fit.stage1.outliers.end(), 12) != fit.stage1.outliers.end(),
              "row 12 should be flagged");
 }
@@ -326,8 +340,8 @@ void TestIdentification::degeneratePlanIsNotAResult()
     auto session = solver::simulateSession(m_truth, {0, 0, 1500}, plan, o);
     QVERIFY(session.has_value());
     const auto fit = solver::calibrate(m_truth.geometry, *session);
-    QVERIFY(!fit.ok);
-    QVERIFY(!fit.inputRejected);
+    QVERIFY(!fit.ok());
+    QVERIFY(fit.status == solver::CalibrationStatus::Failed);
     QVERIFY2(QString::fromStdString(fit.message).contains(u"degenerate"_s), fit.message.c_str());
     QVERIFY(fit.stage1.rank < 18);
 }
@@ -339,7 +353,7 @@ void TestIdentification::sigmaHatIgnoresTheRobustLoss()
     solver::IdentificationOptions o;
     o.loss = solver::RobustLoss::Huber;
     const auto fit = solver::calibrate(m_truth.geometry, s, o);
-    QVERIFY(fit.ok);
+    QVERIFY(fit.ok());
     double sum = 0;
     for (const double r : fit.stage1.residualsUm)
         sum += r * r;
@@ -361,7 +375,7 @@ void TestIdentification::robustLossDownweightsOutlier()
     o.lossScaleUm = 0.5;
     const auto robust = solver::calibrate(m_truth.geometry, s, o);
     const auto plain = solver::calibrate(m_truth.geometry, s);
-    QVERIFY(robust.ok && plain.ok);
+    QVERIFY(robust.ok() && plain.ok());
     double dRobust = 0, dPlain = 0;
     for (int i = 0; i < model::kStage1Count; ++i) {
         dRobust += std::pow(robust.estimate.at(i) - m_fitNoisy.estimate.at(i), 2);
@@ -377,9 +391,9 @@ void TestIdentification::cancelStopsTheSolve()
     solver::IdentificationOptions o;
     o.cancel = &cancel;
     const auto fit = solver::calibrate(m_truth.geometry, m_noisy, o);
-    QVERIFY(!fit.ok);
-    QVERIFY(fit.cancelled);
-    QCOMPARE(QString::fromStdString(fit.stage1.termination), u"CANCELLED"_s);
+    QVERIFY(!fit.ok());
+    QVERIFY(fit.status == solver::CalibrationStatus::Cancelled);
+    QCOMPARE(terminationOf(fit.stage1), u"CANCELLED"_s);
 }
 
 void TestIdentification::iterationLimitIsNotAResult()
@@ -387,8 +401,8 @@ void TestIdentification::iterationLimitIsNotAResult()
     solver::IdentificationOptions o;
     o.maxIterations = 1;
     const auto fit = solver::calibrate(m_truth.geometry, m_noisy, o);
-    QVERIFY(!fit.ok);
-    QCOMPARE(QString::fromStdString(fit.stage1.termination), u"NO_CONVERGENCE"_s);
+    QVERIFY(!fit.ok());
+    QCOMPARE(terminationOf(fit.stage1), u"NO_CONVERGENCE"_s);
     QVERIFY2(QString::fromStdString(fit.message).contains(u"stage 1"_s), fit.message.c_str());
     o.maxIterations = 0;
     QVERIFY(QString::fromStdString(solver::calibrate(m_truth.geometry, m_noisy, o).message).contains(u"invalid options"_s));
@@ -408,7 +422,7 @@ void TestIdentification::progressIsReported()
         }
     };
     const auto fit = solver::calibrate(m_truth.geometry, m_noisy, o);
-    QVERIFY(fit.ok);
+    QVERIFY(fit.ok());
     QVERIFY(calls1 >= 2);
     QVERIFY(calls2 >= 2);
     QVERIFY(decreasing);

@@ -112,7 +112,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
         QVERIFY(wizard.state().summary.has_value());
         const auto& summary = *wizard.state().summary;
-        QVERIFY2(summary.ok, summary.message.c_str());
+        QVERIFY2(summary.ok(), summary.message.c_str());
         QCOMPARE(summary.stage1.rank, 18);
         QVERIFY(!wizard.currentPage()->findChild<QLabel*>(u"solveCost"_s)->text().isEmpty());
 
@@ -195,7 +195,7 @@ private slots:
         // And it can be solved again afterwards.
         QTest::mouseClick(wizard.currentPage()->findChild<QPushButton*>(u"restartSolve"_s), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        QVERIFY(wizard.state().summary->ok);
+        QVERIFY(wizard.state().summary->ok());
     }
 
     void importedSessionAndMeasuredTraces()
@@ -230,7 +230,7 @@ private slots:
 
         wizard.next();
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        QVERIFY(wizard.state().summary->ok);
+        QVERIFY(wizard.state().summary->ok());
         wizard.next();
         wizard.next();
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::VerifyPage));
@@ -370,7 +370,7 @@ private slots:
         auto* status = wizard.currentPage()->findChild<QLabel*>(u"solveStatus"_s);
         QVERIFY2(status->text().contains(u"Solving"_s), qPrintable(status->text()));
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        QVERIFY(wizard.state().summary.has_value() && wizard.state().summary->ok);
+        QVERIFY(wizard.state().summary.has_value() && wizard.state().summary->ok());
         QVERIFY2(!status->text().contains(u"Cancelled"_s), qPrintable(status->text()));
     }
 
@@ -479,7 +479,7 @@ private slots:
         QVERIFY(progressCalls >= 1);
         QVERIFY2(onJobThread, "progress must be emitted on the job's thread");
         const auto summary = cancelled.first().first().value<hc::solver::CalibrationSummary>();
-        QVERIFY2(summary.cancelled, "the solver must have stopped on the request, not run to the end");
+        QVERIFY2(summary.status == hc::solver::CalibrationStatus::Cancelled, "the solver must have stopped on the request, not run to the end");
         QVERIFY(!job.isRunning());
         QVERIFY2(clock.elapsed() < 10000, qPrintable(QString::number(clock.elapsed())));
     }
