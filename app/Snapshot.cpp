@@ -25,6 +25,8 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
+using namespace hc::ui; // the snapshot drives the ui's windows (it moved here from ui/)
+
 namespace {
 
 /// Let queued signals, layouts and replots settle.
