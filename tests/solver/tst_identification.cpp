@@ -50,6 +50,7 @@ private slots:
     void cancelStopsTheSolve();
     void iterationLimitIsNotAResult();
     void progressIsReported();
+    void terminationNamesAreTheReportSpelling();
 
 private:
     model::Machine m_truth;
@@ -426,6 +427,18 @@ void TestIdentification::progressIsReported()
     QVERIFY(calls1 >= 2);
     QVERIFY(calls2 >= 2);
     QVERIFY(decreasing);
+}
+
+void TestIdentification::terminationNamesAreTheReportSpelling()
+{
+    // The calibrate report (conventions §5) spells Ceres' TerminationTypeToString, plus CANCELLED.
+    using solver::Termination;
+    const std::pair<Termination, const char*> expected[] = {
+        {Termination::Convergence, "CONVERGENCE"}, {Termination::NoConvergence, "NO_CONVERGENCE"},
+        {Termination::Failure, "FAILURE"},         {Termination::UserSuccess, "USER_SUCCESS"},
+        {Termination::UserFailure, "USER_FAILURE"}, {Termination::Cancelled, "CANCELLED"}};
+    for (const auto& [termination, name] : expected)
+        QCOMPARE(std::string(solver::terminationName(termination)), std::string(name));
 }
 
 QTEST_GUILESS_MAIN(TestIdentification)
