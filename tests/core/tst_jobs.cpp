@@ -114,7 +114,7 @@ private slots:
         QVERIFY2(ms >= 0 && ms < 100, qPrintable(u"canceled after %1 ms"_s.arg(ms)));
         QCOMPARE(succeeded.size(), 0);
         QVERIFY(job->result().has_value());
-        QVERIFY2(job->result()->cancelled, "the solver must have stopped on the request, not run to the end");
+        QVERIFY2(job->result()->status == hc::solver::CalibrationStatus::Cancelled, "the solver must have stopped on the request, not run to the end");
     }
 
     void calibrationRefusesAnEmptySession()

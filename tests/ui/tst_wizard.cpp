@@ -114,7 +114,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
         QVERIFY(wizard.state().summary.has_value());
         const auto& summary = *wizard.state().summary;
-        QVERIFY2(summary.ok, summary.message.c_str());
+        QVERIFY2(summary.ok(), summary.message.c_str());
         QCOMPARE(summary.stage1.rank, 18);
         QVERIFY(!wizard.currentPage()->findChild<QLabel*>(u"solveCost"_s)->text().isEmpty());
 
@@ -198,7 +198,7 @@ private slots:
         // And it can be solved again afterwards.
         QTest::mouseClick(wizard.currentPage()->findChild<QPushButton*>(u"restartSolve"_s), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        QVERIFY(wizard.state().summary->ok);
+        QVERIFY(wizard.state().summary->ok());
     }
 
     void importedSessionAndMeasuredTraces()
@@ -234,7 +234,7 @@ private slots:
 
         wizard.next();
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        QVERIFY(wizard.state().summary->ok);
+        QVERIFY(wizard.state().summary->ok());
         wizard.next();
         wizard.next();
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::Verify));
@@ -374,7 +374,7 @@ private slots:
         auto* status = wizard.currentPage()->findChild<QLabel*>(u"solveStatus"_s);
         QVERIFY2(status->text().contains(u"Solving"_s), qPrintable(status->text()));
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        QVERIFY(wizard.state().summary.has_value() && wizard.state().summary->ok);
+        QVERIFY(wizard.state().summary.has_value() && wizard.state().summary->ok());
         QVERIFY2(!status->text().contains(u"Cancelled"_s), qPrintable(status->text()));
     }
 

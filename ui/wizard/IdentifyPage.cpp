@@ -137,7 +137,7 @@ void IdentifyPage::start()
         showProgress(job->progress());
         const solver::CalibrationSummary& summary = *job->result();
         m_wizard.state().summary = summary;
-        done(summary.ok ? tr("Done: %1").arg(QString::fromStdString(summary.message))
+        done(summary.ok() ? tr("Done: %1").arg(QString::fromStdString(summary.message))
                         : tr("Finished with problems: %1").arg(QString::fromStdString(summary.message)));
     });
     connect(job, &core::JobBase::canceled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });

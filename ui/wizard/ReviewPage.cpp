@@ -100,7 +100,7 @@ void ReviewPage::initializePage()
                     .arg(stage.parameters)
                     .arg(stage.measurements)
                     .arg(formatNumber(stage.residualRmsUm, 3))
-                    .arg(QString::fromStdString(stage.termination))
+                    .arg(stage.termination ? QString::fromLatin1(solver::terminationName(*stage.termination)) : QString())
                     .arg(stage.iterations);
         if (!stage.unidentifiable.empty()) {
             html += tr("<p>%1 combinations cannot be identified from this data:</p><ol>").arg(stage.unidentifiable.size());
