@@ -16,6 +16,6 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory);
 
 /// `hybridcal snapshot --out DIR`: registered by main(), so that the command-line library does
 /// not depend on QtWidgets.
-cli::CommandResult runSnapshot(const QStringList& words);
+cli::CommandInfo snapshotCommand();
 
 } // namespace hc::app

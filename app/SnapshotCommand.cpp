@@ -1,8 +1,8 @@
 // `hybridcal snapshot --out DIR` (conventions §5). Compiled into the executable, not into
 // hybridcal_cli, so that the command-line library does not depend on QtWidgets.
 
-#include "cli/Commands.h"
 #include "app/Snapshot.h"
+#include "cli/Commands.h"
 
 #include <QDir>
 
@@ -10,17 +10,13 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
-cli::CommandResult runSnapshot(const QStringList& words)
+namespace {
+
+cli::CommandResult runSnapshot(const cli::Arguments& args)
 {
-    QString out;
-    for (int i = 0; i < words.size(); ++i) {
-        if (words[i] == u"--out" && i + 1 < words.size())
-            out = words[++i];
-        else
-            return std::unexpected(cli::CommandError{u"unexpected argument '%1' (usage: snapshot --out DIR)"_s.arg(words[i])});
-    }
+    const QString out = args.value(u"out"_s);
     if (out.isEmpty())
-        return std::unexpected(cli::CommandError{u"--out DIR is required"_s});
+        return std::unexpected(cli::CommandError{u"--out needs a directory"_s});
     auto files = renderSnapshots(out);
     if (!files)
         return std::unexpected(cli::CommandError{files.error()});
@@ -28,6 +24,16 @@ cli::CommandResult runSnapshot(const QStringList& words)
     for (const QString& f : *files)
         list.append(QDir::toNativeSeparators(f));
     return QJsonObject{{u"directory"_s, QDir(out).absolutePath()}, {u"files"_s, list}};
+}
+
+} // namespace
+
+cli::CommandInfo snapshotCommand()
+{
+    return {{.name = u"snapshot"_s,
+             .summary = u"render each main view of the window to PNG files (offscreen, on a temporary database)"_s,
+             .options = {cli::requiredOption(u"out"_s, u"DIR"_s, u"the directory to write the pictures to"_s)}},
+            &runSnapshot};
 }
 
 } // namespace hc::app

@@ -1,3 +1,4 @@
+#include "app/Snapshot.h"
 #include "cli/Commands.h"
 
 #include <QApplication>
@@ -17,7 +18,7 @@ int main(int argc, char* argv[])
     QCoreApplication::setApplicationName(u"HybridCal"_s);
     QCoreApplication::setApplicationVersion(QStringLiteral(HYBRIDCAL_VERSION));
 
-    hc::cli::registerCommand({u"snapshot"_s, u"snapshot --out DIR"_s, &hc::app::runSnapshot});
+    hc::cli::registerCommand(hc::app::snapshotCommand());
     if (argc > 1) {
         const QString name = QString::fromLocal8Bit(argv[1]);
         if (name == u"--help" || name == u"-h" || name == u"help") {

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <QHash>
-#include <QSet>
+#include <QList>
 #include <QString>
 #include <QStringList>
 
@@ -19,31 +19,81 @@ struct CommandError {
     int exitCode = 2;
 };
 
-/// Options of one command: `--name value` (or `--name=value`), `--flag`, and positionals.
-/// Values may start with '-' (negative numbers), so every valued option takes the next word.
+/// One option of a command. A command's table of these is the single source of both what its
+/// parser accepts and what its `--help` prints.
+struct OptionSpec {
+    QString name;        ///< without the leading "--"
+    QString valueName;   ///< `--name VALUE`; empty: a flag, which takes no value
+    QString description; ///< one line for the help
+    QString defaultValue = {}; ///< the value when the option is absent (parsed like a given one), shown in the help
+    QStringList choices = {};  ///< if set, the only accepted values
+    bool required = false;     ///< refused before the command runs when absent
+
+    bool isFlag() const { return valueName.isEmpty(); }
+};
+
+/// A valued option with a default.
+OptionSpec valueOption(const QString& name, const QString& valueName, const QString& description, const QString& defaultValue = {});
+/// A valued option that must be given.
+OptionSpec requiredOption(const QString& name, const QString& valueName, const QString& description);
+/// A valued option that accepts only `choices`; the first is the default.
+OptionSpec choiceOption(const QString& name, const QStringList& choices, const QString& description);
+/// A flag (no value).
+OptionSpec flagOption(const QString& name, const QString& description);
+/// The shortest text that reads back as exactly `value` (a default in a table).
+QString numberText(double value);
+/// `x,y,z` in numberText form.
+QString numbersText(const Eigen::VectorXd& values);
+
+/// A command's name, one-line summary, positional argument and option table.
+struct CommandSpec {
+    QString name;
+    QString summary;          ///< one line, for `hybridcal --help`
+    QString positional = {};  ///< e.g. "S.csv": the command takes at most one positional argument; empty: none
+    QString details = {};     ///< further lines for `hybridcal CMD --help`
+    QList<OptionSpec> options = {};
+
+    const OptionSpec* option(const QString& name) const;
+};
+
+/// `hybridcal CMD --help`, produced from the table.
+QString helpText(const CommandSpec& spec);
+/// The one-line synopsis `CMD --required V [--optional V] [--flag] [POSITIONAL]`.
+QString synopsis(const CommandSpec& spec);
+
+/// A command's words parsed by QCommandLineParser against its table. `--name value` and
+/// `--name=value` both work, and a value may start with '-' (negative numbers: `--centre
+/// -5,0,1500`). Unknown, repeated and valueless options, a value given to a flag, extra
+/// positionals, a missing required option and a value outside `choices` are refused (exit 2,
+/// one line naming the option).
 class Arguments final {
 public:
-    static std::expected<Arguments, CommandError> parse(const QString& command, const QStringList& words,
-                                                        const QStringList& valued, const QStringList& flags = {},
-                                                        int maxPositionals = 0);
+    static std::expected<Arguments, CommandError> parse(const CommandSpec& spec, const QStringList& words);
 
-    bool has(const QString& name) const { return m_values.contains(name) || m_flags.contains(name); }
-    QString value(const QString& name, const QString& fallback = {}) const { return m_values.value(name, fallback); }
+    /// `-h` or `--help` was given (the other words are then not checked).
+    bool helpRequested() const { return m_help; }
+    /// The option was given on the command line.
+    bool has(const QString& name) const;
+    /// The given value, else the table's default.
+    QString value(const QString& name) const;
     const QStringList& positionals() const { return m_positionals; }
 
+    /// The given value, else the table's default, else "--NAME is required".
     std::expected<QString, CommandError> required(const QString& name) const;
     /// A comma-separated list of exactly `count` finite numbers.
     std::expected<Eigen::VectorXd, CommandError> numbers(const QString& name, int count) const;
-    std::expected<double, CommandError> number(const QString& name, double fallback, double min, double max) const;
-    std::expected<int, CommandError> integer(const QString& name, int fallback, int min, int max) const;
-    std::expected<quint64, CommandError> seed(const QString& name, quint64 fallback) const;
-    /// One of `choices` (the first is the default).
-    std::expected<QString, CommandError> choice(const QString& name, const QStringList& choices) const;
+    std::expected<double, CommandError> number(const QString& name, double min, double max) const;
+    std::expected<int, CommandError> integer(const QString& name, int min, int max) const;
+    std::expected<quint64, CommandError> seed(const QString& name) const;
 
 private:
-    QString m_command;
-    QHash<QString, QString> m_values;
-    QSet<QString> m_flags;
+    /// The option's table entry; an option that is not in the table is a programming error.
+    const OptionSpec& declared(const QString& name) const;
+
+    const CommandSpec* m_spec = nullptr;
+    bool m_help = false;
+    QHash<QString, QString> m_values; ///< the given ones
+    QStringList m_flags;
     QStringList m_positionals;
 };
 

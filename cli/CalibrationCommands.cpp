@@ -25,28 +25,60 @@ namespace {
 
 CommandError solverError(const solver::SolverError& e) { return CommandError{QString::fromStdString(e.message), 2}; }
 
-template <typename T>
-std::expected<T, CommandError> vector3(const Arguments& args, const QString& name, const T& fallback)
+std::expected<Eigen::Vector3d, CommandError> vector3(const Arguments& args, const QString& name)
 {
-    if (!args.has(name))
-        return fallback;
     const auto v = args.numbers(name, 3);
     if (!v)
         return std::unexpected(v.error());
-    return T((*v)[0], (*v)[1], (*v)[2]);
+    return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+}
+
+OptionSpec seedOption() { return valueOption(u"seed"_s, u"N"_s, u"random seed"_s, u"1"_s); }
+
+OptionSpec modeOption()
+{
+    return choiceOption(u"mode"_s, {u"actuators"_s, u"central-leg"_s},
+                        u"servo on the actuators and the wrist, or on the central-leg sensors"_s);
+}
+
+solver::ServoMode servoMode(const Arguments& args)
+{
+    return args.value(u"mode"_s) == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
+}
+
+QList<OptionSpec> planOptionTable()
+{
+    const solver::PlanOptions o;
+    return {choiceOption(u"plan"_s, {u"paper"_s, u"optimal"_s}, u"measurement plan: the paper's poses or an optimised set"_s),
+            valueOption(u"points"_s, u"N"_s, u"measurement poses, 20 to 2000"_s, QString::number(o.points)),
+            valueOption(u"radius"_s, u"mm"_s, u"ball-bar length"_s, numberText(o.radius)),
+            valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
+            valueOption(u"tilt-deg"_s, u"deg"_s, u"largest tool tilt of the poses, 0 to 80"_s, numberText(o.tiltLimitDeg))};
+}
+
+QList<OptionSpec> noiseOptionTable()
+{
+    const solver::NoiseOptions n;
+    return {choiceOption(u"noise"_s, {u"uniform"_s, u"gaussian"_s}, u"measurement noise distribution"_s),
+            valueOption(u"noise-um"_s, u"a"_s, u"ball-bar and actuator noise amplitude (µm)"_s, numberText(n.ballbarUm)),
+            valueOption(u"encoder-noise-arcsec"_s, u"a"_s, u"angle encoder noise amplitude (arc seconds)"_s, numberText(n.encoderArcsec))};
+}
+
+QList<OptionSpec> errorBoundOptionTable()
+{
+    const solver::ErrorBounds b;
+    return {valueOption(u"error-bound-arcsec"_s, u"a"_s, u"bound of the random angular errors (arc seconds)"_s, numberText(b.angleArcsec)),
+            valueOption(u"error-bound-um"_s, u"a"_s, u"bound of the random length errors (µm)"_s, numberText(b.lengthUm))};
 }
 
 std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args)
 {
     solver::PlanOptions o;
-    const auto plan = args.choice(u"plan"_s, {u"paper"_s, u"optimal"_s});
-    if (!plan)
-        return std::unexpected(plan.error());
-    o.kind = *plan == u"optimal" ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
-    const auto points = args.integer(u"points"_s, o.points, 20, 2000);
-    const auto radius = args.number(u"radius"_s, o.radius, 1e-3, 1000);
-    const auto tilt = args.number(u"tilt-deg"_s, o.tiltLimitDeg, 0, 80);
-    const auto centre = vector3<Eigen::Vector3d>(args, u"centre"_s, o.centre);
+    o.kind = args.value(u"plan"_s) == u"optimal" ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
+    const auto points = args.integer(u"points"_s, 20, 2000);
+    const auto radius = args.number(u"radius"_s, 1e-3, 1000);
+    const auto tilt = args.number(u"tilt-deg"_s, 0, 80);
+    const auto centre = vector3(args, u"centre"_s);
     if (const auto e = firstError(points, radius, tilt, centre))
         return std::unexpected(*e);
     o.points = *points;
@@ -59,12 +91,11 @@ std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& ar
 std::expected<solver::NoiseOptions, CommandError> noiseOptions(const Arguments& args)
 {
     solver::NoiseOptions n;
-    const auto kind = args.choice(u"noise"_s, {u"uniform"_s, u"gaussian"_s});
-    const auto amplitude = args.number(u"noise-um"_s, n.ballbarUm, 0, 1000);
-    const auto encoder = args.number(u"encoder-noise-arcsec"_s, 0.0, 0, 3600);
-    if (const auto e = firstError(kind, amplitude, encoder))
+    const auto amplitude = args.number(u"noise-um"_s, 0, 1000);
+    const auto encoder = args.number(u"encoder-noise-arcsec"_s, 0, 3600);
+    if (const auto e = firstError(amplitude, encoder))
         return std::unexpected(*e);
-    n.model = *kind == u"gaussian" ? solver::NoiseModel::Gaussian : solver::NoiseModel::Uniform;
+    n.model = args.value(u"noise"_s) == u"gaussian" ? solver::NoiseModel::Gaussian : solver::NoiseModel::Uniform;
     n.ballbarUm = *amplitude;
     n.actuatorUm = *amplitude;
     n.encoderArcsec = *encoder;
@@ -74,8 +105,8 @@ std::expected<solver::NoiseOptions, CommandError> noiseOptions(const Arguments& 
 std::expected<solver::ErrorBounds, CommandError> errorBounds(const Arguments& args)
 {
     solver::ErrorBounds b;
-    const auto angle = args.number(u"error-bound-arcsec"_s, b.angleArcsec, 0, 3600);
-    const auto length = args.number(u"error-bound-um"_s, b.lengthUm, 0, 10000);
+    const auto angle = args.number(u"error-bound-arcsec"_s, 0, 3600);
+    const auto length = args.number(u"error-bound-um"_s, 0, 10000);
     if (const auto e = firstError(angle, length))
         return std::unexpected(*e);
     b.angleArcsec = *angle;
@@ -87,22 +118,15 @@ QString errorsLabel(const QString& errors) { return errors == u"paper" || errors
 
 } // namespace
 
-CommandResult runSimulate(const QStringList& words)
+static CommandResult runSimulate(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"simulate"_s, words,
-                                       {u"errors"_s, u"seed"_s, u"points"_s, u"radius"_s, u"centre"_s, u"tilt-deg"_s, u"noise-um"_s,
-                                        u"noise"_s, u"encoder-noise-arcsec"_s, u"plan"_s, u"out"_s, u"truth-out"_s, u"mode"_s,
-                                        u"error-bound-arcsec"_s, u"error-bound-um"_s});
-    if (!args)
-        return std::unexpected(args.error());
-    const auto errors = args->required(u"errors"_s);
-    const auto out = args->required(u"out"_s);
-    const auto seed = args->seed(u"seed"_s, 1);
-    const auto plan = planOptions(*args);
-    const auto noise = noiseOptions(*args);
-    const auto mode = args->choice(u"mode"_s, {u"actuators"_s, u"central-leg"_s});
-    const auto bounds = errorBounds(*args);
-    if (const auto e = firstError(errors, out, plan, noise, mode, bounds))
+    const auto errors = args.required(u"errors"_s);
+    const auto out = args.required(u"out"_s);
+    const auto seed = args.seed(u"seed"_s);
+    const auto plan = planOptions(args);
+    const auto noise = noiseOptions(args);
+    const auto bounds = errorBounds(args);
+    if (const auto e = firstError(errors, out, plan, noise, bounds))
         return std::unexpected(*e);
     if (!seed)
         return std::unexpected(seed.error());
@@ -127,7 +151,7 @@ CommandResult runSimulate(const QStringList& words)
     solver::SimulationOptions sim;
     sim.noise = *noise;
     sim.seed = *seed ^ 0x9E3779B97F4A7C15ULL;
-    sim.mode = *mode == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
+    sim.mode = servoMode(args);
     auto session = solver::simulateSession(truth, planOpts.centre, measurementPlan->poses, sim);
     if (!session)
         return std::unexpected(solverError(session.error()));
@@ -152,49 +176,45 @@ CommandResult runSimulate(const QStringList& words)
     result.insert(u"plan_notes"_s, planNotes);
     // The session and the truth are written together or not at all.
     QList<QPair<QString, QByteArray>> files{{*out, storage::formatSession(*session)}};
-    if (args->has(u"truth-out"_s)) {
+    if (args.has(u"truth-out"_s)) {
         storage::ParameterFileContent truthFile;
         truthFile.values = truth.errors;
         truthFile.metadata = QJsonObject{{u"kind"_s, u"virtual prototype truth"_s}, {u"errors"_s, errorsLabel(*errors)},
                                          {u"seed"_s, QString::number(*seed)}};
-        files.append({args->value(u"truth-out"_s), storage::formatParameters(truthFile)});
-        result.insert(u"truth"_s, args->value(u"truth-out"_s));
+        files.append({args.value(u"truth-out"_s), storage::formatParameters(truthFile)});
+        result.insert(u"truth"_s, args.value(u"truth-out"_s));
     }
     if (const auto written = storage::writeFilesAtomically(files); !written)
         return std::unexpected(CommandError{written.error().toString()});
     return result;
 }
 
-CommandResult runCalibrate(const QStringList& words)
+static CommandResult runCalibrate(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"calibrate"_s, words, {u"out"_s, u"report"_s, u"repeat"_s, u"loss"_s, u"loss-scale-um"_s, u"session"_s, u"db"_s},
-                                       {u"no-legs"_s}, 1);
-    if (!args)
-        return std::unexpected(args.error());
-    if (args->has(u"session"_s))
-        return runCalibrateStored(*args);
-    if (args->has(u"db"_s))
+    if (args.has(u"session"_s))
+        return runCalibrateStored(args);
+    if (args.has(u"db"_s))
         return std::unexpected(CommandError{u"--db goes with --session ID; a session file is calibrated without a database"_s});
-    if (args->positionals().size() != 1)
+    if (args.positionals().size() != 1)
         return std::unexpected(CommandError{u"give a session file (calibrate S.csv --out M.json) or --session ID"_s});
-    const auto out = args->required(u"out"_s);
+    const auto out = args.required(u"out"_s);
     if (!out)
         return std::unexpected(out.error());
-    const auto session = storage::readSessionFile(args->positionals().front());
+    const auto session = storage::readSessionFile(args.positionals().front());
     if (!session)
         return std::unexpected(CommandError{session.error().toString()});
-    const auto options = identificationOptions(*args);
+    const auto options = identificationOptions(args);
     if (!options)
         return std::unexpected(options.error());
-    const auto repeat = args->integer(u"repeat"_s, 1, 1, 100000);
+    const auto repeat = args.integer(u"repeat"_s, 1, 100000);
     if (!repeat)
         return std::unexpected(repeat.error());
     const auto summary = calibrateRepeated(model::MachineGeometry{}, *session, *options, *repeat);
     if (!summary.ok)
         return std::unexpected(calibrationFailure(summary));
     const QJsonObject report = core::calibrationReportJson(summary);
-    if (const auto written = writeCalibrationOutputs(*args, summary, report,
-                                                     QJsonObject{{u"session"_s, QFileInfo(args->positionals().front()).fileName()}});
+    if (const auto written = writeCalibrationOutputs(args, summary, report,
+                                                     QJsonObject{{u"session"_s, QFileInfo(args.positionals().front()).fileName()}});
         !written)
         return std::unexpected(written.error());
     return report;
@@ -232,11 +252,9 @@ std::expected<void, CommandError> writeCalibrationOutputs(const Arguments& args,
 std::expected<solver::IdentificationOptions, CommandError> identificationOptions(const Arguments& args)
 {
     solver::IdentificationOptions o;
-    const auto loss = args.choice(u"loss"_s, {u"none"_s, u"huber"_s, u"cauchy"_s});
-    if (!loss)
-        return std::unexpected(loss.error());
-    o.loss = *loss == u"huber" ? solver::RobustLoss::Huber : *loss == u"cauchy" ? solver::RobustLoss::Cauchy : solver::RobustLoss::None;
-    const auto scale = args.number(u"loss-scale-um"_s, o.lossScaleUm, 1e-6, 1e6);
+    const QString loss = args.value(u"loss"_s);
+    o.loss = loss == u"huber" ? solver::RobustLoss::Huber : loss == u"cauchy" ? solver::RobustLoss::Cauchy : solver::RobustLoss::None;
+    const auto scale = args.number(u"loss-scale-um"_s, 1e-6, 1e6);
     if (!scale)
         return std::unexpected(scale.error());
     o.lossScaleUm = *scale;
@@ -261,68 +279,54 @@ solver::CalibrationSummary calibrateRepeated(const model::MachineGeometry& geome
     return summary;
 }
 
-CommandResult runCircle(const QStringList& words)
+static CommandResult runCircle(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"circle"_s, words, {u"truth"_s, u"model"_s, u"centre"_s, u"radius"_s, u"points"_s, u"mode"_s, u"out"_s},
-                                       {u"allow-out-of-stroke"_s});
-    if (!args)
-        return std::unexpected(args.error());
-    const auto truthPath = args->required(u"truth"_s);
+    const auto truthPath = args.required(u"truth"_s);
     if (!truthPath)
         return std::unexpected(truthPath.error());
     const auto truth = machineFromParams(*truthPath);
     if (!truth)
         return std::unexpected(truth.error());
     std::optional<model::Machine> compensation;
-    if (args->has(u"model"_s)) {
-        const auto m = machineFromParams(args->value(u"model"_s));
+    if (args.has(u"model"_s)) {
+        const auto m = machineFromParams(args.value(u"model"_s));
         if (!m)
             return std::unexpected(m.error());
         compensation = *m;
     }
     solver::CircleOptions o;
-    const auto centre = vector3<Eigen::Vector3d>(*args, u"centre"_s, o.centre);
-    const auto radius = args->number(u"radius"_s, o.radius, 10, 1000);
-    const auto points = args->integer(u"points"_s, o.points, 8, 100000);
-    const auto mode = args->choice(u"mode"_s, {u"actuators"_s, u"central-leg"_s});
-    if (const auto e = firstError(centre, radius, points, mode))
+    const auto centre = vector3(args, u"centre"_s);
+    const auto radius = args.number(u"radius"_s, 10, 1000);
+    const auto points = args.integer(u"points"_s, 8, 100000);
+    if (const auto e = firstError(centre, radius, points))
         return std::unexpected(*e);
     o.centre = *centre;
     o.radius = *radius;
     o.points = *points;
-    o.mode = *mode == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
-    o.allowOutOfStroke = args->has(u"allow-out-of-stroke"_s);
+    o.mode = servoMode(args);
+    o.allowOutOfStroke = args.has(u"allow-out-of-stroke"_s);
     const auto sim = solver::simulateCircle(*truth, compensation ? &*compensation : nullptr, o);
     if (!sim)
         return std::unexpected(solverError(sim.error()));
-    if (args->has(u"out"_s))
-        if (const auto written = storage::writeTraceFile(args->value(u"out"_s), sim->trace); !written)
+    if (args.has(u"out"_s))
+        if (const auto written = storage::writeTraceFile(args.value(u"out"_s), sim->trace); !written)
             return std::unexpected(CommandError{written.error().toString()});
     QJsonObject result = core::circleJson(*sim, o);
     result.insert(u"compensated"_s, compensation.has_value());
     return result;
 }
 
-CommandResult runMonteCarlo(const QStringList& words)
+static CommandResult runMonteCarlo(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"montecarlo"_s, words,
-                                       {u"runs"_s, u"threads"_s, u"seed"_s, u"points"_s, u"plan"_s, u"radius"_s, u"centre"_s, u"tilt-deg"_s,
-                                        u"noise-um"_s, u"noise"_s, u"encoder-noise-arcsec"_s, u"circle-points"_s, u"mode"_s,
-                                        u"error-bound-arcsec"_s, u"error-bound-um"_s});
-    if (!args)
-        return std::unexpected(args.error());
     solver::MonteCarloOptions o;
-    if (!args->has(u"runs"_s))
-        return std::unexpected(CommandError{u"--runs is required"_s});
-    const auto runs = args->integer(u"runs"_s, 100, 1, 1000000);
-    const auto threads = args->integer(u"threads"_s, 2, 1, 256);
-    const auto seed = args->seed(u"seed"_s, 1);
-    const auto plan = planOptions(*args);
-    const auto noise = noiseOptions(*args);
-    const auto circlePoints = args->integer(u"circle-points"_s, 72, 8, 100000);
-    const auto mode = args->choice(u"mode"_s, {u"actuators"_s, u"central-leg"_s});
-    const auto bounds = errorBounds(*args);
-    if (const auto e = firstError(runs, threads, plan, noise, circlePoints, mode, bounds))
+    const auto runs = args.integer(u"runs"_s, 1, 1000000);
+    const auto threads = args.integer(u"threads"_s, 1, 256);
+    const auto seed = args.seed(u"seed"_s);
+    const auto plan = planOptions(args);
+    const auto noise = noiseOptions(args);
+    const auto circlePoints = args.integer(u"circle-points"_s, 8, 100000);
+    const auto bounds = errorBounds(args);
+    if (const auto e = firstError(runs, threads, plan, noise, circlePoints, bounds))
         return std::unexpected(*e);
     if (!seed)
         return std::unexpected(seed.error());
@@ -333,11 +337,72 @@ CommandResult runMonteCarlo(const QStringList& words)
     o.noise = *noise;
     o.bounds = *bounds;
     o.circle.points = *circlePoints;
-    o.circle.mode = *mode == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
+    o.circle.mode = servoMode(args);
     const auto summary = solver::runMonteCarlo(model::MachineGeometry{}, o);
     if (summary.runs == 0)
         return std::unexpected(CommandError{QString::fromStdString(summary.message), 1});
     return core::monteCarloJson(summary);
+}
+
+CommandInfo simulateCommand()
+{
+    return {{.name = u"simulate"_s,
+             .summary = u"simulate a measurement session on the virtual prototype (and write its true errors)"_s,
+             .details = u"The session and the truth are written together or not at all."_s,
+             .options = QList<OptionSpec>{requiredOption(u"errors"_s, u"paper|random|P.json"_s,
+                                                         u"the prototype's errors: the paper's, random within the bounds, or a parameter file"_s),
+                                          requiredOption(u"out"_s, u"S.csv"_s, u"the session file to write"_s),
+                                          valueOption(u"truth-out"_s, u"T.json"_s, u"also write the prototype's true errors"_s), seedOption()}
+                        + planOptionTable() + noiseOptionTable() + QList<OptionSpec>{modeOption()} + errorBoundOptionTable()},
+            &runSimulate};
+}
+
+CommandInfo calibrateCommand()
+{
+    const solver::IdentificationOptions o;
+    return {{.name = u"calibrate"_s,
+             .summary = u"identify the error parameters (both stages) from a session file or a stored session"_s,
+             .positional = u"[S.csv]"_s,
+             .details = u"Either a session file S.csv (with --out M.json) or --session ID, a stored session (with --db; the result is stored "
+                        u"with it). With --repeat N the solve runs N times and solve_seconds is the median."_s,
+             .options = {valueOption(u"out"_s, u"M.json"_s, u"the identified model, with 1σ (required with S.csv)"_s),
+                         valueOption(u"report"_s, u"R.json"_s, u"also write the report"_s),
+                         valueOption(u"repeat"_s, u"N"_s, u"solve N times, 1 to 100000"_s, u"1"_s),
+                         choiceOption(u"loss"_s, {u"none"_s, u"huber"_s, u"cauchy"_s}, u"robust loss"_s),
+                         valueOption(u"loss-scale-um"_s, u"a"_s, u"scale of the robust loss (µm)"_s, numberText(o.lossScaleUm)),
+                         flagOption(u"no-legs"_s, u"stage 1 only: do not identify the legs"_s),
+                         valueOption(u"session"_s, u"ID"_s, u"calibrate this stored session instead of a file"_s), databaseOption()}},
+            &runCalibrate};
+}
+
+CommandInfo circleCommand()
+{
+    const solver::CircleOptions o;
+    return {{.name = u"circle"_s,
+             .summary = u"circular test on the virtual prototype, before (nominal commands) or after compensation (--model)"_s,
+             .options = {requiredOption(u"truth"_s, u"T.json"_s, u"the prototype's true errors"_s),
+                         valueOption(u"model"_s, u"M.json"_s, u"compensate with this identified model"_s),
+                         valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
+                         valueOption(u"radius"_s, u"mm"_s, u"circle radius, 10 to 1000"_s, numberText(o.radius)),
+                         valueOption(u"points"_s, u"N"_s, u"points per direction, 8 to 100000"_s, QString::number(o.points)), modeOption(),
+                         valueOption(u"out"_s, u"trace.csv"_s, u"also write the ball-bar trace"_s),
+                         flagOption(u"allow-out-of-stroke"_s, u"run a circle that leaves the strokes or wrist limits, and report them"_s)}},
+            &runCircle};
+}
+
+CommandInfo monteCarloCommand()
+{
+    const solver::MonteCarloOptions o;
+    return {{.name = u"montecarlo"_s,
+             .summary = u"distribution of G and of the rigid-aligned error before/after calibration over N random prototypes"_s,
+             .options = QList<OptionSpec>{requiredOption(u"runs"_s, u"N"_s, u"random prototypes, 1 to 1000000"_s),
+                                          valueOption(u"threads"_s, u"T"_s, u"worker threads, 1 to 256"_s, QString::number(o.threads)),
+                                          seedOption()}
+                        + planOptionTable() + noiseOptionTable()
+                        + QList<OptionSpec>{valueOption(u"circle-points"_s, u"N"_s, u"circular-test points per direction, 8 to 100000"_s, u"72"_s),
+                                            modeOption()}
+                        + errorBoundOptionTable()},
+            &runMonteCarlo};
 }
 
 } // namespace hc::cli

@@ -1,8 +1,10 @@
 #pragma once
 
 #include "cli/Arguments.h"
+#include "core/CommandDatabase.h"
 #include "model/Kinematics.h"
 #include "solver/Identification.h"
+#include "storage/StorageError.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -12,14 +14,15 @@
 
 namespace hc::cli {
 
-/// A headless command: arguments after the command name in, JSON for stdout out (an object, or
-/// a list for the listing commands).
+/// A headless command: its parsed arguments in, JSON for stdout out (an object, or a list for
+/// the listing commands).
 using CommandResult = std::expected<QJsonValue, CommandError>;
-using CommandFunction = CommandResult (*)(const QStringList& words);
+using CommandFunction = CommandResult (*)(const Arguments& args);
 
+/// A command: its table (name, summary, options: what is parsed and what `--help` prints) and
+/// what it runs.
 struct CommandInfo {
-    QString name;
-    QString synopsis;
+    CommandSpec spec;
     CommandFunction run = nullptr;
 };
 
@@ -28,18 +31,20 @@ const QList<CommandInfo>& commandTable();
 /// QtWidgets): registered by main() before the command line is read.
 void registerCommand(const CommandInfo& command);
 const CommandInfo* findCommand(const QString& name);
-/// Run a command: its JSON on stdout, a one-line reason on stderr and a non-zero exit on failure.
+/// Run a command: parse `words` with its table, then its JSON on stdout, or its help on stdout
+/// (`-h`, `--help`), or a one-line reason on stderr and a non-zero exit on failure.
 int runCommand(const CommandInfo& command, const QStringList& words);
+/// `hybridcal --help`: every command with its one-line summary.
 QString usage();
 
 // Kinematics (KinematicsCommands.cpp)
-CommandResult runForwardKinematics(const QStringList& words);
-CommandResult runInverseKinematics(const QStringList& words);
+CommandInfo forwardKinematicsCommand();
+CommandInfo inverseKinematicsCommand();
 // Calibration engine (CalibrationCommands.cpp)
-CommandResult runSimulate(const QStringList& words);
-CommandResult runCalibrate(const QStringList& words);
-CommandResult runCircle(const QStringList& words);
-CommandResult runMonteCarlo(const QStringList& words);
+CommandInfo simulateCommand();
+CommandInfo calibrateCommand();
+CommandInfo circleCommand();
+CommandInfo monteCarloCommand();
 std::expected<solver::IdentificationOptions, CommandError> identificationOptions(const Arguments& args);
 /// Calibrate `repeat` times; the stages' solve_seconds become the medians.
 solver::CalibrationSummary calibrateRepeated(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
@@ -49,14 +54,23 @@ CommandError calibrationFailure(const solver::CalibrationSummary& summary);
 /// `--out` (model with 1σ and `source` metadata) and `--report`, written together or not at all.
 std::expected<void, CommandError> writeCalibrationOutputs(const Arguments& args, const solver::CalibrationSummary& summary,
                                                           const QJsonObject& report, const QJsonObject& source);
-/// `calibrate --session ID`: calibrate a stored session and store the result (StorageCommands.cpp).
+/// `calibrate --session ID`: calibrate a stored session and store the result (StoredCalibrationCommand.cpp).
 CommandResult runCalibrateStored(const Arguments& args);
 // Storage (StorageCommands.cpp); each takes --db FILE.sqlite|postgresql://… (default $HYBRIDCAL_DB or the app-data file)
-CommandResult runProfiles(const QStringList& words);
-CommandResult runImportSession(const QStringList& words);
-CommandResult runSessions(const QStringList& words);
-CommandResult runExportSession(const QStringList& words);
-CommandResult runImportTrace(const QStringList& words);
+CommandInfo profilesCommand();
+CommandInfo importSessionCommand();
+CommandInfo sessionsCommand();
+CommandInfo exportSessionCommand();
+CommandInfo importTraceCommand();
+/// The `--db` option of every storage command.
+OptionSpec databaseOption();
+/// The one exit-code rule for storage failures: 1 when the database itself failed (SQL error,
+/// busy), 2 for everything the user can correct (no such database, record or profile, a refused
+/// file).
+CommandError storageFailure(const storage::StorageError& error);
+/// The database of a storage command (`--db`, see core::openCommandDatabase), its failure under
+/// the rule of storageFailure.
+std::expected<storage::Database, CommandError> openDatabase(const Arguments& args, core::DatabaseCreation creation);
 
 // Shared helpers
 QJsonArray jsonArray(const Eigen::VectorXd& v);

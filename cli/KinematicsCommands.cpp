@@ -21,17 +21,18 @@ QJsonArray violationsJson(const std::vector<model::LimitViolation>& violations)
     return a;
 }
 
-} // namespace
 
-CommandResult runForwardKinematics(const QStringList& words)
+OptionSpec paramsOption()
 {
-    const auto args = Arguments::parse(u"fk"_s, words, {u"joints"_s, u"params"_s});
-    if (!args)
-        return std::unexpected(args.error());
-    const auto joints = args->numbers(u"joints"_s, 5);
+    return valueOption(u"params"_s, u"P.json"_s, u"the machine's error parameters (default: the nominal machine)"_s);
+}
+
+CommandResult runForwardKinematics(const Arguments& args)
+{
+    const auto joints = args.numbers(u"joints"_s, 5);
     if (!joints)
         return std::unexpected(joints.error());
-    const auto machine = machineFromParams(args->value(u"params"_s));
+    const auto machine = machineFromParams(args.value(u"params"_s));
     if (!machine)
         return std::unexpected(machine.error());
     const model::JointReadings readings = model::readingsFromDegrees(*joints);
@@ -42,26 +43,20 @@ CommandResult runForwardKinematics(const QStringList& words)
     return QJsonObject{{u"q_mm"_s, jsonArray(pose.q)}, {u"w"_s, jsonArray(pose.w)}, {u"actuators_mm"_s, jsonArray(d)}};
 }
 
-CommandResult runInverseKinematics(const QStringList& words)
+CommandResult runInverseKinematics(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"ik"_s, words, {u"pose"_s, u"params"_s, u"branch"_s, u"preferred-theta4"_s});
-    if (!args)
-        return std::unexpected(args.error());
-    const auto pose = args->numbers(u"pose"_s, 6);
+    const auto pose = args.numbers(u"pose"_s, 6);
     if (!pose)
         return std::unexpected(pose.error());
-    const auto branch = args->choice(u"branch"_s, {u"positive"_s, u"negative"_s});
-    if (!branch)
-        return std::unexpected(branch.error());
-    const auto preferred = args->number(u"preferred-theta4"_s, 0.0, -1e6, 1e6);
+    const auto preferred = args.number(u"preferred-theta4"_s, -1e6, 1e6);
     if (!preferred)
         return std::unexpected(preferred.error());
-    const auto machine = machineFromParams(args->value(u"params"_s));
+    const auto machine = machineFromParams(args.value(u"params"_s));
     if (!machine)
         return std::unexpected(machine.error());
 
     model::IkOptions options;
-    options.branch = *branch == u"negative" ? model::Branch::Negative : model::Branch::Positive;
+    options.branch = args.value(u"branch"_s) == u"negative" ? model::Branch::Negative : model::Branch::Positive;
     options.preferredTheta4 = *preferred * model::kRadPerDeg;
     const Eigen::Vector3d q = pose->head<3>();
     const Eigen::Vector3d w = pose->tail<3>();
@@ -75,6 +70,28 @@ CommandResult runInverseKinematics(const QStringList& words)
                        {u"actuators_mm"_s, jsonArray(solution->actuators)},
                        {u"within_limits"_s, solution->violations.empty()},
                        {u"violations"_s, violationsJson(solution->violations)}};
+}
+
+} // namespace
+
+CommandInfo forwardKinematicsCommand()
+{
+    return {{.name = u"fk"_s,
+             .summary = u"forward kinematics: tool tip, approach and actuator readings from the joint readings"_s,
+             .options = {requiredOption(u"joints"_s, u"θ1,θ2,t3,θ4,θ5"_s, u"joint readings (deg, deg, mm, deg, deg)"_s), paramsOption()}},
+            &runForwardKinematics};
+}
+
+CommandInfo inverseKinematicsCommand()
+{
+    return {{.name = u"ik"_s,
+             .summary = u"inverse kinematics: joint and actuator readings for a tool pose, with the limits it violates"_s,
+             .details = u"With --params the compensated solution on that model."_s,
+             .options = {requiredOption(u"pose"_s, u"x,y,z,wx,wy,wz"_s, u"tool-tip position (mm) and unit approach vector"_s), paramsOption(),
+                         choiceOption(u"branch"_s, {u"positive"_s, u"negative"_s}, u"wrist branch (sign of θ5)"_s),
+                         valueOption(u"preferred-theta4"_s, u"deg"_s, u"θ4 to take where the wrist is singular (tool along the axis)"_s,
+                                     numberText(0.0))}},
+            &runInverseKinematics};
 }
 
 } // namespace hc::cli

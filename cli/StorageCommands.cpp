@@ -2,6 +2,7 @@
 
 #include "cli/Commands.h"
 
+#include "core/CommandDatabase.h"
 #include "core/TraceImport.h"
 
 #include "solver/CircularAnalysis.h"
@@ -19,30 +20,6 @@ namespace hc::cli {
 
 namespace {
 
-CommandError storageFailure(const storage::StorageError& e)
-{
-    using Code = storage::StorageError::Code;
-    const int exitCode = e.code == Code::Sql || e.code == Code::Busy ? 1 : 2;
-    return CommandError{e.message, exitCode};
-}
-
-enum class DatabaseCreation { MustExist, MayCreate };
-
-/// Only the importers may create the database they are given (that is how a user starts a
-/// history), and only after the file was validated; every other command refuses a missing
-/// SQLite file, so that a mistyped --db creates nothing. The built-in default location (no
-/// --db, no $HYBRIDCAL_DB) is created on first use, so that `profiles` lists the prototype on a
-/// new workstation.
-std::expected<storage::Database, CommandError> openDatabase(const Arguments& args, DatabaseCreation creation = DatabaseCreation::MustExist)
-{
-    const bool explicitLocation = args.has(u"db"_s) || !qEnvironmentVariableIsEmpty("HYBRIDCAL_DB");
-    storage::Database::Options options;
-    options.createIfMissing = creation == DatabaseCreation::MayCreate || !explicitLocation;
-    auto db = storage::Database::open(args.value(u"db"_s, storage::Database::defaultLocation()), options);
-    if (!db)
-        return std::unexpected(storageFailure(db.error()));
-    return std::move(*db);
-}
 
 std::expected<qint64, CommandError> positiveId(const Arguments& args, const QString& name)
 {
@@ -77,16 +54,9 @@ QJsonObject profileJson(const storage::MachineProfile& p)
         {u"updated"_s, timeText(p.updated)},
     };
 }
-
-
-} // namespace
-
-CommandResult runProfiles(const QStringList& words)
+CommandResult runProfiles(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"profiles"_s, words, {u"db"_s});
-    if (!args)
-        return std::unexpected(args.error());
-    auto db = openDatabase(*args);
+    auto db = openDatabase(args, core::DatabaseCreation::MustExist);
     if (!db)
         return std::unexpected(db.error());
     const auto profiles = storage::ProfileRepository(*db).list();
@@ -98,43 +68,37 @@ CommandResult runProfiles(const QStringList& words)
     return list;
 }
 
-CommandResult runImportSession(const QStringList& words)
+CommandResult runImportSession(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"import"_s, words, {u"db"_s, u"profile"_s, u"operator"_s}, {}, 1);
-    if (!args)
-        return std::unexpected(args.error());
-    if (args->positionals().size() != 1)
+    if (args.positionals().size() != 1)
         return std::unexpected(CommandError{u"give one session file: import S.csv --profile NAME"_s});
-    const auto profileName = args->required(u"profile"_s);
+    const auto profileName = args.required(u"profile"_s);
     if (!profileName)
         return std::unexpected(profileName.error());
     // Validate before opening the database: a refused file creates and changes nothing.
-    auto record = storage::readSessionForImport(args->positionals().front());
+    auto record = storage::readSessionForImport(args.positionals().front());
     if (!record)
         return std::unexpected(storageFailure(storage::fileRefused(record.error())));
-    auto db = openDatabase(*args, DatabaseCreation::MayCreate);
+    auto db = openDatabase(args, core::DatabaseCreation::MayCreate);
     if (!db)
         return std::unexpected(db.error());
     const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
     if (!profile)
         return std::unexpected(storageFailure(profile.error()));
-    const auto imported = storage::storeSession(*db, std::move(*record), profile->id, args->value(u"operator"_s));
+    const auto imported = storage::storeSession(*db, std::move(*record), profile->id, args.value(u"operator"_s));
     if (!imported)
         return std::unexpected(storageFailure(imported.error()));
     return QJsonObject{{u"session_id"_s, imported->sessionId}, {u"measurements"_s, imported->measurements}};
 }
 
-CommandResult runSessions(const QStringList& words)
+CommandResult runSessions(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"sessions"_s, words, {u"db"_s, u"profile"_s});
-    if (!args)
-        return std::unexpected(args.error());
-    auto db = openDatabase(*args);
+    auto db = openDatabase(args, core::DatabaseCreation::MustExist);
     if (!db)
         return std::unexpected(db.error());
     std::optional<qint64> profileId;
-    if (args->has(u"profile"_s)) {
-        const auto profile = storage::ProfileRepository(*db).findByName(args->value(u"profile"_s));
+    if (args.has(u"profile"_s)) {
+        const auto profile = storage::ProfileRepository(*db).findByName(args.value(u"profile"_s));
         if (!profile)
             return std::unexpected(storageFailure(profile.error()));
         profileId = profile->id;
@@ -160,18 +124,15 @@ CommandResult runSessions(const QStringList& words)
     return list;
 }
 
-CommandResult runExportSession(const QStringList& words)
+CommandResult runExportSession(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"export"_s, words, {u"db"_s, u"session"_s, u"out"_s});
-    if (!args)
-        return std::unexpected(args.error());
-    const auto id = positiveId(*args, u"session"_s);
+    const auto id = positiveId(args, u"session"_s);
     if (!id)
         return std::unexpected(id.error());
-    const auto out = args->required(u"out"_s);
+    const auto out = args.required(u"out"_s);
     if (!out)
         return std::unexpected(out.error());
-    auto db = openDatabase(*args);
+    auto db = openDatabase(args, core::DatabaseCreation::MustExist);
     if (!db)
         return std::unexpected(db.error());
     const auto written = storage::exportSessionFile(*db, *id, *out);
@@ -180,33 +141,30 @@ CommandResult runExportSession(const QStringList& words)
     return QJsonObject{{u"session_id"_s, *id}, {u"measurements"_s, *written}, {u"out"_s, *out}};
 }
 
-CommandResult runImportTrace(const QStringList& words)
+CommandResult runImportTrace(const Arguments& args)
 {
-    const auto args = Arguments::parse(u"import-trace"_s, words, {u"db"_s, u"profile"_s, u"calibration"_s, u"label"_s}, {}, 1);
-    if (!args)
-        return std::unexpected(args.error());
-    if (args->positionals().size() != 1)
+    if (args.positionals().size() != 1)
         return std::unexpected(CommandError{u"give one trace file: import-trace T.csv --profile NAME"_s});
-    const auto profileName = args->required(u"profile"_s);
+    const auto profileName = args.required(u"profile"_s);
     if (!profileName)
         return std::unexpected(profileName.error());
     std::optional<qint64> calibrationId;
-    if (args->has(u"calibration"_s)) {
-        const auto id = positiveId(*args, u"calibration"_s);
+    if (args.has(u"calibration"_s)) {
+        const auto id = positiveId(args, u"calibration"_s);
         if (!id)
             return std::unexpected(id.error());
         calibrationId = *id;
     }
     // Validate and analyse before opening the database: a refused trace changes nothing.
-    const QString path = args->positionals().front();
+    const QString path = args.positionals().front();
     auto record = core::prepareTraceImport(path);
     if (!record)
         return std::unexpected(CommandError{record.error()});
     record->calibrationId = calibrationId;
-    if (args->has(u"label"_s))
-        record->label = args->value(u"label"_s);
+    if (args.has(u"label"_s))
+        record->label = args.value(u"label"_s);
 
-    auto db = openDatabase(*args, calibrationId ? DatabaseCreation::MustExist : DatabaseCreation::MayCreate);
+    auto db = openDatabase(args, calibrationId ? core::DatabaseCreation::MustExist : core::DatabaseCreation::MayCreate);
     if (!db)
         return std::unexpected(db.error());
     const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
@@ -226,6 +184,75 @@ CommandResult runImportTrace(const QStringList& words)
                        {u"F_min_um"_s, f.F_min_um},
                        {u"centre_offset_um"_s, QJsonArray{f.centreOffsetXUm, f.centreOffsetYUm}},
                        {u"hysteresis_um"_s, f.hysteresis_um}};
+}
+
+} // namespace
+
+OptionSpec databaseOption()
+{
+    return valueOption(u"db"_s, u"DB"_s,
+                       u"FILE.sqlite or postgresql://user@host:port/name (default $HYBRIDCAL_DB, else the SQLite file in the "
+                       u"application-data folder)"_s);
+}
+
+CommandError storageFailure(const storage::StorageError& e)
+{
+    using Code = storage::StorageError::Code;
+    return CommandError{e.message, e.code == Code::Sql || e.code == Code::Busy ? 1 : 2};
+}
+
+std::expected<storage::Database, CommandError> openDatabase(const Arguments& args, core::DatabaseCreation creation)
+{
+    auto db = core::openCommandDatabase(args.has(u"db"_s) ? std::optional(args.value(u"db"_s)) : std::nullopt, creation);
+    if (!db)
+        return std::unexpected(storageFailure(db.error()));
+    return std::move(*db);
+}
+
+CommandInfo profilesCommand()
+{
+    return {{.name = u"profiles"_s,
+             .summary = u"list the machine profiles (the paper's prototype exists in every new database)"_s,
+             .options = {databaseOption()}},
+            &runProfiles};
+}
+
+CommandInfo importSessionCommand()
+{
+    return {{.name = u"import"_s,
+             .summary = u"store a session file atomically (creates the database if needed)"_s,
+             .positional = u"S.csv"_s,
+             .options = {requiredOption(u"profile"_s, u"NAME"_s, u"the machine profile it was measured on"_s),
+                         valueOption(u"operator"_s, u"X"_s, u"who measured it"_s), databaseOption()}},
+            &runImportSession};
+}
+
+CommandInfo sessionsCommand()
+{
+    return {{.name = u"sessions"_s,
+             .summary = u"list the stored sessions with their latest calibration"_s,
+             .options = {valueOption(u"profile"_s, u"NAME"_s, u"only this machine profile's sessions"_s), databaseOption()}},
+            &runSessions};
+}
+
+CommandInfo exportSessionCommand()
+{
+    return {{.name = u"export"_s,
+             .summary = u"write a stored session back to a session file"_s,
+             .options = {requiredOption(u"session"_s, u"ID"_s, u"the session's id"_s),
+                         requiredOption(u"out"_s, u"S.csv"_s, u"the session file to write"_s), databaseOption()}},
+            &runExportSession};
+}
+
+CommandInfo importTraceCommand()
+{
+    return {{.name = u"import-trace"_s,
+             .summary = u"store a circular-test trace with its ISO 230-4 figures"_s,
+             .positional = u"T.csv"_s,
+             .options = {requiredOption(u"profile"_s, u"NAME"_s, u"the machine profile it was measured on"_s),
+                         valueOption(u"calibration"_s, u"ID"_s, u"the stored calibration it verifies"_s),
+                         valueOption(u"label"_s, u"L"_s, u"a label for the test"_s), databaseOption()}},
+            &runImportTrace};
 }
 
 } // namespace hc::cli

@@ -2,7 +2,6 @@
 
 #include "core/ReportJson.h"
 #include "storage/CalibrationRepository.h"
-#include "storage/Database.h"
 #include "storage/ProfileRepository.h"
 #include "storage/SessionRepository.h"
 
@@ -25,25 +24,22 @@ CommandResult runCalibrateStored(const Arguments& args)
     const auto options = identificationOptions(args);
     if (!options)
         return std::unexpected(options.error());
-    const auto repeat = args.integer(u"repeat"_s, 1, 1, 100000);
+    const auto repeat = args.integer(u"repeat"_s, 1, 100000);
     if (!repeat)
         return std::unexpected(repeat.error());
-    // A mistyped --db must not create an empty database (as the storage commands: only the
-    // built-in default location is created on first use).
-    storage::Database::Options openOptions;
-    openOptions.createIfMissing = !args.has(u"db"_s) && qEnvironmentVariableIsEmpty("HYBRIDCAL_DB");
-    auto db = storage::Database::open(args.value(u"db"_s, storage::Database::defaultLocation()), openOptions);
+    // A mistyped --db must not create an empty database.
+    auto db = openDatabase(args, core::DatabaseCreation::MustExist);
     if (!db)
-        return std::unexpected(CommandError{db.error().message});
+        return std::unexpected(db.error());
 
     storage::SessionRepository sessions(*db);
     const auto record = sessions.get(sessionId);
     if (!record)
-        return std::unexpected(CommandError{record.error().message});
+        return std::unexpected(storageFailure(record.error()));
     storage::ProfileRepository profiles(*db);
     const auto profile = profiles.get(record->profileId);
     if (!profile)
-        return std::unexpected(CommandError{profile.error().message});
+        return std::unexpected(storageFailure(profile.error()));
 
     // Excluded rows stay in the database with their reason but take no part in the fit; the
     // report's row numbers are the session's own.
@@ -81,7 +77,7 @@ CommandResult runCalibrateStored(const Arguments& args)
     storage::CalibrationRepository calibrations(*db);
     const auto id = calibrations.add(result);
     if (!id)
-        return std::unexpected(CommandError{id.error().message, 1});
+        return std::unexpected(storageFailure(id.error()));
     report.insert(u"calibration_id"_s, *id);
     return report;
 }

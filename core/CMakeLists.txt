@@ -6,6 +6,7 @@ add_library(hybridcal_core STATIC
   CalibrationJob.cpp CalibrationJob.h
   MonteCarloJob.cpp MonteCarloJob.h
   ImportJob.cpp ImportJob.h
-  TraceImport.cpp TraceImport.h)
+  TraceImport.cpp TraceImport.h
+  CommandDatabase.cpp CommandDatabase.h)
 target_link_libraries(hybridcal_core PUBLIC hybridcal_solver hybridcal_storage Qt6::Core Qt6::Concurrent)
 hybridcal_qt_target(hybridcal_core)
