@@ -25,6 +25,8 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
+using namespace hc::ui; // the views it renders (moved here from ui/ with the layout change)
+
 namespace {
 
 /// Let queued signals, layouts and replots settle.
