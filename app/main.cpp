@@ -26,12 +26,12 @@ int main(int argc, char* argv[])
             return 0;
         }
         if (name == u"--version") {
-            std::fprintf(stdout, "hybridcal %s\n", HYBRIDCAL_VERSION);
+            std::fputs("hybridcal " HYBRIDCAL_VERSION "\n", stdout);
             return 0;
         }
         const hc::cli::CommandInfo* command = hc::cli::findCommand(name);
         if (!command) {
-            std::fprintf(stderr, "hybridcal: unknown command '%s' (hybridcal --help lists the commands)\n", argv[1]);
+            std::fputs(qPrintable(u"hybridcal: unknown command '%1' (hybridcal --help lists the commands)\n"_s.arg(name)), stderr);
             return 2;
         }
         QStringList words;

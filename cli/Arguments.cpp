@@ -158,13 +158,13 @@ std::expected<Arguments, CommandError> Arguments::parse(const CommandSpec& spec,
             return std::unexpected(CommandError{u"--%1 must be one of %2, not '%3'"_s.arg(o.name, o.choices.join(u'|'), v)});
         a.m_values.insert(o.name, v);
     }
-    for (const OptionSpec& o : spec.options)
-        if (o.required && !a.m_values.contains(o.name))
-            return std::unexpected(CommandError{u"--%1 is required"_s.arg(o.name)});
     a.m_positionals = parser.positionalArguments();
     const qsizetype maxPositionals = spec.positional.isEmpty() ? 0 : 1;
     if (a.m_positionals.size() > maxPositionals)
         return std::unexpected(CommandError{u"unexpected argument '%1'"_s.arg(a.m_positionals[maxPositionals])});
+    for (const OptionSpec& o : spec.options)
+        if (o.required && !a.m_values.contains(o.name))
+            return std::unexpected(CommandError{u"--%1 is required"_s.arg(o.name)});
     return a;
 }
 
