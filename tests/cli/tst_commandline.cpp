@@ -1,13 +1,14 @@
 // The headless command line (conventions §5), run as a user would: the executable, its JSON on
 // stdout, its one-line reasons on stderr and its exit codes.
 
+#include "tests/ProcessRunner.h"
 #include "tests/TestData.h"
+#include "storage/SessionFile.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -22,42 +23,22 @@ private slots:
     void inverseKinematicsReportsViolations();
     void badInput_data();
     void badInput();
+    void negativeValuesAndEqualsForm();
+    void helpOfACommand();
     void paperExperiment();
     void calibrateReportHoldsTheSpecKeys();
     void monteCarloSmall();
     void calibrateStoredSession();
 
 private:
-    struct Run {
-        int exitCode = -1;
-        QJsonObject json;
-        QJsonArray list;
-        QString stderrText;
-    };
-    Run run(const QStringList& arguments);
-    QString m_exe;
+    using Run = hc::test::ProcessResult;
+    static Run run(const QStringList& arguments) { return hc::test::runProcess(arguments); }
     QTemporaryDir m_dir;
 };
 
-TestCommandLine::Run TestCommandLine::run(const QStringList& arguments)
-{
-    QProcess p;
-    p.start(m_exe, arguments);
-    if (!p.waitForFinished(120000))
-        qFatal("hybridcal %s did not finish", qPrintable(arguments.join(u' ')));
-    Run r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    const QJsonDocument document = QJsonDocument::fromJson(p.readAllStandardOutput());
-    r.json = document.object();
-    r.list = document.array();
-    r.stderrText = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
 void TestCommandLine::initTestCase()
 {
-    m_exe = QCoreApplication::applicationDirPath() + u"/../bin/hybridcal"_s;
-    QVERIFY2(QFile::exists(m_exe), qPrintable(m_exe));
+    QVERIFY2(QFile::exists(hc::test::hybridcalExecutable()), qPrintable(hc::test::hybridcalExecutable()));
     QVERIFY(m_dir.isValid());
 }
 
@@ -67,7 +48,7 @@ void TestCommandLine::forwardKinematicsMatchesReference()
     const Run r = run({u"fk"_s, u"--joints"_s, u"14.720810613965,-14.767852771216,51.909579759719,154.123969255481,13.966830918248"_s,
                        u"--params"_s, referencePath("truth-paper.json")});
     QCOMPARE(r.exitCode, 0);
-    const QJsonArray q = r.json.value(u"q_mm"_s).toArray(), w = r.json.value(u"w"_s).toArray(), d = r.json.value(u"actuators_mm"_s).toArray();
+    const QJsonArray q = r.json().value(u"q_mm"_s).toArray(), w = r.json().value(u"w"_s).toArray(), d = r.json().value(u"actuators_mm"_s).toArray();
     QCOMPARE(q.size(), 3);
     QVERIFY(std::abs(q[0].toDouble() - -456.998123948442) < 1e-9);
     QVERIFY(std::abs(q[2].toDouble() - 1405.709667846694) < 1e-9);
@@ -79,27 +60,27 @@ void TestCommandLine::inverseKinematicsRoundTrip()
 {
     const Run r = run({u"ik"_s, u"--pose"_s, u"30,-20,1550,0,0,1"_s, u"--params"_s, referencePath("truth-paper.json")});
     QCOMPARE(r.exitCode, 0);
-    const QJsonArray j = r.json.value(u"joints"_s).toArray();
+    const QJsonArray j = r.json().value(u"joints"_s).toArray();
     QCOMPARE(j.size(), 5);
-    QVERIFY(r.json.value(u"within_limits"_s).toBool());
+    QVERIFY(r.json().value(u"within_limits"_s).toBool());
     QStringList joints;
     for (const auto& v : j)
         joints << QString::number(v.toDouble(), 'g', 17);
     const Run back = run({u"fk"_s, u"--joints"_s, joints.join(u','), u"--params"_s, referencePath("truth-paper.json")});
     QCOMPARE(back.exitCode, 0);
-    const QJsonArray q = back.json.value(u"q_mm"_s).toArray();
+    const QJsonArray q = back.json().value(u"q_mm"_s).toArray();
     QVERIFY(std::abs(q[0].toDouble() - 30) < 1e-9 && std::abs(q[1].toDouble() + 20) < 1e-9 && std::abs(q[2].toDouble() - 1550) < 1e-9);
     const Run negative = run({u"ik"_s, u"--pose"_s, u"30,-20,1550,0.6,0,0.8"_s, u"--branch"_s, u"negative"_s});
     QCOMPARE(negative.exitCode, 0);
-    QVERIFY(negative.json.value(u"joints"_s).toArray()[4].toDouble() < 0);
+    QVERIFY(negative.json().value(u"joints"_s).toArray()[4].toDouble() < 0);
 }
 
 void TestCommandLine::inverseKinematicsReportsViolations()
 {
     const Run r = run({u"ik"_s, u"--pose"_s, u"0,0,1200,0,0,1"_s});
     QCOMPARE(r.exitCode, 0);
-    QVERIFY(!r.json.value(u"within_limits"_s).toBool());
-    const QJsonArray v = r.json.value(u"violations"_s).toArray();
+    QVERIFY(!r.json().value(u"within_limits"_s).toBool());
+    const QJsonArray v = r.json().value(u"violations"_s).toArray();
     QCOMPARE(v.size(), 3);
     QCOMPARE(v[0].toObject().value(u"limit"_s).toString(), u"d1"_s);
     QVERIFY(v[0].toObject().value(u"excess"_s).toDouble() > 0);
@@ -129,6 +110,26 @@ void TestCommandLine::badInput_data()
                                         << u"--db goes with --session"_s;
     QTest::newRow("flag with a value") << QStringList{u"circle"_s, u"--truth"_s, referencePath("truth-paper.json"), u"--allow-out-of-stroke=yes"_s}
                                        << u"takes no value"_s;
+    QTest::newRow("repeated option") << QStringList{u"fk"_s, u"--joints"_s, u"0,0,0,0,0"_s, u"--joints"_s, u"1,0,0,0,0"_s}
+                                     << u"option --joints given twice"_s;
+    QTest::newRow("repeated option, = form") << QStringList{u"fk"_s, u"--joints=0,0,0,0,0"_s, u"--joints"_s, u"1,0,0,0,0"_s}
+                                             << u"option --joints given twice"_s;
+    QTest::newRow("repeated flag") << QStringList{u"circle"_s, u"--truth"_s, referencePath("truth-paper.json"), u"--allow-out-of-stroke"_s,
+                                                  u"--allow-out-of-stroke"_s}
+                                   << u"option --allow-out-of-stroke given twice"_s;
+    QTest::newRow("unknown option, = form") << QStringList{u"ik"_s, u"--pose"_s, u"0,0,1471,0,0,1"_s, u"--brnch=negative"_s}
+                                            << u"unknown option --brnch (known: --pose, --params, --branch, --preferred-theta4)"_s;
+    QTest::newRow("unknown short option") << QStringList{u"fk"_s, u"-j"_s, u"0,0,0,0,0"_s} << u"unknown option -j"_s;
+    QTest::newRow("option of another command") << QStringList{u"fk"_s, u"--joints"_s, u"0,0,0,0,0"_s, u"--db"_s, u"x.sqlite"_s}
+                                               << u"unknown option --db"_s;
+    QTest::newRow("value missing at the end") << QStringList{u"fk"_s, u"--joints"_s} << u"option --joints needs a value"_s;
+    QTest::newRow("required option missing") << QStringList{u"montecarlo"_s, u"--threads"_s, u"2"_s} << u"--runs is required"_s;
+    QTest::newRow("extra argument") << QStringList{u"fk"_s, u"--joints"_s, u"0,0,0,0,0"_s, u"surplus"_s} << u"unexpected argument 'surplus'"_s;
+    QTest::newRow("choice, = form") << QStringList{u"ik"_s, u"--pose=0,0,1471,0,0,1"_s, u"--branch=up"_s}
+                                    << u"--branch must be one of positive|negative, not 'up'"_s;
+    QTest::newRow("negative value out of range") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, u"/tmp/hc-never-written.csv"_s,
+                                                                u"--noise-um"_s, u"-1"_s}
+                                                 << u"--noise-um -1 is outside [0, 1000]"_s;
     QTest::newRow("circle out of stroke") << QStringList{u"circle"_s, u"--truth"_s, referencePath("truth-paper.json"), u"--centre"_s, u"0,0,1500"_s}
                                           << u"leaves the machine's limits"_s;
 }
@@ -139,10 +140,64 @@ void TestCommandLine::badInput()
     QFETCH(QString, message);
     const Run r = run(arguments);
     QCOMPARE(r.exitCode, 2);
-    QVERIFY(r.json.isEmpty());
-    QVERIFY2(r.stderrText.contains(message), qPrintable(r.stderrText));
-    QCOMPARE(r.stderrText.trimmed().count(u'\n'), 0); // one line
+    QVERIFY(r.json().isEmpty());
+    QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    QCOMPARE(r.err.trimmed().count(u'\n'), 0); // one line
     QVERIFY(!QFile::exists(u"/tmp/hc-never-written.csv"_s));
+}
+
+void TestCommandLine::negativeValuesAndEqualsForm()
+{
+    // A value may start with '-': `--opt -5,…` and `--opt=-5,…` are the same value.
+    const Run spaced = run({u"ik"_s, u"--pose"_s, u"-30,-20,1550,0,0,1"_s, u"--preferred-theta4"_s, u"-5"_s});
+    const Run joined = run({u"ik"_s, u"--pose=-30,-20,1550,0,0,1"_s, u"--preferred-theta4=-5"_s});
+    QVERIFY2(spaced.exitCode == 0, qPrintable(spaced.err));
+    QVERIFY2(joined.exitCode == 0, qPrintable(joined.err));
+    QCOMPARE(joined.out, spaced.out);
+    // And it is the pose asked for: forward kinematics of the joints gives x = -30 back.
+    QStringList joints;
+    for (const auto& v : spaced.json().value(u"joints"_s).toArray())
+        joints << QString::number(v.toDouble(), 'g', 17);
+    const Run back = run({u"fk"_s, u"--joints"_s, joints.join(u',')});
+    QCOMPARE(back.exitCode, 0);
+    QVERIFY(std::abs(back.json().value(u"q_mm"_s).toArray()[0].toDouble() + 30) < 1e-9);
+
+    // A negative centre reaches the session file, in both forms.
+    const QString a = m_dir.filePath(u"centre-a.csv"_s), b = m_dir.filePath(u"centre-b.csv"_s);
+    const Run simA = run({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--centre"_s, u"-5,0,1500"_s, u"--out"_s, a});
+    const Run simB = run({u"simulate"_s, u"--errors=paper"_s, u"--centre=-5,0,1500"_s, u"--out="_s + b});
+    QVERIFY2(simA.exitCode == 0, qPrintable(simA.err));
+    QVERIFY2(simB.exitCode == 0, qPrintable(simB.err));
+    const auto sessionA = hc::storage::readSessionFile(a), sessionB = hc::storage::readSessionFile(b);
+    QVERIFY(sessionA && sessionB);
+    QCOMPARE(sessionA->centre, Eigen::Vector3d(-5, 0, 1500));
+    QCOMPARE(sessionB->centre, sessionA->centre);
+    QCOMPARE(sessionB->measurements.size(), sessionA->measurements.size());
+    QCOMPARE(sessionB->measurements[3].length, sessionA->measurements[3].length);
+}
+
+void TestCommandLine::helpOfACommand()
+{
+    // The help goes to stdout with exit 0, whatever else is on the line, and nothing runs.
+    const QString out = m_dir.filePath(u"never.csv"_s);
+    for (const QString& help : {u"--help"_s, u"-h"_s}) {
+        const Run r = run({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, out, u"--bogus"_s, help});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.outText().startsWith(u"usage: hybridcal simulate --errors paper|random|P.json --out S.csv ["_s), qPrintable(r.outText()));
+        QVERIFY(r.outText().contains(u"  --points N "_s) && r.outText().contains(u"(default 32)"_s));
+        QVERIFY(r.err.isEmpty());
+        QVERIFY(!QFile::exists(out));
+    }
+    // The defaults the help prints are the ones used: the default session equals one with them given.
+    const QString a = m_dir.filePath(u"defaults-a.csv"_s), b = m_dir.filePath(u"defaults-b.csv"_s);
+    QCOMPARE(run({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, a}).exitCode, 0);
+    QCOMPARE(run({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, b, u"--seed"_s, u"1"_s, u"--points"_s, u"32"_s, u"--radius"_s, u"150"_s,
+                  u"--centre"_s, u"0,0,1500"_s, u"--tilt-deg"_s, u"30"_s, u"--noise-um"_s, u"0.5"_s, u"--plan"_s, u"paper"_s})
+                 .exitCode,
+             0);
+    QFile fa(a), fb(b);
+    QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
+    QCOMPARE(fb.readAll(), fa.readAll());
 }
 
 void TestCommandLine::paperExperiment()
@@ -151,24 +206,24 @@ void TestCommandLine::paperExperiment()
     const QString session = m_dir.filePath(u"paper.csv"_s), truth = m_dir.filePath(u"truth.json"_s), model = m_dir.filePath(u"model.json"_s);
     const Run sim = run({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--seed"_s, u"1"_s, u"--out"_s, session, u"--truth-out"_s, truth});
     QCOMPARE(sim.exitCode, 0);
-    QCOMPARE(sim.json.value(u"measurements"_s).toInt(), 32);
+    QCOMPARE(sim.json().value(u"measurements"_s).toInt(), 32);
     const Run cal = run({u"calibrate"_s, session, u"--out"_s, model});
     QCOMPARE(cal.exitCode, 0);
-    QCOMPARE(cal.json.value(u"stage1"_s).toObject().value(u"rank"_s).toInt(), 18);
-    QCOMPARE(cal.json.value(u"stage2"_s).toObject().value(u"rank"_s).toInt(), 20);
+    QCOMPARE(cal.json().value(u"stage1"_s).toObject().value(u"rank"_s).toInt(), 18);
+    QCOMPARE(cal.json().value(u"stage2"_s).toObject().value(u"rank"_s).toInt(), 20);
     const Run before = run({u"circle"_s, u"--truth"_s, truth});
     const Run after = run({u"circle"_s, u"--truth"_s, truth, u"--model"_s, model, u"--out"_s, m_dir.filePath(u"after.csv"_s)});
     QCOMPARE(before.exitCode, 0);
     QCOMPARE(after.exitCode, 0);
     for (const char* key : {"G_um", "G_bidirectional_um", "F_max_um", "F_min_um", "raw_max_um", "rigid_max_um"}) {
-        QVERIFY2(before.json.contains(QLatin1StringView(key)), key);
-        QVERIFY2(after.json.contains(QLatin1StringView(key)), key);
+        QVERIFY2(before.json().contains(QLatin1StringView(key)), key);
+        QVERIFY2(after.json().contains(QLatin1StringView(key)), key);
     }
-    QCOMPARE(before.json.value(u"centre_offset_um"_s).toArray().size(), 2);
-    const double rawBefore = before.json.value(u"raw_max_um"_s).toDouble(), rawAfter = after.json.value(u"raw_max_um"_s).toDouble();
+    QCOMPARE(before.json().value(u"centre_offset_um"_s).toArray().size(), 2);
+    const double rawBefore = before.json().value(u"raw_max_um"_s).toDouble(), rawAfter = after.json().value(u"raw_max_um"_s).toDouble();
     QVERIFY2(rawAfter < 0.2 * rawBefore, qPrintable(u"raw %1 → %2 µm"_s.arg(rawBefore).arg(rawAfter)));
-    QVERIFY(after.json.value(u"rigid_max_um"_s).toDouble() < 0.1 * before.json.value(u"rigid_max_um"_s).toDouble());
-    QVERIFY(after.json.value(u"G_um"_s).toDouble() < before.json.value(u"G_um"_s).toDouble());
+    QVERIFY(after.json().value(u"rigid_max_um"_s).toDouble() < 0.1 * before.json().value(u"rigid_max_um"_s).toDouble());
+    QVERIFY(after.json().value(u"G_um"_s).toDouble() < before.json().value(u"G_um"_s).toDouble());
     QVERIFY(QFile::exists(m_dir.filePath(u"after.csv"_s)));
 }
 
@@ -179,14 +234,14 @@ void TestCommandLine::calibrateReportHoldsTheSpecKeys()
                        u"--repeat"_s, u"3"_s});
     QCOMPARE(r.exitCode, 0);
     for (const char* stage : {"stage1", "stage2"}) {
-        const QJsonObject s = r.json.value(QLatin1StringView(stage)).toObject();
+        const QJsonObject s = r.json().value(QLatin1StringView(stage)).toObject();
         for (const char* key : {"parameters", "measurements", "rank", "singular_values", "unidentifiable", "residual_rms_um", "termination",
                                 "iterations", "solve_seconds"})
             QVERIFY2(s.contains(QLatin1StringView(key)), key);
         QCOMPARE(s.value(u"termination"_s).toString(), u"CONVERGENCE"_s);
         QCOMPARE(s.value(u"measurements"_s).toInt(), 32);
     }
-    const QJsonArray combos = r.json.value(u"stage1"_s).toObject().value(u"unidentifiable"_s).toArray();
+    const QJsonArray combos = r.json().value(u"stage1"_s).toObject().value(u"unidentifiable"_s).toArray();
     QCOMPARE(combos.size(), 8);
     QVERIFY(combos[0].toArray()[0].toObject().contains(u"weight"_s));
     QFile f(report);
@@ -204,14 +259,14 @@ void TestCommandLine::monteCarloSmall()
 {
     const Run r = run({u"montecarlo"_s, u"--runs"_s, u"8"_s, u"--threads"_s, u"2"_s, u"--seed"_s, u"3"_s});
     QCOMPARE(r.exitCode, 0);
-    QCOMPARE(r.json.value(u"runs"_s).toInt(), 8);
-    const double before = r.json.value(u"G_before_um"_s).toObject().value(u"median"_s).toDouble();
-    const double after = r.json.value(u"G_after_um"_s).toObject().value(u"median"_s).toDouble();
+    QCOMPARE(r.json().value(u"runs"_s).toInt(), 8);
+    const double before = r.json().value(u"G_before_um"_s).toObject().value(u"median"_s).toDouble();
+    const double after = r.json().value(u"G_after_um"_s).toObject().value(u"median"_s).toDouble();
     QVERIFY2(after < before, qPrintable(u"G %1 → %2"_s.arg(before).arg(after)));
     // The same seed gives the same distribution whatever the thread count.
     const Run single = run({u"montecarlo"_s, u"--runs"_s, u"8"_s, u"--threads"_s, u"1"_s, u"--seed"_s, u"3"_s});
-    QCOMPARE(single.json.value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble(),
-             r.json.value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble());
+    QCOMPARE(single.json().value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble(),
+             r.json().value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble());
 }
 
 void TestCommandLine::calibrateStoredSession()
@@ -220,19 +275,19 @@ void TestCommandLine::calibrateStoredSession()
     const Run imported = run({u"import"_s, referencePath("session-paper-32.csv"), u"--profile"_s, u"Paper prototype (Table 3)"_s,
                               u"--db"_s, db});
     QCOMPARE(imported.exitCode, 0);
-    const QString id = QString::number(imported.json.value(u"session_id"_s).toInteger());
+    const QString id = QString::number(imported.json().value(u"session_id"_s).toInteger());
     const Run cal = run({u"calibrate"_s, u"--session"_s, id, u"--db"_s, db, u"--out"_s, m_dir.filePath(u"stored-model.json"_s)});
     QCOMPARE(cal.exitCode, 0);
-    QCOMPARE(cal.json.value(u"stage1"_s).toObject().value(u"rank"_s).toInt(), 18);
-    const qint64 calibration = cal.json.value(u"calibration_id"_s).toInteger();
+    QCOMPARE(cal.json().value(u"stage1"_s).toObject().value(u"rank"_s).toInt(), 18);
+    const qint64 calibration = cal.json().value(u"calibration_id"_s).toInteger();
     QVERIFY(calibration > 0);
     const Run sessions = run({u"sessions"_s, u"--db"_s, db});
-    QCOMPARE(sessions.list.size(), 1);
-    QCOMPARE(sessions.list[0].toObject().value(u"latest_calibration"_s).toObject().value(u"id"_s).toInteger(), calibration);
+    QCOMPARE(sessions.list().size(), 1);
+    QCOMPARE(sessions.list()[0].toObject().value(u"latest_calibration"_s).toObject().value(u"id"_s).toInteger(), calibration);
     // A session that does not exist is a clear error, and nothing is stored.
     const Run missing = run({u"calibrate"_s, u"--session"_s, u"99"_s, u"--db"_s, db});
     QCOMPARE(missing.exitCode, 2);
-    QVERIFY2(missing.stderrText.contains(u"99"_s), qPrintable(missing.stderrText));
+    QVERIFY2(missing.err.contains(u"99"_s), qPrintable(missing.err));
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)

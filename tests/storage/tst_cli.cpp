@@ -2,6 +2,7 @@
 // profiles, run as a separate process on a scratch database.
 
 #include "storage/SessionFile.h"
+#include "tests/ProcessRunner.h"
 #include "storage/TraceFile.h"
 #include "tests/storage/StorageTestSupport.h"
 #include "tests/storage/TraceSamples.h"
@@ -10,7 +11,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTest>
 
 using namespace hc;
@@ -18,39 +18,16 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QJsonObject json;
-    QJsonArray list; ///< for the listing commands (profiles, sessions)
-    QString errors;
-};
-
-QString executable() { return QCoreApplication::applicationDirPath() + u"/../bin/hybridcal"_s; }
-
-Run hybridcal(const QStringList& arguments)
-{
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.remove(u"HYBRIDCAL_DB"_s);
-    p.setProcessEnvironment(env);
-    p.start(executable(), arguments);
-    Run r;
-    if (!p.waitForFinished(60000))
-        return r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    const QJsonDocument document = QJsonDocument::fromJson(p.readAllStandardOutput());
-    r.json = document.object();
-    r.list = document.array();
-    r.errors = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+using Run = test::ProcessResult;
+/// Without $HYBRIDCAL_DB (ProcessOptions' default): every command names its --db.
+Run hybridcal(const QStringList& arguments) { return test::runProcess(arguments); }
 
 } // namespace
 
 class TestCli final : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase() { QVERIFY2(QFile::exists(executable()), qPrintable(executable() + u" is not built"_s)); }
+    void initTestCase() { QVERIFY2(QFile::exists(test::hybridcalExecutable()), qPrintable(test::hybridcalExecutable() + u" is not built"_s)); }
     void importExportRoundTrip_data() { test::addBackendRows(); }
     void importExportRoundTrip();
     void refusals();
@@ -66,24 +43,24 @@ void TestCli::importExportRoundTrip()
         // Only an import creates a new database file.
         const Run none = hybridcal({u"profiles"_s, u"--db"_s, db});
         QCOMPARE(none.exitCode, 2);
-        QVERIFY2(none.errors.contains(u"no HybridCal database at "_s + db + u"; check --db"_s), qPrintable(none.errors));
+        QVERIFY2(none.err.contains(u"no HybridCal database at "_s + db + u"; check --db"_s), qPrintable(none.err));
         QVERIFY(!QFile::exists(db));
     }
 
     const Run imported = hybridcal({u"import"_s, input, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--operator"_s, u"QA"_s, u"--db"_s, db});
-    QVERIFY2(imported.exitCode == 0, qPrintable(imported.errors));
-    QCOMPARE(imported.json[u"measurements"_s].toInt(), 32);
-    const qint64 id = imported.json[u"session_id"_s].toInteger();
+    QVERIFY2(imported.exitCode == 0, qPrintable(imported.err));
+    QCOMPARE(imported.json()[u"measurements"_s].toInt(), 32);
+    const qint64 id = imported.json()[u"session_id"_s].toInteger();
     QVERIFY(id > 0);
 
     const Run profiles = hybridcal({u"profiles"_s, u"--db"_s, db});
     QCOMPARE(profiles.exitCode, 0);
-    QCOMPARE(profiles.list.first()[u"name"_s].toString(), u"Paper prototype (Table 3)"_s);
-    QCOMPARE(profiles.list.first()[u"geometry"_s][u"stroke_mm"_s].toDouble(), 800.0);
+    QCOMPARE(profiles.list().first()[u"name"_s].toString(), u"Paper prototype (Table 3)"_s);
+    QCOMPARE(profiles.list().first()[u"geometry"_s][u"stroke_mm"_s].toDouble(), 800.0);
 
     const Run sessions = hybridcal({u"sessions"_s, u"--db"_s, db});
     QCOMPARE(sessions.exitCode, 0);
-    const QJsonObject first = sessions.list.first().toObject();
+    const QJsonObject first = sessions.list().first().toObject();
     QCOMPARE(first[u"id"_s].toInteger(), id);
     QCOMPARE(first[u"measurements"_s].toInt(), 32);
     QCOMPARE(first[u"operator"_s].toString(), u"QA"_s);
@@ -92,7 +69,7 @@ void TestCli::importExportRoundTrip()
 
     const QString out = scratch.filePath(u"exported.csv"_s);
     const Run exported = hybridcal({u"export"_s, u"--session"_s, QString::number(id), u"--out"_s, out, u"--db"_s, db});
-    QVERIFY2(exported.exitCode == 0, qPrintable(exported.errors));
+    QVERIFY2(exported.exitCode == 0, qPrintable(exported.err));
     const auto a = storage::readSessionFile(input);
     const auto b = storage::readSessionFile(out);
     QVERIFY(a && b);
@@ -108,10 +85,10 @@ void TestCli::importExportRoundTrip()
     const QString trace = scratch.filePath(u"trace.csv"_s);
     QVERIFY(storage::writeTraceFile(trace, test::syntheticTrace(360)));
     const Run stored = hybridcal({u"import-trace"_s, trace, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--db"_s, db});
-    QVERIFY2(stored.exitCode == 0, qPrintable(stored.errors));
-    QVERIFY(stored.json[u"test_id"_s].toInteger() > 0);
-    QCOMPARE(stored.json[u"samples"_s].toInt(), 720);
-    QVERIFY(stored.json[u"G_um"_s].toDouble() > 1.0); // a 3 µm ellipse is not round
+    QVERIFY2(stored.exitCode == 0, qPrintable(stored.err));
+    QVERIFY(stored.json()[u"test_id"_s].toInteger() > 0);
+    QCOMPARE(stored.json()[u"samples"_s].toInt(), 720);
+    QVERIFY(stored.json()[u"G_um"_s].toDouble() > 1.0); // a 3 µm ellipse is not round
 }
 
 void TestCli::refusals()
@@ -126,7 +103,7 @@ void TestCli::refusals()
     f.close();
     const Run refused = hybridcal({u"import"_s, bad, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--db"_s, db});
     QCOMPARE(refused.exitCode, 2);
-    QVERIFY2(refused.errors.contains(bad + u":3:21"_s), qPrintable(refused.errors));
+    QVERIFY2(refused.err.contains(bad + u":3:21"_s), qPrintable(refused.err));
     QVERIFY2(!QFile::exists(db), "a refused import created the database");
 
     // Commands other than the importers never create a database: a mistyped --db is an error.
@@ -136,7 +113,7 @@ void TestCli::refusals()
                                        QStringList{u"calibrate"_s, u"--session"_s, u"1"_s}}) {
         const Run r = hybridcal(command + QStringList{u"--db"_s, typo});
         QVERIFY2(r.exitCode != 0, qPrintable(command.join(u' ')));
-        QVERIFY2(r.errors.contains(u"no HybridCal database at "_s + typo + u"; check --db"_s), qPrintable(r.errors));
+        QVERIFY2(r.err.contains(u"no HybridCal database at "_s + typo + u"; check --db"_s), qPrintable(r.err));
         QVERIFY2(!QFile::exists(typo), qPrintable(command.join(u' ') + u" created "_s + typo));
     }
 
@@ -144,21 +121,21 @@ void TestCli::refusals()
     const Run started = hybridcal({u"import"_s, test::testDataPath(u"reference/session-paper-32.csv"_s), u"--profile"_s,
                                    u"Paper prototype (Table 3)"_s, u"--db"_s, db});
     QCOMPARE(started.exitCode, 0);
-    QCOMPARE(hybridcal({u"sessions"_s, u"--db"_s, db}).list.size(), 1);
+    QCOMPARE(hybridcal({u"sessions"_s, u"--db"_s, db}).list().size(), 1);
 
     const Run unknownProfile = hybridcal({u"import"_s, test::testDataPath(u"reference/session-paper-32.csv"_s), u"--profile"_s,
                                           u"nope"_s, u"--db"_s, db});
     QCOMPARE(unknownProfile.exitCode, 2);
-    QVERIFY(unknownProfile.errors.contains(u"no machine profile named 'nope'"_s));
+    QVERIFY(unknownProfile.err.contains(u"no machine profile named 'nope'"_s));
 
     const Run missing = hybridcal({u"export"_s, u"--session"_s, u"77"_s, u"--out"_s, dir.filePath(u"x.csv"_s), u"--db"_s, db});
     QCOMPARE(missing.exitCode, 2);
-    QVERIFY(missing.errors.contains(u"no session with id 77"_s));
+    QVERIFY(missing.err.contains(u"no session with id 77"_s));
 
     const Run notADatabase = hybridcal({u"sessions"_s, u"--db"_s, bad});
     QCOMPARE(notADatabase.exitCode, 2);
-    QVERIFY2(notADatabase.errors.contains(u"not a HybridCal database"_s), qPrintable(notADatabase.errors));
-    QCOMPARE(notADatabase.errors.count(u'\n'), 1); // one line
+    QVERIFY2(notADatabase.err.contains(u"not a HybridCal database"_s), qPrintable(notADatabase.err));
+    QCOMPARE(notADatabase.err.count(u'\n'), 1); // one line
 }
 
 QTEST_GUILESS_MAIN(TestCli)
