@@ -27,6 +27,8 @@ hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal
 hybridcal_add_test(storage/tst_parameterfile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(cli/tst_commandline.cpp LIBS hybridcal_storage)
 add_dependencies(cli_tst_commandline hybridcal)
+hybridcal_add_test(cli/tst_commandtables.cpp LIBS hybridcal_app)
+add_dependencies(cli_tst_commandtables hybridcal) # runs build/bin/hybridcal against the tables it links
 
 # storage: every repository test runs on SQLite, and on PostgreSQL when HYBRIDCAL_TEST_PG is set.
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
