@@ -31,6 +31,7 @@ private slots:
     void importExportRoundTrip_data() { test::addBackendRows(); }
     void importExportRoundTrip();
     void refusals();
+    void databaseLocation();
 };
 
 void TestCli::importExportRoundTrip()
@@ -108,11 +109,15 @@ void TestCli::refusals()
 
     // Commands other than the importers never create a database: a mistyped --db is an error.
     const QString typo = dir.filePath(u"typo.sqlite"_s);
+    // One opener, one exit code: 2 (the user can correct it) for every command.
+    const QString trace = dir.filePath(u"trace.csv"_s);
+    QVERIFY(storage::writeTraceFile(trace, test::syntheticTrace(36)));
     for (const QStringList& command : {QStringList{u"sessions"_s}, QStringList{u"profiles"_s},
                                        QStringList{u"export"_s, u"--session"_s, u"1"_s, u"--out"_s, dir.filePath(u"y.csv"_s)},
-                                       QStringList{u"calibrate"_s, u"--session"_s, u"1"_s}}) {
+                                       QStringList{u"calibrate"_s, u"--session"_s, u"1"_s},
+                                       QStringList{u"import-trace"_s, trace, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--calibration"_s, u"1"_s}}) {
         const Run r = hybridcal(command + QStringList{u"--db"_s, typo});
-        QVERIFY2(r.exitCode != 0, qPrintable(command.join(u' ')));
+        QVERIFY2(r.exitCode == 2, qPrintable(command.join(u' ') + u": "_s + r.err));
         QVERIFY2(r.err.contains(u"no HybridCal database at "_s + typo + u"; check --db"_s), qPrintable(r.err));
         QVERIFY2(!QFile::exists(typo), qPrintable(command.join(u' ') + u" created "_s + typo));
     }
@@ -136,6 +141,35 @@ void TestCli::refusals()
     QCOMPARE(notADatabase.exitCode, 2);
     QVERIFY2(notADatabase.err.contains(u"not a HybridCal database"_s), qPrintable(notADatabase.err));
     QCOMPARE(notADatabase.err.count(u'\n'), 1); // one line
+}
+
+void TestCli::databaseLocation()
+{
+    // Without --db: $HYBRIDCAL_DB names the database as --db does (a missing file is refused) …
+    QTemporaryDir dir;
+    test::ProcessOptions named;
+    named.environment.insert(u"HYBRIDCAL_DB"_s, dir.filePath(u"named.sqlite"_s));
+    const Run refused = test::runProcess({u"sessions"_s}, named);
+    QCOMPARE(refused.exitCode, 2);
+    QVERIFY2(refused.err.contains(u"no HybridCal database at "_s + dir.filePath(u"named.sqlite"_s)), qPrintable(refused.err));
+    QVERIFY(!QFile::exists(dir.filePath(u"named.sqlite"_s)));
+    // … and --db wins over it.
+    const QString db = dir.filePath(u"given.sqlite"_s);
+    QCOMPARE(test::runProcess({u"import"_s, test::testDataPath(u"reference/session-paper-32.csv"_s), u"--profile"_s,
+                               u"Paper prototype (Table 3)"_s, u"--db"_s, db}, named).exitCode,
+             0);
+    QCOMPARE(test::runProcess({u"sessions"_s, u"--db"_s, db}, named).list().size(), 1);
+    QVERIFY(!QFile::exists(dir.filePath(u"named.sqlite"_s)));
+
+    // Neither: the built-in location in the application-data folder is created on first use, so
+    // that a new workstation lists the prototype.
+    test::ProcessOptions fresh;
+    fresh.environment.insert(u"XDG_DATA_HOME"_s, dir.filePath(u"data"_s));
+    fresh.environment.insert(u"HOME"_s, dir.filePath(u"home"_s));
+    const Run profiles = test::runProcess({u"profiles"_s}, fresh);
+    QVERIFY2(profiles.exitCode == 0, qPrintable(profiles.err));
+    QCOMPARE(profiles.list().first()[u"name"_s].toString(), u"Paper prototype (Table 3)"_s);
+    QVERIFY(QFile::exists(dir.filePath(u"data/HybridCal/HybridCal/hybridcal.sqlite"_s)));
 }
 
 QTEST_GUILESS_MAIN(TestCli)
