@@ -23,6 +23,14 @@ std::optional<double> parseDouble(const QString& text)
 /// (QCommandLineParser reads `-xy` as the short options x and y).
 QString spelled(const QString& name) { return name.size() == 1 ? u"-"_s + name : u"--"_s + name; }
 
+/// `[min, max]`, as the help and the refusals write it.
+QString rangeText(const NumberRange& r)
+{
+    if (r.integer)
+        return u"[%1, %2]"_s.arg(static_cast<int>(r.min)).arg(static_cast<int>(r.max));
+    return u"[%1, %2]"_s.arg(r.min).arg(r.max);
+}
+
 /// The help's left column: `--name VALUE`.
 QString optionColumn(const OptionSpec& o) { return o.isFlag() ? u"--"_s + o.name : u"--%1 %2"_s.arg(o.name, o.valueName); }
 
@@ -42,6 +50,26 @@ OptionSpec choiceOption(const QString& name, const QStringList& choices, const Q
 {
     return OptionSpec{.name = name, .valueName = choices.join(u'|'), .description = description, .defaultValue = choices.front(),
                       .choices = choices};
+}
+
+OptionSpec realOption(const QString& name, const QString& valueName, const QString& description, double defaultValue, double min,
+                      double max)
+{
+    return OptionSpec{.name = name, .valueName = valueName, .description = description, .defaultValue = numberText(defaultValue),
+                      .range = NumberRange{.min = min, .max = max, .integer = false}};
+}
+
+OptionSpec integerOption(const QString& name, const QString& valueName, const QString& description, int defaultValue, int min, int max)
+{
+    return OptionSpec{.name = name, .valueName = valueName, .description = description, .defaultValue = QString::number(defaultValue),
+                      .range = NumberRange{.min = static_cast<double>(min), .max = static_cast<double>(max), .integer = true}};
+}
+
+OptionSpec mandatory(OptionSpec option)
+{
+    option.required = true;
+    option.defaultValue.clear();
+    return option;
 }
 
 OptionSpec flagOption(const QString& name, const QString& description) { return OptionSpec{.name = name, .valueName = {}, .description = description}; }
@@ -84,6 +112,8 @@ QString helpText(const CommandSpec& spec)
     QList<QPair<QString, QString>> rows;
     for (const OptionSpec& o : spec.options) {
         QString description = o.description;
+        if (o.range)
+            description += u" %1"_s.arg(rangeText(*o.range));
         if (o.required)
             description += u" (required)"_s;
         else if (!o.defaultValue.isEmpty())
@@ -210,21 +240,32 @@ std::expected<Eigen::VectorXd, CommandError> Arguments::numbers(const QString& n
     return v;
 }
 
-std::expected<double, CommandError> Arguments::number(const QString& name, double min, double max) const
+NumberRange Arguments::declaredRange(const QString& name, bool integer) const
 {
+    const OptionSpec& o = declared(name);
+    if (!o.range || o.range->integer != integer)
+        qFatal("%s reads --%s as %s, which its option table does not declare", qPrintable(m_spec->name), qPrintable(name),
+               integer ? "an integer" : "a number");
+    return *o.range;
+}
+
+std::expected<double, CommandError> Arguments::number(const QString& name) const
+{
+    const NumberRange range = declaredRange(name, false);
     const auto text = required(name);
     if (!text)
         return std::unexpected(text.error());
     const auto n = parseDouble(*text);
     if (!n)
         return std::unexpected(CommandError{u"--%1 '%2' is not a finite number"_s.arg(name, *text)});
-    if (*n < min || *n > max)
-        return std::unexpected(CommandError{u"--%1 %2 is outside [%3, %4]"_s.arg(name).arg(*n).arg(min).arg(max)});
+    if (*n < range.min || *n > range.max)
+        return std::unexpected(CommandError{u"--%1 %2 is outside %3"_s.arg(name).arg(*n).arg(rangeText(range))});
     return *n;
 }
 
-std::expected<int, CommandError> Arguments::integer(const QString& name, int min, int max) const
+std::expected<int, CommandError> Arguments::integer(const QString& name) const
 {
+    const NumberRange range = declaredRange(name, true);
     const auto text = required(name);
     if (!text)
         return std::unexpected(text.error());
@@ -232,8 +273,8 @@ std::expected<int, CommandError> Arguments::integer(const QString& name, int min
     const int v = text->toInt(&ok);
     if (!ok)
         return std::unexpected(CommandError{u"--%1 '%2' is not an integer"_s.arg(name, *text)});
-    if (v < min || v > max)
-        return std::unexpected(CommandError{u"--%1 %2 is outside [%3, %4]"_s.arg(name).arg(v).arg(min).arg(max)});
+    if (v < range.min || v > range.max)
+        return std::unexpected(CommandError{u"--%1 %2 is outside %3"_s.arg(name).arg(v).arg(rangeText(range))});
     return v;
 }
 

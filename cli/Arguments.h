@@ -19,6 +19,13 @@ struct CommandError {
     int exitCode = 2;
 };
 
+/// The accepted interval of a number option (both ends included).
+struct NumberRange {
+    double min = 0;
+    double max = 0;
+    bool integer = false; ///< an integer option (printed and parsed as one)
+};
+
 /// One option of a command. A command's table of these is the single source of both what its
 /// parser accepts and what its `--help` prints.
 struct OptionSpec {
@@ -28,6 +35,7 @@ struct OptionSpec {
     QString defaultValue = {}; ///< the value when the option is absent (parsed like a given one), shown in the help
     QStringList choices = {};  ///< if set, the only accepted values
     bool required = false;     ///< refused before the command runs when absent
+    std::optional<NumberRange> range = {}; ///< a number option's accepted interval, shown in the help
 
     bool isFlag() const { return valueName.isEmpty(); }
 };
@@ -38,6 +46,13 @@ OptionSpec valueOption(const QString& name, const QString& valueName, const QStr
 OptionSpec requiredOption(const QString& name, const QString& valueName, const QString& description);
 /// A valued option that accepts only `choices`; the first is the default.
 OptionSpec choiceOption(const QString& name, const QStringList& choices, const QString& description);
+/// A number option within [min, max].
+OptionSpec realOption(const QString& name, const QString& valueName, const QString& description, double defaultValue, double min,
+                      double max);
+/// An integer option within [min, max].
+OptionSpec integerOption(const QString& name, const QString& valueName, const QString& description, int defaultValue, int min, int max);
+/// `option`, but one that must be given (no default).
+OptionSpec mandatory(OptionSpec option);
 /// A flag (no value).
 OptionSpec flagOption(const QString& name, const QString& description);
 /// The shortest text that reads back as exactly `value` (a default in a table).
@@ -82,13 +97,17 @@ public:
     std::expected<QString, CommandError> required(const QString& name) const;
     /// A comma-separated list of exactly `count` finite numbers.
     std::expected<Eigen::VectorXd, CommandError> numbers(const QString& name, int count) const;
-    std::expected<double, CommandError> number(const QString& name, double min, double max) const;
-    std::expected<int, CommandError> integer(const QString& name, int min, int max) const;
+    /// A finite number within the table's range.
+    std::expected<double, CommandError> number(const QString& name) const;
+    /// An integer within the table's range.
+    std::expected<int, CommandError> integer(const QString& name) const;
     std::expected<quint64, CommandError> seed(const QString& name) const;
 
 private:
     /// The option's table entry; an option that is not in the table is a programming error.
     const OptionSpec& declared(const QString& name) const;
+    /// The declared range of a number option (of an integer one when `integer`).
+    NumberRange declaredRange(const QString& name, bool integer) const;
 
     const CommandSpec* m_spec = nullptr;
     bool m_help = false;

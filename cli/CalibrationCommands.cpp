@@ -50,34 +50,34 @@ QList<OptionSpec> planOptionTable()
 {
     const solver::PlanOptions o;
     return {choiceOption(u"plan"_s, {u"paper"_s, u"optimal"_s}, u"measurement plan: the paper's poses or an optimised set"_s),
-            valueOption(u"points"_s, u"N"_s, u"measurement poses, 20 to 2000"_s, QString::number(o.points)),
-            valueOption(u"radius"_s, u"mm"_s, u"ball-bar length"_s, numberText(o.radius)),
+            integerOption(u"points"_s, u"N"_s, u"measurement poses"_s, o.points, 20, 2000),
+            realOption(u"radius"_s, u"mm"_s, u"ball-bar length"_s, o.radius, 1e-3, 1000),
             valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
-            valueOption(u"tilt-deg"_s, u"deg"_s, u"largest tool tilt of the poses, 0 to 80"_s, numberText(o.tiltLimitDeg))};
+            realOption(u"tilt-deg"_s, u"deg"_s, u"largest tool tilt of the poses"_s, o.tiltLimitDeg, 0, 80)};
 }
 
 QList<OptionSpec> noiseOptionTable()
 {
     const solver::NoiseOptions n;
     return {choiceOption(u"noise"_s, {u"uniform"_s, u"gaussian"_s}, u"measurement noise distribution"_s),
-            valueOption(u"noise-um"_s, u"a"_s, u"ball-bar and actuator noise amplitude (µm)"_s, numberText(n.ballbarUm)),
-            valueOption(u"encoder-noise-arcsec"_s, u"a"_s, u"angle encoder noise amplitude (arc seconds)"_s, numberText(n.encoderArcsec))};
+            realOption(u"noise-um"_s, u"a"_s, u"ball-bar and actuator noise amplitude (µm)"_s, n.ballbarUm, 0, 1000),
+            realOption(u"encoder-noise-arcsec"_s, u"a"_s, u"angle encoder noise amplitude (arc seconds)"_s, n.encoderArcsec, 0, 3600)};
 }
 
 QList<OptionSpec> errorBoundOptionTable()
 {
     const solver::ErrorBounds b;
-    return {valueOption(u"error-bound-arcsec"_s, u"a"_s, u"bound of the random angular errors (arc seconds)"_s, numberText(b.angleArcsec)),
-            valueOption(u"error-bound-um"_s, u"a"_s, u"bound of the random length errors (µm)"_s, numberText(b.lengthUm))};
+    return {realOption(u"error-bound-arcsec"_s, u"a"_s, u"bound of the random angular errors (arc seconds)"_s, b.angleArcsec, 0, 3600),
+            realOption(u"error-bound-um"_s, u"a"_s, u"bound of the random length errors (µm)"_s, b.lengthUm, 0, 10000)};
 }
 
 std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args)
 {
     solver::PlanOptions o;
     o.kind = args.value(u"plan"_s) == u"optimal" ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
-    const auto points = args.integer(u"points"_s, 20, 2000);
-    const auto radius = args.number(u"radius"_s, 1e-3, 1000);
-    const auto tilt = args.number(u"tilt-deg"_s, 0, 80);
+    const auto points = args.integer(u"points"_s);
+    const auto radius = args.number(u"radius"_s);
+    const auto tilt = args.number(u"tilt-deg"_s);
     const auto centre = vector3(args, u"centre"_s);
     if (const auto e = firstError(points, radius, tilt, centre))
         return std::unexpected(*e);
@@ -91,8 +91,8 @@ std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& ar
 std::expected<solver::NoiseOptions, CommandError> noiseOptions(const Arguments& args)
 {
     solver::NoiseOptions n;
-    const auto amplitude = args.number(u"noise-um"_s, 0, 1000);
-    const auto encoder = args.number(u"encoder-noise-arcsec"_s, 0, 3600);
+    const auto amplitude = args.number(u"noise-um"_s);
+    const auto encoder = args.number(u"encoder-noise-arcsec"_s);
     if (const auto e = firstError(amplitude, encoder))
         return std::unexpected(*e);
     n.model = args.value(u"noise"_s) == u"gaussian" ? solver::NoiseModel::Gaussian : solver::NoiseModel::Uniform;
@@ -105,8 +105,8 @@ std::expected<solver::NoiseOptions, CommandError> noiseOptions(const Arguments& 
 std::expected<solver::ErrorBounds, CommandError> errorBounds(const Arguments& args)
 {
     solver::ErrorBounds b;
-    const auto angle = args.number(u"error-bound-arcsec"_s, 0, 3600);
-    const auto length = args.number(u"error-bound-um"_s, 0, 10000);
+    const auto angle = args.number(u"error-bound-arcsec"_s);
+    const auto length = args.number(u"error-bound-um"_s);
     if (const auto e = firstError(angle, length))
         return std::unexpected(*e);
     b.angleArcsec = *angle;
@@ -206,7 +206,7 @@ static CommandResult runCalibrate(const Arguments& args)
     const auto options = identificationOptions(args);
     if (!options)
         return std::unexpected(options.error());
-    const auto repeat = args.integer(u"repeat"_s, 1, 100000);
+    const auto repeat = args.integer(u"repeat"_s);
     if (!repeat)
         return std::unexpected(repeat.error());
     const auto summary = calibrateRepeated(model::MachineGeometry{}, *session, *options, *repeat);
@@ -254,7 +254,7 @@ std::expected<solver::IdentificationOptions, CommandError> identificationOptions
     solver::IdentificationOptions o;
     const QString loss = args.value(u"loss"_s);
     o.loss = loss == u"huber" ? solver::RobustLoss::Huber : loss == u"cauchy" ? solver::RobustLoss::Cauchy : solver::RobustLoss::None;
-    const auto scale = args.number(u"loss-scale-um"_s, 1e-6, 1e6);
+    const auto scale = args.number(u"loss-scale-um"_s);
     if (!scale)
         return std::unexpected(scale.error());
     o.lossScaleUm = *scale;
@@ -296,8 +296,8 @@ static CommandResult runCircle(const Arguments& args)
     }
     solver::CircleOptions o;
     const auto centre = vector3(args, u"centre"_s);
-    const auto radius = args.number(u"radius"_s, 10, 1000);
-    const auto points = args.integer(u"points"_s, 8, 100000);
+    const auto radius = args.number(u"radius"_s);
+    const auto points = args.integer(u"points"_s);
     if (const auto e = firstError(centre, radius, points))
         return std::unexpected(*e);
     o.centre = *centre;
@@ -319,12 +319,12 @@ static CommandResult runCircle(const Arguments& args)
 static CommandResult runMonteCarlo(const Arguments& args)
 {
     solver::MonteCarloOptions o;
-    const auto runs = args.integer(u"runs"_s, 1, 1000000);
-    const auto threads = args.integer(u"threads"_s, 1, 256);
+    const auto runs = args.integer(u"runs"_s);
+    const auto threads = args.integer(u"threads"_s);
     const auto seed = args.seed(u"seed"_s);
     const auto plan = planOptions(args);
     const auto noise = noiseOptions(args);
-    const auto circlePoints = args.integer(u"circle-points"_s, 8, 100000);
+    const auto circlePoints = args.integer(u"circle-points"_s);
     const auto bounds = errorBounds(args);
     if (const auto e = firstError(runs, threads, plan, noise, circlePoints, bounds))
         return std::unexpected(*e);
@@ -367,9 +367,9 @@ CommandInfo calibrateCommand()
                         u"with it). With --repeat N the solve runs N times and solve_seconds is the median."_s,
              .options = {valueOption(u"out"_s, u"M.json"_s, u"the identified model, with 1σ (required with S.csv)"_s),
                          valueOption(u"report"_s, u"R.json"_s, u"also write the report"_s),
-                         valueOption(u"repeat"_s, u"N"_s, u"solve N times, 1 to 100000"_s, u"1"_s),
+                         integerOption(u"repeat"_s, u"N"_s, u"solve N times"_s, 1, 1, 100000),
                          choiceOption(u"loss"_s, {u"none"_s, u"huber"_s, u"cauchy"_s}, u"robust loss"_s),
-                         valueOption(u"loss-scale-um"_s, u"a"_s, u"scale of the robust loss (µm)"_s, numberText(o.lossScaleUm)),
+                         realOption(u"loss-scale-um"_s, u"a"_s, u"scale of the robust loss (µm)"_s, o.lossScaleUm, 1e-6, 1e6),
                          flagOption(u"no-legs"_s, u"stage 1 only: do not identify the legs"_s),
                          valueOption(u"session"_s, u"ID"_s, u"calibrate this stored session instead of a file"_s), databaseOption()}},
             &runCalibrate};
@@ -383,8 +383,8 @@ CommandInfo circleCommand()
              .options = {requiredOption(u"truth"_s, u"T.json"_s, u"the prototype's true errors"_s),
                          valueOption(u"model"_s, u"M.json"_s, u"compensate with this identified model"_s),
                          valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
-                         valueOption(u"radius"_s, u"mm"_s, u"circle radius, 10 to 1000"_s, numberText(o.radius)),
-                         valueOption(u"points"_s, u"N"_s, u"points per direction, 8 to 100000"_s, QString::number(o.points)), modeOption(),
+                         realOption(u"radius"_s, u"mm"_s, u"circle radius"_s, o.radius, 10, 1000),
+                         integerOption(u"points"_s, u"N"_s, u"points per direction"_s, o.points, 8, 100000), modeOption(),
                          valueOption(u"out"_s, u"trace.csv"_s, u"also write the ball-bar trace"_s),
                          flagOption(u"allow-out-of-stroke"_s, u"run a circle that leaves the strokes or wrist limits, and report them"_s)}},
             &runCircle};
@@ -395,11 +395,11 @@ CommandInfo monteCarloCommand()
     const solver::MonteCarloOptions o;
     return {{.name = u"montecarlo"_s,
              .summary = u"distribution of G and of the rigid-aligned error before/after calibration over N random prototypes"_s,
-             .options = QList<OptionSpec>{requiredOption(u"runs"_s, u"N"_s, u"random prototypes, 1 to 1000000"_s),
-                                          valueOption(u"threads"_s, u"T"_s, u"worker threads, 1 to 256"_s, QString::number(o.threads)),
+             .options = QList<OptionSpec>{mandatory(integerOption(u"runs"_s, u"N"_s, u"random prototypes"_s, o.runs, 1, 1000000)),
+                                          integerOption(u"threads"_s, u"T"_s, u"worker threads"_s, o.threads, 1, 256),
                                           seedOption()}
                         + planOptionTable() + noiseOptionTable()
-                        + QList<OptionSpec>{valueOption(u"circle-points"_s, u"N"_s, u"circular-test points per direction, 8 to 100000"_s, u"72"_s),
+                        + QList<OptionSpec>{integerOption(u"circle-points"_s, u"N"_s, u"circular-test points per direction"_s, 72, 8, 100000),
                                             modeOption()}
                         + errorBoundOptionTable()},
             &runMonteCarlo};

@@ -48,7 +48,7 @@ CommandResult runInverseKinematics(const Arguments& args)
     const auto pose = args.numbers(u"pose"_s, 6);
     if (!pose)
         return std::unexpected(pose.error());
-    const auto preferred = args.number(u"preferred-theta4"_s, -1e6, 1e6);
+    const auto preferred = args.number(u"preferred-theta4"_s);
     if (!preferred)
         return std::unexpected(preferred.error());
     const auto machine = machineFromParams(args.value(u"params"_s));
@@ -89,8 +89,8 @@ CommandInfo inverseKinematicsCommand()
              .details = u"With --params the compensated solution on that model."_s,
              .options = {requiredOption(u"pose"_s, u"x,y,z,wx,wy,wz"_s, u"tool-tip position (mm) and unit approach vector"_s), paramsOption(),
                          choiceOption(u"branch"_s, {u"positive"_s, u"negative"_s}, u"wrist branch (sign of θ5)"_s),
-                         valueOption(u"preferred-theta4"_s, u"deg"_s, u"θ4 to take where the wrist is singular (tool along the axis)"_s,
-                                     numberText(0.0))}},
+                         realOption(u"preferred-theta4"_s, u"deg"_s, u"θ4 to take where the wrist is singular (tool along the axis)"_s,
+                                    0.0, -1e6, 1e6)}},
             &runInverseKinematics};
 }
 

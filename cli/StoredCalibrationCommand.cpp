@@ -24,7 +24,7 @@ CommandResult runCalibrateStored(const Arguments& args)
     const auto options = identificationOptions(args);
     if (!options)
         return std::unexpected(options.error());
-    const auto repeat = args.integer(u"repeat"_s, 1, 100000);
+    const auto repeat = args.integer(u"repeat"_s);
     if (!repeat)
         return std::unexpected(repeat.error());
     // A mistyped --db must not create an empty database.

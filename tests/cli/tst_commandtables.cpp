@@ -153,12 +153,15 @@ void TestCommandTables::defaultsComeFromTheTable()
     QVERIFY2(args, qPrintable(args ? QString() : args.error().message));
     QVERIFY(!args->has(u"points"_s));
     QCOMPARE(args->value(u"points"_s), simulate->spec.option(u"points"_s)->defaultValue);
-    QCOMPARE(*args->integer(u"points"_s, 20, 2000), solver::PlanOptions{}.points);
+    QCOMPARE(*args->integer(u"points"_s), solver::PlanOptions{}.points);
     const auto centre = args->numbers(u"centre"_s, 3);
     QVERIFY(centre);
     QCOMPARE(Eigen::Vector3d(*centre), solver::PlanOptions{}.centre);
     QVERIFY(args->has(u"radius"_s));
-    QCOMPARE(args->number(u"radius"_s, 1e-3, 1000).error().message, u"--radius -2 is outside [0.001, 1000]"_s);
+    // The range a refusal names is the one the help prints.
+    QCOMPARE(args->number(u"radius"_s).error().message, u"--radius -2 is outside [0.001, 1000]"_s);
+    QVERIFY(cli::helpText(simulate->spec).contains(u"  ball-bar length [0.001, 1000] (default 150)\n"_s));
+    QVERIFY(cli::helpText(simulate->spec).contains(u"  measurement poses [20, 2000] (default 32)\n"_s));
     QCOMPARE(args->value(u"plan"_s), u"paper"_s);
 }
 
