@@ -83,6 +83,7 @@ QString synopsis(const CommandSpec& spec);
 /// one line naming the option).
 class Arguments final {
 public:
+    /// `spec` (a command's table) must outlive the result.
     static std::expected<Arguments, CommandError> parse(const CommandSpec& spec, const QStringList& words);
 
     /// `-h` or `--help` was given (the other words are then not checked).
