@@ -24,25 +24,22 @@ CommandResult runCalibrateStored(const Arguments& args)
     const auto options = identificationOptions(args);
     if (!options)
         return std::unexpected(options.error());
-    const auto repeat = args.integer(u"repeat"_s, 1, 1, 100000);
+    const auto repeat = args.integer(u"repeat"_s);
     if (!repeat)
         return std::unexpected(repeat.error());
-    // A mistyped --db must not create an empty database (as the storage commands: only the
-    // built-in default location is created on first use).
-    storage::Database::Options openOptions;
-    openOptions.createIfMissing = !args.has(u"db"_s) && qEnvironmentVariableIsEmpty("HYBRIDCAL_DB");
-    auto db = storage::Database::open(args.value(u"db"_s, storage::Database::defaultLocation()), openOptions);
+    // A mistyped --db must not create an empty database.
+    auto db = openDatabase(args, core::DatabaseCreation::MustExist);
     if (!db)
-        return std::unexpected(CommandError{db.error().message});
+        return std::unexpected(db.error());
 
     storage::SessionRepository sessions(*db);
     const auto record = sessions.get(sessionId);
     if (!record)
-        return std::unexpected(CommandError{record.error().message});
+        return std::unexpected(storageFailure(record.error()));
     storage::ProfileRepository profiles(*db);
     const auto profile = profiles.get(record->profileId);
     if (!profile)
-        return std::unexpected(CommandError{profile.error().message});
+        return std::unexpected(storageFailure(profile.error()));
 
     // Excluded rows stay in the database with their reason but take no part in the fit; the
     // report's row numbers are the session's own.

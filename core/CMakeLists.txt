@@ -14,6 +14,7 @@ add_library(hybridcal_core STATIC
   Tr.h
   ImportJob.cpp ImportJob.h
   TraceImport.cpp TraceImport.h
+  CommandDatabase.cpp CommandDatabase.h
   CalibrationStore.cpp CalibrationStore.h
   TruthPresets.cpp TruthPresets.h)
 target_link_libraries(hybridcal_core PUBLIC hybridcal_solver hybridcal_storage Qt6::Core Qt6::Concurrent)

@@ -54,7 +54,7 @@ storage::SessionRecord sessionRecord(const model::MachineGeometry& geometry)
 solver::CalibrationSummary summary()
 {
     solver::CalibrationSummary s;
-    s.ok = true;
+    s.status = hc::solver::CalibrationStatus::Ok;
     s.message = "converged";
     s.estimate = solver::paperErrors(5);
     for (int i = 0; i < model::kParameterCount; ++i)
