@@ -25,6 +25,8 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
 
+using namespace hc::ui; // the views it renders (ui/ moved out of app/)
+
 namespace {
 
 /// Let queued signals, layouts and replots settle.

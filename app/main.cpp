@@ -1,3 +1,4 @@
+#include "app/Snapshot.h"
 #include "cli/Commands.h"
 
 #include <QApplication>
