@@ -112,6 +112,8 @@ CommandResult runImportSession(const QStringList& words)
     auto record = storage::readSessionForImport(args->positionals().front());
     if (!record)
         return std::unexpected(storageFailure(storage::fileRefused(record.error())));
+    if (auto known = storage::checkImportProfile(args->value(u"db"_s, storage::Database::defaultLocation()), *profileName); !known)
+        return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
     auto db = openDatabase(*args, DatabaseCreation::MayCreate);
     if (!db)
         return std::unexpected(db.error());
@@ -206,6 +208,8 @@ CommandResult runImportTrace(const QStringList& words)
     if (args->has(u"label"_s))
         record->label = args->value(u"label"_s);
 
+    if (auto known = storage::checkImportProfile(args->value(u"db"_s, storage::Database::defaultLocation()), *profileName); !known)
+        return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
     auto db = openDatabase(*args, calibrationId ? DatabaseCreation::MustExist : DatabaseCreation::MayCreate);
     if (!db)
         return std::unexpected(db.error());

@@ -2,6 +2,7 @@
 
 #include "storage/Schema.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -11,6 +12,12 @@
 #include <QUrl>
 
 #include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -77,6 +84,250 @@ std::expected<Database, StorageError> Database::open(const QString& location)
     return open(location, Options{});
 }
 
+namespace {
+
+using Shape = QMap<QString, QStringList>;
+
+/// The tables of an SQLite database with their sorted column names (SQLite's own excluded).
+std::expected<Shape, QString> sqliteShape(QSqlDatabase& db)
+{
+    QSqlQuery q(db);
+    q.setForwardOnly(true);
+    if (!q.exec(u"SELECT m.name, p.name FROM sqlite_master AS m JOIN pragma_table_info(m.name) AS p "
+                "WHERE m.type = 'table' AND m.name NOT LIKE 'sqlite_%' ORDER BY m.name, p.name"_s))
+        return std::unexpected(q.lastError().text().simplified());
+    Shape shape;
+    while (q.next())
+        shape[q.value(0).toString()].append(q.value(1).toString());
+    return shape;
+}
+
+/// The tables (and views) of the current PostgreSQL schema with their sorted column names.
+std::expected<Shape, QString> postgresShape(QSqlDatabase& db)
+{
+    QSqlQuery q(db);
+    q.setForwardOnly(true);
+    if (!q.exec(u"SELECT t.table_name, c.column_name FROM information_schema.tables AS t "
+                "LEFT JOIN information_schema.columns AS c ON c.table_schema = t.table_schema AND c.table_name = t.table_name "
+                "WHERE t.table_schema = current_schema() ORDER BY 1, 2"_s))
+        return std::unexpected(q.lastError().text().simplified());
+    Shape shape;
+    while (q.next()) {
+        QStringList& columns = shape[q.value(0).toString()];
+        if (!q.value(1).isNull())
+            columns.append(q.value(1).toString());
+    }
+    return shape;
+}
+
+/// Every table of `expected` is there with at least its columns.
+bool contains(const Shape& actual, const Shape& expected)
+{
+    for (auto it = expected.begin(); it != expected.end(); ++it) {
+        const auto found = actual.find(it.key());
+        if (found == actual.end())
+            return false;
+        for (const QString& column : it.value())
+            if (!found->contains(column))
+                return false;
+    }
+    return true;
+}
+
+/// Whether this process may write the file and create files beside it (-wal, -shm, journal,
+/// backup). access() also says no on a read-only filesystem or an immutable file, even to root.
+bool writable(const QString& path)
+{
+    const QByteArray file = QFile::encodeName(path);
+    const QByteArray folder = QFile::encodeName(QFileInfo(path).absolutePath());
+    return ::access(file.constData(), W_OK) == 0 && ::access(folder.constData(), W_OK) == 0;
+}
+
+/// A read-only connection to an SQLite file that creates nothing beside it: a WAL-mode file
+/// whose -wal is absent (every change is in the file itself) is read as immutable, since a
+/// read-only WAL connection would otherwise create -wal and -shm (or fail in a read-only
+/// folder).
+void setReadOnlyConnection(QSqlDatabase& db, const QString& path, bool walMode, int busyTimeoutMs)
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    const bool immutable = walMode && !QFileInfo::exists(absolute + u"-wal"_s);
+    db.setDatabaseName(QUrl::fromLocalFile(absolute).toString(QUrl::FullyEncoded) + (immutable ? u"?mode=ro&immutable=1"_s : u"?mode=ro"_s));
+    db.setConnectOptions(u"QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI;QSQLITE_BUSY_TIMEOUT=%1"_s.arg(busyTimeoutMs));
+}
+
+/// A Qt connection removed when it goes out of scope.
+class ScopedConnection final {
+public:
+    explicit ScopedConnection(const QString& driver) : m_name(newConnectionName() + u"-probe"_s)
+    {
+        m_db = QSqlDatabase::addDatabase(driver, m_name);
+    }
+    ~ScopedConnection()
+    {
+        m_db.close();
+        m_db = QSqlDatabase();
+        QSqlDatabase::removeDatabase(m_name);
+    }
+    ScopedConnection(const ScopedConnection&) = delete;
+    ScopedConnection& operator=(const ScopedConnection&) = delete;
+    QSqlDatabase& db() { return m_db; }
+
+private:
+    QString m_name;
+    QSqlDatabase m_db;
+};
+
+int pragmaValue(QSqlDatabase& db, const QString& pragma, bool* ok)
+{
+    QSqlQuery q(db);
+    *ok = q.exec(u"PRAGMA "_s + pragma) && q.next();
+    return *ok ? q.value(0).toInt() : 0;
+}
+
+/// What a file turned out to be.
+struct SqliteIdentity {
+    enum class Kind { Ours, Earlier, Blank } kind = Kind::Blank;
+    int version = 0;
+};
+
+/// Identify an SQLite file on a read-only connection (see Database).
+std::expected<SqliteIdentity, StorageError> identifySqlite(QSqlDatabase& db, const QString& display)
+{
+    using Code = StorageError::Code;
+    const auto shape = sqliteShape(db); // the first read: a damaged header or page shows up here
+    bool okId = false, okVersion = false;
+    const qint32 applicationId = shape ? pragmaValue(db, u"application_id"_s, &okId) : 0;
+    const int version = shape ? pragmaValue(db, u"user_version"_s, &okVersion) : 0;
+    if (!shape || !okId || !okVersion)
+        return std::unexpected(StorageError{Code::NotADatabase,
+                                            u"'%1' is not a usable HybridCal database (%2); give another --db or restore a backup"_s.arg(
+                                                display, shape ? db.lastError().text().simplified() : shape.error())});
+    const StorageError foreign{Code::NotADatabase,
+                               u"'%1' is an SQLite database of another program, not a HybridCal one; it was left as it is (give another --db)"_s.arg(display)};
+    if (applicationId == Database::kApplicationId) {
+        if (version > Database::kSchemaVersion)
+            return std::unexpected(StorageError{Code::NewerSchema,
+                                                u"'%1' was written by a newer HybridCal (schema version %2, this one knows up to %3); update HybridCal"_s.arg(
+                                                    display)
+                                                    .arg(version)
+                                                    .arg(Database::kSchemaVersion)});
+        if (version < 1 || !contains(*shape, Database::expectedTables(version)))
+            return std::unexpected(StorageError{Code::NotADatabase,
+                                                u"'%1' is a damaged HybridCal database (schema version %2 without all of its tables); restore a backup"_s.arg(
+                                                    display)
+                                                    .arg(version)});
+        return SqliteIdentity{SqliteIdentity::Kind::Ours, version};
+    }
+    if (applicationId != 0)
+        return std::unexpected(foreign);
+    if (shape->isEmpty() && version == 0)
+        return SqliteIdentity{SqliteIdentity::Kind::Blank, 0};
+    if (version >= 1 && version <= Database::kSchemaVersion && *shape == Database::expectedTables(version))
+        return SqliteIdentity{SqliteIdentity::Kind::Earlier, version};
+    return std::unexpected(foreign);
+}
+
+/// NAME.bak-vN, or NAME.bak-vN-2, -3 … when an earlier copy of that version is there.
+QString backupPath(const QString& path, int version)
+{
+    const QString base = u"%1.bak-v%2"_s.arg(path).arg(version);
+    QString candidate = base;
+    for (int n = 2; QFileInfo::exists(candidate); ++n)
+        candidate = u"%1-%2"_s.arg(base).arg(n);
+    return candidate;
+}
+
+/// Where a new SQLite file is built before it is renamed into place.
+QString creationPath(const QString& path)
+{
+    const QFileInfo info(path);
+    return info.absolutePath() + u"/."_s + info.fileName() + u".creating-%1-%2"_s.arg(QCoreApplication::applicationPid()).arg(g_connectionCounter.fetch_add(1));
+}
+
+/// Move `from` to `to` unless `to` exists (atomic; never replaces). errno on failure.
+bool renameNoReplace(const QString& from, const QString& to)
+{
+    const QByteArray a = QFile::encodeName(from);
+    const QByteArray b = QFile::encodeName(to);
+    if (::renameat2(AT_FDCWD, a.constData(), AT_FDCWD, b.constData(), RENAME_NOREPLACE) == 0)
+        return true;
+    if (errno != EINVAL && errno != ENOSYS)
+        return false;
+    // A filesystem without RENAME_NOREPLACE: link() refuses an existing target just as well.
+    if (::link(a.constData(), b.constData()) != 0)
+        return false;
+    ::unlink(a.constData());
+    return true;
+}
+
+/// Connect `db` (a QPSQL connection) to the database of a postgresql:// URL.
+std::expected<void, StorageError> connectPostgres(QSqlDatabase& db, const QString& location)
+{
+    using Code = StorageError::Code;
+    const QString display = Database::displayLocation(location);
+    const QUrl url(location);
+    const QString name = url.path().mid(1);
+    if (!url.isValid() || url.host().isEmpty() || name.isEmpty())
+        return std::unexpected(StorageError{Code::CannotOpen,
+                                            u"'%1' is not a PostgreSQL URL of the form postgresql://user@host:port/name"_s.arg(display)});
+    if (!QSqlDatabase::isDriverAvailable(u"QPSQL"_s))
+        return std::unexpected(StorageError{Code::CannotOpen, u"the Qt PostgreSQL driver (QPSQL, Debian package libqt6sql6-psql) is not installed"_s});
+    db.setHostName(url.host());
+    db.setPort(url.port(5432));
+    db.setDatabaseName(name);
+    db.setUserName(url.userName());
+    db.setPassword(url.password());
+    db.setConnectOptions(u"connect_timeout=5"_s);
+    if (!db.open()) {
+        const QString reason = db.lastError().text().simplified();
+        return std::unexpected(StorageError{Code::CannotOpen,
+                                            u"cannot connect to PostgreSQL database '%1' at %2:%3 as '%4': %5"_s.arg(
+                                                name, url.host(), QString::number(url.port(5432)), url.userName(), reason)});
+    }
+    return {};
+}
+
+} // namespace
+
+const QMap<QString, QStringList>& Database::expectedTables(int version)
+{
+    // Our migrations, run once on an in-memory database: the shapes cannot drift from them.
+    static const std::vector<Shape> shapes = [] {
+        std::vector<Shape> out(kSchemaVersion + 1);
+        Database memory;
+        memory.m_name = newConnectionName() + u"-shapes"_s;
+        memory.m_displayLocation = u":memory:"_s;
+        memory.m_thread = QThread::currentThread();
+        memory.m_db = QSqlDatabase::addDatabase(u"QSQLITE"_s, memory.m_name);
+        memory.m_db.setDatabaseName(u":memory:"_s);
+        if (!memory.m_db.open())
+            qFatal("HybridCal: cannot open an in-memory SQLite database: %s", qPrintable(memory.m_db.lastError().text()));
+        for (int v = 1; v <= kSchemaVersion; ++v) {
+            const auto migrated = memory.migrate(v);
+            const auto shape = migrated ? sqliteShape(memory.m_db) : std::unexpected(migrated.error().message);
+            if (!shape)
+                qFatal("HybridCal: the schema of version %d cannot be built: %s", v, qPrintable(shape.error()));
+            out[static_cast<std::size_t>(v)] = *shape;
+        }
+        return out;
+    }();
+    static const Shape none;
+    return version >= 1 && version <= kSchemaVersion ? shapes[static_cast<std::size_t>(version)] : none;
+}
+
+std::expected<bool, StorageError> Database::holdsData(const QString& location)
+{
+    if (!isPostgresUrl(location))
+        return QFileInfo::exists(location);
+    ScopedConnection probe(u"QPSQL"_s);
+    if (auto connected = connectPostgres(probe.db(), location); !connected)
+        return std::unexpected(connected.error());
+    const auto shape = postgresShape(probe.db());
+    if (!shape)
+        return std::unexpected(StorageError{StorageError::Code::Sql, u"listing the tables of '%1': %2"_s.arg(displayLocation(location), shape.error())});
+    return !shape->isEmpty();
+}
+
 std::expected<Database, StorageError> Database::open(const QString& location, const Options& options)
 {
     using Code = StorageError::Code;
@@ -90,113 +341,212 @@ std::expected<Database, StorageError> Database::open(const QString& location, co
     db.m_thread = QThread::currentThread();
     db.m_name = newConnectionName();
 
-    if (isPostgresUrl(location)) {
-        db.m_backend = Backend::Postgres;
-        const QUrl url(location);
-        const QString name = url.path().mid(1);
-        if (!url.isValid() || url.host().isEmpty() || name.isEmpty())
-            return std::unexpected(StorageError{Code::CannotOpen,
-                                                u"'%1' is not a PostgreSQL URL of the form postgresql://user@host:port/name"_s.arg(db.m_displayLocation)});
-        if (!QSqlDatabase::isDriverAvailable(u"QPSQL"_s))
-            return std::unexpected(StorageError{Code::CannotOpen, u"the Qt PostgreSQL driver (QPSQL, Debian package libqt6sql6-psql) is not installed"_s});
-        db.m_db = QSqlDatabase::addDatabase(u"QPSQL"_s, db.m_name);
-        db.m_db.setHostName(url.host());
-        db.m_db.setPort(url.port(5432));
-        db.m_db.setDatabaseName(name);
-        db.m_db.setUserName(url.userName());
-        db.m_db.setPassword(url.password());
-        db.m_db.setConnectOptions(u"connect_timeout=5"_s);
-        if (!db.m_db.open()) {
-            const QString reason = db.m_db.lastError().text().simplified();
-            return std::unexpected(StorageError{Code::CannotOpen,
-                                                u"cannot connect to PostgreSQL database '%1' at %2:%3 as '%4': %5"_s.arg(
-                                                    name, url.host(), QString::number(url.port(5432)), url.userName(), reason)});
-        }
-    } else {
+    if (!isPostgresUrl(location)) {
         db.m_backend = Backend::Sqlite;
-        const QFileInfo info(location);
-        if (info.isDir())
-            return std::unexpected(StorageError{Code::CannotOpen, u"'%1' is a folder, not a database file"_s.arg(location)});
-        if (info.exists() && info.size() > 0) {
-            // Refuse anything that is not SQLite before the driver touches it (it would only fail
-            // on the first statement, and must never "repair" a foreign file).
-            QFile file(location);
-            if (!file.open(QIODevice::ReadOnly))
-                return std::unexpected(StorageError{Code::CannotOpen, u"cannot read '%1': %2"_s.arg(location, file.errorString())});
-            if (file.read(16) != QByteArray("SQLite format 3\0", 16))
-                return std::unexpected(StorageError{Code::NotADatabase,
-                                                    u"'%1' is not a HybridCal database (not an SQLite file); give another --db or move the file away"_s.arg(location)});
-        } else if (!info.exists()) {
-            if (!options.createIfMissing)
-                return std::unexpected(StorageError{Code::NotFound, u"no HybridCal database at %1; check --db"_s.arg(location)});
-            if (!QDir().mkpath(info.absolutePath()))
-                return std::unexpected(StorageError{Code::CannotOpen, u"cannot create the folder '%1'"_s.arg(info.absolutePath())});
-        }
-        if (!QSqlDatabase::isDriverAvailable(u"QSQLITE"_s))
-            return std::unexpected(StorageError{Code::CannotOpen, u"the Qt SQLite driver (QSQLITE, Debian package libqt6sql6-sqlite) is not installed"_s});
-        db.m_db = QSqlDatabase::addDatabase(u"QSQLITE"_s, db.m_name);
-        db.m_db.setDatabaseName(location);
-        db.m_db.setConnectOptions(u"QSQLITE_BUSY_TIMEOUT=%1"_s.arg(options.busyTimeoutMs));
-        if (!db.m_db.open())
-            return std::unexpected(StorageError{Code::CannotOpen, u"cannot open '%1': %2"_s.arg(location, db.m_db.lastError().text())});
+        if (auto opened = db.openSqlite(location, options); !opened)
+            return std::unexpected(opened.error());
+        return db;
     }
-    if (auto configured = db.configure(options); !configured)
+    db.m_backend = Backend::Postgres;
+    db.m_db = QSqlDatabase::addDatabase(u"QPSQL"_s, db.m_name);
+    if (auto connected = connectPostgres(db.m_db, location); !connected)
+        return std::unexpected(connected.error());
+    if (auto configured = db.configurePostgres(options); !configured)
         return std::unexpected(configured.error());
     return db;
 }
 
-std::expected<void, StorageError> Database::configure(const Options& options)
+std::expected<void, StorageError> Database::createSqlite(const QString& location, const Options& options)
 {
     using Code = StorageError::Code;
-    if (m_backend == Backend::Sqlite) {
-        // The first read of the file: a damaged header or page shows up here.
-        QSqlQuery probe(m_db);
-        if (!probe.exec(u"SELECT count(*) FROM sqlite_master WHERE name NOT LIKE 'sqlite_%'"_s) || !probe.next())
-            return std::unexpected(StorageError{Code::NotADatabase,
-                                                u"'%1' is not a usable HybridCal database (%2); give another --db or restore a backup"_s.arg(
-                                                    m_displayLocation, probe.lastError().text())});
-        const qint64 tables = probe.value(0).toLongLong();
-        probe.finish();
-        for (const QString& pragma : {u"PRAGMA foreign_keys = ON"_s, u"PRAGMA busy_timeout = %1"_s.arg(options.busyTimeoutMs),
-                                      u"PRAGMA journal_mode = WAL"_s, u"PRAGMA synchronous = NORMAL"_s}) {
-            QSqlQuery q(m_db);
-            if (!q.exec(pragma))
-                return std::unexpected(StorageError{isBusy(q.lastError()) ? Code::Busy : Code::NotADatabase,
-                                                    u"cannot use '%1' as a database (%2): %3"_s.arg(m_displayLocation, pragma, q.lastError().text())});
+    const QFileInfo info(location);
+    if (!QDir().mkpath(info.absolutePath()))
+        return std::unexpected(StorageError{Code::CannotOpen, u"cannot create the folder '%1'"_s.arg(info.absolutePath())});
+    const QString building = creationPath(location);
+    const auto discard = [&] {
+        QFile::remove(building);
+        QFile::remove(building + u"-journal"_s);
+    };
+    {
+        Database fresh;
+        fresh.m_backend = Backend::Sqlite;
+        fresh.m_displayLocation = m_displayLocation;
+        fresh.m_thread = m_thread;
+        fresh.m_name = newConnectionName();
+        fresh.m_db = QSqlDatabase::addDatabase(u"QSQLITE"_s, fresh.m_name);
+        fresh.m_db.setDatabaseName(building);
+        if (!fresh.m_db.open()) {
+            const QString reason = fresh.m_db.lastError().text();
+            fresh.close();
+            discard();
+            return std::unexpected(StorageError{Code::CannotOpen, u"cannot create '%1': %2"_s.arg(location, reason)});
         }
-        const auto version = schemaVersion();
-        if (!version)
-            return std::unexpected(version.error());
-        if (*version == 0 && tables > 0)
-            return std::unexpected(StorageError{Code::NotADatabase,
-                                                u"'%1' is an SQLite database of another program, not a HybridCal one"_s.arg(m_displayLocation)});
-    } else {
-        QSqlQuery q(m_db);
-        q.exec(u"SET client_min_messages TO WARNING"_s);
-        // As on SQLite: a database that already holds another program's tables is never taken
-        // over (migration 1 would mix our tables into it).
-        if (!q.exec(u"SELECT count(*) FROM information_schema.tables WHERE table_schema = current_schema()"_s) || !q.next())
-            return std::unexpected(sqlError(q.lastError(), u"listing the tables of '%1'"_s.arg(m_displayLocation)));
-        const qint64 tables = q.value(0).toLongLong();
-        q.finish();
-        const auto version = schemaVersion();
-        if (!version)
-            return std::unexpected(version.error());
-        if (*version == 0 && tables > 0)
-            return std::unexpected(StorageError{Code::NotADatabase,
-                                                u"the PostgreSQL database '%1' already holds %2 table(s) of another program, not a HybridCal "
-                                                "history; give an empty database or another --db"_s.arg(m_displayLocation)
-                                                    .arg(tables)});
+        auto made = fresh.migrate(options.targetVersion);
+        if (made)
+            made = fresh.stampApplicationId();
+        if (!made) {
+            fresh.close();
+            discard();
+            return std::unexpected(StorageError{made.error().code, u"cannot create '%1': %2"_s.arg(location, made.error().message)});
+        }
     }
-    const auto version = schemaVersion();
-    if (!version)
-        return std::unexpected(version.error());
-    if (*version > kSchemaVersion)
-        return std::unexpected(StorageError{Code::NewerSchema,
-                                            u"'%1' was written by a newer HybridCal (schema version %2, this one knows up to %3); update HybridCal"_s.arg(
-                                                m_displayLocation)
-                                                .arg(*version)
-                                                .arg(kSchemaVersion)});
+    if (!renameNoReplace(building, location)) {
+        const int error = errno;
+        discard();
+        if (error != EEXIST) // EEXIST: another process created it meanwhile, which is as good
+            return std::unexpected(StorageError{Code::CannotOpen, u"cannot create '%1': %2"_s.arg(location, QString::fromLocal8Bit(std::strerror(error)))});
+    }
+    return {};
+}
+
+std::expected<void, StorageError> Database::openSqlite(const QString& location, const Options& options)
+{
+    using Code = StorageError::Code;
+    if (!QSqlDatabase::isDriverAvailable(u"QSQLITE"_s))
+        return std::unexpected(StorageError{Code::CannotOpen, u"the Qt SQLite driver (QSQLITE, Debian package libqt6sql6-sqlite) is not installed"_s});
+    const QFileInfo info(location);
+    if (info.isDir())
+        return std::unexpected(StorageError{Code::CannotOpen, u"'%1' is a folder, not a database file"_s.arg(location)});
+    if (!info.exists()) {
+        if (!options.createIfMissing || options.readOnly)
+            return std::unexpected(StorageError{Code::NotFound, u"no HybridCal database at %1; check --db"_s.arg(location)});
+        if (auto created = createSqlite(location, options); !created)
+            return created;
+    }
+
+    // Identify before the driver writes anything: not SQLite, empty, another program's, newer.
+    QByteArray header;
+    {
+        QFile file(location);
+        if (!file.open(QIODevice::ReadOnly))
+            return std::unexpected(StorageError{Code::CannotOpen, u"cannot read '%1': %2"_s.arg(location, file.errorString())});
+        header = file.read(100);
+    }
+    if (header.isEmpty())
+        return std::unexpected(StorageError{Code::NotADatabase,
+                                            u"'%1' is an empty file, not a HybridCal database; give another --db or remove the file"_s.arg(location)});
+    if (!header.startsWith(QByteArray("SQLite format 3\0", 16)))
+        return std::unexpected(StorageError{Code::NotADatabase,
+                                            u"'%1' is not a HybridCal database (not an SQLite file); give another --db or move the file away"_s.arg(location)});
+    const bool walMode = header.size() > 18 && header.at(18) == 2;
+    const bool readOnly = options.readOnly || !writable(location);
+    {
+        ScopedConnection probe(u"QSQLITE"_s);
+        setReadOnlyConnection(probe.db(), location, walMode, options.busyTimeoutMs);
+        if (!probe.db().open())
+            return std::unexpected(StorageError{Code::CannotOpen, u"cannot open '%1': %2"_s.arg(location, probe.db().lastError().text())});
+        const auto identity = identifySqlite(probe.db(), m_displayLocation);
+        if (!identity)
+            return std::unexpected(identity.error());
+        if (identity->version < options.targetVersion) {
+            if (readOnly)
+                return std::unexpected(StorageError{Code::ReadOnly,
+                                                    u"'%1' is read-only, and its schema version %2 needs an upgrade to %3 first; open it once with write access"_s.arg(
+                                                        m_displayLocation)
+                                                        .arg(identity->version)
+                                                        .arg(options.targetVersion)});
+            if (identity->kind != SqliteIdentity::Kind::Blank) {
+                // A copy of the file as it was, before the first step changes it.
+                const QString backup = backupPath(location, identity->version);
+                QSqlQuery q(probe.db());
+                if (!q.prepare(u"VACUUM INTO ?"_s) || (q.addBindValue(backup), !q.exec())) {
+                    const QString reason = q.lastError().text().simplified();
+                    QFile::remove(backup);
+                    return std::unexpected(StorageError{Code::CannotOpen,
+                                                        u"cannot copy '%1' to %2 before upgrading it from schema version %3 (%4); nothing was changed"_s.arg(
+                                                            m_displayLocation, backup)
+                                                            .arg(identity->version)
+                                                            .arg(reason)});
+                }
+            }
+        }
+    }
+
+    m_readOnly = readOnly;
+    m_db = QSqlDatabase::addDatabase(u"QSQLITE"_s, m_name);
+    if (readOnly) {
+        setReadOnlyConnection(m_db, location, walMode, options.busyTimeoutMs);
+    } else {
+        m_db.setDatabaseName(location);
+        m_db.setConnectOptions(u"QSQLITE_BUSY_TIMEOUT=%1"_s.arg(options.busyTimeoutMs));
+    }
+    if (!m_db.open())
+        return std::unexpected(StorageError{Code::CannotOpen, u"cannot open '%1': %2"_s.arg(location, m_db.lastError().text())});
+    QStringList pragmas{u"PRAGMA foreign_keys = ON"_s, u"PRAGMA busy_timeout = %1"_s.arg(options.busyTimeoutMs)};
+    if (!readOnly)
+        pragmas << u"PRAGMA journal_mode = WAL"_s << u"PRAGMA synchronous = NORMAL"_s;
+    for (const QString& pragma : pragmas) {
+        QSqlQuery q(m_db);
+        if (!q.exec(pragma))
+            return std::unexpected(StorageError{isBusy(q.lastError()) ? Code::Busy : Code::NotADatabase,
+                                                u"cannot use '%1' as a database (%2): %3"_s.arg(m_displayLocation, pragma, q.lastError().text())});
+    }
+    if (readOnly)
+        return {};
+    if (auto migrated = migrate(options.targetVersion); !migrated)
+        return migrated;
+    return stampApplicationId();
+}
+
+std::expected<void, StorageError> Database::stampApplicationId()
+{
+    QSqlQuery q(m_db);
+    if (!q.exec(u"PRAGMA application_id"_s) || !q.next())
+        return std::unexpected(sqlError(q.lastError(), u"reading the application id of '%1'"_s.arg(m_displayLocation)));
+    if (q.value(0).toInt() == kApplicationId)
+        return {};
+    q.finish();
+    // PRAGMA takes no parameters; the value is our constant.
+    return write([&] { return executeFixed(u"PRAGMA application_id = %1"_s.arg(kApplicationId)); });
+}
+
+std::expected<void, StorageError> Database::configurePostgres(const Options& options)
+{
+    using Code = StorageError::Code;
+    QSqlQuery q(m_db);
+    q.exec(u"SET client_min_messages TO WARNING"_s);
+    if (options.readOnly) {
+        m_readOnly = true;
+        if (!q.exec(u"SET SESSION CHARACTERISTICS AS TRANSACTION READ ONLY"_s))
+            return std::unexpected(sqlError(q.lastError(), u"opening '%1' read-only"_s.arg(m_displayLocation)));
+    }
+    q.finish();
+    // Identify before any DDL (migration 1 would mix our tables into another program's).
+    auto shape = postgresShape(m_db);
+    if (!shape)
+        return std::unexpected(StorageError{Code::Sql, u"listing the tables of '%1': %2"_s.arg(m_displayLocation, shape.error())});
+    int version = 0;
+    if (shape->contains(u"hybridcal_schema"_s)) {
+        const auto v = schemaVersion();
+        if (!v)
+            return std::unexpected(v.error());
+        version = *v;
+        if (version > kSchemaVersion)
+            return std::unexpected(StorageError{Code::NewerSchema,
+                                                u"'%1' was written by a newer HybridCal (schema version %2, this one knows up to %3); update HybridCal"_s.arg(
+                                                    m_displayLocation)
+                                                    .arg(version)
+                                                    .arg(kSchemaVersion)});
+        const QStringList versionColumns = shape->take(u"hybridcal_schema"_s);
+        if (versionColumns != QStringList{u"version"_s} || version < 1 || *shape != expectedTables(version))
+            version = -1;
+    } else if (!shape->isEmpty()) {
+        version = -1;
+    }
+    if (version < 0)
+        return std::unexpected(StorageError{Code::NotADatabase,
+                                            u"the PostgreSQL database '%1' holds %2 table(s) of another program, not a HybridCal "
+                                            "history; it was left as it is (give an empty database or another --db)"_s.arg(m_displayLocation)
+                                                .arg(shape->size())});
+    if (version < options.targetVersion && m_readOnly)
+        return std::unexpected(StorageError{Code::ReadOnly,
+                                            version == 0 ? u"the PostgreSQL database '%1' is empty, and opened read-only"_s.arg(m_displayLocation)
+                                                         : u"'%1' is opened read-only, and its schema version %2 needs an upgrade to %3 first"_s.arg(
+                                                               m_displayLocation)
+                                                               .arg(version)
+                                                               .arg(options.targetVersion)});
+    if (m_readOnly)
+        return {};
     return migrate(options.targetVersion);
 }
 
@@ -207,6 +557,7 @@ Database::Database(Database&& other) noexcept
       m_db(std::exchange(other.m_db, QSqlDatabase())),
       m_thread(other.m_thread),
       m_transactionDepth(other.m_transactionDepth),
+      m_readOnly(other.m_readOnly),
       m_firstNestedError(std::move(other.m_firstNestedError))
 {
 }
@@ -221,6 +572,7 @@ Database& Database::operator=(Database&& other) noexcept
         m_db = std::exchange(other.m_db, QSqlDatabase());
         m_thread = other.m_thread;
         m_transactionDepth = other.m_transactionDepth;
+        m_readOnly = other.m_readOnly;
         m_firstNestedError = std::move(other.m_firstNestedError);
     }
     return *this;
@@ -273,6 +625,8 @@ StorageError Database::sqlError(const QSqlError& error, const QString& what) con
     const QString text = error.text().simplified();
     if (isBusy(error))
         return {Code::Busy, u"%1: the database stayed locked by another writer; try again (%2)"_s.arg(what, text), std::nullopt};
+    if (code == u"8" || code == u"25006" || text.contains(u"readonly database"_s))
+        return {Code::ReadOnly, u"%1: '%2' is read-only (no write access, or opened read-only) (%3)"_s.arg(what, m_displayLocation, text), std::nullopt};
     if (code == u"23505" || text.contains(u"UNIQUE constraint failed"_s))
         return {Code::Conflict, u"%1: the name is already taken (%2)"_s.arg(what, text), std::nullopt};
     if (code == u"23503" || text.contains(u"FOREIGN KEY constraint failed"_s))
@@ -408,6 +762,9 @@ std::expected<void, StorageError> Database::beginWrite()
 {
     if (auto owned = checkThread(); !owned)
         return owned;
+    if (m_readOnly)
+        return std::unexpected(StorageError{StorageError::Code::ReadOnly,
+                                            u"'%1' is read-only (no write access, or opened read-only): nothing can be stored in it"_s.arg(m_displayLocation)});
     // One attempt: the busy timeout already waits up to busyTimeoutMs for another writer, and
     // SQLITE_LOCKED (a conflict on this very connection) would only fail again.
     const QString begin = m_backend == Backend::Sqlite ? u"BEGIN IMMEDIATE"_s : u"BEGIN"_s;

@@ -2,10 +2,12 @@
 
 #include "storage/StorageError.h"
 
+#include <QMap>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QString>
+#include <QStringList>
 #include <QThread>
 #include <QVariant>
 
@@ -24,11 +26,36 @@ enum class Backend { Sqlite, Postgres };
 /// Qt connection and belongs to the thread that opened it: a worker thread opens its own
 /// (architecture.md, "each thread its own named connection").
 ///
-/// Opening brings the schema to `kSchemaVersion` with stepwise migrations, each in a
-/// transaction; a new database gets the paper's prototype profile.
+/// Opening first identifies the database, reading only (SQLite: a read-only connection that
+/// creates no -wal/-shm files), and changes nothing of a database it refuses:
+///   - SQLite `PRAGMA application_id` is `kApplicationId` (set when we create a file): ours.
+///     `user_version` above `kSchemaVersion` is a newer HybridCal's; the tables of the version
+///     must be there.
+///   - application_id 0 is how earlier HybridCal versions left their files: the file is ours
+///     only when `user_version` is 1…kSchemaVersion and its tables and their columns are exactly
+///     those of that version (expectedTables(), made by running our own migrations on an
+///     in-memory database). Such a file gets our application id on its first writable open.
+///     Application id 0 with no table at all (an interrupted first start) holds nothing to lose
+///     and becomes a new HybridCal database.
+///   - Anything else (another application id, other tables, an empty 0-byte file, not SQLite)
+///     is refused untouched.
+///   - PostgreSQL (no application id): an empty database, or `hybridcal_schema` plus exactly the
+///     tables and columns of its version; anything else is refused before any DDL.
+/// Only then is the connection configured (WAL, synchronous, foreign keys) and the schema brought
+/// to the target version, one transaction per step; before the first step an existing SQLite
+/// file is copied to `FILE.bak-vN` (VACUUM INTO; N = the version it had). A new SQLite file is
+/// built under a temporary name and renamed into place when complete, so that no half-made or
+/// empty database file is ever left behind. A new database gets the paper's prototype profile.
+///
+/// A database the user cannot write (file or folder not writable, read-only filesystem) or one
+/// opened with Options::readOnly is opened read-only: reading works, every write is refused with
+/// StorageError::Code::ReadOnly ("… is read-only …"), and a schema that would need an upgrade is
+/// refused.
 class Database final {
 public:
     static constexpr int kSchemaVersion = 4;
+    /// PRAGMA application_id of every SQLite file HybridCal creates: 'HYBC'.
+    static constexpr qint32 kApplicationId = 0x48594243;
 
     struct Options {
         int targetVersion = kSchemaVersion; ///< migrate up to this version (fixtures, tests)
@@ -36,6 +63,9 @@ public:
         /// false: a missing SQLite file is refused instead of created (commands that only
         /// read or add to an existing history, so that a mistyped --db creates nothing).
         bool createIfMissing = true;
+        /// true: never write (no WAL switch, no migration, no -wal/-shm files where none are);
+        /// writes fail with Code::ReadOnly. Set automatically when the file cannot be written.
+        bool readOnly = false;
     };
 
     static std::expected<Database, StorageError> open(const QString& location);
@@ -43,6 +73,12 @@ public:
     /// `$HYBRIDCAL_DB`, else `hybridcal.sqlite` in the user's application-data folder.
     static QString defaultLocation();
     static bool isPostgresUrl(const QString& location);
+    /// Whether `location` already holds something open() would not create: an SQLite file that
+    /// exists (whatever it holds), a PostgreSQL database with any table. Reads only.
+    static std::expected<bool, StorageError> holdsData(const QString& location);
+    /// The tables of schema `version` (1…kSchemaVersion) with their sorted column names, as our
+    /// migrations make them; how files of earlier HybridCal versions are recognised.
+    static const QMap<QString, QStringList>& expectedTables(int version);
 
     Database(Database&& other) noexcept;
     Database& operator=(Database&& other) noexcept;
@@ -51,6 +87,8 @@ public:
     ~Database();
 
     Backend backend() const { return m_backend; }
+    /// Opened read-only (Options::readOnly, or the database cannot be written).
+    bool isReadOnly() const { return m_readOnly; }
     /// Where the database is, for messages: the file, or the URL without its password.
     const QString& location() const { return m_displayLocation; }
     /// `location` as shown to a user: a PostgreSQL URL loses its password.
@@ -173,7 +211,10 @@ private:
     }
 
     Database() = default;
-    std::expected<void, StorageError> configure(const Options& options);
+    std::expected<void, StorageError> openSqlite(const QString& location, const Options& options);
+    std::expected<void, StorageError> createSqlite(const QString& location, const Options& options);
+    std::expected<void, StorageError> configurePostgres(const Options& options);
+    std::expected<void, StorageError> stampApplicationId();
     std::expected<void, StorageError> migrateStep(int from);
     std::expected<void, StorageError> setSchemaVersion(int version);
     std::expected<void, StorageError> beginWrite();
@@ -188,6 +229,7 @@ private:
     QSqlDatabase m_db;
     QThread* m_thread = nullptr;
     int m_transactionDepth = 0;
+    bool m_readOnly = false;
     std::optional<StorageError> m_firstNestedError; ///< set: the outer write must roll back
 };
 

@@ -1,6 +1,8 @@
 #include "storage/Importers.h"
 
 #include "storage/CsvReader.h"
+#include "storage/Database.h"
+#include "storage/Schema.h"
 #include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
 #include "storage/TraceFile.h"
@@ -8,6 +10,8 @@
 #include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
+
+#include <algorithm>
 
 
 using namespace Qt::Literals::StringLiterals;
@@ -106,8 +110,22 @@ model::MeasurementSession toMeasurementSession(const SessionRecord& s)
     m.measurements.reserve(static_cast<std::size_t>(s.rows.size()));
     for (const MeasurementRow& r : s.rows)
         m.measurements.push_back(r.measurement);
-    for (const auto& [key, value] : s.notes)
+    // The operator goes back as `# operator:` metadata, which is where an import reads it from:
+    // the first operator note says who the stored operator is (--operator may have replaced the
+    // file's), or one is added before the other notes.
+    bool operatorWritten = s.operatorName.isEmpty();
+    if (!operatorWritten && std::none_of(s.notes.begin(), s.notes.end(), [](const auto& n) { return n.first == u"operator"_s; })) {
+        m.notes.emplace_back("operator", s.operatorName.toStdString());
+        operatorWritten = true;
+    }
+    for (const auto& [key, value] : s.notes) {
+        if (key == u"operator"_s && !operatorWritten) {
+            m.notes.emplace_back("operator", s.operatorName.toStdString());
+            operatorWritten = true;
+            continue;
+        }
         m.notes.emplace_back(key.toStdString(), value.toStdString());
+    }
     return m;
 }
 
@@ -139,6 +157,28 @@ std::expected<int, StorageError> exportSessionFile(Database& db, qint64 sessionI
     if (auto written = writeSessionFile(path, toMeasurementSession(*session)); !written)
         return std::unexpected(StorageError{StorageError::Code::CannotOpen, written.error().toString(), written.error()});
     return static_cast<int>(session->rows.size());
+}
+
+std::expected<void, StorageError> checkImportProfile(const QString& location, const QString& profileName)
+{
+    const QString builtIn = QString::fromUtf16(kPaperPrototypeName);
+    if (profileName == builtIn)
+        return {};
+    const auto holds = Database::holdsData(location);
+    if (!holds)
+        return std::unexpected(holds.error());
+    if (*holds)
+        return {}; // the database says, once open, whether it holds the profile
+    // One line, and not a whole pasted file: control characters out, long names cut.
+    QString shown = profileName.left(60);
+    for (QChar& c : shown)
+        if (c.category() == QChar::Other_Control || c == u'\n' || c == u'\r')
+            c = u' ';
+    if (profileName.size() > 60)
+        shown += u"…"_s;
+    return std::unexpected(StorageError{StorageError::Code::NotFound,
+                                        u"there is no machine profile named '%1': a new database holds only '%2' (nothing was created at %3)"_s.arg(
+                                            shown, builtIn, Database::displayLocation(location))});
 }
 
 } // namespace hc::storage

@@ -38,7 +38,8 @@ std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& by
                                                             const ImportLimits& limits = {});
 std::expected<CircularTestRecord, FileError> readTraceForImport(const QString& path, const ImportLimits& limits = {});
 
-/// The stored session as the file model; formatSession() of it is the export.
+/// The stored session as the file model; formatSession() of it is the export. The notes come back
+/// in order, the stored operator as the `# operator:` note (so that export → import keeps it).
 model::MeasurementSession toMeasurementSession(const SessionRecord& session);
 
 struct SessionImport {
@@ -54,6 +55,13 @@ std::expected<SessionImport, StorageError> storeSession(Database& db, SessionRec
                                                         const QString& operatorName = {});
 /// Write session `sessionId` as a session CSV (atomically).
 std::expected<int, StorageError> exportSessionFile(Database& db, qint64 sessionId, const QString& path);
+
+/// Whether an import for profile `profileName` may open (and so perhaps create) the database at
+/// `location`: refused with Code::NotFound, creating nothing (no file, no folder, no tables),
+/// when the database does not exist yet and the profile is not one a new database holds (the
+/// paper prototype). An existing database is not opened here: its profiles are checked when
+/// the import opens it.
+std::expected<void, StorageError> checkImportProfile(const QString& location, const QString& profileName);
 
 /// A refused file as a storage error (code InvalidInput, with the location).
 StorageError fileRefused(const FileError& error);

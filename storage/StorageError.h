@@ -20,6 +20,7 @@ struct StorageError {
         InUse,          ///< refused: other records depend on it
         InvalidInput,   ///< a file or value was refused before anything was written
         Busy,           ///< another writer held the database for too long
+        ReadOnly,       ///< a write on a database that is read-only (no write access, or opened so)
         Sql,            ///< the database reported an error
     };
     StorageError() = default;

@@ -151,6 +151,18 @@ void TestCli::refusals()
     QCOMPARE(unknownProfile.exitCode, 2);
     QVERIFY(unknownProfile.errors.contains(u"no machine profile named 'nope'"_s));
 
+    // Refused for an unknown profile before the database is created: no file, no folder.
+    const QString fresh = dir.filePath(u"new/folder/fresh.sqlite"_s);
+    for (const QString& command : {u"import"_s, u"import-trace"_s}) {
+        const QString input = command == u"import"_s ? test::testDataPath(u"reference/session-paper-32.csv"_s) : dir.filePath(u"trace.csv"_s);
+        if (command == u"import-trace"_s)
+            QVERIFY(storage::writeTraceFile(input, test::syntheticTrace(36)));
+        const Run r = hybridcal({command, input, u"--profile"_s, u"nope"_s, u"--db"_s, fresh});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.errors.contains(u"no machine profile named 'nope'"_s), qPrintable(r.errors));
+        QVERIFY2(!QFileInfo::exists(dir.filePath(u"new"_s)), qPrintable(command + u" for an unknown profile created folders"_s));
+    }
+
     const Run missing = hybridcal({u"export"_s, u"--session"_s, u"77"_s, u"--out"_s, dir.filePath(u"x.csv"_s), u"--db"_s, db});
     QCOMPARE(missing.exitCode, 2);
     QVERIFY(missing.errors.contains(u"no session with id 77"_s));

@@ -220,7 +220,10 @@ void TestRepositories::sessionImportExportIdentical()
     QVERIFY(a && b);
     QCOMPARE(b->centre, a->centre);
     QCOMPARE(b->nominalLength, a->nominalLength);
-    QCOMPARE(b->notes, a->notes);
+    // The notes come back, and the operator given at import with them (export → import keeps it).
+    auto notesWithOperator = a->notes;
+    notesWithOperator.insert(notesWithOperator.begin(), {"operator", "A. Operator"});
+    QCOMPARE(b->notes, notesWithOperator);
     QCOMPARE(b->measurements.size(), a->measurements.size());
     for (std::size_t i = 0; i < a->measurements.size(); ++i) {
         QCOMPARE(b->measurements[i].encodersDeg, a->measurements[i].encodersDeg); // bit for bit
@@ -228,7 +231,9 @@ void TestRepositories::sessionImportExportIdentical()
         QCOMPARE(b->measurements[i].length, a->measurements[i].length);
     }
     // Exporting again gives the same bytes.
-    QCOMPARE(formatSession(toMeasurementSession(*session)), formatSession(*a));
+    auto withOperator = *a;
+    withOperator.notes = notesWithOperator;
+    QCOMPARE(formatSession(toMeasurementSession(*session)), formatSession(withOperator));
 
     QVERIFY(SessionRepository(db).setExcluded(imported->sessionId, 3, true, u"ball slipped"_s));
     QCOMPARE(SessionRepository(db).get(imported->sessionId)->rows[3].excludedReason, u"ball slipped"_s);
