@@ -147,10 +147,12 @@ bool writable(const QString& path)
 /// whose -wal is absent (every change is in the file itself) is read as immutable, since a
 /// read-only WAL connection would otherwise create -wal and -shm (or fail in a read-only
 /// folder).
-void setReadOnlyConnection(QSqlDatabase& db, const QString& path, bool walMode, int busyTimeoutMs)
+/// `immutable` false: a plain read-only connection (which a WAL file needs while another
+/// connection may checkpoint into it).
+void setReadOnlyConnection(QSqlDatabase& db, const QString& path, bool walMode, int busyTimeoutMs, bool allowImmutable = true)
 {
     const QString absolute = QFileInfo(path).absoluteFilePath();
-    const bool immutable = walMode && !QFileInfo::exists(absolute + u"-wal"_s);
+    const bool immutable = allowImmutable && walMode && !QFileInfo::exists(absolute + u"-wal"_s);
     db.setDatabaseName(QUrl::fromLocalFile(absolute).toString(QUrl::FullyEncoded) + (immutable ? u"?mode=ro&immutable=1"_s : u"?mode=ro"_s));
     db.setConnectOptions(u"QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI;QSQLITE_BUSY_TIMEOUT=%1"_s.arg(busyTimeoutMs));
 }
@@ -191,14 +193,17 @@ struct SqliteIdentity {
 };
 
 /// Identify an SQLite file on a read-only connection (see Database).
-std::expected<SqliteIdentity, StorageError> identifySqlite(QSqlDatabase& db, const QString& display)
+/// `unreadable` tells a file that could not be read (damaged, or changed under the read) from
+/// one that was read and refused.
+std::expected<SqliteIdentity, StorageError> identifySqlite(QSqlDatabase& db, const QString& display, bool* unreadable)
 {
     using Code = StorageError::Code;
     const auto shape = sqliteShape(db); // the first read: a damaged header or page shows up here
     bool okId = false, okVersion = false;
     const qint32 applicationId = shape ? pragmaValue(db, u"application_id"_s, &okId) : 0;
     const int version = shape ? pragmaValue(db, u"user_version"_s, &okVersion) : 0;
-    if (!shape || !okId || !okVersion)
+    *unreadable = !shape || !okId || !okVersion;
+    if (*unreadable)
         return std::unexpected(StorageError{Code::NotADatabase,
                                             u"'%1' is not a usable HybridCal database (%2); give another --db or restore a backup"_s.arg(
                                                 display, shape ? db.lastError().text().simplified() : shape.error())});
@@ -435,7 +440,16 @@ std::expected<void, StorageError> Database::openSqlite(const QString& location, 
         setReadOnlyConnection(probe.db(), location, walMode, options.busyTimeoutMs);
         if (!probe.db().open())
             return std::unexpected(StorageError{Code::CannotOpen, u"cannot open '%1': %2"_s.arg(location, probe.db().lastError().text())});
-        const auto identity = identifySqlite(probe.db(), m_displayLocation);
+        bool unreadable = false;
+        auto identity = identifySqlite(probe.db(), m_displayLocation, &unreadable);
+        if (unreadable && walMode) {
+            // Read as immutable, the file may have been checkpointed into by a writer that
+            // started meanwhile: once more with the WAL's locking.
+            probe.db().close();
+            setReadOnlyConnection(probe.db(), location, walMode, options.busyTimeoutMs, false);
+            if (probe.db().open())
+                identity = identifySqlite(probe.db(), m_displayLocation, &unreadable);
+        }
         if (!identity)
             return std::unexpected(identity.error());
         if (identity->version < options.targetVersion) {

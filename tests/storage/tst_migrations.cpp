@@ -1,8 +1,9 @@
 // Schema migrations: the shipped version-1 database (tests/data/storage/v1.sqlite) upgrades to
 // every later version with nothing lost, on SQLite and PostgreSQL.
 //
-// Regenerate the fixture (only when the version-1 schema itself is meant to change, which it
-// never should once released):  HYBRIDCAL_WRITE_V1_FIXTURE=tests/data/storage/v1.sqlite storage_tst_migrations
+// The fixture is a file of an earlier HybridCal (application_id 0, recognised by its tables).
+// Regenerate it (only when the version-1 schema itself is meant to change, which it never should
+// once released; a regenerated file carries our application id):  HYBRIDCAL_WRITE_V1_FIXTURE=tests/data/storage/v1.sqlite storage_tst_migrations
 
 #include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
@@ -343,6 +344,20 @@ void TestMigrations::eachStepIsOneTransaction()
     QVERIFY2(failed.error().message.contains(u"from schema version 2"_s), qPrintable(failed.error().message));
     QVERIFY(failed.error().message.contains(u"nothing was changed"_s));
     QVERIFY2(failed.error().message.contains(u"blocked by the test"_s), qPrintable(failed.error().message)); // it failed mid-step
+    if (!pg) {
+        // The copy made before the first step holds version 2 as it was.
+        const QString backup = scratch.location() + u".bak-v2"_s;
+        QVERIFY2(QFile::exists(backup), qPrintable(backup));
+        Database::Options asIs;
+        asIs.targetVersion = 2;
+        asIs.readOnly = true;
+        auto copy = Database::open(backup, asIs);
+        QVERIFY2(copy, copy ? "" : qPrintable(copy.error().message));
+        QCOMPARE(*copy->schemaVersion(), 2);
+        auto notes = copy->run(u"SELECT notes_text FROM sessions"_s);
+        QVERIFY(notes && notes->next());
+        QCOMPARE(notes->value(0).toString(), u"note: first run\noperator: M. Müller\nempty: \n"_s);
+    }
 
     Database::Options v2;
     v2.targetVersion = 2;
