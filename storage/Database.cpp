@@ -99,6 +99,8 @@ std::expected<Shape, QString> sqliteShape(QSqlDatabase& db)
     Shape shape;
     while (q.next())
         shape[q.value(0).toString()].append(q.value(1).toString());
+    for (QStringList& columns : shape)
+        columns.sort(); // one order for every backend and collation
     return shape;
 }
 
@@ -117,6 +119,8 @@ std::expected<Shape, QString> postgresShape(QSqlDatabase& db)
         if (!q.value(1).isNull())
             columns.append(q.value(1).toString());
     }
+    for (QStringList& columns : shape)
+        columns.sort(); // the server's collation may order names differently from SQLite
     return shape;
 }
 
@@ -225,8 +229,13 @@ std::expected<SqliteIdentity, StorageError> identifySqlite(QSqlDatabase& db, con
     }
     if (applicationId != 0)
         return std::unexpected(foreign);
-    if (shape->isEmpty() && version == 0)
-        return SqliteIdentity{SqliteIdentity::Kind::Blank, 0};
+    if (shape->isEmpty() && version == 0) {
+        // Not even a view, index or trigger: nothing of anyone's to mix our tables into.
+        QSqlQuery q(db);
+        if (q.exec(u"SELECT count(*) FROM sqlite_master"_s) && q.next() && q.value(0).toLongLong() == 0)
+            return SqliteIdentity{SqliteIdentity::Kind::Blank, 0};
+        return std::unexpected(foreign);
+    }
     if (version >= 1 && version <= Database::kSchemaVersion && *shape == Database::expectedTables(version))
         return SqliteIdentity{SqliteIdentity::Kind::Earlier, version};
     return std::unexpected(foreign);

@@ -178,6 +178,8 @@ private slots:
     void earlierLatestVersionIsStamped();
     void readOnlyOption();
     void readOnlyOptionRefusesUpgrade();
+    void readOnlyOnEveryBackend_data() { test::addBackendRows(); }
+    void readOnlyOnEveryBackend();
     void unwritableFileCanBeListed();
     void readOnlyFilesystemCanBeListed();
     void postgresIdentityBeforeDdl();
@@ -208,6 +210,7 @@ void TestDatabaseSafety::refusedDatabaseUntouched_data()
                        u"CREATE TABLE circular_tests (x REAL)"_s, u"CREATE TABLE session_notes (x REAL)"_s,
                        u"PRAGMA user_version = 4"_s}
         << foreign << u"another program"_s;
+    QTest::newRow("only a view, no table") << QStringList{u"CREATE VIEW answer AS SELECT 42 AS value"_s} << foreign << u"another program"_s;
     QTest::newRow("empty, another application_id") << QStringList{u"PRAGMA application_id = 1234567"_s, u"VACUUM"_s} << foreign
                                                    << u"another program"_s;
     QTest::newRow("foreign, another application_id") << QStringList{things, row, u"PRAGMA application_id = 1234567"_s} << foreign
@@ -377,6 +380,33 @@ void TestDatabaseSafety::readOnlyOptionRefusesUpgrade()
     QVERIFY2(db.error().message.contains(u"read-only"_s), qPrintable(db.error().message));
     QVERIFY(fileBytes(path) == before);
     QCOMPARE(folderContent(path), QStringList{u"v1.sqlite"_s});
+}
+
+void TestDatabaseSafety::readOnlyOnEveryBackend()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    Database::Options options;
+    options.readOnly = true;
+    {
+        // Nothing there yet: a read-only open creates nothing.
+        const auto none = Database::open(scratch.location(), options);
+        QVERIFY(!none);
+        QVERIFY(Database::holdsData(scratch.location()).value_or(true) == false);
+    }
+    {
+        HC_OPEN(db, scratch.location());
+        QVERIFY(importSessionFile(db, kSession, ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName))->id));
+    }
+    auto db = Database::open(scratch.location(), options);
+    QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+    QVERIFY(db->isReadOnly());
+    verifyReadableNotWritable(*db, Database::displayLocation(scratch.location()));
+    // Not through write() either: the connection itself refuses.
+    const auto raw = db->run(u"DELETE FROM measurements"_s);
+    QVERIFY(!raw);
+    QCOMPARE(raw.error().code, StorageError::Code::ReadOnly);
+    QVERIFY2(raw.error().message.contains(u"read-only"_s), qPrintable(raw.error().message));
+    QCOMPARE(SessionRepository(db.value()).list()->front().measurements, 32);
 }
 
 void TestDatabaseSafety::unwritableFileCanBeListed()
