@@ -79,7 +79,7 @@ CommandResult runImportSession(const Arguments& args)
     auto record = storage::readSessionForImport(args.positionals().front());
     if (!record)
         return std::unexpected(storageFailure(storage::fileRefused(record.error())));
-    if (auto known = storage::checkImportProfile(args.value(u"db"_s, storage::Database::defaultLocation()), *profileName); !known)
+    if (auto known = storage::checkImportProfile((args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation()), *profileName); !known)
         return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
     auto db = openDatabase(args, core::DatabaseCreation::MayCreate);
     if (!db)
@@ -166,7 +166,7 @@ CommandResult runImportTrace(const Arguments& args)
     if (args.has(u"label"_s))
         record->label = args.value(u"label"_s);
 
-    if (auto known = storage::checkImportProfile(args.value(u"db"_s, storage::Database::defaultLocation()), *profileName); !known)
+    if (auto known = storage::checkImportProfile((args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation()), *profileName); !known)
         return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
     auto db = openDatabase(args, calibrationId ? core::DatabaseCreation::MustExist : core::DatabaseCreation::MayCreate);
     if (!db)

@@ -141,7 +141,7 @@ void TestCli::refusals()
             QVERIFY(storage::writeTraceFile(input, test::syntheticTrace(36)));
         const Run r = hybridcal({command, input, u"--profile"_s, u"nope"_s, u"--db"_s, fresh});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.errors.contains(u"no machine profile named 'nope'"_s), qPrintable(r.errors));
+        QVERIFY2(r.err.contains(u"no machine profile named 'nope'"_s), qPrintable(r.err));
         QVERIFY2(!QFileInfo::exists(dir.filePath(u"new"_s)), qPrintable(command + u" for an unknown profile created folders"_s));
     }
 

@@ -5,6 +5,7 @@
 // checks the identity before any DDL; export keeps the operator and notes an import stored; an
 // import refused for an unknown profile creates nothing.
 
+#include "storage/ProfileFile.h"
 #include "storage/Database.h"
 #include "storage/Importers.h"
 #include "storage/ProfileRepository.h"
@@ -157,7 +158,7 @@ void verifyReadableNotWritable(Database& db, const QString& path)
     QCOMPARE(sessions->size(), 1);
     QCOMPARE(sessions->front().measurements, 32);
     QVERIFY(SessionRepository(db).get(sessions->front().id));
-    MachineProfile p = paperPrototypeProfile();
+    MachineProfile p = *defaultMachineProfile();
     p.name = u"Another machine"_s;
     const auto added = ProfileRepository(db).add(p);
     QVERIFY(!added);
