@@ -4,6 +4,9 @@
 #include "app/Snapshot.h"
 #include "cli/Commands.h"
 
+#include "ui/Language.h"
+
+#include <QCoreApplication>
 #include <QDir>
 
 using namespace Qt::Literals::StringLiterals;
@@ -17,6 +20,9 @@ cli::CommandResult runSnapshot(const cli::Arguments& args)
     const QString out = args.value(u"out"_s);
     if (out.isEmpty())
         return std::unexpected(cli::CommandError{u"--out needs a directory"_s});
+    // The window's language, as the workstation chooses it (Settings, else the system's locale).
+    const QString language = args.value(u"language"_s);
+    ui::installTranslations(*QCoreApplication::instance(), language == u"system" ? QString() : language);
     auto files = renderSnapshots(out);
     if (!files)
         return std::unexpected(cli::CommandError{files.error()});
@@ -32,7 +38,9 @@ cli::CommandInfo snapshotCommand()
 {
     return {{.name = u"snapshot"_s,
              .summary = u"render each main view of the window to PNG files (offscreen, on a temporary database)"_s,
-             .options = {cli::requiredOption(u"out"_s, u"DIR"_s, u"the directory to write the pictures to"_s)}},
+             .options = {cli::requiredOption(u"out"_s, u"DIR"_s, u"the directory to write the pictures to"_s),
+                         cli::choiceOption(u"language"_s, {u"system"_s, u"en"_s, u"de"_s},
+                                           u"the window's language (system: Settings, else the locale, e.g. LANG=de_DE.UTF-8)"_s)}},
             &runSnapshot};
 }
 

@@ -10,6 +10,8 @@
 // own (it should look at the cancel flag) and its outcome is dropped. The global thread pool
 // waits for it when the application quits (Qt Creator's Async<T> with FutureSynchronizer).
 
+#include "core/Tr.h"
+
 #include <QFuture>
 #include <QFutureWatcher>
 #include <QObject>
@@ -175,9 +177,9 @@ protected:
             try {
                 promise.addResult(work(context));
             } catch (const std::exception& e) {
-                promise.addResult(Result<T>(std::unexpected(tr("the work stopped unexpectedly: %1").arg(QString::fromLocal8Bit(e.what())))));
+                promise.addResult(Result<T>(std::unexpected(Tr::tr("the work stopped unexpectedly: %1").arg(QString::fromLocal8Bit(e.what())))));
             } catch (...) {
-                promise.addResult(Result<T>(std::unexpected(tr("the work stopped unexpectedly"))));
+                promise.addResult(Result<T>(std::unexpected(Tr::tr("the work stopped unexpectedly"))));
             }
         });
         m_watcher.setFuture(future);
@@ -190,7 +192,7 @@ private:
     {
         QFuture<Result<T>> future = m_watcher.future();
         if (future.resultCount() == 0) {
-            deliver(Outcome::Failed, tr("the work returned nothing"));
+            deliver(Outcome::Failed, Tr::tr("the work returned nothing"));
             return;
         }
         Result<T> r = future.takeResult();

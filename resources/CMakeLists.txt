@@ -6,7 +6,9 @@
 file(GLOB_RECURSE hybridcal_translated_sources CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/ui/*.cpp ${CMAKE_SOURCE_DIR}/ui/*.h
   ${CMAKE_SOURCE_DIR}/core/*.cpp ${CMAKE_SOURCE_DIR}/core/*.h
-  ${CMAKE_SOURCE_DIR}/app/*.cpp ${CMAKE_SOURCE_DIR}/app/*.h)
+  ${CMAKE_SOURCE_DIR}/app/*.cpp ${CMAKE_SOURCE_DIR}/app/*.h
+  # no translatable strings there, but lupdate must know their namespaces and classes
+  ${CMAKE_SOURCE_DIR}/model/*.h ${CMAKE_SOURCE_DIR}/solver/*.h ${CMAKE_SOURCE_DIR}/storage/*.h)
 qt_add_translations(hybridcal_ui
   TS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/translations/hybridcal_de.ts
   SOURCES ${hybridcal_translated_sources}

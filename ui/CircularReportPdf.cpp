@@ -20,7 +20,10 @@ using namespace Qt::Literals::StringLiterals;
 namespace hc::ui {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("hc::ui::CircularReportPdf", text); }
+/// The report's own translation context (lupdate reads it from the macro).
+struct CircularReportPdfText {
+    Q_DECLARE_TR_FUNCTIONS(hc::ui::CircularReportPdf)
+};
 } // namespace
 
 std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDeviationPlot& plot,
@@ -30,7 +33,7 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
     // survives a failed export, and nobody sees a half-written one.
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        return std::unexpected(tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+        return std::unexpected(CircularReportPdfText::tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), file.errorString()));
     QPdfWriter writer(&file);
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
@@ -42,7 +45,7 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
 
     QCPPainter painter;
     if (!painter.begin(&writer))
-        return std::unexpected(tr("cannot write the PDF report '%1' (is the folder writable?)").arg(QDir::toNativeSeparators(path)));
+        return std::unexpected(CircularReportPdfText::tr("cannot write the PDF report '%1' (is the folder writable?)").arg(QDir::toNativeSeparators(path)));
 
     const QRect page = painter.viewport();
     const double px = page.width() / 180.0; // device pixels per mm of the printable width
@@ -60,8 +63,8 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
     y += h;
     h = font(9, false);
     painter.drawText(QRect(0, y, page.width(), h), Qt::AlignLeft,
-                     tr("Machine: %1 · generated %2 · ISO 230-4 circular test")
-                         .arg(content.machine.isEmpty() ? tr("not named") : content.machine,
+                     CircularReportPdfText::tr("Machine: %1 · generated %2 · ISO 230-4 circular test")
+                         .arg(content.machine.isEmpty() ? CircularReportPdfText::tr("not named") : content.machine,
                               QLocale().toString(QDateTime::currentDateTime(), QLocale::ShortFormat)));
     y += h + int(3 * px);
 
@@ -77,7 +80,7 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
     const int columnWidth = columns > 0 ? (page.width() - nameWidth) / columns : 0;
     h = font(10, true);
     const int rowHeight = int(h * 1.25);
-    painter.drawText(QRect(0, y, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter, tr("Figure / condition"));
+    painter.drawText(QRect(0, y, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter, CircularReportPdfText::tr("Figure / condition"));
     for (int c = 0; c < columns; ++c)
         painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
                          model.headerData(c, Qt::Horizontal).toString());
@@ -101,18 +104,18 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
             writer.newPage();
             y = 0;
         }
-        painter.drawText(QRect(0, y, page.width(), h), Qt::AlignLeft, tr("Calibration summary"));
+        painter.drawText(QRect(0, y, page.width(), h), Qt::AlignLeft, CircularReportPdfText::tr("Calibration summary"));
         y += h;
         font(9, false);
         const QRect box(0, y, page.width(), page.height() - y);
         painter.drawText(box, Qt::AlignLeft | Qt::TextWordWrap, content.calibrationSummary);
     }
     if (!painter.end())
-        return std::unexpected(tr("the PDF report '%1' could not be completed").arg(QDir::toNativeSeparators(path)));
+        return std::unexpected(CircularReportPdfText::tr("the PDF report '%1' could not be completed").arg(QDir::toNativeSeparators(path)));
     if (file.size() == 0)
-        return std::unexpected(tr("the PDF report '%1' is empty (disk full?)").arg(QDir::toNativeSeparators(path)));
+        return std::unexpected(CircularReportPdfText::tr("the PDF report '%1' is empty (disk full?)").arg(QDir::toNativeSeparators(path)));
     if (!file.commit())
-        return std::unexpected(tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+        return std::unexpected(CircularReportPdfText::tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), file.errorString()));
     return {};
 }
 

@@ -35,9 +35,9 @@ void setLanguageSetting(const QString& language)
         settings.setValue(kSettingKey, language);
 }
 
-QString installTranslations(QCoreApplication& app)
+QString installTranslations(QCoreApplication& app, const QString& language)
 {
-    const QString chosen = languageSetting();
+    const QString chosen = language.isEmpty() ? languageSetting() : language;
     const QLocale locale = chosen.isEmpty() ? QLocale::system() : QLocale(chosen);
     g_current = u"en"_s;
     if (locale.language() == QLocale::English || locale.language() == QLocale::C)

@@ -14,8 +14,9 @@ QString languageSetting();
 void setLanguageSetting(const QString& language);
 /// Install the workstation's and Qt's own translations for the chosen language (Settings, else
 /// the system locale, e.g. LANG=de_DE.UTF-8) and return the language in use ("en" when there
-/// is no translation for it). Call once, before any window is created.
-QString installTranslations(QCoreApplication& app);
+/// is no translation for it). `language` ("en", "de") overrides Settings and the system.
+/// Call once, before any window is created.
+QString installTranslations(QCoreApplication& app, const QString& language = {});
 /// The language installTranslations chose ("en" before it was called).
 QString currentLanguage();
 

@@ -2,7 +2,9 @@
 
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
+#include "ui/HelpBrowser.h"
 #include "ui/Icons.h"
+#include "ui/Language.h"
 #include "ui/ProfileEditor.h"
 #include "ui/RecordBrowser.h"
 
@@ -20,6 +22,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStackedWidget>
+#include <QActionGroup>
 #include <QStatusBar>
 #include <QToolButton>
 #include <QToolBar>
@@ -145,7 +148,30 @@ void MainWindow::createActions()
         a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key(Qt::Key_1 + i)));
     }
 
+    QMenu* settingsMenu = menuBar()->addMenu(tr("&Settings"));
+    QMenu* language = settingsMenu->addMenu(tr("&Language"));
+    auto* languages = new QActionGroup(language);
+    const QString chosen = languageSetting();
+    const QList<QPair<QString, QString>> choices{{QString(), tr("As the &system")}, {u"en"_s, u"&English"_s}, {u"de"_s, u"&Deutsch"_s}};
+    for (const auto& [code, name] : choices) {
+        QAction* a = language->addAction(name);
+        a->setCheckable(true);
+        a->setChecked(code == chosen);
+        a->setData(code);
+        languages->addAction(a);
+        connect(a, &QAction::triggered, this, [this, code]() {
+            setLanguageSetting(code);
+            showMessage(tr("The language changes when HybridCal starts again."));
+        });
+    }
+
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* contents = help->addAction(QIcon::fromTheme(u"help-contents"_s), tr("HybridCal &help"), this, [this]() {
+        auto* browser = new HelpBrowser(u"index.html"_s, this);
+        browser->setAttribute(Qt::WA_DeleteOnClose);
+        browser->show();
+    });
+    contents->setShortcut(QKeySequence::HelpContents);
     help->addAction(tr("&About HybridCal"), this, [this]() {
         QMessageBox::about(this, tr("About HybridCal"),
                            tr("<b>HybridCal %1</b><br>Ball-bar calibration of a 5-axis hybrid machine tool "

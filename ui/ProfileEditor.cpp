@@ -20,7 +20,6 @@ using namespace Qt::Literals::StringLiterals;
 namespace hc::ui {
 
 namespace {
-QString trProfile(const char* text) { return QCoreApplication::translate("hc::ui::ProfileEditor", text); }
 
 QList<double> parseLengths(const QString& text, bool* ok)
 {
@@ -44,32 +43,32 @@ QMap<QString, QString> validateProfile(const storage::MachineProfile& profile)
     QMap<QString, QString> errors;
     const model::MachineGeometry& g = profile.geometry;
     if (profile.name.trimmed().isEmpty())
-        errors[QString::fromLatin1(ProfileField::Name)] = trProfile("Give the profile a name.");
+        errors[QString::fromLatin1(ProfileField::Name)] = ProfileEditor::tr("Give the profile a name.");
     const auto positive = [&](const char* key, double v, const QString& what) {
         if (!(v > 0) || !std::isfinite(v))
-            errors[QString::fromLatin1(key)] = trProfile("%1 must be a positive length in mm.").arg(what);
+            errors[QString::fromLatin1(key)] = ProfileEditor::tr("%1 must be a positive length in mm.").arg(what);
     };
-    positive(ProfileField::Ra, g.ra, trProfile("The base radius r_a"));
-    positive(ProfileField::Rb, g.rb, trProfile("The platform radius r_b"));
-    positive(ProfileField::L0, g.L0, trProfile("L0"));
-    positive(ProfileField::L1, g.L1, trProfile("L1"));
-    positive(ProfileField::L2, g.L2, trProfile("L2"));
-    positive(ProfileField::D0, g.d0, trProfile("The retracted actuator length"));
+    positive(ProfileField::Ra, g.ra, ProfileEditor::tr("The base radius r_a"));
+    positive(ProfileField::Rb, g.rb, ProfileEditor::tr("The platform radius r_b"));
+    positive(ProfileField::L0, g.L0, ProfileEditor::tr("L0"));
+    positive(ProfileField::L1, g.L1, ProfileEditor::tr("L1"));
+    positive(ProfileField::L2, g.L2, ProfileEditor::tr("L2"));
+    positive(ProfileField::D0, g.d0, ProfileEditor::tr("The retracted actuator length"));
     if (!(g.stroke > 0))
-        errors[QString::fromLatin1(ProfileField::Stroke)] = trProfile("The stroke must be greater than 0 mm.");
+        errors[QString::fromLatin1(ProfileField::Stroke)] = ProfileEditor::tr("The stroke must be greater than 0 mm.");
     if (!(g.wristLimitDeg > 0) || g.wristLimitDeg > 180)
-        errors[QString::fromLatin1(ProfileField::WristLimit)] = trProfile("The wrist limit must be between 0° and 180°.");
+        errors[QString::fromLatin1(ProfileField::WristLimit)] = ProfileEditor::tr("The wrist limit must be between 0° and 180°.");
     if (!(profile.ballbar.accuracyUm > 0))
-        errors[QString::fromLatin1(ProfileField::Accuracy)] = trProfile("The ball-bar accuracy must be a positive number of µm.");
+        errors[QString::fromLatin1(ProfileField::Accuracy)] = ProfileEditor::tr("The ball-bar accuracy must be a positive number of µm.");
     if (profile.ballbar.nominalLengthsMm.isEmpty())
-        errors[QString::fromLatin1(ProfileField::BarLengths)] = trProfile("List at least one bar length in mm, e.g. 100, 150, 300.");
+        errors[QString::fromLatin1(ProfileField::BarLengths)] = ProfileEditor::tr("List at least one bar length in mm, e.g. 100, 150, 300.");
     // Reference pose: platform at p0 = (0, 0, L0), every leg at its retracted length d_i0.
     if (!errors.contains(QString::fromLatin1(ProfileField::D0)) && !errors.contains(QString::fromLatin1(ProfileField::L0)) &&
         !errors.contains(QString::fromLatin1(ProfileField::Ra)) && !errors.contains(QString::fromLatin1(ProfileField::Rb))) {
         const double leg = std::hypot(g.ra - g.rb, g.L0);
         if (std::abs(leg - g.d0) > 0.01)
             errors[QString::fromLatin1(ProfileField::D0)] =
-                trProfile("The reference pose is not reachable: with these radii and L0 the legs measure %1 mm there, "
+                ProfileEditor::tr("The reference pose is not reachable: with these radii and L0 the legs measure %1 mm there, "
                           "not %2 mm.")
                     .arg(QLocale().toString(leg, 'f', 3), QLocale().toString(g.d0, 'f', 3));
     }

@@ -1,4 +1,1691 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE" sourcelanguage="en">
+<context>
+    <name>hc::app::Snapshot</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary folder</source>
+        <translation>es kann kein temporärer Ordner angelegt werden</translation>
+    </message>
+    <message>
+        <source>A. Technician</source>
+        <translation>M. Mustermann</translation>
+    </message>
+    <message>
+        <source>wizard page %1 did not complete</source>
+        <translation>Assistentenseite %1 wurde nicht abgeschlossen</translation>
+    </message>
+    <message>
+        <source>wizard stopped at page %1</source>
+        <translation>der Assistent blieb auf Seite %1 stehen</translation>
+    </message>
+    <message>
+        <source>the wizard did not save</source>
+        <translation>der Assistent hat nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>Vorher</translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation>Nachher</translation>
+    </message>
+    <message>
+        <source>no before/after circular tests to show</source>
+        <translation>keine Kreisformtests vorher/nachher zum Anzeigen</translation>
+    </message>
+</context>
+<context>
+    <name>hc::core</name>
+    <message>
+        <source>there is no plan to simulate</source>
+        <translation>es gibt keinen Messplan zum Simulieren</translation>
+    </message>
+    <message>
+        <source>the simulation failed: %1</source>
+        <translation>die Simulation ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>the import was canceled; nothing was stored</source>
+        <translation>der Import wurde abgebrochen; es wurde nichts gespeichert</translation>
+    </message>
+    <message>
+        <source>reading %1</source>
+        <translation>%1 wird gelesen</translation>
+    </message>
+    <message>
+        <source>storing %1</source>
+        <translation>%1 wird gespeichert</translation>
+    </message>
+    <message>
+        <source>canceled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>canceled; nothing was stored</source>
+        <translation>abgebrochen; es wurde nichts gespeichert</translation>
+    </message>
+    <message>
+        <source>circular test before compensation</source>
+        <translation>Kreisformtest vor der Kompensation</translation>
+    </message>
+    <message>
+        <source>circular test before compensation: %1</source>
+        <translation>Kreisformtest vor der Kompensation: %1</translation>
+    </message>
+    <message>
+        <source>circular test after compensation</source>
+        <translation>Kreisformtest nach der Kompensation</translation>
+    </message>
+    <message>
+        <source>circular test after compensation: %1</source>
+        <translation>Kreisformtest nach der Kompensation: %1</translation>
+    </message>
+    <message>
+        <source>the work stopped unexpectedly: %1</source>
+        <translation>die Verarbeitung brach unerwartet ab: %1</translation>
+    </message>
+    <message>
+        <source>the work stopped unexpectedly</source>
+        <translation>die Verarbeitung brach unerwartet ab</translation>
+    </message>
+    <message>
+        <source>the work returned nothing</source>
+        <translation>die Verarbeitung lieferte kein Ergebnis</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::AcquirePage</name>
+    <message>
+        <source>Acquire measurements</source>
+        <translation>Messungen erfassen</translation>
+    </message>
+    <message>
+        <source>Import the session recorded on the machine, or simulate one on a virtual prototype.</source>
+        <translation>Importieren Sie die an der Maschine aufgezeichnete Sitzung oder simulieren Sie eine an einem virtuellen Prototyp.</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>θ1 (°)</source>
+        <translation>θ1 (°)</translation>
+    </message>
+    <message>
+        <source>θ2 (°)</source>
+        <translation>θ2 (°)</translation>
+    </message>
+    <message>
+        <source>t3 (mm)</source>
+        <translation>t3 (mm)</translation>
+    </message>
+    <message>
+        <source>θ4 (°)</source>
+        <translation>θ4 (°)</translation>
+    </message>
+    <message>
+        <source>θ5 (°)</source>
+        <translation>θ5 (°)</translation>
+    </message>
+    <message>
+        <source>d1 (mm)</source>
+        <translation>d1 (mm)</translation>
+    </message>
+    <message>
+        <source>d2 (mm)</source>
+        <translation>d2 (mm)</translation>
+    </message>
+    <message>
+        <source>d3 (mm)</source>
+        <translation>d3 (mm)</translation>
+    </message>
+    <message>
+        <source>Length (mm)</source>
+        <translation>Länge (mm)</translation>
+    </message>
+    <message>
+        <source>&amp;Import a session file</source>
+        <translation>Sitzungsdatei &amp;importieren</translation>
+    </message>
+    <message>
+        <source>&amp;Simulate on a virtual prototype</source>
+        <translation>An virtuellem Prototyp &amp;simulieren</translation>
+    </message>
+    <message>
+        <source>session.csv</source>
+        <translation>session.csv</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Paper's assumed errors (Table 4)</source>
+        <translation>Angenommene Fehler der Veröffentlichung (Tabelle 4)</translation>
+    </message>
+    <message>
+        <source>Random errors (±25″, ±25 µm)</source>
+        <translation>Zufällige Fehler (±25″, ±25 µm)</translation>
+    </message>
+    <message>
+        <source>No errors (nominal machine)</source>
+        <translation>Keine Fehler (nominelle Maschine)</translation>
+    </message>
+    <message>
+        <source> µm</source>
+        <translation> µm</translation>
+    </message>
+    <message>
+        <source>&amp;Acquire</source>
+        <translation>&amp;Erfassen</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Startwert:</translation>
+    </message>
+    <message>
+        <source>Noise ±:</source>
+        <translation>Rauschen ±:</translation>
+    </message>
+    <message>
+        <source>Import measurement session</source>
+        <translation>Messsitzung importieren</translation>
+    </message>
+    <message>
+        <source>Session files (*.csv)</source>
+        <translation>Sitzungsdateien (*.csv)</translation>
+    </message>
+    <message>
+        <source>Go back and compute a plan first.</source>
+        <translation>Gehen Sie zurück und berechnen Sie zuerst einen Messplan.</translation>
+    </message>
+    <message>
+        <source>The file was refused, nothing was imported: %1</source>
+        <translation>Die Datei wurde abgelehnt, es wurde nichts importiert: %1</translation>
+    </message>
+    <message>
+        <source>Simulation failed: %1</source>
+        <translation>Simulation fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>%1 wird gelesen…</translation>
+    </message>
+    <message>
+        <source>Simulating the session…</source>
+        <translation>Sitzung wird simuliert…</translation>
+    </message>
+    <message>
+        <source>%1 poses read, but the session cannot be identified: %2</source>
+        <translation>%1 Posen gelesen, aber die Sitzung kann nicht identifiziert werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 poses ready (%2).</source>
+        <translation>%1 Posen bereit (%2).</translation>
+    </message>
+    <message>
+        <source>simulated, seed %1</source>
+        <translation>simuliert, Startwert %1</translation>
+    </message>
+    <message>
+        <source>imported from %1</source>
+        <translation>importiert aus %1</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::CalibrationWizard</name>
+    <message>
+        <source>Guided calibration</source>
+        <translation>Geführte Kalibrierung</translation>
+    </message>
+    <message>
+        <source>The calibration has not been saved. Close the wizard and discard it?</source>
+        <translation>Die Kalibrierung wurde nicht gespeichert. Assistenten schließen und die Kalibrierung verwerfen?</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::CalibrationsPage</name>
+    <message>
+        <source>Id</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source>Created</source>
+        <translation>Erstellt</translation>
+    </message>
+    <message>
+        <source>Rank 1 / 2</source>
+        <translation>Rang 1 / 2</translation>
+    </message>
+    <message>
+        <source>Residual 1</source>
+        <translation>Residuum 1</translation>
+    </message>
+    <message>
+        <source>Residual 2</source>
+        <translation>Residuum 2</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <source>Calibrations</source>
+        <translation>Kalibrierungen</translation>
+    </message>
+    <message>
+        <source>Calibration %1 of session %2 (%3): stage 1 rank %4 of %5, residual %6 RMS; stage 2 rank %7 of %8, residual %9 RMS.</source>
+        <translation>Kalibrierung %1 der Sitzung %2 (%3): Stufe 1 Rang %4 von %5, Residuum %6 RMS; Stufe 2 Rang %7 von %8, Residuum %9 RMS.</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Calibration %1 of session %2&lt;/h3&gt;&lt;p&gt;Stage 1 rank %3 of %4, residual %5 RMS; stage 2 rank %6 of %7, residual %8 RMS. HybridCal %9.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Kalibrierung %1 der Sitzung %2&lt;/h3&gt;&lt;p&gt;Stufe 1 Rang %3 von %4, Residuum %5 RMS; Stufe 2 Rang %6 von %7, Residuum %8 RMS. HybridCal %9.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;table cellspacing=0 cellpadding=3&gt;&lt;tr&gt;&lt;th align=left&gt;Parameter&lt;/th&gt;&lt;th align=right&gt;Estimate&lt;/th&gt;&lt;th align=right&gt;1σ&lt;/th&gt;&lt;th align=left&gt;Meaning&lt;/th&gt;&lt;/tr&gt;</source>
+        <translation>&lt;table cellspacing=0 cellpadding=3&gt;&lt;tr&gt;&lt;th align=left&gt;Parameter&lt;/th&gt;&lt;th align=right&gt;Schätzwert&lt;/th&gt;&lt;th align=right&gt;1σ&lt;/th&gt;&lt;th align=left&gt;Bedeutung&lt;/th&gt;&lt;/tr&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::CircularFiguresModel</name>
+    <message>
+        <source>%1 µm</source>
+        <translation>%1 µm</translation>
+    </message>
+    <message>
+        <source>Radial deviation F max</source>
+        <translation>Radialabweichung F max</translation>
+    </message>
+    <message>
+        <source>Radial deviation F min</source>
+        <translation>Radialabweichung F min</translation>
+    </message>
+    <message>
+        <source>Circular deviation G, CCW</source>
+        <translation>Kreisformabweichung G, GUZS</translation>
+    </message>
+    <message>
+        <source>Circular deviation G, CW</source>
+        <translation>Kreisformabweichung G, UZS</translation>
+    </message>
+    <message>
+        <source>Bi-directional G(b)</source>
+        <translation>Bidirektionale Abweichung G(b)</translation>
+    </message>
+    <message>
+        <source>Minimum-zone G</source>
+        <translation>G nach Minimalzone</translation>
+    </message>
+    <message>
+        <source>Circular hysteresis H</source>
+        <translation>Umkehrspanne H</translation>
+    </message>
+    <message>
+        <source>Centre offset, first axis</source>
+        <translation>Mittelpunktversatz, erste Achse</translation>
+    </message>
+    <message>
+        <source>Centre offset, second axis</source>
+        <translation>Mittelpunktversatz, zweite Achse</translation>
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <source>Plane</source>
+        <translation>Ebene</translation>
+    </message>
+    <message>
+        <source>Centre</source>
+        <translation>Mittelpunkt</translation>
+    </message>
+    <message>
+        <source>Feed</source>
+        <translation>Vorschub</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Messpunkte</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Instrument</source>
+        <translation>Messgerät</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>Temperatur</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>nicht gemessen</translation>
+    </message>
+    <message>
+        <source>one direction only</source>
+        <translation>nur eine Richtung</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>(%1, %2, %3) mm</source>
+        <translation>(%1, %2, %3) mm</translation>
+    </message>
+    <message>
+        <source>%1 mm/min</source>
+        <translation>%1 mm/min</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht erfasst</translation>
+    </message>
+    <message>
+        <source>%1 %2 (%3°)</source>
+        <translation>%1 %2 (%3°)</translation>
+    </message>
+    <message>
+        <source>CCW</source>
+        <translation>GUZS</translation>
+    </message>
+    <message>
+        <source>CW</source>
+        <translation>UZS</translation>
+    </message>
+    <message>
+        <source>simulated, actuators commanded</source>
+        <translation>simuliert, Antriebspositionen vorgegeben</translation>
+    </message>
+    <message>
+        <source>simulated, central-leg servo</source>
+        <translation>simuliert, Regelung über die Geber des Mittelbeins</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <source>%1 °C</source>
+        <translation>%1 °C</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::CircularReportPdf</name>
+    <message>
+        <source>cannot write the PDF report '%1': %2</source>
+        <translation>der PDF-Bericht '%1' kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>cannot write the PDF report '%1' (is the folder writable?)</source>
+        <translation>der PDF-Bericht '%1' kann nicht geschrieben werden (ist der Ordner beschreibbar?)</translation>
+    </message>
+    <message>
+        <source>Machine: %1 · generated %2 · ISO 230-4 circular test</source>
+        <translation>Maschine: %1 · erstellt %2 · Kreisformtest nach ISO 230-4</translation>
+    </message>
+    <message>
+        <source>not named</source>
+        <translation>ohne Namen</translation>
+    </message>
+    <message>
+        <source>Figure / condition</source>
+        <translation>Kennwert / Bedingung</translation>
+    </message>
+    <message>
+        <source>Calibration summary</source>
+        <translation>Zusammenfassung der Kalibrierung</translation>
+    </message>
+    <message>
+        <source>the PDF report '%1' could not be completed</source>
+        <translation>der PDF-Bericht '%1' konnte nicht fertiggestellt werden</translation>
+    </message>
+    <message>
+        <source>the PDF report '%1' is empty (disk full?)</source>
+        <translation>der PDF-Bericht '%1' ist leer (Datenträger voll?)</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::CircularReportViewer</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Import trace…</source>
+        <translation>Messschrieb importieren…</translation>
+    </message>
+    <message>
+        <source>Load a measured circular-test trace (CSV, conventions §4)</source>
+        <translation>Gemessenen Kreisformtest-Messschrieb laden (CSV, Konventionen §4)</translation>
+    </message>
+    <message>
+        <source>Remove least-squares circle</source>
+        <translation>Ausgleichskreis entfernen</translation>
+    </message>
+    <message>
+        <source>Plot the deviation from each direction's least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre</source>
+        <translation>Statt der Abweichung vom Nennkreis um den Mittelpunkt des Messgeräts die Abweichung vom Ausgleichskreis jeder Richtung (Mittelpunkt und Radius) darstellen, deren Spitze-Tal-Wert G ist</translation>
+    </message>
+    <message>
+        <source>  Scale:</source>
+        <translation>  Maßstab:</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source> µm/div</source>
+        <translation> µm/Teilung</translation>
+    </message>
+    <message>
+        <source>Micrometres per division of the polar plot (auto: fits the largest deviation)</source>
+        <translation>Mikrometer je Teilung des Polardiagramms (auto: passend zur größten Abweichung)</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>PNG exportieren…</translation>
+    </message>
+    <message>
+        <source>Export PDF report…</source>
+        <translation>PDF-Bericht exportieren…</translation>
+    </message>
+    <message>
+        <source>Tick the tests to overlay (any two to compare)</source>
+        <translation>Die zu überlagernden Tests ankreuzen (zwei beliebige zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Tests shown</source>
+        <translation>Angezeigte Tests</translation>
+    </message>
+    <message>
+        <source>ISO 230-4 figures and test conditions</source>
+        <translation>Kennwerte nach ISO 230-4 und Prüfbedingungen</translation>
+    </message>
+    <message>
+        <source>Circular test</source>
+        <translation>Kreisformtest</translation>
+    </message>
+    <message>
+        <source>Circular test: %1</source>
+        <translation>Kreisformtest: %1</translation>
+    </message>
+    <message>
+        <source> vs </source>
+        <translation> vs. </translation>
+    </message>
+    <message>
+        <source>cannot write the image '%1'</source>
+        <translation>das Bild '%1' kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Circular test report</source>
+        <translation>Kreisformtest-Bericht</translation>
+    </message>
+    <message>
+        <source>Import circular-test trace</source>
+        <translation>Kreisformtest-Messschrieb importieren</translation>
+    </message>
+    <message>
+        <source>Trace files (*.csv);;All files (*)</source>
+        <translation>Messschrieb-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Imported %1</source>
+        <translation>%1 importiert</translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>%1 wird gelesen…</translation>
+    </message>
+    <message>
+        <source>Export polar plot</source>
+        <translation>Polardiagramm exportieren</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Export PDF report</source>
+        <translation>PDF-Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF-Dokumente (*.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::CircularTestsPage</name>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Bezeichnung</translation>
+    </message>
+    <message>
+        <source>Created</source>
+        <translation>Erstellt</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <source>G</source>
+        <translation>G</translation>
+    </message>
+    <message>
+        <source>G(b)</source>
+        <translation>G(b)</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Circular tests</source>
+        <translation>Kreisformtests</translation>
+    </message>
+    <message>
+        <source>No database is open.</source>
+        <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::HelpBrowser</name>
+    <message>
+        <source>HybridCal help</source>
+        <translation>HybridCal-Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;Back</source>
+        <translation>&amp;Zurück</translation>
+    </message>
+    <message>
+        <source>&amp;Contents</source>
+        <translation>&amp;Inhalt</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::IdentifyPage</name>
+    <message>
+        <source>Identify</source>
+        <translation>Identifizieren</translation>
+    </message>
+    <message>
+        <source>Stage 1 identifies the serial chain and the ball-bar centre, stage 2 the legs. The solver runs in the background; you can cancel at any time.</source>
+        <translation>Stufe 1 identifiziert die serielle Kette und den Kugelstab-Mittelpunkt, Stufe 2 die Beine. Der Solver läuft im Hintergrund; Sie können jederzeit abbrechen.</translation>
+    </message>
+    <message>
+        <source>Waiting to start.</source>
+        <translation>Wartet auf den Start.</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel solve</source>
+        <translation>Berechnung &amp;abbrechen</translation>
+    </message>
+    <message>
+        <source>&amp;Solve again</source>
+        <translation>&amp;Neu berechnen</translation>
+    </message>
+    <message>
+        <source>Iteration</source>
+        <translation>Iteration</translation>
+    </message>
+    <message>
+        <source>Cost ½Σr² (µm²)</source>
+        <translation>Zielfunktion ½Σr² (µm²)</translation>
+    </message>
+    <message>
+        <source>Stage 1: serial chain and centre</source>
+        <translation>Stufe 1: serielle Kette und Mittelpunkt</translation>
+    </message>
+    <message>
+        <source>Stage 2: legs</source>
+        <translation>Stufe 2: Beine</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Wird abgebrochen…</translation>
+    </message>
+    <message>
+        <source>Stage %1 · iteration %2 · cost %3 µm²</source>
+        <translation>Stufe %1 · Iteration %2 · Zielfunktion %3 µm²</translation>
+    </message>
+    <message>
+        <source>Done: %1</source>
+        <translation>Fertig: %1</translation>
+    </message>
+    <message>
+        <source>Finished with problems: %1</source>
+        <translation>Mit Problemen beendet: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled. Press “Solve again” to restart.</source>
+        <translation>Abgebrochen. Klicken Sie auf „Neu berechnen“, um erneut zu starten.</translation>
+    </message>
+    <message>
+        <source>The solve failed: %1</source>
+        <translation>Die Berechnung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Solving %1 measurements…</source>
+        <translation>%1 Messungen werden ausgewertet…</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::MainWindow</name>
+    <message>
+        <source>HybridCal — calibration workstation</source>
+        <translation>HybridCal — Kalibrierarbeitsplatz</translation>
+    </message>
+    <message>
+        <source>HybridCal</source>
+        <translation>HybridCal</translation>
+    </message>
+    <message>
+        <source>Machine profiles</source>
+        <translation>Maschinenprofile</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>Calibrations</source>
+        <translation>Kalibrierungen</translation>
+    </message>
+    <message>
+        <source>Circular tests</source>
+        <translation>Kreisformtests</translation>
+    </message>
+    <message>
+        <source>Cancel import</source>
+        <translation>Import abbrechen</translation>
+    </message>
+    <message>
+        <source>Stop the running import before it stores anything</source>
+        <translation>Den laufenden Import anhalten, bevor er etwas speichert</translation>
+    </message>
+    <message>
+        <source>Trace shown but not stored: select a machine profile to store imported traces</source>
+        <translation>Messschrieb angezeigt, aber nicht gespeichert: Wählen Sie ein Maschinenprofil, um importierte Messschriebe zu speichern</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;New database…</source>
+        <translation>&amp;Neue Datenbank…</translation>
+    </message>
+    <message>
+        <source>&amp;Open database…</source>
+        <translation>Datenbank ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Connect to &amp;PostgreSQL…</source>
+        <translation>Mit &amp;PostgreSQL verbinden…</translation>
+    </message>
+    <message>
+        <source>&amp;Import session…</source>
+        <translation>Sitzung &amp;importieren…</translation>
+    </message>
+    <message>
+        <source>Import circular-test &amp;trace…</source>
+        <translation>Kreisformtest-&amp;Messschrieb importieren…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Calibration</source>
+        <translation>&amp;Kalibrierung</translation>
+    </message>
+    <message>
+        <source>&amp;Guided calibration…</source>
+        <translation>&amp;Geführte Kalibrierung…</translation>
+    </message>
+    <message>
+        <source>Set up, plan, measure, identify, verify and save a calibration step by step</source>
+        <translation>Eine Kalibrierung Schritt für Schritt einrichten, planen, messen, identifizieren, verifizieren und speichern</translation>
+    </message>
+    <message>
+        <source>&amp;Reload</source>
+        <translation>Neu &amp;laden</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>Machine &amp;profiles</source>
+        <translation>Maschinen&amp;profile</translation>
+    </message>
+    <message>
+        <source>&amp;Sessions</source>
+        <translation>&amp;Sitzungen</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrations</source>
+        <translation>&amp;Kalibrierungen</translation>
+    </message>
+    <message>
+        <source>Circular &amp;tests</source>
+        <translation>Kreisform&amp;tests</translation>
+    </message>
+    <message>
+        <source>&amp;Settings</source>
+        <translation>&amp;Einstellungen</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>As the &amp;system</source>
+        <translation>Wie das &amp;System</translation>
+    </message>
+    <message>
+        <source>The language changes when HybridCal starts again.</source>
+        <translation>Die Sprache wechselt beim nächsten Start von HybridCal.</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>HybridCal &amp;help</source>
+        <translation>HybridCal-&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About HybridCal</source>
+        <translation>&amp;Über HybridCal</translation>
+    </message>
+    <message>
+        <source>About HybridCal</source>
+        <translation>Über HybridCal</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;HybridCal %1&lt;/b&gt;&lt;br&gt;Ball-bar calibration of a 5-axis hybrid machine tool (3-DOF parallel arm, 2-DOF wrist), verified by ISO 230-4 circular tests.</source>
+        <translation>&lt;b&gt;HybridCal %1&lt;/b&gt;&lt;br&gt;Kugelstab-Kalibrierung einer 5-achsigen hybridkinematischen Werkzeugmaschine (Parallelarm mit 3 Freiheitsgraden, Handgelenk mit 2 Freiheitsgraden), verifiziert durch Kreisformtests nach ISO 230-4.</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Hauptwerkzeugleiste</translation>
+    </message>
+    <message>
+        <source>An import into %1 is still running; open another database when it has finished.</source>
+        <translation>Ein Import in %1 läuft noch; öffnen Sie eine andere Datenbank, wenn er abgeschlossen ist.</translation>
+    </message>
+    <message>
+        <source>Cannot open the database %1: %2</source>
+        <translation>Die Datenbank %1 kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>Database: %1</source>
+        <translation>Datenbank: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Open a database first (File → Open database).</source>
+        <translation>Öffnen Sie zuerst eine Datenbank (Datei → Datenbank öffnen).</translation>
+    </message>
+    <message>
+        <source>New database</source>
+        <translation>Neue Datenbank</translation>
+    </message>
+    <message>
+        <source>SQLite databases (*.sqlite *.db)</source>
+        <translation>SQLite-Datenbanken (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>%1 exists. Open it instead of creating a new one?</source>
+        <translation>%1 existiert bereits. Diese Datei öffnen, statt eine neue anzulegen?</translation>
+    </message>
+    <message>
+        <source>Open database</source>
+        <translation>Datenbank öffnen</translation>
+    </message>
+    <message>
+        <source>SQLite databases (*.sqlite *.db);;All files (*)</source>
+        <translation>SQLite-Datenbanken (*.sqlite *.db);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Connect to PostgreSQL</source>
+        <translation>Mit PostgreSQL verbinden</translation>
+    </message>
+    <message>
+        <source>Server URL (postgresql://user@host:port/name):</source>
+        <translation>Server-URL (postgresql://benutzer@host:port/datenbank):</translation>
+    </message>
+    <message>
+        <source>“%1” is not a postgresql:// URL.</source>
+        <translation>„%1“ ist keine postgresql://-URL.</translation>
+    </message>
+    <message>
+        <source>Create or select a machine profile first.</source>
+        <translation>Legen Sie zuerst ein Maschinenprofil an oder wählen Sie eines aus.</translation>
+    </message>
+    <message>
+        <source>Import measurement session</source>
+        <translation>Messsitzung importieren</translation>
+    </message>
+    <message>
+        <source>Session files (*.csv);;All files (*)</source>
+        <translation>Sitzungsdateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>No database is open.</source>
+        <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <source>An import is still running; wait for it to finish.</source>
+        <translation>Ein Import läuft noch; warten Sie, bis er abgeschlossen ist.</translation>
+    </message>
+    <message>
+        <source>Importing %1…</source>
+        <translation>%1 wird importiert…</translation>
+    </message>
+    <message>
+        <source>Imported %1 poses from %2</source>
+        <translation>%1 Posen aus %2 importiert</translation>
+    </message>
+    <message>
+        <source>Imported circular test %1 (%2 samples)</source>
+        <translation>Kreisformtest %1 importiert (%2 Messpunkte)</translation>
+    </message>
+    <message>
+        <source>Import refused; nothing was stored</source>
+        <translation>Import abgelehnt; es wurde nichts gespeichert</translation>
+    </message>
+    <message>
+        <source>Import canceled; nothing was stored</source>
+        <translation>Import abgebrochen; es wurde nichts gespeichert</translation>
+    </message>
+    <message>
+        <source>Import circular-test trace</source>
+        <translation>Kreisformtest-Messschrieb importieren</translation>
+    </message>
+    <message>
+        <source>Trace files (*.csv);;All files (*)</source>
+        <translation>Messschrieb-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::PlanPage</name>
+    <message>
+        <source>Measurement plan</source>
+        <translation>Messplan</translation>
+    </message>
+    <message>
+        <source>Where the tool ball goes around the centre ball. More spread gives better observability.</source>
+        <translation>Wo die Werkzeugkugel rund um die Mittelpunktkugel angefahren wird. Mehr Streuung ergibt eine bessere Beobachtbarkeit.</translation>
+    </message>
+    <message>
+        <source>&amp;Paper's hemisphere plan</source>
+        <translation>&amp;Halbkugelplan der Veröffentlichung</translation>
+    </message>
+    <message>
+        <source>&amp;Optimal (D-optimal) plan</source>
+        <translation>&amp;Optimaler Plan (D-optimal)</translation>
+    </message>
+    <message>
+        <source>Poses:</source>
+        <translation>Posen:</translation>
+    </message>
+    <message>
+        <source>Tilt limit:</source>
+        <translation>Neigungsgrenze:</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>&amp;Update plan</source>
+        <translation>Plan &amp;aktualisieren</translation>
+    </message>
+    <message>
+        <source>x (mm)</source>
+        <translation>x (mm)</translation>
+    </message>
+    <message>
+        <source>y (mm)</source>
+        <translation>y (mm)</translation>
+    </message>
+    <message>
+        <source>z (mm)</source>
+        <translation>z (mm)</translation>
+    </message>
+    <message>
+        <source>Top view (XY)</source>
+        <translation>Draufsicht (XY)</translation>
+    </message>
+    <message>
+        <source>Side view (XZ)</source>
+        <translation>Seitenansicht (XZ)</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Computing the plan…</source>
+        <translation>Messplan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00020'&gt;No plan: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00020'&gt;Kein Messplan: %1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
+        <translation>%1 Posen, alle innerhalb der Hübe und der Handgelenkgrenze (erreichbar). Rang in Stufe 1: %2 von %7. Beobachtbarkeit: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (größer ist besser).</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::PolarDeviationPlot</name>
+    <message>
+        <source>Radial deviation</source>
+        <translation>Radialabweichung</translation>
+    </message>
+    <message>
+        <source>CW</source>
+        <translation>UZS</translation>
+    </message>
+    <message>
+        <source>CCW</source>
+        <translation>GUZS</translation>
+    </message>
+    <message>
+        <source>Nominal circle</source>
+        <translation>Nennkreis</translation>
+    </message>
+    <message>
+        <source>No trace loaded</source>
+        <translation>Kein Messschrieb geladen</translation>
+    </message>
+    <message>
+        <source>Scale %1 µm/div (radial ticks in µm)
+bold circle: each direction's least-squares circle (centre and radius removed), R %2 mm nominal</source>
+        <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
+fetter Kreis: Ausgleichskreis jeder Richtung (Mittelpunkt und Radius entfernt), R %2 mm nominal</translation>
+    </message>
+    <message>
+        <source>Scale %1 µm/div (radial ticks in µm)
+bold circle: nominal R %2 mm about the instrument centre</source>
+        <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
+fetter Kreis: Nennradius R %2 mm um den Mittelpunkt des Messgeräts</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::ProfileEditor</name>
+    <message>
+        <source>e.g. Prototype, cell 3</source>
+        <translation>z. B. Prototyp, Zelle 3</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Name:</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Geometry (paper Table 3)&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Geometrie (Veröffentlichung, Tabelle 3)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Base radius r_a:</source>
+        <translation>Basisradius r_a:</translation>
+    </message>
+    <message>
+        <source>Radius of the base joints a_i</source>
+        <translation>Radius der Basisgelenke a_i</translation>
+    </message>
+    <message>
+        <source>Platform radius r_b:</source>
+        <translation>Plattformradius r_b:</translation>
+    </message>
+    <message>
+        <source>Radius of the platform joints b_i</source>
+        <translation>Radius der Plattformgelenke b_i</translation>
+    </message>
+    <message>
+        <source>L0:</source>
+        <translation>L0:</translation>
+    </message>
+    <message>
+        <source>Central U joint to platform centre</source>
+        <translation>Mittleres Kardangelenk bis Plattformmittelpunkt</translation>
+    </message>
+    <message>
+        <source>L1:</source>
+        <translation>L1:</translation>
+    </message>
+    <message>
+        <source>Platform centre to wrist centre</source>
+        <translation>Plattformmittelpunkt bis Handgelenkmittelpunkt</translation>
+    </message>
+    <message>
+        <source>L2:</source>
+        <translation>L2:</translation>
+    </message>
+    <message>
+        <source>Wrist centre to tool tip</source>
+        <translation>Handgelenkmittelpunkt bis Werkzeugspitze</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Strokes and limits&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Hübe und Grenzen&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Retracted actuator length d_i0:</source>
+        <translation>Eingefahrene Antriebslänge d_i0:</translation>
+    </message>
+    <message>
+        <source>Actuator length at the reference pose</source>
+        <translation>Antriebslänge in der Referenzpose</translation>
+    </message>
+    <message>
+        <source>Stroke:</source>
+        <translation>Hub:</translation>
+    </message>
+    <message>
+        <source>Actuator travel beyond d_i0</source>
+        <translation>Verfahrweg des Antriebs über d_i0 hinaus</translation>
+    </message>
+    <message>
+        <source>Wrist limit |θ5|:</source>
+        <translation>Handgelenkgrenze |θ5|:</translation>
+    </message>
+    <message>
+        <source>Largest tilt of the wrist</source>
+        <translation>Größte Neigung des Handgelenks</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Reference pose:</source>
+        <translation>Referenzpose:</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Ball-bar instrument&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Kugelstab-Messgerät&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Model:</source>
+        <translation>&amp;Modell:</translation>
+    </message>
+    <message>
+        <source>Accuracy:</source>
+        <translation>Genauigkeit:</translation>
+    </message>
+    <message>
+        <source>± length accuracy of the bar</source>
+        <translation>± Längengenauigkeit des Stabs</translation>
+    </message>
+    <message>
+        <source> µm</source>
+        <translation> µm</translation>
+    </message>
+    <message>
+        <source>Nominal bar lengths available, comma separated</source>
+        <translation>Verfügbare Nennlängen des Stabs, durch Kommas getrennt</translation>
+    </message>
+    <message>
+        <source>Bar lengths (mm):</source>
+        <translation>Stablängen (mm):</translation>
+    </message>
+    <message>
+        <source>N&amp;otes:</source>
+        <translation>N&amp;otizen:</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>N&amp;eu</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate</source>
+        <translation>&amp;Duplizieren</translation>
+    </message>
+    <message>
+        <source>&amp;Delete…</source>
+        <translation>&amp;Löschen…</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Bar lengths must be positive numbers in mm separated by commas.</source>
+        <translation>Stablängen müssen positive Zahlen in mm sein, durch Kommas getrennt.</translation>
+    </message>
+    <message>
+        <source>actuators %1–%2 mm; tool tip at (0, 0, %3) mm</source>
+        <translation>Antriebe %1–%2 mm; Werkzeugspitze bei (0, 0, %3) mm</translation>
+    </message>
+    <message>
+        <source>Give the profile a name.</source>
+        <translation>Geben Sie dem Maschinenprofil einen Namen.</translation>
+    </message>
+    <message>
+        <source>%1 must be a positive length in mm.</source>
+        <translation>%1 muss eine positive Länge in mm sein.</translation>
+    </message>
+    <message>
+        <source>The base radius r_a</source>
+        <translation>Der Basisradius r_a</translation>
+    </message>
+    <message>
+        <source>The platform radius r_b</source>
+        <translation>Der Plattformradius r_b</translation>
+    </message>
+    <message>
+        <source>L0</source>
+        <translation>L0</translation>
+    </message>
+    <message>
+        <source>L1</source>
+        <translation>L1</translation>
+    </message>
+    <message>
+        <source>L2</source>
+        <translation>L2</translation>
+    </message>
+    <message>
+        <source>The retracted actuator length</source>
+        <translation>Die eingefahrene Antriebslänge</translation>
+    </message>
+    <message>
+        <source>The stroke must be greater than 0 mm.</source>
+        <translation>Der Hub muss größer als 0 mm sein.</translation>
+    </message>
+    <message>
+        <source>The wrist limit must be between 0° and 180°.</source>
+        <translation>Die Handgelenkgrenze muss zwischen 0° und 180° liegen.</translation>
+    </message>
+    <message>
+        <source>The ball-bar accuracy must be a positive number of µm.</source>
+        <translation>Die Kugelstab-Genauigkeit muss eine positive Zahl in µm sein.</translation>
+    </message>
+    <message>
+        <source>List at least one bar length in mm, e.g. 100, 150, 300.</source>
+        <translation>Geben Sie mindestens eine Stablänge in mm an, z. B. 100, 150, 300.</translation>
+    </message>
+    <message>
+        <source>The reference pose is not reachable: with these radii and L0 the legs measure %1 mm there, not %2 mm.</source>
+        <translation>Die Referenzpose ist nicht erreichbar: Mit diesen Radien und L0 sind die Beine dort %1 mm lang, nicht %2 mm.</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::ProfilesPage</name>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>r_a</source>
+        <translation>r_a</translation>
+    </message>
+    <message>
+        <source>r_b</source>
+        <translation>r_b</translation>
+    </message>
+    <message>
+        <source>Stroke</source>
+        <translation>Hub</translation>
+    </message>
+    <message>
+        <source>Ball-bar</source>
+        <translation>Kugelstab</translation>
+    </message>
+    <message>
+        <source>Updated</source>
+        <translation>Geändert</translation>
+    </message>
+    <message>
+        <source>Machine profiles</source>
+        <translation>Maschinenprofile</translation>
+    </message>
+    <message>
+        <source>HybridCal</source>
+        <translation>HybridCal</translation>
+    </message>
+    <message>
+        <source>Delete the machine profile “%1”? This cannot be undone.</source>
+        <translation>Maschinenprofil „%1“ löschen? Dies kann nicht rückgängig gemacht werden.</translation>
+    </message>
+    <message>
+        <source>New machine</source>
+        <translation>Neue Maschine</translation>
+    </message>
+    <message>
+        <source>No database is open.</source>
+        <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <source>The profile was not saved: %1</source>
+        <translation>Das Maschinenprofil wurde nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Saved profile “%1”</source>
+        <translation>Maschinenprofil „%1“ gespeichert</translation>
+    </message>
+    <message>
+        <source>%1 (copy)</source>
+        <translation>%1 (Kopie)</translation>
+    </message>
+    <message>
+        <source>%1 (copy %2)</source>
+        <translation>%1 (Kopie %2)</translation>
+    </message>
+    <message>
+        <source>Duplicated as “%1”</source>
+        <translation>Dupliziert als „%1“</translation>
+    </message>
+    <message>
+        <source>%1
+Delete the profile together with its sessions, calibrations and circular tests?</source>
+        <translation>%1
+Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformtests löschen?</translation>
+    </message>
+    <message>
+        <source>Kept the profile: %1</source>
+        <translation>Maschinenprofil beibehalten: %1</translation>
+    </message>
+    <message>
+        <source>Profile deleted</source>
+        <translation>Maschinenprofil gelöscht</translation>
+    </message>
+    <message>
+        <source>The machine profile “%1” has unsaved changes. Discard them?</source>
+        <translation>Das Maschinenprofil „%1“ hat ungespeicherte Änderungen. Verwerfen?</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::RecordBrowser</name>
+    <message>
+        <source>Records</source>
+        <translation>Datensätze</translation>
+    </message>
+    <message>
+        <source>Filter (any column)…</source>
+        <translation>Filter (beliebige Spalte)…</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3</source>
+        <translation>%1: %2 von %3</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::ReviewPage</name>
+    <message>
+        <source>Review the result</source>
+        <translation>Ergebnis prüfen</translation>
+    </message>
+    <message>
+        <source>Estimates with their 1σ uncertainty, what the data can and cannot determine, and the fit per measurement.</source>
+        <translation>Schätzwerte mit ihrer 1σ-Unsicherheit, was die Daten bestimmen können und was nicht, und die Anpassung je Messung.</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>Stufe</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Estimate ± 1σ</source>
+        <translation>Schätzwert ± 1σ</translation>
+    </message>
+    <message>
+        <source>Meaning</source>
+        <translation>Bedeutung</translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation>Residuum</translation>
+    </message>
+    <message>
+        <source>outlier</source>
+        <translation>Ausreißer</translation>
+    </message>
+    <message>
+        <source>Measurement</source>
+        <translation>Messung</translation>
+    </message>
+    <message>
+        <source>Stage-1 residual (µm)</source>
+        <translation>Residuum Stufe 1 (µm)</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Stage %1&lt;/b&gt;: rank %2 of %3 parameters from %4 measurements; residual %5 µm RMS; %6 after %7 iterations.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Stufe %1&lt;/b&gt;: Rang %2 von %3 Parametern aus %4 Messungen; Residuum %5 µm RMS; %6 nach %7 Iterationen.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;%1 combinations cannot be identified from this data:&lt;/p&gt;&lt;ol&gt;</source>
+        <translation>&lt;p&gt;%1 Kombinationen sind aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p style='color:#b00020'&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
+        <translation>&lt;p style='color:#b00020'&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::SavePage</name>
+    <message>
+        <source>Save and export</source>
+        <translation>Speichern und exportieren</translation>
+    </message>
+    <message>
+        <source>Store the session and its calibration in the database, write the parameter file and the PDF report.</source>
+        <translation>Sitzung und Kalibrierung in der Datenbank speichern, Parameterdatei und PDF-Bericht schreiben.</translation>
+    </message>
+    <message>
+        <source>Store session, calibration and circular tests in the &amp;database</source>
+        <translation>Sitzung, Kalibrierung und Kreisformtests in der &amp;Datenbank speichern</translation>
+    </message>
+    <message>
+        <source>Write the &amp;parameter file (hybridcal-params/1):</source>
+        <translation>&amp;Parameterdatei schreiben (hybridcal-params/1):</translation>
+    </message>
+    <message>
+        <source>Write the PDF &amp;report:</source>
+        <translation>PDF-&amp;Bericht schreiben:</translation>
+    </message>
+    <message>
+        <source>&amp;Save and finish</source>
+        <translation>&amp;Speichern und beenden</translation>
+    </message>
+    <message>
+        <source>No database is open: the calibration can only be written to files.</source>
+        <translation>Es ist keine Datenbank geöffnet: Die Kalibrierung kann nur in Dateien geschrieben werden.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;To be saved&lt;/b&gt;&lt;br&gt;%1%2</source>
+        <translation>&lt;b&gt;Zu speichern&lt;/b&gt;&lt;br&gt;%1%2</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;No database is open: nothing will be stored in a database.</source>
+        <translation>&lt;br&gt;Es ist keine Datenbank geöffnet: Es wird nichts in einer Datenbank gespeichert.</translation>
+    </message>
+    <message>
+        <source>Nothing to save: the identification has not finished.</source>
+        <translation>Nichts zu speichern: Die Identifikation ist nicht abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>no database is open, so the session and calibration were not stored</source>
+        <translation>es ist keine Datenbank geöffnet, daher wurden Sitzung und Kalibrierung nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>already stored as session %1, calibration %2</source>
+        <translation>bereits gespeichert als Sitzung %1, Kalibrierung %2</translation>
+    </message>
+    <message>
+        <source>not stored in a database (none is open)</source>
+        <translation>nicht in einer Datenbank gespeichert (keine geöffnet)</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>vorher</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>nachher</translation>
+    </message>
+    <message>
+        <source>stored as session %1, calibration %2</source>
+        <translation>gespeichert als Sitzung %1, Kalibrierung %2</translation>
+    </message>
+    <message>
+        <source>Storing the session, the calibration and the circular tests…</source>
+        <translation>Sitzung, Kalibrierung und Kreisformtests werden gespeichert…</translation>
+    </message>
+    <message>
+        <source>parameters written to %1</source>
+        <translation>Parameter nach %1 geschrieben</translation>
+    </message>
+    <message>
+        <source>the PDF report needs the circular tests of the Verify page</source>
+        <translation>der PDF-Bericht benötigt die Kreisformtests der Verifikationsseite</translation>
+    </message>
+    <message>
+        <source>report written to %1</source>
+        <translation>Bericht nach %1 geschrieben</translation>
+    </message>
+    <message>
+        <source>Session of %1 poses on “%2”, centre (%3, %4, %5) mm, bar %6 mm. Stage 1: rank %7 of %8, residual %9 µm RMS. Stage 2: rank %10 of %11, residual %12 µm RMS. %13</source>
+        <translation>Sitzung mit %1 Posen an „%2“, Mittelpunkt (%3, %4, %5) mm, Stab %6 mm. Stufe 1: Rang %7 von %8, Residuum %9 µm RMS. Stufe 2: Rang %10 von %11, Residuum %12 µm RMS. %13</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::SessionsPage</name>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Maschinenprofil</translation>
+    </message>
+    <message>
+        <source>Created</source>
+        <translation>Erstellt</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Bediener</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Herkunft</translation>
+    </message>
+    <message>
+        <source>Poses</source>
+        <translation>Posen</translation>
+    </message>
+    <message>
+        <source>Calibrated</source>
+        <translation>Kalibriert</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Session %1 — %2&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;Sitzung %1 — %2&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Ball-bar centre (%1, %2, %3) mm, bar %4, operator %5, %6 poses.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Kugelstab-Mittelpunkt (%1, %2, %3) mm, Stab %4, Bediener %5, %6 Posen.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht erfasst</translation>
+    </message>
+    <message>
+        <source>&lt;table border=0 cellspacing=0 cellpadding=3&gt;&lt;tr&gt;&lt;th&gt;#&lt;/th&gt;&lt;th&gt;θ1 (°)&lt;/th&gt;&lt;th&gt;θ2 (°)&lt;/th&gt;&lt;th&gt;t3 (mm)&lt;/th&gt;&lt;th&gt;θ4 (°)&lt;/th&gt;&lt;th&gt;θ5 (°)&lt;/th&gt;&lt;th&gt;length (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</source>
+        <translation>&lt;table border=0 cellspacing=0 cellpadding=3&gt;&lt;tr&gt;&lt;th&gt;#&lt;/th&gt;&lt;th&gt;θ1 (°)&lt;/th&gt;&lt;th&gt;θ2 (°)&lt;/th&gt;&lt;th&gt;t3 (mm)&lt;/th&gt;&lt;th&gt;θ4 (°)&lt;/th&gt;&lt;th&gt;θ5 (°)&lt;/th&gt;&lt;th&gt;Länge (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>excluded: %1</source>
+        <translation>ausgeschlossen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::SetupPage</name>
+    <message>
+        <source>Machine and set-up</source>
+        <translation>Maschine und Aufbau</translation>
+    </message>
+    <message>
+        <source>Choose the machine profile and describe how the ball-bar is mounted.</source>
+        <translation>Wählen Sie das Maschinenprofil und beschreiben Sie, wie der Kugelstab aufgebaut ist.</translation>
+    </message>
+    <message>
+        <source>Machine &amp;profile:</source>
+        <translation>Maschinen&amp;profil:</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <source>Ball-bar centre (nominal):</source>
+        <translation>Kugelstab-Mittelpunkt (nominal):</translation>
+    </message>
+    <message>
+        <source>&amp;Bar length:</source>
+        <translation>Stab&amp;länge:</translation>
+    </message>
+    <message>
+        <source> µm</source>
+        <translation> µm</translation>
+    </message>
+    <message>
+        <source>Bar &amp;accuracy (±):</source>
+        <translation>Stab&amp;genauigkeit (±):</translation>
+    </message>
+    <message>
+        <source> °C</source>
+        <translation> °C</translation>
+    </message>
+    <message>
+        <source>recorded</source>
+        <translation>erfasst</translation>
+    </message>
+    <message>
+        <source>Air temperature:</source>
+        <translation>Lufttemperatur:</translation>
+    </message>
+    <message>
+        <source>&amp;Operator:</source>
+        <translation>&amp;Bediener:</translation>
+    </message>
+    <message>
+        <source>The paper's set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm).</source>
+        <translation>Aufbau der Veröffentlichung: Mittelpunkt (0, 0, 1500) mm, Stab 150 mm (Renishaw QC10, ±0,5 µm).</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::VerifyPage</name>
+    <message>
+        <source>Verify with circular tests</source>
+        <translation>Mit Kreisformtests verifizieren</translation>
+    </message>
+    <message>
+        <source>ISO 230-4 circular test before and after compensation, overlaid.</source>
+        <translation>Kreisformtest nach ISO 230-4 vor und nach der Kompensation, überlagert.</translation>
+    </message>
+    <message>
+        <source>Imported “%1” as the test before compensation. Import the test after compensation to compare.</source>
+        <translation>„%1“ als Test vor der Kompensation importiert. Importieren Sie zum Vergleich den Test nach der Kompensation.</translation>
+    </message>
+    <message>
+        <source>Comparing “%1” (before) with “%2” (after).</source>
+        <translation>Vergleich von „%1“ (vorher) mit „%2“ (nachher).</translation>
+    </message>
+    <message>
+        <source>This session was measured on the machine: run the circular test there before and after loading the parameter file, and import both traces here (Import trace…).</source>
+        <translation>Diese Sitzung wurde an der Maschine gemessen: Führen Sie dort den Kreisformtest vor und nach dem Laden der Parameterdatei durch und importieren Sie beide Messschriebe hier (Messschrieb importieren…).</translation>
+    </message>
+    <message>
+        <source>Running the circular tests on the virtual prototype…</source>
+        <translation>Kreisformtests am virtuellen Prototyp laufen…</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>Vorher</translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation>Nachher</translation>
+    </message>
+    <message>
+        <source>G before %1 µm, after %2 µm; largest tool-tip error after rigid alignment %3 µm → %4 µm.</source>
+        <translation>G vorher %1 µm, nachher %2 µm; größter Fehler der Werkzeugspitze nach Starrkörperausrichtung %3 µm → %4 µm.</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::WizardText</name>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 und %2</translation>
+    </message>
+    <message>
+        <source>The ball-bar readings cannot tell %1 apart: moving them together as %2 changes no measured length. This combination is left at zero (minimum-norm solution); measure with another centre to determine it.</source>
+        <translation>Die Kugelstab-Messwerte können %1 nicht unterscheiden: Eine gemeinsame Änderung als %2 ändert keine gemessene Länge. Diese Kombination bleibt null (Lösung minimaler Norm); messen Sie mit einem anderen Mittelpunkt, um sie zu bestimmen.</translation>
+    </message>
+    <message>
+        <source>virtual ball-bar</source>
+        <translation>virtueller Kugelstab</translation>
+    </message>
+</context>
 </TS>

@@ -4,6 +4,8 @@
 #include "model/Measurement.h"
 
 #include <QPointer>
+#include "ui/RecordTableModel.h"
+
 #include <QWizardPage>
 
 class QComboBox;
@@ -17,8 +19,6 @@ class QSpinBox;
 namespace hc::ui {
 
 class CalibrationWizard;
-template <class Record>
-class RecordTableModel;
 
 /// 3. Acquire: import the session recorded on the machine, or simulate one on a virtual
 /// prototype with preset true errors; the poses are listed as read.

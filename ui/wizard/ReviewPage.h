@@ -1,6 +1,8 @@
 #pragma once
 
 #include <QString>
+#include "ui/RecordTableModel.h"
+
 #include <QWizardPage>
 
 class QCPBars;
@@ -11,8 +13,6 @@ class QTextBrowser;
 namespace hc::ui {
 
 class CalibrationWizard;
-template <class Record>
-class RecordTableModel;
 
 /// 5. Review: the estimates with their 1σ uncertainty, what the data can and cannot determine,
 /// and the stage-1 residual per measurement (outliers marked).

@@ -78,13 +78,18 @@ QString defaultOutputName(const QString& profile, const QString& suffix)
     return u"hybridcal-%1-%2.%3"_s.arg(name, QDateTime::currentDateTime().toString(u"yyyyMMdd-HHmmss"_s), suffix);
 }
 
+QString virtualBallbarName()
+{
+    return WizardText::tr("virtual ball-bar");
+}
+
 storage::CircularTestRecord virtualBallbarTest(const solver::CircleSimulation& simulation, const QString& label)
 {
     storage::CircularTestRecord record;
     record.label = label;
     record.created = QDateTime::currentDateTimeUtc();
     record.mode = u"actuators"_s;
-    record.instrument = WizardText::tr("virtual ball-bar");
+    record.instrument = virtualBallbarName();
     record.trace = simulation.trace;
     record.figures = core::circularFigures(simulation.analysis);
     return record;

@@ -1,0 +1,227 @@
+// The window in German (LANG=de_DE.UTF-8): the translation is complete and consistent, the
+// window's texts come out of it (so the contexts in the code match the .ts), the help pages
+// exist in both languages with working links, and the icons load from the resources.
+
+#include "ui/HelpBrowser.h"
+#include "ui/Icons.h"
+#include "ui/Language.h"
+#include "ui/MainWindow.h"
+#include "ui/wizard/CalibrationWizard.h"
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QDirIterator>
+#include <QFile>
+#include <QGroupBox>
+#include <QLabel>
+#include <QMenuBar>
+#include <QRegularExpression>
+#include <QSet>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+#include <QWizardPage>
+#include <QXmlStreamReader>
+
+#include <cstdlib>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+struct Message {
+    QString context, source, translation;
+    bool finished = true;
+};
+
+QList<Message> readTs(const QString& path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        qFatal("cannot read %s", qPrintable(path));
+    QXmlStreamReader xml(&file);
+    QList<Message> messages;
+    QString context;
+    Message current;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (!xml.isStartElement())
+            continue;
+        if (xml.name() == u"name")
+            context = xml.readElementText();
+        else if (xml.name() == u"message")
+            current = Message{context, {}, {}, true};
+        else if (xml.name() == u"source")
+            current.source = xml.readElementText();
+        else if (xml.name() == u"translation") {
+            current.finished = xml.attributes().value(u"type"_s).isEmpty();
+            current.translation = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+            messages << current;
+        }
+    }
+    if (xml.hasError())
+        qFatal("%s: %s", qPrintable(path), qPrintable(xml.errorString()));
+    return messages;
+}
+
+QSet<QString> placeholders(const QString& text)
+{
+    QSet<QString> set;
+    static const QRegularExpression re(u"%L?\\d+|%n"_s);
+    for (auto it = re.globalMatch(text); it.hasNext();)
+        set << it.next().captured();
+    return set;
+}
+
+QStringList tags(const QString& text)
+{
+    QStringList list;
+    static const QRegularExpression re(u"</?([a-zA-Z]+)"_s);
+    for (auto it = re.globalMatch(text); it.hasNext();)
+        list << it.next().captured();
+    list.sort();
+    return list;
+}
+
+const QString kTs = QStringLiteral(HYBRIDCAL_SOURCE_DIR "/resources/translations/hybridcal_de.ts");
+
+/// Every visible text of `root`'s widgets and actions.
+QStringList visibleTexts(QWidget* root)
+{
+    QStringList texts{root->windowTitle()};
+    for (auto* label : root->findChildren<QLabel*>())
+        texts << label->text();
+    for (auto* button : root->findChildren<QAbstractButton*>())
+        texts << button->text();
+    for (auto* box : root->findChildren<QGroupBox*>())
+        texts << box->title();
+    for (auto* action : root->findChildren<QAction*>())
+        texts << action->text();
+    for (auto* page : root->findChildren<QWizardPage*>())
+        texts << page->title() << page->subTitle();
+    texts.removeAll(QString());
+    return texts;
+}
+
+} // namespace
+
+class TestLanguage final : public QObject {
+    Q_OBJECT
+private slots:
+    void translationIsCompleteAndConsistent()
+    {
+        const QList<Message> messages = readTs(kTs);
+        QVERIFY2(messages.size() > 300, qPrintable(QString::number(messages.size())));
+        for (const Message& m : messages) {
+            const QString where = u"[%1] \"%2\""_s.arg(m.context, m.source.left(60));
+            QVERIFY2(m.finished && !m.translation.isEmpty(), qPrintable(where + u" is not translated"_s));
+            QVERIFY2(placeholders(m.source) == placeholders(m.translation), qPrintable(where + u": placeholders differ"_s));
+            QVERIFY2(tags(m.source) == tags(m.translation), qPrintable(where + u": HTML tags differ"_s));
+            QVERIFY2(m.source.count(u'&') - m.source.count(u"&&"_s) * 2 <= 1 || m.source.contains(u';'),
+                     qPrintable(where + u": more than one mnemonic"_s));
+            // lupdate writes the context it sees in the code; a context without the namespace means
+            // it misread a declaration, and the code will look under another context at run time.
+            QVERIFY2(m.context.startsWith(u"hc::"_s), qPrintable(where + u": context without namespace"_s));
+        }
+    }
+
+    void systemLocaleGermanGivesAGermanWindow()
+    {
+        // main() below set LANG=de_DE.UTF-8 before the application started.
+        QCOMPARE(hc::ui::installTranslations(*qApp), u"de"_s);
+        QCOMPARE(hc::ui::currentLanguage(), u"de"_s);
+        QCOMPARE(QCoreApplication::translate("hc::ui::MainWindow", "&File"), u"&Datei"_s);
+
+        // Every English text that has a German translation must not show up in the window: a
+        // string that still appears in English was looked up under a context the .ts lacks.
+        QSet<QString> english;
+        for (const Message& m : readTs(kTs))
+            if (m.translation != m.source && !m.source.contains(u'%'))
+                english << m.source;
+        QTemporaryDir dir;
+        hc::ui::MainWindow window(dir.filePath(u"de.sqlite"_s));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QStringList untranslated;
+        QStringList shown = visibleTexts(&window);
+        for (QAction* menu : window.menuBar()->actions())
+            shown << menu->text();
+        QVERIFY(shown.contains(u"&Datei"_s));
+        QVERIFY(shown.contains(u"&Hilfe"_s));
+
+        // The wizard's pages, each visited.
+        hc::ui::CalibrationWizard wizard(window.profilesModel()->records(), window.database(), &window);
+        wizard.show();
+        for (int id : wizard.pageIds())
+            shown << visibleTexts(wizard.page(id));
+        shown << visibleTexts(&wizard);
+        for (const QString& text : shown)
+            if (english.contains(text))
+                untranslated << text;
+        QVERIFY2(untranslated.isEmpty(), qPrintable(u"still English: "_s + untranslated.join(u" | "_s)));
+        // Qt's own buttons too, from the system's qtbase_de.qm.
+        QCOMPARE(wizard.buttonText(QWizard::CancelButton), u"Abbrechen"_s);
+    }
+
+    void helpPagesInBothLanguagesWithWorkingLinks()
+    {
+        (void)hc::ui::iconResourcePath(hc::ui::IconKind::Application); // the ui resources
+        QStringList english;
+        for (QDirIterator it(u":/help/en"_s); it.hasNext();)
+            english << QFileInfo(it.next()).fileName();
+        QVERIFY(english.contains(u"index.html"_s));
+        QVERIFY(english.size() >= 4);
+        static const QRegularExpression href(u"href=\"([^\"#]+)\""_s);
+        for (const QString& language : {u"en"_s, u"de"_s}) {
+            for (const QString& page : english) {
+                const QString path = u":/help/%1/%2"_s.arg(language, page);
+                QFile file(path);
+                QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(path + u" is missing"_s));
+                const QString html = QString::fromUtf8(file.readAll());
+                QVERIFY2(html.contains(u"<h1>"_s), qPrintable(path));
+                for (auto m = href.globalMatch(html); m.hasNext();) {
+                    const QString target = m.next().captured(1);
+                    QVERIFY2(QFile::exists(u":/help/%1/%2"_s.arg(language, target)), qPrintable(path + u" links to a missing "_s + target));
+                }
+            }
+        }
+        hc::ui::HelpBrowser browser(u"workflow.html"_s);
+        QVERIFY(browser.browser()->toPlainText().contains(u"Schritt für Schritt"_s)); // German, as installed
+    }
+
+    void iconsLoadFromTheResources()
+    {
+        for (auto kind : {hc::ui::IconKind::OpenDatabase, hc::ui::IconKind::ImportSession, hc::ui::IconKind::ImportTrace,
+                          hc::ui::IconKind::Calibrate, hc::ui::IconKind::Reload, hc::ui::IconKind::ExportPng,
+                          hc::ui::IconKind::ExportPdf, hc::ui::IconKind::Application}) {
+            const QString path = hc::ui::iconResourcePath(kind);
+            QVERIFY2(QFile::exists(path), qPrintable(path));
+            // Rendered (the SVG icon engine is installed) and not blank.
+            const QImage image = QIcon(path).pixmap(32, 32).toImage();
+            QVERIFY2(!image.isNull(), qPrintable(path + u" does not render (is libqt6svg6 installed?)"_s));
+            int inked = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x)
+                    inked += qAlpha(image.pixel(x, y)) > 0;
+            QVERIFY2(inked > 40, qPrintable(path + u": %1 pixels drawn"_s.arg(inked)));
+        }
+    }
+};
+
+int main(int argc, char* argv[])
+{
+    // As a German user starts it: the system locale decides, no setting overrides it.
+    qputenv("LANG", "de_DE.UTF-8");
+    qputenv("LC_ALL", "de_DE.UTF-8");
+    qputenv("XDG_CONFIG_HOME", QByteArray(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/hybridcal-tst-language-config");
+    QApplication app(argc, argv);
+    app.setOrganizationName(u"HybridCalTest"_s);
+    app.setApplicationName(u"tst_language"_s);
+    hc::ui::setLanguageSetting({});
+    TestLanguage test;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_language.moc"
