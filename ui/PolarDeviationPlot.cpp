@@ -263,7 +263,7 @@ void PolarDeviationPlot::rebuild()
     m_scale->setText(curves.isEmpty()
                          ? tr("No trace loaded")
                          : m_centreRemoved
-                               ? tr("Scale %1 µm/div (radial ticks in µm)\nbold circle: each direction's least-squares circle (centre and radius removed), R %2 mm nominal")
+                               ? tr("Scale %1 µm/div (radial ticks in µm)\nbold circle: each direction's least-squares circle\n(centre and radius removed), R %2 mm nominal")
                                      .arg(umDiv, QString::number(radiusMm, 'f', 1))
                                : tr("Scale %1 µm/div (radial ticks in µm)\nbold circle: nominal R %2 mm about the instrument centre")
                                      .arg(umDiv, QString::number(radiusMm, 'f', 1)));

@@ -818,7 +818,7 @@
     </message>
     <message>
         <source>As the &amp;system</source>
-        <translation>Wie das &amp;System</translation>
+        <translation>&amp;Systemsprache</translation>
     </message>
     <message>
         <source>The language changes when HybridCal starts again.</source>
@@ -1044,15 +1044,17 @@
     </message>
     <message>
         <source>Scale %1 µm/div (radial ticks in µm)
-bold circle: each direction's least-squares circle (centre and radius removed), R %2 mm nominal</source>
-        <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
-fetter Kreis: Ausgleichskreis jeder Richtung (Mittelpunkt und Radius entfernt), R %2 mm nominal</translation>
-    </message>
-    <message>
-        <source>Scale %1 µm/div (radial ticks in µm)
 bold circle: nominal R %2 mm about the instrument centre</source>
         <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
 fetter Kreis: Nennradius R %2 mm um den Mittelpunkt des Messgeräts</translation>
+    </message>
+    <message>
+        <source>Scale %1 µm/div (radial ticks in µm)
+bold circle: each direction's least-squares circle
+(centre and radius removed), R %2 mm nominal</source>
+        <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
+fetter Kreis: Ausgleichskreis jeder Richtung
+(Mittelpunkt und Radius entfernt), R %2 mm nominal</translation>
     </message>
 </context>
 <context>
