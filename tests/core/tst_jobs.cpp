@@ -3,7 +3,10 @@
 
 #include "tests/TestData.h"
 #include "core/CalibrationJob.h"
+#include "core/AcquireJob.h"
 #include "core/ImportJob.h"
+#include "core/LoadTestsJob.h"
+#include "core/StoreCalibrationJob.h"
 #include "core/MonteCarloJob.h"
 #include "core/PlanJob.h"
 #include "core/VerificationJob.h"
@@ -16,7 +19,9 @@
 #include "storage/SessionRepository.h"
 #include "storage/TraceFile.h"
 
+#include <QDateTime>
 #include <QDeadlineTimer>
+#include <QJsonObject>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -288,6 +293,117 @@ private slots:
         const auto sessions = hc::storage::SessionRepository(*db).list();
         QVERIFY(sessions.has_value());
         QCOMPARE(sessions->size(), 0);
+    }
+
+    void acquireReadsAndSimulatesAndCancels()
+    {
+        // Import: the session as the file reader gives it.
+        hc::core::AcquireJobParams importing;
+        importing.kind = hc::core::AcquireJobParams::Kind::Import;
+        importing.path = referencePath("session-paper-32.csv");
+        std::unique_ptr<hc::core::AcquireJob> read(hc::core::makeAcquireJob(importing));
+        QSignalSpy readDone(read.get(), &JobBase::succeeded);
+        read->start();
+        QVERIFY(readDone.wait(10000));
+        QCOMPARE(read->result()->session.measurements.size(), paperSession().measurements.size());
+        QVERIFY(read->result()->problem.isEmpty());
+        QVERIFY(!read->result()->source.sha256.isEmpty());
+
+        // Simulate: the same session the prototype gives for the same plan and seed.
+        const hc::model::MachineGeometry geometry;
+        const auto plan = hc::solver::planMeasurements(geometry, {});
+        QVERIFY(plan.has_value());
+        hc::core::AcquireJobParams simulate;
+        simulate.kind = hc::core::AcquireJobParams::Kind::Simulate;
+        simulate.geometry = geometry;
+        simulate.poses = plan->poses;
+        simulate.seed = 4;
+        std::unique_ptr<hc::core::AcquireJob> sim(hc::core::makeAcquireJob(simulate));
+        QSignalSpy simDone(sim.get(), &JobBase::succeeded);
+        sim->start();
+        QVERIFY(simDone.wait(10000));
+        QCOMPARE(sim->result()->source.kind, hc::storage::SessionSource::Kind::Simulated);
+        QCOMPARE(sim->result()->session.measurements.size(), plan->poses.size());
+        QVERIFY(sim->result()->source.truth.has_value());
+
+        // A missing file fails with its name; a canceled one is canceled within 100 ms.
+        importing.path = m_dir.filePath(u"none.csv"_s);
+        std::unique_ptr<hc::core::AcquireJob> missing(hc::core::makeAcquireJob(importing));
+        QSignalSpy failed(missing.get(), &JobBase::failed);
+        missing->start();
+        QVERIFY(failed.wait(5000));
+        QVERIFY(failed.first().first().toString().contains(u"none.csv"_s));
+        std::unique_ptr<hc::core::AcquireJob> canceledJob(hc::core::makeAcquireJob(simulate));
+        QSignalSpy canceled(canceledJob.get(), &JobBase::canceled);
+        QElapsedTimer clock;
+        clock.start();
+        canceledJob->start();
+        canceledJob->cancel();
+        const qint64 ms = elapsedUntil(canceled, clock);
+        QVERIFY2(ms >= 0 && ms < 100, qPrintable(u"canceled after %1 ms"_s.arg(ms)));
+    }
+
+    void storeAndLoadTestsOnTheirOwnConnections()
+    {
+        const QString location = m_dir.filePath(u"store.sqlite"_s);
+        const qint64 profile = firstProfile(location);
+        QVERIFY(profile > 0);
+        const auto session = paperSession();
+        const auto summary = hc::solver::calibrate(hc::model::MachineGeometry{}, session, {});
+        QVERIFY(summary.ok());
+        const auto sim = hc::solver::simulateCircle(paperTruth(), nullptr, {});
+        QVERIFY(sim.has_value());
+        hc::storage::CircularTestRecord test;
+        test.label = u"before"_s;
+        test.created = QDateTime::currentDateTimeUtc();
+        test.mode = u"actuators"_s;
+        test.trace = sim->trace;
+        hc::storage::SessionRecord record;
+        record.profileId = profile;
+        record.centre = session.centre;
+        record.barLengthMm = 150;
+        for (const auto& m : session.measurements)
+            record.rows.append({m, false, {}});
+        hc::core::StoreCalibrationJobParams params{location, profile, record, summary, QJsonObject{{u"k"_s, 1}}, {{test, false}}};
+
+        // Canceled before its transaction: nothing is stored.
+        std::unique_ptr<hc::core::StoreCalibrationJob> canceledStore(hc::core::makeStoreCalibrationJob(params));
+        QSignalSpy canceled(canceledStore.get(), &JobBase::canceled);
+        canceledStore->cancel();
+        QElapsedTimer clock;
+        clock.start();
+        canceledStore->start();
+        const qint64 ms = elapsedUntil(canceled, clock);
+        QVERIFY2(ms >= 0 && ms < 100, qPrintable(u"canceled after %1 ms"_s.arg(ms)));
+        {
+            auto db = hc::storage::Database::open(location);
+            QVERIFY(db.has_value());
+            QCOMPARE(hc::storage::SessionRepository(*db).list()->size(), 0);
+        }
+
+        std::unique_ptr<hc::core::StoreCalibrationJob> store(hc::core::makeStoreCalibrationJob(params));
+        QSignalSpy stored(store.get(), &JobBase::succeeded);
+        store->start();
+        QVERIFY(stored.wait(10000));
+        const auto ids = *store->result();
+        QCOMPARE(ids.circularTestIds.size(), 1);
+
+        // Loaded back with samples, on the loader's own connection.
+        std::unique_ptr<hc::core::LoadTestsJob> load(hc::core::makeLoadTestsJob({location, ids.circularTestIds}));
+        QSignalSpy loaded(load.get(), &JobBase::succeeded);
+        load->start();
+        QVERIFY(loaded.wait(10000));
+        QCOMPARE(load->result()->tests.size(), 1);
+        QCOMPARE(load->result()->tests.front().trace.samples.size(), sim->trace.samples.size());
+        QVERIFY(!load->result()->calibrations.front().has_value()); // a "before" test verifies nothing
+
+        std::unique_ptr<hc::core::LoadTestsJob> cancelLoad(hc::core::makeLoadTestsJob({location, ids.circularTestIds}));
+        QSignalSpy loadCanceled(cancelLoad.get(), &JobBase::canceled);
+        cancelLoad->cancel();
+        clock.restart();
+        cancelLoad->start();
+        const qint64 loadMs = elapsedUntil(loadCanceled, clock);
+        QVERIFY2(loadMs >= 0 && loadMs < 100, qPrintable(u"canceled after %1 ms"_s.arg(loadMs)));
     }
 
 private:
