@@ -24,6 +24,7 @@ add_library(hybridcal_ui STATIC
   records/RecordFormat.h
   Icons.cpp Icons.h
   Language.cpp Language.h
+  ParameterText.cpp ParameterText.h
   HelpBrowser.cpp HelpBrowser.h
   ${CMAKE_SOURCE_DIR}/resources/ui.qrc)
 target_link_libraries(hybridcal_ui PUBLIC hybridcal_core Qt6::Widgets Qt6::PrintSupport

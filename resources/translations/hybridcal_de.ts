@@ -100,6 +100,197 @@
     </message>
 </context>
 <context>
+    <name>hc::model::ErrorParameters</name>
+    <message>
+        <source>tilt of joint 1 (θ1) axis towards y</source>
+        <translation>Neigung der Achse von Gelenk 1 (θ1) zur y-Achse hin</translation>
+    </message>
+    <message>
+        <source>tilt of joint 1 (θ1) axis towards z</source>
+        <translation>Neigung der Achse von Gelenk 1 (θ1) zur z-Achse hin</translation>
+    </message>
+    <message>
+        <source>joint 1 axis location error along y</source>
+        <translation>Lagefehler der Achse von Gelenk 1 in y-Richtung</translation>
+    </message>
+    <message>
+        <source>joint 1 axis location error along z</source>
+        <translation>Lagefehler der Achse von Gelenk 1 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>joint 1 encoder zero offset</source>
+        <translation>Nullpunktversatz des Gebers von Gelenk 1</translation>
+    </message>
+    <message>
+        <source>tilt of joint 2 (θ2) axis towards x</source>
+        <translation>Neigung der Achse von Gelenk 2 (θ2) zur x-Achse hin</translation>
+    </message>
+    <message>
+        <source>tilt of joint 2 (θ2) axis towards z</source>
+        <translation>Neigung der Achse von Gelenk 2 (θ2) zur z-Achse hin</translation>
+    </message>
+    <message>
+        <source>joint 2 axis location error along x</source>
+        <translation>Lagefehler der Achse von Gelenk 2 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>joint 2 axis location error along z</source>
+        <translation>Lagefehler der Achse von Gelenk 2 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>joint 2 encoder zero offset</source>
+        <translation>Nullpunktversatz des Gebers von Gelenk 2</translation>
+    </message>
+    <message>
+        <source>tilt of the central prismatic axis (t3) towards x</source>
+        <translation>Neigung der zentralen Schubachse (t3) zur x-Achse hin</translation>
+    </message>
+    <message>
+        <source>tilt of the central prismatic axis (t3) towards y</source>
+        <translation>Neigung der zentralen Schubachse (t3) zur y-Achse hin</translation>
+    </message>
+    <message>
+        <source>central linear encoder zero offset</source>
+        <translation>Nullpunktversatz des zentralen Längengebers</translation>
+    </message>
+    <message>
+        <source>tilt of joint 4 (θ4) axis towards x</source>
+        <translation>Neigung der Achse von Gelenk 4 (θ4) zur x-Achse hin</translation>
+    </message>
+    <message>
+        <source>tilt of joint 4 (θ4) axis towards y</source>
+        <translation>Neigung der Achse von Gelenk 4 (θ4) zur y-Achse hin</translation>
+    </message>
+    <message>
+        <source>joint 4 axis location error along x</source>
+        <translation>Lagefehler der Achse von Gelenk 4 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>joint 4 axis location error along y</source>
+        <translation>Lagefehler der Achse von Gelenk 4 in y-Richtung</translation>
+    </message>
+    <message>
+        <source>joint 4 encoder zero offset</source>
+        <translation>Nullpunktversatz des Gebers von Gelenk 4</translation>
+    </message>
+    <message>
+        <source>tilt of joint 5 (θ5) axis towards x</source>
+        <translation>Neigung der Achse von Gelenk 5 (θ5) zur x-Achse hin</translation>
+    </message>
+    <message>
+        <source>tilt of joint 5 (θ5) axis towards z</source>
+        <translation>Neigung der Achse von Gelenk 5 (θ5) zur z-Achse hin</translation>
+    </message>
+    <message>
+        <source>joint 5 axis location error along x</source>
+        <translation>Lagefehler der Achse von Gelenk 5 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>joint 5 axis location error along z</source>
+        <translation>Lagefehler der Achse von Gelenk 5 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>joint 5 encoder zero offset</source>
+        <translation>Nullpunktversatz des Gebers von Gelenk 5</translation>
+    </message>
+    <message>
+        <source>ball-bar centre offset along x</source>
+        <translation>Versatz des Kugelstab-Mittelpunkts in x-Richtung</translation>
+    </message>
+    <message>
+        <source>ball-bar centre offset along y</source>
+        <translation>Versatz des Kugelstab-Mittelpunkts in y-Richtung</translation>
+    </message>
+    <message>
+        <source>ball-bar centre offset along z</source>
+        <translation>Versatz des Kugelstab-Mittelpunkts in z-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 1 base joint location error along x</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 1 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 1 base joint location error along y</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 1 in y-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 1 base joint location error along z</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 1 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 1 platform joint location error along x</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 1 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 1 platform joint location error along y</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 1 in y-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 1 platform joint location error along z</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 1 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 2 base joint location error along x</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 2 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 2 base joint location error along y</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 2 in y-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 2 base joint location error along z</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 2 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 2 platform joint location error along x</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 2 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 2 platform joint location error along y</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 2 in y-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 2 platform joint location error along z</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 2 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 3 base joint location error along x</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 3 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 3 base joint location error along y</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 3 in y-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 3 base joint location error along z</source>
+        <translation>Lagefehler des Gestellgelenks von Bein 3 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 3 platform joint location error along x</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 3 in x-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 3 platform joint location error along y</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 3 in y-Richtung</translation>
+    </message>
+    <message>
+        <source>leg 3 platform joint location error along z</source>
+        <translation>Lagefehler des Plattformgelenks von Bein 3 in z-Richtung</translation>
+    </message>
+    <message>
+        <source>actuator 1 length offset</source>
+        <translation>Längenversatz von Antrieb 1</translation>
+    </message>
+    <message>
+        <source>actuator 2 length offset</source>
+        <translation>Längenversatz von Antrieb 2</translation>
+    </message>
+    <message>
+        <source>actuator 3 length offset</source>
+        <translation>Längenversatz von Antrieb 3</translation>
+    </message>
+</context>
+<context>
     <name>hc::ui::AcquirePage</name>
     <message>
         <source>Acquire measurements</source>

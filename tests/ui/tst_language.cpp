@@ -5,6 +5,7 @@
 #include "ui/HelpBrowser.h"
 #include "ui/Icons.h"
 #include "ui/Language.h"
+#include "ui/ParameterText.h"
 #include "ui/MainWindow.h"
 #include "ui/wizard/CalibrationWizard.h"
 
@@ -162,6 +163,16 @@ private slots:
         QVERIFY2(untranslated.isEmpty(), qPrintable(u"still English: "_s + untranslated.join(u" | "_s)));
         // Qt's own buttons too, from the system's qtbase_de.qm.
         QCOMPARE(wizard.buttonText(QWizard::CancelButton), u"Abbrechen"_s);
+    }
+
+    void parameterMeaningsTranslated()
+    {
+        QVERIFY2(hc::ui::everyParameterMeaningTranslatable(), "a meaning in model/ErrorParameters.cpp is missing from ui/ParameterText.cpp");
+        for (const auto& info : hc::model::parameterCatalogue()) {
+            const QString shown = hc::ui::parameterMeaning(info);
+            QVERIFY2(shown != QString::fromUtf8(info.meaning.data(), qsizetype(info.meaning.size())),
+                     qPrintable(u"not translated: "_s + shown));
+        }
     }
 
     void helpPagesInBothLanguagesWithWorkingLinks()

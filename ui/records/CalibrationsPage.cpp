@@ -1,5 +1,6 @@
 #include "ui/records/CalibrationsPage.h"
 
+#include "ui/ParameterText.h"
 #include "model/ErrorParameters.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/Database.h"
@@ -102,7 +103,7 @@ void CalibrationsPage::showDetail(int row)
                     .arg(fromView(info.name, false))
                     .arg(c.estimate.at(i), 0, 'f', 2)
                     .arg(c.sigma.at(i), 0, 'f', 2)
-                    .arg(fromView(model::unitSymbol(info.unit)), fromView(info.meaning).toHtmlEscaped());
+                    .arg(fromView(model::unitSymbol(info.unit)), parameterMeaning(info).toHtmlEscaped());
     }
     html += u"</table>"_s;
     m_detail->setHtml(html);

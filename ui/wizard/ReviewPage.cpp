@@ -1,5 +1,6 @@
 #include "ui/wizard/ReviewPage.h"
 
+#include "ui/ParameterText.h"
 #include "ui/RecordTableModel.h"
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
@@ -82,7 +83,7 @@ void ReviewPage::initializePage()
             r.sigma = i < stage.sigma.size() ? stage.sigma[i] : 0;
             if (const auto* info = parameterInfo(stage.names[i])) {
                 r.unit = fromUtf8View(model::unitSymbol(info->unit));
-                r.meaning = fromUtf8View(info->meaning);
+                r.meaning = parameterMeaning(*info);
             }
             rows << r;
         }

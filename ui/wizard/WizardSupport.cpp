@@ -1,5 +1,6 @@
 #include "ui/wizard/WizardSupport.h"
 
+#include "ui/ParameterText.h"
 #include "core/TraceImport.h"
 
 #include <QDateTime>
@@ -50,7 +51,7 @@ QString explainCombination(const std::vector<solver::WeightedName>& combination)
         else
             terms << (w.weight < 0 ? u"− %1 %2"_s : u"+ %1 %2"_s).arg(magnitude, name);
         if (const auto* info = parameterInfo(w.name))
-            meanings << u"%1 (%2)"_s.arg(fromUtf8View(info->meaning), name);
+            meanings << u"%1 (%2)"_s.arg(parameterMeaning(*info), name);
         else
             meanings << name;
     }
