@@ -1,6 +1,7 @@
 #include "model/ErrorParameters.h"
 
 #include <cassert>
+#include <cmath>
 
 namespace hc::model {
 
@@ -77,6 +78,23 @@ std::optional<int> parameterIndex(std::string_view name)
 std::string_view unitSymbol(ParameterUnit unit)
 {
     return unit == ParameterUnit::Arcsec ? "arcsec" : "µm";
+}
+
+std::optional<int> mostImplausible(const ErrorParameters& p)
+{
+    std::optional<int> worst;
+    double worstRatio = 1.0;
+    for (int i = 0; i < kParameterCount; ++i) {
+        const double v = p.at(i);
+        if (!std::isfinite(v))
+            return i;
+        const double ratio = std::abs(v) / plausibleLimit(kCatalogue[static_cast<std::size_t>(i)].unit);
+        if (ratio > worstRatio) {
+            worstRatio = ratio;
+            worst = i;
+        }
+    }
+    return worst;
 }
 
 double& ErrorParameters::at(int index)

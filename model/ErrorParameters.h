@@ -48,6 +48,16 @@ std::span<const ParameterInfo> legParameters();
 std::optional<int> parameterIndex(std::string_view name);
 std::string_view unitSymbol(ParameterUnit unit);
 
+/// The largest magnitude a kinematic error can have (conventions §3 units): beyond 1° or 10 mm a
+/// value is no small error of a machine built to drawing, but wrong data or wrong units. The
+/// parameter file refuses such values and the identification reports such a fit as implausible.
+inline constexpr double kMaxErrorArcsec = 3600.0;
+inline constexpr double kMaxErrorUm = 10000.0;
+inline constexpr double plausibleLimit(ParameterUnit unit)
+{
+    return unit == ParameterUnit::Arcsec ? kMaxErrorArcsec : kMaxErrorUm;
+}
+
 /// The machine's error parameters in conventions §3 units (arcsec, µm). All zero = nominal.
 struct ErrorParameters {
     std::array<double, kSerialCount> serial{};
@@ -59,5 +69,9 @@ struct ErrorParameters {
     double at(int index) const;
     bool operator==(const ErrorParameters&) const = default;
 };
+
+/// Catalogue index of the parameter furthest beyond its plausible limit (relative to it), or
+/// nothing when every value is finite and within ±plausibleLimit.
+std::optional<int> mostImplausible(const ErrorParameters& p);
 
 } // namespace hc::model

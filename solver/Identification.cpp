@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <expected>
 #include <map>
 #include <memory>
 
@@ -34,6 +35,11 @@ constexpr int kExpectedStage1Rank = 18;
 constexpr int kExpectedStage2Rank = 20;
 /// A fit this far above any ball-bar noise means wrong data, not a machine to compensate.
 constexpr double kImplausibleRmsUm = 50.0;
+/// A left-out pose is inconsistent with the others when the refit without it predicts it worse
+/// than 2 k σ̂ (k = outlierSigmas) and than twice the ball-bar's ±0.5 µm accuracy.
+constexpr double kInconsistentFloorUm = 1.0;
+/// At most this many poses are looked for one by one (leave-one-out refits, greedily).
+constexpr int kMaxSuspectPoses = 3;
 
 /// Stage-1 residual (Eq. 13): ‖q(θ^m + δθ, β) − (c̄ + δc)‖ − l^m, in µm. Parameters: the 23 serial
 /// errors then δc (arcsec, µm).
@@ -384,22 +390,235 @@ bool converged(const StageReport& s)
 }
 
 /// Why a converged stage is still no model to compensate with: the poses determine fewer
-/// combinations than they should (a degenerate plan), or the fit is far above any noise.
-std::string implausible(const StageReport& s, int expectedRank, const char* stage)
+/// combinations than they should (a degenerate plan).
+std::string degenerate(const StageReport& s, int expectedRank, const char* stage)
 {
     if (s.rank < expectedRank)
         return fmt::format("{}: the poses determine only {} of the {} parameter combinations they should (rank {} "
                            "of {}): the plan is degenerate; spread the poses over the hemisphere and vary the tool tilt",
                            stage, s.rank, expectedRank, s.rank, s.parameters);
-    if (s.residualRmsUm > kImplausibleRmsUm) {
-        std::string rows;
-        for (const int o : s.outliers)
-            rows += (rows.empty() ? "" : ", ") + std::to_string(o);
-        return fmt::format("{}: residual RMS {:.3g} µm is far above ball-bar noise: wrong bar length, wrong centre or "
-                           "misread rows{}",
-                           stage, s.residualRmsUm, rows.empty() ? std::string() : " (suspect rows: " + rows + ")");
+    return {};
+}
+
+std::string rowList(const std::vector<int>& rows)
+{
+    std::string out;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == rows.size() ? " and " : ", ") + std::to_string(rows[i]);
+    return out;
+}
+
+/// Both stages on `session` (poses numbered 1..n in their order), judged only for convergence
+/// and rank: the caller judges plausibility.
+CalibrationSummary solveBoth(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
+                             const IdentificationOptions& options)
+{
+    CalibrationSummary result;
+    const int poses = static_cast<int>(session.measurements.size());
+    std::vector<model::JointReadings> readings;
+    readings.reserve(session.measurements.size());
+    for (const auto& m : session.measurements)
+        readings.push_back(m.readings());
+
+    // Stage 1: serial chain + ball-bar centre, 26 parameters.
+    CostFunctions costs;
+    for (int k = 0; k < poses; ++k) {
+        BallbarResidual f;
+        f.geometry = &geometry;
+        for (int j = 0; j < 5; ++j)
+            f.readings[static_cast<std::size_t>(j)] = readings[static_cast<std::size_t>(k)][j];
+        f.centre = session.centre;
+        f.length = session.measurements[static_cast<std::size_t>(k)].length;
+        costs.push_back(autoDiffCost<BallbarResidual, 1, model::kStage1Count>(f));
+    }
+    std::vector<std::string> names1 = namesOf(model::serialParameters());
+    for (const auto& p : model::centreParameters())
+        names1.emplace_back(p.name);
+    std::vector<double> x1;
+    bool cancelled = false;
+    result.stage1 = solveStage(1, costs, poses, names1, options, x1, cancelled);
+    for (int i = 0; i < model::kStage1Count && i < static_cast<int>(x1.size()); ++i) {
+        result.estimate.at(i) = x1[static_cast<std::size_t>(i)];
+        if (i < static_cast<int>(result.stage1.sigma.size()))
+            result.sigma.at(i) = result.stage1.sigma[static_cast<std::size_t>(i)];
+    }
+    if (cancelled) {
+        result.status = CalibrationStatus::Cancelled;
+        result.message = "cancelled during stage 1";
+        return result;
+    }
+    if (!converged(result.stage1)) {
+        result.message = "stage 1 (serial chain and centre) failed: " + result.stage1.message;
+        return result;
+    }
+    if (std::string why = degenerate(result.stage1, kExpectedStage1Rank, "stage 1 (serial chain and centre)"); !why.empty()) {
+        result.message = why;
+        return result;
+    }
+
+    if (options.identifyLegs) {
+        // Stage 2: the legs, from the actuator readings and the platform pose the stage-1 model
+        // gives for the central-leg readings (Eq. 12).
+        const model::Machine stage1Model{geometry, result.estimate};
+        costs.clear();
+        for (int k = 0; k < poses; ++k) {
+            LegResidual f;
+            f.geometry = &geometry;
+            f.platform = model::platformPose(stage1Model, readings[static_cast<std::size_t>(k)]);
+            f.actuators = session.measurements[static_cast<std::size_t>(k)].actuators;
+            costs.push_back(autoDiffCost<LegResidual, 3, model::kLegCount>(f));
+        }
+        std::vector<double> x2;
+        result.stage2 = solveStage(2, costs, poses, namesOf(model::legParameters()), options, x2, cancelled);
+        for (int i = 0; i < model::kLegCount && i < static_cast<int>(x2.size()); ++i) {
+            result.estimate.legs[static_cast<std::size_t>(i)] = x2[static_cast<std::size_t>(i)];
+            if (i < static_cast<int>(result.stage2.sigma.size()))
+                result.sigma.legs[static_cast<std::size_t>(i)] = result.stage2.sigma[static_cast<std::size_t>(i)];
+        }
+        if (cancelled) {
+            result.status = CalibrationStatus::Cancelled;
+            result.message = "cancelled during stage 2";
+            return result;
+        }
+        if (!converged(result.stage2)) {
+            result.message = "stage 2 (legs) failed: " + result.stage2.message;
+            return result;
+        }
+        if (std::string why = degenerate(result.stage2, kExpectedStage2Rank, "stage 2 (legs)"); !why.empty()) {
+            result.message = why;
+            return result;
+        }
+    }
+    result.status = CalibrationStatus::Ok;
+    result.message = fmt::format("stage 1: rank {} of {}, residual RMS {:.3g} µm", result.stage1.rank,
+                                 result.stage1.parameters, result.stage1.residualRmsUm);
+    if (options.identifyLegs)
+        result.message += fmt::format("; stage 2: rank {} of {}, residual RMS {:.3g} µm", result.stage2.rank,
+                                      result.stage2.parameters, result.stage2.residualRmsUm);
+    return result;
+}
+
+/// Why a fit of both stages is no model to compensate with, with poses named by `rowOf` (the
+/// session row of each fitted pose): residuals far above noise, estimates or 1σ beyond any
+/// kinematic error. Empty when plausible. Only for a summary whose stages converged.
+std::string plausibilityProblem(const CalibrationSummary& fit, const std::vector<int>& rowOf)
+{
+    auto rowsOf = [&](const std::vector<int>& poses) {
+        std::vector<int> rows;
+        for (const int p : poses)
+            rows.push_back(rowOf[static_cast<std::size_t>(p - 1)]);
+        return rows;
+    };
+    const std::pair<const StageReport*, const char*> stages[] = {{&fit.stage1, "stage 1 (serial chain and centre)"},
+                                                                 {&fit.stage2, "stage 2 (legs)"}};
+    for (const auto& [s, name] : stages) {
+        if (s->residualsUm.empty())
+            continue;
+        if (s->residualRmsUm > kImplausibleRmsUm)
+            return fmt::format("{}: residual RMS {:.3g} µm is far above ball-bar noise: wrong bar length, wrong centre or "
+                               "misread rows{}",
+                               name, s->residualRmsUm,
+                               s->outliers.empty() ? std::string() : " (suspect rows: " + rowList(rowsOf(s->outliers)) + ")");
+    }
+    if (const auto i = model::mostImplausible(fit.estimate)) {
+        const auto& info = model::parameterCatalogue()[static_cast<std::size_t>(*i)];
+        return fmt::format("the fit gives {} = {:.6g} {}, beyond the ±{:g} {} of any kinematic error: wrong data, not a "
+                           "machine to compensate; check the readings, the centre and the nominal geometry",
+                           info.name, fit.estimate.at(*i), model::unitSymbol(info.unit), model::plausibleLimit(info.unit),
+                           model::unitSymbol(info.unit));
+    }
+    if (const auto i = model::mostImplausible(fit.sigma)) {
+        const auto& info = model::parameterCatalogue()[static_cast<std::size_t>(*i)];
+        return fmt::format("the data do not determine {} (1σ = {:.6g} {}, beyond ±{:g} {}): check the readings and the plan",
+                           info.name, fit.sigma.at(*i), model::unitSymbol(info.unit), model::plausibleLimit(info.unit),
+                           model::unitSymbol(info.unit));
     }
     return {};
+}
+
+/// How far pose `m` is from what the model `estimate` predicts: the ball-bar length, and the
+/// actuator readings (norm), both in µm.
+struct PoseMisfit {
+    double lengthUm = 0;
+    double actuatorsUm = 0;
+};
+
+PoseMisfit misfitOf(const model::MachineGeometry& geometry, const model::ErrorParameters& estimate, const Eigen::Vector3d& centre,
+                    const model::Measurement& m, bool legs)
+{
+    const model::Machine machine{geometry, estimate};
+    const model::JointReadings r = m.readings();
+    const Eigen::Vector3d c = centre + kMmPerUm * Eigen::Vector3d(estimate.centre[0], estimate.centre[1], estimate.centre[2]);
+    PoseMisfit out;
+    out.lengthUm = ((model::forwardKinematics(machine, r).q - c).norm() - m.length) / kMmPerUm;
+    if (legs)
+        out.actuatorsUm = (model::actuatorReadings(machine, r) - m.actuators).norm() / kMmPerUm;
+    return out;
+}
+
+/// The nominal centre, checked against the centre the poses themselves give: the nominal tool
+/// tips lie on spheres of the measured lengths about the real centre, to within the machine's
+/// small errors. A fit of that centre (trimmed, so that a few misread poses do not move it)
+/// more than a plausible centre error away means the session's centre is wrong. Empty when fine.
+std::string centreProblem(const model::MachineGeometry& geometry, const model::MeasurementSession& session)
+{
+    const model::Machine nominal{geometry, {}};
+    std::vector<Eigen::Vector3d> tips;
+    std::vector<double> lengths;
+    for (const auto& m : session.measurements) {
+        tips.push_back(model::forwardKinematics(nominal, m.readings()).q);
+        lengths.push_back(m.length);
+    }
+    const int n = static_cast<int>(tips.size());
+    std::vector<bool> use(static_cast<std::size_t>(n), true);
+    Eigen::Vector3d c = session.centre;
+    auto fit = [&]() {
+        for (int iteration = 0; iteration < 50; ++iteration) {
+            Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+            Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+            for (int k = 0; k < n; ++k) {
+                if (!use[static_cast<std::size_t>(k)])
+                    continue;
+                const Eigen::Vector3d d = tips[static_cast<std::size_t>(k)] - c;
+                const double norm = d.norm();
+                if (!(norm > 0))
+                    continue;
+                const Eigen::Vector3d g = -d / norm;
+                const double r = norm - lengths[static_cast<std::size_t>(k)];
+                JtJ += g * g.transpose();
+                Jtr += g * r;
+            }
+            const Eigen::Vector3d step = JtJ.ldlt().solve(-Jtr);
+            if (!step.allFinite())
+                return;
+            c += step;
+            if (step.norm() < 1e-9)
+                return;
+        }
+    };
+    fit();
+    std::vector<double> absResiduals;
+    for (int k = 0; k < n; ++k)
+        absResiduals.push_back(std::abs((tips[static_cast<std::size_t>(k)] - c).norm() - lengths[static_cast<std::size_t>(k)]));
+    std::vector<double> sorted = absResiduals;
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    const double median = sorted[static_cast<std::size_t>(n / 2)];
+    for (int k = 0; k < n; ++k)
+        use[static_cast<std::size_t>(k)] = absResiduals[static_cast<std::size_t>(k)] <= std::max(10.0 * median, 0.1);
+    fit();
+    const Eigen::Vector3d offset = c - session.centre;
+    if (!offset.allFinite() || offset.norm() <= model::kMaxErrorUm * kMmPerUm)
+        return {};
+    std::string direction;
+    Eigen::Index axis = 0;
+    offset.cwiseAbs().maxCoeff(&axis);
+    if (std::abs(offset[axis]) > 0.95 * offset.norm())
+        direction = fmt::format(" along {}", "xyz"[axis]);
+    else
+        direction = fmt::format(" (by {:.3g}, {:.3g}, {:.3g} mm along x, y, z)", offset.x(), offset.y(), offset.z());
+    return fmt::format("the nominal centre looks wrong by about {:.3g} mm{}: the poses put the ball-bar centre at ({:.2f}, "
+                       "{:.2f}, {:.2f}) mm, not ({:.2f}, {:.2f}, {:.2f}) mm; correct the session's centre",
+                       offset.norm(), direction, c.x(), c.y(), c.z(), session.centre.x(), session.centre.y(), session.centre.z());
 }
 
 } // namespace
@@ -438,33 +657,52 @@ std::string IdentificationOptions::validate() const
     return {};
 }
 
-std::string validateSession(const model::MeasurementSession& session, const IdentificationOptions& options)
+namespace {
+
+/// The session rows (1-based) a fit uses: all but the excluded ones; an error for a row the
+/// session does not have.
+std::expected<std::vector<int>, std::string> usedRows(const model::MeasurementSession& session, const IdentificationOptions& options)
+{
+    const int n = static_cast<int>(session.measurements.size());
+    std::vector<bool> excluded(static_cast<std::size_t>(n), false);
+    for (const int row : options.excludedRows) {
+        if (row < 1 || row > n)
+            return std::unexpected(fmt::format("row {} cannot be excluded: the session has rows 1 to {}", row, n));
+        excluded[static_cast<std::size_t>(row - 1)] = true;
+    }
+    std::vector<int> rows;
+    for (int row = 1; row <= n; ++row)
+        if (!excluded[static_cast<std::size_t>(row - 1)])
+            rows.push_back(row);
+    return rows;
+}
+
+std::string validateRows(const model::MeasurementSession& session, const std::vector<int>& used, const IdentificationOptions& options)
 {
     constexpr int kMinimum = 19; // one centre identifies 18 stage-1 parameters; σ̂ needs one more
-    const auto& rows = session.measurements;
     if (!session.centre.allFinite())
         return "the session has no valid nominal ball-bar centre";
-    if (static_cast<int>(rows.size()) < kMinimum)
-        return fmt::format("{} measurements are too few: one ball-bar centre identifies 18 parameters, so at "
+    const std::size_t left = session.measurements.size() - used.size();
+    if (static_cast<int>(used.size()) < kMinimum)
+        return fmt::format("{} measurements{} are too few: one ball-bar centre identifies 18 parameters, so at "
                            "least {} poses are needed",
-                           rows.size(), kMinimum);
+                           used.size(), left > 0 ? fmt::format(" (after excluding {})", left) : std::string(), kMinimum);
     std::vector<double> lengths;
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-        const auto& m = rows[k];
+    for (const int k : used) {
+        const auto& m = session.measurements[static_cast<std::size_t>(k - 1)];
         if (!m.encodersDeg.allFinite() || !m.actuators.allFinite() || !std::isfinite(m.length))
-            return fmt::format("measurement {} holds a value that is not a finite number", k + 1);
+            return fmt::format("measurement {} holds a value that is not a finite number", k);
         if (m.length <= 0)
-            return fmt::format("measurement {}: ball-bar length {:g} mm is not positive", k + 1, m.length);
+            return fmt::format("measurement {}: ball-bar length {:g} mm is not positive", k, m.length);
         // Readings no real pose gives: an angle beyond a full turn, a length beyond any machine.
         for (const int j : {0, 1, 3, 4})
             if (std::abs(m.encodersDeg[j]) > 360.0)
-                return fmt::format("measurement {}: encoder θ{} reads {:g}°, beyond a full turn", k + 1, j + 1,
-                                   m.encodersDeg[j]);
+                return fmt::format("measurement {}: encoder θ{} reads {:g}°, beyond a full turn", k, j + 1, m.encodersDeg[j]);
         if (std::abs(m.encodersDeg[2]) > 5000.0)
-            return fmt::format("measurement {}: central-leg reading t3 = {:g} mm is not a real travel", k + 1, m.encodersDeg[2]);
+            return fmt::format("measurement {}: central-leg reading t3 = {:g} mm is not a real travel", k, m.encodersDeg[2]);
         for (int i = 0; i < 3; ++i)
             if (!(m.actuators[i] > 0.0 && m.actuators[i] < 10000.0))
-                return fmt::format("measurement {}: actuator d{} reads {:g} mm, not a real actuator length", k + 1, i + 1,
+                return fmt::format("measurement {}: actuator d{} reads {:g} mm, not a real actuator length", k, i + 1,
                                    m.actuators[i]);
         lengths.push_back(m.length);
     }
@@ -475,19 +713,153 @@ std::string validateSession(const model::MeasurementSession& session, const Iden
         reference = lengths[lengths.size() / 2];
         what = "median length";
     }
-    for (std::size_t k = 0; k < rows.size(); ++k)
-        if (std::abs(rows[k].length - reference) > options.maxLengthDeviationMm)
+    for (const int k : used) {
+        const double length = session.measurements[static_cast<std::size_t>(k - 1)].length;
+        if (std::abs(length - reference) > options.maxLengthDeviationMm)
             return fmt::format("measurement {}: ball-bar length {:.6f} mm is {:.3f} mm from the {} {:.3f} mm "
                                "(more than {:.3g} mm): wrong bar or a misread",
-                               k + 1, rows[k].length, rows[k].length - reference, what, reference, options.maxLengthDeviationMm);
-    std::map<std::array<double, 5>, std::size_t> seen;
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-        const auto& e = rows[k].encodersDeg;
+                               k, length, length - reference, what, reference, options.maxLengthDeviationMm);
+    }
+    std::map<std::array<double, 5>, int> seen;
+    for (const int k : used) {
+        const auto& e = session.measurements[static_cast<std::size_t>(k - 1)].encodersDeg;
         const auto [it, inserted] = seen.emplace(std::array<double, 5>{e[0], e[1], e[2], e[3], e[4]}, k);
         if (!inserted)
-            return fmt::format("measurements {} and {} are the same pose (identical encoder readings)", it->second + 1, k + 1);
+            return fmt::format("measurements {} and {} are the same pose (identical encoder readings)", it->second, k);
     }
     return {};
+}
+
+model::MeasurementSession subset(const model::MeasurementSession& session, const std::vector<int>& rows)
+{
+    model::MeasurementSession out;
+    out.centre = session.centre;
+    out.nominalLength = session.nominalLength;
+    out.notes = session.notes;
+    for (const int row : rows)
+        out.measurements.push_back(session.measurements[static_cast<std::size_t>(row - 1)]);
+    return out;
+}
+
+bool stagesConverged(const CalibrationSummary& fit) { return fit.status == CalibrationStatus::Ok; }
+
+/// A refit without some poses that is a result: converged, plausible.
+struct Refit {
+    std::vector<int> rows; ///< session rows fitted
+    CalibrationSummary fit;
+    double sumSquares = 0; ///< Σ r² of both stages
+};
+
+std::optional<Refit> refit(const model::MachineGeometry& geometry, const model::MeasurementSession& session, std::vector<int> rows,
+                           const IdentificationOptions& options)
+{
+    Refit r;
+    r.rows = std::move(rows);
+    r.fit = solveBoth(geometry, subset(session, r.rows), options);
+    if (!stagesConverged(r.fit))
+        return std::nullopt;
+    for (const StageReport* s : {&r.fit.stage1, &r.fit.stage2})
+        for (const double v : s->residualsUm)
+            r.sumSquares += v * v;
+    return r;
+}
+
+/// The poses to blame for an implausible fit, with how far the refit without them predicts
+/// each (same order), and the misfit beyond which a channel counts as off.
+struct Suspects {
+    std::vector<int> rows;
+    std::vector<PoseMisfit> misfits;
+    double lengthThresholdUm = 0, actuatorThresholdUm = 0;
+};
+
+/// Look for the few poses (at most kMaxSuspectPoses) that make an implausible fit plausible when
+/// left out: greedily, each round refits without each remaining pose in turn and keeps the
+/// removal that fits the others best. A pose counts as a culprit only when the plausible refit
+/// without it predicts it badly. Returns the suspect session rows (empty: not single poses).
+Suspects findSuspects(const model::MachineGeometry& geometry, const model::MeasurementSession& session, std::vector<int> rows,
+                      const IdentificationOptions& options, bool& cancelled)
+{
+    IdentificationOptions quiet = options;
+    quiet.progress = nullptr;
+    quiet.computeUncertainty = false;
+    std::vector<int> removed;
+    for (int round = 0; round < kMaxSuspectPoses && static_cast<int>(rows.size()) > 19; ++round) {
+        std::optional<Refit> best;
+        int bestRow = 0;
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            if (options.cancel && options.cancel->load()) {
+                cancelled = true;
+                return {};
+            }
+            std::vector<int> others = rows;
+            others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
+            auto r = refit(geometry, session, std::move(others), quiet);
+            if (r && (!best || r->sumSquares < best->sumSquares)) {
+                best = std::move(r);
+                bestRow = rows[i];
+            }
+        }
+        if (!best)
+            return {};
+        removed.push_back(bestRow);
+        rows = best->rows;
+        if (!plausibilityProblem(best->fit, rows).empty())
+            continue;
+        // The others are consistent: is each removed pose really inconsistent with them?
+        Suspects out;
+        const double s1 = best->fit.stage1.sigmaHat;
+        const double s2 = options.identifyLegs ? best->fit.stage2.sigmaHat : 0.0;
+        out.lengthThresholdUm = std::max(2 * options.outlierSigmas * (std::isfinite(s1) ? s1 : 0.0), kInconsistentFloorUm);
+        out.actuatorThresholdUm = std::max(2 * options.outlierSigmas * (std::isfinite(s2) ? s2 : 0.0), kInconsistentFloorUm);
+        std::sort(removed.begin(), removed.end());
+        for (const int row : removed) {
+            const PoseMisfit m = misfitOf(geometry, best->fit.estimate, session.centre,
+                                          session.measurements[static_cast<std::size_t>(row - 1)], options.identifyLegs);
+            if (!(std::abs(m.lengthUm) > out.lengthThresholdUm || m.actuatorsUm > out.actuatorThresholdUm))
+                return {};
+            out.misfits.push_back(m);
+        }
+        out.rows = removed;
+        return out;
+    }
+    return {};
+}
+
+/// "pose 27 is inconsistent with the others by 776 µm in the bar length; remove it or check
+/// its θ4 and θ5 readings and the bar seating".
+std::string suspectMessage(const Suspects& suspects)
+{
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < suspects.rows.size(); ++i) {
+        const PoseMisfit& m = suspects.misfits[i];
+        const bool length = std::abs(m.lengthUm) > suspects.lengthThresholdUm;
+        const bool actuators = m.actuatorsUm > suspects.actuatorThresholdUm;
+        std::string check;
+        if (length && actuators)
+            check = "its θ1, θ2 and t3 readings";
+        else if (actuators)
+            check = "its actuator readings d1, d2, d3";
+        else
+            check = "its θ4 and θ5 readings and the bar length";
+        const double by = length ? std::abs(m.lengthUm) : m.actuatorsUm;
+        const std::string amount = by < 1000 ? fmt::format("{:.3g} µm", by) : fmt::format("{:.3g} mm", by * kMmPerUm);
+        parts.push_back(fmt::format("pose {} is inconsistent with the others by {}{}; remove it or check {}", suspects.rows[i], amount,
+                                    length ? (actuators ? "" : " in the bar length") : " in the actuator readings", check));
+    }
+    std::string out;
+    for (std::size_t i = 0; i < parts.size(); ++i)
+        out += (i == 0 ? "" : "; ") + parts[i];
+    return out;
+}
+
+} // namespace
+
+std::string validateSession(const model::MeasurementSession& session, const IdentificationOptions& options)
+{
+    const auto rows = usedRows(session, options);
+    if (!rows)
+        return rows.error();
+    return validateRows(session, *rows, options);
 }
 
 CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
@@ -500,93 +872,65 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
         result.status = CalibrationStatus::InputRejected;
         return result;
     }
-    if (std::string why = validateSession(session, options); !why.empty()) {
+    const auto rows = usedRows(session, options);
+    if (!rows) {
+        result.message = rows.error();
+        result.status = CalibrationStatus::InputRejected;
+        return result;
+    }
+    if (std::string why = validateRows(session, *rows, options); !why.empty()) {
         result.message = why;
         result.status = CalibrationStatus::InputRejected;
         return result;
     }
-    const int poses = static_cast<int>(session.measurements.size());
-    std::vector<model::JointReadings> readings;
-    readings.reserve(session.measurements.size());
-    for (const auto& m : session.measurements)
-        readings.push_back(m.readings());
-
-    // Stage 1: serial chain + ball-bar centre, 26 parameters.
-    CostFunctions costs;
-    for (int k = 0; k < poses; ++k) {
-        BallbarResidual f;
-        f.geometry = &geometry;
-        for (int j = 0; j < 5; ++j)
-            f.readings[static_cast<std::size_t>(j)] = readings[static_cast<std::size_t>(k)][j];
-        f.centre = session.centre;
-        f.length = session.measurements[static_cast<std::size_t>(k)].length;
-        costs.push_back(autoDiffCost<BallbarResidual, 1, model::kStage1Count>(f));
-    }
-    std::vector<std::string> names1 = namesOf(model::serialParameters());
-    for (const auto& p : model::centreParameters())
-        names1.emplace_back(p.name);
-    std::vector<double> x1;
-    bool cancelled = false;
-    result.stage1 = solveStage(1, costs, poses, names1, options, x1, cancelled);
-    for (int i = 0; i < model::kStage1Count && i < static_cast<int>(x1.size()); ++i) {
-        result.estimate.at(i) = x1[static_cast<std::size_t>(i)];
-        if (i < static_cast<int>(result.stage1.sigma.size()))
-            result.sigma.at(i) = result.stage1.sigma[static_cast<std::size_t>(i)];
-    }
-    if (cancelled) {
-        result.status = CalibrationStatus::Cancelled;
-        result.message = "cancelled during stage 1";
-        return result;
-    }
-    if (!converged(result.stage1)) {
-        result.message = "stage 1 (serial chain and centre) failed: " + result.stage1.message;
-        return result;
-    }
-    if (std::string why = implausible(result.stage1, kExpectedStage1Rank, "stage 1 (serial chain and centre)"); !why.empty()) {
+    for (int row = 1; row <= static_cast<int>(session.measurements.size()); ++row)
+        if (!std::binary_search(rows->begin(), rows->end(), row))
+            result.excludedRows.push_back(row);
+    const model::MeasurementSession used = subset(session, *rows);
+    // A centre that is off is absorbed into a minimum-norm model of millimetre "errors" with a
+    // perfect fit: check it before solving.
+    if (std::string why = centreProblem(geometry, used); !why.empty()) {
+        result.status = CalibrationStatus::Implausible;
         result.message = why;
         return result;
     }
 
-    if (options.identifyLegs) {
-        // Stage 2: the legs, from the actuator readings and the platform pose the stage-1 model
-        // gives for the central-leg readings (Eq. 12).
-        const model::Machine stage1Model{geometry, result.estimate};
-        costs.clear();
-        for (int k = 0; k < poses; ++k) {
-            LegResidual f;
-            f.geometry = &geometry;
-            f.platform = model::platformPose(stage1Model, readings[static_cast<std::size_t>(k)]);
-            f.actuators = session.measurements[static_cast<std::size_t>(k)].actuators;
-            costs.push_back(autoDiffCost<LegResidual, 3, model::kLegCount>(f));
-        }
-        std::vector<double> x2;
-        result.stage2 = solveStage(2, costs, poses, namesOf(model::legParameters()), options, x2, cancelled);
-        for (int i = 0; i < model::kLegCount && i < static_cast<int>(x2.size()); ++i) {
-            result.estimate.legs[static_cast<std::size_t>(i)] = x2[static_cast<std::size_t>(i)];
-            if (i < static_cast<int>(result.stage2.sigma.size()))
-                result.sigma.legs[static_cast<std::size_t>(i)] = result.stage2.sigma[static_cast<std::size_t>(i)];
-        }
-        if (cancelled) {
-            result.status = CalibrationStatus::Cancelled;
-            result.message = "cancelled during stage 2";
-            return result;
-        }
-        if (!converged(result.stage2)) {
-            result.message = "stage 2 (legs) failed: " + result.stage2.message;
-            return result;
-        }
-        if (std::string why = implausible(result.stage2, kExpectedStage2Rank, "stage 2 (legs)"); !why.empty()) {
-            result.message = why;
-            return result;
-        }
+    CalibrationSummary fit = solveBoth(geometry, used, options);
+    fit.excludedRows = result.excludedRows;
+    const bool rankProblem = fit.status == CalibrationStatus::Failed
+        && ((fit.stage1.termination && converged(fit.stage1) && fit.stage1.rank < kExpectedStage1Rank)
+            || (fit.stage2.termination && converged(fit.stage2) && fit.stage2.rank < kExpectedStage2Rank));
+    const std::string problem = fit.status == CalibrationStatus::Ok ? plausibilityProblem(fit, *rows) : fit.message;
+    // Flagged outliers of a plain least-squares fit pull the whole model: whether they dominate
+    // it is decided by refitting without them (below). A robust loss already bounds them.
+    const bool outliers = options.loss == RobustLoss::None && (!fit.stage1.outliers.empty() || !fit.stage2.outliers.empty());
+    // Row numbers are the session's own.
+    for (StageReport* stage : {&fit.stage1, &fit.stage2})
+        for (int& pose : stage->outliers)
+            pose = (*rows)[static_cast<std::size_t>(pose - 1)];
+    if (fit.status == CalibrationStatus::Cancelled || rankProblem || (problem.empty() && !outliers))
+        return fit; // cancelled, a degenerate plan (no pose is to blame), or a result
+
+    // Not a result: find the poses to blame, if they are a few.
+    bool cancelled = false;
+    const Suspects suspects = findSuspects(geometry, session, *rows, options, cancelled);
+    if (cancelled) {
+        fit.status = CalibrationStatus::Cancelled;
+        fit.message = "cancelled while looking for the inconsistent poses";
+        return fit;
     }
-    result.status = CalibrationStatus::Ok;
-    result.message = fmt::format("stage 1: rank {} of {}, residual RMS {:.3g} µm", result.stage1.rank,
-                                 result.stage1.parameters, result.stage1.residualRmsUm);
-    if (options.identifyLegs)
-        result.message += fmt::format("; stage 2: rank {} of {}, residual RMS {:.3g} µm", result.stage2.rank,
-                                      result.stage2.parameters, result.stage2.residualRmsUm);
-    return result;
+    if (!suspects.rows.empty()) {
+        fit.status = CalibrationStatus::Implausible;
+        fit.suspectRows = suspects.rows;
+        fit.message = suspectMessage(suspects);
+        return fit;
+    }
+    if (problem.empty())
+        return fit; // outliers, but none the others cannot explain: a result, with them listed
+    if (fit.status == CalibrationStatus::Ok)
+        fit.status = CalibrationStatus::Implausible;
+    fit.message = problem;
+    return fit;
 }
 
 } // namespace hc::solver

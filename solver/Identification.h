@@ -33,6 +33,9 @@ struct IdentificationOptions {
     double maxLengthDeviationMm = 5.0; ///< a length this far from the median is refused as bad input
     bool identifyLegs = true;      ///< run stage 2
     bool computeUncertainty = true; ///< covariance (1σ, correlations); off for Monte Carlo
+    /// Session rows (1-based, as reported) left out of the fit, explicitly; a row the session
+    /// does not have is refused.
+    std::vector<int> excludedRows;
     const std::atomic_bool* cancel = nullptr;
     std::function<void(const IterationProgress&)> progress; ///< called from the solving thread
     std::string validate() const;  ///< empty when valid
@@ -87,7 +90,9 @@ enum class CalibrationStatus {
     Ok,            ///< every requested stage converged to a plausible model
     Cancelled,     ///< stopped on the caller's cancel request
     InputRejected, ///< the options or the session were refused before solving
-    Failed,        ///< a stage did not converge, or its result is no model to compensate with
+    Failed,        ///< a stage did not converge, or the plan is degenerate
+    Implausible,   ///< the fit converged (or not) on data that cannot be right: estimates beyond
+                   ///< any kinematic error, outliers that dominate, a wrong nominal centre
 };
 
 /// The whole calibration: a summary value, never an exception.
@@ -97,15 +102,24 @@ struct CalibrationSummary {
     StageReport stage1, stage2;
     model::ErrorParameters estimate; ///< identified model (serial, centre, legs)
     model::ErrorParameters sigma;    ///< 1σ
+    std::vector<int> excludedRows;   ///< session rows left out (sorted), as asked
+    /// Session rows found inconsistent with the others (leave-one-out refits): the poses to
+    /// remove or re-measure. Empty when the fault is not in single poses.
+    std::vector<int> suspectRows;
 
     bool ok() const { return status == CalibrationStatus::Ok; }
 };
 
-/// Check a session before solving: enough poses for the rank, finite values, lengths near
-/// the nominal bar length, no duplicate poses. Empty string when usable.
+/// Check a session before solving: excluded rows exist, enough poses for the rank, finite
+/// values, lengths near the nominal bar length, no duplicate poses (excluded rows are not
+/// checked; rows are named by their session number). Empty string when usable.
 std::string validateSession(const model::MeasurementSession& session, const IdentificationOptions& options);
 
-/// Identify the machine from a ball-bar session on nominal geometry `geometry`.
+/// Identify the machine from a ball-bar session on nominal geometry `geometry`. A result is Ok
+/// only when both stages converged to a plausible model (every estimate and 1σ within
+/// model::plausibleLimit, residuals at noise level, no outliers that dominate the fit);
+/// otherwise the summary says what is wrong in the user's terms: the poses inconsistent with the
+/// others (found by leave-one-out refits, in `suspectRows`) or a nominal centre that is off.
 CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
                              const IdentificationOptions& options = {});
 

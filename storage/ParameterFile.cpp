@@ -17,9 +17,6 @@ namespace hc::storage {
 
 namespace {
 
-constexpr double kMaxAngleArcsec = 3600.0;
-constexpr double kMaxLengthUm = 10000.0;
-
 /// Error located at the first occurrence of "key" (after `after`, if given, which itself is
 /// looked for after `within`: "uncertainty" for the 1σ groups) in the text.
 FileError errorAtKey(const QByteArray& bytes, const QString& file, const QString& key, const QString& message,
@@ -77,7 +74,7 @@ std::expected<model::ErrorParameters, FileError> readGroups(const QJsonObject& o
             // Kinematic errors are small: beyond 1° or 10 mm the file is not in arcsec / µm.
             const auto& info = model::parameterCatalogue()[static_cast<std::size_t>(*index)];
             const bool angle = info.unit == model::ParameterUnit::Arcsec;
-            const double limit = angle ? kMaxAngleArcsec : kMaxLengthUm;
+            const double limit = model::plausibleLimit(info.unit);
             if (std::abs(v.value().toDouble()) > limit)
                 return std::unexpected(errorAtKey(bytes, file, v.key(),
                                                   u"%1parameter '%2' = %3 %4 is beyond ±%5 %4: not a kinematic error in these units"_s.arg(
