@@ -257,6 +257,18 @@ std::expected<solver::IdentificationOptions, CommandError> identificationOptions
         return std::unexpected(scale.error());
     o.lossScaleUm = *scale;
     o.identifyLegs = !args.has(u"no-legs"_s);
+    if (args.has(u"exclude"_s)) {
+        // "27" or "27,31": session rows, 1-based as the reports number them. Whether the session
+        // has them is the solver's check (a row it does not have is refused).
+        const QString text = args.value(u"exclude"_s);
+        for (const QString& item : text.split(u',')) {
+            bool ok = false;
+            const int row = item.trimmed().toInt(&ok);
+            if (!ok || row < 1)
+                return std::unexpected(CommandError{u"--exclude '%1': give session row numbers, e.g. 27 or 27,31"_s.arg(text.left(60))});
+            o.excludedRows.push_back(row);
+        }
+    }
     return o;
 }
 
@@ -369,6 +381,7 @@ CommandInfo calibrateCommand()
                          choiceOption(u"loss"_s, {u"none"_s, u"huber"_s, u"cauchy"_s}, u"robust loss"_s),
                          realOption(u"loss-scale-um"_s, u"a"_s, u"scale of the robust loss (µm)"_s, o.lossScaleUm, 1e-6, 1e6),
                          flagOption(u"no-legs"_s, u"stage 1 only: do not identify the legs"_s),
+                         valueOption(u"exclude"_s, u"ROWS"_s, u"leave these session rows (1-based, as reported) out of the fit, e.g. 27,31"_s),
                          valueOption(u"session"_s, u"ID"_s, u"calibrate this stored session instead of a file"_s), databaseOption()}},
             &runCalibrate};
 }

@@ -41,24 +41,21 @@ CommandResult runCalibrateStored(const Arguments& args)
     if (!profile)
         return std::unexpected(storageFailure(profile.error()));
 
-    // Excluded rows stay in the database with their reason but take no part in the fit; the
-    // report's row numbers are the session's own.
+    // Rows excluded in the database stay there with their reason and take no part in the fit,
+    // nor do the rows --exclude names; all row numbers are the session's own.
     model::MeasurementSession session;
     session.centre = record->centre;
     session.nominalLength = record->barLengthMm;
-    std::vector<int> sessionRow;
-    for (qsizetype i = 0; i < record->rows.size(); ++i)
-        if (!record->rows[i].excluded) {
-            session.measurements.push_back(record->rows[i].measurement);
-            sessionRow.push_back(static_cast<int>(i) + 1);
-        }
+    solver::IdentificationOptions identification = *options;
+    for (qsizetype i = 0; i < record->rows.size(); ++i) {
+        session.measurements.push_back(record->rows[i].measurement);
+        if (record->rows[i].excluded)
+            identification.excludedRows.push_back(static_cast<int>(i) + 1);
+    }
 
-    auto summary = calibrateRepeated(profile->geometry, session, *options, *repeat);
+    auto summary = calibrateRepeated(profile->geometry, session, identification, *repeat);
     if (!summary.ok())
         return std::unexpected(calibrationFailure(summary));
-    for (solver::StageReport* stage : {&summary.stage1, &summary.stage2})
-        for (int& row : stage->outliers)
-            row = sessionRow[static_cast<std::size_t>(row - 1)];
     QJsonObject report = core::calibrationReportJson(summary);
     report.insert(u"session_id"_s, sessionId);
 

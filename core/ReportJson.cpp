@@ -98,6 +98,11 @@ QJsonObject calibrationReportJson(const solver::CalibrationSummary& summary)
                   {u"stage1"_s, stageJson(summary.stage1)}};
     if (summary.stage2.parameters > 0)
         o.insert(u"stage2"_s, stageJson(summary.stage2));
+    // The rows left out of the fit, explicitly (session numbering, as reported).
+    QJsonArray excluded;
+    for (const int row : summary.excludedRows)
+        excluded.append(row);
+    o.insert(u"excluded_rows"_s, excluded);
     return o;
 }
 
