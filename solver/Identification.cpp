@@ -36,8 +36,10 @@ constexpr int kExpectedStage2Rank = 20;
 /// A fit this far above any ball-bar noise means wrong data, not a machine to compensate.
 constexpr double kImplausibleRmsUm = 50.0;
 /// A left-out pose is inconsistent with the others when the refit without it predicts it worse
-/// than 2 k σ̂ (k = outlierSigmas) and than twice the ball-bar's ±0.5 µm accuracy.
-constexpr double kInconsistentFloorUm = 1.0;
+/// than 2 k σ̂ (k = outlierSigmas) and than ten times the ball-bar's ±0.5 µm accuracy: a pose of
+/// high leverage is predicted to a few µm only, even on clean data (seen: 2.3 µm in 200 random
+/// prototypes), so a smaller floor would blame good poses.
+constexpr double kInconsistentFloorUm = 5.0;
 /// At most this many poses are looked for one by one (leave-one-out refits, greedily).
 constexpr int kMaxSuspectPoses = 3;
 

@@ -44,6 +44,11 @@ private slots:
     void badSessionsAreRefused_data();
     void badSessionsAreRefused();
     void outlierIsFlagged();
+    void misreadPoseIsNamed_data();
+    void misreadPoseIsNamed();
+    void wrongCentreIsNamed();
+    void unknownExcludedRowIsRefused();
+    void normalSessionsAreNeverFlagged();
     void degeneratePlanIsNotAResult();
     void sigmaHatIgnoresTheRobustLoss();
     void robustLossDownweightsOutlier();
@@ -319,12 +324,170 @@ void TestIdentification::badSessionsAreRefused()
 
 void TestIdentification::outlierIsFlagged()
 {
+    // A 2 µm misread explains nothing the others cannot: still a result.
     model::MeasurementSession s = m_noisy;
-    s.measurements[11].length += 0.010; // a 10 µm misread
+    s.measurements[11].length += 0.002;
+    const auto small = solver::calibrate(m_truth.geometry, s);
+    QVERIFY2(small.ok(), small.message.c_str());
+    // A 10 µm misread pulls the whole fit (RMS ×6): not a result, and the row is named.
+    s = m_noisy;
+    s.measurements[11].length += 0.010;
     const auto fit = solver::calibrate(m_truth.geometry, s);
-    QVERIFY(fit.ok());
+    QVERIFY(fit.status == solver::CalibrationStatus::Implausible);
     QVERIFY2(std::find(fit.stage1.outliers.begin(), fit.stage1.outliers.end(), 12) != fit.stage1.outliers.end(),
              "row 12 should be flagged");
+    QCOMPARE(fit.suspectRows, std::vector<int>{12});
+    QVERIFY2(QString::fromStdString(fit.message).startsWith(u"pose 12 is inconsistent with the others by 1"_s), fit.message.c_str());
+}
+
+namespace {
+
+/// P·truth: the true stage-1 errors projected on what the poses of `s` can identify (the
+/// scaled Jacobian at zero errors, as the planner computes it).
+Eigen::VectorXd identifiablePart(const model::Machine& truth, const model::MeasurementSession& s, const std::vector<int>& excluded)
+{
+    std::vector<model::JointReadings> readings;
+    for (std::size_t k = 0; k < s.measurements.size(); ++k)
+        if (std::find(excluded.begin(), excluded.end(), static_cast<int>(k) + 1) == excluded.end())
+            readings.push_back(s.measurements[k].readings());
+    Eigen::MatrixXd J(static_cast<Eigen::Index>(readings.size()), model::kStage1Count);
+    const model::Machine nominal{truth.geometry, {}};
+    for (std::size_t k = 0; k < readings.size(); ++k) {
+        const model::ToolPose p = model::forwardKinematics(nominal, readings[k]);
+        const Eigen::Vector3d n = (p.q - s.centre).normalized();
+        const auto Jp = model::serialParameterJacobian(nominal, readings[k]);
+        J.row(static_cast<Eigen::Index>(k)).head<23>() = n.transpose() * Jp.topRows<3>() / model::kMmPerUm;
+        J.row(static_cast<Eigen::Index>(k)).tail<3>() = -n.transpose();
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+    const Eigen::MatrixXd VL = svd.matrixV().leftCols(18);
+    Eigen::VectorXd t(model::kStage1Count);
+    for (int i = 0; i < model::kStage1Count; ++i)
+        t[i] = truth.errors.at(i);
+    return VL * (VL.transpose() * t);
+}
+
+/// A written model reads back with the application's own reader.
+bool readsBack(const solver::CalibrationSummary& fit)
+{
+    storage::ParameterFileContent c;
+    c.values = fit.estimate;
+    c.uncertainty = fit.sigma;
+    return storage::parseParameters(storage::formatParameters(c), u"M.json"_s).has_value();
+}
+
+} // namespace
+
+void TestIdentification::misreadPoseIsNamed_data()
+{
+    QTest::addColumn<int>("column"); // 0..4 encoders, 5 length
+    QTest::addColumn<double>("change");
+    QTest::addColumn<bool>("scale");
+    QTest::addColumn<QString>("check");
+    QTest::newRow("θ5 +2°") << 4 << 2.0 << false << u"θ4 and θ5"_s;
+    QTest::newRow("θ5 +0.01°") << 4 << 0.01 << false << u"θ4 and θ5"_s;
+    QTest::newRow("θ1 dropped digits") << 0 << 0.01 << true << u"θ1, θ2 and t3"_s;
+    QTest::newRow("t3 +1 mm") << 2 << 1.0 << false << u"θ1, θ2 and t3"_s;
+    QTest::newRow("t3 dropped digit") << 2 << 0.1 << true << u"θ1, θ2 and t3"_s;
+}
+
+void TestIdentification::misreadPoseIsNamed()
+{
+    QFETCH(int, column);
+    QFETCH(double, change);
+    QFETCH(bool, scale);
+    QFETCH(QString, check);
+    model::MeasurementSession s = m_noisy;
+    double& value = s.measurements[26].encodersDeg[column];
+    value = scale ? value * change : value + change;
+    const auto before = solver::calibrate(m_truth.geometry, s);
+    QVERIFY2(before.status == solver::CalibrationStatus::Implausible, before.message.c_str());
+    QCOMPARE(before.suspectRows, std::vector<int>{27});
+    const QString message = QString::fromStdString(before.message);
+    QVERIFY2(message.startsWith(u"pose 27 is inconsistent with the others by "_s), qPrintable(message));
+    QVERIFY2(message.contains(check), qPrintable(message));
+    QVERIFY2(!message.contains(u'\n'), "one line");
+
+    // Refit without it, explicitly: plausible, and close to what the truth lets the poses see.
+    solver::IdentificationOptions o;
+    o.excludedRows = {27};
+    const auto after = solver::calibrate(m_truth.geometry, s, o);
+    QVERIFY2(after.ok(), after.message.c_str());
+    QCOMPARE(after.excludedRows, std::vector<int>{27});
+    QCOMPARE(after.stage1.measurements, 31);
+    QVERIFY(after.suspectRows.empty());
+    QVERIFY(readsBack(after));
+    const Eigen::VectorXd projection = identifiablePart(m_truth, s, {27});
+    Eigen::VectorXd estimate(model::kStage1Count);
+    for (int i = 0; i < model::kStage1Count; ++i)
+        estimate[i] = after.estimate.at(i);
+    const double err = (estimate - projection).norm();
+    QVERIFY2(err < 0.1 * projection.norm(), qPrintable(u"|estimate − P·truth| = %1 (|P·truth| %2)"_s.arg(err).arg(projection.norm())));
+    QVERIFY2(after.stage1.residualRmsUm < 0.3, qPrintable(u"RMS %1 µm"_s.arg(after.stage1.residualRmsUm)));
+}
+
+void TestIdentification::wrongCentreIsNamed()
+{
+    model::MeasurementSession s = m_noisy;
+    s.centre.z() += 50.0;
+    const auto fit = solver::calibrate(m_truth.geometry, s);
+    QVERIFY(fit.status == solver::CalibrationStatus::Implausible);
+    QVERIFY2(QString::fromStdString(fit.message).startsWith(u"the nominal centre looks wrong by about 50 mm along z"_s), fit.message.c_str());
+    QVERIFY(fit.suspectRows.empty());
+    // 2 mm off sideways: within a plausible centre error, a result (the centre offset absorbs it).
+    s = m_noisy;
+    s.centre.x() += 2.0;
+    const auto small = solver::calibrate(m_truth.geometry, s);
+    QVERIFY2(small.ok(), small.message.c_str());
+    QVERIFY(readsBack(small));
+}
+
+void TestIdentification::unknownExcludedRowIsRefused()
+{
+    solver::IdentificationOptions o;
+    o.excludedRows = {33};
+    const auto fit = solver::calibrate(m_truth.geometry, m_noisy, o);
+    QVERIFY(fit.status == solver::CalibrationStatus::InputRejected);
+    QVERIFY2(QString::fromStdString(fit.message).contains(u"row 33"_s), fit.message.c_str());
+    o.excludedRows = {0};
+    QVERIFY(solver::calibrate(m_truth.geometry, m_noisy, o).status == solver::CalibrationStatus::InputRejected);
+    // Excluded rows are not checked: a garbage row left out does not refuse the session.
+    model::MeasurementSession s = m_noisy;
+    s.measurements[4].length = -1;
+    o.excludedRows = {5};
+    const auto fit2 = solver::calibrate(m_truth.geometry, s, o);
+    QVERIFY2(fit2.ok(), fit2.message.c_str());
+    // Rows are named by their session number.
+    s.measurements[9].encodersDeg[3] = 400;
+    const auto fit3 = solver::calibrate(m_truth.geometry, s, o);
+    QVERIFY2(QString::fromStdString(fit3.message).startsWith(u"measurement 10:"_s), fit3.message.c_str());
+}
+
+void TestIdentification::normalSessionsAreNeverFlagged()
+{
+    // Random prototypes within ±25 arcsec / µm on the paper's plan with ±0.5 µm noise: every fit
+    // is a result, and its model reads back.
+    solver::PlanOptions planOptions;
+    const auto plan = solver::planMeasurements(model::MachineGeometry{}, planOptions);
+    QVERIFY(plan.has_value());
+    int flagged = 0;
+    QStringList why;
+    for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+        std::mt19937_64 rng(seed);
+        const model::Machine truth{model::MachineGeometry{}, solver::randomErrors(rng)};
+        solver::SimulationOptions sim;
+        sim.seed = seed * 7919;
+        const auto session = solver::simulateSession(truth, planOptions.centre, plan->poses, sim);
+        QVERIFY2(session.has_value(), session ? "" : session.error().message.c_str());
+        solver::IdentificationOptions o;
+        o.computeUncertainty = seed % 10 == 0; // the 1σ of some, for the read-back
+        const auto fit = solver::calibrate(truth.geometry, *session, o);
+        if (!fit.ok() || !readsBack(fit)) {
+            ++flagged;
+            why << u"seed %1: %2"_s.arg(seed).arg(QString::fromStdString(fit.message));
+        }
+    }
+    QVERIFY2(flagged == 0, qPrintable(why.join(u"\n"_s)));
 }
 
 void TestIdentification::degeneratePlanIsNotAResult()
@@ -376,7 +539,8 @@ void TestIdentification::robustLossDownweightsOutlier()
     o.lossScaleUm = 0.5;
     const auto robust = solver::calibrate(m_truth.geometry, s, o);
     const auto plain = solver::calibrate(m_truth.geometry, s);
-    QVERIFY(robust.ok() && plain.ok());
+    QVERIFY2(robust.ok(), robust.message.c_str());
+    QVERIFY(plain.status == solver::CalibrationStatus::Implausible); // the plain fit follows the misread
     double dRobust = 0, dPlain = 0;
     for (int i = 0; i < model::kStage1Count; ++i) {
         dRobust += std::pow(robust.estimate.at(i) - m_fitNoisy.estimate.at(i), 2);
