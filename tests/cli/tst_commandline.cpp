@@ -3,6 +3,7 @@
 
 #include "tests/ProcessRunner.h"
 #include "tests/TestData.h"
+#include "storage/ParameterFile.h"
 #include "storage/SessionFile.h"
 
 #include <QCoreApplication>
@@ -29,6 +30,7 @@ private slots:
     void calibrateReportHoldsTheSpecKeys();
     void monteCarloSmall();
     void calibrateStoredSession();
+    void implausibleFitIsRefused();
 
 private:
     using Run = hc::test::ProcessResult;
@@ -288,6 +290,69 @@ void TestCommandLine::calibrateStoredSession()
     const Run missing = run({u"calibrate"_s, u"--session"_s, u"99"_s, u"--db"_s, db});
     QCOMPARE(missing.exitCode, 2);
     QVERIFY2(missing.err.contains(u"99"_s), qPrintable(missing.err));
+}
+
+void TestCommandLine::implausibleFitIsRefused()
+{
+    // The reference session with θ5 of pose 27 misread by 2°: no model, exit 1, the pose named.
+    auto session = hc::storage::readSessionFile(referencePath("session-paper-32.csv"));
+    QVERIFY(session.has_value());
+    session->measurements[26].encodersDeg[4] += 2.0;
+    const QString bad = m_dir.filePath(u"misread.csv"_s);
+    {
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(hc::storage::formatSession(*session));
+    }
+    const QString model = m_dir.filePath(u"misread-model.json"_s);
+    const Run refused = run({u"calibrate"_s, bad, u"--out"_s, model});
+    QCOMPARE(refused.exitCode, 1);
+    QVERIFY2(refused.err.contains(u"pose 27 is inconsistent with the others by "_s), qPrintable(refused.err));
+    QCOMPARE(refused.err.trimmed().count(u'\n'), 0);
+    QVERIFY(refused.out.isEmpty());
+    QVERIFY2(!QFile::exists(model), "an implausible fit writes no model");
+
+    // The explicit refit without it: a model the application reads back, the row listed.
+    const Run refit = run({u"calibrate"_s, bad, u"--out"_s, model, u"--exclude"_s, u"27"_s});
+    QCOMPARE(refit.exitCode, 0);
+    QCOMPARE(refit.json().value(u"excluded_rows"_s).toArray(), QJsonArray{27});
+    QCOMPARE(refit.json().value(u"stage1"_s).toObject().value(u"measurements"_s).toInt(), 31);
+    const auto read = hc::storage::readParameterFile(model);
+    QVERIFY2(read.has_value(), read ? "" : qPrintable(read.error().toString()));
+    // Rows the session does not have, or no row numbers at all, are refused.
+    for (const QString& rows : {u"33"_s, u"0"_s, u"27,x"_s}) {
+        const Run wrong = run({u"calibrate"_s, bad, u"--out"_s, m_dir.filePath(u"never.json"_s), u"--exclude"_s, rows});
+        QCOMPARE(wrong.exitCode, 2);
+        QVERIFY2(!QFile::exists(m_dir.filePath(u"never.json"_s)), qPrintable(rows));
+    }
+
+    // A nominal centre 50 mm off.
+    auto shifted = hc::storage::readSessionFile(referencePath("session-paper-32.csv"));
+    QVERIFY(shifted.has_value());
+    shifted->centre.z() += 50.0;
+    const QString centre = m_dir.filePath(u"centre.csv"_s);
+    {
+        QFile f(centre);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(hc::storage::formatSession(*shifted));
+    }
+    const Run wrongCentre = run({u"calibrate"_s, centre, u"--out"_s, m_dir.filePath(u"centre-model.json"_s)});
+    QCOMPARE(wrongCentre.exitCode, 1);
+    QVERIFY2(wrongCentre.err.contains(u"the nominal centre looks wrong by about 50 mm along z"_s), qPrintable(wrongCentre.err));
+    QVERIFY(!QFile::exists(m_dir.filePath(u"centre-model.json"_s)));
+
+    // A stored session: the same message and row numbers, nothing stored until the refit.
+    const QString db = m_dir.filePath(u"misread.sqlite"_s);
+    const Run imported = run({u"import"_s, bad, u"--profile"_s, u"Paper prototype (Table 3)"_s, u"--db"_s, db});
+    QCOMPARE(imported.exitCode, 0);
+    const QString id = QString::number(imported.json().value(u"session_id"_s).toInteger());
+    const Run storedRefused = run({u"calibrate"_s, u"--session"_s, id, u"--db"_s, db});
+    QCOMPARE(storedRefused.exitCode, 1);
+    QVERIFY2(storedRefused.err.contains(u"pose 27 is inconsistent"_s), qPrintable(storedRefused.err));
+    const Run storedRefit = run({u"calibrate"_s, u"--session"_s, id, u"--db"_s, db, u"--exclude"_s, u"27"_s});
+    QCOMPARE(storedRefit.exitCode, 0);
+    QCOMPARE(storedRefit.json().value(u"excluded_rows"_s).toArray(), QJsonArray{27});
+    QVERIFY(storedRefit.json().value(u"calibration_id"_s).toInteger() > 0);
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)
