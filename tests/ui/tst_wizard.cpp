@@ -358,6 +358,55 @@ private slots:
         QVERIFY2(status.contains(u"database"_s), qPrintable(status));
     }
 
+    void implausibleFitOffersTheRefit()
+    {
+        auto db = openDb(m_dir.filePath(u"misread.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        toIdentify(wizard);
+        // θ5 of pose 27 misread by 2°.
+        wizard.state().session->measurements[26].encodersDeg[4] += 2.0;
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Identify));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        const auto& summary = *wizard.state().summary;
+        QVERIFY(summary.status == hc::solver::CalibrationStatus::Implausible);
+        QCOMPARE(summary.suspectRows, std::vector<int>{27});
+        auto* status = wizard.currentPage()->findChild<QLabel*>(u"solveStatus"_s);
+        QVERIFY2(status->text().contains(u"Not a result: pose 27 is inconsistent with the others"_s), qPrintable(status->text()));
+
+        // The review page says the same, offers the refit, and goes no further with this fit.
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Review));
+        auto* problem = wizard.currentPage()->findChild<QLabel*>(u"fitProblem"_s);
+        QVERIFY(problem && problem->isVisible());
+        QVERIFY2(problem->text().contains(QString::fromStdString(summary.message)), qPrintable(problem->text()));
+        QVERIFY(!wizard.currentPage()->isComplete());
+        auto* refit = wizard.currentPage()->findChild<QPushButton*>(u"refitWithoutSuspects"_s);
+        QVERIFY(refit && refit->isVisible());
+        QCOMPARE(refit->text(), u"Refit without pose 27"_s);
+        QVERIFY(wizard.state().identification.excludedRows.empty()); // nothing left out until asked
+        QTest::mouseClick(refit, Qt::LeftButton);
+
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Identify));
+        status = wizard.currentPage()->findChild<QLabel*>(u"solveStatus"_s);
+        QVERIFY2(status->text().contains(u"left out: 27"_s), qPrintable(status->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        QVERIFY2(wizard.state().summary->ok(), wizard.state().summary->message.c_str());
+        QCOMPARE(wizard.state().summary->excludedRows, std::vector<int>{27});
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Review));
+        QVERIFY(wizard.currentPage()->isComplete());
+        QVERIFY(!wizard.currentPage()->findChild<QLabel*>(u"fitProblem"_s)->isVisible());
+        const QString identifiability = wizard.currentPage()->findChild<QTextBrowser*>(u"identifiability"_s)->toPlainText();
+        QVERIFY2(identifiability.contains(u"Left out of the fit at your request: poses 27"_s), qPrintable(identifiability));
+        // Stored, the row is marked excluded with why.
+        const auto record = wizard.state().sessionRecord();
+        QVERIFY(record.rows[26].excluded && !record.rows[25].excluded);
+        QVERIFY(!record.rows[26].excludedReason.isEmpty());
+    }
+
     void identifyRestartsAfterBack()
     {
         auto db = openDb(m_dir.filePath(u"restart.sqlite"_s));

@@ -1,5 +1,7 @@
 #include "ui/wizard/CalibrationState.h"
 
+#include <algorithm>
+
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
@@ -14,6 +16,7 @@ void CalibrationState::clearSession()
 {
     session.reset();
     source = {};
+    identification.excludedRows.clear(); // row numbers of the session that is gone
     clearResults();
 }
 
@@ -54,8 +57,12 @@ storage::SessionRecord CalibrationState::sessionRecord() const
         record.planning.radiusMm = planOptions.radius;
         record.planning.tiltLimitDeg = planOptions.tiltLimitDeg;
     }
-    for (const auto& m : session->measurements)
-        record.rows.append({m, false, {}});
+    // Rows left out of the fit on the review page are stored as excluded, with why.
+    const auto& excluded = identification.excludedRows;
+    for (std::size_t i = 0; i < session->measurements.size(); ++i) {
+        const bool out = std::find(excluded.begin(), excluded.end(), int(i) + 1) != excluded.end();
+        record.rows.append({session->measurements[i], out, out ? u"inconsistent with the other poses; left out of the fit on review"_s : QString()});
+    }
     return record;
 }
 

@@ -11,6 +11,8 @@
 
 #include <QMessageBox>
 
+#include <algorithm>
+
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
@@ -53,6 +55,18 @@ void CalibrationWizard::reject()
     m_identifyPage->retireRunningJob();
     m_verifyPage->retireRunningJob();
     QWizard::reject();
+}
+
+void CalibrationWizard::refitExcluding(const std::vector<int>& rows)
+{
+    auto& excluded = m_state.identification.excludedRows;
+    excluded.insert(excluded.end(), rows.begin(), rows.end());
+    std::sort(excluded.begin(), excluded.end());
+    excluded.erase(std::unique(excluded.begin(), excluded.end()), excluded.end());
+    while (currentId() != Identify && currentId() > Identify)
+        back();
+    if (currentId() == Identify)
+        m_identifyPage->start();
 }
 
 void CalibrationWizard::selectProfile(qint64 id)

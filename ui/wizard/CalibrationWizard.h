@@ -7,6 +7,7 @@
 #include <QWizard>
 
 #include <functional>
+#include <vector>
 
 namespace hc::storage {
 class Database;
@@ -42,6 +43,10 @@ public:
     /// Closing never blocks: a running solve is cancelled and its job deletes itself when the
     /// worker returns; an unsaved calibration is discarded only after the user confirms.
     void reject() override;
+
+    /// The review page's explicit refit: leave these session rows (1-based) out as well, go back
+    /// to the identify page and solve again.
+    void refitExcluding(const std::vector<int>& rows);
 
 signals:
     void saved(qint64 sessionId, qint64 calibrationId);

@@ -12,6 +12,7 @@
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QStringList>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -137,12 +138,28 @@ void IdentifyPage::start()
         showProgress(job->progress());
         const solver::CalibrationSummary& summary = *job->result();
         m_wizard.state().summary = summary;
-        done(summary.ok() ? tr("Done: %1").arg(QString::fromStdString(summary.message))
-                        : tr("Finished with problems: %1").arg(QString::fromStdString(summary.message)));
+        const QString message = QString::fromStdString(summary.message);
+        if (summary.ok())
+            done(tr("Done: %1").arg(message));
+        else if (summary.status == solver::CalibrationStatus::Implausible)
+            done(tr("Not a result: %1. The review page shows the fit and offers the refit.").arg(message));
+        else
+            done(tr("Failed: %1").arg(message));
     });
     connect(job, &core::JobBase::canceled, this, [this]() { done(tr("Cancelled. Press “Solve again” to restart.")); });
     connect(job, &core::JobBase::failed, this, [this](const QString& message) { done(tr("The solve failed: %1").arg(message)); });
-    m_status->setText(tr("Solving %1 measurements…").arg(s.session->measurements.size()));
+    const auto& excluded = s.identification.excludedRows;
+    if (excluded.empty()) {
+        m_status->setText(tr("Solving %1 measurements…").arg(s.session->measurements.size()));
+    } else {
+        QStringList rows;
+        for (const int row : excluded)
+            rows << QString::number(row);
+        m_status->setText(tr("Solving %1 of %2 measurements (left out: %3)…")
+                              .arg(qsizetype(s.session->measurements.size()) - qsizetype(excluded.size()))
+                              .arg(s.session->measurements.size())
+                              .arg(rows.join(u", "_s)));
+    }
     for (int g = 0; g < m_costPlot->graphCount(); ++g)
         m_costPlot->graph(g)->data()->clear();
     m_costPlot->replot();

@@ -28,9 +28,10 @@ public:
     /// The wizard closes: a running solve is cancelled and left to delete itself when its worker
     /// returns, without calling this page again.
     void retireRunningJob();
+    /// Solve (again) with the state's session and options.
+    void start();
 
 private:
-    void start();
     void done(const QString& text);
     void showProgress(const core::CalibrationProgress& progress);
 

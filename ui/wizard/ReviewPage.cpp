@@ -8,8 +8,11 @@
 
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
 #include <QLocale>
 #include <QTableView>
+#include <QStringList>
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
@@ -58,20 +61,58 @@ ReviewPage::ReviewPage(CalibrationWizard& wizard, QWidget* parent)
     m_residuals->legend->setVisible(true);
     m_residuals->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 
+    m_problem = new QLabel(this);
+    m_problem->setObjectName(u"fitProblem"_s);
+    m_problem->setWordWrap(true);
+    m_problem->setStyleSheet(u"color:#b00020; font-weight:bold"_s);
+    m_problem->hide();
+    m_refit = new QPushButton(this);
+    m_refit->setObjectName(u"refitWithoutSuspects"_s);
+    m_refit->hide();
+    connect(m_refit, &QPushButton::clicked, this, [this]() {
+        if (m_wizard.state().summary)
+            m_wizard.refitExcluding(m_wizard.state().summary->suspectRows);
+    });
+    auto* problem = new QHBoxLayout;
+    problem->addWidget(m_problem, 1);
+    problem->addWidget(m_refit);
+
     auto* top = new QHBoxLayout;
     top->addWidget(m_table, 3);
     top->addWidget(m_identifiability, 2);
     auto* layout = new QVBoxLayout(this);
+    layout->addLayout(problem);
     layout->addLayout(top, 3);
     layout->addWidget(m_residuals, 2);
+}
+
+bool ReviewPage::isComplete() const
+{
+    const auto& s = m_wizard.state();
+    return s.summary && s.summary->ok();
 }
 
 void ReviewPage::initializePage()
 {
     const auto& s = m_wizard.state();
+    emit completeChanged();
+    m_problem->setVisible(s.summary && !s.summary->ok());
+    m_refit->setVisible(s.summary && !s.summary->ok() && !s.summary->suspectRows.empty());
     if (!s.summary)
         return;
     const auto& sum = *s.summary;
+    auto rowList = [](const std::vector<int>& rows) {
+        QStringList list;
+        for (const int r : rows)
+            list << QString::number(r);
+        return list.join(u", "_s);
+    };
+    if (!sum.ok()) {
+        m_problem->setText(tr("This fit is not a result: %1.").arg(QString::fromStdString(sum.message)));
+        // Never silently: the user leaves the flagged poses out by pressing this.
+        m_refit->setText(sum.suspectRows.size() == 1 ? tr("Refit without pose %1").arg(sum.suspectRows.front())
+                                                     : tr("Refit without poses %1").arg(rowList(sum.suspectRows)));
+    }
     QList<ParameterRow> rows;
     auto addStage = [&](const solver::StageReport& stage, int number) {
         for (std::size_t i = 0; i < stage.names.size(); ++i) {
@@ -117,6 +158,8 @@ void ReviewPage::initializePage()
                         .arg(list.join(u", "_s));
         }
     };
+    if (!sum.excludedRows.empty())
+        html += tr("<p>Left out of the fit at your request: poses %1.</p>").arg(rowList(sum.excludedRows));
     describe(sum.stage1, 1);
     if (sum.stage2.parameters > 0)
         describe(sum.stage2, 2);
@@ -124,8 +167,13 @@ void ReviewPage::initializePage()
 
     QVector<double> keys, values, outlierKeys, outlierValues;
     const auto& r = sum.stage1.residualsUm;
+    // Residuals are per fitted pose; the axis counts the session's rows.
+    std::vector<int> fitted;
+    for (int row = 1; fitted.size() < r.size(); ++row)
+        if (std::find(sum.excludedRows.begin(), sum.excludedRows.end(), row) == sum.excludedRows.end())
+            fitted.push_back(row);
     for (std::size_t i = 0; i < r.size(); ++i) {
-        const int row = int(i) + 1;
+        const int row = fitted[i];
         const bool outlier = std::find(sum.stage1.outliers.begin(), sum.stage1.outliers.end(), row) != sum.stage1.outliers.end();
         (outlier ? outlierKeys : keys) << row;
         (outlier ? outlierValues : values) << r[i];
@@ -133,7 +181,7 @@ void ReviewPage::initializePage()
     m_bars->setData(keys, values);
     m_outlierBars->setData(outlierKeys, outlierValues);
     m_residuals->rescaleAxes();
-    m_residuals->xAxis->setRange(0, double(r.size()) + 1);
+    m_residuals->xAxis->setRange(0, double(r.size() + sum.excludedRows.size()) + 1);
     const QCPRange y = m_residuals->yAxis->range();
     const double span = std::max({std::abs(y.lower), std::abs(y.upper), 1e-3});
     m_residuals->yAxis->setRange(-1.15 * span, 1.15 * span);

@@ -5,6 +5,8 @@
 
 class QCPBars;
 class QCustomPlot;
+class QLabel;
+class QPushButton;
 class QTableView;
 class QTextBrowser;
 
@@ -22,6 +24,8 @@ public:
     explicit ReviewPage(CalibrationWizard& wizard, QWidget* parent = nullptr);
 
     void initializePage() override;
+    /// Only a plausible fit goes on to verification and saving.
+    bool isComplete() const override;
 
 private:
     /// One line of the parameter table.
@@ -36,6 +40,8 @@ private:
     RecordTableModel<ParameterRow>* m_model;
     QTableView* m_table;
     QTextBrowser* m_identifiability;
+    QLabel* m_problem;      ///< why the fit is not a result (the solver's message)
+    QPushButton* m_refit;   ///< "Refit without pose 27": the explicit refit
     QCPBars *m_bars, *m_outlierBars;
 };
 
