@@ -543,6 +543,7 @@ std::string plausibilityProblem(const CalibrationSummary& fit, const std::vector
 struct PoseMisfit {
     double lengthUm = 0;
     double actuatorsUm = 0;
+    int worstActuator = 0; ///< 0..2: the actuator reading furthest off
 };
 
 PoseMisfit misfitOf(const model::MachineGeometry& geometry, const model::ErrorParameters& estimate, const Eigen::Vector3d& centre,
@@ -553,8 +554,13 @@ PoseMisfit misfitOf(const model::MachineGeometry& geometry, const model::ErrorPa
     const Eigen::Vector3d c = centre + kMmPerUm * Eigen::Vector3d(estimate.centre[0], estimate.centre[1], estimate.centre[2]);
     PoseMisfit out;
     out.lengthUm = ((model::forwardKinematics(machine, r).q - c).norm() - m.length) / kMmPerUm;
-    if (legs)
-        out.actuatorsUm = (model::actuatorReadings(machine, r) - m.actuators).norm() / kMmPerUm;
+    if (legs) {
+        const Eigen::Vector3d d = model::actuatorReadings(machine, r) - m.actuators;
+        out.actuatorsUm = d.norm() / kMmPerUm;
+        Eigen::Index worst = 0;
+        d.cwiseAbs().maxCoeff(&worst);
+        out.worstActuator = static_cast<int>(worst);
+    }
     return out;
 }
 
@@ -840,7 +846,7 @@ std::string suspectMessage(const Suspects& suspects)
         if (length && actuators)
             check = "its θ1, θ2 and t3 readings";
         else if (actuators)
-            check = "its actuator readings d1, d2, d3";
+            check = fmt::format("its actuator reading d{}", m.worstActuator + 1);
         else
             check = "its θ4 and θ5 readings and the bar length";
         const double by = length ? std::abs(m.lengthUm) : m.actuatorsUm;

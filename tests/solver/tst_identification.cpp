@@ -46,6 +46,7 @@ private slots:
     void outlierIsFlagged();
     void misreadPoseIsNamed_data();
     void misreadPoseIsNamed();
+    void twoMisreadPosesAreNamed();
     void wrongCentreIsNamed();
     void unknownExcludedRowIsRefused();
     void normalSessionsAreNeverFlagged();
@@ -380,7 +381,7 @@ bool readsBack(const solver::CalibrationSummary& fit)
 
 void TestIdentification::misreadPoseIsNamed_data()
 {
-    QTest::addColumn<int>("column"); // 0..4 encoders, 5 length
+    QTest::addColumn<int>("column"); // 0..4 encoders, 5..7 actuators, 8 length
     QTest::addColumn<double>("change");
     QTest::addColumn<bool>("scale");
     QTest::addColumn<QString>("check");
@@ -389,6 +390,8 @@ void TestIdentification::misreadPoseIsNamed_data()
     QTest::newRow("θ1 dropped digits") << 0 << 0.01 << true << u"θ1, θ2 and t3"_s;
     QTest::newRow("t3 +1 mm") << 2 << 1.0 << false << u"θ1, θ2 and t3"_s;
     QTest::newRow("t3 dropped digit") << 2 << 0.1 << true << u"θ1, θ2 and t3"_s;
+    QTest::newRow("d2 +50 µm") << 6 << 0.05 << false << u"actuator reading d2"_s;
+    QTest::newRow("length +50 µm") << 8 << 0.05 << false << u"θ4 and θ5 readings and the bar length"_s;
 }
 
 void TestIdentification::misreadPoseIsNamed()
@@ -398,7 +401,8 @@ void TestIdentification::misreadPoseIsNamed()
     QFETCH(bool, scale);
     QFETCH(QString, check);
     model::MeasurementSession s = m_noisy;
-    double& value = s.measurements[26].encodersDeg[column];
+    model::Measurement& m = s.measurements[26];
+    double& value = column < 5 ? m.encodersDeg[column] : column < 8 ? m.actuators[column - 5] : m.length;
     value = scale ? value * change : value + change;
     const auto before = solver::calibrate(m_truth.geometry, s);
     QVERIFY2(before.status == solver::CalibrationStatus::Implausible, before.message.c_str());
@@ -424,6 +428,22 @@ void TestIdentification::misreadPoseIsNamed()
     const double err = (estimate - projection).norm();
     QVERIFY2(err < 0.1 * projection.norm(), qPrintable(u"|estimate − P·truth| = %1 (|P·truth| %2)"_s.arg(err).arg(projection.norm())));
     QVERIFY2(after.stage1.residualRmsUm < 0.3, qPrintable(u"RMS %1 µm"_s.arg(after.stage1.residualRmsUm)));
+}
+
+void TestIdentification::twoMisreadPosesAreNamed()
+{
+    model::MeasurementSession s = m_noisy;
+    s.measurements[26].encodersDeg[4] += 2.0;
+    s.measurements[9].encodersDeg[2] += 1.0;
+    const auto fit = solver::calibrate(m_truth.geometry, s);
+    QVERIFY2(fit.status == solver::CalibrationStatus::Implausible, fit.message.c_str());
+    QCOMPARE(fit.suspectRows, (std::vector<int>{10, 27}));
+    QVERIFY2(QString::fromStdString(fit.message).startsWith(u"pose 10 is inconsistent"_s), fit.message.c_str());
+    solver::IdentificationOptions o;
+    o.excludedRows = {27, 10};
+    const auto after = solver::calibrate(m_truth.geometry, s, o);
+    QVERIFY2(after.ok(), after.message.c_str());
+    QCOMPARE(after.excludedRows, (std::vector<int>{10, 27}));
 }
 
 void TestIdentification::wrongCentreIsNamed()
