@@ -1,5 +1,6 @@
 #include "storage/CsvReader.h"
 
+#include "storage/DisplayText.h"
 #include "storage/NumberFormat.h"
 
 #include <QFile>
@@ -25,8 +26,9 @@ std::string_view trim(std::string_view s)
 
 QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
 
-/// Cells of one line with the 1-based column at which each starts.
-void splitLine(std::string_view line, std::vector<std::string_view>& cells, std::vector<int>& starts)
+/// Cells of one line with the 1-based column at which each starts: its first character that is
+/// not a blank, counted from `lineStart`, the line as it is in the file (leading blanks count).
+void splitLine(std::string_view line, const char* lineStart, std::vector<std::string_view>& cells, std::vector<int>& starts)
 {
     cells.clear();
     starts.clear();
@@ -34,8 +36,9 @@ void splitLine(std::string_view line, std::vector<std::string_view>& cells, std:
     while (true) {
         const std::size_t comma = line.find(',', begin);
         const std::size_t end = comma == std::string_view::npos ? line.size() : comma;
-        cells.push_back(trim(line.substr(begin, end - begin)));
-        starts.push_back(static_cast<int>(begin) + 1);
+        const std::string_view cell = trim(line.substr(begin, end - begin));
+        cells.push_back(cell);
+        starts.push_back(static_cast<int>(cell.data() - lineStart) + 1);
         if (comma == std::string_view::npos)
             break;
         begin = comma + 1;
@@ -54,7 +57,7 @@ std::expected<double, FileError> CsvContent::number(const Row& row, std::size_t 
     const std::string_view cell = row.cells[index];
     if (const auto v = parseNumber(cell))
         return *v;
-    const QString what = cell.empty() ? u"an empty cell"_s : u"'"_s + qs(cell) + u"'"_s;
+    const QString what = cell.empty() ? u"an empty cell"_s : u"'"_s + displayText(cell) + u"'"_s;
     return std::unexpected(errorAt(row, index,
                                    u"column '%1': %2 is not a finite number"_s.arg(qs(columnName), what)));
 }
@@ -65,7 +68,7 @@ std::optional<FileError> CsvContent::repeatedKey(const std::vector<std::string_v
         for (std::size_t j = 0; j < i; ++j)
             if (metadata[i].key == metadata[j].key && std::find(known.begin(), known.end(), metadata[i].key) != known.end())
                 return FileError{fileName, metadata[i].line, 1,
-                                 u"metadata '%1' given twice (first on line %2)"_s.arg(qs(metadata[i].key)).arg(metadata[j].line)};
+                                 u"metadata '%1' given twice (first on line %2)"_s.arg(displayText(metadata[i].key)).arg(metadata[j].line)};
     return std::nullopt;
 }
 
@@ -87,8 +90,11 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
                                          u"file is %1 bytes, larger than the %2-byte limit"_s.arg(bytes.size()).arg(limits.maxBytes)});
     if (bytes.trimmed().isEmpty())
         return std::unexpected(FileError{fileName, 0, 0, u"file is empty"_s});
-    if (bytes.contains('\0'))
-        return std::unexpected(FileError{fileName, 0, 0, u"file is not text (contains NUL bytes)"_s});
+    if (const qsizetype nul = bytes.indexOf('\0'); nul >= 0) {
+        const qsizetype lineStart = bytes.lastIndexOf('\n', nul) + 1; // 0 when on the first line
+        const auto line = static_cast<int>(QByteArrayView(bytes).first(lineStart).count('\n')) + 1;
+        return std::unexpected(FileError{fileName, line, static_cast<int>(nul - lineStart) + 1, u"file is not text (a NUL byte)"_s});
+    }
     content.bytes = std::move(bytes);
     const std::string_view text(content.bytes.constData(), static_cast<std::size_t>(content.bytes.size()));
 
@@ -125,7 +131,7 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
             }
             continue;
         }
-        splitLine(line, cells, starts);
+        splitLine(line, raw.data(), cells, starts);
         if (!headerSeen) {
             headerSeen = true;
             mapping.assign(cells.size(), -1);
@@ -134,10 +140,10 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
                 const auto it = std::find(columns.begin(), columns.end(), cells[i]);
                 if (it == columns.end())
                     return std::unexpected(FileError{fileName, lineNo, starts[i],
-                                                     u"unknown column '%1' (expected %2)"_s.arg(qs(cells[i]), expected)});
+                                                     u"unknown column '%1' (expected %2)"_s.arg(displayText(cells[i]), expected)});
                 const auto k = static_cast<std::size_t>(it - columns.begin());
                 if (found[k])
-                    return std::unexpected(FileError{fileName, lineNo, starts[i], u"column '%1' appears twice"_s.arg(qs(cells[i]))});
+                    return std::unexpected(FileError{fileName, lineNo, starts[i], u"column '%1' appears twice"_s.arg(displayText(cells[i]))});
                 found[k] = true;
                 mapping[i] = static_cast<int>(k);
             }
@@ -225,11 +231,11 @@ std::expected<std::array<double, 3>, QString> parseTriple(std::string_view text)
     for (int i = 0; i < 3; ++i) {
         const std::size_t comma = text.find(',', begin);
         if ((i < 2) == (comma == std::string_view::npos))
-            return std::unexpected(u"'%1' is not three comma-separated numbers x,y,z"_s.arg(qs(text)));
+            return std::unexpected(u"'%1' is not three comma-separated numbers x,y,z"_s.arg(displayText(text)));
         const std::string_view cell = text.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
         const auto n = parseNumber(cell);
         if (!n)
-            return std::unexpected(u"'%1' is not a finite number (in '%2')"_s.arg(qs(trim(cell)), qs(text)));
+            return std::unexpected(u"'%1' is not a finite number (in '%2')"_s.arg(displayText(trim(cell)), displayText(text)));
         v[static_cast<std::size_t>(i)] = *n;
         begin = comma + 1;
     }

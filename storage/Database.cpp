@@ -220,7 +220,14 @@ std::expected<SqliteIdentity, StorageError> identifySqlite(QSqlDatabase& db, con
                                                     display)
                                                     .arg(version)
                                                     .arg(Database::kSchemaVersion)});
-        if (version < 1 || !contains(*shape, Database::expectedTables(version)))
+        if (version < 1)
+            // Our application id with a version no HybridCal writes (0 or negative): not a file
+            // this program made as it is; a version number means nothing here.
+            return std::unexpected(StorageError{Code::NotADatabase,
+                                                u"'%1' is marked as a HybridCal database but has no valid schema version (%2; versions start at 1); it was left as it is: restore a backup or give another --db"_s.arg(
+                                                    display)
+                                                    .arg(version)});
+        if (!contains(*shape, Database::expectedTables(version)))
             return std::unexpected(StorageError{Code::NotADatabase,
                                                 u"'%1' is a damaged HybridCal database (schema version %2 without all of its tables); restore a backup"_s.arg(
                                                     display)

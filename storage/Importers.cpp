@@ -2,6 +2,7 @@
 
 #include "storage/CsvReader.h"
 #include "storage/Database.h"
+#include "storage/DisplayText.h"
 #include "storage/Schema.h"
 #include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
@@ -170,12 +171,7 @@ std::expected<void, StorageError> checkImportProfile(const QString& location, co
     if (*holds)
         return {}; // the database says, once open, whether it holds the profile
     // One line, and not a whole pasted file: control characters out, long names cut.
-    QString shown = profileName.left(60);
-    for (QChar& c : shown)
-        if (c.category() == QChar::Other_Control || c == u'\n' || c == u'\r')
-            c = u' ';
-    if (profileName.size() > 60)
-        shown += u"…"_s;
+    const QString shown = displayText(QStringView(profileName));
     return std::unexpected(StorageError{StorageError::Code::NotFound,
                                         u"there is no machine profile named '%1': a new database holds only '%2' (nothing was created at %3)"_s.arg(
                                             shown, builtIn, Database::displayLocation(location))});

@@ -1,6 +1,7 @@
 #include "storage/ProfileRepository.h"
 
 #include "storage/Database.h"
+#include "storage/DisplayText.h"
 #include "storage/SqlValues.h"
 
 #include <QSqlRecord>
@@ -98,12 +99,14 @@ std::expected<MachineProfile, StorageError> ProfileRepository::findByName(const 
     if (!q)
         return std::unexpected(q.error());
     if (!q->next()) {
+        // One short line: the name as given (it may be a pasted file) and a few of the profiles.
         QStringList names;
         if (auto all = list())
             for (const MachineProfile& p : *all)
-                names << u"'"_s + p.name + u"'"_s;
+                names << p.name;
         return std::unexpected(StorageError{StorageError::Code::NotFound,
-                                            u"there is no machine profile named '%1' (profiles: %2)"_s.arg(name, names.join(u", "_s)),
+                                            u"there is no machine profile named '%1' (profiles: %2)"_s.arg(
+                                                displayText(QStringView(name)), names.isEmpty() ? u"none"_s : displayList(names)),
                                             std::nullopt});
     }
     return profileFrom(*q);

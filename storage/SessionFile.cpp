@@ -3,6 +3,7 @@
 #include "storage/AtomicFile.h"
 
 #include "storage/CsvReader.h"
+#include "storage/DisplayText.h"
 #include "storage/NumberFormat.h"
 
 
@@ -40,8 +41,7 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
             const auto v = parseNumber(m.value);
             if (!v || *v <= 0)
                 return std::unexpected(FileError{fileName, m.line, 0,
-                                                 u"ballbar_nominal_mm: '%1' is not a positive length in mm"_s.arg(
-                                                     QString::fromStdString(m.value))});
+                                                 u"ballbar_nominal_mm: '%1' is not a positive length in mm"_s.arg(displayText(m.value))});
             session.nominalLength = *v;
         } else {
             session.notes.emplace_back(m.key, m.value);

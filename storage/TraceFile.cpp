@@ -1,6 +1,7 @@
 #include "storage/TraceFile.h"
 
 #include "storage/CsvReader.h"
+#include "storage/DisplayText.h"
 #include "storage/NumberFormat.h"
 #include "storage/SessionFile.h"
 
@@ -36,7 +37,7 @@ std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& byte
     model::CircularTrace trace;
     bool haveCentre = false, haveRadius = false, havePlane = false;
     for (const CsvContent::Meta& m : csv->metadata) {
-        const QString value = QString::fromStdString(m.value);
+        const QString value = displayText(m.value); // only quoted in messages
         if (m.key == "centre_mm") {
             const auto c = parseTriple(m.value);
             if (!c)
@@ -94,8 +95,7 @@ std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& byte
         else if (d == "cw")
             s.direction = model::Direction::Cw;
         else
-            return std::unexpected(csv->errorAt(row, 2, u"column 'direction': '%1' is not ccw or cw"_s.arg(
-                                                            QString::fromUtf8(d.data(), static_cast<qsizetype>(d.size())))));
+            return std::unexpected(csv->errorAt(row, 2, u"column 'direction': '%1' is not ccw or cw"_s.arg(displayText(d))));
         if (const auto [it, inserted] = seen.emplace(std::pair(s.direction == model::Direction::Cw ? 1 : 0, *angle), row.line); !inserted)
             return std::unexpected(csv->errorAt(row, 0, u"duplicate row: line %1 repeats line %2 (the same angle %3° and direction %4)"_s.arg(row.line)
                                                             .arg(it->second)

@@ -216,6 +216,10 @@ void TestDatabaseSafety::refusedDatabaseUntouched_data()
                                                    << u"another program"_s;
     QTest::newRow("foreign, another application_id") << QStringList{things, row, u"PRAGMA application_id = 1234567"_s} << foreign
                                                      << u"another program"_s;
+    // Our mark with a version no HybridCal writes: said as it is, not as "schema version -1".
+    QTest::newRow("our application_id, user_version -1")
+        << QStringList{things, row, u"PRAGMA application_id = %1"_s.arg(Database::kApplicationId), u"PRAGMA user_version = -1"_s}
+        << foreign << u"no valid schema version (-1; versions start at 1)"_s;
     QTest::newRow("foreign WAL file, user_version 2")
         << QStringList{u"PRAGMA journal_mode = WAL"_s, things, row, u"PRAGMA user_version = 2"_s} << foreign << u"another program"_s;
 }

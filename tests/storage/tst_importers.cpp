@@ -66,6 +66,9 @@ private slots:
     void acceptedAfterRefusals();
     void checksumIsOfTheFileBytes();
     void notARegularFileRefused();
+    void messagesStayShort();
+    void unknownProfileMessage_data() { test::addBackendRows(); }
+    void unknownProfileMessage();
     void failureMidWriteChangesNothing_data() { test::addBackendRows(); }
     void failureMidWriteChangesNothing();
 };
@@ -112,7 +115,18 @@ void TestImporters::refused_data()
         {"session: bad centre", "session", "# centre_mm: 0,0\n" + kHeader + kRow1, 1, "", u"centre_mm"_s},
         {"session: missing centre", "session", "# ballbar_nominal_mm: 150\n" + kHeader + kRow1, 0, "", u"centre_mm"_s},
         {"session: bad bar length", "session", "# centre_mm: 0,0,1500\n# ballbar_nominal_mm: -3\n" + kHeader + kRow1, 2, "", u"ballbar_nominal_mm"_s},
-        {"session: NUL byte", "session", kMeta + kHeader + kRow1 + QByteArray("\0", 1), 0, "", u"not text"_s},
+        // A NUL byte is refused where it is: line and column.
+        {"session: NUL byte", "session", kMeta + kHeader + kRow1 + QByteArray("\0", 1), 5, QByteArray("\0", 1), u"NUL"_s},
+        {"session: NUL byte in a cell", "session", kMeta + kHeader + QByteArray(kRow1).replace("74.6", QByteArray("74\0.6", 5)) + kRow2, 4,
+         QByteArray("\0", 1), u"NUL"_s},
+        {"session: NUL byte on the first line", "session", QByteArray("#\0", 2) + kMeta + kHeader + kRow1, 1, QByteArray("\0", 1), u"NUL"_s},
+        // Columns count from the start of the line as it is in the file, leading blanks too.
+        {"session: leading spaces", "session", kMeta + kHeader + "   " + QByteArray(kRow1).replace("74.6", "74.6mm") + kRow2, 4, "74.6mm",
+         u"finite"_s},
+        {"session: leading tab, blank before the cell", "session",
+         kMeta + kHeader + "\t" + QByteArray(kRow1).replace("-63.4", "  x") + kRow2, 4, "x,", u"finite"_s},
+        {"session: indented header", "session", kMeta + "  " + QByteArray(kHeader).replace("d3_mm", "d4_mm") + kRow1, 3, "d4_mm",
+         u"unknown column"_s},
         {"session: over the size limit", "session", longComment + kMeta + kHeader + kRow1, 0, "", u"limit"_s},
         {"session: too many rows", "session", tooMany, 24, "", u"more than 20"_s},
         {"trace: empty", "trace", "", 0, "", u"empty"_s},
@@ -229,6 +243,71 @@ void TestImporters::notARegularFileRefused()
                  qPrintable(session.error().toString()));
         QVERIFY(!readTraceForImport(path));
     }
+}
+
+void TestImporters::messagesStayShort()
+{
+    // A huge or hostile cell is quoted cut to about 60 characters, on one line, without control
+    // characters: the message is for a terminal or a dialog, not an echo of the file.
+    QTemporaryDir dir;
+    const QByteArray huge(10 * 1024 * 1024, 'x');
+    const QByteArray hostile = "\x1b[31mred\rback\x7f\u2028" + QByteArray(200, 'y');
+    struct Case {
+        const char* name;
+        const char* kind;
+        QByteArray content;
+    };
+    const QList<Case> cases{
+        {"10 MB quoted cell", "session", kMeta + kHeader + QByteArray(kRow1).replace("74.6", "\"" + huge + "\"") + kRow2},
+        {"10 MB cell", "session", kMeta + kHeader + QByteArray(kRow1).replace("74.6", huge) + kRow2},
+        {"10 MB column name", "session", kMeta + QByteArray(kHeader).replace("d3_mm", huge) + kRow1},
+        {"10 MB centre", "session", "# centre_mm: 0,0," + huge + "\n" + kHeader + kRow1},
+        {"10 MB bar length", "session", "# centre_mm: 0,0,1500\n# ballbar_nominal_mm: " + huge + "\n" + kHeader + kRow1},
+        {"control characters in a cell", "session", kMeta + kHeader + QByteArray(kRow1).replace("74.6", hostile) + kRow2},
+        {"10 MB direction", "trace", validTrace() + "5,0.1," + huge + "\n"},
+        {"control characters in the plane", "trace", QByteArray(validTrace()).replace("# plane: XY", "# plane: " + hostile)},
+    };
+    for (const Case& c : cases) {
+        const QString path = dir.filePath(u"input.csv"_s);
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        QCOMPARE(f.write(c.content), c.content.size());
+        f.close();
+        const QString message = qstrcmp(c.kind, "session") == 0 ? readSessionForImport(path).error().toString()
+                                                                 : readTraceForImport(path).error().toString();
+        const QString text = message.left(300);
+        QVERIFY2(message.size() < path.size() + 200, qPrintable(u"%1: %2 characters: %3"_s.arg(QLatin1StringView(c.name)).arg(message.size()).arg(text)));
+        QVERIFY2(message.contains(u"…"_s), qPrintable(text));
+        for (const QChar ch : message)
+            QVERIFY2(ch.category() != QChar::Other_Control && ch.category() != QChar::Other_Format && ch != QChar::LineSeparator,
+                     qPrintable(u"%1: control character U+%2 in: %3"_s.arg(QLatin1StringView(c.name)).arg(int(ch.unicode()), 4, 16, QLatin1Char('0')).arg(text)));
+    }
+}
+
+void TestImporters::unknownProfileMessage()
+{
+    // The name asked for may be anything pasted; the profiles held may be many: one short line,
+    // a few names, no control characters.
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    ProfileRepository profiles(db);
+    auto paper = profiles.findByName(QString::fromUtf16(kPaperPrototypeName));
+    QVERIFY(paper);
+    for (int i = 0; i < 11; ++i) {
+        MachineProfile p = *paper;
+        p.name = u"Machine %1\twith a name that is long enough to need cutting when it is shown"_s.arg(i);
+        QVERIFY2(profiles.add(p), "profile not added");
+    }
+    const QString asked = u"line one\nline two\x1b[2J"_s + QString(5000, u'z');
+    const auto missing = profiles.findByName(asked);
+    QVERIFY(!missing);
+    QCOMPARE(missing.error().code, StorageError::Code::NotFound);
+    const QString message = missing.error().message;
+    QVERIFY2(message.size() < 600, qPrintable(message.left(700)));
+    QVERIFY2(message.contains(u"and 7 more"_s), qPrintable(message)); // 12 held, 5 shown
+    QVERIFY2(message.contains(u"line one?line two?[2Jzzz"_s), qPrintable(message));
+    for (const QChar ch : message)
+        QVERIFY2(ch.category() != QChar::Other_Control, qPrintable(message));
 }
 
 void TestImporters::failureMidWriteChangesNothing()
