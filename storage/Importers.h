@@ -6,7 +6,9 @@
 #include "model/Measurement.h"
 #include "storage/FileError.h"
 #include "storage/Records.h"
+#include "storage/SessionFile.h"
 #include "storage/StorageError.h"
+#include "storage/TraceFile.h"
 
 #include <QByteArray>
 #include <QString>
@@ -17,10 +19,13 @@ namespace hc::storage {
 
 class Database;
 
+static_assert(kSessionFileLimits.maxBytes == kTraceFileLimits.maxBytes, "ImportLimits has one byte limit for both kinds");
+/// By default the file kinds' own limits (kSessionFileLimits, kTraceFileLimits), which every
+/// other reader applies too; smaller ones may be given (never larger: the parsers clamp).
 struct ImportLimits {
-    qint64 maxBytes = 32 * 1024 * 1024;     ///< larger files are refused unread
-    std::size_t maxMeasurements = 100'000;  ///< rows of a session file
-    std::size_t maxTraceSamples = 200'000;  ///< rows of a trace file (never above kMaxTraceSamples)
+    qint64 maxBytes = kSessionFileLimits.maxBytes;                 ///< larger files are refused unread
+    std::size_t maxMeasurements = kSessionFileLimits.maxRows;      ///< rows of a session file
+    std::size_t maxTraceSamples = kTraceFileLimits.maxRows;        ///< rows of a trace file
 };
 
 /// SHA-256 of `bytes`, lower-case hex.

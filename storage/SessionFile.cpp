@@ -7,6 +7,7 @@
 #include "storage/NumberFormat.h"
 
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -23,7 +24,9 @@ const std::vector<std::string_view>& sessionColumns()
 
 std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName, const CsvLimits& limits)
 {
-    auto csv = parseCsv(bytes, fileName, sessionColumns(), limits);
+    const CsvLimits sessionLimits{std::min(limits.maxBytes, kSessionFileLimits.maxBytes),
+                                  std::min(limits.maxRows, kSessionFileLimits.maxRows)};
+    auto csv = parseCsv(bytes, fileName, sessionColumns(), sessionLimits);
     if (!csv)
         return std::unexpected(csv.error());
     if (const auto repeated = csv->repeatedKey({"centre_mm", "ballbar_nominal_mm"}))
@@ -78,7 +81,7 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
 
 std::expected<model::MeasurementSession, FileError> readSessionFile(const QString& path)
 {
-    const auto bytes = readWholeFile(path);
+    const auto bytes = readWholeFile(path, kSessionFileLimits.maxBytes);
     if (!bytes)
         return std::unexpected(bytes.error());
     return parseSession(*bytes, path);

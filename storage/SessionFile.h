@@ -14,14 +14,19 @@
 
 namespace hc::storage {
 
+/// The limits of a session file, the same for every reader of one (import, `calibrate S.csv`,
+/// the wizard): larger files are refused unread, and more rows are refused while parsing.
+inline constexpr CsvLimits kSessionFileLimits{32 * 1024 * 1024, 100'000};
+
 /// Columns of a measurement session (conventions §4), in file order.
 const std::vector<std::string_view>& sessionColumns();
 
 /// Parse a session CSV. Every malformed cell, row or metadata value is refused with its file,
 /// line and column; duplicate poses ("line N repeats line M"), non-positive lengths and more
-/// than `limits.maxRows` measurements are refused too.
+/// than `limits` (never above kSessionFileLimits) allow are refused too.
 std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName,
-                                                                 const CsvLimits& limits = {});
+                                                                 const CsvLimits& limits = kSessionFileLimits);
+/// Read and parse a session file within kSessionFileLimits.
 std::expected<model::MeasurementSession, FileError> readSessionFile(const QString& path);
 
 /// Session CSV text; reading it back gives numerically identical values.

@@ -27,8 +27,8 @@ const std::vector<std::string_view>& traceColumns()
 
 std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& bytes, const QString& fileName, const CsvLimits& limits)
 {
-    CsvLimits traceLimits = limits;
-    traceLimits.maxRows = std::min(limits.maxRows, kMaxTraceSamples);
+    const CsvLimits traceLimits{std::min(limits.maxBytes, kTraceFileLimits.maxBytes),
+                                std::min(limits.maxRows, kTraceFileLimits.maxRows)};
     auto csv = parseCsv(bytes, fileName, traceColumns(), traceLimits);
     if (!csv)
         return std::unexpected(csv.error());
@@ -110,7 +110,7 @@ std::expected<model::CircularTrace, FileError> parseTrace(const QByteArray& byte
 
 std::expected<model::CircularTrace, FileError> readTraceFile(const QString& path)
 {
-    const auto bytes = readWholeFile(path);
+    const auto bytes = readWholeFile(path, kTraceFileLimits.maxBytes);
     if (!bytes)
         return std::unexpected(bytes.error());
     return parseTrace(*bytes, path);

@@ -1,6 +1,6 @@
 // The command line at the edges of its files (issue 13), run as a user would (build/bin/hybridcal):
 // a full disk is an error that keeps the old file, outputs are regular files, Ceres never floods
-// stderr.
+// stderr, and `calibrate S.csv` applies the session file's row limit as `import` does.
 
 #include "tests/ProcessRunner.h"
 
@@ -137,6 +137,7 @@ private slots:
     void outputsAreRegularFiles();
     void ceresNeverFloodsStderr_data();
     void ceresNeverFloodsStderr();
+    void calibrateHasTheImportRowLimit();
 
 private:
     QTemporaryDir m_dir;
@@ -301,6 +302,42 @@ void TestOutputs::ceresNeverFloodsStderr()
     QVERIFY2(oneLine(r.err), qPrintable(what));
     QVERIFY2(r.err.startsWith(u"hybridcal calibrate: "_s), qPrintable(what));
     QVERIFY2(!QFileInfo::exists(model), "a failed calibration wrote a model");
+}
+
+void TestOutputs::calibrateHasTheImportRowLimit()
+{
+    // One limit per file kind for every reader: 100 000 rows of a session file.
+    QTemporaryDir dir;
+    const QString input = dir.filePath(u"big.csv"_s);
+    QByteArray big = "# centre_mm: 0,0,1500\n# ballbar_nominal_mm: 150\n"
+                     "theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm\n";
+    big.reserve(5'000'000);
+    for (int i = 0; i <= 100'000; ++i) // 100 001 distinct poses within the encoders' ranges
+        big += QByteArray::number((i % 1000) * 0.3) + ',' + QByteArray::number((i / 1000) * 0.1) + ",100,0,0,1000,1000,1000,150\n";
+    QVERIFY(writeBytes(input, big));
+    const QString limit = u"more than 100000 data rows"_s;
+    const QString lastLine = u":100004"_s; // 3 header lines, then the row after the 100 000th
+
+    hc::test::ProcessOptions options;
+    options.timeoutMs = 60000;
+    const QString model = dir.filePath(u"model.json"_s);
+    const Run calibrated = hc::test::runProcess({u"calibrate"_s, input, u"--out"_s, model}, options);
+    QVERIFY2(!calibrated.timedOut, qPrintable(calibrated.err));
+    QCOMPARE(calibrated.exitCode, 2);
+    QVERIFY2(calibrated.err.contains(limit) && calibrated.err.contains(input + lastLine), qPrintable(calibrated.err));
+    QVERIFY(!QFileInfo::exists(model));
+
+    const QString db = dir.filePath(u"big.sqlite"_s);
+    const Run imported = hc::test::runProcess({u"import"_s, input, u"--profile"_s, kProfile, u"--db"_s, db}, options);
+    QCOMPARE(imported.exitCode, 2);
+    QVERIFY2(imported.err.contains(limit) && imported.err.contains(input + lastLine), qPrintable(imported.err));
+
+    // One row fewer is within the limit for both (the import stores it; calibrate gets past the reader).
+    big.chop(big.size() - big.lastIndexOf('\n', big.size() - 2) - 1);
+    QVERIFY(writeBytes(input, big));
+    const Run stored = hc::test::runProcess({u"import"_s, input, u"--profile"_s, kProfile, u"--db"_s, db}, options);
+    QVERIFY2(stored.exitCode == 0, qPrintable(stored.err));
+    QCOMPARE(stored.json()[u"measurements"_s].toInt(), 100'000);
 }
 
 QTEST_GUILESS_MAIN(TestOutputs)
