@@ -2,6 +2,8 @@
 
 #include "ui/PolarDeviationPlot.h"
 
+#include "storage/AtomicFile.h"
+
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -10,7 +12,7 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
-#include <QSaveFile>
+#include <QBuffer>
 
 #include <qcustomplot.h>
 #include <QPdfWriter>
@@ -26,11 +28,15 @@ QString tr(const char* text) { return QCoreApplication::translate("hc::ui::Circu
 std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDeviationPlot& plot,
                                                     const CircularReportContent& content)
 {
-    // Written to a temporary file and renamed over `path` only when complete: an existing report
-    // survives a failed export, and nobody sees a half-written one.
-    QSaveFile file(path);
+    // Made in memory, then written as every output is (storage::writeFileAtomically): every write
+    // checked, renamed over `path` only when complete, so an existing report survives a failed
+    // export (a full disk) and nobody sees a half-written one. A folder, FIFO or device is
+    // refused before anything is made.
+    if (const auto target = storage::checkOutputTarget(path); !target)
+        return std::unexpected(tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), target.error().message));
+    QBuffer file;
     if (!file.open(QIODevice::WriteOnly))
-        return std::unexpected(tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+        return std::unexpected(tr("cannot make the PDF report: %1").arg(file.errorString()));
     QPdfWriter writer(&file);
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
@@ -109,10 +115,10 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
     }
     if (!painter.end())
         return std::unexpected(tr("the PDF report '%1' could not be completed").arg(QDir::toNativeSeparators(path)));
-    if (file.size() == 0)
-        return std::unexpected(tr("the PDF report '%1' is empty (disk full?)").arg(QDir::toNativeSeparators(path)));
-    if (!file.commit())
-        return std::unexpected(tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+    if (file.data().isEmpty())
+        return std::unexpected(tr("the PDF report '%1' could not be made (it came out empty)").arg(QDir::toNativeSeparators(path)));
+    if (const auto written = storage::writeFileAtomically(path, file.data()); !written)
+        return std::unexpected(tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), written.error().message));
     return {};
 }
 

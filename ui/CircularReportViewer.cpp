@@ -224,8 +224,8 @@ void CircularReportViewer::refresh()
 
 std::expected<void, QString> CircularReportViewer::exportPng(const QString& path, int width, int height)
 {
-    if (!m_plot->savePng(path, width, height))
-        return std::unexpected(tr("cannot write the image '%1'").arg(QDir::toNativeSeparators(path)));
+    if (const auto saved = m_plot->savePng(path, width, height); !saved)
+        return std::unexpected(tr("cannot write the image '%1': %2").arg(QDir::toNativeSeparators(path), saved.error()));
     return {};
 }
 

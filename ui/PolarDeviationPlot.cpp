@@ -1,7 +1,10 @@
 #include "ui/PolarDeviationPlot.h"
 
+#include "storage/AtomicFile.h"
+
 #include <qcustomplot.h>
 
+#include <QBuffer>
 #include <QLocale>
 #include <QVBoxLayout>
 
@@ -276,9 +279,19 @@ QPixmap PolarDeviationPlot::toPixmap(int width, int height)
     return m_plot->toPixmap(width, height);
 }
 
-bool PolarDeviationPlot::savePng(const QString& path, int width, int height)
+std::expected<void, QString> PolarDeviationPlot::savePng(const QString& path, int width, int height)
 {
-    return m_plot->savePng(path, width, height);
+    // Encoded in memory, then written as every output is (storage::writeFileAtomically): a full
+    // disk fails and keeps the old image; a folder, FIFO or device is refused.
+    if (const auto target = storage::checkOutputTarget(path); !target)
+        return std::unexpected(target.error().message);
+    QByteArray png;
+    QBuffer buffer(&png);
+    if (!buffer.open(QIODevice::WriteOnly) || !m_plot->toPixmap(width, height).save(&buffer, "PNG"))
+        return std::unexpected(tr("the image could not be encoded"));
+    if (const auto written = storage::writeFileAtomically(path, png); !written)
+        return std::unexpected(written.error().message);
+    return {};
 }
 
 void PolarDeviationPlot::render(QCPPainter& painter, const QRectF& rect)

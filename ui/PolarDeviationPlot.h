@@ -9,6 +9,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <expected>
 #include <optional>
 
 class QCustomPlot;
@@ -67,7 +68,8 @@ public:
     QString scaleText() const;
 
     QPixmap toPixmap(int width, int height);
-    bool savePng(const QString& path, int width = 1000, int height = 800);
+    /// Write the plot as a PNG file (atomically, checked), or why not.
+    std::expected<void, QString> savePng(const QString& path, int width = 1000, int height = 800);
     /// Draw the plot into `rect` of `painter` (PDF reports), vector graphics. The plot is laid
     /// out at 900 px width and scaled; the device should be 96 dpi for the fonts to match.
     void render(QCPPainter& painter, const QRectF& rect);

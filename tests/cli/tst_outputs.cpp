@@ -3,6 +3,7 @@
 // stderr, and `calibrate S.csv` applies the session file's row limit as `import` does.
 
 #include "tests/ProcessRunner.h"
+#include "tests/SmallDisk.h"
 
 #include <QDir>
 #include <QFile>
@@ -10,12 +11,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include <sys/mount.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <functional>
 
 using namespace Qt::Literals::StringLiterals;
@@ -73,59 +70,6 @@ bool oneLine(const QString& err)
     return !body.trimmed().isEmpty() && !body.contains(u'\n') && !body.contains(u'\r');
 }
 
-/// A real, small file system: a 200 kB tmpfs mounted on `dir`, unmounted at the end.
-class SmallDisk {
-public:
-    explicit SmallDisk(const QString& dir) : m_dir(dir)
-    {
-        if (::geteuid() != 0) {
-            m_why = u"not root: mounting a 200 kB tmpfs needs root (the CI runs the suite as root)"_s;
-            return;
-        }
-        if (::mount("tmpfs", QFile::encodeName(dir).constData(), "tmpfs", MS_NOSUID | MS_NODEV, "size=200k,mode=0700") != 0) {
-            m_why = u"cannot mount a tmpfs on %1: %2"_s.arg(dir, QString::fromLocal8Bit(std::strerror(errno)));
-            return;
-        }
-        m_mounted = true;
-    }
-    ~SmallDisk()
-    {
-        if (m_mounted)
-            ::umount2(QFile::encodeName(m_dir).constData(), MNT_DETACH);
-    }
-    SmallDisk(const SmallDisk&) = delete;
-    SmallDisk& operator=(const SmallDisk&) = delete;
-
-    bool mounted() const { return m_mounted; }
-    QString whyNot() const { return m_why; }
-
-    /// Fill it to the last block with `name`; false when it did not fill up.
-    bool fill(const QString& name)
-    {
-        QFile f(m_dir + u'/' + name);
-        if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
-            return false;
-        const QByteArray block(4096, 'f');
-        for (int i = 0; i < 10000; ++i)
-            if (f.write(block) != block.size())
-                break;
-        // The tail of the last page: single bytes until even those are refused.
-        while (f.write("f", 1) == 1) {
-        }
-        f.close();
-        QFile probe(m_dir + u"/probe"_s);
-        const bool full = probe.open(QIODevice::WriteOnly | QIODevice::Unbuffered) && probe.write("x", 1) != 1;
-        probe.close();
-        probe.remove();
-        return full;
-    }
-
-private:
-    QString m_dir;
-    bool m_mounted = false;
-    QString m_why;
-};
-
 } // namespace
 
 class TestOutputs final : public QObject {
@@ -160,7 +104,7 @@ void TestOutputs::fullDiskIsAnError()
 {
     const QString mountPoint = m_dir.filePath(u"disk"_s);
     QVERIFY(QDir().mkpath(mountPoint));
-    SmallDisk disk(mountPoint);
+    hc::test::SmallDisk disk(mountPoint);
     if (!disk.mounted())
         QSKIP(qPrintable(disk.whyNot()));
 

@@ -1,4 +1,5 @@
 #include "UiTestSupport.h"
+#include "tests/SmallDisk.h"
 
 #include "storage/TraceFile.h"
 #include "ui/CircularFiguresModel.h"
@@ -7,13 +8,17 @@
 
 #include <QAbstractItemModelTester>
 #include <QCheckBox>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QListWidget>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <sys/stat.h>
 
 using namespace Qt::Literals::StringLiterals;
 using hc::ui::CircularFiguresModel;
@@ -98,6 +103,53 @@ private slots:
         list->item(1)->setCheckState(Qt::Unchecked);
         QCOMPARE(viewer.plot()->curveCount(), 2);
         QCOMPARE(viewer.figuresModel()->columnCount(), 1);
+    }
+
+    void exportsAreCheckedWrites()
+    {
+        // PNG and PDF go through storage's one writer: a folder or FIFO is refused and left as
+        // it is, and a full disk is an error that keeps the old file.
+        CircularReportViewer viewer;
+        QVERIFY(viewer.importTrace(writeTrace(u"checked.csv"_s, 12, -7, 4)).has_value());
+        QTemporaryDir dir;
+        const QString fifo = dir.filePath(u"fifo"_s), folder = dir.filePath(u"folder"_s);
+        QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+        QVERIFY(QDir().mkdir(folder));
+        for (const QString& target : {fifo, folder}) {
+            const auto png = viewer.exportPng(target, 400, 300);
+            QVERIFY2(!png && png.error().contains(u"not a regular file"_s), png ? "PNG written" : qPrintable(png.error()));
+            const auto pdf = viewer.exportPdf(target);
+            QVERIFY2(!pdf && pdf.error().contains(u"not a regular file"_s), pdf ? "PDF written" : qPrintable(pdf.error()));
+        }
+        struct stat st {};
+        QVERIFY(::lstat(QFile::encodeName(fifo).constData(), &st) == 0 && S_ISFIFO(st.st_mode));
+        QVERIFY(QFileInfo(folder).isDir() && QDir(folder).isEmpty());
+        QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot), (QStringList{u"fifo"_s, u"folder"_s}));
+
+        const QString mountPoint = dir.filePath(u"disk"_s);
+        QVERIFY(QDir().mkdir(mountPoint));
+        hc::test::SmallDisk disk(mountPoint);
+        if (!disk.mounted())
+            QSKIP(qPrintable(disk.whyNot()));
+        const QByteArray good = "a good file that a failed export must leave as it is\n";
+        const QString png = mountPoint + u"/plot.png"_s, pdf = mountPoint + u"/report.pdf"_s;
+        for (const QString& path : {png, pdf}) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly) && f.write(good) == good.size());
+        }
+        QVERIFY(disk.fill(u"filler"_s));
+        const QStringList before = QDir(mountPoint).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot);
+        const auto pngWritten = viewer.exportPng(png, 800, 700);
+        QVERIFY2(!pngWritten && pngWritten.error().contains(png), pngWritten ? "PNG written onto a full disk" : qPrintable(pngWritten.error()));
+        const auto pdfWritten = viewer.exportPdf(pdf);
+        QVERIFY2(!pdfWritten && pdfWritten.error().contains(pdf), pdfWritten ? "PDF written onto a full disk" : qPrintable(pdfWritten.error()));
+        QVERIFY(!viewer.exportPng(mountPoint + u"/new.png"_s, 800, 700));
+        for (const QString& path : {png, pdf}) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QVERIFY2(f.readAll() == good, qPrintable(path + u" was changed"_s));
+        }
+        QCOMPARE(QDir(mountPoint).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot), before);
     }
 
     void exportPngAndPdf()
