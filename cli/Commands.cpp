@@ -5,7 +5,9 @@
 #include <QJsonDocument>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 using namespace Qt::Literals::StringLiterals;
@@ -57,14 +59,30 @@ QString usage()
     return text;
 }
 
+namespace {
+
+/// The result on stdout, checked as a file is: a stdout redirected onto a full disk is an error
+/// (exit 1, one line), not a truncated result with exit 0.
+int writeStdout(const CommandInfo& command, const QByteArray& bytes)
+{
+    errno = 0;
+    const std::size_t written = std::fwrite(bytes.constData(), 1, static_cast<std::size_t>(bytes.size()), stdout);
+    if (std::fflush(stdout) == 0 && written == static_cast<std::size_t>(bytes.size()) && !std::ferror(stdout))
+        return 0;
+    const QString reason = errno != 0 ? QString::fromLocal8Bit(std::strerror(errno)) : u"write error"_s;
+    std::fputs(qPrintable(u"hybridcal %1: cannot write the result to standard output: %2\n"_s.arg(command.spec.name, reason)), stderr);
+    return 1;
+}
+
+} // namespace
+
 int runCommand(const CommandInfo& command, const QStringList& words)
 {
     CommandResult result = std::unexpected(CommandError{});
     try {
         const auto args = Arguments::parse(command.spec, words);
         if (args && args->helpRequested()) {
-            std::fputs(qPrintable(helpText(command.spec)), stdout);
-            return 0;
+            return writeStdout(command, helpText(command.spec).toUtf8());
         }
         result = args ? command.run(*args) : std::unexpected(args.error());
     } catch (const std::exception& e) {
@@ -76,10 +94,7 @@ int runCommand(const CommandInfo& command, const QStringList& words)
         return result.error().exitCode;
     }
     const QJsonDocument document = result->isArray() ? QJsonDocument(result->toArray()) : QJsonDocument(result->toObject());
-    const QByteArray json = document.toJson(QJsonDocument::Indented);
-    std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), stdout);
-    std::fflush(stdout);
-    return 0;
+    return writeStdout(command, document.toJson(QJsonDocument::Indented));
 }
 
 QJsonArray jsonArray(const Eigen::VectorXd& v)

@@ -82,6 +82,8 @@ private slots:
     void ceresNeverFloodsStderr_data();
     void ceresNeverFloodsStderr();
     void calibrateHasTheImportRowLimit();
+    void resultOntoAFullStdout_data();
+    void resultOntoAFullStdout();
 
 private:
     QTemporaryDir m_dir;
@@ -282,6 +284,32 @@ void TestOutputs::calibrateHasTheImportRowLimit()
     const Run stored = hc::test::runProcess({u"import"_s, input, u"--profile"_s, kProfile, u"--db"_s, db}, options);
     QVERIFY2(stored.exitCode == 0, qPrintable(stored.err));
     QCOMPARE(stored.json()[u"measurements"_s].toInt(), 100'000);
+}
+
+void TestOutputs::resultOntoAFullStdout_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::newRow("fk") << QStringList{u"fk"_s, u"--joints"_s, u"10,-10,50,150,10"_s};
+    QTest::newRow("help") << QStringList{u"fk"_s, u"--help"_s};
+    QTest::newRow("sessions") << QStringList{u"sessions"_s, u"--db"_s, m_db};
+}
+
+void TestOutputs::resultOntoAFullStdout()
+{
+    // `hybridcal fk … > out.json` on a full disk: the result is lost, so the exit code says so.
+    // /dev/full refuses every write with ENOSPC (it is only opened for writing, as a shell would).
+    if (!QFileInfo::exists(u"/dev/full"_s))
+        QSKIP("no /dev/full");
+    QFETCH(QStringList, arguments);
+    QProcess p;
+    p.setStandardOutputFile(u"/dev/full"_s);
+    p.start(hc::test::hybridcalExecutable(), arguments);
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QCOMPARE(p.exitCode(), 1);
+    QVERIFY2(oneLine(err), qPrintable(err));
+    QVERIFY2(err.contains(u"cannot write the result to standard output"_s), qPrintable(err));
 }
 
 QTEST_GUILESS_MAIN(TestOutputs)
