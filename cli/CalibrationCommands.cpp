@@ -121,6 +121,8 @@ QString errorsLabel(const QString& errors) { return errors == u"paper" || errors
 
 static CommandResult runSimulate(const Arguments& args)
 {
+    if (const auto targets = checkOutputTargets(args, {u"out"_s, u"truth-out"_s}); !targets)
+        return std::unexpected(targets.error());
     const auto errors = args.required(u"errors"_s);
     const auto out = args.required(u"out"_s);
     const auto seed = args.seed(u"seed"_s);
@@ -189,6 +191,8 @@ static CommandResult runSimulate(const Arguments& args)
 
 static CommandResult runCalibrate(const Arguments& args)
 {
+    if (const auto targets = checkOutputTargets(args, {u"out"_s, u"report"_s}); !targets)
+        return std::unexpected(targets.error());
     if (args.has(u"session"_s))
         return runCalibrateStored(args);
     if (args.has(u"db"_s))

@@ -1,5 +1,6 @@
 #include "cli/Commands.h"
 
+#include "storage/AtomicFile.h"
 #include "storage/ParameterFile.h"
 
 #include <QJsonDocument>
@@ -95,6 +96,15 @@ int runCommand(const CommandInfo& command, const QStringList& words)
     }
     const QJsonDocument document = result->isArray() ? QJsonDocument(result->toArray()) : QJsonDocument(result->toObject());
     return writeStdout(command, document.toJson(QJsonDocument::Indented));
+}
+
+std::expected<void, CommandError> checkOutputTargets(const Arguments& args, const QStringList& options)
+{
+    for (const QString& option : options)
+        if (args.has(option))
+            if (const auto target = storage::checkOutputTarget(args.value(option)); !target)
+                return std::unexpected(CommandError{target.error().toString()});
+    return {};
 }
 
 QJsonArray jsonArray(const Eigen::VectorXd& v)

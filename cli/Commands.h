@@ -52,6 +52,9 @@ solver::CalibrationSummary calibrateRepeated(const model::MachineGeometry& geome
 /// Exit 2 when the input was refused before solving, 1 when the computation failed.
 CommandError calibrationFailure(const solver::CalibrationSummary& summary);
 /// `--out` (model with 1σ and `source` metadata) and `--report`, written together or not at all.
+/// The targets of the output options among `options` that are given: refused (exit 2, naming
+/// the path) when one exists and is not a regular file, before the command does any work.
+std::expected<void, CommandError> checkOutputTargets(const Arguments& args, const QStringList& options);
 std::expected<void, CommandError> writeCalibrationOutputs(const Arguments& args, const solver::CalibrationSummary& summary,
                                                           const QJsonObject& report, const QJsonObject& source);
 /// `calibrate --session ID`: calibrate a stored session and store the result (StoredCalibrationCommand.cpp).

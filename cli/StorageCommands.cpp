@@ -134,6 +134,8 @@ CommandResult runExportSession(const Arguments& args)
     const auto out = args.required(u"out"_s);
     if (!out)
         return std::unexpected(out.error());
+    if (const auto target = checkOutputTargets(args, {u"out"_s}); !target)
+        return std::unexpected(target.error());
     auto db = openDatabase(args, core::DatabaseCreation::MustExist);
     if (!db)
         return std::unexpected(db.error());

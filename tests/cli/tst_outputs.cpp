@@ -171,6 +171,11 @@ void TestOutputs::outputsAreRegularFiles_data()
     QTest::newRow("folder, simulate --truth-out") << u"folder"_s << u"simulate --truth-out"_s;
     QTest::newRow("folder, calibrate --out") << u"folder"_s << u"calibrate --out"_s;
     QTest::newRow("folder, calibrate --report") << u"folder"_s << u"calibrate --report"_s;
+    // Refused before any work: the missing session file, the unknown stored session and the
+    // missing database are not even looked at.
+    QTest::newRow("FIFO, calibrate of a missing file") << u"fifo"_s << u"calibrate missing.csv --out"_s;
+    QTest::newRow("FIFO, calibrate --session --report") << u"fifo"_s << u"calibrate --session --report"_s;
+    QTest::newRow("folder, export from a missing database") << u"folder"_s << u"export missing db --out"_s;
 }
 
 void TestOutputs::outputsAreRegularFiles()
@@ -195,8 +200,14 @@ void TestOutputs::outputsAreRegularFiles()
         arguments = {u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, other, u"--truth-out"_s, target};
     else if (option == u"calibrate --out")
         arguments = {u"calibrate"_s, m_session, u"--out"_s, target, u"--report"_s, other};
-    else
+    else if (option == u"calibrate --report")
         arguments = {u"calibrate"_s, m_session, u"--out"_s, other, u"--report"_s, target};
+    else if (option == u"calibrate missing.csv --out")
+        arguments = {u"calibrate"_s, dir.filePath(u"missing.csv"_s), u"--out"_s, target};
+    else if (option == u"calibrate --session --report")
+        arguments = {u"calibrate"_s, u"--session"_s, u"999"_s, u"--db"_s, m_db, u"--report"_s, target};
+    else
+        arguments = {u"export"_s, u"--session"_s, u"1"_s, u"--out"_s, target, u"--db"_s, dir.filePath(u"missing.sqlite"_s)};
     hc::test::ProcessOptions options;
     options.timeoutMs = 60000;
     const Run r = hc::test::runProcess(arguments, options);
