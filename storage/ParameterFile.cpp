@@ -1,5 +1,7 @@
 #include "storage/ParameterFile.h"
 
+#include "storage/DisplayText.h"
+
 #include "storage/CsvReader.h"
 #include "storage/NumberFormat.h"
 #include "storage/SessionFile.h"
@@ -62,15 +64,15 @@ std::expected<model::ErrorParameters, FileError> readGroups(const QJsonObject& o
         const auto group = groupOf(it.key());
         if (!group)
             return std::unexpected(errorAtKey(bytes, file, it.key(),
-                                              u"%1unknown group '%2' (expected serial, centre, legs)"_s.arg(context, it.key())));
+                                              u"%1unknown group '%2' (expected serial, centre, legs)"_s.arg(context, displayText(it.key()))));
         if (!it.value().isObject())
-            return std::unexpected(errorAtKey(bytes, file, it.key(), u"%1'%2' must be an object of name: value"_s.arg(context, it.key())));
+            return std::unexpected(errorAtKey(bytes, file, it.key(), u"%1'%2' must be an object of name: value"_s.arg(context, displayText(it.key()))));
         const QJsonObject values = it.value().toObject();
         for (auto v = values.begin(); v != values.end(); ++v) {
             const auto index = model::parameterIndex(v.key().toStdString());
             if (!index || model::parameterCatalogue()[static_cast<std::size_t>(*index)].group != *group)
                 return std::unexpected(errorAtKey(bytes, file, v.key(),
-                                                  u"%1unknown parameter '%2' in group '%3'"_s.arg(context, v.key(), it.key()), it.key()));
+                                                  u"%1unknown parameter '%2' in group '%3'"_s.arg(context, displayText(v.key()), it.key()), it.key()));
             if (!v.value().isDouble() || !std::isfinite(v.value().toDouble()))
                 return std::unexpected(errorAtKey(bytes, file, v.key(),
                                                   u"%1parameter '%2' must be a finite number"_s.arg(context, v.key()), it.key()));
@@ -149,10 +151,10 @@ std::expected<ParameterFileContent, FileError> parseParameters(const QByteArray&
         for (auto it = u.begin(); it != u.end(); ++it) {
             const QString want = it.key() == u"angle" ? u"arcsec"_s : it.key() == u"length" ? u"um"_s : QString();
             if (want.isEmpty())
-                return std::unexpected(errorAtKey(bytes, file, it.key(), u"unknown unit kind '%1' (expected angle, length)"_s.arg(it.key()), u"units"_s));
+                return std::unexpected(errorAtKey(bytes, file, it.key(), u"unknown unit kind '%1' (expected angle, length)"_s.arg(displayText(it.key())), u"units"_s));
             if (it.value().toString() != want)
                 return std::unexpected(errorAtKey(bytes, file, it.key(),
-                                                  u"%1 unit must be \"%2\" (conventions §3), not \"%3\""_s.arg(it.key(), want, it.value().toVariant().toString()),
+                                                  u"%1 unit must be \"%2\" (conventions §3), not \"%3\""_s.arg(it.key(), want, displayText(it.value().toVariant().toString())),
                                                   u"units"_s));
         }
     }
@@ -176,7 +178,7 @@ std::expected<ParameterFileContent, FileError> parseParameters(const QByteArray&
         } else if (groupOf(key)) {
             groups.insert(key, it.value());
         } else {
-            return std::unexpected(errorAtKey(bytes, file, key, u"unknown key '%1'"_s.arg(key)));
+            return std::unexpected(errorAtKey(bytes, file, key, u"unknown key '%1'"_s.arg(displayText(key))));
         }
     }
     auto values = readGroups(groups, bytes, file, QString());

@@ -1,5 +1,7 @@
 #include "storage/ProfileFile.h"
 
+#include "storage/DisplayText.h"
+
 #include "storage/StrictJson.h"
 
 #include <optional>
@@ -39,7 +41,7 @@ struct Reader {
     {
         for (auto it = o.begin(); it != o.end(); ++it)
             if (!keys.contains(it.key()))
-                fail(u"unknown key '%1'%2 (expected %3)"_s.arg(it.key(), where, keys.join(u", "_s)));
+                fail(u"unknown key '%1'%2 (expected %3)"_s.arg(displayText(it.key()), where, keys.join(u", "_s)));
     }
     double positive(const QJsonObject& o, const QString& key, const QString& where, double max = 1e6)
     {

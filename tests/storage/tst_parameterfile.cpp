@@ -67,6 +67,13 @@ void TestParameterFile::refused_data()
     QTest::newRow("not JSON") << QByteArray("{\"format\": \"hybridcal-params/1\",\n \"serial\": {\"u1y\": 1,}}") << 2 << u"trailing commas are not JSON"_s;
     QTest::newRow("NaN literal") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\"u1y\": NaN}}") << 2 << u"unexpected character 'N'"_s;
     QTest::newRow("string value") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\n\"u1y\": \"nan\"}}") << 3 << u"finite number"_s;
+    const QByteArray huge(10 * 1024 * 1024, 'k');
+    QTest::newRow("10 MB unknown key") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"" + huge + "\": 1}") << 2
+                                       << u"unknown key 'kkkkkkkkkk"_s;
+    QTest::newRow("10 MB unknown parameter") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\"" + huge + "\": 1}}") << 2
+                                             << u"unknown parameter 'kkkkkkkkkk"_s;
+    QTest::newRow("10 MB unknown unit kind") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"units\": {\"" + huge + "\": \"um\"}}") << 2
+                                             << u"unknown unit kind 'kkkkkkkkkk"_s;
     QTest::newRow("unknown key") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"serial\": {\"u1y\": 1,\n \"u9q\": 2}}") << 3 << u"unknown parameter 'u9q'"_s;
     QTest::newRow("key in wrong group") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"legs\": {\"dcx\": 2}}") << 2 << u"unknown parameter 'dcx' in group 'legs'"_s;
     QTest::newRow("unknown group") << QByteArray("{\"format\": \"hybridcal-params/1\",\n\"wrist\": {}}") << 2 << u"unknown key 'wrist'"_s;
@@ -90,6 +97,8 @@ void TestParameterFile::refused()
     QCOMPARE(p.error().file, u"bad.json"_s);
     QCOMPARE(p.error().line, line);
     QVERIFY2(p.error().message.contains(message), qPrintable(p.error().toString()));
+    // One short line whatever the file holds (a 10 MB key is not echoed).
+    QVERIFY2(p.error().message.size() < 200 && !p.error().message.contains(u'\n'), qPrintable(p.error().message.left(300)));
 }
 
 QTEST_GUILESS_MAIN(TestParameterFile)

@@ -55,6 +55,9 @@ private slots:
         QByteArray unknown = good;
         unknown.replace("\"ra\":", "\"rx\": 1, \"ra\":");
         QTest::newRow("unknown geometry key") << unknown << u"unknown key 'rx' in geometry_mm"_s;
+        QByteArray hugeKey = good;
+        hugeKey.replace("\"ra\":", "\"" + QByteArray(10 * 1024 * 1024, 'r') + "\\u001b\": 1, \"ra\":");
+        QTest::newRow("10 MB unknown key") << hugeKey << u"unknown key 'rrrrrrrrrr"_s;
         QByteArray negative = good;
         negative.replace("\"stroke\": 800", "\"stroke\": -800");
         QTest::newRow("negative stroke") << negative << u"'stroke' in geometry_mm must be a positive number"_s;
@@ -78,7 +81,9 @@ private slots:
         const auto p = parseProfile(json, u"shop.json"_s);
         QVERIFY2(!p, json.constData());
         QVERIFY2(p.error().toString().startsWith(u"shop.json"_s), qPrintable(p.error().toString()));
-        QVERIFY2(p.error().message.contains(expected), qPrintable(p.error().toString()));
+        QVERIFY2(p.error().message.contains(expected), qPrintable(p.error().toString().left(300)));
+        // One short line whatever the file holds.
+        QVERIFY2(p.error().message.size() < 300 && !p.error().message.contains(u'\n'), qPrintable(p.error().message.left(300)));
     }
 };
 
