@@ -649,8 +649,12 @@
         <translation>der PDF-Bericht '%1' konnte nicht fertiggestellt werden</translation>
     </message>
     <message>
-        <source>the PDF report '%1' is empty (disk full?)</source>
-        <translation>der PDF-Bericht '%1' ist leer (Datenträger voll?)</translation>
+        <source>cannot make the PDF report: %1</source>
+        <translation>Der PDF-Bericht kann nicht erstellt werden: %1</translation>
+    </message>
+    <message>
+        <source>the PDF report '%1' could not be made (it came out empty)</source>
+        <translation>der PDF-Bericht „%1“ konnte nicht erstellt werden (er ist leer)</translation>
     </message>
 </context>
 <context>
@@ -724,10 +728,6 @@
         <translation> vs. </translation>
     </message>
     <message>
-        <source>cannot write the image '%1'</source>
-        <translation>das Bild '%1' kann nicht geschrieben werden</translation>
-    </message>
-    <message>
         <source>Circular test report</source>
         <translation>Kreisformtest-Bericht</translation>
     </message>
@@ -766,6 +766,10 @@
     <message>
         <source>PDF documents (*.pdf)</source>
         <translation>PDF-Dokumente (*.pdf)</translation>
+    </message>
+    <message>
+        <source>cannot write the image '%1': %2</source>
+        <translation>das Bild „%1“ kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
@@ -881,10 +885,6 @@
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <source>Finished with problems: %1</source>
-        <translation>Mit Problemen beendet: %1</translation>
-    </message>
-    <message>
         <source>Cancelled. Press “Solve again” to restart.</source>
         <translation>Abgebrochen. Klicken Sie auf „Neu berechnen“, um erneut zu starten.</translation>
     </message>
@@ -895,6 +895,18 @@
     <message>
         <source>Solving %1 measurements…</source>
         <translation>%1 Messungen werden ausgewertet…</translation>
+    </message>
+    <message>
+        <source>Not a result: %1. The review page shows the fit and offers the refit.</source>
+        <translation>Kein Ergebnis: %1. Die Prüfseite zeigt die Anpassung und bietet die neue Anpassung an.</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Solving %1 of %2 measurements (left out: %3)…</source>
+        <translation>%1 von %2 Messungen werden gelöst (ausgelassen: %3)…</translation>
     </message>
 </context>
 <context>
@@ -1246,6 +1258,10 @@ bold circle: each direction's least-squares circle
         <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
 fetter Kreis: Ausgleichskreis jeder Richtung
 (Mittelpunkt und Radius entfernt), R %2 mm nominal</translation>
+    </message>
+    <message>
+        <source>the image could not be encoded</source>
+        <translation>das Bild konnte nicht kodiert werden</translation>
     </message>
 </context>
 <context>
@@ -1608,6 +1624,22 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>&lt;p style='color:#b00020'&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
         <translation>&lt;p style='color:#b00020'&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>This fit is not a result: %1.</source>
+        <translation>Diese Anpassung ist kein Ergebnis: %1.</translation>
+    </message>
+    <message>
+        <source>Refit without pose %1</source>
+        <translation>Ohne Pose %1 neu anpassen</translation>
+    </message>
+    <message>
+        <source>Refit without poses %1</source>
+        <translation>Ohne Posen %1 neu anpassen</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Left out of the fit at your request: poses %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Auf Ihren Wunsch aus der Anpassung ausgelassen: Posen %1.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
