@@ -44,6 +44,7 @@ hybridcal_add_test(storage/tst_migrations.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_importers.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_reliability.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_fuzz.cpp LIBS hybridcal_storage)
+hybridcal_add_test(storage/tst_fuzzdatabase.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_databasesafety.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_cli.cpp LIBS hybridcal_storage)
 add_dependencies(storage_tst_cli hybridcal) # runs build/bin/hybridcal
