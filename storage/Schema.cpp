@@ -175,6 +175,13 @@ std::expected<void, StorageError> migrateTo4(Database& db)
     });
 }
 
+std::expected<void, StorageError> migrateTo5(Database& db)
+{
+    // Version 3 moved the notes into session_notes and left sessions.notes_text empty: the column
+    // is dropped instead of being written as '' for ever (SQLite 3.35+, PostgreSQL).
+    return runAll(db, {u"ALTER TABLE sessions DROP COLUMN notes_text"_s});
+}
+
 } // namespace
 
 std::expected<void, StorageError> applyMigration(Database& db, int version)
@@ -184,6 +191,7 @@ std::expected<void, StorageError> applyMigration(Database& db, int version)
     case 2: return migrateTo2(db);
     case 3: return migrateTo3(db);
     case 4: return migrateTo4(db);
+    case 5: return migrateTo5(db);
     default:
         return std::unexpected(StorageError{StorageError::Code::Sql, u"no migration to schema version %1"_s.arg(version)});
     }

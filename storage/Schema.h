@@ -17,7 +17,8 @@ inline constexpr const char16_t* kPaperPrototypeName = u"Paper prototype (Table 
 /// caller's transaction. Version 1 is the first schema (with the prototype profile); 2 adds
 /// circular tests; 3 moves session notes from one text column into their own table; 4 stores
 /// each circular test's role ('before', or 'after' = verifies a calibration) so that deleting
-/// a calibration does not turn its verification tests into "before" tests.
+/// a calibration does not turn its verification tests into "before" tests; 5 drops the emptied
+/// sessions.notes_text column.
 std::expected<void, StorageError> applyMigration(Database& db, int version);
 
 } // namespace hc::storage

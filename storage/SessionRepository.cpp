@@ -71,14 +71,14 @@ std::expected<qint64, StorageError> SessionRepository::add(const SessionRecord& 
         auto id = m_db.insert(
             u"INSERT INTO sessions (profile_id, created, operator_name, centre_x_mm, centre_y_mm, centre_z_mm, bar_length_mm, "
             "temperature_c, plan, plan_points, plan_radius_mm, plan_tilt_limit_deg, source_kind, source_file, source_sha256, "
-            "source_seed, source_truth, notes_text, measurement_count) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+            "source_seed, source_truth, measurement_count) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
             {s.profileId, s.created.isValid() ? sql::timestamp(s.created) : sql::now(), sql::text(s.operatorName),
              s.centre.x(), s.centre.y(), s.centre.z(), s.barLengthMm, sql::optionalNumber(s.temperatureC),
              sql::text(s.planning.plan), s.planning.points, s.planning.radiusMm, s.planning.tiltLimitDeg,
              sourceKind(s.source.kind), sql::text(s.source.fileName), sql::text(s.source.sha256),
              QString::number(s.source.seed), s.source.truth ? QVariant(truth) : QVariant(QMetaType::fromType<QString>()),
-             u""_s, static_cast<int>(s.rows.size())});
+             static_cast<int>(s.rows.size())});
         if (!id)
             return id;
         auto row = m_db.prepare(

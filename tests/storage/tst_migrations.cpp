@@ -261,11 +261,16 @@ void TestMigrations::upgradesShippedV1Fixture()
         QVERIFY2(db, db ? "" : qPrintable(db.error().message));
         QCOMPARE(*db->schemaVersion(), target);
         QCOMPARE(v1Content(*db), original);
-        auto notes = db->run(u"SELECT notes_text FROM sessions"_s);
-        QVERIFY(notes && notes->next());
-        // Version 3 moved the notes into session_notes; before it they are still in the column.
-        QCOMPARE(notes->value(0).toString(), target < 3 ? u"note: first run\noperator: M. Müller\nempty: \n"_s : u""_s);
-        notes->finish();
+        if (target < 5) {
+            auto notes = db->run(u"SELECT notes_text FROM sessions"_s);
+            QVERIFY(notes && notes->next());
+            // Version 3 moved the notes into session_notes; before it they are still in the column.
+            QCOMPARE(notes->value(0).toString(), target < 3 ? u"note: first run\noperator: M. Müller\nempty: \n"_s : u""_s);
+            notes->finish();
+        } else {
+            // Version 5 dropped the emptied column.
+            QVERIFY(!db->run(u"SELECT notes_text FROM sessions"_s).has_value());
+        }
         if (target >= 3) {
             auto moved = db->run(u"SELECT count(*) FROM session_notes"_s);
             QVERIFY(moved && moved->next());
