@@ -74,4 +74,68 @@ std::expected<void, FileError> writeFilesAtomically(const QList<QPair<QString, Q
     return {};
 }
 
+AtomicStreamWriter::AtomicStreamWriter(QString path, qsizetype bufferBytes)
+    : m_path(std::move(path)), m_capacity(bufferBytes)
+{
+    m_buffer.reserve(m_capacity);
+}
+
+AtomicStreamWriter::~AtomicStreamWriter() = default; // an uncommitted QSaveFile removes its temporary
+
+std::expected<void, FileError> AtomicStreamWriter::open()
+{
+    if (auto target = checkOutputTarget(m_path); !target)
+        return std::unexpected(target.error());
+    m_file = std::make_unique<QSaveFile>(m_path);
+    if (!m_file->open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
+        m_error = writeError(m_path, *m_file);
+        return std::unexpected(*m_error);
+    }
+    return {};
+}
+
+std::expected<void, FileError> AtomicStreamWriter::flushBuffer()
+{
+    if (m_error)
+        return std::unexpected(*m_error);
+    if (!m_file) {
+        m_error = FileError{m_path, 0, 0, u"cannot write: the file was not opened"_s};
+        return std::unexpected(*m_error);
+    }
+    qint64 written = 0;
+    while (written < m_buffer.size()) {
+        const qint64 n = m_file->write(m_buffer.constData() + written, m_buffer.size() - written);
+        if (n <= 0) {
+            m_error = writeError(m_path, *m_file);
+            return std::unexpected(*m_error);
+        }
+        written += n;
+    }
+    m_buffer.clear();
+    return {};
+}
+
+std::expected<void, FileError> AtomicStreamWriter::write(QByteArrayView bytes)
+{
+    if (m_error)
+        return std::unexpected(*m_error);
+    m_buffer.append(bytes);
+    m_total += bytes.size();
+    if (m_buffer.size() >= m_capacity)
+        return flushBuffer();
+    return {};
+}
+
+std::expected<void, FileError> AtomicStreamWriter::commit()
+{
+    if (auto flushed = flushBuffer(); !flushed)
+        return flushed;
+    if (!m_file->flush() || !m_file->commit()) {
+        m_error = writeError(m_path, *m_file);
+        return std::unexpected(*m_error);
+    }
+    m_file.reset();
+    return {};
+}
+
 } // namespace hc::storage

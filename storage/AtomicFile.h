@@ -12,6 +12,10 @@
 #include <QString>
 
 #include <expected>
+#include <memory>
+#include <optional>
+
+class QSaveFile;
 
 namespace hc::storage {
 
@@ -24,5 +28,34 @@ std::expected<void, FileError> writeFileAtomically(const QString& path, const QB
 /// Write several files together: all are written to temporary files first, and none replaces
 /// its target unless every one was written.
 std::expected<void, FileError> writeFilesAtomically(const QList<QPair<QString, QByteArray>>& files);
+
+/// A file written as a stream (programs of a million blocks): bytes are collected in a buffer
+/// of `bufferBytes` and written when it fills, each write checked; nothing replaces the target
+/// until commit() succeeds, and a writer destroyed without commit leaves the target as it was.
+class AtomicStreamWriter final {
+public:
+    explicit AtomicStreamWriter(QString path, qsizetype bufferBytes = 1 << 20);
+    ~AtomicStreamWriter();
+    AtomicStreamWriter(const AtomicStreamWriter&) = delete;
+    AtomicStreamWriter& operator=(const AtomicStreamWriter&) = delete;
+
+    /// Opens the temporary file (refusing a target that is not a regular file).
+    std::expected<void, FileError> open();
+    /// Appends bytes; an error as soon as a write fails (later calls keep returning it).
+    std::expected<void, FileError> write(QByteArrayView bytes);
+    /// Writes what is buffered, syncs and renames over the target.
+    std::expected<void, FileError> commit();
+    qint64 bytesWritten() const { return m_total; }
+
+private:
+    std::expected<void, FileError> flushBuffer();
+
+    QString m_path;
+    std::unique_ptr<QSaveFile> m_file;
+    QByteArray m_buffer;
+    qsizetype m_capacity;
+    qint64 m_total = 0;
+    std::optional<FileError> m_error;
+};
 
 } // namespace hc::storage

@@ -3,6 +3,8 @@ add_library(hybridcal_storage STATIC
   FileError.h NumberFormat.h DisplayText.h
   CsvReader.cpp CsvReader.h
   AtomicFile.cpp AtomicFile.h
+  LineReader.cpp LineReader.h
+  AxisProgramFile.cpp AxisProgramFile.h
   SessionFile.cpp SessionFile.h
   TraceFile.cpp TraceFile.h
   ParameterFile.cpp ParameterFile.h

@@ -27,6 +27,7 @@ hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal
 hybridcal_add_test(storage/tst_parameterfile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_profilefile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_strictjson.cpp LIBS hybridcal_storage)
+hybridcal_add_test(storage/tst_axisprogramfile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(core/tst_job.cpp LIBS hybridcal_core)
 hybridcal_add_test(core/tst_jobs.cpp LIBS hybridcal_core)
 hybridcal_add_test(core/tst_truthpresets.cpp LIBS hybridcal_core)
