@@ -148,15 +148,14 @@ bool writable(const QString& path)
 }
 
 /// A read-only connection to an SQLite file that creates nothing beside it: a WAL-mode file
-/// whose -wal is absent (every change is in the file itself) is read as immutable, since a
-/// read-only WAL connection would otherwise create -wal and -shm (or fail in a read-only
-/// folder).
-/// `immutable` false: a plain read-only connection (which a WAL file needs while another
-/// connection may checkpoint into it).
-void setReadOnlyConnection(QSqlDatabase& db, const QString& path, bool walMode, int busyTimeoutMs, bool allowImmutable = true)
+/// whose -wal is absent (every change is in the file itself, no writer is connected) is read as
+/// immutable, since a read-only WAL connection would otherwise create -wal and -shm (or fail in a
+/// read-only folder). With a -wal there (a writer is connected, or one was killed), a plain
+/// read-only connection shares that writer's -wal and -shm and sees its committed changes.
+void setReadOnlyConnection(QSqlDatabase& db, const QString& path, bool walMode, int busyTimeoutMs)
 {
     const QString absolute = QFileInfo(path).absoluteFilePath();
-    const bool immutable = allowImmutable && walMode && !QFileInfo::exists(absolute + u"-wal"_s);
+    const bool immutable = walMode && !QFileInfo::exists(absolute + u"-wal"_s);
     db.setDatabaseName(QUrl::fromLocalFile(absolute).toString(QUrl::FullyEncoded) + (immutable ? u"?mode=ro&immutable=1"_s : u"?mode=ro"_s));
     db.setConnectOptions(u"QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI;QSQLITE_BUSY_TIMEOUT=%1"_s.arg(busyTimeoutMs));
 }
@@ -449,7 +448,10 @@ std::expected<void, StorageError> Database::openSqlite(const QString& location, 
     if (!header.startsWith(QByteArray("SQLite format 3\0", 16)))
         return std::unexpected(StorageError{Code::NotADatabase,
                                             u"'%1' is not a HybridCal database (not an SQLite file); give another --db or move the file away"_s.arg(location)});
-    const bool walMode = header.size() > 18 && header.at(18) == 2;
+    // SQLite opens a file through its WAL when the write version (byte 19) says so, and marks
+    // WAL files with 2 in the read version (byte 18) as well; either makes it a WAL file here,
+    // so that no read-only connection creates a -wal/-shm pair beside a damaged header.
+    const bool walMode = header.size() > 19 && (header.at(18) == 2 || header.at(19) == 2);
     const bool readOnly = options.readOnly || !writable(location);
     {
         ScopedConnection probe(u"QSQLITE"_s);
@@ -460,9 +462,12 @@ std::expected<void, StorageError> Database::openSqlite(const QString& location, 
         auto identity = identifySqlite(probe.db(), m_displayLocation, &unreadable);
         if (unreadable && walMode) {
             // Read as immutable, the file may have been checkpointed into by a writer that
-            // started meanwhile: once more with the WAL's locking.
+            // started meanwhile: once more, with the WAL's locking if that writer is still
+            // connected (its -wal is there), else immutable again (it has finished). Never a
+            // plain read-only connection without a -wal: it would create an empty -wal/-shm pair
+            // beside a file that is then refused as damaged.
             probe.db().close();
-            setReadOnlyConnection(probe.db(), location, walMode, options.busyTimeoutMs, false);
+            setReadOnlyConnection(probe.db(), location, walMode, options.busyTimeoutMs);
             if (probe.db().open())
                 identity = identifySqlite(probe.db(), m_displayLocation, &unreadable);
         }

@@ -86,11 +86,12 @@ private slots:
                 ++refused;
                 QVERIFY2(!db.error().message.isEmpty() && !db.error().message.contains(u'\n'), qPrintable(db.error().message));
                 QVERIFY2(readAll(path) == bytes, qPrintable(u"case %1: a refused file was changed: "_s.arg(c) + db.error().message));
-                // Known and still open (issue 13): a file damaged behind a valid header and schema entry
-                // can fail only after the writable connection switched it to WAL; the file itself is
-                // unchanged (checked above), but an empty -wal/-shm pair may be left beside it.
-                if (QFile::exists(path + u"-wal"_s) || QFile::exists(path + u"-shm"_s))
+                // A refusal leaves nothing beside the file either: no -wal, -shm or journal.
+                const bool beside = QFile::exists(path + u"-wal"_s) || QFile::exists(path + u"-shm"_s) || QFile::exists(path + u"-journal"_s);
+                if (beside) {
                     ++leftBeside;
+                    std::fprintf(stderr, "case %d left files beside it: %s\n", c, qPrintable(db.error().message));
+                }
                 continue;
             }
             ++opened;
@@ -110,6 +111,7 @@ private slots:
         std::fprintf(stderr, "mutated database files: %d cases, %d refused unchanged (%d left -wal/-shm beside), %d opened (%d with the session intact)\n",
                      kCases, refused, leftBeside, opened, intact);
         QVERIFY(refused > 0);
+        QCOMPARE(leftBeside, 0);
         QCOMPARE(refused + opened, kCases);
     }
 };
