@@ -6,6 +6,7 @@ add_library(hybridcal_solver STATIC
   Prototype.cpp Prototype.h
   Planning.cpp Planning.h
   Identification.cpp Identification.h
+  FitPlausibility.cpp FitPlausibility.h
   CircularAnalysis.cpp CircularAnalysis.h
   CircularTest.cpp CircularTest.h
   MonteCarlo.cpp MonteCarlo.h)
