@@ -8,6 +8,7 @@ add_library(hybridcal_storage STATIC
   ParameterFile.cpp ParameterFile.h
   StorageError.h
   Database.cpp Database.h
+  DatabaseIdentification.cpp DatabaseIdentification.h
   Schema.cpp Schema.h
   SqlValues.cpp SqlValues.h
   ProfileRepository.cpp ProfileRepository.h
