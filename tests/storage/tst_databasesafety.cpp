@@ -23,6 +23,7 @@
 #include <QTest>
 #include <QUrl>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 using namespace hc;
@@ -187,6 +188,7 @@ private slots:
     void exportKeepsOperatorAndNotes_data() { test::addBackendRows(); }
     void exportKeepsOperatorAndNotes();
     void refusedImportCreatesNothing();
+    void staleCreationFilesAreRemoved();
 };
 
 void TestDatabaseSafety::refusedDatabaseUntouched_data()
@@ -582,6 +584,79 @@ void TestDatabaseSafety::refusedImportCreatesNothing()
     const QString existing = dir.filePath(u"existing.sqlite"_s);
     QVERIFY(Database::open(existing));
     QVERIFY(checkImportProfile(existing, u"nope"_s));
+}
+
+namespace {
+
+/// The PID of a process that has ended (a child that exited and was reaped).
+qint64 deadPid()
+{
+    const pid_t child = ::fork();
+    if (child == 0)
+        ::_exit(0);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return child;
+}
+
+bool plant(const QString& path, const QDateTime& modified)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write("SQLite format 3\0half-built", 26) != 26)
+        return false;
+    f.close();
+    return f.open(QIODevice::ReadWrite) && f.setFileTime(modified, QFileDevice::FileModificationTime);
+}
+
+} // namespace
+
+void TestDatabaseSafety::staleCreationFilesAreRemoved()
+{
+    // A creation killed midway leaves .NAME.creating-PID-N (and its -journal). The next writable
+    // open removes those of processes that no longer run, and of a live PID that started after
+    // the file was written (a reused PID); a creation that may still be running is left alone.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"history.sqlite"_s);
+    const qint64 dead = deadPid();
+    QVERIFY(dead > 0);
+    const QString me = QString::number(QCoreApplication::applicationPid());
+    const QDateTime now = QDateTime::currentDateTime();
+    const QString killed = dir.filePath(u".history.sqlite.creating-%1-3"_s.arg(dead));
+    const QString killedJournal = killed + u"-journal"_s;
+    const QString reused = dir.filePath(u".history.sqlite.creating-%1-9"_s.arg(me)); // written before this process began
+    const QString running = dir.filePath(u".history.sqlite.creating-%1-4000"_s.arg(me));
+    const QString foreign = dir.filePath(u".history.sqlite.creating-notes"_s); // not a name we make
+    QVERIFY(plant(killed, now.addSecs(-60)));
+    QVERIFY(plant(killedJournal, now.addSecs(-60)));
+    QVERIFY(plant(reused, now.addDays(-3)));
+    QVERIFY(plant(running, now));
+    QVERIFY(plant(foreign, now.addDays(-3)));
+
+    {
+        HC_OPEN(db, path); // creates the database
+        QVERIFY(ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName)));
+    }
+    QVERIFY2(!QFile::exists(killed), qPrintable(folderContent(path).join(u", "_s)));
+    QVERIFY(!QFile::exists(killedJournal));
+    QVERIFY2(!QFile::exists(reused), "the file of a reused PID was kept");
+    QVERIFY2(QFile::exists(running), "a creation that may be running was removed");
+    QVERIFY(QFile::exists(foreign));
+
+    // Beside an existing database, a writable open tidies up as well; a read-only one does not.
+    QVERIFY(plant(killed, now.addSecs(-60)));
+    {
+        Database::Options readOnly;
+        readOnly.readOnly = true;
+        auto db = Database::open(path, readOnly);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+    }
+    QVERIFY2(QFile::exists(killed), "a read-only open removed a file");
+    {
+        HC_OPEN(db, path);
+        QVERIFY(!db.isReadOnly());
+    }
+    QVERIFY(!QFile::exists(killed));
+    QVERIFY(QFile::exists(running));
 }
 
 QTEST_GUILESS_MAIN(TestDatabaseSafety)
