@@ -12,6 +12,7 @@
 #include "storage/Schema.h"
 #include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
+#include "tests/SmallDisk.h"
 #include "tests/storage/StorageTestSupport.h"
 
 #include <QCryptographicHash>
@@ -189,6 +190,8 @@ private slots:
     void exportKeepsOperatorAndNotes();
     void refusedImportCreatesNothing();
     void staleCreationFilesAreRemoved();
+    void backupOnFullDiskChangesNothing_data();
+    void backupOnFullDiskChangesNothing();
 };
 
 void TestDatabaseSafety::refusedDatabaseUntouched_data()
@@ -657,6 +660,60 @@ void TestDatabaseSafety::staleCreationFilesAreRemoved()
     }
     QVERIFY(!QFile::exists(killed));
     QVERIFY(QFile::exists(running));
+}
+
+void TestDatabaseSafety::backupOnFullDiskChangesNothing_data()
+{
+    QTest::addColumn<int>("freeBytes");
+    QTest::newRow("disk full") << 0;
+    QTest::newRow("room for part of the copy") << 12 * 1024;
+}
+
+void TestDatabaseSafety::backupOnFullDiskChangesNothing()
+{
+    // The copy NAME.bak-vN before the first migration fails for lack of space: the migration does
+    // not run, the file stays byte-identical, no partial copy (nor -journal, -wal, -shm) remains,
+    // and the message is one line that names the copy.
+    QFETCH(int, freeBytes);
+    QTemporaryDir dir;
+    const QString mountPoint = dir.filePath(u"disk"_s);
+    QVERIFY(QDir().mkpath(mountPoint));
+    test::SmallDisk disk(mountPoint);
+    if (!disk.mounted())
+        QSKIP(qPrintable(disk.whyNot()));
+    const QString path = mountPoint + u"/v1.sqlite"_s;
+    QVERIFY(QFile::copy(test::testDataPath(u"storage/v1.sqlite"_s), path));
+    QVERIFY(QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner));
+    const QByteArray before = fileBytes(path);
+    {
+        // Room for `freeBytes` only: a reserve of that size, removed once the rest is full.
+        QFile reserve(mountPoint + u"/reserve"_s);
+        QVERIFY(reserve.open(QIODevice::WriteOnly));
+        QCOMPARE(reserve.write(QByteArray(freeBytes, 'r')), qint64(freeBytes));
+        reserve.close();
+        QVERIFY2(disk.fill(u"filler"_s), "the 200 kB tmpfs did not fill up");
+        QVERIFY(reserve.remove());
+    }
+    const QStringList folder = folderContent(path);
+
+    const auto db = Database::open(path);
+    QVERIFY2(!db, "a database was opened and upgraded without its backup copy");
+    const QString message = db.error().message;
+    QVERIFY2(!message.contains(u'\n'), qPrintable(message));
+    QVERIFY2(message.contains(path + u".bak-v1"_s), qPrintable(message));
+    QVERIFY2(message.contains(u"nothing was changed"_s), qPrintable(message));
+    QVERIFY2(message.size() < 400, qPrintable(message));
+    QVERIFY2(fileBytes(path) == before, "the database was changed although its backup failed");
+    QCOMPARE(folderContent(path), folder); // no partial backup, nothing beside the file
+
+    // With room again, the same file is copied and upgraded.
+    QVERIFY(QFile::remove(mountPoint + u"/filler"_s));
+    {
+        auto upgraded = Database::open(path);
+        QVERIFY2(upgraded, upgraded ? "" : qPrintable(upgraded.error().message));
+        QCOMPARE(*upgraded->schemaVersion(), Database::kSchemaVersion);
+    }
+    QCOMPARE(rawPragma(path + u".bak-v1"_s, u"user_version"_s), 1);
 }
 
 QTEST_GUILESS_MAIN(TestDatabaseSafety)
