@@ -1,5 +1,6 @@
 #include "app/Snapshot.h"
 
+#include "storage/AtomicFile.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/MainWindow.h"
 #include "ui/PolarDeviationPlot.h"
@@ -9,6 +10,7 @@
 #include "ui/wizard/WizardSupport.h"
 
 #include <QApplication>
+#include <QBuffer>
 #include <QCheckBox>
 #include <QDeadlineTimer>
 #include <QDir>
@@ -72,10 +74,18 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     auto save = [&](QWidget* widget, const QString& name) {
         settle();
         const QString path = dir.filePath(name);
-        if (widget->grab().save(path))
-            files << path;
+        // Encoded in memory, then written like every other output (storage/AtomicFile): checked
+        // write by write and renamed into place, so a full disk leaves no half picture.
+        QByteArray png;
+        QBuffer buffer(&png);
+        if (!buffer.open(QIODevice::WriteOnly) || !widget->grab().save(&buffer, "PNG")) {
+            problems << QApplication::translate("hc::app::Snapshot", "cannot encode %1 as PNG").arg(path);
+            return;
+        }
+        if (const auto written = storage::writeFileAtomically(path, png); !written)
+            problems << written.error().toString();
         else
-            problems << path;
+            files << path;
     };
 
     MainWindow window(temp.filePath(u"snapshot.sqlite"_s));

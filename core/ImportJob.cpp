@@ -12,36 +12,11 @@ namespace hc::core {
 
 namespace {
 
-Result<ImportJobResult> runImport(const ImportJobParams& p, JobContext<JobProgress>& context)
+/// The database to store into, opened once the file was read and checked; an error when the
+/// import was canceled before or while it opened (nothing is stored then).
+Result<storage::Database> openForStoring(const ImportJobParams& p, JobContext<JobProgress>& context, const QString& fileName)
 {
-    ImportJobResult result;
-    result.fileName = QFileInfo(p.path).fileName();
     const auto canceled = []() { return std::unexpected(Tr::tr("the import was canceled; nothing was stored")); };
-    context.report({0, 2, Tr::tr("reading %1").arg(result.fileName)});
-    if (p.kind == ImportJobParams::Kind::Trace) {
-        // Parse and analyse before connecting: a refused trace never touches the database.
-        auto record = prepareTraceImport(p.path);
-        if (!record)
-            return std::unexpected(record.error());
-        if (context.isCanceled())
-            return canceled();
-        record->profileId = p.profileId;
-        auto db = storage::Database::open(p.databaseLocation);
-        if (!db)
-            return std::unexpected(db.error().message);
-        if (context.isCanceled())
-            return canceled();
-        context.report({1, 2, Tr::tr("storing %1").arg(result.fileName)});
-        const auto id = storage::CircularTestRepository(*db).add(*record);
-        if (!id)
-            return std::unexpected(id.error().toString());
-        result.id = *id;
-        result.rows = static_cast<int>(record->trace.samples.size());
-        return result;
-    }
-    auto record = storage::readSessionForImport(p.path);
-    if (!record)
-        return std::unexpected(storage::fileRefused(record.error()).toString());
     if (context.isCanceled())
         return canceled();
     auto db = storage::Database::open(p.databaseLocation);
@@ -49,7 +24,39 @@ Result<ImportJobResult> runImport(const ImportJobParams& p, JobContext<JobProgre
         return std::unexpected(db.error().message);
     if (context.isCanceled())
         return canceled();
-    context.report({1, 2, Tr::tr("storing %1").arg(result.fileName)});
+    context.report({1, 2, Tr::tr("storing %1").arg(fileName)});
+    return std::move(*db);
+}
+
+Result<ImportJobResult> runImport(const ImportJobParams& p, JobContext<JobProgress>& context)
+{
+    ImportJobResult result;
+    result.fileName = QFileInfo(p.path).fileName();
+    context.report({0, 2, Tr::tr("reading %1").arg(result.fileName)});
+    if (p.kind == ImportJobParams::Kind::Trace) {
+        // Parse and analyse before connecting: a refused trace never touches the database.
+        auto record = prepareTraceImport(p.path);
+        if (!record)
+            return std::unexpected(record.error());
+        record->profileId = p.profileId;
+        auto db = openForStoring(p, context, result.fileName);
+        if (!db)
+            return std::unexpected(db.error());
+        const auto id = storage::CircularTestRepository(*db).add(*record);
+        if (!id)
+            return std::unexpected(id.error().toString());
+        result.id = *id;
+        result.rows = static_cast<int>(record->trace.samples.size());
+        record->id = *id;
+        result.trace = std::move(*record);
+        return result;
+    }
+    auto record = storage::readSessionForImport(p.path);
+    if (!record)
+        return std::unexpected(storage::fileRefused(record.error()).toString());
+    auto db = openForStoring(p, context, result.fileName);
+    if (!db)
+        return std::unexpected(db.error());
     const auto imported = storage::storeSession(*db, std::move(*record), p.profileId);
     if (!imported)
         return std::unexpected(imported.error().toString());

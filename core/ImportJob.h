@@ -1,8 +1,11 @@
 #pragma once
 
 #include "core/Job.h"
+#include "storage/Records.h"
 
 #include <QString>
+
+#include <optional>
 
 namespace hc::core {
 
@@ -20,6 +23,9 @@ struct ImportJobResult {
     qint64 id = 0;       ///< the new session or circular test
     int rows = 0;        ///< measurements or samples
     QString fileName;
+    /// A trace import: the test as stored (with its id and figures), for a viewer to show
+    /// without reading the file again.
+    std::optional<storage::CircularTestRecord> trace;
 };
 
 /// An import on a worker thread with its own database connection (each thread its own named

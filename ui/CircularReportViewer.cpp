@@ -255,6 +255,15 @@ void CircularReportViewer::importInteractively()
                                                       tr("Trace files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
+    importFile(path);
+}
+
+void CircularReportViewer::importFile(const QString& path)
+{
+    // One reading of the file: the importer's job reads, analyses and stores it and hands the
+    // stored test back; only without one does the viewer read it.
+    if (m_importer && m_importer(path))
+        return;
     // Read and validated on a worker: a 200 000-sample trace is megabytes of text.
     delete m_reading;
     m_reading = new core::Job<storage::CircularTestRecord>(

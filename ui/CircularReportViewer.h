@@ -7,6 +7,7 @@
 #include <QWidget>
 
 #include <expected>
+#include <functional>
 
 class QAction;
 class QCheckBox;
@@ -39,6 +40,14 @@ public:
     /// readTrace() and addImportedTrace() in one call, blocking (scripts and tests; the toolbar's
     /// Import reads on a worker).
     std::expected<void, QString> importTrace(const QString& path);
+    /// Who reads, analyses and stores a trace chosen with the toolbar's Import: given the file,
+    /// it returns true when it took the import over (and later shows the stored test with
+    /// addImportedTrace), false to let the viewer read the file itself for display only. Unset:
+    /// the viewer reads it (on a worker).
+    void setImporter(std::function<bool(const QString& path)> importer) { m_importer = std::move(importer); }
+    /// What the toolbar's Import does with the chosen file: the importer's job, or a read on a
+    /// worker, then addImportedTrace.
+    void importFile(const QString& path);
     /// The file of the last successful importTrace (what traceImported refers to).
     const QString& lastImportedPath() const { return m_lastImportedPath; }
     void setMachineName(const QString& name) { m_machineName = name; }
@@ -72,6 +81,7 @@ private:
 
     QList<CircularReportEntry> m_entries;
     QPointer<core::Job<storage::CircularTestRecord>> m_reading;
+    std::function<bool(const QString&)> m_importer;
     QString m_lastImportedPath;
     QList<bool> m_shown;
     PolarDeviationPlot* m_plot = nullptr;

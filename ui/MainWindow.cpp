@@ -87,14 +87,16 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     connect(m_profilesPage, &ProfilesPage::statusMessage, this, &MainWindow::showMessage);
     connect(m_profilesPage, &ProfilesPage::profilesChanged, this, &MainWindow::reloadDependentPages);
     connect(m_testsPage, &CircularTestsPage::statusMessage, this, &MainWindow::showMessage);
-    // A trace imported from the viewer's toolbar is stored like one from the File menu.
-    connect(m_testsPage, &CircularTestsPage::traceImported, this, [this](const QString& path) {
+    // A trace imported from the viewer's toolbar is stored like one from the File menu, and the
+    // stored test is shown in the viewer (one job reads, analyses and stores it).
+    connect(m_testsPage, &CircularTestsPage::importRequested, this, [this](const QString& path, bool* handled) {
         const qint64 profile = m_profilesPage->currentProfileId();
-        if (profile == 0) {
+        if (profile == 0 || !m_db) {
             showMessage(tr("Trace shown but not stored: select a machine profile to store imported traces"));
-            return;
+            return; // the viewer reads and shows it itself
         }
-        startImport(core::ImportJobParams::Kind::Trace, path, profile);
+        *handled = true;
+        startImport(core::ImportJobParams::Kind::Trace, path, profile, true);
     });
 
     QSettings settings;
@@ -338,7 +340,7 @@ void MainWindow::importSessionInteractively()
     startImport(core::ImportJobParams::Kind::Session, path, profile);
 }
 
-void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId)
+void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId, bool showInViewer)
 {
     if (!m_db) {
         warn(tr("No database is open."));
@@ -354,9 +356,12 @@ void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& pa
     core::ImportJob* job = m_import;
     showMessage(tr("Importing %1…").arg(QFileInfo(path).fileName()));
     m_cancelImport->show();
-    connect(job, &core::JobBase::succeeded, this, [this, kind, job]() {
+    connect(job, &core::JobBase::succeeded, this, [this, kind, job, path, showInViewer]() {
         const core::ImportJobResult& r = *job->result();
         reload();
+        if (showInViewer && r.trace)
+            if (const auto shown = m_testsPage->viewer()->addImportedTrace(*r.trace, path); !shown)
+                warn(shown.error());
         showMessage(kind == core::ImportJobParams::Kind::Session ? tr("Imported %1 poses from %2").arg(r.rows).arg(r.fileName)
                                                                 : tr("Imported circular test %1 (%2 samples)").arg(r.fileName).arg(r.rows));
         showPage(kind == core::ImportJobParams::Kind::Session ? Page::Sessions : Page::CircularTests);

@@ -69,7 +69,8 @@ public:
     std::expected<void, QString> deleteProfile(qint64 id);
     /// Import a session or trace file off the UI thread (ImportJob, its own connection):
     /// importFinished(id) or importFailed(reason) follows.
-    void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId);
+    /// `showInViewer`: also show the stored trace in the circular-test viewer.
+    void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId, bool showInViewer = false);
     /// Show stored tests in the report viewer (loads their samples).
     void openTests(const QList<qint64>& ids);
     /// The guided calibration for the selected profile.

@@ -406,9 +406,18 @@ private slots:
         const QString second = m_dir.filePath(u"viewer-trace.csv"_s);
         QVERIFY(hc::storage::writeTraceFile(second, hc::uitest::trace(2, 1, 1)).has_value());
         w.browser(MainWindow::Page::Profiles)->selectSourceRow(0);
-        QVERIFY(w.reportViewer()->importTrace(second).has_value());
+        const int shownBefore = w.reportViewer()->testCount();
+        QSignalSpy shown(w.reportViewer(), &hc::ui::CircularReportViewer::traceImported);
+        w.reportViewer()->importFile(second);
         QVERIFY(done.wait(30000));
         QCOMPARE(w.circularTestsModel()->rowCount(), 2);
+        // One job read, analysed and stored it; the viewer shows the stored test (with its id)
+        // and never read the file itself.
+        QVERIFY(!w.reportViewer()->findChild<QObject*>(u"readTraceJob"_s));
+        QCOMPARE(shown.count(), 1);
+        const auto stored = shown.first().first().value<hc::storage::CircularTestRecord>();
+        QCOMPARE(stored.id, done.last().first().toLongLong());
+        QCOMPARE(w.reportViewer()->testCount(), shownBefore + 1);
     }
 
     void navigationShortcutsAndWindowState()

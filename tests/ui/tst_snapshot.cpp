@@ -3,6 +3,7 @@
 #include "ui/PolarDeviationPlot.h"
 #include "app/Snapshot.h"
 
+#include <QDir>
 #include <QFileInfo>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -37,6 +38,25 @@ private slots:
         const QImage report(dir.filePath(u"out/12-polar-before-after.png"_s));
         QVERIFY(hc::uitest::countColour(report, hc::ui::PolarDeviationPlot::paletteColour(0)) > 300);
         QVERIFY(hc::uitest::countColour(report, hc::ui::PolarDeviationPlot::paletteColour(1)) > 300);
+    }
+
+    void unwritablePictureIsAnError()
+    {
+        // A picture that cannot be written is named in the error (with the reason), not skipped
+        // in silence; the others are still written.
+        QTemporaryDir dir;
+        QCoreApplication::setOrganizationName(u"HybridCal-tests"_s);
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.filePath(u"settings"_s));
+        QVERIFY(QDir().mkpath(dir.filePath(u"out/01-profiles.png"_s))); // a folder where the picture goes
+        const auto files = hc::app::renderSnapshots(dir.filePath(u"out"_s));
+        QVERIFY(!files.has_value());
+        QVERIFY2(files.error().contains(u"01-profiles.png"_s), qPrintable(files.error()));
+        QVERIFY2(files.error().contains(u"not a regular file"_s), qPrintable(files.error())); // why, too
+        QVERIFY2(!files.error().contains(u'\n'), qPrintable(files.error()));
+        QVERIFY(QFileInfo(dir.filePath(u"out/01-profiles.png"_s)).isDir()); // not replaced
+        QVERIFY(!QImage(dir.filePath(u"out/02-profile-editor.png"_s)).isNull());
+        QVERIFY(QDir(dir.filePath(u"out"_s)).entryList({u"*.tmp"_s, u".*"_s}, QDir::Files | QDir::Hidden).isEmpty());
     }
 };
 

@@ -43,9 +43,13 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
 
     connect(m_browser->table()->selectionModel(), &QItemSelectionModel::selectionChanged, this, &CircularTestsPage::openSelected);
     connect(m_viewer, &CircularReportViewer::statusMessage, this, &CircularTestsPage::statusMessage);
-    // A trace imported from the viewer's toolbar is stored like one from the File menu; the
-    // viewer shows the stored test once the import has finished.
-    connect(m_viewer, &CircularReportViewer::traceImported, this, [this]() { emit traceImported(m_viewer->lastImportedPath()); });
+    // A trace imported from the viewer's toolbar is stored like one from the File menu, by one
+    // job that also hands the stored test to the viewer.
+    m_viewer->setImporter([this](const QString& path) {
+        bool handled = false;
+        emit importRequested(path, &handled);
+        return handled;
+    });
 }
 
 std::expected<void, QString> CircularTestsPage::reload()

@@ -52,8 +52,10 @@ public:
 
 signals:
     void statusMessage(const QString& text);
-    /// The viewer's toolbar imported the trace file `path`; the owner stores it.
-    void traceImported(const QString& path);
+    /// The viewer's toolbar chose the trace file `path`: the owner reads, analyses and stores
+    /// it in one job, then shows the stored test with viewer()->addImportedTrace. `*handled`
+    /// false (the default when nobody sets it): the viewer reads and shows it without storing.
+    void importRequested(const QString& path, bool* handled);
     void testsOpened(int count);
 
 private:
