@@ -7,6 +7,7 @@ add_library(hybridcal_solver STATIC
   Planning.cpp Planning.h
   Identification.cpp Identification.h
   FitPlausibility.cpp FitPlausibility.h
+  Findings.cpp
   CircularAnalysis.cpp CircularAnalysis.h
   CircularTest.cpp CircularTest.h
   MonteCarlo.cpp MonteCarlo.h)

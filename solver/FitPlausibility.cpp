@@ -2,8 +2,8 @@
 
 #include "model/Kinematics.h"
 #include "model/Units.h"
+#include "model/ErrorParameters.h"
 
-#include <fmt/format.h>
 
 #include <Eigen/Cholesky>
 
@@ -27,49 +27,34 @@ constexpr double kInconsistentFloorUm = 5.0;
 /// At most this many poses are looked for one by one (leave-one-out refits, greedily).
 constexpr int kMaxSuspectPoses = 3;
 
-std::string rowList(const std::vector<int>& rows)
-{
-    std::string out;
-    for (std::size_t i = 0; i < rows.size(); ++i)
-        out += (i == 0 ? "" : i + 1 == rows.size() ? " and " : ", ") + std::to_string(rows[i]);
-    return out;
-}
 
 } // namespace
 
-std::string plausibilityProblem(const CalibrationSummary& fit, const std::vector<int>& rowOf)
+std::optional<Finding> plausibilityProblem(const CalibrationSummary& fit, const std::vector<int>& rowOf)
 {
-    auto rowsOf = [&](const std::vector<int>& poses) {
-        std::vector<int> rows;
-        for (const int p : poses)
-            rows.push_back(rowOf[static_cast<std::size_t>(p - 1)]);
-        return rows;
-    };
-    const std::pair<const StageReport*, const char*> stages[] = {{&fit.stage1, "stage 1 (serial chain and centre)"},
-                                                                 {&fit.stage2, "stage 2 (legs)"}};
-    for (const auto& [s, name] : stages) {
-        if (s->residualsUm.empty())
+    for (const int stage : {1, 2}) {
+        const StageReport& s = stage == 1 ? fit.stage1 : fit.stage2;
+        if (s.residualsUm.empty())
             continue;
-        if (s->residualRmsUm > kImplausibleRmsUm)
-            return fmt::format("{}: residual RMS {:.3g} µm is far above ball-bar noise: wrong bar length, wrong centre or "
-                               "misread rows{}",
-                               name, s->residualRmsUm,
-                               s->outliers.empty() ? std::string() : " (suspect rows: " + rowList(rowsOf(s->outliers)) + ")");
+        if (s.residualRmsUm > kImplausibleRmsUm) {
+            Finding f{.kind = Finding::Kind::ResidualsHigh, .stage = stage, .magnitude = s.residualRmsUm};
+            for (const int p : s.outliers)
+                f.rows.push_back(rowOf[static_cast<std::size_t>(p - 1)]);
+            return f;
+        }
     }
-    if (const auto i = model::mostImplausible(fit.estimate)) {
-        const auto& info = model::parameterCatalogue()[static_cast<std::size_t>(*i)];
-        return fmt::format("the fit gives {} = {:.6g} {}, beyond the ±{:g} {} of any kinematic error: wrong data, not a "
-                           "machine to compensate; check the readings, the centre and the nominal geometry",
-                           info.name, fit.estimate.at(*i), model::unitSymbol(info.unit), model::plausibleLimit(info.unit),
-                           model::unitSymbol(info.unit));
+    for (const bool sigma : {false, true}) {
+        const model::ErrorParameters& values = sigma ? fit.sigma : fit.estimate;
+        if (const auto i = model::mostImplausible(values)) {
+            const auto& info = model::parameterCatalogue()[static_cast<std::size_t>(*i)];
+            Finding f{.kind = sigma ? Finding::Kind::SigmaImplausible : Finding::Kind::EstimateImplausible, .magnitude = values.at(*i),
+                      .limit = model::plausibleLimit(info.unit)};
+            f.parameter = std::string(info.name);
+            f.unit = info.unit;
+            return f;
+        }
     }
-    if (const auto i = model::mostImplausible(fit.sigma)) {
-        const auto& info = model::parameterCatalogue()[static_cast<std::size_t>(*i)];
-        return fmt::format("the data do not determine {} (1σ = {:.6g} {}, beyond ±{:g} {}): check the readings and the plan",
-                           info.name, fit.sigma.at(*i), model::unitSymbol(info.unit), model::plausibleLimit(info.unit),
-                           model::unitSymbol(info.unit));
-    }
-    return {};
+    return std::nullopt;
 }
 
 namespace {
@@ -98,7 +83,7 @@ PoseMisfit misfitOf(const model::MachineGeometry& geometry, const model::ErrorPa
 /// tips lie on spheres of the measured lengths about the real centre, to within the machine's
 /// small errors. A fit of that centre (trimmed, so that a few misread poses do not move it)
 /// more than a plausible centre error away means the session's centre is wrong. Empty when fine.
-std::string centreProblem(const model::MachineGeometry& geometry, const model::MeasurementSession& session)
+std::optional<Finding> centreProblem(const model::MachineGeometry& geometry, const model::MeasurementSession& session)
 {
     const model::Machine nominal{geometry, {}};
     std::vector<Eigen::Vector3d> tips;
@@ -146,17 +131,15 @@ std::string centreProblem(const model::MachineGeometry& geometry, const model::M
     fit();
     const Eigen::Vector3d offset = c - session.centre;
     if (!offset.allFinite() || offset.norm() <= model::kMaxErrorUm * kMmPerUm)
-        return {};
-    std::string direction;
+        return std::nullopt;
+    Finding f{.kind = Finding::Kind::CentreOff, .magnitude = offset.norm()};
     Eigen::Index axis = 0;
     offset.cwiseAbs().maxCoeff(&axis);
-    if (std::abs(offset[axis]) > 0.95 * offset.norm())
-        direction = fmt::format(" along {}", "xyz"[axis]);
-    else
-        direction = fmt::format(" (by {:.3g}, {:.3g}, {:.3g} mm along x, y, z)", offset.x(), offset.y(), offset.z());
-    return fmt::format("the nominal centre looks wrong by about {:.3g} mm{}: the poses put the ball-bar centre at ({:.2f}, "
-                       "{:.2f}, {:.2f}) mm, not ({:.2f}, {:.2f}, {:.2f}) mm; correct the session's centre",
-                       offset.norm(), direction, c.x(), c.y(), c.z(), session.centre.x(), session.centre.y(), session.centre.z());
+    f.axis = std::abs(offset[axis]) > 0.95 * offset.norm() ? static_cast<int>(axis) : -1;
+    f.offset = offset;
+    f.found = c;
+    f.nominal = session.centre;
+    return f;
 }
 
 namespace {
@@ -216,7 +199,7 @@ Suspects findSuspects(const model::MachineGeometry& geometry, const model::Measu
             return {};
         removed.push_back(bestRow);
         rows = best->rows;
-        if (!plausibilityProblem(best->fit, rows).empty())
+        if (plausibilityProblem(best->fit, rows))
             continue;
         // The others are consistent: is each removed pose really inconsistent with them?
         Suspects out;
@@ -238,28 +221,18 @@ Suspects findSuspects(const model::MachineGeometry& geometry, const model::Measu
     return {};
 }
 
-std::string suspectMessage(const Suspects& suspects)
+std::vector<Finding> suspectFindings(const Suspects& suspects)
 {
-    std::vector<std::string> parts;
+    std::vector<Finding> out;
     for (std::size_t i = 0; i < suspects.rows.size(); ++i) {
         const PoseMisfit& m = suspects.misfits[i];
         const bool length = std::abs(m.lengthUm) > suspects.lengthThresholdUm;
         const bool actuators = m.actuatorsUm > suspects.actuatorThresholdUm;
-        std::string check;
-        if (length && actuators)
-            check = "its θ1, θ2 and t3 readings";
-        else if (actuators)
-            check = fmt::format("its actuator reading d{}", m.worstActuator + 1);
-        else
-            check = "its θ4 and θ5 readings and the bar length";
-        const double by = length ? std::abs(m.lengthUm) : m.actuatorsUm;
-        const std::string amount = by < 1000 ? fmt::format("{:.3g} µm", by) : fmt::format("{:.3g} mm", by * kMmPerUm);
-        parts.push_back(fmt::format("pose {} is inconsistent with the others by {}{}; remove it or check {}", suspects.rows[i], amount,
-                                    length ? (actuators ? "" : " in the bar length") : " in the actuator readings", check));
+        Finding f{.kind = Finding::Kind::InconsistentPose, .pose = suspects.rows[i], .magnitude = length ? std::abs(m.lengthUm) : m.actuatorsUm};
+        f.channel = length && actuators ? Finding::Channel::Both : length ? Finding::Channel::Length : Finding::Channel::Actuators;
+        f.actuator = m.worstActuator;
+        out.push_back(f);
     }
-    std::string out;
-    for (std::size_t i = 0; i < parts.size(); ++i)
-        out += (i == 0 ? "" : "; ") + parts[i];
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include "solver/Identification.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,11 @@ using RowsFit = std::function<CalibrationSummary(const std::vector<int>& rows, c
 
 /// Why a fit of both stages is no model to compensate with, with poses named by `rowOf` (the
 /// session row of each fitted pose): residuals far above noise, estimates or 1σ beyond any
-/// kinematic error. Empty when plausible. Only for a summary whose stages converged.
-std::string plausibilityProblem(const CalibrationSummary& fit, const std::vector<int>& rowOf);
+/// kinematic error. Nothing when plausible. Only for a summary whose stages converged.
+std::optional<Finding> plausibilityProblem(const CalibrationSummary& fit, const std::vector<int>& rowOf);
 
-/// The nominal centre, checked against the centre the poses themselves give. Empty when fine.
-std::string centreProblem(const model::MachineGeometry& geometry, const model::MeasurementSession& session);
+/// The nominal centre, checked against the centre the poses themselves give. Nothing when fine.
+std::optional<Finding> centreProblem(const model::MachineGeometry& geometry, const model::MeasurementSession& session);
 
 /// How far pose `m` is from what the model `estimate` predicts: the ball-bar length, and the
 /// actuator readings (norm), both in µm.
@@ -48,8 +49,8 @@ struct Suspects {
 Suspects findSuspects(const model::MachineGeometry& geometry, const model::MeasurementSession& session, std::vector<int> rows,
                       const IdentificationOptions& options, const RowsFit& fit, bool& cancelled);
 
-/// "pose 27 is inconsistent with the others by 776 µm in the bar length; remove it or check
-/// its θ4 and θ5 readings and the bar seating".
-std::string suspectMessage(const Suspects& suspects);
+/// One InconsistentPose finding per suspect ("pose 27 is inconsistent with the others by
+/// 776 µm in the bar length; remove it or check its θ4 and θ5 readings and the bar length").
+std::vector<Finding> suspectFindings(const Suspects& suspects);
 
 } // namespace hc::solver::detail

@@ -385,13 +385,18 @@ bool converged(const StageReport& s)
 
 /// Why a converged stage is still no model to compensate with: the poses determine fewer
 /// combinations than they should (a degenerate plan).
-std::string degenerate(const StageReport& s, int expectedRank, const char* stage)
+std::optional<Finding> degenerate(const StageReport& s, int expectedRank, int stage)
 {
     if (s.rank < expectedRank)
-        return fmt::format("{}: the poses determine only {} of the {} parameter combinations they should (rank {} "
-                           "of {}): the plan is degenerate; spread the poses over the hemisphere and vary the tool tilt",
-                           stage, s.rank, expectedRank, s.rank, s.parameters);
-    return {};
+        return Finding{.kind = Finding::Kind::Degenerate, .stage = stage, .rank = s.rank, .expectedRank = expectedRank, .parameters = s.parameters};
+    return std::nullopt;
+}
+
+/// The summary says `findings`, as data and in its English message.
+void setFindings(CalibrationSummary& summary, std::vector<Finding> findings)
+{
+    summary.findings = std::move(findings);
+    summary.message = describe(summary.findings, summary);
 }
 
 /// Both stages on `session` (poses numbered 1..n in their order), judged only for convergence
@@ -430,15 +435,15 @@ CalibrationSummary solveBoth(const model::MachineGeometry& geometry, const model
     }
     if (cancelled) {
         result.status = CalibrationStatus::Cancelled;
-        result.message = "cancelled during stage 1";
+        setFindings(result, {Finding{.kind = Finding::Kind::Cancelled, .stage = 1}});
         return result;
     }
     if (!converged(result.stage1)) {
-        result.message = "stage 1 (serial chain and centre) failed: " + result.stage1.message;
+        setFindings(result, {Finding{.kind = Finding::Kind::StageFailed, .stage = 1, .termination = result.stage1.termination.value_or(Termination::Failure), .detail = result.stage1.message}});
         return result;
     }
-    if (std::string why = degenerate(result.stage1, kExpectedStage1Rank, "stage 1 (serial chain and centre)"); !why.empty()) {
-        result.message = why;
+    if (auto why = degenerate(result.stage1, kExpectedStage1Rank, 1)) {
+        setFindings(result, {*why});
         return result;
     }
 
@@ -463,24 +468,20 @@ CalibrationSummary solveBoth(const model::MachineGeometry& geometry, const model
         }
         if (cancelled) {
             result.status = CalibrationStatus::Cancelled;
-            result.message = "cancelled during stage 2";
+            setFindings(result, {Finding{.kind = Finding::Kind::Cancelled, .stage = 2}});
             return result;
         }
         if (!converged(result.stage2)) {
-            result.message = "stage 2 (legs) failed: " + result.stage2.message;
+            setFindings(result, {Finding{.kind = Finding::Kind::StageFailed, .stage = 2, .termination = result.stage2.termination.value_or(Termination::Failure), .detail = result.stage2.message}});
             return result;
         }
-        if (std::string why = degenerate(result.stage2, kExpectedStage2Rank, "stage 2 (legs)"); !why.empty()) {
-            result.message = why;
+        if (auto why = degenerate(result.stage2, kExpectedStage2Rank, 2)) {
+            setFindings(result, {*why});
             return result;
         }
     }
     result.status = CalibrationStatus::Ok;
-    result.message = fmt::format("stage 1: rank {} of {}, residual RMS {:.3g} µm", result.stage1.rank,
-                                 result.stage1.parameters, result.stage1.residualRmsUm);
-    if (options.identifyLegs)
-        result.message += fmt::format("; stage 2: rank {} of {}, residual RMS {:.3g} µm", result.stage2.rank,
-                                      result.stage2.parameters, result.stage2.residualRmsUm);
+    setFindings(result, {Finding{.kind = Finding::Kind::Summary}});
     return result;
 }
 
@@ -622,18 +623,18 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
     silenceCeresLogging();
     CalibrationSummary result;
     if (std::string why = options.validate(); !why.empty()) {
-        result.message = "invalid options: " + why;
+        setFindings(result, {Finding{.kind = Finding::Kind::InputRejected, .detail = "invalid options: " + why}});
         result.status = CalibrationStatus::InputRejected;
         return result;
     }
     const auto rows = usedRows(session, options);
     if (!rows) {
-        result.message = rows.error();
+        setFindings(result, {Finding{.kind = Finding::Kind::InputRejected, .detail = rows.error()}});
         result.status = CalibrationStatus::InputRejected;
         return result;
     }
     if (std::string why = validateRows(session, *rows, options); !why.empty()) {
-        result.message = why;
+        setFindings(result, {Finding{.kind = Finding::Kind::InputRejected, .detail = why}});
         result.status = CalibrationStatus::InputRejected;
         return result;
     }
@@ -643,9 +644,9 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
     const model::MeasurementSession used = subset(session, *rows);
     // A centre that is off is absorbed into a minimum-norm model of millimetre "errors" with a
     // perfect fit: check it before solving.
-    if (std::string why = detail::centreProblem(geometry, used); !why.empty()) {
+    if (auto why = detail::centreProblem(geometry, used)) {
         result.status = CalibrationStatus::Implausible;
-        result.message = why;
+        setFindings(result, {*why});
         return result;
     }
 
@@ -654,7 +655,12 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
     const bool rankProblem = fit.status == CalibrationStatus::Failed
         && ((fit.stage1.termination && converged(fit.stage1) && fit.stage1.rank < kExpectedStage1Rank)
             || (fit.stage2.termination && converged(fit.stage2) && fit.stage2.rank < kExpectedStage2Rank));
-    const std::string problem = fit.status == CalibrationStatus::Ok ? detail::plausibilityProblem(fit, *rows) : fit.message;
+    // What is wrong: implausible values of a converged fit, or why the fit failed.
+    std::vector<Finding> problem;
+    if (fit.status != CalibrationStatus::Ok)
+        problem = fit.findings;
+    else if (auto implausible = detail::plausibilityProblem(fit, *rows))
+        problem = {*implausible};
     // Flagged outliers of a plain least-squares fit pull the whole model: whether they dominate
     // it is decided by refitting without them (below). A robust loss already bounds them.
     const bool outliers = options.loss == RobustLoss::None && (!fit.stage1.outliers.empty() || !fit.stage2.outliers.empty());
@@ -673,20 +679,20 @@ CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model
     const detail::Suspects suspects = detail::findSuspects(geometry, session, *rows, options, fitRows, cancelled);
     if (cancelled) {
         fit.status = CalibrationStatus::Cancelled;
-        fit.message = "cancelled while looking for the inconsistent poses";
+        setFindings(fit, {Finding{.kind = Finding::Kind::Cancelled, .stage = 0}});
         return fit;
     }
     if (!suspects.rows.empty()) {
         fit.status = CalibrationStatus::Implausible;
         fit.suspectRows = suspects.rows;
-        fit.message = detail::suspectMessage(suspects);
+        setFindings(fit, detail::suspectFindings(suspects));
         return fit;
     }
     if (problem.empty())
         return fit; // outliers, but none the others cannot explain: a result, with them listed
     if (fit.status == CalibrationStatus::Ok)
         fit.status = CalibrationStatus::Implausible;
-    fit.message = problem;
+    setFindings(fit, std::move(problem));
     return fit;
 }
 

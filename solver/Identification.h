@@ -4,8 +4,11 @@
 // (26 parameters, Eq. 13), stage 2 the legs (21 parameters, Eq. 12), each with its
 // identifiability (SVD rank, unidentifiable combinations, base parameters) and uncertainty.
 
+#include "model/ErrorParameters.h"
 #include "model/Measurement.h"
 #include "solver/SolverError.h"
+
+#include <Eigen/Core>
 
 #include <atomic>
 #include <functional>
@@ -85,6 +88,47 @@ struct StageReport {
     double solveSeconds = 0;
 };
 
+/// What a calibration found, as data: the summary's English message is describe() of these, and
+/// a user interface words them in its own language.
+struct Finding {
+    enum class Kind {
+        Summary,             ///< a result: the stages' rank and residual RMS (from the stage reports)
+        Cancelled,           ///< `stage` 1 or 2, or 0: while looking for the inconsistent poses
+        StageFailed,         ///< `stage`, `termination`; `detail`: Ceres' own words
+        Degenerate,          ///< `stage`: `rank` of `expectedRank` combinations (`parameters`)
+        ResidualsHigh,       ///< `stage`: RMS `magnitude` µm; `rows`: the suspect session rows
+        EstimateImplausible, ///< `parameter` = `magnitude` `unit`, beyond ±`limit`
+        SigmaImplausible,    ///< 1σ of `parameter` = `magnitude` `unit`, beyond ±`limit`
+        CentreOff,           ///< by `magnitude` mm, along `axis` (0..2, or -1: `offset`); `found`, `nominal`
+        InconsistentPose,    ///< session row `pose`, off by `magnitude` µm in `channel` (`actuator` 0..2)
+        InputRejected,       ///< the options or the session refused before solving; `detail` says why
+    };
+    /// Where a pose is off: the bar length (check θ4, θ5, the bar), the actuator readings (check
+    /// that actuator), or both (check θ1, θ2, t3).
+    enum class Channel { Length, Actuators, Both };
+
+    Kind kind = Kind::Summary;
+    int stage = 0;
+    int pose = 0;
+    double magnitude = 0;
+    double limit = 0;
+    int rank = 0, expectedRank = 0, parameters = 0;
+    Termination termination = Termination::Failure;
+    std::string parameter{};
+    model::ParameterUnit unit = model::ParameterUnit::Micrometre;
+    int axis = -1;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero(), found = Eigen::Vector3d::Zero(), nominal = Eigen::Vector3d::Zero();
+    Channel channel = Channel::Length;
+    int actuator = 0;
+    std::vector<int> rows{};
+    std::string detail{};
+};
+
+struct CalibrationSummary;
+/// The English words of one finding, and of several joined by "; " (the CLI's messages).
+std::string describe(const Finding& finding, const CalibrationSummary& summary);
+std::string describe(const std::vector<Finding>& findings, const CalibrationSummary& summary);
+
 /// How a calibration ended.
 enum class CalibrationStatus {
     Ok,            ///< every requested stage converged to a plausible model
@@ -106,6 +150,8 @@ struct CalibrationSummary {
     /// Session rows found inconsistent with the others (leave-one-out refits): the poses to
     /// remove or re-measure. Empty when the fault is not in single poses.
     std::vector<int> suspectRows;
+    /// What `message` says, as data (one entry; several for several inconsistent poses).
+    std::vector<Finding> findings;
 
     bool ok() const { return status == CalibrationStatus::Ok; }
 };

@@ -25,6 +25,8 @@ add_library(hybridcal_ui STATIC
   Icons.cpp Icons.h
   Language.cpp Language.h
   ParameterText.cpp ParameterText.h
+  SolverText.cpp SolverText.h
+  NumberList.cpp NumberList.h
   HelpBrowser.cpp HelpBrowser.h
   ${CMAKE_SOURCE_DIR}/resources/ui.qrc)
 target_link_libraries(hybridcal_ui PUBLIC hybridcal_core Qt6::Widgets Qt6::PrintSupport

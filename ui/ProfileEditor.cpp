@@ -1,5 +1,7 @@
 #include "ui/ProfileEditor.h"
 
+#include "ui/NumberList.h"
+
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -21,20 +23,15 @@ namespace hc::ui {
 
 namespace {
 
+/// The bar lengths typed by the user, in the window's number notation (NumberList).
 QList<double> parseLengths(const QString& text, bool* ok)
 {
-    QList<double> values;
-    *ok = true;
-    for (const QString& part : text.split(u',', Qt::SkipEmptyParts)) {
-        bool good = false;
-        const double v = QLocale::c().toDouble(part.trimmed(), &good);
-        if (!good || !(v > 0)) {
+    const auto values = parseNumberList(text);
+    *ok = values.has_value();
+    for (const double v : values.value_or(QList<double>()))
+        if (!(v > 0))
             *ok = false;
-            return {};
-        }
-        values << v;
-    }
-    return values;
+    return *ok ? *values : QList<double>();
 }
 } // namespace
 
@@ -61,7 +58,7 @@ QMap<QString, QString> validateProfile(const storage::MachineProfile& profile)
     if (!(profile.ballbar.accuracyUm > 0))
         errors[QString::fromLatin1(ProfileField::Accuracy)] = ProfileEditor::tr("The ball-bar accuracy must be a positive number of µm.");
     if (profile.ballbar.nominalLengthsMm.isEmpty())
-        errors[QString::fromLatin1(ProfileField::BarLengths)] = ProfileEditor::tr("List at least one bar length in mm, e.g. 100, 150, 300.");
+        errors[QString::fromLatin1(ProfileField::BarLengths)] = ProfileEditor::tr("List at least one bar length in mm, e.g. 100; 150; 300.");
     // Reference pose: platform at p0 = (0, 0, L0), every leg at its retracted length d_i0.
     if (!errors.contains(QString::fromLatin1(ProfileField::D0)) && !errors.contains(QString::fromLatin1(ProfileField::L0)) &&
         !errors.contains(QString::fromLatin1(ProfileField::Ra)) && !errors.contains(QString::fromLatin1(ProfileField::Rb))) {
@@ -117,7 +114,8 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
     accuracy->setSuffix(tr(" µm"));
     accuracy->setDecimals(2);
     m_barLengths = new QLineEdit(content);
-    m_barLengths->setToolTip(tr("Nominal bar lengths available, comma separated"));
+    m_barLengths->setObjectName(QString::fromLatin1(ProfileField::BarLengths));
+    m_barLengths->setToolTip(tr("Nominal bar lengths available, separated by semicolons"));
     auto* lengthsRow = new QWidget(content);
     auto* lengthsLayout = new QHBoxLayout(lengthsRow);
     lengthsLayout->setContentsMargins(0, 0, 0, 0);
@@ -215,10 +213,7 @@ void ProfileEditor::setProfile(const storage::MachineProfile& profile)
     m_fields[QString::fromLatin1(ProfileField::WristLimit)]->setValue(g.wristLimitDeg);
     m_fields[QString::fromLatin1(ProfileField::Accuracy)]->setValue(profile.ballbar.accuracyUm);
     m_instrument->setText(profile.ballbar.model);
-    QStringList lengths;
-    for (double l : profile.ballbar.nominalLengthsMm)
-        lengths << QLocale::c().toString(l, 'g', 12);
-    m_barLengths->setText(lengths.join(u", "_s));
+    m_barLengths->setText(formatNumberList(profile.ballbar.nominalLengthsMm));
     m_notes->setPlainText(profile.notes);
     m_delete->setEnabled(profile.id != 0);
     m_duplicate->setEnabled(profile.id != 0);
@@ -269,7 +264,7 @@ void ProfileEditor::revalidate()
     bool lengthsOk = false;
     parseLengths(m_barLengths->text(), &lengthsOk);
     if (!lengthsOk)
-        m_errors[QString::fromLatin1(ProfileField::BarLengths)] = tr("Bar lengths must be positive numbers in mm separated by commas.");
+        m_errors[QString::fromLatin1(ProfileField::BarLengths)] = tr("Bar lengths must be positive numbers in mm separated by semicolons.");
     for (auto it = m_messages.begin(); it != m_messages.end(); ++it) {
         const QString text = m_errors.value(it.key());
         it.value()->setText(text);

@@ -39,6 +39,10 @@
         <source>no before/after circular tests to show</source>
         <translation>keine Kreisformtests vorher/nachher zum Anzeigen</translation>
     </message>
+    <message>
+        <source>cannot encode %1 as PNG</source>
+        <translation>%1 kann nicht als PNG kodiert werden</translation>
+    </message>
 </context>
 <context>
     <name>hc::core</name>
@@ -1375,10 +1379,6 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <translation> µm</translation>
     </message>
     <message>
-        <source>Nominal bar lengths available, comma separated</source>
-        <translation>Verfügbare Nennlängen des Stabs, durch Kommas getrennt</translation>
-    </message>
-    <message>
         <source>Bar lengths (mm):</source>
         <translation>Stablängen (mm):</translation>
     </message>
@@ -1405,10 +1405,6 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     <message>
         <source> mm</source>
         <translation> mm</translation>
-    </message>
-    <message>
-        <source>Bar lengths must be positive numbers in mm separated by commas.</source>
-        <translation>Stablängen müssen positive Zahlen in mm sein, durch Kommas getrennt.</translation>
     </message>
     <message>
         <source>actuators %1–%2 mm; tool tip at (0, 0, %3) mm</source>
@@ -1459,12 +1455,20 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <translation>Die Kugelstab-Genauigkeit muss eine positive Zahl in µm sein.</translation>
     </message>
     <message>
-        <source>List at least one bar length in mm, e.g. 100, 150, 300.</source>
-        <translation>Geben Sie mindestens eine Stablänge in mm an, z. B. 100, 150, 300.</translation>
-    </message>
-    <message>
         <source>The reference pose is not reachable: with these radii and L0 the legs measure %1 mm there, not %2 mm.</source>
         <translation>Die Referenzpose ist nicht erreichbar: Mit diesen Radien und L0 sind die Beine dort %1 mm lang, nicht %2 mm.</translation>
+    </message>
+    <message>
+        <source>List at least one bar length in mm, e.g. 100; 150; 300.</source>
+        <translation>Geben Sie mindestens eine Stablänge in mm an, z. B. 100; 150; 300.</translation>
+    </message>
+    <message>
+        <source>Nominal bar lengths available, separated by semicolons</source>
+        <translation>Verfügbare Nennlängen des Stabs, durch Semikolons getrennt</translation>
+    </message>
+    <message>
+        <source>Bar lengths must be positive numbers in mm separated by semicolons.</source>
+        <translation>Stablängen müssen positive Zahlen in mm sein, durch Semikolons getrennt.</translation>
     </message>
 </context>
 <context>
@@ -1853,6 +1857,125 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>The paper's set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm).</source>
         <translation>Aufbau der Veröffentlichung: Mittelpunkt (0, 0, 1500) mm, Stab 150 mm (Renishaw QC10, ±0,5 µm).</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::SolverText</name>
+    <message>
+        <source>stage 2 (legs)</source>
+        <translation>Stufe 2 (Beine)</translation>
+    </message>
+    <message>
+        <source>stage 1 (serial chain and centre)</source>
+        <translation>Stufe 1 (serielle Kette und Mittelpunkt)</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 und %2</translation>
+    </message>
+    <message>
+        <source>arcsec</source>
+        <translation>Bogensekunden</translation>
+    </message>
+    <message>
+        <source>µm</source>
+        <translation>µm</translation>
+    </message>
+    <message>
+        <source>converged</source>
+        <translation>konvergiert</translation>
+    </message>
+    <message>
+        <source>iteration limit reached without convergence</source>
+        <translation>Iterationsgrenze ohne Konvergenz erreicht</translation>
+    </message>
+    <message>
+        <source>solver failure</source>
+        <translation>Fehler des Solvers</translation>
+    </message>
+    <message>
+        <source>stopped as converged</source>
+        <translation>als konvergiert beendet</translation>
+    </message>
+    <message>
+        <source>stopped without a result</source>
+        <translation>ohne Ergebnis beendet</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>stage 1: rank %1 of %2, residual RMS %3 µm</source>
+        <translation>Stufe 1: Rang %1 von %2, Residuum %3 µm RMS</translation>
+    </message>
+    <message>
+        <source>stage 2: rank %1 of %2, residual RMS %3 µm</source>
+        <translation>Stufe 2: Rang %1 von %2, Residuum %3 µm RMS</translation>
+    </message>
+    <message>
+        <source>cancelled while looking for the inconsistent poses</source>
+        <translation>abgebrochen bei der Suche nach den inkonsistenten Posen</translation>
+    </message>
+    <message>
+        <source>cancelled during stage %1</source>
+        <translation>abgebrochen in Stufe %1</translation>
+    </message>
+    <message>
+        <source>%1 failed (%2): %3</source>
+        <translation>%1 gescheitert (%2): %3</translation>
+    </message>
+    <message>
+        <source>%1: the poses determine only %2 of the %3 parameter combinations they should (rank %2 of %4): the plan is degenerate; spread the poses over the hemisphere and vary the tool tilt</source>
+        <translation>%1: Die Posen bestimmen nur %2 der %3 Parameterkombinationen, die sie bestimmen sollten (Rang %2 von %4): Der Messplan ist entartet; verteilen Sie die Posen über die Halbkugel und variieren Sie die Werkzeugneigung</translation>
+    </message>
+    <message>
+        <source>%1: residual RMS %2 µm is far above ball-bar noise: wrong bar length, wrong centre or misread rows</source>
+        <translation>%1: Das Residuum von %2 µm RMS liegt weit über dem Rauschen des Kugelstabs: falsche Stablänge, falscher Mittelpunkt oder falsch abgelesene Zeilen</translation>
+    </message>
+    <message>
+        <source>%1: residual RMS %2 µm is far above ball-bar noise: wrong bar length, wrong centre or misread rows (suspect rows: %3)</source>
+        <translation>%1: Das Residuum von %2 µm RMS liegt weit über dem Rauschen des Kugelstabs: falsche Stablänge, falscher Mittelpunkt oder falsch abgelesene Zeilen (verdächtige Zeilen: %3)</translation>
+    </message>
+    <message>
+        <source>the fit gives %1 = %2 %3, beyond the ±%4 %3 of any kinematic error: wrong data, not a machine to compensate; check the readings, the centre and the nominal geometry</source>
+        <translation>Die Anpassung ergibt %1 = %2 %3, jenseits der ±%4 %3 jedes kinematischen Fehlers: falsche Daten, keine zu kompensierende Maschine; prüfen Sie die Messwerte, den Mittelpunkt und die Nenngeometrie</translation>
+    </message>
+    <message>
+        <source>the data do not determine %1 (1σ = %2 %3, beyond ±%4 %3): check the readings and the plan</source>
+        <translation>Die Daten bestimmen %1 nicht (1σ = %2 %3, jenseits von ±%4 %3): Prüfen Sie die Messwerte und den Messplan</translation>
+    </message>
+    <message>
+        <source>about %1 mm along %2</source>
+        <translation>etwa %1 mm in %2</translation>
+    </message>
+    <message>
+        <source>about %1 mm (by %2, %3, %4 mm along x, y, z)</source>
+        <translation>etwa %1 mm (um %2, %3, %4 mm in x, y, z)</translation>
+    </message>
+    <message>
+        <source>the nominal centre looks wrong by %1: the poses put the ball-bar centre at %2 mm, not %3 mm; correct the session's centre</source>
+        <translation>Der Nenn-Mittelpunkt scheint um %1 falsch zu sein: Die Posen legen den Kugelstab-Mittelpunkt auf %2 mm, nicht auf %3 mm; korrigieren Sie den Mittelpunkt der Sitzung</translation>
+    </message>
+    <message>
+        <source>%1 µm</source>
+        <translation>%1 µm</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>pose %1 is inconsistent with the others by %2; remove it or check its θ1, θ2 and t3 readings</source>
+        <translation>Pose %1 weicht um %2 von den übrigen ab; entfernen Sie sie oder prüfen Sie ihre Messwerte θ1, θ2 und t3</translation>
+    </message>
+    <message>
+        <source>pose %1 is inconsistent with the others by %2 in the actuator readings; remove it or check its actuator reading d%3</source>
+        <translation>Pose %1 weicht in den Antriebslängen um %2 von den übrigen ab; entfernen Sie sie oder prüfen Sie ihre Antriebslänge d%3</translation>
+    </message>
+    <message>
+        <source>pose %1 is inconsistent with the others by %2 in the bar length; remove it or check its θ4 and θ5 readings and the bar length</source>
+        <translation>Pose %1 weicht in der Stablänge um %2 von den übrigen ab; entfernen Sie sie oder prüfen Sie ihre Messwerte θ4 und θ5 und die Stablänge</translation>
     </message>
 </context>
 <context>

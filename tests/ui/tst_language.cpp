@@ -6,6 +6,7 @@
 #include "ui/Icons.h"
 #include "ui/Language.h"
 #include "ui/ParameterText.h"
+#include "ui/SolverText.h"
 #include "ui/MainWindow.h"
 #include "ui/wizard/CalibrationWizard.h"
 
@@ -173,6 +174,65 @@ private slots:
             QVERIFY2(shown != QString::fromUtf8(info.meaning.data(), qsizetype(info.meaning.size())),
                      qPrintable(u"not translated: "_s + shown));
         }
+    }
+
+    void solverFindingsAndTerminationsTranslated()
+    {
+        // The solver returns its findings as data; the window words each kind in German, while
+        // solver::describe keeps the English of the CLI (and of summary.message).
+        using hc::solver::Finding;
+        using hc::solver::Termination;
+        QCOMPARE(hc::ui::currentLanguage(), u"de"_s);
+        hc::solver::CalibrationSummary summary;
+        summary.stage1.rank = 18;
+        summary.stage1.parameters = 26;
+        summary.stage1.residualRmsUm = 0.25;
+        summary.stage2.rank = 20;
+        summary.stage2.parameters = 21;
+        summary.stage2.residualRmsUm = 0.5;
+        summary.stage2.termination = Termination::Convergence;
+        QList<Finding> findings;
+        findings << Finding{.kind = Finding::Kind::Summary};
+        findings << Finding{.kind = Finding::Kind::Cancelled, .stage = 0} << Finding{.kind = Finding::Kind::Cancelled, .stage = 2};
+        findings << Finding{.kind = Finding::Kind::StageFailed, .stage = 1, .termination = Termination::NoConvergence, .detail = "Maximum number of iterations reached."};
+        findings << Finding{.kind = Finding::Kind::Degenerate, .stage = 2, .rank = 17, .expectedRank = 20, .parameters = 21};
+        findings << Finding{.kind = Finding::Kind::ResidualsHigh, .stage = 1, .magnitude = 812.5, .rows = {3, 27}};
+        findings << Finding{.kind = Finding::Kind::ResidualsHigh, .stage = 2, .magnitude = 91.0};
+        Finding estimate{.kind = Finding::Kind::EstimateImplausible, .magnitude = 4742, .limit = 2000};
+        estimate.parameter = "u2z";
+        estimate.unit = hc::model::ParameterUnit::Arcsec;
+        Finding sigma = estimate;
+        sigma.kind = Finding::Kind::SigmaImplausible;
+        findings << estimate << sigma;
+        Finding centre{.kind = Finding::Kind::CentreOff, .magnitude = 50.0, .axis = 2};
+        centre.found = {0, 0, 450.0};
+        centre.nominal = {0, 0, 400.0};
+        Finding centreOblique = centre;
+        centreOblique.axis = -1;
+        centreOblique.offset = {30, 40, 0};
+        findings << centre << centreOblique;
+        for (const auto channel : {Finding::Channel::Length, Finding::Channel::Actuators, Finding::Channel::Both})
+            findings << Finding{.kind = Finding::Kind::InconsistentPose, .pose = 27, .magnitude = 34.0, .channel = channel, .actuator = 1};
+        for (const Finding& f : findings) {
+            const QString english = QString::fromStdString(hc::solver::describe(f, summary));
+            const QString german = hc::ui::findingText(f, summary);
+            QVERIFY2(!german.isEmpty() && german != english, qPrintable(u"not translated: "_s + english));
+        }
+        // Numbers in the German notation; the pose and the channel survive the translation.
+        const Finding pose{.kind = Finding::Kind::InconsistentPose, .pose = 27, .magnitude = 34.5, .channel = Finding::Channel::Length};
+        QVERIFY2(hc::ui::findingText(pose, summary).contains(u"Pose 27"_s), qPrintable(hc::ui::findingText(pose, summary)));
+        QVERIFY2(hc::ui::findingText(pose, summary).contains(u"34,5 µm"_s), qPrintable(hc::ui::findingText(pose, summary)));
+        summary.findings = {pose, pose};
+        QCOMPARE(hc::ui::summaryMessage(summary), hc::ui::findingText(pose, summary) + u"; "_s + hc::ui::findingText(pose, summary));
+        QSet<QString> words;
+        for (const auto t : {Termination::Convergence, Termination::NoConvergence, Termination::Failure, Termination::UserSuccess,
+                             Termination::UserFailure, Termination::Cancelled}) {
+            const QString word = hc::ui::terminationText(t);
+            QVERIFY2(!word.isEmpty() && word != QString::fromLatin1(hc::solver::terminationName(t)), qPrintable(word));
+            words << word;
+        }
+        QCOMPARE(words.size(), 6); // one word for each way a solve ends
+        QCOMPARE(hc::ui::terminationText(Termination::Convergence), u"konvergiert"_s);
     }
 
     void helpPagesInBothLanguagesWithWorkingLinks()

@@ -1,5 +1,6 @@
 #include "ui/wizard/IdentifyPage.h"
 
+#include "ui/SolverText.h"
 #include "core/CalibrationJob.h"
 #include "ui/PolarDeviationPlot.h"
 #include "ui/wizard/CalibrationWizard.h"
@@ -138,7 +139,7 @@ void IdentifyPage::start()
         showProgress(job->progress());
         const solver::CalibrationSummary& summary = *job->result();
         m_wizard.state().summary = summary;
-        const QString message = QString::fromStdString(summary.message);
+        const QString message = summaryMessage(summary);
         if (summary.ok())
             done(tr("Done: %1").arg(message));
         else if (summary.status == solver::CalibrationStatus::Implausible)

@@ -1,5 +1,6 @@
 #include "ui/wizard/ReviewPage.h"
 
+#include "ui/SolverText.h"
 #include "ui/ParameterText.h"
 #include "ui/RecordTableModel.h"
 #include "ui/wizard/CalibrationWizard.h"
@@ -109,7 +110,7 @@ void ReviewPage::initializePage()
         return list.join(u", "_s);
     };
     if (!sum.ok()) {
-        m_problem->setText(tr("This fit is not a result: %1.").arg(QString::fromStdString(sum.message)));
+        m_problem->setText(tr("This fit is not a result: %1.").arg(summaryMessage(sum)));
         // Never silently: the user leaves the flagged poses out by pressing this.
         m_refit->setText(sum.suspectRows.size() == 1 ? tr("Refit without pose %1").arg(sum.suspectRows.front())
                                                      : tr("Refit without poses %1").arg(rowList(sum.suspectRows)));
@@ -142,7 +143,7 @@ void ReviewPage::initializePage()
                     .arg(stage.parameters)
                     .arg(stage.measurements)
                     .arg(formatNumber(stage.residualRmsUm, 3))
-                    .arg(stage.termination ? QString::fromLatin1(solver::terminationName(*stage.termination)) : QString())
+                    .arg(stage.termination ? terminationText(*stage.termination) : QString())
                     .arg(stage.iterations);
         if (!stage.unidentifiable.empty()) {
             html += tr("<p>%1 combinations cannot be identified from this data:</p><ol>").arg(stage.unidentifiable.size());

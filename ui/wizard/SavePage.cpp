@@ -1,5 +1,6 @@
 #include "ui/wizard/SavePage.h"
 
+#include "ui/SolverText.h"
 #include "core/StoreCalibrationJob.h"
 #include "core/ReportJson.h"
 #include "core/TraceImport.h"
@@ -202,7 +203,7 @@ QString SavePage::summaryText(const CalibrationState& s)
         .arg(b.rank)
         .arg(b.parameters)
         .arg(formatNumber(b.residualRmsUm, 3))
-        .arg(QString::fromStdString(s.summary->message));
+        .arg(summaryMessage(*s.summary));
 }
 
 } // namespace hc::ui

@@ -1,0 +1,155 @@
+#include "ui/SolverText.h"
+
+#include "model/Units.h"
+
+#include <QLocale>
+#include <QStringList>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+namespace {
+
+
+QString number(double value, char format, int precision)
+{
+    return QLocale().toString(value, format, precision);
+}
+
+QString stageName(int stage)
+{
+    return stage == 2 ? SolverText::tr("stage 2 (legs)") : SolverText::tr("stage 1 (serial chain and centre)");
+}
+
+QString rowList(const std::vector<int>& rows)
+{
+    QStringList list;
+    for (const int row : rows)
+        list << QString::number(row);
+    if (list.size() < 2)
+        return list.join(QString());
+    const QString last = list.takeLast();
+    return SolverText::tr("%1 and %2").arg(list.join(u", "_s), last);
+}
+
+QString unitText(model::ParameterUnit unit)
+{
+    return unit == model::ParameterUnit::Arcsec ? SolverText::tr("arcsec") : SolverText::tr("µm");
+}
+
+QString axisName(int axis)
+{
+    return QString(QChar(u"xyz"[axis]));
+}
+
+} // namespace
+
+QString terminationText(solver::Termination termination)
+{
+    using T = solver::Termination;
+    switch (termination) {
+    case T::Convergence:
+        return SolverText::tr("converged");
+    case T::NoConvergence:
+        return SolverText::tr("iteration limit reached without convergence");
+    case T::Failure:
+        return SolverText::tr("solver failure");
+    case T::UserSuccess:
+        return SolverText::tr("stopped as converged");
+    case T::UserFailure:
+        return SolverText::tr("stopped without a result");
+    case T::Cancelled:
+        return SolverText::tr("cancelled");
+    }
+    return SolverText::tr("solver failure");
+}
+
+QString findingText(const solver::Finding& f, const solver::CalibrationSummary& summary)
+{
+    using Kind = solver::Finding::Kind;
+    using Channel = solver::Finding::Channel;
+    switch (f.kind) {
+    case Kind::Summary: {
+        QString out = SolverText::tr("stage 1: rank %1 of %2, residual RMS %3 µm")
+                          .arg(summary.stage1.rank)
+                          .arg(summary.stage1.parameters)
+                          .arg(number(summary.stage1.residualRmsUm, 'g', 3));
+        if (summary.stage2.termination)
+            out += u"; "_s
+                + SolverText::tr("stage 2: rank %1 of %2, residual RMS %3 µm")
+                      .arg(summary.stage2.rank)
+                      .arg(summary.stage2.parameters)
+                      .arg(number(summary.stage2.residualRmsUm, 'g', 3));
+        return out;
+    }
+    case Kind::Cancelled:
+        return f.stage == 0 ? SolverText::tr("cancelled while looking for the inconsistent poses") : SolverText::tr("cancelled during stage %1").arg(f.stage);
+    case Kind::StageFailed:
+        // Ceres' own words stay as they are (a library's English); the ending is ours.
+        return SolverText::tr("%1 failed (%2): %3").arg(stageName(f.stage), terminationText(f.termination), QString::fromStdString(f.detail));
+    case Kind::Degenerate:
+        return SolverText::tr("%1: the poses determine only %2 of the %3 parameter combinations they should (rank %2 of %4): the plan "
+                      "is degenerate; spread the poses over the hemisphere and vary the tool tilt")
+            .arg(stageName(f.stage))
+            .arg(f.rank)
+            .arg(f.expectedRank)
+            .arg(f.parameters);
+    case Kind::ResidualsHigh:
+        return f.rows.empty() ? SolverText::tr("%1: residual RMS %2 µm is far above ball-bar noise: wrong bar length, wrong centre or misread rows")
+                                    .arg(stageName(f.stage), number(f.magnitude, 'g', 3))
+                              : SolverText::tr("%1: residual RMS %2 µm is far above ball-bar noise: wrong bar length, wrong centre or misread "
+                                       "rows (suspect rows: %3)")
+                                    .arg(stageName(f.stage), number(f.magnitude, 'g', 3), rowList(f.rows));
+    case Kind::EstimateImplausible:
+        return SolverText::tr("the fit gives %1 = %2 %3, beyond the ±%4 %3 of any kinematic error: wrong data, not a machine to compensate; "
+                      "check the readings, the centre and the nominal geometry")
+            .arg(QString::fromStdString(f.parameter), number(f.magnitude, 'g', 6), unitText(f.unit), number(f.limit, 'g', 6));
+    case Kind::SigmaImplausible:
+        return SolverText::tr("the data do not determine %1 (1σ = %2 %3, beyond ±%4 %3): check the readings and the plan")
+            .arg(QString::fromStdString(f.parameter), number(f.magnitude, 'g', 6), unitText(f.unit), number(f.limit, 'g', 6));
+    case Kind::CentreOff: {
+        const QString found = u"(%1; %2; %3)"_s.arg(number(f.found.x(), 'f', 2), number(f.found.y(), 'f', 2), number(f.found.z(), 'f', 2));
+        const QString nominal = u"(%1; %2; %3)"_s.arg(number(f.nominal.x(), 'f', 2), number(f.nominal.y(), 'f', 2), number(f.nominal.z(), 'f', 2));
+        const QString by = f.axis >= 0 ? SolverText::tr("about %1 mm along %2").arg(number(f.magnitude, 'g', 3), axisName(f.axis))
+                                       : SolverText::tr("about %1 mm (by %2, %3, %4 mm along x, y, z)")
+                                             .arg(number(f.magnitude, 'g', 3), number(f.offset.x(), 'g', 3), number(f.offset.y(), 'g', 3),
+                                                  number(f.offset.z(), 'g', 3));
+        return SolverText::tr("the nominal centre looks wrong by %1: the poses put the ball-bar centre at %2 mm, not %3 mm; correct the "
+                      "session's centre")
+            .arg(by, found, nominal);
+    }
+    case Kind::InconsistentPose: {
+        const QString amount = f.magnitude < 1000 ? SolverText::tr("%1 µm").arg(number(f.magnitude, 'g', 3))
+                                                  : SolverText::tr("%1 mm").arg(number(f.magnitude * model::kMmPerUm, 'g', 3));
+        if (f.channel == Channel::Both)
+            return SolverText::tr("pose %1 is inconsistent with the others by %2; remove it or check its θ1, θ2 and t3 readings").arg(f.pose).arg(amount);
+        if (f.channel == Channel::Actuators)
+            return SolverText::tr("pose %1 is inconsistent with the others by %2 in the actuator readings; remove it or check its actuator "
+                          "reading d%3")
+                .arg(f.pose)
+                .arg(amount)
+                .arg(f.actuator + 1);
+        return SolverText::tr("pose %1 is inconsistent with the others by %2 in the bar length; remove it or check its θ4 and θ5 readings "
+                      "and the bar length")
+            .arg(f.pose)
+            .arg(amount);
+    }
+    case Kind::InputRejected:
+        break;
+    }
+    // The session check's own words (English, from the solver's validation).
+    return QString::fromStdString(f.detail);
+}
+
+QString summaryMessage(const solver::CalibrationSummary& summary)
+{
+    if (summary.findings.empty())
+        return QString::fromStdString(summary.message);
+    QStringList parts;
+    for (const auto& f : summary.findings)
+        parts << findingText(f, summary);
+    return parts.join(u"; "_s);
+}
+
+} // namespace hc::ui
