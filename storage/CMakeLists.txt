@@ -9,6 +9,7 @@ add_library(hybridcal_storage STATIC
   StorageError.h
   Database.cpp Database.h
   DatabaseIdentification.cpp DatabaseIdentification.h
+  DatabaseFiles.cpp DatabaseFiles.h
   Schema.cpp Schema.h
   SqlValues.cpp SqlValues.h
   ProfileRepository.cpp ProfileRepository.h
