@@ -6,6 +6,8 @@ add_library(hybridcal_solver STATIC
   Prototype.cpp Prototype.h
   Planning.cpp Planning.h
   Identification.cpp Identification.h
+  FitPlausibility.cpp FitPlausibility.h
+  Findings.cpp
   CircularAnalysis.cpp CircularAnalysis.h
   CircularTest.cpp CircularTest.h
   MonteCarlo.cpp MonteCarlo.h)

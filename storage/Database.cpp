@@ -1,5 +1,7 @@
 #include "storage/Database.h"
 
+#include "storage/DatabaseFiles.h"
+#include "storage/DatabaseIdentification.h"
 #include "storage/Schema.h"
 
 #include <QCoreApplication>
@@ -15,9 +17,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -84,82 +83,19 @@ std::expected<Database, StorageError> Database::open(const QString& location)
     return open(location, Options{});
 }
 
+using detail::backupPath;
+using detail::creationPath;
+using detail::identifySqlite;
+using detail::postgresShape;
+using detail::removeStaleCreationFiles;
+using detail::renameNoReplace;
+using detail::setReadOnlyConnection;
+using detail::Shape;
+using detail::sqliteShape;
+using detail::SqliteIdentity;
+using detail::writable;
+
 namespace {
-
-using Shape = QMap<QString, QStringList>;
-
-/// The tables of an SQLite database with their sorted column names (SQLite's own excluded).
-std::expected<Shape, QString> sqliteShape(QSqlDatabase& db)
-{
-    QSqlQuery q(db);
-    q.setForwardOnly(true);
-    if (!q.exec(u"SELECT m.name, p.name FROM sqlite_master AS m JOIN pragma_table_info(m.name) AS p "
-                "WHERE m.type = 'table' AND m.name NOT LIKE 'sqlite_%' ORDER BY m.name, p.name"_s))
-        return std::unexpected(q.lastError().text().simplified());
-    Shape shape;
-    while (q.next())
-        shape[q.value(0).toString()].append(q.value(1).toString());
-    for (QStringList& columns : shape)
-        columns.sort(); // one order for every backend and collation
-    return shape;
-}
-
-/// The tables (and views) of the current PostgreSQL schema with their sorted column names.
-std::expected<Shape, QString> postgresShape(QSqlDatabase& db)
-{
-    QSqlQuery q(db);
-    q.setForwardOnly(true);
-    if (!q.exec(u"SELECT t.table_name, c.column_name FROM information_schema.tables AS t "
-                "LEFT JOIN information_schema.columns AS c ON c.table_schema = t.table_schema AND c.table_name = t.table_name "
-                "WHERE t.table_schema = current_schema() ORDER BY 1, 2"_s))
-        return std::unexpected(q.lastError().text().simplified());
-    Shape shape;
-    while (q.next()) {
-        QStringList& columns = shape[q.value(0).toString()];
-        if (!q.value(1).isNull())
-            columns.append(q.value(1).toString());
-    }
-    for (QStringList& columns : shape)
-        columns.sort(); // the server's collation may order names differently from SQLite
-    return shape;
-}
-
-/// Every table of `expected` is there with at least its columns.
-bool contains(const Shape& actual, const Shape& expected)
-{
-    for (auto it = expected.begin(); it != expected.end(); ++it) {
-        const auto found = actual.find(it.key());
-        if (found == actual.end())
-            return false;
-        for (const QString& column : it.value())
-            if (!found->contains(column))
-                return false;
-    }
-    return true;
-}
-
-/// Whether this process may write the file and create files beside it (-wal, -shm, journal,
-/// backup). access() also says no on a read-only filesystem or an immutable file, even to root.
-bool writable(const QString& path)
-{
-    const QByteArray file = QFile::encodeName(path);
-    const QByteArray folder = QFile::encodeName(QFileInfo(path).absolutePath());
-    return ::access(file.constData(), W_OK) == 0 && ::access(folder.constData(), W_OK) == 0;
-}
-
-/// A read-only connection to an SQLite file that creates nothing beside it: a WAL-mode file
-/// whose -wal is absent (every change is in the file itself) is read as immutable, since a
-/// read-only WAL connection would otherwise create -wal and -shm (or fail in a read-only
-/// folder).
-/// `immutable` false: a plain read-only connection (which a WAL file needs while another
-/// connection may checkpoint into it).
-void setReadOnlyConnection(QSqlDatabase& db, const QString& path, bool walMode, int busyTimeoutMs, bool allowImmutable = true)
-{
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    const bool immutable = allowImmutable && walMode && !QFileInfo::exists(absolute + u"-wal"_s);
-    db.setDatabaseName(QUrl::fromLocalFile(absolute).toString(QUrl::FullyEncoded) + (immutable ? u"?mode=ro&immutable=1"_s : u"?mode=ro"_s));
-    db.setConnectOptions(u"QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI;QSQLITE_BUSY_TIMEOUT=%1"_s.arg(busyTimeoutMs));
-}
 
 /// A Qt connection removed when it goes out of scope.
 class ScopedConnection final {
@@ -182,104 +118,6 @@ private:
     QString m_name;
     QSqlDatabase m_db;
 };
-
-int pragmaValue(QSqlDatabase& db, const QString& pragma, bool* ok)
-{
-    QSqlQuery q(db);
-    *ok = q.exec(u"PRAGMA "_s + pragma) && q.next();
-    return *ok ? q.value(0).toInt() : 0;
-}
-
-/// What a file turned out to be.
-struct SqliteIdentity {
-    enum class Kind { Ours, Earlier, Blank } kind = Kind::Blank;
-    int version = 0;
-};
-
-/// Identify an SQLite file on a read-only connection (see Database).
-/// `unreadable` tells a file that could not be read (damaged, or changed under the read) from
-/// one that was read and refused.
-std::expected<SqliteIdentity, StorageError> identifySqlite(QSqlDatabase& db, const QString& display, bool* unreadable)
-{
-    using Code = StorageError::Code;
-    const auto shape = sqliteShape(db); // the first read: a damaged header or page shows up here
-    bool okId = false, okVersion = false;
-    const qint32 applicationId = shape ? pragmaValue(db, u"application_id"_s, &okId) : 0;
-    const int version = shape ? pragmaValue(db, u"user_version"_s, &okVersion) : 0;
-    *unreadable = !shape || !okId || !okVersion;
-    if (*unreadable)
-        return std::unexpected(StorageError{Code::NotADatabase,
-                                            u"'%1' is not a usable HybridCal database (%2); give another --db or restore a backup"_s.arg(
-                                                display, shape ? db.lastError().text().simplified() : shape.error())});
-    const StorageError foreign{Code::NotADatabase,
-                               u"'%1' is an SQLite database of another program, not a HybridCal one; it was left as it is (give another --db)"_s.arg(display)};
-    if (applicationId == Database::kApplicationId) {
-        if (version > Database::kSchemaVersion)
-            return std::unexpected(StorageError{Code::NewerSchema,
-                                                u"'%1' was written by a newer HybridCal (schema version %2, this one knows up to %3); update HybridCal"_s.arg(
-                                                    display)
-                                                    .arg(version)
-                                                    .arg(Database::kSchemaVersion)});
-        if (version < 1)
-            // Our application id with a version no HybridCal writes (0 or negative): not a file
-            // this program made as it is; a version number means nothing here.
-            return std::unexpected(StorageError{Code::NotADatabase,
-                                                u"'%1' is marked as a HybridCal database but has no valid schema version (%2; versions start at 1); it was left as it is: restore a backup or give another --db"_s.arg(
-                                                    display)
-                                                    .arg(version)});
-        if (!contains(*shape, Database::expectedTables(version)))
-            return std::unexpected(StorageError{Code::NotADatabase,
-                                                u"'%1' is a damaged HybridCal database (schema version %2 without all of its tables); restore a backup"_s.arg(
-                                                    display)
-                                                    .arg(version)});
-        return SqliteIdentity{SqliteIdentity::Kind::Ours, version};
-    }
-    if (applicationId != 0)
-        return std::unexpected(foreign);
-    if (shape->isEmpty() && version == 0) {
-        // Not even a view, index or trigger: nothing of anyone's to mix our tables into.
-        QSqlQuery q(db);
-        if (q.exec(u"SELECT count(*) FROM sqlite_master"_s) && q.next() && q.value(0).toLongLong() == 0)
-            return SqliteIdentity{SqliteIdentity::Kind::Blank, 0};
-        return std::unexpected(foreign);
-    }
-    if (version >= 1 && version <= Database::kSchemaVersion && *shape == Database::expectedTables(version))
-        return SqliteIdentity{SqliteIdentity::Kind::Earlier, version};
-    return std::unexpected(foreign);
-}
-
-/// NAME.bak-vN, or NAME.bak-vN-2, -3 … when an earlier copy of that version is there.
-QString backupPath(const QString& path, int version)
-{
-    const QString base = u"%1.bak-v%2"_s.arg(path).arg(version);
-    QString candidate = base;
-    for (int n = 2; QFileInfo::exists(candidate); ++n)
-        candidate = u"%1-%2"_s.arg(base).arg(n);
-    return candidate;
-}
-
-/// Where a new SQLite file is built before it is renamed into place.
-QString creationPath(const QString& path)
-{
-    const QFileInfo info(path);
-    return info.absolutePath() + u"/."_s + info.fileName() + u".creating-%1-%2"_s.arg(QCoreApplication::applicationPid()).arg(g_connectionCounter.fetch_add(1));
-}
-
-/// Move `from` to `to` unless `to` exists (atomic; never replaces). errno on failure.
-bool renameNoReplace(const QString& from, const QString& to)
-{
-    const QByteArray a = QFile::encodeName(from);
-    const QByteArray b = QFile::encodeName(to);
-    if (::renameat2(AT_FDCWD, a.constData(), AT_FDCWD, b.constData(), RENAME_NOREPLACE) == 0)
-        return true;
-    if (errno != EINVAL && errno != ENOSYS)
-        return false;
-    // A filesystem without RENAME_NOREPLACE: link() refuses an existing target just as well.
-    if (::link(a.constData(), b.constData()) != 0)
-        return false;
-    ::unlink(a.constData());
-    return true;
-}
 
 /// Connect `db` (a QPSQL connection) to the database of a postgresql:// URL.
 std::expected<void, StorageError> connectPostgres(QSqlDatabase& db, const QString& location)
@@ -383,6 +221,7 @@ std::expected<void, StorageError> Database::createSqlite(const QString& location
     const QFileInfo info(location);
     if (!QDir().mkpath(info.absolutePath()))
         return std::unexpected(StorageError{Code::CannotOpen, u"cannot create the folder '%1'"_s.arg(info.absolutePath())});
+    removeStaleCreationFiles(location);
     const QString building = creationPath(location);
     const auto discard = [&] {
         QFile::remove(building);
@@ -449,7 +288,10 @@ std::expected<void, StorageError> Database::openSqlite(const QString& location, 
     if (!header.startsWith(QByteArray("SQLite format 3\0", 16)))
         return std::unexpected(StorageError{Code::NotADatabase,
                                             u"'%1' is not a HybridCal database (not an SQLite file); give another --db or move the file away"_s.arg(location)});
-    const bool walMode = header.size() > 18 && header.at(18) == 2;
+    // SQLite opens a file through its WAL when the write version (byte 19) says so, and marks
+    // WAL files with 2 in the read version (byte 18) as well; either makes it a WAL file here,
+    // so that no read-only connection creates a -wal/-shm pair beside a damaged header.
+    const bool walMode = header.size() > 19 && (header.at(18) == 2 || header.at(19) == 2);
     const bool readOnly = options.readOnly || !writable(location);
     {
         ScopedConnection probe(u"QSQLITE"_s);
@@ -460,9 +302,12 @@ std::expected<void, StorageError> Database::openSqlite(const QString& location, 
         auto identity = identifySqlite(probe.db(), m_displayLocation, &unreadable);
         if (unreadable && walMode) {
             // Read as immutable, the file may have been checkpointed into by a writer that
-            // started meanwhile: once more with the WAL's locking.
+            // started meanwhile: once more, with the WAL's locking if that writer is still
+            // connected (its -wal is there), else immutable again (it has finished). Never a
+            // plain read-only connection without a -wal: it would create an empty -wal/-shm pair
+            // beside a file that is then refused as damaged.
             probe.db().close();
-            setReadOnlyConnection(probe.db(), location, walMode, options.busyTimeoutMs, false);
+            setReadOnlyConnection(probe.db(), location, walMode, options.busyTimeoutMs);
             if (probe.db().open())
                 identity = identifySqlite(probe.db(), m_displayLocation, &unreadable);
         }
@@ -493,6 +338,8 @@ std::expected<void, StorageError> Database::openSqlite(const QString& location, 
     }
 
     m_readOnly = readOnly;
+    if (!readOnly)
+        removeStaleCreationFiles(location); // ours to tidy only once the file is known to be ours
     m_db = QSqlDatabase::addDatabase(u"QSQLITE"_s, m_name);
     if (readOnly) {
         setReadOnlyConnection(m_db, location, walMode, options.busyTimeoutMs);

@@ -12,6 +12,7 @@
 #include "storage/Schema.h"
 #include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
+#include "tests/SmallDisk.h"
 #include "tests/storage/StorageTestSupport.h"
 
 #include <QCryptographicHash>
@@ -23,6 +24,7 @@
 #include <QTest>
 #include <QUrl>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 using namespace hc;
@@ -187,6 +189,9 @@ private slots:
     void exportKeepsOperatorAndNotes_data() { test::addBackendRows(); }
     void exportKeepsOperatorAndNotes();
     void refusedImportCreatesNothing();
+    void staleCreationFilesAreRemoved();
+    void backupOnFullDiskChangesNothing_data();
+    void backupOnFullDiskChangesNothing();
 };
 
 void TestDatabaseSafety::refusedDatabaseUntouched_data()
@@ -582,6 +587,133 @@ void TestDatabaseSafety::refusedImportCreatesNothing()
     const QString existing = dir.filePath(u"existing.sqlite"_s);
     QVERIFY(Database::open(existing));
     QVERIFY(checkImportProfile(existing, u"nope"_s));
+}
+
+namespace {
+
+/// The PID of a process that has ended (a child that exited and was reaped).
+qint64 deadPid()
+{
+    const pid_t child = ::fork();
+    if (child == 0)
+        ::_exit(0);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return child;
+}
+
+bool plant(const QString& path, const QDateTime& modified)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write("SQLite format 3\0half-built", 26) != 26)
+        return false;
+    f.close();
+    return f.open(QIODevice::ReadWrite) && f.setFileTime(modified, QFileDevice::FileModificationTime);
+}
+
+} // namespace
+
+void TestDatabaseSafety::staleCreationFilesAreRemoved()
+{
+    // A creation killed midway leaves .NAME.creating-PID-N (and its -journal). The next writable
+    // open removes those of processes that no longer run, and of a live PID that started after
+    // the file was written (a reused PID); a creation that may still be running is left alone.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"history.sqlite"_s);
+    const qint64 dead = deadPid();
+    QVERIFY(dead > 0);
+    const QString me = QString::number(QCoreApplication::applicationPid());
+    const QDateTime now = QDateTime::currentDateTime();
+    const QString killed = dir.filePath(u".history.sqlite.creating-%1-3"_s.arg(dead));
+    const QString killedJournal = killed + u"-journal"_s;
+    const QString reused = dir.filePath(u".history.sqlite.creating-%1-9"_s.arg(me)); // written before this process began
+    const QString running = dir.filePath(u".history.sqlite.creating-%1-4000"_s.arg(me));
+    const QString foreign = dir.filePath(u".history.sqlite.creating-notes"_s); // not a name we make
+    QVERIFY(plant(killed, now.addSecs(-60)));
+    QVERIFY(plant(killedJournal, now.addSecs(-60)));
+    QVERIFY(plant(reused, now.addDays(-3)));
+    QVERIFY(plant(running, now));
+    QVERIFY(plant(foreign, now.addDays(-3)));
+
+    {
+        HC_OPEN(db, path); // creates the database
+        QVERIFY(ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName)));
+    }
+    QVERIFY2(!QFile::exists(killed), qPrintable(folderContent(path).join(u", "_s)));
+    QVERIFY(!QFile::exists(killedJournal));
+    QVERIFY2(!QFile::exists(reused), "the file of a reused PID was kept");
+    QVERIFY2(QFile::exists(running), "a creation that may be running was removed");
+    QVERIFY(QFile::exists(foreign));
+
+    // Beside an existing database, a writable open tidies up as well; a read-only one does not.
+    QVERIFY(plant(killed, now.addSecs(-60)));
+    {
+        Database::Options readOnly;
+        readOnly.readOnly = true;
+        auto db = Database::open(path, readOnly);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+    }
+    QVERIFY2(QFile::exists(killed), "a read-only open removed a file");
+    {
+        HC_OPEN(db, path);
+        QVERIFY(!db.isReadOnly());
+    }
+    QVERIFY(!QFile::exists(killed));
+    QVERIFY(QFile::exists(running));
+}
+
+void TestDatabaseSafety::backupOnFullDiskChangesNothing_data()
+{
+    QTest::addColumn<int>("freeBytes");
+    QTest::newRow("disk full") << 0;
+    QTest::newRow("room for part of the copy") << 12 * 1024;
+}
+
+void TestDatabaseSafety::backupOnFullDiskChangesNothing()
+{
+    // The copy NAME.bak-vN before the first migration fails for lack of space: the migration does
+    // not run, the file stays byte-identical, no partial copy (nor -journal, -wal, -shm) remains,
+    // and the message is one line that names the copy.
+    QFETCH(int, freeBytes);
+    QTemporaryDir dir;
+    const QString mountPoint = dir.filePath(u"disk"_s);
+    QVERIFY(QDir().mkpath(mountPoint));
+    test::SmallDisk disk(mountPoint);
+    if (!disk.mounted())
+        QSKIP(qPrintable(disk.whyNot()));
+    const QString path = mountPoint + u"/v1.sqlite"_s;
+    QVERIFY(QFile::copy(test::testDataPath(u"storage/v1.sqlite"_s), path));
+    QVERIFY(QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner));
+    const QByteArray before = fileBytes(path);
+    {
+        // Room for `freeBytes` only: a reserve of that size, removed once the rest is full.
+        QFile reserve(mountPoint + u"/reserve"_s);
+        QVERIFY(reserve.open(QIODevice::WriteOnly));
+        QCOMPARE(reserve.write(QByteArray(freeBytes, 'r')), qint64(freeBytes));
+        reserve.close();
+        QVERIFY2(disk.fill(u"filler"_s), "the 200 kB tmpfs did not fill up");
+        QVERIFY(reserve.remove());
+    }
+    const QStringList folder = folderContent(path);
+
+    const auto db = Database::open(path);
+    QVERIFY2(!db, "a database was opened and upgraded without its backup copy");
+    const QString message = db.error().message;
+    QVERIFY2(!message.contains(u'\n'), qPrintable(message));
+    QVERIFY2(message.contains(path + u".bak-v1"_s), qPrintable(message));
+    QVERIFY2(message.contains(u"nothing was changed"_s), qPrintable(message));
+    QVERIFY2(message.size() < 400, qPrintable(message));
+    QVERIFY2(fileBytes(path) == before, "the database was changed although its backup failed");
+    QCOMPARE(folderContent(path), folder); // no partial backup, nothing beside the file
+
+    // With room again, the same file is copied and upgraded.
+    QVERIFY(QFile::remove(mountPoint + u"/filler"_s));
+    {
+        auto upgraded = Database::open(path);
+        QVERIFY2(upgraded, upgraded ? "" : qPrintable(upgraded.error().message));
+        QCOMPARE(*upgraded->schemaVersion(), Database::kSchemaVersion);
+    }
+    QCOMPARE(rawPragma(path + u".bak-v1"_s, u"user_version"_s), 1);
 }
 
 QTEST_GUILESS_MAIN(TestDatabaseSafety)
