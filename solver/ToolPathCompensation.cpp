@@ -1,0 +1,535 @@
+#include "solver/ToolPathCompensation.h"
+
+#include "model/Units.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+namespace hc::solver {
+
+using model::AxisBlock;
+using model::AxisValues;
+using model::ToolPathItem;
+
+namespace {
+
+constexpr double kArcsecPerRad = 648000.0 / std::numbers::pi;
+
+/// Spherical interpolation between two fixed unit vectors, with the sine of their angle once.
+struct Slerp {
+    Eigen::Vector3d a, b;
+    double omega = 0, sinOmega = 0;
+    Slerp(const Eigen::Vector3d& from, const Eigen::Vector3d& to) : a(from), b(to)
+    {
+        omega = std::atan2(a.cross(b).norm(), a.dot(b));
+        sinOmega = std::sin(omega);
+    }
+    Eigen::Vector3d operator()(double t) const
+    {
+        if (omega < 1e-9) // nearly equal: the chord is the arc to 1e-27
+            return (a + t * (b - a)).normalized();
+        return (std::sin((1 - t) * omega) / sinOmega) * a + (std::sin(t * omega) / sinOmega) * b;
+    }
+};
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
+} // namespace
+
+Eigen::Matrix3d WorkpieceFrame::rotation() const
+{
+    const Eigen::Vector3d r = rotationDeg * model::kRadPerDeg;
+    return (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY())
+            * Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+}
+
+Eigen::Vector3d slerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t) { return Slerp(a, b)(t); }
+
+std::string ToolPathCompensationOptions::validate() const
+{
+    if (!(toleranceUm >= 0.01 && toleranceUm <= 1e4))
+        return "the tolerance must lie within 0.01 … 10000 µm";
+    if (!(angleToleranceArcsec >= 0.01 && angleToleranceArcsec <= 36000))
+        return "the angle tolerance must lie within 0.01 … 36000 arc seconds";
+    if (threads < 1 || threads > 256)
+        return "threads must lie within 1 … 256";
+    if (!(defaultFeedMmPerMin > 0))
+        return "the default feed must be positive";
+    if (chunkItems < 1 || maxDepth < 1 || maxDepth > 40 || !(maxTheta4StepDeg > 0 && maxTheta4StepDeg < 180))
+        return "invalid chunk size, bisection depth or θ4 step";
+    if (!frame.origin.allFinite() || !frame.rotationDeg.allFinite())
+        return "the work-piece frame must be finite";
+    return {};
+}
+
+// Why three interior poses are enough. Both ends of a block are exact inverse-kinematics
+// solutions (1e-9 mm on the model), so the deviation of the interpolated motion from the
+// intended one, d(u) for u in [0, 1] along the block, vanishes at the ends: d(u) = u(1−u) g(u)
+// with g smooth (the kinematics are analytic away from the singularity). The poses at u = 1/4,
+// 1/2, 3/4 fix g to second order (a quadratic through the three values); the fitted deviation
+// then differs from the true one by the third derivative of g times the cube of the block's
+// length, which the bisection makes small against the quadratic part (halving a block divides
+// the first by 8 and the second by 4). The fit is evaluated at u = k/16, where its maximum lies
+// within 1 % of the one of the continuous fit (a parabola's top is flat), and the distance to
+// the intended segment and the axis angle are taken there. tests/solver/tst_toolpath checks the
+// bound independently at 200 points of every block.
+BlockDeviation blockDeviation(const model::Machine& machine, const AxisValues& from, const AxisValues& to,
+                              const Eigen::Vector3d& centralLegFrom, const Eigen::Vector3d& centralLegTo, const IntendedPose& start,
+                              const IntendedPose& end)
+{
+    BlockDeviation result;
+    const Slerp axis(start.w, end.w);
+    constexpr double us[3] = {0.25, 0.5, 0.75};
+    std::array<Eigen::Vector3d, 3> gq, gw;
+    for (std::size_t k = 0; k < 3; ++k) {
+        const double u = us[k];
+        const AxisValues axes = from + u * (to - from);
+        const Eigen::Vector3d seed = centralLegFrom + u * (centralLegTo - centralLegFrom);
+        const auto pose = model::toolPoseAtAxes(machine, axes, seed);
+        if (!pose)
+            return result;
+        const double weight = 1.0 / (u * (1 - u));
+        gq[k] = (pose->q - (start.q + u * (end.q - start.q))) * weight;
+        gw[k] = (pose->w - axis(u)) * weight;
+    }
+    const Eigen::Vector3d chord = end.q - start.q;
+    const double chordLength2 = chord.squaredNorm();
+    double chordMax = 0, angleMax = 0;
+    for (int k = 1; k < 16; ++k) {
+        const double u = k / 16.0;
+        // Lagrange basis on 1/4, 1/2, 3/4.
+        const double l0 = 8 * (u - 0.5) * (u - 0.75), l1 = -16 * (u - 0.25) * (u - 0.75), l2 = 8 * (u - 0.25) * (u - 0.5);
+        const double p = u * (1 - u);
+        const Eigen::Vector3d tip = start.q + u * chord + p * (l0 * gq[0] + l1 * gq[1] + l2 * gq[2]);
+        const Eigen::Vector3d w = (axis(u) + p * (l0 * gw[0] + l1 * gw[1] + l2 * gw[2])).normalized();
+        // The nearest point of the intended segment, and the intended axis there.
+        double t = u;
+        if (chordLength2 > 1e-18)
+            t = std::clamp((tip - start.q).dot(chord) / chordLength2, 0.0, 1.0);
+        chordMax = std::max(chordMax, (tip - (start.q + t * chord)).norm());
+        angleMax = std::max(angleMax, angleBetween(w, axis(t)));
+    }
+    result.chordUm = chordMax / model::kMmPerUm;
+    result.angleArcsec = angleMax * kArcsecPerRad;
+    result.ok = true;
+    return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+/// A solved pose: its inverse kinematics and its axis values (θ4 unwrapped in the chunk's frame).
+struct Solution {
+    model::IkSolution ik;
+    AxisValues axes;
+};
+
+/// A pose along an input segment at parameter s.
+struct Node {
+    double s = 0;
+    IntendedPose pose;
+    Solution solution;
+};
+
+std::string limitText(const model::LimitViolation& v)
+{
+    if (v.limit == "theta5")
+        return fmt::format("θ5 = {:.4f}° is beyond the wrist limit ±{:g}°", v.value, v.max);
+    return fmt::format("{} = {:.4f} mm is outside the stroke [{:g}, {:g}] mm", v.limit, v.value, v.min, v.max);
+}
+
+} // namespace
+
+struct ToolPathCompensator::Chunk {
+    std::optional<ToolPathItem> start; ///< the point before the first one here (frame A), already placed by the previous chunk
+    std::vector<ToolPathItem> items;   ///< points in frame A (position = q, toolVector = w)
+};
+
+struct ToolPathCompensator::ChunkResult {
+    std::vector<AxisBlock> blocks;
+    std::optional<ToolPathError> error;
+    std::optional<Solution> start; ///< the start's solution as computed here (nullopt: it failed)
+    std::optional<Solution> last;  ///< the last point's solution
+    double maxChordUm = 0;
+    double maxAngleArcsec = 0;
+    std::int64_t inserted = 0;
+};
+
+namespace {
+
+/// One chunk of the path, independent of every other: the same input (and the same given
+/// start) gives the same blocks bit for bit, whichever thread runs it.
+class ChunkSolver {
+public:
+    ChunkSolver(const model::Machine& machine, const ToolPathCompensationOptions& options, ToolPathCompensator::ChunkResult& result)
+        : m_machine(machine), m_options(options), m_result(result)
+    {
+    }
+
+    void run(const ToolPathCompensator::Chunk& chunk, const Solution* givenStart)
+    {
+        std::optional<Node> previous;
+        if (chunk.start) {
+            Node start;
+            start.s = 1;
+            start.pose = {chunk.start->position, chunk.start->toolVector};
+            if (givenStart) {
+                start.solution = *givenStart;
+            } else {
+                auto solved = solve(start.pose, std::nullopt, chunk.start->line, chunk.start->line);
+                if (!solved)
+                    return; // the merge recomputes with the previous chunk's solution
+                start.solution = *solved;
+            }
+            m_result.start = start.solution;
+            previous = start;
+        }
+        for (const ToolPathItem& item : chunk.items) {
+            if (item.kind != ToolPathItem::Kind::Point) {
+                m_result.blocks.push_back(passThrough(item));
+                continue;
+            }
+            Node end;
+            end.s = 1;
+            end.pose = {item.position, item.toolVector};
+            const int fromLine = previous ? m_fromLine : item.line;
+            auto solved = solve(end.pose, previous ? std::optional<Solution>(previous->solution) : std::nullopt, fromLine, item.line);
+            if (!solved)
+                return;
+            end.solution = *solved;
+            if (!previous) {
+                // The first point: reached by a rapid from wherever the machine stands.
+                AxisBlock block;
+                block.kind = AxisBlock::Kind::Rapid;
+                block.axes = end.solution.axes;
+                m_result.blocks.push_back(block);
+            } else if (!segment(*previous, end, item)) {
+                return;
+            }
+            previous = end;
+            m_fromLine = item.line;
+            m_result.last = end.solution;
+        }
+    }
+
+    int m_fromLine = 0; ///< line of the segment's start point
+
+private:
+    static AxisBlock passThrough(const ToolPathItem& item)
+    {
+        AxisBlock block;
+        block.line = item.line;
+        block.text = item.text;
+        switch (item.kind) {
+        case ToolPathItem::Kind::Code:
+            block.kind = AxisBlock::Kind::Code;
+            break;
+        case ToolPathItem::Kind::Dwell:
+            block.kind = AxisBlock::Kind::Dwell;
+            block.dwellSeconds = item.dwellSeconds;
+            break;
+        case ToolPathItem::Kind::Comment:
+        case ToolPathItem::Kind::Point:
+            block.kind = AxisBlock::Kind::Comment;
+            break;
+        }
+        return block;
+    }
+
+    void fail(ToolPathError::Kind kind, int line, std::string message)
+    {
+        m_result.error = ToolPathError{kind, line, std::move(message)};
+    }
+
+    /// Compensated inverse kinematics of an intended pose on the positive branch, θ4 seeded with
+    /// and unwrapped against the previous solution; limits checked (the interpolated motion
+    /// between two solutions within the limits stays within them: the limits are a box in the
+    /// axis words).
+    std::optional<Solution> solve(const IntendedPose& pose, const std::optional<Solution>& previous, int fromLine, int line)
+    {
+        model::IkOptions ik;
+        ik.branch = model::Branch::Positive;
+        ik.preferredTheta4 = previous ? previous->ik.joints[model::Theta4] : 0.0;
+        auto solved = model::compensatedInverseKinematics(m_machine, pose.q, pose.w, ik);
+        const std::string where = fromLine != line ? fmt::format("between lines {} and {}", fromLine, line) : fmt::format("line {}", line);
+        if (!solved) {
+            const bool input = solved.error().code != model::ModelError::Code::NoConvergence;
+            fail(input ? ToolPathError::Kind::Input : ToolPathError::Kind::Computation, line,
+                 fmt::format("{}: the pose cannot be reached on the model: {}", where, solved.error().message));
+            return std::nullopt;
+        }
+        if (!solved->violations.empty()) {
+            fail(ToolPathError::Kind::Input, line,
+                 fmt::format("{}: the tool path leaves the machine's limits at ({:.3f}, {:.3f}, {:.3f}) mm: {}", where, pose.q.x(), pose.q.y(),
+                             pose.q.z(), limitText(solved->violations.front())));
+            return std::nullopt;
+        }
+        Solution s;
+        s.axes = model::axisValues(*solved, previous ? std::optional<double>(previous->axes[3]) : std::nullopt);
+        s.ik = std::move(*solved);
+        s.ik.violations.clear();
+        return s;
+    }
+
+    /// The blocks from `a` to the input point `item` (`b`), bisected where needed.
+    bool segment(const Node& a, const Node& b, const ToolPathItem& item)
+    {
+        const Eigen::Vector3d dq = b.pose.q - a.pose.q;
+        const double turn = angleBetween(a.pose.w, b.pose.w);
+        if (dq.norm() < 1e-9 && turn < 1e-12)
+            return true; // the same pose again: no motion
+        if (turn > std::numbers::pi - 1e-6) {
+            fail(ToolPathError::Kind::Input, item.line,
+                 fmt::format("line {}: the tool vector reverses (turns by 180°) within one segment; its path is undefined", item.line));
+            return false;
+        }
+        m_segmentStart = a.pose;
+        m_segmentEnd = b.pose;
+        m_segmentSlerp.emplace(a.pose.w, b.pose.w);
+        m_item = &item;
+        Node from = a, to = b;
+        from.s = 0;
+        to.s = 1;
+        return refine(from, to, 0);
+    }
+
+    IntendedPose intendedAt(double s) const
+    {
+        return {m_segmentStart.q + s * (m_segmentEnd.q - m_segmentStart.q), (*m_segmentSlerp)(s)};
+    }
+
+    bool refine(const Node& a, const Node& b, int depth)
+    {
+        const BlockDeviation deviation =
+            blockDeviation(m_machine, a.solution.axes, b.solution.axes, a.solution.ik.joints.head<3>(), b.solution.ik.joints.head<3>(),
+                           a.pose, b.pose);
+        const double theta4Step = std::abs(b.solution.axes[3] - a.solution.axes[3]);
+        if (deviation.ok && deviation.chordUm <= m_options.toleranceUm && deviation.angleArcsec <= m_options.angleToleranceArcsec
+            && theta4Step <= m_options.maxTheta4StepDeg) {
+            writeBlock(a, b);
+            m_result.maxChordUm = std::max(m_result.maxChordUm, deviation.chordUm);
+            m_result.maxAngleArcsec = std::max(m_result.maxAngleArcsec, deviation.angleArcsec);
+            return true;
+        }
+        const int line = m_item->line;
+        if (depth >= m_options.maxDepth) {
+            if (theta4Step > m_options.maxTheta4StepDeg) {
+                const double theta5 = std::min(std::abs(a.solution.axes[4]), std::abs(b.solution.axes[4]));
+                fail(ToolPathError::Kind::Input, line,
+                     fmt::format("between lines {} and {}: the tool axis passes through the singularity (sin θ5 ≈ 0, θ5 = {:.6f}°) "
+                                 "where θ4 would jump by {:.1f}°",
+                                 m_fromLine, line, theta5, theta4Step));
+            } else {
+                fail(ToolPathError::Kind::Computation, line,
+                     fmt::format("between lines {} and {}: the model's motion cannot be kept within the tolerance by {} bisections "
+                                 "(deviation {:.3g} µm, {:.3g} arcsec)",
+                                 m_fromLine, line, m_options.maxDepth, deviation.chordUm, deviation.angleArcsec));
+            }
+            return false;
+        }
+        Node mid;
+        mid.s = 0.5 * (a.s + b.s);
+        mid.pose = intendedAt(mid.s);
+        auto solved = solve(mid.pose, a.solution, m_fromLine, line);
+        if (!solved)
+            return false;
+        mid.solution = *solved;
+        ++m_result.inserted;
+        return refine(a, mid, depth + 1) && refine(mid, b, depth + 1);
+    }
+
+    void writeBlock(const Node& a, const Node& b)
+    {
+        AxisBlock block;
+        block.axes = b.solution.axes;
+        if (m_item->rapid) {
+            block.kind = AxisBlock::Kind::Rapid;
+        } else {
+            block.kind = AxisBlock::Kind::Feed;
+            const double feed = m_item->feedMmPerMin > 0 ? m_item->feedMmPerMin : m_options.defaultFeedMmPerMin;
+            // Inverse time: F = 1 / block minutes = feed / tool-tip length. A block that only turns
+            // the tool takes its feed in degrees per minute, as controllers do for orientation moves.
+            const double length = (b.pose.q - a.pose.q).norm();
+            const double degrees = angleBetween(a.pose.w, b.pose.w) * model::kDegPerRad;
+            block.inverseTimeFeed = feed / (length > 1e-6 ? length : std::max(degrees, 1e-9));
+        }
+        m_result.blocks.push_back(block);
+    }
+
+    const model::Machine& m_machine;
+    const ToolPathCompensationOptions& m_options;
+    ToolPathCompensator::ChunkResult& m_result;
+    IntendedPose m_segmentStart, m_segmentEnd;
+    std::optional<Slerp> m_segmentSlerp;
+    const ToolPathItem* m_item = nullptr;
+};
+
+ToolPathCompensator::ChunkResult solveChunk(const model::Machine& machine, const ToolPathCompensationOptions& options,
+                                            const ToolPathCompensator::Chunk& chunk, const Solution* givenStart)
+{
+    ToolPathCompensator::ChunkResult result;
+    ChunkSolver solver(machine, options, result);
+    if (chunk.start)
+        solver.m_fromLine = chunk.start->line;
+    solver.run(chunk, givenStart);
+    return result;
+}
+
+bool sameSolution(const Solution& a, const Solution& b)
+{
+    return a.ik.joints == b.ik.joints && a.ik.actuators == b.ik.actuators;
+}
+
+} // namespace
+
+struct ToolPathCompensator::MergeState {
+    ToolPathCompensationSummary summary;
+    std::optional<Solution> last;        ///< the last point written, θ4 absolute
+    std::optional<AxisValues> lastAxes;  ///< axes of the last motion block (for the run time)
+    std::optional<ToolPathItem> lastPoint; ///< the last point added (frame A): the next chunk's start
+};
+
+ToolPathCompensator::ToolPathCompensator(model::Machine machine, ToolPathCompensationOptions options, BlockSink sink)
+    : m_machine(std::move(machine)), m_options(std::move(options)), m_sink(std::move(sink)), m_current(std::make_unique<Chunk>()),
+      m_state(std::make_unique<MergeState>())
+{
+    if (const std::string problem = m_options.validate(); !problem.empty())
+        m_error = ToolPathError{ToolPathError::Kind::Input, 0, problem};
+}
+
+ToolPathCompensator::~ToolPathCompensator()
+{
+    for (auto& f : m_pending)
+        if (f.valid() && f.wait_for(std::chrono::seconds(0)) != std::future_status::deferred)
+            f.wait();
+}
+
+std::expected<void, ToolPathError> ToolPathCompensator::add(const ToolPathItem& input)
+{
+    if (m_error)
+        return std::unexpected(*m_error);
+    ToolPathItem item = input;
+    ++m_state->summary.inputItems;
+    if (item.kind == ToolPathItem::Kind::Point) {
+        ++m_state->summary.inputPoints;
+        if (!item.position.allFinite() || !item.toolVector.allFinite() || !(item.toolVector.norm() > 1e-12)) {
+            m_error = ToolPathError{ToolPathError::Kind::Input, item.line, fmt::format("line {}: no finite position and tool vector", item.line)};
+            return std::unexpected(*m_error);
+        }
+        item.position = m_options.frame.toFrameA(input.position);
+        item.toolVector = m_options.frame.approach(input.toolVector);
+    }
+    m_current->items.push_back(std::move(item));
+    if (static_cast<int>(m_current->items.size()) >= m_options.chunkItems)
+        return submitChunk();
+    return {};
+}
+
+std::expected<void, ToolPathError> ToolPathCompensator::submitChunk()
+{
+    auto chunk = std::move(m_current);
+    m_current = std::make_unique<Chunk>();
+    chunk->start = m_state->lastPoint;
+    for (auto it = chunk->items.rbegin(); it != chunk->items.rend(); ++it)
+        if (it->kind == ToolPathItem::Kind::Point) {
+            m_state->lastPoint = *it;
+            break;
+        }
+    const Chunk* raw = chunk.get();
+    const auto policy = m_options.threads > 1 ? std::launch::async : std::launch::deferred;
+    m_pending.push_back(std::async(policy, [this, raw] { return solveChunk(m_machine, m_options, *raw, nullptr); }));
+    m_pendingChunks.push_back(std::move(chunk));
+    // Bounded memory: at most two chunks per thread in flight.
+    while (static_cast<int>(m_pending.size()) > (m_options.threads > 1 ? 2 * m_options.threads : 0))
+        if (auto merged = mergeOldest(); !merged)
+            return merged;
+    return {};
+}
+
+std::expected<void, ToolPathError> ToolPathCompensator::mergeOldest()
+{
+    ChunkResult result = m_pending.front().get();
+    m_pending.pop_front();
+    const std::unique_ptr<Chunk> chunk = std::move(m_pendingChunks.front());
+    m_pendingChunks.pop_front();
+    MergeState& state = *m_state;
+    double offset = 0;
+    if (chunk->start && state.last) {
+        if (result.start && sameSolution(*result.start, *state.last)) {
+            // The worker started where the previous chunk ended: only θ4's turns may differ.
+            offset = 360.0 * std::round((state.last->axes[3] - result.start->axes[3]) / 360.0);
+        } else {
+            // Its start differs from the previous chunk's end (a start on the singularity, where the
+            // previous θ4 decides): solve the chunk again from that end. The same on any thread count.
+            result = solveChunk(m_machine, m_options, *chunk, &*state.last);
+        }
+    }
+    if (result.error) {
+        m_error = result.error;
+        return std::unexpected(*m_error);
+    }
+    for (AxisBlock& block : result.blocks) {
+        const bool motion = block.kind == AxisBlock::Kind::Rapid || block.kind == AxisBlock::Kind::Feed;
+        if (motion) {
+            block.axes[3] += offset;
+            if (state.lastAxes)
+                state.summary.runSeconds += model::blockSeconds(block, *state.lastAxes, m_options.rapidRates);
+            state.lastAxes = block.axes;
+            ++state.summary.motionBlocks;
+        } else {
+            state.summary.runSeconds += model::blockSeconds(block, block.axes, m_options.rapidRates);
+        }
+        if (auto written = m_sink(block); !written) {
+            m_error = ToolPathError{ToolPathError::Kind::Output, 0, written.error()};
+            return std::unexpected(*m_error);
+        }
+        ++state.summary.outputBlocks;
+    }
+    if (result.last) {
+        result.last->axes[3] += offset;
+        state.last = result.last;
+    }
+    state.summary.insertedBlocks += result.inserted;
+    state.summary.maxChordDeviationUm = std::max(state.summary.maxChordDeviationUm, result.maxChordUm);
+    state.summary.maxAngleDeviationArcsec = std::max(state.summary.maxAngleDeviationArcsec, result.maxAngleArcsec);
+    return {};
+}
+
+std::expected<ToolPathCompensationSummary, ToolPathError> ToolPathCompensator::finish()
+{
+    if (m_error)
+        return std::unexpected(*m_error);
+    if (!m_current->items.empty())
+        if (auto submitted = submitChunk(); !submitted)
+            return std::unexpected(submitted.error());
+    while (!m_pending.empty())
+        if (auto merged = mergeOldest(); !merged)
+            return std::unexpected(merged.error());
+    if (m_state->summary.inputPoints == 0) {
+        m_error = ToolPathError{ToolPathError::Kind::Input, 0, "the tool path has no points"};
+        return std::unexpected(*m_error);
+    }
+    return m_state->summary;
+}
+
+std::expected<ToolPathCompensationSummary, ToolPathError> compensateToolPath(const model::Machine& machine,
+                                                                             const std::vector<ToolPathItem>& items,
+                                                                             const ToolPathCompensationOptions& options,
+                                                                             const ToolPathCompensator::BlockSink& sink)
+{
+    ToolPathCompensator compensator(machine, options, sink);
+    for (const ToolPathItem& item : items)
+        if (auto added = compensator.add(item); !added)
+            return std::unexpected(added.error());
+    return compensator.finish();
+}
+
+} // namespace hc::solver

@@ -1,0 +1,102 @@
+#pragma once
+
+// Tool paths for the tests and the benchmark of `compensate`, in the work-piece frame = frame A
+// (the machine's working region around (0, 0, 1550); the tool tilted as a five-axis CAM path
+// would tilt it). The tool vector is the CAM's: tip towards spindle, −w.
+
+#include "model/ToolPath.h"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <vector>
+
+namespace hc::test {
+
+inline constexpr double kPathPi = 3.14159265358979323846;
+
+/// Approach vector tilted by `tiltDeg` from frame A's z towards azimuth `azimuthDeg`; the CAM tool vector is its opposite.
+inline Eigen::Vector3d camToolVector(double tiltDeg, double azimuthDeg)
+{
+    const double t = tiltDeg * kPathPi / 180, a = azimuthDeg * kPathPi / 180;
+    return -Eigen::Vector3d(std::sin(t) * std::cos(a), std::sin(t) * std::sin(a), std::cos(t));
+}
+
+inline model::ToolPathItem pathPoint(const Eigen::Vector3d& q, const Eigen::Vector3d& toolVector, double feed, int line)
+{
+    model::ToolPathItem item;
+    item.position = q;
+    item.toolVector = toolVector;
+    item.feedMmPerMin = feed;
+    item.line = line;
+    return item;
+}
+
+/// A helix about (0, 0, zMid): radius `radius`, `turns` turns rising 40 mm, the tool tilted
+/// outwards by 5° … 25° (changing along the path).
+inline std::vector<model::ToolPathItem> helixPath(int points, double radius = 60, double turns = 2, double zMid = 1550,
+                                                  double feed = 2000)
+{
+    std::vector<model::ToolPathItem> path;
+    for (int k = 0; k < points; ++k) {
+        const double s = static_cast<double>(k) / (points - 1);
+        const double phi = 2 * kPathPi * turns * s;
+        const Eigen::Vector3d q(radius * std::cos(phi), radius * std::sin(phi), zMid - 20 + 40 * s);
+        const double tilt = 15 + 10 * std::sin(3 * phi);
+        path.push_back(pathPoint(q, camToolVector(tilt, phi * 180 / kPathPi), feed, k + 2));
+    }
+    return path;
+}
+
+/// A spiral on a cone frustum (radius 80 → 40 mm over 50 mm height), the tool along the
+/// frustum's generatrix (tilt atan(40/50)/2 outwards), azimuth following the tip: five axes move.
+inline std::vector<model::ToolPathItem> coneFrustumPath(int points, double feed = 1500)
+{
+    std::vector<model::ToolPathItem> path;
+    const double tilt = 0.5 * std::atan2(40.0, 50.0) * 180 / kPathPi;
+    for (int k = 0; k < points; ++k) {
+        const double s = static_cast<double>(k) / (points - 1);
+        const double phi = 2 * kPathPi * 3 * s;
+        const double r = 80 - 40 * s;
+        const Eigen::Vector3d q(r * std::cos(phi), r * std::sin(phi), 1545 + 50 * s);
+        path.push_back(pathPoint(q, camToolVector(tilt, phi * 180 / kPathPi + 180), feed, k + 2));
+    }
+    return path;
+}
+
+/// A circle with the tool tilted 15° towards the tip's azimuth, two turns: θ4 passes ±180° (twice).
+inline std::vector<model::ToolPathItem> theta4CrossingPath(int points, double feed = 2000)
+{
+    std::vector<model::ToolPathItem> path;
+    for (int k = 0; k < points; ++k) {
+        const double s = static_cast<double>(k) / (points - 1);
+        const double phi = 4 * kPathPi * s + 0.3;
+        const Eigen::Vector3d q(50 * std::cos(phi), 50 * std::sin(phi), 1550);
+        path.push_back(pathPoint(q, camToolVector(15, phi * 180 / kPathPi), feed, k + 2));
+    }
+    return path;
+}
+
+/// A straight line along x with the tool tilt going from `fromDeg` to `toDeg` in the xz-plane
+/// (azimuth 90° … tilt towards +y; a negative tilt is towards −y): through 0 it passes the singularity.
+inline std::vector<model::ToolPathItem> tiltSweepPath(int points, double fromDeg, double toDeg, double feed = 2000)
+{
+    std::vector<model::ToolPathItem> path;
+    for (int k = 0; k < points; ++k) {
+        const double s = static_cast<double>(k) / (points - 1);
+        const Eigen::Vector3d q(-40 + 80 * s, 10, 1550);
+        path.push_back(pathPoint(q, camToolVector(fromDeg + (toDeg - fromDeg) * s, 90), feed, k + 2));
+    }
+    return path;
+}
+
+/// A vertical line from z 1550 up to 2600 mm, vertical tool: it leaves the actuator strokes.
+inline std::vector<model::ToolPathItem> strokeLeavingPath(double feed = 2000)
+{
+    std::vector<model::ToolPathItem> path;
+    for (int k = 0; k <= 105; ++k)
+        path.push_back(pathPoint(Eigen::Vector3d(20, 0, 1550 + 10.0 * k), Eigen::Vector3d(0, 0, -1), feed, k + 2));
+    return path;
+}
+
+} // namespace hc::test
