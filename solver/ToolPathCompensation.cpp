@@ -20,6 +20,8 @@ using model::ToolPathItem;
 namespace {
 
 constexpr double kArcsecPerRad = 648000.0 / std::numbers::pi;
+/// Nominal |θ5| below which a failing inverse kinematics is put down to the singularity (deg).
+constexpr double kSingularThetaDeg = 0.5;
 
 /// Spherical interpolation between two fixed unit vectors, with the sine of their angle once.
 struct Slerp {
@@ -261,6 +263,17 @@ private:
         auto solved = model::compensatedInverseKinematics(m_machine, pose.q, pose.w, ik);
         const std::string where = fromLine != line ? fmt::format("between lines {} and {}", fromLine, line) : fmt::format("line {}", line);
         if (!solved) {
+            if (solved.error().code == model::ModelError::Code::NoConvergence) {
+                // Within the errors' reach of sin θ5 = 0, θ4 turns as fast as the errors make it:
+                // there the iteration may fail. That is the singularity, not a failure of the model.
+                const auto nominal = model::nominalInverseKinematics(m_machine.geometry, pose.q, pose.w, ik);
+                if (nominal && std::abs((*nominal)[model::Theta5]) * model::kDegPerRad < kSingularThetaDeg) {
+                    fail(ToolPathError::Kind::Input, line,
+                         fmt::format("{}: the tool axis passes through the singularity (sin θ5 ≈ 0, θ5 = {:.6f}°) where θ4 is not defined",
+                                     where, (*nominal)[model::Theta5] * model::kDegPerRad));
+                    return std::nullopt;
+                }
+            }
             const bool input = solved.error().code != model::ModelError::Code::NoConvergence;
             fail(input ? ToolPathError::Kind::Input : ToolPathError::Kind::Computation, line,
                  fmt::format("{}: the pose cannot be reached on the model: {}", where, solved.error().message));

@@ -77,15 +77,21 @@ inline std::vector<model::ToolPathItem> theta4CrossingPath(int points, double fe
     return path;
 }
 
-/// A straight line along x with the tool tilt going from `fromDeg` to `toDeg` in the xz-plane
-/// (azimuth 90° … tilt towards +y; a negative tilt is towards −y): through 0 it passes the singularity.
-inline std::vector<model::ToolPathItem> tiltSweepPath(int points, double fromDeg, double toDeg, double feed = 2000)
+/// A straight line along x with the tool tilted from `fromDeg` to `toDeg` away from the central
+/// leg's direction (the singularity sin θ5 = 0 is the tool along the leg: w ∥ q when the wrist
+/// centre q − L2 w lies on the leg through the origin), always in the plane of the leg and y; a
+/// negative tilt lies on the other side: through 0 the path passes the singularity.
+inline std::vector<model::ToolPathItem> tiltSweepPath(int points, double fromDeg, double toDeg, double xFrom = -40, double xTo = 40,
+                                                     double feed = 2000)
 {
     std::vector<model::ToolPathItem> path;
     for (int k = 0; k < points; ++k) {
         const double s = static_cast<double>(k) / (points - 1);
-        const Eigen::Vector3d q(-40 + 80 * s, 10, 1550);
-        path.push_back(pathPoint(q, camToolVector(fromDeg + (toDeg - fromDeg) * s, 90), feed, k + 2));
+        const Eigen::Vector3d q(xFrom + (xTo - xFrom) * s, 10, 1550);
+        const Eigen::Vector3d leg = q.normalized();
+        const Eigen::Vector3d side = (Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY().dot(leg) * leg).normalized();
+        const double t = (fromDeg + (toDeg - fromDeg) * s) * kPathPi / 180;
+        path.push_back(pathPoint(q, -(std::cos(t) * leg + std::sin(t) * side), feed, k + 2));
     }
     return path;
 }
