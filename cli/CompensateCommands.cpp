@@ -1,0 +1,264 @@
+// Compensated programs (machine-io §4): `compensate` turns a tool path into the axis program of
+// §1 on a model, `run-program` runs an axis program on a (virtual) machine and reports the tool
+// tip it draws.
+
+#include "cli/Commands.h"
+
+#include "solver/ToolPathCompensation.h"
+#include "solver/ToolPathRun.h"
+#include "storage/AtomicFile.h"
+#include "storage/AxisProgramFile.h"
+#include "storage/NumberFormat.h"
+#include "storage/ProfileRepository.h"
+#include "storage/ToolPathFile.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+
+#include <optional>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::cli {
+
+namespace {
+
+QString formatName(storage::ToolPathFormat f)
+{
+    switch (f) {
+    case storage::ToolPathFormat::Csv:
+        return u"csv"_s;
+    case storage::ToolPathFormat::Apt:
+        return u"apt"_s;
+    case storage::ToolPathFormat::GCode:
+        break;
+    }
+    return u"gcode"_s;
+}
+
+/// The refusal of a compensation: where in the input (file:line) and why; the path cannot be run
+/// (limits, singularity) is bad input (2), a computation that fails is 1.
+CommandError compensationFailure(const QString& path, const solver::ToolPathError& e)
+{
+    const QString message = QString::fromStdString(e.message);
+    const int exit = e.kind == solver::ToolPathError::Kind::Computation ? 1 : 2;
+    if (e.line > 0)
+        return CommandError{u"%1:%2: %3"_s.arg(path).arg(e.line).arg(message), exit};
+    return CommandError{e.kind == solver::ToolPathError::Kind::Output ? message : u"%1: %2"_s.arg(path, message), exit};
+}
+
+std::expected<model::MachineGeometry, CommandError> profileGeometry(const Arguments& args)
+{
+    if (!args.has(u"profile"_s)) {
+        if (args.has(u"db"_s))
+            return std::unexpected(CommandError{u"--db goes with --profile NAME (the machine's geometry)"_s});
+        return model::MachineGeometry{};
+    }
+    auto db = openDatabase(args, core::DatabaseCreation::MustExist);
+    if (!db)
+        return std::unexpected(db.error());
+    const auto profile = storage::ProfileRepository(*db).findByName(args.value(u"profile"_s));
+    if (!profile)
+        return std::unexpected(storageFailure(profile.error()));
+    return profile->geometry;
+}
+
+} // namespace
+
+static CommandResult runCompensate(const Arguments& args)
+{
+    if (const auto targets = checkOutputTargets(args, {u"out"_s}); !targets)
+        return std::unexpected(targets.error());
+    if (args.positionals().size() != 1)
+        return std::unexpected(CommandError{u"give one tool path: compensate PATH --out P.nc"_s});
+    const QString input = args.positionals().front();
+    const auto out = args.required(u"out"_s);
+    const auto frame = args.numbers(u"frame"_s, 6);
+    const auto tolerance = args.number(u"tolerance-um"_s);
+    const auto angle = args.number(u"angle-tolerance-arcsec"_s);
+    const auto threads = args.integer(u"threads"_s);
+    if (const auto e = firstError(out, frame, tolerance, angle, threads))
+        return std::unexpected(*e);
+    const QString modelPath = args.value(u"model"_s);
+    auto machine = machineFromParams(modelPath);
+    if (!machine)
+        return std::unexpected(machine.error());
+    const auto geometry = profileGeometry(args);
+    if (!geometry)
+        return std::unexpected(geometry.error());
+    machine->geometry = *geometry;
+    const auto format = storage::detectToolPathFormat(input);
+    if (!format)
+        return std::unexpected(CommandError{format.error().toString()});
+
+    solver::ToolPathCompensationOptions options;
+    options.frame.origin = frame->head<3>();
+    options.frame.rotationDeg = frame->tail<3>();
+    options.toleranceUm = *tolerance;
+    options.angleToleranceArcsec = *angle;
+    options.threads = *threads;
+    if (const std::string problem = options.validate(); !problem.empty())
+        return std::unexpected(CommandError{QString::fromStdString(problem)});
+
+    storage::AxisProgramHeader header;
+    header.kind = "compensated";
+    header.metadata = {
+        {"tool path", QFileInfo(input).fileName().toStdString()},
+        {"format", formatName(*format).toStdString()},
+        {"model", modelPath.isEmpty() ? std::string("nominal (uncompensated)") : QFileInfo(modelPath).fileName().toStdString()},
+        {"profile", args.has(u"profile"_s) ? args.value(u"profile"_s).toStdString() : std::string("default geometry")},
+        {"frame", numbersText(*frame).toStdString()},
+        {"tolerance", u"%1 um, %2 arcsec"_s.arg(numberText(*tolerance), numberText(*angle)).toStdString()},
+    };
+    storage::AxisProgramWriter writer(*out);
+    if (auto opened = writer.open(header); !opened)
+        return std::unexpected(CommandError{opened.error().toString()});
+
+    QElapsedTimer clock;
+    clock.start();
+    solver::ToolPathCompensator compensator(*machine, options, [&](const model::AxisBlock& block) -> std::expected<void, std::string> {
+        if (auto written = writer.write(block); !written)
+            return std::unexpected(written.error().toString().toStdString());
+        return {};
+    });
+    std::optional<solver::ToolPathError> refused;
+    const auto read = storage::readToolPath(input, *format, [&](const model::ToolPathItem& item) -> std::expected<void, storage::FileError> {
+        if (auto added = compensator.add(item); !added) {
+            refused = added.error();
+            return std::unexpected(storage::FileError{input, item.line, 0, QString::fromStdString(added.error().message)});
+        }
+        return {};
+    });
+    if (refused)
+        return std::unexpected(compensationFailure(input, *refused));
+    if (!read)
+        return std::unexpected(CommandError{read.error().toString()});
+    const auto summary = compensator.finish();
+    if (!summary)
+        return std::unexpected(compensationFailure(input, summary.error()));
+    // Nothing replaces the target before here: a refused path leaves no program.
+    if (auto committed = writer.commit(); !committed)
+        return std::unexpected(CommandError{committed.error().toString()});
+    const double seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+    return QJsonObject{
+        {u"input_blocks"_s, static_cast<double>(summary->inputItems)},
+        {u"input_points"_s, static_cast<double>(summary->inputPoints)},
+        {u"output_blocks"_s, static_cast<double>(summary->outputBlocks)},
+        {u"inserted_blocks"_s, static_cast<double>(summary->insertedBlocks)},
+        {u"max_chord_deviation_um"_s, summary->maxChordDeviationUm},
+        {u"max_angle_deviation_arcsec"_s, summary->maxAngleDeviationArcsec},
+        {u"seconds"_s, seconds},
+        {u"blocks_per_second"_s, seconds > 0 ? static_cast<double>(summary->outputBlocks) / seconds : 0.0},
+        {u"run_seconds"_s, summary->runSeconds},
+        {u"format"_s, formatName(*format)},
+        {u"compensated"_s, !modelPath.isEmpty()},
+        {u"feed_given"_s, read->feedGiven},
+        {u"program"_s, *out},
+    };
+}
+
+static CommandResult runRunProgram(const Arguments& args)
+{
+    if (const auto targets = checkOutputTargets(args, {u"out"_s}); !targets)
+        return std::unexpected(targets.error());
+    if (args.positionals().size() != 1)
+        return std::unexpected(CommandError{u"give one axis program: run-program P.nc --truth T.json"_s});
+    const QString program = args.positionals().front();
+    const auto truthPath = args.required(u"truth"_s);
+    if (!truthPath)
+        return std::unexpected(truthPath.error());
+    const auto truth = machineFromParams(*truthPath);
+    if (!truth)
+        return std::unexpected(truth.error());
+
+    std::optional<storage::AtomicStreamWriter> tips;
+    if (args.has(u"out"_s)) {
+        tips.emplace(args.value(u"out"_s));
+        if (auto opened = tips->open(); !opened)
+            return std::unexpected(CommandError{opened.error().toString()});
+        const QByteArray head = "# hybridcal program run\n# program: " + QFileInfo(program).fileName().toUtf8() + "\n# truth: "
+                                + QFileInfo(*truthPath).fileName().toUtf8()
+                                + "\nline,s,x_mm,y_mm,z_mm,wx,wy,wz,d1_mm,d2_mm,d3_mm,theta4_deg,theta5_deg\n";
+        if (auto w = tips->write(head); !w)
+            return std::unexpected(CommandError{w.error().toString()});
+    }
+    QByteArray row;
+    solver::AxisProgramRunner runner(*truth, {}, [&](const solver::ProgramSample& s) -> std::expected<void, std::string> {
+        if (!tips)
+            return {};
+        row = QByteArray::number(s.line);
+        row += ',' + storage::formatNumber(s.s);
+        for (int i = 0; i < 3; ++i)
+            row += ',' + storage::formatNumber(s.q[i]);
+        for (int i = 0; i < 3; ++i)
+            row += ',' + storage::formatNumber(s.w[i]);
+        for (int i = 0; i < 5; ++i)
+            row += ',' + storage::formatNumber(s.axes[i]);
+        row += '\n';
+        if (auto w = tips->write(row); !w)
+            return std::unexpected(w.error().toString().toStdString());
+        return {};
+    });
+    std::optional<QString> runFailure;
+    const auto read = storage::readAxisProgram(program, [&](const model::AxisBlock& block) -> std::expected<void, storage::FileError> {
+        if (auto added = runner.add(block); !added) {
+            runFailure = QString::fromStdString(added.error());
+            return std::unexpected(storage::FileError{program, block.line, 0, *runFailure});
+        }
+        return {};
+    });
+    if (runFailure)
+        return std::unexpected(CommandError{u"%1: %2"_s.arg(program, *runFailure), 1});
+    if (!read)
+        return std::unexpected(CommandError{read.error().toString()});
+    if (tips)
+        if (auto committed = tips->commit(); !committed)
+            return std::unexpected(CommandError{committed.error().toString()});
+    const solver::ProgramRunSummary& s = runner.summary();
+    QJsonObject result{{u"program_kind"_s, QString::fromStdString(read->header.kind)},
+                       {u"blocks"_s, static_cast<double>(s.blocks)},
+                       {u"motion_blocks"_s, static_cast<double>(s.motionBlocks)},
+                       {u"samples"_s, static_cast<double>(s.samples)},
+                       {u"path_mm"_s, s.pathMm},
+                       {u"run_seconds"_s, s.runSeconds}};
+    if (tips)
+        result.insert(u"tips"_s, args.value(u"out"_s));
+    return result;
+}
+
+CommandInfo compensateCommand()
+{
+    const solver::ToolPathCompensationOptions o;
+    return {{.name = u"compensate"_s,
+             .summary = u"recompute a tool path (CSV, G-code subset, APT CL) as an axis program on the calibrated model"_s,
+             .positional = u"PATH"_s,
+             .details = u"Each block is the compensated inverse kinematics of an intended pose (nominal without --model: the uncompensated "
+                        u"program). Blocks are inserted until the model's tool tip stays within --tolerance-um of the intended segment and "
+                        u"its axis within --angle-tolerance-arcsec. A path outside the strokes or through the singularity is refused with "
+                        u"its line, and nothing is written."_s,
+             .options = {valueOption(u"model"_s, u"M.json"_s, u"the identified model (default: nominal, uncompensated)"_s),
+                         valueOption(u"profile"_s, u"NAME"_s, u"take the machine's geometry from this stored profile"_s), databaseOption(),
+                         valueOption(u"frame"_s, u"x,y,z,a,b,c"_s,
+                                     u"work-piece frame in frame A: origin (mm), rotations about x, then y, then z (deg)"_s, u"0,0,0,0,0,0"_s),
+                         realOption(u"tolerance-um"_s, u"um"_s, u"largest tool-tip deviation from the intended segment (µm)"_s, o.toleranceUm,
+                                    0.01, 10000),
+                         realOption(u"angle-tolerance-arcsec"_s, u"arcsec"_s, u"largest tool-axis deviation (arc seconds)"_s,
+                                    o.angleToleranceArcsec, 0.01, 36000),
+                         integerOption(u"threads"_s, u"N"_s, u"worker threads (the program does not depend on them)"_s, o.threads, 1, 256),
+                         requiredOption(u"out"_s, u"P.nc"_s, u"the axis program to write"_s)}},
+            &runCompensate};
+}
+
+CommandInfo runProgramCommand()
+{
+    return {{.name = u"run-program"_s,
+             .summary = u"run an axis program on the virtual prototype: the tool tip its true machine draws"_s,
+             .positional = u"P.nc"_s,
+             .details = u"The controller interpolates the five axis words linearly between blocks; each block is sampled so that no actuator "
+                        u"moves more than 0.05 mm and no wrist axis more than 0.01° between samples."_s,
+             .options = {requiredOption(u"truth"_s, u"T.json"_s, u"the prototype's true errors"_s),
+                         valueOption(u"out"_s, u"tips.csv"_s, u"also write the sampled tool tips and axes"_s)}},
+            &runRunProgram};
+}
+
+} // namespace hc::cli
