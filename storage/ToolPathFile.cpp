@@ -509,9 +509,9 @@ std::expected<ToolPathFormat, FileError> detectToolPathFormat(const QString& pat
     auto first = reader.next(line);
     if (!first)
         return std::unexpected(first.error());
-    if (*first && trimmed(line) == kCsvFirstLine)
-        return ToolPathFormat::Csv;
     const QString suffix = QFileInfo(path).suffix().toLower();
+    if ((*first && trimmed(line) == kCsvFirstLine) || suffix == u"csv")
+        return ToolPathFormat::Csv;
     if (suffix == u"apt" || suffix == u"cl" || suffix == u"cls" || suffix == u"aptsource")
         return ToolPathFormat::Apt;
     return ToolPathFormat::GCode;

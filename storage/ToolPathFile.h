@@ -27,7 +27,7 @@ struct ToolPathInfo {
     bool feedGiven = false; ///< a CSV with a feed column, or any F / FEDRAT
 };
 
-/// The form of a file: CSV when its first line is "# hybridcal tool path", APT for the
+/// The form of a file: CSV when its first line is "# hybridcal tool path" or it ends in .csv, APT for the
 /// extensions .apt .cl .cls .aptsource, else the G-code subset.
 std::expected<ToolPathFormat, FileError> detectToolPathFormat(const QString& path);
 
