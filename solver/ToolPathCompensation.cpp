@@ -71,26 +71,28 @@ std::string ToolPathCompensationOptions::validate() const
     return {};
 }
 
-// Why three interior poses are enough. Both ends of a block are exact inverse-kinematics
-// solutions (1e-9 mm on the model), so the deviation of the interpolated motion from the
-// intended one, d(u) for u in [0, 1] along the block, vanishes at the ends: d(u) = u(1−u) g(u)
-// with g smooth (the kinematics are analytic away from the singularity). The poses at u = 1/4,
-// 1/2, 3/4 fix g to second order (a quadratic through the three values); the fitted deviation
-// then differs from the true one by the third derivative of g times the cube of the block's
-// length, which the bisection makes small against the quadratic part (halving a block divides
-// the first by 8 and the second by 4). The fit is evaluated at u = k/16, where its maximum lies
-// within 1 % of the one of the continuous fit (a parabola's top is flat), and the distance to
-// the intended segment and the axis angle are taken there. tests/solver/tst_toolpath checks the
-// bound independently at 200 points of every block.
+// Why two interior poses are enough. Both ends of a block are exact inverse-kinematics solutions
+// (1e-9 mm on the model), so the deviation of the interpolated motion from the intended one,
+// d(u) for u in [0, 1] along the block, vanishes at the ends: d(u) = u(1−u) g(u) with g smooth
+// (the kinematics are analytic away from the singularity, which is refused). For a block of
+// length h the quadratic part u(1−u) g is of order h², the variation of g along the block adds
+// order h³ and its curvature order h⁴. The poses at u = 1/3 and 2/3 fix g to first order (a line
+// through the two values), so the fitted deviation u(1−u)(g(1/3) + (g(2/3) − g(1/3))(3u − 1))
+// is exact to order h³ and the remainder, of order h⁴, is smaller than the fitted part by the
+// factor h / (the length over which the kinematics bend), which bisection makes small: halving
+// a block divides the fitted part by 4 and the remainder by 16. The fit is evaluated at
+// u = k/12, where its maximum lies within 1 % of the continuous one (a parabola's top is flat),
+// and the distance to the intended segment and the axis angle are taken there.
+// tests/solver/tst_toolpath checks the bound independently at 200 points of every block.
 BlockDeviation blockDeviation(const model::Machine& machine, const AxisValues& from, const AxisValues& to,
                               const Eigen::Vector3d& centralLegFrom, const Eigen::Vector3d& centralLegTo, const IntendedPose& start,
                               const IntendedPose& end)
 {
     BlockDeviation result;
     const Slerp axis(start.w, end.w);
-    constexpr double us[3] = {0.25, 0.5, 0.75};
-    std::array<Eigen::Vector3d, 3> gq, gw;
-    for (std::size_t k = 0; k < 3; ++k) {
+    constexpr double us[2] = {1.0 / 3.0, 2.0 / 3.0};
+    std::array<Eigen::Vector3d, 2> gq, gw;
+    for (std::size_t k = 0; k < 2; ++k) {
         const double u = us[k];
         const AxisValues axes = from + u * (to - from);
         const Eigen::Vector3d seed = centralLegFrom + u * (centralLegTo - centralLegFrom);
@@ -104,13 +106,11 @@ BlockDeviation blockDeviation(const model::Machine& machine, const AxisValues& f
     const Eigen::Vector3d chord = end.q - start.q;
     const double chordLength2 = chord.squaredNorm();
     double chordMax = 0, angleMax = 0;
-    for (int k = 1; k < 16; ++k) {
-        const double u = k / 16.0;
-        // Lagrange basis on 1/4, 1/2, 3/4.
-        const double l0 = 8 * (u - 0.5) * (u - 0.75), l1 = -16 * (u - 0.25) * (u - 0.75), l2 = 8 * (u - 0.25) * (u - 0.5);
-        const double p = u * (1 - u);
-        const Eigen::Vector3d tip = start.q + u * chord + p * (l0 * gq[0] + l1 * gq[1] + l2 * gq[2]);
-        const Eigen::Vector3d w = (axis(u) + p * (l0 * gw[0] + l1 * gw[1] + l2 * gw[2])).normalized();
+    for (int k = 1; k < 12; ++k) {
+        const double u = k / 12.0;
+        const double p = u * (1 - u), slope = 3 * u - 1;
+        const Eigen::Vector3d tip = start.q + u * chord + p * (gq[0] + slope * (gq[1] - gq[0]));
+        const Eigen::Vector3d w = (axis(u) + p * (gw[0] + slope * (gw[1] - gw[0]))).normalized();
         // The nearest point of the intended segment, and the intended axis there.
         double t = u;
         if (chordLength2 > 1e-18)

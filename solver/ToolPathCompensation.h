@@ -88,7 +88,7 @@ Eigen::Vector3d slerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
 
 /// How far the motion of one block, under linear interpolation of its axis words from `from` to
 /// `to`, leaves the intended sub-segment [start, end] on `machine` (the block's ends are the
-/// inverse kinematics of start and end). Estimated from the poses at three interior points; see
+/// inverse kinematics of start and end). Estimated from the poses at two interior points; see
 /// the .cpp for why that is enough.
 struct BlockDeviation {
     double chordUm = 0;

@@ -37,9 +37,12 @@ std::string commentText(std::string_view text)
 
 void appendFixed(QByteArray& line, char letter, double value)
 {
-    char buffer[64];
-    const int n = std::snprintf(buffer, sizeof buffer, "%c%.6f", letter, value == 0 ? 0.0 : value);
-    line.append(buffer, n);
+    // std::to_chars rounds exactly as "%.6f" does, at a fraction of printf's cost (a program of a
+    // million blocks writes five of these a block).
+    char buffer[400];
+    buffer[0] = letter;
+    const auto result = std::to_chars(buffer + 1, buffer + sizeof buffer, value == 0 ? 0.0 : value, std::chars_format::fixed, 6);
+    line.append(buffer, static_cast<qsizetype>(result.ptr - buffer));
 }
 
 /// Shortest decimal text (no exponent) that holds `value` to nine significant digits.
