@@ -16,3 +16,7 @@ target_compile_definitions(hybridcal-bench-storage PRIVATE HYBRIDCAL_TEST_DATA="
 # The documented worst case of the trace import (issue 13): 200 000 simulated samples.
 add_executable(hybridcal-bench-trace bench_trace.cpp)
 target_link_libraries(hybridcal-bench-trace PRIVATE hybridcal_core benchmark::benchmark hybridcal_options)
+
+# compensate (issue 10): a 1 000 000-point CSV tool path to an axis program at 1 µm.
+add_executable(hybridcal-bench-toolpath bench_toolpath.cpp)
+target_link_libraries(hybridcal-bench-toolpath PRIVATE hybridcal_solver hybridcal_storage benchmark::benchmark hybridcal_options)
