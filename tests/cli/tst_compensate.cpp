@@ -1,0 +1,258 @@
+// `hybridcal compensate` and `hybridcal run-program` as a user runs them: the three input forms
+// give the same program, --threads 2 writes the same bytes as one thread, refusals name the
+// input line and leave no program, and run-program's tips follow the intended path when the
+// program was compensated and do not when it was not.
+
+#include "model/AxisProgram.h"
+#include "solver/ToolPathCompensation.h"
+#include "storage/AxisProgramFile.h"
+#include "tests/ProcessRunner.h"
+#include "tests/ToolPathSamples.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace hc;
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+QByteArray number(double v) { return QByteArray::number(v, 'f', 9); }
+
+QByteArray csvPath(const std::vector<model::ToolPathItem>& items)
+{
+    QByteArray t = "# hybridcal tool path\nx_mm,y_mm,z_mm,i,j,k,feed_mm_per_min\n";
+    for (const auto& p : items)
+        t += number(p.position.x()) + ',' + number(p.position.y()) + ',' + number(p.position.z()) + ',' + number(p.toolVector.x()) + ','
+             + number(p.toolVector.y()) + ',' + number(p.toolVector.z()) + ',' + number(p.feedMmPerMin) + '\n';
+    return t;
+}
+
+/// The same points as G-code, with a spindle start and a dwell after the first point.
+QByteArray gcodePath(const std::vector<model::ToolPathItem>& items)
+{
+    QByteArray t = "%\n(helix)\nG90 G21 G94 G17\n";
+    for (std::size_t k = 0; k < items.size(); ++k) {
+        const auto& p = items[k];
+        t += "N" + QByteArray::number((k + 1) * 10) + " G01 X" + number(p.position.x()) + " Y" + number(p.position.y()) + " Z"
+             + number(p.position.z()) + " I" + number(p.toolVector.x()) + " J" + number(p.toolVector.y()) + " K" + number(p.toolVector.z())
+             + " F" + number(p.feedMmPerMin) + '\n';
+        if (k == 0)
+            t += "S12000 M03\nG04 P2\n";
+    }
+    return t + "M30\n%\n";
+}
+
+QByteArray aptPath(const std::vector<model::ToolPathItem>& items)
+{
+    QByteArray t = "PARTNO/HELIX\nMULTAX\n";
+    for (std::size_t k = 0; k < items.size(); ++k) {
+        const auto& p = items[k];
+        if (k == 0)
+            t += "FEDRAT/MMPM," + number(p.feedMmPerMin) + '\n';
+        t += "GOTO/" + number(p.position.x()) + ',' + number(p.position.y()) + ',' + number(p.position.z()) + ',' + number(p.toolVector.x())
+             + ',' + number(p.toolVector.y()) + ',' + number(p.toolVector.z()) + '\n';
+    }
+    return t + "FINI\n";
+}
+
+std::vector<model::AxisBlock> readProgram(const QString& path, storage::AxisProgramInfo* info = nullptr)
+{
+    std::vector<model::AxisBlock> blocks;
+    const auto read = storage::readAxisProgram(path, [&](const model::AxisBlock& b) -> std::expected<void, storage::FileError> {
+        blocks.push_back(b);
+        return {};
+    });
+    if (!read)
+        qWarning("%s", qPrintable(read.error().toString()));
+    else if (info)
+        *info = *read;
+    return blocks;
+}
+
+QByteArray contents(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+} // namespace
+
+class TestCompensate final : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void threeFormsGiveOneProgram();
+    void threadsWriteTheSameBytes();
+    void refusalsNameTheLineAndWriteNothing_data();
+    void refusalsNameTheLineAndWriteNothing();
+    void runProgramFollowsThePath();
+
+private:
+    QString file(const QString& name) const { return m_dir.filePath(name); }
+    QString write(const QString& name, const QByteArray& bytes) const
+    {
+        QFile f(file(name));
+        if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size())
+            qFatal("write");
+        return file(name);
+    }
+    QTemporaryDir m_dir;
+};
+
+void TestCompensate::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+    QVERIFY(test::runProcess({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, file(u"s.csv"_s), u"--truth-out"_s, file(u"t.json"_s)})
+                .exitCode == 0);
+    QVERIFY(test::runProcess({u"calibrate"_s, file(u"s.csv"_s), u"--out"_s, file(u"m.json"_s)}).exitCode == 0);
+}
+
+void TestCompensate::threeFormsGiveOneProgram()
+{
+    const auto items = test::helixPath(40);
+    const QStringList inputs{write(u"helix.csv"_s, csvPath(items)), write(u"helix.nc"_s, gcodePath(items)),
+                             write(u"helix.apt"_s, aptPath(items))};
+    std::vector<std::vector<model::AxisBlock>> motions;
+    for (const QString& input : inputs) {
+        const QString out = input + u".out.nc"_s;
+        const auto r = test::runProcess({u"compensate"_s, input, u"--model"_s, file(u"m.json"_s), u"--out"_s, out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QJsonObject j = r.json();
+        for (const char* key : {"input_blocks", "output_blocks", "max_chord_deviation_um", "max_angle_deviation_arcsec", "seconds",
+                                "blocks_per_second"})
+            QVERIFY2(j.contains(QLatin1String(key)), key);
+        QVERIFY(j[u"max_chord_deviation_um"_s].toDouble() <= 1.0 && j[u"max_chord_deviation_um"_s].toDouble() > 0);
+        QVERIFY(j[u"max_angle_deviation_arcsec"_s].toDouble() <= 10.0);
+        QVERIFY(j[u"output_blocks"_s].toInt() > j[u"input_blocks"_s].toInt());
+        storage::AxisProgramInfo info;
+        const auto blocks = readProgram(out, &info);
+        QCOMPARE(info.header.kind, std::string("compensated"));
+        QCOMPARE(static_cast<qint64>(blocks.size()), static_cast<qint64>(j[u"output_blocks"_s].toInt()));
+        std::vector<model::AxisBlock> m;
+        for (const auto& b : blocks)
+            if (b.kind == model::AxisBlock::Kind::Feed || b.kind == model::AxisBlock::Kind::Rapid)
+                m.push_back(b);
+        motions.push_back(m);
+        if (input.endsWith(u".nc"_s)) {
+            // M/S words and the dwell in place: after the first point's rapid, before the first feed.
+            QCOMPARE(blocks[0].kind, model::AxisBlock::Kind::Comment); // (helix)
+            QCOMPARE(blocks[1].kind, model::AxisBlock::Kind::Rapid);
+            QCOMPARE(blocks[2].kind, model::AxisBlock::Kind::Code);
+            QCOMPARE(blocks[2].text, std::string("S12000 M03"));
+            QCOMPARE(blocks[3].kind, model::AxisBlock::Kind::Dwell);
+            QCOMPARE(blocks[3].dwellSeconds, 2.0);
+        }
+    }
+    // The same points in three forms (numbers written to nine decimals in all three): one program.
+    for (std::size_t f = 1; f < motions.size(); ++f) {
+        QCOMPARE(motions[f].size(), motions[0].size());
+        for (std::size_t i = 0; i < motions[0].size(); ++i)
+            QVERIFY(motions[f][i].axes == motions[0][i].axes && motions[f][i].inverseTimeFeed == motions[0][i].inverseTimeFeed);
+    }
+}
+
+void TestCompensate::threadsWriteTheSameBytes()
+{
+    const QString input = write(u"long.csv"_s, csvPath(test::helixPath(3000, 60, 4)));
+    QByteArray first;
+    for (const QString& threads : {u"1"_s, u"2"_s}) {
+        const QString out = file(u"long-%1.nc"_s.arg(threads));
+        const auto r = test::runProcess({u"compensate"_s, input, u"--model"_s, file(u"m.json"_s), u"--threads"_s, threads, u"--out"_s, out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QByteArray bytes = contents(out);
+        QVERIFY(bytes.size() > 100000);
+        if (first.isEmpty())
+            first = bytes;
+        else
+            QVERIFY(bytes == first);
+    }
+}
+
+void TestCompensate::refusalsNameTheLineAndWriteNothing_data()
+{
+    QTest::addColumn<QByteArray>("path");
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("leaves the stroke") << csvPath(test::strokeLeavingPath()) << u"stroke.csv"_s << QStringList{} << 2 << u"outside the stroke"_s;
+    QTest::newRow("through the singularity") << csvPath(test::tiltSweepPath(41, 5, -5)) << u"sing.csv"_s << QStringList{} << 2
+                                             << u"singularity"_s;
+    QTest::newRow("G91") << QByteArray("G90\nG01 X0 Y0 Z1550 I0 J0 K-1 F100\nG91 X1\n") << u"g91.nc"_s << QStringList{} << 2 << u"G91"_s;
+    QTest::newRow("bad frame") << csvPath(test::helixPath(5)) << u"frame.csv"_s << QStringList{u"--frame"_s, u"1,2,3"_s} << 2
+                               << u"--frame"_s;
+}
+
+void TestCompensate::refusalsNameTheLineAndWriteNothing()
+{
+    QFETCH(QByteArray, path);
+    QFETCH(QString, name);
+    QFETCH(QStringList, extra);
+    QFETCH(int, exitCode);
+    QFETCH(QString, reason);
+    const QString input = write(name, path);
+    const QString out = file(name + u".nc"_s);
+    const QString kept = file(name + u".kept.nc"_s);
+    const QByteArray old = "(an older program stays as it was)\n";
+    write(name + u".kept.nc"_s, old);
+    for (const QString& target : {out, kept}) {
+        const auto r = test::runProcess(QStringList{u"compensate"_s, input, u"--model"_s, file(u"m.json"_s), u"--out"_s, target} + extra);
+        QCOMPARE(r.exitCode, exitCode);
+        QVERIFY2(r.err.contains(reason), qPrintable(r.err));
+        QVERIFY(r.out.isEmpty());
+        if (!extra.contains(u"--frame"_s))
+            QVERIFY2(r.err.contains(u"hybridcal compensate: "_s + input + u':'), qPrintable(r.err)); // names the file and its line
+    }
+    QVERIFY(!QFile::exists(out));
+    QCOMPARE(contents(kept), old);
+    // No temporary file left beside the target either.
+    QCOMPARE(QDir(m_dir.path()).entryList({name + u".nc*"_s}).size(), 0);
+}
+
+void TestCompensate::runProgramFollowsThePath()
+{
+    const auto items = test::coneFrustumPath(60);
+    const QString input = write(u"cone.csv"_s, csvPath(items));
+    double worst[2] = {0, 0};
+    for (int compensated = 0; compensated < 2; ++compensated) {
+        const QString program = file(u"cone-%1.nc"_s.arg(compensated));
+        QStringList args{u"compensate"_s, input, u"--out"_s, program};
+        if (compensated)
+            args << u"--model"_s << file(u"m.json"_s);
+        QVERIFY(test::runProcess(args).exitCode == 0);
+        const QString tips = file(u"tips-%1.csv"_s.arg(compensated));
+        const auto r = test::runProcess({u"run-program"_s, program, u"--truth"_s, file(u"t.json"_s), u"--out"_s, tips});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QJsonObject j = r.json();
+        const QList<QByteArray> lines = contents(tips).split('\n');
+        QCOMPARE(lines[3], QByteArray("line,s,x_mm,y_mm,z_mm,wx,wy,wz,d1_mm,d2_mm,d3_mm,theta4_deg,theta5_deg"));
+        QCOMPARE(lines.size() - 5, j[u"samples"_s].toInt()); // 4 header lines, a final empty one
+        QCOMPARE(j[u"motion_blocks"_s].toInt(), static_cast<int>(readProgram(program).size()));
+        // The tips, raw (no alignment), against the intended path.
+        std::size_t segment = 0;
+        for (qsizetype i = 4; i < lines.size() - 1; ++i) {
+            const QList<QByteArray> c = lines[i].split(',');
+            const Eigen::Vector3d tip(c[2].toDouble(), c[3].toDouble(), c[4].toDouble());
+            double best = 1e300;
+            std::size_t bestSegment = segment;
+            for (std::size_t s = segment; s + 1 < items.size() && s < segment + 4; ++s) {
+                const Eigen::Vector3d a = items[s].position, d = items[s + 1].position - a;
+                const double t = std::clamp((tip - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+                if ((tip - (a + t * d)).norm() < best) {
+                    best = (tip - (a + t * d)).norm();
+                    bestSegment = s;
+                }
+            }
+            segment = bestSegment;
+            worst[compensated] = std::max(worst[compensated], best * 1000);
+        }
+    }
+    qInfo("raw tip deviation from the intended cone path: uncompensated %.2f µm, compensated %.2f µm", worst[0], worst[1]);
+    QVERIFY(worst[1] < worst[0] / 3);
+}
+
+QTEST_GUILESS_MAIN(TestCompensate)
+#include "tst_compensate.moc"
