@@ -22,6 +22,8 @@ namespace {
 constexpr double kArcsecPerRad = 648000.0 / std::numbers::pi;
 /// Nominal |θ5| below which a failing inverse kinematics is put down to the singularity (deg).
 constexpr double kSingularThetaDeg = 0.5;
+/// Blocks inserted into one input segment at most (a chunk's blocks are held until merged).
+constexpr int kMaxInsertedPerSegment = 100000;
 
 /// Spherical interpolation between two fixed unit vectors, with the sine of their angle once.
 struct Slerp {
@@ -308,6 +310,7 @@ private:
         m_segmentEnd = b.pose;
         m_segmentSlerp.emplace(a.pose.w, b.pose.w);
         m_item = &item;
+        m_insertedInSegment = 0;
         Node from = a, to = b;
         from.s = 0;
         to.s = 1;
@@ -348,6 +351,13 @@ private:
             }
             return false;
         }
+        if (++m_insertedInSegment > kMaxInsertedPerSegment) {
+            // Bounded memory: a chunk's blocks are held until merged.
+            fail(ToolPathError::Kind::Computation, line,
+                 fmt::format("between lines {} and {}: more than {} blocks would be needed for one segment of the path", m_fromLine, line,
+                             kMaxInsertedPerSegment));
+            return false;
+        }
         Node mid;
         mid.s = 0.5 * (a.s + b.s);
         mid.pose = intendedAt(mid.s);
@@ -383,6 +393,7 @@ private:
     IntendedPose m_segmentStart, m_segmentEnd;
     std::optional<Slerp> m_segmentSlerp;
     const ToolPathItem* m_item = nullptr;
+    int m_insertedInSegment = 0;
 };
 
 ToolPathCompensator::ChunkResult solveChunk(const model::Machine& machine, const ToolPathCompensationOptions& options,
