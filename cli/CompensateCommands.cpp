@@ -4,6 +4,7 @@
 
 #include "cli/Commands.h"
 
+#include "core/CompensateJob.h"
 #include "solver/ToolPathCompensation.h"
 #include "solver/ToolPathRun.h"
 #include "storage/AtomicFile.h"
@@ -12,7 +13,6 @@
 #include "storage/ProfileRepository.h"
 #include "storage/ToolPathFile.h"
 
-#include <QElapsedTimer>
 #include <QFileInfo>
 
 #include <optional>
@@ -22,30 +22,6 @@ using namespace Qt::Literals::StringLiterals;
 namespace hc::cli {
 
 namespace {
-
-QString formatName(storage::ToolPathFormat f)
-{
-    switch (f) {
-    case storage::ToolPathFormat::Csv:
-        return u"csv"_s;
-    case storage::ToolPathFormat::Apt:
-        return u"apt"_s;
-    case storage::ToolPathFormat::GCode:
-        break;
-    }
-    return u"gcode"_s;
-}
-
-/// The refusal of a compensation: where in the input (file:line) and why; the path cannot be run
-/// (limits, singularity) is bad input (2), a computation that fails is 1.
-CommandError compensationFailure(const QString& path, const solver::ToolPathError& e)
-{
-    const QString message = QString::fromStdString(e.message);
-    const int exit = e.kind == solver::ToolPathError::Kind::Computation ? 1 : 2;
-    if (e.line > 0)
-        return CommandError{u"%1:%2: %3"_s.arg(path).arg(e.line).arg(message), exit};
-    return CommandError{e.kind == solver::ToolPathError::Kind::Output ? message : u"%1: %2"_s.arg(path, message), exit};
-}
 
 std::expected<model::MachineGeometry, CommandError> profileGeometry(const Arguments& args)
 {
@@ -87,10 +63,6 @@ static CommandResult runCompensate(const Arguments& args)
     if (!geometry)
         return std::unexpected(geometry.error());
     machine->geometry = *geometry;
-    const auto format = storage::detectToolPathFormat(input);
-    if (!format)
-        return std::unexpected(CommandError{format.error().toString()});
-
     solver::ToolPathCompensationOptions options;
     options.frame.origin = frame->head<3>();
     options.frame.rotationDeg = frame->tail<3>();
@@ -100,59 +72,31 @@ static CommandResult runCompensate(const Arguments& args)
     if (const std::string problem = options.validate(); !problem.empty())
         return std::unexpected(CommandError{QString::fromStdString(problem)});
 
-    storage::AxisProgramHeader header;
-    header.kind = "compensated";
-    header.metadata = {
-        {"tool path", QFileInfo(input).fileName().toStdString()},
-        {"format", formatName(*format).toStdString()},
-        {"model", modelPath.isEmpty() ? std::string("nominal (uncompensated)") : QFileInfo(modelPath).fileName().toStdString()},
-        {"profile", args.has(u"profile"_s) ? args.value(u"profile"_s).toStdString() : std::string("default geometry")},
-        {"frame", numbersText(*frame).toStdString()},
-        {"tolerance", u"%1 um, %2 arcsec"_s.arg(numberText(*tolerance), numberText(*angle)).toStdString()},
-    };
-    storage::AxisProgramWriter writer(*out);
-    if (auto opened = writer.open(header); !opened)
-        return std::unexpected(CommandError{opened.error().toString()});
-
-    QElapsedTimer clock;
-    clock.start();
-    solver::ToolPathCompensator compensator(*machine, options, [&](const model::AxisBlock& block) -> std::expected<void, std::string> {
-        if (auto written = writer.write(block); !written)
-            return std::unexpected(written.error().toString().toStdString());
-        return {};
-    });
-    std::optional<solver::ToolPathError> refused;
-    const auto read = storage::readToolPath(input, *format, [&](const model::ToolPathItem& item) -> std::expected<void, storage::FileError> {
-        if (auto added = compensator.add(item); !added) {
-            refused = added.error();
-            return std::unexpected(storage::FileError{input, item.line, 0, QString::fromStdString(added.error().message)});
-        }
-        return {};
-    });
-    if (refused)
-        return std::unexpected(compensationFailure(input, *refused));
-    if (!read)
-        return std::unexpected(CommandError{read.error().toString()});
-    const auto summary = compensator.finish();
-    if (!summary)
-        return std::unexpected(compensationFailure(input, summary.error()));
-    // Nothing replaces the target before here: a refused path leaves no program.
-    if (auto committed = writer.commit(); !committed)
-        return std::unexpected(CommandError{committed.error().toString()});
-    const double seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+    core::CompensateParams params;
+    params.input = input;
+    params.output = *out;
+    params.machine = *machine;
+    params.modelLabel = modelPath.isEmpty() ? QString() : QFileInfo(modelPath).fileName();
+    params.profileLabel = args.value(u"profile"_s);
+    params.options = options;
+    const auto result = core::compensateProgram(params);
+    if (!result)
+        return std::unexpected(CommandError{result.error().message, result.error().exitCode});
+    const solver::ToolPathCompensationSummary& summary = result->summary;
+    const double seconds = result->seconds;
     return QJsonObject{
-        {u"input_blocks"_s, static_cast<double>(summary->inputItems)},
-        {u"input_points"_s, static_cast<double>(summary->inputPoints)},
-        {u"output_blocks"_s, static_cast<double>(summary->outputBlocks)},
-        {u"inserted_blocks"_s, static_cast<double>(summary->insertedBlocks)},
-        {u"max_chord_deviation_um"_s, summary->maxChordDeviationUm},
-        {u"max_angle_deviation_arcsec"_s, summary->maxAngleDeviationArcsec},
+        {u"input_blocks"_s, static_cast<double>(summary.inputItems)},
+        {u"input_points"_s, static_cast<double>(summary.inputPoints)},
+        {u"output_blocks"_s, static_cast<double>(summary.outputBlocks)},
+        {u"inserted_blocks"_s, static_cast<double>(summary.insertedBlocks)},
+        {u"max_chord_deviation_um"_s, summary.maxChordDeviationUm},
+        {u"max_angle_deviation_arcsec"_s, summary.maxAngleDeviationArcsec},
         {u"seconds"_s, seconds},
-        {u"blocks_per_second"_s, seconds > 0 ? static_cast<double>(summary->outputBlocks) / seconds : 0.0},
-        {u"run_seconds"_s, summary->runSeconds},
-        {u"format"_s, formatName(*format)},
+        {u"blocks_per_second"_s, seconds > 0 ? static_cast<double>(summary.outputBlocks) / seconds : 0.0},
+        {u"run_seconds"_s, summary.runSeconds},
+        {u"format"_s, core::toolPathFormatName(result->format)},
         {u"compensated"_s, !modelPath.isEmpty()},
-        {u"feed_given"_s, read->feedGiven},
+        {u"feed_given"_s, result->feedGiven},
         {u"program"_s, *out},
     };
 }

@@ -13,6 +13,7 @@ add_library(hybridcal_core STATIC
   StoreCalibrationJob.cpp StoreCalibrationJob.h
   Tr.h
   ImportJob.cpp ImportJob.h
+  CompensateJob.cpp CompensateJob.h
   TraceImport.cpp TraceImport.h
   CommandDatabase.cpp CommandDatabase.h
   CalibrationStore.cpp CalibrationStore.h

@@ -70,7 +70,7 @@ bool isZeroVector(const Eigen::Vector3d& v) { return !(v.norm() > 1e-12); }
 // ---------------------------------------------------------------------------------------------
 // CSV: "# hybridcal tool path", header x_mm,y_mm,z_mm,i,j,k[,feed_mm_per_min], one point a row.
 
-std::expected<ToolPathInfo, FileError> readCsv(LineReader& reader, const ToolPathSink& onItem)
+std::expected<ToolPathInfo, FileError> readCsv(LineReader& reader, const ToolPathSink& onItem, const ToolPathProgress& onProgress)
 {
     ToolPathInfo info;
     info.format = ToolPathFormat::Csv;
@@ -87,6 +87,8 @@ std::expected<ToolPathInfo, FileError> readCsv(LineReader& reader, const ToolPat
             return std::unexpected(more.error());
         if (!*more)
             break;
+        if (onProgress && (reader.lineNumber() & 4095) == 0)
+            onProgress(reader.position(), reader.size());
         if (reader.lineNumber() == 1) {
             if (trimmed(line) != kCsvFirstLine)
                 return fail(1, u"not a hybridcal tool path: the first line must be '# hybridcal tool path'"_s);
@@ -153,7 +155,7 @@ struct Word {
 /// The G number as written, compared as a decimal ("01" is 1, "43.4").
 bool isG(double value, double code) { return std::abs(value - code) < 1e-9; }
 
-std::expected<ToolPathInfo, FileError> readGCode(LineReader& reader, const ToolPathSink& onItem)
+std::expected<ToolPathInfo, FileError> readGCode(LineReader& reader, const ToolPathSink& onItem, const ToolPathProgress& onProgress)
 {
     ToolPathInfo info;
     info.format = ToolPathFormat::GCode;
@@ -178,6 +180,8 @@ std::expected<ToolPathInfo, FileError> readGCode(LineReader& reader, const ToolP
             return std::unexpected(more.error());
         if (!*more)
             break;
+        if (onProgress && (reader.lineNumber() & 4095) == 0)
+            onProgress(reader.position(), reader.size());
         const std::string_view text = trimmed(line);
         if (text.empty() || text == "%")
             continue;
@@ -388,7 +392,7 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b)
     return true;
 }
 
-std::expected<ToolPathInfo, FileError> readApt(LineReader& reader, const ToolPathSink& onItem)
+std::expected<ToolPathInfo, FileError> readApt(LineReader& reader, const ToolPathSink& onItem, const ToolPathProgress& onProgress)
 {
     ToolPathInfo info;
     info.format = ToolPathFormat::Apt;
@@ -411,6 +415,8 @@ std::expected<ToolPathInfo, FileError> readApt(LineReader& reader, const ToolPat
             return std::unexpected(more.error());
         if (!*more)
             break;
+        if (onProgress && (reader.lineNumber() & 4095) == 0)
+            onProgress(reader.position(), reader.size());
         const std::string_view text = trimmed(line);
         if (text.empty())
             continue;
@@ -517,20 +523,21 @@ std::expected<ToolPathFormat, FileError> detectToolPathFormat(const QString& pat
     return ToolPathFormat::GCode;
 }
 
-std::expected<ToolPathInfo, FileError> readToolPath(const QString& path, ToolPathFormat format, const ToolPathSink& onItem)
+std::expected<ToolPathInfo, FileError> readToolPath(const QString& path, ToolPathFormat format, const ToolPathSink& onItem,
+                                                    const ToolPathProgress& onProgress)
 {
     LineReader reader(path);
     if (reader.openError())
         return std::unexpected(*reader.openError());
     switch (format) {
     case ToolPathFormat::Csv:
-        return readCsv(reader, onItem);
+        return readCsv(reader, onItem, onProgress);
     case ToolPathFormat::Apt:
-        return readApt(reader, onItem);
+        return readApt(reader, onItem, onProgress);
     case ToolPathFormat::GCode:
         break;
     }
-    return readGCode(reader, onItem);
+    return readGCode(reader, onItem, onProgress);
 }
 
 std::expected<ToolPathInfo, FileError> readToolPath(const QString& path, const ToolPathSink& onItem)

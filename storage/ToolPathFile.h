@@ -20,6 +20,9 @@ enum class ToolPathFormat { Csv, GCode, Apt };
 /// Called for each item in input order; an error stops the reading and is returned.
 using ToolPathSink = std::function<std::expected<void, FileError>(const model::ToolPathItem&)>;
 
+/// Told now and then (every 4096 lines) how far the reading is: bytes read of the file's size.
+using ToolPathProgress = std::function<void(qint64 position, qint64 size)>;
+
 struct ToolPathInfo {
     ToolPathFormat format = ToolPathFormat::GCode;
     qint64 items = 0;  ///< items passed to the callback
@@ -35,7 +38,8 @@ std::expected<ToolPathFormat, FileError> detectToolPathFormat(const QString& pat
 /// zero tool vector, a motion before the position (X Y Z) and the tool vector (I J K) are all
 /// known, G91 / G20 / any G word outside the subset (arcs, cycles, G93, G95 …), an unknown
 /// address, a G01 before any feed, a non-positive feed, anything after M02/M30.
-std::expected<ToolPathInfo, FileError> readToolPath(const QString& path, ToolPathFormat format, const ToolPathSink& onItem);
+std::expected<ToolPathInfo, FileError> readToolPath(const QString& path, ToolPathFormat format, const ToolPathSink& onItem,
+                                                    const ToolPathProgress& onProgress = {});
 /// As above, the form detected.
 std::expected<ToolPathInfo, FileError> readToolPath(const QString& path, const ToolPathSink& onItem);
 
