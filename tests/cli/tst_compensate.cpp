@@ -89,6 +89,7 @@ private slots:
     void refusalsNameTheLineAndWriteNothing_data();
     void refusalsNameTheLineAndWriteNothing();
     void runProgramFollowsThePath();
+    void profileGivesTheGeometry();
 
 private:
     QString file(const QString& name) const { return m_dir.filePath(name); }
@@ -252,6 +253,35 @@ void TestCompensate::runProgramFollowsThePath()
     }
     qInfo("raw tip deviation from the intended cone path: uncompensated %.2f µm, compensated %.2f µm", worst[0], worst[1]);
     QVERIFY(worst[1] < worst[0] / 3);
+}
+
+void TestCompensate::profileGivesTheGeometry()
+{
+    // The paper's prototype profile of a new database has the nominal geometry: the same program as
+    // without --profile, with the profile named in the metadata. An unknown profile is refused.
+    const QString db = file(u"profiles.sqlite"_s);
+    const QString profile = u"Paper prototype (Table 3)"_s;
+    QVERIFY(test::runProcess({u"import"_s, file(u"s.csv"_s), u"--profile"_s, profile, u"--db"_s, db}).exitCode == 0);
+    const QString input = write(u"short.csv"_s, csvPath(test::helixPath(12)));
+    const auto plain = test::runProcess({u"compensate"_s, input, u"--model"_s, file(u"m.json"_s), u"--out"_s, file(u"plain.nc"_s)});
+    const auto withProfile = test::runProcess(
+        {u"compensate"_s, input, u"--model"_s, file(u"m.json"_s), u"--profile"_s, profile, u"--db"_s, db, u"--out"_s, file(u"profile.nc"_s)});
+    QVERIFY2(plain.exitCode == 0 && withProfile.exitCode == 0, qPrintable(withProfile.err));
+    storage::AxisProgramInfo info;
+    const auto a = readProgram(file(u"plain.nc"_s));
+    const auto b = readProgram(file(u"profile.nc"_s), &info);
+    QCOMPARE(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        QVERIFY(a[i].axes == b[i].axes);
+    QVERIFY(std::find(info.header.metadata.begin(), info.header.metadata.end(),
+                      std::pair<std::string, std::string>{"profile", "Paper prototype [Table 3]"}) // a comment's parentheses become brackets
+            != info.header.metadata.end());
+    const auto unknown = test::runProcess({u"compensate"_s, input, u"--profile"_s, u"no such"_s, u"--db"_s, db, u"--out"_s, file(u"x.nc"_s)});
+    QCOMPARE(unknown.exitCode, 2);
+    QVERIFY(!QFile::exists(file(u"x.nc"_s)));
+    const auto dbAlone = test::runProcess({u"compensate"_s, input, u"--db"_s, db, u"--out"_s, file(u"x.nc"_s)});
+    QCOMPARE(dbAlone.exitCode, 2);
+    QVERIFY2(dbAlone.err.contains(u"--profile"_s), qPrintable(dbAlone.err));
 }
 
 QTEST_GUILESS_MAIN(TestCompensate)
