@@ -64,5 +64,6 @@ hybridcal_add_test(ui/tst_responsiveness.cpp LIBS hybridcal_ui)
 set_tests_properties(ui/tst_responsiveness PROPERTIES RUN_SERIAL TRUE)
 hybridcal_add_test(ui/tst_snapshot.cpp LIBS hybridcal_app)
 hybridcal_add_test(ui/tst_language.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_compensatedialog.cpp LIBS hybridcal_ui)
 
 add_subdirectory(bench)

@@ -26,6 +26,8 @@ add_library(hybridcal_ui STATIC
   Language.cpp Language.h
   ParameterText.cpp ParameterText.h
   HelpBrowser.cpp HelpBrowser.h
+  compensation/CompensateDialog.cpp compensation/CompensateDialog.h
+  compensation/CompensationPreview.cpp compensation/CompensationPreview.h
   ${CMAKE_SOURCE_DIR}/resources/ui.qrc)
 target_link_libraries(hybridcal_ui PUBLIC hybridcal_core Qt6::Widgets Qt6::PrintSupport
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)
