@@ -8,8 +8,16 @@
 #include "model/AxisProgram.h"
 #include "solver/Prototype.h"
 #include "storage/AxisProgramFile.h"
+#include "storage/CalibrationRepository.h"
+#include "storage/Database.h"
+#include "storage/ProfileRepository.h"
+#include "storage/SessionRepository.h"
 #include "tests/ToolPathSamples.h"
+#include "ui/RecordBrowser.h"
 #include "ui/compensation/CompensateDialog.h"
+#include "ui/records/CalibrationsPage.h"
+
+#include <QAction>
 
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -64,6 +72,7 @@ private slots:
     void correctionWithoutPrototype();
     void cancelWritesNothing();
     void refusalIsShown();
+    void fromAStoredCalibration();
 
 private:
     QTemporaryDir m_dir;
@@ -244,6 +253,62 @@ void TestCompensateDialog::refusalIsShown()
     dialog.start();
     QVERIFY(!dialog.isRunning());
     QVERIFY(dialog.statusLabel()->text().contains(u"existing file"_s));
+}
+
+void TestCompensateDialog::fromAStoredCalibration()
+{
+    // The calibrations page's action takes the calibration's estimates, its profile's geometry
+    // and, for a simulated session, the prototype's true errors.
+    auto db = storage::Database::open(m_dir.filePath(u"records.sqlite"_s));
+    QVERIFY2(db, qPrintable(db ? QString() : db.error().toString()));
+    storage::MachineProfile profile;
+    profile.name = u"Long legs"_s;
+    profile.geometry.stroke = 900;
+    const auto profileId = storage::ProfileRepository(*db).add(profile);
+    QVERIFY(profileId);
+    storage::SessionRecord simulated, imported;
+    simulated.profileId = imported.profileId = *profileId;
+    simulated.created = imported.created = QDateTime::currentDateTimeUtc();
+    simulated.source.kind = storage::SessionSource::Kind::Simulated;
+    simulated.source.seed = 7;
+    simulated.source.truth = solver::paperErrors(7);
+    imported.source.kind = storage::SessionSource::Kind::Imported;
+    imported.source.fileName = u"shop.csv"_s;
+    storage::MeasurementRow row;
+    row.measurement.actuators = Eigen::Vector3d(1200, 1200, 1200);
+    row.measurement.length = 150;
+    simulated.rows = imported.rows = {row};
+    const auto simulatedId = storage::SessionRepository(*db).add(simulated);
+    const auto importedId = storage::SessionRepository(*db).add(imported);
+    QVERIFY2(simulatedId, qPrintable(simulatedId ? QString() : simulatedId.error().toString()));
+    QVERIFY2(importedId, qPrintable(importedId ? QString() : importedId.error().toString()));
+    for (const qint64 session : {*simulatedId, *importedId}) {
+        storage::CalibrationRecord c;
+        c.sessionId = session;
+        c.created = QDateTime::currentDateTimeUtc();
+        c.softwareVersion = u"test"_s;
+        c.estimate.serial[0] = 12.5 + double(session);
+        QVERIFY(storage::CalibrationRepository(*db).add(c));
+    }
+    ui::CalibrationsPage page;
+    QVERIFY(!page.compensateAction()->isEnabled());
+    page.setDatabase(&*db);
+    QVERIFY(page.reload());
+    QCOMPARE(page.model()->rowCount(), 2);
+    for (int row = 0; row < 2; ++row) {
+        page.browser()->selectSourceRow(row);
+        QVERIFY(page.compensateAction()->isEnabled());
+        const auto& c = page.model()->record(row);
+        const auto source = page.compensationSource(row);
+        QVERIFY2(source, qPrintable(source ? QString() : source.error()));
+        QCOMPARE(source->profileName, u"Long legs"_s);
+        QCOMPARE(source->model.geometry.stroke, 900.0);
+        QCOMPARE(source->model.errors.serial[0], c.estimate.serial[0]);
+        QCOMPARE(source->calibrationLabel, u"calibration %1"_s.arg(c.id));
+        QCOMPARE(source->truth.has_value(), c.sessionId == *simulatedId);
+        if (source->truth)
+            QCOMPARE(source->truth->legs, solver::paperErrors(7).legs);
+    }
 }
 
 QTEST_MAIN(TestCompensateDialog)

@@ -4,10 +4,17 @@
 #include "model/ErrorParameters.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/Database.h"
+#include "storage/ProfileRepository.h"
+#include "storage/SessionRepository.h"
 #include "ui/RecordBrowser.h"
+#include "ui/compensation/CompensateDialog.h"
 #include "ui/records/RecordFormat.h"
 
+#include <QAction>
+#include <QMessageBox>
+#include <QTableView>
 #include <QTextBrowser>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 using namespace Qt::Literals::StringLiterals;
@@ -46,8 +53,53 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     m_browser->setCountCaption(tr("Calibrations"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    m_compensate = new QAction(tr("&Compensate a program…"), this);
+    m_compensate->setObjectName(u"compensateAction"_s);
+    m_compensate->setToolTip(tr("Recompute a part program on the selected calibration's model"));
+    m_compensate->setEnabled(false);
+    connect(m_compensate, &QAction::triggered, this, &CalibrationsPage::compensateSelected);
+    auto* tools = new QToolBar(this);
+    tools->setObjectName(u"calibrationsToolBar"_s);
+    tools->addAction(m_compensate);
+    m_browser->table()->addAction(m_compensate);
+    m_browser->table()->setContextMenuPolicy(Qt::ActionsContextMenu);
+    layout->addWidget(tools);
     layout->addWidget(m_browser);
     connect(m_browser, &RecordBrowser::currentRowChanged, this, &CalibrationsPage::showDetail);
+    connect(m_browser, &RecordBrowser::currentRowChanged, this,
+            [this](int row) { m_compensate->setEnabled(m_db && row >= 0 && row < m_model->rowCount()); });
+}
+
+std::expected<CompensationSource, QString> CalibrationsPage::compensationSource(int row) const
+{
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return std::unexpected(tr("no calibration is selected"));
+    const auto& c = m_model->record(row);
+    const auto session = storage::SessionRepository(*m_db).get(c.sessionId);
+    if (!session)
+        return std::unexpected(session.error().toString());
+    const auto profile = storage::ProfileRepository(*m_db).get(session->profileId);
+    if (!profile)
+        return std::unexpected(profile.error().toString());
+    CompensationSource source;
+    source.model = model::Machine{profile->geometry, c.estimate};
+    if (session->source.kind == storage::SessionSource::Kind::Simulated)
+        source.truth = session->source.truth;
+    source.profileName = profile->name;
+    source.calibrationLabel = tr("calibration %1").arg(c.id);
+    return source;
+}
+
+void CalibrationsPage::compensateSelected()
+{
+    auto source = compensationSource(m_browser->currentSourceRow());
+    if (!source) {
+        QMessageBox::warning(this, tr("Compensate a program"), tr("The calibration cannot be used: %1").arg(source.error()));
+        return;
+    }
+    auto* dialog = new CompensateDialog(std::move(*source), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
 }
 
 std::expected<void, QString> CalibrationsPage::reload()

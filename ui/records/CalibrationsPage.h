@@ -7,6 +7,7 @@
 
 #include <expected>
 
+class QAction;
 class QTextBrowser;
 
 namespace hc::storage {
@@ -16,6 +17,7 @@ class Database;
 namespace hc::ui {
 
 class RecordBrowser;
+struct CompensationSource;
 
 using CalibrationTableModel = RecordTableModel<storage::CalibrationRecord>;
 
@@ -33,6 +35,14 @@ public:
     CalibrationTableModel* model() const { return m_model; }
     RecordBrowser* browser() const { return m_browser; }
     QTextBrowser* detail() const { return m_detail; }
+    /// "Compensate a program…" for the selected calibration (toolbar and the table's context menu).
+    QAction* compensateAction() const { return m_compensate; }
+
+    /// The model of a listed calibration: its profile's geometry and the estimates, and the
+    /// prototype's true errors when its session was simulated.
+    std::expected<CompensationSource, QString> compensationSource(int row) const;
+    /// Open the compensation dialog for the selected calibration.
+    void compensateSelected();
 
     /// One sentence on a calibration: its session, ranks of the two stages and residuals.
     static QString summary(const storage::CalibrationRecord& calibration);
@@ -44,6 +54,7 @@ private:
     CalibrationTableModel* m_model = nullptr;
     QTextBrowser* m_detail = nullptr;
     RecordBrowser* m_browser = nullptr;
+    QAction* m_compensate = nullptr;
 };
 
 } // namespace hc::ui
