@@ -13,6 +13,8 @@
 #include "ui/CircularReportViewer.h"
 #include "ui/PolarDeviationPlot.h"
 #include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/SavePage.h"
+#include "ui/compensation/CompensateDialog.h"
 #include "ui/wizard/WizardSupport.h"
 
 #include <QAbstractButton>
@@ -140,6 +142,17 @@ private slots:
 
         wizard.next();
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
+        // Compensate a program… with the identified model; the session is simulated, so the
+        // dialog predicts on the prototype's true errors.
+        {
+            auto* savePage = qobject_cast<hc::ui::SavePage*>(wizard.currentPage());
+            QVERIFY(savePage && savePage->findChild<QPushButton*>(u"wizardCompensate"_s)->isEnabled());
+            const auto source = savePage->compensationSource();
+            QCOMPARE(source.model.errors, summary.estimate);
+            QVERIFY(source.truth.has_value() && wizard.state().source.truth.has_value());
+            QCOMPARE(*source.truth, *wizard.state().source.truth);
+            QCOMPARE(source.profileName, wizard.state().profile.name);
+        }
         // Default names carry the time, so they do not overwrite the previous calibration's.
         const QString defaultPdf = wizard.currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->text();
         QVERIFY2(QFileInfo(defaultPdf).fileName().startsWith(u"hybridcal-"_s) && defaultPdf.endsWith(u".pdf"_s)

@@ -6,6 +6,7 @@
 #include "solver/CircularAnalysis.h"
 #include "storage/ParameterFile.h"
 #include "ui/CircularReportViewer.h"
+#include "ui/compensation/CompensateDialog.h"
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
 
@@ -16,6 +17,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QStandardPaths>
 
 #include <utility>
@@ -47,6 +49,18 @@ SavePage::SavePage(CalibrationWizard& wizard, CircularReportViewer* viewer, QWid
     form->addRow(m_writeParams, m_paramsPath);
     form->addRow(m_writePdf, m_pdfPath);
     form->addRow(m_status);
+    // The identified model at once on a part program (issue 10), stored or not.
+    m_compensate = new QPushButton(tr("&Compensate a program…"), this);
+    m_compensate->setObjectName(u"wizardCompensate"_s);
+    m_compensate->setToolTip(tr("Recompute a part program on the identified model"));
+    connect(m_compensate, &QPushButton::clicked, this, [this]() {
+        if (!m_wizard.state().summary)
+            return;
+        auto* dialog = new CompensateDialog(compensationSource(), this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->open();
+    });
+    form->addRow(m_compensate);
     setButtonText(QWizard::FinishButton, tr("&Save and finish"));
     // Pressing Finish saves in the background and closes the wizard once all is written; a
     // validatePage() called otherwise (tests) saves without closing.
@@ -69,6 +83,7 @@ void SavePage::initializePage()
         m_paramsPath->setText(QDir(docs).filePath(defaultOutputName(s.profile.name, u"json"_s)));
     if (!m_pdfPath->isModified())
         m_pdfPath->setText(QDir(docs).filePath(defaultOutputName(s.profile.name, u"pdf"_s)));
+    m_compensate->setEnabled(s.summary.has_value());
     const bool haveDb = m_wizard.database() != nullptr;
     m_store->setEnabled(haveDb);
     if (!haveDb) {
@@ -79,6 +94,20 @@ void SavePage::initializePage()
         m_status->setText(tr("<b>To be saved</b><br>%1%2")
                               .arg(summaryText(s).toHtmlEscaped(),
                                    haveDb ? QString() : tr("<br>No database is open: nothing will be stored in a database.")));
+}
+
+CompensationSource SavePage::compensationSource() const
+{
+    const auto& s = m_wizard.state();
+    CompensationSource source;
+    source.model.geometry = s.profile.geometry;
+    if (s.summary)
+        source.model.errors = s.summary->estimate;
+    if (s.source.kind == storage::SessionSource::Kind::Simulated)
+        source.truth = s.source.truth;
+    source.profileName = s.profile.name;
+    source.calibrationLabel = s.savedCalibrationId > 0 ? tr("calibration %1").arg(s.savedCalibrationId) : tr("calibration (not stored)");
+    return source;
 }
 
 bool SavePage::validatePage()

@@ -11,6 +11,7 @@
 class QCheckBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 
 namespace hc::storage {
 class Database;
@@ -21,6 +22,7 @@ namespace hc::ui {
 class CalibrationWizard;
 class CircularReportViewer;
 struct CalibrationState;
+struct CompensationSource;
 
 /// 7. Save and export: the session, its calibration and circular tests into the database (one
 /// transaction), the parameter file and the PDF report of the Verify page's viewer.
@@ -31,6 +33,8 @@ public:
 
     void initializePage() override;
     bool validatePage() override;
+    /// The identified model for "Compensate a program…" (the state must hold a calibration).
+    CompensationSource compensationSource() const;
 
 signals:
     /// The calibration is in the database (emitted when the page is left with it stored).
@@ -49,6 +53,7 @@ private:
     QCheckBox *m_store, *m_writeParams, *m_writePdf;
     QLineEdit *m_paramsPath, *m_pdfPath;
     QLabel* m_status;
+    QPushButton* m_compensate;
     QPointer<core::StoreCalibrationJob> m_job;
     bool m_saved = false;         ///< everything asked for is stored and written
     bool m_finishPressed = false; ///< the user pressed Finish (close once saved)
