@@ -98,6 +98,18 @@
         <source>the work returned nothing</source>
         <translation>die Verarbeitung lieferte kein Ergebnis</translation>
     </message>
+    <message>
+        <source>the compensation was canceled; no program was written</source>
+        <translation>die Kompensation wurde abgebrochen; es wurde kein Programm geschrieben</translation>
+    </message>
+    <message>
+        <source>compensating %1</source>
+        <translation>%1 wird kompensiert</translation>
+    </message>
+    <message>
+        <source>compensated %1</source>
+        <translation>%1 kompensiert</translation>
+    </message>
 </context>
 <context>
     <name>hc::model::ErrorParameters</name>
@@ -486,6 +498,30 @@
         <source>&lt;table cellspacing=0 cellpadding=3&gt;&lt;tr&gt;&lt;th align=left&gt;Parameter&lt;/th&gt;&lt;th align=right&gt;Estimate&lt;/th&gt;&lt;th align=right&gt;1σ&lt;/th&gt;&lt;th align=left&gt;Meaning&lt;/th&gt;&lt;/tr&gt;</source>
         <translation>&lt;table cellspacing=0 cellpadding=3&gt;&lt;tr&gt;&lt;th align=left&gt;Parameter&lt;/th&gt;&lt;th align=right&gt;Schätzwert&lt;/th&gt;&lt;th align=right&gt;1σ&lt;/th&gt;&lt;th align=left&gt;Bedeutung&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
+    <message>
+        <source>&amp;Compensate a program…</source>
+        <translation>Programm &amp;kompensieren…</translation>
+    </message>
+    <message>
+        <source>Recompute a part program on the selected calibration's model</source>
+        <translation>Ein Teileprogramm auf dem Modell der gewählten Kalibrierung neu berechnen</translation>
+    </message>
+    <message>
+        <source>no calibration is selected</source>
+        <translation>es ist keine Kalibrierung ausgewählt</translation>
+    </message>
+    <message>
+        <source>calibration %1</source>
+        <translation>Kalibrierung %1</translation>
+    </message>
+    <message>
+        <source>Compensate a program</source>
+        <translation>Programm kompensieren</translation>
+    </message>
+    <message>
+        <source>The calibration cannot be used: %1</source>
+        <translation>Die Kalibrierung kann nicht verwendet werden: %1</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CircularFiguresModel</name>
@@ -817,6 +853,216 @@
     <message>
         <source>No database is open.</source>
         <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::CompensateDialog</name>
+    <message>
+        <source>Compensate a program</source>
+        <translation>Programm kompensieren</translation>
+    </message>
+    <message>
+        <source>tool path: CSV, G-code or APT CL data</source>
+        <translation>Werkzeugbahn: CSV, G-Code oder APT-CL-Daten</translation>
+    </message>
+    <message>
+        <source>axis program to write (.nc)</source>
+        <translation>zu schreibendes Achsprogramm (.nc)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>tool tip</source>
+        <translation>Werkzeugspitze</translation>
+    </message>
+    <message>
+        <source>tool axis</source>
+        <translation>Werkzeugachse</translation>
+    </message>
+    <message>
+        <source>&amp;Tool path:</source>
+        <translation>&amp;Werkzeugbahn:</translation>
+    </message>
+    <message>
+        <source>&amp;Output program:</source>
+        <translation>&amp;Ausgabeprogramm:</translation>
+    </message>
+    <message>
+        <source>Work-piece frame:</source>
+        <translation>Werkstück-Koordinatensystem:</translation>
+    </message>
+    <message>
+        <source>Tolerances:</source>
+        <translation>Toleranzen:</translation>
+    </message>
+    <message>
+        <source>Model: %1 of profile “%2”, identified on the virtual prototype: the deviation is predicted on it.</source>
+        <translation>Modell: %1 des Profils „%2“, am virtuellen Prototyp identifiziert: Die Abweichung wird an ihm vorhergesagt.</translation>
+    </message>
+    <message>
+        <source>Model: %1 of profile “%2”: the correction against the nominal program is shown.</source>
+        <translation>Modell: %1 des Profils „%2“: Gezeigt wird die Korrektur gegenüber dem Nennprogramm.</translation>
+    </message>
+    <message>
+        <source>&amp;Compensate</source>
+        <translation>&amp;Kompensieren</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Path, XY projection</source>
+        <translation>Bahn, XY-Projektion</translation>
+    </message>
+    <message>
+        <source>x (mm)</source>
+        <translation>x (mm)</translation>
+    </message>
+    <message>
+        <source>y (mm)</source>
+        <translation>y (mm)</translation>
+    </message>
+    <message>
+        <source>Path, XZ projection</source>
+        <translation>Bahn, XZ-Projektion</translation>
+    </message>
+    <message>
+        <source>z (mm)</source>
+        <translation>z (mm)</translation>
+    </message>
+    <message>
+        <source>Predicted deviation along the path</source>
+        <translation>Vorhergesagte Abweichung entlang der Bahn</translation>
+    </message>
+    <message>
+        <source>path length (mm)</source>
+        <translation>Bahnlänge (mm)</translation>
+    </message>
+    <message>
+        <source>deviation (µm)</source>
+        <translation>Abweichung (µm)</translation>
+    </message>
+    <message>
+        <source>Tool path to compensate</source>
+        <translation>Zu kompensierende Werkzeugbahn</translation>
+    </message>
+    <message>
+        <source>Tool paths (*.csv *.nc *.ngc *.gcode *.tap *.apt *.cls *.cl);;All files (*)</source>
+        <translation>Werkzeugbahnen (*.csv *.nc *.ngc *.gcode *.tap *.apt *.cls *.cl);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Compensated axis program</source>
+        <translation>Kompensiertes Achsprogramm</translation>
+    </message>
+    <message>
+        <source>Axis programs (*.nc);;All files (*)</source>
+        <translation>Achsprogramme (*.nc);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Choose the tool path to compensate (an existing file).</source>
+        <translation>Wählen Sie die zu kompensierende Werkzeugbahn (eine vorhandene Datei).</translation>
+    </message>
+    <message>
+        <source>Choose the axis program to write.</source>
+        <translation>Wählen Sie das zu schreibende Achsprogramm.</translation>
+    </message>
+    <message>
+        <source>The program cannot replace the tool path it is computed from.</source>
+        <translation>Das Programm kann nicht die Werkzeugbahn ersetzen, aus der es berechnet wird.</translation>
+    </message>
+    <message>
+        <source>Compensating %1…</source>
+        <translation>%1 wird kompensiert…</translation>
+    </message>
+    <message>
+        <source>Not compensated: %1</source>
+        <translation>Nicht kompensiert: %1</translation>
+    </message>
+    <message>
+        <source>Canceled: no program was written.</source>
+        <translation>Abgebrochen: Es wurde kein Programm geschrieben.</translation>
+    </message>
+    <message>
+        <source>Written %1; evaluating the path…</source>
+        <translation>%1 geschrieben; die Bahn wird ausgewertet…</translation>
+    </message>
+    <message>
+        <source>The program was written, but the path could not be evaluated: %1</source>
+        <translation>Das Programm wurde geschrieben, aber die Bahn konnte nicht ausgewertet werden: %1</translation>
+    </message>
+    <message>
+        <source>The program was written; its evaluation was canceled.</source>
+        <translation>Das Programm wurde geschrieben; seine Auswertung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>The result appears here once the program is compensated.</source>
+        <translation>Das Ergebnis erscheint hier, sobald das Programm kompensiert ist.</translation>
+    </message>
+    <message>
+        <source>before compensation (nominal program)</source>
+        <translation>vor der Kompensation (Nennprogramm)</translation>
+    </message>
+    <message>
+        <source>correction: nominal program on the model</source>
+        <translation>Korrektur: Nennprogramm auf dem Modell</translation>
+    </message>
+    <message>
+        <source>after compensation</source>
+        <translation>nach der Kompensation</translation>
+    </message>
+    <message>
+        <source>%1 %2 … %3 mm (stroke %4 … %5 mm)&lt;br&gt;</source>
+        <translation>%1 %2 … %3 mm (Hub %4 … %5 mm)&lt;br&gt;</translation>
+    </message>
+    <message>
+        <source>θ4 %1° … %2° (unlimited)&lt;br&gt;θ5 %3° … %4° (wrist limit ±%5°)</source>
+        <translation>θ4 %1° … %2° (unbegrenzt)&lt;br&gt;θ5 %3° … %4° (Handgelenkgrenze ±%5°)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;On the virtual prototype&lt;/b&gt;, at the input points: before %1 max (%2 RMS), after %3 max (%4 RMS); after the best rigid alignment of the set-up: before %5, after %6.</source>
+        <translation>&lt;b&gt;Am virtuellen Prototyp&lt;/b&gt;, an den Eingabepunkten: vorher %1 max. (%2 RMS), nachher %3 max. (%4 RMS); nach bester Starrkörperausrichtung der Aufspannung: vorher %5, nachher %6.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Correction&lt;/b&gt; of the calibration along the path (the nominal program on the calibrated model): %1 max (%2 RMS); %3 after the best rigid alignment of the set-up.</source>
+        <translation>&lt;b&gt;Korrektur&lt;/b&gt; der Kalibrierung entlang der Bahn (das Nennprogramm auf dem kalibrierten Modell): %1 max. (%2 RMS); %3 nach bester Starrkörperausrichtung der Aufspannung.</translation>
+    </message>
+    <message>
+        <source> (%1 of them shown, evenly spaced)</source>
+        <translation> (davon %1 gleichmäßig verteilt dargestellt)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (%2): %3 input items, %4 points%5 → %6 blocks, %7 motion blocks, %8 inserted.&lt;br&gt;On the model: largest chord deviation %9, largest angle deviation %10″ (tolerances %11, %12″). Run time %13 s at the programmed feeds; computed in %14 s.&lt;br&gt;%15%16&lt;br&gt;%17</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; (%2): %3 Eingabeelemente, %4 Punkte%5 → %6 Sätze, %7 Bewegungssätze, %8 eingefügt.&lt;br&gt;Auf dem Modell: größte Sehnenabweichung %9, größte Winkelabweichung %10″ (Toleranzen %11, %12″). Laufzeit %13 s bei den programmierten Vorschüben; berechnet in %14 s.&lt;br&gt;%15%16&lt;br&gt;%17</translation>
+    </message>
+    <message>
+        <source> %1 points could not be evaluated.</source>
+        <translation> %1 Punkte konnten nicht ausgewertet werden.</translation>
+    </message>
+    <message>
+        <source>Written %1.</source>
+        <translation>%1 geschrieben.</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::CompensationPreview</name>
+    <message>
+        <source>canceled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>no point of the path could be evaluated</source>
+        <translation>kein Punkt der Bahn konnte ausgewertet werden</translation>
+    </message>
+    <message>
+        <source>evaluating the path</source>
+        <translation>die Bahn wird ausgewertet</translation>
     </message>
 </context>
 <context>
@@ -1727,6 +1973,22 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>Session of %1 poses on “%2”, centre (%3, %4, %5) mm, bar %6 mm. Stage 1: rank %7 of %8, residual %9 µm RMS. Stage 2: rank %10 of %11, residual %12 µm RMS. %13</source>
         <translation>Sitzung mit %1 Posen an „%2“, Mittelpunkt (%3, %4, %5) mm, Stab %6 mm. Stufe 1: Rang %7 von %8, Residuum %9 µm RMS. Stufe 2: Rang %10 von %11, Residuum %12 µm RMS. %13</translation>
+    </message>
+    <message>
+        <source>&amp;Compensate a program…</source>
+        <translation>Programm &amp;kompensieren…</translation>
+    </message>
+    <message>
+        <source>Recompute a part program on the identified model</source>
+        <translation>Ein Teileprogramm auf dem identifizierten Modell neu berechnen</translation>
+    </message>
+    <message>
+        <source>calibration %1</source>
+        <translation>Kalibrierung %1</translation>
+    </message>
+    <message>
+        <source>calibration (not stored)</source>
+        <translation>Kalibrierung (nicht gespeichert)</translation>
     </message>
 </context>
 <context>

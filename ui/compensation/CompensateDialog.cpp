@@ -505,7 +505,7 @@ void CompensateDialog::showResult()
         deviation = tr("<b>Correction</b> of the calibration along the path (the nominal program on the calibrated model): %1 max (%2 RMS); "
                        "%3 after the best rigid alignment of the set-up.")
                         .arg(um(p.maxBeforeUm), um(p.rmsBeforeUm), um(p.alignedBeforeUm));
-    const QString sampled = p.stride > 1 ? tr(" (every %1th of %2 points shown)").arg(p.stride).arg(p.pathPoints) : QString();
+    const QString sampled = p.stride > 1 ? tr(" (%1 of them shown, evenly spaced)").arg(p.tips.size()) : QString();
     m_figures->setText(
         tr("<b>%1</b> (%2): %3 input items, %4 points%5 → %6 blocks, %7 motion blocks, %8 inserted.<br>"
            "On the model: largest chord deviation %9, largest angle deviation %10″ (tolerances %11, %12″). "
