@@ -197,7 +197,15 @@ void TestCompensateDialog::correctionWithoutPrototype()
     source.truth.reset();
     CompensateDialog dialog(source);
     dialog.inputEdit()->setText(input);
-    dialog.outputEdit()->setText(m_dir.filePath(u"cone.nc"_s));
+    // A typed path gets the default program beside it.
+    emit dialog.inputEdit()->editingFinished();
+    QCOMPARE(dialog.outputEdit()->text(), m_dir.filePath(u"cone-compensated.nc"_s));
+    dialog.inputEdit()->setText(m_dir.filePath(u"other.apt"_s));
+    emit dialog.inputEdit()->editingFinished();
+    QCOMPARE(dialog.outputEdit()->text(), m_dir.filePath(u"other-compensated.nc"_s));
+    dialog.inputEdit()->setText(input);
+    emit dialog.inputEdit()->editingFinished();
+    QCOMPARE(dialog.outputEdit()->text(), m_dir.filePath(u"cone-compensated.nc"_s));
     dialog.start();
     QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 60000);
     QVERIFY2(dialog.preview().has_value(), qPrintable(dialog.statusLabel()->text()));
@@ -208,7 +216,7 @@ void TestCompensateDialog::correctionWithoutPrototype()
     // The correction is what the uncompensated program would leave on the calibrated model.
     QVERIFY(p.maxBeforeUm > 50);
     QVERIFY(dialog.figuresLabel()->text().contains(u"Correction"_s));
-    QVERIFY(QFile::exists(m_dir.filePath(u"cone.nc"_s)));
+    QVERIFY(QFile::exists(m_dir.filePath(u"cone-compensated.nc"_s)));
 }
 
 void TestCompensateDialog::cancelWritesNothing()
@@ -240,6 +248,9 @@ void TestCompensateDialog::refusalIsShown()
     CompensateDialog dialog(prototypeSource(u"Prototype A"_s));
     dialog.inputEdit()->setText(input);
     dialog.outputEdit()->setText(output);
+    // A program chosen by the user is not replaced by the suggestion.
+    emit dialog.inputEdit()->editingFinished();
+    QCOMPARE(dialog.outputEdit()->text(), output);
     dialog.start();
     QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 30000);
     const QString status = dialog.statusLabel()->text();

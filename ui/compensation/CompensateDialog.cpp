@@ -96,6 +96,8 @@ CompensateDialog::CompensateDialog(CompensationSource source, QWidget* parent) :
     browseOut->setText(tr("Browse…"));
     connect(browseIn, &QToolButton::clicked, this, &CompensateDialog::browseInput);
     connect(browseOut, &QToolButton::clicked, this, &CompensateDialog::browseOutput);
+    // A typed tool path gets the default program beside it, unless one was chosen.
+    connect(m_input, &QLineEdit::editingFinished, this, [this]() { suggestOutput(); });
     auto* inRow = new QHBoxLayout;
     inRow->addWidget(m_input);
     inRow->addWidget(browseIn);
@@ -260,10 +262,19 @@ void CompensateDialog::browseInput()
     if (path.isEmpty())
         return;
     m_input->setText(path);
-    if (m_output->text().isEmpty() || !m_output->isModified()) {
-        const QFileInfo in(path);
-        m_output->setText(QDir(in.absolutePath()).filePath(in.completeBaseName() + u"-compensated.nc"_s));
-    }
+    suggestOutput();
+}
+
+void CompensateDialog::suggestOutput()
+{
+    // Only over an empty field or the previous suggestion: a program the user chose is kept.
+    const QString path = m_input->text().trimmed();
+    const QString current = m_output->text().trimmed();
+    if (path.isEmpty() || (!current.isEmpty() && current != m_suggestedOutput))
+        return;
+    const QFileInfo in(path);
+    m_suggestedOutput = QDir(in.absolutePath()).filePath(in.completeBaseName() + u"-compensated.nc"_s);
+    m_output->setText(m_suggestedOutput);
 }
 
 void CompensateDialog::browseOutput()
@@ -273,7 +284,6 @@ void CompensateDialog::browseOutput()
     if (path.isEmpty())
         return;
     m_output->setText(path);
-    m_output->setModified(true);
 }
 
 void CompensateDialog::setRunning(bool running)
@@ -475,7 +485,7 @@ void CompensateDialog::showResult()
         top = std::max(top, p.maxAfterUm);
     }
     m_deviation->xAxis->setRange(0, std::max(along, 1.0));
-    m_deviation->yAxis->setRange(0, std::max(top * 1.15, 0.01));
+    m_deviation->yAxis->setRange(0, std::max(top * 1.4, 0.01)); // headroom for the legend
     m_deviation->replot();
 
     // Figures

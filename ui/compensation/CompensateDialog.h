@@ -82,6 +82,8 @@ protected:
 private:
     void browseInput();
     void browseOutput();
+    /// The program beside the tool path, "<name>-compensated.nc".
+    void suggestOutput();
     void startPreview();
     void showResult();
     void clearResult();
@@ -101,6 +103,7 @@ private:
     QPointer<CompensationPreviewJob> m_previewJob;
     std::optional<core::CompensateResult> m_result;
     std::optional<CompensationPreview> m_preview;
+    QString m_suggestedOutput; ///< the output last suggested (replaced when the input changes)
     QString m_runInput; ///< the input of the run shown
     solver::WorkpieceFrame m_runFrame;
 };
