@@ -15,6 +15,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -60,7 +61,10 @@ SavePage::SavePage(CalibrationWizard& wizard, CircularReportViewer* viewer, QWid
         dialog->setAttribute(Qt::WA_DeleteOnClose);
         dialog->open();
     });
-    form->addRow(m_compensate);
+    auto* compensateRow = new QHBoxLayout;
+    compensateRow->addWidget(m_compensate);
+    compensateRow->addStretch();
+    form->addRow(compensateRow);
     setButtonText(QWizard::FinishButton, tr("&Save and finish"));
     // Pressing Finish saves in the background and closes the wizard once all is written; a
     // validatePage() called otherwise (tests) saves without closing.
