@@ -240,14 +240,20 @@ std::string PlanOptions::validate() const
     return {};
 }
 
-ObservabilityIndices observability(const model::MachineGeometry& g, const std::vector<model::JointReadings>& readings,
-                                   const Eigen::Vector3d& centre, double rankTolerance)
+Eigen::MatrixXd stage1Jacobian(const model::MachineGeometry& g, const std::vector<model::JointReadings>& readings,
+                               const Eigen::Vector3d& centre)
 {
     const model::Machine nominal{g, {}};
     Eigen::MatrixXd J(static_cast<Eigen::Index>(readings.size()), model::kStage1Count);
     for (std::size_t k = 0; k < readings.size(); ++k)
         J.row(static_cast<Eigen::Index>(k)) = jacobianRow(nominal, readings[k], centre);
-    return indicesOf(J, rankTolerance);
+    return J;
+}
+
+ObservabilityIndices observability(const model::MachineGeometry& g, const std::vector<model::JointReadings>& readings,
+                                   const Eigen::Vector3d& centre, double rankTolerance)
+{
+    return indicesOf(stage1Jacobian(g, readings, centre), rankTolerance);
 }
 
 std::expected<MeasurementPlan, SolverError> planMeasurements(const model::MachineGeometry& g, const PlanOptions& o)

@@ -46,6 +46,11 @@ struct MeasurementPlan {
 std::expected<MeasurementPlan, SolverError> planMeasurements(const model::MachineGeometry& geometry,
                                                              const PlanOptions& options);
 
+/// The scaled stage-1 Jacobian at zero errors (µm per arcsec / µm; rows: poses, columns: the 23
+/// serial errors then δc): the matrix the observability indices and the prediction are built on.
+Eigen::MatrixXd stage1Jacobian(const model::MachineGeometry& geometry, const std::vector<model::JointReadings>& readings,
+                               const Eigen::Vector3d& centre);
+
 /// Observability of nominal readings `readings` for one ball-bar centre.
 ObservabilityIndices observability(const model::MachineGeometry& geometry,
                                    const std::vector<model::JointReadings>& readings,
