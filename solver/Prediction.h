@@ -1,0 +1,64 @@
+#pragma once
+
+// Accuracy predicted before measuring (machine-io §2): the ISO G of the default circular test
+// after calibrating with a plan, from the two-stage identification linearised at the nominal.
+
+#include "solver/CircularTest.h"
+#include "solver/MonteCarlo.h"
+#include "solver/Planning.h"
+#include "solver/Prototype.h"
+
+#include <cstdint>
+#include <expected>
+#include <vector>
+
+namespace hc::solver {
+
+struct PredictionOptions {
+    /// Ball-bar and actuator noise (uniform ±a or Gaussian σ = a), as in a simulated session.
+    /// Angle and linear encoder noise of the central leg are not part of the prediction.
+    NoiseOptions noise;
+    /// The machine's errors before calibration, uniform within these bounds: the part of them
+    /// that the plan cannot identify stays after calibration. Zero bounds: noise only.
+    ErrorBounds bounds;
+    CircleOptions circle;           ///< the test predicted (default: conventions §5)
+    int samples = 4000;             ///< draws of the linearised estimation error
+    std::uint64_t seed = 1;
+    double rankTolerance = 1e-6;    ///< as the identification's
+    std::string validate() const;
+};
+
+struct AccuracyPrediction {
+    double gMedianUm = 0, gP95Um = 0; ///< G after calibration
+    double sigmaG = 0;                ///< standard deviation of the sampled G (µm)
+    int stage1Rank = 0, stage2Rank = 0;
+};
+
+/// Predicted G after calibrating with nominal readings `readings` at the ball-bar centre
+/// `centre`. The estimation error of both stages is linear in the errors and the noise to first
+/// order: stage 1 e₁ = (I − P₁) δ₁ − J₁⁺ ε_b, stage 2 e_L = (I − P₂) δ_L − J₂⁺ (J_p e₁ + ε_a) with
+/// the minimum-norm pseudo-inverses, J_p the stage-1 model's effect on the actuator readings
+/// through the platform pose. The compensated circle's radial deviations are linear in e (the
+/// tool-tip error at the commanded axes, less the least-squares centre); G is the range of each
+/// draw of (δ, ε_b, ε_a) from their own distributions, and the median and 95th percentile of G are
+/// reported.
+std::expected<AccuracyPrediction, SolverError> predictAccuracy(const model::MachineGeometry& geometry,
+                                                               const std::vector<model::JointReadings>& readings,
+                                                               const Eigen::Vector3d& centre,
+                                                               const PredictionOptions& options = {});
+
+struct TargetSearch {
+    MeasurementPlan plan;
+    AccuracyPrediction prediction;
+    int evaluations = 0;            ///< plans predicted
+};
+
+/// The smallest pose count in [plan.points's lower limit 20, maxPoints] whose predicted p95 is at
+/// most `targetP95Um`, by bisection on the pose count (the prediction falls with the pose count
+/// as ~1/√n; each bisection step plans and predicts once). Error when even `maxPoints` poses miss
+/// the target.
+std::expected<TargetSearch, SolverError> smallestPlanForTarget(const model::MachineGeometry& geometry, PlanOptions plan,
+                                                               const PredictionOptions& options, double targetP95Um,
+                                                               int maxPoints = 200);
+
+} // namespace hc::solver
