@@ -49,6 +49,8 @@ QJsonObject profileJson(const storage::MachineProfile& p)
                                     {u"wrist_limit_deg"_s, g.wristLimitDeg}}},
         {u"ballbar"_s, QJsonObject{{u"model"_s, p.ballbar.model}, {u"accuracy_um"_s, p.ballbar.accuracyUm},
                                    {u"nominal_lengths_mm"_s, lengths}}},
+        {u"program"_s, QJsonObject{{u"axis_letters"_s, p.program.axisLetters}, {u"capture_code"_s, p.program.captureCode},
+                                   {u"dwell_s"_s, p.program.dwellSeconds}, {u"feed_mm_per_min"_s, p.program.feedMmPerMin}}},
         {u"notes"_s, p.notes},
         {u"created"_s, timeText(p.created)},
         {u"updated"_s, timeText(p.updated)},

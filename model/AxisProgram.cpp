@@ -25,6 +25,20 @@ std::string AxisLetters::problem() const
     return {};
 }
 
+std::string captureCodeProblem(std::string_view code)
+{
+    const std::string shown(code.substr(0, 20));
+    if (code.size() < 2 || code.size() > 6 || code[0] != 'M'
+        || !std::all_of(code.begin() + 1, code.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return "the capture code must be one M word such as M100 (got '" + shown + "')";
+    int number = 0;
+    for (const char c : code.substr(1))
+        number = 10 * number + (c - '0');
+    if (number == 0 || number == 1 || number == 2 || number == 30)
+        return "the capture code " + shown + " stops or ends the program; use the instrument's M code (e.g. M100)";
+    return {};
+}
+
 AxisValues axisValues(const IkSolution& solution, std::optional<double> previousTheta4Deg)
 {
     AxisValues a;

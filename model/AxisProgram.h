@@ -13,6 +13,7 @@
 #include <expected>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hc::model {
@@ -28,6 +29,11 @@ struct AxisLetters {
     /// uses for itself (G M F P N S T O); otherwise why not.
     std::string problem() const;
 };
+
+/// Empty when `code` can be the capture code of a measurement program (an M word such as M100 that
+/// makes the instrument record a pose); otherwise why not (not an M word, or one that stops or
+/// ends the program: M00 M01 M02 M30).
+std::string captureCodeProblem(std::string_view code);
 
 /// One block of an axis program, as written and as read back.
 struct AxisBlock {

@@ -65,13 +65,8 @@ std::string ProgramOptions::validate() const
         return fmt::format("the ball-bar range margin must be in (0, 10] mm (got {:g})", rangeMm);
     if (!(feedMmPerMin > 0 && feedMmPerMin <= 1e5))
         return fmt::format("the feed must be in (0, 100000] mm/min (got {:g})", feedMmPerMin);
-    if (captureCode.size() < 2 || captureCode[0] != 'M'
-        || !std::all_of(captureCode.begin() + 1, captureCode.end(), [](char c) { return c >= '0' && c <= '9'; })
-        || captureCode.size() > 6)
-        return fmt::format("the capture code must be an M word such as M100 (got '{}')", captureCode.substr(0, 20));
-    if (captureCode == "M00" || captureCode == "M0" || captureCode == "M30" || captureCode == "M02" || captureCode == "M2"
-        || captureCode == "M01" || captureCode == "M1")
-        return fmt::format("the capture code {} stops or ends the program; use the instrument's M code (e.g. M100)", captureCode);
+    if (std::string why = model::captureCodeProblem(captureCode); !why.empty())
+        return why;
     if (!(rapid.actuatorMmPerMin > 0 && rapid.wristDegPerMin > 0))
         return "the rapid rates must be positive";
     if (checkPoints < 1 || checkPoints > 1000)

@@ -70,6 +70,29 @@ struct Reader {
 
 } // namespace
 
+QString ProgramSettings::problem() const
+{
+    if (axisLetters.size() != 5)
+        return u"the axis letters must be five letters, for d1 d2 d3 θ4 θ5 (got '%1')"_s.arg(displayText(axisLetters.left(20)));
+    if (const std::string why = letters().problem(); !why.empty())
+        return QString::fromStdString(why);
+    if (const std::string why = model::captureCodeProblem(captureCode.toStdString()); !why.empty())
+        return QString::fromStdString(why);
+    if (!(dwellSeconds >= 0 && dwellSeconds <= 3600))
+        return u"the dwell must be in [0, 3600] s (got %1)"_s.arg(dwellSeconds);
+    if (!(feedMmPerMin > 0 && feedMmPerMin <= 1e5))
+        return u"the feed must be in (0, 100000] mm/min (got %1)"_s.arg(feedMmPerMin);
+    return {};
+}
+
+model::AxisLetters ProgramSettings::letters() const
+{
+    model::AxisLetters l;
+    for (qsizetype i = 0; i < 5; ++i)
+        l.letters[static_cast<std::size_t>(i)] = i < axisLetters.size() && axisLetters[i].unicode() < 128 ? axisLetters[i].toLatin1() : '?';
+    return l;
+}
+
 std::expected<MachineProfile, FileError> parseProfile(const QByteArray& bytes, const QString& fileName)
 {
     if (auto strict = checkStrictJson(bytes, fileName))
@@ -84,7 +107,7 @@ std::expected<MachineProfile, FileError> parseProfile(const QByteArray& bytes, c
     Reader r{fileName, {}};
     if (root.value(u"format"_s).toString() != QLatin1String(kProfileFormat))
         return std::unexpected(FileError{fileName, 0, 0, u"not a profile file: 'format' must be \"%1\""_s.arg(QLatin1String(kProfileFormat))});
-    r.onlyKeys(root, {}, {u"format"_s, u"name"_s, u"geometry_mm"_s, u"wrist_limit_deg"_s, u"ballbar"_s, u"notes"_s});
+    r.onlyKeys(root, {}, {u"format"_s, u"name"_s, u"geometry_mm"_s, u"wrist_limit_deg"_s, u"ballbar"_s, u"program"_s, u"notes"_s});
 
     MachineProfile p;
     p.name = r.text(root, u"name"_s, true).trimmed();
@@ -121,6 +144,28 @@ std::expected<MachineProfile, FileError> parseProfile(const QByteArray& bytes, c
             r.fail(u"'nominal_lengths_mm' in ballbar must hold positive lengths in mm"_s);
         p.ballbar.nominalLengthsMm.append(x);
     }
+    // The measurement-program fields (optional: files written before them get the defaults).
+    if (root.contains(u"program"_s)) {
+        const QJsonObject prog = root.value(u"program"_s).toObject();
+        if (!root.value(u"program"_s).isObject())
+            r.fail(u"'program' must be an object"_s);
+        const QString inProgram = u" in program"_s;
+        r.onlyKeys(prog, inProgram, {u"axis_letters"_s, u"capture_code"_s, u"dwell_s"_s, u"feed_mm_per_min"_s});
+        if (prog.contains(u"axis_letters"_s))
+            p.program.axisLetters = r.text(prog, u"axis_letters"_s, true);
+        if (prog.contains(u"capture_code"_s))
+            p.program.captureCode = r.text(prog, u"capture_code"_s, true);
+        if (prog.contains(u"dwell_s"_s)) {
+            const QJsonValue v = prog.value(u"dwell_s"_s);
+            if (!v.isDouble())
+                r.fail(u"'dwell_s' in program must be a number"_s);
+            p.program.dwellSeconds = v.toDouble();
+        }
+        if (prog.contains(u"feed_mm_per_min"_s))
+            p.program.feedMmPerMin = r.positive(prog, u"feed_mm_per_min"_s, inProgram, 1e5);
+        if (const QString why = p.program.problem(); !why.isEmpty())
+            r.fail(u"'program': %1"_s.arg(why));
+    }
     p.notes = r.text(root, u"notes"_s, false);
     if (r.error)
         return std::unexpected(*r.error);
@@ -153,6 +198,8 @@ QByteArray formatProfile(const MachineProfile& p)
         {u"wrist_limit_deg"_s, g.wristLimitDeg},
         {u"ballbar"_s, QJsonObject{{u"model"_s, p.ballbar.model}, {u"accuracy_um"_s, p.ballbar.accuracyUm},
                                    {u"nominal_lengths_mm"_s, lengths}}},
+        {u"program"_s, QJsonObject{{u"axis_letters"_s, p.program.axisLetters}, {u"capture_code"_s, p.program.captureCode},
+                                   {u"dwell_s"_s, p.program.dwellSeconds}, {u"feed_mm_per_min"_s, p.program.feedMmPerMin}}},
         {u"notes"_s, p.notes},
     };
     return QJsonDocument(root).toJson(QJsonDocument::Indented);

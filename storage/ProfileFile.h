@@ -1,7 +1,9 @@
 #pragma once
 
 // A machine profile as a JSON file, `hybridcal-profile/1`: the nominal geometry (Table 3), the
-// wrist limit, the ball-bar and notes. The default profile every new database holds ships as
+// wrist limit, the ball-bar, the measurement-program fields (optional object "program":
+// axis_letters, capture_code, dwell_s, feed_mm_per_min; a file without it gets the defaults) and
+// notes. The default profile every new database holds ships as
 // such a file in resources/profiles/ (compiled in as :/profiles/paper-prototype.json).
 
 #include "storage/FileError.h"

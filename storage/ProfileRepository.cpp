@@ -13,7 +13,8 @@ namespace hc::storage {
 namespace {
 
 const QString kColumns = u"id, name, ra_mm, rb_mm, l0_mm, l1_mm, l2_mm, d0_mm, stroke_mm, wrist_limit_deg, "
-                         "ballbar_model, ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated"_s;
+                         "ballbar_model, ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated, "
+                         "program_axis_letters, program_capture_code, program_dwell_s, program_feed_mm_per_min"_s;
 
 std::expected<MachineProfile, StorageError> profileFrom(const QSqlQuery& q)
 {
@@ -39,6 +40,14 @@ std::expected<MachineProfile, StorageError> profileFrom(const QSqlQuery& q)
     p.notes = q.value(13).toString();
     p.created = sql::timestamp(q.value(14));
     p.updated = sql::timestamp(q.value(15));
+    p.program.axisLetters = q.value(16).toString();
+    p.program.captureCode = q.value(17).toString();
+    p.program.dwellSeconds = q.value(18).toDouble();
+    p.program.feedMmPerMin = q.value(19).toDouble();
+    if (const QString why = p.program.problem(); !why.isEmpty())
+        return std::unexpected(StorageError{StorageError::Code::Sql,
+                                            u"machine profile %1 is damaged: its program settings: %2; edit the profile or restore a backup"_s.arg(p.id).arg(why),
+                                            std::nullopt});
     return p;
 }
 
@@ -53,6 +62,8 @@ std::expected<void, StorageError> validate(const MachineProfile& p)
             return std::unexpected(StorageError{Code::InvalidInput,
                                                 u"profile '%1': lengths, stroke, wrist limit and ball-bar accuracy must be positive finite numbers"_s.arg(p.name),
                                                 std::nullopt});
+    if (const QString why = p.program.problem(); !why.isEmpty())
+        return std::unexpected(StorageError{Code::InvalidInput, u"profile '%1': %2"_s.arg(p.name, why), std::nullopt});
     for (const double l : p.ballbar.nominalLengthsMm)
         if (!(l > 0) || l > 1e9)
             return std::unexpected(StorageError{Code::InvalidInput,
@@ -121,11 +132,13 @@ std::expected<qint64, StorageError> ProfileRepository::add(const MachineProfile&
     auto id = m_db.write([&] {
         return m_db.insert(
             u"INSERT INTO profiles (name, ra_mm, rb_mm, l0_mm, l1_mm, l2_mm, d0_mm, stroke_mm, wrist_limit_deg, "
-            "ballbar_model, ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+            "ballbar_model, ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated, "
+            "program_axis_letters, program_capture_code, program_dwell_s, program_feed_mm_per_min) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
             {sql::text(p.name), p.geometry.ra, p.geometry.rb, p.geometry.L0, p.geometry.L1, p.geometry.L2, p.geometry.d0,
              p.geometry.stroke, p.geometry.wristLimitDeg, sql::text(p.ballbar.model), p.ballbar.accuracyUm,
-             sql::numberList(p.ballbar.nominalLengthsMm), sql::text(p.notes), created, now});
+             sql::numberList(p.ballbar.nominalLengthsMm), sql::text(p.notes), created, now, sql::text(p.program.axisLetters),
+             sql::text(p.program.captureCode), p.program.dwellSeconds, p.program.feedMmPerMin});
     });
     if (!id && id.error().code == StorageError::Code::Conflict)
         return std::unexpected(StorageError{StorageError::Code::Conflict,
@@ -140,10 +153,13 @@ std::expected<void, StorageError> ProfileRepository::update(const MachineProfile
     auto done = m_db.write([&]() -> std::expected<void, StorageError> {
         auto q = m_db.run(u"UPDATE profiles SET name = ?, ra_mm = ?, rb_mm = ?, l0_mm = ?, l1_mm = ?, l2_mm = ?, d0_mm = ?, "
                           "stroke_mm = ?, wrist_limit_deg = ?, ballbar_model = ?, ballbar_accuracy_um = ?, "
-                          "ballbar_lengths_mm = ?, notes = ?, updated = ? WHERE id = ?"_s,
+                          "ballbar_lengths_mm = ?, notes = ?, updated = ?, program_axis_letters = ?, program_capture_code = ?, "
+                          "program_dwell_s = ?, program_feed_mm_per_min = ? WHERE id = ?"_s,
                           {sql::text(p.name), p.geometry.ra, p.geometry.rb, p.geometry.L0, p.geometry.L1, p.geometry.L2,
                            p.geometry.d0, p.geometry.stroke, p.geometry.wristLimitDeg, sql::text(p.ballbar.model),
-                           p.ballbar.accuracyUm, sql::numberList(p.ballbar.nominalLengthsMm), sql::text(p.notes), sql::now(), p.id});
+                           p.ballbar.accuracyUm, sql::numberList(p.ballbar.nominalLengthsMm), sql::text(p.notes), sql::now(),
+                           sql::text(p.program.axisLetters), sql::text(p.program.captureCode), p.program.dwellSeconds,
+                           p.program.feedMmPerMin, p.id});
         if (!q)
             return std::unexpected(q.error());
         if (q->numRowsAffected() != 1)

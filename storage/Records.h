@@ -6,6 +6,7 @@
 #include "model/CircularTrace.h"
 #include "model/ErrorParameters.h"
 #include "model/Geometry.h"
+#include "model/AxisProgram.h"
 #include "model/Measurement.h"
 
 #include <QByteArray>
@@ -25,11 +26,29 @@ struct BallbarInstrument {
     bool operator==(const BallbarInstrument&) const = default;
 };
 
+/// How the machine's controller runs a measurement program (machine-io §1–§2): the addresses of
+/// its five axes, the M code that makes the ball-bar record a pose, the dwell at each pose and
+/// the tool-tip feed of the transits.
+struct ProgramSettings {
+    QString axisLetters = QStringLiteral("UVWAB"); ///< d1 d2 d3 θ4 θ5
+    QString captureCode = QStringLiteral("M100");
+    double dwellSeconds = 2.0;
+    double feedMmPerMin = 1000.0;
+    bool operator==(const ProgramSettings&) const = default;
+
+    /// Empty when usable (five distinct letters, see model::AxisLetters; an M capture code; dwell
+    /// in [0, 3600] s; feed in (0, 100000] mm/min); otherwise why not.
+    QString problem() const;
+    /// The letters as the program writer takes them (only meaningful when problem() is empty).
+    model::AxisLetters letters() const;
+};
+
 struct MachineProfile {
     qint64 id = 0;                 ///< 0 = not stored yet
     QString name;                  ///< unique
     model::MachineGeometry geometry;
     BallbarInstrument ballbar;
+    ProgramSettings program;
     QString notes;
     QDateTime created, updated;    ///< UTC
 };

@@ -182,6 +182,18 @@ std::expected<void, StorageError> migrateTo5(Database& db)
     return runAll(db, {u"ALTER TABLE sessions DROP COLUMN notes_text"_s});
 }
 
+std::expected<void, StorageError> migrateTo6(Database& db)
+{
+    // The measurement-program fields of a machine profile (machine-io §1–§2); existing profiles
+    // get the defaults of the spec.
+    return runAll(db, {
+        u"ALTER TABLE profiles ADD COLUMN program_axis_letters TEXT NOT NULL DEFAULT 'UVWAB'"_s,
+        u"ALTER TABLE profiles ADD COLUMN program_capture_code TEXT NOT NULL DEFAULT 'M100'"_s,
+        u"ALTER TABLE profiles ADD COLUMN program_dwell_s DOUBLE PRECISION NOT NULL DEFAULT 2"_s,
+        u"ALTER TABLE profiles ADD COLUMN program_feed_mm_per_min DOUBLE PRECISION NOT NULL DEFAULT 1000"_s,
+    });
+}
+
 } // namespace
 
 std::expected<void, StorageError> applyMigration(Database& db, int version)
@@ -192,6 +204,7 @@ std::expected<void, StorageError> applyMigration(Database& db, int version)
     case 3: return migrateTo3(db);
     case 4: return migrateTo4(db);
     case 5: return migrateTo5(db);
+    case 6: return migrateTo6(db);
     default:
         return std::unexpected(StorageError{StorageError::Code::Sql, u"no migration to schema version %1"_s.arg(version)});
     }

@@ -18,7 +18,8 @@ inline constexpr const char16_t* kPaperPrototypeName = u"Paper prototype (Table 
 /// circular tests; 3 moves session notes from one text column into their own table; 4 stores
 /// each circular test's role ('before', or 'after' = verifies a calibration) so that deleting
 /// a calibration does not turn its verification tests into "before" tests; 5 drops the emptied
-/// sessions.notes_text column.
+/// sessions.notes_text column; 6 adds the measurement-program fields of a profile (axis letters,
+/// capture code, dwell, feed) with the spec's defaults.
 std::expected<void, StorageError> applyMigration(Database& db, int version);
 
 } // namespace hc::storage

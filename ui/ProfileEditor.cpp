@@ -60,6 +60,20 @@ QMap<QString, QString> validateProfile(const storage::MachineProfile& profile)
         errors[QString::fromLatin1(ProfileField::WristLimit)] = ProfileEditor::tr("The wrist limit must be between 0° and 180°.");
     if (!(profile.ballbar.accuracyUm > 0))
         errors[QString::fromLatin1(ProfileField::Accuracy)] = ProfileEditor::tr("The ball-bar accuracy must be a positive number of µm.");
+    // Measurement programs (machine-io §1-§2).
+    const storage::ProgramSettings& program = profile.program;
+    if (const std::string why = program.letters().problem(); program.axisLetters.size() != 5 || !why.empty())
+        errors[QString::fromLatin1(ProfileField::AxisLetters)] =
+            program.axisLetters.size() != 5
+                ? ProfileEditor::tr("Give five axis letters, for d1 d2 d3 θ4 θ5 (e.g. UVWAB).")
+                : ProfileEditor::tr("The axis letters must be five different capital letters other than G M F P N S T O.");
+    if (!model::captureCodeProblem(program.captureCode.toStdString()).empty())
+        errors[QString::fromLatin1(ProfileField::CaptureCode)] =
+            ProfileEditor::tr("The capture code must be the instrument's M code, e.g. M100 (not M00, M01, M02 or M30).");
+    if (!(program.dwellSeconds >= 0) || program.dwellSeconds > 3600)
+        errors[QString::fromLatin1(ProfileField::Dwell)] = ProfileEditor::tr("The dwell must be between 0 and 3600 s.");
+    if (!(program.feedMmPerMin > 0) || program.feedMmPerMin > 1e5)
+        errors[QString::fromLatin1(ProfileField::Feed)] = ProfileEditor::tr("The feed must be between 0 and 100000 mm/min.");
     if (profile.ballbar.nominalLengthsMm.isEmpty())
         errors[QString::fromLatin1(ProfileField::BarLengths)] = ProfileEditor::tr("List at least one bar length in mm, e.g. 100, 150, 300.");
     // Reference pose: platform at p0 = (0, 0, L0), every leg at its retracted length d_i0.
@@ -127,6 +141,20 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
     lengthsLayout->addWidget(lengthsMessage, 1);
     m_messages.insert(QString::fromLatin1(ProfileField::BarLengths), lengthsMessage);
     form->addRow(tr("Bar lengths (mm):"), lengthsRow);
+    form->addRow(new QLabel(tr("<b>Measurement programs</b>"), content));
+    m_axisLetters = addText(form, QString::fromLatin1(ProfileField::AxisLetters), tr("&Axis letters:"),
+                            tr("The controller's addresses of d1 d2 d3 θ4 θ5, e.g. UVWAB"));
+    m_axisLetters->setMaxLength(5);
+    m_captureCode = addText(form, QString::fromLatin1(ProfileField::CaptureCode), tr("&Capture code:"),
+                            tr("The M code that makes the ball-bar record a pose, e.g. M100"));
+    QDoubleSpinBox* dwell = addLength(form, QString::fromLatin1(ProfileField::Dwell), tr("Dwell at each pose:"),
+                                      tr("G04 at each pose before the capture"), 3600);
+    dwell->setSuffix(tr(" s"));
+    dwell->setDecimals(2);
+    QDoubleSpinBox* feed = addLength(form, QString::fromLatin1(ProfileField::Feed), tr("Transit feed:"),
+                                     tr("Tool-tip feed between poses, with the ball-bar attached"), 100000);
+    feed->setSuffix(tr(" mm/min"));
+    feed->setDecimals(0);
     m_notes = new QPlainTextEdit(content);
     m_notes->setMaximumHeight(70);
     form->addRow(tr("N&otes:"), m_notes);
@@ -199,6 +227,24 @@ QDoubleSpinBox* ProfileEditor::addLength(QFormLayout* form, const QString& key, 
     return box;
 }
 
+QLineEdit* ProfileEditor::addText(QFormLayout* form, const QString& key, const QString& label, const QString& tip)
+{
+    auto* row = new QWidget(form->parentWidget());
+    auto* rowLayout = new QHBoxLayout(row);
+    rowLayout->setContentsMargins(0, 0, 0, 0);
+    auto* edit = new QLineEdit(row);
+    edit->setToolTip(tip);
+    edit->setMinimumWidth(130);
+    edit->setMaximumWidth(200);
+    auto* message = new QLabel(row);
+    rowLayout->addWidget(edit, 0, Qt::AlignLeft);
+    rowLayout->addWidget(message, 1);
+    form->addRow(label, row);
+    m_messages.insert(key, message);
+    connect(edit, &QLineEdit::textChanged, this, &ProfileEditor::revalidate);
+    return edit;
+}
+
 void ProfileEditor::setProfile(const storage::MachineProfile& profile)
 {
     m_loading = true;
@@ -219,6 +265,10 @@ void ProfileEditor::setProfile(const storage::MachineProfile& profile)
     for (double l : profile.ballbar.nominalLengthsMm)
         lengths << QLocale::c().toString(l, 'g', 12);
     m_barLengths->setText(lengths.join(u", "_s));
+    m_axisLetters->setText(profile.program.axisLetters);
+    m_captureCode->setText(profile.program.captureCode);
+    m_fields[QString::fromLatin1(ProfileField::Dwell)]->setValue(profile.program.dwellSeconds);
+    m_fields[QString::fromLatin1(ProfileField::Feed)]->setValue(profile.program.feedMmPerMin);
     m_notes->setPlainText(profile.notes);
     m_delete->setEnabled(profile.id != 0);
     m_duplicate->setEnabled(profile.id != 0);
@@ -244,6 +294,10 @@ storage::MachineProfile ProfileEditor::profile() const
     p.ballbar.model = m_instrument->text().trimmed();
     bool ok = false;
     p.ballbar.nominalLengthsMm = parseLengths(m_barLengths->text(), &ok);
+    p.program.axisLetters = m_axisLetters->text().trimmed().toUpper();
+    p.program.captureCode = m_captureCode->text().trimmed().toUpper();
+    p.program.dwellSeconds = value(ProfileField::Dwell);
+    p.program.feedMmPerMin = value(ProfileField::Feed);
     p.notes = m_notes->toPlainText();
     return p;
 }

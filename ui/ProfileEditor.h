@@ -27,6 +27,10 @@ inline constexpr const char* Stroke = "stroke";
 inline constexpr const char* WristLimit = "wristLimit";
 inline constexpr const char* Accuracy = "accuracy";
 inline constexpr const char* BarLengths = "barLengths";
+inline constexpr const char* AxisLetters = "axisLetters";
+inline constexpr const char* CaptureCode = "captureCode";
+inline constexpr const char* Dwell = "dwell";
+inline constexpr const char* Feed = "feed";
 } // namespace ProfileField
 
 /// Validation of a machine profile: field → message a technician can act on. Empty = valid.
@@ -34,7 +38,8 @@ inline constexpr const char* BarLengths = "barLengths";
 /// reachable: |p0 + b_i − a_i| has to equal the retracted actuator length.
 QMap<QString, QString> validateProfile(const storage::MachineProfile& profile);
 
-/// Editor of the Table 3 geometry, strokes, wrist limit and ball-bar instrument, with a
+/// Editor of the Table 3 geometry, strokes, wrist limit, ball-bar instrument and the fields of
+/// the machine's measurement programs (axis letters, capture M code, dwell, feed), with a
 /// validation message next to each field.
 class ProfileEditor final : public QWidget {
     Q_OBJECT
@@ -50,6 +55,8 @@ public:
     QString message(const QString& field) const;
 
     QLineEdit* nameEdit() const { return m_name; }
+    QLineEdit* axisLettersEdit() const { return m_axisLetters; }
+    QLineEdit* captureCodeEdit() const { return m_captureCode; }
     QDoubleSpinBox* field(const QString& name) const { return m_fields.value(name); }
     QPushButton* saveButton() const { return m_save; }
     QPushButton* duplicateButton() const { return m_duplicate; }
@@ -65,6 +72,7 @@ signals:
 private:
     void revalidate();
     QDoubleSpinBox* addLength(QFormLayout* form, const QString& key, const QString& label, const QString& tip, double max);
+    QLineEdit* addText(QFormLayout* form, const QString& key, const QString& label, const QString& tip);
 
     storage::MachineProfile m_loaded;
     QLineEdit* m_name = nullptr;
@@ -72,6 +80,8 @@ private:
     QMap<QString, QLabel*> m_messages;
     QLineEdit* m_instrument = nullptr;
     QLineEdit* m_barLengths = nullptr;
+    QLineEdit* m_axisLetters = nullptr;
+    QLineEdit* m_captureCode = nullptr;
     QPlainTextEdit* m_notes = nullptr;
     QLabel* m_reference = nullptr;
     QPushButton* m_save = nullptr;

@@ -138,6 +138,7 @@ void verifyV1Data(Database& db)
     QCOMPARE(profile->geometry.rb, 250.25);
     QCOMPARE(profile->geometry.stroke, 750.0);
     QCOMPARE(profile->geometry.wristLimitDeg, 85.0);
+    QCOMPARE(profile->program, ProgramSettings{}); // version 6: the spec's program defaults
     QCOMPARE(profile->ballbar.model, u"QC20-W"_s);
     QCOMPARE(profile->ballbar.nominalLengthsMm, (QList<double>{100, 150}));
     QCOMPARE(profile->created, QDateTime(QDate(2023, 4, 1), QTime(8, 0), Qt::UTC));

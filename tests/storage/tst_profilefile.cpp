@@ -20,7 +20,51 @@ private slots:
         // Table 3 and conventions §1.
         QCOMPARE(p->geometry, hc::model::MachineGeometry{});
         QCOMPARE(p->ballbar, BallbarInstrument{});
+        QCOMPARE(p->program, ProgramSettings{}); // machine-io §1-§2 defaults: U V W A B, M100, 2 s, 1000 mm/min
+        QCOMPARE(p->program.axisLetters, u"UVWAB"_s);
         QVERIFY(p->notes.contains(u"Table 3"_s));
+    }
+
+    void programFields()
+    {
+        MachineProfile p = *defaultMachineProfile();
+        p.program.axisLetters = u"XYZCB"_s;
+        p.program.captureCode = u"M123"_s;
+        p.program.dwellSeconds = 0.75;
+        p.program.feedMmPerMin = 2500;
+        const auto back = parseProfile(formatProfile(p), u"p.json"_s);
+        QVERIFY2(back, back ? "" : qPrintable(back.error().toString()));
+        QCOMPARE(back->program, p.program);
+        QCOMPARE(back->program.letters().letters, (std::array<char, 5>{'X', 'Y', 'Z', 'C', 'B'}));
+        // A file written before the program fields existed is read with the defaults.
+        const QByteArray old = R"({"format": "hybridcal-profile/1", "name": "old", "geometry_mm": {"ra": 600, "rb": 250, "L0": 840,
+            "L1": 291, "L2": 340, "d0": 910, "stroke": 800}, "wrist_limit_deg": 90,
+            "ballbar": {"model": "QC10", "accuracy_um": 0.5, "nominal_lengths_mm": [150]}, "notes": ""})";
+        const auto fromOld = parseProfile(old, u"old.json"_s);
+        QVERIFY2(fromOld, fromOld ? "" : qPrintable(fromOld.error().toString()));
+        QCOMPARE(fromOld->program, ProgramSettings{});
+        // A partial group keeps the defaults of what it leaves out.
+        QByteArray partial = old;
+        partial.replace("\"notes\": \"\"", "\"program\": {\"capture_code\": \"M7\"}, \"notes\": \"\"");
+        const auto fromPartial = parseProfile(partial, u"partial.json"_s);
+        QVERIFY2(fromPartial, fromPartial ? "" : qPrintable(fromPartial.error().toString()));
+        QCOMPARE(fromPartial->program.captureCode, u"M7"_s);
+        QCOMPARE(fromPartial->program.dwellSeconds, 2.0);
+        const auto refusal = [&](const QByteArray& group) {
+            QByteArray bad = old;
+            bad.replace("\"notes\": \"\"", "\"program\": " + group + ", \"notes\": \"\"");
+            const auto r = parseProfile(bad, u"bad.json"_s);
+            return r ? QString() : r.error().toString();
+        };
+        QVERIFY2(refusal(R"({"axis_letters": "UVWAA"})").contains(u"given to two axes"_s), qPrintable(refusal(R"({"axis_letters": "UVWAA"})")));
+        QVERIFY(refusal(R"({"axis_letters": "UVW"})").contains(u"five letters"_s));
+        QVERIFY(refusal(R"({"axis_letters": "UVWFB"})").contains(u"uses itself"_s));
+        QVERIFY(refusal(R"({"capture_code": "M30"})").contains(u"stops or ends"_s));
+        QVERIFY(refusal(R"({"capture_code": "G4"})").contains(u"one M word"_s));
+        QVERIFY(refusal(R"({"dwell_s": -1})").contains(u"dwell"_s));
+        QVERIFY(refusal(R"({"feed_mm_per_min": 0})").contains(u"feed_mm_per_min"_s));
+        QVERIFY(refusal(R"({"spindle": 1})").contains(u"unknown key 'spindle' in program"_s));
+        QVERIFY(refusal(R"([1])").contains(u"'program' must be an object"_s));
     }
 
     void roundTrip()
@@ -40,6 +84,7 @@ private slots:
         QCOMPARE(back->geometry, p.geometry);
         QCOMPARE(back->ballbar, p.ballbar);
         QCOMPARE(back->notes, p.notes);
+        QCOMPARE(back->program, p.program);
     }
 
     void refusals_data()

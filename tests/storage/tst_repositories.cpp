@@ -128,6 +128,10 @@ void TestRepositories::profiles()
     shop.geometry.ra = 600.0125;
     shop.ballbar.nominalLengthsMm = {150.0};
     shop.notes = u"recommissioned 2024; 'quotes' and ; semicolons"_s;
+    shop.program.axisLetters = u"XYZCB"_s;
+    shop.program.captureCode = u"M123"_s;
+    shop.program.dwellSeconds = 3.25;
+    shop.program.feedMmPerMin = 750;
     const auto id = repo.add(shop);
     QVERIFY2(id, id ? "" : qPrintable(id.error().message));
     auto got = repo.get(*id);
@@ -136,6 +140,8 @@ void TestRepositories::profiles()
     QCOMPARE(got->geometry, shop.geometry);
     QCOMPARE(got->ballbar, shop.ballbar);
     QCOMPARE(got->notes, shop.notes);
+    QCOMPARE(got->program, shop.program);
+    QCOMPARE(repo.findByName(QString::fromUtf16(kPaperPrototypeName))->program, ProgramSettings{});
 
     // Unique names.
     const auto again = repo.add(shop);
@@ -145,13 +151,16 @@ void TestRepositories::profiles()
 
     got->geometry.stroke = 750;
     got->name = u"Shop floor machine 2b"_s;
+    got->program.captureCode = u"M99"_s;
     QVERIFY(repo.update(*got));
     QCOMPARE(repo.get(*id)->geometry.stroke, 750.0);
+    QCOMPARE(repo.get(*id)->program.captureCode, u"M99"_s);
     QCOMPARE(repo.findByName(u"Shop floor machine 2b"_s)->id, *id);
 
     const auto copy = repo.duplicate(*id, u"Copy"_s);
     QVERIFY(copy);
     QCOMPARE(repo.get(*copy)->geometry, got->geometry);
+    QCOMPARE(repo.get(*copy)->program, got->program);
     QCOMPARE(repo.list()->size(), 3);
 
     const auto missing = repo.findByName(u"nope"_s);
@@ -162,6 +171,13 @@ void TestRepositories::profiles()
     MachineProfile bad = shop;
     bad.name = u"bad"_s;
     bad.geometry.rb = -1;
+    QCOMPARE(repo.add(bad).error().code, StorageError::Code::InvalidInput);
+    bad = shop;
+    bad.name = u"bad letters"_s;
+    bad.program.axisLetters = u"UVWAA"_s;
+    QCOMPARE(repo.add(bad).error().code, StorageError::Code::InvalidInput);
+    bad.program = {};
+    bad.program.captureCode = u"M30"_s;
     QCOMPARE(repo.add(bad).error().code, StorageError::Code::InvalidInput);
 
     QVERIFY(repo.remove(*copy));

@@ -134,6 +134,41 @@ private slots:
         QVERIFY(!editor.saveButton()->isEnabled());
     }
 
+    void programFieldsOfTheProfile()
+    {
+        // Axis letters, capture code, dwell and feed (machine-io §1-§2): shown, validated next to
+        // their fields, and part of the edited profile.
+        ProfileEditor editor;
+        hc::storage::MachineProfile p{0, u"x"_s, {}, {}, {}, {}, {}};
+        p.program.axisLetters = u"XYZCB"_s;
+        p.program.captureCode = u"M123"_s;
+        p.program.dwellSeconds = 3.5;
+        editor.setProfile(p);
+        QVERIFY(editor.isValid());
+        QCOMPARE(editor.axisLettersEdit()->text(), u"XYZCB"_s);
+        QCOMPARE(editor.captureCodeEdit()->text(), u"M123"_s);
+        QCOMPARE(editor.field(QString::fromLatin1(ProfileField::Dwell))->value(), 3.5);
+        QCOMPARE(editor.field(QString::fromLatin1(ProfileField::Feed))->value(), 1000.0);
+        editor.axisLettersEdit()->setText(u"UVWAA"_s);
+        QVERIFY(editor.message(QString::fromLatin1(ProfileField::AxisLetters)).contains(u"different"_s));
+        QVERIFY(!editor.isValid());
+        editor.axisLettersEdit()->setText(u"uvwab"_s); // taken as capitals
+        QVERIFY(editor.message(QString::fromLatin1(ProfileField::AxisLetters)).isEmpty());
+        editor.captureCodeEdit()->setText(u"M30"_s);
+        QVERIFY(editor.message(QString::fromLatin1(ProfileField::CaptureCode)).contains(u"M code"_s));
+        QVERIFY(!editor.saveButton()->isEnabled());
+        editor.captureCodeEdit()->setText(u"M101"_s);
+        editor.field(QString::fromLatin1(ProfileField::Feed))->setValue(0);
+        QVERIFY(!editor.message(QString::fromLatin1(ProfileField::Feed)).isEmpty());
+        editor.field(QString::fromLatin1(ProfileField::Feed))->setValue(1500);
+        QVERIFY(editor.isValid());
+        const auto edited = editor.profile();
+        QCOMPARE(edited.program.axisLetters, u"UVWAB"_s);
+        QCOMPARE(edited.program.captureCode, u"M101"_s);
+        QCOMPARE(edited.program.feedMmPerMin, 1500.0);
+        QCOMPARE(edited.program.dwellSeconds, 3.5);
+    }
+
     void duplicateDeleteAndFilter()
     {
         MainWindow w(m_dir.filePath(u"dup.sqlite"_s));
