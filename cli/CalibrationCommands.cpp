@@ -26,14 +26,6 @@ namespace {
 
 CommandError solverError(const solver::SolverError& e) { return CommandError{QString::fromStdString(e.message), 2}; }
 
-std::expected<Eigen::Vector3d, CommandError> vector3(const Arguments& args, const QString& name)
-{
-    const auto v = args.numbers(name, 3);
-    if (!v)
-        return std::unexpected(v.error());
-    return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
-}
-
 OptionSpec seedOption() { return valueOption(u"seed"_s, u"N"_s, u"random seed"_s, u"1"_s); }
 
 OptionSpec modeOption()
@@ -45,16 +37,6 @@ OptionSpec modeOption()
 solver::ServoMode servoMode(const Arguments& args)
 {
     return args.value(u"mode"_s) == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
-}
-
-QList<OptionSpec> planOptionTable()
-{
-    const solver::PlanOptions o;
-    return {choiceOption(u"plan"_s, {u"paper"_s, u"optimal"_s}, u"measurement plan: the paper's poses or an optimised set"_s),
-            integerOption(u"points"_s, u"N"_s, u"measurement poses"_s, o.points, 20, 2000),
-            realOption(u"radius"_s, u"mm"_s, u"ball-bar length"_s, o.radius, 1e-3, 1000),
-            valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
-            realOption(u"tilt-deg"_s, u"deg"_s, u"largest tool tilt of the poses"_s, o.tiltLimitDeg, 0, 80)};
 }
 
 QList<OptionSpec> noiseOptionTable()
@@ -70,23 +52,6 @@ QList<OptionSpec> errorBoundOptionTable()
     const solver::ErrorBounds b;
     return {realOption(u"error-bound-arcsec"_s, u"a"_s, u"bound of the random angular errors (arc seconds)"_s, b.angleArcsec, 0, 3600),
             realOption(u"error-bound-um"_s, u"a"_s, u"bound of the random length errors (µm)"_s, b.lengthUm, 0, 10000)};
-}
-
-std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args)
-{
-    solver::PlanOptions o;
-    o.kind = args.value(u"plan"_s) == u"optimal" ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
-    const auto points = args.integer(u"points"_s);
-    const auto radius = args.number(u"radius"_s);
-    const auto tilt = args.number(u"tilt-deg"_s);
-    const auto centre = vector3(args, u"centre"_s);
-    if (const auto e = firstError(points, radius, tilt, centre))
-        return std::unexpected(*e);
-    o.points = *points;
-    o.radius = *radius;
-    o.tiltLimitDeg = *tilt;
-    o.centre = *centre;
-    return o;
 }
 
 std::expected<solver::NoiseOptions, CommandError> noiseOptions(const Arguments& args)
@@ -118,6 +83,41 @@ std::expected<solver::ErrorBounds, CommandError> errorBounds(const Arguments& ar
 QString errorsLabel(const QString& errors) { return errors == u"paper" || errors == u"random" ? errors : QFileInfo(errors).fileName(); }
 
 } // namespace
+
+std::expected<Eigen::Vector3d, CommandError> vector3(const Arguments& args, const QString& name)
+{
+    const auto v = args.numbers(name, 3);
+    if (!v)
+        return std::unexpected(v.error());
+    return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+}
+
+QList<OptionSpec> planOptionTable()
+{
+    const solver::PlanOptions o;
+    return {choiceOption(u"plan"_s, {u"paper"_s, u"optimal"_s}, u"measurement plan: the paper's poses or an optimised set"_s),
+            integerOption(u"points"_s, u"N"_s, u"measurement poses"_s, o.points, 20, 2000),
+            realOption(u"radius"_s, u"mm"_s, u"ball-bar length"_s, o.radius, 1e-3, 1000),
+            valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
+            realOption(u"tilt-deg"_s, u"deg"_s, u"largest tool tilt of the poses"_s, o.tiltLimitDeg, 0, 80)};
+}
+
+std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args)
+{
+    solver::PlanOptions o;
+    o.kind = args.value(u"plan"_s) == u"optimal" ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
+    const auto points = args.integer(u"points"_s);
+    const auto radius = args.number(u"radius"_s);
+    const auto tilt = args.number(u"tilt-deg"_s);
+    const auto centre = vector3(args, u"centre"_s);
+    if (const auto e = firstError(points, radius, tilt, centre))
+        return std::unexpected(*e);
+    o.points = *points;
+    o.radius = *radius;
+    o.tiltLimitDeg = *tilt;
+    o.centre = *centre;
+    return o;
+}
 
 static CommandResult runSimulate(const Arguments& args)
 {

@@ -22,7 +22,7 @@ QList<CommandInfo>& mutableTable()
     static QList<CommandInfo> table{
         forwardKinematicsCommand(), inverseKinematicsCommand(), simulateCommand(), calibrateCommand(),
         circleCommand(), monteCarloCommand(), profilesCommand(), importSessionCommand(),
-        sessionsCommand(), exportSessionCommand(), importTraceCommand(),
+        sessionsCommand(), exportSessionCommand(), importTraceCommand(), programCommand(),
     };
     return table;
 }

@@ -4,6 +4,7 @@
 #include "core/CommandDatabase.h"
 #include "model/Kinematics.h"
 #include "solver/Identification.h"
+#include "solver/Planning.h"
 #include "storage/StorageError.h"
 
 #include <QJsonArray>
@@ -75,8 +76,16 @@ CommandError storageFailure(const storage::StorageError& error);
 /// the rule of storageFailure.
 std::expected<storage::Database, CommandError> openDatabase(const Arguments& args, core::DatabaseCreation creation);
 
+// Measurement programs (ProgramCommand.cpp)
+CommandInfo programCommand();
+
 // Shared helpers
 QJsonArray jsonArray(const Eigen::VectorXd& v);
+/// `--NAME x,y,z`.
+std::expected<Eigen::Vector3d, CommandError> vector3(const Arguments& args, const QString& name);
+/// The plan options every planning command shares (--plan --points --radius --centre --tilt-deg) and their values.
+QList<OptionSpec> planOptionTable();
+std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args);
 /// Nominal machine, or the nominal geometry with the error parameters of `paramsPath`.
 std::expected<model::Machine, CommandError> machineFromParams(const QString& paramsPath);
 

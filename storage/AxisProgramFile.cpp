@@ -108,15 +108,32 @@ AxisProgramWriter::AxisProgramWriter(const QString& path, model::AxisLetters let
 {
 }
 
-std::expected<void, FileError> AxisProgramWriter::open(const AxisProgramHeader& header)
+QByteArray formatAxisProgramHeader(const AxisProgramHeader& header)
 {
-    if (auto opened = m_out.open(); !opened)
-        return opened;
     QByteArray text = "(hybridcal " + QByteArray::fromStdString(commentText(header.kind)) + " program)\n";
     for (const auto& [key, value] : header.metadata)
         text += '(' + QByteArray::fromStdString(commentText(key)) + ": " + QByteArray::fromStdString(commentText(value)) + ")\n";
     text += "G90 G21 G93\n";
-    return m_out.write(text);
+    return text;
+}
+
+QByteArray formatAxisProgram(const AxisProgramHeader& header, const std::vector<AxisBlock>& blocks, const model::AxisLetters& letters)
+{
+    QByteArray text = formatAxisProgramHeader(header);
+    text.reserve(text.size() + 72 * static_cast<qsizetype>(blocks.size()) + 8);
+    for (const AxisBlock& block : blocks) {
+        text += formatAxisBlock(block, letters);
+        text += '\n';
+    }
+    text += "M30\n";
+    return text;
+}
+
+std::expected<void, FileError> AxisProgramWriter::open(const AxisProgramHeader& header)
+{
+    if (auto opened = m_out.open(); !opened)
+        return opened;
+    return m_out.write(formatAxisProgramHeader(header));
 }
 
 std::expected<void, FileError> AxisProgramWriter::write(const AxisBlock& block)

@@ -28,6 +28,13 @@ struct AxisProgramHeader {
 /// decimals, G01 its inverse-time F; comments have '(' and ')' replaced so they stay one comment.
 QByteArray formatAxisBlock(const model::AxisBlock& block, const model::AxisLetters& letters);
 
+/// The first line, the metadata comments and the modes line "G90 G21 G93" of a program.
+QByteArray formatAxisProgramHeader(const AxisProgramHeader& header);
+/// A whole program as text (header, blocks, "M30"), as AxisProgramWriter writes it: for programs
+/// small enough to be written together with other files (writeFilesAtomically).
+QByteArray formatAxisProgram(const AxisProgramHeader& header, const std::vector<model::AxisBlock>& blocks,
+                             const model::AxisLetters& letters = {});
+
 /// Writes a program as a stream onto an AtomicStreamWriter: header, the modes line
 /// "G90 G21 G93", the blocks, then "M30" on commit. The target is replaced only by commit().
 class AxisProgramWriter final {
