@@ -16,3 +16,7 @@ target_compile_definitions(hybridcal-bench-storage PRIVATE HYBRIDCAL_TEST_DATA="
 # The documented worst case of the trace import (issue 13): 200 000 simulated samples.
 add_executable(hybridcal-bench-trace bench_trace.cpp)
 target_link_libraries(hybridcal-bench-trace PRIVATE hybridcal_core benchmark::benchmark hybridcal_options)
+
+# Measurement programs (issue 9): a 200-pose program and the accuracy prediction.
+add_executable(hybridcal-bench-program bench_program.cpp)
+target_link_libraries(hybridcal-bench-program PRIVATE hybridcal_solver benchmark::benchmark hybridcal_options)
