@@ -19,4 +19,17 @@ PlanJob* makePlanJob(PlanJobParams params, QObject* parent)
     return job;
 }
 
+PredictionJob* makePredictionJob(PredictionJobParams params, QObject* parent)
+{
+    auto work = [params = std::move(params)](JobContext<JobProgress>&) -> Result<solver::AccuracyPrediction> {
+        auto predicted = solver::predictAccuracy(params.geometry, params.readings, params.centre, params.options);
+        if (!predicted)
+            return std::unexpected(QString::fromStdString(predicted.error().message));
+        return *predicted;
+    };
+    auto* job = new PredictionJob(std::move(work), parent);
+    job->setObjectName(QStringLiteral("predictionJob"));
+    return job;
+}
+
 } // namespace hc::core

@@ -2,6 +2,7 @@
 
 #include "core/Job.h"
 #include "solver/Planning.h"
+#include "solver/Prediction.h"
 
 namespace hc::core {
 
@@ -15,5 +16,17 @@ struct PlanJobParams {
 
 using PlanJob = Job<solver::MeasurementPlan, JobProgress>;
 PlanJob* makePlanJob(PlanJobParams params, QObject* parent = nullptr);
+
+/// The accuracy a plan predicts after calibration (machine-io §2: G of the default circular
+/// test at the ball-bar's noise), off the UI thread: the plan page shows it beside the plan.
+struct PredictionJobParams {
+    model::MachineGeometry geometry;
+    std::vector<model::JointReadings> readings; ///< the plan's nominal readings
+    Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500);
+    solver::PredictionOptions options;
+};
+
+using PredictionJob = Job<solver::AccuracyPrediction, JobProgress>;
+PredictionJob* makePredictionJob(PredictionJobParams params, QObject* parent = nullptr);
 
 } // namespace hc::core

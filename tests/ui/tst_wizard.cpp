@@ -27,6 +27,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSpinBox>
+#include <qcustomplot.h>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -262,6 +264,49 @@ private slots:
         QCOMPARE(stored->barLengthMm, 150.0);
         QCOMPARE(stored->planning.plan, u"imported"_s);
         QCOMPARE(stored->planning.points, 32);
+    }
+
+    void planPageShowsThePredictionAndFollowsThePlan()
+    {
+        // machine-io §2: the plan page predicts G after calibration and updates it as the plan
+        // changes; choosing "Optimal" replaces the paper plan's poses and figures at once.
+        auto db = openDb(m_dir.filePath(u"plan.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Plan));
+        QWizardPage* page = wizard.currentPage();
+        auto* prediction = page->findChild<QLabel*>(u"prediction"_s);
+        auto* indices = page->findChild<QLabel*>(u"indices"_s);
+        QVERIFY(prediction && indices);
+        QTRY_VERIFY_WITH_TIMEOUT(page->isComplete(), 60000);
+        QTRY_VERIFY2_WITH_TIMEOUT(prediction->text().contains(u"95 %"_s), qPrintable(prediction->text()), 60000);
+        const QString paperPrediction = prediction->text();
+        const QString paperIndices = indices->text();
+
+        page->findChild<QRadioButton*>(u"optimalPlan"_s)->setChecked(true);
+        // At once: nothing of the paper plan stays on the page while the optimal one is computed.
+        QVERIFY(!wizard.state().plan.has_value());
+        QVERIFY(indices->text() != paperIndices);
+        QVERIFY(!prediction->text().contains(u"95 %"_s));
+        auto* plot = page->findChild<QCustomPlot*>();
+        QVERIFY(plot);
+        QCOMPARE(plot->graphCount(), 0);
+        QTRY_VERIFY_WITH_TIMEOUT(page->isComplete(), 60000);
+        QCOMPARE(wizard.state().planOptions.kind, hc::solver::PlanKind::Optimal);
+        QVERIFY(plot->graphCount() > 0);
+        QTRY_VERIFY2_WITH_TIMEOUT(prediction->text().contains(u"95 %"_s), qPrintable(prediction->text()), 60000);
+        QVERIFY(prediction->text() != paperPrediction);
+
+        // A new pose count replans (after a pause in typing) and predicts again.
+        const QString optimalPrediction = prediction->text();
+        page->findChild<QRadioButton*>(u"paperPlan"_s)->setChecked(true);
+        page->findChild<QSpinBox*>(u"points"_s)->setValue(120);
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.state().plan.has_value() && wizard.state().plan->poses.size() == 120, 60000);
+        QTRY_VERIFY2_WITH_TIMEOUT(prediction->text().contains(u"95 %"_s), qPrintable(prediction->text()), 60000);
+        QVERIFY(prediction->text() != paperPrediction && prediction->text() != optimalPrediction);
     }
 
     void changingSetupDiscardsResults()

@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSpinBox>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -54,6 +55,14 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     m_indices->setWordWrap(true);
     m_indices->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+    m_prediction = new QLabel(this);
+    m_prediction->setObjectName(u"prediction"_s);
+    m_prediction->setWordWrap(true);
+    m_prediction->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_retype = new QTimer(this);
+    m_retype->setSingleShot(true);
+    m_retype->setInterval(400);
+
     m_preview->setMinimumHeight(300);
     m_preview->plotLayout()->clear();
     for (int i = 0; i < 2; ++i) {
@@ -71,9 +80,15 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     layout->addLayout(controls);
     layout->addWidget(m_preview, 1);
     layout->addWidget(m_indices);
+    layout->addWidget(m_prediction);
     connect(m_update, &QPushButton::clicked, this, [this]() { computePlan(); });
-    // Choosing the other plan shows it at once (a newer plan replaces one still being computed).
-    connect(m_optimal, &QRadioButton::toggled, this, [this]() { computePlan(); });
+    // Choosing the other plan shows it at once (a newer plan replaces one still being computed,
+    // and the other plan's poses and figures leave the page immediately).
+    connect(m_optimal, &QRadioButton::toggled, this, [this](bool) { computePlan(); });
+    // A new pose count or tilt limit replans after a short pause in typing.
+    connect(m_points, &QSpinBox::valueChanged, m_retype, [this]() { m_retype->start(); });
+    connect(m_tilt, &QDoubleSpinBox::valueChanged, m_retype, [this]() { m_retype->start(); });
+    connect(m_retype, &QTimer::timeout, this, [this]() { computePlan(); });
 }
 
 void PlanPage::initializePage()
@@ -84,10 +99,22 @@ void PlanPage::initializePage()
 
 bool PlanPage::isComplete() const { return m_wizard.state().plan.has_value() && !(m_job && m_job->isRunning()); }
 
+void PlanPage::clearPreview()
+{
+    for (QCPAxisRect* rect : m_rects)
+        for (QCPGraph* g : rect->graphs())
+            m_preview->removeGraph(g);
+    m_preview->replot();
+}
+
 void PlanPage::computePlan()
 {
+    m_retype->stop();
     auto& s = m_wizard.state();
     s.clearPlan();
+    delete m_predictionJob; // a prediction of the previous plan is of no use any more
+    m_prediction->clear();
+    clearPreview();
     s.planOptions.kind = m_optimal->isChecked() ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
     s.planOptions.points = m_points->value();
     s.planOptions.tiltLimitDeg = m_tilt->value();
@@ -98,7 +125,7 @@ void PlanPage::computePlan()
         emit completeChanged();
         return;
     }
-    m_indices->setText(tr("Computing the plan…"));
+    m_indices->setText(s.planOptions.kind == solver::PlanKind::Optimal ? tr("Computing the optimal plan…") : tr("Computing the plan…"));
     m_update->setEnabled(false);
     delete m_job; // cancels a search still running; never waits for it
     m_job = core::makePlanJob({s.profile.geometry, s.planOptions}, this);
@@ -113,9 +140,7 @@ void PlanPage::showPlan(const core::Result<solver::MeasurementPlan>& plan)
 {
     m_update->setEnabled(true);
     auto& s = m_wizard.state();
-    for (QCPAxisRect* rect : m_rects)
-        for (QCPGraph* g : rect->graphs())
-            m_preview->removeGraph(g);
+    clearPreview();
     if (!plan) {
         m_indices->setText(tr("<span style='color:#b00020'>No plan: %1</span>").arg(plan.error().toHtmlEscaped()));
         m_preview->replot();
@@ -157,7 +182,34 @@ void PlanPage::showPlan(const core::Result<solver::MeasurementPlan>& plan)
                            .arg(QLocale().toString(o.O1, 'g', 4), QLocale().toString(o.O2, 'g', 4), QLocale().toString(o.O3, 'g', 4),
                                 QLocale().toString(o.O4, 'g', 4))
                            .arg(model::kStage1Count));
+    predict(*plan);
     emit completeChanged();
+}
+
+void PlanPage::predict(const solver::MeasurementPlan& plan)
+{
+    const auto& s = m_wizard.state();
+    core::PredictionJobParams params;
+    params.geometry = s.profile.geometry;
+    params.readings = plan.readings;
+    params.centre = s.planOptions.centre;
+    params.options.noise.ballbarUm = params.options.noise.actuatorUm = s.profile.ballbar.accuracyUm;
+    const double noise = s.profile.ballbar.accuracyUm;
+    m_prediction->setText(tr("Predicting the accuracy after calibration…"));
+    delete m_predictionJob;
+    m_predictionJob = core::makePredictionJob(std::move(params), this);
+    core::PredictionJob* job = m_predictionJob;
+    connect(job, &core::JobBase::succeeded, this, [this, job, noise]() {
+        const solver::AccuracyPrediction& p = *job->result();
+        m_prediction->setText(tr("Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): "
+                                 "G median %2 µm, 95 % of machines within %3 µm.")
+                                  .arg(QLocale().toString(noise, 'g', 3), QLocale().toString(p.gMedianUm, 'f', 2),
+                                       QLocale().toString(p.gP95Um, 'f', 2)));
+    });
+    connect(job, &core::JobBase::failed, this, [this](const QString& message) {
+        m_prediction->setText(tr("<span style='color:#b00020'>No prediction: %1</span>").arg(message.toHtmlEscaped()));
+    });
+    job->start();
 }
 
 } // namespace hc::ui
