@@ -337,17 +337,32 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
         const int toIndex = order[static_cast<std::size_t>(k)];
         const TargetPose& b = plan.poses[static_cast<std::size_t>(toIndex)];
         const std::string label = fmt::format("on the transit from pose {} to pose {}", k, k + 1);
-        // Undo a failed attempt completely before another route.
-        const MeasurementProgram before = program;
+        // Undo a failed attempt completely before another route (the transit only appends
+        // blocks and adds to the totals).
+        struct Mark {
+            std::size_t blocks;
+            double pathMm, runSeconds, maxRangeDeviationMm;
+            int motionBlocks, insertedBlocks;
+        };
+        const Mark mark{program.blocks.size(), program.pathMm, program.runSeconds, program.maxRangeDeviationMm,
+                        program.motionBlocks, program.insertedBlocks};
+        const auto undo = [&program, &mark] {
+            program.blocks.resize(mark.blocks);
+            program.pathMm = mark.pathMm;
+            program.runSeconds = mark.runSeconds;
+            program.maxRangeDeviationMm = mark.maxRangeDeviationMm;
+            program.motionBlocks = mark.motionBlocks;
+            program.insertedBlocks = mark.insertedBlocks;
+        };
         AxisPoint end;
         auto direct = transit(a, b, *current, label, end);
         if (!direct && direct.error().limits) {
-            program = before;
+            undo();
             AxisPoint middle;
             auto first = transit(a, top, *current, label + " over the top", middle);
             auto second = first ? transit(top, b, middle, label + " over the top", end) : first;
             if (!second) {
-                program = before;
+                undo();
                 return std::unexpected(SolverError{direct.error().message + "; over the top of the sphere: " + second.error().message});
             }
             ++program.detours;

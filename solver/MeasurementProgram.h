@@ -63,7 +63,9 @@ std::vector<int> shortTravelOrder(const std::vector<model::AxisValues>& axes, co
 /// `(pose k)`. Transits follow the sphere (great circle of the tip about the centre, tool axis by
 /// spherical linear interpolation) with blocks inserted by bisection until linear interpolation of
 /// the axis words keeps the tip within `rangeMm` of the bar length at every checked point (99 % of
-/// it, for the rounding of the words and between the checked points). A transit that would leave
+/// it, for the rounding of the words and between the checked points). The strokes and the wrist
+/// limit are bounds on the axis words themselves, so a block whose ends are within them stays
+/// within them all along its interpolation: every block is checked. A transit that would leave
 /// the strokes or the wrist limit goes over the top of the sphere (tip above the centre, tool
 /// vertical) instead; one that still cannot, or cannot be kept in range, is an error naming the
 /// poses.
