@@ -6,5 +6,6 @@ add_library(hybridcal_cli STATIC
   CalibrationCommands.cpp
   CompensateCommands.cpp
   StoredCalibrationCommand.cpp
-  StorageCommands.cpp)
+  StorageCommands.cpp
+  ProgramCommand.cpp)
 target_link_libraries(hybridcal_cli PUBLIC hybridcal_core)

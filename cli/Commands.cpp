@@ -21,8 +21,8 @@ QList<CommandInfo>& mutableTable()
 {
     static QList<CommandInfo> table{
         forwardKinematicsCommand(), inverseKinematicsCommand(), simulateCommand(), calibrateCommand(),
-        circleCommand(), monteCarloCommand(), compensateCommand(), runProgramCommand(), profilesCommand(), importSessionCommand(),
-        sessionsCommand(), exportSessionCommand(), importTraceCommand(),
+        circleCommand(), monteCarloCommand(), compensateCommand(), runProgramCommand(), programCommand(),
+        profilesCommand(), importSessionCommand(), sessionsCommand(), exportSessionCommand(), importTraceCommand(),
     };
     return table;
 }

@@ -11,6 +11,8 @@ add_library(hybridcal_solver STATIC
   CircularAnalysis.cpp CircularAnalysis.h
   CircularTest.cpp CircularTest.h
   MonteCarlo.cpp MonteCarlo.h
+  MeasurementProgram.cpp MeasurementProgram.h
+  Prediction.cpp Prediction.h
   ToolPathCompensation.cpp ToolPathCompensation.h
   ToolPathRun.cpp ToolPathRun.h)
 target_link_libraries(hybridcal_solver PUBLIC hybridcal_model PRIVATE Ceres::ceres fmt::fmt)

@@ -25,6 +25,8 @@ hybridcal_add_test(model/tst_jacobians.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_circularanalysis.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal_storage)
 hybridcal_add_test(solver/tst_toolpath.cpp LIBS hybridcal_solver)
+hybridcal_add_test(solver/tst_prediction.cpp LIBS hybridcal_solver)
+hybridcal_add_test(solver/tst_measurementprogram.cpp LIBS hybridcal_solver hybridcal_storage)
 hybridcal_add_test(storage/tst_parameterfile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_profilefile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_strictjson.cpp LIBS hybridcal_storage)
@@ -43,6 +45,8 @@ hybridcal_add_test(cli/tst_outputs.cpp)
 add_dependencies(cli_tst_outputs hybridcal) # runs build/bin/hybridcal onto a full disk, FIFOs and folders
 hybridcal_add_test(cli/tst_compensate.cpp LIBS hybridcal_solver hybridcal_storage)
 add_dependencies(cli_tst_compensate hybridcal)
+hybridcal_add_test(cli/tst_program.cpp LIBS hybridcal_solver hybridcal_storage)
+add_dependencies(cli_tst_program hybridcal) # runs build/bin/hybridcal program
 
 # storage: every repository test runs on SQLite, and on PostgreSQL when HYBRIDCAL_TEST_PG is set.
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)

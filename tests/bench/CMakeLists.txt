@@ -20,3 +20,7 @@ target_link_libraries(hybridcal-bench-trace PRIVATE hybridcal_core benchmark::be
 # compensate (issue 10): a 1 000 000-point CSV tool path to an axis program at 1 µm.
 add_executable(hybridcal-bench-toolpath bench_toolpath.cpp)
 target_link_libraries(hybridcal-bench-toolpath PRIVATE hybridcal_solver hybridcal_storage benchmark::benchmark hybridcal_options)
+
+# Measurement programs (issue 9): a 200-pose program and the accuracy prediction.
+add_executable(hybridcal-bench-program bench_program.cpp)
+target_link_libraries(hybridcal-bench-program PRIVATE hybridcal_solver benchmark::benchmark hybridcal_options)
