@@ -5,5 +5,6 @@ add_library(hybridcal_cli STATIC
   KinematicsCommands.cpp
   CalibrationCommands.cpp
   StoredCalibrationCommand.cpp
-  StorageCommands.cpp)
+  StorageCommands.cpp
+  AssembleCommands.cpp)
 target_link_libraries(hybridcal_cli PUBLIC hybridcal_core)

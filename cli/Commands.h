@@ -59,6 +59,9 @@ std::expected<void, CommandError> writeCalibrationOutputs(const Arguments& args,
                                                           const QJsonObject& report, const QJsonObject& source);
 /// `calibrate --session ID`: calibrate a stored session and store the result (StoredCalibrationCommand.cpp).
 CommandResult runCalibrateStored(const Arguments& args);
+// Recordings (AssembleCommands.cpp)
+CommandInfo assembleCommand();
+CommandInfo simulateRecordingsCommand();
 // Storage (StorageCommands.cpp); each takes --db FILE.sqlite|postgresql://… (default $HYBRIDCAL_DB or the app-data file)
 CommandInfo profilesCommand();
 CommandInfo importSessionCommand();

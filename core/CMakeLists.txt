@@ -14,6 +14,7 @@ add_library(hybridcal_core STATIC
   Tr.h
   ImportJob.cpp ImportJob.h
   TraceImport.cpp TraceImport.h
+  RecordingAssembly.cpp RecordingAssembly.h
   CommandDatabase.cpp CommandDatabase.h
   CalibrationStore.cpp CalibrationStore.h
   TruthPresets.cpp TruthPresets.h)

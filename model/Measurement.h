@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +20,10 @@ struct Measurement {
     Eigen::Matrix<double, 5, 1> encodersDeg = Eigen::Matrix<double, 5, 1>::Zero();
     Eigen::Vector3d actuators = Eigen::Vector3d::Zero(); ///< mm
     double length = 0.0;                                 ///< mm, centre to tool ball
+    /// Of an averaged measurement (machine-io §3, assembled from recordings): the ball-bar's
+    /// standard deviation over the dwell (µm) and its sample count; absent otherwise.
+    std::optional<double> lengthStdUm;
+    std::optional<std::int64_t> samples;
 
     /// Readings in the model's units (rad / mm).
     JointReadings readings() const { return readingsFromDegrees(encodersDeg); }
@@ -30,6 +36,7 @@ struct MeasurementSession {
     double nominalLength = 0.0;                           ///< 0 when not given
     std::vector<Measurement> measurements;
     std::vector<std::pair<std::string, std::string>> notes; ///< metadata kept as notes
+    std::optional<double> clockOffsetSeconds; ///< assembled from recordings: ball-bar − machine clock (s)
 };
 
 } // namespace hc::model

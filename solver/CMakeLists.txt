@@ -8,5 +8,8 @@ add_library(hybridcal_solver STATIC
   Identification.cpp Identification.h
   CircularAnalysis.cpp CircularAnalysis.h
   CircularTest.cpp CircularTest.h
-  MonteCarlo.cpp MonteCarlo.h)
+  MonteCarlo.cpp MonteCarlo.h
+  SteadyRunDetector.cpp SteadyRunDetector.h
+  Assembly.cpp Assembly.h
+  RecordingSimulation.cpp RecordingSimulation.h)
 target_link_libraries(hybridcal_solver PUBLIC hybridcal_model PRIVATE Ceres::ceres fmt::fmt)

@@ -5,6 +5,7 @@ add_library(hybridcal_storage STATIC
   AtomicFile.cpp AtomicFile.h
   LineReader.cpp LineReader.h
   AxisProgramFile.cpp AxisProgramFile.h
+  RecordingFiles.cpp RecordingFiles.h
   SessionFile.cpp SessionFile.h
   TraceFile.cpp TraceFile.h
   ParameterFile.cpp ParameterFile.h

@@ -81,7 +81,8 @@ const CsvContent::Meta* CsvContent::meta(std::string_view key) const
 }
 
 std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& fileName,
-                                              const std::vector<std::string_view>& columns, const CsvLimits& limits)
+                                              const std::vector<std::string_view>& columns, const CsvLimits& limits,
+                                              std::size_t optionalColumns)
 {
     CsvContent content;
     content.fileName = fileName;
@@ -147,14 +148,16 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
                 found[k] = true;
                 mapping[i] = static_cast<int>(k);
             }
-            for (std::size_t k = 0; k < columns.size(); ++k)
+            for (std::size_t k = 0; k + optionalColumns < columns.size(); ++k)
                 if (!found[k])
                     return std::unexpected(FileError{fileName, lineNo, 0, u"missing column '%1'"_s.arg(qs(columns[k]))});
+            content.present = found;
+            content.headerLine = lineNo;
             continue;
         }
-        if (cells.size() != columns.size())
+        if (cells.size() != mapping.size())
             return std::unexpected(FileError{fileName, lineNo, 0,
-                                             u"%1 cells in this row, the header has %2"_s.arg(cells.size()).arg(columns.size())});
+                                             u"%1 cells in this row, the header has %2"_s.arg(cells.size()).arg(mapping.size())});
         if (content.rows.size() >= limits.maxRows)
             return std::unexpected(FileError{fileName, lineNo, 0, u"more than %1 data rows"_s.arg(limits.maxRows)});
         CsvContent::Row row;

@@ -34,6 +34,8 @@ struct CsvContent {
     QByteArray bytes;
     std::vector<Meta> metadata;
     std::vector<Row> rows;
+    int headerLine = 0;
+    std::vector<bool> present; ///< per expected column: in the header (optional ones may be absent)
 
     /// A located error for cell `index` of `row`.
     FileError errorAt(const Row& row, std::size_t index, const QString& message) const;
@@ -50,10 +52,11 @@ struct CsvLimits {
 };
 
 /// Split `bytes` and map the header onto `columns` (any order; missing, unknown or repeated
-/// columns are errors). Empty files and files without rows are errors.
+/// columns are errors, except that the last `optionalColumns` of `columns` may be absent: their
+/// cells are then empty and `present` says so). Empty files and files without rows are errors.
 std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& fileName,
                                               const std::vector<std::string_view>& columns,
-                                              const CsvLimits& limits = {});
+                                              const CsvLimits& limits = {}, std::size_t optionalColumns = 0);
 /// Read a file (refusing it when over `limits.maxBytes`) and parse it.
 std::expected<CsvContent, FileError> readCsvFile(const QString& path, const std::vector<std::string_view>& columns,
                                                  const CsvLimits& limits = {});

@@ -8,6 +8,7 @@
 
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -22,15 +23,29 @@ const std::vector<std::string_view>& sessionColumns()
     return columns;
 }
 
+const std::vector<std::string_view>& sessionOptionalColumns()
+{
+    static const std::vector<std::string_view> columns{"length_std_um", "samples"};
+    return columns;
+}
+
 std::expected<model::MeasurementSession, FileError> parseSession(const QByteArray& bytes, const QString& fileName, const CsvLimits& limits)
 {
     const CsvLimits sessionLimits{std::min(limits.maxBytes, kSessionFileLimits.maxBytes),
                                   std::min(limits.maxRows, kSessionFileLimits.maxRows)};
-    auto csv = parseCsv(bytes, fileName, sessionColumns(), sessionLimits);
+    std::vector<std::string_view> columns = sessionColumns();
+    columns.insert(columns.end(), sessionOptionalColumns().begin(), sessionOptionalColumns().end());
+    auto csv = parseCsv(bytes, fileName, columns, sessionLimits, sessionOptionalColumns().size());
     if (!csv)
         return std::unexpected(csv.error());
-    if (const auto repeated = csv->repeatedKey({"centre_mm", "ballbar_nominal_mm"}))
+    if (const auto repeated = csv->repeatedKey({"centre_mm", "ballbar_nominal_mm", "clock_offset_s"}))
         return std::unexpected(*repeated);
+    const bool withStd = csv->present[9], withSamples = csv->present[10];
+    if (withStd != withSamples) {
+        return std::unexpected(FileError{fileName, csv->headerLine, 0,
+                                         u"column '%1' is given without '%2': the two go together"_s
+                                             .arg(withStd ? u"length_std_um"_s : u"samples"_s, withStd ? u"samples"_s : u"length_std_um"_s)});
+    }
     model::MeasurementSession session;
     bool haveCentre = false;
     for (const CsvContent::Meta& m : csv->metadata) {
@@ -46,6 +61,12 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
                 return std::unexpected(FileError{fileName, m.line, 0,
                                                  u"ballbar_nominal_mm: '%1' is not a positive length in mm"_s.arg(displayText(m.value))});
             session.nominalLength = *v;
+        } else if (m.key == "clock_offset_s") {
+            const auto v = parseNumber(m.value);
+            if (!v)
+                return std::unexpected(FileError{fileName, m.line, 0,
+                                                 u"clock_offset_s: '%1' is not a finite number of seconds"_s.arg(displayText(m.value))});
+            session.clockOffsetSeconds = *v;
         } else {
             session.notes.emplace_back(m.key, m.value);
         }
@@ -53,7 +74,7 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
     if (!haveCentre)
         return std::unexpected(FileError{fileName, 0, 0, u"missing required metadata '# centre_mm: x,y,z' (nominal ball-bar centre)"_s});
 
-    const auto& names = sessionColumns();
+    const auto& names = columns;
     std::map<std::array<double, 5>, int> seen;
     session.measurements.reserve(csv->rows.size());
     for (const CsvContent::Row& row : csv->rows) {
@@ -74,6 +95,21 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
         meas.encodersDeg << v[0], v[1], v[2], v[3], v[4];
         meas.actuators = Eigen::Vector3d(v[5], v[6], v[7]);
         meas.length = v[8];
+        if (withStd) {
+            const auto sd = csv->number(row, 9, names[9]);
+            if (!sd)
+                return std::unexpected(sd.error());
+            if (*sd < 0)
+                return std::unexpected(csv->errorAt(row, 9, u"column 'length_std_um': a standard deviation cannot be negative"_s));
+            const auto count = csv->number(row, 10, names[10]);
+            if (!count)
+                return std::unexpected(count.error());
+            if (*count < 1 || *count > 9.0e15 || std::floor(*count) != *count)
+                return std::unexpected(csv->errorAt(row, 10, u"column 'samples': '%1' is not a positive whole number of samples"_s
+                                                                 .arg(displayText(row.cells[10]))));
+            meas.lengthStdUm = *sd;
+            meas.samples = static_cast<std::int64_t>(*count);
+        }
         session.measurements.push_back(meas);
     }
     return session;
@@ -93,9 +129,17 @@ QByteArray formatSession(const model::MeasurementSession& s)
     out += centreMetadata(s.centre);
     if (s.nominalLength > 0)
         out += metadataLine("ballbar_nominal_mm", formatNumber(s.nominalLength));
+    if (s.clockOffsetSeconds)
+        out += metadataLine("clock_offset_s", formatNumber(*s.clockOffsetSeconds));
     out += notesMetadata(s.notes);
+    const bool withStd = !s.measurements.empty() && std::all_of(s.measurements.begin(), s.measurements.end(), [](const model::Measurement& m) {
+        return m.lengthStdUm.has_value() && m.samples.has_value();
+    });
+    std::vector<std::string_view> columns = sessionColumns();
+    if (withStd)
+        columns.insert(columns.end(), sessionOptionalColumns().begin(), sessionOptionalColumns().end());
     bool first = true;
-    for (const std::string_view c : sessionColumns()) {
+    for (const std::string_view c : columns) {
         if (!first)
             out += ',';
         out += QByteArray(c.data(), static_cast<qsizetype>(c.size()));
@@ -107,7 +151,10 @@ QByteArray formatSession(const model::MeasurementSession& s)
             out += formatNumber(m.encodersDeg[k]) + ',';
         for (int k = 0; k < 3; ++k)
             out += formatNumber(m.actuators[k]) + ',';
-        out += formatNumber(m.length) + '\n';
+        out += formatNumber(m.length);
+        if (withStd)
+            out += ',' + formatNumber(*m.lengthStdUm) + ',' + QByteArray::number(static_cast<qlonglong>(*m.samples));
+        out += '\n';
     }
     return out;
 }

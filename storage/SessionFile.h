@@ -20,6 +20,10 @@ inline constexpr CsvLimits kSessionFileLimits{32 * 1024 * 1024, 100'000};
 
 /// Columns of a measurement session (conventions §4), in file order.
 const std::vector<std::string_view>& sessionColumns();
+/// The optional columns after `length_mm` of a session assembled from recordings (machine-io
+/// §3): `length_std_um,samples`, the ball-bar's standard deviation over the dwell and its sample
+/// count. Both or neither.
+const std::vector<std::string_view>& sessionOptionalColumns();
 
 /// Parse a session CSV. Every malformed cell, row or metadata value is refused with its file,
 /// line and column; duplicate poses ("line N repeats line M"), non-positive lengths and more
@@ -29,7 +33,8 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
 /// Read and parse a session file within kSessionFileLimits.
 std::expected<model::MeasurementSession, FileError> readSessionFile(const QString& path);
 
-/// Session CSV text; reading it back gives numerically identical values.
+/// Session CSV text; reading it back gives numerically identical values. The optional columns
+/// are written when every measurement has both values, `# clock_offset_s` when it is known.
 QByteArray formatSession(const model::MeasurementSession& session);
 /// Write atomically (temporary file, then rename): a failed write leaves the old file intact.
 std::expected<void, FileError> writeSessionFile(const QString& path, const model::MeasurementSession& session);

@@ -1,0 +1,58 @@
+#pragma once
+
+// The `assemble` use case (machine-io §3): two recordings (and optionally the program or the
+// pose sheet) → a session, read as streams: the machine log once, the ball-bar log once for
+// the clock offset (unless given) and once for the averages. Shared by `hybridcal assemble` and
+// the window's "Measure on the machine".
+
+#include "model/Measurement.h"
+#include "solver/Assembly.h"
+#include "storage/FileError.h"
+
+#include <QString>
+
+#include <atomic>
+#include <expected>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace hc::core {
+
+struct RecordingAssemblyParams {
+    QString machineLog, ballbarLog;
+    QString program;   ///< P.nc: planned poses from its capture blocks "(pose k)" (optional)
+    QString poses;     ///< poses.csv (machine-io §2) instead (optional)
+    Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500);
+    solver::AssemblyOptions options;
+    int minimumMeasurements = solver::kMinimumAssembledMeasurements;
+};
+
+/// Why a run cannot be assembled: a file refused (exit 2, with file:line:column) or the
+/// assembly itself (exit 1: no dwell, offset not found, too few measurements).
+struct RecordingAssemblyError {
+    QString message;
+    bool badInput = true;
+};
+
+struct RecordingAssemblyOutcome {
+    solver::AssemblyResult result; ///< the session in result.session (notes and clock offset set)
+    std::vector<solver::Dwell> dwells;
+    std::vector<solver::SteadyRun> ballbarRuns; ///< when the offset was estimated
+    solver::ClockOffsetEstimate estimate;       ///< when the offset was estimated
+    qint64 machineRows = 0, ballbarRows = 0;
+    std::size_t peakBufferedSamples = 0;        ///< the most machine samples held at once
+};
+
+/// `progress(fraction)` is called now and then (0..1) from the calling thread; `cancel` is
+/// looked at as often.
+std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordings(
+    const RecordingAssemblyParams& params, const std::function<void(double)>& progress = {},
+    const std::atomic_bool* cancel = nullptr);
+
+/// The planned poses of a measurement program: the motion block before each capture "(pose k)".
+std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromProgram(const QString& path);
+/// The planned poses of a pose sheet (machine-io §2 columns).
+std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromSheet(const QString& path);
+
+} // namespace hc::core
