@@ -25,6 +25,7 @@ hybridcal_add_test(model/tst_jacobians.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_circularanalysis.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal_storage)
 hybridcal_add_test(solver/tst_assembly.cpp LIBS hybridcal_core)
+add_dependencies(solver_tst_assembly hybridcal) # runs build/bin/hybridcal simulate-recordings and assemble
 hybridcal_add_test(storage/tst_parameterfile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_profilefile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_strictjson.cpp LIBS hybridcal_storage)

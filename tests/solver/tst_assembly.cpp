@@ -303,6 +303,200 @@ private slots:
         }
         QVERIFY(readAll(file).contains("length_mm,length_std_um,samples\n"));
     }
+    void hardCasesAssembleWithTheirReasons()
+    {
+        // Offset near the ±120 s limit, noise, pose 5 vibrating, pose 9 dwelling 0.5 s (shorter
+        // than --min-dwell-s), pose 3 visited again after pose 12, the ball-bar recording 600 s
+        // longer than the machine.
+        auto p = programOptions();
+        p.dwellOverrides = {{9, 0.5}};
+        for (int k = 1; k <= 24; ++k) {
+            p.order.push_back(k);
+            if (k == 12)
+                p.order.push_back(3);
+        }
+        auto s = simulationOptions();
+        s.clockOffsetSeconds = 115.0;
+        s.ballbarNoiseUm = 0.25;
+        s.encoderNoiseUm = 0.05;
+        s.disturbedPoses = {5};
+        s.ballbarExtraSeconds = 600;
+        s.seed = 7;
+        const auto run = makeRun(m_dir.path(), u"hard"_s, p, s, m_truth);
+        QVERIFY2(run, run ? "" : qPrintable(run.error()));
+        const auto out = core::assembleRecordings(params(*run));
+        QVERIFY2(out, out ? "" : qPrintable(out.error().message));
+        const auto& r = out->result;
+        QVERIFY2(std::abs(r.clockOffsetSeconds - 115.0) <= 0.010, qPrintable(QString::number(r.clockOffsetSeconds, 'f', 6)));
+        QCOMPARE(r.missingPoses, (std::vector<int>{5, 9}));
+        QCOMPARE(r.revisitedPoses, (std::vector<int>{3}));
+        QCOMPARE(static_cast<int>(r.session.measurements.size()), 24 - 2 + 1);
+        QCOMPARE(r.leftOut.size(), std::size_t(1));
+        QCOMPARE(r.leftOut[0].pose, std::optional<int>(5));
+        QVERIFY2(QString::fromStdString(r.leftOut[0].reason).contains(u"standard deviation"_s), r.leftOut[0].reason.c_str());
+        QVERIFY(r.maxStdUm > 0.1 && r.maxStdUm < 0.5); // uniform ±0.25 µm: σ ≈ 0.14 µm
+        const double worst = worstLengthErrorUm(r.session, m_truth);
+        qInfo("offset %.6f s, worst length error %.4f um, max std %.3f um", r.clockOffsetSeconds, worst, r.maxStdUm);
+        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
+
+        // Calibrates as well as a session measured directly, pose by pose, with the same noise.
+        std::vector<solver::TargetPose> poses;
+        for (const std::optional<int>& k : r.measurementPoses)
+            poses.push_back(run->written.poses[static_cast<std::size_t>(*k - 1)]);
+        solver::SimulationOptions direct;
+        direct.noise.ballbarUm = 0.25;
+        direct.noise.actuatorUm = 0.05; // the encoder noise of the recordings (the revisited pose reads differently)
+        direct.noise.encoderArcsec = 0.05;
+        direct.noise.linearEncoderUm = 0.05;
+        direct.seed = 7;
+        const auto session = solver::simulateSession(m_truth, kCentre, poses, direct);
+        QVERIFY(session);
+        const double gAssembled = gAfter(m_truth, r.session), gDirect = gAfter(m_truth, *session);
+        qInfo("G after: assembled %.4f um, direct %.4f um", gAssembled, gDirect);
+        QVERIFY2(gAssembled <= std::max(1.2 * gDirect, gDirect + 0.3), qPrintable(u"%1 vs %2"_s.arg(gAssembled).arg(gDirect)));
+
+        // The offset given instead of estimated: the same session.
+        auto given = params(*run);
+        given.options.clockOffsetSeconds = r.clockOffsetSeconds;
+        const auto again = core::assembleRecordings(given);
+        QVERIFY(again);
+        QCOMPARE(storage::formatSession(again->result.session), storage::formatSession(r.session));
+    }
+
+    void columnsInAnotherOrderAndALongerMachineLog()
+    {
+        auto s = simulationOptions();
+        s.clockOffsetSeconds = -115.0;
+        s.machineExtraSeconds = 300;
+        s.ballbarNoiseUm = 0.2;
+        const auto run = makeRun(m_dir.path(), u"long"_s, programOptions(), s, m_truth);
+        QVERIFY2(run, run ? "" : qPrintable(run.error()));
+        const auto out = core::assembleRecordings(params(*run, false));
+        QVERIFY2(out, out ? "" : qPrintable(out.error().message));
+        QVERIFY2(std::abs(out->result.clockOffsetSeconds + 115.0) <= 0.010, qPrintable(QString::number(out->result.clockOffsetSeconds, 'f', 6)));
+        // Without the program the M00 stop + pose 1 and the last pose + the 300 s at rest are
+        // dwells like any other: all 24 are measurements.
+        QCOMPARE(static_cast<int>(out->result.session.measurements.size()), 24);
+
+        // The same logs with their columns permuted (and blank lines, CRLF): the same session.
+        auto permute = [](const QString& from, const QString& to, const std::vector<int>& order) {
+            QByteArray outText;
+            for (const QByteArray& line : readAll(from).split('\n')) {
+                if (line.isEmpty() || line.startsWith('#')) {
+                    outText += line + "\r\n\r\n";
+                    continue;
+                }
+                const QList<QByteArray> cells = line.split(',');
+                QList<QByteArray> moved;
+                for (const int k : order)
+                    moved << cells[k];
+                outText += moved.join(',') + "\r\n";
+            }
+            return writeText(to, outText);
+        };
+        Run permuted = *run;
+        permuted.machineLog = path(u"long-machine-permuted.csv"_s);
+        permuted.ballbarLog = path(u"long-ballbar-permuted.csv"_s);
+        QVERIFY(permute(run->machineLog, permuted.machineLog, {8, 3, 0, 5, 1, 7, 2, 6, 4}));
+        QVERIFY(permute(run->ballbarLog, permuted.ballbarLog, {1, 0}));
+        QVERIFY(readAll(permuted.machineLog).contains("d3_mm,t3_mm,time_s,"));
+        const auto back = core::assembleRecordings(params(permuted, false));
+        QVERIFY2(back, back ? "" : qPrintable(back.error().message));
+        auto withoutNotes = [](model::MeasurementSession session) {
+            session.notes.clear();
+            return storage::formatSession(session);
+        };
+        QCOMPARE(withoutNotes(back->result.session), withoutNotes(out->result.session));
+    }
+
+    void commandLineAssemblesAndRefusesWritingNothing()
+    {
+        const auto program = test::writeMeasurementProgram(path(u"cli.nc"_s), programOptions());
+        QVERIFY(program);
+        const QString truth = referencePath("truth-paper.json");
+        auto simulate = [&](const QString& name, double offset) {
+            return test::runProcess({u"simulate-recordings"_s, u"--program"_s, path(u"cli.nc"_s), u"--truth"_s, truth, u"--centre"_s,
+                                     u"0,0,1500"_s, u"--bar-mm"_s, u"150"_s, u"--out-machine"_s, path(name + u"-m.csv"_s),
+                                     u"--out-ballbar"_s, path(name + u"-b.csv"_s), u"--clock-offset-s"_s, QString::number(offset),
+                                     u"--noise-um"_s, u"0.2"_s, u"--disturb-pose"_s, u"4"_s, u"--seed"_s, u"3"_s});
+        };
+        const auto sim = simulate(u"cli"_s, 12.5);
+        QVERIFY2(sim.exitCode == 0, qPrintable(sim.err));
+        QCOMPARE(sim.json().value(u"poses"_s).toInt(), 24);
+        auto assemble = [&](const QString& name, const QStringList& more) {
+            return test::runProcess(QStringList{u"assemble"_s, u"--machine-log"_s, path(name + u"-m.csv"_s), u"--ballbar-log"_s,
+                                                path(name + u"-b.csv"_s), u"--centre"_s, u"0,0,1500"_s, u"--program"_s, path(u"cli.nc"_s),
+                                                u"--out"_s, path(name + u"-s.csv"_s)}
+                                    + more);
+        };
+        const auto ok = assemble(u"cli"_s, {});
+        QVERIFY2(ok.exitCode == 0, qPrintable(ok.err));
+        const QJsonObject json = ok.json();
+        for (const QString& key : {u"measurements"_s, u"dwells"_s, u"left_out"_s, u"missing_poses"_s, u"clock_offset_s"_s, u"max_std_um"_s})
+            QVERIFY2(json.contains(key), qPrintable(key));
+        QCOMPARE(json.value(u"measurements"_s).toInt(), 23);
+        QCOMPARE(json.value(u"missing_poses"_s).toArray(), QJsonArray{4});
+        const QJsonObject left = json.value(u"left_out"_s).toArray().at(0).toObject();
+        QCOMPARE(left.value(u"pose"_s).toInt(), 4);
+        QVERIFY(left.value(u"reason"_s).toString().contains(u"standard deviation"_s));
+        QVERIFY(left.value(u"end_s"_s).toDouble() > left.value(u"start_s"_s).toDouble());
+        QVERIFY(std::abs(json.value(u"clock_offset_s"_s).toDouble() - 12.5) <= 0.01);
+        const auto session = storage::readSessionFile(path(u"cli-s.csv"_s));
+        QVERIFY2(session, session ? "" : qPrintable(session.error().toString()));
+        QCOMPARE(session->measurements.size(), std::size_t(23));
+        QVERIFY(session->clockOffsetSeconds.has_value());
+
+        // Refusals write nothing: an offset beyond the search range (exit 1), every dwell too
+        // noisy for --max-std-um (exit 1, fewer than 19 measurements), a malformed log (exit 2).
+        const auto far = simulate(u"far"_s, 200.0);
+        QVERIFY2(far.exitCode == 0, qPrintable(far.err));
+        const auto refused = assemble(u"far"_s, {});
+        QCOMPARE(refused.exitCode, 1);
+        QVERIFY2(refused.err.contains(u"clock offset was not found"_s), qPrintable(refused.err));
+        QVERIFY(!QFile::exists(path(u"far-s.csv"_s)));
+        const auto strict = assemble(u"cli"_s, {u"--max-std-um"_s, u"0.001"_s, u"--out"_s, path(u"strict-s.csv"_s)});
+        QCOMPARE(strict.exitCode, 2); // --out given twice
+        QList<QByteArray> lines = readAll(path(u"cli-b.csv"_s)).split('\n');
+        lines[1000] = lines[1000].split(',').front() + ",1x.5"; // line 1001
+        QVERIFY(writeText(path(u"bad-b.csv"_s), lines.join('\n')));
+        QVERIFY(QFile::copy(path(u"cli-m.csv"_s), path(u"bad-m.csv"_s)));
+        const auto bad = assemble(u"bad"_s, {});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains(u"bad-b.csv:1001:"_s) && bad.err.contains(u"is not a finite number"_s), qPrintable(bad.err));
+        QVERIFY(!QFile::exists(path(u"bad-s.csv"_s)));
+        QVERIFY(QFile::copy(path(u"cli-m.csv"_s), path(u"noisy-m.csv"_s)));
+        QVERIFY(QFile::copy(path(u"cli-b.csv"_s), path(u"noisy-b.csv"_s)));
+        const auto noisy = assemble(u"noisy"_s, {u"--max-std-um"_s, u"0.001"_s});
+        QCOMPARE(noisy.exitCode, 1);
+        QVERIFY2(noisy.err.contains(u"the identification needs at least 19"_s), qPrintable(noisy.err));
+        QVERIFY(!QFile::exists(path(u"noisy-s.csv"_s)));
+    }
+
+    void sessionsWithAndWithoutTheNewColumnsRead()
+    {
+        const QByteArray head = "# centre_mm: 0,0,1500\n";
+        const QByteArray row = "1,2,1000,4,5,1000,1001,1002,150.001";
+        auto parse = [&](const QByteArray& text) { return storage::parseSession(text, u"s.csv"_s); };
+        const auto old = parse(head + "theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm\n" + row + "\n");
+        QVERIFY(old);
+        QVERIFY(!old->measurements[0].samples && !old->clockOffsetSeconds);
+        QVERIFY(!storage::formatSession(*old).contains("samples"));
+        const auto assembled = parse(head + "# clock_offset_s: -3.25\nsamples,theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm,length_std_um\n77,"
+                                     + row + ",0.125\n");
+        QVERIFY2(assembled, assembled ? "" : qPrintable(assembled.error().toString()));
+        QCOMPARE(assembled->measurements[0].samples, std::optional<std::int64_t>(77));
+        QCOMPARE(assembled->measurements[0].lengthStdUm, std::optional<double>(0.125));
+        QCOMPARE(assembled->clockOffsetSeconds, std::optional<double>(-3.25));
+        const auto half = parse(head + "theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm,samples\n" + row + ",5\n");
+        QVERIFY(!half);
+        QCOMPARE(half.error().toString(), u"s.csv:2: column 'samples' is given without 'length_std_um': the two go together"_s);
+        const auto fraction = parse(head + "theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm,length_std_um,samples\n" + row + ",0.1,2.5\n");
+        QVERIFY(!fraction);
+        QCOMPARE(fraction.error().toString(), u"s.csv:3:41: column 'samples': '2.5' is not a positive whole number of samples"_s);
+        const auto offset = parse(head + "# clock_offset_s: soon\ntheta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm\n" + row + "\n");
+        QVERIFY(!offset);
+        QCOMPARE(offset.error().toString(), u"s.csv:2: clock_offset_s: 'soon' is not a finite number of seconds"_s);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestAssembly)
