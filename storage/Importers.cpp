@@ -51,6 +51,7 @@ std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes
     SessionRecord s;
     s.centre = parsed->centre;
     s.barLengthMm = parsed->nominalLength;
+    s.clockOffsetSeconds = parsed->clockOffsetSeconds;
     s.planning.plan = u"imported"_s;
     s.planning.points = static_cast<int>(parsed->measurements.size());
     s.source.kind = SessionSource::Kind::Imported;
@@ -108,6 +109,7 @@ model::MeasurementSession toMeasurementSession(const SessionRecord& s)
     model::MeasurementSession m;
     m.centre = s.centre;
     m.nominalLength = s.barLengthMm;
+    m.clockOffsetSeconds = s.clockOffsetSeconds;
     m.measurements.reserve(static_cast<std::size_t>(s.rows.size()));
     for (const MeasurementRow& r : s.rows)
         m.measurements.push_back(r.measurement);

@@ -70,6 +70,7 @@ struct SessionRecord {
     SessionSource source;
     QList<MeasurementRow> rows;
     QList<QPair<QString, QString>> notes;
+    std::optional<double> clockOffsetSeconds; ///< assembled from recordings (machine-io §3)
 };
 
 /// One line of the session list.

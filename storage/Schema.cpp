@@ -182,6 +182,18 @@ std::expected<void, StorageError> migrateTo5(Database& db)
     return runAll(db, {u"ALTER TABLE sessions DROP COLUMN notes_text"_s});
 }
 
+std::expected<void, StorageError> migrateTo6(Database& db)
+{
+    // Sessions assembled from recordings (machine-io §3): each measurement's ball-bar standard
+    // deviation and sample count, and the session's clock offset. NULL for every older session
+    // (and for sessions measured or simulated pose by pose).
+    return runAll(db, {
+        u"ALTER TABLE measurements ADD COLUMN length_std_um DOUBLE PRECISION"_s,
+        u"ALTER TABLE measurements ADD COLUMN samples BIGINT"_s,
+        u"ALTER TABLE sessions ADD COLUMN clock_offset_s DOUBLE PRECISION"_s,
+    });
+}
+
 } // namespace
 
 std::expected<void, StorageError> applyMigration(Database& db, int version)
@@ -192,6 +204,7 @@ std::expected<void, StorageError> applyMigration(Database& db, int version)
     case 3: return migrateTo3(db);
     case 4: return migrateTo4(db);
     case 5: return migrateTo5(db);
+    case 6: return migrateTo6(db);
     default:
         return std::unexpected(StorageError{StorageError::Code::Sql, u"no migration to schema version %1"_s.arg(version)});
     }

@@ -18,7 +18,8 @@ inline constexpr const char16_t* kPaperPrototypeName = u"Paper prototype (Table 
 /// circular tests; 3 moves session notes from one text column into their own table; 4 stores
 /// each circular test's role ('before', or 'after' = verifies a calibration) so that deleting
 /// a calibration does not turn its verification tests into "before" tests; 5 drops the emptied
-/// sessions.notes_text column.
+/// sessions.notes_text column; 6 adds the optional ball-bar standard deviation and sample count of
+/// each measurement and the clock offset of a session assembled from recordings.
 std::expected<void, StorageError> applyMigration(Database& db, int version);
 
 } // namespace hc::storage

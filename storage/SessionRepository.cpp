@@ -71,19 +71,20 @@ std::expected<qint64, StorageError> SessionRepository::add(const SessionRecord& 
         auto id = m_db.insert(
             u"INSERT INTO sessions (profile_id, created, operator_name, centre_x_mm, centre_y_mm, centre_z_mm, bar_length_mm, "
             "temperature_c, plan, plan_points, plan_radius_mm, plan_tilt_limit_deg, source_kind, source_file, source_sha256, "
-            "source_seed, source_truth, measurement_count) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+            "source_seed, source_truth, measurement_count, clock_offset_s) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
             {s.profileId, s.created.isValid() ? sql::timestamp(s.created) : sql::now(), sql::text(s.operatorName),
              s.centre.x(), s.centre.y(), s.centre.z(), s.barLengthMm, sql::optionalNumber(s.temperatureC),
              sql::text(s.planning.plan), s.planning.points, s.planning.radiusMm, s.planning.tiltLimitDeg,
              sourceKind(s.source.kind), sql::text(s.source.fileName), sql::text(s.source.sha256),
              QString::number(s.source.seed), s.source.truth ? QVariant(truth) : QVariant(QMetaType::fromType<QString>()),
-             static_cast<int>(s.rows.size())});
+             static_cast<int>(s.rows.size()), sql::optionalNumber(s.clockOffsetSeconds)});
         if (!id)
             return id;
         auto row = m_db.prepare(
             u"INSERT INTO measurements (session_id, idx, theta1_deg, theta2_deg, t3_mm, theta4_deg, theta5_deg, "
-            "d1_mm, d2_mm, d3_mm, length_mm, excluded, excluded_reason) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s);
+            "d1_mm, d2_mm, d3_mm, length_mm, excluded, excluded_reason, length_std_um, samples) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s);
         if (!row)
             return std::unexpected(row.error());
         for (qsizetype i = 0; i < s.rows.size(); ++i) {
@@ -91,7 +92,10 @@ std::expected<qint64, StorageError> SessionRepository::add(const SessionRecord& 
             const auto& e = r.measurement.encodersDeg;
             const auto& d = r.measurement.actuators;
             if (auto done = m_db.exec(*row, {*id, static_cast<int>(i), e[0], e[1], e[2], e[3], e[4], d[0], d[1], d[2],
-                                             r.measurement.length, r.excluded ? 1 : 0, sql::text(r.excludedReason)});
+                                             r.measurement.length, r.excluded ? 1 : 0, sql::text(r.excludedReason),
+                                             sql::optionalNumber(r.measurement.lengthStdUm),
+                                             r.measurement.samples ? QVariant(static_cast<qlonglong>(*r.measurement.samples))
+                                                                   : QVariant(QMetaType::fromType<qlonglong>())});
                 !done)
                 return std::unexpected(done.error());
         }
@@ -140,7 +144,7 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
     auto q = m_db.run(
         u"SELECT s.profile_id, p.name, s.created, s.operator_name, s.centre_x_mm, s.centre_y_mm, s.centre_z_mm, "
         "s.bar_length_mm, s.temperature_c, s.plan, s.plan_points, s.plan_radius_mm, s.plan_tilt_limit_deg, "
-        "s.source_kind, s.source_file, s.source_sha256, s.source_seed, s.source_truth, s.measurement_count "
+        "s.source_kind, s.source_file, s.source_sha256, s.source_seed, s.source_truth, s.measurement_count, s.clock_offset_s "
         "FROM sessions s JOIN profiles p ON p.id = s.profile_id WHERE s.id = ?"_s,
         {id});
     if (!q)
@@ -173,10 +177,11 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
         s.source.truth = *truth;
     }
     const int expected = q->value(18).toInt();
+    s.clockOffsetSeconds = sql::optionalNumber(q->value(19));
     q->finish();
 
     auto rows = m_db.run(u"SELECT theta1_deg, theta2_deg, t3_mm, theta4_deg, theta5_deg, d1_mm, d2_mm, d3_mm, length_mm, "
-                         "excluded, excluded_reason FROM measurements WHERE session_id = ? ORDER BY idx"_s,
+                         "excluded, excluded_reason, length_std_um, samples FROM measurements WHERE session_id = ? ORDER BY idx"_s,
                          {id});
     if (!rows)
         return std::unexpected(rows.error());
@@ -189,6 +194,9 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
         r.measurement.length = rows->value(8).toDouble();
         r.excluded = rows->value(9).toInt() != 0;
         r.excludedReason = rows->value(10).toString();
+        r.measurement.lengthStdUm = sql::optionalNumber(rows->value(11));
+        if (!rows->value(12).isNull())
+            r.measurement.samples = rows->value(12).toLongLong();
         s.rows.append(std::move(r));
     }
     rows->finish();

@@ -16,3 +16,9 @@ target_compile_definitions(hybridcal-bench-storage PRIVATE HYBRIDCAL_TEST_DATA="
 # The documented worst case of the trace import (issue 13): 200 000 simulated samples.
 add_executable(hybridcal-bench-trace bench_trace.cpp)
 target_link_libraries(hybridcal-bench-trace PRIVATE hybridcal_core benchmark::benchmark hybridcal_options)
+
+# Assembly of a one-hour run at 1 kHz (issue 9): 3.6 M machine rows + the ball-bar log.
+add_executable(hybridcal-bench-assembly bench_assembly.cpp)
+target_link_libraries(hybridcal-bench-assembly PRIVATE hybridcal_core benchmark::benchmark hybridcal_options)
+target_compile_definitions(hybridcal-bench-assembly PRIVATE HYBRIDCAL_TEST_DATA="${HYBRIDCAL_TEST_DATA}")
+target_include_directories(hybridcal-bench-assembly PRIVATE ${CMAKE_SOURCE_DIR})

@@ -12,7 +12,11 @@
 #include "solver/Prototype.h"
 #include "solver/RecordingSimulation.h"
 #include "solver/SteadyRunDetector.h"
+#include "storage/Database.h"
+#include "storage/Importers.h"
 #include "storage/ParameterFile.h"
+#include "storage/ProfileRepository.h"
+#include "storage/SessionRepository.h"
 #include "storage/RecordingFiles.h"
 #include "storage/SessionFile.h"
 #include "tests/MeasurementProgram.h"
@@ -302,6 +306,25 @@ private slots:
             QCOMPARE(back->measurements[i].samples, r.session.measurements[i].samples);
         }
         QVERIFY(readAll(file).contains("length_mm,length_std_um,samples\n"));
+
+        // Stored and exported, the new values come back (schema 6), and so does an old session's absence of them.
+        auto db = storage::Database::open(path(u"assembled.sqlite"_s));
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        const auto profiles = storage::ProfileRepository(*db).list();
+        QVERIFY(profiles && !profiles->isEmpty());
+        const auto imported = storage::importSessionFile(*db, file, profiles->front().id);
+        QVERIFY2(imported, imported ? "" : qPrintable(imported.error().message));
+        const auto stored = storage::SessionRepository(*db).get(imported->sessionId);
+        QVERIFY(stored);
+        QCOMPARE(stored->clockOffsetSeconds, r.session.clockOffsetSeconds);
+        const model::MeasurementSession exported = storage::toMeasurementSession(*stored);
+        QCOMPARE(exported.clockOffsetSeconds, r.session.clockOffsetSeconds);
+        for (std::size_t i = 0; i < exported.measurements.size(); ++i) {
+            QCOMPARE(exported.measurements[i].lengthStdUm, r.session.measurements[i].lengthStdUm);
+            QCOMPARE(exported.measurements[i].samples, r.session.measurements[i].samples);
+        }
+        QCOMPARE(storage::formatSession(exported).mid(storage::formatSession(exported).indexOf("theta1_deg")),
+                 readAll(file).mid(readAll(file).indexOf("theta1_deg")));
     }
     void hardCasesAssembleWithTheirReasons()
     {

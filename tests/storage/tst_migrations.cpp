@@ -271,6 +271,16 @@ void TestMigrations::upgradesShippedV1Fixture()
             // Version 5 dropped the emptied column.
             QVERIFY(!db->run(u"SELECT notes_text FROM sessions"_s).has_value());
         }
+        if (target >= 6) {
+            // Version 6 added the optional columns of assembled sessions: NULL for the old rows.
+            auto empty = db->run(u"SELECT (SELECT count(*) FROM measurements WHERE length_std_um IS NOT NULL OR samples IS NOT NULL), "
+                                 "(SELECT count(*) FROM sessions WHERE clock_offset_s IS NOT NULL), (SELECT count(*) FROM measurements)"_s);
+            QVERIFY(empty && empty->next());
+            QCOMPARE(empty->value(0).toInt(), 0);
+            QCOMPARE(empty->value(1).toInt(), 0);
+            QVERIFY(empty->value(2).toInt() > 0);
+            empty->finish();
+        }
         if (target >= 3) {
             auto moved = db->run(u"SELECT count(*) FROM session_notes"_s);
             QVERIFY(moved && moved->next());
