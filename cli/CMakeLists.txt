@@ -7,5 +7,6 @@ add_library(hybridcal_cli STATIC
   CompensateCommands.cpp
   StoredCalibrationCommand.cpp
   StorageCommands.cpp
-  ProgramCommand.cpp)
+  ProgramCommand.cpp
+  AssembleCommands.cpp)
 target_link_libraries(hybridcal_cli PUBLIC hybridcal_core)

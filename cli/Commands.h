@@ -63,6 +63,9 @@ CommandResult runCalibrateStored(const Arguments& args);
 // Compensated programs (CompensateCommands.cpp)
 CommandInfo compensateCommand();
 CommandInfo runProgramCommand();
+// Recordings (AssembleCommands.cpp)
+CommandInfo assembleCommand();
+CommandInfo simulateRecordingsCommand();
 // Storage (StorageCommands.cpp); each takes --db FILE.sqlite|postgresql://… (default $HYBRIDCAL_DB or the app-data file)
 CommandInfo profilesCommand();
 CommandInfo importSessionCommand();

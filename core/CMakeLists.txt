@@ -15,6 +15,7 @@ add_library(hybridcal_core STATIC
   ImportJob.cpp ImportJob.h
   CompensateJob.cpp CompensateJob.h
   TraceImport.cpp TraceImport.h
+  RecordingAssembly.cpp RecordingAssembly.h
   CommandDatabase.cpp CommandDatabase.h
   CalibrationStore.cpp CalibrationStore.h
   TruthPresets.cpp TruthPresets.h)

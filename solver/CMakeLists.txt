@@ -14,5 +14,8 @@ add_library(hybridcal_solver STATIC
   MeasurementProgram.cpp MeasurementProgram.h
   Prediction.cpp Prediction.h
   ToolPathCompensation.cpp ToolPathCompensation.h
-  ToolPathRun.cpp ToolPathRun.h)
+  ToolPathRun.cpp ToolPathRun.h
+  SteadyRunDetector.cpp SteadyRunDetector.h
+  Assembly.cpp Assembly.h
+  RecordingSimulation.cpp RecordingSimulation.h)
 target_link_libraries(hybridcal_solver PUBLIC hybridcal_model PRIVATE Ceres::ceres fmt::fmt)

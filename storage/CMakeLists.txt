@@ -6,6 +6,7 @@ add_library(hybridcal_storage STATIC
   LineReader.cpp LineReader.h
   AxisProgramFile.cpp AxisProgramFile.h
   ToolPathFile.cpp ToolPathFile.h
+  RecordingFiles.cpp RecordingFiles.h
   SessionFile.cpp SessionFile.h
   TraceFile.cpp TraceFile.h
   ParameterFile.cpp ParameterFile.h

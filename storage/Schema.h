@@ -19,7 +19,9 @@ inline constexpr const char16_t* kPaperPrototypeName = u"Paper prototype (Table 
 /// each circular test's role ('before', or 'after' = verifies a calibration) so that deleting
 /// a calibration does not turn its verification tests into "before" tests; 5 drops the emptied
 /// sessions.notes_text column; 6 adds the measurement-program fields of a profile (axis letters,
-/// capture code, dwell, feed) with the spec's defaults.
+/// capture code, dwell, feed) with the spec's defaults; 7 adds the optional ball-bar standard
+/// deviation and sample count of each measurement and the clock offset of a session assembled
+/// from recordings.
 std::expected<void, StorageError> applyMigration(Database& db, int version);
 
 } // namespace hc::storage

@@ -24,3 +24,9 @@ target_link_libraries(hybridcal-bench-toolpath PRIVATE hybridcal_solver hybridca
 # Measurement programs (issue 9): a 200-pose program and the accuracy prediction.
 add_executable(hybridcal-bench-program bench_program.cpp)
 target_link_libraries(hybridcal-bench-program PRIVATE hybridcal_solver benchmark::benchmark hybridcal_options)
+
+# Assembly of a one-hour run at 1 kHz (issue 9): 3.6 M machine rows + the ball-bar log.
+add_executable(hybridcal-bench-assembly bench_assembly.cpp)
+target_link_libraries(hybridcal-bench-assembly PRIVATE hybridcal_core benchmark::benchmark hybridcal_options)
+target_compile_definitions(hybridcal-bench-assembly PRIVATE HYBRIDCAL_TEST_DATA="${HYBRIDCAL_TEST_DATA}")
+target_include_directories(hybridcal-bench-assembly PRIVATE ${CMAKE_SOURCE_DIR})
