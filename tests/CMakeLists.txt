@@ -49,6 +49,8 @@ hybridcal_add_test(cli/tst_compensate.cpp LIBS hybridcal_solver hybridcal_storag
 add_dependencies(cli_tst_compensate hybridcal)
 hybridcal_add_test(cli/tst_program.cpp LIBS hybridcal_solver hybridcal_storage)
 add_dependencies(cli_tst_program hybridcal) # runs build/bin/hybridcal program
+hybridcal_add_test(cli/tst_campaignchain.cpp)
+add_dependencies(cli_tst_campaignchain hybridcal) # plan → program → recordings → assemble → calibrate → circle
 
 # storage: every repository test runs on SQLite, and on PostgreSQL when HYBRIDCAL_TEST_PG is set.
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
