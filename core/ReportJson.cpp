@@ -136,7 +136,7 @@ QJsonObject circleJson(const solver::CircleSimulation& sim, const solver::Circle
                   {u"hysteresis_um"_s, a.hysteresis_um},
                   {u"directions"_s, directions},
                   {u"radius_mm"_s, options.radius},
-                  {u"plane"_s, u"XY"_s},
+                  {u"plane"_s, QLatin1StringView(model::planeName(options.plane))},
                   {u"centre_mm"_s, QJsonArray{options.centre.x(), options.centre.y(), options.centre.z()}},
                   {u"points_per_direction"_s, options.points},
                   {u"samples"_s, a.samples},

@@ -8,5 +8,6 @@ add_library(hybridcal_solver STATIC
   Identification.cpp Identification.h
   CircularAnalysis.cpp CircularAnalysis.h
   CircularTest.cpp CircularTest.h
+  Diagnostics.cpp Diagnostics.h
   MonteCarlo.cpp MonteCarlo.h)
 target_link_libraries(hybridcal_solver PUBLIC hybridcal_model PRIVATE Ceres::ceres fmt::fmt)

@@ -4,6 +4,7 @@
 #include "model/Units.h"
 
 #include <cmath>
+#include <random>
 
 namespace hc::solver {
 
@@ -15,6 +16,14 @@ std::string CircleOptions::validate() const
         return fmt::format("radius must be in (0, 1000] mm (got {:g})", radius);
     if (points < 8 || points > 100000)
         return fmt::format("points per direction must be between 8 and 100000 (got {})", points);
+    if (feedMmPerMin && !(*feedMmPerMin > 0 && *feedMmPerMin <= 1e6))
+        return fmt::format("the feed must be in (0, 1e6] mm/min (got {:g})", *feedMmPerMin);
+    if (!(noiseUm >= 0 && noiseUm <= 1000))
+        return fmt::format("the noise amplitude must be in [0, 1000] µm (got {:g})", noiseUm);
+    if (const std::string why = axisErrors.validate(mode); !why.empty())
+        return why;
+    if (axisErrors.hasLag() && !feedMmPerMin)
+        return "a servo lag acts through the axis rates: give the feed (--feed-mm-per-min)";
     return {};
 }
 
@@ -28,9 +37,15 @@ std::expected<CircleSimulation, SolverError> simulateCircle(const model::Machine
     CircleSimulation sim;
     sim.trace.centre = options.centre;
     sim.trace.radius = options.radius;
-    sim.trace.plane = model::TestPlane::XY;
+    sim.trace.plane = options.plane;
+    sim.trace.feed = options.feedMmPerMin;
     sim.trace.notes.emplace_back("mode", options.mode == ServoMode::Actuators ? "actuators" : "central-leg");
     sim.trace.notes.emplace_back("commands", compensation ? "compensated" : "nominal");
+    const bool axisErrors = !options.axisErrors.isZero();
+    const double feedMmPerS = options.feedMmPerMin ? *options.feedMmPerMin / 60.0 : 0.0;
+    const auto [e1, e2] = planeAxes(options.plane);
+    std::mt19937_64 rng(options.seed);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
     const int n = options.points;
     const std::size_t total = 2 * static_cast<std::size_t>(n);
     sim.trace.samples.reserve(total);
@@ -43,7 +58,7 @@ std::expected<CircleSimulation, SolverError> simulateCircle(const model::Machine
             // CCW runs 0° → 360°, CW runs back from 360° (ISO 230-4: both directions over the full circle).
             const double deg = direction == model::Direction::Ccw ? 360.0 * k / n : 360.0 * (n - k) / n;
             const double phi = deg * model::kRadPerDeg;
-            const Eigen::Vector3d q = options.centre + options.radius * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0);
+            const Eigen::Vector3d q = circlePoint(options.plane, options.centre, options.radius, phi);
             model::JointReadings command;
             Eigen::Vector3d actuators;
             if (compensation) {
@@ -72,17 +87,39 @@ std::expected<CircleSimulation, SolverError> simulateCircle(const model::Machine
                 }
                 sim.violations.insert(sim.violations.end(), violations.begin(), violations.end());
             }
+            if (axisErrors) {
+                // The axis errors act on what the controller drives: the actuators and the wrist,
+                // or the five serial axes when it servos on the central leg.
+                const auto state = commandedAxes(truth.geometry, options.plane, options.centre, options.radius, phi, options.mode);
+                if (!state)
+                    return std::unexpected(SolverError{fmt::format("at {:.2f}°: {}", deg, state.error().message)});
+                AxisVector commanded = command;
+                if (options.mode == ServoMode::Actuators)
+                    commanded.head<3>() = actuators;
+                const AxisVector delta = axisDeviation(options.axisErrors, options.mode, commanded, *state,
+                                                       direction == model::Direction::Ccw ? 1 : -1, feedMmPerS, options.radius);
+                if (options.mode == ServoMode::Actuators) {
+                    actuators += delta.head<3>();
+                    command.tail<2>() += delta.tail<2>();
+                } else {
+                    command += delta;
+                }
+            }
             const auto actual = driveMachine(truth, command, actuators, options.mode, seed);
             if (!actual)
                 return std::unexpected(SolverError{fmt::format("at {:.2f}°: {}", deg, actual.error().message)});
             seed = actual->readings.head<3>();
             // The sample in the test plane (analysis.md): the actual tool tip about the nominal
             // centre, by its own polar angle and radius, so the trace holds the in-plane path exactly.
-            const Eigen::Vector2d inPlane = (actual->tool.q - options.centre).head<2>();
+            const Eigen::Vector3d offset = actual->tool.q - options.centre;
+            const Eigen::Vector2d inPlane(offset.dot(e1), offset.dot(e2));
             double angle = std::atan2(inPlane.y(), inPlane.x()) * model::kDegPerRad;
             if (angle < 0)
                 angle += 360.0;
-            sim.trace.samples.push_back({angle, (inPlane.norm() - options.radius) / model::kMmPerUm, direction});
+            double deviation = (inPlane.norm() - options.radius) / model::kMmPerUm;
+            if (options.noiseUm > 0)
+                deviation += options.noiseUm * uniform(rng);
+            sim.trace.samples.push_back({angle, deviation, direction});
             sim.commanded.push_back(q);
             sim.actual.push_back(actual->tool.q);
         }

@@ -6,8 +6,10 @@
 #include "model/CircularTrace.h"
 #include "model/Kinematics.h"
 #include "solver/CircularAnalysis.h"
+#include "solver/Diagnostics.h"
 #include "solver/Prototype.h"
 
+#include <cstdint>
 #include <expected>
 #include <optional>
 #include <vector>
@@ -17,9 +19,16 @@ namespace hc::solver {
 struct CircleOptions {
     Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1550); ///< test centre (instrument centre ball)
     double radius = 150.0;
+    model::TestPlane plane = model::TestPlane::XY; ///< the tool stays vertical in every plane
     int points = 360;                 ///< per direction
     ServoMode mode = ServoMode::Actuators;
     bool allowOutOfStroke = false;    ///< simulation only: report instead of refusing
+    /// Axis errors (diagnostics.md §3), applied to the commanded axes before the true machine's
+    /// kinematics. Lags need a feed; backlash and cyclic errors act without one.
+    AxisErrorModel axisErrors;
+    std::optional<double> feedMmPerMin; ///< written to the trace as # feed_mm_per_min
+    double noiseUm = 0;               ///< ball-bar noise, uniform in ±a on every reading
+    std::uint64_t seed = 1;           ///< of the noise
     std::string validate() const;
 };
 
