@@ -4,6 +4,7 @@ add_library(hybridcal_cli STATIC
   Commands.cpp Commands.h
   KinematicsCommands.cpp
   CalibrationCommands.cpp
+  DiagnoseCommand.cpp
   StoredCalibrationCommand.cpp
   StorageCommands.cpp)
 target_link_libraries(hybridcal_cli PUBLIC hybridcal_core)

@@ -115,6 +115,53 @@ std::expected<solver::ErrorBounds, CommandError> errorBounds(const Arguments& ar
     return b;
 }
 
+/// `circle`'s axis errors (diagnostics.md §3), feed, pitch and noise into `o`; absent options
+/// leave the simulation exactly as without them.
+std::expected<void, CommandError> circleAxisErrors(const Arguments& args, solver::CircleOptions& o)
+{
+    auto list = [&](const QString& name, int count) -> std::expected<Eigen::VectorXd, CommandError> {
+        if (!args.has(name))
+            return Eigen::VectorXd::Zero(count);
+        return args.numbers(name, count);
+    };
+    const auto backlash = list(u"backlash"_s, 5);
+    const auto lag = list(u"lag-ms"_s, 5);
+    const auto cyclic = list(u"cyclic-um"_s, 3);
+    if (const auto e = firstError(backlash, lag, cyclic))
+        return std::unexpected(*e);
+    o.axisErrors.backlash = *backlash;
+    o.axisErrors.lagMs = *lag;
+    o.axisErrors.cyclicSinUm = *cyclic;
+    for (const QString& name : {u"feed-mm-per-min"_s, u"pitch-mm"_s, u"noise-um"_s}) {
+        if (!args.has(name))
+            continue;
+        const auto v = args.number(name);
+        if (!v)
+            return std::unexpected(v.error());
+        if (name == u"feed-mm-per-min")
+            o.feedMmPerMin = *v;
+        else if (name == u"pitch-mm")
+            o.axisErrors.pitchMm = *v;
+        else
+            o.noiseUm = *v;
+    }
+    if (args.has(u"seed"_s)) {
+        const auto seed = args.seed(u"seed"_s);
+        if (!seed)
+            return std::unexpected(seed.error());
+        o.seed = *seed;
+    }
+    return {};
+}
+
+/// A number option without a default: absent means "not given" (the simulation without it).
+OptionSpec optionalReal(const QString& name, const QString& valueName, const QString& description, double min, double max)
+{
+    OptionSpec o = realOption(name, valueName, description, 0, min, max);
+    o.defaultValue.clear();
+    return o;
+}
+
 QString errorsLabel(const QString& errors) { return errors == u"paper" || errors == u"random" ? errors : QFileInfo(errors).fileName(); }
 
 } // namespace
@@ -319,9 +366,18 @@ static CommandResult runCircle(const Arguments& args)
     o.points = *points;
     o.mode = servoMode(args);
     o.allowOutOfStroke = args.has(u"allow-out-of-stroke"_s);
-    const auto sim = solver::simulateCircle(*truth, compensation ? &*compensation : nullptr, o);
+    const QString plane = args.value(u"plane"_s);
+    o.plane = plane == u"YZ" ? model::TestPlane::YZ : plane == u"ZX" ? model::TestPlane::ZX : model::TestPlane::XY;
+    if (const auto axisErrors = circleAxisErrors(args, o); !axisErrors)
+        return std::unexpected(axisErrors.error());
+    if (const std::string why = o.validate(); !why.empty())
+        return std::unexpected(CommandError{QString::fromStdString(why)});
+    auto sim = solver::simulateCircle(*truth, compensation ? &*compensation : nullptr, o);
     if (!sim)
         return std::unexpected(solverError(sim.error()));
+    // What `diagnose` needs besides the feed: the pitch the cyclic error was simulated with.
+    if (args.has(u"pitch-mm"_s))
+        sim->trace.notes.emplace_back("pitch_mm", numberText(o.axisErrors.pitchMm).toStdString());
     if (args.has(u"out"_s))
         if (const auto written = storage::writeTraceFile(args.value(u"out"_s), sim->trace); !written)
             return std::unexpected(CommandError{written.error().toString()});
@@ -401,7 +457,16 @@ CommandInfo circleCommand()
                          realOption(u"radius"_s, u"mm"_s, u"circle radius"_s, o.radius, 10, 1000),
                          integerOption(u"points"_s, u"N"_s, u"points per direction"_s, o.points, 8, 100000), modeOption(),
                          valueOption(u"out"_s, u"trace.csv"_s, u"also write the ball-bar trace"_s),
-                         flagOption(u"allow-out-of-stroke"_s, u"run a circle that leaves the strokes or wrist limits, and report them"_s)}},
+                         flagOption(u"allow-out-of-stroke"_s, u"run a circle that leaves the strokes or wrist limits, and report them"_s),
+                         choiceOption(u"plane"_s, {u"XY"_s, u"YZ"_s, u"ZX"_s}, u"test plane through the centre (the tool stays vertical)"_s),
+                         optionalReal(u"feed-mm-per-min"_s, u"v"_s, u"feed along the circle (written to the trace; lags need it)"_s, 1e-3, 1e6),
+                         valueOption(u"backlash"_s, u"b1,..,b5"_s,
+                                     u"backlash per axis: µm for d1 d2 d3 (t3), arc seconds for the angles (θ1 θ2 θ4 θ5)"_s),
+                         valueOption(u"lag-ms"_s, u"l1,..,l5"_s, u"servo lag per axis (ms; needs --feed-mm-per-min)"_s),
+                         valueOption(u"cyclic-um"_s, u"k1,k2,k3"_s, u"cyclic screw error k^s of d1 d2 d3 (µm, actuator mode)"_s),
+                         optionalReal(u"pitch-mm"_s, u"P"_s, u"actuator screw pitch of the cyclic error (mm; default 10)"_s, 1e-3, 1000),
+                         optionalReal(u"noise-um"_s, u"a"_s, u"ball-bar noise, uniform in ±a (µm; default 0)"_s, 0, 1000),
+                         valueOption(u"seed"_s, u"N"_s, u"random seed of the noise"_s, u"1"_s)}},
             &runCircle};
 }
 

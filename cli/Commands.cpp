@@ -21,7 +21,7 @@ QList<CommandInfo>& mutableTable()
 {
     static QList<CommandInfo> table{
         forwardKinematicsCommand(), inverseKinematicsCommand(), simulateCommand(), calibrateCommand(),
-        circleCommand(), monteCarloCommand(), profilesCommand(), importSessionCommand(),
+        circleCommand(), monteCarloCommand(), diagnoseCommand(), profilesCommand(), importSessionCommand(),
         sessionsCommand(), exportSessionCommand(), importTraceCommand(),
     };
     return table;

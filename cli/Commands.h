@@ -45,6 +45,8 @@ CommandInfo simulateCommand();
 CommandInfo calibrateCommand();
 CommandInfo circleCommand();
 CommandInfo monteCarloCommand();
+// Diagnostics (DiagnoseCommand.cpp)
+CommandInfo diagnoseCommand();
 std::expected<solver::IdentificationOptions, CommandError> identificationOptions(const Arguments& args);
 /// Calibrate `repeat` times; the stages' solve_seconds become the medians.
 solver::CalibrationSummary calibrateRepeated(const model::MachineGeometry& geometry, const model::MeasurementSession& session,

@@ -168,4 +168,73 @@ QJsonObject monteCarloJson(const solver::MonteCarloSummary& s)
                        {u"message"_s, qs(s.message)}};
 }
 
+namespace {
+
+QJsonValue optionalNumber(const std::optional<double>& v) { return v ? number(*v) : QJsonValue(QJsonValue::Null); }
+
+/// `stem_unit`, `stem_sigma_unit` and, when null, `stem_reason`.
+void insertFigure(QJsonObject& o, const QString& stem, const QString& unit, const solver::DiagnosticFigure& f)
+{
+    o.insert(stem + u'_' + unit, optionalNumber(f.value));
+    o.insert(stem + u"_sigma_"_s + unit, optionalNumber(f.sigma));
+    if (!f.value)
+        o.insert(stem + u"_reason"_s, qs(f.reason));
+}
+
+/// A pair of figures as two arrays (value, sigma) and the reason of the first null one.
+void insertFigurePair(QJsonObject& o, const QString& stem, const QString& unit, const std::array<solver::DiagnosticFigure, 2>& f)
+{
+    o.insert(stem + u'_' + unit, QJsonArray{optionalNumber(f[0].value), optionalNumber(f[1].value)});
+    o.insert(stem + u"_sigma_"_s + unit, QJsonArray{optionalNumber(f[0].sigma), optionalNumber(f[1].sigma)});
+    for (const auto& x : f)
+        if (!x.value) {
+            o.insert(stem + u"_reason"_s, qs(x.reason));
+            break;
+        }
+}
+
+} // namespace
+
+QJsonObject diagnosticsJson(const solver::TraceDiagnostics& d, const model::CircularTrace& trace)
+{
+    const solver::PlaneDiagnostics& p = d.plane;
+    QJsonObject plane;
+    insertFigure(plane, u"radius_deviation"_s, u"um"_s, p.radiusDeviationUm);
+    insertFigurePair(plane, u"centre_offset"_s, u"um"_s, p.centreOffsetUm);
+    insertFigure(plane, u"squareness"_s, u"um_per_m"_s, p.squarenessUmPerM);
+    insertFigure(plane, u"scale_mismatch"_s, u"um_per_m"_s, p.scaleMismatchUmPerM);
+    insertFigurePair(plane, u"backlash"_s, u"um"_s, p.backlashUm);
+    insertFigure(plane, u"servo_mismatch"_s, u"ms"_s, p.servoMismatchMs);
+    // Without a feed the mismatch stays in µm (g itself).
+    if (!p.servoMismatchMs.value) {
+        plane.insert(u"servo_mismatch_um"_s, optionalNumber(p.servoMismatchUm.value));
+        plane.insert(u"servo_mismatch_sigma_um"_s, optionalNumber(p.servoMismatchUm.sigma));
+    }
+    plane.insert(u"residual_rms_um"_s, QJsonObject{{u"S"_s, p.residualRmsSUm}, {u"D"_s, p.residualRmsDUm}});
+
+    QJsonObject axes;
+    for (const solver::AxisDiagnostics& a : d.axes) {
+        QJsonObject o;
+        insertFigure(o, u"backlash"_s, a.angle ? u"arcsec"_s : u"um"_s, a.backlash);
+        insertFigure(o, u"lag"_s, u"ms"_s, a.lagMs);
+        if (a.cyclicApplies)
+            insertFigure(o, u"cyclic"_s, u"um"_s, a.cyclicUm);
+        axes.insert(qs(a.name), o);
+    }
+    QJsonObject test{{u"plane"_s, QLatin1StringView(model::planeName(trace.plane))},
+                     {u"radius_mm"_s, trace.radius},
+                     {u"centre_mm"_s, QJsonArray{trace.centre.x(), trace.centre.y(), trace.centre.z()}},
+                     {u"mode"_s, d.mode == solver::ServoMode::Actuators ? u"actuators"_s : u"central-leg"_s},
+                     {u"samples"_s, static_cast<qint64>(trace.samples.size())},
+                     {u"grid_angles"_s, static_cast<qint64>(d.gridDeg.size())},
+                     {u"span_deg"_s, d.spanDeg},
+                     {u"feed_mm_per_min"_s, optionalNumber(d.feedMmPerMin)},
+                     {u"pitch_mm"_s, d.pitchMm},
+                     {u"lag_relative_to"_s, qs(d.axes[static_cast<std::size_t>(d.lagReference)].name)}};
+    return QJsonObject{{u"plane"_s, plane},
+                       {u"axes"_s, axes},
+                       {u"residual_rms_um"_s, QJsonObject{{u"S"_s, d.residualRmsSUm}, {u"D"_s, d.residualRmsDUm}}},
+                       {u"test"_s, test}};
+}
+
 } // namespace hc::core

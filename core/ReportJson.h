@@ -4,6 +4,7 @@
 // (CalibrationRecord::reportJson) and the UI's exports.
 
 #include "solver/CircularTest.h"
+#include "solver/Diagnostics.h"
 #include "solver/Identification.h"
 #include "solver/MonteCarlo.h"
 #include "solver/Planning.h"
@@ -18,5 +19,9 @@ QJsonObject calibrationReportJson(const solver::CalibrationSummary& summary);
 QJsonObject circleJson(const solver::CircleSimulation& simulation, const solver::CircleOptions& options);
 QJsonObject observabilityJson(const solver::ObservabilityIndices& indices);
 QJsonObject monteCarloJson(const solver::MonteCarloSummary& summary);
+/// The `diagnose` output of diagnostics.md §2: {"plane": {…}, "axes": {"d1": {…}, …},
+/// "residual_rms_um": {"S", "D"}} plus the test conditions ("test"). A null figure carries its
+/// reason beside it (`…_reason`).
+QJsonObject diagnosticsJson(const solver::TraceDiagnostics& diagnostics, const model::CircularTrace& trace);
 
 } // namespace hc::core

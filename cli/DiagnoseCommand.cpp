@@ -1,0 +1,94 @@
+// `hybridcal diagnose T.csv` (diagnostics.md): plane and machine-axis diagnostics of a trace.
+
+#include "cli/Commands.h"
+
+#include "core/ReportJson.h"
+#include "solver/Diagnostics.h"
+#include "storage/Database.h"
+#include "storage/Importers.h"
+#include "storage/ProfileRepository.h"
+#include "storage/TraceFile.h"
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::cli {
+
+namespace {
+
+/// A trace's `# name: value` note, if it has one.
+std::optional<std::string> note(const model::CircularTrace& trace, const std::string& name)
+{
+    for (const auto& [key, value] : trace.notes)
+        if (key == name)
+            return value;
+    return std::nullopt;
+}
+
+CommandResult runDiagnose(const Arguments& args)
+{
+    if (args.positionals().size() != 1)
+        return std::unexpected(CommandError{u"give one trace file: diagnose T.csv"_s});
+    if (args.has(u"db"_s) && !args.has(u"profile"_s))
+        return std::unexpected(CommandError{u"--db goes with --profile NAME (the machine the trace was measured on)"_s});
+    const QString path = args.positionals().front();
+    const auto trace = storage::readTraceFile(path);
+    if (!trace)
+        return std::unexpected(CommandError{trace.error().toString()});
+
+    solver::DiagnosticsOptions options;
+    const auto mode = note(*trace, "mode");
+    if (mode && *mode == "central-leg")
+        options.mode = solver::ServoMode::CentralLeg;
+    else if (mode && *mode != "actuators")
+        return std::unexpected(CommandError{
+            u"%1: '# mode: %2' is neither actuators nor central-leg"_s.arg(path, QString::fromStdString(*mode).left(60))});
+    if (args.has(u"pitch-mm"_s)) {
+        const auto pitch = args.number(u"pitch-mm"_s);
+        if (!pitch)
+            return std::unexpected(pitch.error());
+        options.pitchMm = *pitch;
+    } else if (const auto pitch = note(*trace, "pitch_mm")) {
+        bool ok = false;
+        options.pitchMm = QString::fromStdString(*pitch).toDouble(&ok);
+        if (!ok || !(options.pitchMm > 0) || !std::isfinite(options.pitchMm))
+            return std::unexpected(CommandError{
+                u"%1: '# pitch_mm: %2' is not a positive pitch in mm"_s.arg(path, QString::fromStdString(*pitch).left(60))});
+    }
+    if (args.has(u"profile"_s)) {
+        const QString name = args.value(u"profile"_s);
+        const QString location = args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation();
+        if (auto known = storage::checkImportProfile(location, name); !known)
+            return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
+        auto db = openDatabase(args, core::DatabaseCreation::MayCreate);
+        if (!db)
+            return std::unexpected(db.error());
+        const auto profile = storage::ProfileRepository(*db).findByName(name);
+        if (!profile)
+            return std::unexpected(storageFailure(profile.error()));
+        options.geometry = profile->geometry;
+    }
+    const auto diagnostics = solver::diagnoseTrace(*trace, options);
+    if (!diagnostics)
+        return std::unexpected(CommandError{u"%1: %2"_s.arg(path, QString::fromStdString(diagnostics.error().message)), 1});
+    return core::diagnosticsJson(*diagnostics, *trace);
+}
+
+} // namespace
+
+CommandInfo diagnoseCommand()
+{
+    return {{.name = u"diagnose"_s,
+             .summary = u"plane and machine-axis diagnostics of a circular-test trace: backlash, servo lag, cyclic error with 1σ"_s,
+             .positional = u"T.csv"_s,
+             .details = u"Both directions on a 1° grid; the machine's five axes along the commanded circle on the profile's geometry "
+                        u"(nominal without --profile), in the trace's servo mode (# mode). A figure the test cannot see is null "
+                        u"with its reason. A trace the fit cannot trust (one direction, samples over 5° apart, a common arc under "
+                        u"180°) is refused with exit 1."_s,
+             .options = {valueOption(u"profile"_s, u"NAME"_s, u"the machine profile whose geometry the trace was measured on"_s),
+                         databaseOption(),
+                         realOption(u"pitch-mm"_s, u"P"_s, u"actuator screw pitch of the cyclic error (else # pitch_mm of the trace)"_s,
+                                    10.0, 1e-3, 1000)}},
+            &runDiagnose};
+}
+
+} // namespace hc::cli
