@@ -38,6 +38,8 @@ hybridcal_add_test(cli/tst_commandtables.cpp LIBS hybridcal_app)
 add_dependencies(cli_tst_commandtables hybridcal) # runs build/bin/hybridcal against the tables it links
 hybridcal_add_test(cli/tst_outputs.cpp)
 add_dependencies(cli_tst_outputs hybridcal) # runs build/bin/hybridcal onto a full disk, FIFOs and folders
+hybridcal_add_test(cli/tst_diagnose.cpp LIBS hybridcal_storage)
+add_dependencies(cli_tst_diagnose hybridcal) # runs circle and diagnose as a user does
 
 # storage: every repository test runs on SQLite, and on PostgreSQL when HYBRIDCAL_TEST_PG is set.
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
