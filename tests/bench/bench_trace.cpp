@@ -5,11 +5,12 @@
 // writes, 100 000 samples per direction on the paper's prototype. Measured: the ISO 230-4
 // analysis alone (least-squares circles, minimum zone, hysteresis), the minimum zone alone,
 // and the whole import of the file as `hybridcal import-trace` runs it (read, validate,
-// SHA-256, analyse, store in SQLite).
+// SHA-256, analyse, store in SQLite); and `hybridcal diagnose` of the same trace (issue 11).
 
 #include "core/TraceImport.h"
 #include "solver/CircularAnalysis.h"
 #include "solver/CircularTest.h"
+#include "solver/Diagnostics.h"
 #include "solver/Prototype.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
@@ -82,6 +83,20 @@ void analyseTrace200k(benchmark::State& state)
     state.counters["samples"] = static_cast<double>(t.samples.size());
 }
 
+/// `hybridcal diagnose` without the file read: both directions onto the 1° grid, the plane fits
+/// and the machine-axis fits along the commanded circle (issue 11: well under a second).
+void diagnoseTrace200k(benchmark::State& state)
+{
+    const model::CircularTrace& t = trace();
+    for (auto _ : state) {
+        auto diagnostics = solver::diagnoseTrace(t);
+        if (!diagnostics)
+            state.SkipWithError(diagnostics.error().message.c_str());
+        benchmark::DoNotOptimize(diagnostics);
+    }
+    state.counters["samples"] = static_cast<double>(t.samples.size());
+}
+
 /// The minimum zone of one direction (100 000 points) from its least-squares centre.
 void minimumZone100k(benchmark::State& state)
 {
@@ -126,6 +141,7 @@ void importTrace200kWhole(benchmark::State& state)
 } // namespace
 
 BENCHMARK(analyseTrace200k)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(diagnoseTrace200k)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(minimumZone100k)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(importTrace200kWhole)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
