@@ -818,6 +818,43 @@ std::expected<TraceDiagnostics, SolverError> diagnoseTrace(const model::Circular
                                               : 0.5 * (vss + vcc);
         axis.cyclicUm = {amplitude, std::sqrt(std::max(0.0, variance)), {}};
     }
+    // Signatures of the fitted axis effects on the whole grid.
+    const auto n = static_cast<std::size_t>(rows);
+    EffectSignature all{"all axis effects", std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+    bool anyEffect = false;
+    auto addSignature = [&](std::string name, const std::vector<std::pair<const Eigen::VectorXd*, double>>& terms, bool onD) {
+        EffectSignature sig{std::move(name), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+        for (const auto& [column, coefficient] : terms)
+            for (std::size_t k = 0; k < n; ++k) {
+                const double v = coefficient * (*column)[static_cast<Eigen::Index>(k)];
+                sig.ccw[k] += v;
+                sig.cw[k] += onD ? -v : v;
+            }
+        for (std::size_t k = 0; k < n; ++k) {
+            all.ccw[k] += sig.ccw[k];
+            all.cw[k] += sig.cw[k];
+        }
+        anyEffect = true;
+        result.signatures.push_back(std::move(sig));
+    };
+    if (fd.fit.ok)
+        for (std::size_t j = 0; j < dColumns.size(); ++j)
+            if (fd.at[j] >= 0)
+                addSignature(dLabels[j].substr(4), {{dColumns[j], fd.fit.coefficients[fd.at[j]]}}, true); // without "the "
+    if (fs.fit.ok)
+        for (std::size_t j = 0; j + 1 < cyclicColumns.size(); j += 2) {
+            const int js = fs.at[kNuisance + j], jc = fs.at[kNuisance + j + 1];
+            std::vector<std::pair<const Eigen::VectorXd*, double>> terms;
+            if (js >= 0)
+                terms.emplace_back(cyclicColumns[j], fs.fit.coefficients[js]);
+            if (jc >= 0)
+                terms.emplace_back(cyclicColumns[j + 1], fs.fit.coefficients[jc]);
+            if (!terms.empty())
+                addSignature(sLabels[kNuisance + j].substr(4), terms, false);
+        }
+    if (anyEffect)
+        result.signatures.push_back(std::move(all));
+
     result.residualRmsSUm = fs.fit.ok ? fs.fit.rms : result.plane.residualRmsSUm;
     if (fs.fit.ok)
         result.residualS.assign(fs.fit.residuals.begin(), fs.fit.residuals.end());

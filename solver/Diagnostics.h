@@ -113,6 +113,13 @@ struct DiagnosticsOptions {
     std::string validate() const;
 };
 
+/// What one fitted effect adds to each direction's reading on the grid (µm): the fitted column
+/// times its coefficient, with the sign of the direction for the effects on D.
+struct EffectSignature {
+    std::string name;          ///< "backlash of d2", "cyclic error of d1", "all axis effects"
+    std::vector<double> ccw, cw;
+};
+
 struct TraceDiagnostics {
     PlaneDiagnostics plane;
     std::array<AxisDiagnostics, 5> axes;
@@ -126,7 +133,11 @@ struct TraceDiagnostics {
     std::vector<double> S, D;     ///< ½(r_ccw + r_cw), ½(r_ccw − r_cw) on the grid (µm)
     double residualRmsSUm = 0;    ///< of the machine-axis fits
     double residualRmsDUm = 0;
-    std::vector<double> residualS, residualD; ///< of the machine-axis fits on the grid (µm)
+    std::vector<double> residualS, residualD; ///< of the machine-axis fits on the grid (NaN: row left out)
+    /// The fitted axis effects, one per axis figure that was fitted, then all of them together
+    /// (last; absent when no axis effect was fitted). The trace with the axis effects removed
+    /// is S ± D minus the last.
+    std::vector<EffectSignature> signatures;
 };
 
 /// Diagnose a trace: both directions on the common 1° grid, the plane fits (§1) and the

@@ -162,6 +162,7 @@ private slots:
     void nullsWhereTheTestCannotSee();
     void withoutFeed();
     void sensitivitiesMatchFiniteDifferences();
+    void axisEffectsRemoved();
     void refusals_data();
     void refusals();
     void simulationRefusals();
@@ -471,6 +472,41 @@ void TestDiagnostics::sensitivitiesMatchFiniteDifferences()
             }
         }
     }
+}
+
+void TestDiagnostics::axisEffectsRemoved()
+{
+    // The trace with the fitted axis effects removed (what the machine would draw once they
+    // were fixed) diagnoses to no axis effect; each signature is one figure's share.
+    Scenario s;
+    s.errors = errorSet(u"all"_qs, ServoMode::Actuators);
+    const auto d = diagnose(simulate(s), ServoMode::Actuators);
+    QVERIFY(!d.signatures.empty());
+    const solver::EffectSignature& all = d.signatures.back();
+    QCOMPARE(all.name, std::string("all axis effects"));
+    QCOMPARE(d.signatures.size(), std::size_t(3 + 2 + 3 + 1)); // backlash d1..d3, lag d2 d3, cyclic d1..d3, all
+    QCOMPARE(d.signatures.front().name, std::string("backlash of d1"));
+    const std::size_t n = d.gridDeg.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        double sum = 0;
+        for (std::size_t j = 0; j + 1 < d.signatures.size(); ++j)
+            sum += d.signatures[j].ccw[k];
+        QVERIFY(std::abs(sum - all.ccw[k]) < 1e-9);
+    }
+    CircularTrace fixed;
+    fixed.feed = 1000.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        fixed.samples.push_back({d.gridDeg[k], d.S[k] + d.D[k] - all.ccw[k], Direction::Ccw});
+        fixed.samples.push_back({d.gridDeg[k], d.S[k] - d.D[k] - all.cw[k], Direction::Cw});
+    }
+    const auto again = diagnose(fixed, ServoMode::Actuators);
+    for (int a = 0; a < 3; ++a) {
+        const auto& axis = again.axes[static_cast<std::size_t>(a)];
+        QVERIFY2(std::abs(*axis.backlash.value) < 0.1, axis.name.c_str());
+        QVERIFY2(std::abs(*axis.lagMs.value) < 0.02, axis.name.c_str());
+        QVERIFY2(*axis.cyclicUm.value < 0.05, axis.name.c_str());
+    }
+    QVERIFY(again.residualRmsDUm <= d.residualRmsDUm + 1e-9);
 }
 
 void TestDiagnostics::refusals_data()
