@@ -2,6 +2,7 @@
 add_library(hybridcal_ui STATIC
   PolarDeviationPlot.cpp PolarDeviationPlot.h
   CircularFiguresModel.cpp CircularFiguresModel.h
+  DiagnosticsModel.cpp DiagnosticsModel.h
   CircularReportPdf.cpp CircularReportPdf.h
   CircularReportViewer.cpp CircularReportViewer.h
   wizard/CalibrationWizard.cpp wizard/CalibrationWizard.h

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "solver/CircularAnalysis.h"
+#include "solver/Diagnostics.h"
 #include "storage/Records.h"
 
 #include <QAbstractTableModel>
@@ -10,10 +11,13 @@
 
 namespace hc::ui {
 
-/// A circular test as the report viewer shows it: the stored record and its ISO 230-4 analysis.
+/// A circular test as the report viewer shows it: the stored record, its ISO 230-4 analysis and
+/// its diagnostics.
 struct CircularReportEntry {
     storage::CircularTestRecord record;
     solver::CircularAnalysis analysis;
+    std::optional<solver::TraceDiagnostics> diagnostics; ///< diagnostics.md; absent when the trace cannot be diagnosed
+    QString diagnosticsError;                            ///< why not
 };
 
 /// The figures table of the report viewer: one row per ISO 230-4 figure or test condition, one

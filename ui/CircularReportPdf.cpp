@@ -1,5 +1,7 @@
 #include "ui/CircularReportPdf.h"
 
+#include "ui/DiagnosticsModel.h"
+
 #include "ui/PolarDeviationPlot.h"
 
 #include "storage/AtomicFile.h"
@@ -101,6 +103,34 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
             painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth - int(px), rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
                              model.cellText(r, c));
         y += rowHeight;
+    }
+
+    // Diagnostics table (diagnostics.md): the same columns, on a new page when it does not fit.
+    {
+        DiagnosticsModel diagnostics;
+        diagnostics.setEntries(content.entries);
+        y += int(4 * px);
+        h = font(10, true);
+        if (y + (diagnostics.rowCount() + 2) * rowHeight > page.height()) {
+            writer.newPage();
+            y = 0;
+        }
+        painter.drawText(QRect(0, y, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter, CircularReportPdfText::tr("Diagnostics (1σ)"));
+        for (int c = 0; c < columns; ++c)
+            painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
+                             diagnostics.headerData(c, Qt::Horizontal).toString());
+        y += rowHeight;
+        painter.drawLine(QLineF(0, y, page.width(), y));
+        font(9, false);
+        for (int r = 0; r < diagnostics.rowCount(); ++r) {
+            if (r % 2 == 1)
+                painter.fillRect(QRect(0, y, page.width(), rowHeight), QColor(242, 242, 242));
+            painter.drawText(QRect(int(px), y, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter, diagnostics.rowName(r));
+            for (int c = 0; c < columns; ++c)
+                painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth - int(px), rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
+                                 diagnostics.cellText(r, c));
+            y += rowHeight;
+        }
     }
 
     if (!content.calibrationSummary.isEmpty()) {

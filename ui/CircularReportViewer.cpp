@@ -3,6 +3,7 @@
 #include "solver/CircularAnalysis.h"
 #include "storage/Importers.h"
 #include "ui/CircularReportPdf.h"
+#include "ui/DiagnosticsModel.h"
 #include "ui/Icons.h"
 #include "ui/PolarDeviationPlot.h"
 
@@ -24,6 +25,8 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
@@ -34,11 +37,24 @@ std::expected<CircularReportEntry, QString> makeReportEntry(const storage::Circu
     if (!analysis)
         return std::unexpected(QCoreApplication::translate("hc::ui::CircularReportViewer", "%1: %2")
                                    .arg(record.label, QString::fromStdString(analysis.error().message)));
-    return CircularReportEntry{record, *analysis};
+    CircularReportEntry entry{record, *analysis, std::nullopt, {}};
+    // The diagnostics (diagnostics.md) on the nominal geometry, in the trace's servo mode.
+    solver::DiagnosticsOptions options;
+    options.mode = record.mode == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
+    for (const auto& [key, value] : record.trace.notes)
+        if (key == "pitch_mm")
+            if (const double pitch = QString::fromStdString(value).toDouble(); pitch > 0 && std::isfinite(pitch))
+                options.pitchMm = pitch;
+    if (auto diagnostics = solver::diagnoseTrace(record.trace, options))
+        entry.diagnostics = std::move(*diagnostics);
+    else
+        entry.diagnosticsError = QString::fromStdString(diagnostics.error().message);
+    return entry;
 }
 
 CircularReportViewer::CircularReportViewer(QWidget* parent)
-    : QWidget(parent), m_plot(new PolarDeviationPlot(this)), m_figures(new CircularFiguresModel(this))
+    : QWidget(parent), m_plot(new PolarDeviationPlot(this)), m_figures(new CircularFiguresModel(this)),
+      m_diagnostics(new DiagnosticsModel(this))
 {
     auto* toolbar = new QToolBar(this);
     toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
@@ -74,6 +90,17 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     m_table->setAlternatingRowColors(true);
     m_table->setSelectionMode(QAbstractItemView::NoSelection);
 
+    m_diagnosticsTable = new QTableView(this);
+    m_diagnosticsTable->setModel(m_diagnostics);
+    m_diagnosticsTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_diagnosticsTable->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    m_diagnosticsTable->verticalHeader()->setDefaultSectionSize(m_diagnosticsTable->fontMetrics().height() + 6);
+    m_diagnosticsTable->setWordWrap(false);
+    m_diagnosticsTable->setAlternatingRowColors(true);
+    m_diagnosticsTable->setSelectionMode(QAbstractItemView::NoSelection);
+    m_diagnosticsTable->setToolTip(tr("Backlash, servo lag and cyclic error of the plane and of the machine's five axes, with 1σ; "
+                                      "a figure the test cannot see shows — (its tooltip says why)"));
+
     auto* side = new QWidget(this);
     auto* sideLayout = new QVBoxLayout(side);
     sideLayout->setContentsMargins(0, 0, 0, 0);
@@ -81,6 +108,8 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(m_list, 1);
     sideLayout->addWidget(new QLabel(tr("ISO 230-4 figures and test conditions"), side));
     sideLayout->addWidget(m_table, 4);
+    sideLayout->addWidget(new QLabel(tr("Diagnostics: plane and machine axes (1σ)"), side));
+    sideLayout->addWidget(m_diagnosticsTable, 4);
 
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->addWidget(m_plot);
@@ -217,6 +246,7 @@ void CircularReportViewer::refresh()
         labels << e.record.label;
     m_plot->setTitle(labels.isEmpty() ? tr("Circular test") : tr("Circular test: %1").arg(labels.join(tr(" vs "))));
     m_figures->setEntries(shown);
+    m_diagnostics->setEntries(shown);
     const bool any = !shown.isEmpty();
     m_exportPngAction->setEnabled(any);
     m_exportPdfAction->setEnabled(any);

@@ -16,6 +16,7 @@ class QTableView;
 
 namespace hc::ui {
 
+class DiagnosticsModel;
 class PolarDeviationPlot;
 
 /// Analyse a stored or imported test for display (ISO 230-4 figures).
@@ -53,6 +54,7 @@ public:
 
     PolarDeviationPlot* plot() const { return m_plot; }
     CircularFiguresModel* figuresModel() const { return m_figures; }
+    DiagnosticsModel* diagnosticsModel() const { return m_diagnostics; }
     QCheckBox* centreToggle() const { return m_centreToggle; }
     QAction* importAction() const { return m_importAction; }
     QAction* exportPngAction() const { return m_exportPngAction; }
@@ -77,6 +79,8 @@ private:
     PolarDeviationPlot* m_plot = nullptr;
     CircularFiguresModel* m_figures = nullptr;
     QTableView* m_table = nullptr;
+    DiagnosticsModel* m_diagnostics = nullptr;
+    QTableView* m_diagnosticsTable = nullptr;
     QListWidget* m_list = nullptr;
     QCheckBox* m_centreToggle = nullptr;
     QDoubleSpinBox* m_scale = nullptr;

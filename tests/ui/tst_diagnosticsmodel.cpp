@@ -1,0 +1,105 @@
+// The diagnostics table of the circular-test viewer and its PDF (issue 11).
+
+#include "solver/CircularTest.h"
+#include "ui/CircularReportViewer.h"
+#include "ui/DiagnosticsModel.h"
+
+#include <QAbstractItemModelTester>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace hc;
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+storage::CircularTestRecord simulatedTest(const QString& label, solver::ServoMode mode)
+{
+    const model::Machine truth{model::MachineGeometry{}, solver::paperErrors(1)};
+    solver::CircleOptions o;
+    o.mode = mode;
+    o.feedMmPerMin = 1000;
+    o.axisErrors.backlash << 3, -2, 4, 0, 0;
+    o.axisErrors.lagMs << 0.5, 1.0, -0.5, 0, 0;
+    o.noiseUm = 0.5;
+    const auto sim = solver::simulateCircle(truth, nullptr, o);
+    if (!sim)
+        qFatal("%s", sim.error().message.c_str());
+    storage::CircularTestRecord r;
+    r.label = label;
+    r.mode = mode == solver::ServoMode::Actuators ? u"actuators"_s : u"central-leg"_s;
+    r.trace = sim->trace;
+    return r;
+}
+
+int rowOf(const ui::DiagnosticsModel& model, const QString& name)
+{
+    for (int r = 0; r < model.rowCount(); ++r)
+        if (model.rowName(r) == name)
+            return r;
+    return -1;
+}
+
+} // namespace
+
+class TestDiagnosticsModel final : public QObject {
+    Q_OBJECT
+private slots:
+    void tableOfTheViewer()
+    {
+        ui::CircularReportViewer viewer;
+        QAbstractItemModelTester tester(viewer.diagnosticsModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QVERIFY(viewer.setTests({simulatedTest(u"before"_s, solver::ServoMode::Actuators),
+                                 simulatedTest(u"central"_s, solver::ServoMode::CentralLeg)}));
+        const ui::DiagnosticsModel& m = *viewer.diagnosticsModel();
+        QCOMPARE(m.columnCount(), 2);
+        QCOMPARE(m.headerData(1, Qt::Horizontal).toString(), u"central"_s);
+        // The rows are named by the axes of both modes.
+        const int backlash1 = rowOf(m, u"Backlash of d1 / θ1"_s);
+        QVERIFY(backlash1 >= 0);
+        const QString cell = m.cellText(backlash1, 0);
+        QVERIFY2(cell.contains(u"±"_s) && cell.endsWith(u"µm"_s), qPrintable(cell));
+        QVERIFY2(std::abs(QLocale().toDouble(cell.section(u' ', 0, 0)) - 3.0) < 0.3, qPrintable(cell));
+        QVERIFY2(m.cellText(backlash1, 1).endsWith(u"″"_s), qPrintable(m.cellText(backlash1, 1)));
+        // The wrist cannot be seen on this circle: a dash, and the tooltip says why.
+        const int wrist = rowOf(m, u"Backlash of θ4"_s);
+        QVERIFY(wrist >= 0);
+        QCOMPARE(m.cellText(wrist, 0), u"—"_s);
+        const QString why = m.data(m.index(wrist, 0), Qt::ToolTipRole).toString();
+        QVERIFY2(why.startsWith(u"no reversal"_s), qPrintable(why));
+        // Cyclic errors only for d1..d3 of the actuator-mode test.
+        const int cyclic = rowOf(m, u"Cyclic error of d1 / θ1"_s);
+        QVERIFY(cyclic >= 0);
+        QVERIFY(m.cellText(cyclic, 0).contains(u"±"_s));
+        QVERIFY(m.cellText(cyclic, 1).isEmpty());
+        const int lag2 = rowOf(m, u"Servo lag of d2 / θ2 (relative)"_s);
+        QVERIFY(lag2 >= 0);
+        QVERIFY2(std::abs(QLocale().toDouble(m.cellText(lag2, 0).section(u' ', 0, 0)) - 0.5) < 0.15, qPrintable(m.cellText(lag2, 0)));
+        QVERIFY(m.cellText(ui::DiagnosticsModel::ServoMismatch, 0).endsWith(u"ms"_s));
+
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(u"report.pdf"_s);
+        const auto written = viewer.exportPdf(pdf);
+        QVERIFY2(written, qPrintable(written ? QString() : written.error()));
+        QVERIFY(QFile(pdf).size() > 1000);
+    }
+
+    void traceThatCannotBeDiagnosed()
+    {
+        // One direction: the ISO figures remain, the diagnostics say why they are missing.
+        storage::CircularTestRecord r = simulatedTest(u"ccw"_s, solver::ServoMode::Actuators);
+        std::erase_if(r.trace.samples, [](const auto& s) { return s.direction == model::Direction::Cw; });
+        const auto entry = ui::makeReportEntry(r);
+        QVERIFY(entry);
+        QVERIFY(!entry->diagnostics);
+        QVERIFY(entry->diagnosticsError.contains(u"both directions"_s));
+        ui::DiagnosticsModel m;
+        m.setEntries({*entry});
+        QCOMPARE(m.cellText(0, 0), u"not diagnosed"_s);
+        QVERIFY(m.data(m.index(0, 0), Qt::ToolTipRole).toString().contains(u"both directions"_s));
+    }
+};
+
+QTEST_MAIN(TestDiagnosticsModel)
+#include "tst_diagnosticsmodel.moc"

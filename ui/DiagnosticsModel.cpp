@@ -1,0 +1,167 @@
+#include "ui/DiagnosticsModel.h"
+
+#include <QLocale>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+namespace {
+
+QString displayAxisName(const std::string& name)
+{
+    QString n = QString::fromStdString(name);
+    n.replace(u"theta"_s, u"θ"_s);
+    return n;
+}
+
+} // namespace
+
+DiagnosticsModel::DiagnosticsModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void DiagnosticsModel::setEntries(const QList<CircularReportEntry>& entries)
+{
+    beginResetModel();
+    m_entries = entries;
+    m_axisNames = {};
+    for (const CircularReportEntry& e : m_entries) {
+        if (!e.diagnostics)
+            continue;
+        for (std::size_t a = 0; a < 5; ++a) {
+            const QString name = displayAxisName(e.diagnostics->axes[a].name);
+            if (m_axisNames[a].isEmpty())
+                m_axisNames[a] = name;
+            else if (!m_axisNames[a].split(u" / "_s).contains(name))
+                m_axisNames[a] += u" / "_s + name;
+        }
+    }
+    for (std::size_t a = 0; a < 5; ++a)
+        if (m_axisNames[a].isEmpty())
+            m_axisNames[a] = tr("axis %1").arg(a + 1);
+    endResetModel();
+}
+
+int DiagnosticsModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : PlaneRowCount + 5 * AxisFigureCount; }
+int DiagnosticsModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : int(m_entries.size()); }
+
+QString DiagnosticsModel::rowName(int row) const
+{
+    switch (row) {
+    case RadiusDeviation: return tr("Radius deviation");
+    case CentreOffsetX: return tr("Centre offset, first axis");
+    case CentreOffsetY: return tr("Centre offset, second axis");
+    case Squareness: return tr("Squareness");
+    case ScaleMismatch: return tr("Scale mismatch");
+    case BacklashX: return tr("Backlash, first axis");
+    case BacklashY: return tr("Backlash, second axis");
+    case ServoMismatch: return tr("Servo mismatch");
+    case ResidualS: return tr("Residual of the axis fit on S (rms)");
+    case ResidualD: return tr("Residual of the axis fit on D (rms)");
+    default: break;
+    }
+    const int r = row - PlaneRowCount;
+    if (r < 0 || r >= 5 * AxisFigureCount)
+        return {};
+    const QString& axis = m_axisNames[static_cast<std::size_t>(r / AxisFigureCount)];
+    switch (r % AxisFigureCount) {
+    case Backlash: return tr("Backlash of %1").arg(axis);
+    case Lag: return tr("Servo lag of %1 (relative)").arg(axis);
+    default: return tr("Cyclic error of %1").arg(axis);
+    }
+}
+
+const solver::DiagnosticFigure* DiagnosticsModel::figureAt(int row, int column, QString* unit) const
+{
+    if (column < 0 || column >= m_entries.size() || !m_entries[column].diagnostics)
+        return nullptr;
+    const solver::TraceDiagnostics& d = *m_entries[column].diagnostics;
+    const solver::PlaneDiagnostics& p = d.plane;
+    *unit = tr("µm");
+    switch (row) {
+    case RadiusDeviation: return &p.radiusDeviationUm;
+    case CentreOffsetX: return &p.centreOffsetUm[0];
+    case CentreOffsetY: return &p.centreOffsetUm[1];
+    case Squareness: *unit = tr("µm/m"); return &p.squarenessUmPerM;
+    case ScaleMismatch: *unit = tr("µm/m"); return &p.scaleMismatchUmPerM;
+    case BacklashX: return &p.backlashUm[0];
+    case BacklashY: return &p.backlashUm[1];
+    case ServoMismatch:
+        if (p.servoMismatchMs.value || !p.servoMismatchUm.value) {
+            *unit = tr("ms");
+            return &p.servoMismatchMs;
+        }
+        return &p.servoMismatchUm; // without a feed: g itself
+    default: break;
+    }
+    const int r = row - PlaneRowCount;
+    if (r < 0 || r >= 5 * AxisFigureCount)
+        return nullptr;
+    const solver::AxisDiagnostics& axis = d.axes[static_cast<std::size_t>(r / AxisFigureCount)];
+    switch (r % AxisFigureCount) {
+    case Backlash: *unit = axis.angle ? tr("″") : tr("µm"); return &axis.backlash;
+    case Lag: *unit = tr("ms"); return &axis.lagMs;
+    default: return axis.cyclicApplies ? &axis.cyclicUm : nullptr;
+    }
+}
+
+QString DiagnosticsModel::cellText(int row, int column) const
+{
+    if (column < 0 || column >= m_entries.size())
+        return {};
+    const CircularReportEntry& e = m_entries[column];
+    if (!e.diagnostics)
+        return row == 0 ? tr("not diagnosed") : QString();
+    const QLocale locale;
+    if (row == ResidualS || row == ResidualD) {
+        const double v = row == ResidualS ? e.diagnostics->residualRmsSUm : e.diagnostics->residualRmsDUm;
+        return tr("%1 µm").arg(locale.toString(v, 'f', 3));
+    }
+    QString unit;
+    const solver::DiagnosticFigure* f = figureAt(row, column, &unit);
+    if (!f)
+        return {};
+    if (!f->value)
+        return tr("—");
+    const bool fine = unit == tr("ms");
+    const int decimals = fine ? 3 : 2;
+    return tr("%1 ± %2 %3").arg(locale.toString(*f->value, 'f', decimals), locale.toString(f->sigma.value_or(0), 'f', decimals), unit);
+}
+
+QString DiagnosticsModel::cellReason(int row, int column) const
+{
+    if (column < 0 || column >= m_entries.size())
+        return {};
+    if (!m_entries[column].diagnostics)
+        return m_entries[column].diagnosticsError;
+    QString unit;
+    const solver::DiagnosticFigure* f = figureAt(row, column, &unit);
+    return f && !f->value ? QString::fromStdString(f->reason) : QString();
+}
+
+QVariant DiagnosticsModel::data(const QModelIndex& index, int role) const
+{
+    if (!index.isValid() || index.row() >= rowCount() || index.column() >= m_entries.size())
+        return {};
+    if (role == Qt::DisplayRole)
+        return cellText(index.row(), index.column());
+    if (role == Qt::ToolTipRole) {
+        const QString why = cellReason(index.row(), index.column());
+        return why.isEmpty() ? cellText(index.row(), index.column()) : why;
+    }
+    if (role == Qt::TextAlignmentRole)
+        return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+    return {};
+}
+
+QVariant DiagnosticsModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (role != Qt::DisplayRole)
+        return {};
+    if (orientation == Qt::Vertical)
+        return rowName(section);
+    if (section >= 0 && section < m_entries.size())
+        return m_entries[section].record.label;
+    return {};
+}
+
+} // namespace hc::ui
