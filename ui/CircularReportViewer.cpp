@@ -9,6 +9,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -25,6 +26,7 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace Qt::Literals::StringLiterals;
@@ -75,6 +77,13 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     m_scale->setToolTip(tr("Micrometres per division of the polar plot (auto: fits the largest deviation)"));
     toolbar->addWidget(m_scale);
     toolbar->addSeparator();
+    toolbar->addWidget(new QLabel(tr("  Overlay:"), this));
+    m_overlay = new QComboBox(this);
+    m_overlay->setToolTip(tr("Draw the fitted signature of an axis effect over each test, or the test with the fitted axis effects "
+                             "removed: what the machine would draw once they were fixed"));
+    m_overlay->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    toolbar->addWidget(m_overlay);
+    toolbar->addSeparator();
     m_exportPngAction = toolbar->addAction(workstationIcon(IconKind::ExportPng), tr("Export PNG…"));
     m_exportPdfAction = toolbar->addAction(workstationIcon(IconKind::ExportPdf), tr("Export PDF report…"));
 
@@ -124,6 +133,7 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
 
     connect(m_centreToggle, &QCheckBox::toggled, m_plot, &PolarDeviationPlot::setCentreRemoved);
     connect(m_scale, &QDoubleSpinBox::valueChanged, m_plot, &PolarDeviationPlot::setMicronsPerDivision);
+    connect(m_overlay, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
     connect(m_importAction, &QAction::triggered, this, &CircularReportViewer::importInteractively);
     connect(m_exportPngAction, &QAction::triggered, this, &CircularReportViewer::exportPngInteractively);
     connect(m_exportPdfAction, &QAction::triggered, this, &CircularReportViewer::exportPdfInteractively);
@@ -240,6 +250,8 @@ void CircularReportViewer::refresh()
             shown.append(e);
         }
     }
+    updateOverlayChoices(shown);
+    appendOverlays(shown, series);
     m_plot->setSeries(series);
     QStringList labels;
     for (const auto& e : shown)
@@ -250,6 +262,70 @@ void CircularReportViewer::refresh()
     const bool any = !shown.isEmpty();
     m_exportPngAction->setEnabled(any);
     m_exportPdfAction->setEnabled(any);
+}
+
+void CircularReportViewer::updateOverlayChoices(const QList<CircularReportEntry>& shown)
+{
+    const QSignalBlocker blocker(m_overlay);
+    const QString current = m_overlay->currentData().toString();
+    m_overlay->clear();
+    m_overlay->addItem(tr("none"), QString());
+    m_overlay->addItem(tr("axis effects removed"), QStringLiteral("removed"));
+    QStringList names;
+    for (const CircularReportEntry& e : shown)
+        if (e.diagnostics)
+            for (const solver::EffectSignature& sig : e.diagnostics->signatures)
+                if (const QString name = QString::fromStdString(sig.name); !names.contains(name))
+                    names << name;
+    for (const QString& name : names)
+        m_overlay->addItem(name, name);
+    const int index = m_overlay->findData(current);
+    m_overlay->setCurrentIndex(index >= 0 ? index : 0);
+}
+
+void CircularReportViewer::appendOverlays(const QList<CircularReportEntry>& shown, QList<PolarSeries>& series) const
+{
+    const QString choice = m_overlay->currentData().toString();
+    if (choice.isEmpty())
+        return;
+    const qsizetype tests = series.size();
+    for (qsizetype i = 0; i < tests && i < shown.size(); ++i) {
+        const CircularReportEntry& e = shown[i];
+        if (!e.diagnostics)
+            continue;
+        const solver::TraceDiagnostics& d = *e.diagnostics;
+        PolarSeries overlay;
+        overlay.colour = series[i].colour.darker(170);
+        overlay.trace = e.record.trace;
+        overlay.trace.samples.clear();
+        if (choice == u"removed") {
+            if (d.signatures.empty())
+                continue;
+            // What the machine would draw without its axis effects: S ± D minus all of them,
+            // about the same least-squares circles as the test itself.
+            const solver::EffectSignature& all = d.signatures.back();
+            for (std::size_t k = 0; k < d.gridDeg.size(); ++k) {
+                overlay.trace.samples.push_back({d.gridDeg[k], d.S[k] + d.D[k] - all.ccw[k], model::Direction::Ccw});
+                overlay.trace.samples.push_back({d.gridDeg[k], d.S[k] - d.D[k] - all.cw[k], model::Direction::Cw});
+            }
+            overlay.label = tr("%1, axis effects removed").arg(e.record.label);
+            overlay.ccwCentreOffsetUm = series[i].ccwCentreOffsetUm;
+            overlay.cwCentreOffsetUm = series[i].cwCentreOffsetUm;
+            overlay.ccwRadiusOffsetUm = series[i].ccwRadiusOffsetUm;
+            overlay.cwRadiusOffsetUm = series[i].cwRadiusOffsetUm;
+        } else {
+            const auto it = std::ranges::find_if(d.signatures, [&](const auto& sig) { return QString::fromStdString(sig.name) == choice; });
+            if (it == d.signatures.end())
+                continue;
+            // The signature itself, about the nominal circle.
+            for (std::size_t k = 0; k < d.gridDeg.size(); ++k) {
+                overlay.trace.samples.push_back({d.gridDeg[k], it->ccw[k], model::Direction::Ccw});
+                overlay.trace.samples.push_back({d.gridDeg[k], it->cw[k], model::Direction::Cw});
+            }
+            overlay.label = tr("%1, %2").arg(e.record.label, choice);
+        }
+        series.append(overlay);
+    }
 }
 
 std::expected<void, QString> CircularReportViewer::exportPng(const QString& path, int width, int height)

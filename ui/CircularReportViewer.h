@@ -10,6 +10,7 @@
 
 class QAction;
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QListWidget;
 class QTableView;
@@ -18,6 +19,7 @@ namespace hc::ui {
 
 class DiagnosticsModel;
 class PolarDeviationPlot;
+struct PolarSeries;
 
 /// Analyse a stored or imported test for display (ISO 230-4 figures).
 std::expected<CircularReportEntry, QString> makeReportEntry(const storage::CircularTestRecord& record);
@@ -56,6 +58,9 @@ public:
     CircularFiguresModel* figuresModel() const { return m_figures; }
     DiagnosticsModel* diagnosticsModel() const { return m_diagnostics; }
     QCheckBox* centreToggle() const { return m_centreToggle; }
+    /// What is drawn over the tests: nothing, the tests with their fitted axis effects removed,
+    /// or the fitted signature of one effect ("backlash of d2", "all axis effects").
+    QComboBox* overlayChoice() const { return m_overlay; }
     QAction* importAction() const { return m_importAction; }
     QAction* exportPngAction() const { return m_exportPngAction; }
     QAction* exportPdfAction() const { return m_exportPdfAction; }
@@ -67,6 +72,8 @@ signals:
 
 private:
     void refresh();
+    void updateOverlayChoices(const QList<CircularReportEntry>& shown);
+    void appendOverlays(const QList<CircularReportEntry>& shown, QList<PolarSeries>& series) const;
     void importInteractively();
     void exportPngInteractively();
     void exportPdfInteractively();
@@ -83,6 +90,7 @@ private:
     QTableView* m_diagnosticsTable = nullptr;
     QListWidget* m_list = nullptr;
     QCheckBox* m_centreToggle = nullptr;
+    QComboBox* m_overlay = nullptr;
     QDoubleSpinBox* m_scale = nullptr;
     QAction* m_importAction = nullptr;
     QAction* m_exportPngAction = nullptr;

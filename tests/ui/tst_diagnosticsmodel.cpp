@@ -3,6 +3,10 @@
 #include "solver/CircularTest.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/DiagnosticsModel.h"
+#include "ui/PolarDeviationPlot.h"
+
+#include <QCheckBox>
+#include <QComboBox>
 
 #include <QAbstractItemModelTester>
 #include <QFile>
@@ -83,6 +87,43 @@ private slots:
         const auto written = viewer.exportPdf(pdf);
         QVERIFY2(written, qPrintable(written ? QString() : written.error()));
         QVERIFY(QFile(pdf).size() > 1000);
+    }
+
+    void overlaysOnThePolarPlot()
+    {
+        ui::CircularReportViewer viewer;
+        QVERIFY(viewer.setTests({simulatedTest(u"before"_s, solver::ServoMode::Actuators)}));
+        QCOMPARE(viewer.plot()->curveCount(), 2);
+        QComboBox* overlay = viewer.overlayChoice();
+        QVERIFY(overlay->findData(u"backlash of d2"_s) >= 0);
+        QVERIFY(overlay->findData(u"all axis effects"_s) >= 0);
+        QVERIFY(overlay->findData(u"backlash of theta4"_s) < 0); // not fitted on this circle
+        viewer.centreToggle()->setChecked(false);
+        const QList<double> original = viewer.plot()->curveValues(0);
+
+        overlay->setCurrentIndex(overlay->findData(u"backlash of d2"_s));
+        QCOMPARE(viewer.plot()->curveCount(), 4);
+        QVERIFY2(viewer.plot()->curveNames().join(u'|').contains(u"before, backlash of d2"_s), qPrintable(viewer.plot()->curveNames().join(u'|')));
+        // The signature of a 2 µm backlash: a step of about ±1 µm times d2's sensitivity.
+        double peak = 0;
+        for (double v : viewer.plot()->curveValues(2))
+            peak = std::max(peak, std::abs(v));
+        QVERIFY2(peak > 0.3 && peak < 3.0, qPrintable(QString::number(peak)));
+
+        // The test with the axis effects removed: the hysteresis between the directions is gone.
+        overlay->setCurrentIndex(overlay->findData(u"removed"_s));
+        QCOMPARE(viewer.plot()->curveCount(), 4);
+        const QList<double> fixedCcw = viewer.plot()->curveValues(2), fixedCw = viewer.plot()->curveValues(3);
+        QVERIFY(!fixedCcw.isEmpty() && fixedCcw.size() == fixedCw.size());
+        // Both directions on the same grid angles: what is left between them is noise.
+        double gap = 0;
+        for (qsizetype k = 0; k < fixedCcw.size(); ++k)
+            gap = std::max(gap, std::abs(fixedCcw[k] - fixedCw[k]));
+        const double hysteresis = viewer.figuresModel()->entries().front().analysis.hysteresis_um;
+        QVERIFY2(hysteresis > 4.0 && gap < 0.4 * hysteresis, qPrintable(u"H %1, gap %2"_s.arg(hysteresis).arg(gap)));
+        QVERIFY(!original.isEmpty());
+        overlay->setCurrentIndex(0);
+        QCOMPARE(viewer.plot()->curveCount(), 2);
     }
 
     void traceThatCannotBeDiagnosed()
