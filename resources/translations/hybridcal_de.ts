@@ -357,7 +357,7 @@
         <translation>Durchsuchen…</translation>
     </message>
     <message>
-        <source>Paper's assumed errors (Table 4)</source>
+        <source>Paper&apos;s assumed errors (Table 4)</source>
         <translation>Angenommene Fehler der Veröffentlichung (Tabelle 4)</translation>
     </message>
     <message>
@@ -621,12 +621,12 @@
 <context>
     <name>hc::ui::CircularReportPdf</name>
     <message>
-        <source>cannot write the PDF report '%1': %2</source>
-        <translation>der PDF-Bericht '%1' kann nicht geschrieben werden: %2</translation>
+        <source>cannot write the PDF report &apos;%1&apos;: %2</source>
+        <translation>der PDF-Bericht &apos;%1&apos; kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <source>cannot write the PDF report '%1' (is the folder writable?)</source>
-        <translation>der PDF-Bericht '%1' kann nicht geschrieben werden (ist der Ordner beschreibbar?)</translation>
+        <source>cannot write the PDF report &apos;%1&apos; (is the folder writable?)</source>
+        <translation>der PDF-Bericht &apos;%1&apos; kann nicht geschrieben werden (ist der Ordner beschreibbar?)</translation>
     </message>
     <message>
         <source>Machine: %1 · generated %2 · ISO 230-4 circular test</source>
@@ -645,16 +645,20 @@
         <translation>Zusammenfassung der Kalibrierung</translation>
     </message>
     <message>
-        <source>the PDF report '%1' could not be completed</source>
-        <translation>der PDF-Bericht '%1' konnte nicht fertiggestellt werden</translation>
+        <source>the PDF report &apos;%1&apos; could not be completed</source>
+        <translation>der PDF-Bericht &apos;%1&apos; konnte nicht fertiggestellt werden</translation>
     </message>
     <message>
         <source>cannot make the PDF report: %1</source>
         <translation>Der PDF-Bericht kann nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <source>the PDF report '%1' could not be made (it came out empty)</source>
+        <source>the PDF report &apos;%1&apos; could not be made (it came out empty)</source>
         <translation>der PDF-Bericht „%1“ konnte nicht erstellt werden (er ist leer)</translation>
+    </message>
+    <message>
+        <source>Diagnostics (1σ)</source>
+        <translation>Diagnose (1σ)</translation>
     </message>
 </context>
 <context>
@@ -676,7 +680,7 @@
         <translation>Ausgleichskreis entfernen</translation>
     </message>
     <message>
-        <source>Plot the deviation from each direction's least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre</source>
+        <source>Plot the deviation from each direction&apos;s least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre</source>
         <translation>Statt der Abweichung vom Nennkreis um den Mittelpunkt des Messgeräts die Abweichung vom Ausgleichskreis jeder Richtung (Mittelpunkt und Radius) darstellen, deren Spitze-Tal-Wert G ist</translation>
     </message>
     <message>
@@ -768,8 +772,40 @@
         <translation>PDF-Dokumente (*.pdf)</translation>
     </message>
     <message>
-        <source>cannot write the image '%1': %2</source>
+        <source>cannot write the image &apos;%1&apos;: %2</source>
         <translation>das Bild „%1“ kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>  Overlay:</source>
+        <translation>  Überlagerung:</translation>
+    </message>
+    <message>
+        <source>Draw the fitted signature of an axis effect over each test, or the test with the fitted axis effects removed: what the machine would draw once they were fixed</source>
+        <translation>Die angepasste Signatur eines Achseffekts über jeden Test zeichnen, oder den Test ohne die angepassten Achseffekte: was die Maschine zeichnen würde, wenn sie behoben wären</translation>
+    </message>
+    <message>
+        <source>Backlash, servo lag and cyclic error of the plane and of the machine&apos;s five axes, with 1σ; a figure the test cannot see shows — (its tooltip says why)</source>
+        <translation>Umkehrspiel, Schleppfehler und zyklischer Fehler der Ebene und der fünf Maschinenachsen, mit 1σ; eine Kenngröße, die der Test nicht erfassen kann, zeigt — (ihr Tooltip nennt den Grund)</translation>
+    </message>
+    <message>
+        <source>Diagnostics: plane and machine axes (1σ)</source>
+        <translation>Diagnose: Ebene und Maschinenachsen (1σ)</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>axis effects removed</source>
+        <translation>Achseffekte entfernt</translation>
+    </message>
+    <message>
+        <source>%1, axis effects removed</source>
+        <translation>%1, Achseffekte entfernt</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
     </message>
 </context>
 <context>
@@ -817,6 +853,97 @@
     <message>
         <source>No database is open.</source>
         <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::DiagnosticsModel</name>
+    <message>
+        <source>axis %1</source>
+        <translation>Achse %1</translation>
+    </message>
+    <message>
+        <source>Radius deviation</source>
+        <translation>Radiusabweichung</translation>
+    </message>
+    <message>
+        <source>Centre offset, first axis</source>
+        <translation>Mittelpunktversatz, erste Achse</translation>
+    </message>
+    <message>
+        <source>Centre offset, second axis</source>
+        <translation>Mittelpunktversatz, zweite Achse</translation>
+    </message>
+    <message>
+        <source>Squareness</source>
+        <translation>Rechtwinkligkeit</translation>
+    </message>
+    <message>
+        <source>Scale mismatch</source>
+        <translation>Maßstabsfehler</translation>
+    </message>
+    <message>
+        <source>Backlash, first axis</source>
+        <translation>Umkehrspiel, erste Achse</translation>
+    </message>
+    <message>
+        <source>Backlash, second axis</source>
+        <translation>Umkehrspiel, zweite Achse</translation>
+    </message>
+    <message>
+        <source>Servo mismatch</source>
+        <translation>Servo-Fehlanpassung (Nachlauf)</translation>
+    </message>
+    <message>
+        <source>Residual of the axis fit on S (rms)</source>
+        <translation>Restfehler der Achsanpassung auf S (rms)</translation>
+    </message>
+    <message>
+        <source>Residual of the axis fit on D (rms)</source>
+        <translation>Restfehler der Achsanpassung auf D (rms)</translation>
+    </message>
+    <message>
+        <source>Backlash of %1</source>
+        <translation>Umkehrspiel von %1</translation>
+    </message>
+    <message>
+        <source>Servo lag of %1 (relative)</source>
+        <translation>Schleppfehler von %1 (relativ)</translation>
+    </message>
+    <message>
+        <source>Cyclic error of %1</source>
+        <translation>Zyklischer Fehler von %1</translation>
+    </message>
+    <message>
+        <source>µm</source>
+        <translation>µm</translation>
+    </message>
+    <message>
+        <source>µm/m</source>
+        <translation>µm/m</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>ms</translation>
+    </message>
+    <message>
+        <source>″</source>
+        <translation>″</translation>
+    </message>
+    <message>
+        <source>not diagnosed</source>
+        <translation>nicht diagnostiziert</translation>
+    </message>
+    <message>
+        <source>%1 µm</source>
+        <translation>%1 µm</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>%1 ± %2 %3</source>
+        <translation>%1 ± %2 %3</translation>
     </message>
 </context>
 <context>
@@ -1163,7 +1290,7 @@
         <translation>Wo die Werkzeugkugel rund um die Mittelpunktkugel angefahren wird. Mehr Streuung ergibt eine bessere Beobachtbarkeit.</translation>
     </message>
     <message>
-        <source>&amp;Paper's hemisphere plan</source>
+        <source>&amp;Paper&apos;s hemisphere plan</source>
         <translation>&amp;Halbkugelplan der Veröffentlichung</translation>
     </message>
     <message>
@@ -1207,16 +1334,16 @@
         <translation>Seitenansicht (XZ)</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Computing the plan…</source>
         <translation>Messplan wird berechnet…</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00020'&gt;No plan: %1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00020'&gt;Kein Messplan: %1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No plan: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Kein Messplan: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
@@ -1253,7 +1380,7 @@ fetter Kreis: Nennradius R %2 mm um den Mittelpunkt des Messgeräts</translation
     </message>
     <message>
         <source>Scale %1 µm/div (radial ticks in µm)
-bold circle: each direction's least-squares circle
+bold circle: each direction&apos;s least-squares circle
 (centre and radius removed), R %2 mm nominal</source>
         <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
 fetter Kreis: Ausgleichskreis jeder Richtung
@@ -1622,8 +1749,8 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&lt;p&gt;%1 Kombinationen sind aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</translation>
     </message>
     <message>
-        <source>&lt;p style='color:#b00020'&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
-        <translation>&lt;p style='color:#b00020'&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
+        <source>&lt;p style=&apos;color:#b00020&apos;&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
+        <translation>&lt;p style=&apos;color:#b00020&apos;&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>This fit is not a result: %1.</source>
@@ -1851,7 +1978,7 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&amp;Bediener:</translation>
     </message>
     <message>
-        <source>The paper's set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm).</source>
+        <source>The paper&apos;s set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm).</source>
         <translation>Aufbau der Veröffentlichung: Mittelpunkt (0, 0, 1500) mm, Stab 150 mm (Renishaw QC10, ±0,5 µm).</translation>
     </message>
 </context>
@@ -1882,8 +2009,8 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>Kreisformtests am virtuellen Prototyp laufen…</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Before</source>
