@@ -5,6 +5,7 @@ add_library(hybridcal_storage STATIC
   AtomicFile.cpp AtomicFile.h
   SessionFile.cpp SessionFile.h
   TraceFile.cpp TraceFile.h
+  ForeignTrace.cpp ForeignTrace.h
   ParameterFile.cpp ParameterFile.h
   StorageError.h
   Database.cpp Database.h

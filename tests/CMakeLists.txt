@@ -45,6 +45,7 @@ add_dependencies(cli_tst_diagnose hybridcal) # runs circle and diagnose as a use
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_migrations.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_importers.cpp LIBS hybridcal_storage)
+hybridcal_add_test(storage/tst_foreigntrace.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_reliability.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_fuzz.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_fuzzdatabase.cpp LIBS hybridcal_storage)
