@@ -145,6 +145,77 @@ CommandResult runExportSession(const Arguments& args)
     return QJsonObject{{u"session_id"_s, *id}, {u"measurements"_s, *written}, {u"out"_s, *out}};
 }
 
+/// A number option that is absent unless given.
+OptionSpec withoutDefault(OptionSpec option)
+{
+    option.defaultValue.clear();
+    return option;
+}
+
+/// The options of another instrument's layout (all but --deviation-column, which turns it on).
+const QStringList& foreignOptionNames()
+{
+    static const QStringList names{u"delimiter"_s, u"decimal-comma"_s, u"skip-lines"_s, u"angle-column"_s, u"time-column"_s,
+                                   u"start-angle"_s, u"unit"_s, u"direction-column"_s, u"ccw-value"_s, u"cw-value"_s,
+                                   u"direction"_s, u"second-file"_s, u"centre"_s, u"radius"_s, u"plane"_s, u"feed-mm-per-min"_s};
+    return names;
+}
+
+std::expected<storage::ForeignTraceMapping, CommandError> foreignMapping(const Arguments& args)
+{
+    storage::ForeignTraceMapping m;
+    const QString delimiter = args.value(u"delimiter"_s);
+    m.delimiter = delimiter == u"semicolon"_s ? ';' : delimiter == u"tab"_s ? '\t' : delimiter == u"blanks"_s ? ' ' : ',';
+    m.decimalComma = args.has(u"decimal-comma"_s);
+    const auto skip = args.integer(u"skip-lines"_s);
+    const auto angle = args.integer(u"angle-column"_s);
+    const auto time = args.integer(u"time-column"_s);
+    const auto deviation = args.integer(u"deviation-column"_s);
+    const auto direction = args.integer(u"direction-column"_s);
+    const auto start = args.number(u"start-angle"_s);
+    const auto radius = args.number(u"radius"_s);
+    const auto centre = args.numbers(u"centre"_s, 3);
+    for (const auto* e : {&skip, &angle, &time, &deviation, &direction})
+        if (!*e)
+            return std::unexpected(e->error());
+    for (const auto* e : {&start, &radius})
+        if (!*e)
+            return std::unexpected(e->error());
+    if (!centre)
+        return std::unexpected(centre.error());
+    m.skipLines = *skip;
+    m.angleColumn = *angle;
+    m.timeColumn = *time;
+    if (m.timeColumn > 0 && !args.has(u"angle-column"_s))
+        m.angleColumn = 0; // a time column replaces the default angle column
+    m.deviationColumn = *deviation;
+    m.directionColumn = *direction;
+    if (args.has(u"direction"_s) && !args.has(u"direction-column"_s))
+        m.directionColumn = 0; // the whole file is one direction
+    m.startAngleDeg = *start;
+    m.radius = *radius;
+    m.centre = Eigen::Vector3d((*centre)[0], (*centre)[1], (*centre)[2]);
+    const QString unit = args.value(u"unit"_s);
+    m.unit = unit == u"mm"_s ? storage::DeviationUnit::Millimetre : unit == u"inch"_s ? storage::DeviationUnit::Inch
+                                                                                      : storage::DeviationUnit::Micrometre;
+    m.ccwValue = args.value(u"ccw-value"_s);
+    m.cwValue = args.value(u"cw-value"_s);
+    m.fileDirection = args.value(u"direction"_s) == u"cw"_s ? model::Direction::Cw : model::Direction::Ccw;
+    const QString plane = args.value(u"plane"_s);
+    m.plane = plane == u"YZ"_s ? model::TestPlane::YZ : plane == u"ZX"_s ? model::TestPlane::ZX : model::TestPlane::XY;
+    if (args.has(u"feed-mm-per-min"_s)) {
+        const auto feed = args.number(u"feed-mm-per-min"_s);
+        if (!feed)
+            return std::unexpected(feed.error());
+        m.feed = *feed;
+    }
+    if (args.has(u"second-file"_s) && m.directionColumn > 0)
+        return std::unexpected(CommandError{u"--second-file holds the other direction: give --direction (the first file's) instead of a direction column"_s});
+    if (const auto problem = storage::mappingProblem(m))
+        return std::unexpected(CommandError{u"the column mapping: "_s + *problem});
+    return m;
+}
+
 CommandResult runImportTrace(const Arguments& args)
 {
     if (args.positionals().size() != 1)
@@ -161,7 +232,18 @@ CommandResult runImportTrace(const Arguments& args)
     }
     // Validate and analyse before opening the database: a refused trace changes nothing.
     const QString path = args.positionals().front();
-    auto record = core::prepareTraceImport(path);
+    std::expected<storage::CircularTestRecord, QString> record;
+    if (args.has(u"deviation-column"_s)) {
+        const auto mapping = foreignMapping(args);
+        if (!mapping)
+            return std::unexpected(mapping.error());
+        record = core::prepareForeignTraceImport(path, *mapping, args.has(u"second-file"_s) ? args.value(u"second-file"_s) : QString());
+    } else {
+        for (const QString& name : foreignOptionNames())
+            if (args.has(name))
+                return std::unexpected(CommandError{u"--%1 reads another instrument's layout: give --deviation-column too"_s.arg(name)});
+        record = core::prepareTraceImport(path);
+    }
     if (!record)
         return std::unexpected(CommandError{record.error()});
     record->calibrationId = calibrationId;
@@ -257,7 +339,27 @@ CommandInfo importTraceCommand()
              .positional = u"T.csv"_s,
              .options = {requiredOption(u"profile"_s, u"NAME"_s, u"the machine profile it was measured on"_s),
                          valueOption(u"calibration"_s, u"ID"_s, u"the stored calibration it verifies"_s),
-                         valueOption(u"label"_s, u"L"_s, u"a label for the test"_s), databaseOption()}},
+                         valueOption(u"label"_s, u"L"_s, u"a label for the test"_s), databaseOption(),
+                         // Another instrument's text file: --deviation-column turns the mapping on.
+                         withoutDefault(integerOption(u"deviation-column"_s, u"N"_s,
+                                                      u"read another instrument's file: the 1-based column of the radial deviation"_s, 0, 1, 1000)),
+                         choiceOption(u"delimiter"_s, {u"comma"_s, u"semicolon"_s, u"tab"_s, u"blanks"_s}, u"the column separator"_s),
+                         flagOption(u"decimal-comma"_s, u"numbers are written with a decimal comma (1,5)"_s),
+                         integerOption(u"skip-lines"_s, u"N"_s, u"header lines before the first row"_s, 0, 0, 100000),
+                         integerOption(u"angle-column"_s, u"N"_s, u"the column of the angle in degrees"_s, 1, 1, 1000),
+                         integerOption(u"time-column"_s, u"N"_s,
+                                       u"instead of an angle: the column of the time in s (angle = feed x time / radius)"_s, 0, 0, 1000),
+                         realOption(u"start-angle"_s, u"DEG"_s, u"with --time-column: the angle of each direction's first row"_s, 0, -360, 360),
+                         choiceOption(u"unit"_s, {u"um"_s, u"mm"_s, u"inch"_s}, u"the unit of the deviation column"_s),
+                         integerOption(u"direction-column"_s, u"N"_s, u"the column of the direction"_s, 3, 1, 1000),
+                         valueOption(u"ccw-value"_s, u"TEXT"_s, u"the direction column's text of a ccw row"_s, u"ccw"_s),
+                         valueOption(u"cw-value"_s, u"TEXT"_s, u"the direction column's text of a cw row"_s, u"cw"_s),
+                         choiceOption(u"direction"_s, {u"ccw"_s, u"cw"_s}, u"the file has no direction column: all of it is this direction"_s),
+                         valueOption(u"second-file"_s, u"FILE"_s, u"with --direction: a second file with the other direction"_s),
+                         valueOption(u"centre"_s, u"x,y,z"_s, u"the ball-bar centre in mm"_s, u"0,0,1550"_s),
+                         realOption(u"radius"_s, u"mm"_s, u"the nominal radius"_s, 150, 1e-3, 10000),
+                         choiceOption(u"plane"_s, {u"XY"_s, u"YZ"_s, u"ZX"_s}, u"the test plane"_s),
+                         withoutDefault(realOption(u"feed-mm-per-min"_s, u"F"_s, u"the feed in mm/min (required by --time-column)"_s, 0, 1e-6, 1e6))}},
             &runImportTrace};
 }
 

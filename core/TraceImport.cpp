@@ -20,6 +20,29 @@ storage::CircularFigures circularFigures(const solver::CircularAnalysis& a)
     return f;
 }
 
+namespace {
+
+std::expected<storage::CircularTestRecord, QString> analysed(storage::CircularTestRecord record, const QString& path)
+{
+    const auto analysis = solver::analyseTrace(record.trace);
+    if (!analysis)
+        return std::unexpected(u"%1: cannot compute the ISO 230-4 figures: %2 (nothing was stored)"_s.arg(
+            path, QString::fromStdString(analysis.error().message)));
+    record.figures = circularFigures(*analysis);
+    return record;
+}
+
+} // namespace
+
+std::expected<storage::CircularTestRecord, QString> prepareForeignTraceImport(const QString& path, const storage::ForeignTraceMapping& mapping,
+                                                                              const QString& secondPath)
+{
+    auto record = storage::readForeignTraceForImport(path, mapping, secondPath);
+    if (!record)
+        return std::unexpected(record.error().toString());
+    return analysed(std::move(*record), path);
+}
+
 std::expected<storage::CircularTestRecord, QString> prepareTraceImport(const QString& path)
 {
     auto record = storage::readTraceForImport(path);

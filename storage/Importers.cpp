@@ -103,6 +103,44 @@ std::expected<CircularTestRecord, FileError> readTraceForImport(const QString& p
     return traceFromBytes(*bytes, path, limits);
 }
 
+std::expected<CircularTestRecord, FileError> readForeignTraceForImport(const QString& path, const ForeignTraceMapping& mapping,
+                                                                       const QString& secondPath)
+{
+    auto bytes = readWholeFile(path, kTraceFileLimits.maxBytes);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    auto trace = parseForeignTrace(*bytes, path, mapping);
+    if (!trace)
+        return std::unexpected(trace.error());
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    hash.addData(*bytes);
+    QString source = QFileInfo(path).fileName();
+    if (!secondPath.isEmpty()) {
+        if (mapping.directionColumn > 0)
+            return std::unexpected(FileError{secondPath, 0, 0, u"a second file is the other direction: map no direction column"_s});
+        auto second = readWholeFile(secondPath, kTraceFileLimits.maxBytes);
+        if (!second)
+            return std::unexpected(second.error());
+        ForeignTraceMapping other = mapping;
+        other.fileDirection = mapping.fileDirection == model::Direction::Ccw ? model::Direction::Cw : model::Direction::Ccw;
+        const auto otherTrace = parseForeignTrace(*second, secondPath, other);
+        if (!otherTrace)
+            return std::unexpected(otherTrace.error());
+        if (auto joined = appendDirection(*trace, *otherTrace, secondPath); !joined)
+            return std::unexpected(joined.error());
+        hash.addData(*second);
+        source += u" + "_s + QFileInfo(secondPath).fileName();
+    }
+    CircularTestRecord t;
+    t.trace = std::move(*trace);
+    t.label = QFileInfo(path).fileName();
+    t.mode = u"measured"_s;
+    t.sourceFileName = source;
+    t.sha256 = QString::fromLatin1(hash.result().toHex());
+    t.sampleCount = static_cast<int>(t.trace.samples.size());
+    return t;
+}
+
 model::MeasurementSession toMeasurementSession(const SessionRecord& s)
 {
     model::MeasurementSession m;

@@ -5,6 +5,7 @@
 
 #include "model/Measurement.h"
 #include "storage/FileError.h"
+#include "storage/ForeignTrace.h"
 #include "storage/Records.h"
 #include "storage/SessionFile.h"
 #include "storage/StorageError.h"
@@ -42,6 +43,11 @@ std::expected<SessionRecord, FileError> readSessionForImport(const QString& path
 std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& bytes, const QString& fileName,
                                                             const ImportLimits& limits = {});
 std::expected<CircularTestRecord, FileError> readTraceForImport(const QString& path, const ImportLimits& limits = {});
+/// A circular-test record from another instrument's file read with `mapping`; with
+/// `secondPath`, a second file holding the other direction (the mapping's fileDirection is then
+/// the first file's, the second file is the opposite one). The checksum covers both files.
+std::expected<CircularTestRecord, FileError> readForeignTraceForImport(const QString& path, const ForeignTraceMapping& mapping,
+                                                                       const QString& secondPath = {});
 
 /// The stored session as the file model; formatSession() of it is the export. The notes come back
 /// in order, the stored operator as the `# operator:` note (so that export → import keeps it).

@@ -1,6 +1,7 @@
 // The storage commands end to end: build/bin/hybridcal import, sessions, export, import-trace,
 // profiles, run as a separate process on a scratch database.
 
+#include "storage/NumberFormat.h"
 #include "storage/SessionFile.h"
 #include "tests/ProcessRunner.h"
 #include "storage/TraceFile.h"
@@ -31,6 +32,7 @@ private slots:
     void importExportRoundTrip_data() { test::addBackendRows(); }
     void importExportRoundTrip();
     void refusals();
+    void foreignTraceImport();
     void databaseLocation();
 };
 
@@ -90,6 +92,67 @@ void TestCli::importExportRoundTrip()
     QVERIFY(stored.json()[u"test_id"_s].toInteger() > 0);
     QCOMPARE(stored.json()[u"samples"_s].toInt(), 720);
     QVERIFY(stored.json()[u"G_um"_s].toDouble() > 1.0); // a 3 µm ellipse is not round
+}
+
+void TestCli::foreignTraceImport()
+{
+    QTemporaryDir dir;
+    const QString profile = u"Paper prototype (Table 3)"_s;
+    const model::CircularTrace native = test::syntheticTrace(360);
+    const QString nativeFile = dir.filePath(u"native.csv"_s);
+    QVERIFY(storage::writeTraceFile(nativeFile, native));
+    const auto reread = storage::readTraceFile(nativeFile);
+    QVERIFY(reread);
+    // The same trace as another instrument exports it: two files (ccw, cw), tab-separated,
+    // decimal comma, deviation in inch in the first column, two header lines.
+    const QString ccw = dir.filePath(u"ccw.txt"_s), cw = dir.filePath(u"cw.txt"_s);
+    for (const auto& [path, direction] : {std::pair(ccw, model::Direction::Ccw), std::pair(cw, model::Direction::Cw)}) {
+        QByteArray text = "Exported by a ball-bar\nDeviation [in]\tAngle [deg]\n";
+        for (const auto& sample : reread->samples) {
+            if (sample.direction != direction)
+                continue;
+            QByteArray dev = storage::formatNumber(sample.deviationUm / 25400.0), angle = storage::formatNumber(sample.angleDeg);
+            text += dev.replace('.', ',') + '\t' + angle.replace('.', ',') + '\n';
+        }
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(text);
+    }
+    const QString centre = u"%1,%2,%3"_s.arg(native.centre.x()).arg(native.centre.y()).arg(native.centre.z());
+    const QStringList mapping{u"--deviation-column"_s, u"1"_s, u"--angle-column"_s, u"2"_s, u"--delimiter"_s, u"tab"_s,
+                              u"--decimal-comma"_s, u"--skip-lines"_s, u"2"_s, u"--unit"_s, u"inch"_s, u"--direction"_s, u"ccw"_s,
+                              u"--second-file"_s, cw, u"--radius"_s, QString::number(native.radius), u"--centre"_s, centre};
+    const QString db = dir.filePath(u"foreign.sqlite"_s);
+    const Run a = hybridcal({u"import-trace"_s, nativeFile, u"--profile"_s, profile, u"--db"_s, db});
+    QVERIFY2(a.exitCode == 0, qPrintable(a.err));
+    const Run b = hybridcal(QStringList{u"import-trace"_s, ccw, u"--profile"_s, profile, u"--db"_s, db} + mapping);
+    QVERIFY2(b.exitCode == 0, qPrintable(b.err));
+    QCOMPARE(b.json()[u"samples"_s].toInt(), 720);
+    QVERIFY(b.json()[u"test_id"_s].toInteger() != a.json()[u"test_id"_s].toInteger());
+    for (const QString& key : {u"G_um"_s, u"G_bidirectional_um"_s, u"F_max_um"_s, u"F_min_um"_s, u"hysteresis_um"_s})
+        QVERIFY2(std::abs(b.json()[key].toDouble() - a.json()[key].toDouble()) < 1e-6, qPrintable(key));
+
+    // A cell that does not parse: exit 2 with file, line and column, nothing created.
+    const QString fresh = dir.filePath(u"fresh.sqlite"_s);
+    QFile bad(dir.filePath(u"bad.txt"_s));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("angle;dev\n0;1\n10;  1.5\n");
+    bad.close();
+    const Run refused = hybridcal({u"import-trace"_s, bad.fileName(), u"--profile"_s, profile, u"--db"_s, fresh, u"--deviation-column"_s,
+                                   u"2"_s, u"--delimiter"_s, u"semicolon"_s, u"--decimal-comma"_s, u"--skip-lines"_s, u"1"_s,
+                                   u"--direction"_s, u"cw"_s});
+    QCOMPARE(refused.exitCode, 2);
+    QVERIFY2(refused.err.contains(bad.fileName() + u":3:6: deviation column 2: '1.5' is not a number with a decimal comma"_s), qPrintable(refused.err));
+    QVERIFY(!QFile::exists(fresh));
+    // A mapping option without --deviation-column, and an impossible mapping, are refused.
+    const Run noMapping = hybridcal({u"import-trace"_s, nativeFile, u"--profile"_s, profile, u"--db"_s, fresh, u"--unit"_s, u"mm"_s});
+    QCOMPARE(noMapping.exitCode, 2);
+    QVERIFY2(noMapping.err.contains(u"--unit reads another instrument's layout"_s), qPrintable(noMapping.err));
+    const Run impossible = hybridcal({u"import-trace"_s, ccw, u"--profile"_s, profile, u"--db"_s, fresh, u"--deviation-column"_s, u"1"_s,
+                                      u"--decimal-comma"_s});
+    QCOMPARE(impossible.exitCode, 2);
+    QVERIFY2(impossible.err.contains(u"decimal comma"_s), qPrintable(impossible.err));
+    QVERIFY(!QFile::exists(fresh));
 }
 
 void TestCli::refusals()
