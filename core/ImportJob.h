@@ -2,7 +2,11 @@
 
 #include "core/Job.h"
 
+#include "storage/ForeignTrace.h"
+
 #include <QString>
+
+#include <optional>
 
 namespace hc::core {
 
@@ -14,6 +18,8 @@ struct ImportJobParams {
     QString databaseLocation;
     QString path;
     qint64 profileId = 0;
+    /// A trace from another instrument's file, read with this column mapping.
+    std::optional<storage::ForeignTraceMapping> foreignMapping = {};
 };
 
 struct ImportJobResult {

@@ -5,6 +5,7 @@ add_library(hybridcal_ui STATIC
   DiagnosticsModel.cpp DiagnosticsModel.h
   CircularReportPdf.cpp CircularReportPdf.h
   CircularReportViewer.cpp CircularReportViewer.h
+  ForeignTraceDialog.cpp ForeignTraceDialog.h
   wizard/CalibrationWizard.cpp wizard/CalibrationWizard.h
   wizard/CalibrationState.cpp wizard/CalibrationState.h
   wizard/WizardSupport.cpp wizard/WizardSupport.h

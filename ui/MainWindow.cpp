@@ -2,6 +2,9 @@
 
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
+#include "ui/ForeignTraceDialog.h"
+#include "storage/CsvReader.h"
+#include "storage/TraceFile.h"
 #include "ui/HelpBrowser.h"
 #include "ui/Icons.h"
 #include "ui/Language.h"
@@ -129,6 +132,8 @@ void MainWindow::createActions()
     importSession->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     QAction* importTrace = file->addAction(workstationIcon(IconKind::ImportTrace), tr("Import circular-test &trace…"), this, &MainWindow::importTraceInteractively);
     importTrace->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
+    file->addAction(workstationIcon(IconKind::ImportTrace), tr("Import a trace from another instr&ument…"), this,
+                    &MainWindow::importForeignTraceInteractively);
     file->addAction(reportViewer()->exportPdfAction());
     file->addSeparator();
     QAction* quit = file->addAction(QIcon::fromTheme(u"application-exit"_s), tr("&Quit"), this, &QWidget::close);
@@ -338,7 +343,8 @@ void MainWindow::importSessionInteractively()
     startImport(core::ImportJobParams::Kind::Session, path, profile);
 }
 
-void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId)
+void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId,
+                             std::optional<storage::ForeignTraceMapping> foreignMapping)
 {
     if (!m_db) {
         warn(tr("No database is open."));
@@ -350,7 +356,7 @@ void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& pa
     }
     // Off the UI thread, on its own connection: a large trace or session never stalls the window.
     delete m_import; // a finished one; deleting never waits
-    m_import = core::makeImportJob({kind, m_connectionLocation, path, profileId}, this);
+    m_import = core::makeImportJob({kind, m_connectionLocation, path, profileId, std::move(foreignMapping)}, this);
     core::ImportJob* job = m_import;
     showMessage(tr("Importing %1…").arg(QFileInfo(path).fileName()));
     m_cancelImport->show();
@@ -387,6 +393,31 @@ void MainWindow::importTraceInteractively()
     if (path.isEmpty())
         return;
     startImport(core::ImportJobParams::Kind::Trace, path, profile);
+}
+
+void MainWindow::importForeignTraceInteractively()
+{
+    const qint64 profile = m_profilesPage->currentProfileId();
+    if (profile == 0) {
+        warn(tr("Create or select a machine profile first."));
+        return;
+    }
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import a trace from another instrument"), QString(),
+                                                      tr("Text files (*.txt *.csv *.dat *.tsv);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    const auto bytes = storage::readWholeFile(path, storage::kTraceFileLimits.maxBytes);
+    if (!bytes) {
+        warn(bytes.error().toString());
+        return;
+    }
+    // The mapping is remembered per machine profile: one instrument usually measures one machine.
+    const QString profileName = m_profilesPage->profileName(profile);
+    ForeignTraceDialog dialog(path, *bytes, loadForeignMapping(profileName), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    saveForeignMapping(profileName, dialog.mapping());
+    startImport(core::ImportJobParams::Kind::Trace, path, profile, dialog.mapping());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

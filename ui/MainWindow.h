@@ -69,7 +69,8 @@ public:
     std::expected<void, QString> deleteProfile(qint64 id);
     /// Import a session or trace file off the UI thread (ImportJob, its own connection):
     /// importFinished(id) or importFailed(reason) follows.
-    void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId);
+    void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId,
+                     std::optional<storage::ForeignTraceMapping> foreignMapping = std::nullopt);
     /// Show stored tests in the report viewer (loads their samples).
     void openTests(const QList<qint64>& ids);
     /// The guided calibration for the selected profile.
@@ -95,6 +96,7 @@ private:
     void connectPostgresInteractively();
     void importSessionInteractively();
     void importTraceInteractively();
+    void importForeignTraceInteractively();
 
     std::optional<storage::Database> m_db;
     QString m_connectionLocation; ///< as opened, including a PostgreSQL password (never shown)

@@ -947,6 +947,148 @@
     </message>
 </context>
 <context>
+    <name>hc::ui::ForeignTraceDialog</name>
+    <message>
+        <source>Import another instrument&apos;s trace</source>
+        <translation>Messschrieb eines anderen Messgeräts importieren</translation>
+    </message>
+    <message>
+        <source>comma</source>
+        <translation>Komma</translation>
+    </message>
+    <message>
+        <source>semicolon</source>
+        <translation>Semikolon</translation>
+    </message>
+    <message>
+        <source>tab</source>
+        <translation>Tabulator</translation>
+    </message>
+    <message>
+        <source>blanks</source>
+        <translation>Leerzeichen</translation>
+    </message>
+    <message>
+        <source>decimal comma (1,5)</source>
+        <translation>Dezimalkomma (1,5)</translation>
+    </message>
+    <message>
+        <source>Delimiter:</source>
+        <translation>Trennzeichen:</translation>
+    </message>
+    <message>
+        <source>Header lines to skip:</source>
+        <translation>Zu überspringende Kopfzeilen:</translation>
+    </message>
+    <message>
+        <source>angle (°)</source>
+        <translation>Winkel (°)</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>column</source>
+        <translation>Spalte</translation>
+    </message>
+    <message>
+        <source>Position:</source>
+        <translation>Position:</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>nicht angegeben</translation>
+    </message>
+    <message>
+        <source>start angle</source>
+        <translation>Startwinkel</translation>
+    </message>
+    <message>
+        <source>Feed:</source>
+        <translation>Vorschub:</translation>
+    </message>
+    <message>
+        <source>inch</source>
+        <translation>Zoll</translation>
+    </message>
+    <message>
+        <source>Deviation:</source>
+        <translation>Abweichung:</translation>
+    </message>
+    <message>
+        <source>by file</source>
+        <translation>je Datei</translation>
+    </message>
+    <message>
+        <source>ccw</source>
+        <translation>GUZS</translation>
+    </message>
+    <message>
+        <source>cw</source>
+        <translation>UZS</translation>
+    </message>
+    <message>
+        <source>ccw =</source>
+        <translation>GUZS =</translation>
+    </message>
+    <message>
+        <source>cw =</source>
+        <translation>UZS =</translation>
+    </message>
+    <message>
+        <source>whole file:</source>
+        <translation>ganze Datei:</translation>
+    </message>
+    <message>
+        <source>Direction:</source>
+        <translation>Richtung:</translation>
+    </message>
+    <message>
+        <source>plane</source>
+        <translation>Ebene</translation>
+    </message>
+    <message>
+        <source>Nominal radius:</source>
+        <translation>Nennradius:</translation>
+    </message>
+    <message>
+        <source>Line</source>
+        <translation>Zeile</translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation>Winkel (°)</translation>
+    </message>
+    <message>
+        <source>Deviation (µm)</source>
+        <translation>Abweichung (µm)</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Richtung</translation>
+    </message>
+    <message>
+        <source>The mapping cannot be used: %1</source>
+        <translation>Die Zuordnung ist nicht verwendbar: %1</translation>
+    </message>
+    <message>
+        <source>A previewed row does not parse: %1</source>
+        <translation>Eine Zeile der Vorschau ist nicht lesbar: %1</translation>
+    </message>
+    <message>
+        <source>No rows after the skipped header lines.</source>
+        <translation>Keine Zeilen nach den übersprungenen Kopfzeilen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The first %n row(s) parse.</source>
+        <translation>
+            <numerusform>Die erste Zeile ist lesbar.</numerusform>
+            <numerusform>Die ersten %n Zeilen sind lesbar.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>hc::ui::HelpBrowser</name>
     <message>
         <source>HybridCal help</source>
@@ -1277,6 +1419,18 @@
     <message>
         <source>Trace files (*.csv);;All files (*)</source>
         <translation>Messschrieb-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Import a trace from another instr&amp;ument…</source>
+        <translation>Messschrieb eines anderen Mess&amp;geräts importieren…</translation>
+    </message>
+    <message>
+        <source>Import a trace from another instrument</source>
+        <translation>Messschrieb eines anderen Messgeräts importieren</translation>
+    </message>
+    <message>
+        <source>Text files (*.txt *.csv *.dat *.tsv);;All files (*)</source>
+        <translation>Textdateien (*.txt *.csv *.dat *.tsv);;Alle Dateien (*)</translation>
     </message>
 </context>
 <context>
