@@ -25,9 +25,12 @@ hybridcal_add_test(model/tst_jacobians.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_circularanalysis.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_diagnostics.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_identification.cpp LIBS hybridcal_solver hybridcal_storage)
+hybridcal_add_test(solver/tst_prediction.cpp LIBS hybridcal_solver)
+hybridcal_add_test(solver/tst_measurementprogram.cpp LIBS hybridcal_solver hybridcal_storage)
 hybridcal_add_test(storage/tst_parameterfile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_profilefile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(storage/tst_strictjson.cpp LIBS hybridcal_storage)
+hybridcal_add_test(storage/tst_axisprogramfile.cpp LIBS hybridcal_storage)
 hybridcal_add_test(core/tst_job.cpp LIBS hybridcal_core)
 hybridcal_add_test(core/tst_jobs.cpp LIBS hybridcal_core)
 hybridcal_add_test(core/tst_truthpresets.cpp LIBS hybridcal_core)
@@ -40,6 +43,8 @@ hybridcal_add_test(cli/tst_outputs.cpp)
 add_dependencies(cli_tst_outputs hybridcal) # runs build/bin/hybridcal onto a full disk, FIFOs and folders
 hybridcal_add_test(cli/tst_diagnose.cpp LIBS hybridcal_storage)
 add_dependencies(cli_tst_diagnose hybridcal) # runs circle and diagnose as a user does
+hybridcal_add_test(cli/tst_program.cpp LIBS hybridcal_solver hybridcal_storage)
+add_dependencies(cli_tst_program hybridcal) # runs build/bin/hybridcal program
 
 # storage: every repository test runs on SQLite, and on PostgreSQL when HYBRIDCAL_TEST_PG is set.
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
