@@ -9,6 +9,7 @@ add_library(hybridcal_solver STATIC
   CircularAnalysis.cpp CircularAnalysis.h
   CircularTest.cpp CircularTest.h
   Diagnostics.cpp Diagnostics.h
+  Tolerances.cpp Tolerances.h
   MonteCarlo.cpp MonteCarlo.h
   MeasurementProgram.cpp MeasurementProgram.h
   Prediction.cpp Prediction.h)

@@ -1,0 +1,62 @@
+#pragma once
+
+// Acceptance limits of a machine's circular test (issue 11, "Tolerances") and the verdict of a
+// test against them: pass / fail with the margin, per figure. No limit set: no verdict.
+
+#include "solver/CircularAnalysis.h"
+#include "solver/Diagnostics.h"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hc::solver {
+
+/// Limits of a machine profile; each empty until a user sets it. Backlash is per machine axis in
+/// the axis's unit (µm, arcsec for an angular axis); lag is the magnitude of the relative servo
+/// lag; cyclic is the amplitude of any linear axis's cyclic error.
+struct Tolerances {
+    std::optional<double> G_um;
+    std::optional<double> G_bidirectional_um;
+    std::optional<double> H_um;
+    std::array<std::optional<double>, 5> backlash;
+    std::array<std::optional<double>, 5> lagMs;
+    std::optional<double> cyclicUm;
+
+    bool empty() const;
+    /// Empty when every set limit is a positive finite number, else what is wrong.
+    std::string validate() const;
+};
+
+enum class VerdictState {
+    None,    ///< no limit for this figure
+    Pass,    ///< |value| ≤ limit
+    Fail,    ///< |value| > limit
+    Unknown, ///< a limit is set but the test cannot see the figure (its diagnostic is null)
+};
+
+struct FigureVerdict {
+    std::string figure;           ///< "G", "G(b)", "H", "backlash of d2", "lag of d3", "cyclic error of d1"
+    VerdictState state = VerdictState::None;
+    std::optional<double> value;  ///< |value| compared
+    double limit = 0;
+    std::optional<double> margin; ///< limit − |value|: positive passes, negative fails
+    std::string reason;           ///< Unknown: why the figure is null
+};
+
+struct TestVerdict {
+    std::vector<FigureVerdict> figures; ///< only the figures that have a limit
+    /// None without limits; Fail if one fails; else Unknown if one is unknown; else Pass.
+    VerdictState overall = VerdictState::None;
+    /// The smallest margin over the judged figures (the closest call), if any was judged.
+    std::optional<double> smallestMargin;
+};
+
+/// The verdict of a test's ISO figures and (when given) its diagnostics against `limits`.
+/// Without diagnostics, the axis limits are Unknown ("not diagnosed").
+TestVerdict judge(const Tolerances& limits, const CircularAnalysis& figures, const TraceDiagnostics* diagnostics);
+
+const char* verdictName(VerdictState state); ///< "none", "pass", "fail", "unknown"
+
+} // namespace hc::solver
