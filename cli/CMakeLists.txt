@@ -5,6 +5,7 @@ add_library(hybridcal_cli STATIC
   KinematicsCommands.cpp
   CalibrationCommands.cpp
   CompensateCommands.cpp
+  DiagnoseCommand.cpp
   StoredCalibrationCommand.cpp
   StorageCommands.cpp
   ProgramCommand.cpp

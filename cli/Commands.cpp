@@ -21,7 +21,7 @@ QList<CommandInfo>& mutableTable()
 {
     static QList<CommandInfo> table{
         forwardKinematicsCommand(), inverseKinematicsCommand(), simulateCommand(), calibrateCommand(),
-        circleCommand(), monteCarloCommand(), compensateCommand(), runProgramCommand(), programCommand(),
+        circleCommand(), monteCarloCommand(), diagnoseCommand(), compensateCommand(), runProgramCommand(), programCommand(),
         simulateRecordingsCommand(), assembleCommand(),
         profilesCommand(), importSessionCommand(), sessionsCommand(), exportSessionCommand(), importTraceCommand(),
     };

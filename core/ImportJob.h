@@ -3,6 +3,8 @@
 #include "core/Job.h"
 #include "storage/Records.h"
 
+#include "storage/ForeignTrace.h"
+
 #include <QString>
 
 #include <optional>
@@ -17,6 +19,8 @@ struct ImportJobParams {
     QString databaseLocation;
     QString path;
     qint64 profileId = 0;
+    /// A trace from another instrument's file, read with this column mapping.
+    std::optional<storage::ForeignTraceMapping> foreignMapping = {};
 };
 
 struct ImportJobResult {

@@ -3,11 +3,13 @@
 #include "solver/CircularAnalysis.h"
 #include "storage/Importers.h"
 #include "ui/CircularReportPdf.h"
+#include "ui/DiagnosticsModel.h"
 #include "ui/Icons.h"
 #include "ui/PolarDeviationPlot.h"
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -24,6 +26,9 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
@@ -34,11 +39,24 @@ std::expected<CircularReportEntry, QString> makeReportEntry(const storage::Circu
     if (!analysis)
         return std::unexpected(QCoreApplication::translate("hc::ui::CircularReportViewer", "%1: %2")
                                    .arg(record.label, QString::fromStdString(analysis.error().message)));
-    return CircularReportEntry{record, *analysis};
+    CircularReportEntry entry{record, *analysis, std::nullopt, {}};
+    // The diagnostics (diagnostics.md) on the nominal geometry, in the trace's servo mode.
+    solver::DiagnosticsOptions options;
+    options.mode = record.mode == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
+    for (const auto& [key, value] : record.trace.notes)
+        if (key == "pitch_mm")
+            if (const double pitch = QString::fromStdString(value).toDouble(); pitch > 0 && std::isfinite(pitch))
+                options.pitchMm = pitch;
+    if (auto diagnostics = solver::diagnoseTrace(record.trace, options))
+        entry.diagnostics = std::move(*diagnostics);
+    else
+        entry.diagnosticsError = QString::fromStdString(diagnostics.error().message);
+    return entry;
 }
 
 CircularReportViewer::CircularReportViewer(QWidget* parent)
-    : QWidget(parent), m_plot(new PolarDeviationPlot(this)), m_figures(new CircularFiguresModel(this))
+    : QWidget(parent), m_plot(new PolarDeviationPlot(this)), m_figures(new CircularFiguresModel(this)),
+      m_diagnostics(new DiagnosticsModel(this))
 {
     auto* toolbar = new QToolBar(this);
     toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
@@ -59,6 +77,13 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     m_scale->setToolTip(tr("Micrometres per division of the polar plot (auto: fits the largest deviation)"));
     toolbar->addWidget(m_scale);
     toolbar->addSeparator();
+    toolbar->addWidget(new QLabel(tr("  Overlay:"), this));
+    m_overlay = new QComboBox(this);
+    m_overlay->setToolTip(tr("Draw the fitted signature of an axis effect over each test, or the test with the fitted axis effects "
+                             "removed: what the machine would draw once they were fixed"));
+    m_overlay->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    toolbar->addWidget(m_overlay);
+    toolbar->addSeparator();
     m_exportPngAction = toolbar->addAction(workstationIcon(IconKind::ExportPng), tr("Export PNG…"));
     m_exportPdfAction = toolbar->addAction(workstationIcon(IconKind::ExportPdf), tr("Export PDF report…"));
 
@@ -74,6 +99,17 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     m_table->setAlternatingRowColors(true);
     m_table->setSelectionMode(QAbstractItemView::NoSelection);
 
+    m_diagnosticsTable = new QTableView(this);
+    m_diagnosticsTable->setModel(m_diagnostics);
+    m_diagnosticsTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_diagnosticsTable->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    m_diagnosticsTable->verticalHeader()->setDefaultSectionSize(m_diagnosticsTable->fontMetrics().height() + 6);
+    m_diagnosticsTable->setWordWrap(false);
+    m_diagnosticsTable->setAlternatingRowColors(true);
+    m_diagnosticsTable->setSelectionMode(QAbstractItemView::NoSelection);
+    m_diagnosticsTable->setToolTip(tr("Backlash, servo lag and cyclic error of the plane and of the machine's five axes, with 1σ; "
+                                      "a figure the test cannot see shows — (its tooltip says why)"));
+
     auto* side = new QWidget(this);
     auto* sideLayout = new QVBoxLayout(side);
     sideLayout->setContentsMargins(0, 0, 0, 0);
@@ -81,6 +117,8 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(m_list, 1);
     sideLayout->addWidget(new QLabel(tr("ISO 230-4 figures and test conditions"), side));
     sideLayout->addWidget(m_table, 4);
+    sideLayout->addWidget(new QLabel(tr("Diagnostics: plane and machine axes (1σ)"), side));
+    sideLayout->addWidget(m_diagnosticsTable, 4);
 
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->addWidget(m_plot);
@@ -95,6 +133,7 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
 
     connect(m_centreToggle, &QCheckBox::toggled, m_plot, &PolarDeviationPlot::setCentreRemoved);
     connect(m_scale, &QDoubleSpinBox::valueChanged, m_plot, &PolarDeviationPlot::setMicronsPerDivision);
+    connect(m_overlay, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
     connect(m_importAction, &QAction::triggered, this, &CircularReportViewer::importInteractively);
     connect(m_exportPngAction, &QAction::triggered, this, &CircularReportViewer::exportPngInteractively);
     connect(m_exportPdfAction, &QAction::triggered, this, &CircularReportViewer::exportPdfInteractively);
@@ -211,15 +250,82 @@ void CircularReportViewer::refresh()
             shown.append(e);
         }
     }
+    updateOverlayChoices(shown);
+    appendOverlays(shown, series);
     m_plot->setSeries(series);
     QStringList labels;
     for (const auto& e : shown)
         labels << e.record.label;
     m_plot->setTitle(labels.isEmpty() ? tr("Circular test") : tr("Circular test: %1").arg(labels.join(tr(" vs "))));
     m_figures->setEntries(shown);
+    m_diagnostics->setEntries(shown);
     const bool any = !shown.isEmpty();
     m_exportPngAction->setEnabled(any);
     m_exportPdfAction->setEnabled(any);
+}
+
+void CircularReportViewer::updateOverlayChoices(const QList<CircularReportEntry>& shown)
+{
+    const QSignalBlocker blocker(m_overlay);
+    const QString current = m_overlay->currentData().toString();
+    m_overlay->clear();
+    m_overlay->addItem(tr("none"), QString());
+    m_overlay->addItem(tr("axis effects removed"), QStringLiteral("removed"));
+    QStringList names;
+    for (const CircularReportEntry& e : shown)
+        if (e.diagnostics)
+            for (const solver::EffectSignature& sig : e.diagnostics->signatures)
+                if (const QString name = QString::fromStdString(sig.name); !names.contains(name))
+                    names << name;
+    for (const QString& name : names)
+        m_overlay->addItem(name, name);
+    const int index = m_overlay->findData(current);
+    m_overlay->setCurrentIndex(index >= 0 ? index : 0);
+}
+
+void CircularReportViewer::appendOverlays(const QList<CircularReportEntry>& shown, QList<PolarSeries>& series) const
+{
+    const QString choice = m_overlay->currentData().toString();
+    if (choice.isEmpty())
+        return;
+    const qsizetype tests = series.size();
+    for (qsizetype i = 0; i < tests && i < shown.size(); ++i) {
+        const CircularReportEntry& e = shown[i];
+        if (!e.diagnostics)
+            continue;
+        const solver::TraceDiagnostics& d = *e.diagnostics;
+        PolarSeries overlay;
+        overlay.colour = series[i].colour.darker(170);
+        overlay.trace = e.record.trace;
+        overlay.trace.samples.clear();
+        if (choice == u"removed") {
+            if (d.signatures.empty())
+                continue;
+            // What the machine would draw without its axis effects: S ± D minus all of them,
+            // about the same least-squares circles as the test itself.
+            const solver::EffectSignature& all = d.signatures.back();
+            for (std::size_t k = 0; k < d.gridDeg.size(); ++k) {
+                overlay.trace.samples.push_back({d.gridDeg[k], d.S[k] + d.D[k] - all.ccw[k], model::Direction::Ccw});
+                overlay.trace.samples.push_back({d.gridDeg[k], d.S[k] - d.D[k] - all.cw[k], model::Direction::Cw});
+            }
+            overlay.label = tr("%1, axis effects removed").arg(e.record.label);
+            overlay.ccwCentreOffsetUm = series[i].ccwCentreOffsetUm;
+            overlay.cwCentreOffsetUm = series[i].cwCentreOffsetUm;
+            overlay.ccwRadiusOffsetUm = series[i].ccwRadiusOffsetUm;
+            overlay.cwRadiusOffsetUm = series[i].cwRadiusOffsetUm;
+        } else {
+            const auto it = std::ranges::find_if(d.signatures, [&](const auto& sig) { return QString::fromStdString(sig.name) == choice; });
+            if (it == d.signatures.end())
+                continue;
+            // The signature itself, about the nominal circle.
+            for (std::size_t k = 0; k < d.gridDeg.size(); ++k) {
+                overlay.trace.samples.push_back({d.gridDeg[k], it->ccw[k], model::Direction::Ccw});
+                overlay.trace.samples.push_back({d.gridDeg[k], it->cw[k], model::Direction::Cw});
+            }
+            overlay.label = tr("%1, %2").arg(e.record.label, choice);
+        }
+        series.append(overlay);
+    }
 }
 
 std::expected<void, QString> CircularReportViewer::exportPng(const QString& path, int width, int height)

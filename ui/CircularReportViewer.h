@@ -11,13 +11,16 @@
 
 class QAction;
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QListWidget;
 class QTableView;
 
 namespace hc::ui {
 
+class DiagnosticsModel;
 class PolarDeviationPlot;
+struct PolarSeries;
 
 /// Analyse a stored or imported test for display (ISO 230-4 figures).
 std::expected<CircularReportEntry, QString> makeReportEntry(const storage::CircularTestRecord& record);
@@ -62,7 +65,11 @@ public:
 
     PolarDeviationPlot* plot() const { return m_plot; }
     CircularFiguresModel* figuresModel() const { return m_figures; }
+    DiagnosticsModel* diagnosticsModel() const { return m_diagnostics; }
     QCheckBox* centreToggle() const { return m_centreToggle; }
+    /// What is drawn over the tests: nothing, the tests with their fitted axis effects removed,
+    /// or the fitted signature of one effect ("backlash of d2", "all axis effects").
+    QComboBox* overlayChoice() const { return m_overlay; }
     QAction* importAction() const { return m_importAction; }
     QAction* exportPngAction() const { return m_exportPngAction; }
     QAction* exportPdfAction() const { return m_exportPdfAction; }
@@ -74,6 +81,8 @@ signals:
 
 private:
     void refresh();
+    void updateOverlayChoices(const QList<CircularReportEntry>& shown);
+    void appendOverlays(const QList<CircularReportEntry>& shown, QList<PolarSeries>& series) const;
     void importInteractively();
     void exportPngInteractively();
     void exportPdfInteractively();
@@ -87,8 +96,11 @@ private:
     PolarDeviationPlot* m_plot = nullptr;
     CircularFiguresModel* m_figures = nullptr;
     QTableView* m_table = nullptr;
+    DiagnosticsModel* m_diagnostics = nullptr;
+    QTableView* m_diagnosticsTable = nullptr;
     QListWidget* m_list = nullptr;
     QCheckBox* m_centreToggle = nullptr;
+    QComboBox* m_overlay = nullptr;
     QDoubleSpinBox* m_scale = nullptr;
     QAction* m_importAction = nullptr;
     QAction* m_exportPngAction = nullptr;

@@ -69,8 +69,10 @@ public:
     std::expected<void, QString> deleteProfile(qint64 id);
     /// Import a session or trace file off the UI thread (ImportJob, its own connection):
     /// importFinished(id) or importFailed(reason) follows.
-    /// `showInViewer`: also show the stored trace in the circular-test viewer.
-    void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId, bool showInViewer = false);
+    /// `showInViewer`: also show the stored trace in the circular-test viewer; `foreignMapping`: a
+    /// trace from another instrument's file, read with this column mapping.
+    void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId, bool showInViewer = false,
+                     std::optional<storage::ForeignTraceMapping> foreignMapping = std::nullopt);
     /// Show stored tests in the report viewer (loads their samples).
     void openTests(const QList<qint64>& ids);
     /// The guided calibration for the selected profile.
@@ -96,6 +98,7 @@ private:
     void connectPostgresInteractively();
     void importSessionInteractively();
     void importTraceInteractively();
+    void importForeignTraceInteractively();
 
     std::optional<storage::Database> m_db;
     QString m_connectionLocation; ///< as opened, including a PostgreSQL password (never shown)
