@@ -17,14 +17,6 @@ namespace hc::cli {
 
 namespace {
 
-std::expected<Eigen::Vector3d, CommandError> vector3(const Arguments& args, const QString& name)
-{
-    const auto v = args.numbers(name, 3);
-    if (!v)
-        return std::unexpected(v.error());
-    return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
-}
-
 /// A number option without a default: absent means "not given" (estimated, none).
 OptionSpec optionalReal(const QString& name, const QString& valueName, const QString& description, double min, double max)
 {
