@@ -1,15 +1,18 @@
 #include "solver/Planning.h"
 
 #include "solver/NumericalRank.h"
+#include "solver/Prediction.h"
 
 #include <fmt/format.h>
 #include "model/Units.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -122,34 +125,56 @@ std::expected<MeasurementPlan, SolverError> paperPlan(const model::MachineGeomet
     return plan;
 }
 
-std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeometry& g, const PlanOptions& o)
+/// Reachable candidate poses drawn uniformly over the hemisphere and the tilt cone, with their
+/// stage-1 rows.
+struct CandidatePool {
+    std::vector<TargetPose> poses;
+    std::vector<model::JointReadings> readings;
+    Eigen::MatrixXd rows; // n × 26
+};
+
+const SolverError kCancelled{"cancelled"};
+
+std::expected<CandidatePool, SolverError> candidatePool(const model::MachineGeometry& g, const PlanOptions& o)
 {
     const model::Machine nominal{g, {}};
     std::mt19937_64 rng(o.seed);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
-    std::vector<TargetPose> pool;
-    std::vector<model::JointReadings> poolReadings;
-    Eigen::MatrixXd rows(o.candidates, model::kStage1Count);
+    CandidatePool pool;
+    pool.rows.resize(o.candidates, model::kStage1Count);
     const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
     const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
-    const SolverError cancelError{"cancelled"};
-    for (int attempts = 0; static_cast<int>(pool.size()) < o.candidates && attempts < 20 * o.candidates; ++attempts) {
+    for (int attempts = 0; static_cast<int>(pool.poses.size()) < o.candidates && attempts < 20 * o.candidates; ++attempts) {
         if (attempts % 64 == 0 && cancelled())
-            return std::unexpected(cancelError);
+            return std::unexpected(kCancelled);
         const TargetPose pose = hemispherePose(o, std::acos(u01(rng)), 2 * std::numbers::pi * u01(rng),
                                                tiltMax * std::sqrt(u01(rng)), 2 * std::numbers::pi * u01(rng));
         if (const auto r = reachable(g, pose)) {
-            rows.row(static_cast<Eigen::Index>(pool.size())) = jacobianRow(nominal, *r, o.centre);
-            pool.push_back(pose);
-            poolReadings.push_back(*r);
+            pool.rows.row(static_cast<Eigen::Index>(pool.poses.size())) = jacobianRow(nominal, *r, o.centre);
+            pool.poses.push_back(pose);
+            pool.readings.push_back(*r);
         }
     }
-    const auto n = static_cast<Eigen::Index>(pool.size());
+    const auto n = static_cast<Eigen::Index>(pool.poses.size());
     if (n < o.points)
         return std::unexpected(SolverError{fmt::format("only {} reachable candidate poses found for {} points",
                                                        static_cast<int>(n), o.points)});
-    rows.conservativeResize(n, Eigen::NoChange);
+    pool.rows.conservativeResize(n, Eigen::NoChange);
+    return pool;
+}
 
+/// Orthonormal basis (columns) of the identifiable subspace of a pool's rows.
+Eigen::MatrixXd identifiableBasis(const Eigen::MatrixXd& rows, double tolerance = 1e-6)
+{
+    const Eigen::BDCSVD<Eigen::MatrixXd> svd(rows, Eigen::ComputeThinV);
+    return svd.matrixV().leftCols(numericalRank(svd.singularValues(), tolerance));
+}
+
+/// D-optimal choice of o.points pool rows: greedy start and Fedorov-style exchange.
+std::expected<std::vector<int>, SolverError> dOptimalChoice(const Eigen::MatrixXd& rows, const PlanOptions& o)
+{
+    const auto n = rows.rows();
+    const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
     // D-optimal design on the identifiable subspace of the whole pool (the rank-deficient
     // gauge directions carry no information in any plan).
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(rows, Eigen::ComputeThinV);
@@ -163,7 +188,7 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
     // Greedy: each pick maximises the determinant gain 1 + aᵀ M⁻¹ a.
     for (int k = 0; k < o.points; ++k) {
         if (cancelled())
-            return std::unexpected(cancelError);
+            return std::unexpected(kCancelled);
         const Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
         const Eigen::MatrixXd X = ldlt.solve(A.transpose()); // L × n
         int best = -1;
@@ -186,7 +211,7 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
         bool improved = false;
         for (int& c : chosen) {
             if (cancelled())
-                return std::unexpected(cancelError);
+                return std::unexpected(kCancelled);
             const Eigen::MatrixXd Mi = M - A.row(c).transpose() * A.row(c);
             const Eigen::LDLT<Eigen::MatrixXd> ldlt(Mi);
             const Eigen::MatrixXd X = ldlt.solve(A.transpose());
@@ -213,11 +238,269 @@ std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeom
         if (!improved)
             break;
     }
+    return chosen;
+}
+
+MeasurementPlan planOf(const CandidatePool& pool, const std::vector<int>& chosen)
+{
     MeasurementPlan plan;
     for (const int c : chosen) {
-        plan.poses.push_back(pool[static_cast<std::size_t>(c)]);
-        plan.readings.push_back(poolReadings[static_cast<std::size_t>(c)]);
+        plan.poses.push_back(pool.poses[static_cast<std::size_t>(c)]);
+        plan.readings.push_back(pool.readings[static_cast<std::size_t>(c)]);
     }
+    return plan;
+}
+
+std::expected<MeasurementPlan, SolverError> optimalPlan(const model::MachineGeometry& g, const PlanOptions& o)
+{
+    const auto pool = candidatePool(g, o);
+    if (!pool)
+        return std::unexpected(pool.error());
+    const auto chosen = dOptimalChoice(pool->rows, o);
+    if (!chosen)
+        return std::unexpected(chosen.error());
+    return planOf(*pool, *chosen);
+}
+
+/// The task plan's I-optimal exchange (trace(W C)) with low-rank updates.
+///
+/// Coordinates. Stage 1 (26 parameters) and stage 2 (21 legs) are both rank-deficient on every
+/// plan (ranks 18 and 20 on the paper prototype): the minimum-norm solution leaves the
+/// unidentifiable combinations at their true values, whatever the plan. Both stages are worked
+/// on the identifiable subspace of the whole candidate pool (orthonormal bases V₁, V₂ from the
+/// pool's SVDs); a plan with the pool's rank has the same row space, so the inverse of its
+/// information matrix there, V (Vᵀ JᵀJ V)⁻¹ Vᵀ, is exactly the pseudo-inverse (JᵀJ)⁺ that the
+/// identification and Prediction use. The unidentifiable directions contribute the same task
+/// error to every plan (T (I − P) δ, with P the projector of the common row space), so they
+/// drop out of the comparison; their size is reported by taskVariance (unidentifiedUm2), and
+/// after compensation the circle barely sees them (tst_taskplan checks it against the noise
+/// term). The D-optimal start has the pool's rank; an exchange that would lose rank (a removal
+/// with leverage 1) is not tried.
+///
+/// Criterion. With a_k (1 × L₁), B_k (3 × L₂), P_k (3 × L₁) the reduced stage-1 row, leg and
+/// platform blocks of pose k, A₁ = Σ a_kᵀa_k, A₂ = Σ B_kᵀB_k, H = Σ B_kᵀP_k:
+///   e₁ = −A₁⁻¹ Σ a_kᵀ ε_bk,  e_L = −A₂⁻¹ (H e₁ + Σ B_kᵀ ε_ak),
+/// and the task error r = T₁ e₁ + T_L e_L = K e₁ − T_L A₂⁻¹ Σ B_kᵀ ε_ak with K = T₁ − T_L G,
+/// G = A₂⁻¹ H. Its mean variance over the task rows is
+///   φ = (v_b tr(A₁⁻¹ KᵀK) + v_a tr(W₂₂ A₂⁻¹)) / N,  W = Tᵀ T,
+/// i.e. trace(W C) with C the covariance of both stages' estimates (stage-1 error carried into
+/// stage 2). Adding a pose changes A₁ by rank one (Sherman–Morrison), A₂ and H by rank three
+/// (Woodbury with a 3 × 3 capacitance); G then moves by U Z (U = A₂⁻¹ B_jᵀ) and φ has a closed
+/// form in a few 3 × L products per candidate, evaluated for all candidates at once.
+class TaskExchange {
+public:
+    using MatrixXd = Eigen::MatrixXd;
+    using VectorXd = Eigen::VectorXd;
+
+    TaskExchange(MatrixXd a, MatrixXd b, MatrixXd p, const MatrixXd& t1, const MatrixXd& tl, double vb, double va, int rows)
+        : a_(std::move(a)), b_(std::move(b)), p_(std::move(p)), vb_(vb), va_(va), rows_(rows)
+    {
+        w11_ = t1.transpose() * t1;
+        w21_ = tl.transpose() * t1;
+        w22_ = tl.transpose() * tl;
+    }
+
+    /// The state of `chosen` from scratch; false when its information matrices are singular.
+    bool reset(const std::vector<int>& chosen)
+    {
+        const auto L1 = a_.cols(), L2 = b_.cols();
+        MatrixXd A1 = MatrixXd::Zero(L1, L1), A2 = MatrixXd::Zero(L2, L2);
+        h_ = MatrixXd::Zero(L2, L1);
+        for (const int c : chosen) {
+            A1 += a_.row(c).transpose() * a_.row(c);
+            A2 += block(b_, c).transpose() * block(b_, c);
+            h_ += block(b_, c).transpose() * block(p_, c);
+        }
+        const Eigen::LDLT<MatrixXd> l1(A1), l2(A2);
+        if (l1.info() != Eigen::Success || l2.info() != Eigen::Success || !l1.isPositive() || !l2.isPositive())
+            return false;
+        if (l1.vectorD().minCoeff() <= 1e-12 * l1.vectorD().maxCoeff() || l2.vectorD().minCoeff() <= 1e-12 * l2.vectorD().maxCoeff())
+            return false;
+        inv1_ = l1.solve(MatrixXd::Identity(L1, L1));
+        inv2_ = l2.solve(MatrixXd::Identity(L2, L2));
+        return true;
+    }
+
+    /// φ (µm²) of the current state.
+    double criterion() const
+    {
+        const MatrixXd G = inv2_ * h_;
+        const MatrixXd Q = quadratic(G);
+        return (vb_ * (inv1_ * Q).trace() + va_ * (w22_ * inv2_).trace()) / rows_;
+    }
+
+    /// Remove pose c (downdate); false (state unchanged) when the removal would lose rank.
+    bool remove(int c)
+    {
+        const VectorXd v = inv1_ * a_.row(c).transpose();
+        const double leverage = a_.row(c).dot(v);
+        const Eigen::Matrix<double, 3, Eigen::Dynamic> Ut = block(b_, c) * inv2_; // Uᵀ
+        const Eigen::Matrix3d S = Eigen::Matrix3d::Identity() - Ut * block(b_, c).transpose();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S, Eigen::EigenvaluesOnly);
+        if (!(leverage < 1.0 - 1e-8) || !(es.eigenvalues().minCoeff() > 1e-8))
+            return false;
+        inv1_ += v * v.transpose() / (1.0 - leverage);
+        inv2_ += Ut.transpose() * S.inverse() * Ut;
+        h_ -= block(b_, c).transpose() * block(p_, c);
+        return true;
+    }
+
+    /// Add pose j (update).
+    void add(int j)
+    {
+        const VectorXd v = inv1_ * a_.row(j).transpose();
+        inv1_ -= v * v.transpose() / (1.0 + a_.row(j).dot(v));
+        const Eigen::Matrix<double, 3, Eigen::Dynamic> Ut = block(b_, j) * inv2_;
+        const Eigen::Matrix3d S = Eigen::Matrix3d::Identity() + Ut * block(b_, j).transpose();
+        inv2_ -= Ut.transpose() * S.inverse() * Ut;
+        h_ += block(b_, j).transpose() * block(p_, j);
+    }
+
+    /// φ after adding each candidate to the current state (NaN where `skip` is set).
+    VectorXd criterionWithEach(const std::vector<bool>& skip) const
+    {
+        const auto n = a_.rows();
+        const MatrixXd G = inv2_ * h_;
+        const MatrixXd Q = quadratic(G);
+        const MatrixXd Omega = w22_ * G - w21_;
+        const double trAQ = (inv1_ * Q).trace(), trW2 = (w22_ * inv2_).trace();
+        // Every candidate at once (one matrix product each).
+        const MatrixXd V = a_ * inv1_;       // n × L1: rows v_jᵀ = (A₁⁻¹ a_j)ᵀ
+        const MatrixXd VQ = V * Q;
+        const MatrixXd Ut = b_ * inv2_;      // 3n × L2: blocks U_jᵀ
+        const MatrixXd UW = Ut * w22_;
+        const MatrixXd BG = b_ * G;          // 3n × L1
+        const MatrixXd PA = p_ * inv1_;
+        const MatrixXd BGA = BG * inv1_;
+        const MatrixXd UOmega = Ut * Omega;  // blocks E_j = U_jᵀ Ω
+        VectorXd phi(n);
+        for (Eigen::Index j = 0; j < n; ++j) {
+            if (skip[static_cast<std::size_t>(j)]) {
+                phi[j] = std::numeric_limits<double>::quiet_NaN();
+                continue;
+            }
+            const auto v = V.row(j);
+            const double gamma = 1.0 + a_.row(j).dot(v);
+            const double q = VQ.row(j).dot(v);
+            const auto Utj = Ut.middleRows(3 * j, 3);
+            const Eigen::Matrix3d BU = Utj * block(b_, j).transpose();
+            const Eigen::Matrix3d Sinv = (Eigen::Matrix3d::Identity() + BU).inverse();
+            const auto Pj = block(p_, j);
+            const MatrixXd Z = Pj - Sinv * (BG.middleRows(3 * j, 3) + BU * Pj);
+            const MatrixXd ZA = PA.middleRows(3 * j, 3) - Sinv * (BGA.middleRows(3 * j, 3) + BU * PA.middleRows(3 * j, 3));
+            const auto E = UOmega.middleRows(3 * j, 3);
+            const Eigen::Vector3d Zv = Z * v.transpose();
+            const Eigen::Vector3d Ev = E * v.transpose();
+            const double term1 = 2.0 * (ZA.cwiseProduct(E).sum() - Zv.dot(Ev) / gamma);
+            const Eigen::Matrix3d F = UW.middleRows(3 * j, 3) * Utj.transpose();
+            const Eigen::Matrix3d ZAZ = ZA * Z.transpose() - Zv * Zv.transpose() / gamma;
+            const double stage1 = trAQ - q / gamma + term1 + (F * ZAZ).trace();
+            const double stage2 = trW2 - (Sinv * F).trace();
+            phi[j] = (vb_ * stage1 + va_ * stage2) / rows_;
+        }
+        return phi;
+    }
+
+private:
+    static Eigen::Block<const MatrixXd> block(const MatrixXd& m, Eigen::Index k) { return m.middleRows(3 * k, 3); }
+
+    MatrixXd quadratic(const MatrixXd& G) const // KᵀK
+    {
+        const MatrixXd WG = w21_.transpose() * G;
+        return w11_ - WG - WG.transpose() + G.transpose() * w22_ * G;
+    }
+
+    MatrixXd a_, b_, p_;          // n × L1, 3n × L2, 3n × L1
+    MatrixXd w11_, w21_, w22_;
+    MatrixXd inv1_, inv2_, h_;
+    double vb_, va_;
+    int rows_;
+};
+
+std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometry& g, const PlanOptions& o)
+{
+    using Eigen::Index;
+    using Eigen::MatrixXd;
+    const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
+    const auto pool = candidatePool(g, o);
+    if (!pool)
+        return std::unexpected(pool.error());
+    auto start = dOptimalChoice(pool->rows, o);
+    if (!start)
+        return std::unexpected(start.error());
+    std::vector<int> chosen = std::move(*start);
+    const auto taskMap = circleTaskMap(g, o.task.circle);
+    if (!taskMap)
+        return std::unexpected(SolverError{"task: " + taskMap.error().message});
+
+    // Both stages' blocks of every candidate (Prediction's linearisation), on the identifiable
+    // subspaces of the pool.
+    const model::Machine nominal{g, {}};
+    const Index n = pool->rows.rows();
+    MatrixXd legs(3 * n, model::kLegCount), platform(3 * n, model::kStage1Count);
+    for (Index k = 0; k < n; ++k) {
+        if (k % 64 == 0 && cancelled())
+            return std::unexpected(kCancelled);
+        const PoseLinearisation p = linearisePose(nominal, pool->readings[static_cast<std::size_t>(k)], o.centre);
+        legs.middleRows(3 * k, 3) = p.legs;
+        platform.middleRows(3 * k, 3) = p.platform;
+    }
+    const MatrixXd V1 = identifiableBasis(pool->rows), V2 = identifiableBasis(legs);
+    const double third = o.task.noise.model == NoiseModel::Gaussian ? 1.0 : 1.0 / 3.0;
+    TaskExchange x(pool->rows * V1, legs * V2, platform * V1, taskMap->leftCols(model::kStage1Count) * V1,
+                   taskMap->rightCols(model::kLegCount) * V2, o.task.noise.ballbarUm * o.task.noise.ballbarUm * third,
+                   o.task.noise.actuatorUm * o.task.noise.actuatorUm * third, static_cast<int>(taskMap->rows()));
+    if (!x.reset(chosen))
+        return std::unexpected(SolverError{"the D-optimal start of the task plan does not identify the pool's parameters"});
+    TaskFigures figures;
+    figures.startCriterionUm2 = x.criterion();
+    double current = figures.startCriterionUm2;
+    std::vector<bool> used(static_cast<std::size_t>(n), false);
+    for (const int c : chosen)
+        used[static_cast<std::size_t>(c)] = true;
+    for (int pass = 0; pass < o.task.maxPasses; ++pass) {
+        bool improved = false;
+        ++figures.passes;
+        for (int& c : chosen) {
+            if (cancelled())
+                return std::unexpected(kCancelled);
+            if (!x.remove(c))
+                continue;
+            const Eigen::VectorXd phi = x.criterionWithEach(used); // c itself is still marked used
+            Index best = -1;
+            double bestPhi = current * (1.0 - 1e-9);
+            for (Index j = 0; j < n; ++j)
+                if (!used[static_cast<std::size_t>(j)] && phi[j] < bestPhi) {
+                    bestPhi = phi[j];
+                    best = j;
+                }
+            if (best < 0) {
+                x.add(c);
+                continue;
+            }
+            x.add(static_cast<int>(best));
+            used[static_cast<std::size_t>(c)] = false;
+            used[static_cast<std::size_t>(best)] = true;
+            c = static_cast<int>(best);
+            current = bestPhi;
+            ++figures.exchanges;
+            improved = true;
+        }
+        if (!improved)
+            break;
+    }
+    figures.criterionUm2 = x.criterion();
+    MeasurementPlan plan = planOf(*pool, chosen);
+    PredictionOptions prediction;
+    prediction.noise = o.task.noise;
+    prediction.bounds = o.task.bounds;
+    prediction.circle = o.task.circle;
+    const auto predicted = predictAccuracy(g, plan.readings, o.centre, prediction);
+    if (!predicted)
+        return std::unexpected(SolverError{"task prediction: " + predicted.error().message});
+    figures.gMedianUm = predicted->gMedianUm;
+    figures.gP95Um = predicted->gP95Um;
+    plan.task = figures;
     return plan;
 }
 
@@ -235,7 +518,7 @@ std::string PlanOptions::validate() const
         return "the ball-bar centre is not finite";
     if (!(tiltLimitDeg >= 0 && tiltLimitDeg <= 80))
         return fmt::format("tilt limit must be in [0, 80]° (got {:g})", tiltLimitDeg);
-    if (kind == PlanKind::Optimal && candidates < 2 * points)
+    if (kind != PlanKind::Paper && candidates < 2 * points)
         return fmt::format("the candidate pool ({}) must hold at least twice the points ({})", candidates, points);
     return {};
 }
@@ -260,7 +543,7 @@ std::expected<MeasurementPlan, SolverError> planMeasurements(const model::Machin
 {
     if (const std::string why = o.validate(); !why.empty())
         return std::unexpected(SolverError{why});
-    auto plan = o.kind == PlanKind::Paper ? paperPlan(g, o) : optimalPlan(g, o);
+    auto plan = o.kind == PlanKind::Paper ? paperPlan(g, o) : o.kind == PlanKind::Optimal ? optimalPlan(g, o) : taskPlan(g, o);
     if (!plan)
         return plan;
     plan->indices = observability(g, plan->readings, o.centre);

@@ -11,6 +11,8 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <random>
 
 namespace hc::solver {
@@ -50,63 +52,35 @@ std::string PredictionOptions::validate() const
     return circle.validate();
 }
 
-std::expected<AccuracyPrediction, SolverError> predictAccuracy(const model::MachineGeometry& g,
-                                                               const std::vector<model::JointReadings>& readings,
-                                                               const Eigen::Vector3d& centre, const PredictionOptions& o)
+PoseLinearisation linearisePose(const model::Machine& nominal, const model::JointReadings& r, const Eigen::Vector3d& centre)
 {
-    using Eigen::Index;
-    using Eigen::MatrixXd;
-    if (const std::string why = o.validate(); !why.empty())
-        return std::unexpected(SolverError{why});
-    const auto n = static_cast<Index>(readings.size());
-    if (n < 19)
-        return std::unexpected(SolverError{fmt::format("{} poses cannot be calibrated (at least 19)", n)});
-    constexpr Index P = model::kParameterCount, S1 = model::kStage1Count, L = model::kLegCount;
-    const model::Machine nominal{g, {}};
-
-    // Stage 1: ball-bar lengths (µm) per stage-1 error.
-    const MatrixXd J1 = stage1Jacobian(g, readings, centre);
-    const PseudoInverse s1 = pseudoInverse(J1, o.rankTolerance);
-    // Stage 2: actuator readings (µm) per leg error, and per stage-1 error through the platform
-    // pose the stage-1 model gives (central differences; the map is smooth and nearly linear).
-    MatrixXd J2(3 * n, L), Jp = MatrixXd::Zero(3 * n, S1);
-    for (Index k = 0; k < n; ++k) {
-        const model::JointReadings& r = readings[static_cast<std::size_t>(k)];
-        J2.middleRows(3 * k, 3) = model::legParameterJacobian(nominal, r) / model::kMmPerUm;
-        for (int i = 0; i < model::kSerialCount; ++i) {
-            constexpr double h = 1.0; // arcsec or µm
-            model::Machine plus = nominal, minus = nominal;
-            plus.errors.serial[static_cast<std::size_t>(i)] = h;
-            minus.errors.serial[static_cast<std::size_t>(i)] = -h;
-            Jp.block(3 * k, i, 3, 1) =
-                (model::actuatorReadings(plus, r) - model::actuatorReadings(minus, r)) / (2 * h * model::kMmPerUm);
-        }
+    PoseLinearisation p;
+    p.stage1 = stage1Jacobian(nominal.geometry, {r}, centre);
+    p.legs = model::legParameterJacobian(nominal, r) / model::kMmPerUm;
+    p.platform.setZero();
+    for (int i = 0; i < model::kSerialCount; ++i) {
+        constexpr double h = 1.0; // arcsec or µm
+        model::Machine plus = nominal, minus = nominal;
+        plus.errors.serial[static_cast<std::size_t>(i)] = h;
+        minus.errors.serial[static_cast<std::size_t>(i)] = -h;
+        p.platform.col(i) = (model::actuatorReadings(plus, r) - model::actuatorReadings(minus, r)) / (2 * h * model::kMmPerUm);
     }
-    const PseudoInverse s2 = pseudoInverse(J2, o.rankTolerance);
+    return p;
+}
 
-    // The estimation error e = δ − δ̂ (47, catalogue order) as S u, u = [δ (47), ε_b (n), ε_a (3n)].
-    const Index m = P + n + 3 * n;
-    MatrixXd E1 = MatrixXd::Zero(S1, m);
-    E1.leftCols(S1) = MatrixXd::Identity(S1, S1) - s1.projector;
-    E1.middleCols(P, n) = -s1.pinv;
-    MatrixXd EL = MatrixXd::Zero(L, m);
-    EL.middleCols(S1, L) = MatrixXd::Identity(L, L) - s2.projector;
-    EL.rightCols(3 * n) = -s2.pinv;
-    EL -= s2.pinv * Jp * E1;
-    MatrixXd S(P, m);
-    S.topRows(S1) = E1;
-    S.bottomRows(L) = EL;
-
-    // The compensated circle: radial deviation (µm) per error of the machine at the commanded
-    // axes, less its least-squares centre (cos, sin) and mean.
-    const int N = o.circle.points;
+std::expected<Eigen::MatrixXd, SolverError> circleTaskMap(const model::MachineGeometry& g, const CircleOptions& circle)
+{
+    using Eigen::MatrixXd;
+    constexpr int P = model::kParameterCount, S1 = model::kStage1Count;
+    const model::Machine nominal{g, {}};
+    const int N = circle.points;
     MatrixXd M = MatrixXd::Zero(N, P), basis(N, 3);
     std::optional<Eigen::Vector3d> seed;
     const Eigen::Vector3d w(0, 0, 1);
     for (int k = 0; k < N; ++k) {
         const double phi = 2 * std::numbers::pi * k / N;
         const Eigen::Vector3d radial(std::cos(phi), std::sin(phi), 0);
-        const Eigen::Vector3d q = o.circle.centre + o.circle.radius * radial;
+        const Eigen::Vector3d q = circle.centre + circle.radius * radial;
         const auto r = model::nominalInverseKinematics(g, q, w);
         if (!r)
             return std::unexpected(SolverError{fmt::format("circular test at {:.1f}°: {}", phi * model::kDegPerRad, r.error().message)});
@@ -135,7 +109,97 @@ std::expected<AccuracyPrediction, SolverError> predictAccuracy(const model::Mach
     }
     const Eigen::HouseholderQR<MatrixXd> qr(basis);
     const MatrixXd Q = qr.householderQ() * MatrixXd::Identity(N, 3);
-    const MatrixXd R = (M - Q * (Q.transpose() * M)) * S; // N × m: centred radial deviation per source
+    return MatrixXd(M - Q * (Q.transpose() * M));
+}
+
+std::expected<ErrorPropagation, SolverError> propagateErrors(const model::MachineGeometry& g,
+                                                             const std::vector<model::JointReadings>& readings,
+                                                             const Eigen::Vector3d& centre, const Eigen::MatrixXd& taskMap,
+                                                             double rankTolerance)
+{
+    using Eigen::Index;
+    using Eigen::MatrixXd;
+    const auto n = static_cast<Index>(readings.size());
+    if (n < 19)
+        return std::unexpected(SolverError{fmt::format("{} poses cannot be calibrated (at least 19)", n)});
+    constexpr Index P = model::kParameterCount, S1 = model::kStage1Count, L = model::kLegCount;
+    const model::Machine nominal{g, {}};
+
+    // Stage 1: ball-bar lengths (µm) per stage-1 error. Stage 2: actuator readings (µm) per leg
+    // error, and per stage-1 error through the platform pose the stage-1 model gives.
+    MatrixXd J1(n, S1), J2(3 * n, L), Jp(3 * n, S1);
+    for (Index k = 0; k < n; ++k) {
+        const PoseLinearisation p = linearisePose(nominal, readings[static_cast<std::size_t>(k)], centre);
+        J1.row(k) = p.stage1;
+        J2.middleRows(3 * k, 3) = p.legs;
+        Jp.middleRows(3 * k, 3) = p.platform;
+    }
+    const PseudoInverse s1 = pseudoInverse(J1, rankTolerance);
+    const PseudoInverse s2 = pseudoInverse(J2, rankTolerance);
+
+    // The estimation error e = δ − δ̂ (47, catalogue order) as S u, u = [δ (47), ε_b (n), ε_a (3n)].
+    const Index m = P + n + 3 * n;
+    MatrixXd E1 = MatrixXd::Zero(S1, m);
+    E1.leftCols(S1) = MatrixXd::Identity(S1, S1) - s1.projector;
+    E1.middleCols(P, n) = -s1.pinv;
+    MatrixXd EL = MatrixXd::Zero(L, m);
+    EL.middleCols(S1, L) = MatrixXd::Identity(L, L) - s2.projector;
+    EL.rightCols(3 * n) = -s2.pinv;
+    EL -= s2.pinv * Jp * E1;
+    MatrixXd S(P, m);
+    S.topRows(S1) = E1;
+    S.bottomRows(L) = EL;
+    ErrorPropagation e;
+    e.task = taskMap * S;
+    e.stage1Rank = s1.rank;
+    e.stage2Rank = s2.rank;
+    return e;
+}
+
+std::expected<TaskVariance, SolverError> taskVariance(const model::MachineGeometry& g, const std::vector<model::JointReadings>& readings,
+                                                      const Eigen::Vector3d& centre, const Eigen::MatrixXd& taskMap,
+                                                      const NoiseOptions& noise, const ErrorBounds& bounds, double rankTolerance)
+{
+    const auto e = propagateErrors(g, readings, centre, taskMap, rankTolerance);
+    if (!e)
+        return std::unexpected(e.error());
+    const Eigen::Index P = model::kParameterCount, n = static_cast<Eigen::Index>(readings.size());
+    const double third = noise.model == NoiseModel::Gaussian ? 1.0 : 1.0 / 3.0; // variance of ±a: a²/3
+    const auto catalogue = model::parameterCatalogue();
+    TaskVariance v;
+    for (Eigen::Index i = 0; i < P; ++i) {
+        const double b = catalogue[static_cast<std::size_t>(i)].unit == model::ParameterUnit::Arcsec ? bounds.angleArcsec : bounds.lengthUm;
+        v.unidentifiedUm2 += e->task.col(i).squaredNorm() * b * b / 3.0;
+    }
+    v.noiseUm2 = (e->task.middleCols(P, n).squaredNorm() * noise.ballbarUm * noise.ballbarUm
+                  + e->task.rightCols(3 * n).squaredNorm() * noise.actuatorUm * noise.actuatorUm)
+                 * third;
+    const auto rows = static_cast<double>(taskMap.rows());
+    v.noiseUm2 /= rows;
+    v.unidentifiedUm2 /= rows;
+    v.stage1Rank = e->stage1Rank;
+    v.stage2Rank = e->stage2Rank;
+    return v;
+}
+
+std::expected<AccuracyPrediction, SolverError> predictAccuracy(const model::MachineGeometry& g,
+                                                               const std::vector<model::JointReadings>& readings,
+                                                               const Eigen::Vector3d& centre, const PredictionOptions& o)
+{
+    using Eigen::Index;
+    using Eigen::MatrixXd;
+    if (const std::string why = o.validate(); !why.empty())
+        return std::unexpected(SolverError{why});
+    const auto n = static_cast<Index>(readings.size());
+    constexpr Index P = model::kParameterCount;
+    const auto taskMap = circleTaskMap(g, o.circle);
+    if (!taskMap)
+        return std::unexpected(taskMap.error());
+    const auto propagated = propagateErrors(g, readings, centre, *taskMap, o.rankTolerance);
+    if (!propagated)
+        return std::unexpected(propagated.error());
+    const MatrixXd& R = propagated->task; // N × m: centred radial deviation per source
+    const Index m = R.cols();
 
     // Draws of u from the sources' own distributions.
     std::mt19937_64 rng(o.seed);
@@ -172,8 +236,8 @@ std::expected<AccuracyPrediction, SolverError> predictAccuracy(const model::Mach
     }
     mean /= static_cast<double>(G.size());
     p.sigmaG = std::sqrt(std::max(0.0, square / static_cast<double>(G.size()) - mean * mean));
-    p.stage1Rank = s1.rank;
-    p.stage2Rank = s2.rank;
+    p.stage1Rank = propagated->stage1Rank;
+    p.stage2Rank = propagated->stage2Rank;
     return p;
 }
 

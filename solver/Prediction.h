@@ -47,6 +47,47 @@ std::expected<AccuracyPrediction, SolverError> predictAccuracy(const model::Mach
                                                                const Eigen::Vector3d& centre,
                                                                const PredictionOptions& options = {});
 
+/// The linearisation of one pose at the nominal, shared by the prediction and the task plan
+/// (µm per arcsec / µm): the stage-1 row (ball-bar length per serial error and δc), the
+/// actuator readings per leg error, and the actuator readings per stage-1 error through the
+/// platform pose the stage-1 model gives (central differences; the δc columns are zero).
+struct PoseLinearisation {
+    Eigen::Matrix<double, 1, model::kStage1Count> stage1;
+    Eigen::Matrix<double, 3, model::kLegCount> legs;
+    Eigen::Matrix<double, 3, model::kStage1Count> platform;
+};
+PoseLinearisation linearisePose(const model::Machine& nominal, const model::JointReadings& readings, const Eigen::Vector3d& centre);
+
+/// The compensated circle's radial deviation (µm) per error of the machine (N × 47, catalogue
+/// order, δc columns zero) at the commanded axes, less its least-squares centre and mean: the
+/// error that matters on the circular test.
+std::expected<Eigen::MatrixXd, SolverError> circleTaskMap(const model::MachineGeometry& geometry, const CircleOptions& circle);
+
+/// A task map T (rows × 47) composed with the two-stage estimation error: `task` = T S, with
+/// e = S u, u = [δ (47), ε_b (n), ε_a (3n)] as in predictAccuracy.
+struct ErrorPropagation {
+    Eigen::MatrixXd task;
+    int stage1Rank = 0, stage2Rank = 0;
+};
+std::expected<ErrorPropagation, SolverError> propagateErrors(const model::MachineGeometry& geometry,
+                                                             const std::vector<model::JointReadings>& readings,
+                                                             const Eigen::Vector3d& centre, const Eigen::MatrixXd& taskMap,
+                                                             double rankTolerance = 1e-6);
+
+/// Mean variance (µm²) over the task map's rows of the task error after calibration, from
+/// scratch (minimum-norm pseudo-inverses): `noiseUm2` from the ball-bar and actuator noise (the
+/// task plan's criterion), `unidentifiedUm2` from the part of uniform errors within `bounds`
+/// that no plan identifies.
+struct TaskVariance {
+    double noiseUm2 = 0, unidentifiedUm2 = 0;
+    int stage1Rank = 0, stage2Rank = 0;
+};
+std::expected<TaskVariance, SolverError> taskVariance(const model::MachineGeometry& geometry,
+                                                      const std::vector<model::JointReadings>& readings,
+                                                      const Eigen::Vector3d& centre, const Eigen::MatrixXd& taskMap,
+                                                      const NoiseOptions& noise, const ErrorBounds& bounds = {},
+                                                      double rankTolerance = 1e-6);
+
 struct TargetSearch {
     MeasurementPlan plan;
     AccuracyPrediction prediction;
