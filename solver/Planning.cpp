@@ -364,15 +364,18 @@ public:
         const MatrixXd Q = quadratic(G);
         const MatrixXd Omega = w22_ * G - w21_;
         const double trAQ = (inv1_ * Q).trace(), trW2 = (w22_ * inv2_).trace();
-        // Every candidate at once (one matrix product each).
-        const MatrixXd V = a_ * inv1_;       // n × L1: rows v_jᵀ = (A₁⁻¹ a_j)ᵀ
-        const MatrixXd VQ = V * Q;
-        const MatrixXd Ut = b_ * inv2_;      // 3n × L2: blocks U_jᵀ
-        const MatrixXd UW = Ut * w22_;
-        const MatrixXd BG = b_ * G;          // 3n × L1
-        const MatrixXd PA = p_ * inv1_;
-        const MatrixXd BGA = BG * inv1_;
-        const MatrixXd UOmega = Ut * Omega;  // blocks E_j = U_jᵀ Ω
+        // Every candidate at once (one matrix product each, into buffers kept between calls: a
+        // fresh 3n × L result per call costs more in page faults than in arithmetic).
+        V_.noalias() = a_ * inv1_;       // n × L1: rows v_jᵀ = (A₁⁻¹ a_j)ᵀ
+        VQ_.noalias() = V_ * Q;
+        Ut_.noalias() = b_ * inv2_;      // 3n × L2: blocks U_jᵀ
+        UW_.noalias() = Ut_ * w22_;
+        BG_.noalias() = b_ * G;          // 3n × L1
+        PA_.noalias() = p_ * inv1_;
+        BGA_.noalias() = BG_ * inv1_;
+        UOmega_.noalias() = Ut_ * Omega; // blocks E_j = U_jᵀ Ω
+        const MatrixXd &V = V_, &VQ = VQ_, &Ut = Ut_, &UW = UW_, &BG = BG_, &PA = PA_, &BGA = BGA_, &UOmega = UOmega_;
+        Eigen::Matrix<double, 3, Eigen::Dynamic> Z(3, a_.cols()), ZA(3, a_.cols());
         VectorXd phi(n);
         for (Eigen::Index j = 0; j < n; ++j) {
             if (skip[static_cast<std::size_t>(j)]) {
@@ -386,8 +389,8 @@ public:
             const Eigen::Matrix3d BU = Utj * block(b_, j).transpose();
             const Eigen::Matrix3d Sinv = (Eigen::Matrix3d::Identity() + BU).inverse();
             const auto Pj = block(p_, j);
-            const MatrixXd Z = Pj - Sinv * (BG.middleRows(3 * j, 3) + BU * Pj);
-            const MatrixXd ZA = PA.middleRows(3 * j, 3) - Sinv * (BGA.middleRows(3 * j, 3) + BU * PA.middleRows(3 * j, 3));
+            Z.noalias() = Pj - Sinv * (BG.middleRows(3 * j, 3) + BU * Pj);
+            ZA.noalias() = PA.middleRows(3 * j, 3) - Sinv * (BGA.middleRows(3 * j, 3) + BU * PA.middleRows(3 * j, 3));
             const auto E = UOmega.middleRows(3 * j, 3);
             const Eigen::Vector3d Zv = Z * v.transpose();
             const Eigen::Vector3d Ev = E * v.transpose();
@@ -413,6 +416,7 @@ private:
     MatrixXd a_, b_, p_;          // n × L1, 3n × L2, 3n × L1
     MatrixXd w11_, w21_, w22_;
     MatrixXd inv1_, inv2_, h_;
+    mutable MatrixXd V_, VQ_, Ut_, UW_, BG_, PA_, BGA_, UOmega_; // criterionWithEach's buffers
     double vb_, va_;
     int rows_;
 };
