@@ -113,6 +113,7 @@ MonteCarloSummary runMonteCarlo(const model::MachineGeometry& geometry, const Mo
         return summary;
     }
     summary.planIndices = plan->indices;
+    summary.plan = *plan;
     std::vector<RunResult> results(static_cast<std::size_t>(o.runs));
     std::atomic_int next{0};
     std::atomic_int done{0};

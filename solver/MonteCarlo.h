@@ -37,6 +37,7 @@ struct MonteCarloSummary {
     Distribution gBefore, gAfter, rigidBefore, rigidAfter; ///< µm
     double seconds = 0;
     ObservabilityIndices planIndices;
+    MeasurementPlan plan;   ///< the plan every run measured (with the task plan's figures)
     std::string message;
 };
 

@@ -20,3 +20,7 @@ target_link_libraries(hybridcal-bench-trace PRIVATE hybridcal_core benchmark::be
 # Measurement programs (issue 9): a 200-pose program and the accuracy prediction.
 add_executable(hybridcal-bench-program bench_program.cpp)
 target_link_libraries(hybridcal-bench-program PRIVATE hybridcal_solver benchmark::benchmark hybridcal_options)
+
+# Choosing a task plan from 2 000 candidates (issue 14).
+add_executable(hybridcal-bench-taskplan bench_taskplan.cpp)
+target_link_libraries(hybridcal-bench-taskplan PRIVATE hybridcal_solver benchmark::benchmark hybridcal_options)

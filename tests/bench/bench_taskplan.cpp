@@ -1,0 +1,36 @@
+// Choosing a plan from 2 000 candidates (issue 14): D-optimal, and the task plan (D-optimal start,
+// then the I-optimal exchange on the circular test with low-rank updates, and its prediction).
+// Run: build/bin/hybridcal-bench-taskplan (figures in README; never a timed unit test).
+
+#include "solver/Planning.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace hc;
+
+void BM_ChoosePlan(benchmark::State& state, solver::PlanKind kind)
+{
+    solver::PlanOptions o;
+    o.kind = kind;
+    o.points = static_cast<int>(state.range(0));
+    o.candidates = 2000;
+    int exchanges = 0;
+    for (auto _ : state) {
+        const auto plan = solver::planMeasurements(model::MachineGeometry{}, o);
+        if (!plan) {
+            state.SkipWithError(plan.error().message.c_str());
+            return;
+        }
+        exchanges = plan->task ? plan->task->exchanges : 0;
+        benchmark::DoNotOptimize(plan->indices.O1);
+    }
+    state.counters["exchanges"] = exchanges;
+}
+BENCHMARK_CAPTURE(BM_ChoosePlan, optimal, solver::PlanKind::Optimal)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ChoosePlan, task, solver::PlanKind::Task)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+} // namespace
+
+BENCHMARK_MAIN();
