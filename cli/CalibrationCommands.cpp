@@ -17,6 +17,7 @@
 #include <QJsonDocument>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -95,7 +96,8 @@ std::expected<Eigen::Vector3d, CommandError> vector3(const Arguments& args, cons
 QList<OptionSpec> planOptionTable()
 {
     const solver::PlanOptions o;
-    return {choiceOption(u"plan"_s, {u"paper"_s, u"optimal"_s}, u"measurement plan: the paper's poses or an optimised set"_s),
+    return {choiceOption(u"plan"_s, {u"paper"_s, u"optimal"_s, u"task"_s},
+                         u"measurement plan: the paper's poses, a D-optimal set, or a set chosen for the circular test after calibration"_s),
             integerOption(u"points"_s, u"N"_s, u"measurement poses"_s, o.points, 20, 2000),
             realOption(u"radius"_s, u"mm"_s, u"ball-bar length"_s, o.radius, 1e-3, 1000),
             valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
@@ -105,7 +107,8 @@ QList<OptionSpec> planOptionTable()
 std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args)
 {
     solver::PlanOptions o;
-    o.kind = args.value(u"plan"_s) == u"optimal" ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
+    const QString kind = args.value(u"plan"_s);
+    o.kind = kind == u"optimal" ? solver::PlanKind::Optimal : kind == u"task" ? solver::PlanKind::Task : solver::PlanKind::Paper;
     const auto points = args.integer(u"points"_s);
     const auto radius = args.number(u"radius"_s);
     const auto tilt = args.number(u"tilt-deg"_s);
@@ -117,6 +120,32 @@ std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& ar
     o.tiltLimitDeg = *tilt;
     o.centre = *centre;
     return o;
+}
+
+QString planKindName(solver::PlanKind kind)
+{
+    switch (kind) {
+    case solver::PlanKind::Paper:
+        return u"paper"_s;
+    case solver::PlanKind::Optimal:
+        return u"optimal"_s;
+    case solver::PlanKind::Task:
+        return u"task"_s;
+    }
+    return {};
+}
+
+QJsonObject taskPlanJson(const solver::MeasurementPlan& plan)
+{
+    if (!plan.task)
+        return {};
+    const solver::TaskFigures& t = *plan.task;
+    return QJsonObject{{u"task"_s, u"default circular test"_s},
+                       {u"G_after_median_um"_s, t.gMedianUm},
+                       {u"G_after_p95_um"_s, t.gP95Um},
+                       {u"criterion_rms_um"_s, std::sqrt(t.criterionUm2)},
+                       {u"start_criterion_rms_um"_s, std::sqrt(t.startCriterionUm2)},
+                       {u"exchanges"_s, t.exchanges}};
 }
 
 static CommandResult runSimulate(const Arguments& args)
@@ -145,6 +174,8 @@ static CommandResult runSimulate(const Arguments& args)
     }
     solver::PlanOptions planOpts = *plan;
     planOpts.seed = *seed;
+    planOpts.task.noise = *noise;
+    planOpts.task.bounds = *bounds;
     const auto measurementPlan = solver::planMeasurements(truth.geometry, planOpts);
     if (!measurementPlan)
         return std::unexpected(solverError(measurementPlan.error()));
@@ -157,7 +188,7 @@ static CommandResult runSimulate(const Arguments& args)
         return std::unexpected(solverError(session.error()));
     session->nominalLength = planOpts.radius;
     session->notes.emplace_back("note", QStringLiteral("virtual prototype, %1 plan, %2 poses on the %3 mm hemisphere, tilt <= %4 deg, %5 noise %6 um")
-                                            .arg(planOpts.kind == solver::PlanKind::Paper ? u"paper"_s : u"optimal"_s)
+                                            .arg(planKindName(planOpts.kind))
                                             .arg(planOpts.points)
                                             .arg(planOpts.radius)
                                             .arg(planOpts.tiltLimitDeg)
@@ -168,8 +199,10 @@ static CommandResult runSimulate(const Arguments& args)
     session->notes.emplace_back("seed", std::to_string(*seed));
     QJsonObject result{{u"session"_s, *out},
                        {u"measurements"_s, static_cast<int>(session->measurements.size())},
-                       {u"plan"_s, planOpts.kind == solver::PlanKind::Paper ? u"paper"_s : u"optimal"_s},
+                       {u"plan"_s, planKindName(planOpts.kind)},
                        {u"observability"_s, core::observabilityJson(measurementPlan->indices)}};
+    if (measurementPlan->task)
+        result.insert(u"task_prediction"_s, taskPlanJson(*measurementPlan));
     QJsonArray planNotes;
     for (const std::string& note : measurementPlan->notes)
         planNotes.append(QString::fromStdString(note));
@@ -348,6 +381,8 @@ static CommandResult runMonteCarlo(const Arguments& args)
     o.threads = *threads;
     o.seed = *seed;
     o.plan = *plan;
+    o.plan.task.noise = *noise;
+    o.plan.task.bounds = *bounds;
     o.noise = *noise;
     o.bounds = *bounds;
     o.circle.points = *circlePoints;
@@ -355,7 +390,10 @@ static CommandResult runMonteCarlo(const Arguments& args)
     const auto summary = solver::runMonteCarlo(model::MachineGeometry{}, o);
     if (summary.runs == 0)
         return std::unexpected(CommandError{QString::fromStdString(summary.message), 1});
-    return core::monteCarloJson(summary);
+    QJsonObject result = core::monteCarloJson(summary);
+    if (summary.plan.task)
+        result.insert(u"task_prediction"_s, taskPlanJson(summary.plan));
+    return result;
 }
 
 CommandInfo simulateCommand()

@@ -86,6 +86,11 @@ std::expected<Eigen::Vector3d, CommandError> vector3(const Arguments& args, cons
 /// The plan options every planning command shares (--plan --points --radius --centre --tilt-deg) and their values.
 QList<OptionSpec> planOptionTable();
 std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args);
+/// "paper", "optimal" or "task", as --plan spells it.
+QString planKindName(solver::PlanKind kind);
+/// The task plan's predicted figures for its task (circular test), beside O1–O5; empty for the
+/// other plans.
+QJsonObject taskPlanJson(const solver::MeasurementPlan& plan);
 /// Nominal machine, or the nominal geometry with the error parameters of `paramsPath`.
 std::expected<model::Machine, CommandError> machineFromParams(const QString& paramsPath);
 

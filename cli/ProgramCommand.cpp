@@ -47,7 +47,6 @@ QByteArray formatPoseSheet(const solver::MeasurementProgram& program, const Eige
     return text;
 }
 
-QString planName(solver::PlanKind kind) { return kind == solver::PlanKind::Paper ? u"paper"_s : u"optimal"_s; }
 
 } // namespace
 
@@ -123,6 +122,7 @@ static CommandResult runProgram(const Arguments& args)
     const model::MachineGeometry& geometry = profile.geometry;
     solver::PredictionOptions prediction;
     prediction.noise.ballbarUm = prediction.noise.actuatorUm = noise;
+    plan->task.noise = prediction.noise;
     solver::MeasurementPlan planned;
     solver::AccuracyPrediction predicted;
     if (target) {
@@ -152,7 +152,7 @@ static CommandResult runProgram(const Arguments& args)
     header.kind = "measurement";
     header.metadata = {
         {"profile", profile.name.toStdString()},
-        {"plan", planName(plan->kind).toStdString()},
+        {"plan", planKindName(plan->kind).toStdString()},
         {"poses", std::to_string(program->poses.size())},
         {"centre_mm", number(plan->centre.x()) + "," + number(plan->centre.y()) + "," + number(plan->centre.z())},
         {"ballbar_nominal_mm", number(plan->radius)},
@@ -176,7 +176,7 @@ static CommandResult runProgram(const Arguments& args)
     QJsonObject result{
         {u"program"_s, *out},
         {u"profile"_s, profile.name},
-        {u"plan"_s, planName(plan->kind)},
+        {u"plan"_s, planKindName(plan->kind)},
         {u"poses"_s, static_cast<int>(program->poses.size())},
         {u"blocks"_s, blocks},
         {u"motion_blocks"_s, program->motionBlocks},
@@ -191,6 +191,8 @@ static CommandResult runProgram(const Arguments& args)
                                      {u"noise_um"_s, noise},
                                      {u"method"_s, u"linearised two-stage identification, 4000 draws through the default circular test"_s}}},
     };
+    if (planned.task)
+        result.insert(u"task_prediction"_s, taskPlanJson(planned));
     if (target)
         result.insert(u"target_G_p95_um"_s, *target);
     if (args.has(u"poses-out"_s))
