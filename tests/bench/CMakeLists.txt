@@ -30,3 +30,7 @@ add_executable(hybridcal-bench-assembly bench_assembly.cpp)
 target_link_libraries(hybridcal-bench-assembly PRIVATE hybridcal_core benchmark::benchmark hybridcal_options)
 target_compile_definitions(hybridcal-bench-assembly PRIVATE HYBRIDCAL_TEST_DATA="${HYBRIDCAL_TEST_DATA}")
 target_include_directories(hybridcal-bench-assembly PRIVATE ${CMAKE_SOURCE_DIR})
+
+# Choosing a task plan from 2 000 candidates (issue 14).
+add_executable(hybridcal-bench-taskplan bench_taskplan.cpp)
+target_link_libraries(hybridcal-bench-taskplan PRIVATE hybridcal_solver benchmark::benchmark hybridcal_options)
