@@ -35,7 +35,7 @@ Result<AcquiredSession> acquire(const AcquireJobParams& p)
         acquired.source.seed = p.seed;
         acquired.source.truth = truth.errors;
     }
-    acquired.problem = QString::fromStdString(solver::validateSession(acquired.session, solver::IdentificationOptions{}));
+    acquired.problem = solver::checkSession(acquired.session, solver::IdentificationOptions{});
     return acquired;
 }
 

@@ -2,8 +2,11 @@
 
 #include "core/Job.h"
 #include "core/TruthPresets.h"
+#include "solver/Identification.h"
 #include "solver/Planning.h"
 #include "storage/Records.h"
+
+#include <optional>
 
 namespace hc::core {
 
@@ -25,8 +28,9 @@ struct AcquireJobParams {
 struct AcquiredSession {
     model::MeasurementSession session;
     storage::SessionSource source;
-    /// Why the session cannot be identified (solver::validateSession), empty when it can.
-    QString problem;
+    /// Why the session cannot be identified (solver::checkSession, as data for the window to
+    /// word), empty when it can.
+    std::optional<solver::Finding> problem;
 };
 
 /// A refused file or a failed simulation fails with the reason; a session that was read but

@@ -14,10 +14,8 @@ CalibrationJob* makeCalibrationJob(CalibrationJobParams params, QObject* parent)
             if (chained)
                 chained(p);
         };
-        if (const std::string invalid = options.validate(); !invalid.empty())
-            return std::unexpected(QString::fromStdString(invalid));
-        if (const std::string bad = solver::validateSession(params.session, options); !bad.empty())
-            return std::unexpected(QString::fromStdString(bad));
+        // Invalid options and a refused session come back as the summary's findings (status
+        // InputRejected), so that the window words them in its language.
         return solver::calibrate(params.geometry, params.session, options);
     };
     auto* job = new CalibrationJob(std::move(work), parent);

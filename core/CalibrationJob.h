@@ -23,9 +23,10 @@ struct CalibrationProgress {
     const solver::IterationProgress* latest() const { return iterations.empty() ? nullptr : &iterations.back(); }
 };
 
-/// Both identification stages; progress is every iteration so far. A
-/// refused session or invalid options fail with the reason; a solve that did not converge
-/// succeeds with a summary that says so. On cancel, result() holds what the solver returned
+/// Both identification stages; progress is every iteration so far. A refused session or
+/// invalid options succeed with a summary of status InputRejected whose findings say why (as
+/// data, for the window to word); a solve that did not converge succeeds with a summary that
+/// says so. On cancel, result() holds what the solver returned
 /// (its status says it stopped on the request).
 using CalibrationJob = Job<solver::CalibrationSummary, CalibrationProgress>;
 CalibrationJob* makeCalibrationJob(CalibrationJobParams params, QObject* parent = nullptr);

@@ -77,10 +77,51 @@ std::string describe(const Finding& f, const CalibrationSummary& summary)
         return fmt::format("pose {} is inconsistent with the others by {}{}; remove it or check {}", f.pose, amount,
                            f.channel == Channel::Both ? "" : f.channel == Channel::Length ? " in the bar length" : " in the actuator readings", check);
     }
-    case Kind::InputRejected:
-        return f.detail;
+    case Kind::OptionInvalid:
+        switch (f.option) {
+        case Finding::Option::MaxIterations:
+            return fmt::format("invalid options: maximum iterations must be between 1 and 10000 (got {})", static_cast<int>(f.magnitude));
+        case Finding::Option::RankTolerance:
+            return fmt::format("invalid options: rank tolerance must be in (0, 1) (got {:g})", f.magnitude);
+        case Finding::Option::LossScale:
+            return fmt::format("invalid options: robust loss scale must be positive (got {:g} µm)", f.magnitude);
+        case Finding::Option::OutlierThreshold:
+            return "invalid options: outlier threshold must be positive";
+        case Finding::Option::LengthTolerance:
+            return "invalid options: length tolerance must be positive";
+        }
+        return "invalid options";
+    case Kind::RowNotInSession:
+        return fmt::format("row {} cannot be excluded: the session has rows 1 to {}", f.pose, f.count);
+    case Kind::NoCentre:
+        return "the session has no valid nominal ball-bar centre";
+    case Kind::TooFewPoses:
+        return fmt::format("{} measurements{} are too few: one ball-bar centre identifies 18 parameters, so at least {} poses are needed",
+                           f.count, f.excluded > 0 ? fmt::format(" (after excluding {})", f.excluded) : std::string(), f.minimum);
+    case Kind::NotFinite:
+        return fmt::format("measurement {} holds a value that is not a finite number", f.pose);
+    case Kind::LengthNotPositive:
+        return fmt::format("measurement {}: ball-bar length {:g} mm is not positive", f.pose, f.magnitude);
+    case Kind::EncoderBeyondTurn:
+        return fmt::format("measurement {}: encoder θ{} reads {:g}°, beyond a full turn", f.pose, f.axis + 1, f.magnitude);
+    case Kind::TravelUnreal:
+        return fmt::format("measurement {}: central-leg reading t3 = {:g} mm is not a real travel", f.pose, f.magnitude);
+    case Kind::ActuatorUnreal:
+        return fmt::format("measurement {}: actuator d{} reads {:g} mm, not a real actuator length", f.pose, f.actuator + 1, f.magnitude);
+    case Kind::LengthOff:
+        return fmt::format("measurement {}: ball-bar length {:.6f} mm is {:.3f} mm from the {} {:.3f} mm (more than {:.3g} mm): wrong "
+                           "bar or a misread",
+                           f.pose, f.magnitude, f.magnitude - f.reference, f.medianReference ? "median length" : "nominal bar length",
+                           f.reference, f.limit);
+    case Kind::DuplicatePose:
+        return fmt::format("measurements {} and {} are the same pose (identical encoder readings)", f.rows.at(0), f.rows.at(1));
     }
     return f.detail;
+}
+
+std::string describe(const Finding& finding)
+{
+    return describe(finding, CalibrationSummary{});
 }
 
 std::string describe(const std::vector<Finding>& findings, const CalibrationSummary& summary)

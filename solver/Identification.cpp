@@ -507,32 +507,44 @@ std::string_view terminationName(Termination termination)
     return "FAILURE";
 }
 
+std::optional<Finding> IdentificationOptions::check() const
+{
+    using Option = Finding::Option;
+    const auto invalid = [](Option option, double value) {
+        return Finding{.kind = Finding::Kind::OptionInvalid, .magnitude = value, .option = option};
+    };
+    if (maxIterations < 1 || maxIterations > 10000)
+        return invalid(Option::MaxIterations, maxIterations);
+    if (!(rankTolerance > 0 && rankTolerance < 1))
+        return invalid(Option::RankTolerance, rankTolerance);
+    if (loss != RobustLoss::None && !(lossScaleUm > 0))
+        return invalid(Option::LossScale, lossScaleUm);
+    if (!(outlierSigmas > 0))
+        return invalid(Option::OutlierThreshold, outlierSigmas);
+    if (!(maxLengthDeviationMm > 0))
+        return invalid(Option::LengthTolerance, maxLengthDeviationMm);
+    return std::nullopt;
+}
+
 std::string IdentificationOptions::validate() const
 {
-    if (maxIterations < 1 || maxIterations > 10000)
-        return fmt::format("maximum iterations must be between 1 and 10000 (got {})", maxIterations);
-    if (!(rankTolerance > 0 && rankTolerance < 1))
-        return fmt::format("rank tolerance must be in (0, 1) (got {:g})", rankTolerance);
-    if (loss != RobustLoss::None && !(lossScaleUm > 0))
-        return fmt::format("robust loss scale must be positive (got {:g} µm)", lossScaleUm);
-    if (!(outlierSigmas > 0))
-        return "outlier threshold must be positive";
-    if (!(maxLengthDeviationMm > 0))
-        return "length tolerance must be positive";
-    return {};
+    // describe() words the refusal as the calibration reports it, "invalid options: …".
+    constexpr std::string_view prefix = "invalid options: ";
+    const auto invalid = check();
+    return invalid ? describe(*invalid).substr(prefix.size()) : std::string();
 }
 
 namespace {
 
 /// The session rows (1-based) a fit uses: all but the excluded ones; an error for a row the
 /// session does not have.
-std::expected<std::vector<int>, std::string> usedRows(const model::MeasurementSession& session, const IdentificationOptions& options)
+std::expected<std::vector<int>, Finding> usedRows(const model::MeasurementSession& session, const IdentificationOptions& options)
 {
     const int n = static_cast<int>(session.measurements.size());
     std::vector<bool> excluded(static_cast<std::size_t>(n), false);
     for (const int row : options.excludedRows) {
         if (row < 1 || row > n)
-            return std::unexpected(fmt::format("row {} cannot be excluded: the session has rows 1 to {}", row, n));
+            return std::unexpected(Finding{.kind = Finding::Kind::RowNotInSession, .pose = row, .count = n});
         excluded[static_cast<std::size_t>(row - 1)] = true;
     }
     std::vector<int> rows;
@@ -542,57 +554,54 @@ std::expected<std::vector<int>, std::string> usedRows(const model::MeasurementSe
     return rows;
 }
 
-std::string validateRows(const model::MeasurementSession& session, const std::vector<int>& used, const IdentificationOptions& options)
+std::optional<Finding> validateRows(const model::MeasurementSession& session, const std::vector<int>& used, const IdentificationOptions& options)
 {
     constexpr int kMinimum = 19; // one centre identifies 18 stage-1 parameters; σ̂ needs one more
     if (!session.centre.allFinite())
-        return "the session has no valid nominal ball-bar centre";
+        return Finding{.kind = Finding::Kind::NoCentre};
     const std::size_t left = session.measurements.size() - used.size();
     if (static_cast<int>(used.size()) < kMinimum)
-        return fmt::format("{} measurements{} are too few: one ball-bar centre identifies 18 parameters, so at "
-                           "least {} poses are needed",
-                           used.size(), left > 0 ? fmt::format(" (after excluding {})", left) : std::string(), kMinimum);
+        return Finding{.kind = Finding::Kind::TooFewPoses, .count = static_cast<int>(used.size()), .excluded = static_cast<int>(left),
+                       .minimum = kMinimum};
     std::vector<double> lengths;
     for (const int k : used) {
         const auto& m = session.measurements[static_cast<std::size_t>(k - 1)];
         if (!m.encodersDeg.allFinite() || !m.actuators.allFinite() || !std::isfinite(m.length))
-            return fmt::format("measurement {} holds a value that is not a finite number", k);
+            return Finding{.kind = Finding::Kind::NotFinite, .pose = k};
         if (m.length <= 0)
-            return fmt::format("measurement {}: ball-bar length {:g} mm is not positive", k, m.length);
+            return Finding{.kind = Finding::Kind::LengthNotPositive, .pose = k, .magnitude = m.length};
         // Readings no real pose gives: an angle beyond a full turn, a length beyond any machine.
         for (const int j : {0, 1, 3, 4})
             if (std::abs(m.encodersDeg[j]) > 360.0)
-                return fmt::format("measurement {}: encoder θ{} reads {:g}°, beyond a full turn", k, j + 1, m.encodersDeg[j]);
+                return Finding{.kind = Finding::Kind::EncoderBeyondTurn, .pose = k, .magnitude = m.encodersDeg[j], .axis = j};
         if (std::abs(m.encodersDeg[2]) > 5000.0)
-            return fmt::format("measurement {}: central-leg reading t3 = {:g} mm is not a real travel", k, m.encodersDeg[2]);
+            return Finding{.kind = Finding::Kind::TravelUnreal, .pose = k, .magnitude = m.encodersDeg[2]};
         for (int i = 0; i < 3; ++i)
             if (!(m.actuators[i] > 0.0 && m.actuators[i] < 10000.0))
-                return fmt::format("measurement {}: actuator d{} reads {:g} mm, not a real actuator length", k, i + 1,
-                                   m.actuators[i]);
+                return Finding{.kind = Finding::Kind::ActuatorUnreal, .pose = k, .magnitude = m.actuators[i], .actuator = i};
         lengths.push_back(m.length);
     }
     double reference = session.nominalLength;
-    const char* what = "nominal bar length";
+    bool median = false;
     if (!(reference > 0)) {
         std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
         reference = lengths[lengths.size() / 2];
-        what = "median length";
+        median = true;
     }
     for (const int k : used) {
         const double length = session.measurements[static_cast<std::size_t>(k - 1)].length;
         if (std::abs(length - reference) > options.maxLengthDeviationMm)
-            return fmt::format("measurement {}: ball-bar length {:.6f} mm is {:.3f} mm from the {} {:.3f} mm "
-                               "(more than {:.3g} mm): wrong bar or a misread",
-                               k, length, length - reference, what, reference, options.maxLengthDeviationMm);
+            return Finding{.kind = Finding::Kind::LengthOff, .pose = k, .magnitude = length, .limit = options.maxLengthDeviationMm,
+                           .reference = reference, .medianReference = median};
     }
     std::map<std::array<double, 5>, int> seen;
     for (const int k : used) {
         const auto& e = session.measurements[static_cast<std::size_t>(k - 1)].encodersDeg;
         const auto [it, inserted] = seen.emplace(std::array<double, 5>{e[0], e[1], e[2], e[3], e[4]}, k);
         if (!inserted)
-            return fmt::format("measurements {} and {} are the same pose (identical encoder readings)", it->second, k);
+            return Finding{.kind = Finding::Kind::DuplicatePose, .rows = {it->second, k}};
     }
-    return {};
+    return std::nullopt;
 }
 
 model::MeasurementSession subset(const model::MeasurementSession& session, const std::vector<int>& rows)
@@ -609,7 +618,7 @@ model::MeasurementSession subset(const model::MeasurementSession& session, const
 
 } // namespace
 
-std::string validateSession(const model::MeasurementSession& session, const IdentificationOptions& options)
+std::optional<Finding> checkSession(const model::MeasurementSession& session, const IdentificationOptions& options)
 {
     const auto rows = usedRows(session, options);
     if (!rows)
@@ -617,24 +626,30 @@ std::string validateSession(const model::MeasurementSession& session, const Iden
     return validateRows(session, *rows, options);
 }
 
+std::string validateSession(const model::MeasurementSession& session, const IdentificationOptions& options)
+{
+    const auto refused = checkSession(session, options);
+    return refused ? describe(*refused) : std::string();
+}
+
 CalibrationSummary calibrate(const model::MachineGeometry& geometry, const model::MeasurementSession& session,
                              const IdentificationOptions& options)
 {
     silenceCeresLogging();
     CalibrationSummary result;
-    if (std::string why = options.validate(); !why.empty()) {
-        setFindings(result, {Finding{.kind = Finding::Kind::InputRejected, .detail = "invalid options: " + why}});
+    if (auto invalid = options.check()) {
+        setFindings(result, {*invalid});
         result.status = CalibrationStatus::InputRejected;
         return result;
     }
     const auto rows = usedRows(session, options);
     if (!rows) {
-        setFindings(result, {Finding{.kind = Finding::Kind::InputRejected, .detail = rows.error()}});
+        setFindings(result, {rows.error()});
         result.status = CalibrationStatus::InputRejected;
         return result;
     }
-    if (std::string why = validateRows(session, *rows, options); !why.empty()) {
-        setFindings(result, {Finding{.kind = Finding::Kind::InputRejected, .detail = why}});
+    if (auto refused = validateRows(session, *rows, options)) {
+        setFindings(result, {*refused});
         result.status = CalibrationStatus::InputRejected;
         return result;
     }

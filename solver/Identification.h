@@ -27,6 +27,8 @@ struct IterationProgress {
     double cost = 0;      ///< ½ Σ r², r in µm
 };
 
+struct Finding;
+
 struct IdentificationOptions {
     int maxIterations = 100;
     double rankTolerance = 1e-6;   ///< σ_i counts when σ_i > σ_1 · rankTolerance
@@ -41,7 +43,8 @@ struct IdentificationOptions {
     std::vector<int> excludedRows;
     const std::atomic_bool* cancel = nullptr;
     std::function<void(const IterationProgress&)> progress; ///< called from the solving thread
-    std::string validate() const;  ///< empty when valid
+    std::string validate() const;  ///< empty when valid; the English of check() without "invalid options: "
+    std::optional<Finding> check() const; ///< the first invalid option (Finding::Kind::OptionInvalid)
 };
 
 struct WeightedName {
@@ -101,8 +104,22 @@ struct Finding {
         SigmaImplausible,    ///< 1σ of `parameter` = `magnitude` `unit`, beyond ±`limit`
         CentreOff,           ///< by `magnitude` mm, along `axis` (0..2, or -1: `offset`); `found`, `nominal`
         InconsistentPose,    ///< session row `pose`, off by `magnitude` µm in `channel` (`actuator` 0..2)
-        InputRejected,       ///< the options or the session refused before solving; `detail` says why
+        // The input refused before solving (status InputRejected):
+        OptionInvalid,       ///< `option` is out of range; `magnitude`: the value given
+        RowNotInSession,     ///< row `pose` cannot be excluded: the session has rows 1 to `count`
+        NoCentre,            ///< the session has no valid nominal ball-bar centre
+        TooFewPoses,         ///< `count` poses used (`excluded` left out), at least `minimum` needed
+        NotFinite,           ///< session row `pose` holds a value that is not a finite number
+        LengthNotPositive,   ///< row `pose`: bar length `magnitude` mm ≤ 0
+        EncoderBeyondTurn,   ///< row `pose`: encoder θ(`axis`+1) reads `magnitude`°, beyond a full turn
+        TravelUnreal,        ///< row `pose`: central-leg reading t3 = `magnitude` mm
+        ActuatorUnreal,      ///< row `pose`: actuator d(`actuator`+1) reads `magnitude` mm
+        LengthOff,           ///< row `pose`: length `magnitude` mm is `magnitude − reference` from the
+                             ///< `reference` mm (nominal, or the median when `medianReference`), beyond `limit` mm
+        DuplicatePose,       ///< rows `rows[0]` and `rows[1]` hold identical encoder readings
     };
+    /// The option an OptionInvalid finding names.
+    enum class Option { MaxIterations, RankTolerance, LossScale, OutlierThreshold, LengthTolerance };
     /// Where a pose is off: the bar length (check θ4, θ5, the bar), the actuator readings (check
     /// that actuator), or both (check θ1, θ2, t3).
     enum class Channel { Length, Actuators, Both };
@@ -122,12 +139,21 @@ struct Finding {
     int actuator = 0;
     std::vector<int> rows{};
     std::string detail{};
+    Option option = Option::MaxIterations;
+    int count = 0, excluded = 0, minimum = 0;
+    double reference = 0;
+    bool medianReference = false;
+
+    /// One of the kinds that refuse the input before solving.
+    bool refusesInput() const { return kind >= Kind::OptionInvalid; }
 };
 
 struct CalibrationSummary;
 /// The English words of one finding, and of several joined by "; " (the CLI's messages).
 std::string describe(const Finding& finding, const CalibrationSummary& summary);
 std::string describe(const std::vector<Finding>& findings, const CalibrationSummary& summary);
+/// The English words of a finding that needs no summary (the input refusals).
+std::string describe(const Finding& finding);
 
 /// How a calibration ended.
 enum class CalibrationStatus {
@@ -158,8 +184,11 @@ struct CalibrationSummary {
 
 /// Check a session before solving: excluded rows exist, enough poses for the rank, finite
 /// values, lengths near the nominal bar length, no duplicate poses (excluded rows are not
-/// checked; rows are named by their session number). Empty string when usable.
+/// checked; rows are named by their session number). Empty string when usable; the English of
+/// checkSession().
 std::string validateSession(const model::MeasurementSession& session, const IdentificationOptions& options);
+/// The same check as data: the first refusal found (a Finding whose refusesInput()), or nothing.
+std::optional<Finding> checkSession(const model::MeasurementSession& session, const IdentificationOptions& options);
 
 /// Identify the machine from a ball-bar session on nominal geometry `geometry`. A result is Ok
 /// only when both stages converged to a plausible model (every estimate and 1σ within

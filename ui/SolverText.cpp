@@ -135,10 +135,57 @@ QString findingText(const solver::Finding& f, const solver::CalibrationSummary& 
             .arg(f.pose)
             .arg(amount);
     }
-    case Kind::InputRejected:
+    case Kind::OptionInvalid:
+        switch (f.option) {
+        case solver::Finding::Option::MaxIterations:
+            return SolverText::tr("invalid options: maximum iterations must be between 1 and 10000 (got %1)").arg(static_cast<int>(f.magnitude));
+        case solver::Finding::Option::RankTolerance:
+            return SolverText::tr("invalid options: rank tolerance must be in (0, 1) (got %1)").arg(number(f.magnitude, 'g', 6));
+        case solver::Finding::Option::LossScale:
+            return SolverText::tr("invalid options: robust loss scale must be positive (got %1 µm)").arg(number(f.magnitude, 'g', 6));
+        case solver::Finding::Option::OutlierThreshold:
+            return SolverText::tr("invalid options: outlier threshold must be positive");
+        case solver::Finding::Option::LengthTolerance:
+            return SolverText::tr("invalid options: length tolerance must be positive");
+        }
         break;
+    case Kind::RowNotInSession:
+        return SolverText::tr("row %1 cannot be excluded: the session has rows 1 to %2").arg(f.pose).arg(f.count);
+    case Kind::NoCentre:
+        return SolverText::tr("the session has no valid nominal ball-bar centre");
+    case Kind::TooFewPoses:
+        return f.excluded > 0 ? SolverText::tr("%1 measurements (after excluding %2) are too few: one ball-bar centre identifies 18 "
+                                               "parameters, so at least %3 poses are needed")
+                                    .arg(f.count)
+                                    .arg(f.excluded)
+                                    .arg(f.minimum)
+                              : SolverText::tr("%1 measurements are too few: one ball-bar centre identifies 18 parameters, so at least %2 "
+                                               "poses are needed")
+                                    .arg(f.count)
+                                    .arg(f.minimum);
+    case Kind::NotFinite:
+        return SolverText::tr("measurement %1 holds a value that is not a finite number").arg(f.pose);
+    case Kind::LengthNotPositive:
+        return SolverText::tr("measurement %1: ball-bar length %2 mm is not positive").arg(f.pose).arg(number(f.magnitude, 'g', 6));
+    case Kind::EncoderBeyondTurn:
+        return SolverText::tr("measurement %1: encoder θ%2 reads %3°, beyond a full turn").arg(f.pose).arg(f.axis + 1).arg(number(f.magnitude, 'g', 6));
+    case Kind::TravelUnreal:
+        return SolverText::tr("measurement %1: central-leg reading t3 = %2 mm is not a real travel").arg(f.pose).arg(number(f.magnitude, 'g', 6));
+    case Kind::ActuatorUnreal:
+        return SolverText::tr("measurement %1: actuator d%2 reads %3 mm, not a real actuator length")
+            .arg(f.pose)
+            .arg(f.actuator + 1)
+            .arg(number(f.magnitude, 'g', 6));
+    case Kind::LengthOff:
+        return (f.medianReference ? SolverText::tr("measurement %1: ball-bar length %2 mm is %3 mm from the median length %4 mm (more than "
+                                                   "%5 mm): wrong bar or a misread")
+                                  : SolverText::tr("measurement %1: ball-bar length %2 mm is %3 mm from the nominal bar length %4 mm (more "
+                                                   "than %5 mm): wrong bar or a misread"))
+            .arg(f.pose)
+            .arg(number(f.magnitude, 'f', 6), number(f.magnitude - f.reference, 'f', 3), number(f.reference, 'f', 3), number(f.limit, 'g', 3));
+    case Kind::DuplicatePose:
+        return SolverText::tr("measurements %1 and %2 are the same pose (identical encoder readings)").arg(f.rows.at(0)).arg(f.rows.at(1));
     }
-    // The session check's own words (English, from the solver's validation).
     return QString::fromStdString(f.detail);
 }
 

@@ -361,7 +361,7 @@
         <translation>Durchsuchen…</translation>
     </message>
     <message>
-        <source>Paper's assumed errors (Table 4)</source>
+        <source>Paper&apos;s assumed errors (Table 4)</source>
         <translation>Angenommene Fehler der Veröffentlichung (Tabelle 4)</translation>
     </message>
     <message>
@@ -625,12 +625,12 @@
 <context>
     <name>hc::ui::CircularReportPdf</name>
     <message>
-        <source>cannot write the PDF report '%1': %2</source>
-        <translation>der PDF-Bericht '%1' kann nicht geschrieben werden: %2</translation>
+        <source>cannot write the PDF report &apos;%1&apos;: %2</source>
+        <translation>der PDF-Bericht &apos;%1&apos; kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <source>cannot write the PDF report '%1' (is the folder writable?)</source>
-        <translation>der PDF-Bericht '%1' kann nicht geschrieben werden (ist der Ordner beschreibbar?)</translation>
+        <source>cannot write the PDF report &apos;%1&apos; (is the folder writable?)</source>
+        <translation>der PDF-Bericht &apos;%1&apos; kann nicht geschrieben werden (ist der Ordner beschreibbar?)</translation>
     </message>
     <message>
         <source>Machine: %1 · generated %2 · ISO 230-4 circular test</source>
@@ -649,15 +649,15 @@
         <translation>Zusammenfassung der Kalibrierung</translation>
     </message>
     <message>
-        <source>the PDF report '%1' could not be completed</source>
-        <translation>der PDF-Bericht '%1' konnte nicht fertiggestellt werden</translation>
+        <source>the PDF report &apos;%1&apos; could not be completed</source>
+        <translation>der PDF-Bericht &apos;%1&apos; konnte nicht fertiggestellt werden</translation>
     </message>
     <message>
         <source>cannot make the PDF report: %1</source>
         <translation>Der PDF-Bericht kann nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <source>the PDF report '%1' could not be made (it came out empty)</source>
+        <source>the PDF report &apos;%1&apos; could not be made (it came out empty)</source>
         <translation>der PDF-Bericht „%1“ konnte nicht erstellt werden (er ist leer)</translation>
     </message>
 </context>
@@ -680,7 +680,7 @@
         <translation>Ausgleichskreis entfernen</translation>
     </message>
     <message>
-        <source>Plot the deviation from each direction's least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre</source>
+        <source>Plot the deviation from each direction&apos;s least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre</source>
         <translation>Statt der Abweichung vom Nennkreis um den Mittelpunkt des Messgeräts die Abweichung vom Ausgleichskreis jeder Richtung (Mittelpunkt und Radius) darstellen, deren Spitze-Tal-Wert G ist</translation>
     </message>
     <message>
@@ -772,7 +772,7 @@
         <translation>PDF-Dokumente (*.pdf)</translation>
     </message>
     <message>
-        <source>cannot write the image '%1': %2</source>
+        <source>cannot write the image &apos;%1&apos;: %2</source>
         <translation>das Bild „%1“ kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
@@ -1167,7 +1167,7 @@
         <translation>Wo die Werkzeugkugel rund um die Mittelpunktkugel angefahren wird. Mehr Streuung ergibt eine bessere Beobachtbarkeit.</translation>
     </message>
     <message>
-        <source>&amp;Paper's hemisphere plan</source>
+        <source>&amp;Paper&apos;s hemisphere plan</source>
         <translation>&amp;Halbkugelplan der Veröffentlichung</translation>
     </message>
     <message>
@@ -1211,16 +1211,16 @@
         <translation>Seitenansicht (XZ)</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Computing the plan…</source>
         <translation>Messplan wird berechnet…</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00020'&gt;No plan: %1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00020'&gt;Kein Messplan: %1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No plan: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Kein Messplan: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
@@ -1257,7 +1257,7 @@ fetter Kreis: Nennradius R %2 mm um den Mittelpunkt des Messgeräts</translation
     </message>
     <message>
         <source>Scale %1 µm/div (radial ticks in µm)
-bold circle: each direction's least-squares circle
+bold circle: each direction&apos;s least-squares circle
 (centre and radius removed), R %2 mm nominal</source>
         <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
 fetter Kreis: Ausgleichskreis jeder Richtung
@@ -1626,8 +1626,8 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&lt;p&gt;%1 Kombinationen sind aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</translation>
     </message>
     <message>
-        <source>&lt;p style='color:#b00020'&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
-        <translation>&lt;p style='color:#b00020'&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
+        <source>&lt;p style=&apos;color:#b00020&apos;&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
+        <translation>&lt;p style=&apos;color:#b00020&apos;&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>This fit is not a result: %1.</source>
@@ -1855,7 +1855,7 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&amp;Bediener:</translation>
     </message>
     <message>
-        <source>The paper's set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm).</source>
+        <source>The paper&apos;s set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm).</source>
         <translation>Aufbau der Veröffentlichung: Mittelpunkt (0, 0, 1500) mm, Stab 150 mm (Renishaw QC10, ±0,5 µm).</translation>
     </message>
 </context>
@@ -1954,7 +1954,7 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>etwa %1 mm (um %2, %3, %4 mm in x, y, z)</translation>
     </message>
     <message>
-        <source>the nominal centre looks wrong by %1: the poses put the ball-bar centre at %2 mm, not %3 mm; correct the session's centre</source>
+        <source>the nominal centre looks wrong by %1: the poses put the ball-bar centre at %2 mm, not %3 mm; correct the session&apos;s centre</source>
         <translation>Der Nenn-Mittelpunkt scheint um %1 falsch zu sein: Die Posen legen den Kugelstab-Mittelpunkt auf %2 mm, nicht auf %3 mm; korrigieren Sie den Mittelpunkt der Sitzung</translation>
     </message>
     <message>
@@ -1976,6 +1976,74 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>pose %1 is inconsistent with the others by %2 in the bar length; remove it or check its θ4 and θ5 readings and the bar length</source>
         <translation>Pose %1 weicht in der Stablänge um %2 von den übrigen ab; entfernen Sie sie oder prüfen Sie ihre Messwerte θ4 und θ5 und die Stablänge</translation>
+    </message>
+    <message>
+        <source>invalid options: maximum iterations must be between 1 and 10000 (got %1)</source>
+        <translation>ungültige Optionen: die Höchstzahl der Iterationen muss zwischen 1 und 10000 liegen (angegeben: %1)</translation>
+    </message>
+    <message>
+        <source>invalid options: rank tolerance must be in (0, 1) (got %1)</source>
+        <translation>ungültige Optionen: die Rangtoleranz muss in (0, 1) liegen (angegeben: %1)</translation>
+    </message>
+    <message>
+        <source>invalid options: robust loss scale must be positive (got %1 µm)</source>
+        <translation>ungültige Optionen: die Skala der robusten Verlustfunktion muss positiv sein (angegeben: %1 µm)</translation>
+    </message>
+    <message>
+        <source>invalid options: outlier threshold must be positive</source>
+        <translation>ungültige Optionen: die Ausreißerschwelle muss positiv sein</translation>
+    </message>
+    <message>
+        <source>invalid options: length tolerance must be positive</source>
+        <translation>ungültige Optionen: die Längentoleranz muss positiv sein</translation>
+    </message>
+    <message>
+        <source>row %1 cannot be excluded: the session has rows 1 to %2</source>
+        <translation>Zeile %1 kann nicht ausgelassen werden: die Sitzung hat die Zeilen 1 bis %2</translation>
+    </message>
+    <message>
+        <source>the session has no valid nominal ball-bar centre</source>
+        <translation>die Sitzung hat kein gültiges nominelles Kugelstab-Mittelpunkt</translation>
+    </message>
+    <message>
+        <source>%1 measurements (after excluding %2) are too few: one ball-bar centre identifies 18 parameters, so at least %3 poses are needed</source>
+        <translation>%1 Messungen (nach Auslassen von %2) sind zu wenige: ein Kugelstab-Mittelpunkt identifiziert 18 Parameter, daher sind mindestens %3 Posen nötig</translation>
+    </message>
+    <message>
+        <source>%1 measurements are too few: one ball-bar centre identifies 18 parameters, so at least %2 poses are needed</source>
+        <translation>%1 Messungen sind zu wenige: ein Kugelstab-Mittelpunkt identifiziert 18 Parameter, daher sind mindestens %2 Posen nötig</translation>
+    </message>
+    <message>
+        <source>measurement %1 holds a value that is not a finite number</source>
+        <translation>Messung %1 enthält einen Wert, der keine endliche Zahl ist</translation>
+    </message>
+    <message>
+        <source>measurement %1: ball-bar length %2 mm is not positive</source>
+        <translation>Messung %1: die Kugelstablänge %2 mm ist nicht positiv</translation>
+    </message>
+    <message>
+        <source>measurement %1: encoder θ%2 reads %3°, beyond a full turn</source>
+        <translation>Messung %1: der Geber θ%2 zeigt %3°, mehr als eine volle Umdrehung</translation>
+    </message>
+    <message>
+        <source>measurement %1: central-leg reading t3 = %2 mm is not a real travel</source>
+        <translation>Messung %1: der Wert des Mittelbeins t3 = %2 mm ist kein möglicher Verfahrweg</translation>
+    </message>
+    <message>
+        <source>measurement %1: actuator d%2 reads %3 mm, not a real actuator length</source>
+        <translation>Messung %1: der Antrieb d%2 zeigt %3 mm, keine mögliche Antriebslänge</translation>
+    </message>
+    <message>
+        <source>measurement %1: ball-bar length %2 mm is %3 mm from the median length %4 mm (more than %5 mm): wrong bar or a misread</source>
+        <translation>Messung %1: die Kugelstablänge %2 mm weicht um %3 mm vom Median der Längen %4 mm ab (mehr als %5 mm): falscher Stab oder ein Ablesefehler</translation>
+    </message>
+    <message>
+        <source>measurement %1: ball-bar length %2 mm is %3 mm from the nominal bar length %4 mm (more than %5 mm): wrong bar or a misread</source>
+        <translation>Messung %1: die Kugelstablänge %2 mm weicht um %3 mm von der nominellen Stablänge %4 mm ab (mehr als %5 mm): falscher Stab oder ein Ablesefehler</translation>
+    </message>
+    <message>
+        <source>measurements %1 and %2 are the same pose (identical encoder readings)</source>
+        <translation>Messungen %1 und %2 sind dieselbe Pose (gleiche Geberwerte)</translation>
     </message>
 </context>
 <context>
@@ -2005,8 +2073,8 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>Kreisformtests am virtuellen Prototyp laufen…</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Before</source>

@@ -127,11 +127,15 @@ private slots:
         hc::core::CalibrationJobParams params;
         params.session.centre = Eigen::Vector3d(0, 0, 1500);
         std::unique_ptr<hc::core::CalibrationJob> job(hc::core::makeCalibrationJob(params));
-        QSignalSpy failed(job.get(), &JobBase::failed);
+        QSignalSpy succeeded(job.get(), &JobBase::succeeded);
         job->start();
-        QVERIFY(failed.wait(5000));
-        QVERIFY(!failed.first().first().toString().isEmpty());
-        QVERIFY(!job->result().has_value());
+        QVERIFY(succeeded.wait(5000));
+        // The refusal comes back as data (for the window to word), with the CLI's English.
+        QVERIFY(job->result().has_value());
+        QVERIFY(job->result()->status == hc::solver::CalibrationStatus::InputRejected);
+        QCOMPARE(job->result()->findings.size(), std::size_t(1));
+        QVERIFY(job->result()->findings.front().kind == hc::solver::Finding::Kind::TooFewPoses);
+        QCOMPARE(job->result()->message, std::string("0 measurements are too few: one ball-bar centre identifies 18 parameters, so at least 19 poses are needed"));
     }
 
     void monteCarloProgressInOrderAndCancelWithin100ms()
@@ -306,7 +310,7 @@ private slots:
         read->start();
         QVERIFY(readDone.wait(10000));
         QCOMPARE(read->result()->session.measurements.size(), paperSession().measurements.size());
-        QVERIFY(read->result()->problem.isEmpty());
+        QVERIFY(!read->result()->problem.has_value());
         QVERIFY(!read->result()->source.sha256.isEmpty());
 
         // Simulate: the same session the prototype gives for the same plan and seed.

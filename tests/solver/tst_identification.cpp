@@ -272,24 +272,49 @@ void TestIdentification::estimateDoesNotDependOnPoseOrder()
 
 void TestIdentification::badSessionsAreRefused_data()
 {
+    // The refusals are findings (data); their English is the CLI's message, byte for byte as it
+    // was when the check returned text.
     QTest::addColumn<int>("kind");
     QTest::addColumn<QString>("expected");
-    QTest::newRow("too few") << 0 << u"too few"_s;
-    QTest::newRow("NaN") << 1 << u"not a finite number"_s;
-    QTest::newRow("wrong bar") << 2 << u"from the nominal bar length"_s;
-    QTest::newRow("duplicate") << 3 << u"same pose"_s;
-    QTest::newRow("no centre") << 4 << u"centre"_s;
-    QTest::newRow("huge t3") << 5 << u"not a real travel"_s;
-    QTest::newRow("actuator 1e6") << 6 << u"not a real actuator length"_s;
-    QTest::newRow("angle beyond a turn") << 7 << u"beyond a full turn"_s;
+    QTest::addColumn<int>("finding");
+    using K = solver::Finding::Kind;
+    QTest::newRow("too few") << 0 << u"12 measurements are too few: one ball-bar centre identifies 18 parameters, so at least 19 poses are needed"_s
+                             << int(K::TooFewPoses);
+    QTest::newRow("NaN") << 1 << u"measurement 6 holds a value that is not a finite number"_s << int(K::NotFinite);
+    QTest::newRow("wrong bar") << 2
+                               << u"measurement 8: ball-bar length 300.000000 mm is 150.000 mm from the nominal bar length 150.000 mm "
+                                  "(more than 5 mm): wrong bar or a misread"_s
+                               << int(K::LengthOff);
+    QTest::newRow("duplicate") << 3 << u"measurements 4 and 10 are the same pose (identical encoder readings)"_s << int(K::DuplicatePose);
+    QTest::newRow("no centre") << 4 << u"the session has no valid nominal ball-bar centre"_s << int(K::NoCentre);
+    QTest::newRow("huge t3") << 5 << u"measurement 3: central-leg reading t3 = 1e+200 mm is not a real travel"_s << int(K::TravelUnreal);
+    QTest::newRow("actuator 1e6") << 6 << u"measurement 3: actuator d1 reads 1e+06 mm, not a real actuator length"_s << int(K::ActuatorUnreal);
+    QTest::newRow("angle beyond a turn") << 7 << u"measurement 3: encoder θ4 reads 400°, beyond a full turn"_s << int(K::EncoderBeyondTurn);
+    QTest::newRow("negative length") << 8 << u"measurement 2: ball-bar length -1 mm is not positive"_s << int(K::LengthNotPositive);
+    QTest::newRow("median length") << 9
+                                   << u"measurement 8: ball-bar length 300.000000 mm is 150.000 mm from the median length 150.000 mm "
+                                      "(more than 5 mm): wrong bar or a misread"_s
+                                   << int(K::LengthOff);
+    QTest::newRow("iterations") << 10 << u"invalid options: maximum iterations must be between 1 and 10000 (got 0)"_s << int(K::OptionInvalid);
+    QTest::newRow("rank tolerance") << 11 << u"invalid options: rank tolerance must be in (0, 1) (got 1.5)"_s << int(K::OptionInvalid);
+    QTest::newRow("loss scale") << 12 << u"invalid options: robust loss scale must be positive (got -2.5 µm)"_s << int(K::OptionInvalid);
+    QTest::newRow("outlier threshold") << 13 << u"invalid options: outlier threshold must be positive"_s << int(K::OptionInvalid);
+    QTest::newRow("length tolerance") << 14 << u"invalid options: length tolerance must be positive"_s << int(K::OptionInvalid);
+    QTest::newRow("exclude 99") << 15 << u"row 99 cannot be excluded: the session has rows 1 to 32"_s << int(K::RowNotInSession);
+    QTest::newRow("exclude 14") << 16
+                                << u"18 measurements (after excluding 14) are too few: one ball-bar centre identifies 18 parameters, so at "
+                                   "least 19 poses are needed"_s
+                                << int(K::TooFewPoses);
 }
 
 void TestIdentification::badSessionsAreRefused()
 {
     QFETCH(int, kind);
     QFETCH(QString, expected);
+    QFETCH(int, finding);
     model::MeasurementSession s = m_noisy;
     s.nominalLength = 150;
+    solver::IdentificationOptions o;
     switch (kind) {
     case 0:
         s.measurements.resize(12);
@@ -315,12 +340,58 @@ void TestIdentification::badSessionsAreRefused()
     case 7:
         s.measurements[2].encodersDeg[3] = 400;
         break;
+    case 8:
+        s.measurements[1].length = -1;
+        break;
+    case 9:
+        s.nominalLength = 0; // the median length is the reference
+        s.measurements[7].length = 300.0;
+        for (auto& m : s.measurements)
+            if (m.length < 200)
+                m.length = 150.0;
+        break;
+    case 10:
+        o.maxIterations = 0;
+        break;
+    case 11:
+        o.rankTolerance = 1.5;
+        break;
+    case 12:
+        o.loss = solver::RobustLoss::Huber;
+        o.lossScaleUm = -2.5;
+        break;
+    case 13:
+        o.outlierSigmas = 0;
+        break;
+    case 14:
+        o.maxLengthDeviationMm = -1;
+        break;
+    case 15:
+        o.excludedRows = {99};
+        break;
+    case 16:
+        o.excludedRows = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14};
+        break;
     }
-    const auto fit = solver::calibrate(m_truth.geometry, s);
+    const auto fit = solver::calibrate(m_truth.geometry, s, o);
     QVERIFY(!fit.ok());
     QVERIFY(fit.status == solver::CalibrationStatus::InputRejected);
     QCOMPARE(terminationOf(fit.stage1), u"(not solved)"_s);
-    QVERIFY2(QString::fromStdString(fit.message).contains(expected), fit.message.c_str());
+    QCOMPARE(QString::fromStdString(fit.message), expected);
+    QCOMPARE(fit.findings.size(), std::size_t(1));
+    QCOMPARE(int(fit.findings.front().kind), finding);
+    QVERIFY(fit.findings.front().refusesInput());
+    QCOMPARE(QString::fromStdString(solver::describe(fit.findings.front())), expected);
+    // The separate checks say the same: options.validate() without "invalid options: ", and
+    // validateSession / checkSession for the rest.
+    if (finding == int(solver::Finding::Kind::OptionInvalid)) {
+        QCOMPARE(u"invalid options: "_s + QString::fromStdString(o.validate()), expected);
+        QVERIFY(o.check().has_value());
+    } else {
+        QVERIFY(o.validate().empty());
+        QCOMPARE(QString::fromStdString(solver::validateSession(s, o)), expected);
+        QVERIFY(solver::checkSession(s, o)->kind == fit.findings.front().kind);
+    }
 }
 
 void TestIdentification::outlierIsFlagged()

@@ -213,6 +213,31 @@ private slots:
         findings << centre << centreOblique;
         for (const auto channel : {Finding::Channel::Length, Finding::Channel::Actuators, Finding::Channel::Both})
             findings << Finding{.kind = Finding::Kind::InconsistentPose, .pose = 27, .magnitude = 34.0, .channel = channel, .actuator = 1};
+        // The input refusals (options, session check, excluded rows), each kind and variant.
+        using Option = Finding::Option;
+        for (const auto option : {Option::MaxIterations, Option::RankTolerance, Option::LossScale, Option::OutlierThreshold, Option::LengthTolerance})
+            findings << Finding{.kind = Finding::Kind::OptionInvalid, .magnitude = 0.5, .option = option};
+        findings << Finding{.kind = Finding::Kind::RowNotInSession, .pose = 99, .count = 32} << Finding{.kind = Finding::Kind::NoCentre};
+        findings << Finding{.kind = Finding::Kind::TooFewPoses, .count = 12, .minimum = 19}
+                 << Finding{.kind = Finding::Kind::TooFewPoses, .count = 18, .excluded = 14, .minimum = 19};
+        findings << Finding{.kind = Finding::Kind::NotFinite, .pose = 6} << Finding{.kind = Finding::Kind::LengthNotPositive, .pose = 2, .magnitude = -1};
+        findings << Finding{.kind = Finding::Kind::EncoderBeyondTurn, .pose = 3, .magnitude = 400, .axis = 3}
+                 << Finding{.kind = Finding::Kind::TravelUnreal, .pose = 3, .magnitude = 6000}
+                 << Finding{.kind = Finding::Kind::ActuatorUnreal, .pose = 3, .magnitude = 1e6, .actuator = 0};
+        for (const bool median : {false, true})
+            findings << Finding{.kind = Finding::Kind::LengthOff, .pose = 8, .magnitude = 300.0, .limit = 5.0, .reference = 150.0, .medianReference = median};
+        findings << Finding{.kind = Finding::Kind::DuplicatePose, .rows = {4, 10}};
+        QSet<QString> refusals;
+        for (const Finding& f : findings)
+            if (f.refusesInput())
+                refusals << hc::ui::findingText(f, summary);
+        QCOMPARE(refusals.size(), 17); // each refusal has its own words
+        // The row, the numbers in German notation and the reference survive the translation.
+        const Finding off{.kind = Finding::Kind::LengthOff, .pose = 8, .magnitude = 300.5, .limit = 5.0, .reference = 150.0, .medianReference = true};
+        QCOMPARE(hc::ui::findingText(off, summary), u"Messung 8: die Kugelstablänge 300,500000 mm weicht um 150,500 mm vom Median der Längen "
+                                                     "150,000 mm ab (mehr als 5 mm): falscher Stab oder ein Ablesefehler"_s);
+        QCOMPARE(hc::ui::findingText(Finding{.kind = Finding::Kind::RowNotInSession, .pose = 99, .count = 32}, summary),
+                 u"Zeile 99 kann nicht ausgelassen werden: die Sitzung hat die Zeilen 1 bis 32"_s);
         for (const Finding& f : findings) {
             const QString english = QString::fromStdString(hc::solver::describe(f, summary));
             const QString german = hc::ui::findingText(f, summary);

@@ -4,6 +4,7 @@
 #include "solver/Prototype.h"
 #include "storage/Importers.h"
 #include "ui/RecordTableModel.h"
+#include "ui/SolverText.h"
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
 
@@ -188,8 +189,8 @@ void AcquirePage::show(const core::AcquiredSession& acquired)
     for (std::size_t i = 0; i < s.session->measurements.size(); ++i)
         rows.append({int(i) + 1, s.session->measurements[i]});
     m_model->setRecords(rows);
-    if (!acquired.problem.isEmpty()) {
-        fail(tr("%1 poses read, but the session cannot be identified: %2").arg(rows.size()).arg(acquired.problem));
+    if (acquired.problem) {
+        fail(tr("%1 poses read, but the session cannot be identified: %2").arg(QString::number(rows.size()), findingText(*acquired.problem, {})));
         s.session.reset();
     } else {
         m_message->setText(tr("%1 poses ready (%2).")
