@@ -1,6 +1,9 @@
 #include "ui/ParameterText.h"
 
 #include <QCoreApplication>
+#include <QLocale>
+
+#include <cmath>
 
 #include <algorithm>
 #include <array>
@@ -75,6 +78,30 @@ bool everyParameterMeaningTranslatable()
     return std::ranges::all_of(model::parameterCatalogue(), [](const model::ParameterInfo& info) {
         return std::ranges::any_of(kMeanings, [&](const char* m) { return std::string_view(m) == info.meaning; });
     });
+}
+
+Determination determination(double estimate, double sigma, model::ParameterUnit unit)
+{
+    if (sigma > poorSigmaLimit(unit))
+        return Determination::SigmaHigh;
+    if (std::abs(estimate) < 2 * sigma)
+        return Determination::NotSignificant;
+    return Determination::Good;
+}
+
+QString determinationText(Determination determination, model::ParameterUnit unit)
+{
+    switch (determination) {
+    case Determination::Good:
+        return {};
+    case Determination::SigmaHigh:
+        return ParameterDetermination::tr("poorly determined: 1σ above %1 %2")
+            .arg(QLocale().toString(poorSigmaLimit(unit), 'g', 3),
+                 unit == model::ParameterUnit::Arcsec ? ParameterDetermination::tr("arcsec") : ParameterDetermination::tr("µm"));
+    case Determination::NotSignificant:
+        return ParameterDetermination::tr("poorly determined: |estimate| < 2σ");
+    }
+    return {};
 }
 
 } // namespace hc::ui

@@ -861,10 +861,6 @@
         <translation>&amp;Neu berechnen</translation>
     </message>
     <message>
-        <source>Iteration</source>
-        <translation>Iteration</translation>
-    </message>
-    <message>
         <source>Cost ½Σr² (µm²)</source>
         <translation>Zielfunktion ½Σr² (µm²)</translation>
     </message>
@@ -911,6 +907,10 @@
     <message>
         <source>Solving %1 of %2 measurements (left out: %3)…</source>
         <translation>%1 von %2 Messungen werden gelöst (ausgelassen: %3)…</translation>
+    </message>
+    <message>
+        <source>Iteration (stage 1, then stage 2)</source>
+        <translation>Iteration (Stufe 1, dann Stufe 2)</translation>
     </message>
 </context>
 <context>
@@ -1154,6 +1154,25 @@
     <message>
         <source>Trace files (*.csv);;All files (*)</source>
         <translation>Messschrieb-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::ParameterDetermination</name>
+    <message>
+        <source>poorly determined: 1σ above %1 %2</source>
+        <translation>schlecht bestimmt: 1σ über %1 %2</translation>
+    </message>
+    <message>
+        <source>arcsec</source>
+        <translation>Bogensekunden</translation>
+    </message>
+    <message>
+        <source>µm</source>
+        <translation>µm</translation>
+    </message>
+    <message>
+        <source>poorly determined: |estimate| &lt; 2σ</source>
+        <translation>schlecht bestimmt: |Schätzwert| &lt; 2σ</translation>
     </message>
 </context>
 <context>
@@ -1622,10 +1641,6 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&lt;p&gt;&lt;b&gt;Stufe %1&lt;/b&gt;: Rang %2 von %3 Parametern aus %4 Messungen; Residuum %5 µm RMS; %6 nach %7 Iterationen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;p&gt;%1 combinations cannot be identified from this data:&lt;/p&gt;&lt;ol&gt;</source>
-        <translation>&lt;p&gt;%1 Kombinationen sind aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</translation>
-    </message>
-    <message>
         <source>&lt;p style=&apos;color:#b00020&apos;&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
         <translation>&lt;p style=&apos;color:#b00020&apos;&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
     </message>
@@ -1644,6 +1659,44 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>&lt;p&gt;Left out of the fit at your request: poses %1.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Auf Ihren Wunsch aus der Anpassung ausgelassen: Posen %1.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Determined</source>
+        <translation>Bestimmt</translation>
+    </message>
+    <message>
+        <source>well</source>
+        <translation>gut</translation>
+    </message>
+    <message>
+        <source>d%1</source>
+        <translation>d%1</translation>
+    </message>
+    <message>
+        <source>Stage-2 residual (µm)</source>
+        <translation>Residuum Stufe 2 (µm)</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;One combination cannot be identified from this data:&lt;/p&gt;&lt;ol&gt;</source>
+        <translation>&lt;p&gt;Eine Kombination ist aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;p&gt;%n combinations cannot be identified from this data:&lt;/p&gt;&lt;ol&gt;</source>
+        <translation>
+            <numerusform>&lt;p&gt;%n Kombination ist aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</numerusform>
+            <numerusform>&lt;p&gt;%n Kombinationen sind aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&lt;p style=&apos;color:#b00020&apos;&gt;One estimate is poorly determined (|estimate| &amp;lt; 2σ, or 1σ above the limit): %1. Add poses or measure with another centre to determine it.&lt;/p&gt;</source>
+        <translation>&lt;p style=&apos;color:#b00020&apos;&gt;Ein Schätzwert ist schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um ihn zu bestimmen.&lt;/p&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;p style=&apos;color:#b00020&apos;&gt;%n estimates are poorly determined (|estimate| &amp;lt; 2σ, or 1σ above the limit): %1. Add poses or measure with another centre to determine them.&lt;/p&gt;</source>
+        <translation>
+            <numerusform>&lt;p style=&apos;color:#b00020&apos;&gt;%n Schätzwert ist schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um ihn zu bestimmen.&lt;/p&gt;</numerusform>
+            <numerusform>&lt;p style=&apos;color:#b00020&apos;&gt;%n Schätzwerte sind schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um sie zu bestimmen.&lt;/p&gt;</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -46,17 +46,27 @@ QList<Message> readTs(const QString& path)
     QList<Message> messages;
     QString context;
     Message current;
+    bool numerus = false;
     while (!xml.atEnd()) {
         xml.readNext();
         if (!xml.isStartElement())
             continue;
         if (xml.name() == u"name")
             context = xml.readElementText();
-        else if (xml.name() == u"message")
+        else if (xml.name() == u"message") {
             current = Message{context, {}, {}, true};
+            numerus = xml.attributes().value(u"numerus"_s) == u"yes";
+        }
         else if (xml.name() == u"source")
             current.source = xml.readElementText();
-        else if (xml.name() == u"translation") {
+        else if (xml.name() == u"translation" && numerus) {
+            // One message per plural form, each checked against the source.
+            current.finished = xml.attributes().value(u"type"_s).isEmpty();
+            while (xml.readNextStartElement()) {
+                current.translation = xml.readElementText();
+                messages << current;
+            }
+        } else if (xml.name() == u"translation") {
             current.finished = xml.attributes().value(u"type"_s).isEmpty();
             current.translation = xml.readElementText(QXmlStreamReader::IncludeChildElements);
             messages << current;

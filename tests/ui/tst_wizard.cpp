@@ -15,6 +15,8 @@
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
 
+#include <qcustomplot.h>
+
 #include <QAbstractButton>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -127,6 +129,35 @@ private slots:
         const QString identifiability = wizard.currentPage()->findChild<QTextBrowser*>(u"identifiability"_s)->toPlainText();
         QVERIFY(identifiability.contains(u"rank 18 of 26"_s));
         QVERIFY2(identifiability.contains(u"cannot tell"_s), qPrintable(identifiability));
+        QVERIFY2(identifiability.contains(u"8 combinations cannot be identified"_s), qPrintable(identifiability));
+        // Each estimate's flag follows the rule (|estimate| < 2σ or 1σ above the limit) on the
+        // solver's numbers, and the flagged ones are named above the stages.
+        int flagged = 0;
+        for (int row = 0; row < parameters->model()->rowCount(); ++row) {
+            const auto& stage = parameters->model()->index(row, 0).data().toInt() == 1 ? summary.stage1 : summary.stage2;
+            const std::string name = parameters->model()->index(row, 1).data().toString().toStdString();
+            const auto at = std::find(stage.names.begin(), stage.names.end(), name) - stage.names.begin();
+            const double estimate = stage.estimate[std::size_t(at)], sigma = stage.sigma[std::size_t(at)];
+            const bool arcsec = parameters->model()->index(row, 2).data().toString().contains(u"arcsec"_s);
+            const bool poor = sigma > (arcsec ? 30.0 : 100.0) || std::abs(estimate) < 2 * sigma;
+            const QString flag = parameters->model()->index(row, 3).data().toString();
+            QCOMPARE(flag.startsWith(u"poorly determined"_s), poor);
+            if (poor) {
+                ++flagged;
+                QVERIFY2(identifiability.contains(QString::fromStdString(name)), name.c_str());
+            }
+        }
+        QVERIFY(flagged > 0); // the paper's stage-2 legs include estimates within 2σ of zero
+        QVERIFY2(identifiability.contains(u"%1 estimates are poorly determined"_s.arg(flagged)), qPrintable(identifiability));
+        // Stage 2 residuals beside stage 1: d1, d2, d3 of every pose.
+        auto* stage2 = wizard.currentPage()->findChild<QCustomPlot*>(u"stage2Residuals"_s);
+        QVERIFY(stage2 && stage2->isVisible());
+        QCOMPARE(stage2->plottableCount(), 3);
+        int bars = 0;
+        for (int i = 0; i < 3; ++i)
+            bars += qobject_cast<QCPBars*>(stage2->plottable(i))->data()->size();
+        QCOMPARE(bars, int(summary.stage2.residualsUm.size()));
+        QCOMPARE(bars, 3 * summary.stage2.measurements);
 
         wizard.next();
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::Verify));

@@ -46,7 +46,9 @@ IdentifyPage::IdentifyPage(CalibrationWizard& wizard, QWidget* parent) : QWizard
     buttons->addStretch(1);
     m_costPlot = new QCustomPlot(this);
     m_costPlot->setMinimumHeight(260);
-    m_costPlot->xAxis->setLabel(tr("Iteration"));
+    m_costPlot->xAxis->setLabel(tr("Iteration (stage 1, then stage 2)"));
+    m_costPlot->xAxis->setTicker(QSharedPointer<QCPAxisTickerFixed>::create());
+    qSharedPointerCast<QCPAxisTickerFixed>(m_costPlot->xAxis->ticker())->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
     m_costPlot->yAxis->setLabel(tr("Cost ½Σr² (µm²)"));
     m_costPlot->yAxis->setScaleType(QCPAxis::stLogarithmic);
     m_costPlot->yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
@@ -56,7 +58,7 @@ IdentifyPage::IdentifyPage(CalibrationWizard& wizard, QWidget* parent) : QWizard
         QCPGraph* g = m_costPlot->addGraph();
         g->setName(stage == 0 ? tr("Stage 1: serial chain and centre") : tr("Stage 2: legs"));
         g->setPen(QPen(PolarDeviationPlot::paletteColour(stage == 0 ? 1 : 2), 2));
-        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 6));
+        g->setScatterStyle(QCPScatterStyle(stage == 0 ? QCPScatterStyle::ssCircle : QCPScatterStyle::ssSquare, 8));
     }
     m_costPlot->legend->setVisible(true);
     m_costPlot->xAxis->setRange(0, 10);
@@ -113,11 +115,21 @@ void IdentifyPage::showProgress(const core::CalibrationProgress& progress)
     // Every iteration so far, however few progress signals got through.
     for (int g = 0; g < m_costPlot->graphCount(); ++g)
         m_costPlot->graph(g)->data()->clear();
+    // Both stages in sequence on one axis (stage 2 starts after stage 1's last iteration), so
+    // that the few iterations of each are apart instead of on top of each other.
+    int stage1Last = -1;
     for (const solver::IterationProgress& it : progress.iterations)
-        if (it.stage >= 1 && it.stage <= 2 && it.cost > 0)
-            m_costPlot->graph(it.stage - 1)->addData(it.iteration, it.cost);
+        if (it.stage == 1)
+            stage1Last = std::max(stage1Last, it.iteration);
+    double last = 0;
+    for (const solver::IterationProgress& it : progress.iterations)
+        if (it.stage >= 1 && it.stage <= 2 && it.cost > 0) {
+            const double x = it.stage == 1 ? it.iteration : stage1Last + 1 + it.iteration;
+            m_costPlot->graph(it.stage - 1)->addData(x, it.cost);
+            last = std::max(last, x);
+        }
     m_costPlot->rescaleAxes();
-    m_costPlot->xAxis->setRange(-0.5, std::max(10.0, m_costPlot->xAxis->range().upper + 0.5));
+    m_costPlot->xAxis->setRange(-0.5, std::max(4.0, last) + 0.5);
     const QCPRange y = m_costPlot->yAxis->range();
     m_costPlot->yAxis->setRange(y.lower / 3, y.upper * 3);
     m_costPlot->replot(QCustomPlot::rpQueuedReplot);

@@ -26,7 +26,7 @@ using namespace Qt::Literals::StringLiterals;
 namespace hc::ui {
 
 ReviewPage::ReviewPage(CalibrationWizard& wizard, QWidget* parent)
-    : QWizardPage(parent), m_wizard(wizard), m_residuals(new QCustomPlot(this))
+    : QWizardPage(parent), m_wizard(wizard), m_residuals(new QCustomPlot(this)), m_residuals2(new QCustomPlot(this))
 {
     setTitle(tr("Review the result"));
     setSubTitle(tr("Estimates with their 1σ uncertainty, what the data can and cannot determine, and the fit per measurement."));
@@ -39,6 +39,7 @@ ReviewPage::ReviewPage(CalibrationWizard& wizard, QWidget* parent)
             {tr("Estimate ± 1σ"),
              [](const P& p) { return u"%1 ± %2 %3"_s.arg(formatNumber(p.estimate, 2), formatNumber(p.sigma, 2), p.unit); },
              [](const P& p) { return p.estimate; }, right},
+            {tr("Determined"), [](const P& p) { return p.flag.isEmpty() ? tr("well") : p.flag; }, {}, Qt::AlignLeft | Qt::AlignVCenter},
             {tr("Meaning"), [](const P& p) { return p.meaning; }, {}, Qt::AlignLeft | Qt::AlignVCenter},
         },
         this);
@@ -62,6 +63,20 @@ ReviewPage::ReviewPage(CalibrationWizard& wizard, QWidget* parent)
     m_residuals->yAxis->setLabel(tr("Stage-1 residual (µm)"));
     m_residuals->legend->setVisible(true);
     m_residuals->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    m_residuals2->setObjectName(u"stage2Residuals"_s);
+    m_residuals2->setMinimumHeight(170);
+    const QColor legColours[3] = {QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e), QColor(0x2c, 0xa0, 0x2c)};
+    for (int i = 0; i < 3; ++i) {
+        m_legBars[i] = new QCPBars(m_residuals2->xAxis, m_residuals2->yAxis);
+        m_legBars[i]->setBrush(legColours[i]);
+        m_legBars[i]->setPen(Qt::NoPen);
+        m_legBars[i]->setWidth(0.28);
+        m_legBars[i]->setName(tr("d%1").arg(i + 1));
+    }
+    m_residuals2->xAxis->setLabel(tr("Measurement"));
+    m_residuals2->yAxis->setLabel(tr("Stage-2 residual (µm)"));
+    m_residuals2->legend->setVisible(true);
+    m_residuals2->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 
     m_problem = new QLabel(this);
     m_problem->setObjectName(u"fitProblem"_s);
@@ -85,7 +100,10 @@ ReviewPage::ReviewPage(CalibrationWizard& wizard, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(problem);
     layout->addLayout(top, 3);
-    layout->addWidget(m_residuals, 2);
+    auto* plots = new QHBoxLayout;
+    plots->addWidget(m_residuals, 1);
+    plots->addWidget(m_residuals2, 1);
+    layout->addLayout(plots, 2);
 }
 
 bool ReviewPage::isComplete() const
@@ -126,6 +144,7 @@ void ReviewPage::initializePage()
             if (const auto* info = parameterInfo(stage.names[i])) {
                 r.unit = fromUtf8View(model::unitSymbol(info->unit));
                 r.meaning = parameterMeaning(*info);
+                r.flag = determinationText(determination(r.estimate, r.sigma, info->unit), info->unit);
             }
             rows << r;
         }
@@ -146,7 +165,11 @@ void ReviewPage::initializePage()
                     .arg(stage.termination ? terminationText(*stage.termination) : QString())
                     .arg(stage.iterations);
         if (!stage.unidentifiable.empty()) {
-            html += tr("<p>%1 combinations cannot be identified from this data:</p><ol>").arg(stage.unidentifiable.size());
+            // English has no .qm for its plurals: the singular is its own text, the %n form
+            // carries the plural (and the German numerus forms).
+            const int n = int(stage.unidentifiable.size());
+            html += n == 1 ? tr("<p>One combination cannot be identified from this data:</p><ol>")
+                           : tr("<p>%n combinations cannot be identified from this data:</p><ol>", nullptr, n);
             for (const auto& c : stage.unidentifiable)
                 html += u"<li>"_s + explainCombination(c).toHtmlEscaped() + u"</li>"_s;
             html += u"</ol>"_s;
@@ -162,6 +185,17 @@ void ReviewPage::initializePage()
     };
     if (!sum.excludedRows.empty())
         html += tr("<p>Left out of the fit at your request: poses %1.</p>").arg(rowList(sum.excludedRows));
+    QStringList poor;
+    for (const ParameterRow& r : rows)
+        if (!r.flag.isEmpty())
+            poor << r.name;
+    if (!poor.isEmpty())
+        html += (poor.size() == 1 ? tr("<p style='color:#b00020'>One estimate is poorly determined (|estimate| &lt; 2σ, or 1σ above "
+                                       "the limit): %1. Add poses or measure with another centre to determine it.</p>")
+                                  : tr("<p style='color:#b00020'>%n estimates are poorly determined (|estimate| &lt; 2σ, or 1σ above "
+                                       "the limit): %1. Add poses or measure with another centre to determine them.</p>",
+                                       nullptr, int(poor.size())))
+                    .arg(poor.join(u", "_s).toHtmlEscaped());
     describe(sum.stage1, 1);
     if (sum.stage2.parameters > 0)
         describe(sum.stage2, 2);
@@ -188,6 +222,24 @@ void ReviewPage::initializePage()
     const double span = std::max({std::abs(y.lower), std::abs(y.upper), 1e-3});
     m_residuals->yAxis->setRange(-1.15 * span, 1.15 * span);
     m_residuals->replot();
+
+    // Stage 2: d1, d2, d3 residuals of each fitted pose, side by side at the pose's row.
+    const auto& r2 = sum.stage2.residualsUm;
+    QVector<double> legKeys[3], legValues[3];
+    for (std::size_t i = 0; i < r2.size() && i / 3 < fitted.size(); ++i) {
+        legKeys[i % 3] << fitted[i / 3] + (double(i % 3) - 1.0) * 0.3;
+        legValues[i % 3] << r2[i];
+    }
+    double span2 = 1e-3;
+    for (int i = 0; i < 3; ++i) {
+        m_legBars[i]->setData(legKeys[i], legValues[i]);
+        for (const double v : legValues[i])
+            span2 = std::max(span2, std::abs(v));
+    }
+    m_residuals2->setVisible(!r2.empty());
+    m_residuals2->xAxis->setRange(0, double(r.size() + sum.excludedRows.size()) + 1);
+    m_residuals2->yAxis->setRange(-1.15 * span2, 1.15 * span2);
+    m_residuals2->replot();
 }
 
 } // namespace hc::ui
