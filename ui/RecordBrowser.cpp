@@ -49,8 +49,16 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
+    m_empty = new QLabel(left);
+    m_empty->setObjectName(QStringLiteral("emptyState"));
+    m_empty->setWordWrap(true);
+    m_empty->setAlignment(Qt::AlignCenter);
+    m_empty->setMargin(24);
+    m_empty->setTextFormat(Qt::RichText);
+    m_empty->hide();
     leftLayout->addWidget(m_filter);
     leftLayout->addWidget(m_table, 1);
+    leftLayout->addWidget(m_empty, 1);
     leftLayout->addWidget(m_count); // below the table: the filter keeps its width on narrow screens
 
     m_splitter = new QSplitter(Qt::Horizontal, this);
@@ -73,9 +81,22 @@ void RecordBrowser::setCountCaption(const QString& caption)
     updateCount();
 }
 
+void RecordBrowser::setEmptyText(const QString& text)
+{
+    m_empty->setText(text);
+    updateCount();
+}
+
 void RecordBrowser::updateCount()
 {
     const int total = m_proxy->sourceModel() ? m_proxy->sourceModel()->rowCount() : 0;
+    // An empty list says what to do first instead of showing an empty table.
+    const bool empty = total == 0 && m_empty && !m_empty->text().isEmpty();
+    if (m_empty) {
+        m_empty->setVisible(empty);
+        m_table->setVisible(!empty);
+        m_filter->setVisible(!empty);
+    }
     const int shown = m_proxy->rowCount();
     m_count->setText(shown == total ? tr("%1: %2").arg(m_caption).arg(total) : tr("%1: %2 of %3").arg(m_caption).arg(shown).arg(total));
 }

@@ -31,6 +31,10 @@ public:
     /// What is counted, e.g. "Machine profiles" (translated by the page).
     void setCountCaption(const QString& caption);
     QLabel* countLabel() const { return m_count; }
+    /// What an empty list shows instead of an empty table: what to do first (rich text,
+    /// translated by the page). Shown while the model holds no record at all.
+    void setEmptyText(const QString& text);
+    QLabel* emptyLabel() const { return m_empty; }
 
 signals:
     void currentRowChanged(int sourceRow);
@@ -41,6 +45,7 @@ private:
     QString m_caption;
     QLineEdit* m_filter = nullptr;
     QLabel* m_count = nullptr;
+    QLabel* m_empty = nullptr;
     QTableView* m_table = nullptr;
     QSortFilterProxyModel* m_proxy = nullptr;
     QSplitter* m_splitter = nullptr;

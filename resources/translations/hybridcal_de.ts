@@ -490,6 +490,10 @@
         <source>&lt;table cellspacing=0 cellpadding=3&gt;&lt;tr&gt;&lt;th align=left&gt;Parameter&lt;/th&gt;&lt;th align=right&gt;Estimate&lt;/th&gt;&lt;th align=right&gt;1σ&lt;/th&gt;&lt;th align=left&gt;Meaning&lt;/th&gt;&lt;/tr&gt;</source>
         <translation>&lt;table cellspacing=0 cellpadding=3&gt;&lt;tr&gt;&lt;th align=left&gt;Parameter&lt;/th&gt;&lt;th align=right&gt;Schätzwert&lt;/th&gt;&lt;th align=right&gt;1σ&lt;/th&gt;&lt;th align=left&gt;Bedeutung&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;No calibration yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Run Calibration → Guided calibration…: it plans the poses, acquires or imports the session, identifies the errors and stores the calibration here.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Noch keine Kalibrierung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Starten Sie Kalibrierung → Geführte Kalibrierung…: sie plant die Posen, erfasst oder importiert die Sitzung, identifiziert die Fehler und speichert die Kalibrierung hier.&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CircularFiguresModel</name>
@@ -821,6 +825,10 @@
     <message>
         <source>No database is open.</source>
         <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;No circular test yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Import a ball-bar trace (File → Import circular-test trace…) to see its ISO 230-4 figures, or verify a calibration in the guided calibration.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Noch kein Kreisformtest.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Importieren Sie einen Kugelstab-Messschrieb (Datei → Kreisformtest-Messschrieb importieren…), um seine Kennwerte nach ISO 230-4 zu sehen, oder verifizieren Sie eine Kalibrierung in der geführten Kalibrierung.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -1574,6 +1582,14 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <source>The machine profile “%1” has unsaved changes. Discard them?</source>
         <translation>Das Maschinenprofil „%1“ hat ungespeicherte Änderungen. Verwerfen?</translation>
     </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;No machine profile yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A profile holds the machine&apos;s nominal geometry, its ball-bar and tolerances. Press &lt;b&gt;New&lt;/b&gt; in the editor on the right to create one, or open another database (File → Open database…).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Noch kein Maschinenprofil.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Ein Profil enthält die Nenngeometrie der Maschine, ihren Kugelstab und die Toleranzen. Drücken Sie &lt;b&gt;Neu&lt;/b&gt; im Editor rechts, um eines anzulegen, oder öffnen Sie eine andere Datenbank (Datei → Datenbank öffnen…).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;First steps:&lt;/b&gt; check the machine profile on the right (geometry, ball-bar, tolerances) and save it; then start Calibration → Guided calibration… to plan the poses, measure or import a session and identify the machine. F1 opens the manual.</source>
+        <translation>&lt;b&gt;Erste Schritte:&lt;/b&gt; prüfen Sie das Maschinenprofil rechts (Geometrie, Kugelstab, Toleranzen) und speichern Sie es; starten Sie dann Kalibrierung → Geführte Kalibrierung…, um die Posen zu planen, eine Sitzung zu messen oder zu importieren und die Maschine zu identifizieren. F1 öffnet das Handbuch.</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::RecordBrowser</name>
@@ -1843,6 +1859,10 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>excluded: %1</source>
         <translation>ausgeschlossen: %1</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;No measurement session yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A session is the ball-bar readings of one calibration. Import one (File → Import session…) or measure one with Calibration → Guided calibration…&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Noch keine Messsitzung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Eine Sitzung sind die Kugelstab-Messwerte einer Kalibrierung. Importieren Sie eine (Datei → Sitzung importieren…) oder messen Sie eine mit Kalibrierung → Geführte Kalibrierung…&lt;/p&gt;</translation>
     </message>
 </context>
 <context>

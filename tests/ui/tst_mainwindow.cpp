@@ -92,6 +92,39 @@ private slots:
         QCOMPARE(w.profileEditor()->nameEdit()->text(), w.profilesModel()->record(0).name);
     }
 
+    void emptyPagesSayWhatToDoFirst()
+    {
+        MainWindow w(m_dir.filePath(u"empty.sqlite"_s));
+        w.setConfirmation([](const QString&) { return true; });
+        w.reload();
+        // First start: the default profile, nothing else. The other pages say what to do
+        // instead of an empty table; the profiles page shows the first steps.
+        for (const auto page : {MainWindow::Page::Sessions, MainWindow::Page::Calibrations, MainWindow::Page::CircularTests}) {
+            const auto* browser = w.browser(page);
+            QVERIFY(!browser->emptyLabel()->isHidden());
+            QVERIFY(browser->table()->isHidden());
+            QVERIFY2(browser->emptyLabel()->text().contains(u"→"_s), qPrintable(browser->emptyLabel()->text())); // names a menu action
+        }
+        QVERIFY(w.browser(MainWindow::Page::Profiles)->emptyLabel()->isHidden());
+        QVERIFY(!w.browser(MainWindow::Page::Profiles)->table()->isHidden());
+        auto* hint = w.profilesPage()->findChild<QLabel*>(u"firstStartHint"_s);
+        QVERIFY(hint && !hint->isHidden());
+        // A stored session: its page shows the table, the first-start hint goes.
+        const qint64 profile = w.profilesModel()->record(0).id;
+        QVERIFY(importAndWait(w, hc::core::ImportJobParams::Kind::Session, QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"),
+                              profile));
+        w.reload();
+        QVERIFY(w.browser(MainWindow::Page::Sessions)->emptyLabel()->isHidden());
+        QVERIFY(!w.browser(MainWindow::Page::Sessions)->table()->isHidden());
+        QVERIFY(hint->isHidden());
+        // No profile at all: the profiles page says how to make one.
+        QVERIFY(w.deleteProfile(profile).has_value());
+        QCOMPARE(w.profilesModel()->rowCount(), 0);
+        QVERIFY(!w.browser(MainWindow::Page::Profiles)->emptyLabel()->isHidden());
+        QVERIFY(w.browser(MainWindow::Page::Profiles)->emptyLabel()->text().contains(u"No machine profile yet"_s));
+        QVERIFY(!w.browser(MainWindow::Page::Sessions)->emptyLabel()->isHidden());
+    }
+
     void createProfileWithKeyboard()
     {
         MainWindow w(m_dir.filePath(u"create.sqlite"_s));

@@ -44,6 +44,8 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     m_detail->setObjectName(u"calibrationDetail"_s);
     m_browser = new RecordBrowser(m_model, m_detail, this);
     m_browser->setCountCaption(tr("Calibrations"));
+    m_browser->setEmptyText(tr("<p><b>No calibration yet.</b></p><p>Run Calibration → Guided calibration…: it plans the poses, "
+                               "acquires or imports the session, identifies the errors and stores the calibration here.</p>"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_browser);

@@ -2,10 +2,12 @@
 
 #include "storage/Database.h"
 #include "storage/ProfileRepository.h"
+#include "storage/SessionRepository.h"
 #include "ui/ProfileEditor.h"
 #include "ui/RecordBrowser.h"
 #include "ui/records/RecordFormat.h"
 
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QTableView>
@@ -31,9 +33,25 @@ ProfilesPage::ProfilesPage(QWidget* parent) : QWidget(parent)
     m_editor = new ProfileEditor;
     m_browser = new RecordBrowser(m_model, m_editor, this);
     m_browser->setCountCaption(tr("Machine profiles"));
+    m_browser->setEmptyText(tr("<p><b>No machine profile yet.</b></p><p>A profile holds the machine's nominal geometry, its ball-bar "
+                               "and tolerances. Press <b>New</b> in the editor on the right to create one, or open another database "
+                               "(File → Open database…).</p>"));
+    m_firstStart = new QLabel(tr("<b>First steps:</b> check the machine profile on the right (geometry, ball-bar, tolerances) and "
+                                 "save it; then start Calibration → Guided calibration… to plan the poses, measure or import a "
+                                 "session and identify the machine. F1 opens the manual."),
+                              this);
+    m_firstStart->setObjectName(QStringLiteral("firstStartHint"));
+    m_firstStart->setWordWrap(true);
+    m_firstStart->setMargin(6);
+    m_firstStart->setStyleSheet(QStringLiteral("background:#fff8dc; border:1px solid #e0c060"));
+    m_firstStart->hide();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(m_browser);
+    // A wrapped label asks for the height of its narrowest layout: cap it at four lines.
+    m_firstStart->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
+    m_firstStart->setMaximumHeight(4 * m_firstStart->fontMetrics().lineSpacing() + 14);
+    layout->addWidget(m_firstStart);
+    layout->addWidget(m_browser, 1);
 
     m_confirm = [this](const QString& question) {
         return QMessageBox::question(this, tr("HybridCal"), question, QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
@@ -67,6 +85,9 @@ std::expected<void, QString> ProfilesPage::reload()
     m_model->setRecords(*profiles);
     if (m_model->rowCount() > 0 && m_browser->currentSourceRow() < 0)
         m_browser->selectSourceRow(0);
+    // First start: profiles (the default one) but nothing measured yet.
+    const auto sessions = storage::SessionRepository(*m_db).list();
+    m_firstStart->setVisible(m_model->rowCount() > 0 && sessions && sessions->isEmpty());
     return {};
 }
 

@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+class QLabel;
+
 #include <expected>
 #include <functional>
 
@@ -63,6 +65,7 @@ private:
     storage::Database* m_db = nullptr;
     ProfileTableModel* m_model = nullptr;
     ProfileEditor* m_editor = nullptr;
+    QLabel* m_firstStart = nullptr; ///< the first-start hint: shown while the database holds no session
     RecordBrowser* m_browser = nullptr;
     std::function<bool(const QString&)> m_confirm;
 };

@@ -34,6 +34,8 @@ SessionsPage::SessionsPage(QWidget* parent) : QWidget(parent)
     m_detail->setObjectName(u"sessionDetail"_s);
     m_browser = new RecordBrowser(m_model, m_detail, this);
     m_browser->setCountCaption(tr("Sessions"));
+    m_browser->setEmptyText(tr("<p><b>No measurement session yet.</b></p><p>A session is the ball-bar readings of one calibration. "
+                               "Import one (File → Import session…) or measure one with Calibration → Guided calibration…</p>"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_browser);
