@@ -241,6 +241,9 @@ void PolarDeviationPlot::rebuild()
         }
         m_nominal->setData(keys, zeros, true);
     }
+    const double rim = kDivisions * m_effectiveUmPerDiv;
+    QVector<double> clipKeys, clipValues;
+    double clippedMax = 0;
     for (int index = 0; index < curves.size(); ++index) {
         const Curve& c = curves[index];
         if (index >= m_graphs.size())
@@ -251,16 +254,37 @@ void PolarDeviationPlot::rebuild()
         graph->setPen(pen);
         graph->setName(c.name);
         graph->setLineStyle(QCPPolarGraph::lsLine);
-        // Values outside the scale are clamped to the rim so the curve stays readable.
+        // Values outside the scale are clamped to the rim so the curve stays readable, and each
+        // gets a clip marker there (the closing point repeats the first sample: not counted).
         QVector<double> clamped = c.values;
-        for (double& v : clamped)
-            v = std::clamp(v, -kDivisions * m_effectiveUmPerDiv, kDivisions * m_effectiveUmPerDiv);
+        for (qsizetype i = 0; i < clamped.size(); ++i) {
+            double& v = clamped[i];
+            if (std::abs(v) > rim && c.keys[i] < 360.0) {
+                clipKeys << c.keys[i];
+                clipValues << std::clamp(v, -rim, rim);
+                clippedMax = std::max(clippedMax, std::abs(v));
+            }
+            v = std::clamp(v, -rim, rim);
+        }
         graph->setData(c.keys, clamped, true);
         graph->addToLegend(m_legend);
         m_curveNames.append(c.name);
         m_curveValues.append(QList<double>(c.values.begin(), c.values.end()));
     }
     m_legend->setVisible(!curves.isEmpty());
+    if (!m_clipMarks) {
+        m_clipMarks = new QCPPolarGraph(m_angular, radial);
+        m_clipMarks->setLineStyle(QCPPolarGraph::lsNone);
+        m_clipMarks->setPen(QPen(QColor(0xb0, 0x00, 0x20), 2.0));
+        m_clipMarks->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, 9));
+        m_clipMarks->setName(tr("beyond the scale (drawn at the rim)"));
+    }
+    m_clipped = int(clipKeys.size());
+    m_clipMarks->setData(clipKeys, clipValues, true);
+    m_clipMarks->setVisible(m_clipped > 0);
+    m_clipMarks->removeFromLegend(m_legend);
+    if (m_clipped > 0)
+        m_clipMarks->addToLegend(m_legend);
 
     const QString umDiv = QString::number(m_effectiveUmPerDiv, 'g', 3);
     m_scale->setText(curves.isEmpty()
@@ -270,6 +294,12 @@ void PolarDeviationPlot::rebuild()
                                      .arg(umDiv, QString::number(radiusMm, 'f', 1))
                                : tr("Scale %1 µm/div (radial ticks in µm)\nbold circle: nominal R %2 mm about the instrument centre")
                                      .arg(umDiv, QString::number(radiusMm, 'f', 1)));
+    if (m_clipped > 0)
+        m_scale->setText(m_scale->text() + u'\n'
+                         + (m_clipped == 1 ? tr("One sample beyond the ±%1 µm scale (%2 µm), drawn at the rim as ×: choose a larger scale")
+                                           : tr("%n samples beyond the ±%1 µm scale (up to %2 µm), drawn at the rim as ×: choose a larger scale",
+                                                nullptr, m_clipped))
+                               .arg(QLocale().toString(rim, 'g', 4), QLocale().toString(clippedMax, 'g', 4)));
     m_plot->replot();
     emit replotted();
 }

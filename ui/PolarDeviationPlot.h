@@ -66,6 +66,9 @@ public:
     /// Radial values (µm) of curve `index` as drawn.
     QList<double> curveValues(int index) const;
     QString scaleText() const;
+    /// Samples beyond a fixed scale: drawn at the rim with a clip marker (×) and counted in the
+    /// caption, never silently. 0 on an automatic scale (it always holds the data).
+    int clippedCount() const { return m_clipped; }
 
     QPixmap toPixmap(int width, int height);
     /// Write the plot as a PNG file (atomically, checked), or why not.
@@ -88,11 +91,13 @@ private:
     QCPTextElement* m_scale = nullptr;
     QCPLegend* m_legend = nullptr;
     QList<QCPPolarGraph*> m_graphs;
+    QCPPolarGraph* m_clipMarks = nullptr; ///< one × at the rim per clipped sample
     QCPPolarGraph* m_nominal = nullptr;
     QList<PolarSeries> m_series;
     double m_requestedUmPerDiv = 0;
     double m_effectiveUmPerDiv = 1;
     bool m_centreRemoved = true;
+    int m_clipped = 0;
     QList<QList<double>> m_curveValues;
     QStringList m_curveNames;
 };

@@ -1294,6 +1294,21 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <source>the image could not be encoded</source>
         <translation>das Bild konnte nicht kodiert werden</translation>
     </message>
+    <message>
+        <source>beyond the scale (drawn at the rim)</source>
+        <translation>außerhalb der Skala (am Rand gezeichnet)</translation>
+    </message>
+    <message>
+        <source>One sample beyond the ±%1 µm scale (%2 µm), drawn at the rim as ×: choose a larger scale</source>
+        <translation>Ein Messwert außerhalb der Skala ±%1 µm (%2 µm), am Rand als × gezeichnet: wählen Sie eine größere Skala</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n samples beyond the ±%1 µm scale (up to %2 µm), drawn at the rim as ×: choose a larger scale</source>
+        <translation>
+            <numerusform>%n Messwert außerhalb der Skala ±%1 µm (bis %2 µm), am Rand als × gezeichnet: wählen Sie eine größere Skala</numerusform>
+            <numerusform>%n Messwerte außerhalb der Skala ±%1 µm (bis %2 µm), am Rand als × gezeichnet: wählen Sie eine größere Skala</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ProfileEditor</name>

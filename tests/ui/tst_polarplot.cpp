@@ -115,6 +115,35 @@ private slots:
         QCOMPARE(plot.micronsPerDivision(), 10.0);
     }
 
+    void dataBeyondAFixedScaleAreMarked()
+    {
+        PolarDeviationPlot plot;
+        plot.setCentreRemoved(false); // raw deviations: |dev| ≤ 1.5 µm
+        auto trace = offsetTrace(0, 0, 1.0);
+        plot.setSeries({PolarSeries{u"Before"_s, trace, {}, {}, {}, {}, {}}});
+        QCOMPARE(plot.clippedCount(), 0); // the automatic scale holds the data
+        QVERIFY(!plot.scaleText().contains(u"beyond"_s));
+        const int legend = plot.legendItemCount();
+        // A fixed scale of ±4 µm (1 µm/div) and one sample at +26 µm.
+        plot.setMicronsPerDivision(1.0);
+        QCOMPARE(plot.clippedCount(), 0);
+        trace.samples[120].deviationUm += 25.0;
+        plot.setSeries({PolarSeries{u"Before"_s, trace, {}, {}, {}, {}, {}}});
+        QCOMPARE(plot.clippedCount(), 1);
+        // (sample 120 of the CCW run: −0.5 + 25 µm)
+        QVERIFY2(plot.scaleText().contains(u"One sample beyond the ±4 µm scale (24.5 µm)"_s), qPrintable(plot.scaleText()));
+        trace.samples[300].deviationUm -= 40.0;
+        plot.setSeries({PolarSeries{u"Before"_s, trace, {}, {}, {}, {}, {}}});
+        QCOMPARE(plot.clippedCount(), 2);
+        QVERIFY2(plot.scaleText().contains(u"2 samples beyond the ±4 µm scale (up to 40.5 µm)"_s), qPrintable(plot.scaleText()));
+        QVERIFY(plot.legendItemCount() > legend); // the clip marker is in the legend
+        // A scale that holds everything: no marker, no note.
+        plot.setMicronsPerDivision(20.0);
+        QCOMPARE(plot.clippedCount(), 0);
+        QVERIFY(!plot.scaleText().contains(u"beyond"_s));
+        QCOMPARE(plot.legendItemCount(), legend);
+    }
+
     void pngHasCurveColours()
     {
         PolarDeviationPlot plot;
