@@ -526,6 +526,10 @@
         <source>The calibration cannot be used: %1</source>
         <translation>Die Kalibrierung kann nicht verwendet werden: %1</translation>
     </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;No calibration yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Run Calibration → Guided calibration…: it plans the poses, acquires or imports the session, identifies the errors and stores the calibration here.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Noch keine Kalibrierung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Starten Sie Kalibrierung → Geführte Kalibrierung…: sie plant die Posen, erfasst oder importiert die Sitzung, identifiziert die Fehler und speichert die Kalibrierung hier.&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CircularFiguresModel</name>
@@ -893,6 +897,10 @@
     <message>
         <source>No database is open.</source>
         <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;No circular test yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Import a ball-bar trace (File → Import circular-test trace…) to see its ISO 230-4 figures, or verify a calibration in the guided calibration.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Noch kein Kreisformtest.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Importieren Sie einen Kugelstab-Messschrieb (Datei → Kreisformtest-Messschrieb importieren…), um seine Kennwerte nach ISO 230-4 zu sehen, oder verifizieren Sie eine Kalibrierung in der geführten Kalibrierung.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -1376,10 +1384,6 @@
         <translation>&amp;Neu berechnen</translation>
     </message>
     <message>
-        <source>Iteration</source>
-        <translation>Iteration</translation>
-    </message>
-    <message>
         <source>Cost ½Σr² (µm²)</source>
         <translation>Zielfunktion ½Σr² (µm²)</translation>
     </message>
@@ -1426,6 +1430,10 @@
     <message>
         <source>Solving %1 of %2 measurements (left out: %3)…</source>
         <translation>%1 von %2 Messungen werden gelöst (ausgelassen: %3)…</translation>
+    </message>
+    <message>
+        <source>Iteration (stage 1, then stage 2)</source>
+        <translation>Iteration (Stufe 1, dann Stufe 2)</translation>
     </message>
 </context>
 <context>
@@ -1684,6 +1692,25 @@
     </message>
 </context>
 <context>
+    <name>hc::ui::ParameterDetermination</name>
+    <message>
+        <source>poorly determined: 1σ above %1 %2</source>
+        <translation>schlecht bestimmt: 1σ über %1 %2</translation>
+    </message>
+    <message>
+        <source>arcsec</source>
+        <translation>Bogensekunden</translation>
+    </message>
+    <message>
+        <source>µm</source>
+        <translation>µm</translation>
+    </message>
+    <message>
+        <source>poorly determined: |estimate| &lt; 2σ</source>
+        <translation>schlecht bestimmt: |Schätzwert| &lt; 2σ</translation>
+    </message>
+</context>
+<context>
     <name>hc::ui::PlanPage</name>
     <message>
         <source>Measurement plan</source>
@@ -1793,6 +1820,21 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     <message>
         <source>the image could not be encoded</source>
         <translation>das Bild konnte nicht kodiert werden</translation>
+    </message>
+    <message>
+        <source>beyond the scale (drawn at the rim)</source>
+        <translation>außerhalb der Skala (am Rand gezeichnet)</translation>
+    </message>
+    <message>
+        <source>One sample beyond the ±%1 µm scale (%2 µm), drawn at the rim as ×: choose a larger scale</source>
+        <translation>Ein Messwert außerhalb der Skala ±%1 µm (%2 µm), am Rand als × gezeichnet: wählen Sie eine größere Skala</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n samples beyond the ±%1 µm scale (up to %2 µm), drawn at the rim as ×: choose a larger scale</source>
+        <translation>
+            <numerusform>%n Messwert außerhalb der Skala ±%1 µm (bis %2 µm), am Rand als × gezeichnet: wählen Sie eine größere Skala</numerusform>
+            <numerusform>%n Messwerte außerhalb der Skala ±%1 µm (bis %2 µm), am Rand als × gezeichnet: wählen Sie eine größere Skala</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2082,6 +2124,14 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <source>The machine profile “%1” has unsaved changes. Discard them?</source>
         <translation>Das Maschinenprofil „%1“ hat ungespeicherte Änderungen. Verwerfen?</translation>
     </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;No machine profile yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A profile holds the machine&apos;s nominal geometry, its ball-bar and tolerances. Press &lt;b&gt;New&lt;/b&gt; in the editor on the right to create one, or open another database (File → Open database…).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Noch kein Maschinenprofil.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Ein Profil enthält die Nenngeometrie der Maschine, ihren Kugelstab und die Toleranzen. Drücken Sie &lt;b&gt;Neu&lt;/b&gt; im Editor rechts, um eines anzulegen, oder öffnen Sie eine andere Datenbank (Datei → Datenbank öffnen…).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;First steps:&lt;/b&gt; check the machine profile on the right (geometry, ball-bar, tolerances) and save it; then start Calibration → Guided calibration… to plan the poses, measure or import a session and identify the machine. F1 opens the manual.</source>
+        <translation>&lt;b&gt;Erste Schritte:&lt;/b&gt; prüfen Sie das Maschinenprofil rechts (Geometrie, Kugelstab, Toleranzen) und speichern Sie es; starten Sie dann Kalibrierung → Geführte Kalibrierung…, um die Posen zu planen, eine Sitzung zu messen oder zu importieren und die Maschine zu identifizieren. F1 öffnet das Handbuch.</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::RecordBrowser</name>
@@ -2149,10 +2199,6 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&lt;p&gt;&lt;b&gt;Stufe %1&lt;/b&gt;: Rang %2 von %3 Parametern aus %4 Messungen; Residuum %5 µm RMS; %6 nach %7 Iterationen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;p&gt;%1 combinations cannot be identified from this data:&lt;/p&gt;&lt;ol&gt;</source>
-        <translation>&lt;p&gt;%1 Kombinationen sind aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</translation>
-    </message>
-    <message>
         <source>&lt;p style=&apos;color:#b00020&apos;&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
         <translation>&lt;p style=&apos;color:#b00020&apos;&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
     </message>
@@ -2171,6 +2217,44 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>&lt;p&gt;Left out of the fit at your request: poses %1.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Auf Ihren Wunsch aus der Anpassung ausgelassen: Posen %1.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Determined</source>
+        <translation>Bestimmt</translation>
+    </message>
+    <message>
+        <source>well</source>
+        <translation>gut</translation>
+    </message>
+    <message>
+        <source>d%1</source>
+        <translation>d%1</translation>
+    </message>
+    <message>
+        <source>Stage-2 residual (µm)</source>
+        <translation>Residuum Stufe 2 (µm)</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;One combination cannot be identified from this data:&lt;/p&gt;&lt;ol&gt;</source>
+        <translation>&lt;p&gt;Eine Kombination ist aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;p&gt;%n combinations cannot be identified from this data:&lt;/p&gt;&lt;ol&gt;</source>
+        <translation>
+            <numerusform>&lt;p&gt;%n Kombination ist aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</numerusform>
+            <numerusform>&lt;p&gt;%n Kombinationen sind aus diesen Daten nicht identifizierbar:&lt;/p&gt;&lt;ol&gt;</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&lt;p style=&apos;color:#b00020&apos;&gt;One estimate is poorly determined (|estimate| &amp;lt; 2σ, or 1σ above the limit): %1. Add poses or measure with another centre to determine it.&lt;/p&gt;</source>
+        <translation>&lt;p style=&apos;color:#b00020&apos;&gt;Ein Schätzwert ist schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um ihn zu bestimmen.&lt;/p&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;p style=&apos;color:#b00020&apos;&gt;%n estimates are poorly determined (|estimate| &amp;lt; 2σ, or 1σ above the limit): %1. Add poses or measure with another centre to determine them.&lt;/p&gt;</source>
+        <translation>
+            <numerusform>&lt;p style=&apos;color:#b00020&apos;&gt;%n Schätzwert ist schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um ihn zu bestimmen.&lt;/p&gt;</numerusform>
+            <numerusform>&lt;p style=&apos;color:#b00020&apos;&gt;%n Schätzwerte sind schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um sie zu bestimmen.&lt;/p&gt;</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2333,6 +2417,10 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>excluded: %1</source>
         <translation>ausgeschlossen: %1</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;No measurement session yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A session is the ball-bar readings of one calibration. Import one (File → Import session…) or measure one with Calibration → Guided calibration…&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Noch keine Messsitzung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Eine Sitzung sind die Kugelstab-Messwerte einer Kalibrierung. Importieren Sie eine (Datei → Sitzung importieren…) oder messen Sie eine mit Kalibrierung → Geführte Kalibrierung…&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -2497,7 +2585,7 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>etwa %1 mm (um %2, %3, %4 mm in x, y, z)</translation>
     </message>
     <message>
-        <source>the nominal centre looks wrong by %1: the poses put the ball-bar centre at %2 mm, not %3 mm; correct the session's centre</source>
+        <source>the nominal centre looks wrong by %1: the poses put the ball-bar centre at %2 mm, not %3 mm; correct the session&apos;s centre</source>
         <translation>Der Nenn-Mittelpunkt scheint um %1 falsch zu sein: Die Posen legen den Kugelstab-Mittelpunkt auf %2 mm, nicht auf %3 mm; korrigieren Sie den Mittelpunkt der Sitzung</translation>
     </message>
     <message>
@@ -2519,6 +2607,74 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>pose %1 is inconsistent with the others by %2 in the bar length; remove it or check its θ4 and θ5 readings and the bar length</source>
         <translation>Pose %1 weicht in der Stablänge um %2 von den übrigen ab; entfernen Sie sie oder prüfen Sie ihre Messwerte θ4 und θ5 und die Stablänge</translation>
+    </message>
+    <message>
+        <source>invalid options: maximum iterations must be between 1 and 10000 (got %1)</source>
+        <translation>ungültige Optionen: die Höchstzahl der Iterationen muss zwischen 1 und 10000 liegen (angegeben: %1)</translation>
+    </message>
+    <message>
+        <source>invalid options: rank tolerance must be in (0, 1) (got %1)</source>
+        <translation>ungültige Optionen: die Rangtoleranz muss in (0, 1) liegen (angegeben: %1)</translation>
+    </message>
+    <message>
+        <source>invalid options: robust loss scale must be positive (got %1 µm)</source>
+        <translation>ungültige Optionen: die Skala der robusten Verlustfunktion muss positiv sein (angegeben: %1 µm)</translation>
+    </message>
+    <message>
+        <source>invalid options: outlier threshold must be positive</source>
+        <translation>ungültige Optionen: die Ausreißerschwelle muss positiv sein</translation>
+    </message>
+    <message>
+        <source>invalid options: length tolerance must be positive</source>
+        <translation>ungültige Optionen: die Längentoleranz muss positiv sein</translation>
+    </message>
+    <message>
+        <source>row %1 cannot be excluded: the session has rows 1 to %2</source>
+        <translation>Zeile %1 kann nicht ausgelassen werden: die Sitzung hat die Zeilen 1 bis %2</translation>
+    </message>
+    <message>
+        <source>the session has no valid nominal ball-bar centre</source>
+        <translation>die Sitzung hat kein gültiges nominelles Kugelstab-Mittelpunkt</translation>
+    </message>
+    <message>
+        <source>%1 measurements (after excluding %2) are too few: one ball-bar centre identifies 18 parameters, so at least %3 poses are needed</source>
+        <translation>%1 Messungen (nach Auslassen von %2) sind zu wenige: ein Kugelstab-Mittelpunkt identifiziert 18 Parameter, daher sind mindestens %3 Posen nötig</translation>
+    </message>
+    <message>
+        <source>%1 measurements are too few: one ball-bar centre identifies 18 parameters, so at least %2 poses are needed</source>
+        <translation>%1 Messungen sind zu wenige: ein Kugelstab-Mittelpunkt identifiziert 18 Parameter, daher sind mindestens %2 Posen nötig</translation>
+    </message>
+    <message>
+        <source>measurement %1 holds a value that is not a finite number</source>
+        <translation>Messung %1 enthält einen Wert, der keine endliche Zahl ist</translation>
+    </message>
+    <message>
+        <source>measurement %1: ball-bar length %2 mm is not positive</source>
+        <translation>Messung %1: die Kugelstablänge %2 mm ist nicht positiv</translation>
+    </message>
+    <message>
+        <source>measurement %1: encoder θ%2 reads %3°, beyond a full turn</source>
+        <translation>Messung %1: der Geber θ%2 zeigt %3°, mehr als eine volle Umdrehung</translation>
+    </message>
+    <message>
+        <source>measurement %1: central-leg reading t3 = %2 mm is not a real travel</source>
+        <translation>Messung %1: der Wert des Mittelbeins t3 = %2 mm ist kein möglicher Verfahrweg</translation>
+    </message>
+    <message>
+        <source>measurement %1: actuator d%2 reads %3 mm, not a real actuator length</source>
+        <translation>Messung %1: der Antrieb d%2 zeigt %3 mm, keine mögliche Antriebslänge</translation>
+    </message>
+    <message>
+        <source>measurement %1: ball-bar length %2 mm is %3 mm from the median length %4 mm (more than %5 mm): wrong bar or a misread</source>
+        <translation>Messung %1: die Kugelstablänge %2 mm weicht um %3 mm vom Median der Längen %4 mm ab (mehr als %5 mm): falscher Stab oder ein Ablesefehler</translation>
+    </message>
+    <message>
+        <source>measurement %1: ball-bar length %2 mm is %3 mm from the nominal bar length %4 mm (more than %5 mm): wrong bar or a misread</source>
+        <translation>Messung %1: die Kugelstablänge %2 mm weicht um %3 mm von der nominellen Stablänge %4 mm ab (mehr als %5 mm): falscher Stab oder ein Ablesefehler</translation>
+    </message>
+    <message>
+        <source>measurements %1 and %2 are the same pose (identical encoder readings)</source>
+        <translation>Messungen %1 und %2 sind dieselbe Pose (gleiche Geberwerte)</translation>
     </message>
 </context>
 <context>
