@@ -16,16 +16,18 @@
 
 namespace hc::test {
 
-/// A real, small file system: a 200 kB tmpfs mounted on `dir`, unmounted at the end.
+/// A real, small file system: a tmpfs of `kilobytes` (200 kB unless given) mounted on `dir`,
+/// unmounted at the end.
 class SmallDisk {
 public:
-    explicit SmallDisk(const QString& dir) : m_dir(dir)
+    explicit SmallDisk(const QString& dir, int kilobytes = 200) : m_dir(dir)
     {
         if (::geteuid() != 0) {
             m_why = QStringLiteral("not root: mounting a 200 kB tmpfs needs root (the CI runs the suite as root)");
             return;
         }
-        if (::mount("tmpfs", QFile::encodeName(dir).constData(), "tmpfs", MS_NOSUID | MS_NODEV, "size=200k,mode=0700") != 0) {
+        if (::mount("tmpfs", QFile::encodeName(dir).constData(), "tmpfs", MS_NOSUID | MS_NODEV,
+                    QByteArray("size=" + QByteArray::number(kilobytes) + "k,mode=0700").constData()) != 0) {
             m_why = QStringLiteral("cannot mount a tmpfs on %1: %2").arg(dir, QString::fromLocal8Bit(std::strerror(errno)));
             return;
         }

@@ -1341,7 +1341,7 @@
     <message numerus="yes">
         <source>The first %n row(s) parse.</source>
         <translation>
-            <numerusform>Die erste Zeile ist lesbar.</numerusform>
+            <numerusform>%n Zeile ist lesbar.</numerusform>
             <numerusform>Die ersten %n Zeilen sind lesbar.</numerusform>
         </translation>
     </message>

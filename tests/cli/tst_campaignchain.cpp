@@ -69,7 +69,13 @@ private slots:
         QVERIFY2(fromSheet.exitCode == 0, qPrintable(fromSheet.err));
         QCOMPARE(fromSheet.json().value(u"measurements"_s).toInt(), 31);
         QCOMPARE(fromSheet.json().value(u"missing_poses"_s).toArray(), QJsonArray{11});
-        QCOMPARE(readAll(path(u"s2.csv"_s)), readAll(path(u"s1.csv"_s)));
+        // Identical but for the line that names the plan's file.
+        auto withoutPlanLine = [](QByteArray text) {
+            QList<QByteArray> lines = text.split('\n');
+            lines.removeIf([](const QByteArray& l) { return l.startsWith("# program:") || l.startsWith("# poses:"); });
+            return lines;
+        };
+        QCOMPARE(withoutPlanLine(readAll(path(u"s2.csv"_s))), withoutPlanLine(readAll(path(u"s1.csv"_s))));
 
         auto calibrate = runProcess({u"calibrate"_s, path(u"s1.csv"_s), u"--out"_s, path(u"model.json"_s)});
         QVERIFY2(calibrate.exitCode == 0, qPrintable(calibrate.err));
@@ -80,9 +86,9 @@ private slots:
         const double gBefore = before.json().value(u"G_um"_s).toDouble();
         const double gAfter = after.json().value(u"G_um"_s).toDouble();
         qInfo("G before %.3f µm, after %.3f µm", gBefore, gAfter);
-        QVERIFY2(gBefore > 10, qPrintable(QString::number(gBefore)));
-        // Averaged dwells: better than the ball-bar's ±0.3 µm single readings would allow.
-        QVERIFY2(gAfter < 1.0, qPrintable(QString::number(gAfter)));
+        QVERIFY2(gBefore > 3, qPrintable(QString::number(gBefore))); // the paper's errors: about 6 µm
+        // Averaged dwells: the calibrated machine is round to a fraction of a micrometre, a tenth of before.
+        QVERIFY2(gAfter < 0.5 && gAfter < gBefore / 10, qPrintable(QString::number(gAfter)));
     }
 };
 

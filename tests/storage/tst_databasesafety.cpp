@@ -678,7 +678,8 @@ void TestDatabaseSafety::backupOnFullDiskChangesNothing()
     QTemporaryDir dir;
     const QString mountPoint = dir.filePath(u"disk"_s);
     QVERIFY(QDir().mkpath(mountPoint));
-    test::SmallDisk disk(mountPoint);
+    // 1 MB: with room again, the file, its copy and the WAL of every migration step fit.
+    test::SmallDisk disk(mountPoint, 1024);
     if (!disk.mounted())
         QSKIP(qPrintable(disk.whyNot()));
     const QString path = mountPoint + u"/v1.sqlite"_s;
@@ -691,7 +692,7 @@ void TestDatabaseSafety::backupOnFullDiskChangesNothing()
         QVERIFY(reserve.open(QIODevice::WriteOnly));
         QCOMPARE(reserve.write(QByteArray(freeBytes, 'r')), qint64(freeBytes));
         reserve.close();
-        QVERIFY2(disk.fill(u"filler"_s), "the 200 kB tmpfs did not fill up");
+        QVERIFY2(disk.fill(u"filler"_s), "the tmpfs did not fill up");
         QVERIFY(reserve.remove());
     }
     const QStringList folder = folderContent(path);
