@@ -1,5 +1,7 @@
 #include "ui/DiagnosticsModel.h"
 
+#include <cmath>
+
 #include <QLocale>
 
 using namespace Qt::Literals::StringLiterals;
@@ -124,7 +126,11 @@ QString DiagnosticsModel::cellText(int row, int column) const
         return tr("—");
     const bool fine = unit == tr("ms");
     const int decimals = fine ? 3 : 2;
-    return tr("%1 ± %2 %3").arg(locale.toString(*f->value, 'f', decimals), locale.toString(f->sigma.value_or(0), 'f', decimals), unit);
+    // A value that rounds to zero is shown as 0, never as "-0.00".
+    const double scale = std::pow(10.0, decimals);
+    const double shown = std::round(*f->value * scale) / scale;
+    return tr("%1 ± %2 %3").arg(locale.toString(shown == 0 ? 0.0 : shown, 'f', decimals),
+                                locale.toString(f->sigma.value_or(0), 'f', decimals), unit);
 }
 
 QString DiagnosticsModel::cellReason(int row, int column) const
