@@ -119,6 +119,8 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
     wrist->setSuffix(tr(" °"));
     m_reference = new QLabel(content);
     m_reference->setWordWrap(true);
+    // Two lines whatever the form's height: a tall window must not squeeze the wrapped text.
+    m_reference->setMinimumHeight(2 * m_reference->fontMetrics().lineSpacing());
     form->addRow(tr("Reference pose:"), m_reference);
 
     form->addRow(new QLabel(tr("<b>Ball-bar instrument</b>"), content));

@@ -2129,8 +2129,8 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&lt;p&gt;&lt;b&gt;Noch kein Maschinenprofil.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Ein Profil enthält die Nenngeometrie der Maschine, ihren Kugelstab und die Toleranzen. Drücken Sie &lt;b&gt;Neu&lt;/b&gt; im Editor rechts, um eines anzulegen, oder öffnen Sie eine andere Datenbank (Datei → Datenbank öffnen…).&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;b&gt;First steps:&lt;/b&gt; check the machine profile on the right (geometry, ball-bar, tolerances) and save it; then start Calibration → Guided calibration… to plan the poses, measure or import a session and identify the machine. F1 opens the manual.</source>
-        <translation>&lt;b&gt;Erste Schritte:&lt;/b&gt; prüfen Sie das Maschinenprofil rechts (Geometrie, Kugelstab, Toleranzen) und speichern Sie es; starten Sie dann Kalibrierung → Geführte Kalibrierung…, um die Posen zu planen, eine Sitzung zu messen oder zu importieren und die Maschine zu identifizieren. F1 öffnet das Handbuch.</translation>
+        <source>&lt;b&gt;First steps:&lt;/b&gt; check the machine profile on the right (geometry, ball-bar, measurement programs) and save it; then start Calibration → Guided calibration… to plan the poses, measure or import a session and identify the machine. F1 opens the manual.</source>
+        <translation>&lt;b&gt;Erste Schritte:&lt;/b&gt; prüfen Sie das Maschinenprofil rechts (Geometrie, Kugelstab, Messprogramme) und speichern Sie es; starten Sie dann Kalibrierung → Geführte Kalibrierung…, um die Posen zu planen, eine Sitzung zu messen oder zu importieren und die Maschine zu identifizieren. F1 öffnet das Handbuch.</translation>
     </message>
 </context>
 <context>

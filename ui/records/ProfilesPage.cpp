@@ -36,7 +36,7 @@ ProfilesPage::ProfilesPage(QWidget* parent) : QWidget(parent)
     m_browser->setEmptyText(tr("<p><b>No machine profile yet.</b></p><p>A profile holds the machine's nominal geometry, its ball-bar "
                                "and tolerances. Press <b>New</b> in the editor on the right to create one, or open another database "
                                "(File → Open database…).</p>"));
-    m_firstStart = new QLabel(tr("<b>First steps:</b> check the machine profile on the right (geometry, ball-bar, tolerances) and "
+    m_firstStart = new QLabel(tr("<b>First steps:</b> check the machine profile on the right (geometry, ball-bar, measurement programs) and "
                                  "save it; then start Calibration → Guided calibration… to plan the poses, measure or import a "
                                  "session and identify the machine. F1 opens the manual."),
                               this);
