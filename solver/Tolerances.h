@@ -5,6 +5,7 @@
 
 #include "solver/CircularAnalysis.h"
 #include "solver/Diagnostics.h"
+#include "model/Tolerances.h"
 
 #include <array>
 #include <optional>
@@ -13,21 +14,7 @@
 
 namespace hc::solver {
 
-/// Limits of a machine profile; each empty until a user sets it. Backlash is per machine axis in
-/// the axis's unit (µm, arcsec for an angular axis); lag is the magnitude of the relative servo
-/// lag; cyclic is the amplitude of any linear axis's cyclic error.
-struct Tolerances {
-    std::optional<double> G_um;
-    std::optional<double> G_bidirectional_um;
-    std::optional<double> H_um;
-    std::array<std::optional<double>, 5> backlash;
-    std::array<std::optional<double>, 5> lagMs;
-    std::optional<double> cyclicUm;
-
-    bool empty() const;
-    /// Empty when every set limit is a positive finite number, else what is wrong.
-    std::string validate() const;
-};
+using model::Tolerances;
 
 enum class VerdictState {
     None,    ///< no limit for this figure

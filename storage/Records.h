@@ -8,6 +8,7 @@
 #include "model/Geometry.h"
 #include "model/AxisProgram.h"
 #include "model/Measurement.h"
+#include "model/Tolerances.h"
 
 #include <QByteArray>
 #include <QDateTime>
@@ -49,6 +50,7 @@ struct MachineProfile {
     model::MachineGeometry geometry;
     BallbarInstrument ballbar;
     ProgramSettings program;
+    model::Tolerances tolerances;  ///< acceptance limits of the circular test; empty = no verdict
     QString notes;
     QDateTime created, updated;    ///< UTC
 };
