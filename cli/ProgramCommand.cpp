@@ -3,6 +3,7 @@
 
 #include "cli/Commands.h"
 
+#include "core/MachineRun.h"
 #include "core/ReportJson.h"
 #include "model/Units.h"
 #include "solver/MeasurementProgram.h"
@@ -21,34 +22,6 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::cli {
 
-namespace {
-
-/// The pose sheet: metadata, then one row per pose in run order (machine-io §2 columns).
-QByteArray formatPoseSheet(const solver::MeasurementProgram& program, const Eigen::Vector3d& centre, double bar)
-{
-    const auto number = [](double v) { return QByteArray::fromStdString(fmt::format("{:.12g}", v)); };
-    QByteArray text = "# hybridcal pose sheet\n# centre_mm: " + number(centre.x()) + ',' + number(centre.y()) + ',' + number(centre.z())
-                      + "\n# ballbar_nominal_mm: " + number(bar)
-                      + "\npose,x_mm,y_mm,z_mm,wx,wy,wz,theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm\n";
-    int k = 0;
-    for (const solver::ProgramPose& p : program.poses) {
-        const Eigen::Matrix<double, 5, 1> degrees = model::readingsToDegrees(p.readings);
-        QByteArrayList cells{QByteArray::number(++k)};
-        for (int i = 0; i < 3; ++i)
-            cells << number(p.pose.q[i]);
-        for (int i = 0; i < 3; ++i)
-            cells << number(p.pose.w[i]);
-        for (int i = 0; i < 5; ++i)
-            cells << number(degrees[i]);
-        for (int i = 0; i < 3; ++i)
-            cells << number(p.axes[i]);
-        text += cells.join(',') + '\n';
-    }
-    return text;
-}
-
-
-} // namespace
 
 static CommandResult runProgram(const Arguments& args)
 {
@@ -147,26 +120,14 @@ static CommandResult runProgram(const Arguments& args)
         return std::unexpected(CommandError{QString::fromStdString(program.error().message), 1});
 
     // The program and the pose sheet, written together or not at all.
-    const auto number = [](double v) { return fmt::format("{:.12g}", v); };
     storage::AxisProgramHeader header;
     header.kind = "measurement";
-    header.metadata = {
-        {"profile", profile.name.toStdString()},
-        {"plan", planKindName(plan->kind).toStdString()},
-        {"poses", std::to_string(program->poses.size())},
-        {"centre_mm", number(plan->centre.x()) + "," + number(plan->centre.y()) + "," + number(plan->centre.z())},
-        {"ballbar_nominal_mm", number(plan->radius)},
-        {"range_mm", number(*range)},
-        {"tilt_limit_deg", number(plan->tiltLimitDeg)},
-        {"feed_mm_per_min", number(settings.feedMmPerMin)},
-        {"dwell_s", number(settings.dwellSeconds)},
-        {"capture_code", settings.captureCode.toStdString()},
-        {"axis_letters", settings.axisLetters.toStdString()},
-        {"predicted_G_after_p95_um", fmt::format("{:.3g}", predicted.gP95Um)},
-    };
+    header.metadata = core::measurementProgramMetadata(profile.name, planKindName(plan->kind), program->poses.size(), plan->centre,
+                                                       plan->radius, *range, plan->tiltLimitDeg, settings);
+    header.metadata.emplace_back("predicted_G_after_p95_um", fmt::format("{:.3g}", predicted.gP95Um));
     QList<QPair<QString, QByteArray>> files{{*out, storage::formatAxisProgram(header, program->blocks, settings.letters())}};
     if (args.has(u"poses-out"_s))
-        files.append({args.value(u"poses-out"_s), formatPoseSheet(*program, plan->centre, plan->radius)});
+        files.append({args.value(u"poses-out"_s), core::formatPoseSheet(*program, plan->centre, plan->radius)});
     if (const auto written = storage::writeFilesAtomically(files); !written)
         return std::unexpected(CommandError{written.error().toString()});
 

@@ -16,6 +16,7 @@ add_library(hybridcal_core STATIC
   CompensateJob.cpp CompensateJob.h
   TraceImport.cpp TraceImport.h
   RecordingAssembly.cpp RecordingAssembly.h
+  MachineRun.cpp MachineRun.h
   CommandDatabase.cpp CommandDatabase.h
   CalibrationStore.cpp CalibrationStore.h
   TruthPresets.cpp TruthPresets.h)

@@ -125,6 +125,8 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         if (!*more)
             break;
         finder.add(sample);
+        if (params.onMachineSample)
+            params.onMachineSample(sample);
         if ((n & 0xFFFF) == 0) {
             if (cancelled())
                 return std::unexpected(cancelError);
@@ -177,7 +179,12 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         offset = out.estimate.offsetSeconds;
     }
     solver::DwellBallbarAverager averager(out.dwells, offset, params.options.settleSeconds);
-    if (const auto pass = ballbarPass([&](const model::BallbarSample& b) { averager.add(b); }); !pass)
+    if (const auto pass = ballbarPass([&](const model::BallbarSample& b) {
+            averager.add(b);
+            if (params.onBallbarSample)
+                params.onBallbarSample(b);
+        });
+        !pass)
         return std::unexpected(pass.error());
     averager.finish();
 

@@ -6,6 +6,7 @@
 // the window's "Measure on the machine".
 
 #include "model/Measurement.h"
+#include "model/Recording.h"
 #include "solver/Assembly.h"
 #include "storage/FileError.h"
 
@@ -26,6 +27,10 @@ struct RecordingAssemblyParams {
     Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500);
     solver::AssemblyOptions options;
     int minimumMeasurements = solver::kMinimumAssembledMeasurements;
+    /// Called for every row as it is read (the window's display of the streams): each machine
+    /// sample, and each ball-bar sample of the last pass (ball-bar clock). Optional.
+    std::function<void(const model::MachineSample&)> onMachineSample;
+    std::function<void(const model::BallbarSample&)> onBallbarSample;
 };
 
 /// Why a run cannot be assembled: a file refused (exit 2, with file:line:column) or the

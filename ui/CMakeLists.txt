@@ -12,6 +12,10 @@ add_library(hybridcal_ui STATIC
   wizard/SetupPage.cpp wizard/SetupPage.h
   wizard/PlanPage.cpp wizard/PlanPage.h
   wizard/AcquirePage.cpp wizard/AcquirePage.h
+  acquire/MachineRunSetup.h
+  acquire/RecordingPlot.cpp acquire/RecordingPlot.h
+  acquire/RecordingsPanel.cpp acquire/RecordingsPanel.h
+  acquire/ManualLengthsPanel.cpp acquire/ManualLengthsPanel.h
   wizard/IdentifyPage.cpp wizard/IdentifyPage.h
   wizard/ReviewPage.cpp wizard/ReviewPage.h
   wizard/VerifyPage.cpp wizard/VerifyPage.h

@@ -5,6 +5,8 @@
 #include "storage/Importers.h"
 #include "ui/RecordTableModel.h"
 #include "ui/SolverText.h"
+#include "ui/acquire/ManualLengthsPanel.h"
+#include "ui/acquire/RecordingsPanel.h"
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
 
@@ -19,6 +21,7 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -29,7 +32,7 @@ namespace hc::ui {
 AcquirePage::AcquirePage(CalibrationWizard& wizard, QWidget* parent) : QWizardPage(parent), m_wizard(wizard)
 {
     setTitle(tr("Acquire measurements"));
-    setSubTitle(tr("Import the session recorded on the machine, or simulate one on a virtual prototype."));
+    setSubTitle(tr("Import a session file, simulate one on a virtual prototype, or measure on the machine."));
     using MV = MeasurementView;
     auto deg = [](int j) { return [j](const MV& v) { return formatNumber(v.m.encodersDeg[j], 4); }; };
     const Qt::Alignment right = Qt::AlignRight | Qt::AlignVCenter;
@@ -51,6 +54,9 @@ AcquirePage::AcquirePage(CalibrationWizard& wizard, QWidget* parent) : QWizardPa
     m_import = new QRadioButton(tr("&Import a session file"), this);
     m_simulate = new QRadioButton(tr("&Simulate on a virtual prototype"), this);
     m_simulate->setChecked(true);
+    m_simulate->setObjectName(u"simulateSession"_s);
+    m_measure = new QRadioButton(tr("&Measure on the machine"), this);
+    m_measure->setObjectName(u"measureOnMachine"_s);
     m_path = new QLineEdit(this);
     m_path->setObjectName(u"sessionPath"_s);
     m_path->setPlaceholderText(tr("session.csv"));
@@ -81,11 +87,20 @@ AcquirePage::AcquirePage(CalibrationWizard& wizard, QWidget* parent) : QWizardPa
     grid->addWidget(m_seed, 1, 3);
     grid->addWidget(new QLabel(tr("Noise ±:"), this), 1, 4);
     grid->addWidget(m_noise, 1, 5);
+    grid->addWidget(m_measure, 2, 0, 1, 6);
     grid->setColumnStretch(1, 1);
     auto* table = new QTableView(this);
+    m_table = table;
     table->setModel(m_model);
     table->verticalHeader()->hide();
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_measurePanel = new QTabWidget(this);
+    m_measurePanel->setObjectName(u"measurePanel"_s);
+    m_recordings = new RecordingsPanel(m_measurePanel);
+    m_manual = new ManualLengthsPanel(m_measurePanel);
+    m_measurePanel->addTab(m_recordings, tr("Recordings"));
+    m_measurePanel->addTab(m_manual, tr("Manual entry"));
+    m_measurePanel->hide();
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(grid);
     auto* row = new QHBoxLayout;
@@ -93,6 +108,7 @@ AcquirePage::AcquirePage(CalibrationWizard& wizard, QWidget* parent) : QWizardPa
     row->addWidget(m_message, 1);
     layout->addLayout(row);
     layout->addWidget(table, 1);
+    layout->addWidget(m_measurePanel, 1);
 
     connect(browse, &QPushButton::clicked, this, [this]() {
         const QString p = QFileDialog::getOpenFileName(this, tr("Import measurement session"), QString(), tr("Session files (*.csv)"));
@@ -102,12 +118,70 @@ AcquirePage::AcquirePage(CalibrationWizard& wizard, QWidget* parent) : QWizardPa
         }
     });
     connect(m_acquire, &QPushButton::clicked, this, [this]() { acquire(); });
+    for (QRadioButton* mode : {m_import, m_simulate, m_measure})
+        connect(mode, &QRadioButton::toggled, this, [this]() { updateMode(); });
+    connect(m_recordings, &RecordingsPanel::accepted, this, [this](const MeasuredSession& m) { take(m, true); });
+    connect(m_manual, &ManualLengthsPanel::accepted, this, [this](const MeasuredSession& m) { take(m, false); });
+    connect(m_recordings, &RecordingsPanel::discarded, this, [this]() {
+        // New recordings are being read: a session taken from the previous ones is not kept.
+        auto& s = m_wizard.state();
+        if (s.session && m_fromRecordings) {
+            s.clearSession();
+            m_model->setRecords({});
+            m_message->clear();
+            emit completeChanged();
+        }
+    });
+}
+
+void AcquirePage::updateMode()
+{
+    const bool measure = m_measure->isChecked();
+    m_measurePanel->setVisible(measure);
+    m_table->setVisible(!measure);
+    m_acquire->setVisible(!measure);
+}
+
+void AcquirePage::take(const MeasuredSession& measured, bool fromRecordings)
+{
+    auto& s = m_wizard.state();
+    s.clearSession();
+    m_fromRecordings = fromRecordings;
+    s.session = measured.session;
+    s.source = measured.source;
+    s.excludedReasons = measured.excludedReasons;
+    for (const auto& [row, reason] : measured.excludedReasons)
+        s.identification.excludedRows.push_back(row);
+    showPoses();
+    if (const auto problem = solver::checkSession(*s.session, s.identification)) {
+        fail(tr("%1 poses taken, but the session cannot be identified: %2").arg(QString::number(s.session->measurements.size()), findingText(*problem, {})));
+        s.session.reset();
+    } else {
+        m_message->setText(tr("%1 poses ready (measured on the machine: %2; %3 excluded).")
+                               .arg(s.session->measurements.size())
+                               .arg(s.source.fileName)
+                               .arg(measured.excludedReasons.size()));
+    }
+    emit completeChanged();
+}
+
+void AcquirePage::showPoses()
+{
+    const auto& s = m_wizard.state();
+    QList<MeasurementView> rows;
+    if (s.session)
+        for (std::size_t i = 0; i < s.session->measurements.size(); ++i)
+            rows.append({int(i) + 1, s.session->measurements[i]});
+    m_model->setRecords(rows);
 }
 
 void AcquirePage::initializePage()
 {
     const auto& s = m_wizard.state();
     m_noise->setValue(s.accuracyUm);
+    const MachineRunSetup setup{s.profile, s.centre, s.barLengthMm, s.planOptions, s.plan};
+    m_recordings->setSetup(setup);
+    m_manual->setSetup(setup);
     if (!s.session) {
         // Discarded by a change on an earlier page: show nothing stale.
         m_model->setRecords({});
@@ -126,6 +200,7 @@ void AcquirePage::acquire()
 {
     auto& s = m_wizard.state();
     s.clearSession();
+    m_fromRecordings = false;
     m_model->setRecords({});
     core::AcquireJobParams params;
     if (m_import->isChecked()) {

@@ -15,13 +15,19 @@ class QLineEdit;
 class QPushButton;
 class QRadioButton;
 class QSpinBox;
+class QTableView;
+class QTabWidget;
 
 namespace hc::ui {
 
 class CalibrationWizard;
+class ManualLengthsPanel;
+class RecordingsPanel;
+struct MeasuredSession;
 
-/// 3. Acquire: import the session recorded on the machine, or simulate one on a virtual
-/// prototype with preset true errors; the poses are listed as read.
+/// 3. Acquire: import a session file, simulate one on a virtual prototype with preset true
+/// errors, or measure on the machine (export the program, load the two recordings, or type the
+/// lengths); the poses are listed as read.
 class AcquirePage final : public QWizardPage {
     Q_OBJECT
 public:
@@ -30,6 +36,9 @@ public:
     void initializePage() override;
     void cleanupPage() override;
     bool isComplete() const override;
+
+    RecordingsPanel* recordingsPanel() const { return m_recordings; }
+    ManualLengthsPanel* manualPanel() const { return m_manual; }
 
 private:
     /// One line of the pose table.
@@ -41,10 +50,17 @@ private:
     void fail(const QString& text);
     void acquire();
     void show(const core::AcquiredSession& acquired);
+    void take(const MeasuredSession& measured, bool fromRecordings);
+    void showPoses();
+    void updateMode();
 
     CalibrationWizard& m_wizard;
     RecordTableModel<MeasurementView>* m_model;
-    QRadioButton *m_import, *m_simulate;
+    QRadioButton *m_import, *m_simulate, *m_measure;
+    QTabWidget* m_measurePanel;
+    RecordingsPanel* m_recordings;
+    ManualLengthsPanel* m_manual;
+    QTableView* m_table;
     QLineEdit* m_path;
     QComboBox* m_preset;
     QSpinBox* m_seed;
@@ -52,6 +68,7 @@ private:
     QPushButton* m_acquire;
     QLabel* m_message;
     QPointer<core::AcquireJob> m_job;
+    bool m_fromRecordings = false; ///< the session shown was taken from the loaded recordings
 };
 
 } // namespace hc::ui

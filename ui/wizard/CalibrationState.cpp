@@ -17,6 +17,7 @@ void CalibrationState::clearSession()
     session.reset();
     source = {};
     identification.excludedRows.clear(); // row numbers of the session that is gone
+    excludedReasons.clear();
     clearResults();
 }
 
@@ -45,6 +46,7 @@ storage::SessionRecord CalibrationState::sessionRecord() const
     if (!session)
         return record;
     record.centre = session->centre;
+    record.clockOffsetSeconds = session->clockOffsetSeconds;
     if (source.kind == storage::SessionSource::Kind::Imported) {
         // The file describes the session; the plan page had no part in it.
         record.planning.plan = u"imported"_s;
@@ -61,7 +63,11 @@ storage::SessionRecord CalibrationState::sessionRecord() const
     const auto& excluded = identification.excludedRows;
     for (std::size_t i = 0; i < session->measurements.size(); ++i) {
         const bool out = std::find(excluded.begin(), excluded.end(), int(i) + 1) != excluded.end();
-        record.rows.append({session->measurements[i], out, out ? u"inconsistent with the other poses; left out of the fit on review"_s : QString()});
+        const auto reason = excludedReasons.find(int(i) + 1);
+        record.rows.append({session->measurements[i], out,
+                            !out                            ? QString()
+                            : reason != excludedReasons.end() ? reason->second
+                                                              : u"inconsistent with the other poses; left out of the fit on review"_s});
     }
     return record;
 }

@@ -8,6 +8,7 @@
 #include <QList>
 #include <QString>
 
+#include <map>
 #include <optional>
 
 namespace hc::ui {
@@ -27,6 +28,9 @@ struct CalibrationState {
     std::optional<model::MeasurementSession> session;
     storage::SessionSource source;
     QString rejectedRows;                 ///< why rows of an import were refused
+    /// Session rows (1-based) excluded when the session was taken (the acquire page's dwells the
+    /// operator excluded), with why; rows excluded on review without an entry here say so.
+    std::map<int, QString> excludedReasons;
     std::optional<solver::CalibrationSummary> summary;
     std::optional<core::VerificationResult> verification;  ///< simulated sessions
     QList<storage::CircularTestRecord> measuredTests;      ///< traces imported on the verify page

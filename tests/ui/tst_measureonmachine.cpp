@@ -1,0 +1,327 @@
+// "Measure on the machine" on the acquire page (issue 9, in the window): the plan's program
+// exported, recordings simulated on the virtual prototype from that very program, loaded through
+// the page in a job, the dwells and the clock offset shown, one dwell excluded by the operator,
+// the session accepted and stored; a cancelled load stores nothing; a manual paste with a bad
+// cell is refused naming it.
+
+#include "core/MachineRun.h"
+#include "core/TruthPresets.h"
+#include "model/Units.h"
+#include "solver/RecordingSimulation.h"
+#include "storage/AxisProgramFile.h"
+#include "storage/Database.h"
+#include "storage/ProfileRepository.h"
+#include "storage/RecordingFiles.h"
+#include "storage/SessionRepository.h"
+#include "ui/acquire/ManualLengthsPanel.h"
+#include "ui/acquire/RecordingPlot.h"
+#include "ui/acquire/RecordingsPanel.h"
+#include "ui/wizard/AcquirePage.h"
+#include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/WizardSupport.h"
+
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace hc;
+using namespace Qt::Literals::StringLiterals;
+using ui::CalibrationWizard;
+
+namespace {
+
+constexpr double kOffsetS = 7.25;
+constexpr int kDisturbedPose = 5;
+
+storage::Database openDb(const QString& path)
+{
+    auto db = storage::Database::open(path);
+    if (!db)
+        qFatal("cannot open %s", qPrintable(db.error().toString()));
+    return std::move(*db);
+}
+
+/// The two logs of `program` run on `truth` (a clock offset, noise, one vibrating dwell).
+QString simulate(const QString& program, const model::Machine& truth, const ui::CalibrationState& s, const QString& machineLog,
+                 const QString& ballbarLog)
+{
+    std::vector<model::AxisBlock> blocks;
+    const auto read = storage::readAxisProgram(program, [&](const model::AxisBlock& b) -> std::expected<void, storage::FileError> {
+        blocks.push_back(b);
+        return {};
+    });
+    if (!read)
+        return read.error().toString();
+    solver::RecordingSimulationOptions o;
+    o.centre = s.centre;
+    o.barLengthMm = s.planOptions.radius;
+    o.clockOffsetSeconds = kOffsetS;
+    o.ballbarNoiseUm = 0.2;
+    o.encoderNoiseUm = 0.05;
+    o.disturbedPoses = {kDisturbedPose};
+    o.seed = 3;
+    storage::RecordingWriter machine(machineLog), ballbar(ballbarLog);
+    if (!machine.openMachineLog() || !ballbar.openBallbarLog(o.barLengthMm))
+        return u"cannot open the logs"_s;
+    const auto summary = solver::simulateRecordings(
+        truth, blocks, o, [&](const model::MachineSample& m) { return machine.write(m).has_value(); },
+        [&](const model::BallbarSample& b) { return ballbar.write(b).has_value(); });
+    if (!summary)
+        return QString::fromStdString(summary.error().message);
+    if (!machine.commit() || !ballbar.commit())
+        return u"cannot commit the logs"_s;
+    return {};
+}
+
+/// |measured − true| of the worst measurement (µm): the truth's centre-to-tool distance at the
+/// session's averaged readings.
+double worstLengthErrorUm(const model::MeasurementSession& session, const model::Machine& truth)
+{
+    const Eigen::Vector3d centre = session.centre + model::kMmPerUm * Eigen::Vector3d(truth.errors.centre[0], truth.errors.centre[1], truth.errors.centre[2]);
+    double worst = 0;
+    for (const model::Measurement& m : session.measurements) {
+        const model::ToolPose tool = model::forwardKinematics(truth, m.readings());
+        worst = std::max(worst, std::abs((tool.q - centre).norm() - m.length) * 1000.0);
+    }
+    return worst;
+}
+
+} // namespace
+
+class TestMeasureOnMachine final : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir m_dir;
+
+    static ui::AcquirePage* toAcquire(CalibrationWizard& wizard)
+    {
+        wizard.show();
+        if (!QTest::qWaitForWindowExposed(&wizard))
+            return nullptr;
+        wizard.next();
+        if (wizard.currentId() != CalibrationWizard::Plan || !QTest::qWaitFor([&]() { return wizard.currentPage()->isComplete(); }, 60000))
+            return nullptr;
+        wizard.next();
+        if (wizard.currentId() != CalibrationWizard::Acquire)
+            return nullptr;
+        auto* page = qobject_cast<ui::AcquirePage*>(wizard.currentPage());
+        if (auto* measure = page ? page->findChild<QRadioButton*>(u"measureOnMachine"_s) : nullptr)
+            measure->setChecked(true);
+        return page;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        // The default program folder is created under the documents folder: a private one here.
+        qputenv("HOME", m_dir.filePath(u"home"_s).toLocal8Bit());
+        qunsetenv("XDG_CONFIG_HOME");
+    }
+
+    void recordingsBecomeTheSession()
+    {
+        auto db = openDb(m_dir.filePath(u"measure.sqlite"_s));
+        auto profiles = storage::ProfileRepository(db).list();
+        QVERIFY(profiles.has_value() && !profiles->isEmpty());
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.resize(1024, 700);
+        ui::AcquirePage* page = toAcquire(wizard);
+        QVERIFY(page);
+        QVERIFY(page->findChild<QTabWidget*>(u"measurePanel"_s)->isVisible());
+        QVERIFY(!page->isComplete());
+        const ui::CalibrationState& s = wizard.state();
+        const int poses = static_cast<int>(s.plan->poses.size());
+
+        // 1. The program and its pose sheet, through the existing writer, in a job.
+        ui::RecordingsPanel* panel = page->recordingsPanel();
+        const QString program = m_dir.filePath(u"run.nc"_s);
+        panel->exportProgramTo(program);
+        QVERIFY(panel->exportJob());
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->exportJob()->isRunning(), 60000);
+        QCOMPARE(panel->exportJob()->outcome(), core::JobBase::Outcome::Succeeded);
+        QCOMPARE(panel->exportJob()->result()->poses, poses);
+        QVERIFY(QFile::exists(m_dir.filePath(u"run-poses.csv"_s)));
+        const QString folder = ui::RecordingsPanel::defaultProgramFolder();
+        QVERIFY2(folder.startsWith(m_dir.path()) && QDir(folder).exists(), qPrintable(folder));
+
+        // Recordings of that program on a prototype with the paper's errors.
+        const model::Machine truth{s.profile.geometry, core::truthPresetErrors(core::TruthPreset::Paper, 1)};
+        const QString machineLog = m_dir.filePath(u"machine.csv"_s), ballbarLog = m_dir.filePath(u"ballbar.csv"_s);
+        const QString simulated = simulate(program, truth, s, machineLog, ballbarLog);
+        QVERIFY2(simulated.isEmpty(), qPrintable(simulated));
+
+        // 2. A load cancelled at once stores nothing and shows nothing.
+        panel->load(machineLog, ballbarLog, program);
+        QVERIFY(panel->loadJob());
+        panel->cancelLoad();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 60000);
+        QCOMPARE(panel->loadJob()->outcome(), core::JobBase::Outcome::Canceled);
+        QVERIFY(!panel->loaded().has_value());
+        QVERIFY(!panel->findChild<QPushButton*>(u"acceptRecordings"_s)->isEnabled());
+        QCOMPARE(panel->findChild<QTableWidget*>(u"dwellTable"_s)->rowCount(), 0);
+        QVERIFY(!s.session.has_value());
+        QVERIFY(!page->isComplete());
+
+        // 3. The real load: the window stays responsive while the job runs.
+        panel->load(machineLog, ballbarLog, program);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 60000);
+        QVERIFY2(panel->loadJob()->outcome() == core::JobBase::Outcome::Succeeded, qPrintable(panel->loadJob()->errorMessage()));
+        QVERIFY(panel->loaded().has_value());
+        const core::RecordingLoadResult& loaded = *panel->loaded();
+        const solver::AssemblyResult& a = loaded.outcome.result;
+        QVERIFY(a.clockOffsetEstimated);
+        QVERIFY2(std::abs(a.clockOffsetSeconds - kOffsetS) <= 0.01, qPrintable(QString::number(a.clockOffsetSeconds)));
+        QCOMPARE(a.missingPoses, std::vector<int>{kDisturbedPose});
+        QCOMPARE(int(a.session.measurements.size()), poses - 1);
+        auto* table = panel->findChild<QTableWidget*>(u"dwellTable"_s);
+        QCOMPARE(table->rowCount(), int(loaded.dwells.size()));
+        // The disturbed dwell is listed as left out, with its pose and reason, unchecked and not checkable.
+        int disturbedRow = -1;
+        for (int r = 0; r < table->rowCount(); ++r)
+            if (loaded.dwells[std::size_t(r)].pose == kDisturbedPose)
+                disturbedRow = r;
+        QVERIFY(disturbedRow >= 0);
+        QVERIFY(table->item(disturbedRow, 8)->text().contains(u"standard deviation"_s));
+        QVERIFY(!(table->item(disturbedRow, 0)->flags() & Qt::ItemIsUserCheckable));
+        QCOMPARE(table->item(disturbedRow, 4)->text(), QString::number(kDisturbedPose));
+        // The plot: the offset named, every dwell shaded, the left-out one labelled with its
+        // reason, and never more points than pixel columns.
+        ui::RecordingPlot* plot = panel->plot();
+        QVERIFY2(plot->offsetText().contains(ui::formatNumber(a.clockOffsetSeconds, 3)), qPrintable(plot->offsetText()));
+        QCOMPARE(plot->shadedDwells(ui::RecordingPlot::DwellState::LeftOut), int(a.leftOut.size()));
+        QCOMPARE(plot->shadedDwells(ui::RecordingPlot::DwellState::Measured), poses - 1);
+        bool labelled = false;
+        for (const QString& label : plot->leftOutLabels())
+            labelled = labelled || label == u"%1: noisy bar"_s.arg(disturbedRow + 1);
+        QVERIFY2(labelled, qPrintable(plot->leftOutLabels().join(u" | "_s)));
+        QTRY_VERIFY(plot->plottedPoints() > 10);
+        // Once the plot has laid itself out (the axis labels take their room), one min/max pair per pixel column.
+        QTRY_VERIFY2(plot->plottedPoints() <= plot->plotWidthPixels() && plot->plottedPoints() > plot->plotWidthPixels() / 2,
+                     qPrintable(u"%1 points, %2 px"_s.arg(plot->plottedPoints()).arg(plot->plotWidthPixels())));
+        QVERIFY(loaded.outcome.machineRows > 10 * plot->plotWidthPixels());
+
+        // 4. The operator excludes the dwell of the first measurement.
+        int firstMeasurement = -1;
+        for (int r = 0; r < table->rowCount() && firstMeasurement < 0; ++r)
+            if (loaded.dwells[std::size_t(r)].measurement == 0)
+                firstMeasurement = r;
+        QVERIFY(firstMeasurement >= 0);
+        QVERIFY(!s.session.has_value()); // nothing is taken before the operator accepts
+        panel->setDwellUsed(firstMeasurement, false);
+        QCOMPARE(table->item(firstMeasurement, 0)->checkState(), Qt::Unchecked);
+        QCOMPARE(plot->shadedDwells(ui::RecordingPlot::DwellState::Excluded), 1);
+        QVERIFY(plot->leftOutLabels().contains(u"%1: excluded"_s.arg(firstMeasurement + 1)));
+        QVERIFY(!page->isComplete());
+
+        // 5. Accepted: the session of the wizard, its excluded row stored with the reason.
+        auto* accept = panel->findChild<QPushButton*>(u"acceptRecordings"_s);
+        QVERIFY(accept->isEnabled());
+        accept->click();
+        QVERIFY2(page->isComplete(), qPrintable(page->findChild<QLabel*>(u"acquireMessage"_s)->text()));
+        QCOMPARE(int(s.session->measurements.size()), poses - 1);
+        QCOMPARE(s.identification.excludedRows, std::vector<int>{1});
+        QVERIFY(s.session->clockOffsetSeconds.has_value());
+        const double worst = worstLengthErrorUm(*s.session, truth);
+        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
+
+        const storage::SessionRecord record = s.sessionRecord();
+        const auto id = storage::SessionRepository(db).add(record);
+        QVERIFY2(id.has_value(), qPrintable(id ? QString() : id.error().toString()));
+        const auto stored = storage::SessionRepository(db).get(*id);
+        QVERIFY(stored.has_value());
+        QCOMPARE(int(stored->rows.size()), poses - 1);
+        QVERIFY(stored->rows[0].excluded);
+        QCOMPARE(stored->rows[0].excludedReason, u"excluded by the operator"_s);
+        for (int r = 1; r < stored->rows.size(); ++r)
+            QVERIFY(!stored->rows[r].excluded);
+        QVERIFY(stored->clockOffsetSeconds.has_value());
+        QVERIFY(std::abs(*stored->clockOffsetSeconds - kOffsetS) <= 0.01);
+        for (int r = 0; r < stored->rows.size(); ++r)
+            QVERIFY(std::abs(stored->rows[r].measurement.length - s.session->measurements[std::size_t(r)].length) < 1e-9);
+    }
+
+    void manualPasteIsCheckedCellByCell()
+    {
+        // The parser alone: German decimal comma and semicolons, pose numbers, each bad cell named.
+        const QLocale de(QLocale::German, QLocale::Germany);
+        const auto ok = ui::parsePastedLengths(u"150,0012\n150.0021\r\n149,9990\t\n"_s, de, 32, 3, 150.0, 1.0);
+        QVERIFY(ok.has_value());
+        QCOMPARE(int(ok->size()), 3);
+        QCOMPARE((*ok)[0].first, 3);
+        QCOMPARE((*ok)[0].second, 150.0012);
+        QCOMPARE((*ok)[2].second, 149.999);
+        const auto withPoses = ui::parsePastedLengths(u"7;150,5\n2\t149,5"_s, de, 32, 0, 150.0, 1.0);
+        QVERIFY(withPoses.has_value());
+        QCOMPARE((*withPoses)[0].first, 6);
+        QCOMPARE((*withPoses)[1].first, 1);
+        const auto badNumber = ui::parsePastedLengths(u"150,001\n15O,002\n"_s, de, 32, 0, 150.0, 1.0);
+        QVERIFY(!badNumber.has_value());
+        QVERIFY2(badNumber.error().row == 2 && badNumber.error().column == 1, qPrintable(badNumber.error().message));
+        QVERIFY(badNumber.error().message.contains(u"15O,002"_s));
+        QVERIFY(!ui::parsePastedLengths(u"150,001"_s, QLocale::c(), 32, 0, 150.0, 1.0).has_value()); // no decimal comma in the C locale
+        const auto badPose = ui::parsePastedLengths(u"1;150\n40;150"_s, de, 32, 0, 150.0, 1.0);
+        QVERIFY(!badPose.has_value());
+        QCOMPARE(badPose.error().row, 2);
+        QCOMPARE(badPose.error().column, 1);
+        const auto outOfRange = ui::parsePastedLengths(u"1;150\n2;152,5"_s, de, 32, 0, 150.0, 1.0);
+        QVERIFY(!outOfRange.has_value());
+        QCOMPARE(outOfRange.error().row, 2);
+        QCOMPARE(outOfRange.error().column, 2);
+        QVERIFY(!ui::parsePastedLengths(u"150\n150"_s, de, 32, 31, 150.0, 1.0).has_value()); // beyond the last pose
+
+        // Through the page: refused whole with the cell named and highlighted, then accepted.
+        auto db = openDb(m_dir.filePath(u"manual.sqlite"_s));
+        auto profiles = storage::ProfileRepository(db).list();
+        QVERIFY(profiles.has_value() && !profiles->isEmpty());
+        CalibrationWizard wizard(*profiles, &db);
+        ui::AcquirePage* page = toAcquire(wizard);
+        QVERIFY(page);
+        ui::ManualLengthsPanel* manual = page->manualPanel();
+        manual->setLocale(de);
+        QTableWidget* table = manual->table();
+        const int poses = table->rowCount();
+        QCOMPARE(poses, int(wizard.state().plan->poses.size()));
+        QVERIFY(!manual->paste(u"150,0011\n150,0012\n15O,0013\n"_s));
+        QVERIFY2(manual->messageText().contains(u"row 3, column 1"_s), qPrintable(manual->messageText()));
+        QVERIFY(manual->messageText().contains(u"15O,0013"_s));
+        QCOMPARE(table->item(2, 6)->background().color(), QColor(255, 205, 205));
+        QVERIFY(table->item(0, 6)->text().isEmpty()); // refused whole: nothing taken
+        QVERIFY(!manual->session().has_value());
+        manual->findChild<QPushButton*>(u"acceptLengths"_s)->click();
+        QVERIFY(!page->isComplete());
+
+        // A typed bad cell is highlighted as well.
+        table->item(1, 6)->setText(u"abc"_s);
+        QCOMPARE(table->item(1, 6)->background().color(), QColor(255, 205, 205));
+        QVERIFY(manual->messageText().contains(u"Pose 2"_s));
+
+        QString text;
+        std::vector<double> lengths;
+        for (int k = 1; k <= poses; ++k) {
+            lengths.push_back(150.0 + 0.001 * k);
+            text += u"%1;%2\n"_s.arg(k).arg(de.toString(lengths.back(), 'f', 4));
+        }
+        table->setCurrentCell(0, 6);
+        QVERIFY2(manual->paste(text), qPrintable(manual->messageText()));
+        QCOMPARE(table->item(1, 6)->background().style(), Qt::NoBrush); // the highlight is gone
+        manual->findChild<QPushButton*>(u"acceptLengths"_s)->click();
+        QVERIFY2(page->isComplete(), qPrintable(page->findChild<QLabel*>(u"acquireMessage"_s)->text()));
+        const auto& session = *wizard.state().session;
+        QCOMPARE(int(session.measurements.size()), poses);
+        for (int k = 0; k < poses; ++k) {
+            QVERIFY(std::abs(session.measurements[std::size_t(k)].length - lengths[std::size_t(k)]) < 1e-9);
+            QVERIFY((session.measurements[std::size_t(k)].readings() - wizard.state().plan->readings[std::size_t(k)]).norm() < 1e-9);
+        }
+    }
+};
+
+QTEST_MAIN(TestMeasureOnMachine)
+#include "tst_measureonmachine.moc"

@@ -1,0 +1,403 @@
+#include "ui/acquire/RecordingsPanel.h"
+
+#include "ui/wizard/WizardSupport.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace hc::ui {
+
+namespace {
+
+enum Column { Use, Number, Start, End, Pose, Length, Std, Samples, Status, ColumnCount };
+
+QString planName(solver::PlanKind kind)
+{
+    switch (kind) {
+    case solver::PlanKind::Paper:
+        return u"paper"_s;
+    case solver::PlanKind::Optimal:
+        return u"optimal"_s;
+    case solver::PlanKind::Task:
+        return u"task"_s;
+    }
+    return {};
+}
+
+QString operatorReason() { return RecordingsPanel::tr("excluded by the operator"); }
+
+} // namespace
+
+RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
+{
+    m_export = new QPushButton(tr("&Export the program…"), this);
+    m_export->setObjectName(u"exportProgram"_s);
+    m_export->setToolTip(tr("Write the plan as an axis program for the machine, with the operator's pose sheet next to it."));
+    m_exportMessage = new QLabel(tr("Run the program on the machine with the ball-bar attached, then load the two recordings."), this);
+    m_exportMessage->setWordWrap(true);
+    m_exportMessage->setObjectName(u"exportMessage"_s);
+
+    auto edit = [this](const QString& name, const QString& placeholder) {
+        auto* e = new QLineEdit(this);
+        e->setObjectName(name);
+        e->setPlaceholderText(placeholder);
+        return e;
+    };
+    m_machineLog = edit(u"machineLog"_s, tr("machine log (.csv)"));
+    m_ballbarLog = edit(u"ballbarLog"_s, tr("ball-bar log (.csv)"));
+    m_program = edit(u"programPath"_s, tr("program (.nc), to match the poses"));
+    auto browse = [this](QLineEdit* target, const QString& title, const QString& filter) {
+        auto* b = new QPushButton(tr("…"), this);
+        b->setToolTip(title);
+        b->setMaximumWidth(b->fontMetrics().horizontalAdvance(u"…"_s) + 24);
+        connect(b, &QPushButton::clicked, this, [this, target, title, filter]() {
+            const QString start = target->text().isEmpty() ? defaultProgramFolder() : QFileInfo(target->text()).absolutePath();
+            const QString p = QFileDialog::getOpenFileName(this, title, start, filter);
+            if (!p.isEmpty())
+                target->setText(p);
+        });
+        return b;
+    };
+    m_load = new QPushButton(tr("&Load recordings"), this);
+    m_load->setObjectName(u"loadRecordings"_s);
+    m_cancel = new QPushButton(tr("Cancel"), this);
+    m_cancel->setObjectName(u"cancelLoad"_s);
+    m_cancel->setEnabled(false);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 1000);
+    m_progress->setValue(0);
+    m_progress->setTextVisible(false);
+    m_reading = new QComboBox(this);
+    m_reading->setObjectName(u"plotReading"_s);
+    for (int k = 0; k < model::kMachineReadingCount; ++k)
+        m_reading->addItem(RecordingPlot::readingName(k), k);
+    m_reading->setCurrentIndex(5);
+    m_reading->setToolTip(tr("The machine reading drawn on the right axis"));
+
+    auto* grid = new QGridLayout;
+    grid->addWidget(m_export, 0, 0);
+    grid->addWidget(m_exportMessage, 0, 1, 1, 5);
+    grid->addWidget(new QLabel(tr("Machine log:"), this), 1, 0);
+    grid->addWidget(m_machineLog, 1, 1);
+    grid->addWidget(browse(m_machineLog, tr("The controller's axis log"), tr("Machine logs (*.csv)")), 1, 2);
+    grid->addWidget(new QLabel(tr("Ball-bar log:"), this), 1, 3);
+    grid->addWidget(m_ballbarLog, 1, 4);
+    grid->addWidget(browse(m_ballbarLog, tr("The ball-bar's stream"), tr("Ball-bar logs (*.csv)")), 1, 5);
+    grid->addWidget(new QLabel(tr("Program:"), this), 2, 0);
+    grid->addWidget(m_program, 2, 1);
+    grid->addWidget(browse(m_program, tr("The program that was run (matches the dwells to the poses)"),
+                           tr("Programs (*.nc *.ngc *.txt);;All files (*)")),
+                    2, 2);
+    auto* loadRow = new QHBoxLayout;
+    loadRow->addWidget(m_load);
+    loadRow->addWidget(m_cancel);
+    loadRow->addWidget(m_progress, 1);
+    loadRow->addWidget(new QLabel(tr("Plot:"), this));
+    loadRow->addWidget(m_reading);
+    grid->addLayout(loadRow, 2, 3, 1, 3);
+    grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(4, 1);
+
+    m_plot = new RecordingPlot(this);
+    m_dwells = new QTableWidget(0, ColumnCount, this);
+    m_dwells->setObjectName(u"dwellTable"_s);
+    m_dwells->setHorizontalHeaderLabels({tr("Use"), tr("Dwell"), tr("Start (s)"), tr("End (s)"), tr("Pose"), tr("Length (mm)"),
+                                         tr("Std (µm)"), tr("Samples"), tr("Status")});
+    m_dwells->verticalHeader()->hide();
+    m_dwells->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_dwells->horizontalHeader()->setSectionResizeMode(Status, QHeaderView::Stretch);
+    m_dwells->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_dwells->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_dwells->setWordWrap(false); // a long reason is elided; its tooltip says it whole
+    auto* split = new QSplitter(Qt::Vertical, this);
+    split->addWidget(m_plot);
+    split->addWidget(m_dwells);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    split->setChildrenCollapsible(false);
+    split->setSizes({600, 250});
+
+    m_summary = new QLabel(this);
+    m_summary->setWordWrap(true);
+    m_summary->setObjectName(u"recordingSummary"_s);
+    m_accept = new QPushButton(tr("Use this &session"), this);
+    m_accept->setObjectName(u"acceptRecordings"_s);
+    m_accept->setEnabled(false);
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(m_summary, 1);
+    bottom->addWidget(m_accept);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addLayout(grid);
+    layout->addWidget(split, 1);
+    layout->addLayout(bottom);
+
+    connect(m_export, &QPushButton::clicked, this, [this]() { chooseExport(); });
+    connect(m_load, &QPushButton::clicked, this, [this]() { load(m_machineLog->text(), m_ballbarLog->text(), m_program->text()); });
+    connect(m_cancel, &QPushButton::clicked, this, [this]() { cancelLoad(); });
+    connect(m_reading, &QComboBox::currentIndexChanged, this, [this]() { m_plot->setMachineReading(m_reading->currentData().toInt()); });
+    connect(m_dwells, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (!m_filling && item->column() == Use)
+            updateDwells();
+    });
+    connect(m_accept, &QPushButton::clicked, this, [this]() {
+        const auto s = session();
+        if (!s) {
+            message(s.error(), true);
+            return;
+        }
+        emit accepted(*s);
+    });
+}
+
+QString RecordingsPanel::defaultProgramFolder()
+{
+    QString base = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    if (base.isEmpty())
+        base = QDir::homePath();
+    const QString folder = QDir(base).filePath(u"HybridCal/programs"_s);
+    if (QDir().mkpath(folder))
+        return folder;
+    return QDir(base).exists() ? base : QDir::homePath();
+}
+
+void RecordingsPanel::setSetup(const MachineRunSetup& setup)
+{
+    m_setup = setup;
+    m_export->setEnabled(m_setup.plan.has_value());
+}
+
+void RecordingsPanel::message(const QString& text, bool error)
+{
+    m_summary->setText(error ? u"<span style='color:#b00020'>%1</span>"_s.arg(text.toHtmlEscaped()) : text.toHtmlEscaped());
+}
+
+void RecordingsPanel::chooseExport()
+{
+    const QString name = defaultOutputName(m_setup.profile.name, u"nc"_s);
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the measurement program"), QDir(defaultProgramFolder()).filePath(name),
+                                                      tr("Programs (*.nc)"));
+    if (!path.isEmpty())
+        exportProgramTo(path);
+}
+
+void RecordingsPanel::exportProgramTo(const QString& programPath)
+{
+    if (!m_setup.plan) {
+        m_exportMessage->setText(tr("Go back and compute a plan first."));
+        return;
+    }
+    core::ProgramExportParams p;
+    p.geometry = m_setup.profile.geometry;
+    p.plan = *m_setup.plan;
+    p.planName = planName(m_setup.planOptions.kind);
+    p.tiltLimitDeg = m_setup.planOptions.tiltLimitDeg;
+    p.centre = m_setup.centre;
+    p.barLengthMm = m_setup.planOptions.radius;
+    p.profileName = m_setup.profile.name;
+    p.settings = m_setup.profile.program;
+    p.programPath = programPath;
+    const QFileInfo info(programPath);
+    p.posesPath = info.absoluteDir().filePath(info.completeBaseName() + u"-poses.csv"_s);
+    delete m_exportJob;
+    m_exportJob = core::makeProgramExportJob(std::move(p), this);
+    core::ProgramExportJob* job = m_exportJob;
+    connect(job, &core::JobBase::succeeded, this, [this, job]() {
+        const core::ProgramExportResult& r = *job->result();
+        m_exportMessage->setText(tr("%1 written (%2 poses, %3 min), pose sheet %4.")
+                                     .arg(QDir::toNativeSeparators(r.programPath))
+                                     .arg(r.poses)
+                                     .arg(formatNumber(r.runSeconds / 60.0, 1), QFileInfo(r.posesPath).fileName()));
+        m_program->setText(r.programPath);
+        m_export->setEnabled(true);
+    });
+    connect(job, &core::JobBase::failed, this, [this](const QString& why) {
+        m_exportMessage->setText(u"<span style='color:#b00020'>%1</span>"_s.arg(tr("Nothing was written: %1").arg(why).toHtmlEscaped()));
+        m_export->setEnabled(true);
+    });
+    m_export->setEnabled(false);
+    m_exportMessage->setText(tr("Writing %1…").arg(info.fileName()));
+    job->start();
+}
+
+void RecordingsPanel::load(const QString& machineLog, const QString& ballbarLog, const QString& program)
+{
+    m_machineLog->setText(machineLog);
+    m_ballbarLog->setText(ballbarLog);
+    m_program->setText(program);
+    m_loaded.reset();
+    m_plot->clear();
+    m_dwells->setRowCount(0);
+    m_accept->setEnabled(false);
+    emit discarded();
+    if (machineLog.trimmed().isEmpty() || ballbarLog.trimmed().isEmpty()) {
+        message(tr("Choose the machine log and the ball-bar log first."), true);
+        return;
+    }
+    core::RecordingAssemblyParams p;
+    p.machineLog = machineLog.trimmed();
+    p.ballbarLog = ballbarLog.trimmed();
+    p.program = program.trimmed();
+    p.centre = m_setup.centre;
+    delete m_loadJob; // a newer load replaces one still running
+    m_loadJob = core::makeRecordingLoadJob(std::move(p), this);
+    core::RecordingLoadJob* job = m_loadJob;
+    connect(job, &core::JobBase::progressChanged, this, [this, job]() {
+        const core::JobProgress progress = job->progress();
+        m_progress->setValue(progress.done);
+        m_summary->setText(progress.text.toHtmlEscaped() + u"…"_s);
+    });
+    connect(job, &core::JobBase::succeeded, this, [this, job]() {
+        m_loaded = *job->result();
+        showLoaded();
+    });
+    connect(job, &core::JobBase::failed, this, [this](const QString& why) { message(tr("The recordings were not assembled: %1").arg(why), true); });
+    connect(job, &core::JobBase::canceled, this, [this]() { message(tr("Loading cancelled; nothing was assembled.")); });
+    connect(job, &core::JobBase::finished, this, [this]() {
+        m_load->setEnabled(true);
+        m_cancel->setEnabled(false);
+        m_progress->setValue(m_loaded ? 1000 : 0);
+    });
+    m_load->setEnabled(false);
+    m_cancel->setEnabled(true);
+    m_progress->setValue(0);
+    message(tr("Reading the recordings…"));
+    job->start();
+}
+
+void RecordingsPanel::cancelLoad()
+{
+    if (m_loadJob && m_loadJob->isRunning())
+        m_loadJob->cancel();
+}
+
+void RecordingsPanel::showLoaded()
+{
+    const core::RecordingLoadResult& r = *m_loaded;
+    m_plot->setRecordings(r);
+    m_filling = true;
+    m_dwells->setRowCount(static_cast<int>(r.dwells.size()));
+    const double calibrated = r.outcome.result.session.nominalLength;
+    auto cell = [this](int row, int column, const QString& text, Qt::Alignment align = Qt::AlignRight | Qt::AlignVCenter) {
+        auto* item = new QTableWidgetItem(text);
+        item->setTextAlignment(align);
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+        m_dwells->setItem(row, column, item);
+        return item;
+    };
+    for (int i = 0; i < static_cast<int>(r.dwells.size()); ++i) {
+        const core::DwellView& v = r.dwells[static_cast<std::size_t>(i)];
+        auto* use = cell(i, Use, QString(), Qt::AlignCenter);
+        if (v.measurement >= 0) {
+            use->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
+            use->setCheckState(Qt::Checked);
+        } else {
+            use->setFlags(Qt::ItemIsSelectable); // left out by the assembly: not the operator's choice
+            use->setCheckState(Qt::Unchecked);
+        }
+        cell(i, Number, QString::number(i + 1));
+        cell(i, Start, formatNumber(v.dwell.start, 2));
+        cell(i, End, formatNumber(v.dwell.end, 2));
+        cell(i, Pose, v.pose ? QString::number(*v.pose) : u"–"_s);
+        const bool samples = v.dwell.ballbarSamples > 0;
+        cell(i, Length, samples ? formatNumber(calibrated + 1e-3 * v.dwell.ballbarMeanUm, 5) : u"–"_s);
+        cell(i, Std, samples ? formatNumber(v.dwell.ballbarStdUm, 3) : u"–"_s);
+        cell(i, Samples, QString::number(v.dwell.ballbarSamples));
+        cell(i, Status, v.measurement >= 0 ? tr("measurement %1").arg(v.measurement + 1) : tr("left out: %1").arg(v.leftOutReason),
+             Qt::AlignLeft | Qt::AlignVCenter)
+            ->setToolTip(v.leftOutReason);
+    }
+    m_filling = false;
+    updateDwells();
+}
+
+void RecordingsPanel::setDwellUsed(int dwell, bool used)
+{
+    if (QTableWidgetItem* item = m_dwells->item(dwell, Use); item && (item->flags() & Qt::ItemIsUserCheckable))
+        item->setCheckState(used ? Qt::Checked : Qt::Unchecked);
+}
+
+void RecordingsPanel::updateDwells()
+{
+    if (!m_loaded)
+        return;
+    const core::RecordingLoadResult& r = *m_loaded;
+    std::vector<RecordingPlot::DwellState> states;
+    int excluded = 0;
+    m_filling = true;
+    for (int i = 0; i < static_cast<int>(r.dwells.size()); ++i) {
+        const core::DwellView& v = r.dwells[static_cast<std::size_t>(i)];
+        if (v.measurement < 0) {
+            states.push_back(RecordingPlot::DwellState::LeftOut);
+            continue;
+        }
+        const bool used = m_dwells->item(i, Use)->checkState() == Qt::Checked;
+        states.push_back(used ? RecordingPlot::DwellState::Measured : RecordingPlot::DwellState::Excluded);
+        excluded += !used;
+        m_dwells->item(i, Status)->setText(used ? tr("measurement %1").arg(v.measurement + 1)
+                                                : tr("measurement %1, %2").arg(v.measurement + 1).arg(operatorReason()));
+    }
+    m_filling = false;
+    m_plot->setDwellStates(states);
+
+    const solver::AssemblyResult& a = r.outcome.result;
+    QStringList parts;
+    parts << tr("%n dwell(s) found", nullptr, static_cast<int>(r.dwells.size()))
+          << tr("%n measurement(s)", nullptr, static_cast<int>(a.session.measurements.size()) - excluded);
+    if (excluded > 0)
+        parts << tr("%n excluded by you", nullptr, excluded);
+    if (!a.leftOut.empty())
+        parts << tr("%n left out", nullptr, static_cast<int>(a.leftOut.size()));
+    if (!a.missingPoses.empty()) {
+        QStringList poses;
+        for (const int p : a.missingPoses)
+            poses << QString::number(p);
+        parts << tr("poses not measured: %1").arg(poses.join(u", "_s));
+    }
+    parts << tr("clock offset %1 s").arg(formatNumber(a.clockOffsetSeconds, 3));
+    const auto s = session();
+    m_accept->setEnabled(s.has_value());
+    if (s)
+        message(parts.join(u"; "_s) + u"."_s);
+    else
+        message(parts.join(u"; "_s) + u". "_s + s.error(), true);
+}
+
+std::expected<MeasuredSession, QString> RecordingsPanel::session() const
+{
+    if (!m_loaded)
+        return std::unexpected(tr("Load the recordings first."));
+    const core::RecordingLoadResult& r = *m_loaded;
+    MeasuredSession measured;
+    measured.session = r.outcome.result.session;
+    measured.source.kind = storage::SessionSource::Kind::Imported;
+    measured.source.fileName = r.machineLogName + u" + "_s + r.ballbarLogName;
+    for (int i = 0; i < static_cast<int>(r.dwells.size()); ++i) {
+        const core::DwellView& v = r.dwells[static_cast<std::size_t>(i)];
+        const QTableWidgetItem* use = m_dwells->item(i, Use);
+        if (v.measurement >= 0 && use && use->checkState() != Qt::Checked)
+            measured.excludedReasons[v.measurement + 1] = operatorReason();
+    }
+    const int kept = static_cast<int>(measured.session.measurements.size() - measured.excludedReasons.size());
+    if (kept < solver::kMinimumAssembledMeasurements)
+        return std::unexpected(tr("%1 measurements are used; the identification needs at least %2.").arg(kept).arg(solver::kMinimumAssembledMeasurements));
+    return measured;
+}
+
+} // namespace hc::ui
