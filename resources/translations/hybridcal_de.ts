@@ -43,6 +43,22 @@
         <source>cannot encode %1 as PNG</source>
         <translation>%1 kann nicht als PNG kodiert werden</translation>
     </message>
+    <message>
+        <source>cannot write the simulated recordings</source>
+        <translation>die simulierten Aufzeichnungen können nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>the acquire page has no &quot;Measure on the machine&quot;</source>
+        <translation>die Erfassungsseite hat kein „An der Maschine messen“</translation>
+    </message>
+    <message>
+        <source>the measurement program was not exported</source>
+        <translation>das Messprogramm wurde nicht exportiert</translation>
+    </message>
+    <message>
+        <source>the simulated recordings were not loaded</source>
+        <translation>die simulierten Aufzeichnungen wurden nicht geladen</translation>
+    </message>
 </context>
 <context>
     <name>hc::core</name>
@@ -113,6 +129,46 @@
     <message>
         <source>compensated %1</source>
         <translation>%1 kompensiert</translation>
+    </message>
+    <message>
+        <source>there is no plan to export</source>
+        <translation>es gibt keinen Plan zum Exportieren</translation>
+    </message>
+    <message>
+        <source>the profile&apos;s program settings are not usable: %1</source>
+        <translation>die Programmeinstellungen des Profils sind nicht verwendbar: %1</translation>
+    </message>
+    <message>
+        <source>building the program</source>
+        <translation>das Programm wird erstellt</translation>
+    </message>
+    <message>
+        <source>the program cannot be built: %1</source>
+        <translation>das Programm kann nicht erstellt werden: %1</translation>
+    </message>
+    <message>
+        <source>cancelled; nothing was written</source>
+        <translation>abgebrochen; es wurde nichts geschrieben</translation>
+    </message>
+    <message>
+        <source>writing %1</source>
+        <translation>%1 wird geschrieben</translation>
+    </message>
+    <message>
+        <source>the program and the pose sheet name the same file</source>
+        <translation>Programm und Posenliste nennen dieselbe Datei</translation>
+    </message>
+    <message>
+        <source>reading %1 and %2</source>
+        <translation>%1 und %2 werden gelesen</translation>
+    </message>
+    <message>
+        <source>cancelled; nothing was assembled</source>
+        <translation>abgebrochen; es wurde nichts zusammengestellt</translation>
+    </message>
+    <message>
+        <source>the dwells and the assembled measurements do not correspond</source>
+        <translation>die Verweilzeiten und die zusammengestellten Messungen passen nicht zueinander</translation>
     </message>
 </context>
 <context>
@@ -313,10 +369,6 @@
         <translation>Messungen erfassen</translation>
     </message>
     <message>
-        <source>Import the session recorded on the machine, or simulate one on a virtual prototype.</source>
-        <translation>Importieren Sie die an der Maschine aufgezeichnete Sitzung oder simulieren Sie eine an einem virtuellen Prototyp.</translation>
-    </message>
-    <message>
         <source>#</source>
         <translation>#</translation>
     </message>
@@ -444,6 +496,30 @@
         <source>imported from %1</source>
         <translation>importiert aus %1</translation>
     </message>
+    <message>
+        <source>Import a session file, simulate one on a virtual prototype, or measure on the machine.</source>
+        <translation>Importieren Sie eine Sitzungsdatei, simulieren Sie eine an einem virtuellen Prototyp, oder messen Sie an der Maschine.</translation>
+    </message>
+    <message>
+        <source>&amp;Measure on the machine</source>
+        <translation>An der &amp;Maschine messen</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>Aufzeichnungen</translation>
+    </message>
+    <message>
+        <source>Manual entry</source>
+        <translation>Manuelle Eingabe</translation>
+    </message>
+    <message>
+        <source>%1 poses taken, but the session cannot be identified: %2</source>
+        <translation>%1 Posen übernommen, aber die Sitzung lässt sich nicht identifizieren: %2</translation>
+    </message>
+    <message>
+        <source>%1 poses ready (measured on the machine: %2; %3 excluded).</source>
+        <translation>%1 Posen bereit (an der Maschine gemessen: %2; %3 ausgeschlossen).</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationWizard</name>
@@ -507,7 +583,7 @@
         <translation>Programm &amp;kompensieren…</translation>
     </message>
     <message>
-        <source>Recompute a part program on the selected calibration's model</source>
+        <source>Recompute a part program on the selected calibration&apos;s model</source>
         <translation>Ein Teileprogramm auf dem Modell der gewählten Kalibrierung neu berechnen</translation>
     </message>
     <message>
@@ -1692,6 +1768,107 @@
     </message>
 </context>
 <context>
+    <name>hc::ui::ManualLengthsPanel</name>
+    <message>
+        <source>no length</source>
+        <translation>keine Länge</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number</source>
+        <translation>„%1“ ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>%1 mm is outside the ball-bar&apos;s range (%2 ± %3 mm)</source>
+        <translation>%1 mm liegt außerhalb des Messbereichs des Kugelstabs (%2 ± %3 mm)</translation>
+    </message>
+    <message>
+        <source>nothing to paste</source>
+        <translation>nichts zum Einfügen</translation>
+    </message>
+    <message>
+        <source>“%1” is not a pose of the plan (1 to %2)</source>
+        <translation>„%1“ ist keine Pose des Plans (1 bis %2)</translation>
+    </message>
+    <message>
+        <source>%1 cells; give the length, or the pose and the length</source>
+        <translation>%1 Zellen; geben Sie die Länge an, oder die Pose und die Länge</translation>
+    </message>
+    <message>
+        <source>the plan has only %1 poses</source>
+        <translation>der Plan hat nur %1 Posen</translation>
+    </message>
+    <message>
+        <source>Without logging: measure the plan&apos;s poses one by one and type the ball-bar lengths (mm), or paste them from a spreadsheet (one row per pose: the length, or the pose number and the length; tab or semicolon separated).</source>
+        <translation>Ohne Aufzeichnung: Messen Sie die Posen des Plans nacheinander und tippen Sie die Kugelstablängen (mm) ein, oder fügen Sie sie aus einer Tabellenkalkulation ein (eine Zeile je Pose: die Länge, oder die Posennummer und die Länge; durch Tabulator oder Semikolon getrennt).</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <source>d1 (mm)</source>
+        <translation>d1 (mm)</translation>
+    </message>
+    <message>
+        <source>d2 (mm)</source>
+        <translation>d2 (mm)</translation>
+    </message>
+    <message>
+        <source>d3 (mm)</source>
+        <translation>d3 (mm)</translation>
+    </message>
+    <message>
+        <source>θ4 (°)</source>
+        <translation>θ4 (°)</translation>
+    </message>
+    <message>
+        <source>θ5 (°)</source>
+        <translation>θ5 (°)</translation>
+    </message>
+    <message>
+        <source>Length (mm)</source>
+        <translation>Länge (mm)</translation>
+    </message>
+    <message>
+        <source>&amp;Paste</source>
+        <translation>&amp;Einfügen</translation>
+    </message>
+    <message>
+        <source>Use these &amp;lengths</source>
+        <translation>Diese &amp;Längen verwenden</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pose(s) taken.</source>
+        <translation>
+            <numerusform>%n Pose übernommen.</numerusform>
+            <numerusform>%n Posen übernommen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Go back and compute a plan first.</source>
+        <translation>Gehen Sie zurück und berechnen Sie zuerst einen Messplan.</translation>
+    </message>
+    <message>
+        <source>Pose %1, length: %2</source>
+        <translation>Pose %1, Länge: %2</translation>
+    </message>
+    <message>
+        <source>Nothing was pasted: row %1, column %2 of the pasted cells: %3</source>
+        <translation>Nichts wurde eingefügt: Zeile %1, Spalte %2 der eingefügten Zellen: %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n length(s) pasted.</source>
+        <translation>
+            <numerusform>%n Länge eingefügt.</numerusform>
+            <numerusform>%n Längen eingefügt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>manual entry</source>
+        <translation>manuelle Eingabe</translation>
+    </message>
+</context>
+<context>
     <name>hc::ui::ParameterDetermination</name>
     <message>
         <source>poorly determined: 1σ above %1 %2</source>
@@ -1779,6 +1956,22 @@
     <message>
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
         <translation>%1 Posen, alle innerhalb der Hübe und der Handgelenkgrenze (erreichbar). Rang in Stufe 1: %2 von %7. Beobachtbarkeit: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (größer ist besser).</translation>
+    </message>
+    <message>
+        <source>Computing the optimal plan…</source>
+        <translation>Der optimale Messplan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Predicting the accuracy after calibration…</source>
+        <translation>Die Genauigkeit nach der Kalibrierung wird vorhergesagt…</translation>
+    </message>
+    <message>
+        <source>Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): G median %2 µm, 95 % of machines within %3 µm.</source>
+        <translation>Vorhergesagt nach Kalibrierung mit diesem Messplan (Standard-Kreisformtest, Kugelstab ±%1 µm): G Median %2 µm, 95 % der Maschinen innerhalb %3 µm.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No prediction: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
     </message>
 </context>
 <context>
@@ -2039,6 +2232,70 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <source>Bar lengths must be positive numbers in mm separated by semicolons.</source>
         <translation>Stablängen müssen positive Zahlen in mm sein, durch Semikolons getrennt.</translation>
     </message>
+    <message>
+        <source>Give five axis letters, for d1 d2 d3 θ4 θ5 (e.g. UVWAB).</source>
+        <translation>Geben Sie fünf Achsbuchstaben an, für d1 d2 d3 θ4 θ5 (z. B. UVWAB).</translation>
+    </message>
+    <message>
+        <source>The axis letters must be five different capital letters other than G M F P N S T O.</source>
+        <translation>Die Achsbuchstaben müssen fünf verschiedene Großbuchstaben außer G M F P N S T O sein.</translation>
+    </message>
+    <message>
+        <source>The capture code must be the instrument&apos;s M code, e.g. M100 (not M00, M01, M02 or M30).</source>
+        <translation>Der Aufnahmecode muss der M-Code des Messgeräts sein, z. B. M100 (nicht M00, M01, M02 oder M30).</translation>
+    </message>
+    <message>
+        <source>The dwell must be between 0 and 3600 s.</source>
+        <translation>Die Verweilzeit muss zwischen 0 und 3600 s liegen.</translation>
+    </message>
+    <message>
+        <source>The feed must be between 0 and 100000 mm/min.</source>
+        <translation>Der Vorschub muss zwischen 0 und 100000 mm/min liegen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Measurement programs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Messprogramme&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Axis letters:</source>
+        <translation>&amp;Achsbuchstaben:</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s addresses of d1 d2 d3 θ4 θ5, e.g. UVWAB</source>
+        <translation>Die Adressen der Steuerung für d1 d2 d3 θ4 θ5, z. B. UVWAB</translation>
+    </message>
+    <message>
+        <source>&amp;Capture code:</source>
+        <translation>Auf&amp;nahmecode:</translation>
+    </message>
+    <message>
+        <source>The M code that makes the ball-bar record a pose, e.g. M100</source>
+        <translation>Der M-Code, mit dem der Kugelstab eine Pose aufnimmt, z. B. M100</translation>
+    </message>
+    <message>
+        <source>Dwell at each pose:</source>
+        <translation>Verweilzeit je Pose:</translation>
+    </message>
+    <message>
+        <source>G04 at each pose before the capture</source>
+        <translation>G04 an jeder Pose vor der Aufnahme</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Transit feed:</source>
+        <translation>Vorschub zwischen den Posen:</translation>
+    </message>
+    <message>
+        <source>Tool-tip feed between poses, with the ball-bar attached</source>
+        <translation>Vorschub der Werkzeugspitze zwischen den Posen, mit angesetztem Kugelstab</translation>
+    </message>
+    <message>
+        <source> mm/min</source>
+        <translation> mm/min</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ProfilesPage</name>
@@ -2150,6 +2407,276 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>%1: %2 of %3</source>
         <translation>%1: %2 von %3</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::RecordingPlot</name>
+    <message>
+        <source>Machine time (s)</source>
+        <translation>Maschinenzeit (s)</translation>
+    </message>
+    <message>
+        <source>Ball-bar deviation (µm)</source>
+        <translation>Abweichung des Kugelstabs (µm)</translation>
+    </message>
+    <message>
+        <source>Load the machine log and the ball-bar log to see them here.</source>
+        <translation>Laden Sie das Maschinenprotokoll und das Kugelstab-Protokoll, um sie hier zu sehen.</translation>
+    </message>
+    <message>
+        <source>Clock offset %1 s (ball-bar − machine, estimated from the recordings)</source>
+        <translation>Uhrenversatz %1 s (Kugelstab − Maschine, aus den Aufzeichnungen geschätzt)</translation>
+    </message>
+    <message>
+        <source>Clock offset %1 s (ball-bar − machine, as given)</source>
+        <translation>Uhrenversatz %1 s (Kugelstab − Maschine, wie angegeben)</translation>
+    </message>
+    <message>
+        <source>noisy bar</source>
+        <translation>Stab unruhig</translation>
+    </message>
+    <message>
+        <source>no bar readings</source>
+        <translation>keine Stabmesswerte</translation>
+    </message>
+    <message>
+        <source>no planned pose</source>
+        <translation>keine geplante Pose</translation>
+    </message>
+    <message>
+        <source>too short</source>
+        <translation>zu kurz</translation>
+    </message>
+    <message>
+        <source>excluded</source>
+        <translation>ausgeschlossen</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::RecordingsPanel</name>
+    <message>
+        <source>excluded by the operator</source>
+        <translation>vom Bediener ausgeschlossen</translation>
+    </message>
+    <message>
+        <source>&amp;Export the program…</source>
+        <translation>Programm &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>Write the plan as an axis program for the machine, with the operator&apos;s pose sheet next to it.</source>
+        <translation>Den Plan als Achsprogramm für die Maschine schreiben, mit der Posenliste für den Bediener daneben.</translation>
+    </message>
+    <message>
+        <source>Run the program on the machine with the ball-bar attached, then load the two recordings.</source>
+        <translation>Lassen Sie das Programm mit angesetztem Kugelstab auf der Maschine laufen und laden Sie dann die beiden Aufzeichnungen.</translation>
+    </message>
+    <message>
+        <source>machine log (.csv)</source>
+        <translation>Maschinenprotokoll (.csv)</translation>
+    </message>
+    <message>
+        <source>ball-bar log (.csv)</source>
+        <translation>Kugelstab-Protokoll (.csv)</translation>
+    </message>
+    <message>
+        <source>program (.nc), to match the poses</source>
+        <translation>Programm (.nc), zur Zuordnung der Posen</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>&amp;Load recordings</source>
+        <translation>Aufzeichnungen &amp;laden</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>The machine reading drawn on the right axis</source>
+        <translation>Der Maschinenmesswert auf der rechten Achse</translation>
+    </message>
+    <message>
+        <source>Machine log:</source>
+        <translation>Maschinenprotokoll:</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s axis log</source>
+        <translation>Das Achsprotokoll der Steuerung</translation>
+    </message>
+    <message>
+        <source>Machine logs (*.csv)</source>
+        <translation>Maschinenprotokolle (*.csv)</translation>
+    </message>
+    <message>
+        <source>Ball-bar log:</source>
+        <translation>Kugelstab-Protokoll:</translation>
+    </message>
+    <message>
+        <source>The ball-bar&apos;s stream</source>
+        <translation>Der Datenstrom des Kugelstabs</translation>
+    </message>
+    <message>
+        <source>Ball-bar logs (*.csv)</source>
+        <translation>Kugelstab-Protokolle (*.csv)</translation>
+    </message>
+    <message>
+        <source>Program:</source>
+        <translation>Programm:</translation>
+    </message>
+    <message>
+        <source>The program that was run (matches the dwells to the poses)</source>
+        <translation>Das gelaufene Programm (ordnet die Verweilzeiten den Posen zu)</translation>
+    </message>
+    <message>
+        <source>Programs (*.nc *.ngc *.txt);;All files (*)</source>
+        <translation>Programme (*.nc *.ngc *.txt);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Plot:</source>
+        <translation>Diagramm:</translation>
+    </message>
+    <message>
+        <source>Use</source>
+        <translation>Verwenden</translation>
+    </message>
+    <message>
+        <source>Dwell</source>
+        <translation>Verweilzeit</translation>
+    </message>
+    <message>
+        <source>Start (s)</source>
+        <translation>Beginn (s)</translation>
+    </message>
+    <message>
+        <source>End (s)</source>
+        <translation>Ende (s)</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <source>Length (mm)</source>
+        <translation>Länge (mm)</translation>
+    </message>
+    <message>
+        <source>Std (µm)</source>
+        <translation>Std.-Abw. (µm)</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Messpunkte</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Use this &amp;session</source>
+        <translation>Diese Sit&amp;zung verwenden</translation>
+    </message>
+    <message>
+        <source>Export the measurement program</source>
+        <translation>Messprogramm exportieren</translation>
+    </message>
+    <message>
+        <source>Programs (*.nc)</source>
+        <translation>Programme (*.nc)</translation>
+    </message>
+    <message>
+        <source>Go back and compute a plan first.</source>
+        <translation>Gehen Sie zurück und berechnen Sie zuerst einen Messplan.</translation>
+    </message>
+    <message>
+        <source>%1 written (%2 poses, %3 min), pose sheet %4.</source>
+        <translation>%1 geschrieben (%2 Posen, %3 min), Posenliste %4.</translation>
+    </message>
+    <message>
+        <source>Nothing was written: %1</source>
+        <translation>Nichts wurde geschrieben: %1</translation>
+    </message>
+    <message>
+        <source>Writing %1…</source>
+        <translation>%1 wird geschrieben…</translation>
+    </message>
+    <message>
+        <source>Choose the machine log and the ball-bar log first.</source>
+        <translation>Wählen Sie zuerst das Maschinenprotokoll und das Kugelstab-Protokoll.</translation>
+    </message>
+    <message>
+        <source>The recordings were not assembled: %1</source>
+        <translation>Die Aufzeichnungen wurden nicht zusammengestellt: %1</translation>
+    </message>
+    <message>
+        <source>Loading cancelled; nothing was assembled.</source>
+        <translation>Laden abgebrochen; es wurde nichts zusammengestellt.</translation>
+    </message>
+    <message>
+        <source>Reading the recordings…</source>
+        <translation>Die Aufzeichnungen werden gelesen…</translation>
+    </message>
+    <message>
+        <source>measurement %1</source>
+        <translation>Messung %1</translation>
+    </message>
+    <message>
+        <source>left out: %1</source>
+        <translation>weggelassen: %1</translation>
+    </message>
+    <message>
+        <source>measurement %1, %2</source>
+        <translation>Messung %1, %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n dwell(s) found</source>
+        <translation>
+            <numerusform>%n Verweilzeit gefunden</numerusform>
+            <numerusform>%n Verweilzeiten gefunden</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n measurement(s)</source>
+        <translation>
+            <numerusform>%n Messung</numerusform>
+            <numerusform>%n Messungen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n excluded by you</source>
+        <translation>
+            <numerusform>%n von Ihnen ausgeschlossen</numerusform>
+            <numerusform>%n von Ihnen ausgeschlossen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n left out</source>
+        <translation>
+            <numerusform>%n weggelassen</numerusform>
+            <numerusform>%n weggelassen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>poses not measured: %1</source>
+        <translation>nicht gemessene Posen: %1</translation>
+    </message>
+    <message>
+        <source>clock offset %1 s</source>
+        <translation>Uhrenversatz %1 s</translation>
+    </message>
+    <message>
+        <source>Load the recordings first.</source>
+        <translation>Laden Sie zuerst die Aufzeichnungen.</translation>
+    </message>
+    <message>
+        <source>%1 measurements are used; the identification needs at least %2.</source>
+        <translation>%1 Messungen werden verwendet; die Identifikation braucht mindestens %2.</translation>
     </message>
 </context>
 <context>
