@@ -3,6 +3,7 @@
 add_library(hybridcal_app STATIC
   Workstation.cpp
   Snapshot.cpp Snapshot.h
+  MeasureSnapshot.cpp MeasureSnapshot.h
   SnapshotCommand.cpp)
 target_link_libraries(hybridcal_app PUBLIC hybridcal_cli hybridcal_ui)
 hybridcal_qt_target(hybridcal_app)

@@ -1,5 +1,7 @@
 #include "app/Snapshot.h"
 
+#include "app/MeasureSnapshot.h"
+
 #include "storage/AtomicFile.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/MainWindow.h"
@@ -122,6 +124,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     for (int page = CalibrationWizard::Setup; page <= CalibrationWizard::Save; ++page) {
         QWizardPage* current = wizard.currentPage();
         if (page == CalibrationWizard::Acquire) {
+            snapshotMeasureOnMachine(wizard, temp.path(), save, problems);
             if (auto* acquire = current->findChild<QPushButton*>(u"acquire"_s))
                 acquire->click();
         }

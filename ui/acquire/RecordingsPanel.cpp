@@ -82,6 +82,7 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     m_progress->setRange(0, 1000);
     m_progress->setValue(0);
     m_progress->setTextVisible(false);
+    m_progress->setMinimumWidth(40);
     m_reading = new QComboBox(this);
     m_reading->setObjectName(u"plotReading"_s);
     for (int k = 0; k < model::kMachineReadingCount; ++k)
@@ -130,7 +131,7 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
     split->setChildrenCollapsible(false);
-    split->setSizes({600, 250});
+    split->setSizes({330, 220});
 
     m_summary = new QLabel(this);
     m_summary->setWordWrap(true);
