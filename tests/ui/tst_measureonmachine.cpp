@@ -20,7 +20,10 @@
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
 
+#include <qcustomplot.h>
+
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
@@ -246,6 +249,53 @@ private slots:
         QVERIFY(std::abs(*stored->clockOffsetSeconds - kOffsetS) <= 0.01);
         for (int r = 0; r < stored->rows.size(); ++r)
             QVERIFY(std::abs(stored->rows[r].measurement.length - s.session->measurements[std::size_t(r)].length) < 1e-9);
+    }
+
+    void hourLongStreamPlotsFast()
+    {
+        // A one-hour run at 1 kHz: 3.6 M rows reduced in bounded memory, and drawn with at most
+        // one min/max pair per pixel column.
+        core::RecordingLoadResult loaded;
+        double lo = 1e9, hi = -1e9;
+        for (long long k = 0; k < 3'600'000; ++k) {
+            const double t = 10.0 + 1e-3 * double(k);
+            const double v = 100.0 * std::sin(0.01 * t) + (k == 1'234'567 ? 900.0 : 0.0); // one spike must survive
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+            loaded.ballbar.add(t, v);
+            model::MachineSample m;
+            m.time = t;
+            m.readings[5] = 1000.0 + 0.1 * t;
+            for (std::size_t c = 0; c < m.readings.size(); ++c)
+                loaded.machine[c].add(t, m.readings[c]);
+        }
+        const core::StreamEnvelope& e = loaded.ballbar;
+        QCOMPARE(e.count(), 3'600'000LL);
+        QCOMPARE(e.bins(), 4096);
+        QVERIFY(e.usedBins() <= e.bins() && e.usedBins() > e.bins() / 2);
+        QVERIFY(e.binWidth() * e.usedBins() >= 3599.999);
+        double elo = 1e9, ehi = -1e9;
+        for (int i = 0; i < e.usedBins(); ++i)
+            if (e.hasBin(i)) {
+                elo = std::min(elo, e.minimum(i));
+                ehi = std::max(ehi, e.maximum(i));
+            }
+        QCOMPARE(elo, lo);
+        QCOMPARE(ehi, hi); // the spike is kept
+
+        ui::RecordingPlot plot;
+        plot.resize(900, 300);
+        plot.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&plot));
+        QElapsedTimer clock;
+        clock.start();
+        plot.setRecordings(loaded);
+        QTRY_VERIFY(plot.plottedPoints() > plot.plotWidthPixels() / 2 && plot.plottedPoints() <= plot.plotWidthPixels());
+        qDebug("3.6 M rows drawn as %d points per graph on %d px in %lld ms", plot.plottedPoints(), plot.plotWidthPixels(), clock.elapsed());
+        QVERIFY(clock.elapsed() < 2000);
+        // Zoomed in, still one pair per column.
+        plot.customPlot()->xAxis->setRange(1000, 1010);
+        QTRY_VERIFY(plot.plottedPoints() <= plot.plotWidthPixels());
     }
 
     void manualPasteIsCheckedCellByCell()
