@@ -3,7 +3,8 @@
 add_library(hybridcal_app STATIC
   Workstation.cpp
   Snapshot.cpp Snapshot.h
-  SnapshotCommand.cpp)
+  SnapshotCommand.cpp
+  ReportCommand.cpp ReportCommand.h)
 target_link_libraries(hybridcal_app PUBLIC hybridcal_cli hybridcal_ui)
 hybridcal_qt_target(hybridcal_app)
 

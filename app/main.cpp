@@ -1,3 +1,4 @@
+#include "app/ReportCommand.h"
 #include "app/Snapshot.h"
 #include "cli/Commands.h"
 
@@ -19,6 +20,7 @@ int main(int argc, char* argv[])
     QCoreApplication::setApplicationVersion(QStringLiteral(HYBRIDCAL_VERSION));
 
     hc::cli::registerCommand(hc::app::snapshotCommand());
+    hc::cli::registerCommand(hc::app::reportCommand());
     if (argc > 1) {
         const QString name = QString::fromLocal8Bit(argv[1]);
         if (name == u"--help" || name == u"-h" || name == u"help") {
@@ -37,8 +39,8 @@ int main(int argc, char* argv[])
         QStringList words;
         for (int i = 2; i < argc; ++i)
             words << QString::fromLocal8Bit(argv[i]);
-        if (name == u"snapshot") {
-            // Renders widgets without a display.
+        if (name == u"snapshot" || name == u"report") {
+            // Renders widgets (the views, the report's plots) without a display.
             if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
                 qputenv("QT_QPA_PLATFORM", "offscreen");
             QApplication app(argc, argv);

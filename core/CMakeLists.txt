@@ -18,6 +18,7 @@ add_library(hybridcal_core STATIC
   RecordingAssembly.cpp RecordingAssembly.h
   CommandDatabase.cpp CommandDatabase.h
   CalibrationStore.cpp CalibrationStore.h
-  TruthPresets.cpp TruthPresets.h)
+  TruthPresets.cpp TruthPresets.h
+  CalibrationReportData.cpp CalibrationReportData.h)
 target_link_libraries(hybridcal_core PUBLIC hybridcal_solver hybridcal_storage Qt6::Core Qt6::Concurrent)
 hybridcal_qt_target(hybridcal_core)

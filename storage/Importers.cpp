@@ -13,6 +13,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <cmath>
 
 
 using namespace Qt::Literals::StringLiterals;
@@ -64,6 +65,14 @@ std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes
         s.notes.append({QString::fromStdString(key), QString::fromStdString(value)});
         if (key == "operator" && s.operatorName.isEmpty())
             s.operatorName = QString::fromStdString(value);
+        // The air temperature the operator wrote down, as a trace file gives it (`# temperature_c:`);
+        // kept as a note too, so that an export gives the file back.
+        if (key == "temperature_c" && !s.temperatureC) {
+            bool ok = false;
+            const double t = QString::fromStdString(value).trimmed().toDouble(&ok);
+            if (ok && std::isfinite(t))
+                s.temperatureC = t;
+        }
     }
     return s;
 }

@@ -56,6 +56,8 @@ hybridcal_add_test(cli/tst_program.cpp LIBS hybridcal_solver hybridcal_storage)
 add_dependencies(cli_tst_program hybridcal) # runs build/bin/hybridcal program
 hybridcal_add_test(cli/tst_campaignchain.cpp)
 add_dependencies(cli_tst_campaignchain hybridcal) # plan → program → recordings → assemble → calibrate → circle
+hybridcal_add_test(cli/tst_report.cpp LIBS hybridcal_model)
+add_dependencies(cli_tst_report hybridcal) # simulate → import → calibrate --session → circle → import-trace → report
 
 # storage: every repository test runs on SQLite, and on PostgreSQL when HYBRIDCAL_TEST_PG is set.
 hybridcal_add_test(storage/tst_repositories.cpp LIBS hybridcal_storage)
@@ -71,6 +73,8 @@ add_dependencies(storage_tst_cli hybridcal) # runs build/bin/hybridcal
 
 hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_reportviewer.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_calibrationreport.cpp LIBS hybridcal_ui)
+add_dependencies(ui_tst_calibrationreport hybridcal) # makes its database with build/bin/hybridcal
 hybridcal_add_test(ui/tst_diagnosticsmodel.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_foreigntracedialog.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_mainwindow.cpp LIBS hybridcal_ui)

@@ -4,6 +4,9 @@ add_library(hybridcal_ui STATIC
   CircularFiguresModel.cpp CircularFiguresModel.h
   DiagnosticsModel.cpp DiagnosticsModel.h
   CircularReportPdf.cpp CircularReportPdf.h
+  report/ReportLayout.cpp report/ReportLayout.h
+  report/ReportPlots.cpp report/ReportPlots.h
+  report/CalibrationReport.cpp report/CalibrationReport.h
   CircularReportViewer.cpp CircularReportViewer.h
   ForeignTraceDialog.cpp ForeignTraceDialog.h
   wizard/CalibrationWizard.cpp wizard/CalibrationWizard.h

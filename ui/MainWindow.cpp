@@ -90,6 +90,7 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     connect(m_profilesPage, &ProfilesPage::statusMessage, this, &MainWindow::showMessage);
     connect(m_profilesPage, &ProfilesPage::profilesChanged, this, &MainWindow::reloadDependentPages);
     connect(m_testsPage, &CircularTestsPage::statusMessage, this, &MainWindow::showMessage);
+    connect(m_calibrationsPage, &CalibrationsPage::statusMessage, this, &MainWindow::showMessage);
     // A trace imported from the viewer's toolbar is stored like one from the File menu, and the
     // stored test is shown in the viewer (one job reads, analyses and stores it).
     connect(m_testsPage, &CircularTestsPage::importRequested, this, [this](const QString& path, bool* handled) {
@@ -137,6 +138,8 @@ void MainWindow::createActions()
     file->addAction(workstationIcon(IconKind::ImportTrace), tr("Import a trace from another instr&ument…"), this,
                     &MainWindow::importForeignTraceInteractively);
     file->addAction(reportViewer()->exportPdfAction());
+    // The complete report of the calibration selected on the calibrations page.
+    file->addAction(m_calibrationsPage->reportAction());
     file->addSeparator();
     QAction* quit = file->addAction(QIcon::fromTheme(u"application-exit"_s), tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -221,7 +224,7 @@ void MainWindow::setPagesDatabase(storage::Database* database)
 {
     m_profilesPage->setDatabase(database);
     m_sessionsPage->setDatabase(database);
-    m_calibrationsPage->setDatabase(database);
+    m_calibrationsPage->setDatabase(database, database ? m_connectionLocation : QString());
     m_testsPage->setDatabase(database, database ? m_connectionLocation : QString());
 }
 

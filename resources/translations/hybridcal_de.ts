@@ -114,6 +114,10 @@
         <source>compensated %1</source>
         <translation>%1 kompensiert</translation>
     </message>
+    <message>
+        <source>unknown calibration id %1</source>
+        <translation>unbekannte Kalibrierungs-Id %1</translation>
+    </message>
 </context>
 <context>
     <name>hc::model::ErrorParameters</name>
@@ -446,6 +450,428 @@
     </message>
 </context>
 <context>
+    <name>hc::ui::CalibrationReport</name>
+    <message>
+        <source>not solved</source>
+        <translation>nicht gelöst</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht erfasst</translation>
+    </message>
+    <message>
+        <source>simulated on the virtual prototype (seed %1)</source>
+        <translation>am virtuellen Prototyp simuliert (Startwert %1)</translation>
+    </message>
+    <message>
+        <source>imported</source>
+        <translation>importiert</translation>
+    </message>
+    <message>
+        <source>imported from %1</source>
+        <translation>importiert aus %1</translation>
+    </message>
+    <message>
+        <source>imported with the session (not planned here)</source>
+        <translation>mit der Sitzung importiert (nicht hier geplant)</translation>
+    </message>
+    <message>
+        <source>optimal plan</source>
+        <translation>optimaler Plan</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s plan</source>
+        <translation>Plan der Veröffentlichung</translation>
+    </message>
+    <message>
+        <source>%1: %2 poses, bar %3 mm, tool tilt up to %4°</source>
+        <translation>%1: %2 Posen, Stab %3 mm, Werkzeugneigung bis %4°</translation>
+    </message>
+    <message>
+        <source>Machine, operator and conditions</source>
+        <translation>Maschine, Bediener und Bedingungen</translation>
+    </message>
+    <message>
+        <source>Machine (profile)</source>
+        <translation>Maschine (Profil)</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Bediener</translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation>Gemessen</translation>
+    </message>
+    <message>
+        <source>Calibrated</source>
+        <translation>Kalibriert</translation>
+    </message>
+    <message>
+        <source>%1, HybridCal %2</source>
+        <translation>%1, HybridCal %2</translation>
+    </message>
+    <message>
+        <source>Air temperature</source>
+        <translation>Lufttemperatur</translation>
+    </message>
+    <message>
+        <source>%1 °C</source>
+        <translation>%1 °C</translation>
+    </message>
+    <message>
+        <source>Instrument</source>
+        <translation>Messgerät</translation>
+    </message>
+    <message>
+        <source>%1, accuracy ±%2 µm (bars %3 mm)</source>
+        <translation>%1, Genauigkeit ±%2 µm (Stäbe %3 mm)</translation>
+    </message>
+    <message>
+        <source>Calibrated bar length</source>
+        <translation>Kalibrierte Stablänge</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source>session %1, %2</source>
+        <translation>Sitzung %1, %2</translation>
+    </message>
+    <message>
+        <source>Set-up</source>
+        <translation>Aufbau</translation>
+    </message>
+    <message>
+        <source>Ball-bar centre</source>
+        <translation>Kugelstab-Mittelpunkt</translation>
+    </message>
+    <message>
+        <source>(%1, %2, %3) mm</source>
+        <translation>(%1, %2, %3) mm</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Messplan</translation>
+    </message>
+    <message>
+        <source>Poses</source>
+        <translation>Posen</translation>
+    </message>
+    <message>
+        <source>%1 measured, %2 left out of the fit</source>
+        <translation>%1 gemessen, %2 von der Anpassung ausgelassen</translation>
+    </message>
+    <message>
+        <source>%1 measured, all fitted</source>
+        <translation>%1 gemessen, alle angepasst</translation>
+    </message>
+    <message>
+        <source>Predicted accuracy</source>
+        <translation>Vorhergesagte Genauigkeit</translation>
+    </message>
+    <message>
+        <source>G after calibration ≤ %1 µm (95 %)</source>
+        <translation>G nach der Kalibrierung ≤ %1 µm (95 %)</translation>
+    </message>
+    <message>
+        <source>Identification</source>
+        <translation>Identifikation</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>Stufe</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Measurements</source>
+        <translation>Messungen</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>Iterationen</translation>
+    </message>
+    <message>
+        <source>Solver</source>
+        <translation>Löser</translation>
+    </message>
+    <message>
+        <source>1: serial chain and centre</source>
+        <translation>1: serielle Kette und Mittelpunkt</translation>
+    </message>
+    <message>
+        <source>2: parallel legs</source>
+        <translation>2: parallele Beine</translation>
+    </message>
+    <message>
+        <source>Left out of the fit: session rows %1.</source>
+        <translation>Von der Anpassung ausgelassen: Sitzungszeilen %1.</translation>
+    </message>
+    <message>
+        <source>Identified parameters (±1σ)</source>
+        <translation>Identifizierte Parameter (±1σ)</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>Schätzwert</translation>
+    </message>
+    <message>
+        <source>1σ</source>
+        <translation>1σ</translation>
+    </message>
+    <message>
+        <source>Determined</source>
+        <translation>Bestimmt</translation>
+    </message>
+    <message>
+        <source>Meaning</source>
+        <translation>Bedeutung</translation>
+    </message>
+    <message>
+        <source>well</source>
+        <translation>gut</translation>
+    </message>
+    <message>
+        <source>Every estimate is well determined (|estimate| ≥ 2σ and 1σ within the limits of %1 µm and %2 arcsec).</source>
+        <translation>Alle Schätzwerte sind gut bestimmt (|Schätzwert| ≥ 2σ und 1σ innerhalb der Grenzen von %1 µm und %2 Bogensekunden).</translation>
+    </message>
+    <message>
+        <source>Poorly determined (|estimate| &lt; 2σ, or 1σ above %1 µm or %2 arcsec), marked in red: %3.</source>
+        <translation>Schlecht bestimmt (|Schätzwert| &lt; 2σ oder 1σ über %1 µm bzw. %2 Bogensekunden), rot markiert: %3.</translation>
+    </message>
+    <message>
+        <source>What the data cannot determine</source>
+        <translation>Was die Daten nicht bestimmen können</translation>
+    </message>
+    <message>
+        <source>Stage 1</source>
+        <translation>Stufe 1</translation>
+    </message>
+    <message>
+        <source>Stage 2</source>
+        <translation>Stufe 2</translation>
+    </message>
+    <message>
+        <source>%1: one combination of parameters cannot be identified (rank %2 of %3):</source>
+        <translation>%1: eine Parameterkombination kann nicht identifiziert werden (Rang %2 von %3):</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n combinations of parameters cannot be identified (rank %2 of %3):</source>
+        <translation>
+            <numerusform>%1: %n Parameterkombination kann nicht identifiziert werden (Rang %2 von %3):</numerusform>
+            <numerusform>%1: %n Parameterkombinationen können nicht identifiziert werden (Rang %2 von %3):</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Every parameter combination is identified by this session.</source>
+        <translation>Diese Sitzung identifiziert jede Parameterkombination.</translation>
+    </message>
+    <message>
+        <source>Residuals</source>
+        <translation>Residuen</translation>
+    </message>
+    <message>
+        <source>Stage 1: measured minus modelled ball-bar length, %1 µm RMS.</source>
+        <translation>Stufe 1: gemessene minus modellierte Kugelstablänge, %1 µm RMS.</translation>
+    </message>
+    <message>
+        <source>Stage 2: measured minus modelled actuator readings d1, d2, d3, %1 µm RMS.</source>
+        <translation>Stufe 2: gemessene minus modellierte Antriebswerte d1, d2, d3, %1 µm RMS.</translation>
+    </message>
+    <message>
+        <source>The stored record holds no residuals of this stage.</source>
+        <translation>Der gespeicherte Datensatz enthält keine Residuen dieser Stufe.</translation>
+    </message>
+    <message>
+        <source>no limit</source>
+        <translation>keine Grenze</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>bestanden</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>NICHT BESTANDEN</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>backlash of %1</source>
+        <translation>Umkehrspiel von %1</translation>
+    </message>
+    <message>
+        <source>lag of %1</source>
+        <translation>Schleppfehler von %1</translation>
+    </message>
+    <message>
+        <source>cyclic error of %1</source>
+        <translation>zyklischer Fehler von %1</translation>
+    </message>
+    <message>
+        <source>cyclic error</source>
+        <translation>zyklischer Fehler</translation>
+    </message>
+    <message>
+        <source>Circular tests (ISO 230-4)</source>
+        <translation>Kreisformtests (ISO 230-4)</translation>
+    </message>
+    <message>
+        <source>No circular test belongs to this calibration: neither a test of the machine before it nor one that verifies it is stored.</source>
+        <translation>Zu dieser Kalibrierung gehört kein Kreisformtest: weder ein Test der Maschine davor noch einer, der sie verifiziert, ist gespeichert.</translation>
+    </message>
+    <message>
+        <source>No test of the machine before this calibration is stored.</source>
+        <translation>Es ist kein Test der Maschine vor dieser Kalibrierung gespeichert.</translation>
+    </message>
+    <message>
+        <source>No test verifies this calibration yet.</source>
+        <translation>Noch kein Test verifiziert diese Kalibrierung.</translation>
+    </message>
+    <message>
+        <source>Circular test: %1</source>
+        <translation>Kreisformtest: %1</translation>
+    </message>
+    <message>
+        <source> vs </source>
+        <translation> gegen </translation>
+    </message>
+    <message>
+        <source>Figure / condition</source>
+        <translation>Kennwert / Bedingung</translation>
+    </message>
+    <message>
+        <source>Diagnostics (1σ)</source>
+        <translation>Diagnose (1σ)</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>Kennwert</translation>
+    </message>
+    <message>
+        <source>Tolerance verdicts</source>
+        <translation>Toleranzurteile</translation>
+    </message>
+    <message>
+        <source>No acceptance limits set for this machine profile: no verdict.</source>
+        <translation>Für dieses Maschinenprofil sind keine Abnahmegrenzen festgelegt: kein Urteil.</translation>
+    </message>
+    <message>
+        <source>Test</source>
+        <translation>Test</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>Grenze</translation>
+    </message>
+    <message>
+        <source>Margin</source>
+        <translation>Abstand</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Urteil</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>overall</source>
+        <translation>gesamt</translation>
+    </message>
+    <message>
+        <source>Compensation</source>
+        <translation>Kompensation</translation>
+    </message>
+    <message>
+        <source>Compensation exported</source>
+        <translation>Kompensation exportiert</translation>
+    </message>
+    <message>
+        <source>Verified by</source>
+        <translation>Verifiziert durch</translation>
+    </message>
+    <message>
+        <source>no circular test yet</source>
+        <translation>noch kein Kreisformtest</translation>
+    </message>
+    <message>
+        <source>circular tests after compensation: %1</source>
+        <translation>Kreisformtests nach der Kompensation: %1</translation>
+    </message>
+    <message>
+        <source>Sign-off</source>
+        <translation>Freigabe</translation>
+    </message>
+    <message>
+        <source>Prepared by</source>
+        <translation>Erstellt von</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Signature</source>
+        <translation>Unterschrift</translation>
+    </message>
+    <message>
+        <source>Checked by</source>
+        <translation>Geprüft von</translation>
+    </message>
+    <message>
+        <source>HybridCal %1 · calibration %2 · %3</source>
+        <translation>HybridCal %1 · Kalibrierung %2 · %3</translation>
+    </message>
+    <message>
+        <source>Calibration report</source>
+        <translation>Kalibrierbericht</translation>
+    </message>
+    <message>
+        <source>Calibration %1 of “%2”, generated %3</source>
+        <translation>Kalibrierung %1 von „%2“, erstellt %3</translation>
+    </message>
+    <message>
+        <source>Calibration report %1</source>
+        <translation>Kalibrierbericht %1</translation>
+    </message>
+    <message>
+        <source>cannot write the PDF report &apos;%1&apos;: %2</source>
+        <translation>der PDF-Bericht „%1“ kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>cannot make the PDF report &apos;%1&apos;</source>
+        <translation>der PDF-Bericht „%1“ kann nicht erstellt werden</translation>
+    </message>
+    <message>
+        <source>cannot make the PDF report: %1</source>
+        <translation>der PDF-Bericht kann nicht erstellt werden: %1</translation>
+    </message>
+    <message>
+        <source>the PDF report &apos;%1&apos; could not be completed</source>
+        <translation>der PDF-Bericht „%1“ konnte nicht fertiggestellt werden</translation>
+    </message>
+    <message>
+        <source>the PDF report &apos;%1&apos; could not be made (it came out empty)</source>
+        <translation>der PDF-Bericht „%1“ konnte nicht erstellt werden (er ist leer)</translation>
+    </message>
+</context>
+<context>
     <name>hc::ui::CalibrationWizard</name>
     <message>
         <source>Guided calibration</source>
@@ -507,7 +933,7 @@
         <translation>Programm &amp;kompensieren…</translation>
     </message>
     <message>
-        <source>Recompute a part program on the selected calibration's model</source>
+        <source>Recompute a part program on the selected calibration&apos;s model</source>
         <translation>Ein Teileprogramm auf dem Modell der gewählten Kalibrierung neu berechnen</translation>
     </message>
     <message>
@@ -529,6 +955,54 @@
     <message>
         <source>&lt;p&gt;&lt;b&gt;No calibration yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Run Calibration → Guided calibration…: it plans the poses, acquires or imports the session, identifies the errors and stores the calibration here.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch keine Kalibrierung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Starten Sie Kalibrierung → Geführte Kalibrierung…: sie plant die Posen, erfasst oder importiert die Sitzung, identifiziert die Fehler und speichert die Kalibrierung hier.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Export PDF &amp;report…</source>
+        <translation>PDF-&amp;Bericht exportieren…</translation>
+    </message>
+    <message>
+        <source>Write the complete report of the selected calibration as a PDF file</source>
+        <translation>Den vollständigen Bericht der ausgewählten Kalibrierung als PDF-Datei schreiben</translation>
+    </message>
+    <message>
+        <source>calibration-%1-report.pdf</source>
+        <translation>kalibrierung-%1-bericht.pdf</translation>
+    </message>
+    <message>
+        <source>Export PDF report</source>
+        <translation>PDF-Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>PDF-Dateien (*.pdf)</translation>
+    </message>
+    <message>
+        <source>a report is being written already</source>
+        <translation>es wird bereits ein Bericht geschrieben</translation>
+    </message>
+    <message>
+        <source>no database is open</source>
+        <translation>es ist keine Datenbank geöffnet</translation>
+    </message>
+    <message>
+        <source>The report was not written: %1.</source>
+        <translation>Der Bericht wurde nicht geschrieben: %1.</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Bericht geschrieben nach %1</translation>
+    </message>
+    <message>
+        <source>The report was not written: %1</source>
+        <translation>Der Bericht wurde nicht geschrieben: %1</translation>
+    </message>
+    <message>
+        <source>canceled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>Writing the report of calibration %1…</source>
+        <translation>Der Bericht der Kalibrierung %1 wird geschrieben…</translation>
     </message>
 </context>
 <context>
@@ -1780,6 +2254,22 @@
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
         <translation>%1 Posen, alle innerhalb der Hübe und der Handgelenkgrenze (erreichbar). Rang in Stufe 1: %2 von %7. Beobachtbarkeit: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (größer ist besser).</translation>
     </message>
+    <message>
+        <source>Computing the optimal plan…</source>
+        <translation>Optimaler Messplan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Predicting the accuracy after calibration…</source>
+        <translation>Genauigkeit nach der Kalibrierung wird vorhergesagt…</translation>
+    </message>
+    <message>
+        <source>Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): G median %2 µm, 95 % of machines within %3 µm.</source>
+        <translation>Vorhersage nach einer Kalibrierung mit diesem Messplan (Standard-Kreisformtest, Kugelstab ±%1 µm): G Median %2 µm, 95 % der Maschinen innerhalb %3 µm.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No prediction: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::PolarDeviationPlot</name>
@@ -2039,6 +2529,70 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <source>Bar lengths must be positive numbers in mm separated by semicolons.</source>
         <translation>Stablängen müssen positive Zahlen in mm sein, durch Semikolons getrennt.</translation>
     </message>
+    <message>
+        <source>Give five axis letters, for d1 d2 d3 θ4 θ5 (e.g. UVWAB).</source>
+        <translation>Geben Sie fünf Achsbuchstaben für d1 d2 d3 θ4 θ5 an (z. B. UVWAB).</translation>
+    </message>
+    <message>
+        <source>The axis letters must be five different capital letters other than G M F P N S T O.</source>
+        <translation>Die Achsbuchstaben müssen fünf verschiedene Großbuchstaben außer G M F P N S T O sein.</translation>
+    </message>
+    <message>
+        <source>The capture code must be the instrument&apos;s M code, e.g. M100 (not M00, M01, M02 or M30).</source>
+        <translation>Der Auslösecode muss der M-Code des Messgeräts sein, z. B. M100 (nicht M00, M01, M02 oder M30).</translation>
+    </message>
+    <message>
+        <source>The dwell must be between 0 and 3600 s.</source>
+        <translation>Die Verweilzeit muss zwischen 0 und 3600 s liegen.</translation>
+    </message>
+    <message>
+        <source>The feed must be between 0 and 100000 mm/min.</source>
+        <translation>Der Vorschub muss zwischen 0 und 100000 mm/min liegen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Measurement programs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Messprogramme&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Axis letters:</source>
+        <translation>&amp;Achsbuchstaben:</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s addresses of d1 d2 d3 θ4 θ5, e.g. UVWAB</source>
+        <translation>Die Adressen der Steuerung für d1 d2 d3 θ4 θ5, z. B. UVWAB</translation>
+    </message>
+    <message>
+        <source>&amp;Capture code:</source>
+        <translation>A&amp;uslösecode:</translation>
+    </message>
+    <message>
+        <source>The M code that makes the ball-bar record a pose, e.g. M100</source>
+        <translation>Der M-Code, mit dem der Kugelstab eine Pose aufzeichnet, z. B. M100</translation>
+    </message>
+    <message>
+        <source>Dwell at each pose:</source>
+        <translation>Verweilzeit je Pose:</translation>
+    </message>
+    <message>
+        <source>G04 at each pose before the capture</source>
+        <translation>G04 in jeder Pose vor der Aufzeichnung</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Transit feed:</source>
+        <translation>Vorschub zwischen Posen:</translation>
+    </message>
+    <message>
+        <source>Tool-tip feed between poses, with the ball-bar attached</source>
+        <translation>Vorschub der Werkzeugspitze zwischen den Posen, mit angesetztem Kugelstab</translation>
+    </message>
+    <message>
+        <source> mm/min</source>
+        <translation> mm/min</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ProfilesPage</name>
@@ -2150,6 +2704,44 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>%1: %2 of %3</source>
         <translation>%1: %2 von %3</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::ReportLayout</name>
+    <message>
+        <source>page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>page %1</source>
+        <translation>Seite %1</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::ReportPlots</name>
+    <message>
+        <source>Measurement (session row)</source>
+        <translation>Messung (Sitzungszeile)</translation>
+    </message>
+    <message>
+        <source>Stage-1 residual (µm)</source>
+        <translation>Residuum Stufe 1 (µm)</translation>
+    </message>
+    <message>
+        <source>bar length</source>
+        <translation>Stablänge</translation>
+    </message>
+    <message>
+        <source>outlier</source>
+        <translation>Ausreißer</translation>
+    </message>
+    <message>
+        <source>Stage-2 residual (µm)</source>
+        <translation>Residuum Stufe 2 (µm)</translation>
+    </message>
+    <message>
+        <source>d%1</source>
+        <translation>d%1</translation>
     </message>
 </context>
 <context>
@@ -2358,6 +2950,18 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>calibration (not stored)</source>
         <translation>Kalibrierung (nicht gespeichert)</translation>
+    </message>
+    <message>
+        <source>Operator: %1; air temperature: %2.</source>
+        <translation>Bediener: %1; Lufttemperatur: %2.</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht erfasst</translation>
+    </message>
+    <message>
+        <source>%1 °C</source>
+        <translation>%1 °C</translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,7 @@
 // and the executable accepts each of them (in both `--opt value` and `--opt=value` form, with
 // values starting with '-') and refuses one that is not in the table.
 
+#include "app/ReportCommand.h"
 #include "app/Snapshot.h"
 #include "cli/Commands.h"
 #include "solver/Planning.h"
@@ -74,6 +75,7 @@ void TestCommandTables::initTestCase()
     QVERIFY2(QFile::exists(test::hybridcalExecutable()), qPrintable(test::hybridcalExecutable()));
     // As main() does: the executable's own command.
     cli::registerCommand(app::snapshotCommand());
+    cli::registerCommand(app::reportCommand());
 }
 
 void TestCommandTables::topLevelHelpListsEveryCommand()

@@ -9,8 +9,14 @@
 #include "ui/RecordBrowser.h"
 #include "ui/compensation/CompensateDialog.h"
 #include "ui/records/RecordFormat.h"
+#include "ui/report/CalibrationReport.h"
+
+#include "core/CalibrationReportData.h"
 
 #include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QStandardPaths>
 #include <QMessageBox>
 #include <QTableView>
 #include <QTextBrowser>
@@ -60,16 +66,27 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     m_compensate->setToolTip(tr("Recompute a part program on the selected calibration's model"));
     m_compensate->setEnabled(false);
     connect(m_compensate, &QAction::triggered, this, &CalibrationsPage::compensateSelected);
+    m_report = new QAction(tr("Export PDF &report…"), this);
+    m_report->setObjectName(u"calibrationReportAction"_s);
+    m_report->setToolTip(tr("Write the complete report of the selected calibration as a PDF file"));
+    m_report->setEnabled(false);
+    connect(m_report, &QAction::triggered, this, &CalibrationsPage::exportReportSelected);
     auto* tools = new QToolBar(this);
     tools->setObjectName(u"calibrationsToolBar"_s);
     tools->addAction(m_compensate);
+    tools->addAction(m_report);
     m_browser->table()->addAction(m_compensate);
+    m_browser->table()->addAction(m_report);
     m_browser->table()->setContextMenuPolicy(Qt::ActionsContextMenu);
     layout->addWidget(tools);
     layout->addWidget(m_browser);
     connect(m_browser, &RecordBrowser::currentRowChanged, this, &CalibrationsPage::showDetail);
     connect(m_browser, &RecordBrowser::currentRowChanged, this,
-            [this](int row) { m_compensate->setEnabled(m_db && row >= 0 && row < m_model->rowCount()); });
+            [this](int row) {
+                const bool selected = m_db && row >= 0 && row < m_model->rowCount();
+                m_compensate->setEnabled(selected);
+                m_report->setEnabled(selected && !m_location.isEmpty() && !m_reportJob);
+            });
 }
 
 std::expected<CompensationSource, QString> CalibrationsPage::compensationSource(int row) const
@@ -102,6 +119,50 @@ void CalibrationsPage::compensateSelected()
     auto* dialog = new CompensateDialog(std::move(*source), this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->open();
+}
+
+void CalibrationsPage::exportReportSelected()
+{
+    const int row = m_browser->currentSourceRow();
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return;
+    const qint64 id = m_model->record(row).id;
+    const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    const QString suggested = QDir(docs).filePath(tr("calibration-%1-report.pdf").arg(id));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export PDF report"), suggested, tr("PDF files (*.pdf)"));
+    if (!path.isEmpty())
+        exportReport(id, path);
+}
+
+void CalibrationsPage::exportReport(qint64 id, const QString& path)
+{
+    if (m_location.isEmpty() || m_reportJob) {
+        const QString why = m_reportJob ? tr("a report is being written already") : tr("no database is open");
+        emit statusMessage(tr("The report was not written: %1.").arg(why));
+        emit reportFinished(path, why);
+        return;
+    }
+    auto* job = core::makeCalibrationReportJob({m_location, id}, this);
+    m_reportJob = job;
+    m_report->setEnabled(false);
+    auto done = [this, job, path](const QString& error) {
+        job->deleteLater();
+        m_reportJob = nullptr;
+        const int row = m_browser->currentSourceRow();
+        m_report->setEnabled(m_db && row >= 0 && row < m_model->rowCount());
+        emit statusMessage(error.isEmpty() ? tr("Report written to %1").arg(QDir::toNativeSeparators(path))
+                                           : tr("The report was not written: %1").arg(error));
+        emit reportFinished(path, error);
+    };
+    connect(job, &core::JobBase::succeeded, this, [job, path, done]() {
+        // The pages are drawn here, on the UI thread: the plots are widgets.
+        const auto written = writeCalibrationReportPdf(path, *job->result());
+        done(written ? QString() : written.error());
+    });
+    connect(job, &core::JobBase::failed, this, [done](const QString& message) { done(message); });
+    connect(job, &core::JobBase::canceled, this, [done]() { done(tr("canceled")); });
+    emit statusMessage(tr("Writing the report of calibration %1…").arg(id));
+    job->start();
 }
 
 std::expected<void, QString> CalibrationsPage::reload()

@@ -28,8 +28,13 @@ class CalibrationsPage final : public QWidget {
 public:
     explicit CalibrationsPage(QWidget* parent = nullptr);
 
-    /// The database the page reads (not owned; null: none open).
-    void setDatabase(storage::Database* database) { m_db = database; }
+    /// The database the page reads (not owned; null: none open) and where it is, for the jobs
+    /// that read it on their own connection (the PDF report).
+    void setDatabase(storage::Database* database, const QString& location = {})
+    {
+        m_db = database;
+        m_location = location;
+    }
     std::expected<void, QString> reload();
 
     CalibrationTableModel* model() const { return m_model; }
@@ -37,6 +42,8 @@ public:
     QTextBrowser* detail() const { return m_detail; }
     /// "Compensate a program…" for the selected calibration (toolbar and the table's context menu).
     QAction* compensateAction() const { return m_compensate; }
+    /// "Export PDF report…" for the selected calibration (toolbar, context menu, File menu).
+    QAction* reportAction() const { return m_report; }
 
     /// The model of a listed calibration: its profile's geometry and the estimates, and the
     /// prototype's true errors when its session was simulated.
@@ -44,8 +51,20 @@ public:
     /// Open the compensation dialog for the selected calibration.
     void compensateSelected();
 
+    /// Ask where, then write the complete PDF report of the selected calibration.
+    void exportReportSelected();
+    /// Write the report of calibration `id` to `path`: the records are read by a job (the window
+    /// stays responsive), the pages drawn when they are in. The outcome goes to statusMessage and
+    /// reportFinished.
+    void exportReport(qint64 id, const QString& path);
+
     /// One sentence on a calibration: its session, ranks of the two stages and residuals.
     static QString summary(const storage::CalibrationRecord& calibration);
+
+signals:
+    void statusMessage(const QString& text);
+    /// A report export ended: `error` is empty when the file was written.
+    void reportFinished(const QString& path, const QString& error);
 
 private:
     void showDetail(int row);
@@ -55,6 +74,9 @@ private:
     QTextBrowser* m_detail = nullptr;
     RecordBrowser* m_browser = nullptr;
     QAction* m_compensate = nullptr;
+    QAction* m_report = nullptr;
+    QString m_location;
+    QObject* m_reportJob = nullptr; ///< the running report job, if any
 };
 
 } // namespace hc::ui

@@ -225,7 +225,17 @@ QString SavePage::summaryText(const CalibrationState& s)
     const auto& a = s.summary->stage1;
     const auto& b = s.summary->stage2;
     const Eigen::Vector3d centre = s.session ? s.session->centre : s.centre;
-    return tr("Session of %1 poses on “%2”, centre (%3, %4, %5) mm, bar %6 mm. Stage 1: rank %7 of %8, residual %9 µm RMS. "
+    // The findings beyond the stages' ranks and residuals, which the sentence already gives
+    // (summaryMessage would repeat them: the summary was printed twice).
+    QStringList findings;
+    for (const auto& f : s.summary->findings)
+        if (f.kind != solver::Finding::Kind::Summary)
+            findings << findingText(f, *s.summary);
+    // Everything the operator entered on the set-up page.
+    const QString entered = tr("Operator: %1; air temperature: %2.")
+                                .arg(s.operatorName.isEmpty() ? tr("not recorded") : s.operatorName,
+                                     s.temperatureC ? tr("%1 °C").arg(formatNumber(*s.temperatureC, 1)) : tr("not recorded"));
+    return entered + u' ' + tr("Session of %1 poses on “%2”, centre (%3, %4, %5) mm, bar %6 mm. Stage 1: rank %7 of %8, residual %9 µm RMS. "
               "Stage 2: rank %10 of %11, residual %12 µm RMS. %13")
         .arg(s.session ? int(s.session->measurements.size()) : 0)
         .arg(s.profile.name)
@@ -236,7 +246,7 @@ QString SavePage::summaryText(const CalibrationState& s)
         .arg(b.rank)
         .arg(b.parameters)
         .arg(formatNumber(b.residualRmsUm, 3))
-        .arg(summaryMessage(*s.summary));
+        .arg(findings.isEmpty() ? QString() : findings.join(u"; "_s) + u'.');
 }
 
 } // namespace hc::ui
