@@ -7,6 +7,7 @@
 
 #include "core/CalibrationReportData.h"
 #include "storage/AtomicFile.h"
+#include "storage/CalibrationRepository.h"
 #include "storage/Database.h"
 #include "ui/Language.h"
 #include "ui/report/CalibrationReport.h"
@@ -39,9 +40,16 @@ cli::CommandResult runReport(const cli::Arguments& args)
     auto db = cli::openDatabase(args, core::DatabaseCreation::MustExist);
     if (!db)
         return std::unexpected(db.error());
+    // The one exit-code rule of the storage commands: 2 for an id the user can correct, 1 when
+    // the database itself failed.
+    if (const auto known = storage::CalibrationRepository(*db).get(id); !known) {
+        if (known.error().code == storage::StorageError::Code::NotFound)
+            return std::unexpected(cli::CommandError{u"unknown calibration id %1 (hybridcal sessions lists each session's latest calibration)"_s.arg(id)});
+        return std::unexpected(cli::storageFailure(known.error()));
+    }
     auto data = core::loadCalibrationReportData(*db, id);
     if (!data)
-        return std::unexpected(cli::CommandError{data.error()});
+        return std::unexpected(cli::CommandError{data.error(), 1});
     // The window's language, as the workstation chooses it (Settings, else the system's locale).
     const QString language = args.value(u"language"_s);
     ui::installTranslations(*QCoreApplication::instance(), language == u"system" ? QString() : language);

@@ -172,7 +172,7 @@ private slots:
         QCOMPARE(unknown.exitCode, 2);
         QVERIFY2(unknown.err.contains(u"unknown calibration id 999"_s), qPrintable(unknown.err));
         // One line (the offscreen platform may say something about itself first, as for snapshot).
-        QCOMPARE(unknown.err.trimmed().section(u'\n', -1), u"hybridcal report: unknown calibration id 999"_s);
+        QVERIFY2(unknown.err.trimmed().section(u'\n', -1).startsWith(u"hybridcal report: unknown calibration id 999"_s), qPrintable(unknown.err));
         QCOMPARE(unknown.err.count(u"hybridcal report:"_s), 1);
         QCOMPARE(readAll(existing), QByteArray("an older report"));
         QVERIFY(unknown.out.isEmpty());
