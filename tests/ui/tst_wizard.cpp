@@ -435,11 +435,20 @@ private slots:
         CalibrationWizard wizard(*profiles, nullptr);
         wizard.show();
         toSolved(wizard);
+        // What the operator entered on the set-up page goes into the summary (and the PDF).
+        wizard.state().operatorName = u"C. Save"_s;
+        wizard.state().temperatureC = 19.5;
         wizard.next();
         wizard.next();
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
         wizard.next();
         auto* page = wizard.currentPage();
+        {
+            // The summary once: the stages' ranks are not repeated by the solver's own summary.
+            const QString toSave = page->findChild<QLabel*>(u"saveStatus"_s)->text();
+            QCOMPARE(toSave.count(u"rank"_s), 2);
+            QVERIFY2(toSave.contains(u"C. Save"_s) && toSave.contains(u"19.5 °C"_s), qPrintable(toSave));
+        }
         page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"nodb.json"_s));
         page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"nodb.pdf"_s));
         QVERIFY(page->validatePage());
