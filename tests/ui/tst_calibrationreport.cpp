@@ -4,15 +4,19 @@
 
 #include "tests/ProcessRunner.h"
 
+#include "core/CalibrationReportData.h"
+#include "storage/Database.h"
 #include "ui/MainWindow.h"
 #include "ui/RecordBrowser.h"
 #include "ui/records/CalibrationsPage.h"
+#include "ui/report/CalibrationReport.h"
 
 #include <QAction>
 #include <QFile>
 #include <QMenu>
 #include <QMenuBar>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -44,6 +48,56 @@ private slots:
         auto calibrated = runProcess({u"calibrate"_s, u"--session"_s, QString::number(imported.json().value(u"session_id"_s).toInteger()),
                                       u"--db"_s, m_db});
         QVERIFY2(calibrated.exitCode == 0, qPrintable(calibrated.err));
+    }
+
+    /// With acceptance limits on the profile, each test of the report gets its verdict (solver::judge).
+    void verdictsAgainstTheProfilesLimits()
+    {
+        const QString db = m_dir.filePath(u"verdicts.sqlite"_s);
+        const QString session = m_dir.filePath(u"v.csv"_s), truth = m_dir.filePath(u"truth.json"_s), model = m_dir.filePath(u"model.json"_s);
+        const QString profile = u"Paper prototype (Table 3)"_s;
+        QCOMPARE(runProcess({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--seed"_s, u"3"_s, u"--out"_s, session, u"--truth-out"_s, truth}).exitCode, 0);
+        auto imported = runProcess({u"import"_s, session, u"--profile"_s, profile, u"--db"_s, db});
+        QVERIFY2(imported.exitCode == 0, qPrintable(imported.err));
+        QCOMPARE(runProcess({u"circle"_s, u"--truth"_s, truth, u"--out"_s, m_dir.filePath(u"b.csv"_s)}).exitCode, 0);
+        auto before = runProcess({u"import-trace"_s, m_dir.filePath(u"b.csv"_s), u"--profile"_s, profile, u"--label"_s, u"before"_s, u"--db"_s, db});
+        QVERIFY2(before.exitCode == 0, qPrintable(before.err));
+        QTest::qWait(1100);
+        auto calibrated = runProcess({u"calibrate"_s, u"--session"_s, QString::number(imported.json().value(u"session_id"_s).toInteger()),
+                                      u"--out"_s, model, u"--db"_s, db});
+        QVERIFY2(calibrated.exitCode == 0, qPrintable(calibrated.err));
+        const qint64 id = calibrated.json().value(u"calibration_id"_s).toInteger();
+        QCOMPARE(runProcess({u"circle"_s, u"--truth"_s, truth, u"--model"_s, model, u"--out"_s, m_dir.filePath(u"a.csv"_s)}).exitCode, 0);
+        auto after = runProcess({u"import-trace"_s, m_dir.filePath(u"a.csv"_s), u"--profile"_s, profile, u"--label"_s, u"after"_s,
+                                 u"--calibration"_s, QString::number(id), u"--db"_s, db});
+        QVERIFY2(after.exitCode == 0, qPrintable(after.err));
+        const double gBefore = before.json().value(u"G_um"_s).toDouble(), gAfter = after.json().value(u"G_um"_s).toDouble();
+        QVERIFY2(gAfter < gBefore / 2, qPrintable(u"%1 %2"_s.arg(gBefore).arg(gAfter)));
+
+        auto opened = hc::storage::Database::open(db);
+        QVERIFY(opened.has_value());
+        auto data = hc::core::loadCalibrationReportData(*opened, id);
+        QVERIFY2(data.has_value(), qPrintable(data ? QString() : data.error()));
+        QVERIFY(data->before.has_value());
+        QCOMPARE(data->after.size(), 1);
+        // A G limit between the two: the test before fails it, the one after passes.
+        data->profile.tolerances.G_um = (gBefore + gAfter) / 2;
+        const QString pdf = m_dir.filePath(u"verdicts.pdf"_s);
+        auto written = hc::ui::writeCalibrationReportPdf(pdf, *data);
+        QVERIFY2(written.has_value(), qPrintable(written ? QString() : written.error()));
+        QVERIFY(*written > 2);
+        if (QStandardPaths::findExecutable(u"pdftotext"_s).isEmpty())
+            QSKIP("pdftotext (poppler-utils) is not installed");
+        QProcess p;
+        p.start(u"pdftotext"_s, {u"-layout"_s, pdf, u"-"_s});
+        QVERIFY(p.waitForFinished(60000));
+        const QString text = QString::fromUtf8(p.readAllStandardOutput());
+        QVERIFY(!text.contains(u"No acceptance limits set"_s));
+        const QString verdicts = text.section(u"Tolerance verdicts"_s, 1).section(u"Compensation"_s, 0, 0);
+        QVERIFY2(QRegularExpression(u"before\\s+G\\s.*FAIL"_s).match(verdicts).hasMatch(), qPrintable(verdicts));
+        QVERIFY2(QRegularExpression(u"after\\s+G\\s.*pass"_s).match(verdicts).hasMatch(), qPrintable(verdicts));
+        QVERIFY2(QRegularExpression(u"before\\s+overall.*FAIL"_s).match(verdicts).hasMatch(), qPrintable(verdicts));
+        QVERIFY2(QRegularExpression(u"after\\s+overall.*pass"_s).match(verdicts).hasMatch(), qPrintable(verdicts));
     }
 
     void exportRunsAsAJob()
