@@ -870,6 +870,10 @@
         <source>the PDF report &apos;%1&apos; could not be made (it came out empty)</source>
         <translation>der PDF-Bericht „%1“ konnte nicht erstellt werden (er ist leer)</translation>
     </message>
+    <message>
+        <source>arcsec</source>
+        <translation>Bogensekunden</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationWizard</name>

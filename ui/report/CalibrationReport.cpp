@@ -322,6 +322,17 @@ QString figureWords(const std::string& figure)
     return f;
 }
 
+/// The unit of a judged figure: lag in ms, an angular axis's backlash in arcsec, else µm.
+QString figureUnit(const std::string& figure)
+{
+    const QString f = QString::fromStdString(figure);
+    if (f.startsWith(u"lag of "_s))
+        return u"ms"_s;
+    if (f.startsWith(u"backlash of θ"_s))
+        return ReportText::tr("arcsec");
+    return u"µm"_s;
+}
+
 void circularSection(ReportLayout& out, const Content& c)
 {
     out.heading(ReportText::tr("Circular tests (ISO 230-4)"), 120);
@@ -399,8 +410,10 @@ void circularSection(ReportLayout& out, const Content& c)
     for (const auto& e : c.tests) {
         const solver::TestVerdict verdict = solver::judge(limits, e.analysis, e.diagnostics ? &*e.diagnostics : nullptr);
         for (const auto& fv : verdict.figures) {
-            v.rows.append({e.record.label, figureWords(fv.figure), fv.value ? number(*fv.value, 2) : ReportText::tr("—"), number(fv.limit, 2),
-                           fv.margin ? number(*fv.margin, 2) : ReportText::tr("—"),
+            const QString unit = figureUnit(fv.figure);
+            auto withUnit = [&unit](double v) { return u"%1 %2"_s.arg(number(v, 2), unit); };
+            v.rows.append({e.record.label, figureWords(fv.figure), fv.value ? withUnit(*fv.value) : ReportText::tr("—"), withUnit(fv.limit),
+                           fv.margin ? withUnit(*fv.margin) : ReportText::tr("—"),
                            fv.reason.empty() ? verdictWord(fv.state) : u"%1 (%2)"_s.arg(verdictWord(fv.state), QString::fromStdString(fv.reason))});
             v.marked.append(fv.state == solver::VerdictState::Fail);
         }
