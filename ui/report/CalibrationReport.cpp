@@ -427,8 +427,9 @@ void circularSection(ReportLayout& out, const Content& c)
 void compensationSection(ReportLayout& out, const Content& c)
 {
     out.heading(ReportText::tr("Compensation"));
-    const QString exported = note(c.data->session, u"compensation"_s);
-    out.facts({{ReportText::tr("Compensation exported"), exported.isEmpty() ? notRecorded() : exported},
+    // The records keep no export of the compensation yet (the calibration's states are added
+    // by the resumable-work part of issue 12): say so rather than guess.
+    out.facts({{ReportText::tr("Compensation exported"), notRecorded()},
                {ReportText::tr("Verified by"), c.data->after.isEmpty() ? ReportText::tr("no circular test yet")
                                                                : ReportText::tr("circular tests after compensation: %1").arg(c.data->after.size())}});
 }
