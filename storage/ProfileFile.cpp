@@ -13,7 +13,10 @@
 #include <QJsonObject>
 #include <QJsonParseError>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -68,7 +71,92 @@ struct Reader {
     }
 };
 
+constexpr double kMaxLimit = 1e6;
+
+const QString kBacklash = u"backlash"_s;
+const QString kLag = u"lag_ms"_s;
+
+/// The scalar limits of a Tolerances, with their keys.
+std::array<std::pair<QString, std::optional<double> model::Tolerances::*>, 4> scalarLimits()
+{
+    using T = model::Tolerances;
+    return {{{u"G_um"_s, &T::G_um}, {u"G_bidirectional_um"_s, &T::G_bidirectional_um}, {u"H_um"_s, &T::H_um}, {u"cyclic_um"_s, &T::cyclicUm}}};
+}
+
+QJsonValue axisLimits(const std::array<std::optional<double>, 5>& limits)
+{
+    QJsonArray a;
+    for (const auto& l : limits)
+        a.append(l ? QJsonValue(*l) : QJsonValue(QJsonValue::Null));
+    return a;
+}
+
+bool anySet(const std::array<std::optional<double>, 5>& limits)
+{
+    return std::any_of(limits.begin(), limits.end(), [](const std::optional<double>& l) { return l.has_value(); });
+}
+
 } // namespace
+
+QJsonObject tolerancesJson(const model::Tolerances& t)
+{
+    QJsonObject o;
+    for (const auto& [key, member] : scalarLimits())
+        if (const auto& l = t.*member)
+            o.insert(key, *l);
+    if (anySet(t.backlash))
+        o.insert(kBacklash, axisLimits(t.backlash));
+    if (anySet(t.lagMs))
+        o.insert(kLag, axisLimits(t.lagMs));
+    return o;
+}
+
+std::expected<model::Tolerances, QString> tolerancesFromJson(const QJsonValue& value)
+{
+    if (!value.isObject())
+        return std::unexpected(u"'tolerances' must be an object"_s);
+    const QJsonObject o = value.toObject();
+    QStringList keys;
+    for (const auto& [key, member] : scalarLimits())
+        keys << key;
+    keys << kBacklash << kLag;
+    for (auto it = o.begin(); it != o.end(); ++it)
+        if (!keys.contains(it.key()))
+            return std::unexpected(u"unknown key '%1' in tolerances (expected %2)"_s.arg(displayText(it.key()), keys.join(u", "_s)));
+    const auto limit = [](const QJsonValue& v, const QString& field) -> std::expected<double, QString> {
+        const double x = v.toDouble();
+        if (!v.isDouble() || !std::isfinite(x) || !(x > 0) || x > kMaxLimit)
+            return std::unexpected(u"%1 in tolerances must be a positive number up to %2"_s.arg(field).arg(kMaxLimit));
+        return x;
+    };
+    model::Tolerances t;
+    for (const auto& [key, member] : scalarLimits())
+        if (o.contains(key)) {
+            const auto x = limit(o.value(key), u"'%1'"_s.arg(key));
+            if (!x)
+                return std::unexpected(x.error());
+            t.*member = *x;
+        }
+    for (const auto& [key, limits] : {std::pair{kBacklash, &t.backlash}, std::pair{kLag, &t.lagMs}}) {
+        if (!o.contains(key))
+            continue;
+        const QJsonValue v = o.value(key);
+        if (!v.isArray() || v.toArray().size() != 5)
+            return std::unexpected(u"'%1' in tolerances must be a list of five limits (d1 d2 d3 θ4 θ5), null for no limit"_s.arg(key));
+        const QJsonArray a = v.toArray();
+        for (qsizetype i = 0; i < 5; ++i) {
+            if (a.at(i).isNull())
+                continue;
+            const auto x = limit(a.at(i), u"'%1' entry %2"_s.arg(key).arg(i + 1));
+            if (!x)
+                return std::unexpected(x.error());
+            (*limits)[static_cast<std::size_t>(i)] = *x;
+        }
+    }
+    if (const std::string why = t.validate(); !why.empty())
+        return std::unexpected(QString::fromStdString(why));
+    return t;
+}
 
 QString ProgramSettings::problem() const
 {
@@ -107,7 +195,8 @@ std::expected<MachineProfile, FileError> parseProfile(const QByteArray& bytes, c
     Reader r{fileName, {}};
     if (root.value(u"format"_s).toString() != QLatin1String(kProfileFormat))
         return std::unexpected(FileError{fileName, 0, 0, u"not a profile file: 'format' must be \"%1\""_s.arg(QLatin1String(kProfileFormat))});
-    r.onlyKeys(root, {}, {u"format"_s, u"name"_s, u"geometry_mm"_s, u"wrist_limit_deg"_s, u"ballbar"_s, u"program"_s, u"notes"_s});
+    r.onlyKeys(root, {}, {u"format"_s, u"name"_s, u"geometry_mm"_s, u"wrist_limit_deg"_s, u"ballbar"_s, u"program"_s,
+                             u"screw_pitch_mm"_s, u"tolerances"_s, u"notes"_s});
 
     MachineProfile p;
     p.name = r.text(root, u"name"_s, true).trimmed();
@@ -166,6 +255,15 @@ std::expected<MachineProfile, FileError> parseProfile(const QByteArray& bytes, c
         if (const QString why = p.program.problem(); !why.isEmpty())
             r.fail(u"'program': %1"_s.arg(why));
     }
+    // The screw pitch and the limits (optional: older files keep the default pitch and no limit).
+    if (root.contains(u"screw_pitch_mm"_s))
+        p.screwPitchMm = r.positive(root, u"screw_pitch_mm"_s, {}, kMaxScrewPitchMm);
+    if (root.contains(u"tolerances"_s)) {
+        if (auto t = tolerancesFromJson(root.value(u"tolerances"_s)))
+            p.tolerances = *t;
+        else
+            r.fail(t.error());
+    }
     p.notes = r.text(root, u"notes"_s, false);
     if (r.error)
         return std::unexpected(*r.error);
@@ -200,6 +298,8 @@ QByteArray formatProfile(const MachineProfile& p)
                                    {u"nominal_lengths_mm"_s, lengths}}},
         {u"program"_s, QJsonObject{{u"axis_letters"_s, p.program.axisLetters}, {u"capture_code"_s, p.program.captureCode},
                                    {u"dwell_s"_s, p.program.dwellSeconds}, {u"feed_mm_per_min"_s, p.program.feedMmPerMin}}},
+        {u"screw_pitch_mm"_s, p.screwPitchMm},
+        {u"tolerances"_s, tolerancesJson(p.tolerances)},
         {u"notes"_s, p.notes},
     };
     return QJsonDocument(root).toJson(QJsonDocument::Indented);

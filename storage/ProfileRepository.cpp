@@ -2,8 +2,11 @@
 
 #include "storage/Database.h"
 #include "storage/DisplayText.h"
+#include "storage/ProfileFile.h"
 #include "storage/SqlValues.h"
 
+#include <QJsonDocument>
+#include <QJsonParseError>
 #include <QSqlRecord>
 
 using namespace Qt::Literals::StringLiterals;
@@ -14,7 +17,12 @@ namespace {
 
 const QString kColumns = u"id, name, ra_mm, rb_mm, l0_mm, l1_mm, l2_mm, d0_mm, stroke_mm, wrist_limit_deg, "
                          "ballbar_model, ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated, "
-                         "program_axis_letters, program_capture_code, program_dwell_s, program_feed_mm_per_min"_s;
+                         "program_axis_letters, program_capture_code, program_dwell_s, program_feed_mm_per_min, tolerances, screw_pitch_mm"_s;
+
+QString tolerancesText(const model::Tolerances& t)
+{
+    return QString::fromUtf8(QJsonDocument(tolerancesJson(t)).toJson(QJsonDocument::Compact));
+}
 
 std::expected<MachineProfile, StorageError> profileFrom(const QSqlQuery& q)
 {
@@ -48,6 +56,22 @@ std::expected<MachineProfile, StorageError> profileFrom(const QSqlQuery& q)
         return std::unexpected(StorageError{StorageError::Code::Sql,
                                             u"machine profile %1 is damaged: its program settings: %2; edit the profile or restore a backup"_s.arg(p.id).arg(why),
                                             std::nullopt});
+    const auto damaged = [&](const QString& what) {
+        return std::unexpected(StorageError{StorageError::Code::Sql,
+                                            u"machine profile %1 is damaged: %2; edit the profile or restore a backup"_s.arg(p.id).arg(what),
+                                            std::nullopt});
+    };
+    QJsonParseError parseError;
+    const QJsonDocument limits = QJsonDocument::fromJson(q.value(20).toString().toUtf8(), &parseError);
+    if (parseError.error != QJsonParseError::NoError)
+        return damaged(u"its tolerances are not JSON (%1)"_s.arg(parseError.errorString()));
+    const auto tolerances = tolerancesFromJson(limits.isObject() ? QJsonValue(limits.object()) : QJsonValue());
+    if (!tolerances)
+        return damaged(u"its tolerances: %1"_s.arg(tolerances.error()));
+    p.tolerances = *tolerances;
+    p.screwPitchMm = q.value(21).toDouble();
+    if (!(p.screwPitchMm > 0 && p.screwPitchMm <= kMaxScrewPitchMm))
+        return damaged(u"its screw pitch is %1 mm"_s.arg(p.screwPitchMm));
     return p;
 }
 
@@ -64,6 +88,12 @@ std::expected<void, StorageError> validate(const MachineProfile& p)
                                                 std::nullopt});
     if (const QString why = p.program.problem(); !why.isEmpty())
         return std::unexpected(StorageError{Code::InvalidInput, u"profile '%1': %2"_s.arg(p.name, why), std::nullopt});
+    if (!(p.screwPitchMm > 0 && p.screwPitchMm <= kMaxScrewPitchMm))
+        return std::unexpected(StorageError{Code::InvalidInput,
+                                            u"profile '%1': the screw pitch must be in (0, %2] mm (got %3)"_s.arg(p.name).arg(kMaxScrewPitchMm).arg(p.screwPitchMm),
+                                            std::nullopt});
+    if (const std::string why = p.tolerances.validate(); !why.empty())
+        return std::unexpected(StorageError{Code::InvalidInput, u"profile '%1': %2"_s.arg(p.name, QString::fromStdString(why)), std::nullopt});
     for (const double l : p.ballbar.nominalLengthsMm)
         if (!(l > 0) || l > 1e9)
             return std::unexpected(StorageError{Code::InvalidInput,
@@ -133,12 +163,13 @@ std::expected<qint64, StorageError> ProfileRepository::add(const MachineProfile&
         return m_db.insert(
             u"INSERT INTO profiles (name, ra_mm, rb_mm, l0_mm, l1_mm, l2_mm, d0_mm, stroke_mm, wrist_limit_deg, "
             "ballbar_model, ballbar_accuracy_um, ballbar_lengths_mm, notes, created, updated, "
-            "program_axis_letters, program_capture_code, program_dwell_s, program_feed_mm_per_min) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+            "program_axis_letters, program_capture_code, program_dwell_s, program_feed_mm_per_min, tolerances, screw_pitch_mm) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
             {sql::text(p.name), p.geometry.ra, p.geometry.rb, p.geometry.L0, p.geometry.L1, p.geometry.L2, p.geometry.d0,
              p.geometry.stroke, p.geometry.wristLimitDeg, sql::text(p.ballbar.model), p.ballbar.accuracyUm,
              sql::numberList(p.ballbar.nominalLengthsMm), sql::text(p.notes), created, now, sql::text(p.program.axisLetters),
-             sql::text(p.program.captureCode), p.program.dwellSeconds, p.program.feedMmPerMin});
+             sql::text(p.program.captureCode), p.program.dwellSeconds, p.program.feedMmPerMin, tolerancesText(p.tolerances),
+             p.screwPitchMm});
     });
     if (!id && id.error().code == StorageError::Code::Conflict)
         return std::unexpected(StorageError{StorageError::Code::Conflict,
@@ -154,12 +185,12 @@ std::expected<void, StorageError> ProfileRepository::update(const MachineProfile
         auto q = m_db.run(u"UPDATE profiles SET name = ?, ra_mm = ?, rb_mm = ?, l0_mm = ?, l1_mm = ?, l2_mm = ?, d0_mm = ?, "
                           "stroke_mm = ?, wrist_limit_deg = ?, ballbar_model = ?, ballbar_accuracy_um = ?, "
                           "ballbar_lengths_mm = ?, notes = ?, updated = ?, program_axis_letters = ?, program_capture_code = ?, "
-                          "program_dwell_s = ?, program_feed_mm_per_min = ? WHERE id = ?"_s,
+                          "program_dwell_s = ?, program_feed_mm_per_min = ?, tolerances = ?, screw_pitch_mm = ? WHERE id = ?"_s,
                           {sql::text(p.name), p.geometry.ra, p.geometry.rb, p.geometry.L0, p.geometry.L1, p.geometry.L2,
                            p.geometry.d0, p.geometry.stroke, p.geometry.wristLimitDeg, sql::text(p.ballbar.model),
                            p.ballbar.accuracyUm, sql::numberList(p.ballbar.nominalLengthsMm), sql::text(p.notes), sql::now(),
                            sql::text(p.program.axisLetters), sql::text(p.program.captureCode), p.program.dwellSeconds,
-                           p.program.feedMmPerMin, p.id});
+                           p.program.feedMmPerMin, tolerancesText(p.tolerances), p.screwPitchMm, p.id});
         if (!q)
             return std::unexpected(q.error());
         if (q->numRowsAffected() != 1)

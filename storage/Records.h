@@ -44,6 +44,11 @@ struct ProgramSettings {
     model::AxisLetters letters() const;
 };
 
+/// The actuator screw pitch `diagnose` assumes without a profile's (diagnostics.md §2).
+inline constexpr double kDefaultScrewPitchMm = 10.0;
+/// The largest pitch a profile, a file or `--pitch-mm` takes (mm).
+inline constexpr double kMaxScrewPitchMm = 1000.0;
+
 struct MachineProfile {
     qint64 id = 0;                 ///< 0 = not stored yet
     QString name;                  ///< unique
@@ -51,6 +56,8 @@ struct MachineProfile {
     BallbarInstrument ballbar;
     ProgramSettings program;
     model::Tolerances tolerances;  ///< acceptance limits of the circular test; empty = no verdict
+    /// P of the cyclic screw error (diagnostics.md §2): the pitch of the actuators' screws (mm).
+    double screwPitchMm = kDefaultScrewPitchMm;
     QString notes;
     QDateTime created, updated;    ///< UTC
 };

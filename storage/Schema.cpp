@@ -206,6 +206,18 @@ std::expected<void, StorageError> migrateTo7(Database& db)
     });
 }
 
+std::expected<void, StorageError> migrateTo8(Database& db)
+{
+    // The circular test's acceptance limits of a machine profile (issue 11, "Tolerances") as the
+    // JSON object of the profile file (ProfileFile.h, tolerancesJson), and the actuator screw
+    // pitch of the cyclic error (diagnostics.md §2). Existing profiles set no limit ({}: no
+    // verdict) and keep the pitch `diagnose` assumed for them (10 mm).
+    return runAll(db, {
+        u"ALTER TABLE profiles ADD COLUMN tolerances TEXT NOT NULL DEFAULT '{}'"_s,
+        u"ALTER TABLE profiles ADD COLUMN screw_pitch_mm DOUBLE PRECISION NOT NULL DEFAULT 10"_s,
+    });
+}
+
 } // namespace
 
 std::expected<void, StorageError> applyMigration(Database& db, int version)
@@ -218,6 +230,7 @@ std::expected<void, StorageError> applyMigration(Database& db, int version)
     case 5: return migrateTo5(db);
     case 6: return migrateTo6(db);
     case 7: return migrateTo7(db);
+    case 8: return migrateTo8(db);
     default:
         return std::unexpected(StorageError{StorageError::Code::Sql, u"no migration to schema version %1"_s.arg(version)});
     }

@@ -139,6 +139,8 @@ void verifyV1Data(Database& db)
     QCOMPARE(profile->geometry.stroke, 750.0);
     QCOMPARE(profile->geometry.wristLimitDeg, 85.0);
     QCOMPARE(profile->program, ProgramSettings{}); // version 6: the spec's program defaults
+    QVERIFY(profile->tolerances.empty());           // version 8: no limit, no verdict
+    QCOMPARE(profile->screwPitchMm, kDefaultScrewPitchMm); // and the pitch diagnose assumed
     QCOMPARE(profile->ballbar.model, u"QC20-W"_s);
     QCOMPARE(profile->ballbar.nominalLengthsMm, (QList<double>{100, 150}));
     QCOMPARE(profile->created, QDateTime(QDate(2023, 4, 1), QTime(8, 0), Qt::UTC));
@@ -195,6 +197,8 @@ private slots:
     void stepwise();
     void eachStepIsOneTransaction_data() { test::addBackendRows(); }
     void eachStepIsOneTransaction();
+    void tolerancesFromVersion7_data() { test::addBackendRows(); }
+    void tolerancesFromVersion7();
 };
 
 void TestMigrations::initTestCase()
@@ -281,6 +285,13 @@ void TestMigrations::upgradesShippedV1Fixture()
             QCOMPARE(empty->value(1).toInt(), 0);
             QVERIFY(empty->value(2).toInt() > 0);
             empty->finish();
+        }
+        if (target >= 8) {
+            // Version 8 added the profile's limits (none) and screw pitch (the 10 mm diagnose assumed).
+            auto limits = db->run(u"SELECT count(*) FROM profiles WHERE tolerances <> '{}' OR screw_pitch_mm <> 10"_s);
+            QVERIFY(limits && limits->next());
+            QCOMPARE(limits->value(0).toInt(), 0);
+            limits->finish();
         }
         if (target >= 3) {
             auto moved = db->run(u"SELECT count(*) FROM session_notes"_s);
@@ -397,6 +408,53 @@ void TestMigrations::eachStepIsOneTransaction()
     HC_OPEN(db, scratch.location());
     QCOMPARE(*db.schemaVersion(), Database::kSchemaVersion);
     verifyV1Data(db);
+}
+
+
+void TestMigrations::tolerancesFromVersion7()
+{
+    // A version-7 database (its profiles without limits or pitch) upgrades to version 8: the
+    // profiles read back with no limit and the 10 mm pitch, and then keep what a user sets.
+    HC_SCRATCH_DATABASE(scratch);
+    QVERIFY(!Database::expectedTables(7).value(u"profiles"_s).contains(u"tolerances"_s));
+    QVERIFY(Database::expectedTables(8).value(u"profiles"_s).contains(u"tolerances"_s));
+    QVERIFY(Database::expectedTables(8).value(u"profiles"_s).contains(u"screw_pitch_mm"_s));
+    {
+        Database::Options v7;
+        v7.targetVersion = 1;
+        auto db = Database::open(scratch.location(), v7);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QVERIFY(insertV1Data(*db));
+        QVERIFY(db->migrate(7));
+        QCOMPARE(*db->schemaVersion(), 7);
+        QVERIFY(!db->run(u"SELECT tolerances FROM profiles"_s).has_value());
+    }
+    qint64 id = 0;
+    {
+        HC_OPEN(db, scratch.location());
+        QCOMPARE(*db.schemaVersion(), 8);
+        ProfileRepository repo(db);
+        auto profile = repo.findByName(u"Workshop 7 (v1)"_s);
+        QVERIFY2(profile, profile ? "" : qPrintable(profile.error().message));
+        QVERIFY(profile->tolerances.empty());
+        QCOMPARE(profile->screwPitchMm, 10.0);
+        QCOMPARE(profile->geometry.ra, 600.5); // nothing else changed
+        id = profile->id;
+        profile->tolerances.G_bidirectional_um = 9.5;
+        profile->tolerances.backlash = {1.0, 1.0, 1.0, std::nullopt, 20.0};
+        profile->screwPitchMm = 4;
+        QVERIFY(repo.update(*profile));
+    }
+    HC_OPEN(db, scratch.location());
+    const auto back = ProfileRepository(db).get(id);
+    QVERIFY2(back, back ? "" : qPrintable(back.error().message));
+    QCOMPARE(back->tolerances.G_bidirectional_um, std::optional(9.5));
+    QCOMPARE(back->tolerances.backlash[4], std::optional(20.0));
+    QVERIFY(!back->tolerances.backlash[3] && !back->tolerances.G_um);
+    QCOMPARE(back->screwPitchMm, 4.0);
+    QCOMPARE(back->ballbar.model, u"QC20-W"_s);
+    const auto prototype = ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName));
+    QVERIFY(prototype && prototype->tolerances.empty()); // the other profile keeps no limit
 }
 
 QTEST_GUILESS_MAIN(TestMigrations)

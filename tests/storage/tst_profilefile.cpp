@@ -3,6 +3,7 @@
 #include "storage/ProfileFile.h"
 #include "storage/Schema.h"
 
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -65,6 +66,73 @@ private slots:
         QVERIFY(refusal(R"({"feed_mm_per_min": 0})").contains(u"feed_mm_per_min"_s));
         QVERIFY(refusal(R"({"spindle": 1})").contains(u"unknown key 'spindle' in program"_s));
         QVERIFY(refusal(R"([1])").contains(u"'program' must be an object"_s));
+    }
+
+    void tolerancesAndPitch()
+    {
+        MachineProfile p = *defaultMachineProfile();
+        QVERIFY(p.tolerances.empty());
+        QCOMPARE(p.screwPitchMm, kDefaultScrewPitchMm);
+        p.tolerances.G_um = 10;
+        p.tolerances.G_bidirectional_um = 12.5;
+        p.tolerances.H_um = 0.1 + 0.2;
+        p.tolerances.backlash = {2.0, 2.0, 2.5, std::nullopt, 30.0};
+        p.tolerances.lagMs[1] = 0.4;
+        p.tolerances.cyclicUm = 1.0;
+        p.screwPitchMm = 5.08;
+        const QByteArray text = formatProfile(p);
+        const auto back = parseProfile(text, u"p.json"_s);
+        QVERIFY2(back, back ? "" : qPrintable(back.error().toString()));
+        QCOMPARE(back->tolerances, p.tolerances);
+        QCOMPARE(back->screwPitchMm, 5.08);
+        // An axis without a limit is null in its list; a figure without one is left out.
+        QVERIFY2(text.contains("null"), text.constData());
+        p.tolerances = {};
+        const QByteArray none = formatProfile(p);
+        QVERIFY(!none.contains("G_um") && !none.contains("backlash"));
+        QVERIFY(parseProfile(none, u"p.json"_s)->tolerances.empty());
+        QCOMPARE(tolerancesJson({}), QJsonObject{});
+
+        // A file from before the limits and the pitch: none, and the default pitch.
+        const QByteArray old = R"({"format": "hybridcal-profile/1", "name": "old", "geometry_mm": {"ra": 600, "rb": 250, "L0": 840,
+            "L1": 291, "L2": 340, "d0": 910, "stroke": 800}, "wrist_limit_deg": 90,
+            "ballbar": {"model": "QC10", "accuracy_um": 0.5, "nominal_lengths_mm": [150]}, "notes": ""})";
+        const auto fromOld = parseProfile(old, u"old.json"_s);
+        QVERIFY2(fromOld, fromOld ? "" : qPrintable(fromOld.error().toString()));
+        QVERIFY(fromOld->tolerances.empty());
+        QCOMPARE(fromOld->screwPitchMm, 10.0);
+        const auto with = [&](const QByteArray& fields) {
+            QByteArray b = old;
+            b.replace("\"notes\": \"\"", fields + ", \"notes\": \"\"");
+            return parseProfile(b, u"t.json"_s);
+        };
+        const auto partial = with(R"("tolerances": {"lag_ms": [null, 0.5, null, null, null]}, "screw_pitch_mm": 4)");
+        QVERIFY2(partial, partial ? "" : qPrintable(partial.error().toString()));
+        QCOMPARE(partial->tolerances.lagMs[1], std::optional(0.5));
+        QVERIFY(!partial->tolerances.lagMs[0] && !partial->tolerances.G_um);
+        QCOMPARE(partial->screwPitchMm, 4.0);
+
+        // Strict: every refusal names its field.
+        const auto refusal = [&](const QByteArray& fields) {
+            const auto r = with(fields);
+            return r ? QString() : r.error().toString();
+        };
+        const QList<std::pair<QByteArray, QString>> refused{
+            {R"("tolerances": {"G": 5})", u"unknown key 'G' in tolerances"_s},
+            {R"("tolerances": {"G_um": 0})", u"'G_um' in tolerances must be a positive number"_s},
+            {R"("tolerances": {"H_um": -1})", u"'H_um' in tolerances must be a positive number"_s},
+            {R"("tolerances": {"cyclic_um": "1"})", u"'cyclic_um' in tolerances must be a positive number"_s},
+            {R"("tolerances": {"G_bidirectional_um": 1e9})", u"'G_bidirectional_um' in tolerances"_s},
+            {R"("tolerances": {"backlash": [1, 2, 3]})", u"'backlash' in tolerances must be a list of five"_s},
+            {R"("tolerances": {"backlash": 2})", u"'backlash' in tolerances must be a list of five"_s},
+            {R"("tolerances": {"lag_ms": [null, null, -0.5, null, null]})", u"'lag_ms' entry 3 in tolerances"_s},
+            {R"("tolerances": {"lag_ms": [null, null, "x", null, null]})", u"'lag_ms' entry 3 in tolerances"_s},
+            {R"("tolerances": [1])", u"'tolerances' must be an object"_s},
+            {R"("screw_pitch_mm": 0)", u"'screw_pitch_mm' must be a positive number up to 1000"_s},
+            {R"("screw_pitch_mm": "10")", u"'screw_pitch_mm' must be a number"_s},
+        };
+        for (const auto& [fields, expected] : refused)
+            QVERIFY2(refusal(fields).contains(expected), qPrintable(QString::fromUtf8(fields) + u" -> "_s + refusal(fields)));
     }
 
     void roundTrip()

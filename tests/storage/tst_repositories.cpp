@@ -132,6 +132,13 @@ void TestRepositories::profiles()
     shop.program.captureCode = u"M123"_s;
     shop.program.dwellSeconds = 3.25;
     shop.program.feedMmPerMin = 750;
+    shop.screwPitchMm = 5.08;
+    shop.tolerances.G_um = 12.5;
+    shop.tolerances.H_um = 0.1 + 0.2; // every digit survives the JSON column
+    shop.tolerances.backlash[1] = 2.0;
+    shop.tolerances.backlash[3] = 15.0; // θ4, arcsec
+    shop.tolerances.lagMs[2] = 0.75;
+    shop.tolerances.cyclicUm = 1.5;
     const auto id = repo.add(shop);
     QVERIFY2(id, id ? "" : qPrintable(id.error().message));
     auto got = repo.get(*id);
@@ -141,7 +148,12 @@ void TestRepositories::profiles()
     QCOMPARE(got->ballbar, shop.ballbar);
     QCOMPARE(got->notes, shop.notes);
     QCOMPARE(got->program, shop.program);
-    QCOMPARE(repo.findByName(QString::fromUtf16(kPaperPrototypeName))->program, ProgramSettings{});
+    QCOMPARE(got->tolerances, shop.tolerances);
+    QCOMPARE(got->screwPitchMm, 5.08);
+    const auto prototype = repo.findByName(QString::fromUtf16(kPaperPrototypeName));
+    QCOMPARE(prototype->program, ProgramSettings{});
+    QVERIFY(prototype->tolerances.empty()); // defaults empty: no verdict
+    QCOMPARE(prototype->screwPitchMm, kDefaultScrewPitchMm);
 
     // Unique names.
     const auto again = repo.add(shop);
@@ -152,15 +164,22 @@ void TestRepositories::profiles()
     got->geometry.stroke = 750;
     got->name = u"Shop floor machine 2b"_s;
     got->program.captureCode = u"M99"_s;
+    got->tolerances.G_um.reset(); // a limit removed
+    got->tolerances.lagMs[4] = 1.25;
+    got->screwPitchMm = 20;
     QVERIFY(repo.update(*got));
     QCOMPARE(repo.get(*id)->geometry.stroke, 750.0);
     QCOMPARE(repo.get(*id)->program.captureCode, u"M99"_s);
+    QCOMPARE(repo.get(*id)->tolerances, got->tolerances);
+    QVERIFY(!repo.get(*id)->tolerances.G_um);
+    QCOMPARE(repo.get(*id)->screwPitchMm, 20.0);
     QCOMPARE(repo.findByName(u"Shop floor machine 2b"_s)->id, *id);
 
     const auto copy = repo.duplicate(*id, u"Copy"_s);
     QVERIFY(copy);
     QCOMPARE(repo.get(*copy)->geometry, got->geometry);
     QCOMPARE(repo.get(*copy)->program, got->program);
+    QCOMPARE(repo.get(*copy)->tolerances, got->tolerances);
     QCOMPARE(repo.list()->size(), 3);
 
     const auto missing = repo.findByName(u"nope"_s);
@@ -179,6 +198,13 @@ void TestRepositories::profiles()
     bad.program = {};
     bad.program.captureCode = u"M30"_s;
     QCOMPARE(repo.add(bad).error().code, StorageError::Code::InvalidInput);
+    bad.program = {};
+    bad.tolerances.backlash[0] = -1;
+    QCOMPARE(repo.add(bad).error().code, StorageError::Code::InvalidInput);
+    QVERIFY2(repo.add(bad).error().message.contains(u"backlash limit of axis 1"_s), qPrintable(repo.add(bad).error().message));
+    bad.tolerances = {};
+    bad.screwPitchMm = 0;
+    QVERIFY2(repo.add(bad).error().message.contains(u"screw pitch"_s), qPrintable(repo.add(bad).error().message));
 
     QVERIFY(repo.remove(*copy));
     QCOMPARE(repo.list()->size(), 2);
@@ -452,6 +478,18 @@ void TestRepositories::damagedNumbersAreErrors()
     QVERIFY(!session);
     QVERIFY2(session.error().message.contains(u"session %1 is damaged"_s.arg(s->sessionId)), qPrintable(session.error().message));
 
+    // Limits that no longer read back are named, not dropped.
+    const qint64 prototype = prototypeId(db);
+    for (const auto& [json, expected] : {std::pair{u"{\"G_um\": "_s, u"not JSON"_s}, std::pair{u"{\"G_um\": -2}"_s, u"'G_um'"_s},
+                                         std::pair{u"{\"G\": 2}"_s, u"unknown key 'G'"_s}}) {
+        QVERIFY(db.run(u"UPDATE profiles SET tolerances = ? WHERE id = ?"_s, {json, prototype}));
+        const auto damaged = ProfileRepository(db).get(prototype);
+        QVERIFY(!damaged);
+        QVERIFY2(damaged.error().message.contains(u"is damaged: its tolerances"_s) && damaged.error().message.contains(expected),
+                 qPrintable(damaged.error().message));
+    }
+    QVERIFY(db.run(u"UPDATE profiles SET tolerances = '{}' WHERE id = ?"_s, {prototype}));
+    QVERIFY(ProfileRepository(db).get(prototype));
     QVERIFY(db.run(u"UPDATE profiles SET ballbar_lengths_mm = '100,,150' WHERE id = ?"_s, {prototypeId(db)}));
     const auto profiles = ProfileRepository(db).list();
     QVERIFY(!profiles);
