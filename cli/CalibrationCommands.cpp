@@ -405,6 +405,9 @@ static CommandResult runCircle(const Arguments& args)
         return std::unexpected(axisErrors.error());
     if (const std::string why = o.validate(); !why.empty())
         return std::unexpected(CommandError{QString::fromStdString(why)});
+    const auto profile = namedProfile(args, u"the machine whose tolerances judge the test"_s);
+    if (!profile)
+        return std::unexpected(profile.error());
     auto sim = solver::simulateCircle(*truth, compensation ? &*compensation : nullptr, o);
     if (!sim)
         return std::unexpected(solverError(sim.error()));
@@ -416,6 +419,16 @@ static CommandResult runCircle(const Arguments& args)
             return std::unexpected(CommandError{written.error().toString()});
     QJsonObject result = core::circleJson(*sim, o);
     result.insert(u"compensated"_s, compensation.has_value());
+    if (*profile && !(*profile)->tolerances.empty()) {
+        // The axis limits are judged on the trace's diagnostics, as `diagnose` of the written
+        // trace would give them (nominal geometry, as the prototype is simulated).
+        solver::DiagnosticsOptions d;
+        d.mode = o.mode;
+        d.pitchMm = args.has(u"pitch-mm"_s) ? o.axisErrors.pitchMm : (*profile)->screwPitchMm;
+        const auto diagnostics = solver::diagnoseTrace(sim->trace, d);
+        if (const auto verdict = verdictFor(**profile, sim->trace, diagnostics ? &*diagnostics : nullptr))
+            result.insert(u"verdict"_s, *verdict);
+    }
     return result;
 }
 
@@ -504,7 +517,9 @@ CommandInfo circleCommand()
                          valueOption(u"cyclic-um"_s, u"k1,k2,k3"_s, u"cyclic screw error k^s of d1 d2 d3 (µm, actuator mode)"_s),
                          optionalReal(u"pitch-mm"_s, u"P"_s, u"actuator screw pitch of the cyclic error (mm; default 10)"_s, 1e-3, 1000),
                          optionalReal(u"noise-um"_s, u"a"_s, u"ball-bar noise, uniform in ±a (µm; default 0)"_s, 0, 1000),
-                         valueOption(u"seed"_s, u"N"_s, u"random seed of the noise"_s, u"1"_s)}},
+                         valueOption(u"seed"_s, u"N"_s, u"random seed of the noise"_s, u"1"_s),
+                         valueOption(u"profile"_s, u"NAME"_s, u"judge the test against this stored profile's tolerances (\"verdict\")"_s),
+                         databaseOption()}},
             &runCircle};
 }
 

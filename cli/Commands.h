@@ -5,6 +5,8 @@
 #include "model/Kinematics.h"
 #include "solver/Identification.h"
 #include "solver/Planning.h"
+#include "solver/Diagnostics.h"
+#include "storage/Records.h"
 #include "storage/StorageError.h"
 
 #include <QJsonArray>
@@ -83,6 +85,14 @@ CommandError storageFailure(const storage::StorageError& error);
 /// The database of a storage command (`--db`, see core::openCommandDatabase), its failure under
 /// the rule of storageFailure.
 std::expected<storage::Database, CommandError> openDatabase(const Arguments& args, core::DatabaseCreation creation);
+
+/// The stored profile `--profile NAME` names (in `--db`), none without the option; `--db` alone is
+/// refused ("--db goes with --profile NAME (what)"). An unknown name creates no database.
+std::expected<std::optional<storage::MachineProfile>, CommandError> namedProfile(const Arguments& args, const QString& what);
+/// The "verdict" object of a test against `profile`'s tolerances (core::verdictJson), none when it
+/// sets no limit. Without diagnostics the axis limits are unknown.
+std::optional<QJsonObject> verdictFor(const storage::MachineProfile& profile, const model::CircularTrace& trace,
+                                      const solver::TraceDiagnostics* diagnostics);
 
 // Measurement programs (ProgramCommand.cpp)
 CommandInfo programCommand();

@@ -3,7 +3,9 @@
 #include "cli/Commands.h"
 
 #include "core/ReportJson.h"
+#include "solver/CircularAnalysis.h"
 #include "solver/Diagnostics.h"
+#include "solver/Tolerances.h"
 #include "storage/Database.h"
 #include "storage/Importers.h"
 #include "storage/ProfileRepository.h"
@@ -24,6 +26,41 @@ std::optional<std::string> note(const model::CircularTrace& trace, const std::st
     return std::nullopt;
 }
 
+} // namespace
+
+std::expected<std::optional<storage::MachineProfile>, CommandError> namedProfile(const Arguments& args, const QString& what)
+{
+    if (!args.has(u"profile"_s)) {
+        if (args.has(u"db"_s))
+            return std::unexpected(CommandError{u"--db goes with --profile NAME (%1)"_s.arg(what)});
+        return std::nullopt;
+    }
+    const QString name = args.value(u"profile"_s);
+    const QString location = args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation();
+    if (auto known = storage::checkImportProfile(location, name); !known)
+        return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
+    auto db = openDatabase(args, core::DatabaseCreation::MayCreate);
+    if (!db)
+        return std::unexpected(db.error());
+    auto profile = storage::ProfileRepository(*db).findByName(name);
+    if (!profile)
+        return std::unexpected(storageFailure(profile.error()));
+    return std::optional(std::move(*profile));
+}
+
+std::optional<QJsonObject> verdictFor(const storage::MachineProfile& profile, const model::CircularTrace& trace,
+                                      const solver::TraceDiagnostics* diagnostics)
+{
+    if (profile.tolerances.empty())
+        return std::nullopt;
+    const auto figures = solver::analyseTrace(trace);
+    if (!figures)
+        return std::nullopt;
+    return core::verdictJson(solver::judge(profile.tolerances, *figures, diagnostics));
+}
+
+namespace {
+
 CommandResult runDiagnose(const Arguments& args)
 {
     if (args.positionals().size() != 1)
@@ -34,6 +71,9 @@ CommandResult runDiagnose(const Arguments& args)
     const auto trace = storage::readTraceFile(path);
     if (!trace)
         return std::unexpected(CommandError{trace.error().toString()});
+    const auto profile = namedProfile(args, u"the machine the trace was measured on"_s);
+    if (!profile)
+        return std::unexpected(profile.error());
 
     solver::DiagnosticsOptions options;
     const auto mode = note(*trace, "mode");
@@ -53,24 +93,19 @@ CommandResult runDiagnose(const Arguments& args)
         if (!ok || !(options.pitchMm > 0) || !std::isfinite(options.pitchMm))
             return std::unexpected(CommandError{
                 u"%1: '# pitch_mm: %2' is not a positive pitch in mm"_s.arg(path, QString::fromStdString(*pitch).left(60))});
+    } else if (*profile) {
+        options.pitchMm = (*profile)->screwPitchMm; // the machine's screws, when the trace does not say
     }
-    if (args.has(u"profile"_s)) {
-        const QString name = args.value(u"profile"_s);
-        const QString location = args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation();
-        if (auto known = storage::checkImportProfile(location, name); !known)
-            return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
-        auto db = openDatabase(args, core::DatabaseCreation::MayCreate);
-        if (!db)
-            return std::unexpected(db.error());
-        const auto profile = storage::ProfileRepository(*db).findByName(name);
-        if (!profile)
-            return std::unexpected(storageFailure(profile.error()));
-        options.geometry = profile->geometry;
-    }
+    if (*profile)
+        options.geometry = (*profile)->geometry;
     const auto diagnostics = solver::diagnoseTrace(*trace, options);
     if (!diagnostics)
         return std::unexpected(CommandError{u"%1: %2"_s.arg(path, QString::fromStdString(diagnostics.error().message)), 1});
-    return core::diagnosticsJson(*diagnostics, *trace);
+    QJsonObject result = core::diagnosticsJson(*diagnostics, *trace);
+    if (*profile)
+        if (const auto verdict = verdictFor(**profile, *trace, &*diagnostics))
+            result.insert(u"verdict"_s, *verdict);
+    return result;
 }
 
 } // namespace
@@ -83,10 +118,12 @@ CommandInfo diagnoseCommand()
              .details = u"Both directions on a 1° grid; the machine's five axes along the commanded circle on the profile's geometry "
                         u"(nominal without --profile), in the trace's servo mode (# mode). A figure the test cannot see is null "
                         u"with its reason. A trace the fit cannot trust (one direction, samples over 5° apart, a common arc under "
-                        u"180°) is refused with exit 1."_s,
-             .options = {valueOption(u"profile"_s, u"NAME"_s, u"the machine profile whose geometry the trace was measured on"_s),
+                        u"180°) is refused with exit 1. With a profile that sets tolerances, \"verdict\" judges the ISO figures and the "
+                        u"axis figures against them."_s,
+             .options = {valueOption(u"profile"_s, u"NAME"_s,
+                                     u"the machine profile the trace was measured on: its geometry, screw pitch and tolerances (a \"verdict\" when it sets limits)"_s),
                          databaseOption(),
-                         realOption(u"pitch-mm"_s, u"P"_s, u"actuator screw pitch of the cyclic error (else # pitch_mm of the trace)"_s,
+                         realOption(u"pitch-mm"_s, u"P"_s, u"actuator screw pitch of the cyclic error (else # pitch_mm of the trace, else the profile's)"_s,
                                     10.0, 1e-3, 1000)}},
             &runDiagnose};
 }

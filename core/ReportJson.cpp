@@ -237,4 +237,22 @@ QJsonObject diagnosticsJson(const solver::TraceDiagnostics& d, const model::Circ
                        {u"test"_s, test}};
 }
 
+QJsonObject verdictJson(const solver::TestVerdict& v)
+{
+    QJsonArray figures;
+    for (const solver::FigureVerdict& f : v.figures) {
+        QJsonObject o{{u"figure"_s, qs(f.figure)}, {u"state"_s, QLatin1StringView(solver::verdictName(f.state))}, {u"limit"_s, f.limit}};
+        if (f.value) {
+            o.insert(u"value"_s, number(*f.value));
+            o.insert(u"margin"_s, optionalNumber(f.margin));
+        } else {
+            o.insert(u"reason"_s, qs(f.reason));
+        }
+        figures.append(o);
+    }
+    return QJsonObject{{u"overall"_s, QLatin1StringView(solver::verdictName(v.overall))},
+                       {u"smallest_margin"_s, optionalNumber(v.smallestMargin)},
+                       {u"figures"_s, figures}};
+}
+
 } // namespace hc::core

@@ -8,6 +8,7 @@
 #include "solver/Identification.h"
 #include "solver/MonteCarlo.h"
 #include "solver/Planning.h"
+#include "solver/Tolerances.h"
 
 #include <QJsonObject>
 
@@ -23,5 +24,11 @@ QJsonObject monteCarloJson(const solver::MonteCarloSummary& summary);
 /// "residual_rms_um": {"S", "D"}} plus the test conditions ("test"). A null figure carries its
 /// reason beside it (`…_reason`).
 QJsonObject diagnosticsJson(const solver::TraceDiagnostics& diagnostics, const model::CircularTrace& trace);
+/// A test's verdict against a profile's tolerances (solver::judge): {"overall": "pass" | "fail" |
+/// "unknown", "smallest_margin": m | null, "figures": [{"figure", "state", "value", "limit",
+/// "margin"} or, for a figure the test cannot see, {"figure", "state": "unknown", "limit",
+/// "reason"}]}. Values, limits and margins are in the figure's unit: µm, arcsec for the backlash
+/// of an angular axis, ms for a lag. Only for limits that are set (no verdict, no object).
+QJsonObject verdictJson(const solver::TestVerdict& verdict);
 
 } // namespace hc::core

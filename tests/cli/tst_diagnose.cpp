@@ -1,6 +1,9 @@
 // `hybridcal circle` with axis errors and `hybridcal diagnose` (diagnostics.md), run as a user runs them.
 
 #include "tests/ProcessRunner.h"
+#include "storage/Database.h"
+#include "storage/ProfileFile.h"
+#include "storage/ProfileRepository.h"
 #include "storage/Schema.h"
 
 #include <QFile>
@@ -21,6 +24,8 @@ private slots:
     void circleWritesFeedAndPitch();
     void pitchOptionOverridesTheTrace();
     void profileGeometry();
+    void verdictAgainstTheProfile();
+    void pitchFromTheProfile();
     void refusals();
 
 private:
@@ -129,6 +134,109 @@ void TestDiagnose::profileGeometry()
     const Run unknown = run({u"diagnose"_s, path(u"t.csv"_s), u"--profile"_s, u"no such machine"_s, u"--db"_s, db});
     QCOMPARE(unknown.exitCode, 2);
     QVERIFY(unknown.out.isEmpty());
+}
+
+namespace {
+
+/// Add a profile to the database at `db` (created if missing); false on failure.
+bool addProfile(const QString& db, const QString& name, const hc::model::Tolerances& limits, double pitchMm = 10)
+{
+    auto opened = hc::storage::Database::open(db);
+    if (!opened)
+        return false;
+    hc::storage::MachineProfile p = *hc::storage::defaultMachineProfile();
+    p.name = name;
+    p.tolerances = limits;
+    p.screwPitchMm = pitchMm;
+    return hc::storage::ProfileRepository(*opened).add(p).has_value();
+}
+
+QJsonObject figure(const QJsonObject& verdict, const QString& name)
+{
+    for (const QJsonValue& f : verdict.value(u"figures"_s).toArray())
+        if (f.toObject().value(u"figure"_s).toString() == name)
+            return f.toObject();
+    return {};
+}
+
+} // namespace
+
+void TestDiagnose::verdictAgainstTheProfile()
+{
+    const QString db = path(u"verdict.sqlite"_s);
+    hc::model::Tolerances limits;
+    limits.G_um = 0.5;          // the uncompensated circle is far rounder than that: fail
+    limits.backlash[1] = 5;     // d2 has 2 µm: pass by about 3
+    limits.backlash[3] = 10;    // θ4 on the horizontal circle: not seen, unknown
+    limits.cyclicUm = 2;        // every actuator's cyclic error is below 1 µm
+    QVERIFY(addProfile(db, u"tight"_s, limits, 8));
+    QVERIFY(addProfile(db, u"no limits"_s, {}));
+
+    // No limit, no verdict: the output is the plain one.
+    const Run none = run({u"diagnose"_s, path(u"t.csv"_s), u"--profile"_s, u"no limits"_s, u"--db"_s, db});
+    QVERIFY2(none.exitCode == 0, qPrintable(none.err));
+    QVERIFY(!none.json().contains(u"verdict"_s));
+    QVERIFY(!run({u"diagnose"_s, path(u"t.csv"_s)}).json().contains(u"verdict"_s));
+
+    const Run r = run({u"diagnose"_s, path(u"t.csv"_s), u"--profile"_s, u"tight"_s, u"--db"_s, db});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QJsonObject v = r.json().value(u"verdict"_s).toObject();
+    QCOMPARE(v.value(u"overall"_s).toString(), u"fail"_s);
+    const QJsonObject g = figure(v, u"G"_s);
+    QCOMPARE(g.value(u"state"_s).toString(), u"fail"_s);
+    QCOMPARE(g.value(u"limit"_s).toDouble(), 0.5);
+    QVERIFY(g.value(u"value"_s).toDouble() > 0.5);
+    QCOMPARE(g.value(u"margin"_s).toDouble(), 0.5 - g.value(u"value"_s).toDouble());
+    const QJsonObject d2 = figure(v, u"backlash of d2"_s);
+    QCOMPARE(d2.value(u"state"_s).toString(), u"pass"_s);
+    QVERIFY2(std::abs(d2.value(u"margin"_s).toDouble() - 3) < 0.3, qPrintable(QString::number(d2.value(u"margin"_s).toDouble())));
+    const QJsonObject theta4 = figure(v, u"backlash of theta4"_s);
+    QCOMPARE(theta4.value(u"state"_s).toString(), u"unknown"_s);
+    QVERIFY2(theta4.value(u"reason"_s).toString().startsWith(u"no reversal"_s), qPrintable(theta4.value(u"reason"_s).toString()));
+    QVERIFY(!theta4.contains(u"margin"_s));
+    for (const QString& axis : {u"d1"_s, u"d2"_s, u"d3"_s})
+        QCOMPARE(figure(v, u"cyclic error of "_s + axis).value(u"state"_s).toString(), u"pass"_s);
+    QCOMPARE(v.value(u"figures"_s).toArray().size(), 6); // only the figures that have a limit
+    QCOMPARE(v.value(u"smallest_margin"_s).toDouble(), g.value(u"margin"_s).toDouble());
+
+    // The same limits judge a simulated circle; a circle without a profile has no verdict.
+    const QStringList circle{u"circle"_s, u"--truth"_s, path(u"T.json"_s), u"--backlash"_s, u"3,-2,4,0,0"_s};
+    const Run c = run(circle + QStringList{u"--profile"_s, u"tight"_s, u"--db"_s, db});
+    QVERIFY2(c.exitCode == 0, qPrintable(c.err));
+    const QJsonObject cv = c.json().value(u"verdict"_s).toObject();
+    QCOMPARE(cv.value(u"overall"_s).toString(), u"fail"_s);
+    QCOMPARE(figure(cv, u"G"_s).value(u"value"_s).toDouble(), c.json().value(u"G_um"_s).toDouble());
+    QCOMPARE(figure(cv, u"backlash of d2"_s).value(u"state"_s).toString(), u"pass"_s);
+    const Run plain = run(circle);
+    QVERIFY(!plain.json().contains(u"verdict"_s));
+    QVERIFY(!run(circle + QStringList{u"--profile"_s, u"no limits"_s, u"--db"_s, db}).json().contains(u"verdict"_s));
+    const Run unknown = run(circle + QStringList{u"--profile"_s, u"nope"_s, u"--db"_s, db});
+    QCOMPARE(unknown.exitCode, 2);
+    QVERIFY(unknown.out.isEmpty());
+}
+
+void TestDiagnose::pitchFromTheProfile()
+{
+    // A trace that does not say its pitch is diagnosed with the profile's.
+    QByteArray bytes = read(u"t.csv"_s);
+    QVERIFY(bytes.contains("# pitch_mm: 8\n"));
+    bytes.replace("# pitch_mm: 8\n", "");
+    QFile f(path(u"nopitch.csv"_s));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+    f.close();
+    const QString db = path(u"pitch.sqlite"_s);
+    QVERIFY(addProfile(db, u"eight"_s, {}, 8));
+    const Run withProfile = run({u"diagnose"_s, path(u"nopitch.csv"_s), u"--profile"_s, u"eight"_s, u"--db"_s, db});
+    QVERIFY2(withProfile.exitCode == 0, qPrintable(withProfile.err));
+    QCOMPARE(withProfile.json().value(u"test"_s).toObject().value(u"pitch_mm"_s).toDouble(), 8.0);
+    const double cyclic = withProfile.json().value(u"axes"_s).toObject().value(u"d1"_s).toObject().value(u"cyclic_um"_s).toDouble();
+    QVERIFY2(std::abs(cyclic - 0.8) < 0.15, qPrintable(QString::number(cyclic)));
+    const Run without = run({u"diagnose"_s, path(u"nopitch.csv"_s)});
+    QCOMPARE(without.json().value(u"test"_s).toObject().value(u"pitch_mm"_s).toDouble(), 10.0);
+    // --pitch-mm still wins over the profile.
+    const Run option = run({u"diagnose"_s, path(u"nopitch.csv"_s), u"--profile"_s, u"eight"_s, u"--db"_s, db, u"--pitch-mm"_s, u"10"_s});
+    QCOMPARE(option.json().value(u"test"_s).toObject().value(u"pitch_mm"_s).toDouble(), 10.0);
 }
 
 void TestDiagnose::refusals()
