@@ -24,6 +24,8 @@
 #include <QThread>
 #include <QWidget>
 
+#include <cmath>
+
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::app {
@@ -201,6 +203,43 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     window.showPage(MainWindow::Page::Calibrations);
     window.browser(MainWindow::Page::Calibrations)->selectSourceRow(0);
     save(&window, u"16-calibrations.png"_s);
+
+    // Tolerances on the machine profiles (issue 11): a G limit between the before and the after
+    // test's G (the first fails, the second passes), an H limit, and backlash limits on d1 (seen
+    // on this circle) and θ4 (not seen: unknown). The list's Verdict column and the viewer's
+    // verdict table show them.
+    if (state.verification) {
+        const double before = state.verification->before.analysis.G_um, after = state.verification->after.analysis.G_um;
+        QList<storage::MachineProfile> profiles = window.profilesModel()->records();
+        std::optional<storage::MachineProfile> judged;
+        for (storage::MachineProfile& p : profiles) {
+            p.tolerances.G_um = std::sqrt(before * after);
+            p.tolerances.H_um = 5.0;
+            p.tolerances.backlash[0] = 1.0;
+            p.tolerances.backlash[3] = 20.0;
+            if (auto saved = window.saveProfile(p); !saved)
+                problems << saved.error();
+            judged = p;
+        }
+        window.reload();
+        window.showPage(MainWindow::Page::CircularTests);
+        window.browser(MainWindow::Page::CircularTests)->table()->selectAll();
+        settle();
+        save(&window, u"17-circular-tests-tolerances.png"_s);
+        viewer.setProfileLookup([judged](qint64) { return judged; });
+        viewer.centreToggle()->setChecked(true);
+        if (auto set = viewer.setTests({ui::virtualBallbarTest(state.verification->before, QApplication::translate("hc::app::Snapshot", "Before")),
+                                         ui::virtualBallbarTest(state.verification->after, QApplication::translate("hc::app::Snapshot", "After"))});
+            !set)
+            problems << set.error();
+        save(&viewer, u"18-report-viewer-tolerances.png"_s);
+        ProfileEditor limits;
+        limits.resize(620, 1300); // tall enough for the tolerances group below the programs
+        if (judged)
+            limits.setProfile(*judged);
+        limits.show();
+        save(&limits, u"19-profile-editor-tolerances.png"_s);
+    }
 
     if (!problems.isEmpty())
         return std::unexpected(problems.join(u"; "_s));

@@ -35,7 +35,7 @@ Result<ImportJobResult> runImport(const ImportJobParams& p, JobContext<JobProgre
     context.report({0, 2, Tr::tr("reading %1").arg(result.fileName)});
     if (p.kind == ImportJobParams::Kind::Trace) {
         // Parse and analyse before connecting: a refused trace never touches the database.
-        auto record = p.foreignMapping ? prepareForeignTraceImport(p.path, *p.foreignMapping) : prepareTraceImport(p.path);
+        auto record = p.foreignMapping ? prepareForeignTraceImport(p.path, *p.foreignMapping, p.secondPath) : prepareTraceImport(p.path);
         if (!record)
             return std::unexpected(record.error());
         record->profileId = p.profileId;

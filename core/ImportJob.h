@@ -21,6 +21,9 @@ struct ImportJobParams {
     qint64 profileId = 0;
     /// A trace from another instrument's file, read with this column mapping.
     std::optional<storage::ForeignTraceMapping> foreignMapping = {};
+    /// With a mapping whose direction is given by the file: a second file of the same layout
+    /// holding the other direction (empty: one file).
+    QString secondPath = {};
 };
 
 struct ImportJobResult {

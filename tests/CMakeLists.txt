@@ -72,6 +72,7 @@ add_dependencies(storage_tst_cli hybridcal) # runs build/bin/hybridcal
 hybridcal_add_test(ui/tst_polarplot.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_reportviewer.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_diagnosticsmodel.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_verdicts.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_foreigntracedialog.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_mainwindow.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_wizard.cpp LIBS hybridcal_ui)

@@ -3,6 +3,7 @@ add_library(hybridcal_ui STATIC
   PolarDeviationPlot.cpp PolarDeviationPlot.h
   CircularFiguresModel.cpp CircularFiguresModel.h
   DiagnosticsModel.cpp DiagnosticsModel.h
+  VerdictModel.cpp VerdictModel.h
   CircularReportPdf.cpp CircularReportPdf.h
   CircularReportViewer.cpp CircularReportViewer.h
   ForeignTraceDialog.cpp ForeignTraceDialog.h

@@ -2,6 +2,7 @@
 
 #include "solver/CircularAnalysis.h"
 #include "solver/Diagnostics.h"
+#include "solver/Tolerances.h"
 #include "storage/Records.h"
 
 #include <QAbstractTableModel>
@@ -18,6 +19,8 @@ struct CircularReportEntry {
     solver::CircularAnalysis analysis;
     std::optional<solver::TraceDiagnostics> diagnostics; ///< diagnostics.md; absent when the trace cannot be diagnosed
     QString diagnosticsError;                            ///< why not
+    /// Against the machine profile's tolerances (solver::judge); overall None without limits.
+    solver::TestVerdict verdict;
 };
 
 /// The figures table of the report viewer: one row per ISO 230-4 figure or test condition, one

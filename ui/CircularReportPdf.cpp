@@ -1,6 +1,7 @@
 #include "ui/CircularReportPdf.h"
 
 #include "ui/DiagnosticsModel.h"
+#include "ui/VerdictModel.h"
 
 #include "ui/PolarDeviationPlot.h"
 
@@ -103,6 +104,37 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
             painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth - int(px), rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
                              model.cellText(r, c));
         y += rowHeight;
+    }
+
+    // Verdicts against the profile's tolerances (only when a limit is set): the same columns,
+    // each cell's text saying pass / FAIL / unknown, its background the same in colour.
+    VerdictModel verdicts;
+    verdicts.setEntries(content.entries);
+    if (verdicts.hasVerdicts()) {
+        y += int(4 * px);
+        h = font(10, true);
+        if (y + (verdicts.rowCount() + 2) * rowHeight > page.height()) {
+            writer.newPage();
+            y = 0;
+        }
+        painter.drawText(QRect(0, y, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter, CircularReportPdfText::tr("Tolerances"));
+        for (int c = 0; c < columns; ++c)
+            painter.drawText(QRect(nameWidth + c * columnWidth, y, columnWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
+                             verdicts.headerData(c, Qt::Horizontal).toString());
+        y += rowHeight;
+        painter.drawLine(QLineF(0, y, page.width(), y));
+        for (int r = 0; r < verdicts.rowCount(); ++r) {
+            font(9, r == 0);
+            painter.drawText(QRect(int(px), y, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter, verdicts.rowName(r));
+            for (int c = 0; c < columns; ++c) {
+                const QRect cell(nameWidth + c * columnWidth, y, columnWidth - int(px), rowHeight);
+                if (const QColor colour = verdictColour(verdicts.cellState(r, c)); colour.isValid())
+                    painter.fillRect(cell, colour);
+                painter.drawText(cell.adjusted(int(px / 2), 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, verdicts.cellText(r, c));
+            }
+            y += rowHeight;
+        }
+        font(9, false);
     }
 
     // Diagnostics table (diagnostics.md): the same columns, on a new page when it does not fit.

@@ -4,6 +4,7 @@
 #include "storage/Importers.h"
 #include "ui/CircularReportPdf.h"
 #include "ui/DiagnosticsModel.h"
+#include "ui/VerdictModel.h"
 #include "ui/Icons.h"
 #include "ui/PolarDeviationPlot.h"
 
@@ -33,15 +34,20 @@ using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
 
-std::expected<CircularReportEntry, QString> makeReportEntry(const storage::CircularTestRecord& record)
+std::expected<CircularReportEntry, QString> makeReportEntry(const storage::CircularTestRecord& record, const storage::MachineProfile* profile)
 {
     auto analysis = solver::analyseTrace(record.trace);
     if (!analysis)
         return std::unexpected(QCoreApplication::translate("hc::ui::CircularReportViewer", "%1: %2")
                                    .arg(record.label, QString::fromStdString(analysis.error().message)));
-    CircularReportEntry entry{record, *analysis, std::nullopt, {}};
-    // The diagnostics (diagnostics.md) on the nominal geometry, in the trace's servo mode.
+    CircularReportEntry entry{record, *analysis, std::nullopt, {}, {}};
+    // The diagnostics (diagnostics.md) on the profile's geometry and screw pitch (the nominal
+    // ones without a profile), in the trace's servo mode; a trace's own pitch comes first.
     solver::DiagnosticsOptions options;
+    if (profile) {
+        options.geometry = profile->geometry;
+        options.pitchMm = profile->screwPitchMm;
+    }
     options.mode = record.mode == u"central-leg" ? solver::ServoMode::CentralLeg : solver::ServoMode::Actuators;
     for (const auto& [key, value] : record.trace.notes)
         if (key == "pitch_mm")
@@ -51,12 +57,14 @@ std::expected<CircularReportEntry, QString> makeReportEntry(const storage::Circu
         entry.diagnostics = std::move(*diagnostics);
     else
         entry.diagnosticsError = QString::fromStdString(diagnostics.error().message);
+    if (profile)
+        entry.verdict = solver::judge(profile->tolerances, entry.analysis, entry.diagnostics ? &*entry.diagnostics : nullptr);
     return entry;
 }
 
 CircularReportViewer::CircularReportViewer(QWidget* parent)
     : QWidget(parent), m_plot(new PolarDeviationPlot(this)), m_figures(new CircularFiguresModel(this)),
-      m_diagnostics(new DiagnosticsModel(this))
+      m_diagnostics(new DiagnosticsModel(this)), m_verdicts(new VerdictModel(this))
 {
     auto* toolbar = new QToolBar(this);
     toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
@@ -110,6 +118,16 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     m_diagnosticsTable->setToolTip(tr("Backlash, servo lag and cyclic error of the plane and of the machine's five axes, with 1σ; "
                                       "a figure the test cannot see shows — (its tooltip says why)"));
 
+    m_verdictTable = new QTableView(this);
+    m_verdictTable->setModel(m_verdicts);
+    m_verdictTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_verdictTable->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    m_verdictTable->verticalHeader()->setDefaultSectionSize(m_verdictTable->fontMetrics().height() + 6);
+    m_verdictTable->setWordWrap(false);
+    m_verdictTable->setSelectionMode(QAbstractItemView::NoSelection);
+    m_verdictTable->setToolTip(tr("Pass or fail against the machine profile's tolerances, with the margin; "
+                                  "unknown where the test cannot see the figure"));
+
     auto* side = new QWidget(this);
     auto* sideLayout = new QVBoxLayout(side);
     sideLayout->setContentsMargins(0, 0, 0, 0);
@@ -117,6 +135,11 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(m_list, 1);
     sideLayout->addWidget(new QLabel(tr("ISO 230-4 figures and test conditions"), side));
     sideLayout->addWidget(m_table, 4);
+    m_verdictCaption = new QLabel(tr("Tolerances of the machine profile"), side);
+    sideLayout->addWidget(m_verdictCaption);
+    sideLayout->addWidget(m_verdictTable, 2);
+    m_verdictCaption->hide();
+    m_verdictTable->hide();
     sideLayout->addWidget(new QLabel(tr("Diagnostics: plane and machine axes (1σ)"), side));
     sideLayout->addWidget(m_diagnosticsTable, 4);
 
@@ -153,7 +176,8 @@ std::expected<void, QString> CircularReportViewer::setTests(const QList<storage:
     m_shown.clear();
     QStringList errors;
     for (const auto& t : tests) {
-        auto entry = makeReportEntry(t);
+        const auto profile = m_profiles ? m_profiles(t.profileId) : std::nullopt;
+        auto entry = makeReportEntry(t, profile ? &*profile : nullptr);
         if (!entry) {
             errors << entry.error();
             continue;
@@ -169,7 +193,8 @@ std::expected<void, QString> CircularReportViewer::setTests(const QList<storage:
 
 std::expected<void, QString> CircularReportViewer::addTest(const storage::CircularTestRecord& test)
 {
-    auto entry = makeReportEntry(test);
+    const auto profile = m_profiles ? m_profiles(test.profileId) : std::nullopt;
+    auto entry = makeReportEntry(test, profile ? &*profile : nullptr);
     if (!entry)
         return std::unexpected(entry.error());
     m_entries.append(*entry);
@@ -259,6 +284,9 @@ void CircularReportViewer::refresh()
     m_plot->setTitle(labels.isEmpty() ? tr("Circular test") : tr("Circular test: %1").arg(labels.join(tr(" vs "))));
     m_figures->setEntries(shown);
     m_diagnostics->setEntries(shown);
+    m_verdicts->setEntries(shown);
+    m_verdictCaption->setVisible(m_verdicts->hasVerdicts());
+    m_verdictTable->setVisible(m_verdicts->hasVerdicts());
     const bool any = !shown.isEmpty();
     m_exportPngAction->setEnabled(any);
     m_exportPdfAction->setEnabled(any);

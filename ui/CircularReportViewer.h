@@ -8,22 +8,31 @@
 
 #include <expected>
 #include <functional>
+#include <optional>
 
 class QAction;
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QLabel;
 class QListWidget;
 class QTableView;
 
 namespace hc::ui {
 
 class DiagnosticsModel;
+class VerdictModel;
 class PolarDeviationPlot;
 struct PolarSeries;
 
-/// Analyse a stored or imported test for display (ISO 230-4 figures).
-std::expected<CircularReportEntry, QString> makeReportEntry(const storage::CircularTestRecord& record);
+/// Analyse a stored or imported test for display (ISO 230-4 figures, diagnostics) and, given the
+/// profile of its machine, diagnose it on that geometry and screw pitch (a trace's own
+/// `# pitch_mm` first) and judge it against the profile's tolerances.
+std::expected<CircularReportEntry, QString> makeReportEntry(const storage::CircularTestRecord& record,
+                                                            const storage::MachineProfile* profile = nullptr);
+
+/// The machine profile of a test's profile id, if known (tolerances, pitch, geometry).
+using ProfileLookup = std::function<std::optional<storage::MachineProfile>(qint64 profileId)>;
 
 /// Circular-test report viewer: the polar plot of the checked tests (before/after or any two),
 /// their figures and conditions, trace import and PNG/PDF export.
@@ -55,6 +64,9 @@ public:
     const QString& lastImportedPath() const { return m_lastImportedPath; }
     void setMachineName(const QString& name) { m_machineName = name; }
     void setCalibrationSummary(const QString& text) { m_calibrationSummary = text; }
+    /// Where the viewer finds each test's machine profile (its tolerances give the verdicts);
+    /// unset: the nominal geometry, no verdict. Applies to the tests set from now on.
+    void setProfileLookup(ProfileLookup lookup) { m_profiles = std::move(lookup); }
 
     std::expected<void, QString> exportPng(const QString& path, int width = 1600, int height = 1400);
     std::expected<void, QString> exportPdf(const QString& path);
@@ -66,6 +78,9 @@ public:
     PolarDeviationPlot* plot() const { return m_plot; }
     CircularFiguresModel* figuresModel() const { return m_figures; }
     DiagnosticsModel* diagnosticsModel() const { return m_diagnostics; }
+    VerdictModel* verdictModel() const { return m_verdicts; }
+    /// The verdict table (hidden while no test has a limit).
+    QTableView* verdictTable() const { return m_verdictTable; }
     QCheckBox* centreToggle() const { return m_centreToggle; }
     /// What is drawn over the tests: nothing, the tests with their fitted axis effects removed,
     /// or the fitted signature of one effect ("backlash of d2", "all axis effects").
@@ -98,6 +113,10 @@ private:
     QTableView* m_table = nullptr;
     DiagnosticsModel* m_diagnostics = nullptr;
     QTableView* m_diagnosticsTable = nullptr;
+    VerdictModel* m_verdicts = nullptr;
+    QTableView* m_verdictTable = nullptr;
+    QLabel* m_verdictCaption = nullptr;
+    ProfileLookup m_profiles;
     QListWidget* m_list = nullptr;
     QCheckBox* m_centreToggle = nullptr;
     QComboBox* m_overlay = nullptr;

@@ -3,6 +3,9 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -155,6 +158,22 @@ ForeignTraceDialog::ForeignTraceDialog(const QString& fileName, QByteArray bytes
     direction->addWidget(new QLabel(tr("whole file:"), this));
     direction->addWidget(m_fileDirection);
     form->addRow(tr("Direction:"), direction);
+    // Instruments that write one file per direction: the other direction's file, same layout.
+    m_secondFile = new QLineEdit(this);
+    m_secondFile->setObjectName(u"secondFile"_s);
+    m_secondFile->setPlaceholderText(tr("optional: the file of the other direction (same layout)"));
+    m_browseSecond = new QPushButton(tr("Browse…"), this);
+    auto* second = new QHBoxLayout;
+    second->addWidget(m_secondFile, 1);
+    second->addWidget(m_browseSecond);
+    form->addRow(tr("Other direction:"), second);
+    connect(m_browseSecond, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("The other direction's file"), QFileInfo(m_fileName).absolutePath(),
+                                                          tr("Text files (*.txt *.csv *.dat *.tsv);;All files (*)"));
+        if (!path.isEmpty())
+            m_secondFile->setText(QDir::toNativeSeparators(path));
+    });
+    connect(m_secondFile, &QLineEdit::textChanged, this, &ForeignTraceDialog::refresh);
 
     m_radius = new QDoubleSpinBox(this);
     m_radius->setRange(0.001, 10000);
@@ -247,6 +266,13 @@ storage::ForeignTraceMapping ForeignTraceDialog::mapping() const
 
 QString ForeignTraceDialog::status() const { return m_status->text(); }
 
+QString ForeignTraceDialog::secondFile() const
+{
+    return m_directionColumn->value() == 0 ? QDir::fromNativeSeparators(m_secondFile->text().trimmed()) : QString();
+}
+
+void ForeignTraceDialog::setSecondFile(const QString& path) { m_secondFile->setText(QDir::toNativeSeparators(path)); }
+
 void ForeignTraceDialog::refresh()
 {
     const storage::ForeignTraceMapping m = mapping();
@@ -254,6 +280,8 @@ void ForeignTraceDialog::refresh()
     m_ccw->setEnabled(!byFile);
     m_cw->setEnabled(!byFile);
     m_fileDirection->setEnabled(byFile);
+    m_secondFile->setEnabled(byFile);
+    m_browseSecond->setEnabled(byFile);
     const bool byTime = m.timeColumn > 0;
     m_feed->setEnabled(true);
     m_startAngle->setEnabled(byTime);
@@ -299,6 +327,10 @@ void ForeignTraceDialog::refresh()
         m_status->setText(tr("A previewed row does not parse: %1").arg(firstError));
     else if (rows.empty())
         m_status->setText(tr("No rows after the skipped header lines."));
+    else if (const QString second = secondFile(); !second.isEmpty() && QFileInfo(second).absoluteFilePath() == QFileInfo(m_fileName).absoluteFilePath())
+        m_status->setText(tr("The other direction's file is the file itself."));
+    else if (!second.isEmpty() && !QFileInfo(second).isFile())
+        m_status->setText(tr("The other direction's file %1 does not exist.").arg(QDir::toNativeSeparators(second)));
     else {
         m_status->setText(tr("The first %n row(s) parse.", nullptr, int(rows.size())));
         ok = true;

@@ -12,6 +12,7 @@ class QDialogButtonBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QSpinBox;
 class QTableWidget;
 
@@ -31,6 +32,11 @@ public:
     ForeignTraceDialog(const QString& fileName, QByteArray bytes, const storage::ForeignTraceMapping& initial, QWidget* parent = nullptr);
 
     storage::ForeignTraceMapping mapping() const;
+    /// With the direction given by the file: the file of the other direction (same layout), or
+    /// empty for one file. Always empty while a column gives the direction.
+    QString secondFile() const;
+    void setSecondFile(const QString& path);
+    QLineEdit* secondFileEdit() const { return m_secondFile; }
     QTableWidget* preview() const { return m_preview; }
     /// The line below the preview: the mapping's problem, the first row error, or the rows read.
     QString status() const;
@@ -56,6 +62,8 @@ private:
     QLineEdit* m_ccw = nullptr;
     QLineEdit* m_cw = nullptr;
     QComboBox* m_fileDirection = nullptr;
+    QLineEdit* m_secondFile = nullptr;
+    QPushButton* m_browseSecond = nullptr;
     QDoubleSpinBox* m_radius = nullptr;
     QComboBox* m_plane = nullptr;
     QTableWidget* m_preview = nullptr;

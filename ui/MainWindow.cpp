@@ -49,6 +49,7 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     m_testsPage = new CircularTestsPage;
     m_profilesPage->setConfirmation(m_confirm);
     m_testsPage->setMachineNames([this](qint64 profileId) { return m_profilesPage->profileName(profileId); });
+    m_testsPage->setMachineProfiles([this](qint64 profileId) { return m_profilesPage->profile(profileId); });
 
     m_navigation = new QListWidget;
     m_navigation->setObjectName(u"navigation"_s);
@@ -346,7 +347,7 @@ void MainWindow::importSessionInteractively()
 }
 
 void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId, bool showInViewer,
-                             std::optional<storage::ForeignTraceMapping> foreignMapping)
+                             std::optional<storage::ForeignTraceMapping> foreignMapping, const QString& secondPath)
 {
     if (!m_db) {
         warn(tr("No database is open."));
@@ -358,7 +359,7 @@ void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& pa
     }
     // Off the UI thread, on its own connection: a large trace or session never stalls the window.
     delete m_import; // a finished one; deleting never waits
-    m_import = core::makeImportJob({kind, m_connectionLocation, path, profileId, std::move(foreignMapping)}, this);
+    m_import = core::makeImportJob({kind, m_connectionLocation, path, profileId, std::move(foreignMapping), secondPath}, this);
     core::ImportJob* job = m_import;
     showMessage(tr("Importing %1…").arg(QFileInfo(path).fileName()));
     m_cancelImport->show();
@@ -422,7 +423,7 @@ void MainWindow::importForeignTraceInteractively()
     if (dialog.exec() != QDialog::Accepted)
         return;
     saveForeignMapping(profileName, dialog.mapping());
-    startImport(core::ImportJobParams::Kind::Trace, path, profile, false, dialog.mapping());
+    startImport(core::ImportJobParams::Kind::Trace, path, profile, false, dialog.mapping(), dialog.secondFile());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

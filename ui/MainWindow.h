@@ -72,7 +72,7 @@ public:
     /// `showInViewer`: also show the stored trace in the circular-test viewer; `foreignMapping`: a
     /// trace from another instrument's file, read with this column mapping.
     void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId, bool showInViewer = false,
-                     std::optional<storage::ForeignTraceMapping> foreignMapping = std::nullopt);
+                     std::optional<storage::ForeignTraceMapping> foreignMapping = std::nullopt, const QString& secondPath = {});
     /// Show stored tests in the report viewer (loads their samples).
     void openTests(const QList<qint64>& ids);
     /// The guided calibration for the selected profile.

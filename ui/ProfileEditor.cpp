@@ -33,6 +33,45 @@ QList<double> parseLengths(const QString& text, bool* ok)
             *ok = false;
     return *ok ? *values : QList<double>();
 }
+
+/// A limit typed by the user: nothing when blank (no limit), one positive number in the window's
+/// notation, else `*ok` is false.
+std::optional<double> parseLimit(const QString& text, bool* ok)
+{
+    const auto values = parseNumberList(text);
+    *ok = values && values->size() <= 1 && (values->isEmpty() || (values->front() > 0 && std::isfinite(values->front())));
+    return *ok && !values->isEmpty() ? std::optional(values->front()) : std::nullopt;
+}
+
+QString limitText(const std::optional<double>& limit)
+{
+    return limit ? formatNumberList({*limit}) : QString();
+}
+
+/// The limits' fields as the profile holds them.
+struct LimitSlot {
+    const char* key;
+    int count;
+};
+constexpr LimitSlot kLimitSlots[] = {{ProfileField::LimitG, 1},      {ProfileField::LimitGb, 1},       {ProfileField::LimitH, 1},
+                                     {ProfileField::LimitBacklash, 5}, {ProfileField::LimitLag, 5}, {ProfileField::LimitCyclic, 1}};
+
+std::optional<double>& limitOf(model::Tolerances& t, const char* key, int axis)
+{
+    const QLatin1StringView k(key);
+    if (k == QLatin1StringView(ProfileField::LimitG))
+        return t.G_um;
+    if (k == QLatin1StringView(ProfileField::LimitGb))
+        return t.G_bidirectional_um;
+    if (k == QLatin1StringView(ProfileField::LimitH))
+        return t.H_um;
+    if (k == QLatin1StringView(ProfileField::LimitBacklash))
+        return t.backlash[static_cast<std::size_t>(axis)];
+    if (k == QLatin1StringView(ProfileField::LimitLag))
+        return t.lagMs[static_cast<std::size_t>(axis)];
+    return t.cyclicUm;
+}
+
 } // namespace
 
 QMap<QString, QString> validateProfile(const storage::MachineProfile& profile)
@@ -71,6 +110,8 @@ QMap<QString, QString> validateProfile(const storage::MachineProfile& profile)
         errors[QString::fromLatin1(ProfileField::Dwell)] = ProfileEditor::tr("The dwell must be between 0 and 3600 s.");
     if (!(program.feedMmPerMin > 0) || program.feedMmPerMin > 1e5)
         errors[QString::fromLatin1(ProfileField::Feed)] = ProfileEditor::tr("The feed must be between 0 and 100000 mm/min.");
+    if (!(profile.screwPitchMm > 0) || profile.screwPitchMm > storage::kMaxScrewPitchMm)
+        errors[QString::fromLatin1(ProfileField::ScrewPitch)] = ProfileEditor::tr("The screw pitch must be between 0 and 1000 mm.");
     if (profile.ballbar.nominalLengthsMm.isEmpty())
         errors[QString::fromLatin1(ProfileField::BarLengths)] = ProfileEditor::tr("List at least one bar length in mm, e.g. 100; 150; 300.");
     // Reference pose: platform at p0 = (0, 0, L0), every leg at its retracted length d_i0.
@@ -155,6 +196,22 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
                                      tr("Tool-tip feed between poses, with the ball-bar attached"), 100000);
     feed->setSuffix(tr(" mm/min"));
     feed->setDecimals(0);
+    form->addRow(new QLabel(tr("<b>Circular-test tolerances</b>"), content));
+    auto* limitsHint = new QLabel(tr("Acceptance limits of the circular test; leave a field empty for no limit."), content);
+    limitsHint->setWordWrap(true);
+    form->addRow(limitsHint);
+    addLimits(form, QString::fromLatin1(ProfileField::LimitG), tr("Circularity G (µm):"), tr("Largest G of either direction"), 1);
+    addLimits(form, QString::fromLatin1(ProfileField::LimitGb), tr("Bidirectional G(b) (µm):"), tr("Largest bidirectional circularity"), 1);
+    addLimits(form, QString::fromLatin1(ProfileField::LimitH), tr("Hysteresis H (µm):"), tr("Largest hysteresis between the directions"), 1);
+    addLimits(form, QString::fromLatin1(ProfileField::LimitBacklash), tr("Backlash d1 d2 d3 θ4 θ5:"),
+              tr("Largest backlash of each axis: µm for d1 d2 d3, arc seconds for θ4 θ5"), 5);
+    addLimits(form, QString::fromLatin1(ProfileField::LimitLag), tr("Relative lag d1 d2 d3 θ4 θ5 (ms):"),
+              tr("Largest servo lag of each axis relative to d1, either sign"), 5);
+    addLimits(form, QString::fromLatin1(ProfileField::LimitCyclic), tr("Cyclic error (µm):"),
+              tr("Largest cyclic screw error of any actuator"), 1);
+    QDoubleSpinBox* pitch = addLength(form, QString::fromLatin1(ProfileField::ScrewPitch), tr("Actuator screw pitch:"),
+                                      tr("Pitch P of the actuators' screws: the period of their cyclic error"), 1000);
+    pitch->setMinimum(0);
     m_notes = new QPlainTextEdit(content);
     m_notes->setMaximumHeight(70);
     form->addRow(tr("N&otes:"), m_notes);
@@ -245,6 +302,30 @@ QLineEdit* ProfileEditor::addText(QFormLayout* form, const QString& key, const Q
     return edit;
 }
 
+void ProfileEditor::addLimits(QFormLayout* form, const QString& key, const QString& label, const QString& tip, int count)
+{
+    auto* row = new QWidget(form->parentWidget());
+    auto* rowLayout = new QHBoxLayout(row);
+    rowLayout->setContentsMargins(0, 0, 0, 0);
+    QList<QLineEdit*> edits;
+    for (int i = 0; i < count; ++i) {
+        auto* edit = new QLineEdit(row);
+        edit->setObjectName(count == 1 ? key : u"%1%2"_s.arg(key).arg(i + 1));
+        edit->setToolTip(tip);
+        edit->setPlaceholderText(tr("no limit"));
+        edit->setMinimumWidth(count == 1 ? 130 : 60);
+        edit->setMaximumWidth(count == 1 ? 200 : 80);
+        rowLayout->addWidget(edit, 0, Qt::AlignLeft);
+        connect(edit, &QLineEdit::textChanged, this, &ProfileEditor::revalidate);
+        edits << edit;
+    }
+    auto* message = new QLabel(row);
+    rowLayout->addWidget(message, 1);
+    form->addRow(label, row);
+    m_limits.insert(key, edits);
+    m_messages.insert(key, message);
+}
+
 void ProfileEditor::setProfile(const storage::MachineProfile& profile)
 {
     m_loading = true;
@@ -266,6 +347,11 @@ void ProfileEditor::setProfile(const storage::MachineProfile& profile)
     m_captureCode->setText(profile.program.captureCode);
     m_fields[QString::fromLatin1(ProfileField::Dwell)]->setValue(profile.program.dwellSeconds);
     m_fields[QString::fromLatin1(ProfileField::Feed)]->setValue(profile.program.feedMmPerMin);
+    m_fields[QString::fromLatin1(ProfileField::ScrewPitch)]->setValue(profile.screwPitchMm);
+    model::Tolerances limits = profile.tolerances;
+    for (const LimitSlot& slot : kLimitSlots)
+        for (int i = 0; i < slot.count; ++i)
+            m_limits[QString::fromLatin1(slot.key)][i]->setText(limitText(limitOf(limits, slot.key, i)));
     m_notes->setPlainText(profile.notes);
     m_delete->setEnabled(profile.id != 0);
     m_duplicate->setEnabled(profile.id != 0);
@@ -295,6 +381,12 @@ storage::MachineProfile ProfileEditor::profile() const
     p.program.captureCode = m_captureCode->text().trimmed().toUpper();
     p.program.dwellSeconds = value(ProfileField::Dwell);
     p.program.feedMmPerMin = value(ProfileField::Feed);
+    p.screwPitchMm = value(ProfileField::ScrewPitch);
+    for (const LimitSlot& slot : kLimitSlots)
+        for (int i = 0; i < slot.count; ++i) {
+            bool limitOk = false;
+            limitOf(p.tolerances, slot.key, i) = parseLimit(m_limits[QString::fromLatin1(slot.key)][i]->text(), &limitOk);
+        }
     p.notes = m_notes->toPlainText();
     return p;
 }
@@ -321,6 +413,14 @@ void ProfileEditor::revalidate()
     parseLengths(m_barLengths->text(), &lengthsOk);
     if (!lengthsOk)
         m_errors[QString::fromLatin1(ProfileField::BarLengths)] = tr("Bar lengths must be positive numbers in mm separated by semicolons.");
+    for (const LimitSlot& slot : kLimitSlots)
+        for (QLineEdit* edit : m_limits.value(QString::fromLatin1(slot.key))) {
+            bool limitOk = false;
+            parseLimit(edit->text(), &limitOk);
+            if (!limitOk)
+                m_errors[QString::fromLatin1(slot.key)] = tr("A limit is one positive number, e.g. %1; leave it empty for no limit.")
+                                                               .arg(QLocale().toString(2.5));
+        }
     for (auto it = m_messages.begin(); it != m_messages.end(); ++it) {
         const QString text = m_errors.value(it.key());
         it.value()->setText(text);

@@ -31,6 +31,14 @@ inline constexpr const char* AxisLetters = "axisLetters";
 inline constexpr const char* CaptureCode = "captureCode";
 inline constexpr const char* Dwell = "dwell";
 inline constexpr const char* Feed = "feed";
+inline constexpr const char* ScrewPitch = "screwPitch";
+// The circular test's acceptance limits: an empty field is no limit.
+inline constexpr const char* LimitG = "limitG";
+inline constexpr const char* LimitGb = "limitGb";
+inline constexpr const char* LimitH = "limitH";
+inline constexpr const char* LimitCyclic = "limitCyclic";
+inline constexpr const char* LimitBacklash = "limitBacklash"; ///< five fields, d1 d2 d3 θ4 θ5
+inline constexpr const char* LimitLag = "limitLag";           ///< five fields, d1 d2 d3 θ4 θ5
 } // namespace ProfileField
 
 /// Validation of a machine profile: field → message a technician can act on. Empty = valid.
@@ -38,9 +46,10 @@ inline constexpr const char* Feed = "feed";
 /// reachable: |p0 + b_i − a_i| has to equal the retracted actuator length.
 QMap<QString, QString> validateProfile(const storage::MachineProfile& profile);
 
-/// Editor of the Table 3 geometry, strokes, wrist limit, ball-bar instrument and the fields of
-/// the machine's measurement programs (axis letters, capture M code, dwell, feed), with a
-/// validation message next to each field.
+/// Editor of the Table 3 geometry, strokes, wrist limit, ball-bar instrument, the fields of
+/// the machine's measurement programs (axis letters, capture M code, dwell, feed), the screw
+/// pitch and the circular test's tolerances (typed in the window's number notation; an empty
+/// field is no limit), with a validation message next to each field.
 class ProfileEditor final : public QWidget {
     Q_OBJECT
 public:
@@ -58,6 +67,8 @@ public:
     QLineEdit* axisLettersEdit() const { return m_axisLetters; }
     QLineEdit* captureCodeEdit() const { return m_captureCode; }
     QDoubleSpinBox* field(const QString& name) const { return m_fields.value(name); }
+    /// The text field of a limit (ProfileField::Limit…); `axis` 0…4 for backlash and lag.
+    QLineEdit* limitEdit(const QString& name, int axis = 0) const { return m_limits.value(name).value(axis); }
     QPushButton* saveButton() const { return m_save; }
     QPushButton* duplicateButton() const { return m_duplicate; }
     QPushButton* deleteButton() const { return m_delete; }
@@ -73,10 +84,12 @@ private:
     void revalidate();
     QDoubleSpinBox* addLength(QFormLayout* form, const QString& key, const QString& label, const QString& tip, double max);
     QLineEdit* addText(QFormLayout* form, const QString& key, const QString& label, const QString& tip);
+    void addLimits(QFormLayout* form, const QString& key, const QString& label, const QString& tip, int count);
 
     storage::MachineProfile m_loaded;
     QLineEdit* m_name = nullptr;
     QMap<QString, QDoubleSpinBox*> m_fields;
+    QMap<QString, QList<QLineEdit*>> m_limits;
     QMap<QString, QLabel*> m_messages;
     QLineEdit* m_instrument = nullptr;
     QLineEdit* m_barLengths = nullptr;

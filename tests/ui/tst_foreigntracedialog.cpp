@@ -8,11 +8,14 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDialogButtonBox>
+#include <QFile>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace hc;
@@ -80,6 +83,39 @@ private slots:
         d.findChild<QSpinBox*>(u"deviationColumn"_s)->setValue(3); // "ccw" is no number
         QVERIFY(!okButton(d)->isEnabled());
         QVERIFY2(d.status().contains(u"same column"_s), qPrintable(d.status())); // the direction column is 3 too
+    }
+
+    void secondFileForTheOtherDirection()
+    {
+        // Direction given by the file: a second file may hold the other direction; it must exist
+        // and not be the file itself. With a direction column there is no second file.
+        QTemporaryDir dir;
+        const QString first = dir.filePath(u"ccw.txt"_s), other = dir.filePath(u"cw.txt"_s);
+        for (const QString& path : {first, other}) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("0,1\n10,2\n");
+        }
+        storage::ForeignTraceMapping m;
+        m.angleColumn = 1;
+        m.deviationColumn = 2;
+        m.directionColumn = 0;
+        ui::ForeignTraceDialog d(first, "0,1\n10,2\n", m);
+        QVERIFY(d.secondFileEdit()->isEnabled());
+        QVERIFY2(okButton(d)->isEnabled(), qPrintable(d.status()));
+        QVERIFY(d.secondFile().isEmpty()); // one file is fine
+        d.setSecondFile(dir.filePath(u"missing.txt"_s));
+        QVERIFY(!okButton(d)->isEnabled());
+        QVERIFY2(d.status().contains(u"does not exist"_s), qPrintable(d.status()));
+        d.setSecondFile(first);
+        QVERIFY(!okButton(d)->isEnabled());
+        QVERIFY2(d.status().contains(u"the file itself"_s), qPrintable(d.status()));
+        d.setSecondFile(other);
+        QVERIFY2(okButton(d)->isEnabled(), qPrintable(d.status()));
+        QCOMPARE(d.secondFile(), other);
+        d.findChild<QSpinBox*>(u"directionColumn"_s)->setValue(3);
+        QVERIFY(!d.secondFileEdit()->isEnabled());
+        QVERIFY(d.secondFile().isEmpty());
     }
 
     void mappingIsRememberedPerProfile()

@@ -4,6 +4,7 @@
 #include "storage/Database.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/RecordBrowser.h"
+#include "ui/VerdictModel.h"
 #include "ui/records/CalibrationsPage.h"
 #include "ui/records/RecordFormat.h"
 
@@ -29,6 +30,13 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
             {tr("G"), [](const T& t) { return formatMicrometres(t.figures.G_um); }, [](const T& t) { return t.figures.G_um; }, right},
             {tr("G(b)"), [](const T& t) { return formatMicrometres(t.figures.G_bidirectional_um); }, [](const T& t) { return t.figures.G_bidirectional_um; },
              right},
+            {tr("Verdict"),
+             [this](const T& t) {
+                 const auto profile = m_profiles ? m_profiles(t.profileId) : std::nullopt;
+                 const QString text = profile ? listVerdict(t, *profile) : QString();
+                 return text.isEmpty() ? tr("no limit") : text;
+             },
+             {}, left},
             {tr("Calibration"), [none](const T& t) { return t.calibrationId ? QString::number(*t.calibrationId) : none; },
              [](const T& t) { return t.calibrationId.value_or(0); }, right},
         },
@@ -52,6 +60,33 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
         emit importRequested(path, &handled);
         return handled;
     });
+}
+
+void CircularTestsPage::setMachineProfiles(std::function<std::optional<storage::MachineProfile>(qint64)> profiles)
+{
+    m_profiles = std::move(profiles);
+    m_viewer->setProfileLookup(m_profiles);
+}
+
+QString CircularTestsPage::listVerdict(const storage::CircularTestRecord& test, const storage::MachineProfile& profile)
+{
+    if (profile.tolerances.empty())
+        return {};
+    model::Tolerances iso;
+    iso.G_um = profile.tolerances.G_um;
+    iso.G_bidirectional_um = profile.tolerances.G_bidirectional_um;
+    iso.H_um = profile.tolerances.H_um;
+    const bool axisLimits = !(iso == profile.tolerances);
+    if (iso.empty())
+        return tr("axes: open the test");
+    solver::CircularAnalysis figures;
+    figures.G_um = test.figures.G_um;
+    figures.G_bidirectional_um = test.figures.G_bidirectional_um;
+    figures.hysteresis_um = test.figures.hysteresis_um;
+    figures.directions.resize(2); // the stored hysteresis is that of both directions
+    const solver::TestVerdict v = solver::judge(iso, figures, nullptr);
+    const QString text = testVerdictText(v);
+    return axisLimits ? tr("%1; axes: open the test").arg(text) : text;
 }
 
 std::expected<void, QString> CircularTestsPage::reload()

@@ -9,6 +9,7 @@
 
 #include <expected>
 #include <functional>
+#include <optional>
 
 namespace hc::storage {
 class Database;
@@ -41,6 +42,13 @@ public:
     std::expected<void, QString> reload();
     /// The machine named in a report, by profile id (the profiles page knows them).
     void setMachineNames(std::function<QString(qint64)> machineName) { m_machineName = std::move(machineName); }
+    /// The machine profiles by id: their tolerances give the Verdict column and the viewer's
+    /// verdicts, their geometry and screw pitch the viewer's diagnostics.
+    void setMachineProfiles(std::function<std::optional<storage::MachineProfile>(qint64)> profiles);
+    /// The Verdict column's text of a stored test against `profile`'s tolerances: its ISO figures
+    /// (G, G(b), H) pass / FAIL with the closest margin; the axis limits need the samples, which
+    /// the list does not load ("axes: open the test"). Empty without limits.
+    static QString listVerdict(const storage::CircularTestRecord& test, const storage::MachineProfile& profile);
 
     /// Show stored tests in the report viewer: their samples are loaded off the UI thread, then
     /// testsOpened(count) or statusMessage(reason) follows.
@@ -69,6 +77,7 @@ private:
     CircularReportViewer* m_viewer = nullptr;
     RecordBrowser* m_browser = nullptr;
     std::function<QString(qint64)> m_machineName;
+    std::function<std::optional<storage::MachineProfile>(qint64)> m_profiles;
 };
 
 } // namespace hc::ui

@@ -107,6 +107,14 @@ QString ProfilesPage::profileName(qint64 id) const
     return {};
 }
 
+std::optional<storage::MachineProfile> ProfilesPage::profile(qint64 id) const
+{
+    for (const auto& p : m_model->records())
+        if (p.id == id)
+            return p;
+    return std::nullopt;
+}
+
 void ProfilesPage::showRow(int row)
 {
     if (row < 0 || row >= m_model->rowCount())

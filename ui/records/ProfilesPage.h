@@ -42,6 +42,8 @@ public:
     qint64 currentProfileId() const;
     /// Name of the profile `id`, empty when it is not listed.
     QString profileName(qint64 id) const;
+    /// The listed profile with this id, if any.
+    std::optional<storage::MachineProfile> profile(qint64 id) const;
 
     std::expected<qint64, QString> saveProfile(const storage::MachineProfile& profile);
     std::expected<qint64, QString> duplicateProfile(qint64 id);
