@@ -213,7 +213,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
         QList<storage::MachineProfile> profiles = window.profilesModel()->records();
         std::optional<storage::MachineProfile> judged;
         for (storage::MachineProfile& p : profiles) {
-            p.tolerances.G_um = std::sqrt(before * after);
+            p.tolerances.G_um = std::round(10 * std::sqrt(before * after)) / 10;
             p.tolerances.H_um = 5.0;
             p.tolerances.backlash[0] = 1.0;
             p.tolerances.backlash[3] = 20.0;

@@ -84,7 +84,11 @@ QString figureVerdictText(const solver::FigureVerdict& v)
     switch (v.state) {
     case solver::VerdictState::Pass: return VerdictModel::tr("pass, margin %1").arg(amount(*v.margin, v.figure));
     case solver::VerdictState::Fail: return VerdictModel::tr("FAIL, %1 over").arg(amount(-*v.margin, v.figure));
-    case solver::VerdictState::Unknown: return VerdictModel::tr("unknown: %1").arg(axisName(QString::fromStdString(v.reason)));
+    case solver::VerdictState::Unknown: {
+        // The reason's head ("no reversal", "no sensitivity"); the tooltip has all of it.
+        const QString reason = axisName(QString::fromStdString(v.reason));
+        return VerdictModel::tr("unknown: %1").arg(reason.section(u':', 0, 0));
+    }
     case solver::VerdictState::None: break;
     }
     return {};

@@ -373,7 +373,7 @@
         <translation>Durchsuchen…</translation>
     </message>
     <message>
-        <source>Paper&apos;s assumed errors (Table 4)</source>
+        <source>Paper's assumed errors (Table 4)</source>
         <translation>Angenommene Fehler der Veröffentlichung (Tabelle 4)</translation>
     </message>
     <message>
@@ -665,12 +665,12 @@
 <context>
     <name>hc::ui::CircularReportPdf</name>
     <message>
-        <source>cannot write the PDF report &apos;%1&apos;: %2</source>
-        <translation>der PDF-Bericht &apos;%1&apos; kann nicht geschrieben werden: %2</translation>
+        <source>cannot write the PDF report '%1': %2</source>
+        <translation>der PDF-Bericht '%1' kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <source>cannot write the PDF report &apos;%1&apos; (is the folder writable?)</source>
-        <translation>der PDF-Bericht &apos;%1&apos; kann nicht geschrieben werden (ist der Ordner beschreibbar?)</translation>
+        <source>cannot write the PDF report '%1' (is the folder writable?)</source>
+        <translation>der PDF-Bericht '%1' kann nicht geschrieben werden (ist der Ordner beschreibbar?)</translation>
     </message>
     <message>
         <source>Machine: %1 · generated %2 · ISO 230-4 circular test</source>
@@ -689,20 +689,24 @@
         <translation>Zusammenfassung der Kalibrierung</translation>
     </message>
     <message>
-        <source>the PDF report &apos;%1&apos; could not be completed</source>
-        <translation>der PDF-Bericht &apos;%1&apos; konnte nicht fertiggestellt werden</translation>
+        <source>the PDF report '%1' could not be completed</source>
+        <translation>der PDF-Bericht '%1' konnte nicht fertiggestellt werden</translation>
     </message>
     <message>
         <source>cannot make the PDF report: %1</source>
         <translation>Der PDF-Bericht kann nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <source>the PDF report &apos;%1&apos; could not be made (it came out empty)</source>
+        <source>the PDF report '%1' could not be made (it came out empty)</source>
         <translation>der PDF-Bericht „%1“ konnte nicht erstellt werden (er ist leer)</translation>
     </message>
     <message>
         <source>Diagnostics (1σ)</source>
         <translation>Diagnose (1σ)</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Toleranzen</translation>
     </message>
 </context>
 <context>
@@ -724,7 +728,7 @@
         <translation>Ausgleichskreis entfernen</translation>
     </message>
     <message>
-        <source>Plot the deviation from each direction&apos;s least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre</source>
+        <source>Plot the deviation from each direction's least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre</source>
         <translation>Statt der Abweichung vom Nennkreis um den Mittelpunkt des Messgeräts die Abweichung vom Ausgleichskreis jeder Richtung (Mittelpunkt und Radius) darstellen, deren Spitze-Tal-Wert G ist</translation>
     </message>
     <message>
@@ -816,7 +820,7 @@
         <translation>PDF-Dokumente (*.pdf)</translation>
     </message>
     <message>
-        <source>cannot write the image &apos;%1&apos;: %2</source>
+        <source>cannot write the image '%1': %2</source>
         <translation>das Bild „%1“ kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
@@ -828,7 +832,7 @@
         <translation>Die angepasste Signatur eines Achseffekts über jeden Test zeichnen, oder den Test ohne die angepassten Achseffekte: was die Maschine zeichnen würde, wenn sie behoben wären</translation>
     </message>
     <message>
-        <source>Backlash, servo lag and cyclic error of the plane and of the machine&apos;s five axes, with 1σ; a figure the test cannot see shows — (its tooltip says why)</source>
+        <source>Backlash, servo lag and cyclic error of the plane and of the machine's five axes, with 1σ; a figure the test cannot see shows — (its tooltip says why)</source>
         <translation>Umkehrspiel, Schleppfehler und zyklischer Fehler der Ebene und der fünf Maschinenachsen, mit 1σ; eine Kenngröße, die der Test nicht erfassen kann, zeigt — (ihr Tooltip nennt den Grund)</translation>
     </message>
     <message>
@@ -850,6 +854,14 @@
     <message>
         <source>%1, %2</source>
         <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>Pass or fail against the machine profile's tolerances, with the margin; unknown where the test cannot see the figure</source>
+        <translation>Bestanden oder nicht gegen die Toleranzen des Maschinenprofils, mit der Reserve; unbekannt, wo der Test den Kennwert nicht erfasst</translation>
+    </message>
+    <message>
+        <source>Tolerances of the machine profile</source>
+        <translation>Toleranzen des Maschinenprofils</translation>
     </message>
 </context>
 <context>
@@ -901,6 +913,22 @@
     <message>
         <source>&lt;p&gt;&lt;b&gt;No circular test yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Import a ball-bar trace (File → Import circular-test trace…) to see its ISO 230-4 figures, or verify a calibration in the guided calibration.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch kein Kreisformtest.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Importieren Sie einen Kugelstab-Messschrieb (Datei → Kreisformtest-Messschrieb importieren…), um seine Kennwerte nach ISO 230-4 zu sehen, oder verifizieren Sie eine Kalibrierung in der geführten Kalibrierung.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>no limit</source>
+        <translation>keine Grenze</translation>
+    </message>
+    <message>
+        <source>axes: open the test</source>
+        <translation>Achsen: Test öffnen</translation>
+    </message>
+    <message>
+        <source>%1; axes: open the test</source>
+        <translation>%1; Achsen: Test öffnen</translation>
     </message>
 </context>
 <context>
@@ -1207,7 +1235,7 @@
 <context>
     <name>hc::ui::ForeignTraceDialog</name>
     <message>
-        <source>Import another instrument&apos;s trace</source>
+        <source>Import another instrument's trace</source>
         <translation>Messschrieb eines anderen Messgeräts importieren</translation>
     </message>
     <message>
@@ -1344,6 +1372,34 @@
             <numerusform>%n Zeile ist lesbar.</numerusform>
             <numerusform>Die ersten %n Zeilen sind lesbar.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>optional: the file of the other direction (same layout)</source>
+        <translation>optional: die Datei der anderen Richtung (gleiches Format)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Other direction:</source>
+        <translation>Andere Richtung:</translation>
+    </message>
+    <message>
+        <source>The other direction's file</source>
+        <translation>Die Datei der anderen Richtung</translation>
+    </message>
+    <message>
+        <source>Text files (*.txt *.csv *.dat *.tsv);;All files (*)</source>
+        <translation>Textdateien (*.txt *.csv *.dat *.tsv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>The other direction's file is the file itself.</source>
+        <translation>Die Datei der anderen Richtung ist die Datei selbst.</translation>
+    </message>
+    <message>
+        <source>The other direction's file %1 does not exist.</source>
+        <translation>Die Datei der anderen Richtung %1 existiert nicht.</translation>
     </message>
 </context>
 <context>
@@ -1721,7 +1777,7 @@
         <translation>Wo die Werkzeugkugel rund um die Mittelpunktkugel angefahren wird. Mehr Streuung ergibt eine bessere Beobachtbarkeit.</translation>
     </message>
     <message>
-        <source>&amp;Paper&apos;s hemisphere plan</source>
+        <source>&amp;Paper's hemisphere plan</source>
         <translation>&amp;Halbkugelplan der Veröffentlichung</translation>
     </message>
     <message>
@@ -1765,20 +1821,36 @@
         <translation>Seitenansicht (XZ)</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Computing the plan…</source>
         <translation>Messplan wird berechnet…</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No plan: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Kein Messplan: %1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00020'&gt;No plan: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00020'&gt;Kein Messplan: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
         <translation>%1 Posen, alle innerhalb der Hübe und der Handgelenkgrenze (erreichbar). Rang in Stufe 1: %2 von %7. Beobachtbarkeit: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (größer ist besser).</translation>
+    </message>
+    <message>
+        <source>Computing the optimal plan…</source>
+        <translation>Optimaler Messplan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Predicting the accuracy after calibration…</source>
+        <translation>Genauigkeit nach der Kalibrierung wird vorhergesagt…</translation>
+    </message>
+    <message>
+        <source>Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): G median %2 µm, 95 % of machines within %3 µm.</source>
+        <translation>Vorhersage nach Kalibrierung mit diesem Plan (Standard-Kreisformtest, Kugelstab ±%1 µm): G im Median %2 µm, 95 % der Maschinen innerhalb %3 µm.</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b00020'&gt;No prediction: %1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00020'&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
     </message>
 </context>
 <context>
@@ -1811,7 +1883,7 @@ fetter Kreis: Nennradius R %2 mm um den Mittelpunkt des Messgeräts</translation
     </message>
     <message>
         <source>Scale %1 µm/div (radial ticks in µm)
-bold circle: each direction&apos;s least-squares circle
+bold circle: each direction's least-squares circle
 (centre and radius removed), R %2 mm nominal</source>
         <translation>Maßstab %1 µm/Teilung (radiale Teilstriche in µm)
 fetter Kreis: Ausgleichskreis jeder Richtung
@@ -2039,6 +2111,146 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <source>Bar lengths must be positive numbers in mm separated by semicolons.</source>
         <translation>Stablängen müssen positive Zahlen in mm sein, durch Semikolons getrennt.</translation>
     </message>
+    <message>
+        <source>Give five axis letters, for d1 d2 d3 θ4 θ5 (e.g. UVWAB).</source>
+        <translation>Geben Sie fünf Achsbuchstaben an, für d1 d2 d3 θ4 θ5 (z. B. UVWAB).</translation>
+    </message>
+    <message>
+        <source>The axis letters must be five different capital letters other than G M F P N S T O.</source>
+        <translation>Die Achsbuchstaben müssen fünf verschiedene Großbuchstaben außer G M F P N S T O sein.</translation>
+    </message>
+    <message>
+        <source>The capture code must be the instrument's M code, e.g. M100 (not M00, M01, M02 or M30).</source>
+        <translation>Der Erfassungscode muss der M-Code des Messgeräts sein, z. B. M100 (nicht M00, M01, M02 oder M30).</translation>
+    </message>
+    <message>
+        <source>The dwell must be between 0 and 3600 s.</source>
+        <translation>Die Verweilzeit muss zwischen 0 und 3600 s liegen.</translation>
+    </message>
+    <message>
+        <source>The feed must be between 0 and 100000 mm/min.</source>
+        <translation>Der Vorschub muss zwischen 0 und 100000 mm/min liegen.</translation>
+    </message>
+    <message>
+        <source>The screw pitch must be between 0 and 1000 mm.</source>
+        <translation>Die Spindelsteigung muss zwischen 0 und 1000 mm liegen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Measurement programs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Messprogramme&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Axis letters:</source>
+        <translation>&amp;Achsbuchstaben:</translation>
+    </message>
+    <message>
+        <source>The controller's addresses of d1 d2 d3 θ4 θ5, e.g. UVWAB</source>
+        <translation>Die Adressen der Steuerung für d1 d2 d3 θ4 θ5, z. B. UVWAB</translation>
+    </message>
+    <message>
+        <source>&amp;Capture code:</source>
+        <translation>Erfassungs&amp;code:</translation>
+    </message>
+    <message>
+        <source>The M code that makes the ball-bar record a pose, e.g. M100</source>
+        <translation>Der M-Code, mit dem der Kugelstab eine Pose aufnimmt, z. B. M100</translation>
+    </message>
+    <message>
+        <source>Dwell at each pose:</source>
+        <translation>Verweilzeit je Pose:</translation>
+    </message>
+    <message>
+        <source>G04 at each pose before the capture</source>
+        <translation>G04 in jeder Pose vor der Erfassung</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Transit feed:</source>
+        <translation>Vorschub zwischen den Posen:</translation>
+    </message>
+    <message>
+        <source>Tool-tip feed between poses, with the ball-bar attached</source>
+        <translation>Vorschub der Werkzeugspitze zwischen den Posen, mit angesetztem Kugelstab</translation>
+    </message>
+    <message>
+        <source> mm/min</source>
+        <translation> mm/min</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Circular-test tolerances&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Toleranzen des Kreisformtests&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Acceptance limits of the circular test; leave a field empty for no limit.</source>
+        <translation>Abnahmegrenzen des Kreisformtests; ein leeres Feld bedeutet keine Grenze.</translation>
+    </message>
+    <message>
+        <source>Circularity G (µm):</source>
+        <translation>Kreisformabweichung G (µm):</translation>
+    </message>
+    <message>
+        <source>Largest G of either direction</source>
+        <translation>Größtes G der beiden Richtungen</translation>
+    </message>
+    <message>
+        <source>Bidirectional G(b) (µm):</source>
+        <translation>Bidirektionale Abweichung G(b) (µm):</translation>
+    </message>
+    <message>
+        <source>Largest bidirectional circularity</source>
+        <translation>Größte bidirektionale Kreisformabweichung</translation>
+    </message>
+    <message>
+        <source>Hysteresis H (µm):</source>
+        <translation>Hysterese H (µm):</translation>
+    </message>
+    <message>
+        <source>Largest hysteresis between the directions</source>
+        <translation>Größte Hysterese zwischen den Richtungen</translation>
+    </message>
+    <message>
+        <source>Backlash d1 d2 d3 θ4 θ5:</source>
+        <translation>Umkehrspiel d1 d2 d3 θ4 θ5:</translation>
+    </message>
+    <message>
+        <source>Largest backlash of each axis: µm for d1 d2 d3, arc seconds for θ4 θ5</source>
+        <translation>Größtes Umkehrspiel jeder Achse: µm für d1 d2 d3, Bogensekunden für θ4 θ5</translation>
+    </message>
+    <message>
+        <source>Relative lag d1 d2 d3 θ4 θ5 (ms):</source>
+        <translation>Relativer Schleppfehler d1 d2 d3 θ4 θ5 (ms):</translation>
+    </message>
+    <message>
+        <source>Largest servo lag of each axis relative to d1, either sign</source>
+        <translation>Größter Schleppfehler jeder Achse relativ zu d1, gleich welches Vorzeichen</translation>
+    </message>
+    <message>
+        <source>Cyclic error (µm):</source>
+        <translation>Zyklischer Fehler (µm):</translation>
+    </message>
+    <message>
+        <source>Largest cyclic screw error of any actuator</source>
+        <translation>Größter zyklischer Spindelfehler eines Aktors</translation>
+    </message>
+    <message>
+        <source>Actuator screw pitch:</source>
+        <translation>Spindelsteigung der Aktoren:</translation>
+    </message>
+    <message>
+        <source>Pitch P of the actuators' screws: the period of their cyclic error</source>
+        <translation>Steigung P der Aktorspindeln: die Periode ihres zyklischen Fehlers</translation>
+    </message>
+    <message>
+        <source>no limit</source>
+        <translation>keine Grenze</translation>
+    </message>
+    <message>
+        <source>A limit is one positive number, e.g. %1; leave it empty for no limit.</source>
+        <translation>Eine Grenze ist eine positive Zahl, z. B. %1; leer lassen für keine Grenze.</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ProfilesPage</name>
@@ -2125,7 +2337,7 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>Das Maschinenprofil „%1“ hat ungespeicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <source>&lt;p&gt;&lt;b&gt;No machine profile yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A profile holds the machine&apos;s nominal geometry, its ball-bar and tolerances. Press &lt;b&gt;New&lt;/b&gt; in the editor on the right to create one, or open another database (File → Open database…).&lt;/p&gt;</source>
+        <source>&lt;p&gt;&lt;b&gt;No machine profile yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A profile holds the machine's nominal geometry, its ball-bar and tolerances. Press &lt;b&gt;New&lt;/b&gt; in the editor on the right to create one, or open another database (File → Open database…).&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch kein Maschinenprofil.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Ein Profil enthält die Nenngeometrie der Maschine, ihren Kugelstab und die Toleranzen. Drücken Sie &lt;b&gt;Neu&lt;/b&gt; im Editor rechts, um eines anzulegen, oder öffnen Sie eine andere Datenbank (Datei → Datenbank öffnen…).&lt;/p&gt;</translation>
     </message>
     <message>
@@ -2199,8 +2411,8 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&lt;p&gt;&lt;b&gt;Stufe %1&lt;/b&gt;: Rang %2 von %3 Parametern aus %4 Messungen; Residuum %5 µm RMS; %6 nach %7 Iterationen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;p style=&apos;color:#b00020&apos;&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
-        <translation>&lt;p style=&apos;color:#b00020&apos;&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
+        <source>&lt;p style='color:#b00020'&gt;Outliers (residual above %1 σ̂): measurements %2. Check the bar seating at these poses.&lt;/p&gt;</source>
+        <translation>&lt;p style='color:#b00020'&gt;Ausreißer (Residuum über %1 σ̂): Messungen %2. Prüfen Sie den Sitz des Stabs in diesen Posen.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>This fit is not a result: %1.</source>
@@ -2246,14 +2458,14 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         </translation>
     </message>
     <message>
-        <source>&lt;p style=&apos;color:#b00020&apos;&gt;One estimate is poorly determined (|estimate| &amp;lt; 2σ, or 1σ above the limit): %1. Add poses or measure with another centre to determine it.&lt;/p&gt;</source>
-        <translation>&lt;p style=&apos;color:#b00020&apos;&gt;Ein Schätzwert ist schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um ihn zu bestimmen.&lt;/p&gt;</translation>
+        <source>&lt;p style='color:#b00020'&gt;One estimate is poorly determined (|estimate| &amp;lt; 2σ, or 1σ above the limit): %1. Add poses or measure with another centre to determine it.&lt;/p&gt;</source>
+        <translation>&lt;p style='color:#b00020'&gt;Ein Schätzwert ist schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um ihn zu bestimmen.&lt;/p&gt;</translation>
     </message>
     <message numerus="yes">
-        <source>&lt;p style=&apos;color:#b00020&apos;&gt;%n estimates are poorly determined (|estimate| &amp;lt; 2σ, or 1σ above the limit): %1. Add poses or measure with another centre to determine them.&lt;/p&gt;</source>
+        <source>&lt;p style='color:#b00020'&gt;%n estimates are poorly determined (|estimate| &amp;lt; 2σ, or 1σ above the limit): %1. Add poses or measure with another centre to determine them.&lt;/p&gt;</source>
         <translation>
-            <numerusform>&lt;p style=&apos;color:#b00020&apos;&gt;%n Schätzwert ist schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um ihn zu bestimmen.&lt;/p&gt;</numerusform>
-            <numerusform>&lt;p style=&apos;color:#b00020&apos;&gt;%n Schätzwerte sind schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um sie zu bestimmen.&lt;/p&gt;</numerusform>
+            <numerusform>&lt;p style='color:#b00020'&gt;%n Schätzwert ist schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um ihn zu bestimmen.&lt;/p&gt;</numerusform>
+            <numerusform>&lt;p style='color:#b00020'&gt;%n Schätzwerte sind schlecht bestimmt (|Schätzwert| &amp;lt; 2σ oder 1σ über der Grenze): %1. Fügen Sie Posen hinzu oder messen Sie mit einem weiteren Mittelpunkt, um sie zu bestimmen.&lt;/p&gt;</numerusform>
         </translation>
     </message>
 </context>
@@ -2486,7 +2698,7 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>&amp;Bediener:</translation>
     </message>
     <message>
-        <source>The paper&apos;s set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm).</source>
+        <source>The paper's set-up: centre (0, 0, 1500) mm, a 150 mm bar (Renishaw QC10, ±0.5 µm).</source>
         <translation>Aufbau der Veröffentlichung: Mittelpunkt (0, 0, 1500) mm, Stab 150 mm (Renishaw QC10, ±0,5 µm).</translation>
     </message>
 </context>
@@ -2585,7 +2797,7 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>etwa %1 mm (um %2, %3, %4 mm in x, y, z)</translation>
     </message>
     <message>
-        <source>the nominal centre looks wrong by %1: the poses put the ball-bar centre at %2 mm, not %3 mm; correct the session&apos;s centre</source>
+        <source>the nominal centre looks wrong by %1: the poses put the ball-bar centre at %2 mm, not %3 mm; correct the session's centre</source>
         <translation>Der Nenn-Mittelpunkt scheint um %1 falsch zu sein: Die Posen legen den Kugelstab-Mittelpunkt auf %2 mm, nicht auf %3 mm; korrigieren Sie den Mittelpunkt der Sitzung</translation>
     </message>
     <message>
@@ -2678,6 +2890,101 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     </message>
 </context>
 <context>
+    <name>hc::ui::VerdictModel</name>
+    <message>
+        <source>pass</source>
+        <translation>bestanden</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>NICHT BESTANDEN</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>Backlash of %1</source>
+        <translation>Umkehrspiel von %1</translation>
+    </message>
+    <message>
+        <source>Servo lag of %1 (relative)</source>
+        <translation>Schleppfehler von %1 (relativ)</translation>
+    </message>
+    <message>
+        <source>Cyclic error</source>
+        <translation>Zyklischer Fehler</translation>
+    </message>
+    <message>
+        <source>Cyclic error of %1</source>
+        <translation>Zyklischer Fehler von %1</translation>
+    </message>
+    <message>
+        <source>G(b), bidirectional</source>
+        <translation>G(b), bidirektional</translation>
+    </message>
+    <message>
+        <source>H, hysteresis</source>
+        <translation>H, Hysterese</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>ms</translation>
+    </message>
+    <message>
+        <source>arcsec</source>
+        <translation>Bogensekunden</translation>
+    </message>
+    <message>
+        <source>µm</source>
+        <translation>µm</translation>
+    </message>
+    <message>
+        <source>pass, margin %1</source>
+        <translation>bestanden, Reserve %1</translation>
+    </message>
+    <message>
+        <source>FAIL, %1 over</source>
+        <translation>NICHT BESTANDEN, %1 darüber</translation>
+    </message>
+    <message>
+        <source>unknown: %1</source>
+        <translation>unbekannt: %1</translation>
+    </message>
+    <message>
+        <source>pass (closest: %1, margin %2)</source>
+        <translation>bestanden (am knappsten: %1, Reserve %2)</translation>
+    </message>
+    <message>
+        <source>FAIL (%1 of %2 figures over the limit)</source>
+        <translation>NICHT BESTANDEN (%1 von %2 Kennwerten über der Grenze)</translation>
+    </message>
+    <message>
+        <source>unknown (%1 of %2 figures not seen by the test)</source>
+        <translation>unbekannt (%1 von %2 Kennwerten vom Test nicht erfasst)</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>no limit</source>
+        <translation>keine Grenze</translation>
+    </message>
+    <message>
+        <source>limit %1</source>
+        <translation>Grenze %1</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3</source>
+        <translation>%1: %2, %3</translation>
+    </message>
+    <message>
+        <source>%1: %2; the test cannot tell (%3)</source>
+        <translation>%1: %2; der Test kann es nicht erkennen (%3)</translation>
+    </message>
+</context>
+<context>
     <name>hc::ui::VerifyPage</name>
     <message>
         <source>Verify with circular tests</source>
@@ -2704,8 +3011,8 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>Kreisformtests am virtuellen Prototyp laufen…</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</translation>
+        <source>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b00020'&gt;%1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Before</source>

@@ -154,7 +154,7 @@ private slots:
     void validationMessagesNextToFields()
     {
         ProfileEditor editor;
-        editor.setProfile(hc::storage::MachineProfile{0, u"x"_s, {}, {}, {}, {}, {}, {}});
+        editor.setProfile([] { hc::storage::MachineProfile p; p.name = u"x"_s; return p; }());
         QVERIFY(editor.isValid());
         editor.field(QString::fromLatin1(ProfileField::Ra))->setValue(-5);
         QVERIFY(editor.message(QString::fromLatin1(ProfileField::Ra)).contains(u"positive"_s));
@@ -172,7 +172,8 @@ private slots:
         // Axis letters, capture code, dwell and feed (machine-io §1-§2): shown, validated next to
         // their fields, and part of the edited profile.
         ProfileEditor editor;
-        hc::storage::MachineProfile p{0, u"x"_s, {}, {}, {}, {}, {}, {}};
+        hc::storage::MachineProfile p;
+        p.name = u"x"_s;
         p.program.axisLetters = u"XYZCB"_s;
         p.program.captureCode = u"M123"_s;
         p.program.dwellSeconds = 3.5;

@@ -24,12 +24,6 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
         {
             {tr("Id"), [](const T& t) { return QString::number(t.id); }, [](const T& t) { return t.id; }, right},
             {tr("Label"), [](const T& t) { return t.label; }, {}, left},
-            {tr("Created"), [](const T& t) { return formatWhen(t.created); }, [](const T& t) { return t.created; }, left},
-            {tr("Mode"), [](const T& t) { return t.mode; }, {}, left},
-            {tr("Radius"), [](const T& t) { return formatMillimetres(t.trace.radius); }, [](const T& t) { return t.trace.radius; }, right},
-            {tr("G"), [](const T& t) { return formatMicrometres(t.figures.G_um); }, [](const T& t) { return t.figures.G_um; }, right},
-            {tr("G(b)"), [](const T& t) { return formatMicrometres(t.figures.G_bidirectional_um); }, [](const T& t) { return t.figures.G_bidirectional_um; },
-             right},
             {tr("Verdict"),
              [this](const T& t) {
                  const auto profile = m_profiles ? m_profiles(t.profileId) : std::nullopt;
@@ -37,6 +31,12 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
                  return text.isEmpty() ? tr("no limit") : text;
              },
              {}, left},
+            {tr("Created"), [](const T& t) { return formatWhen(t.created); }, [](const T& t) { return t.created; }, left},
+            {tr("Mode"), [](const T& t) { return t.mode; }, {}, left},
+            {tr("Radius"), [](const T& t) { return formatMillimetres(t.trace.radius); }, [](const T& t) { return t.trace.radius; }, right},
+            {tr("G"), [](const T& t) { return formatMicrometres(t.figures.G_um); }, [](const T& t) { return t.figures.G_um; }, right},
+            {tr("G(b)"), [](const T& t) { return formatMicrometres(t.figures.G_bidirectional_um); }, [](const T& t) { return t.figures.G_bidirectional_um; },
+             right},
             {tr("Calibration"), [none](const T& t) { return t.calibrationId ? QString::number(*t.calibrationId) : none; },
              [](const T& t) { return t.calibrationId.value_or(0); }, right},
         },
