@@ -2205,11 +2205,11 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     </message>
     <message>
         <source>Hysteresis H (µm):</source>
-        <translation>Hysterese H (µm):</translation>
+        <translation>Umkehrspanne H (µm):</translation>
     </message>
     <message>
         <source>Largest hysteresis between the directions</source>
-        <translation>Größte Hysterese zwischen den Richtungen</translation>
+        <translation>Größte Umkehrspanne zwischen den Richtungen</translation>
     </message>
     <message>
         <source>Backlash d1 d2 d3 θ4 θ5:</source>
@@ -2925,7 +2925,7 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     </message>
     <message>
         <source>H, hysteresis</source>
-        <translation>H, Hysterese</translation>
+        <translation>H, Umkehrspanne</translation>
     </message>
     <message>
         <source>ms</source>
