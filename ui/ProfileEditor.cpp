@@ -312,7 +312,8 @@ void ProfileEditor::addLimits(QFormLayout* form, const QString& key, const QStri
         auto* edit = new QLineEdit(row);
         edit->setObjectName(count == 1 ? key : u"%1%2"_s.arg(key).arg(i + 1));
         edit->setToolTip(tip);
-        edit->setPlaceholderText(tr("no limit"));
+        // The five axis fields are narrow: a dash there, the words in the single fields.
+        edit->setPlaceholderText(count == 1 ? tr("no limit") : u"—"_s);
         edit->setMinimumWidth(count == 1 ? 130 : 60);
         edit->setMaximumWidth(count == 1 ? 200 : 80);
         rowLayout->addWidget(edit, 0, Qt::AlignLeft);
