@@ -76,6 +76,7 @@ hybridcal_add_test(ui/tst_reportviewer.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_calibrationreport.cpp LIBS hybridcal_ui)
 add_dependencies(ui_tst_calibrationreport hybridcal) # makes its database with build/bin/hybridcal
 hybridcal_add_test(ui/tst_diagnosticsmodel.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_verdicts.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_foreigntracedialog.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_mainwindow.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_wizard.cpp LIBS hybridcal_ui)

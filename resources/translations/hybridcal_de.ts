@@ -836,6 +836,10 @@
             <source>Diagnostics (1σ)</source>
             <translation>Diagnose (1σ)</translation>
         </message>
+        <message>
+            <source>Tolerances</source>
+            <translation>Toleranzen</translation>
+        </message>
     </context>
     <context>
         <name>hc::ui::CircularReportViewer</name>
@@ -983,6 +987,14 @@
             <source>%1, %2</source>
             <translation>%1, %2</translation>
         </message>
+        <message>
+            <source>Pass or fail against the machine profile's tolerances, with the margin; unknown where the test cannot see the figure</source>
+            <translation>Bestanden oder nicht gegen die Toleranzen des Maschinenprofils, mit der Reserve; unbekannt, wo der Test den Kennwert nicht erfasst</translation>
+        </message>
+        <message>
+            <source>Tolerances of the machine profile</source>
+            <translation>Toleranzen des Maschinenprofils</translation>
+        </message>
     </context>
     <context>
         <name>hc::ui::CircularTestsPage</name>
@@ -1033,6 +1045,22 @@
         <message>
             <source>&lt;p&gt;&lt;b&gt;No circular test yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Import a ball-bar trace (File → Import circular-test trace…) to see its ISO 230-4 figures, or verify a calibration in the guided calibration.&lt;/p&gt;</source>
             <translation>&lt;p&gt;&lt;b&gt;Noch kein Kreisformtest.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Importieren Sie einen Kugelstab-Messschrieb (Datei → Kreisformtest-Messschrieb importieren…), um seine Kennwerte nach ISO 230-4 zu sehen, oder verifizieren Sie eine Kalibrierung in der geführten Kalibrierung.&lt;/p&gt;</translation>
+        </message>
+        <message>
+            <source>Verdict</source>
+            <translation>Bewertung</translation>
+        </message>
+        <message>
+            <source>no limit</source>
+            <translation>keine Grenze</translation>
+        </message>
+        <message>
+            <source>axes: open the test</source>
+            <translation>Achsen: Test öffnen</translation>
+        </message>
+        <message>
+            <source>%1; axes: open the test</source>
+            <translation>%1; Achsen: Test öffnen</translation>
         </message>
     </context>
     <context>
@@ -1476,6 +1504,34 @@
                 <numerusform>%n Zeile ist lesbar.</numerusform>
                 <numerusform>Die ersten %n Zeilen sind lesbar.</numerusform>
             </translation>
+        </message>
+        <message>
+            <source>optional: the file of the other direction (same layout)</source>
+            <translation>optional: die Datei der anderen Richtung (gleiches Format)</translation>
+        </message>
+        <message>
+            <source>Browse…</source>
+            <translation>Durchsuchen…</translation>
+        </message>
+        <message>
+            <source>Other direction:</source>
+            <translation>Andere Richtung:</translation>
+        </message>
+        <message>
+            <source>The other direction's file</source>
+            <translation>Die Datei der anderen Richtung</translation>
+        </message>
+        <message>
+            <source>Text files (*.txt *.csv *.dat *.tsv);;All files (*)</source>
+            <translation>Textdateien (*.txt *.csv *.dat *.tsv);;Alle Dateien (*)</translation>
+        </message>
+        <message>
+            <source>The other direction's file is the file itself.</source>
+            <translation>Die Datei der anderen Richtung ist die Datei selbst.</translation>
+        </message>
+        <message>
+            <source>The other direction's file %1 does not exist.</source>
+            <translation>Die Datei der anderen Richtung %1 existiert nicht.</translation>
         </message>
     </context>
     <context>
@@ -2351,6 +2407,82 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <message>
             <source> mm/min</source>
             <translation> mm/min</translation>
+        </message>
+        <message>
+            <source>The screw pitch must be between 0 and 1000 mm.</source>
+            <translation>Die Spindelsteigung muss zwischen 0 und 1000 mm liegen.</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Circular-test tolerances&lt;/b&gt;</source>
+            <translation>&lt;b&gt;Toleranzen des Kreisformtests&lt;/b&gt;</translation>
+        </message>
+        <message>
+            <source>Acceptance limits of the circular test; leave a field empty for no limit.</source>
+            <translation>Abnahmegrenzen des Kreisformtests; ein leeres Feld bedeutet keine Grenze.</translation>
+        </message>
+        <message>
+            <source>Circularity G (µm):</source>
+            <translation>Kreisformabweichung G (µm):</translation>
+        </message>
+        <message>
+            <source>Largest G of either direction</source>
+            <translation>Größtes G der beiden Richtungen</translation>
+        </message>
+        <message>
+            <source>Bidirectional G(b) (µm):</source>
+            <translation>Bidirektionale Abweichung G(b) (µm):</translation>
+        </message>
+        <message>
+            <source>Largest bidirectional circularity</source>
+            <translation>Größte bidirektionale Kreisformabweichung</translation>
+        </message>
+        <message>
+            <source>Hysteresis H (µm):</source>
+            <translation>Umkehrspanne H (µm):</translation>
+        </message>
+        <message>
+            <source>Largest hysteresis between the directions</source>
+            <translation>Größte Umkehrspanne zwischen den Richtungen</translation>
+        </message>
+        <message>
+            <source>Backlash d1 d2 d3 θ4 θ5:</source>
+            <translation>Umkehrspiel d1 d2 d3 θ4 θ5:</translation>
+        </message>
+        <message>
+            <source>Largest backlash of each axis: µm for d1 d2 d3, arc seconds for θ4 θ5</source>
+            <translation>Größtes Umkehrspiel jeder Achse: µm für d1 d2 d3, Bogensekunden für θ4 θ5</translation>
+        </message>
+        <message>
+            <source>Relative lag d1 d2 d3 θ4 θ5 (ms):</source>
+            <translation>Relativer Schleppfehler d1 d2 d3 θ4 θ5 (ms):</translation>
+        </message>
+        <message>
+            <source>Largest servo lag of each axis relative to d1, either sign</source>
+            <translation>Größter Schleppfehler jeder Achse relativ zu d1, gleich welches Vorzeichen</translation>
+        </message>
+        <message>
+            <source>Cyclic error (µm):</source>
+            <translation>Zyklischer Fehler (µm):</translation>
+        </message>
+        <message>
+            <source>Largest cyclic screw error of any actuator</source>
+            <translation>Größter zyklischer Spindelfehler eines Aktors</translation>
+        </message>
+        <message>
+            <source>Actuator screw pitch:</source>
+            <translation>Spindelsteigung der Aktoren:</translation>
+        </message>
+        <message>
+            <source>Pitch P of the actuators' screws: the period of their cyclic error</source>
+            <translation>Steigung P der Aktorspindeln: die Periode ihres zyklischen Fehlers</translation>
+        </message>
+        <message>
+            <source>no limit</source>
+            <translation>keine Grenze</translation>
+        </message>
+        <message>
+            <source>A limit is one positive number, e.g. %1; leave it empty for no limit.</source>
+            <translation>Eine Grenze ist eine positive Zahl, z. B. %1; leer lassen für keine Grenze.</translation>
         </message>
     </context>
     <context>
@@ -3792,6 +3924,101 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <message>
             <source>d%1</source>
             <translation>d%1</translation>
+        </message>
+    </context>
+    <context>
+        <name>hc::ui::VerdictModel</name>
+        <message>
+            <source>pass</source>
+            <translation>bestanden</translation>
+        </message>
+        <message>
+            <source>FAIL</source>
+            <translation>NICHT BESTANDEN</translation>
+        </message>
+        <message>
+            <source>unknown</source>
+            <translation>unbekannt</translation>
+        </message>
+        <message>
+            <source>Backlash of %1</source>
+            <translation>Umkehrspiel von %1</translation>
+        </message>
+        <message>
+            <source>Servo lag of %1 (relative)</source>
+            <translation>Schleppfehler von %1 (relativ)</translation>
+        </message>
+        <message>
+            <source>Cyclic error</source>
+            <translation>Zyklischer Fehler</translation>
+        </message>
+        <message>
+            <source>Cyclic error of %1</source>
+            <translation>Zyklischer Fehler von %1</translation>
+        </message>
+        <message>
+            <source>G(b), bidirectional</source>
+            <translation>G(b), bidirektional</translation>
+        </message>
+        <message>
+            <source>H, hysteresis</source>
+            <translation>H, Umkehrspanne</translation>
+        </message>
+        <message>
+            <source>ms</source>
+            <translation>ms</translation>
+        </message>
+        <message>
+            <source>arcsec</source>
+            <translation>Bogensekunden</translation>
+        </message>
+        <message>
+            <source>µm</source>
+            <translation>µm</translation>
+        </message>
+        <message>
+            <source>pass, margin %1</source>
+            <translation>bestanden, Reserve %1</translation>
+        </message>
+        <message>
+            <source>FAIL, %1 over</source>
+            <translation>NICHT BESTANDEN, %1 darüber</translation>
+        </message>
+        <message>
+            <source>unknown: %1</source>
+            <translation>unbekannt: %1</translation>
+        </message>
+        <message>
+            <source>pass (closest: %1, margin %2)</source>
+            <translation>bestanden (am knappsten: %1, Reserve %2)</translation>
+        </message>
+        <message>
+            <source>FAIL (%1 of %2 figures over the limit)</source>
+            <translation>NICHT BESTANDEN (%1 von %2 Kennwerten über der Grenze)</translation>
+        </message>
+        <message>
+            <source>unknown (%1 of %2 figures not seen by the test)</source>
+            <translation>unbekannt (%1 von %2 Kennwerten vom Test nicht erfasst)</translation>
+        </message>
+        <message>
+            <source>Verdict</source>
+            <translation>Bewertung</translation>
+        </message>
+        <message>
+            <source>no limit</source>
+            <translation>keine Grenze</translation>
+        </message>
+        <message>
+            <source>limit %1</source>
+            <translation>Grenze %1</translation>
+        </message>
+        <message>
+            <source>%1: %2, %3</source>
+            <translation>%1: %2, %3</translation>
+        </message>
+        <message>
+            <source>%1: %2; the test cannot tell (%3)</source>
+            <translation>%1: %2; der Test kann es nicht erkennen (%3)</translation>
         </message>
     </context>
 </TS>
