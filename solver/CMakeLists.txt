@@ -15,6 +15,7 @@ add_library(hybridcal_solver STATIC
   MonteCarlo.cpp MonteCarlo.h
   MeasurementProgram.cpp MeasurementProgram.h
   Prediction.cpp Prediction.h
+  CalibrationComparison.cpp CalibrationComparison.h
   ToolPathCompensation.cpp ToolPathCompensation.h
   ToolPathRun.cpp ToolPathRun.h
   SteadyRunDetector.cpp SteadyRunDetector.h
