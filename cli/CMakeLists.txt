@@ -7,6 +7,7 @@ add_library(hybridcal_cli STATIC
   CompensateCommands.cpp
   DiagnoseCommand.cpp
   StoredCalibrationCommand.cpp
+  CompareCommand.cpp
   StorageCommands.cpp
   ProgramCommand.cpp
   AssembleCommands.cpp)

@@ -84,6 +84,9 @@ CommandError storageFailure(const storage::StorageError& error);
 /// the rule of storageFailure.
 std::expected<storage::Database, CommandError> openDatabase(const Arguments& args, core::DatabaseCreation creation);
 
+// Comparing two stored calibrations (CompareCommand.cpp)
+CommandInfo compareCommand();
+
 // Measurement programs (ProgramCommand.cpp)
 CommandInfo programCommand();
 

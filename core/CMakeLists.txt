@@ -9,6 +9,8 @@ add_library(hybridcal_core STATIC
   VerificationJob.cpp VerificationJob.h
   PlanJob.cpp PlanJob.h
   LoadTestsJob.cpp LoadTestsJob.h
+  ComparisonJob.cpp ComparisonJob.h
+  HistoryJob.cpp HistoryJob.h
   AcquireJob.cpp AcquireJob.h
   StoreCalibrationJob.cpp StoreCalibrationJob.h
   Tr.h
