@@ -6,6 +6,12 @@
 #include "ui/PolarDeviationPlot.h"
 #include "ui/ProfileEditor.h"
 #include "ui/RecordBrowser.h"
+#include "ui/history/ComparisonDialog.h"
+#include "ui/history/HistoryPage.h"
+#include "solver/CalibrationComparison.h"
+#include "solver/Identification.h"
+#include "solver/Planning.h"
+#include "solver/Prototype.h"
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
 
@@ -201,6 +207,45 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     window.showPage(MainWindow::Page::Calibrations);
     window.browser(MainWindow::Page::Calibrations)->selectSourceRow(0);
     save(&window, u"16-calibrations.png"_s);
+
+    // The machine's history: the wizard's session, calibration and tests, diagnosed by the job.
+    window.showPage(MainWindow::Page::History);
+    {
+        ui::HistoryPage* history = window.historyPage();
+        bool shown = false;
+        const auto connection = QObject::connect(history, &ui::HistoryPage::historyShown, history, [&shown]() { shown = true; });
+        if (window.profilesModel()->rowCount() > 0)
+            history->selectProfile(window.profilesModel()->record(0).id);
+        history->reload();
+        if (!waitFor([&]() { return shown && history->model()->rowCount() > 0; }, 60000))
+            problems << QApplication::translate("hc::app::Snapshot", "the machine history did not load");
+        QObject::disconnect(connection);
+    }
+    save(&window, u"17-history.png"_s);
+
+    // "Compare with…": two calibrations of one simulated machine, each from its own noise.
+    {
+        const model::MachineGeometry g;
+        solver::ComparedCalibration compared[2];
+        const auto plan = solver::planMeasurements(g, {});
+        for (int i = 0; plan && i < 2; ++i) {
+            solver::SimulationOptions sim;
+            sim.seed = std::uint64_t(11 + i);
+            if (const auto session = solver::simulateSession(model::Machine{g, solver::paperErrors(7)}, Eigen::Vector3d(0, 0, 1500), plan->poses, sim)) {
+                compared[i].session = *session;
+                compared[i].estimate = solver::calibrate(g, *session).estimate;
+            }
+        }
+        ui::ComparisonDialog dialog(QString(), 1, 2, &window);
+        if (const auto r = solver::compareCalibrations(g, compared[0], compared[1])) {
+            dialog.setComparison(core::StoredComparison{1, 2, QString(), QString(), *r});
+        } else {
+            problems << QString::fromStdString(r.error().message);
+        }
+        dialog.show();
+        save(&dialog, u"18-compare.png"_s);
+        dialog.hide();
+    }
 
     if (!problems.isEmpty())
         return std::unexpected(problems.join(u"; "_s));

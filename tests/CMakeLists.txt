@@ -55,6 +55,8 @@ hybridcal_add_test(cli/tst_diagnose.cpp LIBS hybridcal_storage)
 add_dependencies(cli_tst_diagnose hybridcal) # runs circle and diagnose as a user does
 hybridcal_add_test(cli/tst_program.cpp LIBS hybridcal_solver hybridcal_storage)
 add_dependencies(cli_tst_program hybridcal) # runs build/bin/hybridcal program
+hybridcal_add_test(cli/tst_compare.cpp LIBS hybridcal_storage)
+add_dependencies(cli_tst_compare hybridcal) # runs import, calibrate and compare as a user does
 hybridcal_add_test(cli/tst_campaignchain.cpp)
 add_dependencies(cli_tst_campaignchain hybridcal) # plan → program → recordings → assemble → calibrate → circle
 
@@ -83,5 +85,6 @@ hybridcal_add_test(ui/tst_snapshot.cpp LIBS hybridcal_app)
 hybridcal_add_test(ui/tst_language.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_numberlist.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_compensatedialog.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_history.cpp LIBS hybridcal_ui)
 
 add_subdirectory(bench)

@@ -19,11 +19,14 @@ add_library(hybridcal_ui STATIC
   MainWindow.cpp MainWindow.h
   ProfileEditor.cpp ProfileEditor.h
   RecordBrowser.cpp RecordBrowser.h RecordTableModel.h
+  RecordFilter.cpp RecordFilter.h
   records/ProfilesPage.cpp records/ProfilesPage.h
   records/SessionsPage.cpp records/SessionsPage.h
   records/CalibrationsPage.cpp records/CalibrationsPage.h
   records/CircularTestsPage.cpp records/CircularTestsPage.h
   records/RecordFormat.h
+  history/HistoryPage.cpp history/HistoryPage.h
+  history/ComparisonDialog.cpp history/ComparisonDialog.h
   Icons.cpp Icons.h
   Language.cpp Language.h
   ParameterText.cpp ParameterText.h

@@ -47,23 +47,25 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     m_sessionsPage = new SessionsPage;
     m_calibrationsPage = new CalibrationsPage;
     m_testsPage = new CircularTestsPage;
+    m_historyPage = new HistoryPage;
     m_profilesPage->setConfirmation(m_confirm);
     m_testsPage->setMachineNames([this](qint64 profileId) { return m_profilesPage->profileName(profileId); });
 
     m_navigation = new QListWidget;
     m_navigation->setObjectName(u"navigation"_s);
-    m_navigation->addItems({tr("Machine profiles"), tr("Sessions"), tr("Calibrations"), tr("Circular tests")});
+    m_navigation->addItems({tr("Machine profiles"), tr("Sessions"), tr("Calibrations"), tr("Circular tests"), tr("Machine history")});
     m_navigation->setMaximumWidth(200);
     m_navigation->setMinimumWidth(150);
     m_navigation->setIconSize(QSize(22, 22));
-    const char* icons[] = {"preferences-system", "view-list-details", "applications-science", "view-statistics"};
-    for (int i = 0; i < 4; ++i)
+    const char* icons[] = {"preferences-system", "view-list-details", "applications-science", "view-statistics", "x-office-calendar"};
+    for (int i = 0; i < 5; ++i)
         m_navigation->item(i)->setIcon(QIcon::fromTheme(QString::fromLatin1(icons[i])));
     m_pages = new QStackedWidget;
     m_pages->addWidget(m_profilesPage);
     m_pages->addWidget(m_sessionsPage);
     m_pages->addWidget(m_calibrationsPage);
     m_pages->addWidget(m_testsPage);
+    m_pages->addWidget(m_historyPage);
     connect(m_navigation, &QListWidget::currentRowChanged, m_pages, &QStackedWidget::setCurrentIndex);
 
     auto* splitter = new QSplitter(Qt::Horizontal, this);
@@ -90,6 +92,7 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     connect(m_profilesPage, &ProfilesPage::statusMessage, this, &MainWindow::showMessage);
     connect(m_profilesPage, &ProfilesPage::profilesChanged, this, &MainWindow::reloadDependentPages);
     connect(m_testsPage, &CircularTestsPage::statusMessage, this, &MainWindow::showMessage);
+    connect(m_historyPage, &HistoryPage::statusMessage, this, &MainWindow::showMessage);
     // A trace imported from the viewer's toolbar is stored like one from the File menu, and the
     // stored test is shown in the viewer (one job reads, analyses and stores it).
     connect(m_testsPage, &CircularTestsPage::importRequested, this, [this](const QString& path, bool* handled) {
@@ -149,8 +152,8 @@ void MainWindow::createActions()
     refresh->setShortcut(QKeySequence::Refresh);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    const QString names[] = {tr("Machine &profiles"), tr("&Sessions"), tr("&Calibrations"), tr("Circular &tests")};
-    for (int i = 0; i < 4; ++i) {
+    const QString names[] = {tr("Machine &profiles"), tr("&Sessions"), tr("&Calibrations"), tr("Circular &tests"), tr("Machine &history")};
+    for (int i = 0; i < 5; ++i) {
         QAction* a = view->addAction(names[i], this, [this, i]() { showPage(Page(i)); });
         a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key(Qt::Key_1 + i)));
     }
@@ -223,6 +226,16 @@ void MainWindow::setPagesDatabase(storage::Database* database)
     m_sessionsPage->setDatabase(database);
     m_calibrationsPage->setDatabase(database);
     m_testsPage->setDatabase(database, database ? m_connectionLocation : QString());
+    m_calibrationsPage->setDatabaseLocation(database ? m_connectionLocation : QString());
+    m_historyPage->setDatabaseLocation(database ? m_connectionLocation : QString());
+}
+
+void MainWindow::updateHistoryProfiles()
+{
+    QList<QPair<qint64, QString>> profiles;
+    for (const auto& p : m_profilesPage->model()->records())
+        profiles.append({p.id, p.name});
+    m_historyPage->setProfiles(profiles);
 }
 
 void MainWindow::reload()
@@ -233,6 +246,7 @@ void MainWindow::reload()
     for (const auto& reloaded : {m_profilesPage->reload(), m_sessionsPage->reload(), m_calibrationsPage->reload(), m_testsPage->reload()})
         if (!reloaded)
             problems << reloaded.error();
+    updateHistoryProfiles();
     if (!problems.isEmpty())
         showMessage(problems.join(u"; "_s));
 }
@@ -243,6 +257,7 @@ void MainWindow::reloadDependentPages()
     for (const auto& reloaded : {m_sessionsPage->reload(), m_calibrationsPage->reload(), m_testsPage->reload()})
         if (!reloaded)
             problems << reloaded.error();
+    updateHistoryProfiles();
     if (!problems.isEmpty())
         showMessage(problems.join(u"; "_s));
 }
@@ -257,6 +272,7 @@ RecordBrowser* MainWindow::browser(Page page) const
     case Page::Sessions: return m_sessionsPage->browser();
     case Page::Calibrations: return m_calibrationsPage->browser();
     case Page::CircularTests: return m_testsPage->browser();
+    case Page::History: return nullptr;
     }
     return nullptr;
 }

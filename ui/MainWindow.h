@@ -7,6 +7,7 @@
 #include "ui/records/CircularTestsPage.h"
 #include "ui/records/ProfilesPage.h"
 #include "ui/records/SessionsPage.h"
+#include "ui/history/HistoryPage.h"
 
 #include <QMainWindow>
 #include <QPointer>
@@ -32,7 +33,7 @@ class RecordBrowser;
 class MainWindow final : public QMainWindow {
     Q_OBJECT
 public:
-    enum class Page { Profiles, Sessions, Calibrations, CircularTests };
+    enum class Page { Profiles, Sessions, Calibrations, CircularTests, History };
 
     /// Opens `databaseLocation` (default: Database::defaultLocation()).
     explicit MainWindow(const QString& databaseLocation = {}, QWidget* parent = nullptr);
@@ -50,6 +51,7 @@ public:
     SessionsPage* sessionsPage() const { return m_sessionsPage; }
     CalibrationsPage* calibrationsPage() const { return m_calibrationsPage; }
     CircularTestsPage* circularTestsPage() const { return m_testsPage; }
+    HistoryPage* historyPage() const { return m_historyPage; }
 
     ProfileEditor* profileEditor() const;
     ProfileTableModel* profilesModel() const { return m_profilesPage->model(); }
@@ -92,6 +94,8 @@ private:
     void warn(const QString& text);
     /// Reload the pages that show records of profiles (after a profile was stored or removed).
     void reloadDependentPages();
+    /// The history page's profiles follow the profiles page.
+    void updateHistoryProfiles();
     void setPagesDatabase(storage::Database* database);
     void newDatabaseInteractively();
     void openDatabaseInteractively();
@@ -110,6 +114,7 @@ private:
     SessionsPage* m_sessionsPage = nullptr;
     CalibrationsPage* m_calibrationsPage = nullptr;
     CircularTestsPage* m_testsPage = nullptr;
+    HistoryPage* m_historyPage = nullptr;
     QLabel* m_databaseLabel = nullptr;
     QAction* m_calibrate = nullptr;
     std::function<bool(const QString&)> m_confirm;

@@ -1,6 +1,12 @@
 #include "ui/RecordBrowser.h"
 
+#include "ui/RecordFilter.h"
 #include "ui/RecordTableModel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QHBoxLayout>
 
 #include <QHeaderView>
 #include <QItemSelectionModel>
@@ -15,7 +21,7 @@ namespace hc::ui {
 
 RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget* parent)
     : QWidget(parent), m_caption(tr("Records")), m_filter(new QLineEdit(this)), m_count(new QLabel(this)), m_table(new QTableView(this)),
-      m_proxy(new QSortFilterProxyModel(this))
+      m_proxy(new RecordFilterProxy(this))
 {
     m_proxy->setSourceModel(model);
     m_proxy->setSortRole(kSortRole);
@@ -56,7 +62,11 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     m_empty->setMargin(24);
     m_empty->setTextFormat(Qt::RichText);
     m_empty->hide();
-    leftLayout->addWidget(m_filter);
+    m_filters = new QWidget(left);
+    auto* filterRow = new QHBoxLayout(m_filters);
+    filterRow->setContentsMargins(0, 0, 0, 0);
+    filterRow->addWidget(m_filter, 1);
+    leftLayout->addWidget(m_filters);
     leftLayout->addWidget(m_table, 1);
     leftLayout->addWidget(m_empty, 1);
     leftLayout->addWidget(m_count); // below the table: the filter keeps its width on narrow screens
@@ -71,6 +81,75 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_splitter);
+}
+
+QSortFilterProxyModel* RecordBrowser::proxy() const { return m_proxy; }
+
+void RecordBrowser::enableMachineAndDateFilters(int machineColumn, int dateColumn)
+{
+    if (m_machine)
+        return;
+    m_machineColumn = machineColumn;
+    m_proxy->setMachineColumn(machineColumn);
+    m_proxy->setDateColumn(dateColumn);
+    auto* row = static_cast<QHBoxLayout*>(m_filters->layout());
+    m_machine = new QComboBox(m_filters);
+    m_machine->setObjectName(QStringLiteral("machineFilter"));
+    m_machine->setToolTip(tr("Only the records of this machine"));
+    m_machine->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_dated = new QCheckBox(tr("From"), m_filters);
+    m_dated->setObjectName(QStringLiteral("dateFilter"));
+    m_dated->setToolTip(tr("Only the records of these days"));
+    m_from = new QDateEdit(QDate::currentDate().addMonths(-1), m_filters);
+    m_to = new QDateEdit(QDate::currentDate(), m_filters);
+    for (QDateEdit* edit : {m_from, m_to}) {
+        edit->setCalendarPopup(true);
+        edit->setEnabled(false);
+    }
+    row->addWidget(m_machine);
+    row->addWidget(m_dated);
+    row->addWidget(m_from);
+    row->addWidget(new QLabel(tr("to"), m_filters));
+    row->addWidget(m_to);
+    connect(m_machine, &QComboBox::currentIndexChanged, this,
+            [this](int index) { m_proxy->setMachine(index > 0 ? m_machine->itemText(index) : QString()); });
+    connect(m_dated, &QCheckBox::toggled, this, [this](bool on) {
+        m_from->setEnabled(on);
+        m_to->setEnabled(on);
+        applyDates();
+    });
+    connect(m_from, &QDateEdit::dateChanged, this, &RecordBrowser::applyDates);
+    connect(m_to, &QDateEdit::dateChanged, this, &RecordBrowser::applyDates);
+    connect(m_proxy->sourceModel(), &QAbstractItemModel::modelReset, this, &RecordBrowser::updateMachines);
+    updateMachines();
+}
+
+void RecordBrowser::updateMachines()
+{
+    const QString current = m_proxy->machine();
+    QStringList machines;
+    const QAbstractItemModel* model = m_proxy->sourceModel();
+    for (int r = 0; r < model->rowCount(); ++r) {
+        const QString name = model->index(r, m_machineColumn).data(Qt::DisplayRole).toString();
+        if (!name.isEmpty() && !machines.contains(name))
+            machines << name;
+    }
+    machines.sort(Qt::CaseInsensitive);
+    const QSignalBlocker block(m_machine);
+    m_machine->clear();
+    m_machine->addItem(tr("All machines"));
+    m_machine->addItems(machines);
+    const int index = m_machine->findText(current);
+    m_machine->setCurrentIndex(index > 0 ? index : 0);
+    m_proxy->setMachine(index > 0 ? current : QString());
+}
+
+void RecordBrowser::applyDates()
+{
+    if (m_dated->isChecked())
+        m_proxy->setDateRange(m_from->date(), m_to->date());
+    else
+        m_proxy->setDateRange(std::nullopt, std::nullopt);
 }
 
 void RecordBrowser::setPaneSizes(int table, int detail) { m_splitter->setSizes({table, detail}); }
@@ -95,7 +174,7 @@ void RecordBrowser::updateCount()
     if (m_empty) {
         m_empty->setVisible(empty);
         m_table->setVisible(!empty);
-        m_filter->setVisible(!empty);
+        m_filters->setVisible(!empty);
     }
     const int shown = m_proxy->rowCount();
     m_count->setText(shown == total ? tr("%1: %2").arg(m_caption).arg(total) : tr("%1: %2 of %3").arg(m_caption).arg(shown).arg(total));

@@ -3,6 +3,9 @@
 #include <QWidget>
 
 class QAbstractItemModel;
+class QCheckBox;
+class QComboBox;
+class QDateEdit;
 class QLabel;
 class QLineEdit;
 class QSortFilterProxyModel;
@@ -10,6 +13,8 @@ class QTableView;
 class QSplitter;
 
 namespace hc::ui {
+
+class RecordFilterProxy;
 
 /// A filterable, sortable table with a detail pane beside it: the layout of every list page of
 /// the main window. Below the table it counts the records, as the models hold them: all of
@@ -21,7 +26,16 @@ public:
 
     QTableView* table() const { return m_table; }
     QLineEdit* filterEdit() const { return m_filter; }
-    QSortFilterProxyModel* proxy() const { return m_proxy; }
+    QSortFilterProxyModel* proxy() const;
+    RecordFilterProxy* filterProxy() const { return m_proxy; }
+    /// Filter by machine (the exact text of `machineColumn`, chosen from those listed) and by a
+    /// date range of `dateColumn`, beside the text filter. Call once; the machine list follows
+    /// the model.
+    void enableMachineAndDateFilters(int machineColumn, int dateColumn);
+    QComboBox* machineFilter() const { return m_machine; }
+    QCheckBox* dateFilter() const { return m_dated; }
+    QDateEdit* fromDate() const { return m_from; }
+    QDateEdit* toDate() const { return m_to; }
     /// Source row of the current selection, −1 when none.
     int currentSourceRow() const;
     QList<int> selectedSourceRows() const;
@@ -47,7 +61,15 @@ private:
     QLabel* m_count = nullptr;
     QLabel* m_empty = nullptr;
     QTableView* m_table = nullptr;
-    QSortFilterProxyModel* m_proxy = nullptr;
+    RecordFilterProxy* m_proxy = nullptr;
+    QWidget* m_filters = nullptr;
+    QComboBox* m_machine = nullptr;
+    QCheckBox* m_dated = nullptr;
+    QDateEdit* m_from = nullptr;
+    QDateEdit* m_to = nullptr;
+    int m_machineColumn = -1;
+    void updateMachines();
+    void applyDates();
     QSplitter* m_splitter = nullptr;
 };
 

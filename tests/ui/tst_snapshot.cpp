@@ -28,7 +28,7 @@ private slots:
         QVERIFY(files->size() >= 14);
         for (const char* name : {"01-profiles.png", "02-profile-editor.png", "04-wizard-1-setup.png", "05-wizard-2-plan.png",
                                  "06-wizard-3-acquire.png", "07-wizard-4-identify.png", "08-wizard-5-review.png",
-                                 "09-wizard-6-verify.png", "10-wizard-7-save.png", "11-report-viewer.png"}) {
+                                 "09-wizard-6-verify.png", "10-wizard-7-save.png", "11-report-viewer.png", "17-history.png", "18-compare.png"}) {
             const QString path = dir.filePath(u"out/"_s + QLatin1StringView(name));
             const QImage image(path);
             QVERIFY2(!image.isNull(), name);

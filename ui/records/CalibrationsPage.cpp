@@ -8,9 +8,11 @@
 #include "storage/SessionRepository.h"
 #include "ui/RecordBrowser.h"
 #include "ui/compensation/CompensateDialog.h"
+#include "ui/history/ComparisonDialog.h"
 #include "ui/records/RecordFormat.h"
 
 #include <QAction>
+#include <QInputDialog>
 #include <QMessageBox>
 #include <QTableView>
 #include <QTextBrowser>
@@ -36,6 +38,7 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     m_model = new CalibrationTableModel(
         {
             {tr("Id"), [](const C& c) { return QString::number(c.id); }, [](const C& c) { return c.id; }, right},
+            {tr("Machine"), [this](const C& c) { return machineOf(c); }, {}, left},
             {tr("Session"), [](const C& c) { return QString::number(c.sessionId); }, [](const C& c) { return c.sessionId; }, right},
             {tr("Created"), [](const C& c) { return formatWhen(c.created); }, [](const C& c) { return c.created; }, left},
             {tr("Rank 1 / 2"), [](const C& c) { return u"%1 / %2"_s.arg(c.stage1Rank).arg(c.stage2Rank); }, [](const C& c) { return c.stage1Rank; },
@@ -50,6 +53,7 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     m_detail = new QTextBrowser;
     m_detail->setObjectName(u"calibrationDetail"_s);
     m_browser = new RecordBrowser(m_model, m_detail, this);
+    m_browser->enableMachineAndDateFilters(1, 3);
     m_browser->setCountCaption(tr("Calibrations"));
     m_browser->setEmptyText(tr("<p><b>No calibration yet.</b></p><p>Run Calibration → Guided calibration…: it plans the poses, "
                                "acquires or imports the session, identifies the errors and stores the calibration here.</p>"));
@@ -64,12 +68,22 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     tools->setObjectName(u"calibrationsToolBar"_s);
     tools->addAction(m_compensate);
     m_browser->table()->addAction(m_compensate);
+    m_compare = new QAction(tr("Compare &with…"), this);
+    m_compare->setObjectName(u"compareAction"_s);
+    m_compare->setToolTip(tr("Compare what the selected calibration and another one predict over the workspace"));
+    m_compare->setEnabled(false);
+    connect(m_compare, &QAction::triggered, this, [this]() { compareSelected(); });
+    tools->addAction(m_compare);
+    m_browser->table()->addAction(m_compare);
     m_browser->table()->setContextMenuPolicy(Qt::ActionsContextMenu);
     layout->addWidget(tools);
     layout->addWidget(m_browser);
     connect(m_browser, &RecordBrowser::currentRowChanged, this, &CalibrationsPage::showDetail);
     connect(m_browser, &RecordBrowser::currentRowChanged, this,
-            [this](int row) { m_compensate->setEnabled(m_db && row >= 0 && row < m_model->rowCount()); });
+            [this](int row) {
+                m_compensate->setEnabled(m_db && row >= 0 && row < m_model->rowCount());
+                m_compare->setEnabled(m_db && row >= 0 && row < m_model->rowCount() && m_model->rowCount() > 1);
+            });
 }
 
 std::expected<CompensationSource, QString> CalibrationsPage::compensationSource(int row) const
@@ -104,10 +118,41 @@ void CalibrationsPage::compensateSelected()
     dialog->open();
 }
 
+void CalibrationsPage::compareSelected(qint64 otherId)
+{
+    const int row = m_browser->currentSourceRow();
+    if (!m_db || m_location.isEmpty() || row < 0 || row >= m_model->rowCount())
+        return;
+    const storage::CalibrationRecord& a = m_model->record(row);
+    if (otherId == 0) {
+        QStringList choices;
+        QList<qint64> ids;
+        for (const storage::CalibrationRecord& c : m_model->records())
+            if (c.id != a.id) {
+                choices << tr("Calibration %1 (%2, %3)").arg(c.id).arg(machineOf(c), formatWhen(c.created));
+                ids << c.id;
+            }
+        bool ok = false;
+        const QString chosen = QInputDialog::getItem(this, tr("Compare with…"), tr("Compare calibration %1 with:").arg(a.id), choices, 0, false, &ok);
+        if (!ok || !choices.contains(chosen))
+            return;
+        otherId = ids[choices.indexOf(chosen)];
+    }
+    auto* dialog = new ComparisonDialog(m_location, a.id, otherId, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
+}
+
 std::expected<void, QString> CalibrationsPage::reload()
 {
     if (!m_db)
         return {};
+    auto sessions = storage::SessionRepository(*m_db).list();
+    if (!sessions)
+        return std::unexpected(sessions.error().toString());
+    m_machineOfSession.clear();
+    for (const storage::SessionSummary& s : *sessions)
+        m_machineOfSession.insert(s.id, s.profileName);
     auto calibrations = storage::CalibrationRepository(*m_db).list();
     if (!calibrations)
         return std::unexpected(calibrations.error().toString());

@@ -3,6 +3,7 @@
 #include "storage/Records.h"
 #include "ui/RecordTableModel.h"
 
+#include <QHash>
 #include <QWidget>
 
 #include <expected>
@@ -30,6 +31,8 @@ public:
 
     /// The database the page reads (not owned; null: none open).
     void setDatabase(storage::Database* database) { m_db = database; }
+    /// Where workers open their own connection (the comparison); empty: none.
+    void setDatabaseLocation(const QString& location) { m_location = location; }
     std::expected<void, QString> reload();
 
     CalibrationTableModel* model() const { return m_model; }
@@ -43,6 +46,12 @@ public:
     std::expected<CompensationSource, QString> compensationSource(int row) const;
     /// Open the compensation dialog for the selected calibration.
     void compensateSelected();
+    /// "Compare with…": what the selected calibration and another one predict (ComparisonDialog).
+    QAction* compareAction() const { return m_compare; }
+    /// Compare the selected calibration with `otherId` (0: ask which).
+    void compareSelected(qint64 otherId = 0);
+    /// The machine profile of a listed calibration's session (the table's Machine column).
+    QString machineOf(const storage::CalibrationRecord& calibration) const { return m_machineOfSession.value(calibration.sessionId); }
 
     /// One sentence on a calibration: its session, ranks of the two stages and residuals.
     static QString summary(const storage::CalibrationRecord& calibration);
@@ -55,6 +64,9 @@ private:
     QTextBrowser* m_detail = nullptr;
     RecordBrowser* m_browser = nullptr;
     QAction* m_compensate = nullptr;
+    QAction* m_compare = nullptr;
+    QString m_location;
+    QHash<qint64, QString> m_machineOfSession;
 };
 
 } // namespace hc::ui

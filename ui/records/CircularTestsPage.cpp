@@ -22,6 +22,7 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
     m_model = new CircularTestTableModel(
         {
             {tr("Id"), [](const T& t) { return QString::number(t.id); }, [](const T& t) { return t.id; }, right},
+            {tr("Machine"), [this](const T& t) { return m_machineName ? m_machineName(t.profileId) : QString(); }, {}, left},
             {tr("Label"), [](const T& t) { return t.label; }, {}, left},
             {tr("Created"), [](const T& t) { return formatWhen(t.created); }, [](const T& t) { return t.created; }, left},
             {tr("Mode"), [](const T& t) { return t.mode; }, {}, left},
@@ -35,6 +36,7 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
         this);
     m_viewer = new CircularReportViewer;
     m_browser = new RecordBrowser(m_model, m_viewer, this);
+    m_browser->enableMachineAndDateFilters(1, 3);
     m_browser->setCountCaption(tr("Circular tests"));
     m_browser->setEmptyText(tr("<p><b>No circular test yet.</b></p><p>Import a ball-bar trace (File → Import circular-test trace…) "
                                "to see its ISO 230-4 figures, or verify a calibration in the guided calibration.</p>"));

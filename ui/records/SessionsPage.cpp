@@ -33,6 +33,7 @@ SessionsPage::SessionsPage(QWidget* parent) : QWidget(parent)
     m_detail = new QTextBrowser;
     m_detail->setObjectName(u"sessionDetail"_s);
     m_browser = new RecordBrowser(m_model, m_detail, this);
+    m_browser->enableMachineAndDateFilters(1, 2);
     m_browser->setCountCaption(tr("Sessions"));
     m_browser->setEmptyText(tr("<p><b>No measurement session yet.</b></p><p>A session is the ball-bar readings of one calibration. "
                                "Import one (File → Import session…) or measure one with Calibration → Guided calibration…</p>"));
