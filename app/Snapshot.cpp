@@ -222,6 +222,9 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
         QObject::disconnect(connection);
     }
     save(&window, u"17-history.png"_s);
+    window.resize(1024, 700); // the smallest screen the workstation is laid out for
+    save(&window, u"17-history-1024x700.png"_s);
+    window.resize(1400, 860);
 
     // "Compare with…": two calibrations of one simulated machine, each from its own noise.
     {

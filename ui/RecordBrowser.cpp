@@ -63,9 +63,9 @@ RecordBrowser::RecordBrowser(QAbstractItemModel* model, QWidget* detail, QWidget
     m_empty->setTextFormat(Qt::RichText);
     m_empty->hide();
     m_filters = new QWidget(left);
-    auto* filterRow = new QHBoxLayout(m_filters);
-    filterRow->setContentsMargins(0, 0, 0, 0);
-    filterRow->addWidget(m_filter, 1);
+    auto* filterRows = new QVBoxLayout(m_filters);
+    filterRows->setContentsMargins(0, 0, 0, 0);
+    filterRows->addWidget(m_filter);
     leftLayout->addWidget(m_filters);
     leftLayout->addWidget(m_table, 1);
     leftLayout->addWidget(m_empty, 1);
@@ -92,11 +92,14 @@ void RecordBrowser::enableMachineAndDateFilters(int machineColumn, int dateColum
     m_machineColumn = machineColumn;
     m_proxy->setMachineColumn(machineColumn);
     m_proxy->setDateColumn(dateColumn);
-    auto* row = static_cast<QHBoxLayout*>(m_filters->layout());
+    // A second row under the text filter: the table pane keeps a narrow minimum width (1024 px screens).
+    auto* row = new QHBoxLayout;
+    static_cast<QVBoxLayout*>(m_filters->layout())->addLayout(row);
     m_machine = new QComboBox(m_filters);
     m_machine->setObjectName(QStringLiteral("machineFilter"));
     m_machine->setToolTip(tr("Only the records of this machine"));
-    m_machine->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_machine->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_machine->setMinimumContentsLength(10);
     m_dated = new QCheckBox(tr("From"), m_filters);
     m_dated->setObjectName(QStringLiteral("dateFilter"));
     m_dated->setToolTip(tr("Only the records of these days"));
@@ -111,6 +114,7 @@ void RecordBrowser::enableMachineAndDateFilters(int machineColumn, int dateColum
     row->addWidget(m_from);
     row->addWidget(new QLabel(tr("to"), m_filters));
     row->addWidget(m_to);
+    row->addStretch(1);
     connect(m_machine, &QComboBox::currentIndexChanged, this,
             [this](int index) { m_proxy->setMachine(index > 0 ? m_machine->itemText(index) : QString()); });
     connect(m_dated, &QCheckBox::toggled, this, [this](bool on) {

@@ -43,6 +43,10 @@
         <source>cannot encode %1 as PNG</source>
         <translation>%1 kann nicht als PNG kodiert werden</translation>
     </message>
+    <message>
+        <source>the machine history did not load</source>
+        <translation>die Maschinenhistorie wurde nicht geladen</translation>
+    </message>
 </context>
 <context>
     <name>hc::core</name>
@@ -113,6 +117,22 @@
     <message>
         <source>compensated %1</source>
         <translation>%1 kompensiert</translation>
+    </message>
+    <message>
+        <source>calibrations %1 and %2 are of machines with different nominal geometry (%3, %4): their predictions cannot be compared</source>
+        <translation>die Kalibrierungen %1 und %2 gehören zu Maschinen mit unterschiedlicher Nenngeometrie (%3, %4): ihre Vorhersagen sind nicht vergleichbar</translation>
+    </message>
+    <message>
+        <source>reading the calibrations</source>
+        <translation>Kalibrierungen werden gelesen</translation>
+    </message>
+    <message>
+        <source>comparing the predictions</source>
+        <translation>Vorhersagen werden verglichen</translation>
+    </message>
+    <message>
+        <source>reading the machine&apos;s history</source>
+        <translation>Historie der Maschine wird gelesen</translation>
     </message>
 </context>
 <context>
@@ -507,7 +527,7 @@
         <translation>Programm &amp;kompensieren…</translation>
     </message>
     <message>
-        <source>Recompute a part program on the selected calibration's model</source>
+        <source>Recompute a part program on the selected calibration&apos;s model</source>
         <translation>Ein Teileprogramm auf dem Modell der gewählten Kalibrierung neu berechnen</translation>
     </message>
     <message>
@@ -529,6 +549,30 @@
     <message>
         <source>&lt;p&gt;&lt;b&gt;No calibration yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Run Calibration → Guided calibration…: it plans the poses, acquires or imports the session, identifies the errors and stores the calibration here.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch keine Kalibrierung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Starten Sie Kalibrierung → Geführte Kalibrierung…: sie plant die Posen, erfasst oder importiert die Sitzung, identifiziert die Fehler und speichert die Kalibrierung hier.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Machine</source>
+        <translation>Maschine</translation>
+    </message>
+    <message>
+        <source>Compare &amp;with…</source>
+        <translation>&amp;Vergleichen mit…</translation>
+    </message>
+    <message>
+        <source>Compare what the selected calibration and another one predict over the workspace</source>
+        <translation>Vergleichen, was die gewählte und eine andere Kalibrierung im Arbeitsraum vorhersagen</translation>
+    </message>
+    <message>
+        <source>Calibration %1 (%2, %3)</source>
+        <translation>Kalibrierung %1 (%2, %3)</translation>
+    </message>
+    <message>
+        <source>Compare with…</source>
+        <translation>Vergleichen mit…</translation>
+    </message>
+    <message>
+        <source>Compare calibration %1 with:</source>
+        <translation>Kalibrierung %1 vergleichen mit:</translation>
     </message>
 </context>
 <context>
@@ -901,6 +945,97 @@
     <message>
         <source>&lt;p&gt;&lt;b&gt;No circular test yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Import a ball-bar trace (File → Import circular-test trace…) to see its ISO 230-4 figures, or verify a calibration in the guided calibration.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch kein Kreisformtest.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Importieren Sie einen Kugelstab-Messschrieb (Datei → Kreisformtest-Messschrieb importieren…), um seine Kennwerte nach ISO 230-4 zu sehen, oder verifizieren Sie eine Kalibrierung in der geführten Kalibrierung.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Machine</source>
+        <translation>Maschine</translation>
+    </message>
+</context>
+<context>
+    <name>hc::ui::ComparisonDialog</name>
+    <message>
+        <source>Compare calibration %1 with %2</source>
+        <translation>Kalibrierung %1 mit %2 vergleichen</translation>
+    </message>
+    <message>
+        <source>Comparing what the two calibrations predict over the workspace…</source>
+        <translation>Vergleich der Vorhersagen beider Kalibrierungen im Arbeitsraum…</translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation>Vorhersage</translation>
+    </message>
+    <message>
+        <source>Max |B − A|</source>
+        <translation>Max. |B − A|</translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation>RMS</translation>
+    </message>
+    <message>
+        <source>Max 1σ</source>
+        <translation>Max. 1σ</translation>
+    </message>
+    <message>
+        <source>Max |B − A| / σ</source>
+        <translation>Max. |B − A| / σ</translation>
+    </message>
+    <message>
+        <source>Exceeds</source>
+        <translation>Überschritten</translation>
+    </message>
+    <message>
+        <source>pose of the workspace grid</source>
+        <translation>Pose des Arbeitsraumrasters</translation>
+    </message>
+    <message>
+        <source>|B − A| / combined σ</source>
+        <translation>|B − A| / kombiniertes σ</translation>
+    </message>
+    <message>
+        <source>The calibrations cannot be compared: %1</source>
+        <translation>Die Kalibrierungen lassen sich nicht vergleichen: %1</translation>
+    </message>
+    <message>
+        <source>actuator %1</source>
+        <translation>Antrieb %1</translation>
+    </message>
+    <message>
+        <source>tool tip %1 (aligned)</source>
+        <translation>Werkzeugspitze %1 (ausgerichtet)</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The calibrations differ:&lt;/b&gt; somewhere in the workspace their predictions are further apart than their combined uncertainty allows (|B − A| &gt; %1 σ, the %2 % bound over all %3 poses).</source>
+        <translation>&lt;b&gt;Die Kalibrierungen unterscheiden sich:&lt;/b&gt; irgendwo im Arbeitsraum liegen ihre Vorhersagen weiter auseinander, als ihre kombinierte Unsicherheit zulässt (|B − A| &gt; %1 σ, die %2-%-Schranke über alle %3 Posen).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The calibrations agree&lt;/b&gt; within their combined uncertainty (|B − A| ≤ %1 σ, the %2 % bound over all %3 poses).</source>
+        <translation>&lt;b&gt;Die Kalibrierungen stimmen überein&lt;/b&gt; im Rahmen ihrer kombinierten Unsicherheit (|B − A| ≤ %1 σ, die %2-%-Schranke über alle %3 Posen).</translation>
+    </message>
+    <message>
+        <source>Tool tips compared after the best rigid alignment (%1″, %2 µm). The uncertainty is recomputed from each calibration&apos;s session, linearised at its estimate: the store keeps only the 1σ.</source>
+        <translation>Werkzeugspitzen nach der besten Starrkörper-Ausrichtung verglichen (%1″, %2 µm). Die Unsicherheit wird aus der Sitzung jeder Kalibrierung neu berechnet, linearisiert an ihrer Schätzung: gespeichert ist nur das 1σ.</translation>
+    </message>
+    <message>
+        <source>actuators (largest of d1 d2 d3)</source>
+        <translation>Antriebe (größtes von d1 d2 d3)</translation>
+    </message>
+    <message>
+        <source>tool tip (largest of x y z)</source>
+        <translation>Werkzeugspitze (größtes von x y z)</translation>
+    </message>
+    <message>
+        <source>bound (%1 %)</source>
+        <translation>Schranke (%1 %)</translation>
     </message>
 </context>
 <context>
@@ -1362,6 +1497,153 @@
     </message>
 </context>
 <context>
+    <name>hc::ui::HistoryPage</name>
+    <message>
+        <source>When</source>
+        <translation>Wann</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Datensatz</translation>
+    </message>
+    <message>
+        <source>Session %1</source>
+        <translation>Sitzung %1</translation>
+    </message>
+    <message>
+        <source>Calibration %1</source>
+        <translation>Kalibrierung %1</translation>
+    </message>
+    <message>
+        <source>Circular test %1</source>
+        <translation>Kreisformtest %1</translation>
+    </message>
+    <message>
+        <source>Summary</source>
+        <translation>Zusammenfassung</translation>
+    </message>
+    <message>
+        <source>Backlash per axis</source>
+        <translation>Umkehrspiel je Achse</translation>
+    </message>
+    <message>
+        <source>Servo lag per axis</source>
+        <translation>Schleppverzug je Achse</translation>
+    </message>
+    <message>
+        <source>Cyclic error per actuator</source>
+        <translation>Zyklischer Fehler je Antrieb</translation>
+    </message>
+    <message>
+        <source>Plane: squareness, servo mismatch</source>
+        <translation>Ebene: Rechtwinkligkeit, Servo-Fehlanpassung</translation>
+    </message>
+    <message>
+        <source>ISO 230-4 figure (µm)</source>
+        <translation>Kennwert nach ISO 230-4 (µm)</translation>
+    </message>
+    <message>
+        <source>Machine:</source>
+        <translation>Maschine:</translation>
+    </message>
+    <message>
+        <source>The machine&apos;s history cannot be read: %1</source>
+        <translation>Die Historie der Maschine lässt sich nicht lesen: %1</translation>
+    </message>
+    <message>
+        <source>poses: %1, %2</source>
+        <translation>Posen: %1, %2</translation>
+    </message>
+    <message>
+        <source>, operator %1</source>
+        <translation>, Bediener %1</translation>
+    </message>
+    <message>
+        <source>of session %1: rank %2 + %3, residuals %4 and %5 RMS</source>
+        <translation>der Sitzung %1: Rang %2 + %3, Residuen %4 und %5 RMS</translation>
+    </message>
+    <message>
+        <source>%1%2: G %3, G(b) %4, H %5</source>
+        <translation>%1%2: G %3, G(b) %4, H %5</translation>
+    </message>
+    <message>
+        <source>after compensation</source>
+        <translation>nach der Kompensation</translation>
+    </message>
+    <message>
+        <source>before compensation</source>
+        <translation>vor der Kompensation</translation>
+    </message>
+    <message>
+        <source> (calibration %1)</source>
+        <translation> (Kalibrierung %1)</translation>
+    </message>
+    <message>
+        <source>Choose a machine profile to see its history.</source>
+        <translation>Wählen Sie ein Maschinenprofil, um seine Historie zu sehen.</translation>
+    </message>
+    <message>
+        <source>Nothing stored for this machine yet: import or simulate a session, calibrate it and store its circular tests.</source>
+        <translation>Für diese Maschine ist noch nichts gespeichert: Sitzung importieren oder simulieren, kalibrieren und ihre Kreisformtests speichern.</translation>
+    </message>
+    <message>
+        <source>Sessions: %1, calibrations: %2, circular tests: %3. Hollow marks: before compensation; filled: after.</source>
+        <translation>Sitzungen: %1, Kalibrierungen: %2, Kreisformtests: %3. Hohle Marken: vor der Kompensation; gefüllte: danach.</translation>
+    </message>
+    <message>
+        <source> after</source>
+        <translation> danach</translation>
+    </message>
+    <message>
+        <source> before</source>
+        <translation> davor</translation>
+    </message>
+    <message>
+        <source>%1 limit</source>
+        <translation>Grenzwert %1</translation>
+    </message>
+    <message>
+        <source>backlash (µm; arcsec for angles)</source>
+        <translation>Umkehrspiel (µm; Winkelsekunden bei Winkeln)</translation>
+    </message>
+    <message>
+        <source>backlash %1</source>
+        <translation>Umkehrspiel %1</translation>
+    </message>
+    <message>
+        <source>relative servo lag (ms)</source>
+        <translation>relativer Schleppverzug (ms)</translation>
+    </message>
+    <message>
+        <source>lag %1</source>
+        <translation>Verzug %1</translation>
+    </message>
+    <message>
+        <source>cyclic error (µm)</source>
+        <translation>zyklischer Fehler (µm)</translation>
+    </message>
+    <message>
+        <source>cyclic %1</source>
+        <translation>zyklisch %1</translation>
+    </message>
+    <message>
+        <source>squareness (µm/m), servo mismatch (µm)</source>
+        <translation>Rechtwinkligkeit (µm/m), Servo-Fehlanpassung (µm)</translation>
+    </message>
+    <message>
+        <source>squareness</source>
+        <translation>Rechtwinkligkeit</translation>
+    </message>
+    <message>
+        <source>servo mismatch</source>
+        <translation>Servo-Fehlanpassung</translation>
+    </message>
+    <message>
+        <source>cyclic limit</source>
+        <translation>Grenzwert zyklisch</translation>
+    </message>
+</context>
+<context>
     <name>hc::ui::IdentifyPage</name>
     <message>
         <source>Identify</source>
@@ -1690,6 +1972,14 @@
         <source>Text files (*.txt *.csv *.dat *.tsv);;All files (*)</source>
         <translation>Textdateien (*.txt *.csv *.dat *.tsv);;Alle Dateien (*)</translation>
     </message>
+    <message>
+        <source>Machine history</source>
+        <translation>Maschinenhistorie</translation>
+    </message>
+    <message>
+        <source>Machine &amp;history</source>
+        <translation>Maschinenhist&amp;orie</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ParameterDetermination</name>
@@ -1779,6 +2069,22 @@
     <message>
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
         <translation>%1 Posen, alle innerhalb der Hübe und der Handgelenkgrenze (erreichbar). Rang in Stufe 1: %2 von %7. Beobachtbarkeit: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (größer ist besser).</translation>
+    </message>
+    <message>
+        <source>Computing the optimal plan…</source>
+        <translation>Der optimale Plan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Predicting the accuracy after calibration…</source>
+        <translation>Die Genauigkeit nach der Kalibrierung wird vorhergesagt…</translation>
+    </message>
+    <message>
+        <source>Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): G median %2 µm, 95 % of machines within %3 µm.</source>
+        <translation>Vorhergesagt nach einer Kalibrierung mit diesem Plan (Standard-Kreisformtest, Ballbar ±%1 µm): G Median %2 µm, 95 % der Maschinen innerhalb %3 µm.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No prediction: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
     </message>
 </context>
 <context>
@@ -2039,6 +2345,70 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <source>Bar lengths must be positive numbers in mm separated by semicolons.</source>
         <translation>Stablängen müssen positive Zahlen in mm sein, durch Semikolons getrennt.</translation>
     </message>
+    <message>
+        <source>Give five axis letters, for d1 d2 d3 θ4 θ5 (e.g. UVWAB).</source>
+        <translation>Geben Sie fünf Achsbuchstaben an, für d1 d2 d3 θ4 θ5 (z. B. UVWAB).</translation>
+    </message>
+    <message>
+        <source>The axis letters must be five different capital letters other than G M F P N S T O.</source>
+        <translation>Die Achsbuchstaben müssen fünf verschiedene Großbuchstaben außer G M F P N S T O sein.</translation>
+    </message>
+    <message>
+        <source>The capture code must be the instrument&apos;s M code, e.g. M100 (not M00, M01, M02 or M30).</source>
+        <translation>Der Erfassungscode muss der M-Code des Messgeräts sein, z. B. M100 (nicht M00, M01, M02 oder M30).</translation>
+    </message>
+    <message>
+        <source>The dwell must be between 0 and 3600 s.</source>
+        <translation>Die Verweilzeit muss zwischen 0 und 3600 s liegen.</translation>
+    </message>
+    <message>
+        <source>The feed must be between 0 and 100000 mm/min.</source>
+        <translation>Der Vorschub muss zwischen 0 und 100000 mm/min liegen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Measurement programs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Messprogramme&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Axis letters:</source>
+        <translation>&amp;Achsbuchstaben:</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s addresses of d1 d2 d3 θ4 θ5, e.g. UVWAB</source>
+        <translation>Die Adressen der Steuerung für d1 d2 d3 θ4 θ5, z. B. UVWAB</translation>
+    </message>
+    <message>
+        <source>&amp;Capture code:</source>
+        <translation>Erfassungs&amp;code:</translation>
+    </message>
+    <message>
+        <source>The M code that makes the ball-bar record a pose, e.g. M100</source>
+        <translation>Der M-Code, mit dem der Ballbar eine Pose aufzeichnet, z. B. M100</translation>
+    </message>
+    <message>
+        <source>Dwell at each pose:</source>
+        <translation>Verweilzeit je Pose:</translation>
+    </message>
+    <message>
+        <source>G04 at each pose before the capture</source>
+        <translation>G04 an jeder Pose vor der Erfassung</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Transit feed:</source>
+        <translation>Vorschub der Übergänge:</translation>
+    </message>
+    <message>
+        <source>Tool-tip feed between poses, with the ball-bar attached</source>
+        <translation>Vorschub der Werkzeugspitze zwischen den Posen, mit angesetztem Ballbar</translation>
+    </message>
+    <message>
+        <source> mm/min</source>
+        <translation> mm/min</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ProfilesPage</name>
@@ -2150,6 +2520,26 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>%1: %2 of %3</source>
         <translation>%1: %2 von %3</translation>
+    </message>
+    <message>
+        <source>Only the records of this machine</source>
+        <translation>Nur die Datensätze dieser Maschine</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <source>Only the records of these days</source>
+        <translation>Nur die Datensätze dieser Tage</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>All machines</source>
+        <translation>Alle Maschinen</translation>
     </message>
 </context>
 <context>

@@ -48,7 +48,7 @@ QCustomPlot* makePlot(const QString& objectName)
     small.setPointSizeF(small.pointSizeF() * 0.85);
     plot->legend->setFont(small);
     plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
-    plot->setMinimumSize(280, 220);
+    plot->setMinimumSize(240, 200);
     return plot;
 }
 
@@ -112,7 +112,8 @@ HistoryPage::HistoryPage(QWidget* parent) : QWidget(parent)
 
     m_profile = new QComboBox;
     m_profile->setObjectName(u"historyProfile"_s);
-    m_profile->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_profile->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_profile->setMinimumContentsLength(16);
     connect(m_profile, &QComboBox::currentIndexChanged, this, [this]() { reload(); });
     m_caption = new QLabel;
     m_caption->setObjectName(u"historyCaption"_s);
