@@ -3,6 +3,7 @@
 
 #include "tests/storage/StorageTestSupport.h"
 #include "core/CalibrationStore.h"
+#include "core/ComparisonJob.h"
 #include "core/HistoryJob.h"
 #include "core/TraceImport.h"
 #include "solver/CircularTest.h"
@@ -10,6 +11,7 @@
 #include "solver/Prototype.h"
 #include "storage/ProfileRepository.h"
 
+#include <QSignalSpy>
 #include <QTest>
 
 using namespace Qt::Literals::StringLiterals;
@@ -114,6 +116,29 @@ private slots:
             QVERIFY2(std::abs(*h->trends[i].backlash[1] - expected[i]) < 0.5, qPrintable(QString::number(*h->trends[i].backlash[1])));
         }
         QVERIFY(!core::loadHistory(db, 987654));
+
+        // The same jobs the window runs, on their own connection: the history, and comparing the
+        // two calibrations (their estimates are equal, so they agree exactly).
+        auto* history = core::makeHistoryJob({scratch.location(), profile.id}, this);
+        QSignalSpy historyDone(history, &core::JobBase::finished);
+        history->start();
+        QVERIFY(historyDone.wait(60000));
+        QCOMPARE(history->outcome(), core::JobBase::Outcome::Succeeded);
+        QCOMPARE(history->result()->tests.size(), 3);
+        auto* compare = core::makeComparisonJob({scratch.location(), first->calibrationId, second->calibrationId, {}}, this);
+        QSignalSpy compareDone(compare, &core::JobBase::finished);
+        compare->start();
+        QVERIFY(compareDone.wait(60000));
+        QVERIFY2(compare->outcome() == core::JobBase::Outcome::Succeeded, qPrintable(compare->errorMessage()));
+        QCOMPARE(compare->result()->calibrationA, first->calibrationId);
+        QVERIFY(!compare->result()->result.exceeds);
+        QVERIFY(compare->result()->result.actuators[0].maxUm < 1e-9);
+        QVERIFY(compare->result()->result.covarianceA.sigmaHat1Um > 0); // recomputed from the stored session
+        auto* missing = core::makeComparisonJob({scratch.location(), first->calibrationId, 987654, {}}, this);
+        QSignalSpy missingDone(missing, &core::JobBase::finished);
+        missing->start();
+        QVERIFY(missingDone.wait(60000));
+        QCOMPARE(missing->outcome(), core::JobBase::Outcome::Failed);
     }
 };
 
