@@ -27,6 +27,7 @@ ComparisonDialog::ComparisonDialog(const QString& location, qint64 a, qint64 b, 
     m_table->setHorizontalHeaderLabels({tr("Prediction"), tr("Max |B − A|"), tr("RMS"), tr("Max 1σ"), tr("Max |B − A| / σ"), tr("Exceeds")});
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->setFocusPolicy(Qt::NoFocus); // a read-only result: no focus frame on its first cell
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_plot = new QCustomPlot;
     m_plot->setObjectName(u"comparisonPlot"_s);
