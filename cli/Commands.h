@@ -93,6 +93,8 @@ std::expected<std::optional<storage::MachineProfile>, CommandError> namedProfile
 /// sets no limit. Without diagnostics the axis limits are unknown.
 std::optional<QJsonObject> verdictFor(const storage::MachineProfile& profile, const model::CircularTrace& trace,
                                       const solver::TraceDiagnostics* diagnostics);
+// Comparing two stored calibrations (CompareCommand.cpp)
+CommandInfo compareCommand();
 
 // Measurement programs (ProgramCommand.cpp)
 CommandInfo programCommand();

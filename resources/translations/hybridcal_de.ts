@@ -59,6 +59,10 @@
             <source>the simulated recordings were not loaded</source>
             <translation>die simulierten Aufzeichnungen wurden nicht geladen</translation>
         </message>
+        <message>
+            <source>the machine history did not load</source>
+            <translation>die Maschinenhistorie wurde nicht geladen</translation>
+        </message>
     </context>
     <context>
         <name>hc::core</name>
@@ -173,6 +177,22 @@
         <message>
             <source>unknown calibration id %1</source>
             <translation>unbekannte Kalibrierungs-Id %1</translation>
+        </message>
+        <message>
+            <source>calibrations %1 and %2 are of machines with different nominal geometry (%3, %4): their predictions cannot be compared</source>
+            <translation>die Kalibrierungen %1 und %2 gehören zu Maschinen mit unterschiedlicher Nenngeometrie (%3, %4): ihre Vorhersagen sind nicht vergleichbar</translation>
+        </message>
+        <message>
+            <source>reading the calibrations</source>
+            <translation>Kalibrierungen werden gelesen</translation>
+        </message>
+        <message>
+            <source>comparing the predictions</source>
+            <translation>Vorhersagen werden verglichen</translation>
+        </message>
+        <message>
+            <source>reading the machine's history</source>
+            <translation>Historie der Maschine wird gelesen</translation>
         </message>
     </context>
     <context>
@@ -662,6 +682,30 @@
             <source>Writing the report of calibration %1…</source>
             <translation>Der Bericht der Kalibrierung %1 wird geschrieben…</translation>
         </message>
+        <message>
+            <source>Machine</source>
+            <translation>Maschine</translation>
+        </message>
+        <message>
+            <source>Compare &amp;with…</source>
+            <translation>&amp;Vergleichen mit…</translation>
+        </message>
+        <message>
+            <source>Compare what the selected calibration and another one predict over the workspace</source>
+            <translation>Vergleichen, was die gewählte und eine andere Kalibrierung im Arbeitsraum vorhersagen</translation>
+        </message>
+        <message>
+            <source>Calibration %1 (%2, %3)</source>
+            <translation>Kalibrierung %1 (%2, %3)</translation>
+        </message>
+        <message>
+            <source>Compare with…</source>
+            <translation>Vergleichen mit…</translation>
+        </message>
+        <message>
+            <source>Compare calibration %1 with:</source>
+            <translation>Kalibrierung %1 vergleichen mit:</translation>
+        </message>
     </context>
     <context>
         <name>hc::ui::CircularFiguresModel</name>
@@ -1061,6 +1105,10 @@
         <message>
             <source>%1; axes: open the test</source>
             <translation>%1; Achsen: Test öffnen</translation>
+        </message>
+        <message>
+            <source>Machine</source>
+            <translation>Maschine</translation>
         </message>
     </context>
     <context>
@@ -1878,6 +1926,14 @@
             <source>Text files (*.txt *.csv *.dat *.tsv);;All files (*)</source>
             <translation>Textdateien (*.txt *.csv *.dat *.tsv);;Alle Dateien (*)</translation>
         </message>
+        <message>
+            <source>Machine history</source>
+            <translation>Maschinenhistorie</translation>
+        </message>
+        <message>
+            <source>Machine &amp;history</source>
+            <translation>Maschinenhist&amp;orie</translation>
+        </message>
     </context>
     <context>
         <name>hc::ui::ManualLengthsPanel</name>
@@ -2595,6 +2651,26 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <message>
             <source>%1: %2 of %3</source>
             <translation>%1: %2 von %3</translation>
+        </message>
+        <message>
+            <source>Only the records of this machine</source>
+            <translation>Nur die Datensätze dieser Maschine</translation>
+        </message>
+        <message>
+            <source>From</source>
+            <translation>Von</translation>
+        </message>
+        <message>
+            <source>Only the records of these days</source>
+            <translation>Nur die Datensätze dieser Tage</translation>
+        </message>
+        <message>
+            <source>to</source>
+            <translation>bis</translation>
+        </message>
+        <message>
+            <source>All machines</source>
+            <translation>Alle Maschinen</translation>
         </message>
     </context>
     <context>
@@ -4019,6 +4095,240 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <message>
             <source>%1: %2; the test cannot tell (%3)</source>
             <translation>%1: %2; der Test kann es nicht erkennen (%3)</translation>
+        </message>
+    </context>
+    <context>
+        <name>hc::ui::ComparisonDialog</name>
+        <message>
+            <source>Compare calibration %1 with %2</source>
+            <translation>Kalibrierung %1 mit %2 vergleichen</translation>
+        </message>
+        <message>
+            <source>Comparing what the two calibrations predict over the workspace…</source>
+            <translation>Vergleich der Vorhersagen beider Kalibrierungen im Arbeitsraum…</translation>
+        </message>
+        <message>
+            <source>Prediction</source>
+            <translation>Vorhersage</translation>
+        </message>
+        <message>
+            <source>Max |B − A|</source>
+            <translation>Max. |B − A|</translation>
+        </message>
+        <message>
+            <source>RMS</source>
+            <translation>RMS</translation>
+        </message>
+        <message>
+            <source>Max 1σ</source>
+            <translation>Max. 1σ</translation>
+        </message>
+        <message>
+            <source>Max |B − A| / σ</source>
+            <translation>Max. |B − A| / σ</translation>
+        </message>
+        <message>
+            <source>Exceeds</source>
+            <translation>Überschritten</translation>
+        </message>
+        <message>
+            <source>pose of the workspace grid</source>
+            <translation>Pose des Arbeitsraumrasters</translation>
+        </message>
+        <message>
+            <source>|B − A| / combined σ</source>
+            <translation>|B − A| / kombiniertes σ</translation>
+        </message>
+        <message>
+            <source>The calibrations cannot be compared: %1</source>
+            <translation>Die Kalibrierungen lassen sich nicht vergleichen: %1</translation>
+        </message>
+        <message>
+            <source>actuator %1</source>
+            <translation>Antrieb %1</translation>
+        </message>
+        <message>
+            <source>tool tip %1 (aligned)</source>
+            <translation>Werkzeugspitze %1 (ausgerichtet)</translation>
+        </message>
+        <message>
+            <source>yes</source>
+            <translation>ja</translation>
+        </message>
+        <message>
+            <source>no</source>
+            <translation>nein</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;The calibrations differ:&lt;/b&gt; somewhere in the workspace their predictions are further apart than their combined uncertainty allows (|B − A| &gt; %1 σ, the %2 % bound over all %3 poses).</source>
+            <translation>&lt;b&gt;Die Kalibrierungen unterscheiden sich:&lt;/b&gt; irgendwo im Arbeitsraum liegen ihre Vorhersagen weiter auseinander, als ihre kombinierte Unsicherheit zulässt (|B − A| &gt; %1 σ, die %2-%-Schranke über alle %3 Posen).</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;The calibrations agree&lt;/b&gt; within their combined uncertainty (|B − A| ≤ %1 σ, the %2 % bound over all %3 poses).</source>
+            <translation>&lt;b&gt;Die Kalibrierungen stimmen überein&lt;/b&gt; im Rahmen ihrer kombinierten Unsicherheit (|B − A| ≤ %1 σ, die %2-%-Schranke über alle %3 Posen).</translation>
+        </message>
+        <message>
+            <source>Tool tips compared after the best rigid alignment (%1″, %2 µm). The uncertainty is recomputed from each calibration's session, linearised at its estimate: the store keeps only the 1σ.</source>
+            <translation>Werkzeugspitzen nach der besten Starrkörper-Ausrichtung verglichen (%1″, %2 µm). Die Unsicherheit wird aus der Sitzung jeder Kalibrierung neu berechnet, linearisiert an ihrer Schätzung: gespeichert ist nur das 1σ.</translation>
+        </message>
+        <message>
+            <source>actuators (largest of d1 d2 d3)</source>
+            <translation>Antriebe (größtes von d1 d2 d3)</translation>
+        </message>
+        <message>
+            <source>tool tip (largest of x y z)</source>
+            <translation>Werkzeugspitze (größtes von x y z)</translation>
+        </message>
+        <message>
+            <source>bound (%1 %)</source>
+            <translation>Schranke (%1 %)</translation>
+        </message>
+    </context>
+    <context>
+        <name>hc::ui::HistoryPage</name>
+        <message>
+            <source>When</source>
+            <translation>Wann</translation>
+        </message>
+        <message>
+            <source>Record</source>
+            <translation>Datensatz</translation>
+        </message>
+        <message>
+            <source>Session %1</source>
+            <translation>Sitzung %1</translation>
+        </message>
+        <message>
+            <source>Calibration %1</source>
+            <translation>Kalibrierung %1</translation>
+        </message>
+        <message>
+            <source>Circular test %1</source>
+            <translation>Kreisformtest %1</translation>
+        </message>
+        <message>
+            <source>Summary</source>
+            <translation>Zusammenfassung</translation>
+        </message>
+        <message>
+            <source>Backlash per axis</source>
+            <translation>Umkehrspiel je Achse</translation>
+        </message>
+        <message>
+            <source>Servo lag per axis</source>
+            <translation>Schleppverzug je Achse</translation>
+        </message>
+        <message>
+            <source>Cyclic error per actuator</source>
+            <translation>Zyklischer Fehler je Antrieb</translation>
+        </message>
+        <message>
+            <source>Plane: squareness, servo mismatch</source>
+            <translation>Ebene: Rechtwinkligkeit, Servo-Fehlanpassung</translation>
+        </message>
+        <message>
+            <source>ISO 230-4 figure (µm)</source>
+            <translation>Kennwert nach ISO 230-4 (µm)</translation>
+        </message>
+        <message>
+            <source>Machine:</source>
+            <translation>Maschine:</translation>
+        </message>
+        <message>
+            <source>The machine's history cannot be read: %1</source>
+            <translation>Die Historie der Maschine lässt sich nicht lesen: %1</translation>
+        </message>
+        <message>
+            <source>poses: %1, %2</source>
+            <translation>Posen: %1, %2</translation>
+        </message>
+        <message>
+            <source>, operator %1</source>
+            <translation>, Bediener %1</translation>
+        </message>
+        <message>
+            <source>of session %1: rank %2 + %3, residuals %4 and %5 RMS</source>
+            <translation>der Sitzung %1: Rang %2 + %3, Residuen %4 und %5 RMS</translation>
+        </message>
+        <message>
+            <source>%1%2: G %3, G(b) %4, H %5</source>
+            <translation>%1%2: G %3, G(b) %4, H %5</translation>
+        </message>
+        <message>
+            <source>after compensation</source>
+            <translation>nach der Kompensation</translation>
+        </message>
+        <message>
+            <source>before compensation</source>
+            <translation>vor der Kompensation</translation>
+        </message>
+        <message>
+            <source> (calibration %1)</source>
+            <translation> (Kalibrierung %1)</translation>
+        </message>
+        <message>
+            <source>Choose a machine profile to see its history.</source>
+            <translation>Wählen Sie ein Maschinenprofil, um seine Historie zu sehen.</translation>
+        </message>
+        <message>
+            <source>Nothing stored for this machine yet: import or simulate a session, calibrate it and store its circular tests.</source>
+            <translation>Für diese Maschine ist noch nichts gespeichert: Sitzung importieren oder simulieren, kalibrieren und ihre Kreisformtests speichern.</translation>
+        </message>
+        <message>
+            <source>Sessions: %1, calibrations: %2, circular tests: %3. Hollow marks: before compensation; filled: after.</source>
+            <translation>Sitzungen: %1, Kalibrierungen: %2, Kreisformtests: %3. Hohle Marken: vor der Kompensation; gefüllte: danach.</translation>
+        </message>
+        <message>
+            <source> after</source>
+            <translation> danach</translation>
+        </message>
+        <message>
+            <source> before</source>
+            <translation> davor</translation>
+        </message>
+        <message>
+            <source>%1 limit</source>
+            <translation>Grenzwert %1</translation>
+        </message>
+        <message>
+            <source>backlash (µm; arcsec for angles)</source>
+            <translation>Umkehrspiel (µm; Winkelsekunden bei Winkeln)</translation>
+        </message>
+        <message>
+            <source>backlash %1</source>
+            <translation>Umkehrspiel %1</translation>
+        </message>
+        <message>
+            <source>relative servo lag (ms)</source>
+            <translation>relativer Schleppverzug (ms)</translation>
+        </message>
+        <message>
+            <source>lag %1</source>
+            <translation>Verzug %1</translation>
+        </message>
+        <message>
+            <source>cyclic error (µm)</source>
+            <translation>zyklischer Fehler (µm)</translation>
+        </message>
+        <message>
+            <source>cyclic %1</source>
+            <translation>zyklisch %1</translation>
+        </message>
+        <message>
+            <source>squareness (µm/m), servo mismatch (µm)</source>
+            <translation>Rechtwinkligkeit (µm/m), Servo-Fehlanpassung (µm)</translation>
+        </message>
+        <message>
+            <source>squareness</source>
+            <translation>Rechtwinkligkeit</translation>
+        </message>
+        <message>
+            <source>servo mismatch</source>
+            <translation>Servo-Fehlanpassung</translation>
+        </message>
+        <message>
+            <source>cyclic limit</source>
+            <translation>Grenzwert zyklisch</translation>
         </message>
     </context>
 </TS>

@@ -3,6 +3,7 @@
 #include "storage/Records.h"
 #include "ui/RecordTableModel.h"
 
+#include <QHash>
 #include <QWidget>
 
 #include <expected>
@@ -35,6 +36,8 @@ public:
         m_db = database;
         m_location = location;
     }
+    /// Where workers open their own connection (the comparison, the report); empty: none.
+    void setDatabaseLocation(const QString& location) { m_location = location; }
     std::expected<void, QString> reload();
 
     CalibrationTableModel* model() const { return m_model; }
@@ -50,6 +53,12 @@ public:
     std::expected<CompensationSource, QString> compensationSource(int row) const;
     /// Open the compensation dialog for the selected calibration.
     void compensateSelected();
+    /// "Compare with…": what the selected calibration and another one predict (ComparisonDialog).
+    QAction* compareAction() const { return m_compare; }
+    /// Compare the selected calibration with `otherId` (0: ask which).
+    void compareSelected(qint64 otherId = 0);
+    /// The machine profile of a listed calibration's session (the table's Machine column).
+    QString machineOf(const storage::CalibrationRecord& calibration) const { return m_machineOfSession.value(calibration.sessionId); }
 
     /// Ask where, then write the complete PDF report of the selected calibration.
     void exportReportSelected();
@@ -75,8 +84,10 @@ private:
     RecordBrowser* m_browser = nullptr;
     QAction* m_compensate = nullptr;
     QAction* m_report = nullptr;
+    QAction* m_compare = nullptr;
     QString m_location;
     QObject* m_reportJob = nullptr; ///< the running report job, if any
+    QHash<qint64, QString> m_machineOfSession;
 };
 
 } // namespace hc::ui
