@@ -8,8 +8,10 @@
 #include "solver/MonteCarlo.h"
 #include "solver/Planning.h"
 #include "solver/Prototype.h"
+#include "solver/ToolPathCompensation.h"
 #include "storage/ParameterFile.h"
 #include "storage/SessionFile.h"
+#include "storage/ToolPathFile.h"
 #include "storage/TraceFile.h"
 
 #include <QDateTime>
@@ -148,8 +150,91 @@ QList<OptionSpec> planOptionTable()
             integerOption(u"points"_s, u"N"_s, u"measurement poses"_s, o.points, 20, 2000),
             realOption(u"radius"_s, u"mm"_s, u"ball-bar length"_s, o.radius, 1e-3, 1000),
             valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
-            realOption(u"tilt-deg"_s, u"deg"_s, u"largest tool tilt of the poses"_s, o.tiltLimitDeg, 0, 80)};
+            realOption(u"tilt-deg"_s, u"deg"_s, u"largest tool tilt of the poses"_s, o.tiltLimitDeg, 0, 80),
+            // The task plan's regions (issue 14): the default circular test, a box, a tool path, weighted.
+            realOption(u"task-circle-weight"_s, u"w"_s, u"--plan task: weight of the default circular test (0: not part of the task)"_s, 1, 0, 1000),
+            valueOption(u"task-box"_s, u"x0,y0,z0,x1,y1,z1"_s,
+                        u"--plan task: a work box (mm, opposite corners) whose 3-D tool-tip error after the best rigid set-up is part of the task"_s),
+            realOption(u"task-box-tilt-deg"_s, u"deg"_s, u"--plan task: the box's tool directions, within this of vertical"_s, 0, 0, 80),
+            realOption(u"task-box-weight"_s, u"w"_s, u"--plan task: weight of the box"_s, 1, 1e-6, 1000),
+            valueOption(u"task-toolpath"_s, u"FILE"_s,
+                        u"--plan task: a tool path (CSV, G-code or APT, machine-io §4) whose points' 3-D error after the best rigid set-up is part of the task"_s),
+            valueOption(u"task-toolpath-origin"_s, u"x,y,z"_s, u"--plan task: the tool path's work-piece origin in frame A (mm)"_s, u"0,0,1550"_s),
+            realOption(u"task-toolpath-weight"_s, u"w"_s, u"--plan task: weight of the tool path"_s, 1, 1e-6, 1000),
+            integerOption(u"task-samples"_s, u"N"_s, u"--plan task: poses a box or tool path is sampled to"_s, solver::TaskRegion{}.samples, 3, 2000)};
 }
+
+namespace {
+
+/// The task regions the options name (none: the default circular test alone).
+std::expected<std::vector<solver::TaskRegion>, CommandError> taskRegions(const Arguments& args)
+{
+    const auto circleWeight = args.number(u"task-circle-weight"_s);
+    const auto boxTilt = args.number(u"task-box-tilt-deg"_s);
+    const auto boxWeight = args.number(u"task-box-weight"_s);
+    const auto pathWeight = args.number(u"task-toolpath-weight"_s);
+    const auto samples = args.integer(u"task-samples"_s);
+    const auto origin = vector3(args, u"task-toolpath-origin"_s);
+    if (const auto e = firstError(circleWeight, boxTilt, boxWeight, pathWeight, samples, origin))
+        return std::unexpected(*e);
+    std::vector<solver::TaskRegion> regions;
+    if (*circleWeight > 0) {
+        solver::TaskRegion circle;
+        circle.weight = *circleWeight;
+        regions.push_back(circle);
+    }
+    if (args.has(u"task-box"_s)) {
+        const auto corners = args.numbers(u"task-box"_s, 6);
+        if (!corners)
+            return std::unexpected(corners.error());
+        solver::TaskRegion box;
+        box.kind = solver::TaskRegion::Kind::Box;
+        box.boxMin = corners->head<3>().cwiseMin(corners->tail<3>());
+        box.boxMax = corners->head<3>().cwiseMax(corners->tail<3>());
+        box.boxTiltDeg = *boxTilt;
+        box.weight = *boxWeight;
+        box.samples = *samples;
+        if (const std::string why = box.validate(); !why.empty())
+            return std::unexpected(CommandError{u"--task-box: "_s + QString::fromStdString(why)});
+        regions.push_back(box);
+    }
+    if (args.has(u"task-toolpath"_s)) {
+        solver::TaskRegion path;
+        path.kind = solver::TaskRegion::Kind::Poses;
+        path.weight = *pathWeight;
+        path.samples = *samples;
+        solver::WorkpieceFrame frame;
+        frame.origin = *origin;
+        const auto read = storage::readToolPath(args.value(u"task-toolpath"_s), [&](const model::ToolPathItem& item) -> std::expected<void, storage::FileError> {
+            if (item.kind == model::ToolPathItem::Kind::Point)
+                path.poses.push_back(solver::TargetPose{frame.toFrameA(item.position), frame.approach(item.toolVector)});
+            return {};
+        });
+        if (!read)
+            return std::unexpected(CommandError{u"--task-toolpath: "_s + read.error().toString()});
+        if (path.poses.empty())
+            return std::unexpected(CommandError{u"--task-toolpath: the tool path has no points"_s});
+        regions.push_back(std::move(path));
+    }
+    if (regions.empty())
+        return std::unexpected(CommandError{u"--task-circle-weight 0 leaves no task: give --task-box or --task-toolpath"_s});
+    return regions;
+}
+
+QString regionName(solver::TaskRegion::Kind kind)
+{
+    switch (kind) {
+    case solver::TaskRegion::Kind::Circle:
+        return u"circle"_s;
+    case solver::TaskRegion::Kind::Box:
+        return u"box"_s;
+    case solver::TaskRegion::Kind::Poses:
+        return u"toolpath"_s;
+    }
+    return {};
+}
+
+} // namespace
 
 std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args)
 {
@@ -166,6 +251,14 @@ std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& ar
     o.radius = *radius;
     o.tiltLimitDeg = *tilt;
     o.centre = *centre;
+    if (o.kind == solver::PlanKind::Task) {
+        auto regions = taskRegions(args);
+        if (!regions)
+            return std::unexpected(regions.error());
+        // The default circular test alone at weight 1 stays the default task (no regions).
+        if (!(regions->size() == 1 && regions->front().kind == solver::TaskRegion::Kind::Circle && regions->front().weight == 1))
+            o.task.regions = std::move(*regions);
+    }
     return o;
 }
 
@@ -187,12 +280,24 @@ QJsonObject taskPlanJson(const solver::MeasurementPlan& plan)
     if (!plan.task)
         return {};
     const solver::TaskFigures& t = *plan.task;
-    return QJsonObject{{u"task"_s, u"default circular test"_s},
+    QJsonArray regions;
+    for (const solver::TaskRegionFigures& r : t.regions) {
+        const bool circle = r.kind == solver::TaskRegion::Kind::Circle;
+        regions.append(QJsonObject{{u"region"_s, regionName(r.kind)},
+                                   {u"weight"_s, r.weight},
+                                   {u"poses"_s, r.poses},
+                                   {u"criterion_rms_um"_s, std::sqrt(r.criterionUm2)},
+                                   {circle ? u"G_after_median_um"_s : u"rigid_after_median_um"_s, r.medianUm},
+                                   {circle ? u"G_after_p95_um"_s : u"rigid_after_p95_um"_s, r.p95Um}});
+    }
+    const bool defaultTask = t.regions.size() == 1 && t.regions.front().kind == solver::TaskRegion::Kind::Circle;
+    return QJsonObject{{u"task"_s, defaultTask ? u"default circular test"_s : u"regions"_s},
                        {u"G_after_median_um"_s, t.gMedianUm},
                        {u"G_after_p95_um"_s, t.gP95Um},
                        {u"criterion_rms_um"_s, std::sqrt(t.criterionUm2)},
                        {u"start_criterion_rms_um"_s, std::sqrt(t.startCriterionUm2)},
-                       {u"exchanges"_s, t.exchanges}};
+                       {u"exchanges"_s, t.exchanges},
+                       {u"regions"_s, regions}};
 }
 
 static CommandResult runSimulate(const Arguments& args)

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -135,13 +136,14 @@ struct CandidatePool {
 
 const SolverError kCancelled{"cancelled"};
 
-std::expected<CandidatePool, SolverError> candidatePool(const model::MachineGeometry& g, const PlanOptions& o)
+std::expected<CandidatePool, SolverError> candidatePool(const model::MachineGeometry& g, const PlanOptions& o,
+                                                       const std::vector<TargetPose>& extra = {})
 {
     const model::Machine nominal{g, {}};
     std::mt19937_64 rng(o.seed);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     CandidatePool pool;
-    pool.rows.resize(o.candidates, model::kStage1Count);
+    pool.rows.resize(o.candidates + static_cast<Eigen::Index>(extra.size()), model::kStage1Count);
     const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
     const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
     for (int attempts = 0; static_cast<int>(pool.poses.size()) < o.candidates && attempts < 20 * o.candidates; ++attempts) {
@@ -155,6 +157,13 @@ std::expected<CandidatePool, SolverError> candidatePool(const model::MachineGeom
             pool.readings.push_back(*r);
         }
     }
+    // Poses near the task (the same sphere, tilt and limits), after the random ones.
+    for (const TargetPose& pose : extra)
+        if (const auto r = reachable(g, pose)) {
+            pool.rows.row(static_cast<Eigen::Index>(pool.poses.size())) = jacobianRow(nominal, *r, o.centre);
+            pool.poses.push_back(pose);
+            pool.readings.push_back(*r);
+        }
     const auto n = static_cast<Eigen::Index>(pool.poses.size());
     if (n < o.points)
         return std::unexpected(SolverError{fmt::format("only {} reachable candidate poses found for {} points",
@@ -421,21 +430,129 @@ private:
     int rows_;
 };
 
+/// Candidates near the task: each task pose's tip projected onto the ball-bar sphere (along the
+/// ray from its centre), with the task's tool direction and that direction tilted by half and all
+/// of the tilt limit towards four azimuths. candidatePool keeps the reachable ones.
+std::vector<TargetPose> nearTaskPoses(const PlanOptions& o, const std::vector<TargetPose>& task)
+{
+    std::vector<TargetPose> near;
+    const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
+    const Eigen::Vector3d up(0, 0, 1);
+    for (const TargetPose& t : task) {
+        const Eigen::Vector3d d = t.q - o.centre;
+        if (d.norm() < 1e-9 || d.z() < 0)
+            continue; // the other half of the sphere is out of stroke
+        const Eigen::Vector3d q = o.centre + o.radius * d.normalized();
+        // A frame about the task's tool direction, the first tilt towards the radial direction.
+        const Eigen::Vector3d w0 = t.w.normalized();
+        Eigen::Vector3d e1 = (d - d.dot(w0) * w0);
+        if (e1.norm() < 1e-9)
+            e1 = w0.unitOrthogonal();
+        e1.normalize();
+        const Eigen::Vector3d e2 = w0.cross(e1);
+        const auto add = [&](const Eigen::Vector3d& w) {
+            if (std::acos(std::clamp(w.dot(up), -1.0, 1.0)) <= tiltMax + 1e-12)
+                near.push_back(TargetPose{q, w});
+        };
+        add(w0);
+        for (const double tau : {0.5 * tiltMax, tiltMax})
+            for (int j = 0; j < 4; ++j) {
+                const double psi = j * std::numbers::pi / 2;
+                add((std::cos(tau) * w0 + std::sin(tau) * (std::cos(psi) * e1 + std::sin(psi) * e2)).normalized());
+            }
+    }
+    return near;
+}
+
+/// The circular test's poses (tool vertical), `count` of them evenly around the circle.
+std::vector<TargetPose> circleTaskPoses(const CircleOptions& c, int count)
+{
+    std::vector<TargetPose> poses;
+    for (int k = 0; k < count; ++k) {
+        const double phi = 2 * std::numbers::pi * k / count;
+        poses.push_back(TargetPose{c.centre + c.radius * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0), Eigen::Vector3d(0, 0, 1)});
+    }
+    return poses;
+}
+
+/// `count` of `poses` evenly spread over the list (all when there are fewer).
+std::vector<TargetPose> spread(const std::vector<TargetPose>& poses, int count)
+{
+    if (static_cast<int>(poses.size()) <= count)
+        return poses;
+    std::vector<TargetPose> some;
+    for (int k = 0; k < count; ++k)
+        some.push_back(poses[static_cast<std::size_t>(k) * poses.size() / static_cast<std::size_t>(count)]);
+    return some;
+}
+
+/// One region of the task: its poses and map (circle: N radial samples; else 3 rows per pose).
+struct RegionMap {
+    const TaskRegion* region = nullptr;
+    std::vector<TargetPose> poses;
+    Eigen::MatrixXd map;
+    double rowsPerSample = 1; ///< circle 1, 3-D 3: the criterion is per radial sample / per pose
+};
+
+std::expected<RegionMap, SolverError> regionMap(const model::MachineGeometry& g, const TaskRegion& region)
+{
+    RegionMap r;
+    r.region = &region;
+    auto poses = taskRegionPoses(g, region);
+    if (!poses)
+        return std::unexpected(poses.error());
+    r.poses = std::move(*poses);
+    auto map = region.kind == TaskRegion::Kind::Circle ? circleTaskMap(g, region.circle) : rigidTaskMap(g, r.poses);
+    if (!map)
+        return std::unexpected(map.error());
+    r.map = std::move(*map);
+    r.rowsPerSample = region.kind == TaskRegion::Kind::Circle ? 1 : 3;
+    return r;
+}
+
 std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometry& g, const PlanOptions& o)
 {
     using Eigen::Index;
     using Eigen::MatrixXd;
     const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
-    const auto pool = candidatePool(g, o);
+    // The task: its regions' maps stacked, each scaled by √(wᵢ / (Σw · samplesᵢ)), so that the
+    // criterion is the weighted mean of the regions' mean variances.
+    std::vector<TaskRegion> regions = o.task.regions;
+    if (regions.empty()) {
+        regions.emplace_back();
+        regions.back().circle = o.task.circle;
+    }
+    std::vector<RegionMap> maps;
+    double weights = 0;
+    Index rows = 0;
+    std::vector<TargetPose> near;
+    for (const TaskRegion& region : regions) {
+        if (const std::string why = region.validate(); !why.empty())
+            return std::unexpected(SolverError{"task: " + why});
+        auto m = regionMap(g, region);
+        if (!m)
+            return std::unexpected(SolverError{"task: " + m.error().message});
+        weights += region.weight;
+        rows += m->map.rows();
+        if (o.task.nearCandidates > 0)
+            for (const TargetPose& p : nearTaskPoses(o, spread(m->poses, o.task.nearCandidates)))
+                near.push_back(p);
+        maps.push_back(std::move(*m));
+    }
+    MatrixXd taskMap(rows, model::kParameterCount);
+    Index row = 0;
+    for (const RegionMap& m : maps) {
+        const double samples = static_cast<double>(m.map.rows()) / m.rowsPerSample;
+        taskMap.middleRows(row, m.map.rows()) = std::sqrt(m.region->weight / (weights * samples)) * m.map;
+        row += m.map.rows();
+    }
+    const auto pool = candidatePool(g, o, near);
     if (!pool)
         return std::unexpected(pool.error());
     auto start = dOptimalChoice(pool->rows, o);
     if (!start)
         return std::unexpected(start.error());
     std::vector<int> chosen = std::move(*start);
-    const auto taskMap = circleTaskMap(g, o.task.circle);
-    if (!taskMap)
-        return std::unexpected(SolverError{"task: " + taskMap.error().message});
 
     // Both stages' blocks of every candidate (Prediction's linearisation), on the identifiable
     // subspaces of the pool.
@@ -451,9 +568,9 @@ std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometr
     }
     const MatrixXd V1 = identifiableBasis(pool->rows), V2 = identifiableBasis(legs);
     const double third = o.task.noise.model == NoiseModel::Gaussian ? 1.0 : 1.0 / 3.0;
-    TaskExchange x(pool->rows * V1, legs * V2, platform * V1, taskMap->leftCols(model::kStage1Count) * V1,
-                   taskMap->rightCols(model::kLegCount) * V2, o.task.noise.ballbarUm * o.task.noise.ballbarUm * third,
-                   o.task.noise.actuatorUm * o.task.noise.actuatorUm * third, static_cast<int>(taskMap->rows()));
+    TaskExchange x(pool->rows * V1, legs * V2, platform * V1, taskMap.leftCols(model::kStage1Count) * V1,
+                   taskMap.rightCols(model::kLegCount) * V2, o.task.noise.ballbarUm * o.task.noise.ballbarUm * third,
+                   o.task.noise.actuatorUm * o.task.noise.actuatorUm * third, 1);
     if (!x.reset(chosen))
         return std::unexpected(SolverError{"the D-optimal start of the task plan does not identify the pool's parameters"});
     TaskFigures figures;
@@ -504,11 +621,92 @@ std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometr
         return std::unexpected(SolverError{"task prediction: " + predicted.error().message});
     figures.gMedianUm = predicted->gMedianUm;
     figures.gP95Um = predicted->gP95Um;
+    for (const RegionMap& m : maps) {
+        TaskRegionFigures f;
+        f.kind = m.region->kind;
+        f.weight = m.region->weight;
+        f.poses = static_cast<int>(m.poses.size());
+        const auto v = taskVariance(g, plan.readings, o.centre, m.map, o.task.noise, {});
+        if (!v)
+            return std::unexpected(SolverError{"task prediction: " + v.error().message});
+        f.criterionUm2 = v->noiseUm2 * m.rowsPerSample;
+        if (m.region->kind == TaskRegion::Kind::Circle) {
+            prediction.circle = m.region->circle;
+            const auto p = predictAccuracy(g, plan.readings, o.centre, prediction);
+            if (!p)
+                return std::unexpected(SolverError{"task prediction: " + p.error().message});
+            f.medianUm = p->gMedianUm;
+            f.p95Um = p->gP95Um;
+        } else {
+            const auto p = predictRigidError(g, plan.readings, o.centre, m.map, prediction);
+            if (!p)
+                return std::unexpected(SolverError{"task prediction: " + p.error().message});
+            f.medianUm = p->medianUm;
+            f.p95Um = p->p95Um;
+        }
+        figures.regions.push_back(f);
+    }
     plan.task = figures;
     return plan;
 }
 
 } // namespace
+
+std::string TaskRegion::validate() const
+{
+    if (!(weight > 0 && std::isfinite(weight)))
+        return fmt::format("a task region's weight must be positive (got {:g})", weight);
+    switch (kind) {
+    case Kind::Circle:
+        return circle.validate();
+    case Kind::Box:
+        if (!boxMin.allFinite() || !boxMax.allFinite() || !(boxMin.array() < boxMax.array()).all())
+            return "the task box's corners must be finite with min < max on every axis";
+        if (!(boxTiltDeg >= 0 && boxTiltDeg <= 80))
+            return fmt::format("the task box's tilt must be in [0, 80]° (got {:g})", boxTiltDeg);
+        break;
+    case Kind::Poses:
+        if (poses.empty())
+            return "the task's tool path has no points";
+        break;
+    }
+    if (samples < 3 || samples > 2000)
+        return fmt::format("a task region is sampled to 3–2000 poses (got {})", samples);
+    return {};
+}
+
+std::expected<std::vector<TargetPose>, SolverError> taskRegionPoses(const model::MachineGeometry& g, const TaskRegion& region)
+{
+    std::vector<TargetPose> poses;
+    switch (region.kind) {
+    case TaskRegion::Kind::Circle:
+        return circleTaskPoses(region.circle, region.circle.points);
+    case TaskRegion::Kind::Box: {
+        std::mt19937_64 rng(region.seed);
+        std::uniform_real_distribution<double> u01(0.0, 1.0);
+        const double tiltMax = region.boxTiltDeg * model::kRadPerDeg;
+        for (int attempts = 0; static_cast<int>(poses.size()) < region.samples && attempts < 20 * region.samples; ++attempts) {
+            Eigen::Vector3d q;
+            for (int i = 0; i < 3; ++i)
+                q[i] = region.boxMin[i] + (region.boxMax[i] - region.boxMin[i]) * u01(rng);
+            const double tau = tiltMax * std::sqrt(u01(rng)), psi = 2 * std::numbers::pi * u01(rng);
+            const TargetPose pose{q, Eigen::Vector3d(std::sin(tau) * std::cos(psi), std::sin(tau) * std::sin(psi), std::cos(tau))};
+            if (reachable(g, pose))
+                poses.push_back(pose);
+        }
+        break;
+    }
+    case TaskRegion::Kind::Poses:
+        for (const TargetPose& pose : region.poses)
+            if (reachable(g, pose))
+                poses.push_back(pose);
+        poses = spread(poses, region.samples);
+        break;
+    }
+    if (poses.size() < 3)
+        return std::unexpected(SolverError{fmt::format("the task region has {} poses within the machine's limits (at least 3)", poses.size())});
+    return poses;
+}
 
 std::string PlanOptions::validate() const
 {

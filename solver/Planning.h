@@ -19,17 +19,39 @@ namespace hc::solver {
 
 enum class PlanKind { Paper, Optimal, Task };
 
-/// What the task plan aims at: the circular test after calibration, with the noise of the
-/// session that will identify the machine (and the error bounds, for the predicted figures).
-struct TaskOptions {
+/// A part of the work the task plan aims at. Circle: the radial deviation of a circular test
+/// after removing its least-squares circle. Box and Poses: the 3-D tool-tip error at the
+/// region's poses after the best rigid set-up of the whole region (a work piece aligned on the
+/// machine), a box sampled at random within its tilt cone or given poses (a tool path, sampled).
+struct TaskRegion {
+    enum class Kind { Circle, Box, Poses };
+    Kind kind = Kind::Circle;
+    double weight = 1.0; ///< share of the criterion (relative to the other regions')
     CircleOptions circle = [] {
         CircleOptions c;
         c.points = 90; // samples of the task's radial deviation
         return c;
     }();
+    Eigen::Vector3d boxMin = Eigen::Vector3d(-100, -100, 1450), boxMax = Eigen::Vector3d(100, 100, 1600); ///< mm
+    double boxTiltDeg = 0;  ///< the box's tool directions: within this of vertical
+    int samples = 240;      ///< box poses drawn (reachable ones kept); tool-path poses kept at most
+    std::uint64_t seed = 1; ///< of the box's poses
+    std::vector<TargetPose> poses; ///< Poses: the region (e.g. a tool path's points in frame A)
+    std::string validate() const;  ///< empty when valid
+};
+
+/// What the task plan aims at: the circular test after calibration (or the regions), with the
+/// noise of the session that will identify the machine (and the error bounds, for the predicted
+/// figures).
+struct TaskOptions {
+    CircleOptions circle = TaskRegion{}.circle; ///< the default task: the default circular test
+    std::vector<TaskRegion> regions;            ///< empty: `circle` alone
     NoiseOptions noise;
     ErrorBounds bounds;
     int maxPasses = 20; ///< exchange passes over the chosen poses
+    /// Task poses whose projections onto the ball-bar sphere join the candidate pool (tool as in
+    /// the task and tilted by half and all of the limit four ways); 0: the random pool only.
+    int nearCandidates = 90;
 };
 
 struct PlanOptions {
@@ -52,13 +74,24 @@ struct ObservabilityIndices {
     double O1 = 0, O2 = 0, O3 = 0, O4 = 0, O5 = 0;
 };
 
+/// A task region's predicted figures after calibrating with the plan (linearised, 4000 draws):
+/// G for a circle, the largest rigid-aligned 3-D tool-tip error over the region's poses else.
+struct TaskRegionFigures {
+    TaskRegion::Kind kind = TaskRegion::Kind::Circle;
+    double weight = 1;
+    int poses = 0;              ///< task poses the region was sampled to
+    double criterionUm2 = 0;    ///< mean variance of its error (per radial sample / per pose in 3-D)
+    double medianUm = 0, p95Um = 0;
+};
+
 /// What the task plan predicts for its task.
 struct TaskFigures {
     double criterionUm2 = 0;      ///< mean variance of the centred radial deviation (µm²), kept by low-rank updates
     int exchanges = 0;            ///< poses exchanged after the D-optimal start
     int passes = 0;
     double startCriterionUm2 = 0; ///< the D-optimal start's
-    double gMedianUm = 0, gP95Um = 0; ///< predicted G after calibration (predictAccuracy, 4000 draws)
+    double gMedianUm = 0, gP95Um = 0; ///< predicted G of the default circular test (TaskOptions::circle) after calibration
+    std::vector<TaskRegionFigures> regions; ///< the task's regions (the circle alone by default)
 };
 
 struct MeasurementPlan {
@@ -77,6 +110,11 @@ std::expected<MeasurementPlan, SolverError> planMeasurements(const model::Machin
 /// serial errors then δc): the matrix the observability indices and the prediction are built on.
 Eigen::MatrixXd stage1Jacobian(const model::MachineGeometry& geometry, const std::vector<model::JointReadings>& readings,
                                const Eigen::Vector3d& centre);
+
+/// The poses a task region is sampled to, all within the machine's limits: the circle's points
+/// (tool vertical), the box's reachable draws, the given poses' reachable ones (at most
+/// `samples`, evenly spread over the list). Error when none is reachable.
+std::expected<std::vector<TargetPose>, SolverError> taskRegionPoses(const model::MachineGeometry& geometry, const TaskRegion& region);
 
 /// Observability of nominal readings `readings` for one ball-bar centre.
 ObservabilityIndices observability(const model::MachineGeometry& geometry,

@@ -10,6 +10,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -110,6 +111,108 @@ std::expected<Eigen::MatrixXd, SolverError> circleTaskMap(const model::MachineGe
     const Eigen::HouseholderQR<MatrixXd> qr(basis);
     const MatrixXd Q = qr.householderQ() * MatrixXd::Identity(N, 3);
     return MatrixXd(M - Q * (Q.transpose() * M));
+}
+
+std::expected<Eigen::MatrixXd, SolverError> rigidTaskMap(const model::MachineGeometry& g, const std::vector<TargetPose>& poses)
+{
+    using Eigen::Index;
+    using Eigen::MatrixXd;
+    constexpr int P = model::kParameterCount, S1 = model::kStage1Count;
+    const model::Machine nominal{g, {}};
+    const auto N = static_cast<Index>(poses.size());
+    if (N < 3)
+        return std::unexpected(SolverError{fmt::format("a rigid-aligned task needs at least 3 poses (got {})", N)});
+    MatrixXd M = MatrixXd::Zero(3 * N, P), rigid(3 * N, 6);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const TargetPose& pose : poses)
+        centroid += pose.q;
+    centroid /= static_cast<double>(N);
+    for (Index k = 0; k < N; ++k) {
+        const TargetPose& pose = poses[static_cast<std::size_t>(k)];
+        const auto r = model::nominalInverseKinematics(g, pose.q, pose.w);
+        if (!r)
+            return std::unexpected(SolverError{fmt::format("task pose {}: {}", k + 1, r.error().message)});
+        model::IkSolution sol;
+        sol.joints = *r;
+        sol.actuators = model::actuatorReadings(nominal, *r);
+        if (const auto v = model::checkLimits(g, *r, sol.actuators); !v.empty())
+            return std::unexpected(SolverError{fmt::format("task pose {} leaves the machine's limits ({} = {:.3f})", k + 1,
+                                                           v.front().limit, v.front().value)});
+        const model::AxisValues axes = model::axisValues(sol);
+        const std::optional<Eigen::Vector3d> seed = r->head<3>();
+        for (int i = 0; i < P; ++i) {
+            if (i >= model::kSerialCount && i < S1)
+                continue; // the calibration's ball-bar centre is no part of the machine
+            constexpr double h = 1.0;
+            model::Machine plus = nominal, minus = nominal;
+            plus.errors.at(i) = h;
+            minus.errors.at(i) = -h;
+            const auto qp = model::toolPoseAtAxes(plus, axes, seed);
+            const auto qm = model::toolPoseAtAxes(minus, axes, seed);
+            if (!qp || !qm)
+                return std::unexpected(SolverError{fmt::format("task pose {}: its axis values have no forward kinematics", k + 1)});
+            M.block(3 * k, i, 3, 1) = (qp->q - qm->q) / (2 * h * model::kMmPerUm);
+        }
+        // Rigid motion d = t + ω × (q − q̄), in µm per µm of t and per µrad·mm of ω (scale irrelevant).
+        const Eigen::Vector3d a = pose.q - centroid;
+        rigid.block(3 * k, 0, 3, 3).setIdentity();
+        Eigen::Matrix3d cross;
+        cross << 0, a.z(), -a.y(), -a.z(), 0, a.x(), a.y(), -a.x(), 0; // ω × a = −[a]× ω
+        rigid.block(3 * k, 3, 3, 3) = cross;
+    }
+    const Eigen::JacobiSVD<MatrixXd> svd(rigid, Eigen::ComputeThinU);
+    const Index rank = numericalRank(svd.singularValues(), 1e-9);
+    const MatrixXd Q = svd.matrixU().leftCols(rank);
+    return MatrixXd(M - Q * (Q.transpose() * M));
+}
+
+std::expected<RigidErrorPrediction, SolverError> predictRigidError(const model::MachineGeometry& g,
+                                                                  const std::vector<model::JointReadings>& readings,
+                                                                  const Eigen::Vector3d& centre, const Eigen::MatrixXd& rigidMap,
+                                                                  const PredictionOptions& o)
+{
+    using Eigen::Index;
+    using Eigen::MatrixXd;
+    if (const std::string why = o.validate(); !why.empty())
+        return std::unexpected(SolverError{why});
+    if (rigidMap.rows() % 3 != 0 || rigidMap.cols() != model::kParameterCount)
+        return std::unexpected(SolverError{"a rigid task map has three rows per pose and a column per error"});
+    const auto propagated = propagateErrors(g, readings, centre, rigidMap, o.rankTolerance);
+    if (!propagated)
+        return std::unexpected(propagated.error());
+    const MatrixXd& R = propagated->task;
+    const auto n = static_cast<Index>(readings.size());
+    constexpr Index P = model::kParameterCount;
+    const Index m = R.cols(), poses = R.rows() / 3;
+    std::mt19937_64 rng(o.seed);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    std::normal_distribution<double> gaussian(0.0, 1.0);
+    Eigen::VectorXd scale(m);
+    const auto catalogue = model::parameterCatalogue();
+    for (Index i = 0; i < P; ++i)
+        scale[i] = catalogue[static_cast<std::size_t>(i)].unit == model::ParameterUnit::Arcsec ? o.bounds.angleArcsec : o.bounds.lengthUm;
+    scale.segment(P, n).setConstant(o.noise.ballbarUm);
+    scale.tail(3 * n).setConstant(o.noise.actuatorUm);
+    const bool gaussianNoise = o.noise.model == NoiseModel::Gaussian;
+    std::vector<double> largest;
+    largest.reserve(static_cast<std::size_t>(o.samples));
+    constexpr int kBatch = 256;
+    MatrixXd U(m, kBatch);
+    for (int done = 0; done < o.samples; done += kBatch) {
+        const int b = std::min(kBatch, o.samples - done);
+        for (int c = 0; c < b; ++c)
+            for (Index i = 0; i < m; ++i)
+                U(i, c) = scale[i] * (i >= P && gaussianNoise ? gaussian(rng) : uniform(rng));
+        const MatrixXd D = R * U.leftCols(b);
+        for (int c = 0; c < b; ++c) {
+            double worst = 0;
+            for (Index k = 0; k < poses; ++k)
+                worst = std::max(worst, D.block(3 * k, c, 3, 1).norm());
+            largest.push_back(worst);
+        }
+    }
+    const Distribution d = distributionOf(largest);
+    return RigidErrorPrediction{d.median, d.p95};
 }
 
 std::expected<ErrorPropagation, SolverError> propagateErrors(const model::MachineGeometry& g,

@@ -63,6 +63,22 @@ PoseLinearisation linearisePose(const model::Machine& nominal, const model::Join
 /// error that matters on the circular test.
 std::expected<Eigen::MatrixXd, SolverError> circleTaskMap(const model::MachineGeometry& geometry, const CircleOptions& circle);
 
+/// The tool-tip error (µm, three rows x y z per pose) per error of the machine (3N × 47, as
+/// circleTaskMap) at the commanded axes of each pose, less the best rigid motion of the whole set
+/// (linearised: a translation and a small rotation about the poses' centroid, least squares): the
+/// error a work piece set up on the machine sees. Every pose must be within the limits.
+std::expected<Eigen::MatrixXd, SolverError> rigidTaskMap(const model::MachineGeometry& geometry, const std::vector<TargetPose>& poses);
+
+/// Predicted largest rigid-aligned 3-D tool-tip error over a rigidTaskMap's poses after
+/// calibrating with `readings` (median and 95th percentile of draws as predictAccuracy's).
+struct RigidErrorPrediction {
+    double medianUm = 0, p95Um = 0;
+};
+std::expected<RigidErrorPrediction, SolverError> predictRigidError(const model::MachineGeometry& geometry,
+                                                                  const std::vector<model::JointReadings>& readings,
+                                                                  const Eigen::Vector3d& centre, const Eigen::MatrixXd& rigidMap,
+                                                                  const PredictionOptions& options = {});
+
 /// A task map T (rows × 47) composed with the two-stage estimation error: `task` = T S, with
 /// e = S u, u = [δ (47), ε_b (n), ε_a (3n)] as in predictAccuracy.
 struct ErrorPropagation {

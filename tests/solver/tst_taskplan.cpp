@@ -5,8 +5,12 @@
 #include "model/Units.h" // after a header with standard includes: Qt 6.4's moc cannot parse <numbers> first
 #include "solver/Planning.h"
 #include "solver/Prediction.h"
+#include "solver/ToolPathCompensation.h"
+#include "storage/ToolPathFile.h"
 
 #include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -94,6 +98,168 @@ private slots:
               optimal.gAfter.median, optimal.gAfter.p95, task.gAfter.median, task.gAfter.p95);
         QVERIFY(task.gAfter.p95 < 0.85 * optimal.gAfter.p95);
         QVERIFY(task.gAfter.median < optimal.gAfter.median);
+    }
+
+    void boxTaskImprovesTheBox()
+    {
+        // A work box with a tilt range: the box task plan lowers the rigid-aligned 3-D tool-tip
+        // error over the box (criterion and predicted p95 of the largest error) against the
+        // D-optimal plan, and its reported figures are those of the box.
+        const model::MachineGeometry g;
+        solver::TaskRegion box;
+        box.kind = solver::TaskRegion::Kind::Box;
+        box.boxMin = Eigen::Vector3d(-120, -120, 1500);
+        box.boxMax = Eigen::Vector3d(120, 120, 1650);
+        box.boxTiltDeg = 20;
+        box.samples = 200;
+        const auto poses = solver::taskRegionPoses(g, box);
+        QVERIFY2(poses, poses ? "" : poses.error().message.c_str());
+        QVERIFY(poses->size() >= 150);
+        for (const auto& p : *poses) {
+            QVERIFY((p.q.array() >= box.boxMin.array()).all() && (p.q.array() <= box.boxMax.array()).all());
+            QVERIFY(std::acos(p.w.z()) <= 20 * model::kRadPerDeg + 1e-12);
+        }
+        const auto map = solver::rigidTaskMap(g, *poses);
+        QVERIFY(map);
+        QCOMPARE(map->rows(), static_cast<Eigen::Index>(3 * poses->size()));
+        // The best rigid set-up is removed: every column is orthogonal to a rigid motion of the
+        // poses (translation and rotation about any point), and not all columns vanish.
+        Eigen::VectorXd rigid(map->rows());
+        const Eigen::Vector3d t(1, -2, 0.5), omega(0.3, 0.1, -0.7), pivot(10, 20, 1500);
+        for (std::size_t k = 0; k < poses->size(); ++k)
+            rigid.segment<3>(3 * static_cast<Eigen::Index>(k)) = t + omega.cross((*poses)[k].q - pivot);
+        QVERIFY((rigid.transpose() * *map).cwiseAbs().maxCoeff() < 1e-8 * rigid.norm() * map->norm());
+        QVERIFY(map->norm() > 1);
+        solver::PlanOptions o;
+        o.points = 32;
+        o.kind = solver::PlanKind::Optimal;
+        const auto optimal = solver::planMeasurements(g, o);
+        o.kind = solver::PlanKind::Task;
+        o.task.regions = {box};
+        const auto task = solver::planMeasurements(g, o);
+        QVERIFY2(optimal && task && task->task, task ? "" : task.error().message.c_str());
+        QCOMPARE(static_cast<int>(task->task->regions.size()), 1);
+        const solver::TaskRegionFigures& f = task->task->regions.front();
+        QCOMPARE(f.poses, static_cast<int>(poses->size()));
+        const auto vo = solver::taskVariance(g, optimal->readings, o.centre, *map, o.task.noise);
+        const auto vt = solver::taskVariance(g, task->readings, o.centre, *map, o.task.noise);
+        QVERIFY(vo && vt);
+        const solver::PredictionOptions p;
+        const auto po = solver::predictRigidError(g, optimal->readings, o.centre, *map, p);
+        const auto pt = solver::predictRigidError(g, task->readings, o.centre, *map, p);
+        QVERIFY(po && pt);
+        qInfo("box (%d poses, tilt <= 20 deg): mean 3-D variance D-optimal %.4f, task %.4f um^2; largest rigid-aligned error "
+              "median / p95 D-optimal %.3f / %.3f, task %.3f / %.3f um",
+              f.poses, 3 * vo->noiseUm2, 3 * vt->noiseUm2, po->medianUm, po->p95Um, pt->medianUm, pt->p95Um);
+        QVERIFY(std::abs(f.criterionUm2 / (3 * vt->noiseUm2) - 1) < 1e-9);
+        QVERIFY(std::abs(task->task->criterionUm2 / f.criterionUm2 - 1) < 1e-9); // one region: the criterion is its own
+        QCOMPARE(f.p95Um, pt->p95Um);
+        // A large box is close to a generic criterion: the gain is smaller than on the circle
+        // (measured: −8 % in the mean variance, −3 % in the p95), but it is there.
+        QVERIFY(vt->noiseUm2 < 0.95 * vo->noiseUm2);
+        QVERIFY(pt->p95Um < po->p95Um);
+    }
+
+    void weightsChangeTheChoice()
+    {
+        // The circular test and a box far from it: weighting one or the other chooses other
+        // poses, and each region's figure is better in the plan that weights it.
+        const model::MachineGeometry g;
+        solver::TaskRegion circle, box;
+        box.kind = solver::TaskRegion::Kind::Box;
+        box.boxMin = Eigen::Vector3d(-150, -150, 1600);
+        box.boxMax = Eigen::Vector3d(150, 150, 1650);
+        box.boxTiltDeg = 25;
+        box.samples = 120;
+        solver::PlanOptions o;
+        o.points = 32;
+        o.kind = solver::PlanKind::Task;
+        circle.weight = 1;
+        box.weight = 0.02;
+        o.task.regions = {circle, box};
+        const auto circleHeavy = solver::planMeasurements(g, o);
+        o.task.regions[0].weight = 0.02;
+        o.task.regions[1].weight = 1;
+        const auto boxHeavy = solver::planMeasurements(g, o);
+        QVERIFY(circleHeavy && boxHeavy && circleHeavy->task && boxHeavy->task);
+        QCOMPARE(static_cast<int>(circleHeavy->task->regions.size()), 2);
+        int same = 0;
+        for (const auto& a : circleHeavy->poses)
+            for (const auto& b : boxHeavy->poses)
+                same += (a.q - b.q).norm() < 1e-9 && (a.w - b.w).norm() < 1e-12;
+        const auto& ch = circleHeavy->task->regions;
+        const auto& bh = boxHeavy->task->regions;
+        qInfo("circle-heavy: circle %.4f box %.4f um^2; box-heavy: circle %.4f box %.4f um^2; %d poses in common", ch[0].criterionUm2,
+              ch[1].criterionUm2, bh[0].criterionUm2, bh[1].criterionUm2, same);
+        QVERIFY(same < 28);
+        QVERIFY(ch[0].criterionUm2 < bh[0].criterionUm2);
+        QVERIFY(bh[1].criterionUm2 < ch[1].criterionUm2);
+        // The weighted criterion is the weighted mean of the regions' criteria.
+        QVERIFY(std::abs(circleHeavy->task->criterionUm2 - (ch[0].criterionUm2 + 0.02 * ch[1].criterionUm2) / 1.02)
+                < 1e-9 * circleHeavy->task->criterionUm2);
+    }
+
+    void toolPathRegion()
+    {
+        // A tool path file (a contour in the work-piece frame, read by storage) as the task:
+        // sampled to at most `samples` poses, its rigid-aligned error falls against D-optimal.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("contour.csv"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("# hybridcal tool path\nx_mm,y_mm,z_mm,i,j,k,feed_mm_per_min\n");
+            for (int k = 0; k < 1000; ++k) {
+                const double t = 2 * std::numbers::pi * k / 1000.0;
+                const double tilt = 0.2 * std::sin(3 * t);
+                f.write(QStringLiteral("%1,%2,%3,%4,0,%5,800\n")
+                            .arg(100 * std::cos(t), 0, 'f', 4)
+                            .arg(60 * std::sin(2 * t), 0, 'f', 4)
+                            .arg(20 * std::sin(t), 0, 'f', 4)
+                            .arg(std::sin(tilt), 0, 'f', 6)
+                            .arg(-std::cos(tilt), 0, 'f', 6)
+                            .toUtf8());
+            }
+        }
+        solver::WorkpieceFrame frame;
+        frame.origin = Eigen::Vector3d(0, 0, 1560);
+        solver::TaskRegion region;
+        region.kind = solver::TaskRegion::Kind::Poses;
+        region.samples = 250;
+        const auto info = storage::readToolPath(path, [&](const model::ToolPathItem& item) -> std::expected<void, storage::FileError> {
+            if (item.kind == model::ToolPathItem::Kind::Point)
+                region.poses.push_back(solver::TargetPose{frame.toFrameA(item.position), frame.approach(item.toolVector)});
+            return {};
+        });
+        QVERIFY(info);
+        QCOMPARE(static_cast<int>(region.poses.size()), 1000);
+        const auto poses = solver::taskRegionPoses(g(), region);
+        QVERIFY(poses);
+        QCOMPARE(static_cast<int>(poses->size()), 250);
+        solver::PlanOptions o;
+        o.points = 32;
+        o.kind = solver::PlanKind::Optimal;
+        const auto optimal = solver::planMeasurements(g(), o);
+        o.kind = solver::PlanKind::Task;
+        o.task.regions = {region};
+        const auto task = solver::planMeasurements(g(), o);
+        QVERIFY2(optimal && task && task->task, task ? "" : task.error().message.c_str());
+        const auto map = solver::rigidTaskMap(g(), *poses);
+        QVERIFY(map);
+        const auto vo = solver::taskVariance(g(), optimal->readings, o.centre, *map, o.task.noise);
+        QVERIFY(vo);
+        const auto& f = task->task->regions.front();
+        qInfo("tool path (%d of 1000 points): mean 3-D variance D-optimal %.4f, task %.4f um^2; task p95 %.3f um", f.poses,
+              3 * vo->noiseUm2, f.criterionUm2, f.p95Um);
+        QCOMPARE(f.poses, 250);
+        QVERIFY(f.criterionUm2 < 0.8 * 3 * vo->noiseUm2);
+    }
+
+private:
+    static const model::MachineGeometry& g()
+    {
+        static const model::MachineGeometry geometry;
+        return geometry;
     }
 };
 
