@@ -31,6 +31,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <qcustomplot.h>
 #include <QSignalSpy>
@@ -351,6 +352,28 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(wizard.state().plan.has_value() && wizard.state().plan->poses.size() == 120, 60000);
         QTRY_VERIFY2_WITH_TIMEOUT(prediction->text().contains(u"95 %"_s), qPrintable(prediction->text()), 60000);
         QVERIFY(prediction->text() != paperPrediction && prediction->text() != optimalPrediction);
+
+        // The task plan, with the D-optimal plan's prediction beside it (and the other way round).
+        auto* comparison = page->findChild<QLabel*>(u"comparison"_s);
+        QVERIFY(comparison);
+        QVERIFY(comparison->text().isEmpty()); // the paper plan is compared with nothing
+        page->findChild<QSpinBox*>(u"points"_s)->setValue(32);
+        page->findChild<QRadioButton*>(u"taskPlan"_s)->setChecked(true);
+        QTRY_VERIFY_WITH_TIMEOUT(page->isComplete(), 120000);
+        QCOMPARE(wizard.state().planOptions.kind, hc::solver::PlanKind::Task);
+        QVERIFY(wizard.state().plan->task.has_value());
+        QCOMPARE(int(wizard.state().plan->poses.size()), 32);
+        QTRY_VERIFY2_WITH_TIMEOUT(prediction->text().contains(u"95 %"_s), qPrintable(prediction->text()), 60000);
+        QTRY_VERIFY2_WITH_TIMEOUT(comparison->text().contains(u"D-optimal"_s) && comparison->text().contains(u"95 %"_s),
+                                  qPrintable(comparison->text()), 120000);
+        const QRegularExpression within(u"within ([0-9.]+) µm"_s);
+        const auto taskP95 = within.match(prediction->text()), optimalP95 = within.match(comparison->text());
+        QVERIFY(taskP95.hasMatch() && optimalP95.hasMatch());
+        QVERIFY2(taskP95.captured(1).toDouble() < optimalP95.captured(1).toDouble(), qPrintable(prediction->text() + comparison->text()));
+        page->findChild<QRadioButton*>(u"optimalPlan"_s)->setChecked(true);
+        QVERIFY(comparison->text().contains(u"Computing the task plan"_s));
+        QTRY_VERIFY2_WITH_TIMEOUT(comparison->text().contains(u"task plan"_s) && comparison->text().contains(u"95 %"_s),
+                                  qPrintable(comparison->text()), 120000);
     }
 
     void changingSetupDiscardsResults()

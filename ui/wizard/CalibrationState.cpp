@@ -52,7 +52,9 @@ storage::SessionRecord CalibrationState::sessionRecord() const
         record.planning.radiusMm = record.barLengthMm;
         record.planning.tiltLimitDeg = 0;
     } else {
-        record.planning.plan = planOptions.kind == solver::PlanKind::Optimal ? u"optimal"_s : u"paper"_s;
+        record.planning.plan = planOptions.kind == solver::PlanKind::Optimal ? u"optimal"_s
+                               : planOptions.kind == solver::PlanKind::Task  ? u"task"_s
+                                                                             : u"paper"_s;
         record.planning.points = planOptions.points;
         record.planning.radiusMm = planOptions.radius;
         record.planning.tiltLimitDeg = planOptions.tiltLimitDeg;

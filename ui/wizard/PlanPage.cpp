@@ -30,11 +30,15 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     auto* controls = new QHBoxLayout;
     m_paper = new QRadioButton(tr("&Paper's hemisphere plan"), this);
     m_optimal = new QRadioButton(tr("&Optimal (D-optimal) plan"), this);
+    m_task = new QRadioButton(tr("&Task plan (for the circular test)"), this);
+    m_task->setToolTip(tr("Poses chosen to minimise the predicted error of the default circular test after calibration"));
     m_paper->setChecked(true);
     m_paper->setObjectName(u"paperPlan"_s);
     m_optimal->setObjectName(u"optimalPlan"_s);
+    m_task->setObjectName(u"taskPlan"_s);
     controls->addWidget(m_paper);
     controls->addWidget(m_optimal);
+    controls->addWidget(m_task);
     controls->addSpacing(12);
     controls->addWidget(new QLabel(tr("Poses:"), this));
     m_points = new QSpinBox(this);
@@ -59,6 +63,10 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     m_prediction->setObjectName(u"prediction"_s);
     m_prediction->setWordWrap(true);
     m_prediction->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_comparison = new QLabel(this);
+    m_comparison->setObjectName(u"comparison"_s);
+    m_comparison->setWordWrap(true);
+    m_comparison->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_retype = new QTimer(this);
     m_retype->setSingleShot(true);
     m_retype->setInterval(400);
@@ -81,10 +89,15 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     layout->addWidget(m_preview, 1);
     layout->addWidget(m_indices);
     layout->addWidget(m_prediction);
+    layout->addWidget(m_comparison);
     connect(m_update, &QPushButton::clicked, this, [this]() { computePlan(); });
     // Choosing the other plan shows it at once (a newer plan replaces one still being computed,
     // and the other plan's poses and figures leave the page immediately).
-    connect(m_optimal, &QRadioButton::toggled, this, [this](bool) { computePlan(); });
+    for (QRadioButton* kind : {m_paper, m_optimal, m_task})
+        connect(kind, &QRadioButton::toggled, this, [this](bool on) {
+            if (on)
+                computePlan();
+        });
     // A new pose count or tilt limit replans after a short pause in typing.
     connect(m_points, &QSpinBox::valueChanged, m_retype, [this]() { m_retype->start(); });
     connect(m_tilt, &QDoubleSpinBox::valueChanged, m_retype, [this]() { m_retype->start(); });
@@ -113,9 +126,13 @@ void PlanPage::computePlan()
     auto& s = m_wizard.state();
     s.clearPlan();
     delete m_predictionJob; // a prediction of the previous plan is of no use any more
+    delete m_otherJob;
+    delete m_otherPrediction;
     m_prediction->clear();
+    m_comparison->clear();
     clearPreview();
-    s.planOptions.kind = m_optimal->isChecked() ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
+    s.planOptions.kind = m_task->isChecked() ? solver::PlanKind::Task : m_optimal->isChecked() ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
+    s.planOptions.task.noise.ballbarUm = s.planOptions.task.noise.actuatorUm = s.profile.ballbar.accuracyUm;
     s.planOptions.points = m_points->value();
     s.planOptions.tiltLimitDeg = m_tilt->value();
     s.planOptions.radius = s.barLengthMm;
@@ -125,7 +142,9 @@ void PlanPage::computePlan()
         emit completeChanged();
         return;
     }
-    m_indices->setText(s.planOptions.kind == solver::PlanKind::Optimal ? tr("Computing the optimal plan…") : tr("Computing the plan…"));
+    m_indices->setText(s.planOptions.kind == solver::PlanKind::Optimal ? tr("Computing the optimal plan…")
+                       : s.planOptions.kind == solver::PlanKind::Task  ? tr("Computing the task plan…")
+                                                                       : tr("Computing the plan…"));
     m_update->setEnabled(false);
     delete m_job; // cancels a search still running; never waits for it
     m_job = core::makePlanJob({s.profile.geometry, s.planOptions}, this);
@@ -133,7 +152,48 @@ void PlanPage::computePlan()
     connect(job, &core::JobBase::succeeded, this, [this, job]() { showPlan(*job->result()); });
     connect(job, &core::JobBase::failed, this, [this](const QString& message) { showPlan(std::unexpected(message)); });
     job->start();
+    compareWithOther();
     emit completeChanged();
+}
+
+void PlanPage::compareWithOther()
+{
+    // Beside the D-optimal plan its task plan, beside the task plan the D-optimal one: both
+    // predictions are visible whichever is chosen (each job off the UI thread).
+    const auto& s = m_wizard.state();
+    if (s.planOptions.kind == solver::PlanKind::Paper)
+        return;
+    const bool otherIsTask = s.planOptions.kind == solver::PlanKind::Optimal;
+    solver::PlanOptions other = s.planOptions;
+    other.kind = otherIsTask ? solver::PlanKind::Task : solver::PlanKind::Optimal;
+    m_comparison->setText(otherIsTask ? tr("Computing the task plan for comparison…") : tr("Computing the D-optimal plan for comparison…"));
+    m_otherJob = core::makePlanJob({s.profile.geometry, other}, this);
+    core::PlanJob* job = m_otherJob;
+    connect(job, &core::JobBase::succeeded, this, [this, job, otherIsTask]() {
+        const auto& s = m_wizard.state();
+        core::PredictionJobParams params;
+        params.geometry = s.profile.geometry;
+        params.readings = job->result()->readings;
+        params.centre = s.planOptions.centre;
+        params.options.noise.ballbarUm = params.options.noise.actuatorUm = s.profile.ballbar.accuracyUm;
+        delete m_otherPrediction;
+        m_otherPrediction = core::makePredictionJob(std::move(params), this);
+        core::PredictionJob* prediction = m_otherPrediction;
+        connect(prediction, &core::JobBase::succeeded, this, [this, prediction, otherIsTask]() {
+            const solver::AccuracyPrediction& p = *prediction->result();
+            const QString median = QLocale().toString(p.gMedianUm, 'f', 2), p95 = QLocale().toString(p.gP95Um, 'f', 2);
+            m_comparison->setText(otherIsTask ? tr("For comparison, the task plan of as many poses: G median %1 µm, 95 % of machines within %2 µm.").arg(median, p95)
+                                              : tr("For comparison, the D-optimal plan of as many poses: G median %1 µm, 95 % of machines within %2 µm.").arg(median, p95));
+        });
+        connect(prediction, &core::JobBase::failed, this, [this](const QString& message) {
+            m_comparison->setText(tr("<span style='color:#b00020'>No comparison: %1</span>").arg(message.toHtmlEscaped()));
+        });
+        prediction->start();
+    });
+    connect(job, &core::JobBase::failed, this, [this](const QString& message) {
+        m_comparison->setText(tr("<span style='color:#b00020'>No comparison: %1</span>").arg(message.toHtmlEscaped()));
+    });
+    job->start();
 }
 
 void PlanPage::showPlan(const core::Result<solver::MeasurementPlan>& plan)

@@ -18,7 +18,9 @@ namespace hc::ui {
 
 class CalibrationWizard;
 
-/// 2. Measurement plan: the paper's hemisphere or a D-optimal plan, computed off the UI thread,
+/// 2. Measurement plan: the paper's hemisphere, a D-optimal or a task plan (issue 14: for the
+/// default circular test), computed off the UI thread; beside a D-optimal or task plan the other
+/// one's prediction, so that the choice is visible. The plan is shown
 /// with a top and side view of the poses, the observability indices and the accuracy predicted
 /// after calibration (machine-io §2). Changing the plan kind, the pose count or the tilt limit
 /// recomputes both (the count and the tilt after a short pause in typing); the page never shows
@@ -36,19 +38,23 @@ private:
     void showPlan(const core::Result<solver::MeasurementPlan>& plan);
     void predict(const solver::MeasurementPlan& plan);
     void clearPreview();
+    void compareWithOther();
 
     CalibrationWizard& m_wizard;
     QCustomPlot* m_preview;
     QCPAxisRect* m_rects[2] = {};
-    QRadioButton *m_paper, *m_optimal;
+    QRadioButton *m_paper, *m_optimal, *m_task;
     QSpinBox* m_points;
     QDoubleSpinBox* m_tilt;
     QPushButton* m_update;
     QLabel* m_indices;
     QLabel* m_prediction;
+    QLabel* m_comparison;
     QTimer* m_retype;
     QPointer<core::PlanJob> m_job;
     QPointer<core::PredictionJob> m_predictionJob;
+    QPointer<core::PlanJob> m_otherJob;               ///< the plan compared with the chosen one
+    QPointer<core::PredictionJob> m_otherPrediction;
 };
 
 } // namespace hc::ui
