@@ -18,6 +18,7 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QLabel>
 #include <QRadioButton>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -142,6 +143,28 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
             break;
         }
         save(&wizard, QString::fromLatin1(pageNames[page]));
+        if (page == CalibrationWizard::Plan) {
+            // The task plan with the D-optimal plan's prediction beside it (issue 14), then back
+            // to the plan the other pages show.
+            auto* task = current->findChild<QRadioButton*>(u"taskPlan"_s);
+            auto* comparison = current->findChild<QLabel*>(u"comparison"_s);
+            auto* prediction = current->findChild<QLabel*>(u"prediction"_s);
+            auto* paper = current->findChild<QRadioButton*>(u"paperPlan"_s);
+            const bool wasPaper = paper && paper->isChecked();
+            if (task && comparison && prediction) {
+                task->setChecked(true);
+                if (waitFor([&]() { return current->isComplete() && comparison->text().contains(u"95"_s) && prediction->text().contains(u"95"_s); }, 120000))
+                    save(&wizard, u"05b-wizard-2-task-plan.png"_s);
+                else
+                    problems << QApplication::translate("hc::app::Snapshot", "the task plan did not complete");
+                if (wasPaper)
+                    paper->setChecked(true);
+                if (!waitFor([&]() { return current->isComplete(); }, 120000)) {
+                    problems << QApplication::translate("hc::app::Snapshot", "wizard page %1 did not complete").arg(page + 1);
+                    break;
+                }
+            }
+        }
         if (page < CalibrationWizard::Save) {
             wizard.next();
             if (wizard.currentId() != page + 1) {

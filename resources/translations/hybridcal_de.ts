@@ -43,6 +43,10 @@
         <source>cannot encode %1 as PNG</source>
         <translation>%1 kann nicht als PNG kodiert werden</translation>
     </message>
+    <message>
+        <source>the task plan did not complete</source>
+        <translation>der Aufgabenplan wurde nicht fertig</translation>
+    </message>
 </context>
 <context>
     <name>hc::core</name>
@@ -507,7 +511,7 @@
         <translation>Programm &amp;kompensieren…</translation>
     </message>
     <message>
-        <source>Recompute a part program on the selected calibration's model</source>
+        <source>Recompute a part program on the selected calibration&apos;s model</source>
         <translation>Ein Teileprogramm auf dem Modell der gewählten Kalibrierung neu berechnen</translation>
     </message>
     <message>
@@ -1780,6 +1784,54 @@
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
         <translation>%1 Posen, alle innerhalb der Hübe und der Handgelenkgrenze (erreichbar). Rang in Stufe 1: %2 von %7. Beobachtbarkeit: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (größer ist besser).</translation>
     </message>
+    <message>
+        <source>&amp;Task plan (for the circular test)</source>
+        <translation>Auf&amp;gabenplan (für den Kreisformtest)</translation>
+    </message>
+    <message>
+        <source>Poses chosen to minimise the predicted error of the default circular test after calibration</source>
+        <translation>Posen so gewählt, dass der vorhergesagte Fehler des Standard-Kreisformtests nach der Kalibrierung möglichst klein ist</translation>
+    </message>
+    <message>
+        <source>Computing the optimal plan…</source>
+        <translation>Optimaler Messplan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Computing the task plan…</source>
+        <translation>Aufgabenplan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Computing the task plan for comparison…</source>
+        <translation>Aufgabenplan zum Vergleich wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Computing the D-optimal plan for comparison…</source>
+        <translation>D-optimaler Plan zum Vergleich wird berechnet…</translation>
+    </message>
+    <message>
+        <source>For comparison, the task plan of as many poses: G median %1 µm, 95 % of machines within %2 µm.</source>
+        <translation>Zum Vergleich der Aufgabenplan mit gleich vielen Posen: G im Median %1 µm, 95 % der Maschinen innerhalb %2 µm.</translation>
+    </message>
+    <message>
+        <source>For comparison, the D-optimal plan of as many poses: G median %1 µm, 95 % of machines within %2 µm.</source>
+        <translation>Zum Vergleich der D-optimale Plan mit gleich vielen Posen: G im Median %1 µm, 95 % der Maschinen innerhalb %2 µm.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No comparison: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Kein Vergleich: %1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Predicting the accuracy after calibration…</source>
+        <translation>Genauigkeit nach der Kalibrierung wird vorhergesagt…</translation>
+    </message>
+    <message>
+        <source>Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): G median %2 µm, 95 % of machines within %3 µm.</source>
+        <translation>Vorhergesagt nach Kalibrierung mit diesem Plan (Standard-Kreisformtest, Kugelstab ±%1 µm): G im Median %2 µm, 95 % der Maschinen innerhalb %3 µm.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No prediction: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::PolarDeviationPlot</name>
@@ -2038,6 +2090,70 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     <message>
         <source>Bar lengths must be positive numbers in mm separated by semicolons.</source>
         <translation>Stablängen müssen positive Zahlen in mm sein, durch Semikolons getrennt.</translation>
+    </message>
+    <message>
+        <source>Give five axis letters, for d1 d2 d3 θ4 θ5 (e.g. UVWAB).</source>
+        <translation>Geben Sie fünf Achsbuchstaben für d1 d2 d3 θ4 θ5 an (z. B. UVWAB).</translation>
+    </message>
+    <message>
+        <source>The axis letters must be five different capital letters other than G M F P N S T O.</source>
+        <translation>Die Achsbuchstaben müssen fünf verschiedene Großbuchstaben außer G M F P N S T O sein.</translation>
+    </message>
+    <message>
+        <source>The capture code must be the instrument&apos;s M code, e.g. M100 (not M00, M01, M02 or M30).</source>
+        <translation>Der Erfassungscode muss der M-Code des Messgeräts sein, z. B. M100 (nicht M00, M01, M02 oder M30).</translation>
+    </message>
+    <message>
+        <source>The dwell must be between 0 and 3600 s.</source>
+        <translation>Die Verweilzeit muss zwischen 0 und 3600 s liegen.</translation>
+    </message>
+    <message>
+        <source>The feed must be between 0 and 100000 mm/min.</source>
+        <translation>Der Vorschub muss zwischen 0 und 100000 mm/min liegen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Measurement programs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Messprogramme&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Axis letters:</source>
+        <translation>&amp;Achsbuchstaben:</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s addresses of d1 d2 d3 θ4 θ5, e.g. UVWAB</source>
+        <translation>Die Adressen der Steuerung für d1 d2 d3 θ4 θ5, z. B. UVWAB</translation>
+    </message>
+    <message>
+        <source>&amp;Capture code:</source>
+        <translation>Erfassungs&amp;code:</translation>
+    </message>
+    <message>
+        <source>The M code that makes the ball-bar record a pose, e.g. M100</source>
+        <translation>Der M-Code, mit dem der Kugelstab eine Pose aufzeichnet, z. B. M100</translation>
+    </message>
+    <message>
+        <source>Dwell at each pose:</source>
+        <translation>Verweilzeit je Pose:</translation>
+    </message>
+    <message>
+        <source>G04 at each pose before the capture</source>
+        <translation>G04 an jeder Pose vor der Erfassung</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Transit feed:</source>
+        <translation>Vorschub zwischen Posen:</translation>
+    </message>
+    <message>
+        <source>Tool-tip feed between poses, with the ball-bar attached</source>
+        <translation>Vorschub der Werkzeugspitze zwischen den Posen, mit angesetztem Kugelstab</translation>
+    </message>
+    <message>
+        <source> mm/min</source>
+        <translation> mm/min</translation>
     </message>
 </context>
 <context>

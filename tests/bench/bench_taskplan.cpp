@@ -10,10 +10,11 @@ namespace {
 
 using namespace hc;
 
-void BM_ChoosePlan(benchmark::State& state, solver::PlanKind kind)
+void BM_ChoosePlan(benchmark::State& state, solver::PlanKind kind, int nearCandidates)
 {
     solver::PlanOptions o;
     o.kind = kind;
+    o.task.nearCandidates = nearCandidates; // task poses whose projections join the 2 000 random candidates
     o.points = static_cast<int>(state.range(0));
     o.candidates = 2000;
     int exchanges = 0;
@@ -27,9 +28,13 @@ void BM_ChoosePlan(benchmark::State& state, solver::PlanKind kind)
         benchmark::DoNotOptimize(plan->indices.O1);
     }
     state.counters["exchanges"] = exchanges;
+    state.counters["near_task_poses"] = nearCandidates;
 }
-BENCHMARK_CAPTURE(BM_ChoosePlan, optimal, solver::PlanKind::Optimal)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_ChoosePlan, task, solver::PlanKind::Task)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ChoosePlan, optimal, solver::PlanKind::Optimal, 0)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(3);
+// The default: the circle's 90 samples, up to 9 candidates each (≈ 2 800 in all).
+BENCHMARK_CAPTURE(BM_ChoosePlan, task, solver::PlanKind::Task, solver::TaskOptions{}.nearCandidates)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(3);
+// The 2 000 random candidates alone.
+BENCHMARK_CAPTURE(BM_ChoosePlan, task_random_pool_only, solver::PlanKind::Task, 0)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 } // namespace
 
