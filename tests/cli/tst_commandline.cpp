@@ -7,11 +7,14 @@
 #include "storage/SessionFile.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <algorithm>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -29,6 +32,7 @@ private slots:
     void paperExperiment();
     void calibrateReportHoldsTheSpecKeys();
     void monteCarloSmall();
+    void taskPlanRegions();
     void calibrateStoredSession();
     void implausibleFitIsRefused();
 
@@ -132,6 +136,18 @@ void TestCommandLine::badInput_data()
     QTest::newRow("negative value out of range") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, u"/tmp/hc-never-written.csv"_s,
                                                                 u"--noise-um"_s, u"-1"_s}
                                                  << u"--noise-um -1 is outside [0, 1000]"_s;
+    QTest::newRow("task without a region") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, u"/tmp/hc-never-written.csv"_s,
+                                                          u"--plan"_s, u"task"_s, u"--task-circle-weight"_s, u"0"_s}
+                                           << u"--task-circle-weight 0 leaves no task"_s;
+    QTest::newRow("task box of five numbers") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, u"/tmp/hc-never-written.csv"_s,
+                                                             u"--plan"_s, u"task"_s, u"--task-box"_s, u"0,0,1500,100,100"_s}
+                                              << u"needs 6"_s;
+    QTest::newRow("task box without volume") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, u"/tmp/hc-never-written.csv"_s,
+                                                            u"--plan"_s, u"task"_s, u"--task-box"_s, u"0,0,1500,100,0,1600"_s}
+                                             << u"--task-box: the task box's corners"_s;
+    QTest::newRow("task tool path missing") << QStringList{u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, u"/tmp/hc-never-written.csv"_s,
+                                                           u"--plan"_s, u"task"_s, u"--task-toolpath"_s, u"/nonexistent/path.csv"_s}
+                                            << u"--task-toolpath: /nonexistent/path.csv"_s;
     QTest::newRow("circle out of stroke") << QStringList{u"circle"_s, u"--truth"_s, referencePath("truth-paper.json"), u"--centre"_s, u"0,0,1500"_s}
                                           << u"leaves the machine's limits"_s;
 }
@@ -269,6 +285,48 @@ void TestCommandLine::monteCarloSmall()
     const Run single = run({u"montecarlo"_s, u"--runs"_s, u"8"_s, u"--threads"_s, u"1"_s, u"--seed"_s, u"3"_s});
     QCOMPARE(single.json().value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble(),
              r.json().value(u"G_after_um"_s).toObject().value(u"p95"_s).toDouble());
+}
+
+void TestCommandLine::taskPlanRegions()
+{
+    // --plan task with the circle, a box and a tool path weighted: task_prediction holds each
+    // region's figures, sampled as asked, and the weighted criterion lies between the regions'.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"path.csv"_s);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("# hybridcal tool path\nx_mm,y_mm,z_mm,i,j,k\n");
+    for (int k = 0; k < 400; ++k)
+        f.write(u"%1,%2,0,0,0,-1\n"_s.arg(-80 + 0.4 * k).arg(k % 2 ? 40 : -40).toUtf8());
+    f.close();
+    const Run r = run({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--out"_s, dir.filePath(u"s.csv"_s), u"--plan"_s, u"task"_s,
+                       u"--task-circle-weight"_s, u"0.5"_s, u"--task-box=-100,-100,1500,100,100,1650"_s, u"--task-box-tilt-deg"_s, u"10"_s,
+                       u"--task-box-weight"_s, u"2"_s, u"--task-toolpath"_s, path, u"--task-toolpath-origin"_s, u"0,0,1560"_s,
+                       u"--task-samples"_s, u"100"_s});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QJsonObject task = r.json().value(u"task_prediction"_s).toObject();
+    QCOMPARE(task.value(u"task"_s).toString(), u"regions"_s);
+    const QJsonArray regions = task.value(u"regions"_s).toArray();
+    QCOMPARE(regions.size(), 3);
+    const QJsonObject circle = regions[0].toObject(), box = regions[1].toObject(), toolpath = regions[2].toObject();
+    QCOMPARE(circle.value(u"region"_s).toString(), u"circle"_s);
+    QCOMPARE(circle.value(u"weight"_s).toDouble(), 0.5);
+    QCOMPARE(circle.value(u"poses"_s).toInt(), 90);
+    QVERIFY(circle.value(u"G_after_p95_um"_s).toDouble() > 0);
+    QCOMPARE(box.value(u"region"_s).toString(), u"box"_s);
+    QCOMPARE(box.value(u"weight"_s).toDouble(), 2.0);
+    QCOMPARE(box.value(u"poses"_s).toInt(), 100);
+    QVERIFY(box.value(u"rigid_after_p95_um"_s).toDouble() >= box.value(u"rigid_after_median_um"_s).toDouble());
+    QCOMPARE(toolpath.value(u"region"_s).toString(), u"toolpath"_s);
+    QCOMPARE(toolpath.value(u"poses"_s).toInt(), 100); // 400 points spread down to --task-samples
+    QVERIFY(toolpath.value(u"rigid_after_median_um"_s).toDouble() > 0);
+    double low = 1e9, high = 0;
+    for (const auto& region : regions) {
+        low = std::min(low, region.toObject().value(u"criterion_rms_um"_s).toDouble());
+        high = std::max(high, region.toObject().value(u"criterion_rms_um"_s).toDouble());
+    }
+    const double criterion = task.value(u"criterion_rms_um"_s).toDouble();
+    QVERIFY2(criterion > low && criterion < high, qPrintable(u"%1 not in (%2, %3)"_s.arg(criterion).arg(low).arg(high)));
 }
 
 void TestCommandLine::calibrateStoredSession()
