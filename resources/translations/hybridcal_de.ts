@@ -63,6 +63,10 @@
             <source>the machine history did not load</source>
             <translation>die Maschinenhistorie wurde nicht geladen</translation>
         </message>
+        <message>
+            <source>the task plan did not complete</source>
+            <translation>der Aufgabenplan wurde nicht fertig</translation>
+        </message>
     </context>
     <context>
         <name>hc::core</name>
@@ -2140,6 +2144,38 @@
         <message>
             <source>&lt;span style='color:#b00020'&gt;No prediction: %1&lt;/span&gt;</source>
             <translation>&lt;span style='color:#b00020'&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
+        </message>
+        <message>
+            <source>&amp;Task plan (for the circular test)</source>
+            <translation>Auf&amp;gabenplan (für den Kreisformtest)</translation>
+        </message>
+        <message>
+            <source>Poses chosen to minimise the predicted error of the default circular test after calibration</source>
+            <translation>Posen so gewählt, dass der vorhergesagte Fehler des Standard-Kreisformtests nach der Kalibrierung möglichst klein ist</translation>
+        </message>
+        <message>
+            <source>Computing the task plan…</source>
+            <translation>Aufgabenplan wird berechnet…</translation>
+        </message>
+        <message>
+            <source>Computing the task plan for comparison…</source>
+            <translation>Aufgabenplan zum Vergleich wird berechnet…</translation>
+        </message>
+        <message>
+            <source>Computing the D-optimal plan for comparison…</source>
+            <translation>D-optimaler Plan zum Vergleich wird berechnet…</translation>
+        </message>
+        <message>
+            <source>For comparison, the task plan of as many poses: G median %1 µm, 95 % of machines within %2 µm.</source>
+            <translation>Zum Vergleich der Aufgabenplan mit gleich vielen Posen: G im Median %1 µm, 95 % der Maschinen innerhalb %2 µm.</translation>
+        </message>
+        <message>
+            <source>For comparison, the D-optimal plan of as many poses: G median %1 µm, 95 % of machines within %2 µm.</source>
+            <translation>Zum Vergleich der D-optimale Plan mit gleich vielen Posen: G im Median %1 µm, 95 % der Maschinen innerhalb %2 µm.</translation>
+        </message>
+        <message>
+            <source>&lt;span style='color:#b00020'&gt;No comparison: %1&lt;/span&gt;</source>
+            <translation>&lt;span style='color:#b00020'&gt;Kein Vergleich: %1&lt;/span&gt;</translation>
         </message>
     </context>
     <context>
