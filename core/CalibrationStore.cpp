@@ -25,7 +25,7 @@ storage::CalibrationRecord calibrationRecord(qint64 sessionId, const solver::Cal
 
 std::expected<StoredCalibration, QString> storeCalibration(storage::Database& db, qint64 profileId, const SessionToStore& session,
                                                            const solver::CalibrationSummary& summary, const QJsonObject& report,
-                                                           const QList<CircularTestToStore>& tests)
+                                                           const QList<CircularTestToStore>& tests, const BeforeCommit& beforeCommit)
 {
     StoredCalibration stored;
     // The repositories' own writes join this transaction, so a failure at any step rolls back
@@ -57,6 +57,9 @@ std::expected<StoredCalibration, QString> storeCalibration(storage::Database& db
                 return std::unexpected(id.error());
             stored.circularTestIds.append(*id);
         }
+        if (beforeCommit)
+            if (auto done = beforeCommit(); !done)
+                return std::unexpected(storage::StorageError{storage::StorageError::Code::InvalidInput, done.error()});
         return {};
     });
     if (!written)

@@ -12,6 +12,7 @@
 #include <QString>
 
 #include <expected>
+#include <functional>
 #include <variant>
 
 namespace hc::storage {
@@ -42,9 +43,13 @@ storage::CalibrationRecord calibrationRecord(qint64 sessionId, const solver::Cal
 
 /// Store the session (when new), the calibration and the circular tests of machine profile
 /// `profileId` in one transaction: everything is stored or, on any failure, nothing. Returns the
-/// ids written, or the storage's message.
+/// ids written, or the storage's message. `beforeCommit`, when given, is the last step inside the
+/// transaction (the Save page puts its staged files in place there): its failure rolls the
+/// records back.
+using BeforeCommit = std::function<std::expected<void, QString>()>;
 std::expected<StoredCalibration, QString> storeCalibration(storage::Database& db, qint64 profileId, const SessionToStore& session,
                                                            const solver::CalibrationSummary& summary, const QJsonObject& report,
-                                                           const QList<CircularTestToStore>& tests = {});
+                                                           const QList<CircularTestToStore>& tests = {},
+                                                           const BeforeCommit& beforeCommit = {});
 
 } // namespace hc::core

@@ -15,7 +15,7 @@ StoreCalibrationJob* makeStoreCalibrationJob(StoreCalibrationJobParams params, Q
             return std::unexpected(db.error().message);
         if (context.isCanceled())
             return std::unexpected(Tr::tr("canceled; nothing was stored"));
-        return storeCalibration(*db, params.profileId, params.session, params.summary, params.report, params.tests);
+        return storeCalibration(*db, params.profileId, params.session, params.summary, params.report, params.tests, params.beforeCommit);
     };
     auto* job = new StoreCalibrationJob(std::move(work), JobBase::CancelPolicy::KeepCommitted, parent);
     job->setObjectName(QStringLiteral("storeCalibrationJob"));

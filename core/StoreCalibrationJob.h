@@ -15,6 +15,8 @@ struct StoreCalibrationJobParams {
     solver::CalibrationSummary summary;
     QJsonObject report;
     QList<CircularTestToStore> tests;
+    /// Run on the worker as the transaction's last step (see storeCalibration()).
+    BeforeCommit beforeCommit;
 };
 
 using StoreCalibrationJob = Job<StoredCalibration, JobProgress>;

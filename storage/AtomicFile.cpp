@@ -1,9 +1,18 @@
 #include "storage/AtomicFile.h"
 
+#include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QSaveFile>
+#include <QTemporaryFile>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <unistd.h>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 using namespace Qt::Literals::StringLiterals;
@@ -72,6 +81,166 @@ std::expected<void, FileError> writeFilesAtomically(const QList<QPair<QString, Q
         if (!file->commit())
             return std::unexpected(writeError(file->fileName(), *file));
     return {};
+}
+
+namespace {
+
+QString systemError()
+{
+    return QString::fromLocal8Bit(std::strerror(errno));
+}
+
+/// A free name beside `path` (the temporary is made and removed: link() and rename() then
+/// create it).
+QString freeNameBeside(const QString& path, const QString& tag)
+{
+    QTemporaryFile probe(path + u".hc-"_s + tag + u"-XXXXXX"_s);
+    if (!probe.open())
+        return {};
+    return probe.fileName(); // removed when probe goes
+}
+
+} // namespace
+
+StagedFiles::~StagedFiles()
+{
+    if (!m_committed) {
+        discardTemporaries();
+        removeFolders();
+    } else {
+        finish();
+    }
+}
+
+std::expected<void, FileError> StagedFiles::stage(const QString& path, const QByteArray& bytes)
+{
+    if (m_committed)
+        return std::unexpected(FileError{path, 0, 0, u"cannot write: the files were already saved"_s});
+    if (auto target = checkOutputTarget(path); !target)
+        return std::unexpected(target.error());
+    // The missing folders, outermost last, so that a failure removes exactly what was made.
+    const QFileInfo info(path);
+    QStringList missing;
+    for (QDir dir = info.absoluteDir(); !dir.exists(); ) {
+        missing.append(dir.absolutePath());
+        if (!dir.cdUp())
+            break;
+    }
+    if (!missing.isEmpty() && !QDir().mkpath(info.absolutePath()))
+        return std::unexpected(FileError{path, 0, 0, u"cannot write: the folder %1 cannot be created"_s.arg(QDir::toNativeSeparators(info.absolutePath()))});
+    const auto removeMissing = [&missing]() {
+        for (const QString& folder : std::as_const(missing))
+            QDir().rmdir(folder);
+    };
+    QTemporaryFile file(info.absoluteFilePath() + u".hc-new-XXXXXX"_s);
+    if (!file.open()) {
+        const QString why = file.errorString();
+        removeMissing();
+        return std::unexpected(FileError{path, 0, 0, u"cannot write: %1 (nothing was saved)"_s.arg(why)});
+    }
+    const auto fail = [&](const QString& why) {
+        file.close();
+        file.remove();
+        removeMissing();
+        return std::unexpected(FileError{path, 0, 0, u"cannot write: %1 (nothing was saved)"_s.arg(why)});
+    };
+    qint64 written = 0;
+    while (written < bytes.size()) {
+        const qint64 n = file.write(bytes.constData() + written, bytes.size() - written);
+        if (n <= 0)
+            return fail(file.errorString());
+        written += n;
+    }
+    if (!file.flush())
+        return fail(file.errorString());
+    if (::fsync(file.handle()) != 0)
+        return fail(systemError());
+    // The permissions of a new file, not the 0600 of a temporary.
+    if (!file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup | QFileDevice::ReadOther))
+        return fail(file.errorString());
+    file.setAutoRemove(false);
+    file.close();
+    m_createdFolders = missing + m_createdFolders; // deepest first
+    m_files.append(Entry{info.absoluteFilePath(), file.fileName(), {}, false});
+    return {};
+}
+
+std::expected<void, FileError> StagedFiles::commit()
+{
+    if (m_committed)
+        return {};
+    for (Entry& e : m_files) {
+        const QString path = e.target;
+        const QByteArray target = QFile::encodeName(path);
+        if (QFileInfo::exists(path)) {
+            e.backup = freeNameBeside(e.target, u"old"_s);
+            if (e.backup.isEmpty() || ::link(target.constData(), QFile::encodeName(e.backup).constData()) != 0) {
+                const QString why = e.backup.isEmpty() ? u"no room for the previous version"_s : systemError();
+                e.backup.clear();
+                undo();
+                return std::unexpected(FileError{path, 0, 0, u"cannot replace: %1 (nothing was saved)"_s.arg(why)});
+            }
+        }
+        if (std::rename(QFile::encodeName(e.temporary).constData(), target.constData()) != 0) {
+            const QString why = systemError();
+            undo();
+            return std::unexpected(FileError{path, 0, 0, u"cannot replace: %1 (nothing was saved)"_s.arg(why)});
+        }
+        e.placed = true;
+    }
+    m_committed = true;
+    return {};
+}
+
+void StagedFiles::undo()
+{
+    for (Entry& e : m_files) {
+        const QByteArray target = QFile::encodeName(e.target);
+        if (e.placed) {
+            if (!e.backup.isEmpty())
+                std::rename(QFile::encodeName(e.backup).constData(), target.constData());
+            else
+                QFile::remove(e.target);
+            e.placed = false;
+        } else if (!e.backup.isEmpty()) {
+            QFile::remove(e.backup);
+        }
+        e.backup.clear();
+    }
+    discardTemporaries();
+    removeFolders();
+}
+
+void StagedFiles::rollback()
+{
+    if (!m_committed)
+        return;
+    undo();
+    m_committed = false;
+}
+
+void StagedFiles::finish()
+{
+    for (Entry& e : m_files)
+        if (!e.backup.isEmpty())
+            QFile::remove(std::exchange(e.backup, QString()));
+    m_files.clear();
+    m_createdFolders.clear();
+}
+
+void StagedFiles::discardTemporaries()
+{
+    for (Entry& e : m_files)
+        if (!e.placed && !e.temporary.isEmpty())
+            QFile::remove(e.temporary);
+    m_files.clear();
+}
+
+void StagedFiles::removeFolders()
+{
+    for (const QString& folder : std::as_const(m_createdFolders))
+        QDir().rmdir(folder); // only when empty
+    m_createdFolders.clear();
 }
 
 AtomicStreamWriter::AtomicStreamWriter(QString path, qsizetype bufferBytes)

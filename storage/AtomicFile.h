@@ -10,6 +10,7 @@
 #include <QList>
 #include <QPair>
 #include <QString>
+#include <QStringList>
 
 #include <expected>
 #include <memory>
@@ -28,6 +29,47 @@ std::expected<void, FileError> writeFileAtomically(const QString& path, const QB
 /// Write several files together: all are written to temporary files first, and none replaces
 /// its target unless every one was written.
 std::expected<void, FileError> writeFilesAtomically(const QList<QPair<QString, QByteArray>>& files);
+
+/// Files saved all or nothing, in two steps, so that another write (a database transaction) can
+/// sit between them: stage() writes each file completely to a temporary beside its target
+/// (creating missing folders), commit() puts every one in place -- or, when one fails, restores
+/// the targets as they were -- and rollback() undoes a commit whose partner write failed.
+/// Until finish() the previous versions of replaced files are kept to restore. Destroyed without
+/// commit(), or rolled back, nothing of it remains: no temporary, no new file, no folder it made.
+/// Only file-system calls: a commit may run on another thread than the stage (not concurrently).
+class StagedFiles final {
+public:
+    StagedFiles() = default;
+    ~StagedFiles();
+    StagedFiles(const StagedFiles&) = delete;
+    StagedFiles& operator=(const StagedFiles&) = delete;
+
+    /// Write `bytes` to a temporary beside `path`; on failure nothing of this file remains.
+    std::expected<void, FileError> stage(const QString& path, const QByteArray& bytes);
+    /// Every staged file replaces its target, or (on the first failure) none does.
+    std::expected<void, FileError> commit();
+    /// After commit(): the targets return to what they were (new files and folders removed).
+    void rollback();
+    /// After commit(): the previous versions are dropped; the files stay.
+    void finish();
+    bool committed() const { return m_committed; }
+    qsizetype size() const { return m_files.size(); }
+
+private:
+    struct Entry {
+        QString target;
+        QString temporary;
+        QString backup; ///< the previous target (hard link), when there was one
+        bool placed = false;
+    };
+    void undo();
+    void discardTemporaries();
+    void removeFolders();
+
+    QList<Entry> m_files;
+    QStringList m_createdFolders; ///< deepest first
+    bool m_committed = false;
+};
 
 /// A file written as a stream (programs of a million blocks): bytes are collected in a buffer
 /// of `bufferBytes` and written when it fills, each write checked; nothing replaces the target

@@ -42,6 +42,12 @@ public:
     SmallDisk& operator=(const SmallDisk&) = delete;
 
     bool mounted() const { return m_mounted; }
+
+    /// Remount it read-only (a read-only folder even for root, who ignores permissions).
+    bool makeReadOnly()
+    {
+        return m_mounted && ::mount(nullptr, QFile::encodeName(m_dir).constData(), nullptr, MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV, nullptr) == 0;
+    }
     QString whyNot() const { return m_why; }
 
     /// Fill it to the last block with `name`; false when it did not fill up.

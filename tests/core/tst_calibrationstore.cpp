@@ -185,6 +185,44 @@ private slots:
         QCOMPARE(rowCounts(db), (QList<qint64>{before[0] + 1, before[1] + session.rows.size(), before[2] + 1, before[3] + 1}));
     }
 
+    /// The last step inside the transaction (the Save page puts its files in place there): when
+    /// it fails, nothing is stored; when it succeeds it ran exactly once, before the commit.
+    void beforeCommitFailureStoresNothing_data() { test::addBackendRows(); }
+    void beforeCommitFailureStoresNothing()
+    {
+        HC_SCRATCH_DATABASE(scratch);
+        HC_OPEN(db, scratch.location());
+        const auto profiles = storage::ProfileRepository(db).list();
+        QVERIFY(profiles && !profiles->isEmpty());
+        const storage::MachineProfile& profile = profiles->first();
+        const storage::SessionRecord session = sessionRecord(profile.geometry);
+        const solver::CalibrationSummary result = summary();
+        const QList<core::CircularTestToStore> tests{{circularTest(profile.geometry, result.estimate, u"after"_s), true}};
+        const auto before = rowCounts(db);
+        int calls = 0;
+        const auto failed = core::storeCalibration(db, profile.id, session, result, {}, tests, [&]() -> std::expected<void, QString> {
+            ++calls;
+            return std::unexpected(u"cannot replace report.pdf (test)"_s);
+        });
+        QVERIFY(!failed);
+        QCOMPARE(calls, 1);
+        QVERIFY2(failed.error().contains(u"report.pdf (test)"_s), qPrintable(failed.error()));
+        QCOMPARE(rowCounts(db), before);
+
+        qint64 sessionsSeen = -1;
+        const auto stored = core::storeCalibration(db, profile.id, session, result, {}, tests, [&]() -> std::expected<void, QString> {
+            ++calls;
+            // Inside the transaction: this connection already sees the new rows.
+            const auto listed = storage::SessionRepository(db).list();
+            sessionsSeen = listed ? listed->size() : -1;
+            return {};
+        });
+        QVERIFY2(stored, stored ? "" : qPrintable(stored.error()));
+        QCOMPARE(calls, 2);
+        QCOMPARE(sessionsSeen, before[0] + 1);
+        QCOMPARE(rowCounts(db)[0], before[0] + 1);
+    }
+
     void existingSession_data() { test::addBackendRows(); }
     void existingSession()
     {

@@ -1,0 +1,148 @@
+// storage::StagedFiles, the all-or-nothing save of several files (the wizard's Save page): a
+// failed stage or commit leaves nothing -- no temporary, no new file, no folder it made -- and
+// the previous versions of replaced files come back on a rollback.
+
+#include "storage/AtomicFile.h"
+#include "tests/SmallDisk.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace Qt::Literals::StringLiterals;
+
+namespace {
+
+QByteArray contents(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("<missing>");
+}
+
+void write(const QString& path, const QByteArray& bytes)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QCOMPARE(f.write(bytes), bytes.size());
+}
+
+QStringList entries(const QString& dir)
+{
+    return QDir(dir).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden | QDir::System, QDir::Name);
+}
+
+} // namespace
+
+class TestStagedFiles final : public QObject {
+    Q_OBJECT
+private slots:
+    void commitPutsEveryFileInPlaceAndMakesTheFolders()
+    {
+        QTemporaryDir dir;
+        const QString a = dir.filePath(u"new/deeper/a.json"_s), b = dir.filePath(u"b.pdf"_s);
+        write(b, "old b");
+        {
+            hc::storage::StagedFiles files;
+            QVERIFY(files.stage(a, "new a").has_value());
+            QVERIFY(files.stage(b, "new b").has_value());
+            // Staged: nothing visible has changed yet.
+            QCOMPARE(contents(b), QByteArray("old b"));
+            QVERIFY(!QFile::exists(a));
+            QVERIFY(files.commit().has_value());
+            QCOMPARE(contents(a), QByteArray("new a"));
+            QCOMPARE(contents(b), QByteArray("new b"));
+            files.finish();
+        }
+        QCOMPARE(contents(a), QByteArray("new a"));
+        // No temporary or previous version is left behind.
+        QCOMPARE(entries(dir.path()), (QStringList{u"b.pdf"_s, u"new"_s}));
+        QCOMPARE(entries(dir.filePath(u"new/deeper"_s)), QStringList{u"a.json"_s});
+        QVERIFY(QFileInfo(a).permissions() & QFileDevice::ReadOther);
+    }
+
+    void notCommittedLeavesNothing()
+    {
+        QTemporaryDir dir;
+        write(dir.filePath(u"kept.txt"_s), "kept");
+        {
+            hc::storage::StagedFiles files;
+            QVERIFY(files.stage(dir.filePath(u"made/x.json"_s), "x").has_value());
+            QVERIFY(files.stage(dir.filePath(u"kept.txt"_s), "replaced?").has_value());
+        } // destroyed without commit: the save did not happen
+        QCOMPARE(entries(dir.path()), QStringList{u"kept.txt"_s});
+        QCOMPARE(contents(dir.filePath(u"kept.txt"_s)), QByteArray("kept"));
+    }
+
+    void rollbackRestoresThePreviousFiles()
+    {
+        QTemporaryDir dir;
+        const QString old = dir.filePath(u"old.json"_s), fresh = dir.filePath(u"folder/fresh.pdf"_s);
+        write(old, "previous");
+        hc::storage::StagedFiles files;
+        QVERIFY(files.stage(old, "replacement").has_value());
+        QVERIFY(files.stage(fresh, "fresh").has_value());
+        QVERIFY(files.commit().has_value());
+        QCOMPARE(contents(old), QByteArray("replacement"));
+        // The database write that goes with them failed: back to how it was.
+        files.rollback();
+        QCOMPARE(contents(old), QByteArray("previous"));
+        QVERIFY(!QFile::exists(fresh));
+        QCOMPARE(entries(dir.path()), QStringList{u"old.json"_s});
+    }
+
+    void aFailingCommitUndoesTheFilesPlacedBeforeIt()
+    {
+        QTemporaryDir dir;
+        const QString first = dir.filePath(u"first.json"_s), second = dir.filePath(u"second.pdf"_s);
+        write(first, "first before");
+        hc::storage::StagedFiles files;
+        QVERIFY(files.stage(first, "first after").has_value());
+        QVERIFY(files.stage(second, "second").has_value());
+        // Between staging and commit the second target became a folder: its rename fails.
+        QVERIFY(QDir().mkpath(second + u"/inside"_s));
+        const auto committed = files.commit();
+        QVERIFY(!committed.has_value());
+        QVERIFY2(committed.error().toString().contains(u"nothing was saved"_s), qPrintable(committed.error().toString()));
+        QCOMPARE(contents(first), QByteArray("first before"));
+        QVERIFY(QFileInfo(second).isDir());
+        QCOMPARE(entries(dir.path()), (QStringList{u"first.json"_s, u"second.pdf"_s}));
+    }
+
+    void aStageThatFailsLeavesNothing_data()
+    {
+        QTest::addColumn<bool>("fullDisk");
+        QTest::newRow("read-only folder") << false;
+        QTest::newRow("full disk") << true;
+    }
+
+    void aStageThatFailsLeavesNothing()
+    {
+        QFETCH(bool, fullDisk);
+        QTemporaryDir dir;
+        const QString mountPoint = dir.filePath(u"disk"_s);
+        QVERIFY(QDir().mkpath(mountPoint));
+        hc::test::SmallDisk disk(mountPoint, 64);
+        if (!disk.mounted())
+            QSKIP(qPrintable(disk.whyNot()));
+        if (fullDisk)
+            QVERIFY(disk.fill(u"filler"_s));
+        else
+            QVERIFY(disk.makeReadOnly());
+        const QStringList before = entries(mountPoint);
+        {
+            hc::storage::StagedFiles files;
+            QVERIFY(files.stage(dir.filePath(u"made/a.json"_s), QByteArray(1000, 'a')).has_value());
+            const auto staged = files.stage(mountPoint + u"/report.pdf"_s, QByteArray(200000, 'p'));
+            QVERIFY(!staged.has_value());
+            QVERIFY2(staged.error().toString().contains(u"report.pdf"_s), qPrintable(staged.error().toString()));
+            QCOMPARE(entries(mountPoint), before); // no temporary on the full or read-only disk
+        } // the caller gives up: the file staged first goes too, with the folder made for it
+        QVERIFY(!QFileInfo::exists(dir.filePath(u"made"_s)));
+        QCOMPARE(entries(mountPoint), before);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestStagedFiles)
+#include "tst_stagedfiles.moc"
