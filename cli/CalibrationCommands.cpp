@@ -1,4 +1,5 @@
 #include "cli/Commands.h"
+#include "storage/DateText.h"
 
 #include "core/ReportJson.h"
 #include "core/TruthPresets.h"
@@ -314,7 +315,7 @@ std::expected<void, CommandError> writeCalibrationOutputs(const Arguments& args,
     model.values = summary.estimate;
     model.uncertainty = summary.sigma;
     model.metadata = QJsonObject{{u"kind"_s, u"identified model"_s},
-                                 {u"created"_s, QDateTime::currentDateTimeUtc().toString(Qt::ISODate)},
+                                 {u"created"_s, storage::isoTime(QDateTime::currentDateTimeUtc())},
                                  {u"software"_s, u"hybridcal " HYBRIDCAL_VERSION ""_s},
                                  {u"stage1_rank"_s, summary.stage1.rank},
                                  {u"stage2_rank"_s, summary.stage2.rank},

@@ -1,6 +1,7 @@
 // Storage commands (conventions §5): profiles, import, sessions, export, import-trace.
 
 #include "cli/Commands.h"
+#include "storage/DateText.h"
 
 #include "core/CommandDatabase.h"
 #include "core/TraceImport.h"
@@ -33,7 +34,8 @@ std::expected<qint64, CommandError> positiveId(const Arguments& args, const QStr
     return id;
 }
 
-QString timeText(const QDateTime& t) { return t.toUTC().toString(Qt::ISODateWithMs); }
+/// The one rule for times in files and JSON (storage/DateText.h).
+QString timeText(const QDateTime& t) { return storage::isoTime(t); }
 
 QJsonObject profileJson(const storage::MachineProfile& p)
 {

@@ -1,6 +1,6 @@
 # storage: QtCore + QtSql. File formats (conventions §4) and repositories. Depends on model.
 add_library(hybridcal_storage STATIC
-  FileError.h NumberFormat.h DisplayText.h
+  FileError.h NumberFormat.h DisplayText.h DateText.h
   CsvReader.cpp CsvReader.h
   AtomicFile.cpp AtomicFile.h
   LineReader.cpp LineReader.h

@@ -9,6 +9,10 @@
 #include "storage/TraceFile.h"
 
 #include <QCryptographicHash>
+#include <QDate>
+#include <QDateTime>
+#include <QRegularExpression>
+#include <QTime>
 #include <QFile>
 #include <QFileInfo>
 
@@ -78,6 +82,30 @@ std::expected<SessionRecord, FileError> readSessionForImport(const QString& path
     return sessionFromBytes(*bytes, path, limits);
 }
 
+std::expected<std::optional<QDateTime>, FileError> recordedDate(const std::vector<std::pair<std::string, std::string>>& notes,
+                                                               const QString& fileName)
+{
+    for (const auto& [key, value] : notes) {
+        if (key != "date")
+            continue;
+        const QString text = QString::fromStdString(value).trimmed();
+        // ISO 8601: a date, or a date and time with an optional zone (none: the local time).
+        QDateTime t;
+        static const QRegularExpression shape(u"^\\d{4}-\\d{2}-\\d{2}([T ]\\d{2}:\\d{2}(:\\d{2}(\\.\\d{1,3})?)?(Z|[+-]\\d{2}:?\\d{2})?)?$"_s);
+        if (shape.match(text).hasMatch()) {
+            QString iso = text;
+            iso.replace(u' ', u'T');
+            t = iso.size() == 10 ? QDateTime(QDate::fromString(iso, Qt::ISODate), QTime(0, 0)) : QDateTime::fromString(iso, Qt::ISODateWithMs);
+        }
+        if (!t.isValid())
+            return std::unexpected(FileError{fileName, 0, 0,
+                                             u"the date '%1' (# date:) is not an ISO 8601 date or time, e.g. 2026-12-16 or 2026-12-16T14:30:00+01:00"_s.arg(
+                                                 displayText(QStringView(text)))});
+        return t.toUTC();
+    }
+    return std::nullopt;
+}
+
 std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& bytes, const QString& fileName, const ImportLimits& limits)
 {
     auto parsed = parseTrace(bytes, fileName, csvLimits(limits, limits.maxTraceSamples));
@@ -93,6 +121,11 @@ std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& by
     for (const auto& [key, value] : t.trace.notes)
         if (key == "instrument")
             t.instrument = QString::fromStdString(value);
+    // The date of the test (storage/DateText.h): the one recorded in the file, else now.
+    auto recorded = recordedDate(t.trace.notes, fileName);
+    if (!recorded)
+        return std::unexpected(recorded.error());
+    t.created = recorded->value_or(QDateTime::currentDateTimeUtc());
     return t;
 }
 
@@ -139,6 +172,7 @@ std::expected<CircularTestRecord, FileError> readForeignTraceForImport(const QSt
     t.sourceFileName = source;
     t.sha256 = QString::fromLatin1(hash.result().toHex());
     t.sampleCount = static_cast<int>(t.trace.samples.size());
+    t.created = QDateTime::currentDateTimeUtc(); // a foreign file records no date we read
     return t;
 }
 

@@ -12,9 +12,14 @@
 #include "storage/TraceFile.h"
 
 #include <QByteArray>
+#include <QDateTime>
 #include <QString>
 
 #include <expected>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace hc::storage {
 
@@ -38,8 +43,16 @@ std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes
                                                          const ImportLimits& limits = {});
 std::expected<SessionRecord, FileError> readSessionForImport(const QString& path, const ImportLimits& limits = {});
 
+/// The date a trace file records, `# date:` in ISO 8601 (2026-12-16, 2026-12-16T14:30:00Z,
+/// 2026-12-16 14:30+01:00; without a zone it is the local time), in UTC; none when the file has
+/// no date; an error naming the file when the value is not such a date.
+std::expected<std::optional<QDateTime>, FileError> recordedDate(const std::vector<std::pair<std::string, std::string>>& notes,
+                                                               const QString& fileName);
+
 /// A circular-test record (profile not set, figures zero) from the bytes of a trace CSV. Two
-/// samples of one direction at the same angle are refused as duplicate rows.
+/// samples of one direction at the same angle are refused as duplicate rows. Its date
+/// (`created`) is the file's recorded date, else the time of the read -- the one rule of every
+/// import (storage/DateText.h).
 std::expected<CircularTestRecord, FileError> traceFromBytes(const QByteArray& bytes, const QString& fileName,
                                                             const ImportLimits& limits = {});
 std::expected<CircularTestRecord, FileError> readTraceForImport(const QString& path, const ImportLimits& limits = {});

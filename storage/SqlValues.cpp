@@ -1,5 +1,7 @@
 #include "storage/SqlValues.h"
 
+#include "storage/DateText.h"
+
 #include "storage/NumberFormat.h"
 
 #include <QStringList>
@@ -33,8 +35,7 @@ std::optional<qint64> optionalId(const QVariant& v)
 
 QString timestamp(const QDateTime& t)
 {
-    const QDateTime utc = t.isValid() ? t.toUTC() : QDateTime::currentDateTimeUtc();
-    return utc.toString(u"yyyy-MM-ddTHH:mm:ss.zzzZ"_s);
+    return isoTime(t.isValid() ? t : QDateTime::currentDateTimeUtc());
 }
 
 QDateTime timestamp(const QVariant& v)

@@ -1,4 +1,5 @@
 #include "ui/CircularFiguresModel.h"
+#include "storage/DateText.h"
 
 #include <QCoreApplication>
 #include <QLocale>
@@ -105,7 +106,7 @@ QString CircularFiguresModel::cellText(int row, int column) const
             return tr("measured");
         return m.isEmpty() ? tr("not recorded") : m;
     }
-    case Date: return e.record.created.isValid() ? locale.toString(e.record.created.toLocalTime(), QLocale::ShortFormat) : tr("not recorded");
+    case Date: return e.record.created.isValid() ? storage::displayTime(e.record.created, locale) : tr("not recorded");
     case Instrument: return e.record.instrument.isEmpty() ? tr("not recorded") : e.record.instrument;
     case Temperature: return e.record.temperatureC ? tr("%1 °C").arg(locale.toString(*e.record.temperatureC, 'f', 1)) : tr("not recorded");
     default: return {};

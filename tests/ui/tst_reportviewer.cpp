@@ -1,7 +1,13 @@
 #include "UiTestSupport.h"
 #include "tests/SmallDisk.h"
 
+#include "core/TraceImport.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/Database.h"
+#include "storage/DateText.h"
+#include "storage/ProfileRepository.h"
 #include "storage/TraceFile.h"
+#include "ui/wizard/CalibrationWizard.h"
 #include "ui/CircularFiguresModel.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/PolarDeviationPlot.h"
@@ -16,6 +22,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QWizardPage>
 #include <QTest>
 
 #include <sys/stat.h>
@@ -37,7 +44,93 @@ private:
         return path;
     }
 
+    /// The Date row of a viewer's only (or last) test, spaces made plain (a locale's time may
+    /// use a narrow no-break space; pdftotext keeps it or not).
+    static QString dateText(const CircularReportViewer& viewer)
+    {
+        auto* figures = viewer.figuresModel();
+        return plain(figures->data(figures->index(CircularFiguresModel::Date, figures->columnCount() - 1)).toString());
+    }
+    static QString plain(QString text)
+    {
+        text.replace(QChar(0x202F), u' ').replace(QChar(0x00A0), u' ');
+        return text.simplified();
+    }
+
 private slots:
+    /// One rule for dates: a trace's date is the one its file records (else the import time, not
+    /// the file's modification time), and the wizard, the main window's viewer and the PDF show
+    /// the same text for it, in local time with the zone.
+    void oneDateEverywhere()
+    {
+        auto dated = hc::uitest::trace(5, 3, 2);
+        dated.notes.emplace_back("date", "2026-03-04T05:06:07Z");
+        const QString datedPath = m_dir.filePath(u"dated.csv"_s);
+        QVERIFY(hc::storage::writeTraceFile(datedPath, dated).has_value());
+        const QDateTime recorded(QDate(2026, 3, 4), QTime(5, 6, 7), Qt::UTC);
+        const QString expected = plain(hc::storage::displayTime(recorded));
+        QVERIFY2(expected.contains(QDateTime(recorded).toLocalTime().timeZoneAbbreviation()), qPrintable(expected));
+
+        // The guided calibration's Verify page.
+        auto db = hc::storage::Database::open(m_dir.filePath(u"dates.sqlite"_s));
+        QVERIFY(db.has_value());
+        auto profiles = hc::storage::ProfileRepository(*db).list();
+        QVERIFY(profiles.has_value() && !profiles->isEmpty());
+        hc::ui::CalibrationWizard wizard(*profiles, &*db);
+        auto* wizardViewer = wizard.page(hc::ui::CalibrationWizard::Verify)->findChild<CircularReportViewer*>();
+        QVERIFY(wizardViewer);
+        QVERIFY(wizardViewer->importTrace(datedPath).has_value());
+        QCOMPARE(dateText(*wizardViewer), expected);
+
+        // Stored as the main window stores an import, shown in the main window's viewer.
+        auto prepared = hc::core::prepareTraceImport(datedPath);
+        QVERIFY2(prepared.has_value(), qPrintable(hc::uitest::errorOf(prepared)));
+        prepared->profileId = profiles->first().id;
+        auto id = hc::storage::CircularTestRepository(*db).add(*prepared);
+        QVERIFY(id.has_value());
+        auto stored = hc::storage::CircularTestRepository(*db).get(*id);
+        QVERIFY(stored.has_value());
+        QCOMPARE(stored->created, recorded);
+        CircularReportViewer viewer;
+        QVERIFY(viewer.setTests({*stored}).has_value());
+        QCOMPARE(dateText(viewer), expected);
+
+        // The PDF report says the same.
+        const QString pdf = m_dir.filePath(u"dates.pdf"_s);
+        QVERIFY(viewer.exportPdf(pdf).has_value());
+        if (QStandardPaths::findExecutable(u"pdftotext"_s).isEmpty())
+            QSKIP("pdftotext (poppler-utils) is not installed");
+        QProcess text;
+        text.start(u"pdftotext"_s, {u"-layout"_s, pdf, u"-"_s});
+        QVERIFY(text.waitForFinished(30000));
+        const QString pdfText = plain(QString::fromUtf8(text.readAllStandardOutput()));
+        QVERIFY2(pdfText.contains(expected), qPrintable(expected + u" not in: "_s + pdfText.left(600)));
+
+        // No recorded date: the import time, in both paths -- not the file's modification time.
+        const QString undated = writeTrace(u"undated.csv"_s, 5, 3, 2);
+        {
+            QFile f(undated);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            QVERIFY(f.setFileTime(QDateTime(QDate(2001, 1, 1), QTime(12, 0), Qt::UTC), QFileDevice::FileModificationTime));
+        }
+        const QDateTime before = QDateTime::currentDateTimeUtc().addSecs(-1);
+        auto read = CircularReportViewer::readTrace(undated);
+        auto preparedUndated = hc::core::prepareTraceImport(undated);
+        const QDateTime after = QDateTime::currentDateTimeUtc().addSecs(1);
+        QVERIFY(read.has_value() && preparedUndated.has_value());
+        QVERIFY2(read->created >= before && read->created <= after, qPrintable(read->created.toString(Qt::ISODate)));
+        QVERIFY(preparedUndated->created >= before && preparedUndated->created <= after);
+
+        // A date that is not one is refused, naming the file.
+        auto bad = hc::uitest::trace(5, 3, 2);
+        bad.notes.emplace_back("date", "yesterday");
+        const QString badPath = m_dir.filePath(u"baddate.csv"_s);
+        QVERIFY(hc::storage::writeTraceFile(badPath, bad).has_value());
+        const auto refused = CircularReportViewer::readTrace(badPath);
+        QVERIFY(!refused.has_value());
+        QVERIFY2(refused.error().contains(u"baddate.csv"_s) && refused.error().contains(u"yesterday"_s), qPrintable(refused.error()));
+    }
+
     void importShowsCurvesAndFigures()
     {
         CircularReportViewer viewer;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "storage/DateText.h"
+
 #include <QDateTime>
 #include <QLocale>
 #include <QString>
@@ -18,9 +20,10 @@ inline QString formatMicrometres(double value)
     return QLocale().toString(value, 'f', 2) + QStringLiteral(" µm");
 }
 
+/// The one rule for times on screen (storage/DateText.h): local, short, with the zone.
 inline QString formatWhen(const QDateTime& time)
 {
-    return time.isValid() ? QLocale().toString(time.toLocalTime(), QLocale::ShortFormat) : QString();
+    return storage::displayTime(time);
 }
 
 } // namespace hc::ui
