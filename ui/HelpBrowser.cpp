@@ -17,8 +17,12 @@ namespace hc::ui {
 QUrl helpPageUrl(const QString& page)
 {
     (void)iconResourcePath(IconKind::Application); // the help pages share the ui resources
-    const QString localised = u":/help/%1/%2"_s.arg(currentLanguage(), page);
-    return QUrl(u"qrc"_s + (QFile::exists(localised) ? localised : u":/help/en/%1"_s.arg(page)));
+    // "workflow.html#plan": the file decides the language, the anchor is kept.
+    const qsizetype hash = page.indexOf(u'#');
+    const QString file = hash < 0 ? page : page.left(hash);
+    const QString anchor = hash < 0 ? QString() : page.mid(hash);
+    const QString localised = u":/help/%1/%2"_s.arg(currentLanguage(), file);
+    return QUrl(u"qrc"_s + (QFile::exists(localised) ? localised : u":/help/en/%1"_s.arg(file)) + anchor);
 }
 
 HelpBrowser::HelpBrowser(const QString& page, QWidget* parent) : QDialog(parent)

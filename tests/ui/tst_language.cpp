@@ -2,6 +2,8 @@
 // window's texts come out of it (so the contexts in the code match the .ts), the help pages
 // exist in both languages with working links, and the icons load from the resources.
 
+#include "storage/Database.h"
+#include "storage/ProfileRepository.h"
 #include "ui/HelpBrowser.h"
 #include "ui/Icons.h"
 #include "ui/Language.h"
@@ -18,7 +20,9 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPointer>
 #include <QRegularExpression>
+#include <QUrl>
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
@@ -277,23 +281,95 @@ private slots:
         for (QDirIterator it(u":/help/en"_s); it.hasNext();)
             english << QFileInfo(it.next()).fileName();
         QVERIFY(english.contains(u"index.html"_s));
-        QVERIFY(english.size() >= 4);
-        static const QRegularExpression href(u"href=\"([^\"#]+)\""_s);
+        QVERIFY(english.size() >= 7);
+        QStringList german;
+        for (QDirIterator it(u":/help/de"_s); it.hasNext();)
+            german << QFileInfo(it.next()).fileName();
+        english.sort();
+        german.sort();
+        QCOMPARE(german, english); // every page in both languages
+        const auto read = [](const QString& path) {
+            QFile file(path);
+            return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+        };
+        const auto hasAnchor = [](const QString& html, const QString& anchor) {
+            return html.contains(u"name=\"%1\""_s.arg(anchor)) || html.contains(u"id=\"%1\""_s.arg(anchor));
+        };
+        // Every link resolves: the page exists in the same language and so does its section.
+        static const QRegularExpression href(u"href=\"([^\"#]*)(?:#([^\"]+))?\""_s);
+        static const QRegularExpression tag(u"<[^>]*>"_s);
         for (const QString& language : {u"en"_s, u"de"_s}) {
+            qsizetype words = 0;
+            QSet<QString> linked{u"index.html"_s};
             for (const QString& page : english) {
                 const QString path = u":/help/%1/%2"_s.arg(language, page);
-                QFile file(path);
-                QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(path + u" is missing"_s));
-                const QString html = QString::fromUtf8(file.readAll());
+                const QString html = read(path);
+                QVERIFY2(!html.isEmpty(), qPrintable(path + u" is missing"_s));
                 QVERIFY2(html.contains(u"<h1>"_s), qPrintable(path));
+                words += QString(html).remove(tag).split(QRegularExpression(u"\\s+"_s), Qt::SkipEmptyParts).size();
                 for (auto m = href.globalMatch(html); m.hasNext();) {
-                    const QString target = m.next().captured(1);
-                    QVERIFY2(QFile::exists(u":/help/%1/%2"_s.arg(language, target)), qPrintable(path + u" links to a missing "_s + target));
+                    const auto match = m.next();
+                    const QString target = match.captured(1).isEmpty() ? page : match.captured(1);
+                    const QString targetHtml = read(u":/help/%1/%2"_s.arg(language, target));
+                    QVERIFY2(!targetHtml.isEmpty(), qPrintable(path + u" links to a missing "_s + target));
+                    if (!match.captured(2).isEmpty())
+                        QVERIFY2(hasAnchor(targetHtml, match.captured(2)),
+                                 qPrintable(path + u" links to a missing section "_s + target + u'#' + match.captured(2)));
+                    linked.insert(target);
                 }
             }
+            // Every page is reachable, and the manual is a manual (the workflow, each figure,
+            // the records, the command line), not a page of notes.
+            QCOMPARE(linked, QSet<QString>(english.begin(), english.end()));
+            QVERIFY2(words >= 2500, qPrintable(u"%1: only %2 words"_s.arg(language).arg(words)));
+            const QString workflow = read(u":/help/%1/workflow.html"_s.arg(language));
+            for (const QString& step : {u"setup"_s, u"plan"_s, u"program"_s, u"measure"_s, u"identify"_s, u"review"_s, u"verify"_s, u"save"_s,
+                                        u"compensate"_s})
+                QVERIFY2(hasAnchor(workflow, step), qPrintable(language + u": the workflow has no section "_s + step));
+            const QString figures = read(u":/help/%1/figures.html"_s.arg(language));
+            for (const QString& section : {u"observability"_s, u"prediction"_s, u"identification"_s, u"iso"_s, u"diagnostics"_s, u"plane"_s, u"axes"_s})
+                QVERIFY2(hasAnchor(figures, section), qPrintable(language + u": the figures have no section "_s + section));
+            for (const QString& figure : {u"O1"_s, u"O2"_s, u"O3"_s, u"O4"_s, u"O5"_s, u"G(b)"_s, u"<td>H</td>"_s, u"F max"_s})
+                QVERIFY2(figures.contains(figure), qPrintable(language + u": the figures do not explain "_s + figure));
+        }
+        // Each wizard page's context help names a section that exists, in both languages.
+        for (int id = hc::ui::CalibrationWizard::Setup; id <= hc::ui::CalibrationWizard::Save; ++id) {
+            const QString topic = hc::ui::CalibrationWizard::helpTopic(id);
+            const QString file = topic.section(u'#', 0, 0), anchor = topic.section(u'#', 1);
+            QVERIFY2(!anchor.isEmpty(), qPrintable(topic));
+            for (const QString& language : {u"en"_s, u"de"_s})
+                QVERIFY2(hasAnchor(read(u":/help/%1/%2"_s.arg(language, file)), anchor), qPrintable(language + u": "_s + topic));
         }
         hc::ui::HelpBrowser browser(u"workflow.html"_s);
         QVERIFY(browser.browser()->toPlainText().contains(u"Schritt für Schritt"_s)); // German, as installed
+        QCOMPARE(hc::ui::helpPageUrl(u"workflow.html#plan"_s), QUrl(u"qrc:/help/de/workflow.html#plan"_s));
+    }
+
+    void wizardHelpOpensThePagesSection()
+    {
+        QTemporaryDir dir;
+        auto db = hc::storage::Database::open(dir.filePath(u"help.sqlite"_s));
+        QVERIFY(db.has_value());
+        auto profiles = hc::storage::ProfileRepository(*db).list();
+        QVERIFY(profiles.has_value() && !profiles->isEmpty());
+        hc::ui::CalibrationWizard wizard(*profiles, &*db);
+        wizard.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+        QAbstractButton* help = wizard.button(QWizard::HelpButton);
+        QVERIFY(help && help->isVisible());
+        QCOMPARE(help->text(), u"&Hilfe"_s);
+        QTest::mouseClick(help, Qt::LeftButton);
+        QTRY_VERIFY(wizard.helpBrowser() && wizard.helpBrowser()->isVisible());
+        QCOMPARE(wizard.helpBrowser()->browser()->source(), QUrl(u"qrc:/help/de/workflow.html#setup"_s));
+        QVERIFY(wizard.helpBrowser()->browser()->toPlainText().contains(u"Einrichtung"_s));
+        // F1 on another page: the same window, at that page's section.
+        QPointer<hc::ui::HelpBrowser> first = wizard.helpBrowser();
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(hc::ui::CalibrationWizard::Plan));
+        wizard.activateWindow();
+        QTest::keyClick(&wizard, Qt::Key_F1);
+        QTRY_COMPARE(wizard.helpBrowser()->browser()->source(), QUrl(u"qrc:/help/de/workflow.html#plan"_s));
+        QCOMPARE(wizard.helpBrowser(), first.data());
     }
 
     void iconsLoadFromTheResources()

@@ -9,7 +9,11 @@
 #include "ui/wizard/VerifyPage.h"
 #include "storage/Database.h"
 
+#include "ui/HelpBrowser.h"
+
+#include <QKeySequence>
 #include <QMessageBox>
+#include <QShortcut>
 
 #include <algorithm>
 
@@ -24,7 +28,12 @@ CalibrationWizard::CalibrationWizard(const QList<storage::MachineProfile>& profi
     setObjectName(u"CalibrationWizard"_s);
     setWizardStyle(QWizard::ModernStyle);
     setOption(QWizard::NoBackButtonOnLastPage, false);
-    setOption(QWizard::HaveHelpButton, false);
+    // Context help: the Help button and F1 open the manual at the page's section.
+    setOption(QWizard::HaveHelpButton, true);
+    setButtonText(QWizard::HelpButton, tr("&Help"));
+    connect(this, &QWizard::helpRequested, this, &CalibrationWizard::showHelp);
+    auto* f1 = new QShortcut(QKeySequence::HelpContents, this);
+    connect(f1, &QShortcut::activated, this, &CalibrationWizard::showHelp);
     if (!m_profiles.isEmpty())
         m_state.profile = m_profiles.first();
     setPage(Setup, new SetupPage(*this));
@@ -39,6 +48,38 @@ CalibrationWizard::CalibrationWizard(const QList<storage::MachineProfile>& profi
     setPage(Save, save);
     connect(save, &SavePage::saved, this, &CalibrationWizard::saved);
     resize(1100, 760);
+}
+
+QString CalibrationWizard::helpTopic(int pageId)
+{
+    switch (pageId) {
+    case Setup: return u"workflow.html#setup"_s;
+    case Plan: return u"workflow.html#plan"_s;
+    case Acquire: return u"workflow.html#measure"_s;
+    case Identify: return u"workflow.html#identify"_s;
+    case Review: return u"workflow.html#review"_s;
+    case Verify: return u"workflow.html#verify"_s;
+    case Save: return u"workflow.html#save"_s;
+    default: return u"workflow.html"_s;
+    }
+}
+
+HelpBrowser* CalibrationWizard::helpBrowser() const
+{
+    return m_help.data();
+}
+
+void CalibrationWizard::showHelp()
+{
+    if (!m_help) {
+        m_help = new HelpBrowser(helpTopic(currentId()), this);
+        m_help->setAttribute(Qt::WA_DeleteOnClose);
+    } else {
+        m_help->showPage(helpTopic(currentId()));
+    }
+    m_help->show();
+    m_help->raise();
+    m_help->activateWindow();
 }
 
 void CalibrationWizard::reject()

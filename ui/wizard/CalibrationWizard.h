@@ -4,6 +4,7 @@
 #include "ui/wizard/CalibrationState.h"
 
 #include <QList>
+#include <QPointer>
 #include <QWizard>
 
 #include <functional>
@@ -15,6 +16,7 @@ class Database;
 
 namespace hc::ui {
 
+class HelpBrowser;
 class IdentifyPage;
 class VerifyPage;
 
@@ -44,6 +46,13 @@ public:
     /// worker returns; an unsaved calibration is discarded only after the user confirms.
     void reject() override;
 
+    /// The manual's section of a page ("workflow.html#plan"), shown by the Help button and F1.
+    static QString helpTopic(int pageId);
+    /// Open (or bring up) the manual at the current page's section.
+    void showHelp();
+    /// The help window opened by showHelp(), if any.
+    HelpBrowser* helpBrowser() const;
+
     /// The review page's explicit refit: leave these session rows (1-based) out as well, go back
     /// to the identify page and solve again.
     void refitExcluding(const std::vector<int>& rows);
@@ -58,6 +67,7 @@ private:
     CalibrationState m_state;
     std::function<bool(const QString&)> m_confirm;
     IdentifyPage* m_identifyPage = nullptr;
+    QPointer<HelpBrowser> m_help;
     VerifyPage* m_verifyPage = nullptr;
 };
 
