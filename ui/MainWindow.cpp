@@ -105,11 +105,13 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     QSettings settings;
     restoreState(settings.value(u"mainWindow/state"_s).toByteArray());
     if (!restoreGeometry(settings.value(u"mainWindow/geometry"_s).toByteArray())) {
-        // First start: the usual size, but never more than the screen offers (a 1024×700 panel).
+        // First start: maximised (the plots want the room), with a size for "restore down" that
+        // never exceeds the screen (a 1024×700 panel).
         QSize size(1280, 820);
         if (const QScreen* shown = screen())
             size = size.boundedTo(shown->availableGeometry().size());
         resize(size);
+        setWindowState(windowState() | Qt::WindowMaximized);
     }
     m_navigation->setCurrentRow(settings.value(u"mainWindow/page"_s, 0).toInt());
 
@@ -267,6 +269,11 @@ void MainWindow::setConfirmation(std::function<bool(const QString&)> confirm)
 {
     m_confirm = std::move(confirm);
     m_profilesPage->setConfirmation(m_confirm);
+}
+
+void MainWindow::setUnsavedChoice(std::function<ProfilesPage::UnsavedChoice(const QString&)> choose)
+{
+    m_profilesPage->setUnsavedChoice(std::move(choose));
 }
 
 void MainWindow::showMessage(const QString& text) { statusBar()->showMessage(text, 8000); }

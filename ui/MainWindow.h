@@ -62,6 +62,8 @@ public:
 
     /// Asked before destructive actions; tests replace it (default: a message box).
     void setConfirmation(std::function<bool(const QString&)> confirm);
+    /// Asked when unsaved profile edits would be lost: Save, Discard or Cancel (ProfilesPage).
+    void setUnsavedChoice(std::function<ProfilesPage::UnsavedChoice(const QString&)> choose);
 
     /// Store operations behind the editor buttons (also used by tests).
     std::expected<qint64, QString> saveProfile(const storage::MachineProfile& profile);

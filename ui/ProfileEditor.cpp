@@ -175,11 +175,14 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
     m_save = new QPushButton(QIcon::fromTheme(u"document-save"_s), tr("&Save"), this);
     m_duplicate = new QPushButton(QIcon::fromTheme(u"edit-copy"_s), tr("D&uplicate"), this);
     m_delete = new QPushButton(QIcon::fromTheme(u"edit-delete"_s), tr("&Delete…"), this);
+    m_revert = new QPushButton(QIcon::fromTheme(u"document-revert"_s), tr("&Revert"), this);
+    m_revert->setObjectName(u"profileRevert"_s);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(m_new);
     buttons->addStretch(1);
     buttons->addWidget(m_duplicate);
     buttons->addWidget(m_delete);
+    buttons->addWidget(m_revert);
     buttons->addWidget(m_save);
 
     auto* layout = new QVBoxLayout(this);
@@ -198,6 +201,12 @@ ProfileEditor::ProfileEditor(QWidget* parent) : QWidget(parent)
     connect(m_duplicate, &QPushButton::clicked, this, [this]() { emit duplicateRequested(m_loaded); });
     connect(m_delete, &QPushButton::clicked, this, [this]() { emit deleteRequested(m_loaded); });
     connect(m_new, &QPushButton::clicked, this, [this]() { emit newRequested(); });
+    connect(m_revert, &QPushButton::clicked, this, [this]() {
+        if (m_loaded.id == 0)
+            emit cancelNewRequested();
+        else
+            setProfile(m_loaded); // the stored values again
+    });
     setProfile(storage::MachineProfile{});
 }
 
@@ -303,6 +312,11 @@ void ProfileEditor::setModified(bool modified)
 {
     m_modified = modified;
     m_save->setEnabled(isValid() && (modified || m_loaded.id == 0));
+    // A new profile can always be dropped; a stored one reverted once it was edited.
+    const bool fresh = m_loaded.id == 0;
+    m_revert->setText(fresh ? tr("&Cancel") : tr("&Revert"));
+    m_revert->setToolTip(fresh ? tr("Drop the new profile; nothing is stored") : tr("Undo the edits: show the profile as it is stored"));
+    m_revert->setEnabled(fresh || modified);
 }
 
 QString ProfileEditor::message(const QString& field) const

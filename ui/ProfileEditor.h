@@ -62,12 +62,16 @@ public:
     QPushButton* duplicateButton() const { return m_duplicate; }
     QPushButton* deleteButton() const { return m_delete; }
     QPushButton* newButton() const { return m_new; }
+    /// "Revert" (a stored profile: back to what is stored) or "Cancel" (a new one: dropped).
+    QPushButton* revertButton() const { return m_revert; }
 
 signals:
     void saveRequested(const hc::storage::MachineProfile& profile);
     void duplicateRequested(const hc::storage::MachineProfile& profile);
     void deleteRequested(const hc::storage::MachineProfile& profile);
     void newRequested();
+    /// Cancel on a new, unsaved profile: show the selected stored one instead.
+    void cancelNewRequested();
 
 private:
     void revalidate();
@@ -88,6 +92,7 @@ private:
     QPushButton* m_duplicate = nullptr;
     QPushButton* m_delete = nullptr;
     QPushButton* m_new = nullptr;
+    QPushButton* m_revert = nullptr;
     QMap<QString, QString> m_errors;
     bool m_modified = false;
     bool m_loading = false;

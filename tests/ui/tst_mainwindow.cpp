@@ -154,7 +154,7 @@ private slots:
     void validationMessagesNextToFields()
     {
         ProfileEditor editor;
-        editor.setProfile(hc::storage::MachineProfile{0, u"x"_s, {}, {}, {}, {}, {}, {}});
+        editor.setProfile(hc::storage::MachineProfile{0, u"x"_s, {}, {}, {}, {}, {}, {}, {}});
         QVERIFY(editor.isValid());
         editor.field(QString::fromLatin1(ProfileField::Ra))->setValue(-5);
         QVERIFY(editor.message(QString::fromLatin1(ProfileField::Ra)).contains(u"positive"_s));
@@ -172,7 +172,7 @@ private slots:
         // Axis letters, capture code, dwell and feed (machine-io §1-§2): shown, validated next to
         // their fields, and part of the edited profile.
         ProfileEditor editor;
-        hc::storage::MachineProfile p{0, u"x"_s, {}, {}, {}, {}, {}, {}};
+        hc::storage::MachineProfile p{0, u"x"_s, {}, {}, {}, {}, {}, {}, {}};
         p.program.axisLetters = u"XYZCB"_s;
         p.program.captureCode = u"M123"_s;
         p.program.dwellSeconds = 3.5;
@@ -264,10 +264,15 @@ private slots:
         const auto kept = w.deleteProfile(profile);
         QVERIFY(!kept.has_value());
         QCOMPARE(questions.size(), 1); // "delete with its sessions?" — answered no
+        // One question, in plain words, naming what goes with the profile.
+        QVERIFY2(questions.first().contains(u"1 session,"_s) && questions.first().contains(u"0 calibrations"_s)
+                     && questions.first().contains(u"This cannot be undone"_s),
+                 qPrintable(questions.first()));
         QCOMPARE(w.profilesModel()->rowCount(), 1);
         QCOMPARE(w.sessionsModel()->rowCount(), 1);
         answer = true;
         QVERIFY(w.deleteProfile(profile).has_value());
+        QCOMPARE(questions.size(), 2); // asked once, not twice
         QCOMPARE(w.profilesModel()->rowCount(), 0);
         QCOMPARE(w.sessionsModel()->rowCount(), 0);
     }
@@ -416,17 +421,19 @@ private slots:
         MainWindow w(m_dir.filePath(u"edits.sqlite"_s));
         QVERIFY(w.duplicateProfile(w.profilesModel()->record(0).id).has_value());
         QCOMPARE(w.profilesModel()->rowCount(), 2);
+        using Choice = hc::ui::ProfilesPage::UnsavedChoice;
         QStringList questions;
-        bool discard = false;
-        w.setConfirmation([&](const QString& q) {
+        Choice answer = Choice::Cancel;
+        w.setUnsavedChoice([&](const QString& q) {
             questions << q;
-            return discard;
+            return answer;
         });
+        w.setConfirmation([](const QString& q) -> bool { qFatal("unexpected question: %s", qPrintable(q)); });
         w.browser(MainWindow::Page::Profiles)->selectSourceRow(0);
         const qint64 edited = w.profilesModel()->record(0).id;
         w.profileEditor()->nameEdit()->setText(u"Edited but not saved"_s);
         QVERIFY(w.profileEditor()->isModified());
-        // Another row: asked, answered "keep", so the edits and the selection stay.
+        // Another row: asked, answered "Cancel", so the edits and the selection stay.
         w.browser(MainWindow::Page::Profiles)->selectSourceRow(1);
         QCOMPARE(questions.size(), 1);
         QCOMPARE(w.profileEditor()->nameEdit()->text(), u"Edited but not saved"_s);
@@ -435,12 +442,53 @@ private slots:
         w.reload();
         QCOMPARE(questions.size(), 1);
         QCOMPARE(w.profileEditor()->nameEdit()->text(), u"Edited but not saved"_s);
-        // Answered "discard": the other profile is shown.
-        discard = true;
+        QVERIFY(questions.first().contains(u"not saved"_s));
+        // Answered "Discard": the other profile is shown, the edited one is as stored.
+        answer = Choice::Discard;
+        const qint64 other = w.profilesModel()->record(1).id;
         w.browser(MainWindow::Page::Profiles)->selectSourceRow(1);
         QCOMPARE(questions.size(), 2);
+        QCOMPARE(w.profileEditor()->profile().id, other);
         QVERIFY(w.profileEditor()->nameEdit()->text() != u"Edited but not saved"_s);
         QVERIFY(!w.profileEditor()->isModified());
+        for (const auto& p : w.profilesModel()->records())
+            QVERIFY(p.name != u"Edited but not saved"_s);
+
+        // Answered "Save": stored, and the chosen profile is shown.
+        w.profileEditor()->nameEdit()->setText(u"Edited and saved"_s);
+        answer = Choice::Save;
+        int rowOfEdited = -1;
+        for (int r = 0; r < w.profilesModel()->rowCount(); ++r)
+            if (w.profilesModel()->record(r).id == edited)
+                rowOfEdited = r;
+        w.browser(MainWindow::Page::Profiles)->selectSourceRow(rowOfEdited);
+        QCOMPARE(questions.size(), 3);
+        QCOMPARE(w.profileEditor()->profile().id, edited);
+        QVERIFY(!w.profileEditor()->isModified());
+        bool stored = false;
+        for (const auto& p : w.profilesModel()->records())
+            stored = stored || (p.id == other && p.name == u"Edited and saved"_s);
+        QVERIFY2(stored, "the edits were saved into the profile they were made on");
+
+        // Revert: back to the stored values without asking.
+        auto* revert = w.profileEditor()->revertButton();
+        QVERIFY(!revert->isEnabled());
+        const QString storedName = w.profileEditor()->nameEdit()->text();
+        w.profileEditor()->nameEdit()->setText(u"Reverted"_s);
+        QVERIFY(revert->isEnabled());
+        QTest::mouseClick(revert, Qt::LeftButton);
+        QCOMPARE(w.profileEditor()->nameEdit()->text(), storedName);
+        QVERIFY(!w.profileEditor()->isModified());
+        // Cancel on a new profile: dropped, the stored one is shown again, nothing stored.
+        const int before = w.profilesModel()->rowCount();
+        QTest::mouseClick(w.profileEditor()->newButton(), Qt::LeftButton);
+        QCOMPARE(w.profileEditor()->profile().id, qint64(0));
+        QCOMPARE(revert->text(), u"&Cancel"_s);
+        QTest::mouseClick(revert, Qt::LeftButton);
+        QVERIFY(w.profileEditor()->profile().id != 0);
+        QVERIFY(!w.profileEditor()->isModified());
+        QCOMPARE(w.profilesModel()->rowCount(), before);
+        QCOMPARE(questions.size(), 3);
     }
 
     void importsRunOffTheUiThread()
@@ -502,6 +550,26 @@ private slots:
         }
         MainWindow again(m_dir.filePath(u"state.sqlite"_s));
         QCOMPARE(again.currentPage(), MainWindow::Page::Sessions);
+    }
+
+    /// No stored geometry (first start): maximised. A stored one is restored as it was.
+    void opensMaximisedUntilAGeometryIsStored()
+    {
+        QSettings().remove(u"mainWindow/geometry"_s);
+        {
+            MainWindow w(m_dir.filePath(u"geometry.sqlite"_s));
+            QVERIFY(w.windowState() & Qt::WindowMaximized);
+            w.setWindowState(Qt::WindowNoState);
+            w.resize(900, 640);
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            QTRY_COMPARE(w.size(), QSize(900, 640));
+            w.close();
+        }
+        QVERIFY(QSettings().contains(u"mainWindow/geometry"_s));
+        MainWindow again(m_dir.filePath(u"geometry.sqlite"_s));
+        QVERIFY(!(again.windowState() & Qt::WindowMaximized));
+        QCOMPARE(again.size(), QSize(900, 640));
     }
 };
 

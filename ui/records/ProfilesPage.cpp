@@ -1,5 +1,7 @@
 #include "ui/records/ProfilesPage.h"
 
+#include "storage/CalibrationRepository.h"
+#include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
 #include "storage/ProfileRepository.h"
 #include "storage/SessionRepository.h"
@@ -10,6 +12,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QSet>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -56,6 +59,14 @@ ProfilesPage::ProfilesPage(QWidget* parent) : QWidget(parent)
     m_confirm = [this](const QString& question) {
         return QMessageBox::question(this, tr("HybridCal"), question, QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
     };
+    m_unsavedChoice = [this](const QString& question) {
+        switch (QMessageBox::question(this, tr("HybridCal"), question, QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                                      QMessageBox::Save)) {
+        case QMessageBox::Save: return UnsavedChoice::Save;
+        case QMessageBox::Discard: return UnsavedChoice::Discard;
+        default: return UnsavedChoice::Cancel;
+        }
+    };
 
     connect(m_browser, &RecordBrowser::currentRowChanged, this, &ProfilesPage::showRow);
     connect(m_editor, &ProfileEditor::saveRequested, this, [this](const storage::MachineProfile& p) {
@@ -67,12 +78,20 @@ ProfilesPage::ProfilesPage(QWidget* parent) : QWidget(parent)
             warn(r.error());
     });
     connect(m_editor, &ProfileEditor::deleteRequested, this, [this](const storage::MachineProfile& p) {
-        if (!m_confirm(tr("Delete the machine profile “%1”? This cannot be undone.").arg(p.name)))
-            return;
-        if (auto r = deleteProfile(p.id); !r)
+        if (auto r = removeAfterAsking(p.id); !r)
             warn(r.error());
     });
     connect(m_editor, &ProfileEditor::newRequested, this, &ProfilesPage::newProfile);
+    connect(m_editor, &ProfileEditor::cancelNewRequested, this, [this]() {
+        m_editor->setModified(false);
+        const int row = m_browser->currentSourceRow();
+        if (row >= 0)
+            m_editor->setProfile(m_model->record(row));
+        else if (m_model->rowCount() > 0)
+            m_browser->selectSourceRow(0);
+        else
+            m_editor->setProfile(storage::MachineProfile{});
+    });
 }
 
 std::expected<void, QString> ProfilesPage::reload()
@@ -111,7 +130,7 @@ void ProfilesPage::showRow(int row)
 {
     if (row < 0 || row >= m_model->rowCount())
         return;
-    const storage::MachineProfile& chosen = m_model->record(row);
+    const storage::MachineProfile chosen = m_model->record(row); // a copy: saving reloads the model
     if (m_editor->isModified()) {
         // The same profile again (a reload): keep the edits as they are.
         if (chosen.id != 0 && chosen.id == m_editor->profile().id)
@@ -120,6 +139,12 @@ void ProfilesPage::showRow(int row)
             selectProfile(m_editor->profile().id);
             return;
         }
+        selectProfile(chosen.id); // saving selected the saved profile
+        for (const auto& p : m_model->records())
+            if (p.id == chosen.id) {
+                m_editor->setProfile(p);
+                return;
+            }
     }
     m_editor->setProfile(chosen);
 }
@@ -181,31 +206,80 @@ std::expected<qint64, QString> ProfilesPage::duplicateProfile(qint64 id)
 
 std::expected<void, QString> ProfilesPage::deleteProfile(qint64 id)
 {
+    auto removed = removeAfterAsking(id);
+    if (!removed)
+        return std::unexpected(removed.error());
+    if (!*removed)
+        return std::unexpected(tr("The machine profile was kept."));
+    return {};
+}
+
+std::expected<bool, QString> ProfilesPage::removeAfterAsking(qint64 id)
+{
     if (!m_db)
         return std::unexpected(tr("No database is open."));
     storage::ProfileRepository repo(*m_db);
-    auto removed = repo.remove(id);
-    if (!removed && removed.error().code == storage::StorageError::Code::InUse) {
-        if (!m_confirm(tr("%1\nDelete the profile together with its sessions, calibrations and circular tests?").arg(removed.error().message)))
-            return std::unexpected(tr("Kept the profile: %1").arg(removed.error().message));
-        removed = repo.remove(id, storage::ProfileRepository::Removal::Cascade);
+    auto profile = repo.get(id);
+    if (!profile)
+        return std::unexpected(profile.error().toString());
+    // One question, naming everything that goes with the profile.
+    auto sessions = storage::SessionRepository(*m_db).list(id);
+    auto calibrations = storage::CalibrationRepository(*m_db).list();
+    auto tests = storage::CircularTestRepository(*m_db).list(id);
+    if (!sessions || !calibrations || !tests)
+        return std::unexpected(!sessions ? sessions.error().toString() : !calibrations ? calibrations.error().toString() : tests.error().toString());
+    QSet<qint64> sessionIds;
+    for (const auto& s : *sessions)
+        sessionIds.insert(s.id);
+    int calibrationCount = 0;
+    for (const auto& c : *calibrations)
+        calibrationCount += sessionIds.contains(c.sessionId) ? 1 : 0;
+    QString question;
+    if (sessions->isEmpty() && tests->isEmpty()) {
+        question = tr("Delete the machine profile “%1”? This cannot be undone.").arg(profile->name);
+    } else {
+        // English has no .qm for its plurals: the singular is its own text, the %n form carries
+        // the plural (and the German numerus forms).
+        const int n = int(sessions->size()), t = int(tests->size());
+        const QString sessionText = n == 1 ? tr("1 session") : tr("%n sessions", nullptr, n);
+        const QString calibrationText = calibrationCount == 1 ? tr("1 calibration") : tr("%n calibrations", nullptr, calibrationCount);
+        const QString testText = t == 1 ? tr("1 circular test") : tr("%n circular tests", nullptr, t);
+        question = tr("Delete the machine profile “%1” and everything measured with it: %2, %3 and %4? This cannot be undone.")
+                       .arg(profile->name, sessionText, calibrationText, testText);
     }
+    if (!m_confirm(question)) {
+        emit statusMessage(tr("Kept the machine profile “%1”.").arg(profile->name));
+        return false;
+    }
+    auto removed = repo.remove(id, sessions->isEmpty() && tests->isEmpty() ? storage::ProfileRepository::Removal::RefuseWhileUsed
+                                                                            : storage::ProfileRepository::Removal::Cascade);
     if (!removed)
         return std::unexpected(removed.error().toString());
     if (auto r = reload(); !r)
         emit statusMessage(r.error());
     emit profilesChanged();
     emit statusMessage(tr("Profile deleted"));
-    return {};
+    return true;
 }
 
 bool ProfilesPage::discardEdits()
 {
     if (!m_editor->isModified())
         return true;
-    if (!m_confirm(tr("The machine profile “%1” has unsaved changes. Discard them?").arg(m_editor->profile().name)))
+    const storage::MachineProfile edited = m_editor->profile();
+    switch (m_unsavedChoice(tr("The machine profile “%1” has changes that are not saved. Save them?").arg(edited.name))) {
+    case UnsavedChoice::Cancel: return false;
+    case UnsavedChoice::Discard: m_editor->setModified(false); return true;
+    case UnsavedChoice::Save: break;
+    }
+    if (!m_editor->isValid()) {
+        warn(tr("The profile cannot be saved as it is: correct the fields marked in red, or discard the changes."));
         return false;
-    m_editor->setModified(false);
+    }
+    if (auto saved = saveProfile(edited); !saved) {
+        warn(saved.error());
+        return false;
+    }
     return true;
 }
 

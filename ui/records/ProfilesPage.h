@@ -34,6 +34,10 @@ public:
     std::expected<void, QString> reload();
     /// Asked before destructive actions (default: a message box).
     void setConfirmation(std::function<bool(const QString&)> confirm) { m_confirm = std::move(confirm); }
+    /// What to do with unsaved edits before they would be lost.
+    enum class UnsavedChoice { Save, Discard, Cancel };
+    /// Asked when unsaved edits would be lost (default: a message box with Save, Discard, Cancel).
+    void setUnsavedChoice(std::function<UnsavedChoice(const QString&)> choose) { m_unsavedChoice = std::move(choose); }
 
     ProfileTableModel* model() const { return m_model; }
     RecordBrowser* browser() const { return m_browser; }
@@ -45,9 +49,11 @@ public:
 
     std::expected<qint64, QString> saveProfile(const storage::MachineProfile& profile);
     std::expected<qint64, QString> duplicateProfile(qint64 id);
-    /// A profile in use is deleted with its sessions, calibrations and tests only when confirmed.
+    /// Asks once, in plain words naming what goes with it (its sessions, calibrations and circular
+    /// tests), and deletes only when confirmed.
     std::expected<void, QString> deleteProfile(qint64 id);
-    /// Ask before unsaved profile edits are lost; true when there are none left to lose.
+    /// Before unsaved profile edits would be lost: Save, Discard or Cancel; true when there are
+    /// none left to lose (saved or discarded).
     bool discardEdits();
 
 signals:
@@ -56,6 +62,8 @@ signals:
     void profilesChanged();
 
 private:
+    /// deleteProfile(): false when the user said no.
+    std::expected<bool, QString> removeAfterAsking(qint64 id);
     void showRow(int row);
     void newProfile();
     void selectProfile(qint64 id);
@@ -68,6 +76,7 @@ private:
     QLabel* m_firstStart = nullptr; ///< the first-start hint: shown while the database holds no session
     RecordBrowser* m_browser = nullptr;
     std::function<bool(const QString&)> m_confirm;
+    std::function<UnsavedChoice(const QString&)> m_unsavedChoice;
 };
 
 } // namespace hc::ui
