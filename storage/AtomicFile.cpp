@@ -121,10 +121,12 @@ std::expected<void, FileError> StagedFiles::stage(const QString& path, const QBy
     // The missing folders, outermost last, so that a failure removes exactly what was made.
     const QFileInfo info(path);
     QStringList missing;
-    for (QDir dir = info.absoluteDir(); !dir.exists(); ) {
-        missing.append(dir.absolutePath());
-        if (!dir.cdUp())
-            break;
+    for (QString dir = info.absolutePath(); !QFileInfo::exists(dir);) {
+        missing.append(dir);
+        const QString parent = QFileInfo(dir).absolutePath();
+        if (parent == dir)
+            break; // the root
+        dir = parent;
     }
     if (!missing.isEmpty() && !QDir().mkpath(info.absolutePath()))
         return std::unexpected(FileError{path, 0, 0, u"cannot write: the folder %1 cannot be created"_s.arg(QDir::toNativeSeparators(info.absolutePath()))});

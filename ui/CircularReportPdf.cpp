@@ -5,6 +5,7 @@
 #include "ui/PolarDeviationPlot.h"
 
 #include "storage/AtomicFile.h"
+#include "storage/DateText.h"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -39,6 +40,16 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
     // refused before anything is made.
     if (const auto target = storage::checkOutputTarget(path); !target)
         return std::unexpected(CircularReportPdfText::tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), target.error().message));
+    auto bytes = makeCircularReportPdf(plot, content);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    if (const auto written = storage::writeFileAtomically(path, *bytes); !written)
+        return std::unexpected(CircularReportPdfText::tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), written.error().message));
+    return {};
+}
+
+std::expected<QByteArray, QString> makeCircularReportPdf(PolarDeviationPlot& plot, const CircularReportContent& content)
+{
     QBuffer file;
     if (!file.open(QIODevice::WriteOnly))
         return std::unexpected(CircularReportPdfText::tr("cannot make the PDF report: %1").arg(file.errorString()));
@@ -53,7 +64,7 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
 
     QCPPainter painter;
     if (!painter.begin(&writer))
-        return std::unexpected(CircularReportPdfText::tr("cannot write the PDF report '%1' (is the folder writable?)").arg(QDir::toNativeSeparators(path)));
+        return std::unexpected(CircularReportPdfText::tr("cannot make the PDF report: the PDF writer did not start"));
 
     const QRect page = painter.viewport();
     const double px = page.width() / 180.0; // device pixels per mm of the printable width
@@ -73,7 +84,7 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
     painter.drawText(QRect(0, y, page.width(), h), Qt::AlignLeft,
                      CircularReportPdfText::tr("Machine: %1 · generated %2 · ISO 230-4 circular test")
                          .arg(content.machine.isEmpty() ? CircularReportPdfText::tr("not named") : content.machine,
-                              QLocale().toString(QDateTime::currentDateTime(), QLocale::ShortFormat)));
+                              storage::displayTime(QDateTime::currentDateTimeUtc())));
     y += h + int(3 * px);
 
     const int plotHeight = int(120 * px);
@@ -147,12 +158,10 @@ std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDe
         painter.drawText(box, Qt::AlignLeft | Qt::TextWordWrap, content.calibrationSummary);
     }
     if (!painter.end())
-        return std::unexpected(CircularReportPdfText::tr("the PDF report '%1' could not be completed").arg(QDir::toNativeSeparators(path)));
+        return std::unexpected(CircularReportPdfText::tr("the PDF report could not be completed"));
     if (file.data().isEmpty())
-        return std::unexpected(CircularReportPdfText::tr("the PDF report '%1' could not be made (it came out empty)").arg(QDir::toNativeSeparators(path)));
-    if (const auto written = storage::writeFileAtomically(path, file.data()); !written)
-        return std::unexpected(CircularReportPdfText::tr("cannot write the PDF report '%1': %2").arg(QDir::toNativeSeparators(path), written.error().message));
-    return {};
+        return std::unexpected(CircularReportPdfText::tr("the PDF report could not be made (it came out empty)"));
+    return file.data();
 }
 
 } // namespace hc::ui

@@ -2,6 +2,7 @@
 
 #include "ui/CircularFiguresModel.h"
 
+#include <QByteArray>
 #include <QString>
 
 #include <expected>
@@ -22,5 +23,7 @@ struct CircularReportContent {
 /// conditions and the calibration summary. Fails with a message when the file cannot be written.
 std::expected<void, QString> writeCircularReportPdf(const QString& path, PolarDeviationPlot& plot,
                                                     const CircularReportContent& content);
+/// The same report as bytes (for a save that stages its files, storage::StagedFiles).
+std::expected<QByteArray, QString> makeCircularReportPdf(PolarDeviationPlot& plot, const CircularReportContent& content);
 
 } // namespace hc::ui

@@ -2,6 +2,7 @@
 
 #include "core/Job.h"
 #include "ui/CircularFiguresModel.h"
+#include "ui/CircularReportPdf.h"
 
 #include <QPointer>
 #include <QWidget>
@@ -58,6 +59,8 @@ public:
 
     std::expected<void, QString> exportPng(const QString& path, int width = 1600, int height = 1400);
     std::expected<void, QString> exportPdf(const QString& path);
+    /// The PDF report of exportPdf() as bytes, written nowhere (the Save page stages it).
+    std::expected<QByteArray, QString> reportPdf();
 
     /// Show only the tests whose list rows are checked.
     void setShown(int index, bool shown);
@@ -80,6 +83,7 @@ signals:
     void traceImported(const hc::storage::CircularTestRecord& record);
 
 private:
+    CircularReportContent reportContent() const;
     void refresh();
     void updateOverlayChoices(const QList<CircularReportEntry>& shown);
     void appendOverlays(const QList<CircularReportEntry>& shown, QList<PolarSeries>& series) const;

@@ -68,7 +68,7 @@ private slots:
         write(dir.filePath(u"kept.txt"_s), "kept");
         {
             hc::storage::StagedFiles files;
-            QVERIFY(files.stage(dir.filePath(u"made/x.json"_s), "x").has_value());
+            QVERIFY(files.stage(dir.filePath(u"made/two/levels/x.json"_s), "x").has_value());
             QVERIFY(files.stage(dir.filePath(u"kept.txt"_s), "replaced?").has_value());
         } // destroyed without commit: the save did not happen
         QCOMPARE(entries(dir.path()), QStringList{u"kept.txt"_s});
@@ -133,7 +133,7 @@ private slots:
         const QStringList before = entries(mountPoint);
         {
             hc::storage::StagedFiles files;
-            QVERIFY(files.stage(dir.filePath(u"made/a.json"_s), QByteArray(1000, 'a')).has_value());
+            QVERIFY(files.stage(dir.filePath(u"made/deeper/a.json"_s), QByteArray(1000, 'a')).has_value());
             const auto staged = files.stage(mountPoint + u"/report.pdf"_s, QByteArray(200000, 'p'));
             QVERIFY(!staged.has_value());
             QVERIFY2(staged.error().toString().contains(u"report.pdf"_s), qPrintable(staged.error().toString()));

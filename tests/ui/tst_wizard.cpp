@@ -1,4 +1,5 @@
 #include "UiTestSupport.h"
+#include "tests/SmallDisk.h"
 
 #include "core/CalibrationJob.h"
 #include "solver/Planning.h"
@@ -25,6 +26,7 @@
 #include <QElapsedTimer>
 #include <QDate>
 #include <QDeadlineTimer>
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
@@ -426,6 +428,67 @@ private slots:
         auto sessions = hc::storage::SessionRepository(db).list();
         QVERIFY(sessions.has_value());
         QCOMPARE(sessions->size(), 2);
+    }
+
+    /// The save is all or nothing: a PDF that cannot be written (a full disk, a read-only folder)
+    /// leaves no parameter file, no folder made for it, no temporary and no record; once the
+    /// target is writable the same press saves everything. The default paths lie in a folder
+    /// the save creates, and every path has a Browse button.
+    void saveIsAllOrNothing()
+    {
+        auto db = openDb(m_dir.filePath(u"allornothing.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        toSolved(wizard);
+        wizard.next(); // review
+        wizard.next(); // verify
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
+        auto* page = wizard.currentPage();
+        auto* params = page->findChild<QLineEdit*>(u"paramsPath"_s);
+        auto* pdf = page->findChild<QLineEdit*>(u"pdfPath"_s);
+        auto* status = page->findChild<QLabel*>(u"saveStatus"_s);
+        QVERIFY(page->findChild<QPushButton*>(u"browseParams"_s) && page->findChild<QPushButton*>(u"browsePdf"_s));
+        QCOMPARE(QFileInfo(params->text()).dir().dirName(), u"HybridCal"_s);
+        QCOMPARE(QFileInfo(pdf->text()).absolutePath(), QFileInfo(params->text()).absolutePath());
+
+        const QString mount = m_dir.filePath(u"savedisk"_s);
+        QVERIFY(QDir().mkpath(mount));
+        hc::test::SmallDisk disk(mount, 64);
+        if (!disk.mounted())
+            QSKIP(qPrintable(disk.whyNot()));
+        QVERIFY(disk.fill(u"filler"_s));
+        const QString folder = m_dir.filePath(u"made-on-save"_s);
+        const auto nothingSaved = [&](const char* what) {
+            QVERIFY2(!page->validatePage(), what);
+            QVERIFY2(status->text().contains(u"Nothing was saved"_s), qPrintable(status->text()));
+            QVERIFY2(!QFileInfo::exists(folder), "the folder made for the parameter file is gone again");
+            QCOMPARE(QDir(mount).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden), QStringList{u"filler"_s});
+            QCOMPARE(wizard.state().savedCalibrationId, qint64(0));
+            auto sessions = hc::storage::SessionRepository(db).list();
+            QVERIFY(sessions.has_value() && sessions->isEmpty());
+            auto tests = hc::storage::CircularTestRepository(db).list();
+            QVERIFY(tests.has_value() && tests->isEmpty());
+        };
+        params->setText(folder + u"/deeper/model.json"_s);
+        pdf->setText(mount + u"/report.pdf"_s);
+        nothingSaved("full disk");
+        QVERIFY(disk.makeReadOnly());
+        nothingSaved("read-only folder");
+
+        // A writable place: the same press saves the files and the records together.
+        pdf->setText(folder + u"/report.pdf"_s);
+        QTRY_VERIFY2_WITH_TIMEOUT(page->validatePage(), qPrintable(status->text()), 60000);
+        QVERIFY(wizard.state().savedCalibrationId > 0);
+        QVERIFY(hc::storage::readParameterFile(folder + u"/deeper/model.json"_s).has_value());
+        QFile report(folder + u"/report.pdf"_s);
+        QVERIFY(report.open(QIODevice::ReadOnly) && report.read(5) == "%PDF-");
+        QCOMPARE(QDir(folder).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden), (QStringList{u"deeper"_s, u"report.pdf"_s}));
+        auto sessions = hc::storage::SessionRepository(db).list();
+        QVERIFY(sessions.has_value());
+        QCOMPARE(sessions->size(), 1);
     }
 
     void saveWithoutDatabaseSaysSo()

@@ -5,6 +5,8 @@
 #include "core/ReportJson.h"
 #include "core/TraceImport.h"
 #include "solver/CircularAnalysis.h"
+#include "storage/AtomicFile.h"
+#include "storage/DateText.h"
 #include "storage/ParameterFile.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/compensation/CompensateDialog.h"
@@ -15,12 +17,13 @@
 #include <QCheckBox>
 #include <QDateTime>
 #include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
-#include <QStandardPaths>
 
 #include <utility>
 
@@ -46,10 +49,28 @@ SavePage::SavePage(CalibrationWizard& wizard, CircularReportViewer* viewer, QWid
     m_status = new QLabel(this);
     m_status->setWordWrap(true);
     m_status->setObjectName(u"saveStatus"_s);
+    auto pathRow = [this](QLineEdit* edit, QPushButton* browse) {
+        auto* row = new QHBoxLayout;
+        row->addWidget(edit, 1);
+        row->addWidget(browse);
+        return row;
+    };
+    auto* browseParams = browseButton(m_paramsPath, tr("Parameter file"), tr("Parameter files (*.json);;All files (*)"));
+    browseParams->setObjectName(u"browseParams"_s);
+    auto* browsePdf = browseButton(m_pdfPath, tr("PDF report"), tr("PDF files (*.pdf);;All files (*)"));
+    browsePdf->setObjectName(u"browsePdf"_s);
+    connect(m_writeParams, &QCheckBox::toggled, this, [this, browseParams](bool on) {
+        m_paramsPath->setEnabled(on);
+        browseParams->setEnabled(on);
+    });
+    connect(m_writePdf, &QCheckBox::toggled, this, [this, browsePdf](bool on) {
+        m_pdfPath->setEnabled(on);
+        browsePdf->setEnabled(on);
+    });
     auto* form = new QFormLayout(this);
     form->addRow(m_store);
-    form->addRow(m_writeParams, m_paramsPath);
-    form->addRow(m_writePdf, m_pdfPath);
+    form->addRow(m_writeParams, pathRow(m_paramsPath, browseParams));
+    form->addRow(m_writePdf, pathRow(m_pdfPath, browsePdf));
     form->addRow(m_status);
     // The identified model at once on a part program (issue 10), stored or not.
     m_compensate = new QPushButton(tr("&Compensate a program…"), this);
@@ -82,8 +103,8 @@ void SavePage::initializePage()
     m_saved = false;
     const auto& s = m_wizard.state();
     // Named after the profile and the time, so the previous calibration's files survive;
-    // a path the user typed is kept.
-    const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    // a path the user typed or browsed to is kept. The folder is made on save if missing.
+    const QString docs = defaultOutputFolder();
     if (!m_paramsPath->isModified())
         m_paramsPath->setText(QDir(docs).filePath(defaultOutputName(s.profile.name, u"json"_s)));
     if (!m_pdfPath->isModified())
@@ -128,21 +149,75 @@ bool SavePage::validatePage()
         return false;
     }
     const bool finishPressed = std::exchange(m_finishPressed, false);
-    QStringList done, problems;
-    if (m_store->isChecked() && !m_wizard.database())
-        problems << tr("no database is open, so the session and calibration were not stored");
-    else if (m_store->isChecked() && s.savedCalibrationId == 0) {
-        // Stored off the UI thread on the worker's own connection; the files follow.
-        startStore(finishPressed);
+    if (m_store->isChecked() && !m_wizard.database()) {
+        showProblem(tr("no database is open, so the session and calibration cannot be stored"));
         return false;
-    } else if (m_store->isChecked())
-        done << tr("already stored as session %1, calibration %2").arg(s.savedSessionId).arg(s.savedCalibrationId);
+    }
+    QStringList done;
+    auto staged = stageFiles(done);
+    if (!staged) {
+        showProblem(staged.error());
+        return false;
+    }
+    if (m_store->isChecked() && s.savedCalibrationId == 0) {
+        // Stored off the UI thread on the worker's own connection; the files go in place as the
+        // transaction's last step.
+        startStore(std::move(*staged), done, finishPressed);
+        return false;
+    }
+    if (m_store->isChecked())
+        done.prepend(tr("already stored as session %1, calibration %2").arg(s.savedSessionId).arg(s.savedCalibrationId));
     else if (!m_wizard.database())
-        done << tr("not stored in a database (none is open)");
-    return writeFiles(done, problems);
+        done.prepend(tr("not stored in a database (none is open)"));
+    if (auto placed = (*staged)->commit(); !placed) {
+        showProblem(placed.error().toString());
+        return false;
+    }
+    (*staged)->finish();
+    reportSaved(done);
+    return true;
 }
 
-void SavePage::startStore(bool finishWhenDone)
+std::expected<std::shared_ptr<storage::StagedFiles>, QString> SavePage::stageFiles(QStringList& done)
+{
+    auto& s = m_wizard.state();
+    auto files = std::make_shared<storage::StagedFiles>();
+    const auto pathOf = [](QLineEdit* edit) { return QDir::cleanPath(QDir::fromNativeSeparators(edit->text().trimmed())); };
+    const QString paramsPath = pathOf(m_paramsPath);
+    const QString pdfPath = pathOf(m_pdfPath);
+    if (m_writeParams->isChecked() && m_writePdf->isChecked() && QFileInfo(paramsPath).absoluteFilePath() == QFileInfo(pdfPath).absoluteFilePath())
+        return std::unexpected(tr("the parameter file and the PDF report are the same file"));
+    if (m_writeParams->isChecked()) {
+        if (m_paramsPath->text().trimmed().isEmpty())
+            return std::unexpected(tr("the parameter file has no name"));
+        storage::ParameterFileContent content;
+        content.values = s.summary->estimate;
+        content.uncertainty = s.summary->sigma;
+        content.metadata.insert(u"profile"_s, s.profile.name);
+        content.metadata.insert(u"created"_s, storage::isoTime(QDateTime::currentDateTimeUtc()));
+        if (auto r = files->stage(paramsPath, storage::formatParameters(content)); !r)
+            return std::unexpected(r.error().toString());
+        done << tr("parameters written to %1").arg(QDir::toNativeSeparators(paramsPath));
+    }
+    if (m_writePdf->isChecked()) {
+        if (m_pdfPath->text().trimmed().isEmpty())
+            return std::unexpected(tr("the PDF report has no name"));
+        // The report is drawn from the viewer's widgets, so it is made on the UI thread.
+        m_viewer->setMachineName(s.profile.name);
+        m_viewer->setCalibrationSummary(summaryText(s));
+        if (m_viewer->testCount() == 0)
+            return std::unexpected(tr("the PDF report needs the circular tests of the Verify page"));
+        auto pdf = m_viewer->reportPdf();
+        if (!pdf)
+            return std::unexpected(pdf.error());
+        if (auto r = files->stage(pdfPath, *pdf); !r)
+            return std::unexpected(r.error().toString());
+        done << tr("report written to %1").arg(QDir::toNativeSeparators(pdfPath));
+    }
+    return files;
+}
+
+void SavePage::startStore(std::shared_ptr<storage::StagedFiles> files, QStringList done, bool finishWhenDone)
 {
     auto& s = m_wizard.state();
     QList<core::CircularTestToStore> tests;
@@ -159,65 +234,71 @@ void SavePage::startStore(bool finishWhenDone)
         tests.append({std::move(test), after});
     }
     core::StoreCalibrationJobParams params{m_wizard.databaseLocation(), s.profile.id, s.sessionRecord(), *s.summary,
-                                           core::calibrationReportJson(*s.summary), tests};
+                                           core::calibrationReportJson(*s.summary), tests, {}};
+    // The worker puts the files in place inside the transaction (only file-system calls; the UI
+    // thread does not touch them until the job has ended).
+    params.beforeCommit = [files]() -> std::expected<void, QString> {
+        if (auto placed = files->commit(); !placed)
+            return std::unexpected(placed.error().toString());
+        return {};
+    };
     m_job = core::makeStoreCalibrationJob(std::move(params), this);
     core::StoreCalibrationJob* job = m_job;
     const int generation = s.resultsGeneration;
-    connect(job, &core::JobBase::succeeded, this, [this, job, generation, finishWhenDone]() {
+    connect(job, &core::JobBase::succeeded, this, [this, job, files, done, generation, finishWhenDone]() {
         job->deleteLater();
+        files->finish();
         auto& state = m_wizard.state();
         if (state.resultsGeneration != generation)
             return; // the results were discarded meanwhile
         // Only once committed: a rolled-back write is retried on the next press.
         state.savedSessionId = job->result()->sessionId;
         state.savedCalibrationId = job->result()->calibrationId;
-        const bool ok = writeFiles({tr("stored as session %1, calibration %2").arg(state.savedSessionId).arg(state.savedCalibrationId)}, {});
-        m_saved = ok;
-        if (ok && finishWhenDone)
+        QStringList all = done;
+        all.prepend(tr("stored as session %1, calibration %2").arg(state.savedSessionId).arg(state.savedCalibrationId));
+        reportSaved(all);
+        m_saved = true;
+        if (finishWhenDone)
             m_wizard.accept();
     });
-    connect(job, &core::JobBase::failed, this, [this, job](const QString& message) {
+    connect(job, &core::JobBase::failed, this, [this, job, files](const QString& message) {
         job->deleteLater();
-        m_status->setText(u"<span style='color:#b00020'>%1</span>"_s.arg(message.toHtmlEscaped()));
+        files->rollback(); // a commit that failed after the files went in place
+        showProblem(message);
     });
-    connect(job, &core::JobBase::canceled, job, &QObject::deleteLater);
+    connect(job, &core::JobBase::canceled, this, [job, files]() {
+        job->deleteLater();
+        files->rollback();
+    });
     m_status->setText(tr("Storing the session, the calibration and the circular tests…"));
     job->start();
 }
 
-bool SavePage::writeFiles(QStringList done, QStringList problems)
+void SavePage::showProblem(const QString& problem)
 {
-    auto& s = m_wizard.state();
-    if (m_writeParams->isChecked()) {
-        storage::ParameterFileContent content;
-        content.values = s.summary->estimate;
-        content.uncertainty = s.summary->sigma;
-        content.metadata.insert(u"profile"_s, s.profile.name);
-        content.metadata.insert(u"created"_s, QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
-        if (auto r = storage::writeParameterFile(m_paramsPath->text(), content); r)
-            done << tr("parameters written to %1").arg(QDir::toNativeSeparators(m_paramsPath->text()));
-        else
-            problems << r.error().toString();
-    }
-    if (m_writePdf->isChecked()) {
-        // The report is drawn from the viewer's widgets, so it is made on the UI thread.
-        m_viewer->setMachineName(s.profile.name);
-        m_viewer->setCalibrationSummary(summaryText(s));
-        if (m_viewer->testCount() == 0)
-            problems << tr("the PDF report needs the circular tests of the Verify page");
-        else if (auto r = m_viewer->exportPdf(m_pdfPath->text()); r)
-            done << tr("report written to %1").arg(QDir::toNativeSeparators(m_pdfPath->text()));
-        else
-            problems << r.error();
-    }
-    if (!problems.isEmpty()) {
-        m_status->setText(u"<span style='color:#b00020'>%1</span><br>%2"_s.arg(problems.join(u"; "_s).toHtmlEscaped(), done.join(u"; "_s)));
-        return false;
-    }
-    m_status->setText(done.join(u"; "_s));
+    m_status->setText(u"<span style='color:#b00020'>%1</span>"_s.arg(tr("Nothing was saved: %1").arg(problem).toHtmlEscaped()));
+}
+
+void SavePage::reportSaved(const QStringList& done)
+{
+    m_status->setText(done.join(u"; "_s).toHtmlEscaped());
+    const auto& s = m_wizard.state();
     if (s.savedCalibrationId)
         emit saved(s.savedSessionId, s.savedCalibrationId);
-    return true;
+}
+
+QPushButton* SavePage::browseButton(QLineEdit* edit, const QString& caption, const QString& filter)
+{
+    auto* button = new QPushButton(tr("Browse…"), this);
+    button->setToolTip(tr("Choose where to write the file"));
+    connect(button, &QPushButton::clicked, this, [this, edit, caption, filter]() {
+        const QString path = QFileDialog::getSaveFileName(this, caption, edit->text(), filter);
+        if (path.isEmpty())
+            return;
+        edit->setText(QDir::toNativeSeparators(path));
+        edit->setModified(true); // kept when the page is shown again
+    });
+    return button;
 }
 
 QString SavePage::summaryText(const CalibrationState& s)

@@ -7,6 +7,7 @@
 #include <QWizardPage>
 
 #include <expected>
+#include <memory>
 
 class QCheckBox;
 class QLabel;
@@ -15,6 +16,7 @@ class QPushButton;
 
 namespace hc::storage {
 class Database;
+class StagedFiles;
 }
 
 namespace hc::ui {
@@ -25,7 +27,10 @@ struct CalibrationState;
 struct CompensationSource;
 
 /// 7. Save and export: the session, its calibration and circular tests into the database (one
-/// transaction), the parameter file and the PDF report of the Verify page's viewer.
+/// transaction), the parameter file and the PDF report of the Verify page's viewer -- all or
+/// nothing: the files are staged first (storage::StagedFiles), put in place as the database
+/// transaction's last step, and taken back when the commit fails; a failure anywhere leaves no
+/// file, no folder and no record.
 class SavePage final : public QWizardPage {
     Q_OBJECT
 public:
@@ -42,11 +47,17 @@ signals:
 
 private:
     static QString summaryText(const CalibrationState& s);
-    /// Store session, calibration and tests on a worker; the state learns the ids once committed,
-    /// then the files are written.
-    void startStore(bool finishWhenDone);
-    /// The parameter file and the PDF report; true (and saved()) when everything asked is done.
-    bool writeFiles(QStringList done, QStringList problems);
+    /// The parameter file and the PDF report, written to temporaries beside their targets;
+    /// `done` learns what will be reported once they are in place.
+    std::expected<std::shared_ptr<storage::StagedFiles>, QString> stageFiles(QStringList& done);
+    /// Store session, calibration and tests on a worker; the staged files are put in place inside
+    /// the transaction; the state learns the ids once committed.
+    void startStore(std::shared_ptr<storage::StagedFiles> files, QStringList done, bool finishWhenDone);
+    void showProblem(const QString& problem);
+    /// Everything is saved: say so, and saved() when stored.
+    void reportSaved(const QStringList& done);
+    /// A Browse button for `edit`: a save-file dialog starting at its path.
+    QPushButton* browseButton(QLineEdit* edit, const QString& caption, const QString& filter);
 
     CalibrationWizard& m_wizard;
     CircularReportViewer* m_viewer;

@@ -4,8 +4,10 @@
 #include "core/TraceImport.h"
 
 #include <QDateTime>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QLocale>
+#include <QStandardPaths>
 #include <QStringList>
 
 #include <cmath>
@@ -61,6 +63,14 @@ QString explainCombination(const std::vector<solver::WeightedName>& combination)
     return WizardText::tr("The ball-bar readings cannot tell %1 apart: moving them together as %2 changes no measured length. "
                           "This combination is left at zero (minimum-norm solution); measure with another centre to determine it.")
         .arg(list, terms.join(u' '));
+}
+
+QString defaultOutputFolder()
+{
+    QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    if (docs.isEmpty())
+        docs = QDir::homePath();
+    return QDir(docs).filePath(u"HybridCal"_s);
 }
 
 QString defaultOutputName(const QString& profile, const QString& suffix)

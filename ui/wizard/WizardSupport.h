@@ -43,6 +43,9 @@ QString explainCombination(const std::vector<solver::WeightedName>& combination)
 /// A default output name that does not overwrite the previous calibration's files:
 /// hybridcal-<profile words>-<yyyyMMdd-HHmmss>.<suffix>.
 QString defaultOutputName(const QString& profile, const QString& suffix);
+/// Where the Save page writes by default: "HybridCal" in the user's documents folder (made on
+/// save when missing).
+QString defaultOutputFolder();
 
 /// A circular test simulated on the virtual prototype, as shown and stored (figures included).
 storage::CircularTestRecord virtualBallbarTest(const solver::CircleSimulation& simulation, const QString& label);
