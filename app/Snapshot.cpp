@@ -61,8 +61,9 @@ bool waitFor(const std::function<bool()>& done, int timeoutMs)
 
 } // namespace
 
-std::expected<QStringList, QString> renderSnapshots(const QString& directory)
+std::expected<QStringList, QString> renderSnapshots(const QString& directory, std::optional<QSize> size)
 {
+    const auto sized = [&size](int width, int height) { return size.value_or(QSize(width, height)); };
     QDir dir(directory);
     if (!dir.mkpath(u"."_s))
         return std::unexpected(QApplication::translate("hc::app::Snapshot", "cannot create the folder %1").arg(directory));
@@ -90,7 +91,8 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
 
     MainWindow window(temp.filePath(u"snapshot.sqlite"_s));
     window.setConfirmation([](const QString&) { return true; });
-    window.resize(1400, 860);
+    window.setWindowState(Qt::WindowNoState); // a first start opens maximised: here, the size asked for
+    window.resize(sized(1400, 860));
     window.show();
     window.showPage(MainWindow::Page::Profiles);
     // A second profile so that the list is a list.
@@ -101,7 +103,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
 
     // The editor with one refused field, to show the message next to it.
     ProfileEditor editor;
-    editor.resize(620, 900);
+    editor.resize(sized(620, 900));
     if (window.profilesModel()->rowCount() > 0)
         editor.setProfile(window.profilesModel()->record(0));
     editor.show();
@@ -113,7 +115,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
 
     // The wizard on a simulated session of the paper's prototype.
     CalibrationWizard wizard(window.profilesModel()->records(), window.database(), &window);
-    wizard.resize(1150, 800);
+    wizard.resize(sized(1150, 800));
     wizard.show();
     const char* pageNames[] = {"04-wizard-1-setup.png", "05-wizard-2-plan.png", "06-wizard-3-acquire.png", "07-wizard-4-identify.png",
                                "08-wizard-5-review.png", "09-wizard-6-verify.png", "10-wizard-7-save.png"};
@@ -168,7 +170,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
 
     // The report viewer with the wizard's before/after tests.
     CircularReportViewer viewer;
-    viewer.resize(1400, 860);
+    viewer.resize(sized(1400, 860));
     const auto& state = wizard.state();
     if (state.verification) {
         auto record = [](const solver::CircleSimulation& sim, const QString& label) {

@@ -10,6 +10,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFontMetrics>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -62,7 +63,11 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     m_importAction = toolbar->addAction(workstationIcon(IconKind::ImportTrace), tr("Import trace…"));
     m_importAction->setToolTip(tr("Load a measured circular-test trace (CSV, conventions §4)"));
-    toolbar->addSeparator();
+    // The view's settings on a row of their own: with the file actions on one row they were
+    // hidden behind » at 1024 px.
+    QToolBar* fileBar = toolbar;
+    toolbar = new QToolBar(this);
+    toolbar->setObjectName(u"viewerSettings"_s);
     m_centreToggle = new QCheckBox(tr("Remove least-squares circle"), this);
     m_centreToggle->setChecked(true);
     m_centreToggle->setToolTip(tr("Plot the deviation from each direction's least-squares circle (centre and radius), whose peak-to-valley is G, instead of the deviation from the nominal circle about the instrument centre"));
@@ -83,9 +88,9 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
                              "removed: what the machine would draw once they were fixed"));
     m_overlay->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     toolbar->addWidget(m_overlay);
-    toolbar->addSeparator();
-    m_exportPngAction = toolbar->addAction(workstationIcon(IconKind::ExportPng), tr("Export PNG…"));
-    m_exportPdfAction = toolbar->addAction(workstationIcon(IconKind::ExportPdf), tr("Export PDF report…"));
+    fileBar->addSeparator();
+    m_exportPngAction = fileBar->addAction(workstationIcon(IconKind::ExportPng), tr("Export PNG…"));
+    m_exportPdfAction = fileBar->addAction(workstationIcon(IconKind::ExportPdf), tr("Export PDF report…"));
 
     m_list = new QListWidget(this);
     m_list->setToolTip(tr("Tick the tests to overlay (any two to compare)"));
@@ -120,14 +125,23 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(new QLabel(tr("Diagnostics: plane and machine axes (1σ)"), side));
     sideLayout->addWidget(m_diagnosticsTable, 4);
 
+    // The tables never shrink below room for two tests' figures; at 1024 px beside the record
+    // list the window still fits the screen (the plot, square, needs the height more than the width).
+    {
+        const QFontMetrics fm = m_table->fontMetrics();
+        side->setMinimumWidth(std::min(360, fm.horizontalAdvance(u"Circular deviation G, CCW"_s) + 2 * fm.horizontalAdvance(u"−216.30 µm"_s) + 40));
+    }
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->addWidget(m_plot);
     splitter->addWidget(side);
-    splitter->setStretchFactor(0, 3);
-    splitter->setStretchFactor(1, 2);
+    splitter->setCollapsible(0, false);
+    splitter->setCollapsible(1, false);
+    splitter->setStretchFactor(0, 1);
+    splitter->setStretchFactor(1, 1);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(fileBar);
     layout->addWidget(toolbar);
     layout->addWidget(splitter, 1);
 
@@ -185,7 +199,7 @@ std::expected<storage::CircularTestRecord, QString> CircularReportViewer::readTr
     if (!imported)
         return std::unexpected(imported.error().toString());
     storage::CircularTestRecord record = std::move(*imported);
-    record.created = QFileInfo(path).lastModified().toUTC();
+    // record.created: the file's recorded date, else the import time (readTraceForImport).
     for (const auto& [key, value] : record.trace.notes) {
         if (key == "temperature_c") {
             bool ok = false;
@@ -335,14 +349,24 @@ std::expected<void, QString> CircularReportViewer::exportPng(const QString& path
     return {};
 }
 
-std::expected<void, QString> CircularReportViewer::exportPdf(const QString& path)
+CircularReportContent CircularReportViewer::reportContent() const
 {
     CircularReportContent content;
     content.title = tr("Circular test report");
     content.machine = m_machineName;
     content.entries = m_figures->entries();
     content.calibrationSummary = m_calibrationSummary;
-    return writeCircularReportPdf(path, *m_plot, content);
+    return content;
+}
+
+std::expected<void, QString> CircularReportViewer::exportPdf(const QString& path)
+{
+    return writeCircularReportPdf(path, *m_plot, reportContent());
+}
+
+std::expected<QByteArray, QString> CircularReportViewer::reportPdf()
+{
+    return makeCircularReportPdf(*m_plot, reportContent());
 }
 
 void CircularReportViewer::report(const std::expected<void, QString>& result, const QString& success)

@@ -455,6 +455,10 @@
         <source>The calibration has not been saved. Close the wizard and discard it?</source>
         <translation>Die Kalibrierung wurde nicht gespeichert. Assistenten schließen und die Kalibrierung verwerfen?</translation>
     </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationsPage</name>
@@ -507,7 +511,7 @@
         <translation>Programm &amp;kompensieren…</translation>
     </message>
     <message>
-        <source>Recompute a part program on the selected calibration's model</source>
+        <source>Recompute a part program on the selected calibration&apos;s model</source>
         <translation>Ein Teileprogramm auf dem Modell der gewählten Kalibrierung neu berechnen</translation>
     </message>
     <message>
@@ -669,10 +673,6 @@
         <translation>der PDF-Bericht &apos;%1&apos; kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <source>cannot write the PDF report &apos;%1&apos; (is the folder writable?)</source>
-        <translation>der PDF-Bericht &apos;%1&apos; kann nicht geschrieben werden (ist der Ordner beschreibbar?)</translation>
-    </message>
-    <message>
         <source>Machine: %1 · generated %2 · ISO 230-4 circular test</source>
         <translation>Maschine: %1 · erstellt %2 · Kreisformtest nach ISO 230-4</translation>
     </message>
@@ -689,20 +689,24 @@
         <translation>Zusammenfassung der Kalibrierung</translation>
     </message>
     <message>
-        <source>the PDF report &apos;%1&apos; could not be completed</source>
-        <translation>der PDF-Bericht &apos;%1&apos; konnte nicht fertiggestellt werden</translation>
-    </message>
-    <message>
         <source>cannot make the PDF report: %1</source>
         <translation>Der PDF-Bericht kann nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <source>the PDF report &apos;%1&apos; could not be made (it came out empty)</source>
-        <translation>der PDF-Bericht „%1“ konnte nicht erstellt werden (er ist leer)</translation>
-    </message>
-    <message>
         <source>Diagnostics (1σ)</source>
         <translation>Diagnose (1σ)</translation>
+    </message>
+    <message>
+        <source>cannot make the PDF report: the PDF writer did not start</source>
+        <translation>der PDF-Bericht kann nicht erstellt werden: der PDF-Schreiber startete nicht</translation>
+    </message>
+    <message>
+        <source>the PDF report could not be completed</source>
+        <translation>der PDF-Bericht konnte nicht fertiggestellt werden</translation>
+    </message>
+    <message>
+        <source>the PDF report could not be made (it came out empty)</source>
+        <translation>der PDF-Bericht konnte nicht erstellt werden (er war leer)</translation>
     </message>
 </context>
 <context>
@@ -1780,6 +1784,22 @@
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
         <translation>%1 Posen, alle innerhalb der Hübe und der Handgelenkgrenze (erreichbar). Rang in Stufe 1: %2 von %7. Beobachtbarkeit: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (größer ist besser).</translation>
     </message>
+    <message>
+        <source>Computing the optimal plan…</source>
+        <translation>Der optimale Plan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Predicting the accuracy after calibration…</source>
+        <translation>Die Genauigkeit nach der Kalibrierung wird vorhergesagt…</translation>
+    </message>
+    <message>
+        <source>Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): G median %2 µm, 95 % of machines within %3 µm.</source>
+        <translation>Vorhergesagt nach einer Kalibrierung mit diesem Plan (Standard-Kreisformtest, Kugelstab ±%1 µm): G im Median %2 µm, 95 % der Maschinen innerhalb %3 µm.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No prediction: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Keine Prognose: %1&lt;/span&gt;</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::PolarDeviationPlot</name>
@@ -2039,6 +2059,86 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <source>Bar lengths must be positive numbers in mm separated by semicolons.</source>
         <translation>Stablängen müssen positive Zahlen in mm sein, durch Semikolons getrennt.</translation>
     </message>
+    <message>
+        <source>Give five axis letters, for d1 d2 d3 θ4 θ5 (e.g. UVWAB).</source>
+        <translation>Geben Sie fünf Achsbuchstaben an, für d1 d2 d3 θ4 θ5 (z. B. UVWAB).</translation>
+    </message>
+    <message>
+        <source>The axis letters must be five different capital letters other than G M F P N S T O.</source>
+        <translation>Die Achsbuchstaben müssen fünf verschiedene Großbuchstaben außer G M F P N S T O sein.</translation>
+    </message>
+    <message>
+        <source>The capture code must be the instrument&apos;s M code, e.g. M100 (not M00, M01, M02 or M30).</source>
+        <translation>Der Erfassungscode muss der M-Code des Messgeräts sein, z. B. M100 (nicht M00, M01, M02 oder M30).</translation>
+    </message>
+    <message>
+        <source>The dwell must be between 0 and 3600 s.</source>
+        <translation>Die Verweilzeit muss zwischen 0 und 3600 s liegen.</translation>
+    </message>
+    <message>
+        <source>The feed must be between 0 and 100000 mm/min.</source>
+        <translation>Der Vorschub muss zwischen 0 und 100000 mm/min liegen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Measurement programs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Messprogramme&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Axis letters:</source>
+        <translation>&amp;Achsbuchstaben:</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s addresses of d1 d2 d3 θ4 θ5, e.g. UVWAB</source>
+        <translation>Die Adressen von d1 d2 d3 θ4 θ5 in der Steuerung, z. B. UVWAB</translation>
+    </message>
+    <message>
+        <source>&amp;Capture code:</source>
+        <translation>&amp;Erfassungscode:</translation>
+    </message>
+    <message>
+        <source>The M code that makes the ball-bar record a pose, e.g. M100</source>
+        <translation>Der M-Code, mit dem der Kugelstab eine Pose aufzeichnet, z. B. M100</translation>
+    </message>
+    <message>
+        <source>Dwell at each pose:</source>
+        <translation>Verweilzeit je Pose:</translation>
+    </message>
+    <message>
+        <source>G04 at each pose before the capture</source>
+        <translation>G04 in jeder Pose vor der Erfassung</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Transit feed:</source>
+        <translation>Vorschub zwischen Posen:</translation>
+    </message>
+    <message>
+        <source>Tool-tip feed between poses, with the ball-bar attached</source>
+        <translation>Vorschub der Werkzeugspitze zwischen den Posen, mit angesetztem Kugelstab</translation>
+    </message>
+    <message>
+        <source> mm/min</source>
+        <translation> mm/min</translation>
+    </message>
+    <message>
+        <source>&amp;Revert</source>
+        <translation>&amp;Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>Ab&amp;brechen</translation>
+    </message>
+    <message>
+        <source>Drop the new profile; nothing is stored</source>
+        <translation>Das neue Profil verwerfen; nichts wird gespeichert</translation>
+    </message>
+    <message>
+        <source>Undo the edits: show the profile as it is stored</source>
+        <translation>Die Änderungen verwerfen: das Profil so zeigen, wie es gespeichert ist</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ProfilesPage</name>
@@ -2107,22 +2207,8 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <translation>Dupliziert als „%1“</translation>
     </message>
     <message>
-        <source>%1
-Delete the profile together with its sessions, calibrations and circular tests?</source>
-        <translation>%1
-Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformtests löschen?</translation>
-    </message>
-    <message>
-        <source>Kept the profile: %1</source>
-        <translation>Maschinenprofil beibehalten: %1</translation>
-    </message>
-    <message>
         <source>Profile deleted</source>
         <translation>Maschinenprofil gelöscht</translation>
-    </message>
-    <message>
-        <source>The machine profile “%1” has unsaved changes. Discard them?</source>
-        <translation>Das Maschinenprofil „%1“ hat ungespeicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;No machine profile yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A profile holds the machine&apos;s nominal geometry, its ball-bar and tolerances. Press &lt;b&gt;New&lt;/b&gt; in the editor on the right to create one, or open another database (File → Open database…).&lt;/p&gt;</source>
@@ -2131,6 +2217,59 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>&lt;b&gt;First steps:&lt;/b&gt; check the machine profile on the right (geometry, ball-bar, measurement programs) and save it; then start Calibration → Guided calibration… to plan the poses, measure or import a session and identify the machine. F1 opens the manual.</source>
         <translation>&lt;b&gt;Erste Schritte:&lt;/b&gt; prüfen Sie das Maschinenprofil rechts (Geometrie, Kugelstab, Messprogramme) und speichern Sie es; starten Sie dann Kalibrierung → Geführte Kalibrierung…, um die Posen zu planen, eine Sitzung zu messen oder zu importieren und die Maschine zu identifizieren. F1 öffnet das Handbuch.</translation>
+    </message>
+    <message>
+        <source>The machine profile was kept.</source>
+        <translation>Das Maschinenprofil wurde behalten.</translation>
+    </message>
+    <message>
+        <source>1 session</source>
+        <translation>1 Sitzung</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sessions</source>
+        <translation>
+            <numerusform>%n Sitzung</numerusform>
+            <numerusform>%n Sitzungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>1 calibration</source>
+        <translation>1 Kalibrierung</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n calibrations</source>
+        <translation>
+            <numerusform>%n Kalibrierung</numerusform>
+            <numerusform>%n Kalibrierungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>1 circular test</source>
+        <translation>1 Kreisformtest</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n circular tests</source>
+        <translation>
+            <numerusform>%n Kreisformtest</numerusform>
+            <numerusform>%n Kreisformtests</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Delete the machine profile “%1” and everything measured with it: %2, %3 and %4? This cannot be undone.</source>
+        <translation>Das Maschinenprofil „%1“ und alles damit Gemessene löschen: %2, %3 und %4? Das kann nicht rückgängig gemacht werden.</translation>
+    </message>
+    <message>
+        <source>Kept the machine profile “%1”.</source>
+        <translation>Das Maschinenprofil „%1“ wurde behalten.</translation>
+    </message>
+    <message>
+        <source>The machine profile “%1” has changes that are not saved. Save them?</source>
+        <translation>Das Maschinenprofil „%1“ hat Änderungen, die nicht gespeichert sind. Speichern?</translation>
+    </message>
+    <message>
+        <source>The profile cannot be saved as it is: correct the fields marked in red, or discard the changes.</source>
+        <translation>Das Profil kann so nicht gespeichert werden: korrigieren Sie die rot markierten Felder oder verwerfen Sie die Änderungen.</translation>
     </message>
 </context>
 <context>
@@ -2300,10 +2439,6 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>Nichts zu speichern: Die Identifikation ist nicht abgeschlossen.</translation>
     </message>
     <message>
-        <source>no database is open, so the session and calibration were not stored</source>
-        <translation>es ist keine Datenbank geöffnet, daher wurden Sitzung und Kalibrierung nicht gespeichert</translation>
-    </message>
-    <message>
         <source>already stored as session %1, calibration %2</source>
         <translation>bereits gespeichert als Sitzung %1, Kalibrierung %2</translation>
     </message>
@@ -2358,6 +2493,50 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>calibration (not stored)</source>
         <translation>Kalibrierung (nicht gespeichert)</translation>
+    </message>
+    <message>
+        <source>Parameter file</source>
+        <translation>Parameterdatei</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.json);;All files (*)</source>
+        <translation>Parameterdateien (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>PDF report</source>
+        <translation>PDF-Bericht</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf);;All files (*)</source>
+        <translation>PDF-Dateien (*.pdf);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>no database is open, so the session and calibration cannot be stored</source>
+        <translation>keine Datenbank ist geöffnet, daher können Sitzung und Kalibrierung nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>the parameter file and the PDF report are the same file</source>
+        <translation>Parameterdatei und PDF-Bericht sind dieselbe Datei</translation>
+    </message>
+    <message>
+        <source>the parameter file has no name</source>
+        <translation>die Parameterdatei hat keinen Namen</translation>
+    </message>
+    <message>
+        <source>the PDF report has no name</source>
+        <translation>der PDF-Bericht hat keinen Namen</translation>
+    </message>
+    <message>
+        <source>Nothing was saved: %1</source>
+        <translation>Nichts wurde gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Choose where to write the file</source>
+        <translation>Wählen Sie, wohin die Datei geschrieben wird</translation>
     </message>
 </context>
 <context>
