@@ -125,11 +125,11 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(new QLabel(tr("Diagnostics: plane and machine axes (1σ)"), side));
     sideLayout->addWidget(m_diagnosticsTable, 4);
 
-    // The tables never shrink below room for two tests' figures; at 1024 px beside the record
-    // list the window still fits the screen (the plot, square, needs the height more than the width).
+    // The tables never collapse to nothing beside the plot, and the window stays narrower than a
+    // 1024 px screen (the plot, square, needs the height more than the width).
     {
         const QFontMetrics fm = m_table->fontMetrics();
-        side->setMinimumWidth(std::min(360, fm.horizontalAdvance(u"Circular deviation G, CCW"_s) + 2 * fm.horizontalAdvance(u"−216.30 µm"_s) + 40));
+        side->setMinimumWidth(std::min(240, fm.horizontalAdvance(u"Circular deviation G, CCW"_s) + fm.horizontalAdvance(u"−216.30 µm"_s) + 30));
     }
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->addWidget(m_plot);
