@@ -563,6 +563,10 @@
             <source>The calibration has not been saved. Close the wizard and discard it?</source>
             <translation>Die Kalibrierung wurde nicht gespeichert. Assistenten schließen und die Kalibrierung verwerfen?</translation>
         </message>
+        <message>
+            <source>&amp;Help</source>
+            <translation>&amp;Hilfe</translation>
+        </message>
     </context>
     <context>
         <name>hc::ui::CalibrationsPage</name>
@@ -887,6 +891,18 @@
         <message>
             <source>Tolerances</source>
             <translation>Toleranzen</translation>
+        </message>
+        <message>
+            <source>cannot make the PDF report: the PDF writer did not start</source>
+            <translation>der PDF-Bericht kann nicht erstellt werden: der PDF-Schreiber startete nicht</translation>
+        </message>
+        <message>
+            <source>the PDF report could not be completed</source>
+            <translation>der PDF-Bericht konnte nicht fertiggestellt werden</translation>
+        </message>
+        <message>
+            <source>the PDF report could not be made (it came out empty)</source>
+            <translation>der PDF-Bericht konnte nicht erstellt werden (er war leer)</translation>
         </message>
     </context>
     <context>
@@ -2576,6 +2592,22 @@ fetter Kreis: Ausgleichskreis jeder Richtung
             <source>A limit is one positive number, e.g. %1; leave it empty for no limit.</source>
             <translation>Eine Grenze ist eine positive Zahl, z. B. %1; leer lassen für keine Grenze.</translation>
         </message>
+        <message>
+            <source>&amp;Revert</source>
+            <translation>&amp;Zurücksetzen</translation>
+        </message>
+        <message>
+            <source>&amp;Cancel</source>
+            <translation>Ab&amp;brechen</translation>
+        </message>
+        <message>
+            <source>Drop the new profile; nothing is stored</source>
+            <translation>Das neue Profil verwerfen; nichts wird gespeichert</translation>
+        </message>
+        <message>
+            <source>Undo the edits: show the profile as it is stored</source>
+            <translation>Die Änderungen verwerfen: das Profil so zeigen, wie es gespeichert ist</translation>
+        </message>
     </context>
     <context>
         <name>hc::ui::ProfilesPage</name>
@@ -2668,6 +2700,59 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <message>
             <source>&lt;b&gt;First steps:&lt;/b&gt; check the machine profile on the right (geometry, ball-bar, measurement programs) and save it; then start Calibration → Guided calibration… to plan the poses, measure or import a session and identify the machine. F1 opens the manual.</source>
             <translation>&lt;b&gt;Erste Schritte:&lt;/b&gt; prüfen Sie das Maschinenprofil rechts (Geometrie, Kugelstab, Messprogramme) und speichern Sie es; starten Sie dann Kalibrierung → Geführte Kalibrierung…, um die Posen zu planen, eine Sitzung zu messen oder zu importieren und die Maschine zu identifizieren. F1 öffnet das Handbuch.</translation>
+        </message>
+        <message>
+            <source>The machine profile was kept.</source>
+            <translation>Das Maschinenprofil wurde behalten.</translation>
+        </message>
+        <message>
+            <source>1 session</source>
+            <translation>1 Sitzung</translation>
+        </message>
+        <message numerus="yes">
+            <source>%n sessions</source>
+            <translation>
+                <numerusform>%n Sitzung</numerusform>
+                <numerusform>%n Sitzungen</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>1 calibration</source>
+            <translation>1 Kalibrierung</translation>
+        </message>
+        <message numerus="yes">
+            <source>%n calibrations</source>
+            <translation>
+                <numerusform>%n Kalibrierung</numerusform>
+                <numerusform>%n Kalibrierungen</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>1 circular test</source>
+            <translation>1 Kreisformtest</translation>
+        </message>
+        <message numerus="yes">
+            <source>%n circular tests</source>
+            <translation>
+                <numerusform>%n Kreisformtest</numerusform>
+                <numerusform>%n Kreisformtests</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Delete the machine profile “%1” and everything measured with it: %2, %3 and %4? This cannot be undone.</source>
+            <translation>Das Maschinenprofil „%1“ und alles damit Gemessene löschen: %2, %3 und %4? Das kann nicht rückgängig gemacht werden.</translation>
+        </message>
+        <message>
+            <source>Kept the machine profile “%1”.</source>
+            <translation>Das Maschinenprofil „%1“ wurde behalten.</translation>
+        </message>
+        <message>
+            <source>The machine profile “%1” has changes that are not saved. Save them?</source>
+            <translation>Das Maschinenprofil „%1“ hat Änderungen, die nicht gespeichert sind. Speichern?</translation>
+        </message>
+        <message>
+            <source>The profile cannot be saved as it is: correct the fields marked in red, or discard the changes.</source>
+            <translation>Das Profil kann so nicht gespeichert werden: korrigieren Sie die rot markierten Felder oder verwerfen Sie die Änderungen.</translation>
         </message>
     </context>
     <context>
@@ -3197,6 +3282,50 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <message>
             <source>%1 °C</source>
             <translation>%1 °C</translation>
+        </message>
+        <message>
+            <source>Parameter file</source>
+            <translation>Parameterdatei</translation>
+        </message>
+        <message>
+            <source>Parameter files (*.json);;All files (*)</source>
+            <translation>Parameterdateien (*.json);;Alle Dateien (*)</translation>
+        </message>
+        <message>
+            <source>PDF report</source>
+            <translation>PDF-Bericht</translation>
+        </message>
+        <message>
+            <source>PDF files (*.pdf);;All files (*)</source>
+            <translation>PDF-Dateien (*.pdf);;Alle Dateien (*)</translation>
+        </message>
+        <message>
+            <source>no database is open, so the session and calibration cannot be stored</source>
+            <translation>keine Datenbank ist geöffnet, daher können Sitzung und Kalibrierung nicht gespeichert werden</translation>
+        </message>
+        <message>
+            <source>the parameter file and the PDF report are the same file</source>
+            <translation>Parameterdatei und PDF-Bericht sind dieselbe Datei</translation>
+        </message>
+        <message>
+            <source>the parameter file has no name</source>
+            <translation>die Parameterdatei hat keinen Namen</translation>
+        </message>
+        <message>
+            <source>the PDF report has no name</source>
+            <translation>der PDF-Bericht hat keinen Namen</translation>
+        </message>
+        <message>
+            <source>Nothing was saved: %1</source>
+            <translation>Nichts wurde gespeichert: %1</translation>
+        </message>
+        <message>
+            <source>Browse…</source>
+            <translation>Durchsuchen…</translation>
+        </message>
+        <message>
+            <source>Choose where to write the file</source>
+            <translation>Wählen Sie, wohin die Datei geschrieben wird</translation>
         </message>
     </context>
     <context>
