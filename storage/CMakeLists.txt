@@ -19,6 +19,7 @@ add_library(hybridcal_storage STATIC
   SqlValues.cpp SqlValues.h
   ProfileRepository.cpp ProfileRepository.h
   SessionRepository.cpp SessionRepository.h
+  CalibrationLifecycle.cpp CalibrationLifecycle.h
   CalibrationRepository.cpp CalibrationRepository.h
   CircularTestRepository.cpp CircularTestRepository.h
   Importers.cpp Importers.h

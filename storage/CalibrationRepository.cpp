@@ -12,7 +12,7 @@ namespace hc::storage {
 namespace {
 
 const QString kSelect = u"SELECT id, session_id, created, software_version, estimate, sigma, stage1_rank, stage2_rank, "
-                        "stage1_rms_um, stage2_rms_um, report_json FROM calibrations "_s;
+                        "stage1_rms_um, stage2_rms_um, report_json, state, state_reason, state_changed FROM calibrations "_s;
 
 StorageError damaged(qint64 id, const QString& what)
 {
@@ -42,6 +42,13 @@ std::expected<CalibrationRecord, StorageError> recordFrom(const QSqlQuery& q)
     r.stage1ResidualRmsUm = q.value(8).toDouble();
     r.stage2ResidualRmsUm = q.value(9).toDouble();
     r.reportJson = q.value(10).toString().toUtf8();
+    const auto state = stateFromName(q.value(11).toString());
+    if (!state || *state == CalibrationState::Measured)
+        return std::unexpected(damaged(r.id, u"its state '%1' is not one a calibration can be in"_s.arg(q.value(11).toString())));
+    r.state = *state;
+    r.stateReason = q.value(12).toString();
+    if (!q.value(13).isNull())
+        r.stateChanged = sql::timestamp(q.value(13));
     if (!std::isfinite(r.stage1ResidualRmsUm) || !std::isfinite(r.stage2ResidualRmsUm))
         return std::unexpected(damaged(r.id, u"a residual RMS is not a finite number"_s));
     return r;
@@ -124,6 +131,31 @@ std::expected<std::optional<CalibrationRecord>, StorageError> CalibrationReposit
     if (!r)
         return std::unexpected(r.error());
     return std::optional<CalibrationRecord>(std::move(*r));
+}
+
+std::expected<CalibrationState, StorageError> CalibrationRepository::apply(qint64 id, CalibrationEvent event, const QString& reason)
+{
+    return m_db.write([&]() -> std::expected<CalibrationState, StorageError> {
+        auto q = m_db.run(u"SELECT state FROM calibrations WHERE id = ?"_s, {id});
+        if (!q)
+            return std::unexpected(q.error());
+        if (!q->next())
+            return std::unexpected(StorageError{StorageError::Code::NotFound, u"there is no calibration with id %1"_s.arg(id), std::nullopt});
+        const auto from = stateFromName(q->value(0).toString());
+        q->finish();
+        if (!from)
+            return std::unexpected(damaged(id, u"its state is unreadable"_s));
+        const auto to = transition(id, *from, event, reason);
+        if (!to)
+            return std::unexpected(StorageError{StorageError::Code::InvalidInput, to.error(), std::nullopt});
+        if (*to == *from)
+            return *to;
+        auto updated = m_db.run(u"UPDATE calibrations SET state = ?, state_reason = ?, state_changed = ? WHERE id = ?"_s,
+                                {stateName(*to), sql::text(*to == CalibrationState::Rejected ? reason.trimmed() : QString()), sql::now(), id});
+        if (!updated)
+            return std::unexpected(updated.error());
+        return *to;
+    });
 }
 
 std::expected<CalibrationRecord, StorageError> CalibrationRepository::get(qint64 id)

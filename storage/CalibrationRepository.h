@@ -29,6 +29,10 @@ public:
     /// The newest result of a session, if any.
     std::expected<std::optional<CalibrationRecord>, StorageError> latest(qint64 sessionId);
     std::expected<CalibrationRecord, StorageError> get(qint64 id);
+    /// Apply `event` to calibration `id` (storage/CalibrationLifecycle.h) and give its new state.
+    /// An illegal transition is refused with Code::InvalidInput and changes nothing. Joins the
+    /// caller's write transaction when there is one.
+    std::expected<CalibrationState, StorageError> apply(qint64 id, CalibrationEvent event, const QString& reason = {});
 
 private:
     /// `clause` is fixed text of this class (never user input); values are bound.

@@ -1,5 +1,6 @@
 #include "storage/CircularTestRepository.h"
 
+#include "storage/CalibrationRepository.h"
 #include "storage/Database.h"
 #include "storage/SqlValues.h"
 #include "storage/TraceFile.h"
@@ -86,6 +87,29 @@ std::expected<void, StorageError> validate(const CircularTestRecord& t)
     return {};
 }
 
+/// A test of profile `profileId` may verify calibration `calibrationId`: it exists and belongs
+/// to a session of the same machine.
+std::expected<void, StorageError> checkCalibration(Database& db, qint64 calibrationId, qint64 profileId)
+{
+    // A test verifies a calibration of its own machine only.
+    auto cal = db.run(u"SELECT s.profile_id FROM calibrations c JOIN sessions s ON s.id = c.session_id WHERE c.id = ?"_s, {calibrationId});
+    if (!cal)
+        return std::unexpected(cal.error());
+    if (!cal->next())
+        return std::unexpected(StorageError{StorageError::Code::NotFound,
+                                            u"there is no calibration with id %1 for the test to verify"_s.arg(calibrationId), std::nullopt});
+    const qint64 calibrationProfile = cal->value(0).toLongLong();
+    cal->finish();
+    if (calibrationProfile != profileId)
+        return std::unexpected(StorageError{StorageError::Code::InvalidInput,
+                                            u"calibration %1 belongs to another machine profile (id %2), not to the test's profile (id %3)"_s.arg(
+                                                calibrationId)
+                                                .arg(calibrationProfile)
+                                                .arg(profileId),
+                                            std::nullopt});
+    return {};
+}
+
 } // namespace
 
 std::expected<qint64, StorageError> CircularTestRepository::add(const CircularTestRecord& t)
@@ -93,7 +117,6 @@ std::expected<qint64, StorageError> CircularTestRepository::add(const CircularTe
     if (auto valid = validate(t); !valid)
         return std::unexpected(valid.error());
     const QByteArray blob = sql::samples(t.trace.samples);
-    const CircularFigures& f = t.figures;
     return m_db.write([&]() -> std::expected<qint64, StorageError> {
         auto profile = m_db.run(u"SELECT id FROM profiles WHERE id = ?"_s, {t.profileId});
         if (!profile)
@@ -102,26 +125,23 @@ std::expected<qint64, StorageError> CircularTestRepository::add(const CircularTe
             return std::unexpected(StorageError{StorageError::Code::NotFound,
                                                 u"there is no machine profile with id %1"_s.arg(t.profileId), std::nullopt});
         profile->finish();
-        if (t.calibrationId) {
-            // A test verifies a calibration of its own machine only.
-            auto cal = m_db.run(u"SELECT s.profile_id FROM calibrations c JOIN sessions s ON s.id = c.session_id WHERE c.id = ?"_s,
-                                {*t.calibrationId});
-            if (!cal)
-                return std::unexpected(cal.error());
-            if (!cal->next())
-                return std::unexpected(StorageError{StorageError::Code::NotFound,
-                                                    u"there is no calibration with id %1 for the test to verify"_s.arg(*t.calibrationId), std::nullopt});
-            const qint64 calibrationProfile = cal->value(0).toLongLong();
-            cal->finish();
-            if (calibrationProfile != t.profileId)
-                return std::unexpected(StorageError{StorageError::Code::InvalidInput,
-                                                    u"calibration %1 belongs to another machine profile (id %2), not to the test's profile (id %3)"_s.arg(
-                                                        *t.calibrationId)
-                                                        .arg(calibrationProfile)
-                                                        .arg(t.profileId),
-                                                    std::nullopt});
-        }
-        return m_db.insert(
+        if (t.calibrationId)
+            if (auto checked = checkCalibration(m_db, *t.calibrationId, t.profileId); !checked)
+                return std::unexpected(checked.error());
+        auto id = insertTest(t, blob);
+        if (!id)
+            return id;
+        if (t.calibrationId)
+            if (auto verified = CalibrationRepository(m_db).apply(*t.calibrationId, CalibrationEvent::AfterTestLinked); !verified)
+                return std::unexpected(verified.error());
+        return id;
+    });
+}
+
+std::expected<qint64, StorageError> CircularTestRepository::insertTest(const CircularTestRecord& t, const QByteArray& blob)
+{
+    const CircularFigures& f = t.figures;
+    return m_db.insert(
             u"INSERT INTO circular_tests (profile_id, calibration_id, label, created, mode, temperature_c, instrument, "
             "centre_x_mm, centre_y_mm, centre_z_mm, radius_mm, plane, feed_mm_per_min, notes, source_file, source_sha256, "
             "sample_count, samples, g_um, g_bidirectional_um, minimum_zone_g_um, f_max_um, f_min_um, centre_offset_x_um, "
@@ -133,7 +153,6 @@ std::expected<qint64, StorageError> CircularTestRepository::add(const CircularTe
              sql::text(sql::notes(t.trace.notes)), sql::text(t.sourceFileName), sql::text(t.sha256),
              static_cast<int>(t.trace.samples.size()), blob, f.G_um, f.G_bidirectional_um, f.minimumZoneG_um, f.F_max_um,
              f.F_min_um, f.centreOffsetXUm, f.centreOffsetYUm, f.hysteresis_um, t.calibrationId ? u"after"_s : u"before"_s});
-    });
 }
 
 std::expected<QList<CircularTestRecord>, StorageError> CircularTestRepository::list(std::optional<qint64> profileId)
@@ -162,6 +181,42 @@ std::expected<CircularTestRecord, StorageError> CircularTestRepository::get(qint
                                             u"the samples of circular test %1 are damaged in the database"_s.arg(id), std::nullopt});
     r.trace.samples = std::move(*samples);
     return r;
+}
+
+std::expected<void, StorageError> CircularTestRepository::linkToCalibration(qint64 testId, qint64 calibrationId)
+{
+    return m_db.write([&]() -> std::expected<void, StorageError> {
+        auto test = m_db.run(u"SELECT profile_id, calibration_id FROM circular_tests WHERE id = ?"_s, {testId});
+        if (!test)
+            return std::unexpected(test.error());
+        if (!test->next())
+            return std::unexpected(StorageError{StorageError::Code::NotFound, u"there is no circular test with id %1"_s.arg(testId), std::nullopt});
+        const qint64 profileId = test->value(0).toLongLong();
+        const auto linked = sql::optionalId(test->value(1));
+        test->finish();
+        if (linked && *linked != calibrationId)
+            return std::unexpected(StorageError{StorageError::Code::Conflict,
+                                                u"circular test %1 already verifies calibration %2"_s.arg(testId).arg(*linked), std::nullopt});
+        if (auto checked = checkCalibration(m_db, calibrationId, profileId); !checked)
+            return checked;
+        if (auto updated = m_db.run(u"UPDATE circular_tests SET calibration_id = ?, role = 'after' WHERE id = ?"_s, {calibrationId, testId});
+            !updated)
+            return std::unexpected(updated.error());
+        if (auto verified = CalibrationRepository(m_db).apply(calibrationId, CalibrationEvent::AfterTestLinked); !verified)
+            return std::unexpected(verified.error());
+        return {};
+    });
+}
+
+std::expected<QList<qint64>, StorageError> CircularTestRepository::findBySha256(const QString& sha256)
+{
+    auto q = m_db.run(u"SELECT id FROM circular_tests WHERE source_sha256 = ? AND source_sha256 <> '' ORDER BY id"_s, {sql::text(sha256)});
+    if (!q)
+        return std::unexpected(q.error());
+    QList<qint64> ids;
+    while (q->next())
+        ids.append(q->value(0).toLongLong());
+    return ids;
 }
 
 std::expected<std::optional<CircularTestRecord>, StorageError> CircularTestRepository::first(const QString& where,

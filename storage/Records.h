@@ -9,6 +9,7 @@
 #include "model/AxisProgram.h"
 #include "model/Measurement.h"
 #include "model/Tolerances.h"
+#include "storage/CalibrationLifecycle.h"
 
 #include <QByteArray>
 #include <QDateTime>
@@ -121,6 +122,11 @@ struct CalibrationRecord {
     double stage1ResidualRmsUm = 0;
     double stage2ResidualRmsUm = 0;
     QByteArray reportJson;
+    /// Where the calibration stands (schema 9). add() stores every new calibration as
+    /// Identified; CalibrationRepository::apply() and the after-tests move it on.
+    CalibrationState state = CalibrationState::Identified;
+    QString stateReason;           ///< why it was rejected; empty otherwise
+    QDateTime stateChanged;        ///< UTC; when the state last changed (invalid: never since it was stored)
 };
 
 /// ISO 230-4 figures stored with a test (µm).

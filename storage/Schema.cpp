@@ -206,6 +206,30 @@ std::expected<void, StorageError> migrateTo7(Database& db)
     });
 }
 
+std::expected<void, StorageError> migrateTo8(Database&)
+{
+    // version 8: profile tolerances, from the tolerances branch
+    return {};
+}
+
+std::expected<void, StorageError> migrateTo9(Database& db)
+{
+    // The state of a calibration (issue 12): identified → compensation exported → verified, or
+    // rejected with a reason. An older calibration was identified; one with an "after" test
+    // linked to it has been verified. Whether its compensation was exported nobody recorded, so
+    // none is said to be. Imports are looked up by their file's SHA-256.
+    return runAll(db, {
+        u"ALTER TABLE calibrations ADD COLUMN state TEXT NOT NULL DEFAULT 'identified' "
+        "CHECK (state IN ('identified', 'compensation-exported', 'verified', 'rejected'))"_s,
+        u"ALTER TABLE calibrations ADD COLUMN state_reason TEXT NOT NULL DEFAULT ''"_s,
+        u"ALTER TABLE calibrations ADD COLUMN state_changed TEXT"_s,
+        u"UPDATE calibrations SET state = 'verified' WHERE id IN "
+        "(SELECT calibration_id FROM circular_tests WHERE calibration_id IS NOT NULL)"_s,
+        u"CREATE INDEX sessions_source_sha256 ON sessions(source_sha256)"_s,
+        u"CREATE INDEX circular_tests_source_sha256 ON circular_tests(source_sha256)"_s,
+    });
+}
+
 } // namespace
 
 std::expected<void, StorageError> applyMigration(Database& db, int version)
@@ -218,6 +242,8 @@ std::expected<void, StorageError> applyMigration(Database& db, int version)
     case 5: return migrateTo5(db);
     case 6: return migrateTo6(db);
     case 7: return migrateTo7(db);
+    case 8: return migrateTo8(db);
+    case 9: return migrateTo9(db);
     default:
         return std::unexpected(StorageError{StorageError::Code::Sql, u"no migration to schema version %1"_s.arg(version)});
     }

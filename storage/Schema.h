@@ -21,7 +21,9 @@ inline constexpr const char16_t* kPaperPrototypeName = u"Paper prototype (Table 
 /// sessions.notes_text column; 6 adds the measurement-program fields of a profile (axis letters,
 /// capture code, dwell, feed) with the spec's defaults; 7 adds the optional ball-bar standard
 /// deviation and sample count of each measurement and the clock offset of a session assembled
-/// from recordings.
+/// from recordings; 8 is the profile tolerances (another branch; empty here); 9 adds the state of
+/// each calibration (identified, compensation-exported, verified, rejected; with its reason and
+/// when it changed) and indexes the imports' SHA-256.
 std::expected<void, StorageError> applyMigration(Database& db, int version);
 
 } // namespace hc::storage

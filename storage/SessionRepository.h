@@ -24,6 +24,8 @@ public:
     std::expected<QList<SessionSummary>, StorageError> list(std::optional<qint64> profileId = std::nullopt);
     /// One session with its rows and notes.
     std::expected<SessionRecord, StorageError> get(qint64 id);
+    /// The ids of the stored sessions imported from a file with this SHA-256 (hex), oldest first.
+    std::expected<QList<qint64>, StorageError> findBySha256(const QString& sha256);
     /// Exclude (or re-include) one measurement from identification, with a reason.
     std::expected<void, StorageError> setExcluded(qint64 sessionId, int index, bool excluded, const QString& reason);
     /// Delete a session with its rows and calibrations.

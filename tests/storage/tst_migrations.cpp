@@ -195,6 +195,8 @@ private slots:
     void stepwise();
     void eachStepIsOneTransaction_data() { test::addBackendRows(); }
     void eachStepIsOneTransaction();
+    void v7CalibrationsGetTheirState_data() { test::addBackendRows(); }
+    void v7CalibrationsGetTheirState();
 };
 
 void TestMigrations::initTestCase()
@@ -282,6 +284,16 @@ void TestMigrations::upgradesShippedV1Fixture()
             QVERIFY(empty->value(2).toInt() > 0);
             empty->finish();
         }
+        if (target >= 9) {
+            // Version 9 gave every calibration a state: the fixture's has no "after" test, so it
+            // was identified and nothing more.
+            auto state = db->run(u"SELECT state, state_reason, state_changed FROM calibrations"_s);
+            QVERIFY(state && state->next());
+            QCOMPARE(state->value(0).toString(), u"identified"_s);
+            QCOMPARE(state->value(1).toString(), u""_s);
+            QVERIFY(state->value(2).isNull());
+            state->finish();
+        }
         if (target >= 3) {
             auto moved = db->run(u"SELECT count(*) FROM session_notes"_s);
             QVERIFY(moved && moved->next());
@@ -324,6 +336,55 @@ void TestMigrations::stepwise()
     QCOMPARE(pair->after->label, u"after"_s);
     QCOMPARE(pair->after->figures.G_um, 2.5);
     QCOMPARE(pair->after->trace.samples.size(), std::size_t(4));
+    // Version 9: the calibration an "after" test verifies is verified.
+    QCOMPARE(CalibrationRepository(db).get(*calibration)->state, CalibrationState::Verified);
+}
+
+void TestMigrations::v7CalibrationsGetTheirState()
+{
+    // A version-7 database with two calibrations of one session, one verified by an "after"
+    // test and one not, and a "before" test: after the upgrade the first is verified, the
+    // second identified, and every version-7 column reads as it was.
+    HC_SCRATCH_DATABASE(scratch);
+    QString original;
+    qint64 verifiedId = 0, plainId = 0;
+    {
+        Database::Options v7;
+        v7.targetVersion = 7;
+        {
+            Database::Options v1;
+            v1.targetVersion = 1;
+            auto db = Database::open(scratch.location(), v1);
+            QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+            QVERIFY(insertV1Data(*db));
+        }
+        auto db = Database::open(scratch.location(), v7);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QCOMPARE(*db->schemaVersion(), 7);
+        QVERIFY(insertV2Data(*db)); // the "after" test verifies the newest calibration: the v1 one
+        auto ids = db->run(u"SELECT max(id) FROM calibrations"_s);
+        QVERIFY(ids && ids->next());
+        verifiedId = ids->value(0).toLongLong();
+        ids->finish();
+        auto copied = db->insert(u"INSERT INTO calibrations (session_id, created, software_version, estimate, sigma, stage1_rank, "
+                                 "stage2_rank, stage1_rms_um, stage2_rms_um, report_json) SELECT session_id, created, '0.9.0', estimate, "
+                                 "sigma, stage1_rank, stage2_rank, stage1_rms_um, stage2_rms_um, report_json FROM calibrations WHERE id = ?"_s,
+                                 {verifiedId});
+        QVERIFY2(copied, copied ? "" : qPrintable(copied.error().message));
+        plainId = *copied;
+        original = v1Content(*db);
+    }
+    HC_OPEN(db, scratch.location());
+    QCOMPARE(*db.schemaVersion(), Database::kSchemaVersion);
+    QCOMPARE(v1Content(db), original);
+    CalibrationRepository calibrations(db);
+    QCOMPARE(calibrations.get(verifiedId)->state, CalibrationState::Verified);
+    QCOMPARE(calibrations.get(plainId)->state, CalibrationState::Identified);
+    QVERIFY(calibrations.get(plainId)->stateReason.isEmpty());
+    // And the upgraded calibrations take the transitions as new ones do.
+    QCOMPARE(calibrations.apply(plainId, CalibrationEvent::CompensationExported).value(), CalibrationState::CompensationExported);
+    QVERIFY(!calibrations.apply(verifiedId, CalibrationEvent::Rejected));
+    QCOMPARE(calibrations.apply(verifiedId, CalibrationEvent::Rejected, u"bar length wrong"_s).value(), CalibrationState::Rejected);
 }
 
 void TestMigrations::eachStepIsOneTransaction()

@@ -78,6 +78,12 @@ private slots:
     void calibrations();
     void circularTests_data() { test::addBackendRows(); }
     void circularTests();
+    void calibrationStates_data() { test::addBackendRows(); }
+    void calibrationStates();
+    void laterTraceLinkedVerifies_data() { test::addBackendRows(); }
+    void laterTraceLinkedVerifies();
+    void importsFoundBySha256_data() { test::addBackendRows(); }
+    void importsFoundBySha256();
     void damagedNumbersAreErrors_data() { test::addBackendRows(); }
     void damagedNumbersAreErrors();
     void nonFiniteValuesRefused_data() { test::addBackendRows(); }
@@ -422,6 +428,169 @@ void TestRepositories::circularTests()
     QVERIFY(pair2->before);
     QCOMPARE(pair2->before->id, *beforeId);
     QVERIFY(!pair2->after);
+}
+
+void TestRepositories::calibrationStates()
+{
+    // identified → compensation exported → verified → rejected; each stored, illegal ones refused
+    // with a message and nothing changed.
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const auto s = importSessionFile(db, kSession, prototypeId(db));
+    QVERIFY(s);
+    CalibrationRepository repo(db);
+    CalibrationRecord asked = someCalibration(s->sessionId, 1);
+    asked.state = CalibrationState::Verified; // add() ignores it: a new calibration is identified
+    const auto id = repo.add(asked);
+    QVERIFY(id);
+    QCOMPARE(repo.get(*id)->state, CalibrationState::Identified);
+    QVERIFY(!repo.get(*id)->stateChanged.isValid());
+
+    const auto noReason = repo.apply(*id, CalibrationEvent::Rejected, u"  "_s);
+    QVERIFY(!noReason);
+    QCOMPARE(noReason.error().code, StorageError::Code::InvalidInput);
+    QVERIFY2(noReason.error().message.contains(u"without a reason"_s), qPrintable(noReason.error().message));
+    QCOMPARE(repo.get(*id)->state, CalibrationState::Identified);
+
+    QCOMPARE(repo.apply(*id, CalibrationEvent::CompensationExported).value(), CalibrationState::CompensationExported);
+    QCOMPARE(repo.get(*id)->state, CalibrationState::CompensationExported);
+    QVERIFY(repo.get(*id)->stateChanged.isValid());
+    QCOMPARE(repo.apply(*id, CalibrationEvent::CompensationExported).value(), CalibrationState::CompensationExported);
+    QCOMPARE(repo.apply(*id, CalibrationEvent::AfterTestLinked).value(), CalibrationState::Verified);
+    // Exporting again does not set a verified calibration back.
+    QCOMPARE(repo.apply(*id, CalibrationEvent::CompensationExported).value(), CalibrationState::Verified);
+    QCOMPARE(repo.get(*id)->state, CalibrationState::Verified);
+
+    QCOMPARE(repo.apply(*id, CalibrationEvent::Rejected, u" bar slipped at pose 7 "_s).value(), CalibrationState::Rejected);
+    const auto rejected = repo.get(*id);
+    QCOMPARE(rejected->state, CalibrationState::Rejected);
+    QCOMPARE(rejected->stateReason, u"bar slipped at pose 7"_s);
+    for (const auto event : {CalibrationEvent::CompensationExported, CalibrationEvent::AfterTestLinked, CalibrationEvent::Rejected}) {
+        const auto refused = repo.apply(*id, event, u"again"_s);
+        QVERIFY(!refused);
+        QVERIFY2(refused.error().message.contains(u"calibration %1 was rejected"_s.arg(*id)), qPrintable(refused.error().message));
+    }
+    QCOMPARE(repo.get(*id)->stateReason, u"bar slipped at pose 7"_s);
+    QCOMPARE(repo.apply(4242, CalibrationEvent::CompensationExported).error().code, StorageError::Code::NotFound);
+
+    // A second calibration goes straight from identified to verified (the wizard's simulated
+    // verification) and is listed with its own state.
+    const auto id2 = repo.add(someCalibration(s->sessionId, 2));
+    QVERIFY(id2);
+    QCOMPARE(repo.apply(*id2, CalibrationEvent::AfterTestLinked).value(), CalibrationState::Verified);
+    const auto all = repo.list();
+    QVERIFY(all);
+    QCOMPARE(all->size(), 2);
+    QCOMPARE(all->at(0).state, CalibrationState::Rejected);
+    QCOMPARE(all->at(1).state, CalibrationState::Verified);
+
+    // A state the schema does not know is refused by the database itself.
+    QVERIFY(!db.run(u"UPDATE calibrations SET state = 'measured' WHERE id = ?"_s, {*id2}));
+}
+
+void TestRepositories::laterTraceLinkedVerifies()
+{
+    // A trace imported days later is linked to the calibration it verifies: it becomes the
+    // calibration's "after" test and the calibration is verified.
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 pid = prototypeId(db);
+    const auto s = importSessionFile(db, kSession, pid);
+    QVERIFY(s);
+    CalibrationRepository calibrations(db);
+    const auto calibration = calibrations.add(someCalibration(s->sessionId, 1));
+    QVERIFY(calibration);
+    QVERIFY(calibrations.apply(*calibration, CalibrationEvent::CompensationExported));
+    CircularTestRepository tests(db);
+    CircularTestRecord later;
+    later.profileId = pid;
+    later.label = u"after.csv"_s;
+    later.mode = u"measured"_s;
+    later.trace = test::syntheticTrace(360);
+    later.figures.G_um = 3.5;
+    const auto testId = tests.add(later);
+    QVERIFY(testId);
+    QVERIFY(!tests.pairForCalibration(*calibration)->after);
+    QCOMPARE(calibrations.get(*calibration)->state, CalibrationState::CompensationExported);
+
+    QCOMPARE(tests.linkToCalibration(*testId, 999).error().code, StorageError::Code::NotFound);
+    QCOMPARE(tests.linkToCalibration(4242, *calibration).error().code, StorageError::Code::NotFound);
+    const auto linked = tests.linkToCalibration(*testId, *calibration);
+    QVERIFY2(linked, linked ? "" : qPrintable(linked.error().message));
+    const auto pair = tests.pairForCalibration(*calibration);
+    QVERIFY(pair && pair->after);
+    QCOMPARE(pair->after->id, *testId);
+    QCOMPARE(pair->after->figures.G_um, 3.5);
+    QCOMPARE(calibrations.get(*calibration)->state, CalibrationState::Verified);
+    QVERIFY(tests.linkToCalibration(*testId, *calibration)); // linking again changes nothing
+
+    // A test that verifies one calibration is not taken for another; a rejected calibration
+    // takes no test, and the refused link leaves the test as it was.
+    const auto second = calibrations.add(someCalibration(s->sessionId, 2));
+    QVERIFY(second);
+    const auto taken = tests.linkToCalibration(*testId, *second);
+    QVERIFY(!taken);
+    QCOMPARE(taken.error().code, StorageError::Code::Conflict);
+    QVERIFY(calibrations.apply(*second, CalibrationEvent::Rejected, u"wrong bar length"_s));
+    later.label = u"after-2.csv"_s;
+    const auto test2 = tests.add(later);
+    QVERIFY(test2);
+    const auto refused = tests.linkToCalibration(*test2, *second);
+    QVERIFY(!refused);
+    QVERIFY2(refused.error().message.contains(u"was rejected"_s), qPrintable(refused.error().message));
+    QVERIFY(!tests.get(*test2)->calibrationId);
+    QVERIFY(!tests.pairForCalibration(*second)->after);
+    CircularTestRecord direct = later;
+    direct.calibrationId = *second;
+    QVERIFY(!tests.add(direct)); // storing a test with a rejected calibration is refused too
+    QCOMPARE(tests.list()->size(), 2);
+
+    // A test of another machine is not linked to this one's calibration.
+    MachineProfile other = ProfileRepository(db).get(pid).value();
+    other.name = u"Other machine"_s;
+    const auto otherId = ProfileRepository(db).add(other);
+    QVERIFY(otherId);
+    CircularTestRecord foreign = later;
+    foreign.profileId = *otherId;
+    const auto foreignId = tests.add(foreign);
+    QVERIFY(foreignId);
+    const auto third = calibrations.add(someCalibration(s->sessionId, 3));
+    QVERIFY(third);
+    const auto wrongMachine = tests.linkToCalibration(*foreignId, *third);
+    QVERIFY(!wrongMachine);
+    QVERIFY2(wrongMachine.error().message.contains(u"another machine profile"_s), qPrintable(wrongMachine.error().message));
+    QCOMPARE(calibrations.get(*third)->state, CalibrationState::Identified);
+}
+
+void TestRepositories::importsFoundBySha256()
+{
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 pid = prototypeId(db);
+    const auto s1 = importSessionFile(db, kSession, pid);
+    const auto s2 = importSessionFile(db, kSession, pid);
+    QVERIFY(s1 && s2);
+    QFile file(kSession);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QString sha = sha256Hex(file.readAll());
+    QCOMPARE(SessionRepository(db).get(s1->sessionId)->source.sha256, sha);
+    QCOMPARE(SessionRepository(db).findBySha256(sha).value(), (QList<qint64>{s1->sessionId, s2->sessionId}));
+    QVERIFY(SessionRepository(db).findBySha256(u"00"_s.repeated(32)).value().isEmpty());
+    QVERIFY(SessionRepository(db).findBySha256(QString()).value().isEmpty());
+
+    CircularTestRecord t;
+    t.profileId = pid;
+    t.label = u"t.csv"_s;
+    t.mode = u"measured"_s;
+    t.trace = test::syntheticTrace(90);
+    t.sha256 = u"cd"_s.repeated(32);
+    const auto tid = CircularTestRepository(db).add(t);
+    QVERIFY(tid);
+    t.sha256.clear(); // a simulated test has no file: never a duplicate of anything
+    QVERIFY(CircularTestRepository(db).add(t));
+    QCOMPARE(CircularTestRepository(db).findBySha256(u"cd"_s.repeated(32)).value(), QList<qint64>{*tid});
+    QVERIFY(CircularTestRepository(db).findBySha256(QString()).value().isEmpty());
+    QVERIFY(CircularTestRepository(db).findBySha256(sha).value().isEmpty());
 }
 
 void TestRepositories::damagedNumbersAreErrors()
