@@ -24,6 +24,7 @@ QList<CommandInfo>& mutableTable()
         circleCommand(), monteCarloCommand(), diagnoseCommand(), compensateCommand(), runProgramCommand(), programCommand(),
         simulateRecordingsCommand(), assembleCommand(),
         profilesCommand(), importSessionCommand(), sessionsCommand(), exportSessionCommand(), importTraceCommand(),
+        calibrationStateCommand(),
     };
     return table;
 }

@@ -74,6 +74,7 @@ CommandInfo importSessionCommand();
 CommandInfo sessionsCommand();
 CommandInfo exportSessionCommand();
 CommandInfo importTraceCommand();
+CommandInfo calibrationStateCommand();
 /// The `--db` option of every storage command.
 OptionSpec databaseOption();
 /// The one exit-code rule for storage failures: 1 when the database itself failed (SQL error,

@@ -10,7 +10,10 @@
 #include "storage/AtomicFile.h"
 #include "storage/AxisProgramFile.h"
 #include "storage/NumberFormat.h"
+#include "storage/CalibrationRepository.h"
+#include "storage/Database.h"
 #include "storage/ProfileRepository.h"
+#include "storage/SessionRepository.h"
 #include "storage/ToolPathFile.h"
 
 #include <QFileInfo>
@@ -27,7 +30,7 @@ std::expected<model::MachineGeometry, CommandError> profileGeometry(const Argume
 {
     if (!args.has(u"profile"_s)) {
         if (args.has(u"db"_s))
-            return std::unexpected(CommandError{u"--db goes with --profile NAME (the machine's geometry)"_s});
+            return std::unexpected(CommandError{u"--db goes with --profile NAME (the machine's geometry) or --calibration ID"_s});
         return model::MachineGeometry{};
     }
     auto db = openDatabase(args, core::DatabaseCreation::MustExist);
@@ -37,6 +40,34 @@ std::expected<model::MachineGeometry, CommandError> profileGeometry(const Argume
     if (!profile)
         return std::unexpected(storageFailure(profile.error()));
     return profile->geometry;
+}
+
+/// `--calibration ID`: the stored calibration's model (its profile's geometry and estimates),
+/// refused when the calibration cannot take an export (rejected).
+struct StoredModel {
+    model::Machine machine;
+    qint64 calibrationId = 0;
+    QString profileName;
+};
+
+std::expected<StoredModel, CommandError> storedModel(const Arguments& args, storage::Database& db)
+{
+    bool ok = false;
+    const qint64 id = args.value(u"calibration"_s).toLongLong(&ok);
+    if (!ok || id <= 0)
+        return std::unexpected(CommandError{u"--calibration '%1' is not a record id (a positive integer)"_s.arg(args.value(u"calibration"_s))});
+    const auto calibration = storage::CalibrationRepository(db).get(id);
+    if (!calibration)
+        return std::unexpected(storageFailure(calibration.error()));
+    if (const auto allowed = storage::transition(id, calibration->state, storage::CalibrationEvent::CompensationExported); !allowed)
+        return std::unexpected(CommandError{allowed.error()});
+    const auto session = storage::SessionRepository(db).get(calibration->sessionId);
+    if (!session)
+        return std::unexpected(storageFailure(session.error()));
+    const auto profile = storage::ProfileRepository(db).get(session->profileId);
+    if (!profile)
+        return std::unexpected(storageFailure(profile.error()));
+    return StoredModel{model::Machine{profile->geometry, calibration->estimate}, id, profile->name};
 }
 
 } // namespace
@@ -56,13 +87,31 @@ static CommandResult runCompensate(const Arguments& args)
     if (const auto e = firstError(out, frame, tolerance, angle, threads))
         return std::unexpected(*e);
     const QString modelPath = args.value(u"model"_s);
-    auto machine = machineFromParams(modelPath);
-    if (!machine)
-        return std::unexpected(machine.error());
-    const auto geometry = profileGeometry(args);
-    if (!geometry)
-        return std::unexpected(geometry.error());
-    machine->geometry = *geometry;
+    const bool stored = args.has(u"calibration"_s);
+    if (stored && (args.has(u"model"_s) || args.has(u"profile"_s)))
+        return std::unexpected(CommandError{u"--calibration ID brings its own model and profile: give it without --model and --profile"_s});
+    std::optional<storage::Database> db;
+    std::optional<StoredModel> calibration;
+    std::expected<model::Machine, CommandError> machine = model::Machine{};
+    if (stored) {
+        auto opened = openDatabase(args, core::DatabaseCreation::MustExist);
+        if (!opened)
+            return std::unexpected(opened.error());
+        db.emplace(std::move(*opened));
+        auto found = storedModel(args, *db);
+        if (!found)
+            return std::unexpected(found.error());
+        calibration = std::move(*found);
+        machine = calibration->machine;
+    } else {
+        machine = machineFromParams(modelPath);
+        if (!machine)
+            return std::unexpected(machine.error());
+        const auto geometry = profileGeometry(args);
+        if (!geometry)
+            return std::unexpected(geometry.error());
+        machine->geometry = *geometry;
+    }
     solver::ToolPathCompensationOptions options;
     options.frame.origin = frame->head<3>();
     options.frame.rotationDeg = frame->tail<3>();
@@ -76,15 +125,27 @@ static CommandResult runCompensate(const Arguments& args)
     params.input = input;
     params.output = *out;
     params.machine = *machine;
-    params.modelLabel = modelPath.isEmpty() ? QString() : QFileInfo(modelPath).fileName();
-    params.profileLabel = args.value(u"profile"_s);
+    params.modelLabel = calibration ? u"calibration %1"_s.arg(calibration->calibrationId)
+                                    : modelPath.isEmpty() ? QString() : QFileInfo(modelPath).fileName();
+    params.profileLabel = calibration ? calibration->profileName : args.value(u"profile"_s);
     params.options = options;
     const auto result = core::compensateProgram(params);
     if (!result)
         return std::unexpected(CommandError{result.error().message, result.error().exitCode});
     const solver::ToolPathCompensationSummary& summary = result->summary;
     const double seconds = result->seconds;
-    return QJsonObject{
+    // The program is written: the calibration's compensation is exported (the program stays
+    // written when the database refuses, which the exit code says).
+    std::optional<storage::CalibrationState> state;
+    if (calibration) {
+        const auto applied = storage::CalibrationRepository(*db).apply(calibration->calibrationId, storage::CalibrationEvent::CompensationExported);
+        if (!applied)
+            return std::unexpected(CommandError{u"the program %1 was written, but the calibration's state was not stored: %2"_s.arg(
+                                                    *out, applied.error().message),
+                                                1});
+        state = *applied;
+    }
+    QJsonObject json{
         {u"input_blocks"_s, static_cast<double>(summary.inputItems)},
         {u"input_points"_s, static_cast<double>(summary.inputPoints)},
         {u"output_blocks"_s, static_cast<double>(summary.outputBlocks)},
@@ -95,10 +156,15 @@ static CommandResult runCompensate(const Arguments& args)
         {u"blocks_per_second"_s, seconds > 0 ? static_cast<double>(summary.outputBlocks) / seconds : 0.0},
         {u"run_seconds"_s, summary.runSeconds},
         {u"format"_s, core::toolPathFormatName(result->format)},
-        {u"compensated"_s, !modelPath.isEmpty()},
+        {u"compensated"_s, !modelPath.isEmpty() || calibration.has_value()},
         {u"feed_given"_s, result->feedGiven},
         {u"program"_s, *out},
     };
+    if (calibration) {
+        json.insert(u"calibration_id"_s, calibration->calibrationId);
+        json.insert(u"calibration_state"_s, storage::stateName(*state));
+    }
+    return json;
 }
 
 static CommandResult runRunProgram(const Arguments& args)
@@ -181,7 +247,10 @@ CommandInfo compensateCommand()
                         u"its axis within --angle-tolerance-arcsec. A path outside the strokes or through the singularity is refused with "
                         u"its line, and nothing is written."_s,
              .options = {valueOption(u"model"_s, u"M.json"_s, u"the identified model (default: nominal, uncompensated)"_s),
-                         valueOption(u"profile"_s, u"NAME"_s, u"take the machine's geometry from this stored profile"_s), databaseOption(),
+                         valueOption(u"profile"_s, u"NAME"_s, u"take the machine's geometry from this stored profile"_s),
+                         valueOption(u"calibration"_s, u"ID"_s,
+                                     u"instead of --model and --profile: a stored calibration (marked compensation-exported)"_s),
+                         databaseOption(),
                          valueOption(u"frame"_s, u"x,y,z,a,b,c"_s,
                                      u"work-piece frame in frame A: origin (mm), rotations about x, then y, then z (deg)"_s, u"0,0,0,0,0,0"_s),
                          realOption(u"tolerance-um"_s, u"um"_s, u"largest tool-tip deviation from the intended segment (µm)"_s, o.toleranceUm,

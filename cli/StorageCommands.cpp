@@ -6,6 +6,7 @@
 #include "core/TraceImport.h"
 
 #include "solver/CircularAnalysis.h"
+#include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
 #include "storage/Importers.h"
@@ -276,6 +277,57 @@ CommandResult runImportTrace(const Arguments& args)
                        {u"hysteresis_um"_s, f.hysteresis_um}};
 }
 
+/// `calibration-state --calibration ID`: show, or move on, where a stored calibration stands.
+CommandResult runCalibrationState(const Arguments& args)
+{
+    if (!args.positionals().isEmpty())
+        return std::unexpected(CommandError{u"calibration-state takes no file: calibration-state --calibration ID"_s});
+    const auto id = positiveId(args, u"calibration"_s);
+    if (!id)
+        return std::unexpected(id.error());
+    const int actions = int(args.has(u"reject"_s)) + int(args.has(u"exported"_s)) + int(args.has(u"verified-by"_s));
+    if (actions > 1)
+        return std::unexpected(CommandError{u"give one of --reject, --exported and --verified-by"_s});
+    std::optional<qint64> testId;
+    if (args.has(u"verified-by"_s)) {
+        const auto test = positiveId(args, u"verified-by"_s);
+        if (!test)
+            return std::unexpected(test.error());
+        testId = *test;
+    }
+    if (args.has(u"reject"_s) && args.value(u"reject"_s).trimmed().isEmpty())
+        return std::unexpected(CommandError{u"--reject needs the reason, e.g. --reject \"bar slipped at pose 7\""_s});
+    auto db = openDatabase(args, core::DatabaseCreation::MustExist);
+    if (!db)
+        return std::unexpected(db.error());
+    storage::CalibrationRepository calibrations(*db);
+    std::expected<void, storage::StorageError> changed;
+    if (args.has(u"reject"_s)) {
+        if (auto r = calibrations.apply(*id, storage::CalibrationEvent::Rejected, args.value(u"reject"_s)); !r)
+            changed = std::unexpected(r.error());
+    } else if (args.has(u"exported"_s)) {
+        if (auto r = calibrations.apply(*id, storage::CalibrationEvent::CompensationExported); !r)
+            changed = std::unexpected(r.error());
+    } else if (testId) {
+        changed = storage::CircularTestRepository(*db).linkToCalibration(*testId, *id);
+    }
+    if (!changed)
+        return std::unexpected(storageFailure(changed.error()));
+    const auto record = calibrations.get(*id);
+    if (!record)
+        return std::unexpected(storageFailure(record.error()));
+    QJsonObject json{{u"calibration_id"_s, record->id},
+                     {u"session_id"_s, record->sessionId},
+                     {u"state"_s, storage::stateName(record->state)},
+                     {u"reason"_s, record->stateReason},
+                     {u"state_changed"_s, record->stateChanged.isValid() ? QJsonValue(timeText(record->stateChanged)) : QJsonValue()}};
+    const auto pair = storage::CircularTestRepository(*db).pairForCalibration(*id);
+    if (!pair)
+        return std::unexpected(storageFailure(pair.error()));
+    json.insert(u"after_test_id"_s, pair->after ? QJsonValue(pair->after->id) : QJsonValue());
+    return json;
+}
+
 } // namespace
 
 OptionSpec databaseOption()
@@ -332,6 +384,18 @@ CommandInfo exportSessionCommand()
              .options = {requiredOption(u"session"_s, u"ID"_s, u"the session's id"_s),
                          requiredOption(u"out"_s, u"S.csv"_s, u"the session file to write"_s), databaseOption()}},
             &runExportSession};
+}
+
+CommandInfo calibrationStateCommand()
+{
+    return {{.name = u"calibration-state"_s,
+             .summary = u"show where a stored calibration stands, or reject it, mark it exported or link its verification test"_s,
+             .options = {requiredOption(u"calibration"_s, u"ID"_s, u"the stored calibration"_s),
+                         valueOption(u"reject"_s, u"REASON"_s, u"reject it, saying why"_s),
+                         flagOption(u"exported"_s, u"its compensation was loaded into the controller by other means"_s),
+                         valueOption(u"verified-by"_s, u"TEST_ID"_s, u"link this stored circular test as its \"after\" test (verified)"_s),
+                         databaseOption()}},
+            &runCalibrationState};
 }
 
 CommandInfo importTraceCommand()

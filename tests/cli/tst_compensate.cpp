@@ -90,6 +90,7 @@ private slots:
     void refusalsNameTheLineAndWriteNothing();
     void runProgramFollowsThePath();
     void profileGivesTheGeometry();
+    void storedCalibrationThroughItsStates();
 
 private:
     QString file(const QString& name) const { return m_dir.filePath(name); }
@@ -282,6 +283,82 @@ void TestCompensate::profileGivesTheGeometry()
     const auto dbAlone = test::runProcess({u"compensate"_s, input, u"--db"_s, db, u"--out"_s, file(u"x.nc"_s)});
     QCOMPARE(dbAlone.exitCode, 2);
     QVERIFY2(dbAlone.err.contains(u"--profile"_s), qPrintable(dbAlone.err));
+}
+
+void TestCompensate::storedCalibrationThroughItsStates()
+{
+    // A calibration stored by `calibrate --session` compensates a program on its own model (the
+    // same program as its parameter file gives) and is then compensation-exported; a trace
+    // imported later and linked to it verifies it; a rejected one compensates nothing more.
+    const QString db = file(u"states.sqlite"_s);
+    const QString profile = u"Paper prototype (Table 3)"_s;
+    const auto imported = test::runProcess({u"import"_s, file(u"s.csv"_s), u"--profile"_s, profile, u"--db"_s, db});
+    QVERIFY2(imported.exitCode == 0, qPrintable(imported.err));
+    const QString sessionId = QString::number(imported.json()[u"session_id"_s].toInteger());
+    const auto calibrated = test::runProcess({u"calibrate"_s, u"--session"_s, sessionId, u"--db"_s, db, u"--out"_s, file(u"stored.json"_s)});
+    QVERIFY2(calibrated.exitCode == 0, qPrintable(calibrated.err));
+    const QString id = QString::number(calibrated.json()[u"calibration_id"_s].toInteger());
+    auto state = [&](const QStringList& extra = {}) { return test::runProcess(QStringList{u"calibration-state"_s, u"--calibration"_s, id, u"--db"_s, db} + extra); };
+    const auto fresh = state();
+    QVERIFY2(fresh.exitCode == 0, qPrintable(fresh.err));
+    QCOMPARE(fresh.json()[u"state"_s].toString(), u"identified"_s);
+    QVERIFY(fresh.json()[u"after_test_id"_s].isNull());
+
+    const QString input = write(u"stored.csv"_s, csvPath(test::helixPath(12)));
+    const auto both = test::runProcess({u"compensate"_s, input, u"--calibration"_s, id, u"--model"_s, file(u"m.json"_s), u"--db"_s, db,
+                                        u"--out"_s, file(u"x.nc"_s)});
+    QCOMPARE(both.exitCode, 2);
+    QVERIFY(!QFile::exists(file(u"x.nc"_s)));
+    const auto missing = test::runProcess({u"compensate"_s, input, u"--calibration"_s, u"4242"_s, u"--db"_s, db, u"--out"_s, file(u"x.nc"_s)});
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY(!QFile::exists(file(u"x.nc"_s)));
+    const auto stored = test::runProcess({u"compensate"_s, input, u"--calibration"_s, id, u"--db"_s, db, u"--out"_s, file(u"stored.nc"_s)});
+    QVERIFY2(stored.exitCode == 0, qPrintable(stored.err));
+    QCOMPARE(stored.json()[u"calibration_state"_s].toString(), u"compensation-exported"_s);
+    QVERIFY(stored.json()[u"compensated"_s].toBool());
+    const auto fromFile = test::runProcess({u"compensate"_s, input, u"--model"_s, file(u"stored.json"_s), u"--out"_s, file(u"file.nc"_s)});
+    QVERIFY2(fromFile.exitCode == 0, qPrintable(fromFile.err));
+    const auto a = readProgram(file(u"stored.nc"_s));
+    const auto b = readProgram(file(u"file.nc"_s));
+    QCOMPARE(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        QVERIFY(a[i].axes == b[i].axes);
+    QCOMPARE(state().json()[u"state"_s].toString(), u"compensation-exported"_s);
+
+    // The after-trace, imported on its own (days later), then linked.
+    QVERIFY(test::runProcess({u"circle"_s, u"--truth"_s, file(u"t.json"_s), u"--model"_s, file(u"stored.json"_s), u"--out"_s,
+                              file(u"after.csv"_s)})
+                .exitCode == 0);
+    const auto trace = test::runProcess({u"import-trace"_s, file(u"after.csv"_s), u"--profile"_s, profile, u"--db"_s, db});
+    QVERIFY2(trace.exitCode == 0, qPrintable(trace.err));
+    QCOMPARE(state().json()[u"state"_s].toString(), u"compensation-exported"_s);
+    const QString testId = QString::number(trace.json()[u"test_id"_s].toInteger());
+    const auto notATest = state({u"--verified-by"_s, u"4242"_s});
+    QCOMPARE(notATest.exitCode, 2);
+    const auto verified = state({u"--verified-by"_s, testId});
+    QVERIFY2(verified.exitCode == 0, qPrintable(verified.err));
+    QCOMPARE(verified.json()[u"state"_s].toString(), u"verified"_s);
+    QCOMPARE(verified.json()[u"after_test_id"_s].toInteger(), testId.toLongLong());
+
+    // Rejected: a reason is required; afterwards nothing moves it and no program is written.
+    const auto noReason = state({u"--reject"_s, u" "_s});
+    QCOMPARE(noReason.exitCode, 2);
+    QVERIFY2(noReason.err.contains(u"reason"_s), qPrintable(noReason.err));
+    const auto twoActions = state({u"--reject"_s, u"x"_s, u"--exported"_s});
+    QCOMPARE(twoActions.exitCode, 2);
+    const auto rejected = state({u"--reject"_s, u"bar slipped at pose 7"_s});
+    QVERIFY2(rejected.exitCode == 0, qPrintable(rejected.err));
+    QCOMPARE(rejected.json()[u"state"_s].toString(), u"rejected"_s);
+    QCOMPARE(rejected.json()[u"reason"_s].toString(), u"bar slipped at pose 7"_s);
+    QVERIFY(!rejected.json()[u"state_changed"_s].toString().isEmpty());
+    const auto exportedAgain = state({u"--exported"_s});
+    QCOMPARE(exportedAgain.exitCode, 2);
+    QVERIFY2(exportedAgain.err.contains(u"was rejected"_s), qPrintable(exportedAgain.err));
+    const auto refused = test::runProcess({u"compensate"_s, input, u"--calibration"_s, id, u"--db"_s, db, u"--out"_s, file(u"rejected.nc"_s)});
+    QCOMPARE(refused.exitCode, 2);
+    QVERIFY2(refused.err.contains(u"was rejected"_s), qPrintable(refused.err));
+    QVERIFY(!QFile::exists(file(u"rejected.nc"_s)));
+    QCOMPARE(state().json()[u"state"_s].toString(), u"rejected"_s);
 }
 
 QTEST_GUILESS_MAIN(TestCompensate)
