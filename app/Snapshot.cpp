@@ -201,6 +201,12 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory)
     window.showPage(MainWindow::Page::Calibrations);
     window.browser(MainWindow::Page::Calibrations)->selectSourceRow(0);
     save(&window, u"16-calibrations.png"_s);
+    // The calibrations page at the smallest supported size: every action of a stored
+    // calibration visible, none behind the toolbar's ».
+    window.resize(1024, 700);
+    window.browser(MainWindow::Page::Calibrations)->selectSourceRow(0);
+    save(&window, u"17-calibrations-1024x700.png"_s);
+    window.resize(1400, 860);
 
     if (!problems.isEmpty())
         return std::unexpected(problems.join(u"; "_s));

@@ -57,7 +57,7 @@ Result<ImportJobResult> runImport(const ImportJobParams& p, JobContext<JobProgre
     auto db = openForStoring(p, context, result.fileName);
     if (!db)
         return std::unexpected(db.error());
-    const auto imported = storage::storeSession(*db, std::move(*record), p.profileId);
+    const auto imported = storage::storeSession(*db, std::move(*record), p.profileId, p.operatorName);
     if (!imported)
         return std::unexpected(imported.error().toString());
     result.id = imported->sessionId;

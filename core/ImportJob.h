@@ -21,6 +21,8 @@ struct ImportJobParams {
     qint64 profileId = 0;
     /// A trace from another instrument's file, read with this column mapping.
     std::optional<storage::ForeignTraceMapping> foreignMapping = {};
+    /// A session: who measured it, replacing the file's `# operator:` (empty: the file's own).
+    QString operatorName = {};
 };
 
 struct ImportJobResult {

@@ -82,5 +82,6 @@ hybridcal_add_test(ui/tst_snapshot.cpp LIBS hybridcal_app)
 hybridcal_add_test(ui/tst_language.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_numberlist.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_compensatedialog.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_campaign.cpp LIBS hybridcal_ui)
 
 add_subdirectory(bench)

@@ -6,6 +6,7 @@ add_library(hybridcal_ui STATIC
   CircularReportPdf.cpp CircularReportPdf.h
   CircularReportViewer.cpp CircularReportViewer.h
   ForeignTraceDialog.cpp ForeignTraceDialog.h
+  ImportDialog.cpp ImportDialog.h
   wizard/CalibrationWizard.cpp wizard/CalibrationWizard.h
   wizard/CalibrationState.cpp wizard/CalibrationState.h
   wizard/WizardSupport.cpp wizard/WizardSupport.h

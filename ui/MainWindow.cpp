@@ -3,6 +3,9 @@
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/ForeignTraceDialog.h"
+#include "ui/ImportDialog.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/SessionRepository.h"
 #include "storage/CsvReader.h"
 #include "storage/TraceFile.h"
 #include "ui/HelpBrowser.h"
@@ -13,6 +16,8 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QFile>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -90,6 +95,17 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     connect(m_profilesPage, &ProfilesPage::statusMessage, this, &MainWindow::showMessage);
     connect(m_profilesPage, &ProfilesPage::profilesChanged, this, &MainWindow::reloadDependentPages);
     connect(m_testsPage, &CircularTestsPage::statusMessage, this, &MainWindow::showMessage);
+    connect(m_calibrationsPage, &CalibrationsPage::statusMessage, this, &MainWindow::showMessage);
+    connect(m_sessionsPage, &SessionsPage::calibrateRequested, this, [this](qint64 id) { calibrateStoredSession(id); });
+    connect(m_testsPage, &CircularTestsPage::testLinked, this, [this](qint64) {
+        if (auto reloaded = m_calibrationsPage->reload(); !reloaded)
+            warn(reloaded.error());
+    });
+    // A calibration verified, exported or rejected: the tests page shows which test verifies it.
+    connect(m_calibrationsPage, &CalibrationsPage::calibrationChanged, this, [this](qint64) {
+        if (auto reloaded = m_testsPage->reload(); !reloaded)
+            warn(reloaded.error());
+    });
     // A trace imported from the viewer's toolbar is stored like one from the File menu, and the
     // stored test is shown in the viewer (one job reads, analyses and stores it).
     connect(m_testsPage, &CircularTestsPage::importRequested, this, [this](const QString& path, bool* handled) {
@@ -297,6 +313,30 @@ void MainWindow::startCalibration()
     wizard->open();
 }
 
+CalibrationWizard* MainWindow::calibrateStoredSession(qint64 sessionId)
+{
+    if (!m_db) {
+        warn(tr("Open a database first (File → Open database)."));
+        return nullptr;
+    }
+    const auto session = storage::SessionRepository(*m_db).get(sessionId);
+    if (!session) {
+        warn(session.error().toString());
+        return nullptr;
+    }
+    auto* wizard = new CalibrationWizard(m_profilesPage->model()->records(), &*m_db, this);
+    wizard->setDatabaseLocation(m_connectionLocation);
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    if (auto opened = wizard->openStoredSession(*session); !opened) {
+        delete wizard;
+        warn(tr("Session %1 cannot be calibrated: %2").arg(sessionId).arg(opened.error()));
+        return nullptr;
+    }
+    connect(wizard, &CalibrationWizard::saved, this, [this]() { reload(); });
+    wizard->open();
+    return wizard;
+}
+
 void MainWindow::newDatabaseInteractively()
 {
     const QString path = QFileDialog::getSaveFileName(this, tr("New database"), u"hybridcal.sqlite"_s, tr("SQLite databases (*.sqlite *.db)"));
@@ -342,11 +382,67 @@ void MainWindow::importSessionInteractively()
     const QString path = QFileDialog::getOpenFileName(this, tr("Import measurement session"), QString(), tr("Session files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
-    startImport(core::ImportJobParams::Kind::Session, path, profile);
+    importWithQuestions(core::ImportJobParams::Kind::Session, path);
+}
+
+std::expected<QList<qint64>, QString> MainWindow::storedCopiesOf(core::ImportJobParams::Kind kind, const QString& path)
+{
+    if (!m_db)
+        return QList<qint64>{};
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return std::unexpected(tr("%1 cannot be read: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!hash.addData(&file))
+        return std::unexpected(tr("%1 cannot be read: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+    const QString sha = QString::fromLatin1(hash.result().toHex());
+    const auto ids = kind == core::ImportJobParams::Kind::Session ? storage::SessionRepository(*m_db).findBySha256(sha)
+                                                                   : storage::CircularTestRepository(*m_db).findBySha256(sha);
+    if (!ids)
+        return std::unexpected(ids.error().toString());
+    return *ids;
+}
+
+void MainWindow::importWithQuestions(core::ImportJobParams::Kind kind, const QString& path,
+                                     std::optional<storage::ForeignTraceMapping> foreignMapping)
+{
+    if (!m_db) {
+        warn(tr("No database is open."));
+        return;
+    }
+    const auto copies = storedCopiesOf(kind, path);
+    if (!copies) {
+        warn(copies.error());
+        return;
+    }
+    const bool session = kind == core::ImportJobParams::Kind::Session;
+    ImportDialog dialog(session ? ImportDialog::Kind::Session : ImportDialog::Kind::Trace, QFileInfo(path).fileName(),
+                        m_profilesPage->model()->records(), m_profilesPage->currentProfileId(), *copies, this);
+    const int outcome = m_askImport ? m_askImport(dialog) : dialog.exec();
+    if (outcome == ImportDialog::OpenExisting) {
+        const qint64 id = dialog.existingId();
+        if (session) {
+            showPage(Page::Sessions);
+            for (int row = 0; row < m_sessionsPage->model()->rowCount(); ++row)
+                if (m_sessionsPage->model()->record(row).id == id)
+                    m_sessionsPage->browser()->selectSourceRow(row);
+        } else {
+            showPage(Page::CircularTests);
+            for (int row = 0; row < m_testsPage->model()->rowCount(); ++row)
+                if (m_testsPage->model()->record(row).id == id)
+                    m_testsPage->browser()->selectSourceRow(row);
+        }
+        showMessage(session ? tr("Opened the stored session %1: the file was not imported again").arg(id)
+                            : tr("Opened the stored circular test %1: the file was not imported again").arg(id));
+        return;
+    }
+    if (outcome != QDialog::Accepted || dialog.profileId() == 0)
+        return;
+    startImport(kind, path, dialog.profileId(), false, std::move(foreignMapping), dialog.operatorName());
 }
 
 void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId, bool showInViewer,
-                             std::optional<storage::ForeignTraceMapping> foreignMapping)
+                             std::optional<storage::ForeignTraceMapping> foreignMapping, const QString& operatorName)
 {
     if (!m_db) {
         warn(tr("No database is open."));
@@ -358,7 +454,7 @@ void MainWindow::startImport(core::ImportJobParams::Kind kind, const QString& pa
     }
     // Off the UI thread, on its own connection: a large trace or session never stalls the window.
     delete m_import; // a finished one; deleting never waits
-    m_import = core::makeImportJob({kind, m_connectionLocation, path, profileId, std::move(foreignMapping)}, this);
+    m_import = core::makeImportJob({kind, m_connectionLocation, path, profileId, std::move(foreignMapping), operatorName}, this);
     core::ImportJob* job = m_import;
     showMessage(tr("Importing %1…").arg(QFileInfo(path).fileName()));
     m_cancelImport->show();
@@ -397,7 +493,7 @@ void MainWindow::importTraceInteractively()
     const QString path = QFileDialog::getOpenFileName(this, tr("Import circular-test trace"), QString(), tr("Trace files (*.csv);;All files (*)"));
     if (path.isEmpty())
         return;
-    startImport(core::ImportJobParams::Kind::Trace, path, profile);
+    importWithQuestions(core::ImportJobParams::Kind::Trace, path);
 }
 
 void MainWindow::importForeignTraceInteractively()
@@ -422,7 +518,7 @@ void MainWindow::importForeignTraceInteractively()
     if (dialog.exec() != QDialog::Accepted)
         return;
     saveForeignMapping(profileName, dialog.mapping());
-    startImport(core::ImportJobParams::Kind::Trace, path, profile, false, dialog.mapping());
+    importWithQuestions(core::ImportJobParams::Kind::Trace, path, dialog.mapping());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

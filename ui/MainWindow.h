@@ -22,7 +22,9 @@ class QStackedWidget;
 
 namespace hc::ui {
 
+class CalibrationWizard;
 class CircularReportViewer;
+class ImportDialog;
 class ProfileEditor;
 class RecordBrowser;
 
@@ -72,11 +74,22 @@ public:
     /// `showInViewer`: also show the stored trace in the circular-test viewer; `foreignMapping`: a
     /// trace from another instrument's file, read with this column mapping.
     void startImport(core::ImportJobParams::Kind kind, const QString& path, qint64 profileId, bool showInViewer = false,
-                     std::optional<storage::ForeignTraceMapping> foreignMapping = std::nullopt);
+                     std::optional<storage::ForeignTraceMapping> foreignMapping = std::nullopt, const QString& operatorName = {});
+    /// The interactive import of `path` (File menu): asks the profile (and a session's operator)
+    /// and, when the same file (SHA-256) is already stored, offers to open the stored record
+    /// instead. `ask` replaces the dialog (tests): it gets the dialog, returns its result.
+    void importWithQuestions(core::ImportJobParams::Kind kind, const QString& path,
+                             std::optional<storage::ForeignTraceMapping> foreignMapping = std::nullopt);
+    void setImportPrompt(std::function<int(ImportDialog&)> ask) { m_askImport = std::move(ask); }
+    /// The stored sessions or tests imported from a file with the same bytes as `path`.
+    std::expected<QList<qint64>, QString> storedCopiesOf(core::ImportJobParams::Kind kind, const QString& path);
     /// Show stored tests in the report viewer (loads their samples).
     void openTests(const QList<qint64>& ids);
     /// The guided calibration for the selected profile.
     void startCalibration();
+    /// The guided calibration of stored session `sessionId`, opened at its identify page (null
+    /// and a warning when the session cannot be read).
+    CalibrationWizard* calibrateStoredSession(qint64 sessionId);
 
 signals:
     void databaseChanged(const QString& location);
@@ -113,6 +126,7 @@ private:
     QLabel* m_databaseLabel = nullptr;
     QAction* m_calibrate = nullptr;
     std::function<bool(const QString&)> m_confirm;
+    std::function<int(ImportDialog&)> m_askImport;
 };
 
 } // namespace hc::ui

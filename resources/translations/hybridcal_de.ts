@@ -455,6 +455,14 @@
         <source>The calibration has not been saved. Close the wizard and discard it?</source>
         <translation>Die Kalibrierung wurde nicht gespeichert. Assistenten schließen und die Kalibrierung verwerfen?</translation>
     </message>
+    <message>
+        <source>the machine profile of session %1 is not stored</source>
+        <translation>das Maschinenprofil der Sitzung %1 ist nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>session %1 holds no measurement</source>
+        <translation>Sitzung %1 enthält keine Messung</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationsPage</name>
@@ -507,7 +515,7 @@
         <translation>Programm &amp;kompensieren…</translation>
     </message>
     <message>
-        <source>Recompute a part program on the selected calibration's model</source>
+        <source>Recompute a part program on the selected calibration&apos;s model</source>
         <translation>Ein Teileprogramm auf dem Modell der gewählten Kalibrierung neu berechnen</translation>
     </message>
     <message>
@@ -529,6 +537,122 @@
     <message>
         <source>&lt;p&gt;&lt;b&gt;No calibration yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Run Calibration → Guided calibration…: it plans the poses, acquires or imports the session, identifies the errors and stores the calibration here.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch keine Kalibrierung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Starten Sie Kalibrierung → Geführte Kalibrierung…: sie plant die Posen, erfasst oder importiert die Sitzung, identifiziert die Fehler und speichert die Kalibrierung hier.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Stand</translation>
+    </message>
+    <message>
+        <source>Export parameter file</source>
+        <translation>Parameterdatei exportieren</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.json)</source>
+        <translation>Parameterdateien (*.json)</translation>
+    </message>
+    <message>
+        <source>Test %1: %2, %3, G %4</source>
+        <translation>Test %1: %2, %3, G %4</translation>
+    </message>
+    <message>
+        <source>Verify with a trace</source>
+        <translation>Mit einem Messschrieb verifizieren</translation>
+    </message>
+    <message>
+        <source>The circular test measured with this calibration&apos;s compensation:</source>
+        <translation>Der Kreisformtest, gemessen mit der Kompensation dieser Kalibrierung:</translation>
+    </message>
+    <message>
+        <source>Mark rejected</source>
+        <translation>Als verworfen markieren</translation>
+    </message>
+    <message>
+        <source>Why is this calibration rejected?</source>
+        <translation>Warum wird diese Kalibrierung verworfen?</translation>
+    </message>
+    <message>
+        <source>&amp;Export parameter file…</source>
+        <translation>Parameterdatei &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>Write the selected calibration&apos;s parameter file (hybridcal-params/1) for the controller</source>
+        <translation>Die Parameterdatei (hybridcal-params/1) der gewählten Kalibrierung für die Steuerung schreiben</translation>
+    </message>
+    <message>
+        <source>&amp;Verify with a trace…</source>
+        <translation>Mit einer Messung &amp;verifizieren…</translation>
+    </message>
+    <message>
+        <source>Link a stored circular test, measured with the compensation loaded, to the selected calibration</source>
+        <translation>Einen gespeicherten Kreisformtest, gemessen mit geladener Kompensation, der gewählten Kalibrierung zuordnen</translation>
+    </message>
+    <message>
+        <source>Mark &amp;rejected…</source>
+        <translation>Als ver&amp;worfen markieren…</translation>
+    </message>
+    <message>
+        <source>Reject the selected calibration, saying why; it can no longer be exported or verified</source>
+        <translation>Die gewählte Kalibrierung mit Begründung verwerfen; sie kann danach weder exportiert noch verifiziert werden</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <source>identified</source>
+        <translation>identifiziert</translation>
+    </message>
+    <message>
+        <source>compensation exported</source>
+        <translation>Kompensation exportiert</translation>
+    </message>
+    <message>
+        <source>verified</source>
+        <translation>verifiziert</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>verworfen</translation>
+    </message>
+    <message>
+        <source>%1 was written, but the calibration&apos;s state was not stored: %2</source>
+        <translation>%1 wurde geschrieben, aber der Stand der Kalibrierung wurde nicht gespeichert: %2</translation>
+    </message>
+    <message>
+        <source>Parameter file of calibration %1 written to %2.</source>
+        <translation>Parameterdatei der Kalibrierung %1 nach %2 geschrieben.</translation>
+    </message>
+    <message>
+        <source>Circular test %1 verifies calibration %2.</source>
+        <translation>Kreisformtest %1 verifiziert Kalibrierung %2.</translation>
+    </message>
+    <message>
+        <source>Calibration %1 is rejected.</source>
+        <translation>Kalibrierung %1 ist verworfen.</translation>
+    </message>
+    <message>
+        <source>The parameter file was not exported: %1</source>
+        <translation>Die Parameterdatei wurde nicht exportiert: %1</translation>
+    </message>
+    <message>
+        <source>No stored circular test of this machine is free to verify it. Import the trace measured with the compensation loaded (File → Import circular-test trace…), then verify again.</source>
+        <translation>Kein gespeicherter Kreisformtest dieser Maschine ist frei, um sie zu verifizieren. Importieren Sie die mit geladener Kompensation gemessenen Messschrieb (Datei → Kreisformtest-Messschrieb importieren…) und verifizieren Sie dann erneut.</translation>
+    </message>
+    <message>
+        <source>The calibration was not verified: %1</source>
+        <translation>Die Kalibrierung wurde nicht verifiziert: %1</translation>
+    </message>
+    <message>
+        <source>The calibration was not rejected: %1</source>
+        <translation>Die Kalibrierung wurde nicht verworfen: %1</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;State:&lt;/b&gt; rejected (%1).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Stand:&lt;/b&gt; verworfen (%1).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;State:&lt;/b&gt; %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Stand:&lt;/b&gt; %1.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -901,6 +1025,42 @@
     <message>
         <source>&lt;p&gt;&lt;b&gt;No circular test yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Import a ball-bar trace (File → Import circular-test trace…) to see its ISO 230-4 figures, or verify a calibration in the guided calibration.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch kein Kreisformtest.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Importieren Sie einen Kugelstab-Messschrieb (Datei → Kreisformtest-Messschrieb importieren…), um seine Kennwerte nach ISO 230-4 zu sehen, oder verifizieren Sie eine Kalibrierung in der geführten Kalibrierung.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Link to calibration…</source>
+        <translation>Einer Kalibrierung &amp;zuordnen…</translation>
+    </message>
+    <message>
+        <source>The selected test was measured with a calibration&apos;s compensation loaded: link it, and the calibration is verified</source>
+        <translation>Der gewählte Test wurde mit der geladenen Kompensation einer Kalibrierung gemessen: zuordnen, und die Kalibrierung ist verifiziert</translation>
+    </message>
+    <message>
+        <source>Calibration %1 of session %2 (%3), %4</source>
+        <translation>Kalibrierung %1 der Sitzung %2 (%3), %4</translation>
+    </message>
+    <message>
+        <source>Link to calibration</source>
+        <translation>Einer Kalibrierung zuordnen</translation>
+    </message>
+    <message>
+        <source>The calibration whose compensation was loaded when this test was measured:</source>
+        <translation>Die Kalibrierung, deren Kompensation beim Messen dieses Tests geladen war:</translation>
+    </message>
+    <message>
+        <source>no circular test is selected</source>
+        <translation>kein Kreisformtest ist gewählt</translation>
+    </message>
+    <message>
+        <source>Circular test %1 verifies calibration %2.</source>
+        <translation>Kreisformtest %1 verifiziert Kalibrierung %2.</translation>
+    </message>
+    <message>
+        <source>This machine has no calibration that can be verified (none stored, or all rejected).</source>
+        <translation>Diese Maschine hat keine Kalibrierung, die verifiziert werden kann (keine gespeichert oder alle verworfen).</translation>
+    </message>
+    <message>
+        <source>The test was not linked: %1</source>
+        <translation>Der Test wurde nicht zugeordnet: %1</translation>
     </message>
 </context>
 <context>
@@ -1437,6 +1597,61 @@
     </message>
 </context>
 <context>
+    <name>hc::ui::ImportDialog</name>
+    <message>
+        <source>Import measurement session</source>
+        <translation>Messsitzung importieren</translation>
+    </message>
+    <message>
+        <source>Import circular-test trace</source>
+        <translation>Kreisformtest-Messschrieb importieren</translation>
+    </message>
+    <message>
+        <source>Store the session “%1”.</source>
+        <translation>Die Sitzung „%1“ speichern.</translation>
+    </message>
+    <message>
+        <source>Store the circular test “%1”.</source>
+        <translation>Den Kreisformtest „%1“ speichern.</translation>
+    </message>
+    <message>
+        <source>Measured on the &amp;machine:</source>
+        <translation>Gemessen an der &amp;Maschine:</translation>
+    </message>
+    <message>
+        <source>as the file says</source>
+        <translation>wie in der Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Operator:</source>
+        <translation>&amp;Bediener:</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;This file is already stored&lt;/b&gt; (the same SHA-256) as session %1. Open the stored session, or import it once more?</source>
+        <translation>&lt;b&gt;Diese Datei ist bereits gespeichert&lt;/b&gt; (gleiche SHA-256) als Sitzung %1. Die gespeicherte Sitzung öffnen oder die Datei noch einmal importieren?</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;This file is already stored&lt;/b&gt; (the same SHA-256) as circular test %1. Open the stored test, or import it once more?</source>
+        <translation>&lt;b&gt;Diese Datei ist bereits gespeichert&lt;/b&gt; (gleiche SHA-256) als Kreisformtest %1. Den gespeicherten Test öffnen oder die Datei noch einmal importieren?</translation>
+    </message>
+    <message>
+        <source>&amp;Import</source>
+        <translation>&amp;Importieren</translation>
+    </message>
+    <message>
+        <source>&amp;Import again</source>
+        <translation>Erneut &amp;importieren</translation>
+    </message>
+    <message>
+        <source>&amp;Open the stored session</source>
+        <translation>Gespeicherte Sitzung ö&amp;ffnen</translation>
+    </message>
+    <message>
+        <source>&amp;Open the stored test</source>
+        <translation>Gespeicherten Test ö&amp;ffnen</translation>
+    </message>
+</context>
+<context>
     <name>hc::ui::MainWindow</name>
     <message>
         <source>HybridCal — calibration workstation</source>
@@ -1690,6 +1905,22 @@
         <source>Text files (*.txt *.csv *.dat *.tsv);;All files (*)</source>
         <translation>Textdateien (*.txt *.csv *.dat *.tsv);;Alle Dateien (*)</translation>
     </message>
+    <message>
+        <source>Session %1 cannot be calibrated: %2</source>
+        <translation>Sitzung %1 kann nicht kalibriert werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>Opened the stored session %1: the file was not imported again</source>
+        <translation>Gespeicherte Sitzung %1 geöffnet: die Datei wurde nicht erneut importiert</translation>
+    </message>
+    <message>
+        <source>Opened the stored circular test %1: the file was not imported again</source>
+        <translation>Gespeicherter Kreisformtest %1 geöffnet: die Datei wurde nicht erneut importiert</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ParameterDetermination</name>
@@ -1779,6 +2010,22 @@
     <message>
         <source>%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).</source>
         <translation>%1 Posen, alle innerhalb der Hübe und der Handgelenkgrenze (erreichbar). Rang in Stufe 1: %2 von %7. Beobachtbarkeit: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (größer ist besser).</translation>
+    </message>
+    <message>
+        <source>Computing the optimal plan…</source>
+        <translation>Der optimale Plan wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Predicting the accuracy after calibration…</source>
+        <translation>Die Genauigkeit nach der Kalibrierung wird vorhergesagt…</translation>
+    </message>
+    <message>
+        <source>Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): G median %2 µm, 95 % of machines within %3 µm.</source>
+        <translation>Vorhersage nach einer Kalibrierung mit diesem Plan (Standard-Kreisformtest, Kugelstab ±%1 µm): G im Median %2 µm, 95 % der Maschinen innerhalb %3 µm.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;No prediction: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Keine Vorhersage: %1&lt;/span&gt;</translation>
     </message>
 </context>
 <context>
@@ -2038,6 +2285,70 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     <message>
         <source>Bar lengths must be positive numbers in mm separated by semicolons.</source>
         <translation>Stablängen müssen positive Zahlen in mm sein, durch Semikolons getrennt.</translation>
+    </message>
+    <message>
+        <source>Give five axis letters, for d1 d2 d3 θ4 θ5 (e.g. UVWAB).</source>
+        <translation>Geben Sie fünf Achsbuchstaben für d1 d2 d3 θ4 θ5 an (z. B. UVWAB).</translation>
+    </message>
+    <message>
+        <source>The axis letters must be five different capital letters other than G M F P N S T O.</source>
+        <translation>Die Achsbuchstaben müssen fünf verschiedene Großbuchstaben außer G M F P N S T O sein.</translation>
+    </message>
+    <message>
+        <source>The capture code must be the instrument&apos;s M code, e.g. M100 (not M00, M01, M02 or M30).</source>
+        <translation>Der Aufnahmecode muss der M-Code des Messgeräts sein, z. B. M100 (nicht M00, M01, M02 oder M30).</translation>
+    </message>
+    <message>
+        <source>The dwell must be between 0 and 3600 s.</source>
+        <translation>Die Verweilzeit muss zwischen 0 und 3600 s liegen.</translation>
+    </message>
+    <message>
+        <source>The feed must be between 0 and 100000 mm/min.</source>
+        <translation>Der Vorschub muss zwischen 0 und 100000 mm/min liegen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Measurement programs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Messprogramme&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Axis letters:</source>
+        <translation>&amp;Achsbuchstaben:</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s addresses of d1 d2 d3 θ4 θ5, e.g. UVWAB</source>
+        <translation>Die Adressen von d1 d2 d3 θ4 θ5 in der Steuerung, z. B. UVWAB</translation>
+    </message>
+    <message>
+        <source>&amp;Capture code:</source>
+        <translation>Aufnahme&amp;code:</translation>
+    </message>
+    <message>
+        <source>The M code that makes the ball-bar record a pose, e.g. M100</source>
+        <translation>Der M-Code, mit dem der Kugelstab eine Pose aufnimmt, z. B. M100</translation>
+    </message>
+    <message>
+        <source>Dwell at each pose:</source>
+        <translation>Verweilzeit je Pose:</translation>
+    </message>
+    <message>
+        <source>G04 at each pose before the capture</source>
+        <translation>G04 an jeder Pose vor der Aufnahme</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Transit feed:</source>
+        <translation>Vorschub zwischen Posen:</translation>
+    </message>
+    <message>
+        <source>Tool-tip feed between poses, with the ball-bar attached</source>
+        <translation>Vorschub der Werkzeugspitze zwischen den Posen, mit angesetztem Kugelstab</translation>
+    </message>
+    <message>
+        <source> mm/min</source>
+        <translation> mm/min</translation>
     </message>
 </context>
 <context>
@@ -2422,6 +2733,14 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <source>&lt;p&gt;&lt;b&gt;No measurement session yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A session is the ball-bar readings of one calibration. Import one (File → Import session…) or measure one with Calibration → Guided calibration…&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch keine Messsitzung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Eine Sitzung sind die Kugelstab-Messwerte einer Kalibrierung. Importieren Sie eine (Datei → Sitzung importieren…) oder messen Sie eine mit Kalibrierung → Geführte Kalibrierung…&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>&amp;Calibrate…</source>
+        <translation>&amp;Kalibrieren…</translation>
+    </message>
+    <message>
+        <source>Identify the errors of the selected session in the guided calibration</source>
+        <translation>Die Fehler der gewählten Sitzung in der geführten Kalibrierung identifizieren</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::SetupPage</name>
@@ -2696,10 +3015,6 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <translation>Vergleich von „%1“ (vorher) mit „%2“ (nachher).</translation>
     </message>
     <message>
-        <source>This session was measured on the machine: run the circular test there before and after loading the parameter file, and import both traces here (Import trace…).</source>
-        <translation>Diese Sitzung wurde an der Maschine gemessen: Führen Sie dort den Kreisformtest vor und nach dem Laden der Parameterdatei durch und importieren Sie beide Messschriebe hier (Messschrieb importieren…).</translation>
-    </message>
-    <message>
         <source>Running the circular tests on the virtual prototype…</source>
         <translation>Kreisformtests am virtuellen Prototyp laufen…</translation>
     </message>
@@ -2718,6 +3033,10 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
     <message>
         <source>G before %1 µm, after %2 µm; largest tool-tip error after rigid alignment %3 µm → %4 µm.</source>
         <translation>G vorher %1 µm, nachher %2 µm; größter Fehler der Werkzeugspitze nach Starrkörperausrichtung %3 µm → %4 µm.</translation>
+    </message>
+    <message>
+        <source>This session was measured on the machine. Import the circular test measured before compensation here (Import trace…), if you have it. The parameter file the controller needs is written on the next page: save the calibration, load the file, run the circular test again and import its trace; then link it on the Calibrations page (Verify with a trace…). Traces you already have can be imported here now.</source>
+        <translation>Diese Sitzung wurde an der Maschine gemessen. Importieren Sie hier den Kreisformtest vor der Kompensation (Messschrieb importieren…), falls vorhanden. Die Parameterdatei für die Steuerung wird auf der nächsten Seite geschrieben: Kalibrierung speichern, Datei laden, den Kreisformtest wiederholen und seinen Messschrieb importieren; dann auf der Seite Kalibrierungen zuordnen (Mit einem Messschrieb verifizieren…). Vorhandene Messschriebe können Sie jetzt hier importieren.</translation>
     </message>
 </context>
 <context>

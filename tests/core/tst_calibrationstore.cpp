@@ -136,6 +136,8 @@ private slots:
         QCOMPARE(calibration->stage2Rank, 20);
         QCOMPARE(calibration->stage2ResidualRmsUm, 0.24);
         QCOMPARE(QJsonDocument::fromJson(calibration->reportJson).object(), report);
+        // Stored with the test after compensation, the calibration is verified at once.
+        QCOMPARE(calibration->state, storage::CalibrationState::Verified);
 
         const auto pair = storage::CircularTestRepository(db).pairForCalibration(stored->calibrationId);
         QVERIFY(pair && pair->after);
@@ -207,6 +209,7 @@ private slots:
         QVERIFY(calibrations);
         QCOMPARE(calibrations->size(), 1);
         QCOMPARE(calibrations->first().id, stored->calibrationId);
+        QCOMPARE(calibrations->first().state, storage::CalibrationState::Identified); // no test verifies it
 
         // A session that does not exist: refused with a message, nothing written.
         const auto missing = core::storeCalibration(db, profile.id, *sessionId + 1000, summary(), {});

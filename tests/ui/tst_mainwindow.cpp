@@ -154,7 +154,7 @@ private slots:
     void validationMessagesNextToFields()
     {
         ProfileEditor editor;
-        editor.setProfile(hc::storage::MachineProfile{0, u"x"_s, {}, {}, {}, {}, {}, {}});
+        editor.setProfile(hc::storage::MachineProfile{0, u"x"_s, {}, {}, {}, {}, {}, {}, {}});
         QVERIFY(editor.isValid());
         editor.field(QString::fromLatin1(ProfileField::Ra))->setValue(-5);
         QVERIFY(editor.message(QString::fromLatin1(ProfileField::Ra)).contains(u"positive"_s));
@@ -172,7 +172,7 @@ private slots:
         // Axis letters, capture code, dwell and feed (machine-io §1-§2): shown, validated next to
         // their fields, and part of the edited profile.
         ProfileEditor editor;
-        hc::storage::MachineProfile p{0, u"x"_s, {}, {}, {}, {}, {}, {}};
+        hc::storage::MachineProfile p{0, u"x"_s, {}, {}, {}, {}, {}, {}, {}};
         p.program.axisLetters = u"XYZCB"_s;
         p.program.captureCode = u"M123"_s;
         p.program.dwellSeconds = 3.5;
@@ -342,7 +342,7 @@ private slots:
         c.sigma.serial[0] = 0.56;
         page.model()->setRecords({c});
         QCOMPARE(page.browser()->countLabel()->text(), u"Calibrations: 1"_s);
-        QCOMPARE(page.model()->data(page.model()->index(0, 3)).toString(), u"24 / 21"_s);
+        QCOMPARE(page.model()->data(page.model()->index(0, 4)).toString(), u"24 / 21"_s);
         page.browser()->selectSourceRow(0);
         const QString text = page.detail()->toPlainText();
         // Stage 1: 23 serial + 3 centre parameters; stage 2: the 21 leg parameters.

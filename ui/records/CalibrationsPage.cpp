@@ -3,7 +3,9 @@
 #include "ui/ParameterText.h"
 #include "model/ErrorParameters.h"
 #include "storage/CalibrationRepository.h"
+#include "storage/CircularTestRepository.h"
 #include "storage/Database.h"
+#include "storage/ParameterFile.h"
 #include "storage/ProfileRepository.h"
 #include "storage/SessionRepository.h"
 #include "ui/RecordBrowser.h"
@@ -11,7 +13,13 @@
 #include "ui/records/RecordFormat.h"
 
 #include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QJsonObject>
 #include <QMessageBox>
+#include <QStandardPaths>
 #include <QTableView>
 #include <QTextBrowser>
 #include <QToolBar>
@@ -38,6 +46,7 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
             {tr("Id"), [](const C& c) { return QString::number(c.id); }, [](const C& c) { return c.id; }, right},
             {tr("Session"), [](const C& c) { return QString::number(c.sessionId); }, [](const C& c) { return c.sessionId; }, right},
             {tr("Created"), [](const C& c) { return formatWhen(c.created); }, [](const C& c) { return c.created; }, left},
+            {tr("State"), [](const C& c) { return stateText(c.state); }, [](const C& c) { return int(c.state); }, left},
             {tr("Rank 1 / 2"), [](const C& c) { return u"%1 / %2"_s.arg(c.stage1Rank).arg(c.stage2Rank); }, [](const C& c) { return c.stage1Rank; },
              right},
             {tr("Residual 1"), [](const C& c) { return formatMicrometres(c.stage1ResidualRmsUm); }, [](const C& c) { return c.stage1ResidualRmsUm; },
@@ -62,14 +71,239 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     connect(m_compensate, &QAction::triggered, this, &CalibrationsPage::compensateSelected);
     auto* tools = new QToolBar(this);
     tools->setObjectName(u"calibrationsToolBar"_s);
-    tools->addAction(m_compensate);
-    m_browser->table()->addAction(m_compensate);
+    tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    addCalibrationActions(tools);
     m_browser->table()->setContextMenuPolicy(Qt::ActionsContextMenu);
     layout->addWidget(tools);
     layout->addWidget(m_browser);
     connect(m_browser, &RecordBrowser::currentRowChanged, this, &CalibrationsPage::showDetail);
-    connect(m_browser, &RecordBrowser::currentRowChanged, this,
-            [this](int row) { m_compensate->setEnabled(m_db && row >= 0 && row < m_model->rowCount()); });
+    connect(m_browser, &RecordBrowser::currentRowChanged, this, &CalibrationsPage::updateActions);
+    connect(m_browser->table(), &QAbstractItemView::doubleClicked, this, &CalibrationsPage::continueSelected);
+
+    // The questions the actions ask; tests replace them.
+    m_askPath = [this](const QString& suggested) -> std::optional<QString> {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export parameter file"), suggested, tr("Parameter files (*.json)"));
+        return path.isEmpty() ? std::nullopt : std::optional(path);
+    };
+    m_askTest = [this](const QList<storage::CircularTestRecord>& candidates) -> std::optional<qint64> {
+        QStringList items;
+        for (const auto& t : candidates)
+            items << tr("Test %1: %2, %3, G %4").arg(t.id).arg(t.label, formatWhen(t.created), formatMicrometres(t.figures.G_um));
+        bool ok = false;
+        const QString chosen = QInputDialog::getItem(this, tr("Verify with a trace"),
+                                                     tr("The circular test measured with this calibration's compensation:"), items, 0, false, &ok);
+        const auto index = items.indexOf(chosen);
+        return ok && index >= 0 ? std::optional(candidates[index].id) : std::nullopt;
+    };
+    m_askReason = [this]() -> std::optional<QString> {
+        bool ok = false;
+        const QString reason = QInputDialog::getText(this, tr("Mark rejected"), tr("Why is this calibration rejected?"), QLineEdit::Normal,
+                                                     QString(), &ok);
+        return ok ? std::optional(reason) : std::nullopt;
+    };
+}
+
+void CalibrationsPage::addCalibrationActions(QToolBar* tools)
+{
+    m_exportParameters = new QAction(tr("&Export parameter file…"), this);
+    m_exportParameters->setObjectName(u"exportParametersAction"_s);
+    m_exportParameters->setToolTip(tr("Write the selected calibration's parameter file (hybridcal-params/1) for the controller"));
+    connect(m_exportParameters, &QAction::triggered, this, &CalibrationsPage::exportSelected);
+    m_verify = new QAction(tr("&Verify with a trace…"), this);
+    m_verify->setObjectName(u"verifyAction"_s);
+    m_verify->setToolTip(tr("Link a stored circular test, measured with the compensation loaded, to the selected calibration"));
+    connect(m_verify, &QAction::triggered, this, &CalibrationsPage::verifySelected);
+    m_reject = new QAction(tr("Mark &rejected…"), this);
+    m_reject->setObjectName(u"rejectAction"_s);
+    m_reject->setToolTip(tr("Reject the selected calibration, saying why; it can no longer be exported or verified"));
+    connect(m_reject, &QAction::triggered, this, &CalibrationsPage::rejectSelected);
+    for (QAction* action : {m_exportParameters, m_compensate, m_verify, m_reject}) {
+        action->setEnabled(false);
+        tools->addAction(action);
+        m_browser->table()->addAction(action);
+    }
+}
+
+void CalibrationsPage::setPrompts(std::function<std::optional<QString>(const QString&)> parameterPath,
+                                  std::function<std::optional<qint64>(const QList<storage::CircularTestRecord>&)> test,
+                                  std::function<std::optional<QString>()> reason)
+{
+    m_askPath = std::move(parameterPath);
+    m_askTest = std::move(test);
+    m_askReason = std::move(reason);
+}
+
+QString CalibrationsPage::stateText(storage::CalibrationState state)
+{
+    using S = storage::CalibrationState;
+    switch (state) {
+    case S::Measured: return tr("measured");
+    case S::Identified: return tr("identified");
+    case S::CompensationExported: return tr("compensation exported");
+    case S::Verified: return tr("verified");
+    case S::Rejected: return tr("rejected");
+    }
+    return {};
+}
+
+void CalibrationsPage::updateActions()
+{
+    const int row = m_browser->currentSourceRow();
+    const bool listed = m_db && row >= 0 && row < m_model->rowCount();
+    const bool open = listed && m_model->record(row).state != storage::CalibrationState::Rejected;
+    m_compensate->setEnabled(open);
+    m_exportParameters->setEnabled(open);
+    m_verify->setEnabled(open);
+    m_reject->setEnabled(open);
+}
+
+QAction* CalibrationsPage::nextStepAction(int row) const
+{
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return nullptr;
+    switch (storage::nextStep(m_model->record(row).state)) {
+    case storage::NextStep::ExportCompensation: return m_exportParameters;
+    case storage::NextStep::Verify: return m_verify;
+    case storage::NextStep::Identify:
+    case storage::NextStep::Review: return nullptr;
+    }
+    return nullptr;
+}
+
+void CalibrationsPage::continueSelected()
+{
+    if (QAction* next = nextStepAction(m_browser->currentSourceRow()); next && next->isEnabled())
+        next->trigger();
+}
+
+int CalibrationsPage::rowOf(qint64 calibrationId) const
+{
+    for (int row = 0; row < m_model->rowCount(); ++row)
+        if (m_model->record(row).id == calibrationId)
+            return row;
+    return -1;
+}
+
+std::expected<void, QString> CalibrationsPage::changed(qint64 calibrationId, const QString& message)
+{
+    if (auto reloaded = reload(); !reloaded)
+        return reloaded;
+    if (const int row = rowOf(calibrationId); row >= 0)
+        m_browser->selectSourceRow(row);
+    updateActions();
+    emit calibrationChanged(calibrationId);
+    emit statusMessage(message);
+    return {};
+}
+
+std::expected<void, QString> CalibrationsPage::exportParameters(int row, const QString& path)
+{
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return std::unexpected(tr("no calibration is selected"));
+    const storage::CalibrationRecord c = m_model->record(row);
+    // A rejected calibration's file is not written: refused before anything is.
+    if (const auto allowed = storage::transition(c.id, c.state, storage::CalibrationEvent::CompensationExported); !allowed)
+        return std::unexpected(allowed.error());
+    storage::ParameterFileContent content;
+    content.values = c.estimate;
+    content.uncertainty = c.sigma;
+    if (const auto source = compensationSource(row))
+        content.metadata.insert(u"profile"_s, source->profileName);
+    content.metadata.insert(u"calibration_id"_s, c.id);
+    content.metadata.insert(u"created"_s, c.created.toUTC().toString(Qt::ISODate));
+    if (auto written = storage::writeParameterFile(path, content); !written)
+        return std::unexpected(written.error().toString());
+    const auto applied = storage::CalibrationRepository(*m_db).apply(c.id, storage::CalibrationEvent::CompensationExported);
+    if (!applied)
+        return std::unexpected(tr("%1 was written, but the calibration's state was not stored: %2")
+                                   .arg(QDir::toNativeSeparators(path), applied.error().toString()));
+    return changed(c.id, tr("Parameter file of calibration %1 written to %2.").arg(c.id).arg(QDir::toNativeSeparators(path)));
+}
+
+std::expected<QList<storage::CircularTestRecord>, QString> CalibrationsPage::verificationCandidates(int row) const
+{
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return std::unexpected(tr("no calibration is selected"));
+    const auto& c = m_model->record(row);
+    const auto session = storage::SessionRepository(*m_db).get(c.sessionId);
+    if (!session)
+        return std::unexpected(session.error().toString());
+    const auto tests = storage::CircularTestRepository(*m_db).list(session->profileId);
+    if (!tests)
+        return std::unexpected(tests.error().toString());
+    QList<storage::CircularTestRecord> out;
+    for (auto it = tests->crbegin(); it != tests->crend(); ++it)
+        if (!it->calibrationId || *it->calibrationId == c.id)
+            out << *it;
+    return out;
+}
+
+std::expected<void, QString> CalibrationsPage::verifyWith(int row, qint64 testId)
+{
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return std::unexpected(tr("no calibration is selected"));
+    const qint64 id = m_model->record(row).id;
+    if (auto linked = storage::CircularTestRepository(*m_db).linkToCalibration(testId, id); !linked)
+        return std::unexpected(linked.error().toString());
+    return changed(id, tr("Circular test %1 verifies calibration %2.").arg(testId).arg(id));
+}
+
+std::expected<void, QString> CalibrationsPage::reject(int row, const QString& reason)
+{
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return std::unexpected(tr("no calibration is selected"));
+    const qint64 id = m_model->record(row).id;
+    if (auto applied = storage::CalibrationRepository(*m_db).apply(id, storage::CalibrationEvent::Rejected, reason); !applied)
+        return std::unexpected(applied.error().toString());
+    return changed(id, tr("Calibration %1 is rejected.").arg(id));
+}
+
+void CalibrationsPage::exportSelected()
+{
+    const int row = m_browser->currentSourceRow();
+    if (row < 0 || !m_askPath)
+        return;
+    const QString folder = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    const auto path = m_askPath(QDir(folder).filePath(u"calibration-%1.json"_s.arg(m_model->record(row).id)));
+    if (!path)
+        return;
+    if (auto done = exportParameters(row, *path); !done)
+        QMessageBox::warning(this, tr("Export parameter file"), tr("The parameter file was not exported: %1").arg(done.error()));
+}
+
+void CalibrationsPage::verifySelected()
+{
+    const int row = m_browser->currentSourceRow();
+    if (row < 0 || !m_askTest)
+        return;
+    const auto candidates = verificationCandidates(row);
+    if (!candidates) {
+        QMessageBox::warning(this, tr("Verify with a trace"), candidates.error());
+        return;
+    }
+    if (candidates->isEmpty()) {
+        QMessageBox::information(this, tr("Verify with a trace"),
+                                 tr("No stored circular test of this machine is free to verify it. Import the trace measured with the "
+                                    "compensation loaded (File → Import circular-test trace…), then verify again."));
+        return;
+    }
+    const auto test = m_askTest(*candidates);
+    if (!test)
+        return;
+    if (auto done = verifyWith(row, *test); !done)
+        QMessageBox::warning(this, tr("Verify with a trace"), tr("The calibration was not verified: %1").arg(done.error()));
+}
+
+void CalibrationsPage::rejectSelected()
+{
+    const int row = m_browser->currentSourceRow();
+    if (row < 0 || !m_askReason)
+        return;
+    const auto reason = m_askReason();
+    if (!reason)
+        return;
+    if (auto done = reject(row, *reason); !done)
+        QMessageBox::warning(this, tr("Mark rejected"), tr("The calibration was not rejected: %1").arg(done.error()));
 }
 
 std::expected<CompensationSource, QString> CalibrationsPage::compensationSource(int row) const
@@ -148,6 +382,9 @@ void CalibrationsPage::showDetail(int row)
                        .arg(model::kLegCount)
                        .arg(formatMicrometres(c.stage2ResidualRmsUm))
                        .arg(c.softwareVersion.toHtmlEscaped());
+    html += c.state == storage::CalibrationState::Rejected
+                ? tr("<p><b>State:</b> rejected (%1).</p>").arg(c.stateReason.toHtmlEscaped())
+                : tr("<p><b>State:</b> %1.</p>").arg(stateText(c.state));
     html += tr("<table cellspacing=0 cellpadding=3><tr><th align=left>Parameter</th><th align=right>Estimate</th><th align=right>1σ</th><th "
                "align=left>Meaning</th></tr>");
     const auto catalogue = model::parameterCatalogue();

@@ -1,15 +1,25 @@
 #include "ui/records/CircularTestsPage.h"
 
+#include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
+#include "storage/SessionRepository.h"
 #include "storage/Database.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/RecordBrowser.h"
 #include "ui/records/CalibrationsPage.h"
 #include "ui/records/RecordFormat.h"
 
+#include <QAction>
+#include <QInputDialog>
 #include <QItemSelectionModel>
+#include <QMessageBox>
+#include <QSet>
 #include <QTableView>
 #include <QVBoxLayout>
+
+#include <algorithm>
+
+using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
 
@@ -44,6 +54,30 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
     layout->addWidget(m_browser);
 
     connect(m_browser->table()->selectionModel(), &QItemSelectionModel::selectionChanged, this, &CircularTestsPage::openSelected);
+
+    m_link = new QAction(tr("&Link to calibration…"), this);
+    m_link->setObjectName(u"linkToCalibrationAction"_s);
+    m_link->setToolTip(tr("The selected test was measured with a calibration's compensation loaded: link it, and the calibration is verified"));
+    m_link->setEnabled(false);
+    connect(m_link, &QAction::triggered, this, &CircularTestsPage::linkSelected);
+    m_browser->table()->addAction(m_link);
+    m_browser->table()->setContextMenuPolicy(Qt::ActionsContextMenu);
+    connect(m_browser, &RecordBrowser::currentRowChanged, this,
+            [this](int row) { m_link->setEnabled(m_db && row >= 0 && row < m_model->rowCount() && !m_model->record(row).calibrationId); });
+    m_askCalibration = [this](const QList<storage::CalibrationRecord>& candidates) -> std::optional<qint64> {
+        QStringList items;
+        for (const auto& c : candidates)
+            items << tr("Calibration %1 of session %2 (%3), %4")
+                         .arg(c.id)
+                         .arg(c.sessionId)
+                         .arg(formatWhen(c.created), CalibrationsPage::stateText(c.state));
+        bool ok = false;
+        const QString chosen = QInputDialog::getItem(this, tr("Link to calibration"),
+                                                     tr("The calibration whose compensation was loaded when this test was measured:"),
+                                                     items, 0, false, &ok);
+        const auto index = items.indexOf(chosen);
+        return ok && index >= 0 ? std::optional(candidates[index].id) : std::nullopt;
+    };
     connect(m_viewer, &CircularReportViewer::statusMessage, this, &CircularTestsPage::statusMessage);
     // A trace imported from the viewer's toolbar is stored like one from the File menu, by one
     // job that also hands the stored test to the viewer.
@@ -63,6 +97,63 @@ std::expected<void, QString> CircularTestsPage::reload()
         return std::unexpected(tests.error().toString());
     m_model->setRecords(*tests);
     return {};
+}
+
+std::expected<QList<storage::CalibrationRecord>, QString> CircularTestsPage::linkCandidates(int row) const
+{
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return std::unexpected(tr("no circular test is selected"));
+    const auto sessions = storage::SessionRepository(*m_db).list(m_model->record(row).profileId);
+    if (!sessions)
+        return std::unexpected(sessions.error().toString());
+    QSet<qint64> ofMachine;
+    for (const auto& s : *sessions)
+        ofMachine.insert(s.id);
+    const auto calibrations = storage::CalibrationRepository(*m_db).list();
+    if (!calibrations)
+        return std::unexpected(calibrations.error().toString());
+    QList<storage::CalibrationRecord> out;
+    for (const auto& c : *calibrations)
+        if (ofMachine.contains(c.sessionId) && c.state != storage::CalibrationState::Rejected)
+            out << c;
+    std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.id > b.id; });
+    return out;
+}
+
+std::expected<void, QString> CircularTestsPage::linkToCalibration(int row, qint64 calibrationId)
+{
+    if (!m_db || row < 0 || row >= m_model->rowCount())
+        return std::unexpected(tr("no circular test is selected"));
+    const qint64 testId = m_model->record(row).id;
+    if (auto linked = storage::CircularTestRepository(*m_db).linkToCalibration(testId, calibrationId); !linked)
+        return std::unexpected(linked.error().toString());
+    if (auto reloaded = reload(); !reloaded)
+        return reloaded;
+    for (int r = 0; r < m_model->rowCount(); ++r)
+        if (m_model->record(r).id == testId)
+            m_browser->selectSourceRow(r);
+    emit testLinked(calibrationId);
+    emit statusMessage(tr("Circular test %1 verifies calibration %2.").arg(testId).arg(calibrationId));
+    return {};
+}
+
+void CircularTestsPage::linkSelected()
+{
+    const int row = m_browser->currentSourceRow();
+    if (row < 0 || !m_askCalibration)
+        return;
+    const auto candidates = linkCandidates(row);
+    if (!candidates || candidates->isEmpty()) {
+        QMessageBox::information(this, tr("Link to calibration"),
+                                 candidates ? tr("This machine has no calibration that can be verified (none stored, or all rejected).")
+                                            : candidates.error());
+        return;
+    }
+    const auto chosen = m_askCalibration(*candidates);
+    if (!chosen)
+        return;
+    if (auto done = linkToCalibration(row, *chosen); !done)
+        QMessageBox::warning(this, tr("Link to calibration"), tr("The test was not linked: %1").arg(done.error()));
 }
 
 void CircularTestsPage::openSelected()

@@ -9,6 +9,9 @@
 
 #include <expected>
 #include <functional>
+#include <optional>
+
+class QAction;
 
 namespace hc::storage {
 class Database;
@@ -46,6 +49,19 @@ public:
     /// testsOpened(count) or statusMessage(reason) follows.
     void openTests(const QList<qint64>& ids);
 
+    /// "Link to calibration…": the selected test verifies a stored calibration of its machine
+    /// (a trace imported days after the calibration). Table context menu.
+    QAction* linkAction() const { return m_link; }
+    /// The calibrations the listed test can verify: of its machine, not rejected; newest first.
+    std::expected<QList<storage::CalibrationRecord>, QString> linkCandidates(int row) const;
+    /// Link the listed test to calibration `calibrationId` (it is verified); reloads the list.
+    std::expected<void, QString> linkToCalibration(int row, qint64 calibrationId);
+    /// Replace the question of the link action (tests): a calibration among the candidates.
+    void setCalibrationPrompt(std::function<std::optional<qint64>(const QList<storage::CalibrationRecord>&)> prompt)
+    {
+        m_askCalibration = std::move(prompt);
+    }
+
     CircularTestTableModel* model() const { return m_model; }
     RecordBrowser* browser() const { return m_browser; }
     CircularReportViewer* viewer() const { return m_viewer; }
@@ -57,9 +73,12 @@ signals:
     /// false (the default when nobody sets it): the viewer reads and shows it without storing.
     void importRequested(const QString& path, bool* handled);
     void testsOpened(int count);
+    /// A test now verifies calibration `calibrationId` (the calibrations page shows its state).
+    void testLinked(qint64 calibrationId);
 
 private:
     void openSelected();
+    void linkSelected();
     void show(const core::LoadedTests& loaded);
 
     storage::Database* m_db = nullptr;
@@ -69,6 +88,8 @@ private:
     CircularReportViewer* m_viewer = nullptr;
     RecordBrowser* m_browser = nullptr;
     std::function<QString(qint64)> m_machineName;
+    QAction* m_link = nullptr;
+    std::function<std::optional<qint64>(const QList<storage::CalibrationRecord>&)> m_askCalibration;
 };
 
 } // namespace hc::ui

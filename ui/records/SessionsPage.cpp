@@ -5,7 +5,10 @@
 #include "ui/RecordBrowser.h"
 #include "ui/records/RecordFormat.h"
 
+#include <QAction>
+#include <QTableView>
 #include <QTextBrowser>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 using namespace Qt::Literals::StringLiterals;
@@ -36,10 +39,29 @@ SessionsPage::SessionsPage(QWidget* parent) : QWidget(parent)
     m_browser->setCountCaption(tr("Sessions"));
     m_browser->setEmptyText(tr("<p><b>No measurement session yet.</b></p><p>A session is the ball-bar readings of one calibration. "
                                "Import one (File → Import session…) or measure one with Calibration → Guided calibration…</p>"));
+    m_calibrate = new QAction(tr("&Calibrate…"), this);
+    m_calibrate->setObjectName(u"calibrateSessionAction"_s);
+    m_calibrate->setToolTip(tr("Identify the errors of the selected session in the guided calibration"));
+    m_calibrate->setEnabled(false);
+    connect(m_calibrate, &QAction::triggered, this, [this]() {
+        const int row = m_browser->currentSourceRow();
+        if (row >= 0 && row < m_model->rowCount())
+            emit calibrateRequested(m_model->record(row).id);
+    });
+    auto* tools = new QToolBar(this);
+    tools->setObjectName(u"sessionsToolBar"_s);
+    tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    tools->addAction(m_calibrate);
+    m_browser->table()->addAction(m_calibrate);
+    m_browser->table()->setContextMenuPolicy(Qt::ActionsContextMenu);
+    connect(m_browser->table(), &QAbstractItemView::doubleClicked, m_calibrate, &QAction::trigger);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(tools);
     layout->addWidget(m_browser);
     connect(m_browser, &RecordBrowser::currentRowChanged, this, &SessionsPage::showDetail);
+    connect(m_browser, &RecordBrowser::currentRowChanged, this,
+            [this](int row) { m_calibrate->setEnabled(m_db && row >= 0 && row < m_model->rowCount()); });
 }
 
 std::expected<void, QString> SessionsPage::reload()

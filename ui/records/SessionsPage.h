@@ -7,6 +7,7 @@
 
 #include <expected>
 
+class QAction;
 class QTextBrowser;
 
 namespace hc::storage {
@@ -33,6 +34,12 @@ public:
     SessionTableModel* model() const { return m_model; }
     RecordBrowser* browser() const { return m_browser; }
     QTextBrowser* detail() const { return m_detail; }
+    /// "Calibrate…": the guided calibration of the selected session, at its identify step
+    /// (toolbar, context menu, double-click).
+    QAction* calibrateAction() const { return m_calibrate; }
+
+signals:
+    void calibrateRequested(qint64 sessionId);
 
 private:
     void showDetail(int row);
@@ -41,6 +48,7 @@ private:
     SessionTableModel* m_model = nullptr;
     QTextBrowser* m_detail = nullptr;
     RecordBrowser* m_browser = nullptr;
+    QAction* m_calibrate = nullptr;
 };
 
 } // namespace hc::ui

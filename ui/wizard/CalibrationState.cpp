@@ -16,6 +16,7 @@ void CalibrationState::clearSession()
 {
     session.reset();
     source = {};
+    storedSessionId = 0;
     identification.excludedRows.clear(); // row numbers of the session that is gone
     clearResults();
 }

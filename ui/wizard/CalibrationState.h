@@ -32,6 +32,9 @@ struct CalibrationState {
     QList<storage::CircularTestRecord> measuredTests;      ///< traces imported on the verify page
                                                             ///< (first = before, last = after)
     qint64 savedSessionId = 0, savedCalibrationId = 0;
+    /// The session came from the database (calibrating a stored session): the calibration is
+    /// stored with it instead of a copy. 0: a new session.
+    qint64 storedSessionId = 0;
     int resultsGeneration = 0;            ///< changes whenever the results are discarded
 
     /// Forget everything computed from what changed: each clears its stage and all after it.

@@ -69,6 +69,35 @@ void CalibrationWizard::refitExcluding(const std::vector<int>& rows)
         m_identifyPage->start();
 }
 
+std::expected<void, QString> CalibrationWizard::openStoredSession(const storage::SessionRecord& record)
+{
+    const auto profile = std::find_if(m_profiles.begin(), m_profiles.end(), [&](const auto& p) { return p.id == record.profileId; });
+    if (profile == m_profiles.end())
+        return std::unexpected(tr("the machine profile of session %1 is not stored").arg(record.id));
+    if (record.rows.isEmpty())
+        return std::unexpected(tr("session %1 holds no measurement").arg(record.id));
+    m_state.clearPlan();
+    m_state.profile = *profile;
+    m_state.centre = record.centre;
+    m_state.barLengthMm = record.barLengthMm > 0 ? record.barLengthMm : m_state.barLengthMm;
+    m_state.accuracyUm = profile->ballbar.accuracyUm;
+    m_state.temperatureC = record.temperatureC;
+    m_state.operatorName = record.operatorName;
+    model::MeasurementSession session;
+    session.centre = record.centre;
+    session.nominalLength = record.barLengthMm;
+    for (qsizetype i = 0; i < record.rows.size(); ++i) {
+        session.measurements.push_back(record.rows[i].measurement);
+        if (record.rows[i].excluded)
+            m_state.identification.excludedRows.push_back(int(i) + 1);
+    }
+    m_state.session = std::move(session);
+    m_state.source = record.source;
+    m_state.storedSessionId = record.id;
+    setStartId(Identify);
+    return {};
+}
+
 void CalibrationWizard::selectProfile(qint64 id)
 {
     for (const auto& p : m_profiles)

@@ -6,6 +6,7 @@
 #include <QList>
 #include <QWizard>
 
+#include <expected>
 #include <functional>
 #include <vector>
 
@@ -29,6 +30,10 @@ public:
     CalibrationWizard(const QList<storage::MachineProfile>& profiles, storage::Database* db, QWidget* parent = nullptr);
 
     void selectProfile(qint64 id);
+    /// Calibrate a stored session: its profile, set-up and measurements (its excluded rows left
+    /// out of the fit) become the wizard's, and the wizard starts at the identify page. Call
+    /// before show(). Refused when the session's profile is not among the wizard's.
+    std::expected<void, QString> openStoredSession(const storage::SessionRecord& session);
     CalibrationState& state() { return m_state; }
     const CalibrationState& state() const { return m_state; }
     const QList<storage::MachineProfile>& profiles() const { return m_profiles; }

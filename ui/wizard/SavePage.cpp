@@ -5,6 +5,7 @@
 #include "core/ReportJson.h"
 #include "core/TraceImport.h"
 #include "solver/CircularAnalysis.h"
+#include "storage/CalibrationRepository.h"
 #include "storage/ParameterFile.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/compensation/CompensateDialog.h"
@@ -158,7 +159,9 @@ void SavePage::startStore(bool finishWhenDone)
         const bool after = i > 0 && i == s.measuredTests.size() - 1;
         tests.append({std::move(test), after});
     }
-    core::StoreCalibrationJobParams params{m_wizard.databaseLocation(), s.profile.id, s.sessionRecord(), *s.summary,
+    // A stored session is calibrated in place; a new one is stored with its calibration.
+    const core::SessionToStore session = s.storedSessionId != 0 ? core::SessionToStore(s.storedSessionId) : core::SessionToStore(s.sessionRecord());
+    core::StoreCalibrationJobParams params{m_wizard.databaseLocation(), s.profile.id, session, *s.summary,
                                            core::calibrationReportJson(*s.summary), tests};
     m_job = core::makeStoreCalibrationJob(std::move(params), this);
     core::StoreCalibrationJob* job = m_job;
@@ -194,9 +197,16 @@ bool SavePage::writeFiles(QStringList done, QStringList problems)
         content.uncertainty = s.summary->sigma;
         content.metadata.insert(u"profile"_s, s.profile.name);
         content.metadata.insert(u"created"_s, QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
-        if (auto r = storage::writeParameterFile(m_paramsPath->text(), content); r)
+        if (auto r = storage::writeParameterFile(m_paramsPath->text(), content); r) {
             done << tr("parameters written to %1").arg(QDir::toNativeSeparators(m_paramsPath->text()));
-        else
+            // The parameter file is the compensation the controller loads: the stored
+            // calibration's compensation is exported (a verified one stays verified).
+            if (m_wizard.database() && s.savedCalibrationId != 0)
+                if (auto applied = storage::CalibrationRepository(*m_wizard.database())
+                                       .apply(s.savedCalibrationId, storage::CalibrationEvent::CompensationExported);
+                    !applied)
+                    problems << applied.error().toString();
+        } else
             problems << r.error().toString();
     }
     if (m_writePdf->isChecked()) {

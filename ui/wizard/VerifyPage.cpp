@@ -43,8 +43,12 @@ void VerifyPage::initializePage()
     if (!s.summary)
         return;
     if (!s.source.truth) {
-        m_status->setText(tr("This session was measured on the machine: run the circular test there before and after loading the "
-                             "parameter file, and import both traces here (Import trace…)."));
+        // The parameter file is written on the next page: the test after compensation is usually
+        // measured later and linked to the stored calibration then.
+        m_status->setText(tr("This session was measured on the machine. Import the circular test measured before compensation here "
+                             "(Import trace…), if you have it. The parameter file the controller needs is written on the next page: "
+                             "save the calibration, load the file, run the circular test again and import its trace; then link it "
+                             "on the Calibrations page (Verify with a trace…). Traces you already have can be imported here now."));
         return;
     }
     if (m_job) {

@@ -1,0 +1,329 @@
+// Resumable work in the window (issue 12): a stored calibration's state and the actions of its
+// steps on the calibrations page, linking a trace imported later, calibrating a stored session,
+// and the questions of an import (profile, operator, the same file already stored).
+
+#include "UiTestSupport.h"
+
+#include "storage/CalibrationRepository.h"
+#include "storage/CircularTestRepository.h"
+#include "storage/ParameterFile.h"
+#include "storage/SessionRepository.h"
+#include "storage/TraceFile.h"
+#include "ui/ImportDialog.h"
+#include "ui/MainWindow.h"
+#include "ui/RecordBrowser.h"
+#include "ui/records/CalibrationsPage.h"
+#include "ui/records/CircularTestsPage.h"
+#include "ui/records/SessionsPage.h"
+#include "ui/wizard/CalibrationWizard.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+#include <QTimer>
+#include <QToolBar>
+
+using namespace Qt::Literals::StringLiterals;
+using hc::core::ImportJobParams;
+using hc::storage::CalibrationState;
+using hc::ui::MainWindow;
+
+namespace {
+
+const QString kSession = QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv");
+
+/// Wait for the window's import job: the new record's id, 0 when it was refused.
+qint64 waitForImport(MainWindow& w, const std::function<void()>& start)
+{
+    QSignalSpy done(&w, &MainWindow::importFinished);
+    QSignalSpy failed(&w, &MainWindow::importFailed);
+    QTimer dismiss; // a refusal's message box must not block the test
+    QObject::connect(&dismiss, &QTimer::timeout, &w, [] {
+        if (QWidget* box = QApplication::activeModalWidget())
+            box->close();
+    });
+    dismiss.start(20);
+    start();
+    if (!QTest::qWaitFor([&] { return done.size() + failed.size() > 0; }, 30000) || done.isEmpty())
+        return 0;
+    return done.first().first().toLongLong();
+}
+
+hc::storage::CalibrationRecord someCalibration(qint64 sessionId)
+{
+    hc::storage::CalibrationRecord c;
+    c.sessionId = sessionId;
+    for (int i = 0; i < hc::model::kParameterCount; ++i) {
+        c.estimate.at(i) = (i + 1) / 30.0;
+        c.sigma.at(i) = 0.1 / (i + 7);
+    }
+    c.stage1Rank = 18;
+    c.stage2Rank = 21;
+    c.stage1ResidualRmsUm = 0.29;
+    c.stage2ResidualRmsUm = 0.31;
+    c.reportJson = R"({"stage1":{"rank":18}})";
+    return c;
+}
+
+int stateColumn(const hc::ui::CalibrationTableModel* model)
+{
+    for (int c = 0; c < model->columnCount(); ++c)
+        if (model->headerData(c, Qt::Horizontal).toString() == u"State"_s)
+            return c;
+    return -1;
+}
+
+} // namespace
+
+class TestCampaign final : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir m_dir;
+
+    QString writeTrace(const QString& name, double lobe)
+    {
+        const QString path = m_dir.filePath(name);
+        if (!hc::storage::writeTraceFile(path, hc::uitest::trace(3, -2, lobe)))
+            qFatal("cannot write the trace");
+        return path;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QCoreApplication::setOrganizationName(u"HybridCal-tests"_s);
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_dir.filePath(u"settings"_s));
+    }
+
+    void calibrationActionsFollowTheState()
+    {
+        MainWindow w(m_dir.filePath(u"states.sqlite"_s));
+        QVERIFY(w.database());
+        w.resize(1024, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        const qint64 session = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Session, kSession, profile); });
+        QVERIFY(session > 0);
+        const auto id = hc::storage::CalibrationRepository(*w.database()).add(someCalibration(session));
+        QVERIFY(id);
+        w.reload();
+        w.showPage(MainWindow::Page::Calibrations);
+        auto* page = w.calibrationsPage();
+        auto* model = w.calibrationsModel();
+        const int column = stateColumn(model);
+        QVERIFY(column >= 0);
+        QCOMPARE(model->rowCount(), 1);
+        page->browser()->selectSourceRow(0);
+        auto stateShown = [&] { return model->data(model->index(page->rowOf(*id), column)).toString(); };
+        QCOMPARE(stateShown(), u"identified"_s);
+        for (QAction* a : {page->exportParametersAction(), page->compensateAction(), page->verifyAction(), page->rejectAction()}) {
+            QVERIFY2(a->isEnabled(), qPrintable(a->text()));
+            QVERIFY(page->browser()->table()->actions().contains(a)); // the context menu has it too
+        }
+        // At 1024×700 every action is on the toolbar itself, none behind its » extension.
+        auto* tools = page->findChild<QToolBar*>(u"calibrationsToolBar"_s);
+        QVERIFY(tools);
+        QApplication::processEvents();
+        for (QAction* a : tools->actions())
+            QVERIFY2(tools->widgetForAction(a) && tools->widgetForAction(a)->isVisible(), qPrintable(a->text()));
+        // The next step of an identified calibration is its export (double-click runs it).
+        QCOMPARE(page->nextStepAction(0), page->exportParametersAction());
+
+        const QString params = m_dir.filePath(u"calibration.json"_s);
+        QString suggested;
+        qint64 offeredTest = 0;
+        int testsOffered = -1;
+        page->setPrompts(
+            [&](const QString& s) -> std::optional<QString> {
+                suggested = s;
+                return params;
+            },
+            [&](const QList<hc::storage::CircularTestRecord>& candidates) -> std::optional<qint64> {
+                testsOffered = int(candidates.size());
+                return candidates.isEmpty() ? std::nullopt : std::optional(offeredTest);
+            },
+            [] { return std::optional<QString>(u"ball slipped at pose 7"_s); });
+        emit page->browser()->table()->doubleClicked(page->browser()->table()->model()->index(0, 0)); // what a double-click emits
+        QVERIFY2(QFile::exists(params), qPrintable(params));
+        QVERIFY(suggested.endsWith(u"calibration-%1.json"_s.arg(*id)));
+        const auto written = hc::storage::readParameterFile(params);
+        QVERIFY(written);
+        QCOMPARE(written->values, someCalibration(session).estimate);
+        QCOMPARE(stateShown(), u"compensation exported"_s);
+        QCOMPARE(page->nextStepAction(page->rowOf(*id)), page->verifyAction());
+
+        // A trace imported later is offered and, once chosen, verifies the calibration; the
+        // tests page shows which calibration it verifies.
+        offeredTest = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Trace, writeTrace(u"after.csv"_s, 1.5), profile); });
+        QVERIFY(offeredTest > 0);
+        w.showPage(MainWindow::Page::Calibrations);
+        page->browser()->selectSourceRow(page->rowOf(*id));
+        page->verifyAction()->trigger();
+        QCOMPARE(testsOffered, 1);
+        QCOMPARE(stateShown(), u"verified"_s);
+        QCOMPARE(hc::storage::CircularTestRepository(*w.database()).pairForCalibration(*id)->after->id, offeredTest);
+        const auto* tests = w.circularTestsModel();
+        QCOMPARE(tests->rowCount(), 1);
+        QCOMPARE(tests->record(0).calibrationId, std::optional<qint64>(*id));
+        QVERIFY(!page->nextStepAction(page->rowOf(*id)));
+
+        // Mark rejected: the list shows it, the detail says why, the actions are off.
+        QVERIFY(!page->reject(page->rowOf(*id), u"   "_s)); // no reason, no rejection
+        QCOMPARE(stateShown(), u"verified"_s);
+        page->browser()->selectSourceRow(page->rowOf(*id));
+        page->rejectAction()->trigger();
+        QCOMPARE(stateShown(), u"rejected"_s);
+        QCOMPARE(hc::storage::CalibrationRepository(*w.database()).get(*id)->stateReason, u"ball slipped at pose 7"_s);
+        QVERIFY2(page->detail()->toPlainText().contains(u"ball slipped at pose 7"_s), qPrintable(page->detail()->toPlainText()));
+        for (QAction* a : {page->exportParametersAction(), page->compensateAction(), page->verifyAction(), page->rejectAction()})
+            QVERIFY2(!a->isEnabled(), qPrintable(a->text()));
+        const auto refused = page->exportParameters(page->rowOf(*id), m_dir.filePath(u"rejected.json"_s));
+        QVERIFY(!refused);
+        QVERIFY2(refused.error().contains(u"was rejected"_s), qPrintable(refused.error()));
+        QVERIFY(!QFile::exists(m_dir.filePath(u"rejected.json"_s)));
+    }
+
+    void laterTraceLinkedFromTheTestsPage()
+    {
+        MainWindow w(m_dir.filePath(u"link.sqlite"_s));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        const qint64 session = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Session, kSession, profile); });
+        QVERIFY(session > 0);
+        hc::storage::CalibrationRepository repo(*w.database());
+        const auto old = repo.add(someCalibration(session));
+        const auto rejected = repo.add(someCalibration(session));
+        const auto latest = repo.add(someCalibration(session));
+        QVERIFY(old && rejected && latest);
+        QVERIFY(repo.apply(*rejected, hc::storage::CalibrationEvent::Rejected, u"wrong bar"_s));
+        const qint64 test = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Trace, writeTrace(u"later.csv"_s, 2.0), profile); });
+        QVERIFY(test > 0);
+        w.showPage(MainWindow::Page::CircularTests);
+        auto* page = w.circularTestsPage();
+        QCOMPARE(w.circularTestsModel()->rowCount(), 1);
+        page->browser()->selectSourceRow(0);
+        QVERIFY(page->linkAction()->isEnabled());
+        QVERIFY(page->browser()->table()->actions().contains(page->linkAction()));
+        QList<qint64> offered;
+        page->setCalibrationPrompt([&](const QList<hc::storage::CalibrationRecord>& candidates) -> std::optional<qint64> {
+            for (const auto& c : candidates)
+                offered << c.id;
+            return candidates.first().id;
+        });
+        page->linkAction()->trigger();
+        QCOMPARE(offered, (QList<qint64>{*latest, *old})); // newest first, not the rejected one
+        QCOMPARE(w.circularTestsModel()->record(0).calibrationId, std::optional<qint64>(*latest));
+        QVERIFY(!page->linkAction()->isEnabled()); // it verifies one calibration now
+        const int column = stateColumn(w.calibrationsModel());
+        const int row = w.calibrationsPage()->rowOf(*latest);
+        QCOMPARE(w.calibrationsModel()->data(w.calibrationsModel()->index(row, column)).toString(), u"verified"_s);
+        QCOMPARE(repo.get(*old)->state, CalibrationState::Identified);
+    }
+
+    void storedSessionOpensTheWizardAtIdentify()
+    {
+        MainWindow w(m_dir.filePath(u"wizard.sqlite"_s));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        const qint64 session = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Session, kSession, profile); });
+        QVERIFY(session > 0);
+        QVERIFY(hc::storage::SessionRepository(*w.database()).setExcluded(session, 4, true, u"bar slipped"_s));
+        w.reload();
+        w.showPage(MainWindow::Page::Sessions);
+        auto* page = w.sessionsPage();
+        page->browser()->selectSourceRow(0);
+        QVERIFY(page->calibrateAction()->isEnabled());
+        page->calibrateAction()->trigger();
+        auto* wizard = w.findChild<hc::ui::CalibrationWizard*>();
+        QVERIFY(wizard);
+        QVERIFY(QTest::qWaitFor([&] { return wizard->isVisible(); }, 5000));
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Identify));
+        const auto& s = wizard->state();
+        QCOMPARE(s.storedSessionId, session);
+        QCOMPARE(s.profile.id, profile);
+        QVERIFY(s.session);
+        QCOMPARE(s.session->measurements.size(), std::size_t(32));
+        QCOMPARE(s.identification.excludedRows, std::vector<int>{5}); // the stored exclusion, 1-based
+        // The identification runs on the stored measurements.
+        QVERIFY(QTest::qWaitFor([&] { return wizard->state().summary.has_value(); }, 60000));
+        QVERIFY(wizard->state().summary->ok());
+        wizard->setConfirmation([](const QString&) { return true; });
+        wizard->reject();
+    }
+
+    void importAsksAndWarnsOfTheSameFile()
+    {
+        MainWindow w(m_dir.filePath(u"imports.sqlite"_s));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        int asked = 0;
+        bool warned = true;
+        w.setImportPrompt([&](hc::ui::ImportDialog& dialog) {
+            ++asked;
+            warned = !dialog.duplicateLabel()->isHidden();
+            if (dialog.profileBox()->currentData().toLongLong() != profile || !dialog.operatorEdit())
+                return int(QDialog::Rejected);
+            dialog.operatorEdit()->setText(u"A. Tester"_s);
+            return int(QDialog::Accepted);
+        });
+        const qint64 first = waitForImport(w, [&] { w.importWithQuestions(ImportJobParams::Kind::Session, kSession); });
+        QCOMPARE(asked, 1);
+        QVERIFY(!warned);
+        QVERIFY(first > 0);
+        QCOMPARE(hc::storage::SessionRepository(*w.database()).get(first)->operatorName, u"A. Tester"_s);
+
+        // The same file again: the dialog says it is stored and offers to open it.
+        QString warning;
+        w.setImportPrompt([&](hc::ui::ImportDialog& dialog) {
+            ++asked;
+            warning = dialog.duplicateLabel()->isHidden() ? QString() : dialog.duplicateLabel()->text();
+            return dialog.openExistingButton() ? int(hc::ui::ImportDialog::OpenExisting) : int(QDialog::Rejected);
+        });
+        w.showPage(MainWindow::Page::Profiles);
+        w.importWithQuestions(ImportJobParams::Kind::Session, kSession);
+        QCOMPARE(asked, 2);
+        QVERIFY2(warning.contains(u"already stored"_s) && warning.contains(QString::number(first)), qPrintable(warning));
+        QCOMPARE(w.currentPage(), MainWindow::Page::Sessions);
+        QCOMPARE(w.sessionsModel()->rowCount(), 1); // not imported again
+        QCOMPARE(w.sessionsModel()->record(w.sessionsPage()->browser()->currentSourceRow()).id, first);
+
+        // A trace: the same question (no operator), the same warning for the same bytes only.
+        const QString trace = writeTrace(u"dup.csv"_s, 1.0);
+        w.setImportPrompt([&](hc::ui::ImportDialog& dialog) {
+            ++asked;
+            warned = !dialog.duplicateLabel()->isHidden();
+            return dialog.operatorEdit() ? int(QDialog::Rejected) : int(QDialog::Accepted);
+        });
+        const qint64 test = waitForImport(w, [&] { w.importWithQuestions(ImportJobParams::Kind::Trace, trace); });
+        QVERIFY(test > 0);
+        QVERIFY(!warned);
+        w.setImportPrompt([&](hc::ui::ImportDialog& dialog) {
+            ++asked;
+            warned = !dialog.duplicateLabel()->isHidden();
+            return dialog.existingId() == test ? int(hc::ui::ImportDialog::OpenExisting) : int(QDialog::Rejected);
+        });
+        w.importWithQuestions(ImportJobParams::Kind::Trace, trace);
+        QVERIFY(warned);
+        QCOMPARE(w.currentPage(), MainWindow::Page::CircularTests);
+        QCOMPARE(w.circularTestsModel()->rowCount(), 1);
+        w.setImportPrompt([&](hc::ui::ImportDialog& dialog) {
+            warned = !dialog.duplicateLabel()->isHidden();
+            return int(QDialog::Rejected);
+        });
+        w.importWithQuestions(ImportJobParams::Kind::Trace, writeTrace(u"other.csv"_s, 2.5));
+        QVERIFY(!warned); // other bytes: no warning
+        QCOMPARE(w.circularTestsModel()->rowCount(), 1); // cancelled: nothing stored
+    }
+};
+
+QTEST_MAIN(TestCampaign)
+#include "tst_campaign.moc"
