@@ -9,6 +9,7 @@
 #include "storage/ParameterFile.h"
 #include "storage/SessionRepository.h"
 #include "storage/TraceFile.h"
+#include "ui/CircularReportViewer.h"
 #include "ui/ImportDialog.h"
 #include "ui/MainWindow.h"
 #include "ui/RecordBrowser.h"
@@ -32,6 +33,7 @@
 #include <QTextBrowser>
 #include <QTimer>
 #include <QToolBar>
+#include <QWizard>
 
 using namespace Qt::Literals::StringLiterals;
 using hc::core::ImportJobParams;
@@ -255,10 +257,37 @@ private slots:
         QCOMPARE(s.session->measurements.size(), std::size_t(32));
         QCOMPARE(s.identification.excludedRows, std::vector<int>{5}); // the stored exclusion, 1-based
         // The identification runs on the stored measurements.
-        QVERIFY(QTest::qWaitFor([&] { return wizard->state().summary.has_value(); }, 60000));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard->currentPage()->isComplete(), 120000);
         QVERIFY(wizard->state().summary->ok());
-        wizard->setConfirmation([](const QString&) { return true; });
-        wizard->reject();
+        // On to the end: the calibration is stored with the stored session (no copy), and with
+        // its after-test and parameter file it is verified.
+        wizard->next();
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Verify));
+        auto* viewer = wizard->currentPage()->findChild<hc::ui::CircularReportViewer*>();
+        QVERIFY(viewer);
+        QVERIFY(viewer->importTrace(writeTrace(u"w-before.csv"_s, 6)).has_value());
+        QVERIFY(viewer->importTrace(writeTrace(u"w-after.csv"_s, 1)).has_value());
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Save));
+        const QString params = m_dir.filePath(u"wizard.json"_s);
+        wizard->currentPage()->findChild<QLineEdit*>(u"paramsPath"_s)->setText(params);
+        wizard->currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"wizard.pdf"_s));
+        QSignalSpy closed(wizard, &QDialog::finished);
+        const qint64 savedSession = wizard->state().storedSessionId;
+        wizard->button(QWizard::FinishButton)->click();
+        QTRY_COMPARE_WITH_TIMEOUT(closed.size(), 1, 60000);
+        QCOMPARE(closed.first().first().toInt(), int(QDialog::Accepted));
+        QVERIFY(QFile::exists(params));
+        const auto sessions = hc::storage::SessionRepository(*w.database()).list();
+        QVERIFY(sessions);
+        QCOMPARE(sessions->size(), 1); // calibrated in place
+        const auto calibrations = hc::storage::CalibrationRepository(*w.database()).listForSession(savedSession);
+        QVERIFY(calibrations);
+        QCOMPARE(calibrations->size(), 1);
+        QCOMPARE(calibrations->first().state, CalibrationState::Verified);
+        const auto excluded = hc::storage::SessionRepository(*w.database()).get(session);
+        QVERIFY(excluded->rows[4].excluded); // the stored session is as it was
     }
 
     void importAsksAndWarnsOfTheSameFile()
