@@ -580,7 +580,7 @@
     </message>
     <message>
         <source>&amp;Verify with a trace…</source>
-        <translation>Mit einer Messung &amp;verifizieren…</translation>
+        <translation>Mit einem Messschrieb &amp;verifizieren…</translation>
     </message>
     <message>
         <source>Link a stored circular test, measured with the compensation loaded, to the selected calibration</source>
@@ -636,7 +636,7 @@
     </message>
     <message>
         <source>No stored circular test of this machine is free to verify it. Import the trace measured with the compensation loaded (File → Import circular-test trace…), then verify again.</source>
-        <translation>Kein gespeicherter Kreisformtest dieser Maschine ist frei, um sie zu verifizieren. Importieren Sie die mit geladener Kompensation gemessenen Messschrieb (Datei → Kreisformtest-Messschrieb importieren…) und verifizieren Sie dann erneut.</translation>
+        <translation>Kein gespeicherter Kreisformtest dieser Maschine ist frei, um sie zu verifizieren. Importieren Sie den mit geladener Kompensation gemessenen Messschrieb (Datei → Kreisformtest-Messschrieb importieren…) und verifizieren Sie dann erneut.</translation>
     </message>
     <message>
         <source>The calibration was not verified: %1</source>
