@@ -48,6 +48,14 @@ std::expected<StoredCalibration, QString> storeCalibration(storage::Database& db
         stored.calibrationId = *calibrationId;
         storage::CircularTestRepository circularTests(db);
         for (const auto& test : tests) {
+            if (test.record.id != 0) {
+                // Already stored (imported before): linked as the after-test, never copied.
+                if (test.verifiesCalibration)
+                    if (auto linked = circularTests.linkToCalibration(test.record.id, stored.calibrationId); !linked)
+                        return std::unexpected(linked.error());
+                stored.circularTestIds.append(test.record.id);
+                continue;
+            }
             storage::CircularTestRecord record = test.record;
             record.profileId = profileId;
             if (test.verifiesCalibration)

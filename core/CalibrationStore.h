@@ -21,7 +21,8 @@ class Database;
 namespace hc::core {
 
 /// A circular test stored with the calibration. `verifiesCalibration`: the test after
-/// compensation, linked to the new calibration.
+/// compensation, linked to the new calibration. A record with an id is already stored: it is
+/// linked (when it verifies), not stored again.
 struct CircularTestToStore {
     storage::CircularTestRecord record;
     bool verifiesCalibration = false;

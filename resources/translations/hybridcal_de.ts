@@ -3038,6 +3038,42 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <source>This session was measured on the machine. Import the circular test measured before compensation here (Import trace…), if you have it. The parameter file the controller needs is written on the next page: save the calibration, load the file, run the circular test again and import its trace; then link it on the Calibrations page (Verify with a trace…). Traces you already have can be imported here now.</source>
         <translation>Diese Sitzung wurde an der Maschine gemessen. Importieren Sie hier den Kreisformtest vor der Kompensation (Messschrieb importieren…), falls vorhanden. Die Parameterdatei für die Steuerung wird auf der nächsten Seite geschrieben: Kalibrierung speichern, Datei laden, den Kreisformtest wiederholen und seinen Messschrieb importieren; dann auf der Seite Kalibrierungen zuordnen (Mit einem Messschrieb verifizieren…). Vorhandene Messschriebe können Sie jetzt hier importieren.</translation>
     </message>
+    <message>
+        <source>Use a &amp;stored trace…</source>
+        <translation>&amp;Gespeicherten Messschrieb verwenden…</translation>
+    </message>
+    <message>
+        <source>A circular test already in the database, e.g. the test after compensation imported later</source>
+        <translation>Ein Kreisformtest, der schon in der Datenbank ist, z. B. der später importierte Test nach der Kompensation</translation>
+    </message>
+    <message>
+        <source>No stored circular test of this machine is free to use.</source>
+        <translation>Kein gespeicherter Kreisformtest dieser Maschine ist frei verwendbar.</translation>
+    </message>
+    <message>
+        <source>Test %1: %2</source>
+        <translation>Test %1: %2</translation>
+    </message>
+    <message>
+        <source>Use a stored trace</source>
+        <translation>Gespeicherten Messschrieb verwenden</translation>
+    </message>
+    <message>
+        <source>The stored circular test:</source>
+        <translation>Der gespeicherte Kreisformtest:</translation>
+    </message>
+    <message>
+        <source>no database is open</source>
+        <translation>keine Datenbank ist geöffnet</translation>
+    </message>
+    <message>
+        <source>circular test %1 was measured on another machine</source>
+        <translation>Kreisformtest %1 wurde an einer anderen Maschine gemessen</translation>
+    </message>
+    <message>
+        <source>circular test %1 already verifies calibration %2</source>
+        <translation>Kreisformtest %1 verifiziert bereits Kalibrierung %2</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::WizardText</name>

@@ -17,6 +17,7 @@
 #include "ui/records/CircularTestsPage.h"
 #include "ui/records/SessionsPage.h"
 #include "ui/wizard/CalibrationWizard.h"
+#include "ui/wizard/VerifyPage.h"
 
 #include <QAction>
 #include <QApplication>
@@ -288,6 +289,50 @@ private slots:
         QCOMPARE(calibrations->first().state, CalibrationState::Verified);
         const auto excluded = hc::storage::SessionRepository(*w.database()).get(session);
         QVERIFY(excluded->rows[4].excluded); // the stored session is as it was
+    }
+
+    void verifyPageTakesAStoredTrace()
+    {
+        // The after-test was imported on its own; the wizard's verify page takes it from the
+        // database and, on save, links it instead of storing a copy.
+        MainWindow w(m_dir.filePath(u"storedtrace.sqlite"_s));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        const qint64 session = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Session, kSession, profile); });
+        const qint64 after = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Trace, writeTrace(u"s-after.csv"_s, 1), profile); });
+        QVERIFY(session > 0 && after > 0);
+        auto* wizard = w.calibrateStoredSession(session);
+        QVERIFY(wizard);
+        QTRY_VERIFY_WITH_TIMEOUT(wizard->currentPage()->isComplete(), 120000);
+        wizard->next();
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Verify));
+        auto* page = qobject_cast<hc::ui::VerifyPage*>(wizard->currentPage());
+        QVERIFY(page);
+        QVERIFY(page->viewer()->importTrace(writeTrace(u"s-before.csv"_s, 6)).has_value());
+        QList<qint64> offered;
+        page->setStoredTracePrompt([&](const QList<hc::storage::CircularTestRecord>& candidates) -> std::optional<qint64> {
+            for (const auto& t : candidates)
+                offered << t.id;
+            return after;
+        });
+        page->storedTraceButton()->click();
+        QCOMPARE(offered, QList<qint64>{after});
+        QCOMPARE(wizard->state().measuredTests.size(), 2);
+        QCOMPARE(wizard->state().measuredTests.last().id, after);
+        wizard->next();
+        wizard->currentPage()->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"s.json"_s));
+        wizard->currentPage()->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"s.pdf"_s));
+        QSignalSpy closed(wizard, &QDialog::finished);
+        wizard->button(QWizard::FinishButton)->click();
+        QTRY_COMPARE_WITH_TIMEOUT(closed.size(), 1, 60000);
+        QCOMPARE(closed.first().first().toInt(), int(QDialog::Accepted));
+        const auto calibrations = hc::storage::CalibrationRepository(*w.database()).listForSession(session);
+        QVERIFY(calibrations && calibrations->size() == 1);
+        QCOMPARE(calibrations->first().state, CalibrationState::Verified);
+        const auto pair = hc::storage::CircularTestRepository(*w.database()).pairForCalibration(calibrations->first().id);
+        QVERIFY(pair && pair->after);
+        QCOMPARE(pair->after->id, after); // linked, not copied
+        QCOMPARE(hc::storage::CircularTestRepository(*w.database()).list()->size(), 2); // the stored one and the new "before"
     }
 
     void importAsksAndWarnsOfTheSameFile()

@@ -1,11 +1,15 @@
 #include "ui/wizard/VerifyPage.h"
 
+#include "storage/CircularTestRepository.h"
+
 #include "core/VerificationJob.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/WizardSupport.h"
 
 #include <QLabel>
+#include <QInputDialog>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 using namespace Qt::Literals::StringLiterals;
@@ -20,8 +24,38 @@ VerifyPage::VerifyPage(CalibrationWizard& wizard, QWidget* parent)
     m_status = new QLabel(this);
     m_status->setWordWrap(true);
     m_status->setObjectName(u"verifyStatus"_s);
+    m_useStored = new QPushButton(tr("Use a &stored trace…"), this);
+    m_useStored->setObjectName(u"useStoredTrace"_s);
+    m_useStored->setToolTip(tr("A circular test already in the database, e.g. the test after compensation imported later"));
+    connect(m_useStored, &QPushButton::clicked, this, [this]() {
+        if (!m_wizard.database() || !m_askStored)
+            return;
+        const auto tests = storage::CircularTestRepository(*m_wizard.database()).list(m_wizard.state().profile.id);
+        QList<storage::CircularTestRecord> free;
+        if (tests)
+            for (auto it = tests->crbegin(); it != tests->crend(); ++it)
+                if (!it->calibrationId)
+                    free << *it;
+        if (free.isEmpty()) {
+            m_status->setText(tr("No stored circular test of this machine is free to use."));
+            return;
+        }
+        if (const auto chosen = m_askStored(free))
+            if (auto used = useStoredTrace(*chosen); !used)
+                m_status->setText(tr("<span style='color:#b00020'>%1</span>").arg(used.error().toHtmlEscaped()));
+    });
+    m_askStored = [this](const QList<storage::CircularTestRecord>& candidates) -> std::optional<qint64> {
+        QStringList items;
+        for (const auto& t : candidates)
+            items << tr("Test %1: %2").arg(t.id).arg(t.label);
+        bool ok = false;
+        const QString chosen = QInputDialog::getItem(this, tr("Use a stored trace"), tr("The stored circular test:"), items, 0, false, &ok);
+        const auto index = items.indexOf(chosen);
+        return ok && index >= 0 ? std::optional(candidates[index].id) : std::nullopt;
+    };
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_status);
+    layout->addWidget(m_useStored, 0, Qt::AlignLeft);
     layout->addWidget(m_viewer, 1);
     connect(m_viewer, &CircularReportViewer::traceImported, this, [this](const storage::CircularTestRecord& record) {
         auto& tests = m_wizard.state().measuredTests;
@@ -33,9 +67,25 @@ VerifyPage::VerifyPage(CalibrationWizard& wizard, QWidget* parent)
     });
 }
 
+std::expected<void, QString> VerifyPage::useStoredTrace(qint64 testId)
+{
+    if (!m_wizard.database())
+        return std::unexpected(tr("no database is open"));
+    auto test = storage::CircularTestRepository(*m_wizard.database()).get(testId);
+    if (!test)
+        return std::unexpected(test.error().toString());
+    if (test->profileId != m_wizard.state().profile.id)
+        return std::unexpected(tr("circular test %1 was measured on another machine").arg(testId));
+    if (test->calibrationId)
+        return std::unexpected(tr("circular test %1 already verifies calibration %2").arg(testId).arg(*test->calibrationId));
+    return m_viewer->addImportedTrace(*test, test->label);
+}
+
 void VerifyPage::initializePage()
 {
     auto& s = m_wizard.state();
+    // Stored traces are measured ones: a simulated session is verified on the virtual prototype.
+    m_useStored->setVisible(m_wizard.database() && !s.source.truth);
     if (s.verification) {
         showResult(*s.verification);
         return;

@@ -4,8 +4,14 @@
 #include <QWizardPage>
 
 class QLabel;
+class QPushButton;
 
 #include "core/VerificationJob.h"
+#include "storage/Records.h"
+
+#include <expected>
+#include <functional>
+#include <optional>
 
 namespace hc::ui {
 
@@ -29,6 +35,17 @@ public:
     /// returns, without calling this page again.
     void retireRunningJob();
 
+    /// "Use a stored trace…": a circular test already in the database (imported days later,
+    /// say) joins the page's tests as if imported; it is linked, not stored again, on save.
+    QPushButton* storedTraceButton() const { return m_useStored; }
+    /// Add stored test `testId` (of the wizard's profile, verifying no calibration yet).
+    std::expected<void, QString> useStoredTrace(qint64 testId);
+    /// Replace the question of the button (tests): a test among the candidates.
+    void setStoredTracePrompt(std::function<std::optional<qint64>(const QList<storage::CircularTestRecord>&)> prompt)
+    {
+        m_askStored = std::move(prompt);
+    }
+
 private:
     /// Each job deletes only itself: a newer one may already be running.
     void finish(core::VerificationJob* job);
@@ -37,6 +54,8 @@ private:
     CalibrationWizard& m_wizard;
     CircularReportViewer* m_viewer;
     QLabel* m_status;
+    QPushButton* m_useStored = nullptr;
+    std::function<std::optional<qint64>(const QList<storage::CircularTestRecord>&)> m_askStored;
     QPointer<core::VerificationJob> m_job;
     int m_jobGeneration = 0;
 };
