@@ -237,6 +237,12 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory, st
     window.showPage(MainWindow::Page::Calibrations);
     window.browser(MainWindow::Page::Calibrations)->selectSourceRow(0);
     save(&window, u"16-calibrations.png"_s);
+    // The calibrations page at the smallest supported size: every action of a stored
+    // calibration visible, none behind the toolbar's ».
+    window.resize(1024, 700);
+    window.browser(MainWindow::Page::Calibrations)->selectSourceRow(0);
+    save(&window, u"17-calibrations-1024x700.png"_s);
+    window.resize(1400, 860);
 
     // Tolerances on the machine profiles (issue 11): a G limit between the before and the after
     // test's G (the first fails, the second passes), an H limit, and backlash limits on d1 (seen

@@ -25,6 +25,7 @@ QList<CommandInfo>& mutableTable()
         simulateRecordingsCommand(), assembleCommand(),
         profilesCommand(), importSessionCommand(), sessionsCommand(), exportSessionCommand(), importTraceCommand(),
         compareCommand(),
+        calibrationStateCommand(),
     };
     return table;
 }

@@ -25,7 +25,8 @@ storage::CalibrationRecord calibrationRecord(qint64 sessionId, const solver::Cal
 
 std::expected<StoredCalibration, QString> storeCalibration(storage::Database& db, qint64 profileId, const SessionToStore& session,
                                                            const solver::CalibrationSummary& summary, const QJsonObject& report,
-                                                           const QList<CircularTestToStore>& tests, const BeforeCommit& beforeCommit)
+                                                           const QList<CircularTestToStore>& tests, const BeforeCommit& beforeCommit,
+                                                           bool compensationExported)
 {
     StoredCalibration stored;
     // The repositories' own writes join this transaction, so a failure at any step rolls back
@@ -48,6 +49,14 @@ std::expected<StoredCalibration, QString> storeCalibration(storage::Database& db
         stored.calibrationId = *calibrationId;
         storage::CircularTestRepository circularTests(db);
         for (const auto& test : tests) {
+            if (test.record.id != 0) {
+                // Already stored (imported before): linked as the after-test, never copied.
+                if (test.verifiesCalibration)
+                    if (auto linked = circularTests.linkToCalibration(test.record.id, stored.calibrationId); !linked)
+                        return std::unexpected(linked.error());
+                stored.circularTestIds.append(test.record.id);
+                continue;
+            }
             storage::CircularTestRecord record = test.record;
             record.profileId = profileId;
             if (test.verifiesCalibration)
@@ -57,6 +66,10 @@ std::expected<StoredCalibration, QString> storeCalibration(storage::Database& db
                 return std::unexpected(id.error());
             stored.circularTestIds.append(*id);
         }
+        if (compensationExported)
+            if (auto applied = storage::CalibrationRepository(db).apply(stored.calibrationId, storage::CalibrationEvent::CompensationExported);
+                !applied)
+                return std::unexpected(applied.error());
         if (beforeCommit)
             if (auto done = beforeCommit(); !done)
                 return std::unexpected(storage::StorageError{storage::StorageError::Code::InvalidInput, done.error()});

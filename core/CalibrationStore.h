@@ -22,7 +22,8 @@ class Database;
 namespace hc::core {
 
 /// A circular test stored with the calibration. `verifiesCalibration`: the test after
-/// compensation, linked to the new calibration.
+/// compensation, linked to the new calibration. A record with an id is already stored: it is
+/// linked (when it verifies), not stored again.
 struct CircularTestToStore {
     storage::CircularTestRecord record;
     bool verifiesCalibration = false;
@@ -45,11 +46,12 @@ storage::CalibrationRecord calibrationRecord(qint64 sessionId, const solver::Cal
 /// `profileId` in one transaction: everything is stored or, on any failure, nothing. Returns the
 /// ids written, or the storage's message. `beforeCommit`, when given, is the last step inside the
 /// transaction (the Save page puts its staged files in place there): its failure rolls the
-/// records back.
+/// records back. `compensationExported`: the staged files hold the calibration's parameter file
+/// (the compensation the controller loads), so it is stored in that state.
 using BeforeCommit = std::function<std::expected<void, QString>()>;
 std::expected<StoredCalibration, QString> storeCalibration(storage::Database& db, qint64 profileId, const SessionToStore& session,
                                                            const solver::CalibrationSummary& summary, const QJsonObject& report,
                                                            const QList<CircularTestToStore>& tests = {},
-                                                           const BeforeCommit& beforeCommit = {});
+                                                           const BeforeCommit& beforeCommit = {}, bool compensationExported = false);
 
 } // namespace hc::core

@@ -24,6 +24,8 @@ struct ImportJobParams {
     /// With a mapping whose direction is given by the file: a second file of the same layout
     /// holding the other direction (empty: one file).
     QString secondPath = {};
+    /// A session: who measured it, replacing the file's `# operator:` (empty: the file's own).
+    QString operatorName = {};
 };
 
 struct ImportJobResult {

@@ -17,6 +17,8 @@ struct StoreCalibrationJobParams {
     QList<CircularTestToStore> tests;
     /// Run on the worker as the transaction's last step (see storeCalibration()).
     BeforeCommit beforeCommit;
+    /// The staged files hold the parameter file: stored as "compensation exported".
+    bool compensationExported = false;
 };
 
 using StoreCalibrationJob = Job<StoredCalibration, JobProgress>;

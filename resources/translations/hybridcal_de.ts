@@ -567,6 +567,14 @@
             <source>&amp;Help</source>
             <translation>&amp;Hilfe</translation>
         </message>
+        <message>
+            <source>the machine profile of session %1 is not stored</source>
+            <translation>das Maschinenprofil der Sitzung %1 ist nicht gespeichert</translation>
+        </message>
+        <message>
+            <source>session %1 holds no measurement</source>
+            <translation>Sitzung %1 enthält keine Messung</translation>
+        </message>
     </context>
     <context>
         <name>hc::ui::CalibrationsPage</name>
@@ -713,6 +721,122 @@
         <message>
             <source>Compare calibration %1 with:</source>
             <translation>Kalibrierung %1 vergleichen mit:</translation>
+        </message>
+        <message>
+            <source>State</source>
+            <translation>Stand</translation>
+        </message>
+        <message>
+            <source>Export parameter file</source>
+            <translation>Parameterdatei exportieren</translation>
+        </message>
+        <message>
+            <source>Parameter files (*.json)</source>
+            <translation>Parameterdateien (*.json)</translation>
+        </message>
+        <message>
+            <source>Test %1: %2, %3, G %4</source>
+            <translation>Test %1: %2, %3, G %4</translation>
+        </message>
+        <message>
+            <source>Verify with a trace</source>
+            <translation>Mit einem Messschrieb verifizieren</translation>
+        </message>
+        <message>
+            <source>The circular test measured with this calibration's compensation:</source>
+            <translation>Der Kreisformtest, gemessen mit der Kompensation dieser Kalibrierung:</translation>
+        </message>
+        <message>
+            <source>Mark rejected</source>
+            <translation>Als verworfen markieren</translation>
+        </message>
+        <message>
+            <source>Why is this calibration rejected?</source>
+            <translation>Warum wird diese Kalibrierung verworfen?</translation>
+        </message>
+        <message>
+            <source>&amp;Export parameter file…</source>
+            <translation>Parameterdatei &amp;exportieren…</translation>
+        </message>
+        <message>
+            <source>Write the selected calibration's parameter file (hybridcal-params/1) for the controller</source>
+            <translation>Die Parameterdatei (hybridcal-params/1) der gewählten Kalibrierung für die Steuerung schreiben</translation>
+        </message>
+        <message>
+            <source>&amp;Verify with a trace…</source>
+            <translation>Mit einem Messschrieb &amp;verifizieren…</translation>
+        </message>
+        <message>
+            <source>Link a stored circular test, measured with the compensation loaded, to the selected calibration</source>
+            <translation>Einen gespeicherten Kreisformtest, gemessen mit geladener Kompensation, der gewählten Kalibrierung zuordnen</translation>
+        </message>
+        <message>
+            <source>Mark &amp;rejected…</source>
+            <translation>Als ver&amp;worfen markieren…</translation>
+        </message>
+        <message>
+            <source>Reject the selected calibration, saying why; it can no longer be exported or verified</source>
+            <translation>Die gewählte Kalibrierung mit Begründung verwerfen; sie kann danach weder exportiert noch verifiziert werden</translation>
+        </message>
+        <message>
+            <source>measured</source>
+            <translation>gemessen</translation>
+        </message>
+        <message>
+            <source>identified</source>
+            <translation>identifiziert</translation>
+        </message>
+        <message>
+            <source>compensation exported</source>
+            <translation>Kompensation exportiert</translation>
+        </message>
+        <message>
+            <source>verified</source>
+            <translation>verifiziert</translation>
+        </message>
+        <message>
+            <source>rejected</source>
+            <translation>verworfen</translation>
+        </message>
+        <message>
+            <source>%1 was written, but the calibration's state was not stored: %2</source>
+            <translation>%1 wurde geschrieben, aber der Stand der Kalibrierung wurde nicht gespeichert: %2</translation>
+        </message>
+        <message>
+            <source>Parameter file of calibration %1 written to %2.</source>
+            <translation>Parameterdatei der Kalibrierung %1 nach %2 geschrieben.</translation>
+        </message>
+        <message>
+            <source>Circular test %1 verifies calibration %2.</source>
+            <translation>Kreisformtest %1 verifiziert Kalibrierung %2.</translation>
+        </message>
+        <message>
+            <source>Calibration %1 is rejected.</source>
+            <translation>Kalibrierung %1 ist verworfen.</translation>
+        </message>
+        <message>
+            <source>The parameter file was not exported: %1</source>
+            <translation>Die Parameterdatei wurde nicht exportiert: %1</translation>
+        </message>
+        <message>
+            <source>No stored circular test of this machine is free to verify it. Import the trace measured with the compensation loaded (File → Import circular-test trace…), then verify again.</source>
+            <translation>Kein gespeicherter Kreisformtest dieser Maschine ist frei, um sie zu verifizieren. Importieren Sie den mit geladener Kompensation gemessenen Messschrieb (Datei → Kreisformtest-Messschrieb importieren…) und verifizieren Sie dann erneut.</translation>
+        </message>
+        <message>
+            <source>The calibration was not verified: %1</source>
+            <translation>Die Kalibrierung wurde nicht verifiziert: %1</translation>
+        </message>
+        <message>
+            <source>The calibration was not rejected: %1</source>
+            <translation>Die Kalibrierung wurde nicht verworfen: %1</translation>
+        </message>
+        <message>
+            <source>&lt;p&gt;&lt;b&gt;State:&lt;/b&gt; rejected (%1).&lt;/p&gt;</source>
+            <translation>&lt;p&gt;&lt;b&gt;Stand:&lt;/b&gt; verworfen (%1).&lt;/p&gt;</translation>
+        </message>
+        <message>
+            <source>&lt;p&gt;&lt;b&gt;State:&lt;/b&gt; %1.&lt;/p&gt;</source>
+            <translation>&lt;p&gt;&lt;b&gt;Stand:&lt;/b&gt; %1.&lt;/p&gt;</translation>
         </message>
     </context>
     <context>
@@ -1129,6 +1253,42 @@
         <message>
             <source>Machine</source>
             <translation>Maschine</translation>
+        </message>
+        <message>
+            <source>&amp;Link to calibration…</source>
+            <translation>Einer Kalibrierung &amp;zuordnen…</translation>
+        </message>
+        <message>
+            <source>The selected test was measured with a calibration's compensation loaded: link it, and the calibration is verified</source>
+            <translation>Der gewählte Test wurde mit der geladenen Kompensation einer Kalibrierung gemessen: zuordnen, und die Kalibrierung ist verifiziert</translation>
+        </message>
+        <message>
+            <source>Calibration %1 of session %2 (%3), %4</source>
+            <translation>Kalibrierung %1 der Sitzung %2 (%3), %4</translation>
+        </message>
+        <message>
+            <source>Link to calibration</source>
+            <translation>Einer Kalibrierung zuordnen</translation>
+        </message>
+        <message>
+            <source>The calibration whose compensation was loaded when this test was measured:</source>
+            <translation>Die Kalibrierung, deren Kompensation beim Messen dieses Tests geladen war:</translation>
+        </message>
+        <message>
+            <source>no circular test is selected</source>
+            <translation>kein Kreisformtest ist gewählt</translation>
+        </message>
+        <message>
+            <source>Circular test %1 verifies calibration %2.</source>
+            <translation>Kreisformtest %1 verifiziert Kalibrierung %2.</translation>
+        </message>
+        <message>
+            <source>This machine has no calibration that can be verified (none stored, or all rejected).</source>
+            <translation>Diese Maschine hat keine Kalibrierung, die verifiziert werden kann (keine gespeichert oder alle verworfen).</translation>
+        </message>
+        <message>
+            <source>The test was not linked: %1</source>
+            <translation>Der Test wurde nicht zugeordnet: %1</translation>
         </message>
     </context>
     <context>
@@ -1953,6 +2113,22 @@
         <message>
             <source>Machine &amp;history</source>
             <translation>Maschinenhist&amp;orie</translation>
+        </message>
+        <message>
+            <source>Session %1 cannot be calibrated: %2</source>
+            <translation>Sitzung %1 kann nicht kalibriert werden: %2</translation>
+        </message>
+        <message>
+            <source>%1 cannot be read: %2</source>
+            <translation>%1 kann nicht gelesen werden: %2</translation>
+        </message>
+        <message>
+            <source>Opened the stored session %1: the file was not imported again</source>
+            <translation>Gespeicherte Sitzung %1 geöffnet: die Datei wurde nicht erneut importiert</translation>
+        </message>
+        <message>
+            <source>Opened the stored circular test %1: the file was not imported again</source>
+            <translation>Gespeicherter Kreisformtest %1 geöffnet: die Datei wurde nicht erneut importiert</translation>
         </message>
     </context>
     <context>
@@ -3390,6 +3566,14 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
             <source>&lt;p&gt;&lt;b&gt;No measurement session yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;A session is the ball-bar readings of one calibration. Import one (File → Import session…) or measure one with Calibration → Guided calibration…&lt;/p&gt;</source>
             <translation>&lt;p&gt;&lt;b&gt;Noch keine Messsitzung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Eine Sitzung sind die Kugelstab-Messwerte einer Kalibrierung. Importieren Sie eine (Datei → Sitzung importieren…) oder messen Sie eine mit Kalibrierung → Geführte Kalibrierung…&lt;/p&gt;</translation>
         </message>
+        <message>
+            <source>&amp;Calibrate…</source>
+            <translation>&amp;Kalibrieren…</translation>
+        </message>
+        <message>
+            <source>Identify the errors of the selected session in the guided calibration</source>
+            <translation>Die Fehler der gewählten Sitzung in der geführten Kalibrierung identifizieren</translation>
+        </message>
     </context>
     <context>
         <name>hc::ui::SetupPage</name>
@@ -3686,6 +3870,46 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <message>
             <source>G before %1 µm, after %2 µm; largest tool-tip error after rigid alignment %3 µm → %4 µm.</source>
             <translation>G vorher %1 µm, nachher %2 µm; größter Fehler der Werkzeugspitze nach Starrkörperausrichtung %3 µm → %4 µm.</translation>
+        </message>
+        <message>
+            <source>This session was measured on the machine. Import the circular test measured before compensation here (Import trace…), if you have it. The parameter file the controller needs is written on the next page: save the calibration, load the file, run the circular test again and import its trace; then link it on the Calibrations page (Verify with a trace…). Traces you already have can be imported here now.</source>
+            <translation>Diese Sitzung wurde an der Maschine gemessen. Importieren Sie hier den Kreisformtest vor der Kompensation (Messschrieb importieren…), falls vorhanden. Die Parameterdatei für die Steuerung wird auf der nächsten Seite geschrieben: Kalibrierung speichern, Datei laden, den Kreisformtest wiederholen und seinen Messschrieb importieren; dann auf der Seite Kalibrierungen zuordnen (Mit einem Messschrieb verifizieren…). Vorhandene Messschriebe können Sie jetzt hier importieren.</translation>
+        </message>
+        <message>
+            <source>Use a &amp;stored trace…</source>
+            <translation>&amp;Gespeicherten Messschrieb verwenden…</translation>
+        </message>
+        <message>
+            <source>A circular test already in the database, e.g. the test after compensation imported later</source>
+            <translation>Ein Kreisformtest, der schon in der Datenbank ist, z. B. der später importierte Test nach der Kompensation</translation>
+        </message>
+        <message>
+            <source>No stored circular test of this machine is free to use.</source>
+            <translation>Kein gespeicherter Kreisformtest dieser Maschine ist frei verwendbar.</translation>
+        </message>
+        <message>
+            <source>Test %1: %2</source>
+            <translation>Test %1: %2</translation>
+        </message>
+        <message>
+            <source>Use a stored trace</source>
+            <translation>Gespeicherten Messschrieb verwenden</translation>
+        </message>
+        <message>
+            <source>The stored circular test:</source>
+            <translation>Der gespeicherte Kreisformtest:</translation>
+        </message>
+        <message>
+            <source>no database is open</source>
+            <translation>keine Datenbank ist geöffnet</translation>
+        </message>
+        <message>
+            <source>circular test %1 was measured on another machine</source>
+            <translation>Kreisformtest %1 wurde an einer anderen Maschine gemessen</translation>
+        </message>
+        <message>
+            <source>circular test %1 already verifies calibration %2</source>
+            <translation>Kreisformtest %1 verifiziert bereits Kalibrierung %2</translation>
         </message>
     </context>
     <context>
@@ -4494,6 +4718,61 @@ Das Maschinenprofil zusammen mit seinen Sitzungen, Kalibrierungen und Kreisformt
         <message>
             <source>cyclic limit</source>
             <translation>Grenzwert zyklisch</translation>
+        </message>
+    </context>
+    <context>
+        <name>hc::ui::ImportDialog</name>
+        <message>
+            <source>Import measurement session</source>
+            <translation>Messsitzung importieren</translation>
+        </message>
+        <message>
+            <source>Import circular-test trace</source>
+            <translation>Kreisformtest-Messschrieb importieren</translation>
+        </message>
+        <message>
+            <source>Store the session “%1”.</source>
+            <translation>Die Sitzung „%1“ speichern.</translation>
+        </message>
+        <message>
+            <source>Store the circular test “%1”.</source>
+            <translation>Den Kreisformtest „%1“ speichern.</translation>
+        </message>
+        <message>
+            <source>Measured on the &amp;machine:</source>
+            <translation>Gemessen an der &amp;Maschine:</translation>
+        </message>
+        <message>
+            <source>as the file says</source>
+            <translation>wie in der Datei</translation>
+        </message>
+        <message>
+            <source>&amp;Operator:</source>
+            <translation>&amp;Bediener:</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;This file is already stored&lt;/b&gt; (the same SHA-256) as session %1. Open the stored session, or import it once more?</source>
+            <translation>&lt;b&gt;Diese Datei ist bereits gespeichert&lt;/b&gt; (gleiche SHA-256) als Sitzung %1. Die gespeicherte Sitzung öffnen oder die Datei noch einmal importieren?</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;This file is already stored&lt;/b&gt; (the same SHA-256) as circular test %1. Open the stored test, or import it once more?</source>
+            <translation>&lt;b&gt;Diese Datei ist bereits gespeichert&lt;/b&gt; (gleiche SHA-256) als Kreisformtest %1. Den gespeicherten Test öffnen oder die Datei noch einmal importieren?</translation>
+        </message>
+        <message>
+            <source>&amp;Import</source>
+            <translation>&amp;Importieren</translation>
+        </message>
+        <message>
+            <source>&amp;Import again</source>
+            <translation>Erneut &amp;importieren</translation>
+        </message>
+        <message>
+            <source>&amp;Open the stored session</source>
+            <translation>Gespeicherte Sitzung ö&amp;ffnen</translation>
+        </message>
+        <message>
+            <source>&amp;Open the stored test</source>
+            <translation>Gespeicherten Test ö&amp;ffnen</translation>
         </message>
     </context>
 </TS>

@@ -7,6 +7,7 @@
 #include "solver/CircularAnalysis.h"
 #include "storage/AtomicFile.h"
 #include "storage/DateText.h"
+#include "storage/CalibrationRepository.h"
 #include "storage/ParameterFile.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/compensation/CompensateDialog.h"
@@ -174,6 +175,13 @@ bool SavePage::validatePage()
         return false;
     }
     (*staged)->finish();
+    // The parameter file written for a calibration stored before: its compensation is exported
+    // now (a verified one stays verified).
+    if (m_writeParams->isChecked() && m_wizard.database() && s.savedCalibrationId != 0)
+        if (auto applied = storage::CalibrationRepository(*m_wizard.database())
+                               .apply(s.savedCalibrationId, storage::CalibrationEvent::CompensationExported);
+            !applied)
+            done << tr("the calibration's state was not stored: %1").arg(applied.error().toString());
     reportSaved(done);
     return true;
 }
@@ -233,7 +241,9 @@ void SavePage::startStore(std::shared_ptr<storage::StagedFiles> files, QStringLi
         const bool after = i > 0 && i == s.measuredTests.size() - 1;
         tests.append({std::move(test), after});
     }
-    core::StoreCalibrationJobParams params{m_wizard.databaseLocation(), s.profile.id, s.sessionRecord(), *s.summary,
+    // A stored session is calibrated in place; a new one is stored with its calibration.
+    const core::SessionToStore session = s.storedSessionId != 0 ? core::SessionToStore(s.storedSessionId) : core::SessionToStore(s.sessionRecord());
+    core::StoreCalibrationJobParams params{m_wizard.databaseLocation(), s.profile.id, session, *s.summary,
                                            core::calibrationReportJson(*s.summary), tests, {}};
     // The worker puts the files in place inside the transaction (only file-system calls; the UI
     // thread does not touch them until the job has ended).
@@ -242,6 +252,9 @@ void SavePage::startStore(std::shared_ptr<storage::StagedFiles> files, QStringLi
             return std::unexpected(placed.error().toString());
         return {};
     };
+    // The parameter file is the compensation the controller loads: written with the records, the
+    // calibration is stored as exported.
+    params.compensationExported = m_writeParams->isChecked();
     m_job = core::makeStoreCalibrationJob(std::move(params), this);
     core::StoreCalibrationJob* job = m_job;
     const int generation = s.resultsGeneration;
