@@ -241,7 +241,7 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory, st
     // calibration visible, none behind the toolbar's ».
     window.resize(1024, 700);
     window.browser(MainWindow::Page::Calibrations)->selectSourceRow(0);
-    save(&window, u"17-calibrations-1024x700.png"_s);
+    save(&window, u"16-calibrations-1024x700.png"_s);
     window.resize(1400, 860);
 
     // Tolerances on the machine profiles (issue 11): a G limit between the before and the after
@@ -279,6 +279,8 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory, st
             limits.setProfile(*judged);
         limits.show();
         save(&limits, u"19-profile-editor-tolerances.png"_s);
+    }
+
     // The machine's history: the wizard's session, calibration and tests, diagnosed by the job.
     window.showPage(MainWindow::Page::History);
     {

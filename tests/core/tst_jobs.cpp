@@ -368,7 +368,7 @@ private slots:
         record.barLengthMm = 150;
         for (const auto& m : session.measurements)
             record.rows.append({m, false, {}});
-        hc::core::StoreCalibrationJobParams params{location, profile, record, summary, QJsonObject{{u"k"_s, 1}}, {{test, false}}};
+        hc::core::StoreCalibrationJobParams params{location, profile, record, summary, QJsonObject{{u"k"_s, 1}}, {{test, false}}, {}, false};
 
         // Canceled before its transaction: nothing is stored.
         std::unique_ptr<hc::core::StoreCalibrationJob> canceledStore(hc::core::makeStoreCalibrationJob(params));
