@@ -1260,6 +1260,30 @@
         <source>&lt;p&gt;&lt;b&gt;State:&lt;/b&gt; %1.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Stand:&lt;/b&gt; %1.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Compensate</source>
+        <translation>Kompensieren</translation>
+    </message>
+    <message>
+        <source>PDF report</source>
+        <translation>PDF-Bericht</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Vergleichen</translation>
+    </message>
+    <message>
+        <source>Parameter file</source>
+        <translation>Parameterdatei</translation>
+    </message>
+    <message>
+        <source>Verify</source>
+        <translation>Verifizieren</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Verwerfen</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CircularFiguresModel</name>
@@ -4224,7 +4248,7 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     </message>
     <message>
         <source>the calibration&apos;s state was not stored: %1</source>
-        <translation>der Zustand der Kalibrierung wurde nicht gespeichert: %1</translation>
+        <translation>der Stand der Kalibrierung wurde nicht gespeichert: %1</translation>
     </message>
 </context>
 <context>

@@ -348,7 +348,7 @@ private slots:
         c.sigma.serial[0] = 0.56;
         page.model()->setRecords({c});
         QCOMPARE(page.browser()->countLabel()->text(), u"Calibrations: 1"_s);
-        QCOMPARE(page.model()->data(page.model()->index(0, 4)).toString(), u"24 / 21"_s); // after Id, Machine, Session, Created
+        QCOMPARE(page.model()->data(page.model()->index(0, 5)).toString(), u"24 / 21"_s); // after Id, Machine, Session, Created, State
         page.browser()->selectSourceRow(0);
         const QString text = page.detail()->toPlainText();
         // Stage 1: 23 serial + 3 centre parameters; stage 2: the 21 leg parameters.

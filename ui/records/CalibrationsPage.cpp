@@ -73,22 +73,27 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     layout->setContentsMargins(0, 0, 0, 0);
     m_compensate = new QAction(tr("&Compensate a program…"), this);
     m_compensate->setObjectName(u"compensateAction"_s);
+    m_compensate->setIconText(tr("Compensate"));
     m_compensate->setToolTip(tr("Recompute a part program on the selected calibration's model"));
     m_compensate->setEnabled(false);
     connect(m_compensate, &QAction::triggered, this, &CalibrationsPage::compensateSelected);
     m_report = new QAction(tr("Export PDF &report…"), this);
     m_report->setObjectName(u"calibrationReportAction"_s);
+    m_report->setIconText(tr("PDF report"));
     m_report->setToolTip(tr("Write the complete report of the selected calibration as a PDF file"));
     m_report->setEnabled(false);
     connect(m_report, &QAction::triggered, this, &CalibrationsPage::exportReportSelected);
     auto* tools = new QToolBar(this);
     tools->setObjectName(u"calibrationsToolBar"_s);
+    // Text only, with the short labels (iconText); the context menu and the File menu keep the
+    // full names, the tooltips say what each does.
     tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
     addCalibrationActions(tools);
     tools->addAction(m_report);
     m_browser->table()->addAction(m_report);
     m_compare = new QAction(tr("Compare &with…"), this);
     m_compare->setObjectName(u"compareAction"_s);
+    m_compare->setIconText(tr("Compare"));
     m_compare->setToolTip(tr("Compare what the selected calibration and another one predict over the workspace"));
     m_compare->setEnabled(false);
     connect(m_compare, &QAction::triggered, this, [this]() { compareSelected(); });
@@ -128,14 +133,17 @@ void CalibrationsPage::addCalibrationActions(QToolBar* tools)
 {
     m_exportParameters = new QAction(tr("&Export parameter file…"), this);
     m_exportParameters->setObjectName(u"exportParametersAction"_s);
+    m_exportParameters->setIconText(tr("Parameter file"));
     m_exportParameters->setToolTip(tr("Write the selected calibration's parameter file (hybridcal-params/1) for the controller"));
     connect(m_exportParameters, &QAction::triggered, this, &CalibrationsPage::exportSelected);
     m_verify = new QAction(tr("&Verify with a trace…"), this);
     m_verify->setObjectName(u"verifyAction"_s);
+    m_verify->setIconText(tr("Verify"));
     m_verify->setToolTip(tr("Link a stored circular test, measured with the compensation loaded, to the selected calibration"));
     connect(m_verify, &QAction::triggered, this, &CalibrationsPage::verifySelected);
     m_reject = new QAction(tr("Mark &rejected…"), this);
     m_reject->setObjectName(u"rejectAction"_s);
+    m_reject->setIconText(tr("Reject"));
     m_reject->setToolTip(tr("Reject the selected calibration, saying why; it can no longer be exported or verified"));
     connect(m_reject, &QAction::triggered, this, &CalibrationsPage::rejectSelected);
     for (QAction* action : {m_exportParameters, m_compensate, m_verify, m_reject}) {
