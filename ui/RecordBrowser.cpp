@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
+#include <QGridLayout>
 #include <QHBoxLayout>
 
 #include <QHeaderView>
@@ -92,9 +93,10 @@ void RecordBrowser::enableMachineAndDateFilters(int machineColumn, int dateColum
     m_machineColumn = machineColumn;
     m_proxy->setMachineColumn(machineColumn);
     m_proxy->setDateColumn(dateColumn);
-    // A second row under the text filter: the table pane keeps a narrow minimum width (1024 px screens).
-    auto* row = new QHBoxLayout;
-    static_cast<QVBoxLayout*>(m_filters->layout())->addLayout(row);
+    // Under the text filter, stacked (machine; from; to) so that the table pane keeps a narrow
+    // minimum width: the circular-test page holds the viewer beside it on a 1024 px screen.
+    auto* grid = new QGridLayout;
+    static_cast<QVBoxLayout*>(m_filters->layout())->addLayout(grid);
     m_machine = new QComboBox(m_filters);
     m_machine->setObjectName(QStringLiteral("machineFilter"));
     m_machine->setToolTip(tr("Only the records of this machine"));
@@ -109,12 +111,12 @@ void RecordBrowser::enableMachineAndDateFilters(int machineColumn, int dateColum
         edit->setCalendarPopup(true);
         edit->setEnabled(false);
     }
-    row->addWidget(m_machine);
-    row->addWidget(m_dated);
-    row->addWidget(m_from);
-    row->addWidget(new QLabel(tr("to"), m_filters));
-    row->addWidget(m_to);
-    row->addStretch(1);
+    grid->addWidget(m_machine, 0, 0, 1, 3);
+    grid->addWidget(m_dated, 1, 0);
+    grid->addWidget(m_from, 1, 1);
+    grid->addWidget(new QLabel(tr("to"), m_filters), 2, 0, Qt::AlignRight);
+    grid->addWidget(m_to, 2, 1);
+    grid->setColumnStretch(2, 1);
     connect(m_machine, &QComboBox::currentIndexChanged, this,
             [this](int index) { m_proxy->setMachine(index > 0 ? m_machine->itemText(index) : QString()); });
     connect(m_dated, &QCheckBox::toggled, this, [this](bool on) {
