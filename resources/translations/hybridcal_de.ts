@@ -974,6 +974,34 @@
         <source>arcsec</source>
         <translation>Bogensekunden</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1 (since %2)</source>
+        <translation>%1 (seit %2)</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>not recorded (the calibration has been verified since)</source>
+        <translation>nicht erfasst (die Kalibrierung wurde seither verifiziert)</translation>
+    </message>
+    <message>
+        <source>no (rejected)</source>
+        <translation>nein (verworfen)</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Stand</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationWizard</name>

@@ -136,6 +136,10 @@ private slots:
         QVERIFY(text.contains(u"Diagnostics"_s));
         QVERIFY(text.contains(u"No acceptance limits set"_s)); // the profile has no tolerances
         QVERIFY(text.contains(u"Compensation exported"_s));
+        // The calibration's stored state: the after test imported with --calibration verified it.
+        const QString plain = QString(text).replace(QChar(0xFB01), u"fi"_s); // pdftotext keeps the "fi" ligature
+        QVERIFY2(plain.contains(QRegularExpression(u"State\\s+verified \\(since "_s)), "state");
+        QVERIFY(plain.contains(u"not recorded (the calibration has been verified since)"_s));
         // Page numbers on every page, and the sign-off block.
         for (int k = 1; k <= pages; ++k)
             QVERIFY2(text.contains(u"page %1 of %2"_s.arg(k).arg(pages)), qPrintable(QString::number(k)));

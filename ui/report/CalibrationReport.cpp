@@ -427,9 +427,25 @@ void circularSection(ReportLayout& out, const Content& c)
 void compensationSection(ReportLayout& out, const Content& c)
 {
     out.heading(ReportText::tr("Compensation"));
-    // The records keep no export of the compensation yet (the calibration's states are added
-    // by the resumable-work part of issue 12): say so rather than guess.
-    out.facts({{ReportText::tr("Compensation exported"), notRecorded()},
+    // The calibration's state (storage/CalibrationLifecycle): an export is recorded as the state
+    // "compensation exported"; a later verification replaces it, so it is then not known.
+    const storage::CalibrationRecord& cal = c.data->calibration;
+    using S = storage::CalibrationState;
+    QString state = CalibrationsPage::stateText(cal.state);
+    if (cal.state == S::Rejected && !cal.stateReason.isEmpty())
+        state = ReportText::tr("%1: %2").arg(state, cal.stateReason);
+    if (cal.stateChanged.isValid())
+        state = ReportText::tr("%1 (since %2)").arg(state, formatWhen(cal.stateChanged));
+    QString exported;
+    switch (cal.state) {
+    case S::CompensationExported: exported = ReportText::tr("yes"); break;
+    case S::Verified: exported = ReportText::tr("not recorded (the calibration has been verified since)"); break;
+    case S::Rejected: exported = ReportText::tr("no (rejected)"); break;
+    case S::Measured:
+    case S::Identified: exported = ReportText::tr("no"); break;
+    }
+    out.facts({{ReportText::tr("State"), state},
+               {ReportText::tr("Compensation exported"), exported},
                {ReportText::tr("Verified by"), c.data->after.isEmpty() ? ReportText::tr("no circular test yet")
                                                                : ReportText::tr("circular tests after compensation: %1").arg(c.data->after.size())}});
 }
