@@ -252,6 +252,7 @@ QJsonObject verdictJson(const solver::TestVerdict& v)
     }
     return QJsonObject{{u"overall"_s, QLatin1StringView(solver::verdictName(v.overall))},
                        {u"smallest_margin"_s, optionalNumber(v.smallestMargin)},
+                       {u"closest_figure"_s, v.closestFigure.empty() ? QJsonValue() : QJsonValue(qs(v.closestFigure))},
                        {u"figures"_s, figures}};
 }
 

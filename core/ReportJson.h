@@ -25,7 +25,7 @@ QJsonObject monteCarloJson(const solver::MonteCarloSummary& summary);
 /// reason beside it (`…_reason`).
 QJsonObject diagnosticsJson(const solver::TraceDiagnostics& diagnostics, const model::CircularTrace& trace);
 /// A test's verdict against a profile's tolerances (solver::judge): {"overall": "pass" | "fail" |
-/// "unknown", "smallest_margin": m | null, "figures": [{"figure", "state", "value", "limit",
+/// "unknown", "smallest_margin": m | null, "closest_figure": name | null, "figures": [{"figure", "state", "value", "limit",
 /// "margin"} or, for a figure the test cannot see, {"figure", "state": "unknown", "limit",
 /// "reason"}]}. Values, limits and margins are in the figure's unit: µm, arcsec for the backlash
 /// of an angular axis, ms for a lag. Only for limits that are set (no verdict, no object).

@@ -57,9 +57,15 @@ TestVerdict judge(const Tolerances& limits, const CircularAnalysis& figures, con
         return v;
     const auto has = [&](VerdictState s) { return std::any_of(v.figures.begin(), v.figures.end(), [s](const FigureVerdict& f) { return f.state == s; }); };
     v.overall = has(VerdictState::Fail) ? VerdictState::Fail : has(VerdictState::Unknown) ? VerdictState::Unknown : VerdictState::Pass;
+    // The closest call is the smallest margin relative to its limit: the figures have different
+    // units (µm, ms, arcsec), so their margins are compared as fractions of their limits.
+    std::optional<double> closest;
     for (const FigureVerdict& f : v.figures)
-        if (f.margin && (!v.smallestMargin || *f.margin < *v.smallestMargin))
+        if (f.margin && f.limit > 0 && (!closest || *f.margin / f.limit < *closest)) {
+            closest = *f.margin / f.limit;
             v.smallestMargin = f.margin;
+            v.closestFigure = f.figure;
+        }
     return v;
 }
 

@@ -36,8 +36,10 @@ struct TestVerdict {
     std::vector<FigureVerdict> figures; ///< only the figures that have a limit
     /// None without limits; Fail if one fails; else Unknown if one is unknown; else Pass.
     VerdictState overall = VerdictState::None;
-    /// The smallest margin over the judged figures (the closest call), if any was judged.
+    /// The closest call over the judged figures, if any was judged: the figure whose margin is the
+    /// smallest fraction of its limit (the units differ), and that margin in the figure's unit.
     std::optional<double> smallestMargin;
+    std::string closestFigure;
 };
 
 /// The verdict of a test's ISO figures and (when given) its diagnostics against `limits`.

@@ -102,9 +102,10 @@ QString testVerdictText(const solver::TestVerdict& v)
     const int judged = int(v.figures.size());
     switch (v.overall) {
     case solver::VerdictState::Pass: {
-        // The closest call, in its own unit.
-        const auto closest = std::min_element(v.figures.begin(), v.figures.end(), [](const auto& a, const auto& b) { return *a.margin < *b.margin; });
-        return VerdictModel::tr("pass (closest: %1, margin %2)").arg(verdictFigureName(closest->figure), amount(*closest->margin, closest->figure));
+        // The closest call (the smallest margin relative to its limit), in its own unit.
+        if (!v.smallestMargin)
+            return VerdictModel::tr("pass");
+        return VerdictModel::tr("pass (closest: %1, margin %2)").arg(verdictFigureName(v.closestFigure), amount(*v.smallestMargin, v.closestFigure));
     }
     case solver::VerdictState::Fail:
         return VerdictModel::tr("FAIL (%1 of %2 figures over the limit)").arg(count(solver::VerdictState::Fail)).arg(judged);

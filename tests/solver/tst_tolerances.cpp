@@ -73,6 +73,24 @@ private slots:
         QCOMPARE(*judge(t, figures(), nullptr).smallestMargin, 0.0);
     }
 
+    void closestCallIsRelativeToTheLimit()
+    {
+        // Margins in µm and ms are not comparable: the closest call is the smallest margin as a
+        // fraction of its limit. G: 1 µm of a 6 µm limit (17 %); lag: 0.8 ms of 1 ms (80 %).
+        Tolerances t;
+        t.G_um = 6.0;
+        t.lagMs[1] = 1.0;
+        const auto d = diagnostics();
+        const TestVerdict v = judge(t, figures(), &d);
+        QCOMPARE(v.overall, VerdictState::Pass);
+        QCOMPARE(v.closestFigure, std::string("G"));
+        QCOMPARE(*v.smallestMargin, 1.0);
+        t.lagMs[1] = 0.21; // 0.01 ms of 0.21 ms (5 %) is now the closest
+        const TestVerdict w = judge(t, figures(), &d);
+        QCOMPARE(w.closestFigure, std::string("lag of d2"));
+        QVERIFY(std::abs(*w.smallestMargin - 0.01) < 1e-12);
+    }
+
     void axisLimitsUseTheDiagnostics()
     {
         Tolerances t;

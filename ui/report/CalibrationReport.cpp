@@ -417,7 +417,11 @@ void circularSection(ReportLayout& out, const Content& c)
                            fv.reason.empty() ? verdictWord(fv.state) : u"%1 (%2)"_s.arg(verdictWord(fv.state), QString::fromStdString(fv.reason))});
             v.marked.append(fv.state == solver::VerdictState::Fail);
         }
-        v.rows.append({e.record.label, ReportText::tr("overall"), QString(), QString(), verdict.smallestMargin ? number(*verdict.smallestMargin, 2) : QString(),
+        // The closest call: the margin of the figure nearest its limit (relative), in its unit.
+        const QString closest = verdict.smallestMargin ? u"%1 %2 (%3)"_s.arg(number(*verdict.smallestMargin, 2), figureUnit(verdict.closestFigure),
+                                                                             figureWords(verdict.closestFigure))
+                                                       : QString();
+        v.rows.append({e.record.label, ReportText::tr("overall"), QString(), QString(), closest,
                        verdictWord(verdict.overall)});
         v.marked.append(verdict.overall == solver::VerdictState::Fail);
     }
