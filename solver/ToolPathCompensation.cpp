@@ -24,6 +24,12 @@ constexpr double kArcsecPerRad = 648000.0 / std::numbers::pi;
 constexpr double kSingularThetaDeg = 0.5;
 /// Blocks inserted into one input segment at most (a chunk's blocks are held until merged).
 constexpr int kMaxInsertedPerSegment = 100000;
+/// A failing block of deviation r tolerances is split into ceil(sqrt(r) * margin) parts at once.
+constexpr double kPartsMargin = 1.1;
+/// Parts of one split at most (a part that still fails is split again).
+constexpr int kMaxPartsAtOnce = 256;
+/// Segments shorter than this (mm: turns of the tool on the spot) predict nothing.
+constexpr double kPredictionMinLengthMm = 1e-3;
 
 /// Spherical interpolation between two fixed unit vectors, with the sine of their angle once.
 struct Slerp {
@@ -294,7 +300,7 @@ private:
         return s;
     }
 
-    /// The blocks from `a` to the input point `item` (`b`), bisected where needed.
+    /// The blocks from `a` to the input point `item` (`b`), subdivided where needed.
     bool segment(const Node& a, const Node& b, const ToolPathItem& item)
     {
         const Eigen::Vector3d dq = b.pose.q - a.pose.q;
@@ -314,7 +320,18 @@ private:
         Node from = a, to = b;
         from.s = 0;
         to.s = 1;
-        return refine(from, to, 0);
+        // The previous segment predicts how many parts this one needs (the deviation scales with
+        // the square of the length): when it needed more than one, the check of the whole segment,
+        // which would fail, is skipped and the segment is split at once. Every part is checked.
+        const double length = dq.norm();
+        int parts = 1;
+        if (m_predictedRatio > 1 && m_predictedLength > kPredictionMinLengthMm && length > kPredictionMinLengthMm)
+            parts = partsFor(m_predictedRatio * (length / m_predictedLength) * (length / m_predictedLength));
+        m_topRatio = 0;
+        const bool ok = parts > 1 ? split(from, to, 0, parts, true) : refine(from, to, 0, true);
+        m_predictedRatio = m_topRatio;
+        m_predictedLength = length;
+        return ok;
     }
 
     IntendedPose intendedAt(double s) const
@@ -322,12 +339,28 @@ private:
         return {m_segmentStart.q + s * (m_segmentEnd.q - m_segmentStart.q), (*m_segmentSlerp)(s)};
     }
 
-    bool refine(const Node& a, const Node& b, int depth)
+    /// Parts into which a block whose deviation is `ratio` times the tolerance is split so that
+    /// each part, at a deviation of ratio / parts², stays within it with a margin.
+    static int partsFor(double ratio)
+    {
+        const double n = std::ceil(std::sqrt(ratio) * kPartsMargin);
+        return n >= kMaxPartsAtOnce ? kMaxPartsAtOnce : std::max(2, static_cast<int>(n));
+    }
+
+    /// Block [a, b] checked; when it fails, split into parts predicted from its deviation (each
+    /// checked in turn, and split further when it fails). `top`: a part of the segment's first split
+    /// (its deviation, scaled to the whole segment, predicts the next segment).
+    bool refine(const Node& a, const Node& b, int depth, bool top)
     {
         const BlockDeviation deviation =
             blockDeviation(m_machine, a.solution.axes, b.solution.axes, a.solution.ik.joints.head<3>(), b.solution.ik.joints.head<3>(),
                            a.pose, b.pose);
         const double theta4Step = std::abs(b.solution.axes[3] - a.solution.axes[3]);
+        const double ratio = std::max(deviation.chordUm / m_options.toleranceUm, deviation.angleArcsec / m_options.angleToleranceArcsec);
+        if (top && deviation.ok) {
+            const double scale = 1.0 / (b.s - a.s);
+            m_topRatio = std::max(m_topRatio, ratio * scale * scale);
+        }
         if (deviation.ok && deviation.chordUm <= m_options.toleranceUm && deviation.angleArcsec <= m_options.angleToleranceArcsec
             && theta4Step <= m_options.maxTheta4StepDeg) {
             writeBlock(a, b);
@@ -351,22 +384,50 @@ private:
             }
             return false;
         }
-        if (++m_insertedInSegment > kMaxInsertedPerSegment) {
-            // Bounded memory: a chunk's blocks are held until merged.
-            fail(ToolPathError::Kind::Computation, line,
-                 fmt::format("between lines {} and {}: more than {} blocks would be needed for one segment of the path", m_fromLine, line,
-                             kMaxInsertedPerSegment));
-            return false;
+        // Within the tolerance but for θ4's step, or not evaluable: bisect (a jump of θ4 through
+        // the singularity does not shrink with the block, a deviation does).
+        const bool predictable = deviation.ok && ratio > 1 && std::isfinite(ratio);
+        int parts = predictable ? partsFor(ratio) : 2;
+        // Never finer than maxDepth bisections of the segment allow.
+        const int levelsLeft = m_options.maxDepth - depth;
+        if (levelsLeft < 30)
+            parts = std::min(parts, 1 << levelsLeft);
+        return split(a, b, depth, parts, false);
+    }
+
+    /// [a, b] in `parts` equal parts (of the segment parameter), each refined.
+    bool split(const Node& a, const Node& b, int depth, int parts, bool top)
+    {
+        int levels = 0;
+        while ((1 << levels) < parts)
+            ++levels;
+        Node previous = a;
+        for (int k = 1; k <= parts; ++k) {
+            if (k == parts) {
+                if (!refine(previous, b, depth + levels, top))
+                    return false;
+                break;
+            }
+            if (++m_insertedInSegment > kMaxInsertedPerSegment) {
+                // Bounded memory: a chunk's blocks are held until merged.
+                fail(ToolPathError::Kind::Computation, m_item->line,
+                     fmt::format("between lines {} and {}: more than {} blocks would be needed for one segment of the path", m_fromLine,
+                                 m_item->line, kMaxInsertedPerSegment));
+                return false;
+            }
+            Node next;
+            next.s = a.s + (b.s - a.s) * k / parts;
+            next.pose = intendedAt(next.s);
+            auto solved = solve(next.pose, previous.solution, m_fromLine, m_item->line);
+            if (!solved)
+                return false;
+            next.solution = *solved;
+            ++m_result.inserted;
+            if (!refine(previous, next, depth + levels, top))
+                return false;
+            previous = std::move(next);
         }
-        Node mid;
-        mid.s = 0.5 * (a.s + b.s);
-        mid.pose = intendedAt(mid.s);
-        auto solved = solve(mid.pose, a.solution, m_fromLine, line);
-        if (!solved)
-            return false;
-        mid.solution = *solved;
-        ++m_result.inserted;
-        return refine(a, mid, depth + 1) && refine(mid, b, depth + 1);
+        return true;
     }
 
     void writeBlock(const Node& a, const Node& b)
@@ -394,6 +455,9 @@ private:
     std::optional<Slerp> m_segmentSlerp;
     const ToolPathItem* m_item = nullptr;
     int m_insertedInSegment = 0;
+    double m_predictedRatio = 0;  ///< the previous segment's deviation as a whole (tolerances), estimated from its parts
+    double m_predictedLength = 0; ///< and its length (mm)
+    double m_topRatio = 0;        ///< the same for the segment being subdivided
 };
 
 ToolPathCompensator::ChunkResult solveChunk(const model::Machine& machine, const ToolPathCompensationOptions& options,
