@@ -260,7 +260,15 @@ std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine
     if (!seed)
         return std::unexpected(seed.error());
     const Eigen::Vector3d wt = w.normalized();
-    auto solution = refineInverse(machine, q, wt, *seed, options);
+    std::expected<IkSolution, ModelError> solution = std::unexpected(ModelError{});
+    if (options.seedCorrection) {
+        JointReadings start = *seed + *options.seedCorrection;
+        solution = refineInverse(machine, q, wt, start, options);
+        if (!solution || !onBranch(solution->joints, options.branch))
+            solution = std::unexpected(ModelError{}); // start again from the nominal solution alone
+    }
+    if (!solution)
+        solution = refineInverse(machine, q, wt, *seed, options);
     // Near sin θ5 ≈ 0 the errors decide θ4 and Newton may land on the mirrored solution
     // (θ4 + 180°, −θ5): start again from the mirror of that answer to keep the requested branch.
     if (solution && !onBranch(solution->joints, options.branch)) {
@@ -269,6 +277,10 @@ std::expected<IkSolution, ModelError> compensatedInverseKinematics(const Machine
         mirrored[Theta5] = -mirrored[Theta5];
         if (auto again = refineInverse(machine, q, wt, mirrored, options); again && onBranch(again->joints, options.branch))
             solution = again;
+    }
+    if (solution) {
+        solution->correction = solution->joints - *seed;
+        solution->correction[Theta4] = wrapAngle(solution->correction[Theta4]);
     }
     return solution;
 }

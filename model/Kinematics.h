@@ -47,6 +47,10 @@ struct IkOptions {
     double positionTolerance = 1e-9; ///< mm, compensated IK
     double approachTolerance = 1e-10;
     int maxIterations = 30;
+    /// Compensated minus nominal joints of a nearby pose (IkSolution::correction): the refinement
+    /// starts from the nominal solution plus it (one Newton step fewer along a path), and from
+    /// the nominal solution alone when that does not reach the requested branch.
+    std::optional<JointReadings> seedCorrection;
 };
 
 /// One violated limit: which, the value and the allowed range, and by how much it is exceeded.
@@ -65,6 +69,7 @@ struct IkSolution {
     int iterations = 0;
     double positionError = 0;      ///< mm, achieved on the model
     double approachError = 0;
+    JointReadings correction = JointReadings::Zero(); ///< joints minus the nominal solution (θ4 wrapped): a seed for a nearby pose
 };
 
 struct ParallelSolution {

@@ -25,7 +25,7 @@ constexpr double kSingularThetaDeg = 0.5;
 /// Blocks inserted into one input segment at most (a chunk's blocks are held until merged).
 constexpr int kMaxInsertedPerSegment = 100000;
 /// A failing block of deviation r tolerances is split into ceil(sqrt(r) * margin) parts at once.
-constexpr double kPartsMargin = 1.1;
+constexpr double kPartsMargin = 1.05;
 /// Parts of one split at most (a part that still fails is split again).
 constexpr int kMaxPartsAtOnce = 256;
 /// Segments shorter than this (mm: turns of the tool on the spot) predict nothing.
@@ -268,6 +268,8 @@ private:
         model::IkOptions ik;
         ik.branch = model::Branch::Positive;
         ik.preferredTheta4 = previous ? previous->ik.joints[model::Theta4] : 0.0;
+        if (previous)
+            ik.seedCorrection = previous->ik.correction; // the compensation changes slowly along the path
         auto solved = model::compensatedInverseKinematics(m_machine, pose.q, pose.w, ik);
         const std::string where = fromLine != line ? fmt::format("between lines {} and {}", fromLine, line) : fmt::format("line {}", line);
         if (!solved) {
@@ -471,9 +473,13 @@ ToolPathCompensator::ChunkResult solveChunk(const model::Machine& machine, const
     return result;
 }
 
+/// The same solution to within the inverse kinematics' convergence (a start solved from the
+/// nominal seed and the previous chunk's end solved from its predecessor's correction differ by
+/// rounding; a start on the singularity, where the previous θ4 decides, differs by far more).
 bool sameSolution(const Solution& a, const Solution& b)
 {
-    return a.ik.joints == b.ik.joints && a.ik.actuators == b.ik.actuators;
+    constexpr double kSame = 1e-8; // rad, mm
+    return (a.ik.joints - b.ik.joints).cwiseAbs().maxCoeff() <= kSame && (a.ik.actuators - b.ik.actuators).cwiseAbs().maxCoeff() <= kSame;
 }
 
 } // namespace
