@@ -3,10 +3,12 @@
 // Compensated tool paths (machine-io §4): each intended pose of a tool path -- the input points
 // and, between two of them, position linear and tool axis by spherical linear interpolation --
 // is reached by the compensated inverse kinematics of the model, and blocks are inserted
-// (adaptively, by bisection) until, under the controller's linear interpolation of the axis
-// words, the model's tool tip stays within the tolerance of the intended segment and its tool
-// axis within the angle tolerance. Streaming: constant memory on any path length; parallel over
-// chunks of the path with output identical for any number of threads. Qt-free.
+// (adaptively: a failing block is split into as many parts as its deviation, which scales with
+// the square of the length, asks for; a part that still fails is split again) until, under the
+// controller's linear interpolation of the axis words, the model's tool tip stays within the
+// tolerance of the intended segment and its tool axis within the angle tolerance. Streaming:
+// constant memory on any path length; parallel over chunks of the path with output identical
+// for any number of threads. Qt-free.
 
 #include "model/AxisProgram.h"
 #include "model/Kinematics.h"
@@ -46,7 +48,7 @@ struct ToolPathCompensationOptions {
     int threads = 1;
     double defaultFeedMmPerMin = 1000.0; ///< for points without a feed (a CSV without the feed column)
     int chunkItems = 512;                ///< items a worker takes at once (fixed: the output does not depend on threads)
-    int maxDepth = 24;                   ///< bisections of one input segment at most
+    int maxDepth = 24;                   ///< bisections of one input segment at most (a split into n parts counts as ceil(log2 n))
     double maxTheta4StepDeg = 45.0;      ///< θ4 may not move more within one block: more is a jump through the singularity
     model::RapidRates rapidRates;
 
