@@ -40,6 +40,37 @@ PseudoInverse pseudoInverse(const Eigen::MatrixXd& J, double tolerance)
     return p;
 }
 
+/// The Monte Carlo draws of u = [δ (47), ε_b (n), ε_a (3n)] from the sources' own distributions:
+/// o.samples vectors from o.seed, the errors uniform within their bounds, the noise by its
+/// model. `batch` receives the propagated deviations R·U of up to 256 draws, a column each.
+template <class Batch>
+void drawErrors(const PredictionOptions& o, const Eigen::MatrixXd& R, Eigen::Index poses, Batch&& batch)
+{
+    using Eigen::Index;
+    constexpr Index P = model::kParameterCount;
+    const Index m = R.cols(), n = poses;
+    std::mt19937_64 rng(o.seed);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    std::normal_distribution<double> gaussian(0.0, 1.0);
+    Eigen::VectorXd scale(m);
+    const auto catalogue = model::parameterCatalogue();
+    for (Index i = 0; i < P; ++i)
+        scale[i] = catalogue[static_cast<std::size_t>(i)].unit == model::ParameterUnit::Arcsec ? o.bounds.angleArcsec : o.bounds.lengthUm;
+    scale.segment(P, n).setConstant(o.noise.ballbarUm);
+    scale.tail(3 * n).setConstant(o.noise.actuatorUm);
+    const bool gaussianNoise = o.noise.model == NoiseModel::Gaussian;
+    constexpr int kBatch = 256;
+    Eigen::MatrixXd U(m, kBatch);
+    for (int done = 0; done < o.samples; done += kBatch) {
+        const int b = std::min(kBatch, o.samples - done);
+        for (int c = 0; c < b; ++c)
+            for (Index i = 0; i < m; ++i)
+                U(i, c) = scale[i] * (i >= P && gaussianNoise ? gaussian(rng) : uniform(rng));
+        const Eigen::MatrixXd D = R * U.leftCols(b);
+        batch(D, b);
+    }
+}
+
 } // namespace
 
 std::string PredictionOptions::validate() const
@@ -182,35 +213,17 @@ std::expected<RigidErrorPrediction, SolverError> predictRigidError(const model::
         return std::unexpected(propagated.error());
     const MatrixXd& R = propagated->task;
     const auto n = static_cast<Index>(readings.size());
-    constexpr Index P = model::kParameterCount;
-    const Index m = R.cols(), poses = R.rows() / 3;
-    std::mt19937_64 rng(o.seed);
-    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    std::normal_distribution<double> gaussian(0.0, 1.0);
-    Eigen::VectorXd scale(m);
-    const auto catalogue = model::parameterCatalogue();
-    for (Index i = 0; i < P; ++i)
-        scale[i] = catalogue[static_cast<std::size_t>(i)].unit == model::ParameterUnit::Arcsec ? o.bounds.angleArcsec : o.bounds.lengthUm;
-    scale.segment(P, n).setConstant(o.noise.ballbarUm);
-    scale.tail(3 * n).setConstant(o.noise.actuatorUm);
-    const bool gaussianNoise = o.noise.model == NoiseModel::Gaussian;
+    const Index poses = R.rows() / 3;
     std::vector<double> largest;
     largest.reserve(static_cast<std::size_t>(o.samples));
-    constexpr int kBatch = 256;
-    MatrixXd U(m, kBatch);
-    for (int done = 0; done < o.samples; done += kBatch) {
-        const int b = std::min(kBatch, o.samples - done);
-        for (int c = 0; c < b; ++c)
-            for (Index i = 0; i < m; ++i)
-                U(i, c) = scale[i] * (i >= P && gaussianNoise ? gaussian(rng) : uniform(rng));
-        const MatrixXd D = R * U.leftCols(b);
+    drawErrors(o, R, n, [&](const MatrixXd& D, int b) {
         for (int c = 0; c < b; ++c) {
             double worst = 0;
             for (Index k = 0; k < poses; ++k)
                 worst = std::max(worst, D.block(3 * k, c, 3, 1).norm());
             largest.push_back(worst);
         }
-    }
+    });
     const Distribution d = distributionOf(largest);
     return RigidErrorPrediction{d.median, d.p95};
 }
@@ -294,7 +307,6 @@ std::expected<AccuracyPrediction, SolverError> predictAccuracy(const model::Mach
     if (const std::string why = o.validate(); !why.empty())
         return std::unexpected(SolverError{why});
     const auto n = static_cast<Index>(readings.size());
-    constexpr Index P = model::kParameterCount;
     const auto taskMap = circleTaskMap(g, o.circle);
     if (!taskMap)
         return std::unexpected(taskMap.error());
@@ -302,32 +314,12 @@ std::expected<AccuracyPrediction, SolverError> predictAccuracy(const model::Mach
     if (!propagated)
         return std::unexpected(propagated.error());
     const MatrixXd& R = propagated->task; // N × m: centred radial deviation per source
-    const Index m = R.cols();
-
-    // Draws of u from the sources' own distributions.
-    std::mt19937_64 rng(o.seed);
-    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    std::normal_distribution<double> gaussian(0.0, 1.0);
-    Eigen::VectorXd scale(m);
-    const auto catalogue = model::parameterCatalogue();
-    for (Index i = 0; i < P; ++i)
-        scale[i] = catalogue[static_cast<std::size_t>(i)].unit == model::ParameterUnit::Arcsec ? o.bounds.angleArcsec : o.bounds.lengthUm;
-    scale.segment(P, n).setConstant(o.noise.ballbarUm);
-    scale.tail(3 * n).setConstant(o.noise.actuatorUm);
-    const bool gaussianNoise = o.noise.model == NoiseModel::Gaussian;
     std::vector<double> G;
     G.reserve(static_cast<std::size_t>(o.samples));
-    constexpr int kBatch = 256;
-    MatrixXd U(m, kBatch);
-    for (int done = 0; done < o.samples; done += kBatch) {
-        const int b = std::min(kBatch, o.samples - done);
-        for (int c = 0; c < b; ++c)
-            for (Index i = 0; i < m; ++i)
-                U(i, c) = scale[i] * (i >= P && gaussianNoise ? gaussian(rng) : uniform(rng));
-        const MatrixXd D = R * U.leftCols(b);
+    drawErrors(o, R, n, [&](const MatrixXd& D, int b) {
         for (int c = 0; c < b; ++c)
             G.push_back(D.col(c).maxCoeff() - D.col(c).minCoeff());
-    }
+    });
     AccuracyPrediction p;
     const Distribution d = distributionOf(G);
     p.gMedianUm = d.median;
