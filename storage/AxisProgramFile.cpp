@@ -2,6 +2,7 @@
 
 #include "storage/DisplayText.h"
 #include "storage/LineReader.h"
+#include "storage/NcWords.h"
 
 #include <algorithm>
 #include <array>
@@ -154,43 +155,6 @@ std::expected<void, FileError> AxisProgramWriter::commit()
     return m_out.commit();
 }
 
-namespace {
-
-/// One word of a block: its letter, its number text and where it starts.
-struct Word {
-    char letter = 0;
-    std::string_view number;
-    int column = 0;
-};
-
-/// A strict decimal number: optional sign, digits, optional point and digits (no exponent).
-std::optional<double> decimal(std::string_view text)
-{
-    std::size_t i = 0;
-    if (i < text.size() && (text[i] == '+' || text[i] == '-'))
-        ++i;
-    std::size_t digits = 0;
-    while (i < text.size() && text[i] >= '0' && text[i] <= '9')
-        ++i, ++digits;
-    if (i < text.size() && text[i] == '.') {
-        ++i;
-        while (i < text.size() && text[i] >= '0' && text[i] <= '9')
-            ++i, ++digits;
-    }
-    if (digits == 0 || i != text.size())
-        return std::nullopt;
-    std::string_view body = text;
-    if (body.front() == '+')
-        body.remove_prefix(1);
-    double value = 0;
-    const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), value);
-    if (ec != std::errc() || ptr != body.data() + body.size() || !std::isfinite(value))
-        return std::nullopt;
-    return value;
-}
-
-} // namespace
-
 std::expected<AxisProgramInfo, FileError> readAxisProgram(const QString& path, const AxisBlockSink& onBlock,
                                                           const model::AxisLetters& letters)
 {
@@ -208,7 +172,8 @@ std::expected<AxisProgramInfo, FileError> readAxisProgram(const QString& path, c
     enum class Motion { None, Rapid, Feed } motion = Motion::None;
     std::optional<double> lastA;
     int lastALine = 0;
-    std::vector<Word> words;
+    std::vector<NcWord> words;
+    std::vector<std::string_view> comments;
     auto fail = [&](int column, const QString& message) { return std::unexpected(reader.errorAt(column, message)); };
 
     while (true) {
@@ -256,43 +221,9 @@ std::expected<AxisProgramInfo, FileError> readAxisProgram(const QString& path, c
         headerDone = true;
 
         // Words, then an optional trailing comment.
-        words.clear();
-        std::string trailing;
-        std::size_t i = first;
-        const std::size_t end = last;
-        while (i < end) {
-            const char c = line[i];
-            if (c == ' ' || c == '\t') {
-                ++i;
-                continue;
-            }
-            if (c == '(') {
-                const std::size_t close = line.find(')', i);
-                if (close == std::string_view::npos || close >= end)
-                    return fail(static_cast<int>(i) + 1, u"comment is not closed"_s);
-                if (close + 1 != end) {
-                    std::size_t next = close + 1;
-                    while (line[next] == ' ' || line[next] == '\t')
-                        ++next;
-                    return fail(static_cast<int>(next) + 1, u"a comment ends the block; nothing may follow it"_s);
-                }
-                trailing = std::string(line.substr(i + 1, close - i - 1));
-                break;
-            }
-            if (c == ';') {
-                trailing = std::string(line.substr(i + 1, end - i - 1));
-                break;
-            }
-            const char letter = (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
-            if (letter < 'A' || letter > 'Z')
-                return fail(static_cast<int>(i) + 1, u"'%1' is not the letter of a word"_s.arg(displayText(std::string_view(&c, 1))));
-            std::size_t j = i + 1;
-            while (j < end && line[j] != ' ' && line[j] != '\t' && line[j] != '(' && line[j] != ';'
-                   && !((line[j] >= 'A' && line[j] <= 'Z') || (line[j] >= 'a' && line[j] <= 'z')))
-                ++j;
-            words.push_back(Word{letter, line.substr(i + 1, j - i - 1), static_cast<int>(i) + 1});
-            i = j;
-        }
+        if (const auto e = scanNcBlock(line, first, last, NcComments::Last, words, comments))
+            return fail(e->column, e->message);
+        const std::string trailing = comments.empty() ? std::string() : std::string(comments.front());
 
         AxisBlock block;
         block.line = reader.lineNumber();
@@ -302,8 +233,8 @@ std::expected<AxisProgramInfo, FileError> readAxisProgram(const QString& path, c
         std::optional<Motion> blockMotion;
         bool dwellWord = false;
         std::string codes;
-        for (const Word& w : words) {
-            const auto value = decimal(w.number);
+        for (const NcWord& w : words) {
+            const auto value = ncDecimal(w.number);
             if (!value)
                 return fail(w.column, u"word %1: '%2' is not a number"_s.arg(QChar::fromLatin1(w.letter), displayText(w.number)));
             if (w.letter == 'N')

@@ -4,6 +4,7 @@ add_library(hybridcal_storage STATIC
   CsvReader.cpp CsvReader.h
   AtomicFile.cpp AtomicFile.h
   LineReader.cpp LineReader.h
+  NcWords.cpp NcWords.h
   AxisProgramFile.cpp AxisProgramFile.h
   ToolPathFile.cpp ToolPathFile.h
   RecordingFiles.cpp RecordingFiles.h

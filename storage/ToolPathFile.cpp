@@ -2,17 +2,18 @@
 
 #include "storage/DisplayText.h"
 #include "storage/LineReader.h"
+#include "storage/NcWords.h"
 #include "storage/NumberFormat.h"
 
 #include <QFileInfo>
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 using namespace Qt::Literals::StringLiterals;
@@ -38,34 +39,46 @@ int columnOf(std::string_view line, std::string_view part) { return static_cast<
 
 constexpr std::string_view kCsvFirstLine = "# hybridcal tool path";
 
-/// A word's number: optional sign, digits, optional point and digits (no exponent), as NC
-/// programs write them.
-std::optional<double> ncDecimal(std::string_view text)
+bool isZeroVector(const Eigen::Vector3d& v) { return !(v.norm() > 1e-12); }
+
+/// The next line of `reader` (false at the end), with the progress every 4096 lines.
+std::expected<bool, FileError> nextLine(LineReader& reader, std::string_view& line, const ToolPathProgress& onProgress)
 {
-    std::size_t i = 0;
-    if (i < text.size() && (text[i] == '+' || text[i] == '-'))
-        ++i;
-    std::size_t digits = 0;
-    while (i < text.size() && text[i] >= '0' && text[i] <= '9')
-        ++i, ++digits;
-    if (i < text.size() && text[i] == '.') {
-        ++i;
-        while (i < text.size() && text[i] >= '0' && text[i] <= '9')
-            ++i, ++digits;
-    }
-    if (digits == 0 || i != text.size())
-        return std::nullopt;
-    std::string_view body = text;
-    if (body.front() == '+')
-        body.remove_prefix(1);
-    double value = 0;
-    const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), value);
-    if (ec != std::errc() || ptr != body.data() + body.size() || !std::isfinite(value))
-        return std::nullopt;
-    return value;
+    auto more = reader.next(line);
+    if (more && *more && onProgress && (reader.lineNumber() & 4095) == 0)
+        onProgress(reader.position(), reader.size());
+    return more;
 }
 
-bool isZeroVector(const Eigen::Vector3d& v) { return !(v.norm() > 1e-12); }
+/// Hands each item to the sink, counting the items and the points among them.
+struct Delivery {
+    ToolPathInfo& info;
+    const ToolPathSink& onItem;
+    std::expected<void, FileError> operator()(const ToolPathItem& item) const
+    {
+        ++info.items;
+        if (item.kind == ToolPathItem::Kind::Point)
+            ++info.points;
+        return onItem ? onItem(item) : std::expected<void, FileError>{};
+    }
+};
+
+/// A point of line `line`: rapid, or at the feed in force; nullopt for a feed move before any
+/// feed was given (the format's own error).
+std::optional<ToolPathItem> pointItem(int line, const Eigen::Vector3d& position, const Eigen::Vector3d& toolVector, bool rapid,
+                                      std::optional<double> feed)
+{
+    if (!rapid && !feed)
+        return std::nullopt;
+    ToolPathItem item;
+    item.line = line;
+    item.position = position;
+    item.toolVector = toolVector;
+    item.rapid = rapid;
+    if (!rapid)
+        item.feedMmPerMin = *feed;
+    return item;
+}
 
 // ---------------------------------------------------------------------------------------------
 // CSV: "# hybridcal tool path", header x_mm,y_mm,z_mm,i,j,k[,feed_mm_per_min], one point a row.
@@ -82,13 +95,11 @@ std::expected<ToolPathInfo, FileError> readCsv(LineReader& reader, const ToolPat
     std::size_t expected = 6;
     auto fail = [&](int column, const QString& message) { return std::unexpected(reader.errorAt(column, message)); };
     while (true) {
-        auto more = reader.next(line);
+        auto more = nextLine(reader, line, onProgress);
         if (!more)
             return std::unexpected(more.error());
         if (!*more)
             break;
-        if (onProgress && (reader.lineNumber() & 4095) == 0)
-            onProgress(reader.position(), reader.size());
         if (reader.lineNumber() == 1) {
             if (trimmed(line) != kCsvFirstLine)
                 return fail(1, u"not a hybridcal tool path: the first line must be '# hybridcal tool path'"_s);
@@ -146,12 +157,6 @@ std::expected<ToolPathInfo, FileError> readCsv(LineReader& reader, const ToolPat
 // ---------------------------------------------------------------------------------------------
 // G-code subset.
 
-struct Word {
-    char letter = 0;
-    std::string_view number;
-    int column = 0;
-};
-
 /// The G number as written, compared as a decimal ("01" is 1, "43.4").
 bool isG(double value, double code) { return std::abs(value - code) < 1e-9; }
 
@@ -160,66 +165,31 @@ std::expected<ToolPathInfo, FileError> readGCode(LineReader& reader, const ToolP
     ToolPathInfo info;
     info.format = ToolPathFormat::GCode;
     std::string_view line;
-    std::vector<Word> words;
+    std::vector<NcWord> words;
+    std::vector<std::string_view> comments;
     enum class Motion { None, Rapid, Feed } motion = Motion::None;
     std::array<std::optional<double>, 6> modal; // X Y Z I J K
     std::optional<double> feed;
     bool ended = false;
     int endLine = 0;
     auto fail = [&](int column, const QString& message) { return std::unexpected(reader.errorAt(column, message)); };
-    auto deliver = [&](const ToolPathItem& item) -> std::expected<void, FileError> {
-        ++info.items;
-        if (item.kind == ToolPathItem::Kind::Point)
-            ++info.points;
-        return onItem ? onItem(item) : std::expected<void, FileError>{};
-    };
+    const Delivery deliver{info, onItem};
 
     while (true) {
-        auto more = reader.next(line);
+        auto more = nextLine(reader, line, onProgress);
         if (!more)
             return std::unexpected(more.error());
         if (!*more)
             break;
-        if (onProgress && (reader.lineNumber() & 4095) == 0)
-            onProgress(reader.position(), reader.size());
         const std::string_view text = trimmed(line);
         if (text.empty() || text == "%")
             continue;
         const int lineNo = reader.lineNumber();
 
         // Words and comments: "( … )" anywhere, "; …" to the end of the line.
-        words.clear();
-        std::vector<std::string_view> comments;
-        std::size_t i = static_cast<std::size_t>(text.data() - line.data());
-        const std::size_t end = i + text.size();
-        while (i < end) {
-            const char c = line[i];
-            if (c == ' ' || c == '\t') {
-                ++i;
-                continue;
-            }
-            if (c == '(') {
-                const std::size_t close = line.find(')', i);
-                if (close == std::string_view::npos || close >= end)
-                    return fail(static_cast<int>(i) + 1, u"comment is not closed"_s);
-                comments.push_back(trimmed(line.substr(i + 1, close - i - 1)));
-                i = close + 1;
-                continue;
-            }
-            if (c == ';') {
-                comments.push_back(trimmed(line.substr(i + 1, end - i - 1)));
-                break;
-            }
-            const char letter = (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
-            if (letter < 'A' || letter > 'Z')
-                return fail(static_cast<int>(i) + 1, u"'%1' is not the letter of a word"_s.arg(displayText(std::string_view(&c, 1))));
-            std::size_t j = i + 1;
-            while (j < end && line[j] != ' ' && line[j] != '\t' && line[j] != '(' && line[j] != ';'
-                   && !((line[j] >= 'A' && line[j] <= 'Z') || (line[j] >= 'a' && line[j] <= 'z')))
-                ++j;
-            words.push_back(Word{letter, line.substr(i + 1, j - i - 1), static_cast<int>(i) + 1});
-            i = j;
-        }
+        const auto begin = static_cast<std::size_t>(text.data() - line.data());
+        if (const auto e = scanNcBlock(line, begin, begin + text.size(), NcComments::Anywhere, words, comments))
+            return fail(e->column, e->message);
 
         std::array<std::optional<double>, 6> given;
         std::optional<Motion> blockMotion;
@@ -229,7 +199,7 @@ std::expected<ToolPathInfo, FileError> readGCode(LineReader& reader, const ToolP
         std::optional<double> blockFeed;
         std::string codes;
         bool endWord = false;
-        for (const Word& w : words) {
+        for (const NcWord& w : words) {
             const auto value = ncDecimal(w.number);
             if (!value)
                 return fail(w.column, u"word %1: '%2' is not a number"_s.arg(QChar::fromLatin1(w.letter), displayText(w.number)));
@@ -301,7 +271,7 @@ std::expected<ToolPathInfo, FileError> readGCode(LineReader& reader, const ToolP
         for (const std::string_view comment : comments) {
             ToolPathItem item;
             item.kind = ToolPathItem::Kind::Comment;
-            item.text = std::string(comment);
+            item.text = std::string(trimmed(comment));
             item.line = lineNo;
             if (auto r = deliver(item); !r)
                 return std::unexpected(r.error());
@@ -345,26 +315,20 @@ std::expected<ToolPathInfo, FileError> readGCode(LineReader& reader, const ToolP
                 if (!modal[a])
                     return fail(startColumn, u"the first motion must give the position X Y Z and the tool vector I J K (%1 is missing)"_s
                                                  .arg(QChar::fromLatin1(order[a])));
-            ToolPathItem item;
-            item.line = lineNo;
-            item.position = {*modal[0], *modal[1], *modal[2]};
-            item.toolVector = {*modal[3], *modal[4], *modal[5]};
-            if (isZeroVector(item.toolVector)) {
+            const Eigen::Vector3d toolVector(*modal[3], *modal[4], *modal[5]);
+            if (isZeroVector(toolVector)) {
                 int column = startColumn;
-                for (const Word& w : words)
+                for (const NcWord& w : words)
                     if (w.letter == 'I' || w.letter == 'J' || w.letter == 'K') {
                         column = w.column;
                         break;
                     }
                 return fail(column, u"the tool vector (I, J, K) is zero"_s);
             }
-            item.rapid = motion == Motion::Rapid;
-            if (!item.rapid) {
-                if (!feed)
-                    return fail(motionColumn > 0 ? motionColumn : startColumn, u"G01 before any feed F"_s);
-                item.feedMmPerMin = *feed;
-            }
-            if (auto r = deliver(item); !r)
+            const auto item = pointItem(lineNo, {*modal[0], *modal[1], *modal[2]}, toolVector, motion == Motion::Rapid, feed);
+            if (!item)
+                return fail(motionColumn > 0 ? motionColumn : startColumn, u"G01 before any feed F"_s);
+            if (auto r = deliver(*item); !r)
                 return std::unexpected(r.error());
         }
         if (endWord) {
@@ -403,20 +367,13 @@ std::expected<ToolPathInfo, FileError> readApt(LineReader& reader, const ToolPat
     std::optional<Eigen::Vector3d> toolVector;
     bool rapidNext = false;
     auto fail = [&](int column, const QString& message) { return std::unexpected(reader.errorAt(column, message)); };
-    auto deliver = [&](const ToolPathItem& item) -> std::expected<void, FileError> {
-        ++info.items;
-        if (item.kind == ToolPathItem::Kind::Point)
-            ++info.points;
-        return onItem ? onItem(item) : std::expected<void, FileError>{};
-    };
+    const Delivery deliver{info, onItem};
     while (true) {
-        auto more = reader.next(line);
+        auto more = nextLine(reader, line, onProgress);
         if (!more)
             return std::unexpected(more.error());
         if (!*more)
             break;
-        if (onProgress && (reader.lineNumber() & 4095) == 0)
-            onProgress(reader.position(), reader.size());
         const std::string_view text = trimmed(line);
         if (text.empty())
             continue;
@@ -442,27 +399,18 @@ std::expected<ToolPathInfo, FileError> readApt(LineReader& reader, const ToolPat
                     return fail(base + columns[c], u"'%1' is not a finite number"_s.arg(displayText(cells[c])));
                 v[c] = *value;
             }
-            ToolPathItem item;
-            item.line = reader.lineNumber();
-            item.position = {v[0], v[1], v[2]};
             if (cells.size() == 6) {
-                item.toolVector = {v[3], v[4], v[5]};
-                if (isZeroVector(item.toolVector))
+                const Eigen::Vector3d given(v[3], v[4], v[5]);
+                if (isZeroVector(given))
                     return fail(base + columns[3], u"the tool vector (i, j, k) is zero"_s);
-                toolVector = item.toolVector;
-            } else {
-                if (!toolVector)
-                    return fail(columnOf(line, minor), u"the first GOTO must give the tool vector: GOTO/x,y,z,i,j,k"_s);
-                item.toolVector = *toolVector;
+                toolVector = given;
+            } else if (!toolVector) {
+                return fail(columnOf(line, minor), u"the first GOTO must give the tool vector: GOTO/x,y,z,i,j,k"_s);
             }
-            item.rapid = rapidNext;
-            rapidNext = false;
-            if (!item.rapid) {
-                if (!feed)
-                    return fail(columnOf(line, text), u"GOTO before any FEDRAT (or RAPID)"_s);
-                item.feedMmPerMin = *feed;
-            }
-            if (auto r = deliver(item); !r)
+            const auto item = pointItem(reader.lineNumber(), {v[0], v[1], v[2]}, *toolVector, std::exchange(rapidNext, false), feed);
+            if (!item)
+                return fail(columnOf(line, text), u"GOTO before any FEDRAT (or RAPID)"_s);
+            if (auto r = deliver(*item); !r)
                 return std::unexpected(r.error());
             continue;
         }
