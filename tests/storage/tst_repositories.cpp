@@ -43,6 +43,23 @@ qint64 count(Database& db, const QString& table)
     return q && q->next() ? q->value(0).toLongLong() : -1;
 }
 
+/// `result` is a refusal whose message says `words` (the test fails otherwise).
+template <class T>
+void checkRefused(const std::expected<T, StorageError>& result, const QString& words)
+{
+    QVERIFY(!result);
+    QVERIFY2(result.error().message.contains(words), qPrintable(result.error().message));
+}
+
+/// A second machine: a copy of profile `pid` named "Other machine"; its id, 0 if not stored.
+qint64 otherMachine(Database& db, qint64 pid)
+{
+    MachineProfile other = ProfileRepository(db).get(pid).value();
+    other.name = u"Other machine"_s;
+    const auto id = ProfileRepository(db).add(other);
+    return id ? *id : 0;
+}
+
 CalibrationRecord someCalibration(qint64 sessionId, double scale)
 {
     CalibrationRecord c;
@@ -428,15 +445,11 @@ void TestRepositories::circularTests()
     QCOMPARE(repo.list()->size(), 2);
 
     // A test verifies calibrations of its own machine only.
-    MachineProfile other = ProfileRepository(db).get(pid).value();
-    other.name = u"Other machine"_s;
-    const auto otherId = ProfileRepository(db).add(other);
-    QVERIFY(otherId);
+    const qint64 otherId = otherMachine(db, pid);
+    QVERIFY(otherId > 0);
     CircularTestRecord foreign = after;
-    foreign.profileId = *otherId;
-    const auto refused = repo.add(foreign);
-    QVERIFY(!refused);
-    QVERIFY2(refused.error().message.contains(u"another machine profile"_s), qPrintable(refused.error().message));
+    foreign.profileId = otherId;
+    checkRefused(repo.add(foreign), u"another machine profile"_s);
     QCOMPARE(repo.list()->size(), 2);
 
     // Deleting the calibration (with its session) keeps its "after" test, and the test does
@@ -473,9 +486,8 @@ void TestRepositories::calibrationStates()
     QVERIFY(!repo.get(*id)->stateChanged.isValid());
 
     const auto noReason = repo.apply(*id, CalibrationEvent::Rejected, u"  "_s);
-    QVERIFY(!noReason);
+    checkRefused(noReason, u"without a reason"_s);
     QCOMPARE(noReason.error().code, StorageError::Code::InvalidInput);
-    QVERIFY2(noReason.error().message.contains(u"without a reason"_s), qPrintable(noReason.error().message));
     QCOMPARE(repo.get(*id)->state, CalibrationState::Identified);
 
     QCOMPARE(repo.apply(*id, CalibrationEvent::CompensationExported).value(), CalibrationState::CompensationExported);
@@ -492,9 +504,7 @@ void TestRepositories::calibrationStates()
     QCOMPARE(rejected->state, CalibrationState::Rejected);
     QCOMPARE(rejected->stateReason, u"bar slipped at pose 7"_s);
     for (const auto event : {CalibrationEvent::CompensationExported, CalibrationEvent::AfterTestLinked, CalibrationEvent::Rejected}) {
-        const auto refused = repo.apply(*id, event, u"again"_s);
-        QVERIFY(!refused);
-        QVERIFY2(refused.error().message.contains(u"calibration %1 was rejected"_s.arg(*id)), qPrintable(refused.error().message));
+        checkRefused(repo.apply(*id, event, u"again"_s), u"calibration %1 was rejected"_s.arg(*id));
     }
     QCOMPARE(repo.get(*id)->stateReason, u"bar slipped at pose 7"_s);
     QCOMPARE(repo.apply(4242, CalibrationEvent::CompensationExported).error().code, StorageError::Code::NotFound);
@@ -561,9 +571,7 @@ void TestRepositories::laterTraceLinkedVerifies()
     later.label = u"after-2.csv"_s;
     const auto test2 = tests.add(later);
     QVERIFY(test2);
-    const auto refused = tests.linkToCalibration(*test2, *second);
-    QVERIFY(!refused);
-    QVERIFY2(refused.error().message.contains(u"was rejected"_s), qPrintable(refused.error().message));
+    checkRefused(tests.linkToCalibration(*test2, *second), u"was rejected"_s);
     QVERIFY(!tests.get(*test2)->calibrationId);
     QVERIFY(!tests.pairForCalibration(*second)->after);
     CircularTestRecord direct = later;
@@ -572,19 +580,15 @@ void TestRepositories::laterTraceLinkedVerifies()
     QCOMPARE(tests.list()->size(), 2);
 
     // A test of another machine is not linked to this one's calibration.
-    MachineProfile other = ProfileRepository(db).get(pid).value();
-    other.name = u"Other machine"_s;
-    const auto otherId = ProfileRepository(db).add(other);
-    QVERIFY(otherId);
+    const qint64 otherId = otherMachine(db, pid);
+    QVERIFY(otherId > 0);
     CircularTestRecord foreign = later;
-    foreign.profileId = *otherId;
+    foreign.profileId = otherId;
     const auto foreignId = tests.add(foreign);
     QVERIFY(foreignId);
     const auto third = calibrations.add(someCalibration(s->sessionId, 3));
     QVERIFY(third);
-    const auto wrongMachine = tests.linkToCalibration(*foreignId, *third);
-    QVERIFY(!wrongMachine);
-    QVERIFY2(wrongMachine.error().message.contains(u"another machine profile"_s), qPrintable(wrongMachine.error().message));
+    checkRefused(tests.linkToCalibration(*foreignId, *third), u"another machine profile"_s);
     QCOMPARE(calibrations.get(*third)->state, CalibrationState::Identified);
 }
 

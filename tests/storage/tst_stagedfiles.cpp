@@ -33,6 +33,15 @@ QStringList entries(const QString& dir)
     return QDir(dir).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden | QDir::System, QDir::Name);
 }
 
+/// The usual save: `replaced` exists (holding "before") and is staged as "after", then `made`,
+/// a file that does not exist yet, is staged as "made".
+void stageReplacedAndMade(hc::storage::StagedFiles& files, const QString& replaced, const QString& made)
+{
+    write(replaced, "before");
+    QVERIFY(files.stage(replaced, "after").has_value());
+    QVERIFY(files.stage(made, "made").has_value());
+}
+
 } // namespace
 
 class TestStagedFiles final : public QObject {
@@ -42,20 +51,18 @@ private slots:
     {
         QTemporaryDir dir;
         const QString a = dir.filePath(u"new/deeper/a.json"_s), b = dir.filePath(u"b.pdf"_s);
-        write(b, "old b");
         {
             hc::storage::StagedFiles files;
-            QVERIFY(files.stage(a, "new a").has_value());
-            QVERIFY(files.stage(b, "new b").has_value());
+            stageReplacedAndMade(files, b, a);
             // Staged: nothing visible has changed yet.
-            QCOMPARE(contents(b), QByteArray("old b"));
+            QCOMPARE(contents(b), QByteArray("before"));
             QVERIFY(!QFile::exists(a));
             QVERIFY(files.commit().has_value());
-            QCOMPARE(contents(a), QByteArray("new a"));
-            QCOMPARE(contents(b), QByteArray("new b"));
+            QCOMPARE(contents(a), QByteArray("made"));
+            QCOMPARE(contents(b), QByteArray("after"));
             files.finish();
         }
-        QCOMPARE(contents(a), QByteArray("new a"));
+        QCOMPARE(contents(a), QByteArray("made"));
         // No temporary or previous version is left behind.
         QCOMPARE(entries(dir.path()), (QStringList{u"b.pdf"_s, u"new"_s}));
         QCOMPARE(entries(dir.filePath(u"new/deeper"_s)), QStringList{u"a.json"_s});
@@ -65,29 +72,25 @@ private slots:
     void notCommittedLeavesNothing()
     {
         QTemporaryDir dir;
-        write(dir.filePath(u"kept.txt"_s), "kept");
         {
             hc::storage::StagedFiles files;
-            QVERIFY(files.stage(dir.filePath(u"made/two/levels/x.json"_s), "x").has_value());
-            QVERIFY(files.stage(dir.filePath(u"kept.txt"_s), "replaced?").has_value());
+            stageReplacedAndMade(files, dir.filePath(u"kept.txt"_s), dir.filePath(u"made/two/levels/x.json"_s));
         } // destroyed without commit: the save did not happen
         QCOMPARE(entries(dir.path()), QStringList{u"kept.txt"_s});
-        QCOMPARE(contents(dir.filePath(u"kept.txt"_s)), QByteArray("kept"));
+        QCOMPARE(contents(dir.filePath(u"kept.txt"_s)), QByteArray("before"));
     }
 
     void rollbackRestoresThePreviousFiles()
     {
         QTemporaryDir dir;
         const QString old = dir.filePath(u"old.json"_s), fresh = dir.filePath(u"folder/fresh.pdf"_s);
-        write(old, "previous");
         hc::storage::StagedFiles files;
-        QVERIFY(files.stage(old, "replacement").has_value());
-        QVERIFY(files.stage(fresh, "fresh").has_value());
+        stageReplacedAndMade(files, old, fresh);
         QVERIFY(files.commit().has_value());
-        QCOMPARE(contents(old), QByteArray("replacement"));
+        QCOMPARE(contents(old), QByteArray("after"));
         // The database write that goes with them failed: back to how it was.
         files.rollback();
-        QCOMPARE(contents(old), QByteArray("previous"));
+        QCOMPARE(contents(old), QByteArray("before"));
         QVERIFY(!QFile::exists(fresh));
         QCOMPARE(entries(dir.path()), QStringList{u"old.json"_s});
     }
@@ -96,16 +99,14 @@ private slots:
     {
         QTemporaryDir dir;
         const QString first = dir.filePath(u"first.json"_s), second = dir.filePath(u"second.pdf"_s);
-        write(first, "first before");
         hc::storage::StagedFiles files;
-        QVERIFY(files.stage(first, "first after").has_value());
-        QVERIFY(files.stage(second, "second").has_value());
+        stageReplacedAndMade(files, first, second);
         // Between staging and commit the second target became a folder: its rename fails.
         QVERIFY(QDir().mkpath(second + u"/inside"_s));
         const auto committed = files.commit();
         QVERIFY(!committed.has_value());
         QVERIFY2(committed.error().toString().contains(u"nothing was saved"_s), qPrintable(committed.error().toString()));
-        QCOMPARE(contents(first), QByteArray("first before"));
+        QCOMPARE(contents(first), QByteArray("before"));
         QVERIFY(QFileInfo(second).isDir());
         QCOMPARE(entries(dir.path()), (QStringList{u"first.json"_s, u"second.pdf"_s}));
     }
