@@ -26,6 +26,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QTabWidget>
@@ -168,6 +169,9 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 60000);
         QCOMPARE(panel->loadJob()->outcome(), core::JobBase::Outcome::Canceled);
         QVERIFY(!panel->loaded().has_value());
+        auto* progress = panel->findChild<QProgressBar*>(u"loadProgress"_s);
+        QVERIFY(progress);
+        QTRY_VERIFY(!progress->isVisible()); // shown only while a load runs
         QVERIFY(!panel->findChild<QPushButton*>(u"acceptRecordings"_s)->isEnabled());
         QCOMPARE(panel->findChild<QTableWidget*>(u"dwellTable"_s)->rowCount(), 0);
         QVERIFY(!s.session.has_value());
@@ -175,8 +179,12 @@ private slots:
 
         // 3. The real load: the window stays responsive while the job runs.
         panel->load(machineLog, ballbarLog, program);
+        QVERIFY(progress->isVisible());
         QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 60000);
         QVERIFY2(panel->loadJob()->outcome() == core::JobBase::Outcome::Succeeded, qPrintable(panel->loadJob()->errorMessage()));
+        // Finished: the bar is gone and reset, not left full beside the result.
+        QTRY_VERIFY(!progress->isVisible());
+        QCOMPARE(progress->value(), 0);
         QVERIFY(panel->loaded().has_value());
         const core::RecordingLoadResult& loaded = *panel->loaded();
         const solver::AssemblyResult& a = loaded.outcome.result;

@@ -83,6 +83,12 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     m_progress->setValue(0);
     m_progress->setTextVisible(false);
     m_progress->setMinimumWidth(40);
+    m_progress->setObjectName(u"loadProgress"_s);
+    // Shown only while a load runs; its place in the row is kept so nothing moves.
+    QSizePolicy keepPlace = m_progress->sizePolicy();
+    keepPlace.setRetainSizeWhenHidden(true);
+    m_progress->setSizePolicy(keepPlace);
+    m_progress->hide();
     m_reading = new QComboBox(this);
     m_reading->setObjectName(u"plotReading"_s);
     for (int k = 0; k < model::kMachineReadingCount; ++k)
@@ -273,11 +279,13 @@ void RecordingsPanel::load(const QString& machineLog, const QString& ballbarLog,
     connect(job, &core::JobBase::finished, this, [this]() {
         m_load->setEnabled(true);
         m_cancel->setEnabled(false);
-        m_progress->setValue(m_loaded ? 1000 : 0);
+        m_progress->setValue(0);
+        m_progress->hide();
     });
     m_load->setEnabled(false);
     m_cancel->setEnabled(true);
     m_progress->setValue(0);
+    m_progress->show();
     message(tr("Reading the recordings…"));
     job->start();
 }
