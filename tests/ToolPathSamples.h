@@ -8,6 +8,10 @@
 
 #include <Eigen/Core>
 
+#include <QByteArray>
+#include <QFile>
+#include <QString>
+
 #include <cmath>
 #include <vector>
 
@@ -45,6 +49,35 @@ inline std::vector<model::ToolPathItem> helixPath(int points, double radius = 60
         const double tilt = 15 + 10 * std::sin(3 * phi);
         path.push_back(pathPoint(q, camToolVector(tilt, phi * 180 / kPathPi), feed, k + 2));
     }
+    return path;
+}
+
+/// A long path of closely spaced points: the helix of radius 60 mm with `spacing` mm between
+/// neighbouring points.
+inline std::vector<model::ToolPathItem> denseHelixPath(int points, double spacing = 0.1)
+{
+    return helixPath(points, 60, points * spacing / (2 * kPathPi * 60));
+}
+
+/// `items` as a hybridcal tool-path CSV with the feed column (positions to 1e-9 mm, tool vectors
+/// to 1e-12).
+inline QByteArray toolPathCsv(const std::vector<model::ToolPathItem>& items)
+{
+    QByteArray t = "# hybridcal tool path\nx_mm,y_mm,z_mm,i,j,k,feed_mm_per_min\n";
+    for (const auto& p : items)
+        t += QByteArray::number(p.position.x(), 'f', 9) + ',' + QByteArray::number(p.position.y(), 'f', 9) + ','
+             + QByteArray::number(p.position.z(), 'f', 9) + ',' + QByteArray::number(p.toolVector.x(), 'f', 12) + ','
+             + QByteArray::number(p.toolVector.y(), 'f', 12) + ',' + QByteArray::number(p.toolVector.z(), 'f', 12) + ','
+             + QByteArray::number(p.feedMmPerMin) + '\n';
+    return t;
+}
+
+/// toolPathCsv(items) written to `path`; returns `path`.
+inline QString writeToolPathCsv(const QString& path, const std::vector<model::ToolPathItem>& items)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(toolPathCsv(items)) < 0)
+        qFatal("cannot write %s", qPrintable(path));
     return path;
 }
 

@@ -15,27 +15,6 @@
 
 using namespace hc;
 
-namespace {
-
-QString writeCsv(const QString& path, const std::vector<model::ToolPathItem>& items)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        qFatal("write");
-    f.write("# hybridcal tool path\nx_mm,y_mm,z_mm,i,j,k,feed_mm_per_min\n");
-    for (const auto& p : items)
-        f.write(QByteArray::number(p.position.x(), 'f', 9) + ',' + QByteArray::number(p.position.y(), 'f', 9) + ','
-                + QByteArray::number(p.position.z(), 'f', 9) + ',' + QByteArray::number(p.toolVector.x(), 'f', 12) + ','
-                + QByteArray::number(p.toolVector.y(), 'f', 12) + ',' + QByteArray::number(p.toolVector.z(), 'f', 12) + ','
-                + QByteArray::number(p.feedMmPerMin) + '\n');
-    return path;
-}
-
-/// A long path of closely spaced points: a helix, 0.1 mm between points.
-std::vector<model::ToolPathItem> longPath(int points) { return test::helixPath(points, 60, points * 0.1 / (2 * test::kPathPi * 60)); }
-
-} // namespace
-
 class TestCompensateJob final : public QObject {
     Q_OBJECT
 private slots:
@@ -50,7 +29,7 @@ private:
 void TestCompensateJob::runsWithProgress()
 {
     core::CompensateParams p;
-    p.input = writeCsv(m_dir.filePath(QStringLiteral("long.csv")), longPath(20000));
+    p.input = test::writeToolPathCsv(m_dir.filePath(QStringLiteral("long.csv")), test::denseHelixPath(20000));
     p.output = m_dir.filePath(QStringLiteral("long.nc"));
     p.modelLabel = QStringLiteral("calibration 3");
     std::unique_ptr<core::CompensateJob> job(core::makeCompensateJob(p));
@@ -77,7 +56,7 @@ void TestCompensateJob::runsWithProgress()
 void TestCompensateJob::cancelWritesNothing()
 {
     core::CompensateParams p;
-    p.input = writeCsv(m_dir.filePath(QStringLiteral("longer.csv")), longPath(400000));
+    p.input = test::writeToolPathCsv(m_dir.filePath(QStringLiteral("longer.csv")), test::denseHelixPath(400000));
     p.output = m_dir.filePath(QStringLiteral("longer.nc"));
     std::unique_ptr<core::CompensateJob> job(core::makeCompensateJob(p));
     QSignalSpy canceled(job.get(), &core::JobBase::canceled);
@@ -93,7 +72,7 @@ void TestCompensateJob::cancelWritesNothing()
 void TestCompensateJob::refusalNamesTheLine()
 {
     core::CompensateParams p;
-    p.input = writeCsv(m_dir.filePath(QStringLiteral("stroke.csv")), test::strokeLeavingPath());
+    p.input = test::writeToolPathCsv(m_dir.filePath(QStringLiteral("stroke.csv")), test::strokeLeavingPath());
     p.output = m_dir.filePath(QStringLiteral("stroke.nc"));
     std::unique_ptr<core::CompensateJob> job(core::makeCompensateJob(p));
     QSignalSpy failed(job.get(), &core::JobBase::failed);

@@ -35,20 +35,6 @@ using ui::CompensateDialog;
 
 namespace {
 
-QString writeCsv(const QString& path, const std::vector<model::ToolPathItem>& items)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        qFatal("write");
-    f.write("# hybridcal tool path\nx_mm,y_mm,z_mm,i,j,k,feed_mm_per_min\n");
-    for (const auto& p : items)
-        f.write(QByteArray::number(p.position.x(), 'f', 9) + ',' + QByteArray::number(p.position.y(), 'f', 9) + ','
-                + QByteArray::number(p.position.z(), 'f', 9) + ',' + QByteArray::number(p.toolVector.x(), 'f', 12) + ','
-                + QByteArray::number(p.toolVector.y(), 'f', 12) + ',' + QByteArray::number(p.toolVector.z(), 'f', 12) + ','
-                + QByteArray::number(p.feedMmPerMin) + '\n');
-    return path;
-}
-
 /// A model from a simulated session: the prototype's errors, identified to within 10 %.
 ui::CompensationSource prototypeSource(const QString& profile)
 {
@@ -90,7 +76,7 @@ void TestCompensateDialog::initTestCase()
 void TestCompensateDialog::compensatesAndShowsTheResult()
 {
     const auto items = test::helixPath(400);
-    const QString input = writeCsv(m_dir.filePath(u"helix.csv"_s), items);
+    const QString input = test::writeToolPathCsv(m_dir.filePath(u"helix.csv"_s), items);
     const QString output = m_dir.filePath(u"helix.nc"_s);
     const ui::CompensationSource source = prototypeSource(u"Prototype A"_s);
     CompensateDialog dialog(source);
@@ -192,7 +178,7 @@ void TestCompensateDialog::compensatesAndShowsTheResult()
 
 void TestCompensateDialog::correctionWithoutPrototype()
 {
-    const QString input = writeCsv(m_dir.filePath(u"cone.csv"_s), test::coneFrustumPath(300));
+    const QString input = test::writeToolPathCsv(m_dir.filePath(u"cone.csv"_s), test::coneFrustumPath(300));
     ui::CompensationSource source = prototypeSource(u"Shop machine"_s);
     source.truth.reset();
     CompensateDialog dialog(source);
@@ -221,7 +207,7 @@ void TestCompensateDialog::correctionWithoutPrototype()
 
 void TestCompensateDialog::cancelWritesNothing()
 {
-    const QString input = writeCsv(m_dir.filePath(u"long.csv"_s), test::helixPath(300000, 60, 300000 * 0.1 / (2 * test::kPathPi * 60)));
+    const QString input = test::writeToolPathCsv(m_dir.filePath(u"long.csv"_s), test::denseHelixPath(300000));
     const QString output = m_dir.filePath(u"long.nc"_s);
     CompensateDialog dialog(prototypeSource(u"Prototype A"_s));
     dialog.inputEdit()->setText(input);
@@ -243,7 +229,7 @@ void TestCompensateDialog::cancelWritesNothing()
 
 void TestCompensateDialog::refusalIsShown()
 {
-    const QString input = writeCsv(m_dir.filePath(u"stroke.csv"_s), test::strokeLeavingPath());
+    const QString input = test::writeToolPathCsv(m_dir.filePath(u"stroke.csv"_s), test::strokeLeavingPath());
     const QString output = m_dir.filePath(u"stroke.nc"_s);
     CompensateDialog dialog(prototypeSource(u"Prototype A"_s));
     dialog.inputEdit()->setText(input);

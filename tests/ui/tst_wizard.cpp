@@ -99,6 +99,23 @@ private:
         QVERIFY(wizard.state().summary.has_value());
     }
 
+    /// From a finished identification through Review and Verify (its run finished) to Save.
+    static void solvedToSave(CalibrationWizard& wizard)
+    {
+        wizard.next(); // review
+        wizard.next(); // verify
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
+    }
+
+    /// The save page's parameter file and PDF: NAME.json and NAME.pdf in the test's folder.
+    void setSavePaths(QWizardPage* page, const QString& name) const
+    {
+        page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(name + u".json"_s));
+        page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(name + u".pdf"_s));
+    }
+
     static void backTo(CalibrationWizard& wizard, int id)
     {
         while (wizard.currentId() != id && wizard.currentId() != int(CalibrationWizard::Setup))
@@ -420,14 +437,9 @@ private slots:
         CalibrationWizard wizard(*profiles, &db);
         wizard.show();
         toSolved(wizard);
-        wizard.next(); // review
-        wizard.next(); // verify
-        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
+        solvedToSave(wizard);
         auto* page = wizard.currentPage();
-        page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"second.json"_s));
-        page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"second.pdf"_s));
+        setSavePaths(page, u"second"_s);
         QTRY_VERIFY(page->validatePage()); // the store runs in the background
         const qint64 first = wizard.state().savedCalibrationId;
         QVERIFY(first > 0);
@@ -439,13 +451,8 @@ private slots:
         QCOMPARE(wizard.state().savedCalibrationId, qint64(0));
         wizard.next();
         QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        wizard.next();
-        wizard.next();
-        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
-        page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"second.json"_s));
-        page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"second.pdf"_s));
+        solvedToSave(wizard);
+        setSavePaths(page, u"second"_s);
         QTRY_VERIFY2(wizard.currentPage()->validatePage(), qPrintable(wizard.currentPage()->findChild<QLabel*>(u"saveStatus"_s)->text()));
         QVERIFY(wizard.state().savedCalibrationId > first);
         auto sessions = hc::storage::SessionRepository(db).list();
@@ -464,11 +471,7 @@ private slots:
         CalibrationWizard wizard(*profiles, &db);
         wizard.show();
         toSolved(wizard);
-        wizard.next(); // review
-        wizard.next(); // verify
-        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        wizard.next();
-        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Save));
+        solvedToSave(wizard);
         auto* page = wizard.currentPage();
         auto* params = page->findChild<QLineEdit*>(u"paramsPath"_s);
         auto* pdf = page->findChild<QLineEdit*>(u"pdfPath"_s);
@@ -524,10 +527,7 @@ private slots:
         // What the operator entered on the set-up page goes into the summary (and the PDF).
         wizard.state().operatorName = u"C. Save"_s;
         wizard.state().temperatureC = 19.5;
-        wizard.next();
-        wizard.next();
-        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
-        wizard.next();
+        solvedToSave(wizard);
         auto* page = wizard.currentPage();
         {
             // The summary once: the stages' ranks are not repeated by the solver's own summary.
@@ -535,8 +535,7 @@ private slots:
             QCOMPARE(toSave.count(u"rank"_s), 2);
             QVERIFY2(toSave.contains(u"C. Save"_s) && toSave.contains(u"19.5 °C"_s), qPrintable(toSave));
         }
-        page->findChild<QLineEdit*>(u"paramsPath"_s)->setText(m_dir.filePath(u"nodb.json"_s));
-        page->findChild<QLineEdit*>(u"pdfPath"_s)->setText(m_dir.filePath(u"nodb.pdf"_s));
+        setSavePaths(page, u"nodb"_s);
         QVERIFY(page->validatePage());
         const QString status = page->findChild<QLabel*>(u"saveStatus"_s)->text();
         QVERIFY2(status.contains(u"database"_s), qPrintable(status));
