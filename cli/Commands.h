@@ -86,6 +86,18 @@ CommandError storageFailure(const storage::StorageError& error);
 /// The database of a storage command (`--db`, see core::openCommandDatabase), its failure under
 /// the rule of storageFailure.
 std::expected<storage::Database, CommandError> openDatabase(const Arguments& args, core::DatabaseCreation creation);
+/// A database of openDatabase and the stored profile `profileName` in it.
+struct ProfileInDatabase {
+    storage::Database db;
+    storage::MachineProfile profile;
+};
+/// Whether an unknown profile name is refused before the database is opened (so that it creates
+/// no database), or by the lookup in the opened one.
+enum class ProfileCheck { BeforeOpening, InDatabase };
+/// The preamble of the commands that store or read under a named profile: open `--db`, look the
+/// profile up, each failure under the rule of storageFailure.
+std::expected<ProfileInDatabase, CommandError> openProfile(const Arguments& args, const QString& profileName,
+                                                           core::DatabaseCreation creation, ProfileCheck check);
 
 /// The stored profile `--profile NAME` names (in `--db`), none without the option; `--db` alone is
 /// refused ("--db goes with --profile NAME (what)"). An unknown name creates no database.

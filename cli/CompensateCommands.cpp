@@ -33,13 +33,10 @@ std::expected<model::MachineGeometry, CommandError> profileGeometry(const Argume
             return std::unexpected(CommandError{u"--db goes with --profile NAME (the machine's geometry) or --calibration ID"_s});
         return model::MachineGeometry{};
     }
-    auto db = openDatabase(args, core::DatabaseCreation::MustExist);
-    if (!db)
-        return std::unexpected(db.error());
-    const auto profile = storage::ProfileRepository(*db).findByName(args.value(u"profile"_s));
-    if (!profile)
-        return std::unexpected(storageFailure(profile.error()));
-    return profile->geometry;
+    const auto opened = openProfile(args, args.value(u"profile"_s), core::DatabaseCreation::MustExist, ProfileCheck::InDatabase);
+    if (!opened)
+        return std::unexpected(opened.error());
+    return opened->profile.geometry;
 }
 
 /// `--calibration ID`: the stored calibration's model (its profile's geometry and estimates),

@@ -8,7 +8,6 @@
 #include "solver/Tolerances.h"
 #include "storage/Database.h"
 #include "storage/Importers.h"
-#include "storage/ProfileRepository.h"
 #include "storage/TraceFile.h"
 
 using namespace Qt::Literals::StringLiterals;
@@ -35,17 +34,10 @@ std::expected<std::optional<storage::MachineProfile>, CommandError> namedProfile
             return std::unexpected(CommandError{u"--db goes with --profile NAME (%1)"_s.arg(what)});
         return std::nullopt;
     }
-    const QString name = args.value(u"profile"_s);
-    const QString location = args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation();
-    if (auto known = storage::checkImportProfile(location, name); !known)
-        return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
-    auto db = openDatabase(args, core::DatabaseCreation::MayCreate);
-    if (!db)
-        return std::unexpected(db.error());
-    auto profile = storage::ProfileRepository(*db).findByName(name);
-    if (!profile)
-        return std::unexpected(storageFailure(profile.error()));
-    return std::optional(std::move(*profile));
+    auto opened = openProfile(args, args.value(u"profile"_s), core::DatabaseCreation::MayCreate, ProfileCheck::BeforeOpening);
+    if (!opened)
+        return std::unexpected(opened.error());
+    return std::optional(std::move(opened->profile));
 }
 
 std::optional<QJsonObject> verdictFor(const storage::MachineProfile& profile, const model::CircularTrace& trace,

@@ -12,7 +12,6 @@
 #include "storage/AxisProgramFile.h"
 #include "storage/Database.h"
 #include "storage/NumberFormat.h"
-#include "storage/ProfileRepository.h"
 
 #include <QFileInfo>
 
@@ -49,13 +48,10 @@ static CommandResult runProgram(const Arguments& args)
     storage::MachineProfile profile;
     profile.name = u"built-in paper prototype"_s;
     if (args.has(u"profile"_s)) {
-        auto db = openDatabase(args, core::DatabaseCreation::MustExist);
-        if (!db)
-            return std::unexpected(db.error());
-        auto stored = storage::ProfileRepository(*db).findByName(args.value(u"profile"_s));
-        if (!stored)
-            return std::unexpected(storageFailure(stored.error()));
-        profile = *stored;
+        auto opened = openProfile(args, args.value(u"profile"_s), core::DatabaseCreation::MustExist, ProfileCheck::InDatabase);
+        if (!opened)
+            return std::unexpected(opened.error());
+        profile = std::move(opened->profile);
     } else if (args.has(u"db"_s)) {
         return std::unexpected(CommandError{u"--db goes with --profile NAME: the profile is read from the database"_s});
     }

@@ -84,15 +84,10 @@ CommandResult runImportSession(const Arguments& args)
     auto record = storage::readSessionForImport(args.positionals().front());
     if (!record)
         return std::unexpected(storageFailure(storage::fileRefused(record.error())));
-    if (auto known = storage::checkImportProfile((args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation()), *profileName); !known)
-        return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
-    auto db = openDatabase(args, core::DatabaseCreation::MayCreate);
-    if (!db)
-        return std::unexpected(db.error());
-    const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
-    if (!profile)
-        return std::unexpected(storageFailure(profile.error()));
-    const auto imported = storage::storeSession(*db, std::move(*record), profile->id, args.value(u"operator"_s));
+    auto opened = openProfile(args, *profileName, core::DatabaseCreation::MayCreate, ProfileCheck::BeforeOpening);
+    if (!opened)
+        return std::unexpected(opened.error());
+    const auto imported = storage::storeSession(opened->db, std::move(*record), opened->profile.id, args.value(u"operator"_s));
     if (!imported)
         return std::unexpected(storageFailure(imported.error()));
     return QJsonObject{{u"session_id"_s, imported->sessionId}, {u"measurements"_s, imported->measurements}};
@@ -255,16 +250,12 @@ CommandResult runImportTrace(const Arguments& args)
     if (args.has(u"label"_s))
         record->label = args.value(u"label"_s);
 
-    if (auto known = storage::checkImportProfile((args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation()), *profileName); !known)
-        return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
-    auto db = openDatabase(args, calibrationId ? core::DatabaseCreation::MustExist : core::DatabaseCreation::MayCreate);
-    if (!db)
-        return std::unexpected(db.error());
-    const auto profile = storage::ProfileRepository(*db).findByName(*profileName);
-    if (!profile)
-        return std::unexpected(storageFailure(profile.error()));
-    record->profileId = profile->id;
-    const auto id = storage::CircularTestRepository(*db).add(*record);
+    auto opened = openProfile(args, *profileName, calibrationId ? core::DatabaseCreation::MustExist : core::DatabaseCreation::MayCreate,
+                              ProfileCheck::BeforeOpening);
+    if (!opened)
+        return std::unexpected(opened.error());
+    record->profileId = opened->profile.id;
+    const auto id = storage::CircularTestRepository(opened->db).add(*record);
     if (!id)
         return std::unexpected(storageFailure(id.error()));
     const storage::CircularFigures& f = record->figures;
@@ -351,6 +342,23 @@ std::expected<storage::Database, CommandError> openDatabase(const Arguments& arg
     if (!db)
         return std::unexpected(storageFailure(db.error()));
     return std::move(*db);
+}
+
+std::expected<ProfileInDatabase, CommandError> openProfile(const Arguments& args, const QString& profileName,
+                                                           core::DatabaseCreation creation, ProfileCheck check)
+{
+    if (check == ProfileCheck::BeforeOpening) {
+        const QString location = args.has(u"db"_s) ? args.value(u"db"_s) : storage::Database::defaultLocation();
+        if (auto known = storage::checkImportProfile(location, profileName); !known)
+            return std::unexpected(storageFailure(known.error())); // an unknown profile creates no database
+    }
+    auto db = openDatabase(args, creation);
+    if (!db)
+        return std::unexpected(db.error());
+    auto profile = storage::ProfileRepository(*db).findByName(profileName);
+    if (!profile)
+        return std::unexpected(storageFailure(profile.error()));
+    return ProfileInDatabase{std::move(*db), std::move(*profile)};
 }
 
 CommandInfo profilesCommand()
