@@ -320,10 +320,10 @@ static CommandResult runSimulate(const Arguments& args)
     if (*errors == u"paper" || *errors == u"random") {
         truth.errors = core::truthPresetErrors(*errors == u"paper" ? core::TruthPreset::Paper : core::TruthPreset::Random, *seed, *bounds);
     } else {
-        const auto content = storage::readParameterFile(*errors);
-        if (!content)
-            return std::unexpected(CommandError{content.error().toString()});
-        truth.errors = content->values;
+        const auto file = machineFromParams(*errors);
+        if (!file)
+            return std::unexpected(file.error());
+        truth = *file;
     }
     solver::PlanOptions planOpts = *plan;
     planOpts.seed = *seed;
@@ -481,15 +481,12 @@ solver::CalibrationSummary calibrateRepeated(const model::MachineGeometry& geome
 
 static CommandResult runCircle(const Arguments& args)
 {
-    const auto truthPath = args.required(u"truth"_s);
-    if (!truthPath)
-        return std::unexpected(truthPath.error());
-    const auto truth = machineFromParams(*truthPath);
+    const auto truth = loadModel(args, u"truth"_s, ModelOption::Required);
     if (!truth)
         return std::unexpected(truth.error());
     std::optional<model::Machine> compensation;
     if (args.has(u"model"_s)) {
-        const auto m = machineFromParams(args.value(u"model"_s));
+        const auto m = loadModel(args, u"model"_s);
         if (!m)
             return std::unexpected(m.error());
         compensation = *m;

@@ -130,4 +130,14 @@ std::expected<model::Machine, CommandError> machineFromParams(const QString& par
     return machine;
 }
 
+std::expected<model::Machine, CommandError> loadModel(const Arguments& args, const QString& option, ModelOption presence)
+{
+    if (presence == ModelOption::NominalWhenAbsent)
+        return machineFromParams(args.value(option));
+    const auto path = args.required(option);
+    if (!path)
+        return std::unexpected(path.error());
+    return machineFromParams(*path);
+}
+
 } // namespace hc::cli

@@ -126,5 +126,11 @@ QString planKindName(solver::PlanKind kind);
 QJsonObject taskPlanJson(const solver::MeasurementPlan& plan);
 /// Nominal machine, or the nominal geometry with the error parameters of `paramsPath`.
 std::expected<model::Machine, CommandError> machineFromParams(const QString& paramsPath);
+/// Whether a parameter-file option may be left out (then the machine is nominal).
+enum class ModelOption { NominalWhenAbsent, Required };
+/// The machine of a parameter-file option (`--truth T.json`, `--model M.json`, `--params P.json`):
+/// machineFromParams of its value; a Required option left out is the usual "--NAME is required".
+std::expected<model::Machine, CommandError> loadModel(const Arguments& args, const QString& option,
+                                                      ModelOption presence = ModelOption::NominalWhenAbsent);
 
 } // namespace hc::cli

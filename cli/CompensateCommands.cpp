@@ -101,7 +101,7 @@ static CommandResult runCompensate(const Arguments& args)
         calibration = std::move(*found);
         machine = calibration->machine;
     } else {
-        machine = machineFromParams(modelPath);
+        machine = loadModel(args, u"model"_s);
         if (!machine)
             return std::unexpected(machine.error());
         const auto geometry = profileGeometry(args);
@@ -171,12 +171,10 @@ static CommandResult runRunProgram(const Arguments& args)
     if (args.positionals().size() != 1)
         return std::unexpected(CommandError{u"give one axis program: run-program P.nc --truth T.json"_s});
     const QString program = args.positionals().front();
-    const auto truthPath = args.required(u"truth"_s);
-    if (!truthPath)
-        return std::unexpected(truthPath.error());
-    const auto truth = machineFromParams(*truthPath);
+    const auto truth = loadModel(args, u"truth"_s, ModelOption::Required);
     if (!truth)
         return std::unexpected(truth.error());
+    const QString truthPath = args.value(u"truth"_s);
 
     std::optional<storage::AtomicStreamWriter> tips;
     if (args.has(u"out"_s)) {
@@ -184,7 +182,7 @@ static CommandResult runRunProgram(const Arguments& args)
         if (auto opened = tips->open(); !opened)
             return std::unexpected(CommandError{opened.error().toString()});
         const QByteArray head = "# hybridcal program run\n# program: " + QFileInfo(program).fileName().toUtf8() + "\n# truth: "
-                                + QFileInfo(*truthPath).fileName().toUtf8()
+                                + QFileInfo(truthPath).fileName().toUtf8()
                                 + "\nline,s,x_mm,y_mm,z_mm,wx,wy,wz,d1_mm,d2_mm,d3_mm,theta4_deg,theta5_deg\n";
         if (auto w = tips->write(head); !w)
             return std::unexpected(CommandError{w.error().toString()});

@@ -32,7 +32,7 @@ CommandResult runForwardKinematics(const Arguments& args)
     const auto joints = args.numbers(u"joints"_s, 5);
     if (!joints)
         return std::unexpected(joints.error());
-    const auto machine = machineFromParams(args.value(u"params"_s));
+    const auto machine = loadModel(args, u"params"_s);
     if (!machine)
         return std::unexpected(machine.error());
     const model::JointReadings readings = model::readingsFromDegrees(*joints);
@@ -51,7 +51,7 @@ CommandResult runInverseKinematics(const Arguments& args)
     const auto preferred = args.number(u"preferred-theta4"_s);
     if (!preferred)
         return std::unexpected(preferred.error());
-    const auto machine = machineFromParams(args.value(u"params"_s));
+    const auto machine = loadModel(args, u"params"_s);
     if (!machine)
         return std::unexpected(machine.error());
 
