@@ -5,6 +5,8 @@
 #include <QLocale>
 #include <QStringList>
 
+#include <optional>
+
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
@@ -41,6 +43,39 @@ QString unitText(model::ParameterUnit unit)
 QString axisName(int axis)
 {
     return QString(QChar(u"xyz"[axis]));
+}
+
+/// Why a stage failed, in the window's language: the known words of Ceres' termination (and of
+/// the identification's own checks) translated, nullopt for any other.
+std::optional<QString> knownFailureDetail(const QString& detail)
+{
+    struct Known {
+        const char16_t* english; // the start of the message, after any "Terminating: "
+        const char* text;
+    };
+    static const Known known[] = {
+        {u"Maximum number of iterations reached", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the maximum number of iterations was reached")},
+        {u"Maximum solver time reached", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the maximum solver time was reached")},
+        {u"Function tolerance reached", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the cost no longer changes (function tolerance)")},
+        {u"Gradient tolerance reached", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the gradient vanishes (gradient tolerance)")},
+        {u"Parameter tolerance reached", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the steps no longer change the parameters (parameter tolerance)")},
+        {u"Minimum trust region radius reached", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the trust region shrank to its minimum radius")},
+        {u"Number of consecutive invalid steps", QT_TRANSLATE_NOOP("hc::ui::SolverText", "too many consecutive invalid steps")},
+        {u"Residual and Jacobian evaluation failed", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the residuals or the Jacobian could not be evaluated")},
+        {u"Linear solver failed", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the linear solver failed")},
+        {u"User callback returned SOLVER_ABORT", QT_TRANSLATE_NOOP("hc::ui::SolverText", "stopped by the program")},
+        {u"the model gives non-finite residuals for these measurements",
+         QT_TRANSLATE_NOOP("hc::ui::SolverText", "the model gives non-finite residuals for these measurements (readings outside any real pose)")},
+        {u"the Jacobian is zero", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the Jacobian is zero: the measurements carry no information")},
+        {u"the solution gives non-finite residuals", QT_TRANSLATE_NOOP("hc::ui::SolverText", "the solution gives non-finite residuals")},
+    };
+    QString message = detail.trimmed();
+    if (message.startsWith(u"Terminating: "_s))
+        message = message.sliced(13);
+    for (const Known& k : known)
+        if (message.startsWith(QStringView(k.english)))
+            return QCoreApplication::translate("hc::ui::SolverText", k.text);
+    return std::nullopt;
 }
 
 } // namespace
@@ -86,8 +121,16 @@ QString findingText(const solver::Finding& f, const solver::CalibrationSummary& 
     case Kind::Cancelled:
         return f.stage == 0 ? SolverText::tr("cancelled while looking for the inconsistent poses") : SolverText::tr("cancelled during stage %1").arg(f.stage);
     case Kind::StageFailed:
-        // Ceres' own words stay as they are (a library's English); the ending is ours.
-        return SolverText::tr("%1 failed (%2): %3").arg(stageName(f.stage), terminationText(f.termination), QString::fromStdString(f.detail));
+    {
+        // Ceres' known words translated; any other stay as they are (a library's English), in
+        // parentheses after a sentence of ours.
+        const QString detail = QString::fromStdString(f.detail);
+        if (const auto known = knownFailureDetail(detail))
+            return SolverText::tr("%1 failed (%2): %3").arg(stageName(f.stage), terminationText(f.termination), *known);
+        if (detail.trimmed().isEmpty())
+            return SolverText::tr("%1 failed (%2)").arg(stageName(f.stage), terminationText(f.termination));
+        return SolverText::tr("%1 failed (%2; the solver reports: %3)").arg(stageName(f.stage), terminationText(f.termination), detail.trimmed());
+    }
     case Kind::Degenerate:
         return SolverText::tr("%1: the poses determine only %2 of the %3 parameter combinations they should (rank %2 of %4): the plan "
                       "is degenerate; spread the poses over the hemisphere and vary the tool tilt")

@@ -4603,6 +4603,66 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <source>measurements %1 and %2 are the same pose (identical encoder readings)</source>
         <translation>Messungen %1 und %2 sind dieselbe Pose (gleiche Geberwerte)</translation>
     </message>
+    <message>
+        <source>the maximum number of iterations was reached</source>
+        <translation>die Höchstzahl der Iterationen ist erreicht</translation>
+    </message>
+    <message>
+        <source>the maximum solver time was reached</source>
+        <translation>die Höchstdauer des Solvers ist erreicht</translation>
+    </message>
+    <message>
+        <source>the cost no longer changes (function tolerance)</source>
+        <translation>die Kosten ändern sich nicht mehr (Funktionstoleranz)</translation>
+    </message>
+    <message>
+        <source>the gradient vanishes (gradient tolerance)</source>
+        <translation>der Gradient verschwindet (Gradiententoleranz)</translation>
+    </message>
+    <message>
+        <source>the steps no longer change the parameters (parameter tolerance)</source>
+        <translation>die Schritte ändern die Parameter nicht mehr (Parametertoleranz)</translation>
+    </message>
+    <message>
+        <source>the trust region shrank to its minimum radius</source>
+        <translation>der Vertrauensbereich ist auf seinen kleinsten Radius geschrumpft</translation>
+    </message>
+    <message>
+        <source>too many consecutive invalid steps</source>
+        <translation>zu viele ungültige Schritte in Folge</translation>
+    </message>
+    <message>
+        <source>the residuals or the Jacobian could not be evaluated</source>
+        <translation>die Residuen oder die Jacobi-Matrix ließen sich nicht auswerten</translation>
+    </message>
+    <message>
+        <source>the linear solver failed</source>
+        <translation>der lineare Gleichungslöser ist gescheitert</translation>
+    </message>
+    <message>
+        <source>stopped by the program</source>
+        <translation>vom Programm angehalten</translation>
+    </message>
+    <message>
+        <source>the model gives non-finite residuals for these measurements (readings outside any real pose)</source>
+        <translation>das Modell liefert für diese Messungen nicht endliche Residuen (Ablesungen außerhalb jeder realen Pose)</translation>
+    </message>
+    <message>
+        <source>the Jacobian is zero: the measurements carry no information</source>
+        <translation>die Jacobi-Matrix ist null: die Messungen tragen keine Information</translation>
+    </message>
+    <message>
+        <source>the solution gives non-finite residuals</source>
+        <translation>die Lösung liefert nicht endliche Residuen</translation>
+    </message>
+    <message>
+        <source>%1 failed (%2)</source>
+        <translation>%1 gescheitert (%2)</translation>
+    </message>
+    <message>
+        <source>%1 failed (%2; the solver reports: %3)</source>
+        <translation>%1 gescheitert (%2; Meldung des Solvers: %3)</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::VerdictModel</name>

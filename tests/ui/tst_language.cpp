@@ -272,6 +272,22 @@ private slots:
         }
         QCOMPARE(words.size(), 6); // one word for each way a solve ends
         QCOMPARE(hc::ui::terminationText(Termination::Convergence), u"konvergiert"_s);
+
+        // Ceres' known words come in German; any other stay in parentheses after a German sentence.
+        Finding failed{.kind = Finding::Kind::StageFailed, .stage = 1, .termination = Termination::NoConvergence,
+                       .detail = "Maximum number of iterations reached. Number of iterations: 50."};
+        const QString stage1 = u"Stufe 1 (serielle Kette und Mittelpunkt) gescheitert"_s;
+        QCOMPARE(hc::ui::findingText(failed, summary),
+                 stage1 + u" (Iterationsgrenze ohne Konvergenz erreicht): die Höchstzahl der Iterationen ist erreicht"_s);
+        failed.termination = Termination::Failure;
+        failed.detail = "Terminating: Residual and Jacobian evaluation failed.";
+        QCOMPARE(hc::ui::findingText(failed, summary),
+                 stage1 + u" (Fehler des Solvers): die Residuen oder die Jacobi-Matrix ließen sich nicht auswerten"_s);
+        failed.detail = "Numerical failure in the Cholesky factorization.";
+        QCOMPARE(hc::ui::findingText(failed, summary),
+                 stage1 + u" (Fehler des Solvers; Meldung des Solvers: Numerical failure in the Cholesky factorization.)"_s);
+        failed.detail.clear();
+        QCOMPARE(hc::ui::findingText(failed, summary), stage1 + u" (Fehler des Solvers)"_s);
     }
 
     void helpPagesInBothLanguagesWithWorkingLinks()
