@@ -15,3 +15,17 @@ qt_add_translations(hybridcal_ui
   INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete -locations none)
+
+# English needs only the plural forms of its %n strings ("1 pose", "2 poses"): hybridcal_en.ts
+# holds just those (lupdate -pluralonly), compiled into :/i18n beside the German .qm.
+set(hybridcal_en_ts ${CMAKE_CURRENT_SOURCE_DIR}/translations/hybridcal_en.ts)
+qt_add_lupdate(hybridcal_ui_en
+  TS_FILES ${hybridcal_en_ts}
+  SOURCES ${hybridcal_translated_sources}
+  INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}
+  OPTIONS -no-obsolete -locations none -pluralonly)
+qt_add_translation(hybridcal_en_qm ${hybridcal_en_ts})
+qt_add_resources(hybridcal_ui hybridcal_ui_translations_en
+  PREFIX /i18n
+  BASE ${CMAKE_CURRENT_BINARY_DIR}
+  FILES ${hybridcal_en_qm})

@@ -2,9 +2,12 @@
 
 #include <QCoreApplication>
 #include <QLibraryInfo>
+#include <QList>
 #include <QLocale>
 #include <QSettings>
 #include <QTranslator>
+
+#include <utility>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -12,6 +15,7 @@ namespace hc::ui {
 
 namespace {
 QString g_current = u"en"_s;
+QList<QTranslator*> g_installed; // by installTranslations, removed again by its next call
 const QString kSettingKey = u"ui/language"_s;
 } // namespace
 
@@ -37,22 +41,33 @@ void setLanguageSetting(const QString& language)
 
 QString installTranslations(QCoreApplication& app, const QString& language)
 {
+    // A second call replaces what the first installed.
+    for (QTranslator* t : std::exchange(g_installed, {})) {
+        app.removeTranslator(t);
+        delete t;
+    }
+    const auto install = [&app](QTranslator* t) {
+        app.installTranslator(t);
+        g_installed << t;
+    };
     const QString chosen = language.isEmpty() ? languageSetting() : language;
     const QLocale locale = chosen.isEmpty() ? QLocale::system() : QLocale(chosen);
     g_current = u"en"_s;
-    if (locale.language() == QLocale::English || locale.language() == QLocale::C)
-        return g_current;
     // The workstation's own strings (resources/translations, compiled into :/i18n) ...
     auto* own = new QTranslator(&app);
-    if (!own->load(locale, u"hybridcal"_s, u"_"_s, u":/i18n"_s)) {
-        delete own;
+    if (locale.language() == QLocale::English || locale.language() == QLocale::C || !own->load(locale, u"hybridcal"_s, u"_"_s, u":/i18n"_s)) {
+        // English: the source strings, with the plural forms of their %n ("1 pose", "2 poses").
+        if (own->load(u"hybridcal_en"_s, u":/i18n"_s))
+            install(own);
+        else
+            delete own;
         return g_current;
     }
-    app.installTranslator(own);
+    install(own);
     // ... and Qt's (the wizard's Next/Back, the dialogs' buttons), where the system has them.
     auto* qt = new QTranslator(&app);
     if (qt->load(locale, u"qtbase"_s, u"_"_s, QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        app.installTranslator(qt);
+        install(qt);
     else
         delete qt;
     g_current = QLocale::languageToCode(locale.language());

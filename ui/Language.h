@@ -14,8 +14,9 @@ QString languageSetting();
 void setLanguageSetting(const QString& language);
 /// Install the workstation's and Qt's own translations for the chosen language (Settings, else
 /// the system locale, e.g. LANG=de_DE.UTF-8) and return the language in use ("en" when there
-/// is no translation for it). `language` ("en", "de") overrides Settings and the system.
-/// Call once, before any window is created.
+/// is no translation for it; English brings the plural forms of its %n strings).
+/// `language` ("en", "de") overrides Settings and the system. Call before any window is
+/// created; a later call replaces the translations the earlier one installed.
 QString installTranslations(QCoreApplication& app, const QString& language = {});
 /// The language installTranslations chose ("en" before it was called).
 QString currentLanguage();

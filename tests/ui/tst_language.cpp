@@ -18,6 +18,7 @@
 #include <QDirIterator>
 #include <QFile>
 #include <QGroupBox>
+#include <QHash>
 #include <QLabel>
 #include <QMenuBar>
 #include <QPointer>
@@ -101,6 +102,7 @@ QStringList tags(const QString& text)
 }
 
 const QString kTs = QStringLiteral(HYBRIDCAL_SOURCE_DIR "/resources/translations/hybridcal_de.ts");
+const QString kEnglishTs = QStringLiteral(HYBRIDCAL_SOURCE_DIR "/resources/translations/hybridcal_en.ts");
 
 /// Every visible text of `root`'s widgets and actions.
 QStringList visibleTexts(QWidget* root)
@@ -404,6 +406,40 @@ private slots:
                     inked += qAlpha(image.pixel(x, y)) > 0;
             QVERIFY2(inked > 40, qPrintable(path + u": %1 pixels drawn"_s.arg(inked)));
         }
+    }
+
+    void englishPluralsFromTheEnglishTranslation()
+    {
+        // hybridcal_en.ts holds the plural forms of every %n string, singular and plural each.
+        QSet<QString> german, english;
+        for (const Message& m : readTs(kTs))
+            if (m.source.contains(u"%n"_s))
+                german << m.context + u'|' + m.source;
+        QHash<QString, QStringList> forms;
+        for (const Message& m : readTs(kEnglishTs)) {
+            const QString where = u"[%1] \"%2\""_s.arg(m.context, m.source.left(60));
+            QVERIFY2(m.finished && m.translation.contains(u"%n"_s), qPrintable(where + u": a form without %n"_s));
+            QCOMPARE(placeholders(m.translation), placeholders(m.source));
+            forms[m.context + u'|' + m.source] << m.translation;
+            english << m.context + u'|' + m.source;
+        }
+        QCOMPARE(english, german);
+        for (auto it = forms.cbegin(); it != forms.cend(); ++it) {
+            QCOMPARE(it.value().size(), 2);
+            // "(s)" is what the forms are for; "%n left out" is the same in both.
+            QVERIFY2(!it.value()[0].contains(u"(s)"_s) && !it.value()[1].contains(u"(s)"_s), qPrintable(it.key()));
+            if (it.key().contains(u"(s)"_s) || it.key().contains(u"%n combinations"_s))
+                QVERIFY2(it.value()[0] != it.value()[1], qPrintable(it.key() + u": singular and plural alike"_s));
+        }
+
+        // The English window: "1 pose", not "1 pose(s)"; German again afterwards.
+        QCOMPARE(hc::ui::installTranslations(*qApp, u"en"_s), u"en"_s);
+        QCOMPARE(QCoreApplication::translate("hc::ui::ManualLengthsPanel", "%n pose(s) taken.", nullptr, 1), u"1 pose taken."_s);
+        QCOMPARE(QCoreApplication::translate("hc::ui::ManualLengthsPanel", "%n pose(s) taken.", nullptr, 3), u"3 poses taken."_s);
+        QCOMPARE(QCoreApplication::translate("hc::ui::MainWindow", "&File"), u"&File"_s); // no German left installed
+        QCOMPARE(hc::ui::installTranslations(*qApp, u"de"_s), u"de"_s);
+        QCOMPARE(QCoreApplication::translate("hc::ui::MainWindow", "&File"), u"&Datei"_s);
+        QVERIFY(QCoreApplication::translate("hc::ui::ManualLengthsPanel", "%n pose(s) taken.", nullptr, 1) != u"1 pose taken."_s);
     }
 };
 
