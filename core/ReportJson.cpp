@@ -3,8 +3,10 @@
 #include "model/ErrorParameters.h"
 
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QString>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace Qt::Literals::StringLiterals;
@@ -88,7 +90,99 @@ QJsonObject stageJson(const solver::StageReport& s)
     };
 }
 
+std::string ss(const QJsonValue& v) { return v.toString().toStdString(); }
+
+std::vector<double> doubles(const QJsonValue& v)
+{
+    std::vector<double> out;
+    for (const QJsonValue& x : v.toArray())
+        out.push_back(x.isNull() ? std::nan("") : x.toDouble());
+    return out;
+}
+
+double numberOf(const QJsonValue& v) { return v.isNull() ? std::nan("") : v.toDouble(); }
+
+/// The stage's {name: value} objects in the parameter catalogue's order (JSON objects sort their
+/// keys); names the catalogue does not know keep their place at the end.
+void readNamed(const QJsonObject& estimate, const QJsonObject& sigma, solver::StageReport& s)
+{
+    auto rank = [](const QString& name) { return model::parameterIndex(name.toStdString()).value_or(model::kParameterCount); };
+    QStringList names = estimate.keys();
+    std::stable_sort(names.begin(), names.end(), [&](const QString& a, const QString& b) { return rank(a) < rank(b); });
+    for (const QString& name : names) {
+        s.names.push_back(name.toStdString());
+        s.estimate.push_back(numberOf(estimate.value(name)));
+        s.sigma.push_back(sigma.contains(name) ? numberOf(sigma.value(name)) : std::nan(""));
+    }
+}
+
+std::optional<solver::Termination> terminationFrom(const QString& text)
+{
+    using T = solver::Termination;
+    for (const T t : {T::Convergence, T::NoConvergence, T::Failure, T::UserSuccess, T::UserFailure, T::Cancelled}) {
+        const std::string_view name = solver::terminationName(t);
+        if (text == QLatin1StringView(name.data(), qsizetype(name.size())))
+            return t;
+    }
+    return std::nullopt;
+}
+
+solver::StageReport stageFrom(const QJsonObject& o)
+{
+    solver::StageReport s;
+    s.parameters = o.value(u"parameters"_s).toInt();
+    s.measurements = o.value(u"measurements"_s).toInt();
+    s.residuals = o.value(u"residual_count"_s).toInt();
+    s.rank = o.value(u"rank"_s).toInt();
+    s.rankThreshold = numberOf(o.value(u"rank_threshold"_s));
+    s.gap = numberOf(o.value(u"gap"_s));
+    s.singularValues = doubles(o.value(u"singular_values"_s));
+    for (const QJsonValue& combination : o.value(u"unidentifiable"_s).toArray()) {
+        std::vector<solver::WeightedName> c;
+        for (const QJsonValue& w : combination.toArray())
+            c.push_back({ss(w.toObject().value(u"name"_s)), w.toObject().value(u"weight"_s).toDouble()});
+        s.unidentifiable.push_back(std::move(c));
+    }
+    for (const QJsonValue& b : o.value(u"base_parameters"_s).toArray())
+        s.baseParameters.push_back(ss(b));
+    readNamed(o.value(u"estimate"_s).toObject(), o.value(u"sigma"_s).toObject(), s);
+    for (const QJsonValue& c : o.value(u"strong_correlations"_s).toArray())
+        s.strongCorrelations.push_back({ss(c.toObject().value(u"a"_s)), ss(c.toObject().value(u"b"_s)), c.toObject().value(u"rho"_s).toDouble()});
+    s.residualsUm = doubles(o.value(u"residuals_um"_s));
+    s.residualRmsUm = numberOf(o.value(u"residual_rms_um"_s));
+    s.sigmaHat = numberOf(o.value(u"sigma_hat_um"_s));
+    for (const QJsonValue& r : o.value(u"outliers"_s).toArray())
+        s.outliers.push_back(r.toInt());
+    s.termination = terminationFrom(o.value(u"termination"_s).toString());
+    s.message = ss(o.value(u"message"_s));
+    s.iterations = o.value(u"iterations"_s).toInt();
+    s.initialCostUm2 = numberOf(o.value(u"initial_cost_um2"_s));
+    s.finalCostUm2 = numberOf(o.value(u"final_cost_um2"_s));
+    s.solveSeconds = o.value(u"solve_seconds"_s).toDouble();
+    return s;
+}
+
 } // namespace
+
+std::expected<solver::CalibrationSummary, QString> calibrationSummaryFromReportJson(const QByteArray& json)
+{
+    QJsonParseError error;
+    const QJsonDocument document = QJsonDocument::fromJson(json, &error);
+    if (error.error != QJsonParseError::NoError || !document.isObject())
+        return std::unexpected(u"the stored report is not a JSON object (%1)"_s.arg(error.errorString()));
+    const QJsonObject o = document.object();
+    solver::CalibrationSummary summary;
+    summary.status = o.value(u"cancelled"_s).toBool(false) ? solver::CalibrationStatus::Cancelled
+                     : o.value(u"ok"_s).toBool(true)        ? solver::CalibrationStatus::Ok
+                                                            : solver::CalibrationStatus::Failed;
+    summary.message = ss(o.value(u"message"_s));
+    summary.stage1 = stageFrom(o.value(u"stage1"_s).toObject());
+    if (o.contains(u"stage2"_s))
+        summary.stage2 = stageFrom(o.value(u"stage2"_s).toObject());
+    for (const QJsonValue& r : o.value(u"excluded_rows"_s).toArray())
+        summary.excludedRows.push_back(r.toInt());
+    return summary;
+}
 
 QJsonObject calibrationReportJson(const solver::CalibrationSummary& summary)
 {

@@ -11,11 +11,20 @@
 #include "solver/Tolerances.h"
 
 #include <QJsonObject>
+#include <QString>
+
+#include <expected>
 
 namespace hc::core {
 
 /// The `calibrate` report of conventions §5: {"stage1": {...}, "stage2": {...}, ...}.
 QJsonObject calibrationReportJson(const solver::CalibrationSummary& summary);
+/// The summary back from a stored report (CalibrationRecord::reportJson), for reopening a stored
+/// calibration: the stages as written (names in the parameter catalogue's order), the excluded
+/// rows and the message. Only calibrations that were a result are stored, so a report without
+/// "ok" reads as one. The findings are not in the report and stay empty. Fails on bytes that
+/// are not a JSON object.
+std::expected<solver::CalibrationSummary, QString> calibrationSummaryFromReportJson(const QByteArray& json);
 /// The `circle` output of conventions §5 plus test conditions.
 QJsonObject circleJson(const solver::CircleSimulation& simulation, const solver::CircleOptions& options);
 QJsonObject observabilityJson(const solver::ObservabilityIndices& indices);

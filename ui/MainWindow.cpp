@@ -5,6 +5,7 @@
 #include "ui/ForeignTraceDialog.h"
 #include "ui/ImportDialog.h"
 #include "storage/CircularTestRepository.h"
+#include "storage/CalibrationRepository.h"
 #include "storage/SessionRepository.h"
 #include "storage/CsvReader.h"
 #include "storage/TraceFile.h"
@@ -101,6 +102,7 @@ MainWindow::MainWindow(const QString& databaseLocation, QWidget* parent) : QMain
     connect(m_calibrationsPage, &CalibrationsPage::statusMessage, this, &MainWindow::showMessage);
     connect(m_historyPage, &HistoryPage::statusMessage, this, &MainWindow::showMessage);
     connect(m_sessionsPage, &SessionsPage::calibrateRequested, this, [this](qint64 id) { calibrateStoredSession(id); });
+    connect(m_calibrationsPage, &CalibrationsPage::openRequested, this, [this](qint64 id) { openStoredCalibration(id); });
     connect(m_testsPage, &CircularTestsPage::testLinked, this, [this](qint64) {
         if (auto reloaded = m_calibrationsPage->reload(); !reloaded)
             warn(reloaded.error());
@@ -358,6 +360,32 @@ CalibrationWizard* MainWindow::calibrateStoredSession(qint64 sessionId)
         warn(tr("Session %1 cannot be calibrated: %2").arg(sessionId).arg(opened.error()));
         return nullptr;
     }
+    connect(wizard, &CalibrationWizard::saved, this, [this]() { reload(); });
+    wizard->open();
+    return wizard;
+}
+
+CalibrationWizard* MainWindow::openStoredCalibration(qint64 calibrationId)
+{
+    if (!m_db) {
+        warn(tr("Open a database first (File → Open database)."));
+        return nullptr;
+    }
+    const auto calibration = storage::CalibrationRepository(*m_db).get(calibrationId);
+    if (!calibration) {
+        warn(calibration.error().toString());
+        return nullptr;
+    }
+    auto* wizard = new CalibrationWizard(m_profilesPage->model()->records(), &*m_db, this);
+    wizard->setDatabaseLocation(m_connectionLocation);
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    if (auto opened = wizard->openStoredCalibration(*calibration); !opened) {
+        delete wizard;
+        warn(tr("Calibration %1 cannot be opened in the wizard: %2").arg(calibrationId).arg(opened.error()));
+        return nullptr;
+    }
+    // What the wizard links or exports changes the lists.
+    connect(wizard, &QDialog::finished, this, [this]() { reload(); });
     connect(wizard, &CalibrationWizard::saved, this, [this]() { reload(); });
     wizard->open();
     return wizard;

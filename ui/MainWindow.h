@@ -96,6 +96,10 @@ public:
     /// The guided calibration of stored session `sessionId`, opened at its identify page (null
     /// and a warning when the session cannot be read).
     CalibrationWizard* calibrateStoredSession(qint64 sessionId);
+    /// The guided calibration continuing stored calibration `calibrationId` at its next step
+    /// (CalibrationWizard::openStoredCalibration); null and a warning when refused (rejected,
+    /// unreadable).
+    CalibrationWizard* openStoredCalibration(qint64 calibrationId);
 
 signals:
     void databaseChanged(const QString& location);

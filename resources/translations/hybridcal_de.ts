@@ -1025,6 +1025,18 @@
         <source>session %1 holds no measurement</source>
         <translation>Sitzung %1 enthält keine Messung</translation>
     </message>
+    <message>
+        <source>calibration %1 was rejected (%2); it cannot be continued</source>
+        <translation>Kalibrierung %1 wurde verworfen (%2); sie kann nicht fortgesetzt werden</translation>
+    </message>
+    <message>
+        <source>no database is open</source>
+        <translation>keine Datenbank ist geöffnet</translation>
+    </message>
+    <message>
+        <source>the report of calibration %1 cannot be read: %2</source>
+        <translation>der Bericht der Kalibrierung %1 ist nicht lesbar: %2</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationsPage</name>
@@ -1311,6 +1323,18 @@
     <message>
         <source>Reject</source>
         <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>&amp;Open in wizard…</source>
+        <translation>Im Assistenten ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Continue the selected calibration in the guided calibration at its next step (also: double-click)</source>
+        <translation>Die gewählte Kalibrierung in der geführten Kalibrierung bei ihrem nächsten Schritt fortsetzen (auch: Doppelklick)</translation>
     </message>
 </context>
 <context>
@@ -2880,6 +2904,10 @@
     <message>
         <source>Opened the stored circular test %1: the file was not imported again</source>
         <translation>Gespeicherter Kreisformtest %1 geöffnet: die Datei wurde nicht erneut importiert</translation>
+    </message>
+    <message>
+        <source>Calibration %1 cannot be opened in the wizard: %2</source>
+        <translation>Kalibrierung %1 kann nicht im Assistenten geöffnet werden: %2</translation>
     </message>
 </context>
 <context>
@@ -4776,6 +4804,30 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     <message>
         <source>circular test %1 already verifies calibration %2</source>
         <translation>Kreisformtest %1 verifiziert bereits Kalibrierung %2</translation>
+    </message>
+    <message>
+        <source>Next links “%1” to calibration %2 as its test after compensation.</source>
+        <translation>Weiter verknüpft „%1“ mit Kalibrierung %2 als ihren Test nach der Kompensation.</translation>
+    </message>
+    <message>
+        <source>no database is open, so the after-test cannot be linked</source>
+        <translation>keine Datenbank ist geöffnet, daher kann der Test danach nicht verknüpft werden</translation>
+    </message>
+    <message>
+        <source>The after-test “%1” was not linked to calibration %2: %3</source>
+        <translation>Der Test danach „%1“ wurde nicht mit Kalibrierung %2 verknüpft: %3</translation>
+    </message>
+    <message>
+        <source>Calibration %1 is verified by the circular test after compensation.</source>
+        <translation>Kalibrierung %1 ist durch den Kreisformtest nach der Kompensation verifiziert.</translation>
+    </message>
+    <message>
+        <source>Calibration %1 is verified. Its circular tests are shown; a further test can be added.</source>
+        <translation>Kalibrierung %1 ist verifiziert. Ihre Kreisformtests werden gezeigt; ein weiterer Test kann hinzukommen.</translation>
+    </message>
+    <message>
+        <source>Calibration %1: import the circular test measured with its compensation loaded (Import trace…) or use a stored trace; Next links it to the calibration.</source>
+        <translation>Kalibrierung %1: den mit geladener Kompensation gemessenen Kreisformtest importieren (Messschrieb importieren…) oder einen gespeicherten Messschrieb verwenden; Weiter verknüpft ihn mit der Kalibrierung.</translation>
     </message>
 </context>
 <context>

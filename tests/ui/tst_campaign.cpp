@@ -4,6 +4,8 @@
 
 #include "UiTestSupport.h"
 
+#include "core/ReportJson.h"
+#include "model/ErrorParameters.h"
 #include "storage/CalibrationRepository.h"
 #include "storage/CircularTestRepository.h"
 #include "storage/ParameterFile.h"
@@ -19,12 +21,15 @@
 #include "ui/wizard/CalibrationWizard.h"
 #include "ui/wizard/VerifyPage.h"
 
+#include <QJsonDocument>
+
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -75,6 +80,40 @@ hc::storage::CalibrationRecord someCalibration(qint64 sessionId)
     c.stage1ResidualRmsUm = 0.29;
     c.stage2ResidualRmsUm = 0.31;
     c.reportJson = R"({"stage1":{"rank":18}})";
+    return c;
+}
+
+/// A calibration as the wizard stores it: its report is calibrationReportJson() of a summary
+/// with both stages (32 poses, 3 residuals each in stage 2), an hour old.
+hc::storage::CalibrationRecord reportedCalibration(qint64 sessionId)
+{
+    hc::storage::CalibrationRecord c = someCalibration(sessionId);
+    c.created = QDateTime::currentDateTimeUtc().addSecs(-3600);
+    hc::solver::CalibrationSummary summary;
+    summary.status = hc::solver::CalibrationStatus::Ok;
+    summary.message = "stage 1 rank 18 of 26";
+    auto fill = [](hc::solver::StageReport& stage, std::span<const hc::model::ParameterInfo> params, int rank, int perPose) {
+        stage.parameters = int(params.size());
+        stage.rank = rank;
+        stage.measurements = 32;
+        stage.residuals = 32 * perPose;
+        // Written in reverse: the report's JSON objects sort their keys, the reader restores the
+        // catalogue's order.
+        for (auto it = params.rbegin(); it != params.rend(); ++it) {
+            stage.names.emplace_back(it->name);
+            stage.estimate.push_back(double(stage.names.size()));
+            stage.sigma.push_back(0.25);
+        }
+        for (int i = 0; i < stage.residuals; ++i)
+            stage.residualsUm.push_back(0.1 * ((i % 7) - 3));
+        stage.residualRmsUm = 0.2;
+        stage.termination = hc::solver::Termination::Convergence;
+        stage.iterations = 4;
+        stage.unidentifiable = {{{std::string(params[0].name), 0.7}, {std::string(params[1].name), -0.7}}};
+    };
+    fill(summary.stage1, hc::model::serialParameters(), 18, 1);
+    fill(summary.stage2, hc::model::legParameters(), 21, 3);
+    c.reportJson = QJsonDocument(hc::core::calibrationReportJson(summary)).toJson(QJsonDocument::Compact);
     return c;
 }
 
@@ -141,7 +180,7 @@ private slots:
         QApplication::processEvents();
         for (QAction* a : tools->actions())
             QVERIFY2(tools->widgetForAction(a) && tools->widgetForAction(a)->isVisible(), qPrintable(a->text()));
-        // The next step of an identified calibration is its export (double-click runs it).
+        // The next step of an identified calibration is its export.
         QCOMPARE(page->nextStepAction(0), page->exportParametersAction());
 
         const QString params = m_dir.filePath(u"calibration.json"_s);
@@ -158,7 +197,7 @@ private slots:
                 return candidates.isEmpty() ? std::nullopt : std::optional(offeredTest);
             },
             [] { return std::optional<QString>(u"ball slipped at pose 7"_s); });
-        emit page->browser()->table()->doubleClicked(page->browser()->table()->model()->index(0, 0)); // what a double-click emits
+        page->nextStepAction(0)->trigger();
         QVERIFY2(QFile::exists(params), qPrintable(params));
         QVERIFY(suggested.endsWith(u"calibration-%1.json"_s.arg(*id)));
         const auto written = hc::storage::readParameterFile(params);
@@ -289,6 +328,126 @@ private slots:
         QCOMPARE(calibrations->first().state, CalibrationState::Verified);
         const auto excluded = hc::storage::SessionRepository(*w.database()).get(session);
         QVERIFY(excluded->rows[4].excluded); // the stored session is as it was
+    }
+
+    void storedCalibrationReopensAtItsNextStep()
+    {
+        MainWindow w(m_dir.filePath(u"reopen.sqlite"_s));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        const qint64 session = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Session, kSession, profile); });
+        QVERIFY(session > 0);
+        hc::storage::CalibrationRepository repo(*w.database());
+        const auto identified = repo.add(reportedCalibration(session));
+        const auto exported = repo.add(reportedCalibration(session));
+        const auto verified = repo.add(reportedCalibration(session));
+        const auto rejected = repo.add(reportedCalibration(session));
+        QVERIFY(identified && exported && verified && rejected);
+        QVERIFY(repo.apply(*exported, hc::storage::CalibrationEvent::CompensationExported));
+        QVERIFY(repo.apply(*rejected, hc::storage::CalibrationEvent::Rejected, u"bar length wrong"_s));
+        const qint64 linked = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Trace, writeTrace(u"r-linked.csv"_s, 1.2), profile); });
+        const qint64 free = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Trace, writeTrace(u"r-free.csv"_s, 0.8), profile); });
+        QVERIFY(linked > 0 && free > 0);
+        QVERIFY(hc::storage::CircularTestRepository(*w.database()).linkToCalibration(linked, *verified));
+        w.reload();
+        w.showPage(MainWindow::Page::Calibrations);
+        auto* page = w.calibrationsPage();
+        auto openByDoubleClick = [&](qint64 id) -> hc::ui::CalibrationWizard* {
+            page->browser()->selectSourceRow(page->rowOf(id));
+            const QModelIndex index = page->browser()->table()->currentIndex();
+            emit page->browser()->table()->doubleClicked(index); // what a double-click emits
+            const auto wizards = w.findChildren<hc::ui::CalibrationWizard*>();
+            for (auto* wizard : wizards)
+                if (wizard->state().savedCalibrationId == id)
+                    return wizard;
+            return nullptr;
+        };
+
+        // Identified: the review, with the stored report's tables, the session and the model.
+        page->browser()->selectSourceRow(page->rowOf(*identified));
+        QVERIFY(page->openAction()->isEnabled());
+        QVERIFY(page->browser()->table()->actions().contains(page->openAction()));
+        auto* wizard = openByDoubleClick(*identified);
+        QVERIFY(wizard);
+        QVERIFY(QTest::qWaitFor([&] { return wizard->isVisible(); }, 5000));
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Review));
+        {
+            const auto& s = wizard->state();
+            QCOMPARE(s.storedSessionId, session);
+            QCOMPARE(s.profile.id, profile);
+            QVERIFY(s.session);
+            QCOMPARE(s.session->measurements.size(), std::size_t(32));
+            QVERIFY(s.summary && s.summary->ok());
+            QCOMPARE(s.summary->estimate, reportedCalibration(session).estimate);
+            QCOMPARE(s.summary->stage1.residualsUm.size(), std::size_t(32));
+            QCOMPARE(s.summary->stage2.residualsUm.size(), std::size_t(96));
+            QCOMPARE(s.summary->stage1.rank, 18);
+            // The catalogue's order, as solved (the JSON object had them sorted by name).
+            QCOMPARE(s.summary->stage1.names.front(), std::string(hc::model::serialParameters().front().name));
+            QCOMPARE(s.summary->stage1.estimate.front(), double(hc::model::serialParameters().size())); // its value came along
+            QCOMPARE(s.summary->stage1.unidentifiable.size(), std::size_t(1));
+            QVERIFY(!s.hasUnsavedCalibration());
+        }
+        QVERIFY(wizard->currentPage()->isComplete());
+        auto* parameters = wizard->currentPage()->findChild<QTableView*>();
+        QVERIFY(parameters);
+        QCOMPARE(parameters->model()->rowCount(),
+                 int(hc::model::serialParameters().size() + hc::model::legParameters().size()));
+        wizard->reject();
+
+        // Compensation exported: the verify page; a stored trace taken there is linked on Next.
+        wizard = openByDoubleClick(*exported);
+        QVERIFY(wizard);
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Verify));
+        auto* verify = qobject_cast<hc::ui::VerifyPage*>(wizard->currentPage());
+        QVERIFY(verify);
+        QVERIFY(verify->storedTraceButton()->isVisibleTo(verify));
+        QCOMPARE(wizard->state().measuredTests.size(), 0); // no test before it, none linked
+        QList<qint64> offered;
+        verify->setStoredTracePrompt([&](const QList<hc::storage::CircularTestRecord>& candidates) -> std::optional<qint64> {
+            for (const auto& t : candidates)
+                offered << t.id;
+            return free;
+        });
+        verify->storedTraceButton()->click();
+        QCOMPARE(offered, QList<qint64>{free}); // the linked one is not free
+        QCOMPARE(repo.get(*exported)->state, CalibrationState::CompensationExported);
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Save));
+        QCOMPARE(repo.get(*exported)->state, CalibrationState::Verified);
+        QCOMPARE(hc::storage::CircularTestRepository(*w.database()).get(free)->calibrationId, std::optional<qint64>(*exported));
+        wizard->back();
+        wizard->next(); // linked once: nothing is linked again
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Save));
+        wizard->reject();
+        QTRY_COMPARE(w.calibrationsModel()->record(page->rowOf(*exported)).state, CalibrationState::Verified);
+
+        // Verified: the save and report end, with its after-test loaded (samples and all).
+        wizard = openByDoubleClick(*verified);
+        QVERIFY(wizard);
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Save));
+        QCOMPARE(wizard->state().measuredTests.size(), 1);
+        QCOMPARE(wizard->state().measuredTests.first().id, linked);
+        QCOMPARE(wizard->state().measuredTests.first().trace.samples.size(), std::size_t(720));
+        wizard->reject();
+
+        // Rejected: refused with the reason; the action is off, a double-click says why.
+        page->browser()->selectSourceRow(page->rowOf(*rejected));
+        QVERIFY(!page->openAction()->isEnabled());
+        hc::ui::CalibrationWizard direct(w.profilesModel()->records(), w.database());
+        const auto refused = direct.openStoredCalibration(*repo.get(*rejected));
+        QVERIFY(!refused);
+        QVERIFY2(refused.error().contains(u"bar length wrong"_s), qPrintable(refused.error()));
+        QString shown;
+        QTimer dismiss;
+        QObject::connect(&dismiss, &QTimer::timeout, &w, [&] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                shown = box->text();
+                box->close();
+            }
+        });
+        dismiss.start(20);
+        QVERIFY(!openByDoubleClick(*rejected));
+        QVERIFY2(shown.contains(u"bar length wrong"_s), qPrintable(shown));
     }
 
     void verifyPageTakesAStoredTrace()

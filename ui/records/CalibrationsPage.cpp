@@ -104,7 +104,8 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
     layout->addWidget(m_browser);
     connect(m_browser, &RecordBrowser::currentRowChanged, this, &CalibrationsPage::showDetail);
     connect(m_browser, &RecordBrowser::currentRowChanged, this, &CalibrationsPage::updateActions);
-    connect(m_browser->table(), &QAbstractItemView::doubleClicked, this, &CalibrationsPage::continueSelected);
+    // A double-click opens the calibration in the wizard, as it does a session (Calibrate…).
+    connect(m_browser->table(), &QAbstractItemView::doubleClicked, this, &CalibrationsPage::openSelected);
 
     // The questions the actions ask; tests replace them.
     m_askPath = [this](const QString& suggested) -> std::optional<QString> {
@@ -131,6 +132,11 @@ CalibrationsPage::CalibrationsPage(QWidget* parent) : QWidget(parent)
 
 void CalibrationsPage::addCalibrationActions(QToolBar* tools)
 {
+    m_open = new QAction(tr("&Open in wizard…"), this);
+    m_open->setObjectName(u"openInWizardAction"_s);
+    m_open->setIconText(tr("Open"));
+    m_open->setToolTip(tr("Continue the selected calibration in the guided calibration at its next step (also: double-click)"));
+    connect(m_open, &QAction::triggered, this, &CalibrationsPage::openSelected);
     m_exportParameters = new QAction(tr("&Export parameter file…"), this);
     m_exportParameters->setObjectName(u"exportParametersAction"_s);
     m_exportParameters->setIconText(tr("Parameter file"));
@@ -146,7 +152,7 @@ void CalibrationsPage::addCalibrationActions(QToolBar* tools)
     m_reject->setIconText(tr("Reject"));
     m_reject->setToolTip(tr("Reject the selected calibration, saying why; it can no longer be exported or verified"));
     connect(m_reject, &QAction::triggered, this, &CalibrationsPage::rejectSelected);
-    for (QAction* action : {m_exportParameters, m_compensate, m_verify, m_reject}) {
+    for (QAction* action : {m_open, m_exportParameters, m_compensate, m_verify, m_reject}) {
         action->setEnabled(false);
         tools->addAction(action);
         m_browser->table()->addAction(action);
@@ -180,6 +186,7 @@ void CalibrationsPage::updateActions()
     const int row = m_browser->currentSourceRow();
     const bool listed = m_db && row >= 0 && row < m_model->rowCount();
     const bool open = listed && m_model->record(row).state != storage::CalibrationState::Rejected;
+    m_open->setEnabled(open);
     m_compensate->setEnabled(open);
     m_exportParameters->setEnabled(open);
     m_verify->setEnabled(open);
@@ -201,10 +208,11 @@ QAction* CalibrationsPage::nextStepAction(int row) const
     return nullptr;
 }
 
-void CalibrationsPage::continueSelected()
+void CalibrationsPage::openSelected()
 {
-    if (QAction* next = nextStepAction(m_browser->currentSourceRow()); next && next->isEnabled())
-        next->trigger();
+    const int row = m_browser->currentSourceRow();
+    if (m_db && row >= 0 && row < m_model->rowCount())
+        emit openRequested(m_model->record(row).id);
 }
 
 int CalibrationsPage::rowOf(qint64 calibrationId) const

@@ -50,12 +50,16 @@ public:
     QAction* compensateAction() const { return m_compensate; }
     /// "Export PDF report…" for the selected calibration (toolbar, context menu, File menu).
     QAction* reportAction() const { return m_report; }
-    /// The steps of a stored calibration (toolbar, context menu; double-click runs the next one):
-    /// write its parameter file, verify it with a stored trace, reject it.
+    /// "Open in wizard…": continue the selected calibration in the guided calibration at its next
+    /// step (toolbar, context menu, and what a double-click on a calibration does: openRequested).
+    QAction* openAction() const { return m_open; }
+    /// The steps of a stored calibration (toolbar, context menu): write its parameter file,
+    /// verify it with a stored trace, reject it.
     QAction* exportParametersAction() const { return m_exportParameters; }
     QAction* verifyAction() const { return m_verify; }
     QAction* rejectAction() const { return m_reject; }
-    /// The action of the listed calibration's next step (storage::nextStep), null when none is left.
+    /// The action of the listed calibration's next step on this page (storage::nextStep), null
+    /// when none is left.
     QAction* nextStepAction(int row) const;
 
     /// What the actions do once the user has answered (tests call these directly). Each stores
@@ -105,6 +109,9 @@ signals:
     void reportFinished(const QString& path, const QString& error);
     /// A calibration's state changed (other pages show it: the circular tests, the sessions).
     void calibrationChanged(qint64 calibrationId);
+    /// Open in wizard (or a double-click): the main window opens the wizard at its next step, or
+    /// says why not (a rejected calibration).
+    void openRequested(qint64 calibrationId);
 
 private:
     void showDetail(int row);
@@ -115,7 +122,7 @@ private:
     void exportSelected();
     void verifySelected();
     void rejectSelected();
-    void continueSelected();
+    void openSelected();
     /// After a state change: reload, select `calibrationId` again, tell the others.
     std::expected<void, QString> changed(qint64 calibrationId, const QString& message);
 
@@ -129,6 +136,7 @@ private:
     QString m_location;
     QObject* m_reportJob = nullptr; ///< the running report job, if any
     QHash<qint64, QString> m_machineOfSession;
+    QAction* m_open = nullptr;
     QAction* m_exportParameters = nullptr;
     QAction* m_verify = nullptr;
     QAction* m_reject = nullptr;

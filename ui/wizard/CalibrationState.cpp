@@ -28,6 +28,8 @@ void CalibrationState::clearResults()
     verification.reset();
     measuredTests.clear();
     savedSessionId = savedCalibrationId = 0;
+    reopenedState.reset();
+    storedTestCount = 0;
     ++resultsGeneration;
 }
 

@@ -39,6 +39,12 @@ struct CalibrationState {
     /// The session came from the database (calibrating a stored session): the calibration is
     /// stored with it instead of a copy. 0: a new session.
     qint64 storedSessionId = 0;
+    /// A stored calibration reopened in the wizard (CalibrationWizard::openStoredCalibration):
+    /// its state when it was opened, and how many of `measuredTests` (the first) are its stored
+    /// tests. The tests added after them on the verify page are its after-tests, linked to it when
+    /// the page is left. Empty / 0: a new calibration.
+    std::optional<storage::CalibrationState> reopenedState;
+    int storedTestCount = 0;
     int resultsGeneration = 0;            ///< changes whenever the results are discarded
 
     /// Forget everything computed from what changed: each clears its stage and all after it.

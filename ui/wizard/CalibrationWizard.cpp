@@ -7,7 +7,11 @@
 #include "ui/wizard/SavePage.h"
 #include "ui/wizard/SetupPage.h"
 #include "ui/wizard/VerifyPage.h"
+#include "core/CalibrationReportData.h"
+#include "core/ReportJson.h"
+#include "storage/CalibrationLifecycle.h"
 #include "storage/Database.h"
+#include "storage/SessionRepository.h"
 
 #include "ui/HelpBrowser.h"
 
@@ -136,6 +140,45 @@ std::expected<void, QString> CalibrationWizard::openStoredSession(const storage:
     m_state.source = record.source;
     m_state.storedSessionId = record.id;
     setStartId(Identify);
+    return {};
+}
+
+std::expected<void, QString> CalibrationWizard::openStoredCalibration(const storage::CalibrationRecord& calibration)
+{
+    if (calibration.state == storage::CalibrationState::Rejected)
+        return std::unexpected(tr("calibration %1 was rejected (%2); it cannot be continued").arg(calibration.id).arg(calibration.stateReason));
+    if (!m_db)
+        return std::unexpected(tr("no database is open"));
+    // Its session, profile and tests as the report reads them (the before test, the linked ones).
+    auto data = core::loadCalibrationReportData(*m_db, calibration.id);
+    if (!data)
+        return std::unexpected(data.error());
+    auto summary = core::calibrationSummaryFromReportJson(calibration.reportJson);
+    if (!summary)
+        return std::unexpected(tr("the report of calibration %1 cannot be read: %2").arg(calibration.id).arg(summary.error()));
+    if (auto opened = openStoredSession(data->session); !opened)
+        return opened;
+    // The stored estimates are the calibration (the report's per-stage numbers are for display).
+    summary->estimate = calibration.estimate;
+    summary->sigma = calibration.sigma;
+    summary->excludedRows = m_state.identification.excludedRows;
+    m_state.summary = std::move(*summary);
+    m_state.savedSessionId = data->session.id;
+    m_state.savedCalibrationId = calibration.id;
+    m_state.reopenedState = calibration.state;
+    // The tests it has: the one before (if any), then those that verify it.
+    QList<storage::CircularTestRecord> tests;
+    if (data->before)
+        tests << *data->before;
+    tests << data->after;
+    m_verifyPage->showStoredTests(tests);
+    m_state.storedTestCount = int(m_state.measuredTests.size());
+    switch (storage::nextStep(calibration.state)) {
+    case storage::NextStep::Identify:
+    case storage::NextStep::ExportCompensation: setStartId(Review); break;
+    case storage::NextStep::Verify: setStartId(Verify); break;
+    case storage::NextStep::Review: setStartId(Save); break;
+    }
     return {};
 }
 

@@ -36,6 +36,13 @@ public:
     /// out of the fit) become the wizard's, and the wizard starts at the identify page. Call
     /// before show(). Refused when the session's profile is not among the wizard's.
     std::expected<void, QString> openStoredSession(const storage::SessionRecord& session);
+    /// Continue a stored calibration at its next step (storage::nextStep): its session, profile,
+    /// stored report (the review's tables and residuals) and circular tests become the wizard's.
+    /// Identified: the review page (the compensation is exported on the save page); compensation
+    /// exported: the verify page, where a stored or imported after-trace is linked to it;
+    /// verified: the save page (its report and files). Refused for a rejected calibration (with
+    /// its reason) and when its records cannot be read. Call before show().
+    std::expected<void, QString> openStoredCalibration(const storage::CalibrationRecord& calibration);
     CalibrationState& state() { return m_state; }
     const CalibrationState& state() const { return m_state; }
     const QList<storage::MachineProfile>& profiles() const { return m_profiles; }

@@ -2,6 +2,9 @@
 
 #include "storage/CircularTestRepository.h"
 
+#include "core/TraceImport.h"
+#include "solver/CircularAnalysis.h"
+
 #include "core/VerificationJob.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/wizard/CalibrationWizard.h"
@@ -42,7 +45,7 @@ VerifyPage::VerifyPage(CalibrationWizard& wizard, QWidget* parent)
         }
         if (const auto chosen = m_askStored(free))
             if (auto used = useStoredTrace(*chosen); !used)
-                m_status->setText(tr("<span style='color:#b00020'>%1</span>").arg(used.error().toHtmlEscaped()));
+                showProblem(used.error());
     });
     m_askStored = [this](const QList<storage::CircularTestRecord>& candidates) -> std::optional<qint64> {
         QStringList items;
@@ -60,6 +63,12 @@ VerifyPage::VerifyPage(CalibrationWizard& wizard, QWidget* parent)
     connect(m_viewer, &CircularReportViewer::traceImported, this, [this](const storage::CircularTestRecord& record) {
         auto& tests = m_wizard.state().measuredTests;
         tests.append(record);
+        if (m_wizard.state().reopenedState) {
+            m_status->setText(tr("Next links “%1” to calibration %2 as its test after compensation.")
+                                  .arg(record.label)
+                                  .arg(m_wizard.state().savedCalibrationId));
+            return;
+        }
         m_status->setText(tests.size() == 1 ? tr("Imported “%1” as the test before compensation. Import the test after "
                                                  "compensation to compare.")
                                                   .arg(record.label)
@@ -81,9 +90,75 @@ std::expected<void, QString> VerifyPage::useStoredTrace(qint64 testId)
     return m_viewer->addImportedTrace(*test, test->label);
 }
 
+void VerifyPage::showStoredTests(const QList<storage::CircularTestRecord>& tests)
+{
+    for (const auto& test : tests) {
+        if (auto added = m_viewer->addTest(test); !added) {
+            showProblem(added.error());
+            continue;
+        }
+        m_wizard.state().measuredTests.append(test);
+    }
+}
+
+void VerifyPage::showProblem(const QString& problem)
+{
+    m_status->setText(tr("<span style='color:#b00020'>%1</span>").arg(problem.toHtmlEscaped()));
+}
+
+bool VerifyPage::validatePage()
+{
+    auto& s = m_wizard.state();
+    if (!s.reopenedState || s.savedCalibrationId == 0 || s.measuredTests.size() <= s.storedTestCount)
+        return true;
+    if (!m_wizard.database()) {
+        showProblem(tr("no database is open, so the after-test cannot be linked"));
+        return false;
+    }
+    storage::CircularTestRepository repo(*m_wizard.database());
+    for (int i = s.storedTestCount; i < s.measuredTests.size(); ++i) {
+        storage::CircularTestRecord& test = s.measuredTests[i];
+        std::expected<void, storage::StorageError> linked;
+        if (test.id != 0) {
+            linked = repo.linkToCalibration(test.id, s.savedCalibrationId);
+        } else {
+            // Imported from a file here: stored as the calibration's after-test.
+            test.profileId = s.profile.id;
+            test.calibrationId = s.savedCalibrationId;
+            if (const auto analysis = solver::analyseTrace(test.trace))
+                test.figures = core::circularFigures(*analysis);
+            if (auto id = repo.add(test))
+                test.id = *id;
+            else
+                linked = std::unexpected(id.error());
+        }
+        if (!linked) {
+            showProblem(tr("The after-test “%1” was not linked to calibration %2: %3").arg(test.label).arg(s.savedCalibrationId).arg(linked.error().toString()));
+            return false;
+        }
+        test.calibrationId = s.savedCalibrationId;
+        s.storedTestCount = i + 1;
+        s.reopenedState = storage::CalibrationState::Verified;
+    }
+    m_status->setText(tr("Calibration %1 is verified by the circular test after compensation.").arg(s.savedCalibrationId));
+    return true;
+}
+
 void VerifyPage::initializePage()
 {
     auto& s = m_wizard.state();
+    if (s.reopenedState) {
+        // A stored calibration continued: its tests are shown; the test measured with its
+        // compensation loaded is imported here or taken from the database, and linked on Next.
+        m_useStored->setVisible(m_wizard.database() != nullptr);
+        m_status->setText(s.reopenedState == storage::CalibrationState::Verified
+                              ? tr("Calibration %1 is verified. Its circular tests are shown; a further test can be added.")
+                                    .arg(s.savedCalibrationId)
+                              : tr("Calibration %1: import the circular test measured with its compensation loaded (Import trace…) or "
+                                   "use a stored trace; Next links it to the calibration.")
+                                    .arg(s.savedCalibrationId));
+        return;
+    }
     // Stored traces are measured ones: a simulated session is verified on the virtual prototype.
     m_useStored->setVisible(m_wizard.database() && !s.source.truth);
     if (s.verification) {

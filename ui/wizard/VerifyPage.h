@@ -28,6 +28,11 @@ public:
 
     void initializePage() override;
     bool isComplete() const override;
+    /// A reopened calibration: the tests added here are linked to it (stored first when imported
+    /// from a file) before the page is left; a failure keeps the page.
+    bool validatePage() override;
+    /// The stored tests of a reopened calibration join the page's tests (shown, not stored again).
+    void showStoredTests(const QList<storage::CircularTestRecord>& tests);
 
     /// The viewer with the before/after tests (the Save page exports its PDF report).
     CircularReportViewer* viewer() const { return m_viewer; }
@@ -50,6 +55,7 @@ private:
     /// Each job deletes only itself: a newer one may already be running.
     void finish(core::VerificationJob* job);
     void showResult(const core::VerificationResult& result);
+    void showProblem(const QString& problem);
 
     CalibrationWizard& m_wizard;
     CircularReportViewer* m_viewer;
