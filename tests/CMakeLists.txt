@@ -95,5 +95,6 @@ hybridcal_add_test(ui/tst_numberlist.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_compensatedialog.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_history.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_campaign.cpp LIBS hybridcal_ui)
+hybridcal_add_test(ui/tst_campaignrun.cpp LIBS hybridcal_ui)
 
 add_subdirectory(bench)
