@@ -1105,10 +1105,6 @@
         <translation>Programm kompensieren</translation>
     </message>
     <message>
-        <source>The calibration cannot be used: %1</source>
-        <translation>Die Kalibrierung kann nicht verwendet werden: %1</translation>
-    </message>
-    <message>
         <source>&lt;p&gt;&lt;b&gt;No calibration yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Run Calibration → Guided calibration…: it plans the poses, acquires or imports the session, identifies the errors and stores the calibration here.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Noch keine Kalibrierung.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Starten Sie Kalibrierung → Geführte Kalibrierung…: sie plant die Posen, erfasst oder importiert die Sitzung, identifiziert die Fehler und speichert die Kalibrierung hier.&lt;/p&gt;</translation>
     </message>
@@ -1277,20 +1273,8 @@
         <translation>Kalibrierung %1 ist verworfen.</translation>
     </message>
     <message>
-        <source>The parameter file was not exported: %1</source>
-        <translation>Die Parameterdatei wurde nicht exportiert: %1</translation>
-    </message>
-    <message>
         <source>No stored circular test of this machine is free to verify it. Import the trace measured with the compensation loaded (File → Import circular-test trace…), then verify again.</source>
         <translation>Kein gespeicherter Kreisformtest dieser Maschine ist frei, um sie zu verifizieren. Importieren Sie den mit geladener Kompensation gemessenen Messschrieb (Datei → Kreisformtest-Messschrieb importieren…) und verifizieren Sie dann erneut.</translation>
-    </message>
-    <message>
-        <source>The calibration was not verified: %1</source>
-        <translation>Die Kalibrierung wurde nicht verifiziert: %1</translation>
-    </message>
-    <message>
-        <source>The calibration was not rejected: %1</source>
-        <translation>Die Kalibrierung wurde nicht verworfen: %1</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;State:&lt;/b&gt; rejected (%1).&lt;/p&gt;</source>
@@ -1335,6 +1319,26 @@
     <message>
         <source>Continue the selected calibration in the guided calibration at its next step (also: double-click)</source>
         <translation>Die gewählte Kalibrierung in der geführten Kalibrierung bei ihrem nächsten Schritt fortsetzen (auch: Doppelklick)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>The parameter file was not exported</source>
+        <translation>Die Parameterdatei wurde nicht exportiert</translation>
+    </message>
+    <message>
+        <source>The calibration was not verified</source>
+        <translation>Die Kalibrierung wurde nicht verifiziert</translation>
+    </message>
+    <message>
+        <source>The calibration was not rejected</source>
+        <translation>Die Kalibrierung wurde nicht verworfen</translation>
+    </message>
+    <message>
+        <source>The calibration cannot be used</source>
+        <translation>Die Kalibrierung kann nicht verwendet werden</translation>
     </message>
 </context>
 <context>

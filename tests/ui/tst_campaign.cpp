@@ -237,6 +237,40 @@ private slots:
         QVERIFY(!QFile::exists(m_dir.filePath(u"rejected.json"_s)));
     }
 
+    void failedActionWarnsOnceCancelledSaysNothing()
+    {
+        MainWindow w(m_dir.filePath(u"guarded.sqlite"_s));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        const qint64 session = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Session, kSession, profile); });
+        QVERIFY(session > 0);
+        const auto id = hc::storage::CalibrationRepository(*w.database()).add(someCalibration(session));
+        QVERIFY(id);
+        w.reload();
+        w.showPage(MainWindow::Page::Calibrations);
+        auto* page = w.calibrationsPage();
+        page->browser()->selectSourceRow(page->rowOf(*id));
+        QStringList boxes;
+        QTimer dismiss;
+        QObject::connect(&dismiss, &QTimer::timeout, &w, [&] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                boxes << box->text();
+                box->close();
+            }
+        });
+        dismiss.start(20);
+        std::optional<QString> reason; // cancelled
+        std::optional<QString> path;
+        page->setPrompts([&](const QString&) { return path; }, [](const auto&) { return std::optional<qint64>(); }, [&] { return reason; });
+        page->rejectAction()->trigger();
+        page->exportParametersAction()->trigger();
+        QVERIFY2(boxes.isEmpty(), qPrintable(boxes.join(u" | "_s))); // the user cancelled: nothing to say
+        reason = u"  "_s; // no reason: refused, said once
+        page->rejectAction()->trigger();
+        QCOMPARE(boxes.size(), 1);
+        QVERIFY2(boxes.first().startsWith(u"The calibration was not rejected: "_s), qPrintable(boxes.first()));
+        QCOMPARE(hc::storage::CalibrationRepository(*w.database()).get(*id)->state, CalibrationState::Identified);
+    }
+
     void laterTraceLinkedFromTheTestsPage()
     {
         MainWindow w(m_dir.filePath(u"link.sqlite"_s));

@@ -183,9 +183,9 @@ QString CalibrationsPage::stateText(storage::CalibrationState state)
 
 void CalibrationsPage::updateActions()
 {
-    const int row = m_browser->currentSourceRow();
-    const bool listed = m_db && row >= 0 && row < m_model->rowCount();
-    const bool open = listed && m_model->record(row).state != storage::CalibrationState::Rejected;
+    const auto record = selectedRecord();
+    const bool listed = record.has_value();
+    const bool open = listed && record->state != storage::CalibrationState::Rejected;
     m_open->setEnabled(open);
     m_compensate->setEnabled(open);
     m_exportParameters->setEnabled(open);
@@ -197,9 +197,10 @@ void CalibrationsPage::updateActions()
 
 QAction* CalibrationsPage::nextStepAction(int row) const
 {
-    if (!m_db || row < 0 || row >= m_model->rowCount())
+    const auto record = recordAt(row);
+    if (!record)
         return nullptr;
-    switch (storage::nextStep(m_model->record(row).state)) {
+    switch (storage::nextStep(record->state)) {
     case storage::NextStep::ExportCompensation: return m_exportParameters;
     case storage::NextStep::Verify: return m_verify;
     case storage::NextStep::Identify:
@@ -210,9 +211,8 @@ QAction* CalibrationsPage::nextStepAction(int row) const
 
 void CalibrationsPage::openSelected()
 {
-    const int row = m_browser->currentSourceRow();
-    if (m_db && row >= 0 && row < m_model->rowCount())
-        emit openRequested(m_model->record(row).id);
+    if (const auto record = selectedRecord())
+        emit openRequested(record->id);
 }
 
 int CalibrationsPage::rowOf(qint64 calibrationId) const
@@ -235,11 +235,31 @@ std::expected<void, QString> CalibrationsPage::changed(qint64 calibrationId, con
     return {};
 }
 
-std::expected<void, QString> CalibrationsPage::exportParameters(int row, const QString& path)
+int CalibrationsPage::selectedRow() const { return m_browser->currentSourceRow(); }
+
+std::expected<storage::CalibrationRecord, QString> CalibrationsPage::recordAt(int row) const
 {
     if (!m_db || row < 0 || row >= m_model->rowCount())
         return std::unexpected(tr("no calibration is selected"));
-    const storage::CalibrationRecord c = m_model->record(row);
+    return m_model->record(row);
+}
+
+void CalibrationsPage::guarded(const QString& title, const QString& failure, const std::function<Outcome(int row)>& act)
+{
+    const int row = selectedRow();
+    if (!recordAt(row))
+        return; // nothing selected: the actions are off
+    const Outcome outcome = act(row);
+    if (outcome && !*outcome)
+        QMessageBox::warning(this, title, tr("%1: %2").arg(failure, outcome->error()));
+}
+
+std::expected<void, QString> CalibrationsPage::exportParameters(int row, const QString& path)
+{
+    const auto record = recordAt(row);
+    if (!record)
+        return std::unexpected(record.error());
+    const storage::CalibrationRecord& c = *record;
     // A rejected calibration's file is not written: refused before anything is.
     if (const auto allowed = storage::transition(c.id, c.state, storage::CalibrationEvent::CompensationExported); !allowed)
         return std::unexpected(allowed.error());
@@ -261,9 +281,10 @@ std::expected<void, QString> CalibrationsPage::exportParameters(int row, const Q
 
 std::expected<QList<storage::CircularTestRecord>, QString> CalibrationsPage::verificationCandidates(int row) const
 {
-    if (!m_db || row < 0 || row >= m_model->rowCount())
-        return std::unexpected(tr("no calibration is selected"));
-    const auto& c = m_model->record(row);
+    const auto record = recordAt(row);
+    if (!record)
+        return std::unexpected(record.error());
+    const storage::CalibrationRecord& c = *record;
     const auto session = storage::SessionRepository(*m_db).get(c.sessionId);
     if (!session)
         return std::unexpected(session.error().toString());
@@ -279,9 +300,10 @@ std::expected<QList<storage::CircularTestRecord>, QString> CalibrationsPage::ver
 
 std::expected<void, QString> CalibrationsPage::verifyWith(int row, qint64 testId)
 {
-    if (!m_db || row < 0 || row >= m_model->rowCount())
-        return std::unexpected(tr("no calibration is selected"));
-    const qint64 id = m_model->record(row).id;
+    const auto record = recordAt(row);
+    if (!record)
+        return std::unexpected(record.error());
+    const qint64 id = record->id;
     if (auto linked = storage::CircularTestRepository(*m_db).linkToCalibration(testId, id); !linked)
         return std::unexpected(linked.error().toString());
     return changed(id, tr("Circular test %1 verifies calibration %2.").arg(testId).arg(id));
@@ -289,9 +311,10 @@ std::expected<void, QString> CalibrationsPage::verifyWith(int row, qint64 testId
 
 std::expected<void, QString> CalibrationsPage::reject(int row, const QString& reason)
 {
-    if (!m_db || row < 0 || row >= m_model->rowCount())
-        return std::unexpected(tr("no calibration is selected"));
-    const qint64 id = m_model->record(row).id;
+    const auto record = recordAt(row);
+    if (!record)
+        return std::unexpected(record.error());
+    const qint64 id = record->id;
     if (auto applied = storage::CalibrationRepository(*m_db).apply(id, storage::CalibrationEvent::Rejected, reason); !applied)
         return std::unexpected(applied.error().toString());
     return changed(id, tr("Calibration %1 is rejected.").arg(id));
@@ -299,57 +322,56 @@ std::expected<void, QString> CalibrationsPage::reject(int row, const QString& re
 
 void CalibrationsPage::exportSelected()
 {
-    const int row = m_browser->currentSourceRow();
-    if (row < 0 || !m_askPath)
-        return;
-    const QString folder = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
-    const auto path = m_askPath(QDir(folder).filePath(u"calibration-%1.json"_s.arg(m_model->record(row).id)));
-    if (!path)
-        return;
-    if (auto done = exportParameters(row, *path); !done)
-        QMessageBox::warning(this, tr("Export parameter file"), tr("The parameter file was not exported: %1").arg(done.error()));
+    guarded(tr("Export parameter file"), tr("The parameter file was not exported"), [this](int row) -> Outcome {
+        if (!m_askPath)
+            return std::nullopt;
+        const QString folder = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+        const auto path = m_askPath(QDir(folder).filePath(u"calibration-%1.json"_s.arg(m_model->record(row).id)));
+        if (!path)
+            return std::nullopt;
+        return exportParameters(row, *path);
+    });
 }
 
 void CalibrationsPage::verifySelected()
 {
-    const int row = m_browser->currentSourceRow();
-    if (row < 0 || !m_askTest)
-        return;
-    const auto candidates = verificationCandidates(row);
-    if (!candidates) {
-        QMessageBox::warning(this, tr("Verify with a trace"), candidates.error());
-        return;
-    }
-    if (candidates->isEmpty()) {
-        QMessageBox::information(this, tr("Verify with a trace"),
-                                 tr("No stored circular test of this machine is free to verify it. Import the trace measured with the "
-                                    "compensation loaded (File → Import circular-test trace…), then verify again."));
-        return;
-    }
-    const auto test = m_askTest(*candidates);
-    if (!test)
-        return;
-    if (auto done = verifyWith(row, *test); !done)
-        QMessageBox::warning(this, tr("Verify with a trace"), tr("The calibration was not verified: %1").arg(done.error()));
+    guarded(tr("Verify with a trace"), tr("The calibration was not verified"), [this](int row) -> Outcome {
+        if (!m_askTest)
+            return std::nullopt;
+        const auto candidates = verificationCandidates(row);
+        if (!candidates)
+            return std::unexpected(candidates.error());
+        if (candidates->isEmpty()) {
+            QMessageBox::information(this, tr("Verify with a trace"),
+                                     tr("No stored circular test of this machine is free to verify it. Import the trace measured with the "
+                                        "compensation loaded (File → Import circular-test trace…), then verify again."));
+            return std::nullopt;
+        }
+        const auto test = m_askTest(*candidates);
+        if (!test)
+            return std::nullopt;
+        return verifyWith(row, *test);
+    });
 }
 
 void CalibrationsPage::rejectSelected()
 {
-    const int row = m_browser->currentSourceRow();
-    if (row < 0 || !m_askReason)
-        return;
-    const auto reason = m_askReason();
-    if (!reason)
-        return;
-    if (auto done = reject(row, *reason); !done)
-        QMessageBox::warning(this, tr("Mark rejected"), tr("The calibration was not rejected: %1").arg(done.error()));
+    guarded(tr("Mark rejected"), tr("The calibration was not rejected"), [this](int row) -> Outcome {
+        if (!m_askReason)
+            return std::nullopt;
+        const auto reason = m_askReason();
+        if (!reason)
+            return std::nullopt;
+        return reject(row, *reason);
+    });
 }
 
 std::expected<CompensationSource, QString> CalibrationsPage::compensationSource(int row) const
 {
-    if (!m_db || row < 0 || row >= m_model->rowCount())
-        return std::unexpected(tr("no calibration is selected"));
-    const auto& c = m_model->record(row);
+    const auto record = recordAt(row);
+    if (!record)
+        return std::unexpected(record.error());
+    const storage::CalibrationRecord& c = *record;
     const auto session = storage::SessionRepository(*m_db).get(c.sessionId);
     if (!session)
         return std::unexpected(session.error().toString());
@@ -367,22 +389,23 @@ std::expected<CompensationSource, QString> CalibrationsPage::compensationSource(
 
 void CalibrationsPage::compensateSelected()
 {
-    auto source = compensationSource(m_browser->currentSourceRow());
-    if (!source) {
-        QMessageBox::warning(this, tr("Compensate a program"), tr("The calibration cannot be used: %1").arg(source.error()));
-        return;
-    }
-    auto* dialog = new CompensateDialog(std::move(*source), this);
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->open();
+    guarded(tr("Compensate a program"), tr("The calibration cannot be used"), [this](int row) -> Outcome {
+        auto source = compensationSource(row);
+        if (!source)
+            return std::unexpected(source.error());
+        auto* dialog = new CompensateDialog(std::move(*source), this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->open();
+        return std::expected<void, QString>();
+    });
 }
 
 void CalibrationsPage::exportReportSelected()
 {
-    const int row = m_browser->currentSourceRow();
-    if (!m_db || row < 0 || row >= m_model->rowCount())
+    const auto record = selectedRecord();
+    if (!record)
         return;
-    const qint64 id = m_model->record(row).id;
+    const qint64 id = record->id;
     const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
     const QString suggested = QDir(docs).filePath(tr("calibration-%1-report.pdf").arg(id));
     const QString path = QFileDialog::getSaveFileName(this, tr("Export PDF report"), suggested, tr("PDF files (*.pdf)"));
@@ -404,8 +427,7 @@ void CalibrationsPage::exportReport(qint64 id, const QString& path)
     auto done = [this, job, path](const QString& error) {
         job->deleteLater();
         m_reportJob = nullptr;
-        const int row = m_browser->currentSourceRow();
-        m_report->setEnabled(m_db && row >= 0 && row < m_model->rowCount());
+        m_report->setEnabled(selectedRecord().has_value());
         emit statusMessage(error.isEmpty() ? tr("Report written to %1").arg(QDir::toNativeSeparators(path))
                                            : tr("The report was not written: %1").arg(error));
         emit reportFinished(path, error);
@@ -423,10 +445,10 @@ void CalibrationsPage::exportReport(qint64 id, const QString& path)
 
 void CalibrationsPage::compareSelected(qint64 otherId)
 {
-    const int row = m_browser->currentSourceRow();
-    if (!m_db || m_location.isEmpty() || row < 0 || row >= m_model->rowCount())
+    const auto record = selectedRecord();
+    if (!record || m_location.isEmpty())
         return;
-    const storage::CalibrationRecord& a = m_model->record(row);
+    const storage::CalibrationRecord& a = *record;
     if (otherId == 0) {
         QStringList choices;
         QList<qint64> ids;

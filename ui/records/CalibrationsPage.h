@@ -114,6 +114,17 @@ signals:
     void openRequested(qint64 calibrationId);
 
 private:
+    /// The listed calibration at `row` (a database open, the row listed), or "no calibration is
+    /// selected".
+    std::expected<storage::CalibrationRecord, QString> recordAt(int row) const;
+    /// The selected calibration, as recordAt().
+    std::expected<storage::CalibrationRecord, QString> selectedRecord() const { return recordAt(selectedRow()); }
+    int selectedRow() const;
+    /// One action on the selected calibration: `act` asks what it needs and does it (std::nullopt:
+    /// the user cancelled, nothing to say); a failure is shown once, under `title`, as
+    /// "`failure`: why".
+    using Outcome = std::optional<std::expected<void, QString>>;
+    void guarded(const QString& title, const QString& failure, const std::function<Outcome(int row)>& act);
     void showDetail(int row);
     /// The actions of a stored calibration's steps, added to `tools` and the table's context menu
     /// in one place (other pages' work adds its own beside them).
