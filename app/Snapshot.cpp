@@ -2,12 +2,15 @@
 
 #include "app/MeasureSnapshot.h"
 
+#include "core/CalibrationReportData.h"
 #include "storage/AtomicFile.h"
+#include "ui/report/CalibrationReport.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/MainWindow.h"
 #include "ui/PolarDeviationPlot.h"
 #include "ui/ProfileEditor.h"
 #include "ui/RecordBrowser.h"
+#include "ui/records/CircularTestsPage.h"
 #include "ui/history/ComparisonDialog.h"
 #include "ui/history/HistoryPage.h"
 #include "solver/CalibrationComparison.h"
@@ -24,6 +27,9 @@
 #include <QDir>
 #include <QAbstractButton>
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QProcess>
+#include <QStandardPaths>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QLabel>
@@ -230,6 +236,10 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory, st
     window.showPage(MainWindow::Page::CircularTests);
     window.reload();
     window.browser(MainWindow::Page::CircularTests)->table()->selectAll(); // compare before and after
+    // The selected tests are read by a job: pictured once they are shown.
+    const auto testsShown = [&window]() { return window.circularTestsPage()->viewer()->testCount() >= 2; };
+    if (!waitFor(testsShown, 60000))
+        problems << QApplication::translate("hc::app::Snapshot", "the circular tests page did not show the tests");
     save(&window, u"14-circular-tests.png"_s);
     window.showPage(MainWindow::Page::Sessions);
     window.browser(MainWindow::Page::Sessions)->selectSourceRow(0);
@@ -265,6 +275,8 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory, st
         window.showPage(MainWindow::Page::CircularTests);
         window.browser(MainWindow::Page::CircularTests)->table()->selectAll();
         settle();
+        if (!waitFor(testsShown, 60000))
+            problems << QApplication::translate("hc::app::Snapshot", "the circular tests page did not show the tests");
         save(&window, u"17-circular-tests-tolerances.png"_s);
         viewer.setProfileLookup([judged](qint64) { return judged; });
         viewer.centreToggle()->setChecked(true);
@@ -298,6 +310,43 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory, st
     window.resize(1024, 700); // the smallest screen the workstation is laid out for
     save(&window, u"20-history-1024x700.png"_s);
     window.resize(1400, 860);
+
+    // The complete report of the calibration the wizard stored (issue 12), page by page: the
+    // PDF as the calibrations page writes it, its pages rendered by pdftoppm (poppler-utils).
+    if (const qint64 calibrationId = state.savedCalibrationId; calibrationId > 0 && window.database()) {
+        const QString pdf = temp.filePath(u"calibration-report.pdf"_s);
+        const auto data = core::loadCalibrationReportData(*window.database(), calibrationId);
+        const auto written = data ? ui::writeCalibrationReportPdf(pdf, *data) : std::expected<int, QString>(std::unexpected(data.error()));
+        const QString pdftoppm = QStandardPaths::findExecutable(u"pdftoppm"_s);
+        if (!written) {
+            problems << written.error();
+        } else if (pdftoppm.isEmpty()) {
+            problems << QApplication::translate("hc::app::Snapshot", "the report pages need pdftoppm (poppler-utils)");
+        } else {
+            QProcess render;
+            render.start(pdftoppm, {u"-png"_s, u"-r"_s, u"72"_s, pdf, temp.filePath(u"report-page"_s)});
+            if (!render.waitForFinished(120000) || render.exitStatus() != QProcess::NormalExit || render.exitCode() != 0) {
+                problems << QApplication::translate("hc::app::Snapshot", "pdftoppm failed: %1").arg(QString::fromLocal8Bit(render.readAllStandardError()).trimmed());
+            } else {
+                // pdftoppm numbers the pages report-page-1.png or report-page-01.png (by their count).
+                const QStringList pages = QDir(temp.path()).entryList({u"report-page-*.png"_s}, QDir::Files, QDir::Name);
+                if (pages.size() != *written)
+                    problems << QApplication::translate("hc::app::Snapshot", "the report has %1 pages, %2 were rendered").arg(*written).arg(pages.size());
+                for (int i = 0; i < pages.size(); ++i) {
+                    QFile page(QDir(temp.path()).filePath(pages[i]));
+                    const QString path = dir.filePath(u"22-report-page-%1.png"_s.arg(i + 1));
+                    if (!page.open(QIODevice::ReadOnly))
+                        problems << QApplication::translate("hc::app::Snapshot", "cannot read %1").arg(page.fileName());
+                    else if (const auto copied = storage::writeFileAtomically(path, page.readAll()); !copied)
+                        problems << copied.error().toString();
+                    else
+                        files << path;
+                }
+            }
+        }
+    } else {
+        problems << QApplication::translate("hc::app::Snapshot", "no stored calibration to report");
+    }
 
     // "Compare with…": two calibrations of one simulated machine, each from its own noise.
     {

@@ -23,6 +23,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QResizeEvent>
 #include <QSplitter>
 #include <QTableView>
 #include <QToolBar>
@@ -148,13 +149,21 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(new QLabel(tr("Diagnostics: plane and machine axes (1σ)"), side));
     sideLayout->addWidget(m_diagnosticsTable, 4);
 
-    // The tables never collapse to nothing beside the plot, and the window stays narrower than a
-    // 1024 px screen (the plot, square, needs the height more than the width).
+    // A diagnostic is never cut to "4.…": the columns share the width but none is narrower than
+    // a value ("−173.81 ± 0.02 µm/m"); narrower than that, the table scrolls sideways. (The
+    // figures' values fit the side's minimum width, below.)
+    m_diagnosticsTable->horizontalHeader()->setMinimumSectionSize(m_diagnosticsTable->fontMetrics().horizontalAdvance(u"−173.81 ± 0.02 µm/m"_s) + 12);
+    m_diagnosticsTable->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
+    // The tables never collapse beside the plot, and the window fits a screen narrower than
+    // 1024 px (the plot, square, needs the height more than the width); from 1024 px on, the
+    // figures' names with a before and an after value fit (resizeEvent).
     {
         const QFontMetrics fm = m_table->fontMetrics();
         side->setMinimumWidth(std::min(240, fm.horizontalAdvance(u"Circular deviation G, CCW"_s) + fm.horizontalAdvance(u"−216.30 µm"_s) + 30));
+        m_sideWidth = std::min(370, fm.horizontalAdvance(u"Centre offset, second axis"_s) + 2 * fm.horizontalAdvance(u"−216.30 µm"_s) + 60);
     }
     auto* splitter = new QSplitter(Qt::Horizontal, this);
+    m_splitter = splitter;
     splitter->addWidget(m_plot);
     splitter->addWidget(side);
     splitter->setCollapsible(0, false);
@@ -234,6 +243,18 @@ std::expected<storage::CircularTestRecord, QString> CircularReportViewer::readTr
         }
     }
     return record;
+}
+
+void CircularReportViewer::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    const QList<int> sizes = m_splitter->sizes();
+    if (sizes.size() != 2 || sizes[1] >= m_sideWidth)
+        return;
+    const int total = sizes[0] + sizes[1];
+    const int side = std::min(m_sideWidth, total - m_plot->minimumWidth());
+    if (side > sizes[1])
+        m_splitter->setSizes({total - side, side});
 }
 
 std::expected<void, QString> CircularReportViewer::addImportedTrace(const storage::CircularTestRecord& record, const QString& path)

@@ -17,6 +17,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
+class QSplitter;
 class QTableView;
 
 namespace hc::ui {
@@ -97,6 +98,11 @@ signals:
     /// A test was imported from a file (the main window may store it).
     void traceImported(const hc::storage::CircularTestRecord& record);
 
+protected:
+    /// Narrow (a 1024 px window), the side tables keep the width their names and a before and an
+    /// after value need, the plot what is left (down to its minimum).
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
     CircularReportContent reportContent() const;
     void refresh();
@@ -130,6 +136,8 @@ private:
     QAction* m_exportPdfAction = nullptr;
     QString m_machineName;
     QString m_calibrationSummary;
+    QSplitter* m_splitter = nullptr;
+    int m_sideWidth = 0; ///< what the side's figures table needs for a before and an after value
 };
 
 } // namespace hc::ui

@@ -68,7 +68,7 @@ PolarDeviationPlot::PolarDeviationPlot(QWidget* parent) : QWidget(parent), m_plo
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_plot);
-    setMinimumSize(360, 320);
+    setMinimumSize(305, 320); // beside the viewer's tables in a 1024 px window
 
     m_plot->plotLayout()->clear();
     m_plot->setAutoAddPlottableToLegend(false); // curves go into our own legend below the plot
@@ -107,7 +107,7 @@ PolarDeviationPlot::PolarDeviationPlot(QWidget* parent) : QWidget(parent), m_plo
     radial->setNumberFormat(u"g"_s);
 
     // Legend and scale caption under the polar axis.
-    m_scale = new QCPTextElement(m_plot, QString(), QFont(font().family(), 10));
+    m_scale = new QCPTextElement(m_plot, QString(), QFont(font().family(), 9)); // fits the plot at its minimum width
     m_plot->plotLayout()->addElement(2, 0, m_scale);
     m_legend = new QCPLegend;
     m_plot->plotLayout()->addElement(3, 0, m_legend);

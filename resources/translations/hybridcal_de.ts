@@ -67,6 +67,30 @@
         <source>the task plan did not complete</source>
         <translation>der Aufgabenplan wurde nicht fertig</translation>
     </message>
+    <message>
+        <source>the circular tests page did not show the tests</source>
+        <translation>die Seite der Kreisformtests zeigte die Tests nicht</translation>
+    </message>
+    <message>
+        <source>the report pages need pdftoppm (poppler-utils)</source>
+        <translation>die Berichtsseiten brauchen pdftoppm (poppler-utils)</translation>
+    </message>
+    <message>
+        <source>pdftoppm failed: %1</source>
+        <translation>pdftoppm ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>the report has %1 pages, %2 were rendered</source>
+        <translation>der Bericht hat %1 Seiten, %2 wurden gerendert</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>%1 ist nicht lesbar</translation>
+    </message>
+    <message>
+        <source>no stored calibration to report</source>
+        <translation>keine gespeicherte Kalibrierung für den Bericht</translation>
+    </message>
 </context>
 <context>
     <name>hc::core</name>

@@ -35,6 +35,12 @@ private slots:
             QVERIFY2(!image.isNull(), name);
             QVERIFY(image.width() >= 600 && image.height() >= 600);
         }
+        // The pages of the stored calibration's complete report, one portrait picture each.
+        const QImage first(dir.filePath(u"out/22-report-page-1.png"_s));
+        QVERIFY(!first.isNull());
+        QVERIFY(first.height() > first.width() && first.width() >= 500);
+        QVERIFY(!QImage(dir.filePath(u"out/22-report-page-2.png"_s)).isNull());
+        QVERIFY(files->contains(dir.filePath(u"out/22-report-page-1.png"_s)));
         // The report viewer shows the before (red) and after (blue) curves.
         const QImage report(dir.filePath(u"out/12-polar-before-after.png"_s));
         QVERIFY(hc::uitest::countColour(report, hc::ui::PolarDeviationPlot::paletteColour(0)) > 300);

@@ -58,7 +58,7 @@ CircularTestsPage::CircularTestsPage(QWidget* parent) : QWidget(parent)
     m_browser->setCountCaption(tr("Circular tests"));
     m_browser->setEmptyText(tr("<p><b>No circular test yet.</b></p><p>Import a ball-bar trace (File → Import circular-test trace…) "
                                "to see its ISO 230-4 figures, or verify a calibration in the guided calibration.</p>"));
-    m_browser->setPaneSizes(380, 1100); // the report viewer needs the room
+    m_browser->setPaneSizes(300, 1100); // the report viewer needs the room (its tables beside the plot at 1024 px)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_browser);
