@@ -67,6 +67,30 @@
         <source>the task plan did not complete</source>
         <translation>der Aufgabenplan wurde nicht fertig</translation>
     </message>
+    <message>
+        <source>the circular tests page did not show the tests</source>
+        <translation>die Seite der Kreisformtests zeigte die Tests nicht</translation>
+    </message>
+    <message>
+        <source>the report pages need pdftoppm (poppler-utils)</source>
+        <translation>die Berichtsseiten brauchen pdftoppm (poppler-utils)</translation>
+    </message>
+    <message>
+        <source>pdftoppm failed: %1</source>
+        <translation>pdftoppm ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>the report has %1 pages, %2 were rendered</source>
+        <translation>der Bericht hat %1 Seiten, %2 wurden gerendert</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>%1 ist nicht lesbar</translation>
+    </message>
+    <message>
+        <source>no stored calibration to report</source>
+        <translation>keine gespeicherte Kalibrierung für den Bericht</translation>
+    </message>
 </context>
 <context>
     <name>hc::core</name>
@@ -1025,6 +1049,18 @@
         <source>session %1 holds no measurement</source>
         <translation>Sitzung %1 enthält keine Messung</translation>
     </message>
+    <message>
+        <source>calibration %1 was rejected (%2); it cannot be continued</source>
+        <translation>Kalibrierung %1 wurde verworfen (%2); sie kann nicht fortgesetzt werden</translation>
+    </message>
+    <message>
+        <source>no database is open</source>
+        <translation>keine Datenbank ist geöffnet</translation>
+    </message>
+    <message>
+        <source>the report of calibration %1 cannot be read: %2</source>
+        <translation>der Bericht der Kalibrierung %1 ist nicht lesbar: %2</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationsPage</name>
@@ -1091,10 +1127,6 @@
     <message>
         <source>Compensate a program</source>
         <translation>Programm kompensieren</translation>
-    </message>
-    <message>
-        <source>The calibration cannot be used: %1</source>
-        <translation>Die Kalibrierung kann nicht verwendet werden: %1</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;No calibration yet.&lt;/b&gt;&lt;/p&gt;&lt;p&gt;Run Calibration → Guided calibration…: it plans the poses, acquires or imports the session, identifies the errors and stores the calibration here.&lt;/p&gt;</source>
@@ -1265,20 +1297,8 @@
         <translation>Kalibrierung %1 ist verworfen.</translation>
     </message>
     <message>
-        <source>The parameter file was not exported: %1</source>
-        <translation>Die Parameterdatei wurde nicht exportiert: %1</translation>
-    </message>
-    <message>
         <source>No stored circular test of this machine is free to verify it. Import the trace measured with the compensation loaded (File → Import circular-test trace…), then verify again.</source>
         <translation>Kein gespeicherter Kreisformtest dieser Maschine ist frei, um sie zu verifizieren. Importieren Sie den mit geladener Kompensation gemessenen Messschrieb (Datei → Kreisformtest-Messschrieb importieren…) und verifizieren Sie dann erneut.</translation>
-    </message>
-    <message>
-        <source>The calibration was not verified: %1</source>
-        <translation>Die Kalibrierung wurde nicht verifiziert: %1</translation>
-    </message>
-    <message>
-        <source>The calibration was not rejected: %1</source>
-        <translation>Die Kalibrierung wurde nicht verworfen: %1</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;State:&lt;/b&gt; rejected (%1).&lt;/p&gt;</source>
@@ -1311,6 +1331,38 @@
     <message>
         <source>Reject</source>
         <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>&amp;Open in wizard…</source>
+        <translation>Im Assistenten ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Continue the selected calibration in the guided calibration at its next step (also: double-click)</source>
+        <translation>Die gewählte Kalibrierung in der geführten Kalibrierung bei ihrem nächsten Schritt fortsetzen (auch: Doppelklick)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>The parameter file was not exported</source>
+        <translation>Die Parameterdatei wurde nicht exportiert</translation>
+    </message>
+    <message>
+        <source>The calibration was not verified</source>
+        <translation>Die Kalibrierung wurde nicht verifiziert</translation>
+    </message>
+    <message>
+        <source>The calibration was not rejected</source>
+        <translation>Die Kalibrierung wurde nicht verworfen</translation>
+    </message>
+    <message>
+        <source>The calibration cannot be used</source>
+        <translation>Die Kalibrierung kann nicht verwendet werden</translation>
     </message>
 </context>
 <context>
@@ -2880,6 +2932,10 @@
     <message>
         <source>Opened the stored circular test %1: the file was not imported again</source>
         <translation>Gespeicherter Kreisformtest %1 geöffnet: die Datei wurde nicht erneut importiert</translation>
+    </message>
+    <message>
+        <source>Calibration %1 cannot be opened in the wizard: %2</source>
+        <translation>Kalibrierung %1 kann nicht im Assistenten geöffnet werden: %2</translation>
     </message>
 </context>
 <context>
@@ -4836,6 +4892,30 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     <message>
         <source>circular test %1 already verifies calibration %2</source>
         <translation>Kreisformtest %1 verifiziert bereits Kalibrierung %2</translation>
+    </message>
+    <message>
+        <source>Next links “%1” to calibration %2 as its test after compensation.</source>
+        <translation>Weiter verknüpft „%1“ mit Kalibrierung %2 als ihren Test nach der Kompensation.</translation>
+    </message>
+    <message>
+        <source>no database is open, so the after-test cannot be linked</source>
+        <translation>keine Datenbank ist geöffnet, daher kann der Test danach nicht verknüpft werden</translation>
+    </message>
+    <message>
+        <source>The after-test “%1” was not linked to calibration %2: %3</source>
+        <translation>Der Test danach „%1“ wurde nicht mit Kalibrierung %2 verknüpft: %3</translation>
+    </message>
+    <message>
+        <source>Calibration %1 is verified by the circular test after compensation.</source>
+        <translation>Kalibrierung %1 ist durch den Kreisformtest nach der Kompensation verifiziert.</translation>
+    </message>
+    <message>
+        <source>Calibration %1 is verified. Its circular tests are shown; a further test can be added.</source>
+        <translation>Kalibrierung %1 ist verifiziert. Ihre Kreisformtests werden gezeigt; ein weiterer Test kann hinzukommen.</translation>
+    </message>
+    <message>
+        <source>Calibration %1: import the circular test measured with its compensation loaded (Import trace…) or use a stored trace; Next links it to the calibration.</source>
+        <translation>Kalibrierung %1: den mit geladener Kompensation gemessenen Kreisformtest importieren (Messschrieb importieren…) oder einen gespeicherten Messschrieb verwenden; Weiter verknüpft ihn mit der Kalibrierung.</translation>
     </message>
 </context>
 <context>
