@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -510,19 +511,32 @@ std::expected<RegionMap, SolverError> regionMap(const model::MachineGeometry& g,
     return r;
 }
 
-std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometry& g, const PlanOptions& o)
+/// What the task plan and its bound work on: the task's regions and stacked map, the candidate
+/// pool with both stages' blocks on the pool's identifiable subspaces, and the noise variances.
+struct TaskSetup {
+    std::vector<TaskRegion> regions;
+    std::vector<RegionMap> maps; // pointing into `regions`
+    Eigen::MatrixXd taskMap;     // rows × 47, scaled so that φ is the weighted mean of the regions'
+    CandidatePool pool;
+    Eigen::MatrixXd legs, platform, V1, V2;
+    double vb = 0, va = 0;       // variances of the ball-bar and actuator noise (µm²)
+};
+
+std::expected<std::unique_ptr<TaskSetup>, SolverError> taskSetup(const model::MachineGeometry& g, const PlanOptions& o)
 {
     using Eigen::Index;
     using Eigen::MatrixXd;
     const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
+    auto setup = std::make_unique<TaskSetup>();
     // The task: its regions' maps stacked, each scaled by √(wᵢ / (Σw · samplesᵢ)), so that the
     // criterion is the weighted mean of the regions' mean variances.
-    std::vector<TaskRegion> regions = o.task.regions;
+    std::vector<TaskRegion>& regions = setup->regions;
+    regions = o.task.regions;
     if (regions.empty()) {
         regions.emplace_back();
         regions.back().circle = o.task.circle;
     }
-    std::vector<RegionMap> maps;
+    std::vector<RegionMap>& maps = setup->maps;
     double weights = 0;
     Index rows = 0;
     std::vector<TargetPose> near;
@@ -539,38 +553,112 @@ std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometr
                 near.push_back(p);
         maps.push_back(std::move(*m));
     }
-    MatrixXd taskMap(rows, model::kParameterCount);
+    MatrixXd& taskMap = setup->taskMap;
+    taskMap.resize(rows, model::kParameterCount);
     Index row = 0;
     for (const RegionMap& m : maps) {
         const double samples = static_cast<double>(m.map.rows()) / m.rowsPerSample;
         taskMap.middleRows(row, m.map.rows()) = std::sqrt(m.region->weight / (weights * samples)) * m.map;
         row += m.map.rows();
     }
-    const auto pool = candidatePool(g, o, near);
+    auto pool = candidatePool(g, o, near);
     if (!pool)
         return std::unexpected(pool.error());
-    auto start = dOptimalChoice(pool->rows, o);
-    if (!start)
-        return std::unexpected(start.error());
-    std::vector<int> chosen = std::move(*start);
+    setup->pool = std::move(*pool);
 
     // Both stages' blocks of every candidate (Prediction's linearisation), on the identifiable
     // subspaces of the pool.
     const model::Machine nominal{g, {}};
-    const Index n = pool->rows.rows();
-    MatrixXd legs(3 * n, model::kLegCount), platform(3 * n, model::kStage1Count);
+    const Index n = setup->pool.rows.rows();
+    setup->legs.resize(3 * n, model::kLegCount);
+    setup->platform.resize(3 * n, model::kStage1Count);
     for (Index k = 0; k < n; ++k) {
         if (k % 64 == 0 && cancelled())
             return std::unexpected(kCancelled);
-        const PoseLinearisation p = linearisePose(nominal, pool->readings[static_cast<std::size_t>(k)], o.centre);
-        legs.middleRows(3 * k, 3) = p.legs;
-        platform.middleRows(3 * k, 3) = p.platform;
+        const PoseLinearisation p = linearisePose(nominal, setup->pool.readings[static_cast<std::size_t>(k)], o.centre);
+        setup->legs.middleRows(3 * k, 3) = p.legs;
+        setup->platform.middleRows(3 * k, 3) = p.platform;
     }
-    const MatrixXd V1 = identifiableBasis(pool->rows), V2 = identifiableBasis(legs);
+    setup->V1 = identifiableBasis(setup->pool.rows);
+    setup->V2 = identifiableBasis(setup->legs);
     const double third = o.task.noise.model == NoiseModel::Gaussian ? 1.0 : 1.0 / 3.0;
+    setup->vb = o.task.noise.ballbarUm * o.task.noise.ballbarUm * third;
+    setup->va = o.task.noise.actuatorUm * o.task.noise.actuatorUm * third;
+    return setup;
+}
+
+/// The continuous relaxation of the task criterion (taskCriterionBound): its weights after at
+/// most `maxIterations` steps of the multiplicative algorithm, and the bound reached.
+std::expected<Eigen::VectorXd, SolverError> relaxedWeights(const TaskSetup& s, const PlanOptions& o, int maxIterations,
+                                                           TaskCriterionBound& bound)
+{
+    using Eigen::Index;
+    using Eigen::MatrixXd;
+    const Index n = s.pool.rows.rows(), L1 = s.V1.cols(), L2 = s.V2.cols(), D = L1 + L2;
+    // Every candidate's observations of the reduced parameters (θ₁ = V₁ᵀδ₁, θ_L = V₂ᵀδ_L),
+    // whitened: the bar length a_k θ₁ + ε_b and the actuator readings P_k θ₁ + B_k θ_L + ε_a.
+    MatrixXd X = MatrixXd::Zero(4 * n, D);
+    const MatrixXd a = s.pool.rows * s.V1, P = s.platform * s.V1, B = s.legs * s.V2;
+    for (Index k = 0; k < n; ++k) {
+        X.block(4 * k, 0, 1, L1) = a.row(k) / std::sqrt(s.vb);
+        X.block(4 * k + 1, 0, 3, L1) = P.middleRows(3 * k, 3) / std::sqrt(s.va);
+        X.block(4 * k + 1, L1, 3, L2) = B.middleRows(3 * k, 3) / std::sqrt(s.va);
+    }
+    MatrixXd T(s.taskMap.rows(), D);
+    T << s.taskMap.leftCols(model::kStage1Count) * s.V1, s.taskMap.rightCols(model::kLegCount) * s.V2;
+    const MatrixXd W = T.transpose() * T;
+    // min tr(W M(w)⁻¹), M(w) = Σ w_k X_kᵀX_k, w ≥ 0, Σ w = points, by the multiplicative
+    // algorithm w_k ← w_k √(d_k / φ) (normalised), d_k = tr(X_k M⁻¹ W M⁻¹ X_kᵀ) = −∂φ/∂w_k:
+    // φ is convex, so φ(w*) ≥ φ(w) + ∇φ·(w* − w) = 2 φ(w) − Σ w*_k d_k ≥ 2 φ(w) − points · max d_k.
+    const double points = o.points;
+    Eigen::VectorXd w = Eigen::VectorXd::Constant(n, points / static_cast<double>(n)), d(n);
+    MatrixXd WX(4 * n, D), Y(4 * n, D);
+    for (int it = 0; it < maxIterations; ++it) {
+        if (o.cancel && o.cancel->load())
+            return std::unexpected(kCancelled);
+        for (Index k = 0; k < n; ++k)
+            WX.middleRows(4 * k, 4) = std::sqrt(w[k]) * X.middleRows(4 * k, 4);
+        const MatrixXd M = WX.transpose() * WX;
+        const Eigen::LDLT<MatrixXd> ldlt(M);
+        if (ldlt.info() != Eigen::Success || !ldlt.isPositive())
+            return std::unexpected(SolverError{"the candidate pool does not identify the task's parameters"});
+        const MatrixXd Minv = ldlt.solve(MatrixXd::Identity(D, D));
+        const double phi = (W * Minv).trace();
+        const MatrixXd Z = Minv * W * Minv;
+        Y.noalias() = X * Z;
+        for (Index k = 0; k < n; ++k)
+            d[k] = Y.middleRows(4 * k, 4).cwiseProduct(X.middleRows(4 * k, 4)).sum();
+        bound.iterations = it + 1;
+        bound.relaxedUm2 = phi;
+        bound.lowerUm2 = std::max(bound.lowerUm2, 2 * phi - points * d.maxCoeff());
+        if (bound.relaxedUm2 - bound.lowerUm2 <= 1e-3 * bound.relaxedUm2)
+            break;
+        const Eigen::VectorXd r = w.cwiseProduct(d.cwiseSqrt());
+        w = points * r / r.sum();
+    }
+    bound.support = static_cast<int>((w.array() > 0.01).count());
+    return w;
+}
+
+std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometry& g, const PlanOptions& o)
+{
+    using Eigen::Index;
+    using Eigen::MatrixXd;
+    const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
+    auto setup = taskSetup(g, o);
+    if (!setup)
+        return std::unexpected(setup.error());
+    const CandidatePool* pool = &(*setup)->pool;
+    const std::vector<RegionMap>& maps = (*setup)->maps;
+    const MatrixXd &taskMap = (*setup)->taskMap, &legs = (*setup)->legs, &platform = (*setup)->platform;
+    const MatrixXd &V1 = (*setup)->V1, &V2 = (*setup)->V2;
+    auto start = dOptimalChoice(pool->rows, o);
+    if (!start)
+        return std::unexpected(start.error());
+    std::vector<int> chosen = std::move(*start);
+    const Index n = pool->rows.rows();
     TaskExchange x(pool->rows * V1, legs * V2, platform * V1, taskMap.leftCols(model::kStage1Count) * V1,
-                   taskMap.rightCols(model::kLegCount) * V2, o.task.noise.ballbarUm * o.task.noise.ballbarUm * third,
-                   o.task.noise.actuatorUm * o.task.noise.actuatorUm * third, 1);
+                   taskMap.rightCols(model::kLegCount) * V2, (*setup)->vb, (*setup)->va, 1);
     if (!x.reset(chosen))
         return std::unexpected(SolverError{"the D-optimal start of the task plan does not identify the pool's parameters"});
     TaskFigures figures;
@@ -651,6 +739,24 @@ std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometr
 }
 
 } // namespace
+
+std::expected<TaskCriterionBound, SolverError> taskCriterionBound(const model::MachineGeometry& g, const PlanOptions& o,
+                                                                  int maxIterations)
+{
+    if (const std::string why = o.validate(); !why.empty())
+        return std::unexpected(SolverError{why});
+    if (!(o.task.noise.ballbarUm > 0 && o.task.noise.actuatorUm > 0))
+        return std::unexpected(SolverError{"the task criterion's bound needs ball-bar and actuator noise above zero"});
+    if (maxIterations < 1)
+        return std::unexpected(SolverError{"the bound needs at least one iteration"});
+    auto setup = taskSetup(g, o);
+    if (!setup)
+        return std::unexpected(setup.error());
+    TaskCriterionBound bound;
+    if (auto w = relaxedWeights(**setup, o, maxIterations, bound); !w)
+        return std::unexpected(w.error());
+    return bound;
+}
 
 std::string TaskRegion::validate() const
 {

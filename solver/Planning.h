@@ -116,6 +116,22 @@ Eigen::MatrixXd stage1Jacobian(const model::MachineGeometry& geometry, const std
 /// `samples`, evenly spread over the list). Error when none is reachable.
 std::expected<std::vector<TargetPose>, SolverError> taskRegionPoses(const model::MachineGeometry& geometry, const TaskRegion& region);
 
+/// A lower bound of the task criterion (TaskFigures::criterionUm2, µm²) over every plan of
+/// `options.points` poses from the task plan's candidate pool: the two-stage estimate is linear
+/// and unbiased, so (Gauss–Markov) its covariance is no smaller than that of the best linear
+/// unbiased estimate of both stages together, and the joint estimate's criterion tr(W M⁻¹) is
+/// convex in the poses' weights; its minimum over real weights w ≥ 0, Σw = points (any plan is
+/// one such w) is bounded from below at every iterate of the multiplicative algorithm by the
+/// gradient inequality. Stops when the relaxed value is within 0.1 % of the bound.
+struct TaskCriterionBound {
+    double lowerUm2 = 0;   ///< certified: no plan of `points` poses from the pool has a smaller criterion
+    double relaxedUm2 = 0; ///< the relaxation at the last weights (≥ its minimum ≥ lowerUm2)
+    int iterations = 0;
+    int support = 0;       ///< candidates holding more than 1 % of a pose
+};
+std::expected<TaskCriterionBound, SolverError> taskCriterionBound(const model::MachineGeometry& geometry, const PlanOptions& options,
+                                                                  int maxIterations = 2000);
+
 /// Observability of nominal readings `readings` for one ball-bar centre.
 ObservabilityIndices observability(const model::MachineGeometry& geometry,
                                    const std::vector<model::JointReadings>& readings,

@@ -78,6 +78,44 @@ private slots:
         QCOMPARE(task->indices.rank, 18);
     }
 
+    void criterionBound()
+    {
+        // The certified lower bound of the criterion over every 32-pose plan from the pool (the
+        // joint estimate of both stages, weights relaxed): the task plan is above it and close
+        // to it, the D-optimal plan far above; the relaxation converged.
+        const model::MachineGeometry g;
+        solver::PlanOptions o;
+        o.points = 32;
+        const auto bound = solver::taskCriterionBound(g, o);
+        QVERIFY2(bound, bound ? "" : bound.error().message.c_str());
+        o.kind = solver::PlanKind::Task;
+        const auto task = solver::planMeasurements(g, o);
+        o.kind = solver::PlanKind::Optimal;
+        const auto optimal = solver::planMeasurements(g, o);
+        QVERIFY(task && task->task && optimal);
+        const auto map = solver::circleTaskMap(g, o.task.circle);
+        QVERIFY(map);
+        const auto vo = solver::taskVariance(g, optimal->readings, o.centre, *map, o.task.noise);
+        QVERIFY(vo);
+        qInfo("bound %.6f (relaxed %.6f, %d iterations, %d candidates carry it) µm²; task plan %.6f, D-optimal %.6f µm²",
+              bound->lowerUm2, bound->relaxedUm2, bound->iterations, bound->support, task->task->criterionUm2, vo->noiseUm2);
+        QVERIFY(bound->lowerUm2 > 0);
+        QVERIFY(bound->lowerUm2 <= bound->relaxedUm2);
+        QVERIFY(bound->relaxedUm2 <= 1.001 * bound->lowerUm2);
+        QVERIFY(bound->iterations < 2000);
+        QVERIFY(bound->support >= 32); // more candidates than poses share the relaxed optimum
+        QVERIFY(task->task->criterionUm2 >= bound->lowerUm2);
+        QVERIFY(task->task->criterionUm2 < 1.10 * bound->lowerUm2);
+        QVERIFY(vo->noiseUm2 > 1.5 * bound->lowerUm2);
+        // Fewer poses: the relaxation scales as 1 / points exactly (M(w) is linear in w).
+        o.points = 64;
+        const auto twice = solver::taskCriterionBound(g, o);
+        QVERIFY(twice);
+        QVERIFY(std::abs(twice->relaxedUm2 * 2 / bound->relaxedUm2 - 1) < 0.002);
+        o.task.noise.actuatorUm = 0;
+        QVERIFY(!solver::taskCriterionBound(g, o));
+    }
+
     void monteCarloConfirms()
     {
         const model::MachineGeometry g;
@@ -98,6 +136,20 @@ private slots:
               optimal.gAfter.median, optimal.gAfter.p95, task.gAfter.median, task.gAfter.p95);
         QVERIFY(task.gAfter.p95 < 0.85 * optimal.gAfter.p95);
         QVERIFY(task.gAfter.median < optimal.gAfter.median);
+        // The linearised prediction agrees with the Monte Carlo (the same ±0.5 µm uniform noise,
+        // a noise-free verification circle) to 20 % for both plans.
+        QVERIFY(task.plan.task);
+        solver::PredictionOptions p;
+        p.noise = mc.noise;
+        p.bounds = mc.bounds;
+        const auto po = solver::predictAccuracy(g, optimal.plan.readings, mc.plan.centre, p);
+        QVERIFY(po);
+        qInfo("predicted G after median / p95: D-optimal %.4f / %.4f µm, task %.4f / %.4f µm", po->gMedianUm, po->gP95Um,
+              task.plan.task->gMedianUm, task.plan.task->gP95Um);
+        QVERIFY(std::abs(task.gAfter.p95 / task.plan.task->gP95Um - 1) < 0.2);
+        QVERIFY(std::abs(task.gAfter.median / task.plan.task->gMedianUm - 1) < 0.2);
+        QVERIFY(std::abs(optimal.gAfter.p95 / po->gP95Um - 1) < 0.2);
+        QVERIFY(std::abs(optimal.gAfter.median / po->gMedianUm - 1) < 0.2);
     }
 
     void boxTaskImprovesTheBox()
@@ -158,6 +210,28 @@ private slots:
         // (measured: −8 % in the mean variance, −3 % in the p95), but it is there.
         QVERIFY(vt->noiseUm2 < 0.95 * vo->noiseUm2);
         QVERIFY(pt->p95Um < po->p95Um);
+        // Why not more: no 32-pose plan from the pool does much better than D-optimal on this box
+        // (the certified bound is within 20 % of its criterion); the task plan is close to it.
+        const auto bound = solver::taskCriterionBound(g, o);
+        QVERIFY2(bound, bound ? "" : bound.error().message.c_str());
+        qInfo("box bound %.4f um^2 (3-D, per pose): D-optimal %.3f x, task %.3f x", bound->lowerUm2, 3 * vo->noiseUm2 / bound->lowerUm2,
+              3 * vt->noiseUm2 / bound->lowerUm2);
+        QVERIFY(3 * vt->noiseUm2 >= bound->lowerUm2);
+        QVERIFY(3 * vt->noiseUm2 < 1.10 * bound->lowerUm2);
+        QVERIFY(3 * vo->noiseUm2 < 1.20 * bound->lowerUm2);
+        // Without the tilt the box is closer to the circle's case: more to gain, and gained.
+        o.task.regions.front().boxTiltDeg = 0;
+        const auto flat = solver::planMeasurements(g, o);
+        const auto flatBound = solver::taskCriterionBound(g, o);
+        const auto flatPoses = solver::taskRegionPoses(g, o.task.regions.front());
+        QVERIFY(flat && flat->task && flatBound && flatPoses);
+        const auto flatMap = solver::rigidTaskMap(g, *flatPoses);
+        QVERIFY(flatMap);
+        const auto fo = solver::taskVariance(g, optimal->readings, o.centre, *flatMap, o.task.noise);
+        QVERIFY(fo);
+        qInfo("flat box: bound %.4f, D-optimal %.4f, task %.4f um^2", flatBound->lowerUm2, 3 * fo->noiseUm2, flat->task->criterionUm2);
+        QVERIFY(flat->task->criterionUm2 >= flatBound->lowerUm2);
+        QVERIFY(flat->task->criterionUm2 < 0.80 * 3 * fo->noiseUm2);
     }
 
     void weightsChangeTheChoice()
