@@ -1,5 +1,9 @@
 # Benchmarks (Google Benchmark): build/bin/hybridcal-bench*. Figures quoted in README; never run
 # as timed unit tests.
+# The task plan's study (issue 14): the criterion's sources and its certified bound (no benchmark).
+add_executable(hybridcal-study-taskplan study_taskplan.cpp)
+target_link_libraries(hybridcal-study-taskplan PRIVATE hybridcal_solver hybridcal_options)
+
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: no benchmarks (Debian package libbenchmark-dev)")
   return()
