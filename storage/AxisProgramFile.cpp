@@ -7,7 +7,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
 using namespace Qt::Literals::StringLiterals;
@@ -45,13 +44,16 @@ void appendFixed(QByteArray& line, char letter, double value)
     line.append(buffer, static_cast<qsizetype>(result.ptr - buffer));
 }
 
-/// Shortest decimal text (no exponent) that holds `value` to nine significant digits.
+/// Shortest decimal text (no exponent) that holds `value` to nine significant digits: the digits
+/// of "%.*f" (std::to_chars with a precision rounds exactly as printf does), trailing zeros dropped.
 void appendPlain(QByteArray& line, char letter, double value)
 {
-    char buffer[64];
+    char buffer[400]; // a double in fixed notation has at most 309 integer digits
     int decimals = 9 - static_cast<int>(std::floor(std::log10(std::max(std::abs(value), 1e-12)))) - 1;
     decimals = std::clamp(decimals, 0, 12);
-    int n = std::snprintf(buffer, sizeof buffer, "%c%.*f", letter, decimals, value);
+    buffer[0] = letter;
+    const auto result = std::to_chars(buffer + 1, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+    auto n = static_cast<qsizetype>(result.ptr - buffer);
     // Trailing zeros (and a trailing point) carry nothing.
     if (decimals > 0) {
         while (n > 2 && buffer[n - 1] == '0')
@@ -68,6 +70,12 @@ QByteArray formatAxisBlock(const AxisBlock& block, const model::AxisLetters& let
 {
     QByteArray line;
     line.reserve(112);
+    appendAxisBlock(line, block, letters);
+    return line;
+}
+
+void appendAxisBlock(QByteArray& line, const AxisBlock& block, const model::AxisLetters& letters)
+{
     auto axes = [&] {
         for (int i = 0; i < 5; ++i) {
             line.append(' ');
@@ -96,14 +104,13 @@ QByteArray formatAxisBlock(const AxisBlock& block, const model::AxisLetters& let
         line.append('(');
         line.append(commentText(block.text).c_str());
         line.append(')');
-        return line;
+        return;
     }
     if (!block.comment.empty()) {
         line.append(" (");
         line.append(commentText(block.comment).c_str());
         line.append(')');
     }
-    return line;
 }
 
 AxisProgramWriter::AxisProgramWriter(const QString& path, model::AxisLetters letters)
@@ -125,7 +132,7 @@ QByteArray formatAxisProgram(const AxisProgramHeader& header, const std::vector<
     QByteArray text = formatAxisProgramHeader(header);
     text.reserve(text.size() + 72 * static_cast<qsizetype>(blocks.size()) + 8);
     for (const AxisBlock& block : blocks) {
-        text += formatAxisBlock(block, letters);
+        appendAxisBlock(text, block, letters);
         text += '\n';
     }
     text += "M30\n";
@@ -141,7 +148,8 @@ std::expected<void, FileError> AxisProgramWriter::open(const AxisProgramHeader& 
 
 std::expected<void, FileError> AxisProgramWriter::write(const AxisBlock& block)
 {
-    m_line = formatAxisBlock(block, m_letters);
+    m_line.truncate(0); // keeps the capacity: no allocation a block
+    appendAxisBlock(m_line, block, m_letters);
     m_line.append('\n');
     ++m_blocks;
     return m_out.write(m_line);

@@ -27,6 +27,8 @@ struct AxisProgramHeader {
 /// One block as text (without a line break): motion blocks carry all five axis words with six
 /// decimals, G01 its inverse-time F; comments have '(' and ')' replaced so they stay one comment.
 QByteArray formatAxisBlock(const model::AxisBlock& block, const model::AxisLetters& letters);
+/// The same appended to `line` (the writer's reused buffer).
+void appendAxisBlock(QByteArray& line, const model::AxisBlock& block, const model::AxisLetters& letters);
 
 /// The first line, the metadata comments and the modes line "G90 G21 G93" of a program.
 QByteArray formatAxisProgramHeader(const AxisProgramHeader& header);
