@@ -133,11 +133,12 @@ std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineG
     return j;
 }
 
-Eigen::Matrix<double, 6, 5> jointJacobian(const Machine& machine, const JointReadings& readings)
+namespace {
+
+/// ∂(q, w)/∂readings from the joint motions at the readings and the tool pose (q, w) they give.
+Eigen::Matrix<double, 6, 5> jointJacobian(const std::array<JointMotion<double>, 5>& motions, const Eigen::Vector3d& q,
+                                          const Eigen::Vector3d& w)
 {
-    const auto motions = jointMotions(machine.geometry, serialData(machine), readings.data());
-    const Eigen::Vector3d q = carryPoint(motions, 0, 4, Eigen::Vector3d(0, 0, machine.geometry.toolLengthFromBase()));
-    const Eigen::Vector3d w = carryVector(motions, 0, 4, Eigen::Vector3d(Eigen::Vector3d::UnitZ()));
     const CurrentAxes c = currentAxes(motions, 5);
     Eigen::Matrix<double, 6, 5> J;
     for (int k = 0; k < 5; ++k) {
@@ -151,6 +152,30 @@ Eigen::Matrix<double, 6, 5> jointJacobian(const Machine& machine, const JointRea
         }
     }
     return J;
+}
+
+/// Tool tip (Eq. 13's q) and approach vector w = R e_z from the joint motions (Eq. 2).
+Eigen::Vector3d toolTipOf(const MachineGeometry& g, const std::array<JointMotion<double>, 5>& motions)
+{
+    return carryPoint(motions, 0, 4, Eigen::Vector3d(0, 0, g.toolLengthFromBase()));
+}
+Eigen::Vector3d approachOf(const std::array<JointMotion<double>, 5>& motions)
+{
+    return carryVector(motions, 0, 4, Eigen::Vector3d(Eigen::Vector3d::UnitZ()));
+}
+
+/// Platform pose (Eq. 12) from joint motions of which at least the first three are set.
+RigidTransform<double> platformOf(const MachineGeometry& g, const std::array<JointMotion<double>, 5>& motions)
+{
+    return carryFrame(motions, 0, 2, Eigen::Vector3d(0, 0, g.L0));
+}
+
+} // namespace
+
+Eigen::Matrix<double, 6, 5> jointJacobian(const Machine& machine, const JointReadings& readings)
+{
+    const auto motions = jointMotions(machine.geometry, serialData(machine), readings.data());
+    return jointJacobian(motions, toolTipOf(machine.geometry, motions), approachOf(motions));
 }
 
 Eigen::Matrix<double, 6, kSerialCount> serialParameterJacobian(const Machine& machine,
@@ -209,24 +234,29 @@ std::expected<IkSolution, ModelError> refineInverse(const Machine& machine, cons
 {
     // Approach residuals are weighted by the tool length so both rows are in mm.
     const double wScale = machine.geometry.L2;
+    // One evaluation of the joint motions an iteration gives the pose, its Jacobian and, at the
+    // end, the actuator readings (the axes do not depend on the readings).
+    const auto axes = actualAxes(machine.geometry, serialData(machine));
     IkSolution s;
     for (int it = 0; it <= options.maxIterations; ++it) {
-        const ToolPose pose = forwardKinematics(machine, x);
-        const Eigen::Vector3d dq = pose.q - q;
-        const Eigen::Vector3d dw = pose.w - wt;
+        const auto motions = jointMotions(axes, serialData(machine), x.data());
+        const Eigen::Vector3d tip = toolTipOf(machine.geometry, motions);
+        const Eigen::Vector3d approach = approachOf(motions);
+        const Eigen::Vector3d dq = tip - q;
+        const Eigen::Vector3d dw = approach - wt;
         s.positionError = dq.norm();
         s.approachError = dw.norm();
         s.iterations = it;
         if (s.positionError <= options.positionTolerance && s.approachError <= options.approachTolerance) {
             s.joints = x;
             s.joints[Theta4] = wrapAngle(x[Theta4]);
-            s.actuators = actuatorReadings(machine, x);
+            s.actuators = actuatorReadings(machine, platformOf(machine.geometry, motions));
             s.violations = checkLimits(machine.geometry, s.joints, s.actuators);
             return s;
         }
         if (it == options.maxIterations)
             break;
-        Eigen::Matrix<double, 6, 5> J = jointJacobian(machine, x);
+        Eigen::Matrix<double, 6, 5> J = jointJacobian(motions, tip, approach);
         J.bottomRows<3>() *= wScale;
         Eigen::Matrix<double, 6, 1> r;
         r << dq, wScale * dw;
@@ -309,13 +339,26 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
         x[T3] = (actuators.mean() - g.d0) * g.d0 / g.L0;
     }
 
-    auto residual = [&](const JointReadings& r) -> Eigen::Vector3d {
-        return actuatorReadings(machine, r) - actuators;
+    // One evaluation of the central leg's joint motions gives the residual and, when it is not
+    // yet small enough, the Jacobian at the same point.
+    const auto axes = actualAxes(g, serialData(machine));
+    struct Evaluation {
+        std::array<JointMotion<double>, 5> motions;
+        RigidTransform<double> pose;
+        Eigen::Vector3d f;
     };
-    Eigen::Vector3d f = residual(x);
+    auto evaluate = [&](const JointReadings& r) {
+        Evaluation e;
+        e.motions = jointMotions(axes, serialData(machine), r.data(), 3);
+        e.pose = platformOf(g, e.motions);
+        e.f = actuatorReadings(machine, e.pose) - actuators;
+        return e;
+    };
+    Evaluation current = evaluate(x);
     ParallelSolution s;
     constexpr int kMaxIterations = 50;
     for (int it = 0; it < kMaxIterations; ++it) {
+        const Eigen::Vector3d& f = current.f;
         s.iterations = it;
         s.residual = f.cwiseAbs().maxCoeff();
         if (!std::isfinite(s.residual))
@@ -325,9 +368,8 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
             return s;
         }
         // Jacobian of the leg lengths with respect to θ1, θ2, t3 from the current screw axes.
-        const auto motions = jointMotions(g, serialData(machine), x.data());
-        const CurrentAxes c = currentAxes(motions, 3);
-        const RigidTransform<double> pose = carryFrame(motions, 0, 2, Eigen::Vector3d(0, 0, g.L0));
+        const CurrentAxes c = currentAxes(current.motions, 3);
+        const RigidTransform<double>& pose = current.pose;
         Eigen::Matrix3d J;
         for (int leg = 0; leg < 3; ++leg) {
             const double* da = legData(machine) + legBaseIndex(leg);
@@ -350,19 +392,19 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
         // Backtracking keeps Newton from jumping out of the workspace far from the solution.
         double lambda = 1.0;
         JointReadings trial = x;
-        Eigen::Vector3d ft;
+        Evaluation next;
         for (int k = 0; k < 20; ++k) {
             trial.head<3>() = x.head<3>() - lambda * step;
-            ft = residual(trial);
-            if (ft.allFinite() && ft.norm() < (1.0 - 1e-4 * lambda) * f.norm())
+            next = evaluate(trial);
+            if (next.f.allFinite() && next.f.norm() < (1.0 - 1e-4 * lambda) * f.norm())
                 break;
             lambda *= 0.5;
         }
-        if (!ft.allFinite() || ft.norm() >= f.norm()) {
+        if (!next.f.allFinite() || next.f.norm() >= f.norm()) {
             break;
         }
         x = trial;
-        f = ft;
+        current = next;
     }
     return std::unexpected(ModelError{
         ModelError::Code::OutsideWorkspace,

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace hc::model {
 
@@ -101,22 +102,35 @@ struct JointMotion {
     T c, s;
 };
 
-/// The five actual joint motions for the given readings (rad / mm) and serial errors.
+/// The actual joint motions for the given readings (rad / mm) on the actual axes `axes`
+/// (actualAxes()): all five, or only the first `joints` (the central leg needs θ1, θ2, t3; the
+/// others then carry NaN for their cosine and sine, so that a use of them cannot go unnoticed).
 template <typename T, typename R>
-std::array<JointMotion<T>, 5> jointMotions(const MachineGeometry& g, const T* serialErrors, const R* readings)
+std::array<JointMotion<T>, 5> jointMotions(const std::array<JointAxis<T>, 5>& axes, const T* serialErrors, const R* readings,
+                                           int joints = 5)
 {
     using std::cos;
     using std::sin;
-    const auto axes = actualAxes(g, serialErrors);
     const auto values = actualJointValues<T>(readings, serialErrors);
     std::array<JointMotion<T>, 5> m;
     for (std::size_t k = 0; k < 5; ++k) {
         m[k].axis = axes[k];
         m[k].value = values[k];
+        if (static_cast<int>(k) >= joints) {
+            m[k].c = m[k].s = T(std::numeric_limits<double>::quiet_NaN());
+            continue;
+        }
         m[k].c = axes[k].prismatic ? T(1.0) : T(cos(values[k]));
         m[k].s = axes[k].prismatic ? T(0.0) : T(sin(values[k]));
     }
     return m;
+}
+
+/// The five actual joint motions for the given readings (rad / mm) and serial errors.
+template <typename T, typename R>
+std::array<JointMotion<T>, 5> jointMotions(const MachineGeometry& g, const T* serialErrors, const R* readings)
+{
+    return jointMotions(actualAxes(g, serialErrors), serialErrors, readings);
 }
 
 /// A free vector under one joint's displacement: R(s, θ) v by Rodrigues (identity for a
