@@ -113,7 +113,9 @@ BlockDeviation blockDeviation(const model::Machine& machine, const AxisValues& f
     }
     const Eigen::Vector3d chord = end.q - start.q;
     const double chordLength2 = chord.squaredNorm();
-    double chordMax = 0, angleMax = 0;
+    // The angle between unit vectors a, b is 2 asin(|a − b| / 2), increasing with |a − b|: the
+    // largest |a − b| gives the largest angle with one inverse sine instead of one per point.
+    double chordMax = 0, axisChordMax = 0;
     for (int k = 1; k < 12; ++k) {
         const double u = k / 12.0;
         const double p = u * (1 - u), slope = 3 * u - 1;
@@ -124,10 +126,10 @@ BlockDeviation blockDeviation(const model::Machine& machine, const AxisValues& f
         if (chordLength2 > 1e-18)
             t = std::clamp((tip - start.q).dot(chord) / chordLength2, 0.0, 1.0);
         chordMax = std::max(chordMax, (tip - (start.q + t * chord)).norm());
-        angleMax = std::max(angleMax, angleBetween(w, axis(t)));
+        axisChordMax = std::max(axisChordMax, (w - axis(t)).norm());
     }
     result.chordUm = chordMax / model::kMmPerUm;
-    result.angleArcsec = angleMax * kArcsecPerRad;
+    result.angleArcsec = 2 * std::asin(std::min(axisChordMax / 2, 1.0)) * kArcsecPerRad;
     result.ok = true;
     return result;
 }
@@ -187,6 +189,7 @@ public:
     void run(const ToolPathCompensator::Chunk& chunk, const Solution* givenStart)
     {
         std::optional<Node> previous;
+        std::optional<Seed> beforePrevious; // the input point before `previous`, when in this chunk
         if (chunk.start) {
             Node start;
             start.s = 1;
@@ -211,7 +214,8 @@ public:
             end.s = 1;
             end.pose = {item.position, item.toolVector};
             const int fromLine = previous ? m_fromLine : item.line;
-            auto solved = solve(end.pose, previous ? std::optional<Solution>(previous->solution) : std::nullopt, fromLine, item.line);
+            auto solved = solve(end.pose, previous ? std::optional<Solution>(previous->solution) : std::nullopt, fromLine, item.line,
+                                previous && beforePrevious ? extrapolatedCorrection(*beforePrevious, *previous, end.pose) : std::nullopt);
             if (!solved)
                 return;
             end.solution = *solved;
@@ -224,6 +228,8 @@ public:
             } else if (!segment(*previous, end, item)) {
                 return;
             }
+            if (previous)
+                beforePrevious = Seed{previous->pose.q, previous->solution.ik.correction};
             previous = end;
             m_fromLine = item.line;
             m_result.last = end.solution;
@@ -233,6 +239,31 @@ public:
     int m_fromLine = 0; ///< line of the segment's start point
 
 private:
+    /// What an input point leaves for the extrapolated seed of the next but one.
+    struct Seed {
+        Eigen::Vector3d q;
+        model::JointReadings correction;
+    };
+
+    /// The inverse kinematics' correction (compensated minus nominal joints) changes smoothly along
+    /// the path: continued linearly from the two input points before `pose` (per mm of the tip's
+    /// travel), it seeds the next input point a Newton step closer than the previous correction
+    /// alone (that is off by the change over a whole segment). None where the two are not a
+    /// usable base: the tip did not move, the next step is far longer, or the correction jumps
+    /// (near the singularity the errors decide θ4).
+    static std::optional<model::JointReadings> extrapolatedCorrection(const Seed& beforePrevious, const Node& previous,
+                                                                      const IntendedPose& pose)
+    {
+        const double before = (previous.pose.q - beforePrevious.q).norm();
+        const double ahead = (pose.q - previous.pose.q).norm();
+        if (!(before > 1e-6) || ahead > 2 * before)
+            return std::nullopt;
+        const model::JointReadings change = previous.solution.ik.correction - beforePrevious.correction;
+        if (!(change.cwiseAbs().maxCoeff() < 1e-3))
+            return std::nullopt;
+        return model::JointReadings(previous.solution.ik.correction + (ahead / before) * change);
+    }
+
     static AxisBlock passThrough(const ToolPathItem& item)
     {
         AxisBlock block;
@@ -263,12 +294,15 @@ private:
     /// and unwrapped against the previous solution; limits checked (the interpolated motion
     /// between two solutions within the limits stays within them: the limits are a box in the
     /// axis words).
-    std::optional<Solution> solve(const IntendedPose& pose, const std::optional<Solution>& previous, int fromLine, int line)
+    std::optional<Solution> solve(const IntendedPose& pose, const std::optional<Solution>& previous, int fromLine, int line,
+                                  const std::optional<model::JointReadings>& seedCorrection = std::nullopt)
     {
         model::IkOptions ik;
         ik.branch = model::Branch::Positive;
         ik.preferredTheta4 = previous ? previous->ik.joints[model::Theta4] : 0.0;
-        if (previous)
+        if (seedCorrection)
+            ik.seedCorrection = seedCorrection;
+        else if (previous)
             ik.seedCorrection = previous->ik.correction; // the compensation changes slowly along the path
         auto solved = model::compensatedInverseKinematics(m_machine, pose.q, pose.w, ik);
         const std::string where = fromLine != line ? fmt::format("between lines {} and {}", fromLine, line) : fmt::format("line {}", line);
