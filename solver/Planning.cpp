@@ -126,15 +126,23 @@ std::expected<MeasurementPlan, SolverError> paperPlan(const model::MachineGeomet
     return plan;
 }
 
-/// Reachable candidate poses drawn uniformly over the hemisphere and the tilt cone, with their
-/// stage-1 rows.
+/// Reachable candidate poses drawn uniformly over the hemisphere and the tilt cone of each bar's
+/// sphere (planBars: `candidates` per bar), with their stage-1 rows and bar lengths.
 struct CandidatePool {
     std::vector<TargetPose> poses;
     std::vector<model::JointReadings> readings;
+    std::vector<double> bars; // mm, each pose's sphere
     Eigen::MatrixXd rows; // n × 26
 };
 
 const SolverError kCancelled{"cancelled"};
+
+/// The bar of `bars` nearest to |q − c̄| (a pose projected onto one of the spheres).
+double nearestBar(const std::vector<double>& bars, const Eigen::Vector3d& q, const Eigen::Vector3d& centre)
+{
+    const double r = (q - centre).norm();
+    return *std::min_element(bars.begin(), bars.end(), [r](double a, double b) { return std::abs(a - r) < std::abs(b - r); });
+}
 
 std::expected<CandidatePool, SolverError> candidatePool(const model::MachineGeometry& g, const PlanOptions& o,
                                                        const std::vector<TargetPose>& extra = {})
@@ -143,27 +151,36 @@ std::expected<CandidatePool, SolverError> candidatePool(const model::MachineGeom
     std::mt19937_64 rng(o.seed);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     CandidatePool pool;
-    pool.rows.resize(o.candidates + static_cast<Eigen::Index>(extra.size()), model::kStage1Count);
+    const std::vector<double> bars = planBars(o);
+    const int perBar = o.candidates;
+    pool.rows.resize(perBar * static_cast<Eigen::Index>(bars.size()) + static_cast<Eigen::Index>(extra.size()), model::kStage1Count);
     const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
     const auto cancelled = [&o]() { return o.cancel && o.cancel->load(); };
-    for (int attempts = 0; static_cast<int>(pool.poses.size()) < o.candidates && attempts < 20 * o.candidates; ++attempts) {
-        if (attempts % 64 == 0 && cancelled())
-            return std::unexpected(kCancelled);
-        const TargetPose pose = hemispherePose(o, std::acos(u01(rng)), 2 * std::numbers::pi * u01(rng),
-                                               tiltMax * std::sqrt(u01(rng)), 2 * std::numbers::pi * u01(rng));
-        if (const auto r = reachable(g, pose)) {
-            pool.rows.row(static_cast<Eigen::Index>(pool.poses.size())) = jacobianRow(nominal, *r, o.centre);
-            pool.poses.push_back(pose);
-            pool.readings.push_back(*r);
+    const auto keep = [&](const TargetPose& pose, const model::JointReadings& r, double bar) {
+        pool.rows.row(static_cast<Eigen::Index>(pool.poses.size())) = jacobianRow(nominal, r, o.centre);
+        pool.poses.push_back(pose);
+        pool.readings.push_back(r);
+        pool.bars.push_back(bar);
+    };
+    for (const double bar : bars) {
+        PlanOptions sphere = o;
+        sphere.radius = bar;
+        int drawn = 0;
+        for (int attempts = 0; drawn < perBar && attempts < 20 * perBar; ++attempts) {
+            if (attempts % 64 == 0 && cancelled())
+                return std::unexpected(kCancelled);
+            const TargetPose pose = hemispherePose(sphere, std::acos(u01(rng)), 2 * std::numbers::pi * u01(rng),
+                                                   tiltMax * std::sqrt(u01(rng)), 2 * std::numbers::pi * u01(rng));
+            if (const auto r = reachable(g, pose)) {
+                keep(pose, *r, bar);
+                ++drawn;
+            }
         }
     }
-    // Poses near the task (the same sphere, tilt and limits), after the random ones.
+    // Poses near the task (the same spheres, tilt and limits), after the random ones.
     for (const TargetPose& pose : extra)
-        if (const auto r = reachable(g, pose)) {
-            pool.rows.row(static_cast<Eigen::Index>(pool.poses.size())) = jacobianRow(nominal, *r, o.centre);
-            pool.poses.push_back(pose);
-            pool.readings.push_back(*r);
-        }
+        if (const auto r = reachable(g, pose))
+            keep(pose, *r, nearestBar(bars, pose.q, o.centre));
     const auto n = static_cast<Eigen::Index>(pool.poses.size());
     if (n < o.points)
         return std::unexpected(SolverError{fmt::format("only {} reachable candidate poses found for {} points",
@@ -256,6 +273,7 @@ MeasurementPlan planOf(const CandidatePool& pool, const std::vector<int>& chosen
     for (const int c : chosen) {
         plan.poses.push_back(pool.poses[static_cast<std::size_t>(c)]);
         plan.readings.push_back(pool.readings[static_cast<std::size_t>(c)]);
+        plan.barLengths.push_back(pool.bars[static_cast<std::size_t>(c)]);
     }
     return plan;
 }
@@ -535,8 +553,12 @@ std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometr
         weights += region.weight;
         rows += m->map.rows();
         if (o.task.nearCandidates > 0)
-            for (const TargetPose& p : nearTaskPoses(o, spread(m->poses, o.task.nearCandidates)))
-                near.push_back(p);
+            for (const double bar : planBars(o)) { // projected onto each bar's sphere
+                PlanOptions sphere = o;
+                sphere.radius = bar;
+                for (const TargetPose& p : nearTaskPoses(sphere, spread(m->poses, o.task.nearCandidates)))
+                    near.push_back(p);
+            }
         maps.push_back(std::move(*m));
     }
     MatrixXd taskMap(rows, model::kParameterCount);
@@ -720,6 +742,11 @@ std::string PlanOptions::validate() const
         return "the ball-bar centre is not finite";
     if (!(tiltLimitDeg >= 0 && tiltLimitDeg <= 80))
         return fmt::format("tilt limit must be in [0, 80]° (got {:g})", tiltLimitDeg);
+    for (const double bar : bars)
+        if (!(bar > 0 && bar <= 1000))
+            return fmt::format("a bar length must be in (0, 1000] mm (got {:g})", bar);
+    if (kind == PlanKind::Paper && planBars(*this).size() > 1)
+        return "several bars need the optimal or the task plan: the paper plan lies on one sphere";
     if (kind != PlanKind::Paper && candidates < 2 * points)
         return fmt::format("the candidate pool ({}) must hold at least twice the points ({})", candidates, points);
     return {};
@@ -741,11 +768,87 @@ ObservabilityIndices observability(const model::MachineGeometry& g, const std::v
     return indicesOf(stage1Jacobian(g, readings, centre), rankTolerance);
 }
 
+std::vector<double> planBars(const PlanOptions& o)
+{
+    std::vector<double> bars = o.bars.empty() ? std::vector<double>{o.radius} : o.bars;
+    std::sort(bars.begin(), bars.end());
+    bars.erase(std::unique(bars.begin(), bars.end()), bars.end());
+    return bars;
+}
+
+namespace {
+
+std::expected<MeasurementPlan, SolverError> planOnBars(const model::MachineGeometry& g, const PlanOptions& o)
+{
+    auto plan = o.kind == PlanKind::Paper ? paperPlan(g, o) : o.kind == PlanKind::Optimal ? optimalPlan(g, o) : taskPlan(g, o);
+    if (plan && plan->barLengths.empty())
+        plan->barLengths.assign(plan->poses.size(), o.radius);
+    return plan;
+}
+
+/// Several bars: the best plan on one of them against the plan across all of them, by the
+/// predicted p95 of G (the task options' noise and bounds, the default circular test).
+std::expected<MeasurementPlan, SolverError> choosePlanOverBars(const model::MachineGeometry& g, const PlanOptions& o)
+{
+    PredictionOptions prediction;
+    prediction.noise = o.task.noise;
+    prediction.bounds = o.task.bounds;
+    BarChoice choice;
+    choice.offeredMm = planBars(o);
+    std::optional<MeasurementPlan> single;
+    std::optional<SolverError> firstError;
+    for (const double bar : choice.offeredMm) {
+        PlanOptions one = o;
+        one.bars.clear();
+        one.radius = bar;
+        auto plan = planOnBars(g, one);
+        if (!plan) {
+            if (plan.error().message == kCancelled.message)
+                return plan;
+            if (!firstError)
+                firstError = SolverError{fmt::format("on the {:g} mm bar: {}", bar, plan.error().message)};
+            continue; // this bar's sphere does not hold the plan
+        }
+        const auto p = predictAccuracy(g, plan->readings, o.centre, prediction);
+        if (!p)
+            return std::unexpected(SolverError{"bar choice prediction: " + p.error().message});
+        if (!single || p->gP95Um < choice.singleGP95Um) {
+            single = std::move(*plan);
+            choice.singleBarMm = bar;
+            choice.singleGMedianUm = p->gMedianUm;
+            choice.singleGP95Um = p->gP95Um;
+        }
+    }
+    auto multi = planOnBars(g, o);
+    if (!multi && multi.error().message == kCancelled.message)
+        return multi;
+    if (multi) {
+        const auto p = predictAccuracy(g, multi->readings, o.centre, prediction);
+        if (!p)
+            return std::unexpected(SolverError{"bar choice prediction: " + p.error().message});
+        choice.multiGMedianUm = p->gMedianUm;
+        choice.multiGP95Um = p->gP95Um;
+        choice.multiBar = !single || p->gP95Um < choice.singleGP95Um;
+    } else if (!single) {
+        return std::unexpected(firstError ? *firstError : multi.error());
+    }
+    MeasurementPlan kept = choice.multiBar ? std::move(*multi) : std::move(*single);
+    kept.bars = choice;
+    return kept;
+}
+
+} // namespace
+
 std::expected<MeasurementPlan, SolverError> planMeasurements(const model::MachineGeometry& g, const PlanOptions& o)
 {
     if (const std::string why = o.validate(); !why.empty())
         return std::unexpected(SolverError{why});
-    auto plan = o.kind == PlanKind::Paper ? paperPlan(g, o) : o.kind == PlanKind::Optimal ? optimalPlan(g, o) : taskPlan(g, o);
+    PlanOptions one = o;
+    if (const auto bars = planBars(o); bars.size() == 1) {
+        one.radius = bars.front();
+        one.bars.clear();
+    }
+    auto plan = planBars(one).size() > 1 ? choosePlanOverBars(g, one) : planOnBars(g, one);
     if (!plan)
         return plan;
     plan->indices = observability(g, plan->readings, o.centre);

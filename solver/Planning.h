@@ -63,6 +63,12 @@ struct PlanOptions {
     int candidates = 2000;                          ///< pool size for the optimal and task plans
     TaskOptions task;                               ///< the task plan's region and noise
     std::uint64_t seed = 1;                         ///< candidate pool
+    /// The ball-bars the optimal and task plans may use (mm; a QC10 ships 100, 150 and 300):
+    /// empty or one length: `radius` (or that length) alone. With several, the candidate pool
+    /// holds `candidates` poses on each bar's sphere and the plan over all of them is kept only
+    /// when it predicts a smaller p95 of G than the best plan on a single one of the bars
+    /// (MeasurementPlan::bars). The paper plan takes one bar.
+    std::vector<double> bars;
     const std::atomic_bool* cancel = nullptr;       ///< the optimal plan stops when set (error "cancelled")
     std::string validate() const;                   ///< empty when valid
 };
@@ -94,13 +100,29 @@ struct TaskFigures {
     std::vector<TaskRegionFigures> regions; ///< the task's regions (the circle alone by default)
 };
 
+/// How a plan offered several bars chose between them: the predicted G (default circular test,
+/// the task options' noise and error bounds) of the best single-bar plan and of the plan across
+/// the bars; the plan kept is the multi-bar one only when its p95 is smaller.
+struct BarChoice {
+    std::vector<double> offeredMm;     ///< the bars offered, ascending
+    double singleBarMm = 0;            ///< the best single bar
+    double singleGMedianUm = 0, singleGP95Um = 0;
+    double multiGMedianUm = 0, multiGP95Um = 0;
+    bool multiBar = false;             ///< the plan kept is the one across the bars
+};
+
 struct MeasurementPlan {
     std::vector<TargetPose> poses;
     std::vector<model::JointReadings> readings; ///< nominal IK of each pose
+    std::vector<double> barLengths;             ///< each pose's ball-bar length (mm, the sphere it lies on)
+    std::optional<BarChoice> bars;              ///< when several bars were offered
     ObservabilityIndices indices;
     std::vector<std::string> notes; ///< poses adjusted to stay within the limits, and why
     std::optional<TaskFigures> task; ///< the task plan's
 };
+
+/// The distinct bar lengths of `options` (ascending): `bars`, or `radius` alone.
+std::vector<double> planBars(const PlanOptions& options);
 
 /// Every pose is within the strokes and wrist limits; a plan that cannot be filled is an error.
 std::expected<MeasurementPlan, SolverError> planMeasurements(const model::MachineGeometry& geometry,

@@ -30,6 +30,7 @@ hybridcal_add_test(solver/tst_toolpath.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_prediction.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_calibrationcomparison.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_taskplan.cpp LIBS hybridcal_solver hybridcal_storage)
+hybridcal_add_test(solver/tst_barplan.cpp LIBS hybridcal_solver)
 hybridcal_add_test(solver/tst_measurementprogram.cpp LIBS hybridcal_solver hybridcal_storage)
 hybridcal_add_test(solver/tst_assembly.cpp LIBS hybridcal_core)
 add_dependencies(solver_tst_assembly hybridcal) # runs build/bin/hybridcal simulate-recordings and assemble

@@ -1,0 +1,147 @@
+// Plans on several ball-bars (issue 9): a QC10 ships 100, 150 and 300 mm bars; the optimal and
+// task plans draw candidates on each bar's sphere and keep the plan across the bars only where it
+// predicts a better G than the best plan on one bar.
+
+#include "solver/MonteCarlo.h"
+#include "model/Units.h" // after a header with standard includes: Qt 6.4's moc cannot parse <numbers> first
+#include "solver/Planning.h"
+#include "solver/Prediction.h"
+
+#include <QElapsedTimer>
+#include <QTest>
+
+#include <cmath>
+#include <set>
+
+using namespace hc;
+
+namespace {
+
+/// The kept plan follows the rule and its poses lie on the bars they are given, within limits.
+void checkPlan(const model::MachineGeometry& g, const solver::PlanOptions& o, const solver::MeasurementPlan& plan)
+{
+    QVERIFY(plan.bars);
+    const solver::BarChoice& c = *plan.bars;
+    QCOMPARE(c.offeredMm, solver::planBars(o));
+    QCOMPARE(plan.barLengths.size(), plan.poses.size());
+    QCOMPARE(static_cast<int>(plan.poses.size()), o.points);
+    std::set<double> used;
+    const model::Machine nominal{g, {}};
+    for (std::size_t k = 0; k < plan.poses.size(); ++k) {
+        used.insert(plan.barLengths[k]);
+        QVERIFY(std::find(c.offeredMm.begin(), c.offeredMm.end(), plan.barLengths[k]) != c.offeredMm.end());
+        QVERIFY(std::abs((plan.poses[k].q - o.centre).norm() - plan.barLengths[k]) < 1e-9);
+        const model::ToolPose tip = model::forwardKinematics(nominal, plan.readings[k]);
+        QVERIFY(std::abs((tip.q - o.centre).norm() - plan.barLengths[k]) < 1e-6);
+        QVERIFY(model::checkLimits(g, plan.readings[k], model::actuatorReadings(nominal, plan.readings[k])).empty());
+    }
+    // Both figures are the prediction of the plans they name; the kept one is the better.
+    solver::PredictionOptions p;
+    p.noise = o.task.noise;
+    p.bounds = o.task.bounds;
+    const auto kept = solver::predictAccuracy(g, plan.readings, o.centre, p);
+    QVERIFY(kept);
+    if (c.multiBar) {
+        QVERIFY(c.multiGP95Um < c.singleGP95Um);
+        QCOMPARE(kept->gP95Um, c.multiGP95Um);
+    } else {
+        QVERIFY(c.singleGP95Um <= c.multiGP95Um);
+        QCOMPARE(kept->gP95Um, c.singleGP95Um);
+        QCOMPARE(used.size(), std::size_t{1});
+        QCOMPARE(*used.begin(), c.singleBarMm);
+    }
+}
+
+} // namespace
+
+class TestBarPlan final : public QObject {
+    Q_OBJECT
+private slots:
+    void singleBarIsUnchanged()
+    {
+        // One bar (or none) is the plan of before: the same poses on `radius`.
+        const model::MachineGeometry g;
+        solver::PlanOptions o;
+        o.kind = solver::PlanKind::Optimal;
+        o.points = 24;
+        o.candidates = 400;
+        const auto plain = solver::planMeasurements(g, o);
+        QVERIFY(plain);
+        QVERIFY(!plain->bars);
+        QCOMPARE(plain->barLengths, std::vector<double>(24, 150.0));
+        o.bars = {150.0};
+        const auto one = solver::planMeasurements(g, o);
+        QVERIFY(one);
+        QVERIFY(!one->bars);
+        for (std::size_t k = 0; k < one->poses.size(); ++k)
+            QVERIFY(one->poses[k].q == plain->poses[k].q && one->poses[k].w == plain->poses[k].w);
+        o.bars = {300.0};
+        const auto other = solver::planMeasurements(g, o);
+        QVERIFY(other);
+        QCOMPARE(other->barLengths, std::vector<double>(24, 300.0));
+    }
+
+    void validation()
+    {
+        solver::PlanOptions o;
+        o.bars = {100, 150};
+        QVERIFY(!o.validate().empty()); // the paper plan lies on one sphere
+        o.bars = {150, 150};
+        QVERIFY(o.validate().empty());  // one distinct bar
+        o.kind = solver::PlanKind::Optimal;
+        o.bars = {100, -5};
+        QVERIFY(!o.validate().empty());
+        o.bars = {100, 1500};
+        QVERIFY(!o.validate().empty());
+    }
+
+    void optimalAcrossBars_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::addColumn<int>("points");
+        QTest::newRow("optimal 32") << static_cast<int>(solver::PlanKind::Optimal) << 32;
+        QTest::newRow("optimal 60") << static_cast<int>(solver::PlanKind::Optimal) << 60;
+        QTest::newRow("task 32") << static_cast<int>(solver::PlanKind::Task) << 32;
+    }
+
+    void optimalAcrossBars()
+    {
+        QFETCH(int, kind);
+        QFETCH(int, points);
+        const model::MachineGeometry g;
+        solver::PlanOptions o;
+        o.kind = static_cast<solver::PlanKind>(kind);
+        o.points = points;
+        o.candidates = 600;
+        o.bars = {300, 100, 150};
+        QElapsedTimer timer;
+        timer.start();
+        const auto plan = solver::planMeasurements(g, o);
+        QVERIFY2(plan, plan ? "" : plan.error().message.c_str());
+        const solver::BarChoice& c = *plan->bars;
+        std::map<double, int> perBar;
+        for (const double b : plan->barLengths)
+            ++perBar[b];
+        QString split;
+        for (const auto& [b, n] : perBar)
+            split += QStringLiteral(" %1 mm: %2").arg(b).arg(n);
+        qInfo("%lld ms; best single bar %g mm: G p95 %.4g µm; across the bars: %.4g µm; kept %s;%s",
+              static_cast<long long>(timer.elapsed()), c.singleBarMm, c.singleGP95Um, c.multiGP95Um,
+              c.multiBar ? "several" : "one", qPrintable(split));
+        checkPlan(g, o, *plan);
+        m_outcomes.insert(c.multiBar);
+    }
+
+    void bothOutcomesOccur()
+    {
+        // The rows above cover both choices (the D-optimal plans stay on the 300 mm bar, the
+        // task plan gains by the short bars): the choice is made, not fixed.
+        QCOMPARE(m_outcomes.size(), std::size_t{2});
+    }
+
+private:
+    std::set<bool> m_outcomes;
+};
+
+QTEST_GUILESS_MAIN(TestBarPlan)
+#include "tst_barplan.moc"
