@@ -24,6 +24,9 @@ struct Measurement {
     /// standard deviation over the dwell (µm) and its sample count; absent otherwise.
     std::optional<double> lengthStdUm;
     std::optional<std::int64_t> samples;
+    /// Nominal length of the ball-bar this pose was measured with (mm), when a session uses
+    /// several bars; absent: the session's nominal length (MeasurementSession::nominalLength).
+    std::optional<double> barNominalMm;
 
     /// Readings in the model's units (rad / mm).
     JointReadings readings() const { return readingsFromDegrees(encodersDeg); }

@@ -589,10 +589,12 @@ std::optional<Finding> validateRows(const model::MeasurementSession& session, co
         median = true;
     }
     for (const int k : used) {
-        const double length = session.measurements[static_cast<std::size_t>(k - 1)].length;
-        if (std::abs(length - reference) > options.maxLengthDeviationMm)
-            return Finding{.kind = Finding::Kind::LengthOff, .pose = k, .magnitude = length, .limit = options.maxLengthDeviationMm,
-                           .reference = reference, .medianReference = median};
+        // A pose on a bar of its own (a session on several bars) is checked against that bar.
+        const model::Measurement& m = session.measurements[static_cast<std::size_t>(k - 1)];
+        const double bar = m.barNominalMm.value_or(reference);
+        if (std::abs(m.length - bar) > options.maxLengthDeviationMm)
+            return Finding{.kind = Finding::Kind::LengthOff, .pose = k, .magnitude = m.length, .limit = options.maxLengthDeviationMm,
+                           .reference = bar, .medianReference = median && !m.barNominalMm};
     }
     std::map<std::array<double, 5>, int> seen;
     for (const int k : used) {

@@ -179,12 +179,17 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
 
     // Checked poses and their order.
     const int n = static_cast<int>(plan.poses.size());
+    if (!plan.barLengths.empty() && plan.barLengths.size() != plan.poses.size())
+        return std::unexpected(SolverError{"the plan's bar lengths do not match its poses"});
+    const auto barOf = [&](int k) { return plan.barLengths.empty() ? bar : plan.barLengths[static_cast<std::size_t>(k)]; };
     std::vector<model::AxisValues> planAxes;
     for (int k = 0; k < n; ++k) {
         const TargetPose& t = plan.poses[static_cast<std::size_t>(k)];
-        if (std::abs((t.q - centre).norm() - bar) > o.rangeMm)
+        if (!(barOf(k) > 0))
+            return std::unexpected(SolverError{fmt::format("plan pose {}: the bar length must be positive", k + 1)});
+        if (std::abs((t.q - centre).norm() - barOf(k)) > o.rangeMm)
             return std::unexpected(SolverError{fmt::format("plan pose {} is {:.3f} mm from the centre, not on the {:g} mm sphere",
-                                                           k + 1, (t.q - centre).norm(), bar)});
+                                                           k + 1, (t.q - centre).norm(), barOf(k))});
         const auto p = solve(t.q, t.w, std::nullopt);
         if (!p)
             return std::unexpected(SolverError{fmt::format("plan pose {}: {}", k + 1, p.error())});
@@ -194,25 +199,42 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
         planAxes.push_back(p->axes);
     }
     MeasurementProgram program;
-    const std::vector<int> order = shortTravelOrder(planAxes, g);
-    {
-        // The plain nearest-neighbour order from the plan's first pose, for comparison.
-        std::vector<bool> used(static_cast<std::size_t>(n), false);
+    // The poses bar by bar (shortest first), each group in a short-travel order of its own.
+    std::vector<double> bars;
+    for (int k = 0; k < n; ++k)
+        bars.push_back(barOf(k));
+    std::sort(bars.begin(), bars.end());
+    bars.erase(std::unique(bars.begin(), bars.end()), bars.end());
+    std::vector<int> order;
+    for (const double groupBar : bars) {
+        std::vector<int> members;
+        std::vector<model::AxisValues> axes;
+        for (int k = 0; k < n; ++k)
+            if (barOf(k) == groupBar) {
+                members.push_back(k);
+                axes.push_back(planAxes[static_cast<std::size_t>(k)]);
+            }
+        const std::vector<int> local = shortTravelOrder(axes, g);
+        const int m = static_cast<int>(members.size());
+        // The plain nearest-neighbour order from the group's first pose, for comparison.
+        std::vector<bool> used(static_cast<std::size_t>(m), false);
         int at = 0;
         used[0] = true;
-        for (int k = 1; k < n; ++k) {
+        for (int k = 1; k < m; ++k) {
             int next = -1;
-            for (int j = 0; j < n; ++j)
+            for (int j = 0; j < m; ++j)
                 if (!used[static_cast<std::size_t>(j)]
-                    && (next < 0 || axisTravel(g, planAxes[static_cast<std::size_t>(at)], planAxes[static_cast<std::size_t>(j)])
-                                        < axisTravel(g, planAxes[static_cast<std::size_t>(at)], planAxes[static_cast<std::size_t>(next)])))
+                    && (next < 0 || axisTravel(g, axes[static_cast<std::size_t>(at)], axes[static_cast<std::size_t>(j)])
+                                        < axisTravel(g, axes[static_cast<std::size_t>(at)], axes[static_cast<std::size_t>(next)])))
                     next = j;
-            program.nearestNeighbourMetric += axisTravel(g, planAxes[static_cast<std::size_t>(at)], planAxes[static_cast<std::size_t>(next)]);
+            program.nearestNeighbourMetric += axisTravel(g, axes[static_cast<std::size_t>(at)], axes[static_cast<std::size_t>(next)]);
             used[static_cast<std::size_t>(next)] = true;
             at = next;
         }
-        for (std::size_t k = 1; k < order.size(); ++k)
-            program.travelMetric += axisTravel(g, planAxes[static_cast<std::size_t>(order[k - 1])], planAxes[static_cast<std::size_t>(order[k])]);
+        for (std::size_t k = 1; k < local.size(); ++k)
+            program.travelMetric += axisTravel(g, axes[static_cast<std::size_t>(local[k - 1])], axes[static_cast<std::size_t>(local[k])]);
+        for (const int j : local)
+            order.push_back(members[static_cast<std::size_t>(j)]);
     }
 
     const auto addPose = [&](int k, const AxisPoint& at, const TargetPose& t, int planIndex) {
@@ -221,6 +243,7 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
         pose.pose = t;
         pose.readings = at.readings;
         pose.axes = at.axes;
+        pose.barMm = barOf(planIndex);
         program.poses.push_back(pose);
         AxisBlock dwell;
         dwell.kind = AxisBlock::Kind::Dwell;
@@ -248,7 +271,7 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
         AxisBlock stop;
         stop.kind = AxisBlock::Kind::Code;
         stop.text = "M00";
-        stop.comment = "attach the ball-bar";
+        stop.comment = bars.size() > 1 ? fmt::format("attach the {:g} mm bar", barOf(order.front())) : std::string("attach the ball-bar");
         program.blocks.push_back(stop);
         ++program.motionBlocks;
     }
@@ -262,7 +285,7 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
         bool limits = false;
     };
     const auto transit = [&](const TargetPose& a, const TargetPose& b, const AxisPoint& start, const std::string& label,
-                             AxisPoint& end) -> std::expected<void, TransitFailure> {
+                             AxisPoint& end, double bar) -> std::expected<void, TransitFailure> {
         const GreatCircle tip(a.q - centre, b.q - centre, up);
         const GreatCircle axis(a.w, b.w, up);
         const auto intended = [&](double s) { return std::pair{Eigen::Vector3d(centre + bar * tip.at(s)), axis.at(s)}; };
@@ -329,13 +352,40 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
 
     // Where a direct transit would leave the limits, the tool goes over the top of the sphere
     // (tip straight above the centre, tool vertical: the middle of the workspace).
-    TargetPose top;
-    top.q = centre + bar * up;
-    top.w = up;
     for (int k = 1; k < n; ++k) {
         const TargetPose& a = plan.poses[static_cast<std::size_t>(order[static_cast<std::size_t>(k - 1)])];
         const int toIndex = order[static_cast<std::size_t>(k)];
         const TargetPose& b = plan.poses[static_cast<std::size_t>(toIndex)];
+        const double fromBar = barOf(order[static_cast<std::size_t>(k - 1)]), toBar = barOf(toIndex);
+        if (fromBar != toBar) {
+            // A bar change: off with the bar, a rapid to the next pose (nothing attached), the new bar on.
+            AxisBlock remove;
+            remove.kind = AxisBlock::Kind::Code;
+            remove.text = "M00";
+            remove.comment = fmt::format("remove the {:g} mm bar", fromBar);
+            program.blocks.push_back(remove);
+            const auto next = solve(b.q, b.w, current->axes[3]);
+            if (!next)
+                return std::unexpected(SolverError{fmt::format("pose {}: {}", k + 1, next.error())});
+            AxisBlock rapid;
+            rapid.kind = AxisBlock::Kind::Rapid;
+            rapid.axes = next->axes;
+            rapid.comment = fmt::format("pose {}, before the {:g} mm bar is attached", k + 1, toBar);
+            program.blocks.push_back(rapid);
+            ++program.motionBlocks;
+            AxisBlock change;
+            change.kind = AxisBlock::Kind::Code;
+            change.text = "M00";
+            change.comment = fmt::format("change to the {:g} mm bar", toBar);
+            program.blocks.push_back(change);
+            current = *next;
+            addPose(k + 1, *current, b, toIndex);
+            continue;
+        }
+        const double bar = toBar;
+        TargetPose top;
+        top.q = centre + bar * up;
+        top.w = up;
         const std::string label = fmt::format("on the transit from pose {} to pose {}", k, k + 1);
         // Undo a failed attempt completely before another route (the transit only appends
         // blocks and adds to the totals).
@@ -355,12 +405,12 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
             program.insertedBlocks = mark.insertedBlocks;
         };
         AxisPoint end;
-        auto direct = transit(a, b, *current, label, end);
+        auto direct = transit(a, b, *current, label, end, bar);
         if (!direct && direct.error().limits) {
             undo();
             AxisPoint middle;
-            auto first = transit(a, top, *current, label + " over the top", middle);
-            auto second = first ? transit(top, b, middle, label + " over the top", end) : first;
+            auto first = transit(a, top, *current, label + " over the top", middle, bar);
+            auto second = first ? transit(top, b, middle, label + " over the top", end, bar) : first;
             if (!second) {
                 undo();
                 return std::unexpected(SolverError{direct.error().message + "; over the top of the sphere: " + second.error().message});

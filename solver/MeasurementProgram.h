@@ -32,6 +32,7 @@ struct ProgramPose {
     TargetPose pose;                 ///< tool tip (mm) and approach
     model::JointReadings readings;   ///< nominal readings (rad/mm), θ4 as commanded (unwrapped)
     model::AxisValues axes;          ///< the commanded axis values
+    double barMm = 0;                ///< the ball-bar the pose is measured with
 };
 
 struct MeasurementProgram {
@@ -68,7 +69,10 @@ std::vector<int> shortTravelOrder(const std::vector<model::AxisValues>& axes, co
 /// within them all along its interpolation: every block is checked. A transit that would leave
 /// the strokes or the wrist limit goes over the top of the sphere (tip above the centre, tool
 /// vertical) instead; one that still cannot, or cannot be kept in range, is an error naming the
-/// poses.
+/// poses. A plan on several bars (MeasurementPlan::barLengths) runs bar by bar, shortest bar
+/// first, each group in its own short-travel order and every transit kept within range of its
+/// own bar; between two groups `M00 (remove the L mm bar)`, a rapid to the next group's first
+/// pose and `M00 (change to the L' mm bar)`. `barLengthMm` is the bar of a plan without lengths.
 std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const model::MachineGeometry& geometry,
                                                                        const MeasurementPlan& plan,
                                                                        const Eigen::Vector3d& centre, double barLengthMm,

@@ -141,7 +141,7 @@ std::expected<CsvContent, FileError> parseCsv(QByteArray bytes, const QString& f
                 const auto it = std::find(columns.begin(), columns.end(), cells[i]);
                 if (it == columns.end())
                     return std::unexpected(FileError{fileName, lineNo, starts[i],
-                                                     u"unknown column '%1' (expected %2)"_s.arg(displayText(cells[i]), expected)});
+                                                     u"unknown column '%1' (expected %2)"_s.arg(displayText(cells[i], 40), expected)});
                 const auto k = static_cast<std::size_t>(it - columns.begin());
                 if (found[k])
                     return std::unexpected(FileError{fileName, lineNo, starts[i], u"column '%1' appears twice"_s.arg(displayText(cells[i]))});

@@ -236,6 +236,13 @@ std::expected<void, StorageError> migrateTo9(Database& db)
     });
 }
 
+std::expected<void, StorageError> migrateTo10(Database& db)
+{
+    // Sessions on several ball-bars (issue 9): the nominal length of the bar each pose was
+    // measured with. NULL for every older session: all its poses on the session's bar_length_mm.
+    return runAll(db, {u"ALTER TABLE measurements ADD COLUMN bar_nominal_mm DOUBLE PRECISION"_s});
+}
+
 } // namespace
 
 std::expected<void, StorageError> applyMigration(Database& db, int version)
@@ -250,6 +257,7 @@ std::expected<void, StorageError> applyMigration(Database& db, int version)
     case 7: return migrateTo7(db);
     case 8: return migrateTo8(db);
     case 9: return migrateTo9(db);
+    case 10: return migrateTo10(db);
     default:
         return std::unexpected(StorageError{StorageError::Code::Sql, u"no migration to schema version %1"_s.arg(version)});
     }

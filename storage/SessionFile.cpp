@@ -25,7 +25,7 @@ const std::vector<std::string_view>& sessionColumns()
 
 const std::vector<std::string_view>& sessionOptionalColumns()
 {
-    static const std::vector<std::string_view> columns{"length_std_um", "samples"};
+    static const std::vector<std::string_view> columns{"length_std_um", "samples", "bar_nominal_mm"};
     return columns;
 }
 
@@ -40,7 +40,7 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
         return std::unexpected(csv.error());
     if (const auto repeated = csv->repeatedKey({"centre_mm", "ballbar_nominal_mm", "clock_offset_s"}))
         return std::unexpected(*repeated);
-    const bool withStd = csv->present[9], withSamples = csv->present[10];
+    const bool withStd = csv->present[9], withSamples = csv->present[10], withBar = csv->present[11];
     if (withStd != withSamples) {
         return std::unexpected(FileError{fileName, csv->headerLine, 0,
                                          u"column '%1' is given without '%2': the two go together"_s
@@ -110,6 +110,14 @@ std::expected<model::MeasurementSession, FileError> parseSession(const QByteArra
             meas.lengthStdUm = *sd;
             meas.samples = static_cast<std::int64_t>(*count);
         }
+        if (withBar) {
+            const auto bar = csv->number(row, 11, names[11]);
+            if (!bar)
+                return std::unexpected(bar.error());
+            if (*bar <= 0)
+                return std::unexpected(csv->errorAt(row, 11, u"column 'bar_nominal_mm': the ball-bar's nominal length must be positive"_s));
+            meas.barNominalMm = *bar;
+        }
         session.measurements.push_back(meas);
     }
     return session;
@@ -135,9 +143,14 @@ QByteArray formatSession(const model::MeasurementSession& s)
     const bool withStd = !s.measurements.empty() && std::all_of(s.measurements.begin(), s.measurements.end(), [](const model::Measurement& m) {
         return m.lengthStdUm.has_value() && m.samples.has_value();
     });
+    const bool withBar = !s.measurements.empty() && std::all_of(s.measurements.begin(), s.measurements.end(), [](const model::Measurement& m) {
+        return m.barNominalMm.has_value();
+    });
     std::vector<std::string_view> columns = sessionColumns();
     if (withStd)
-        columns.insert(columns.end(), sessionOptionalColumns().begin(), sessionOptionalColumns().end());
+        columns.insert(columns.end(), sessionOptionalColumns().begin(), sessionOptionalColumns().begin() + 2);
+    if (withBar)
+        columns.push_back(sessionOptionalColumns()[2]);
     bool first = true;
     for (const std::string_view c : columns) {
         if (!first)
@@ -154,6 +167,8 @@ QByteArray formatSession(const model::MeasurementSession& s)
         out += formatNumber(m.length);
         if (withStd)
             out += ',' + formatNumber(*m.lengthStdUm) + ',' + QByteArray::number(static_cast<qlonglong>(*m.samples));
+        if (withBar)
+            out += ',' + formatNumber(*m.barNominalMm);
         out += '\n';
     }
     return out;

@@ -22,7 +22,9 @@ inline constexpr CsvLimits kSessionFileLimits{32 * 1024 * 1024, 100'000};
 const std::vector<std::string_view>& sessionColumns();
 /// The optional columns after `length_mm` of a session assembled from recordings (machine-io
 /// §3): `length_std_um,samples`, the ball-bar's standard deviation over the dwell and its sample
-/// count. Both or neither.
+/// count. Both or neither. Then, for a session on several bars (issue 9), `bar_nominal_mm`: the
+/// nominal length of the bar each pose was measured with (absent: every pose on the session's
+/// `ballbar_nominal_mm`).
 const std::vector<std::string_view>& sessionOptionalColumns();
 
 /// Parse a session CSV. Every malformed cell, row or metadata value is refused with its file,

@@ -83,8 +83,8 @@ std::expected<qint64, StorageError> SessionRepository::add(const SessionRecord& 
             return id;
         auto row = m_db.prepare(
             u"INSERT INTO measurements (session_id, idx, theta1_deg, theta2_deg, t3_mm, theta4_deg, theta5_deg, "
-            "d1_mm, d2_mm, d3_mm, length_mm, excluded, excluded_reason, length_std_um, samples) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s);
+            "d1_mm, d2_mm, d3_mm, length_mm, excluded, excluded_reason, length_std_um, samples, bar_nominal_mm) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s);
         if (!row)
             return std::unexpected(row.error());
         for (qsizetype i = 0; i < s.rows.size(); ++i) {
@@ -95,7 +95,8 @@ std::expected<qint64, StorageError> SessionRepository::add(const SessionRecord& 
                                              r.measurement.length, r.excluded ? 1 : 0, sql::text(r.excludedReason),
                                              sql::optionalNumber(r.measurement.lengthStdUm),
                                              r.measurement.samples ? QVariant(static_cast<qlonglong>(*r.measurement.samples))
-                                                                   : QVariant(QMetaType::fromType<qlonglong>())});
+                                                                   : QVariant(QMetaType::fromType<qlonglong>()),
+                                             sql::optionalNumber(r.measurement.barNominalMm)});
                 !done)
                 return std::unexpected(done.error());
         }
@@ -192,7 +193,7 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
     q->finish();
 
     auto rows = m_db.run(u"SELECT theta1_deg, theta2_deg, t3_mm, theta4_deg, theta5_deg, d1_mm, d2_mm, d3_mm, length_mm, "
-                         "excluded, excluded_reason, length_std_um, samples FROM measurements WHERE session_id = ? ORDER BY idx"_s,
+                         "excluded, excluded_reason, length_std_um, samples, bar_nominal_mm FROM measurements WHERE session_id = ? ORDER BY idx"_s,
                          {id});
     if (!rows)
         return std::unexpected(rows.error());
@@ -208,6 +209,7 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
         r.measurement.lengthStdUm = sql::optionalNumber(rows->value(11));
         if (!rows->value(12).isNull())
             r.measurement.samples = rows->value(12).toLongLong();
+        r.measurement.barNominalMm = sql::optionalNumber(rows->value(13));
         s.rows.append(std::move(r));
     }
     rows->finish();

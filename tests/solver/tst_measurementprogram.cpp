@@ -26,6 +26,8 @@ struct Check {
     double worstTheta4StepDeg = 0;
     double worstFeedRatio = 0;      ///< tip chord / block time over the programmed feed
     std::vector<Eigen::Vector3d> capturedTips, capturedAxes;
+    std::vector<double> capturedBars; ///< the bar attached at each capture
+    int barChanges = 0;
     QString problem;
 };
 
@@ -39,6 +41,14 @@ Check followProgram(const QString& file, const Eigen::Vector3d& centre, double b
     const model::Machine nominal{g, {}};
     std::optional<model::AxisValues> at;
     bool attached = false, dwelt = false;
+    // A program on several bars names them in its operator stops: "attach the L mm bar",
+    // "remove the L mm bar", "change to the L mm bar"; the range is checked against the bar on.
+    const auto barIn = [](const std::string& comment) {
+        const auto mm = comment.find(" mm bar");
+        const auto from = comment.rfind(' ', mm == std::string::npos ? 0 : mm - 1);
+        return mm == std::string::npos || from == std::string::npos ? std::nullopt
+                                                                     : std::optional(std::stod(comment.substr(from + 1, mm - from - 1)));
+    };
     const auto fail = [&](const QString& why) {
         if (c.problem.isEmpty())
             c.problem = why;
@@ -99,8 +109,23 @@ Check followProgram(const QString& file, const Eigen::Vector3d& centre, double b
             break;
         case AxisBlock::Kind::Code:
             if (b.text == "M00") {
+                const auto named = barIn(b.comment);
+                if (b.comment.rfind("remove the ", 0) == 0 && named && attached) {
+                    if (std::abs(*named - bar) > 1e-9)
+                        fail(QStringLiteral("line %1: removes a bar that is not on").arg(b.line));
+                    attached = false;
+                    break;
+                }
+                if (b.comment.rfind("change to the ", 0) == 0 && named && !attached && c.poses > 0) {
+                    bar = *named;
+                    attached = true;
+                    ++c.barChanges;
+                    break;
+                }
                 if (attached || c.poses > 0)
                     fail(QStringLiteral("line %1: a second operator stop").arg(b.line));
+                if (named)
+                    bar = *named;
                 attached = true;
             } else if (b.text == capture) {
                 if (!dwelt || !attached || !at)
@@ -112,6 +137,7 @@ Check followProgram(const QString& file, const Eigen::Vector3d& centre, double b
                 if (tool)
                     c.capturedTips.push_back(tool->q);
                 c.capturedAxes.push_back(tool ? tool->w : Eigen::Vector3d::Zero());
+                c.capturedBars.push_back(bar);
                 dwelt = false;
             } else {
                 fail(QStringLiteral("line %1: unexpected code %2").arg(b.line).arg(QString::fromStdString(b.text)));
@@ -210,6 +236,65 @@ private slots:
             seen.insert(match);
         }
         QCOMPARE(static_cast<int>(seen.size()), points);
+    }
+
+    void severalBarsRunBarByBar()
+    {
+        // Two plans on the 100 and 300 mm bars, interleaved into one: the program runs the 100 mm
+        // poses, then the operator changes the bar, then the 300 mm poses; the independent check
+        // follows each transit against the bar on, and every capture is its plan pose on its bar.
+        const model::MachineGeometry g;
+        const Eigen::Vector3d centre(0, 0, 1500);
+        solver::MeasurementPlan plan;
+        std::vector<solver::MeasurementPlan> parts;
+        for (const double bar : {300.0, 100.0}) {
+            solver::PlanOptions p;
+            p.kind = solver::PlanKind::Optimal;
+            p.points = 20;
+            p.candidates = 200;
+            p.radius = bar;
+            p.centre = centre;
+            auto part = solver::planMeasurements(g, p);
+            QVERIFY2(part, part ? "" : part.error().message.c_str());
+            parts.push_back(std::move(*part));
+        }
+        for (std::size_t k = 0; k < 20; ++k)
+            for (const solver::MeasurementPlan& part : parts) {
+                plan.poses.push_back(part.poses[k]);
+                plan.readings.push_back(part.readings[k]);
+                plan.barLengths.push_back(part.barLengths[k]);
+            }
+        solver::ProgramOptions o;
+        o.rangeMm = 0.3;
+        const auto program = solver::buildMeasurementProgram(g, plan, centre, 150.0, o);
+        QVERIFY2(program, program ? "" : program.error().message.c_str());
+        QCOMPARE(program->poses.size(), std::size_t{40});
+        QVERIFY(program->maxRangeDeviationMm <= o.rangeMm);
+        const QString file = m_dir.filePath(QStringLiteral("bars.nc"));
+        storage::AxisProgramWriter writer(file);
+        QVERIFY(writer.open({"measurement", {{"centre_mm", "x"}}}));
+        for (const AxisBlock& b : program->blocks)
+            QVERIFY(writer.write(b));
+        QVERIFY(writer.commit());
+        const Check c = followProgram(file, centre, 0.0, o.dwellSeconds, o.captureCode, o.feedMmPerMin, 60);
+        QVERIFY2(c.problem.isEmpty(), qPrintable(c.problem));
+        QCOMPARE(c.poses, 40);
+        QCOMPARE(c.barChanges, 1);
+        QVERIFY2(c.worstRangeMm <= o.rangeMm, qPrintable(QString::number(c.worstRangeMm)));
+        for (int k = 0; k < 40; ++k) {
+            QCOMPARE(c.capturedBars[static_cast<std::size_t>(k)], k < 20 ? 100.0 : 300.0);
+            const solver::ProgramPose& pose = program->poses[static_cast<std::size_t>(k)];
+            QCOMPARE(pose.barMm, c.capturedBars[static_cast<std::size_t>(k)]);
+            QCOMPARE(plan.barLengths[static_cast<std::size_t>(pose.planIndex)], pose.barMm);
+            QVERIFY((plan.poses[static_cast<std::size_t>(pose.planIndex)].q - c.capturedTips[static_cast<std::size_t>(k)]).norm() < 1e-5);
+            QVERIFY(std::abs((c.capturedTips[static_cast<std::size_t>(k)] - centre).norm() - pose.barMm) < 1e-5);
+        }
+        // A pose off its own bar's sphere is refused.
+        solver::MeasurementPlan wrong = plan;
+        wrong.barLengths[3] = 150.0;
+        const auto refused = solver::buildMeasurementProgram(g, wrong, centre, 150.0, o);
+        QVERIFY(!refused);
+        QVERIFY2(refused.error().message.find("plan pose 4") != std::string::npos, refused.error().message.c_str());
     }
 
     void tighterRangeInsertsMoreBlocks()

@@ -200,6 +200,8 @@ private slots:
     void tolerancesFromVersion7_data() { test::addBackendRows(); }
     void tolerancesFromVersion7();
     void v7CalibrationsGetTheirState_data() { test::addBackendRows(); }
+    void barsFromVersion9_data() { test::addBackendRows(); }
+    void barsFromVersion9();
     void v7CalibrationsGetTheirState();
 };
 
@@ -304,6 +306,13 @@ void TestMigrations::upgradesShippedV1Fixture()
             QCOMPARE(state->value(1).toString(), u""_s);
             QVERIFY(state->value(2).isNull());
             state->finish();
+        }
+        if (target >= 10) {
+            // Version 10 added each pose's bar: NULL for the old rows (all on the session's bar).
+            auto bars = db->run(u"SELECT count(*) FROM measurements WHERE bar_nominal_mm IS NOT NULL"_s);
+            QVERIFY(bars && bars->next());
+            QCOMPARE(bars->value(0).toInt(), 0);
+            bars->finish();
         }
         if (target >= 3) {
             auto moved = db->run(u"SELECT count(*) FROM session_notes"_s);
@@ -516,6 +525,48 @@ void TestMigrations::tolerancesFromVersion7()
     QCOMPARE(back->ballbar.model, u"QC20-W"_s);
     const auto prototype = ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName));
     QVERIFY(prototype && prototype->tolerances.empty()); // the other profile keeps no limit
+}
+
+void TestMigrations::barsFromVersion9()
+{
+    // A version-9 database upgrades to version 10: its sessions' poses have no bar of their own
+    // (they are on the session's bar), and a session on several bars keeps each pose's.
+    HC_SCRATCH_DATABASE(scratch);
+    QVERIFY(!Database::expectedTables(9).value(u"measurements"_s).contains(u"bar_nominal_mm"_s));
+    QVERIFY(Database::expectedTables(10).value(u"measurements"_s).contains(u"bar_nominal_mm"_s));
+    {
+        Database::Options v1;
+        v1.targetVersion = 1;
+        auto db = Database::open(scratch.location(), v1);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QVERIFY(insertV1Data(*db));
+        QVERIFY(db->migrate(9));
+        QCOMPARE(*db->schemaVersion(), 9);
+        QVERIFY(!db->run(u"SELECT bar_nominal_mm FROM measurements"_s).has_value());
+    }
+    HC_OPEN(db, scratch.location());
+    QCOMPARE(*db.schemaVersion(), Database::kSchemaVersion);
+    SessionRepository sessions(db);
+    const auto list = sessions.list();
+    QVERIFY(list && !list->isEmpty());
+    auto old = sessions.get(list->front().id);
+    QVERIFY2(old, old ? "" : qPrintable(old.error().message));
+    QVERIFY(!old->rows.isEmpty());
+    for (const MeasurementRow& r : old->rows)
+        QVERIFY(!r.measurement.barNominalMm);
+    // A new session on two bars, and the old one copied with its poses on the session's bar.
+    SessionRecord mixed = *old;
+    mixed.id = 0;
+    for (qsizetype i = 0; i < mixed.rows.size(); ++i)
+        mixed.rows[i].measurement.barNominalMm = i % 2 ? 300.0 : 100.0;
+    const auto id = sessions.add(mixed);
+    QVERIFY2(id, id ? "" : qPrintable(id.error().message));
+    const auto back = sessions.get(*id);
+    QVERIFY2(back, back ? "" : qPrintable(back.error().message));
+    QCOMPARE(back->rows.size(), mixed.rows.size());
+    for (qsizetype i = 0; i < back->rows.size(); ++i)
+        QCOMPARE(back->rows[i].measurement.barNominalMm, std::optional(i % 2 ? 300.0 : 100.0));
+    QCOMPARE(sessions.get(old->id)->rows.front().measurement.barNominalMm, std::nullopt);
 }
 
 QTEST_GUILESS_MAIN(TestMigrations)
