@@ -5,7 +5,9 @@
 #include "solver/MonteCarlo.h"
 #include "model/Units.h" // after a header with standard includes: Qt 6.4's moc cannot parse <numbers> first
 #include "solver/Planning.h"
+#include "solver/Identification.h"
 #include "solver/Prediction.h"
+#include "solver/Prototype.h"
 
 #include <QElapsedTimer>
 #include <QTest>
@@ -130,6 +132,46 @@ private slots:
               c.multiBar ? "several" : "one", qPrintable(split));
         checkPlan(g, o, *plan);
         m_outcomes.insert(c.multiBar);
+    }
+
+    void mixedSessionIsCheckedPerBarAndCalibrates()
+    {
+        // A session on the 100 and 300 mm bars: the length check takes each pose's own bar (the
+        // session's nominal alone refuses the 300 mm poses), and it calibrates on the absolute
+        // lengths as any session.
+        const model::MachineGeometry g;
+        const model::Machine truth{g, solver::paperErrors(1)};
+        const Eigen::Vector3d centre(0, 0, 1500);
+        std::vector<solver::TargetPose> poses;
+        std::vector<double> bars;
+        for (const double bar : {100.0, 300.0}) {
+            solver::PlanOptions p;
+            p.kind = solver::PlanKind::Optimal;
+            p.points = 24;
+            p.candidates = 300;
+            p.radius = bar;
+            const auto plan = solver::planMeasurements(g, p);
+            QVERIFY(plan);
+            poses.insert(poses.end(), plan->poses.begin(), plan->poses.end());
+            bars.insert(bars.end(), plan->barLengths.begin(), plan->barLengths.end());
+        }
+        auto session = solver::simulateSession(truth, centre, poses, {});
+        QVERIFY(session);
+        session->nominalLength = 100;
+        const auto refused = solver::checkSession(*session, {});
+        QVERIFY(refused);
+        QCOMPARE(refused->kind, solver::Finding::Kind::LengthOff);
+        QCOMPARE(refused->pose, 25); // the first 300 mm pose
+        for (std::size_t k = 0; k < bars.size(); ++k)
+            session->measurements[k].barNominalMm = bars[k];
+        QVERIFY(!solver::checkSession(*session, {}));
+        session->measurements[30].length += 6.0; // 6 mm off its own bar
+        const auto off = solver::checkSession(*session, {});
+        QVERIFY(off && off->kind == solver::Finding::Kind::LengthOff && off->pose == 31);
+        QCOMPARE(off->reference, 300.0);
+        session->measurements[30].length -= 6.0;
+        const solver::CalibrationSummary summary = solver::calibrate(g, *session);
+        QVERIFY2(summary.ok(), summary.message.c_str());
     }
 
     void bothOutcomesOccur()
