@@ -6,6 +6,7 @@
 #include "storage/Importers.h"
 #include "storage/ProfileRepository.h"
 #include "storage/Schema.h"
+#include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
 #include "tests/storage/StorageTestSupport.h"
 
@@ -71,6 +72,9 @@ private slots:
     void unknownProfileMessage();
     void failureMidWriteChangesNothing_data() { test::addBackendRows(); }
     void failureMidWriteChangesNothing();
+    void sessionsOnSeveralBars();
+    void sessionOnSeveralBarsRoundTrips_data() { test::addBackendRows(); }
+    void sessionOnSeveralBarsRoundTrips();
 };
 
 void TestImporters::refused_data()
@@ -349,6 +353,65 @@ void TestImporters::failureMidWriteChangesNothing()
     QVERIFY2(again, again ? "" : qPrintable(again.error().message));
     QCOMPARE(again->measurements, 20);
     QCOMPARE(counts(db)[2], before[2] + 20);
+}
+
+void TestImporters::sessionsOnSeveralBars()
+{
+    // The per-pose bar column (issue 9): optional, strict, written back; without it every
+    // pose is on the session's ballbar_nominal_mm.
+    const QByteArray head = "# centre_mm: 0,0,1500\n# ballbar_nominal_mm: 150\n";
+    const QByteArray header = "theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm";
+    auto parse = [&](const QByteArray& text) { return parseSession(text, u"s.csv"_s); };
+    const auto old = parse(head + header + "\n1,2,1000,4,5,1000,1001,1002,150.001\n");
+    QVERIFY(old);
+    QVERIFY(!old->measurements[0].barNominalMm);
+    QVERIFY(!formatSession(*old).contains(",bar_nominal_mm")); // the column, not ballbar_nominal_mm
+    const auto mixed = parse(head + "bar_nominal_mm," + header + ",length_std_um,samples\n300,1,2,1000,4,5,1000,1001,1002,300.001,0.1,9\n"
+                             "100,1,2,1000,4,6,1000,1001,1002,100.002,0.2,8\n");
+    QVERIFY2(mixed, mixed ? "" : qPrintable(mixed.error().toString()));
+    QCOMPARE(mixed->measurements[0].barNominalMm, std::optional(300.0));
+    QCOMPARE(mixed->measurements[1].barNominalMm, std::optional(100.0));
+    const QByteArray written = formatSession(*mixed);
+    QVERIFY(written.contains(header + ",length_std_um,samples,bar_nominal_mm\n"));
+    const auto again = parse(written);
+    QVERIFY(again);
+    QCOMPARE(again->measurements[1].barNominalMm, std::optional(100.0));
+    QCOMPARE(formatSession(*again), written);
+    const auto zero = parse(head + header + ",bar_nominal_mm\n1,2,1000,4,5,1000,1001,1002,150.001,0\n");
+    QVERIFY(!zero);
+    QCOMPARE(zero.error().toString(), u"s.csv:4:37: column 'bar_nominal_mm': the ball-bar's nominal length must be positive"_s);
+    const auto text = parse(head + header + ",bar_nominal_mm\n1,2,1000,4,5,1000,1001,1002,150.001,long\n");
+    QVERIFY(!text);
+    QVERIFY(text.error().toString().startsWith(u"s.csv:4:37: "_s));
+}
+
+void TestImporters::sessionOnSeveralBarsRoundTrips()
+{
+    // Stored with each pose's bar (schema 10) and exported with it, numerically identical.
+    HC_SCRATCH_DATABASE(scratch);
+    HC_OPEN(db, scratch.location());
+    const qint64 profileId = ProfileRepository(db).findByName(QString::fromUtf16(kPaperPrototypeName))->id;
+    const QString path = scratch.filePath(u"bars.csv"_s), out = scratch.filePath(u"bars-out.csv"_s);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("# centre_mm: 0,0,1500\n# ballbar_nominal_mm: 100\n"
+            "theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm,length_mm,bar_nominal_mm\n"
+            "1,2,1000,4,5,1000,1001,1002,300.001,300\n1,2,1000,4,6,1000,1001,1002,100.002,100\n");
+    f.close();
+    const auto imported = importSessionFile(db, path, profileId);
+    QVERIFY2(imported, imported ? "" : qPrintable(imported.error().message));
+    const auto stored = SessionRepository(db).get(imported->sessionId);
+    QVERIFY(stored);
+    QCOMPARE(stored->rows[0].measurement.barNominalMm, std::optional(300.0));
+    QCOMPARE(stored->rows[1].measurement.barNominalMm, std::optional(100.0));
+    QVERIFY(exportSessionFile(db, imported->sessionId, out));
+    const auto back = readSessionFile(out);
+    QVERIFY2(back, back ? "" : qPrintable(back.error().toString()));
+    QCOMPARE(back->measurements.size(), std::size_t{2});
+    QCOMPARE(back->measurements[0].barNominalMm, std::optional(300.0));
+    QCOMPARE(back->measurements[1].barNominalMm, std::optional(100.0));
+    QCOMPARE(back->measurements[0].length, 300.001);
+    QCOMPARE(back->nominalLength, 100.0);
 }
 
 QTEST_GUILESS_MAIN(TestImporters)
