@@ -240,6 +240,22 @@ std::expected<Eigen::VectorXd, CommandError> Arguments::numbers(const QString& n
     return v;
 }
 
+std::expected<std::vector<double>, CommandError> Arguments::numberList(const QString& name) const
+{
+    const auto text = required(name);
+    if (!text)
+        return std::unexpected(text.error());
+    std::vector<double> v;
+    const QStringList parts = text->split(u',');
+    for (qsizetype i = 0; i < parts.size(); ++i) {
+        const auto n = parseDouble(parts[i]);
+        if (!n)
+            return std::unexpected(CommandError{u"--%1 value %2 ('%3') is not a finite number"_s.arg(name).arg(i + 1).arg(parts[i])});
+        v.push_back(*n);
+    }
+    return v;
+}
+
 NumberRange Arguments::declaredRange(const QString& name, bool integer) const
 {
     const OptionSpec& o = declared(name);

@@ -98,6 +98,8 @@ public:
     std::expected<QString, CommandError> required(const QString& name) const;
     /// A comma-separated list of exactly `count` finite numbers.
     std::expected<Eigen::VectorXd, CommandError> numbers(const QString& name, int count) const;
+    /// A comma-separated list of one or more finite numbers.
+    std::expected<std::vector<double>, CommandError> numberList(const QString& name) const;
     /// A finite number within the table's range.
     std::expected<double, CommandError> number(const QString& name) const;
     /// An integer within the table's range.

@@ -152,6 +152,9 @@ QList<OptionSpec> planOptionTable()
             realOption(u"radius"_s, u"mm"_s, u"ball-bar length"_s, o.radius, 1e-3, 1000),
             valueOption(u"centre"_s, u"x,y,z"_s, u"ball-bar centre (mm)"_s, numbersText(o.centre)),
             realOption(u"tilt-deg"_s, u"deg"_s, u"largest tool tilt of the poses"_s, o.tiltLimitDeg, 0, 80),
+            valueOption(u"bars"_s, u"mm,mm,..."_s,
+                        u"--plan optimal|task: the ball-bars the plan may use (e.g. 100,150,300; program: 'profile' for the profile's); "
+                        u"poses on several bars are kept only where they predict a smaller p95 of G than the best single bar (default: --radius alone)"_s),
             // The task plan's regions (issue 14): the default circular test, a box, a tool path, weighted.
             realOption(u"task-circle-weight"_s, u"w"_s, u"--plan task: weight of the default circular test (0: not part of the task)"_s, 1, 0, 1000),
             valueOption(u"task-box"_s, u"x0,y0,z0,x1,y1,z1"_s,
@@ -237,7 +240,7 @@ QString regionName(solver::TaskRegion::Kind kind)
 
 } // namespace
 
-std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args)
+std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args, bool barsFromProfile)
 {
     solver::PlanOptions o;
     const QString kind = args.value(u"plan"_s);
@@ -252,6 +255,19 @@ std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& ar
     o.radius = *radius;
     o.tiltLimitDeg = *tilt;
     o.centre = *centre;
+    if (args.has(u"bars"_s) && !(barsFromProfile && args.value(u"bars"_s) == u"profile")) {
+        if (args.value(u"bars"_s) == u"profile")
+            return std::unexpected(CommandError{u"--bars profile takes the bars of --profile NAME, which this command does not read: list them (--bars 100,150,300)"_s});
+        auto bars = args.numberList(u"bars"_s);
+        if (!bars)
+            return std::unexpected(bars.error());
+        o.bars = std::move(*bars);
+    }
+    for (const double b : o.bars)
+        if (!(b > 0 && b <= 1000))
+            return std::unexpected(CommandError{u"--bars: a bar length must be in (0, 1000] mm (got %1)"_s.arg(b)});
+    if (o.kind == solver::PlanKind::Paper && solver::planBars(o).size() > 1)
+        return std::unexpected(CommandError{u"--bars: several bars need --plan optimal or task (the paper plan lies on one sphere)"_s});
     if (o.kind == solver::PlanKind::Task) {
         auto regions = taskRegions(args);
         if (!regions)
@@ -301,6 +317,25 @@ QJsonObject taskPlanJson(const solver::MeasurementPlan& plan)
                        {u"regions"_s, regions}};
 }
 
+QJsonObject barChoiceJson(const solver::MeasurementPlan& plan)
+{
+    if (!plan.bars)
+        return {};
+    const solver::BarChoice& c = *plan.bars;
+    QJsonArray offered, perPose;
+    for (const double b : c.offeredMm)
+        offered.append(b);
+    for (const double b : plan.barLengths)
+        perPose.append(b);
+    return QJsonObject{{u"offered_mm"_s, offered},
+                       {u"kept"_s, c.multiBar ? u"several bars"_s : u"single bar"_s},
+                       {u"single_bar"_s, QJsonObject{{u"bar_mm"_s, c.singleBarMm},
+                                                     {u"G_after_median_um"_s, c.singleGMedianUm},
+                                                     {u"G_after_p95_um"_s, c.singleGP95Um}}},
+                       {u"several_bars"_s, QJsonObject{{u"G_after_median_um"_s, c.multiGMedianUm}, {u"G_after_p95_um"_s, c.multiGP95Um}}},
+                       {u"pose_bars_mm"_s, perPose}};
+}
+
 static CommandResult runSimulate(const Arguments& args)
 {
     if (const auto targets = checkOutputTargets(args, {u"out"_s, u"truth-out"_s}); !targets)
@@ -340,6 +375,11 @@ static CommandResult runSimulate(const Arguments& args)
     if (!session)
         return std::unexpected(solverError(session.error()));
     session->nominalLength = planOpts.radius;
+    if (measurementPlan->bars) { // offered several: each pose names its bar, the session's is the first
+        session->nominalLength = measurementPlan->barLengths.front();
+        for (std::size_t k = 0; k < session->measurements.size(); ++k)
+            session->measurements[k].barNominalMm = measurementPlan->barLengths[k];
+    }
     session->notes.emplace_back("note", QStringLiteral("virtual prototype, %1 plan, %2 poses on the %3 mm hemisphere, tilt <= %4 deg, %5 noise %6 um")
                                             .arg(planKindName(planOpts.kind))
                                             .arg(planOpts.points)
@@ -356,6 +396,8 @@ static CommandResult runSimulate(const Arguments& args)
                        {u"observability"_s, core::observabilityJson(measurementPlan->indices)}};
     if (measurementPlan->task)
         result.insert(u"task_prediction"_s, taskPlanJson(*measurementPlan));
+    if (measurementPlan->bars)
+        result.insert(u"bars"_s, barChoiceJson(*measurementPlan));
     QJsonArray planNotes;
     for (const std::string& note : measurementPlan->notes)
         planNotes.append(QString::fromStdString(note));
@@ -568,6 +610,8 @@ static CommandResult runMonteCarlo(const Arguments& args)
     QJsonObject result = core::monteCarloJson(summary);
     if (summary.plan.task)
         result.insert(u"task_prediction"_s, taskPlanJson(summary.plan));
+    if (summary.plan.bars)
+        result.insert(u"bars"_s, barChoiceJson(summary.plan));
     return result;
 }
 

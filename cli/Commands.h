@@ -106,12 +106,16 @@ QJsonArray jsonArray(const Eigen::VectorXd& v);
 std::expected<Eigen::Vector3d, CommandError> vector3(const Arguments& args, const QString& name);
 /// The plan options every planning command shares (--plan --points --radius --centre --tilt-deg) and their values.
 QList<OptionSpec> planOptionTable();
-std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args);
+/// `--bars profile` (the profile's bars) is left to the caller when `barsFromProfile`, an error else.
+std::expected<solver::PlanOptions, CommandError> planOptions(const Arguments& args, bool barsFromProfile = false);
 /// "paper", "optimal" or "task", as --plan spells it.
 QString planKindName(solver::PlanKind kind);
 /// The task plan's predicted figures for its task (circular test), beside O1–O5; empty for the
 /// other plans.
 QJsonObject taskPlanJson(const solver::MeasurementPlan& plan);
+/// How a plan offered several bars chose (the bars offered, both predictions, the bar of each
+/// pose); empty when it was offered one.
+QJsonObject barChoiceJson(const solver::MeasurementPlan& plan);
 /// Nominal machine, or the nominal geometry with the error parameters of `paramsPath`.
 std::expected<model::Machine, CommandError> machineFromParams(const QString& paramsPath);
 

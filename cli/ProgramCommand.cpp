@@ -16,6 +16,8 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 using namespace Qt::Literals::StringLiterals;
@@ -28,7 +30,7 @@ static CommandResult runProgram(const Arguments& args)
     if (const auto targets = checkOutputTargets(args, {u"out"_s, u"poses-out"_s}); !targets)
         return std::unexpected(targets.error());
     const auto out = args.required(u"out"_s);
-    auto plan = planOptions(args);
+    auto plan = planOptions(args, true);
     const auto range = args.number(u"range-mm"_s);
     if (const auto e = firstError(out, plan, range))
         return std::unexpected(*e);
@@ -58,6 +60,13 @@ static CommandResult runProgram(const Arguments& args)
         profile = *stored;
     } else if (args.has(u"db"_s)) {
         return std::unexpected(CommandError{u"--db goes with --profile NAME: the profile is read from the database"_s});
+    }
+    if (args.value(u"bars"_s) == u"profile") {
+        if (!args.has(u"profile"_s))
+            return std::unexpected(CommandError{u"--bars profile takes the bars of --profile NAME: give the profile or list the bars"_s});
+        plan->bars.assign(profile.ballbar.nominalLengthsMm.begin(), profile.ballbar.nominalLengthsMm.end());
+        if (plan->kind == solver::PlanKind::Paper && solver::planBars(*plan).size() > 1)
+            return std::unexpected(CommandError{u"--bars: several bars need --plan optimal or task (the paper plan lies on one sphere)"_s});
     }
     storage::ProgramSettings settings = profile.program;
     if (args.has(u"capture-code"_s))
@@ -115,7 +124,9 @@ static CommandResult runProgram(const Arguments& args)
             return std::unexpected(CommandError{u"prediction: "_s + QString::fromStdString(g.error().message), 1});
         predicted = *g;
     }
-    const auto program = solver::buildMeasurementProgram(geometry, planned, plan->centre, plan->radius, programOptions);
+    // The bar of the first pose (of the only one, or the shortest of several: the program starts there).
+    const double bar = planned.barLengths.empty() ? plan->radius : *std::min_element(planned.barLengths.begin(), planned.barLengths.end());
+    const auto program = solver::buildMeasurementProgram(geometry, planned, plan->centre, bar, programOptions);
     if (!program)
         return std::unexpected(CommandError{QString::fromStdString(program.error().message), 1});
 
@@ -123,11 +134,20 @@ static CommandResult runProgram(const Arguments& args)
     storage::AxisProgramHeader header;
     header.kind = "measurement";
     header.metadata = core::measurementProgramMetadata(profile.name, planKindName(plan->kind), program->poses.size(), plan->centre,
-                                                       plan->radius, *range, plan->tiltLimitDeg, settings);
+                                                       bar, *range, plan->tiltLimitDeg, settings);
+    if (planned.bars && planned.bars->multiBar) {
+        std::vector<double> used(planned.barLengths);
+        std::sort(used.begin(), used.end());
+        used.erase(std::unique(used.begin(), used.end()), used.end());
+        std::string list;
+        for (const double b : used)
+            list += (list.empty() ? "" : ",") + fmt::format("{:g}", b);
+        header.metadata.emplace_back("bars_mm", list);
+    }
     header.metadata.emplace_back("predicted_G_after_p95_um", fmt::format("{:.3g}", predicted.gP95Um));
     QList<QPair<QString, QByteArray>> files{{*out, storage::formatAxisProgram(header, program->blocks, settings.letters())}};
     if (args.has(u"poses-out"_s))
-        files.append({args.value(u"poses-out"_s), core::formatPoseSheet(*program, plan->centre, plan->radius)});
+        files.append({args.value(u"poses-out"_s), core::formatPoseSheet(*program, plan->centre, bar)});
     if (const auto written = storage::writeFilesAtomically(files); !written)
         return std::unexpected(CommandError{written.error().toString()});
 
@@ -154,6 +174,8 @@ static CommandResult runProgram(const Arguments& args)
     };
     if (planned.task)
         result.insert(u"task_prediction"_s, taskPlanJson(planned));
+    if (planned.bars)
+        result.insert(u"bars"_s, barChoiceJson(planned));
     if (target)
         result.insert(u"target_G_p95_um"_s, *target);
     if (args.has(u"poses-out"_s))

@@ -31,9 +31,14 @@ std::string g12(double v)
 QByteArray formatPoseSheet(const solver::MeasurementProgram& program, const Eigen::Vector3d& centre, double barLengthMm)
 {
     const auto number = [](double v) { return QByteArray::fromStdString(g12(v)); };
+    // A program on several bars gives each pose's bar in a last column `bar_mm`.
+    const bool severalBars = std::any_of(program.poses.begin(), program.poses.end(), [&](const solver::ProgramPose& p) {
+        return p.barMm > 0 && p.barMm != program.poses.front().barMm;
+    });
     QByteArray text = "# hybridcal pose sheet\n# centre_mm: " + number(centre.x()) + ',' + number(centre.y()) + ',' + number(centre.z())
-                      + "\n# ballbar_nominal_mm: " + number(barLengthMm)
-                      + "\npose,x_mm,y_mm,z_mm,wx,wy,wz,theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm\n";
+                      + "\n# ballbar_nominal_mm: " + number(severalBars ? program.poses.front().barMm : barLengthMm)
+                      + "\npose,x_mm,y_mm,z_mm,wx,wy,wz,theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm"
+                      + (severalBars ? ",bar_mm\n" : "\n");
     int k = 0;
     for (const solver::ProgramPose& p : program.poses) {
         const Eigen::Matrix<double, 5, 1> degrees = model::readingsToDegrees(p.readings);
@@ -46,6 +51,8 @@ QByteArray formatPoseSheet(const solver::MeasurementProgram& program, const Eige
             cells << number(degrees[i]);
         for (int i = 0; i < 3; ++i)
             cells << number(p.axes[i]);
+        if (severalBars)
+            cells << number(p.barMm);
         text += cells.join(',') + '\n';
     }
     return text;

@@ -11,9 +11,12 @@
 #include "storage/ProfileRepository.h"
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <set>
 
 using namespace Qt::Literals::StringLiterals;
 using namespace hc;
@@ -180,6 +183,56 @@ private slots:
         QCOMPARE(static_cast<int>(c->axes.size()), n);
     }
 
+    void severalBars()
+    {
+        // --bars: the JSON gives the bars offered and both predictions; the plan kept is the one
+        // predicting the smaller p95 (and its prediction is the program's); a program on several
+        // bars changes the bar between the groups and its sheet names each pose's bar.
+        const QString program = path(u"bars.nc"_s), poses = path(u"bars.csv"_s);
+        const auto r = test::runProcess({u"program"_s, u"--plan"_s, u"optimal"_s, u"--points"_s, u"32"_s, u"--bars"_s, u"300,100,150"_s,
+                                         u"--out"_s, program, u"--poses-out"_s, poses});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QJsonObject j = r.json();
+        const QJsonObject bars = j[u"bars"_s].toObject();
+        QCOMPARE(bars[u"offered_mm"_s].toArray(), (QJsonArray{100.0, 150.0, 300.0}));
+        const double single = bars[u"single_bar"_s].toObject()[u"G_after_p95_um"_s].toDouble();
+        const double several = bars[u"several_bars"_s].toObject()[u"G_after_p95_um"_s].toDouble();
+        QVERIFY(single > 0 && several > 0);
+        const bool kept = bars[u"kept"_s].toString() == u"several bars"_s;
+        QCOMPARE(kept, several < single);
+        QCOMPARE(j[u"predicted"_s].toObject()[u"G_after_p95_um"_s].toDouble(), kept ? several : single);
+        const QJsonArray perPose = bars[u"pose_bars_mm"_s].toArray();
+        QCOMPARE(perPose.size(), 32);
+        std::set<double> used;
+        for (const QJsonValue& b : perPose)
+            used.insert(b.toDouble());
+        QCOMPARE(used.size() > 1, kept);
+        const QByteArray text = readAll(program);
+        const QByteArray sheet = readAll(poses);
+        qInfo("single bar %g mm: %.4g µm, several: %.4g µm, kept %s", bars[u"single_bar"_s].toObject()[u"bar_mm"_s].toDouble(), single,
+              several, kept ? "several" : "one");
+        QCOMPARE(text.count("M00 (change to the "), static_cast<qsizetype>(used.size() - 1));
+        QCOMPARE(sheet.contains(",d3_mm,bar_mm\n"), kept);
+        if (kept) {
+            // Sheet rows bar by bar, the shortest first, each row's tip on its bar's sphere.
+            const QList<QByteArray> lines = sheet.split('\n');
+            double previous = 0;
+            int rows = 0;
+            for (const QByteArray& line : lines) {
+                const QList<QByteArray> cells = line.split(',');
+                if (line.startsWith('#') || cells.size() != 16 || cells[0] == "pose")
+                    continue;
+                ++rows;
+                const double bar = cells[15].toDouble();
+                QVERIFY(bar >= previous);
+                previous = bar;
+                const Eigen::Vector3d q(cells[1].toDouble(), cells[2].toDouble(), cells[3].toDouble());
+                QVERIFY(std::abs((q - Eigen::Vector3d(0, 0, 1500)).norm() - bar) < 1e-8);
+            }
+            QCOMPARE(rows, 32);
+        }
+    }
+
     void refusals_data()
     {
         QTest::addColumn<QStringList>("arguments");
@@ -191,6 +244,10 @@ private slots:
         QTest::newRow("capture code not an M word") << QStringList{u"--capture-code"_s, u"G4"_s} << 2 << u"one M word"_s;
         QTest::newRow("range") << QStringList{u"--range-mm"_s, u"0"_s} << 2 << u"--range-mm 0 is outside"_s;
         QTest::newRow("db without profile") << QStringList{u"--db"_s, u"x.sqlite"_s} << 2 << u"--db goes with --profile"_s;
+        QTest::newRow("several bars on the paper plan") << QStringList{u"--bars"_s, u"100,150"_s} << 2 << u"several bars need --plan optimal or task"_s;
+        QTest::newRow("bars of no profile") << QStringList{u"--plan"_s, u"optimal"_s, u"--bars"_s, u"profile"_s} << 2 << u"--bars profile takes the bars of --profile"_s;
+        QTest::newRow("bar not a number") << QStringList{u"--plan"_s, u"optimal"_s, u"--bars"_s, u"100,long"_s} << 2 << u"--bars value 2 ('long') is not a finite number"_s;
+        QTest::newRow("bar too long") << QStringList{u"--plan"_s, u"optimal"_s, u"--bars"_s, u"100,1500"_s} << 2 << u"--bars: a bar length must be in (0, 1000] mm"_s;
         QTest::newRow("unreachable target") << QStringList{u"--target-g-um"_s, u"0.01"_s} << 1 << u"needs more than 200 poses"_s;
     }
 
