@@ -65,6 +65,12 @@ OptionSpec integerOption(const QString& name, const QString& valueName, const QS
                       .range = NumberRange{.min = static_cast<double>(min), .max = static_cast<double>(max), .integer = true}};
 }
 
+OptionSpec repeatable(OptionSpec option)
+{
+    option.repeatable = true;
+    return option;
+}
+
 OptionSpec mandatory(OptionSpec option)
 {
     option.required = true;
@@ -118,6 +124,8 @@ QString helpText(const CommandSpec& spec)
             description += u" (required)"_s;
         else if (!o.defaultValue.isEmpty())
             description += u" (default %1)"_s.arg(o.defaultValue);
+        if (o.repeatable)
+            description += u" (may be repeated)"_s;
         rows.append({optionColumn(o), description});
     }
     rows.append({u"-h, --help"_s, u"this help"_s});
@@ -175,7 +183,7 @@ std::expected<Arguments, CommandError> Arguments::parse(const CommandSpec& spec,
     const QStringList found = parser.optionNames();
     for (const OptionSpec& o : spec.options) {
         const auto given = std::count(found.begin(), found.end(), o.name);
-        if (given > 1)
+        if (given > 1 && !o.repeatable)
             return std::unexpected(CommandError{u"option --%1 given twice"_s.arg(o.name)});
         if (given == 0)
             continue;
@@ -187,6 +195,8 @@ std::expected<Arguments, CommandError> Arguments::parse(const CommandSpec& spec,
         if (!o.choices.isEmpty() && !o.choices.contains(v))
             return std::unexpected(CommandError{u"--%1 must be one of %2, not '%3'"_s.arg(o.name, o.choices.join(u'|'), v)});
         a.m_values.insert(o.name, v);
+        if (o.repeatable)
+            a.m_lists.insert(o.name, parser.values(o.name));
     }
     a.m_positionals = parser.positionalArguments();
     const qsizetype maxPositionals = spec.positional.isEmpty() ? 0 : 1;
@@ -212,6 +222,14 @@ bool Arguments::has(const QString& name) const
 }
 
 QString Arguments::value(const QString& name) const { return m_values.value(name, declared(name).defaultValue); }
+
+QStringList Arguments::values(const QString& name) const
+{
+    if (const auto it = m_lists.constFind(name); it != m_lists.constEnd())
+        return *it;
+    const QString v = value(name);
+    return v.isEmpty() ? QStringList{} : QStringList{v};
+}
 
 std::expected<QString, CommandError> Arguments::required(const QString& name) const
 {

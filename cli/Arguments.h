@@ -36,6 +36,7 @@ struct OptionSpec {
     QStringList choices = {};  ///< if set, the only accepted values
     bool required = false;     ///< refused before the command runs when absent
     std::optional<NumberRange> range = {}; ///< a number option's accepted interval, shown in the help
+    bool repeatable = false;   ///< may be given more than once (values() gives them in order)
 
     bool isFlag() const { return valueName.isEmpty(); }
 };
@@ -53,6 +54,8 @@ OptionSpec realOption(const QString& name, const QString& valueName, const QStri
 OptionSpec integerOption(const QString& name, const QString& valueName, const QString& description, int defaultValue, int min, int max);
 /// `option`, but one that must be given (no default).
 OptionSpec mandatory(OptionSpec option);
+/// `option`, but one that may be given several times.
+OptionSpec repeatable(OptionSpec option);
 /// A flag (no value).
 OptionSpec flagOption(const QString& name, const QString& description);
 /// The shortest text that reads back as exactly `value` (a default in a table).
@@ -78,7 +81,7 @@ QString synopsis(const CommandSpec& spec);
 
 /// A command's words parsed by QCommandLineParser against its table. `--name value` and
 /// `--name=value` both work, and a value may start with '-' (negative numbers: `--centre
-/// -5,0,1500`). Unknown, repeated and valueless options, a value given to a flag, extra
+/// -5,0,1500`). Unknown, repeated (unless repeatable) and valueless options, a value given to a flag, extra
 /// positionals, a missing required option and a value outside `choices` are refused (exit 2,
 /// one line naming the option).
 class Arguments final {
@@ -92,6 +95,8 @@ public:
     bool has(const QString& name) const;
     /// The given value, else the table's default.
     QString value(const QString& name) const;
+    /// A repeatable option's values in the order given (the default alone when absent).
+    QStringList values(const QString& name) const;
     const QStringList& positionals() const { return m_positionals; }
 
     /// The given value, else the table's default, else "--NAME is required".
@@ -115,6 +120,7 @@ private:
     const CommandSpec* m_spec = nullptr;
     bool m_help = false;
     QHash<QString, QString> m_values; ///< the given ones
+    QHash<QString, QStringList> m_lists; ///< the given ones of repeatable options
     QStringList m_flags;
     QStringList m_positionals;
 };

@@ -7,6 +7,7 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace Qt::Literals::StringLiterals;
@@ -23,15 +24,25 @@ std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedP
 {
     std::vector<solver::PlannedPose> poses;
     std::optional<model::AxisValues> last;
+    std::optional<double> bar; // the bar on, when the program names its bars
+    bool namesBars = false;
     const auto info = storage::readAxisProgram(path, [&](const model::AxisBlock& b) -> std::expected<void, storage::FileError> {
         if (b.kind == model::AxisBlock::Kind::Rapid || b.kind == model::AxisBlock::Kind::Feed)
             last = b.axes;
         else if (b.kind == model::AxisBlock::Kind::Code) {
+            if (b.text.starts_with("M00") || b.text.starts_with("M0 "))
+                if (const auto stop = solver::barStopComment(b.comment)) {
+                    namesBars = true;
+                    bar = stop->removal ? std::nullopt : std::optional<double>(stop->mm);
+                }
             const int k = solver::captureCommentPose(b.comment);
             if (k > 0) {
                 if (!last)
                     return std::unexpected(storage::FileError{path, b.line, 0, u"capture of pose %1 before any motion block"_s.arg(k)});
-                poses.push_back({k, *last});
+                if (namesBars && !bar)
+                    return std::unexpected(storage::FileError{path, b.line, 0, u"capture of pose %1 with no bar attached (after "
+                                                                               u"'remove the … mm bar', before the next 'change to the … mm bar')"_s.arg(k)});
+                poses.push_back({.number = k, .axes = *last, .barMm = bar, .line = b.line});
             }
         }
         return {};
@@ -45,15 +56,21 @@ std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedP
 
 std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromSheet(const QString& path)
 {
-    static const std::vector<std::string_view> columns{"pose", "x_mm", "y_mm", "z_mm", "wx", "wy", "wz", "theta1_deg",
-                                                       "theta2_deg", "t3_mm", "theta4_deg", "theta5_deg", "d1_mm", "d2_mm", "d3_mm"};
-    const auto csv = storage::readCsvFile(path, columns, {16 * 1024 * 1024, 100'000});
+    static const std::vector<std::string_view> columns{"pose",       "x_mm",       "y_mm",       "z_mm",  "wx",    "wy",
+                                                       "wz",         "theta1_deg", "theta2_deg", "t3_mm", "theta4_deg", "theta5_deg",
+                                                       "d1_mm",      "d2_mm",      "d3_mm",      "bar_mm"};
+    constexpr qint64 maxBytes = 16 * 1024 * 1024;
+    const auto bytes = storage::readWholeFile(path, maxBytes);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    const auto csv = storage::parseCsv(std::move(*bytes), path, columns, {maxBytes, 100'000}, 1); // bar_mm: a sheet on several bars
     if (!csv)
         return std::unexpected(csv.error());
+    const bool withBars = csv->present.back();
     std::vector<solver::PlannedPose> poses;
     for (const auto& row : csv->rows) {
-        std::array<double, 15> v{};
-        for (std::size_t k = 0; k < columns.size(); ++k) {
+        std::array<double, 16> v{};
+        for (std::size_t k = 0; k < (withBars ? columns.size() : columns.size() - 1); ++k) {
             const auto n = csv->number(row, k, columns[k]);
             if (!n)
                 return std::unexpected(n.error());
@@ -64,6 +81,12 @@ std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedP
         solver::PlannedPose p;
         p.number = static_cast<int>(v[0]);
         p.axes << v[12], v[13], v[14], v[10], v[11];
+        p.line = row.line;
+        if (withBars) {
+            if (!(v[15] > 0))
+                return std::unexpected(csv->errorAt(row, 15, u"column 'bar_mm': a bar length is positive"_s));
+            p.barMm = v[15];
+        }
         poses.push_back(p);
     }
     return poses;
@@ -95,11 +118,39 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         planned = std::move(*p);
     }
 
-    // Both headers first: a refused ball-bar log is named before the long machine pass.
-    storage::BallbarLogReader ballbarHeader(params.ballbarLog);
-    if (const auto opened = ballbarHeader.open(); !opened)
-        return std::unexpected(fileError(opened.error()));
-    const double calibrated = ballbarHeader.calibratedLengthMm();
+    // Every header first: a refused ball-bar log is named before the long machine pass.
+    const QStringList logs = QStringList{params.ballbarLog} + params.laterBallbarLogs;
+    const bool severalLogs = logs.size() > 1;
+    std::vector<double> calibratedOf;
+    double ballbarBytes = 0;
+    for (const QString& log : logs) {
+        for (const QString& before : logs.mid(0, static_cast<qsizetype>(calibratedOf.size())))
+            if (QFileInfo(before).absoluteFilePath() == QFileInfo(log).absoluteFilePath())
+                return std::unexpected(RecordingAssemblyError{u"%1: the ball-bar log is given twice"_s.arg(log), true});
+        storage::BallbarLogReader header(log);
+        if (const auto opened = header.open(); !opened)
+            return std::unexpected(fileError(opened.error()));
+        calibratedOf.push_back(header.calibratedLengthMm());
+        ballbarBytes += std::max<double>(1, static_cast<double>(header.size()));
+        // A plan on several bars: each log is one of its bars.
+        std::vector<double> planBars;
+        if (planned)
+            for (const solver::PlannedPose& p : *planned)
+                if (p.barMm && std::find(planBars.begin(), planBars.end(), *p.barMm) == planBars.end())
+                    planBars.push_back(*p.barMm);
+        if (!planBars.empty()
+            && std::none_of(planBars.begin(), planBars.end(),
+                            [&](double b) { return std::abs(header.calibratedLengthMm() - b) <= params.options.rangeMm; })) {
+            QStringList names;
+            for (const double b : planBars)
+                names << QString::number(b, 'g', 12);
+            return std::unexpected(fileError(storage::FileError{
+                log, header.calibratedLine(), 1,
+                u"a ball-bar log of the %1 mm bar, which the plan does not use (its bars: %2 mm)"_s.arg(
+                    QString::number(header.calibratedLengthMm(), 'g', 12), names.join(u", "))}));
+        }
+    }
+    const double calibrated = calibratedOf.front();
     storage::MachineLogReader machine(params.machineLog);
     if (const auto opened = machine.open(); !opened)
         return std::unexpected(fileError(opened.error()));
@@ -107,7 +158,6 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     // Progress: the machine log, then one or two passes over the ball-bar log, by bytes.
     const bool estimate = !params.options.clockOffsetSeconds.has_value();
     const double machineBytes = std::max<double>(1, static_cast<double>(machine.size()));
-    const double ballbarBytes = std::max<double>(1, static_cast<double>(ballbarHeader.size()));
     const double totalBytes = machineBytes + ballbarBytes * (estimate ? 2 : 1);
     double doneBytes = 0;
     auto report = [&](double bytes) {
@@ -141,37 +191,79 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         return std::unexpected(RecordingAssemblyError{
             QString::fromStdString(solver::assembleSession({}, calibrated, params.centre, planned, params.options, 0).error().message), false});
 
-    auto ballbarPass = [&](const std::function<void(const model::BallbarSample&)>& take) -> std::expected<void, RecordingAssemblyError> {
-        storage::BallbarLogReader reader(params.ballbarLog);
-        if (const auto opened = reader.open(); !opened)
-            return std::unexpected(fileError(opened.error()));
-        model::BallbarSample b;
-        for (qint64 n = 0;; ++n) {
-            const auto more = reader.next(b);
-            if (!more)
-                return std::unexpected(fileError(more.error()));
-            if (!*more)
-                break;
-            take(b);
-            if ((n & 0xFFFF) == 0) {
-                if (cancelled())
-                    return std::unexpected(cancelError);
-                report(static_cast<double>(reader.position()));
+    // One pass over the ball-bar logs in order: `begin(k)` before log k's samples. The logs are
+    // one instrument clock: each must start after the one before it ends.
+    auto ballbarPass = [&](const std::function<void(int)>& begin,
+                           const std::function<void(const model::BallbarSample&)>& take) -> std::expected<void, RecordingAssemblyError> {
+        out.ballbarRows = 0;
+        double lastTime = 0;
+        int lastLine = 0;
+        double passBytes = 0;
+        for (qsizetype k = 0; k < logs.size(); ++k) {
+            storage::BallbarLogReader reader(logs[k]);
+            if (const auto opened = reader.open(); !opened)
+                return std::unexpected(fileError(opened.error()));
+            begin(static_cast<int>(k));
+            model::BallbarSample b;
+            for (qint64 n = 0;; ++n) {
+                const auto more = reader.next(b);
+                if (!more)
+                    return std::unexpected(fileError(more.error()));
+                if (!*more)
+                    break;
+                if (n == 0 && k > 0 && !(b.time > lastTime))
+                    return std::unexpected(fileError(storage::FileError{
+                        logs[k], reader.lineNumber(), 1,
+                        u"its first sample (%1 s) is not after the last of %2 (%3 s, line %4): the ball-bar logs overlap in time or "
+                        u"are not given in program order"_s.arg(QString::number(b.time, 'f', 3), QFileInfo(logs[k - 1]).fileName(),
+                                                                QString::number(lastTime, 'f', 3))
+                            .arg(lastLine)}));
+                take(b);
+                lastTime = b.time;
+                lastLine = reader.lineNumber();
+                if ((n & 0xFFFF) == 0) {
+                    if (cancelled())
+                        return std::unexpected(cancelError);
+                    report(passBytes + static_cast<double>(reader.position()));
+                }
             }
+            out.ballbarRows += reader.rows();
+            passBytes += std::max<double>(1, static_cast<double>(reader.size()));
         }
-        out.ballbarRows = reader.rows();
         doneBytes += ballbarBytes;
         return {};
     };
 
     double offset = params.options.clockOffsetSeconds.value_or(0.0);
     if (estimate) {
-        solver::BallbarSteadiness steadiness(params.options);
-        if (const auto pass = ballbarPass([&](const model::BallbarSample& b) { steadiness.add(b); }); !pass)
+        // Each log's steady stretches on their own (none spans a bar change).
+        std::optional<solver::BallbarSteadiness> steadiness;
+        double first = 0, last = 0;
+        const auto endLog = [&] {
+            if (!steadiness)
+                return;
+            for (solver::SteadyRun& r : steadiness->finish())
+                out.ballbarRuns.push_back(std::move(r));
+            last = steadiness->lastTime();
+        };
+        bool firstLog = true;
+        if (const auto pass = ballbarPass(
+                [&](int) {
+                    endLog();
+                    steadiness.emplace(params.options);
+                },
+                [&](const model::BallbarSample& b) {
+                    if (firstLog) {
+                        first = b.time;
+                        firstLog = false;
+                    }
+                    steadiness->add(b);
+                });
+            !pass)
             return std::unexpected(pass.error());
-        out.ballbarRuns = steadiness.finish();
-        out.estimate = solver::estimateClockOffset(out.dwells, finder.firstTime(), finder.lastTime(), out.ballbarRuns,
-                                                   steadiness.firstTime(), steadiness.lastTime(), params.options);
+        endLog();
+        out.estimate = solver::estimateClockOffset(out.dwells, finder.firstTime(), finder.lastTime(), out.ballbarRuns, first, last,
+                                                   params.options);
         if (!out.estimate.found)
             return std::unexpected(RecordingAssemblyError{u"the clock offset was not found: %1 (give it with --clock-offset-s)"_s.arg(
                                                               QString::fromStdString(out.estimate.message)),
@@ -179,11 +271,16 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         offset = out.estimate.offsetSeconds;
     }
     solver::DwellBallbarAverager averager(out.dwells, offset, params.options.settleSeconds);
-    if (const auto pass = ballbarPass([&](const model::BallbarSample& b) {
-            averager.add(b);
-            if (params.onBallbarSample)
-                params.onBallbarSample(b);
-        });
+    if (const auto pass = ballbarPass(
+            [&](int k) {
+                if (severalLogs)
+                    averager.beginLog(k, calibratedOf[static_cast<std::size_t>(k)]);
+            },
+            [&](const model::BallbarSample& b) {
+                averager.add(b);
+                if (params.onBallbarSample)
+                    params.onBallbarSample(b);
+            });
         !pass)
         return std::unexpected(pass.error());
     averager.finish();
@@ -192,13 +289,44 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     if (!assembled)
         return std::unexpected(RecordingAssemblyError{QString::fromStdString(assembled.error().message), false});
     out.result = std::move(*assembled);
+    // Several bars: each measurement on its pose's bar (the plan's), else its log's; a length far
+    // from its planned bar is a log given for the wrong bar, or logs in the wrong order.
+    for (std::size_t k = 0; k < out.result.session.measurements.size(); ++k) {
+        model::Measurement& m = out.result.session.measurements[k];
+        const solver::Dwell& d = out.dwells[out.result.measurementDwells[k]];
+        if (!m.barNominalMm) {
+            if (severalLogs)
+                m.barNominalMm = d.calibratedMm;
+            continue;
+        }
+        if (std::abs(m.length - *m.barNominalMm) <= params.options.rangeMm)
+            continue;
+        const int pose = out.result.measurementPoses[k].value_or(0);
+        int line = 0;
+        for (const solver::PlannedPose& p : *planned)
+            if (p.number == pose) {
+                line = p.line;
+                break;
+            }
+        const QString log = logs[d.ballbarLog];
+        return std::unexpected(fileError(storage::FileError{
+            params.program.isEmpty() ? params.poses : params.program, line, 0,
+            u"pose %1 is planned on the %2 mm bar, but its dwell at %3 to %4 s (machine time) measured %5 mm with %6 (calibrated "
+            u"%7 mm), %8 mm from the bar, beyond the range %9 mm: a ball-bar log given for the wrong bar, or the logs not in program order"_s
+                .arg(pose)
+                .arg(QString::number(*m.barNominalMm, 'g', 12), QString::number(d.start, 'f', 2), QString::number(d.end, 'f', 2),
+                     QString::number(m.length, 'f', 4), QFileInfo(log).fileName(),
+                     QString::number(calibratedOf[static_cast<std::size_t>(d.ballbarLog)], 'g', 12),
+                     QString::number(std::abs(m.length - *m.barNominalMm), 'f', 3), QString::number(params.options.rangeMm, 'g', 6))}));
+    }
     out.result.clockOffsetSeconds = offset;
     out.result.clockOffsetEstimated = estimate;
     model::MeasurementSession& session = out.result.session;
     session.clockOffsetSeconds = offset;
     session.notes.emplace_back("source", "assembled from recordings");
     session.notes.emplace_back("machine_log", QFileInfo(params.machineLog).fileName().toStdString());
-    session.notes.emplace_back("ballbar_log", QFileInfo(params.ballbarLog).fileName().toStdString());
+    for (const QString& log : logs)
+        session.notes.emplace_back("ballbar_log", QFileInfo(log).fileName().toStdString());
     if (!params.program.isEmpty())
         session.notes.emplace_back("program", QFileInfo(params.program).fileName().toStdString());
     if (!params.poses.isEmpty())

@@ -11,6 +11,7 @@
 #include "storage/FileError.h"
 
 #include <QString>
+#include <QStringList>
 
 #include <atomic>
 #include <expected>
@@ -22,6 +23,11 @@ namespace hc::core {
 
 struct RecordingAssemblyParams {
     QString machineLog, ballbarLog;
+    /// A run on several bars: the ball-bar logs of the later bars, in program order (one
+    /// instrument clock: each log after the one before it in time). Each log is measured on its
+    /// own `# ballbar_calibrated_mm`; with a plan on several bars each log must be one of its
+    /// bars, and a measurement further than options.rangeMm from its pose's bar is refused.
+    QStringList laterBallbarLogs;
     QString program;   ///< P.nc: planned poses from its capture blocks "(pose k)" (optional)
     QString poses;     ///< poses.csv (machine-io §2) instead (optional)
     Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500);
@@ -55,9 +61,11 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     const RecordingAssemblyParams& params, const std::function<void(double)>& progress = {},
     const std::atomic_bool* cancel = nullptr);
 
-/// The planned poses of a measurement program: the motion block before each capture "(pose k)".
+/// The planned poses of a measurement program: the motion block before each capture "(pose k)";
+/// on several bars each pose's bar from the M00 stops before it ("attach the L mm bar",
+/// "change to the L mm bar"; "remove the L mm bar" leaves none until the next).
 std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromProgram(const QString& path);
-/// The planned poses of a pose sheet (machine-io §2 columns).
+/// The planned poses of a pose sheet (machine-io §2 columns, and the optional last `bar_mm`).
 std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromSheet(const QString& path);
 
 } // namespace hc::core

@@ -110,7 +110,7 @@ std::string AssemblyOptions::validate() const
     if (clockOffsetSeconds && !std::isfinite(*clockOffsetSeconds))
         return "the clock offset must be a finite number of seconds";
     if (!(offsetSearchSeconds > 0) || !(lengthToleranceMm > 0) || !(angleToleranceDeg > 0) || !(matchToleranceMm > 0)
-        || !(matchToleranceDeg > 0))
+        || !(matchToleranceDeg > 0) || !(rangeMm > 0))
         return "the search range and the tolerances must be positive";
     return {};
 }
@@ -240,6 +240,12 @@ DwellBallbarAverager::DwellBallbarAverager(std::vector<Dwell>& dwells, double cl
 {
 }
 
+void DwellBallbarAverager::beginLog(int index, double calibratedMm)
+{
+    m_log = index;
+    m_calibrated = calibratedMm;
+}
+
 void DwellBallbarAverager::add(const model::BallbarSample& sample)
 {
     const double t = sample.time - m_offset; // machine time
@@ -251,6 +257,10 @@ void DwellBallbarAverager::add(const model::BallbarSample& sample)
     if (t < d.start + m_settle)
         return;
     Accumulator& a = m_acc[m_next];
+    if (a.n == 0) {
+        m_dwells[m_next].calibratedMm = m_calibrated;
+        m_dwells[m_next].ballbarLog = m_log;
+    }
     ++a.n;
     const double delta = sample.deviationUm - a.mean;
     a.mean += delta / static_cast<double>(a.n);
@@ -280,9 +290,11 @@ std::expected<AssemblyResult, SolverError> assembleSession(const std::vector<Dwe
     result.session.centre = centre;
     result.session.nominalLength = calibratedLengthMm;
     std::map<int, int> measuredPerPose;
-    for (const Dwell& d : dwells) {
+    for (std::size_t dwellIndex = 0; dwellIndex < dwells.size(); ++dwellIndex) {
+        const Dwell& d = dwells[dwellIndex];
         // The planned pose whose commanded axes the readings match (θ4 modulo 360°).
         std::optional<int> pose;
+        std::optional<double> poseBar;
         if (planned) {
             double bestDistance = 1.0;
             for (const PlannedPose& p : *planned) {
@@ -294,6 +306,7 @@ std::expected<AssemblyResult, SolverError> assembleSession(const std::vector<Dwe
                 if (distance <= bestDistance) {
                     bestDistance = distance;
                     pose = p.number;
+                    poseBar = p.barMm;
                 }
             }
         }
@@ -317,12 +330,14 @@ std::expected<AssemblyResult, SolverError> assembleSession(const std::vector<Dwe
         // The controller's A axis is unwrapped over the program; the session holds the angle.
         m.encodersDeg[3] = std::remainder(m.encodersDeg[3], 360.0);
         m.actuators = Eigen::Vector3d(d.mean[5], d.mean[6], d.mean[7]);
-        m.length = calibratedLengthMm + 1e-3 * d.ballbarMeanUm;
+        m.length = d.calibratedMm.value_or(calibratedLengthMm) + 1e-3 * d.ballbarMeanUm;
+        m.barNominalMm = poseBar;
         m.lengthStdUm = d.ballbarStdUm;
         m.samples = d.ballbarSamples;
         result.maxStdUm = std::max(result.maxStdUm, d.ballbarStdUm);
         result.session.measurements.push_back(m);
         result.measurementPoses.push_back(pose);
+        result.measurementDwells.push_back(dwellIndex);
         if (pose)
             ++measuredPerPose[*pose];
     }

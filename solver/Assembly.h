@@ -29,6 +29,9 @@ struct AssemblyOptions {
     /// A dwell matches a planned pose when every commanded axis agrees within these.
     double matchToleranceMm = 0.05;
     double matchToleranceDeg = 0.05;
+    /// Several bars: a measurement further than this from its planned bar's length is refused
+    /// (the instrument's range about its calibrated length).
+    double rangeMm = 1.0;
     std::string validate() const; ///< empty when valid
 };
 
@@ -41,6 +44,10 @@ struct Dwell {
     std::int64_t ballbarSamples = 0;     ///< ball-bar samples in [start + settle, end] (machine time)
     double ballbarMeanUm = 0;            ///< their mean deviation
     double ballbarStdUm = 0;             ///< their standard deviation (n − 1; 0 for one sample)
+    /// The calibrated length of the ball-bar log those samples came from (several logs: each
+    /// its own); absent: assembleSession's calibrated length.
+    std::optional<double> calibratedMm;
+    int ballbarLog = 0;                  ///< index of that log (several logs)
 };
 
 /// Finds the dwells of a machine log fed in time order.
@@ -96,6 +103,9 @@ ClockOffsetEstimate estimateClockOffset(const std::vector<Dwell>& dwells, double
 class DwellBallbarAverager final {
 public:
     DwellBallbarAverager(std::vector<Dwell>& dwells, double clockOffsetSeconds, double settleSeconds);
+    /// Several logs, fed one after the other in time order: the samples that follow are from
+    /// log `index`, of calibrated length `mm` (recorded on each dwell they reach).
+    void beginLog(int index, double calibratedMm);
     void add(const model::BallbarSample& sample);
     void finish();
 
@@ -108,12 +118,16 @@ private:
     std::vector<Accumulator> m_acc;
     double m_offset, m_settle;
     std::size_t m_next = 0;
+    std::optional<double> m_calibrated;
+    int m_log = 0;
 };
 
 /// A planned pose: its number in the program or the pose sheet and its commanded axes.
 struct PlannedPose {
     int number = 0;
     model::AxisValues axes = model::AxisValues::Zero(); ///< d1, d2, d3 (mm), θ4, θ5 (deg)
+    std::optional<double> barMm; ///< the bar it is measured with (a program or sheet on several bars)
+    int line = 0;                ///< its capture block's or row's line in the plan file
 };
 
 struct LeftOutDwell {
@@ -125,6 +139,7 @@ struct LeftOutDwell {
 struct AssemblyResult {
     model::MeasurementSession session; ///< centre, nominal length and the measurements (with std and samples)
     std::vector<std::optional<int>> measurementPoses; ///< per measurement, the planned pose it matched
+    std::vector<std::size_t> measurementDwells;       ///< per measurement, the index of its dwell
     int dwells = 0;
     std::vector<LeftOutDwell> leftOut;
     std::vector<int> missingPoses;     ///< planned poses without a measurement
@@ -135,7 +150,8 @@ struct AssemblyResult {
 };
 
 /// The measurements of dwells whose ball-bar pass is done. With `planned`, dwells are matched to
-/// the poses by their axis readings. Refused (nothing to write) when no dwell was found, or
+/// the poses by their axis readings; a matched pose's bar (barMm) becomes the measurement's
+/// barNominalMm. A dwell with its own calibrated length (several logs) is measured on it. Refused (nothing to write) when no dwell was found, or
 /// fewer measurements remain than `minimumMeasurements`.
 std::expected<AssemblyResult, SolverError> assembleSession(const std::vector<Dwell>& dwells, double calibratedLengthMm,
                                                            const Eigen::Vector3d& centre,

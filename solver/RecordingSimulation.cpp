@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -73,6 +74,26 @@ int captureCommentPose(const std::string& comment)
     return ec == std::errc() && ptr == end && k > 0 ? k : 0;
 }
 
+std::optional<BarStop> barStopComment(const std::string& comment)
+{
+    BarStop stop;
+    std::string_view rest(comment);
+    for (const auto& [prefix, removal] : {std::pair<std::string_view, bool>{"attach the ", false}, {"change to the ", false}, {"remove the ", true}})
+        if (rest.starts_with(prefix)) {
+            rest.remove_prefix(prefix.size());
+            stop.removal = removal;
+            constexpr std::string_view suffix = " mm bar";
+            if (!rest.ends_with(suffix))
+                return std::nullopt;
+            rest.remove_suffix(suffix.size());
+            const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), stop.mm);
+            if (ec != std::errc() || ptr != rest.data() + rest.size() || !(stop.mm > 0) || !std::isfinite(stop.mm))
+                return std::nullopt;
+            return stop;
+        }
+    return std::nullopt;
+}
+
 std::string RecordingSimulationOptions::validate() const
 {
     if (!(machineRateHz >= 10) || !(machineRateHz <= 100000))
@@ -95,7 +116,8 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
                                                                           const std::vector<model::AxisBlock>& program,
                                                                           const RecordingSimulationOptions& options,
                                                                           const MachineSampleSink& machine,
-                                                                          const BallbarSampleSink& ballbar)
+                                                                          const BallbarSampleSink& ballbar,
+                                                                          const BallbarLogSink& newLog)
 {
     using Kind = model::AxisBlock::Kind;
     if (const std::string problem = options.validate(); !problem.empty())
@@ -111,7 +133,12 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
     double t = 0;
     double lastMoveEnd = -1;
     model::AxisValues lastMove = model::AxisValues::Zero();
-    double attachTime = 0;
+    // The ball-bar logs: each from its bar's attachment to its removal (machine time).
+    struct BarPhase {
+        double from = 0, to = std::numeric_limits<double>::infinity();
+        double mm = 0;
+    };
+    std::vector<BarPhase> phases;
     bool stopped = false;
     auto rest = [&](double seconds, int pose) {
         Segment s;
@@ -157,10 +184,20 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
                 ++summary.poses;
                 if (!segments.empty() && !segments.back().moving)
                     segments.back().pose = pose;
-            } else if (!stopped && (b.text.starts_with("M00") || b.text.starts_with("M0 "))) {
+            } else if (b.text.starts_with("M00") || b.text.starts_with("M0 ")) {
+                const auto named = barStopComment(b.comment);
+                if (named && named->removal) {
+                    if (!phases.empty())
+                        phases.back().to = std::min(phases.back().to, t);
+                    rest(options.operatorStopSeconds, 0);
+                } else if (named || !stopped) {
+                    // The first stop attaches the bar; a stop naming a bar changes to it.
+                    if (!phases.empty())
+                        phases.back().to = std::min(phases.back().to, t);
+                    rest(options.operatorStopSeconds, 0);
+                    phases.push_back({t, std::numeric_limits<double>::infinity(), named ? named->mm : options.barLengthMm});
+                }
                 stopped = true;
-                rest(options.operatorStopSeconds, 0);
-                attachTime = t;
             }
             break;
         case Kind::Comment:
@@ -168,6 +205,11 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
         }
     }
     summary.programSeconds = t;
+    if (phases.empty())
+        phases.push_back({0, std::numeric_limits<double>::infinity(), options.barLengthMm});
+    for (const BarPhase& p : phases)
+        summary.bars.push_back(p.mm);
+    summary.ballbarRowsPerLog.assign(phases.size(), 0);
     rest(std::max(options.machineExtraSeconds, options.ballbarExtraSeconds) + 1.0, 0);
     const Timeline timeline(std::move(segments), options);
 
@@ -220,9 +262,14 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
         Eigen::Vector3d centralLeg;
         const double end = summary.programSeconds + options.ballbarExtraSeconds;
         const double phase = 0.37 / options.ballbarRateHz; // the two clocks do not tick together
+        for (std::size_t log = 0; log < phases.size(); ++log) {
+        const BarPhase& bar = phases[log];
+        if (newLog && !newLog(static_cast<int>(log), bar.mm))
+            return std::unexpected(SolverError{"the ball-bar log could not be written"});
+        const double logEnd = std::min(end, bar.to);
         for (std::int64_t k = 0;; ++k) {
-            const double machineTime = attachTime + phase + static_cast<double>(k) / options.ballbarRateHz;
-            if (machineTime > end)
+            const double machineTime = bar.from + phase + static_cast<double>(k) / options.ballbarRateHz;
+            if (machineTime > logEnd)
                 break;
             int pose = 0;
             const model::AxisValues axes = withinStrokes(timeline.axesAt(machineTime, cursor, pose));
@@ -230,7 +277,7 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
             if (!tool)
                 return std::unexpected(SolverError{fmt::format("at {:.3f} s: {}", machineTime, tool.error().message)});
             seed = centralLeg;
-            double deviation = ((tool->q - centre).norm() - options.barLengthMm) * 1000.0;
+            double deviation = ((tool->q - centre).norm() - bar.mm) * 1000.0;
             if (options.ballbarNoiseUm > 0)
                 deviation += options.ballbarNoiseUm * uniform(rng);
             if (pose > 0 && std::find(options.disturbedPoses.begin(), options.disturbedPoses.end(), pose) != options.disturbedPoses.end())
@@ -242,6 +289,8 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
             if (!ballbar({machineTime + options.clockOffsetSeconds, deviation}))
                 return std::unexpected(SolverError{"the ball-bar log could not be written"});
             ++summary.ballbarRows;
+            ++summary.ballbarRowsPerLog[log];
+        }
         }
     }
     return summary;

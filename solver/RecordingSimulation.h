@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <expected>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ namespace hc::solver {
 
 struct RecordingSimulationOptions {
     Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500); ///< nominal ball-bar centre (the truth adds δc)
-    double barLengthMm = 150.0;       ///< the bar's calibrated length (ballbar_calibrated_mm)
+    double barLengthMm = 150.0;       ///< the bar's calibrated length (ballbar_calibrated_mm); a program naming its bars uses theirs
     double machineRateHz = 100.0;     ///< controller trace rate (≥ 10 Hz)
     double ballbarRateHz = 50.0;
     double clockOffsetSeconds = 0.0;  ///< ball-bar time = machine time + offset
@@ -48,22 +49,38 @@ struct RecordingSimulationSummary {
     std::int64_t ballbarOutOfRange = 0; ///< samples left out because the bar was beyond its range
     double programSeconds = 0;          ///< machine time from the start to M30
     int poses = 0;                      ///< capture blocks "(pose k)"
+    std::vector<double> bars;           ///< the bar of each ball-bar log, in program order
+    std::vector<std::int64_t> ballbarRowsPerLog;
 };
 
 /// Each sink returns false to stop (a write failed); the simulation then fails.
 using MachineSampleSink = std::function<bool(const model::MachineSample&)>;
 using BallbarSampleSink = std::function<bool(const model::BallbarSample&)>;
+/// Called before the first sample of each ball-bar log (index from 0, its bar's length).
+using BallbarLogSink = std::function<bool(int index, double barMm)>;
 
 /// Runs `program` (blocks as read by storage::readAxisProgram) on `truth`. The machine log
 /// starts at machine time 0 with the first block; the ball-bar log at the end of the M00 stop
-/// (or at 0 without one), in ball-bar time.
+/// (or at 0 without one), in ball-bar time. A program on several bars (M00 stops whose comments
+/// name them, barStopComment) gives one ball-bar log per bar on the one instrument clock: from
+/// the end of the stop that attaches the bar to the start of the stop that removes it (the
+/// last one to the end); `newLog` is told before each.
 std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const model::Machine& truth,
                                                                           const std::vector<model::AxisBlock>& program,
                                                                           const RecordingSimulationOptions& options,
                                                                           const MachineSampleSink& machine,
-                                                                          const BallbarSampleSink& ballbar);
+                                                                          const BallbarSampleSink& ballbar,
+                                                                          const BallbarLogSink& newLog = {});
 
 /// The pose number of a capture block's comment "pose k", or 0.
 int captureCommentPose(const std::string& comment);
+
+/// An M00 comment of a program on several bars (solver::writeMeasurementProgram): "attach the
+/// L mm bar", "change to the L mm bar" (a bar on, `removal` false) or "remove the L mm bar".
+struct BarStop {
+    bool removal = false;
+    double mm = 0;
+};
+std::optional<BarStop> barStopComment(const std::string& comment);
 
 } // namespace hc::solver

@@ -59,6 +59,8 @@ RecordingReader::RecordingReader(const QString& path, const std::vector<std::str
 
 RecordingReader::~RecordingReader() = default;
 
+int RecordingReader::lineNumber() const { return m_lines ? m_lines->lineNumber() : 0; }
+
 std::expected<bool, FileError> RecordingReader::takeMetadata(std::string_view, std::string_view, int)
 {
     return false;

@@ -44,6 +44,8 @@ public:
     qint64 size() const { return m_lines ? m_lines->size() : 0; }
     /// Data rows returned so far.
     qint64 rows() const { return m_rows; }
+    /// 1-based number of the line last read (the row last returned).
+    int lineNumber() const;
 
 protected:
     RecordingReader(const QString& path, const std::vector<std::string_view>& columns, std::string_view title,
@@ -86,6 +88,8 @@ public:
     std::expected<bool, FileError> next(model::BallbarSample& sample);
     /// The calibrated bar length (mm), known after open().
     double calibratedLengthMm() const { return m_calibrated; }
+    /// The line of `# ballbar_calibrated_mm`.
+    int calibratedLine() const { return m_calibratedLine; }
 
 protected:
     std::expected<bool, FileError> takeMetadata(std::string_view key, std::string_view value, int line) override;

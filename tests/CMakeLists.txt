@@ -61,6 +61,8 @@ hybridcal_add_test(cli/tst_compare.cpp LIBS hybridcal_storage)
 add_dependencies(cli_tst_compare hybridcal) # runs import, calibrate and compare as a user does
 hybridcal_add_test(cli/tst_campaignchain.cpp)
 add_dependencies(cli_tst_campaignchain hybridcal) # plan → program → recordings → assemble → calibrate → circle
+hybridcal_add_test(cli/tst_barschain.cpp LIBS hybridcal_solver hybridcal_storage)
+add_dependencies(cli_tst_barschain hybridcal) # program --bars → one ball-bar log per bar → assemble → calibrate
 hybridcal_add_test(cli/tst_report.cpp LIBS hybridcal_model)
 add_dependencies(cli_tst_report hybridcal) # simulate → import → calibrate --session → circle → import-trace → report
 

@@ -1,0 +1,232 @@
+// A calibration run on several bars (issue 9, machine-io §3), as a user would run it on the
+// virtual prototype: `program --bars 100,300` → `simulate-recordings` (one ball-bar log per bar,
+// `--out-ballbar b-{bar}.csv`) → `assemble` with both logs in program order → a session whose
+// poses carry their bars and whose lengths are the true ones → `calibrate`. And what cannot be
+// right is refused with its file and line, nothing written: logs out of program order, logs
+// overlapping in time, a log of a bar the plan does not use, a log given for the wrong bar.
+
+#include "model/Kinematics.h"
+#include "model/Units.h"
+#include "storage/ParameterFile.h"
+#include "storage/SessionFile.h"
+#include "tests/ProcessRunner.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <map>
+
+using namespace hc;
+using namespace Qt::Literals::StringLiterals;
+using hc::test::runProcess;
+
+class TestBarsChain final : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    QString path(const QString& name) const { return m_dir.filePath(name); }
+
+    static QByteArray readAll(const QString& file)
+    {
+        QFile f(file);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    }
+    static bool writeAll(const QString& file, const QByteArray& text)
+    {
+        QFile f(file);
+        return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(text) == text.size();
+    }
+
+    /// `assemble` of m.csv with these ball-bar logs against the program, into `out`.
+    test::ProcessResult assemble(const QStringList& logs, const QString& out, const QStringList& plan = {})
+    {
+        QStringList words{u"assemble"_s, u"--machine-log"_s, path(u"m.csv"_s), u"--centre"_s, u"0,0,1500"_s, u"--out"_s, out};
+        words << (plan.isEmpty() ? QStringList{u"--program"_s, path(u"p.nc"_s)} : plan);
+        for (const QString& log : logs)
+            words << u"--ballbar-log"_s << log;
+        return runProcess(words);
+    }
+
+    /// The first line of `text` starting with `prefix`, 1-based, or 0.
+    static int lineOf(const QByteArray& text, const QByteArray& prefix)
+    {
+        const QList<QByteArray> lines = text.split('\n');
+        for (qsizetype i = 0; i < lines.size(); ++i)
+            if (lines[i].startsWith(prefix))
+                return static_cast<int>(i) + 1;
+        return 0;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        auto truth = runProcess({u"simulate"_s, u"--errors"_s, u"paper"_s, u"--seed"_s, u"3"_s, u"--out"_s, path(u"unused.csv"_s),
+                                 u"--truth-out"_s, path(u"truth.json"_s)});
+        QVERIFY2(truth.exitCode == 0, qPrintable(truth.err));
+        // On these two bars the plan across both is kept (it predicts the smaller p95 of G).
+        auto program = runProcess({u"program"_s, u"--plan"_s, u"optimal"_s, u"--points"_s, u"32"_s, u"--bars"_s, u"100,300"_s,
+                                   u"--out"_s, path(u"p.nc"_s), u"--poses-out"_s, path(u"poses.csv"_s)});
+        QVERIFY2(program.exitCode == 0, qPrintable(program.err));
+        QCOMPARE(program.json()[u"bars"_s].toObject()[u"kept"_s].toString(), u"several bars"_s);
+        const QByteArray text = readAll(path(u"p.nc"_s));
+        QVERIFY(text.contains("M00 (remove the 100 mm bar)") && text.contains("M00 (change to the 300 mm bar)"));
+    }
+
+    void simulateWritesOneLogPerBar()
+    {
+        // The program names its bars: --bar-mm is refused, and a single --out-ballbar file too.
+        const QStringList base{u"simulate-recordings"_s, u"--program"_s, path(u"p.nc"_s), u"--truth"_s, path(u"truth.json"_s),
+                               u"--centre"_s, u"0,0,1500"_s, u"--out-machine"_s, path(u"m.csv"_s)};
+        auto withBar = runProcess(base + QStringList{u"--bar-mm"_s, u"150"_s, u"--out-ballbar"_s, path(u"b-{bar}.csv"_s)});
+        QCOMPARE(withBar.exitCode, 2);
+        QVERIFY2(withBar.err.contains(u"names its bars (100, 300 mm)"_s), qPrintable(withBar.err));
+        auto oneFile = runProcess(base + QStringList{u"--out-ballbar"_s, path(u"b.csv"_s)});
+        QCOMPARE(oneFile.exitCode, 2);
+        QVERIFY2(oneFile.err.contains(u"{bar}"_s), qPrintable(oneFile.err));
+        QVERIFY(!QFile::exists(path(u"m.csv"_s)) && !QFile::exists(path(u"b.csv"_s)));
+
+        auto r = runProcess(base + QStringList{u"--out-ballbar"_s, path(u"b-{bar}.csv"_s), u"--clock-offset-s"_s, u"31.234"_s,
+                                               u"--noise-um"_s, u"0.2"_s, u"--encoder-noise-um"_s, u"0.1"_s, u"--seed"_s, u"7"_s});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QJsonArray logs = r.json()[u"ballbar_logs"_s].toArray();
+        QCOMPARE(logs.size(), 2);
+        QCOMPARE(logs[0].toObject()[u"bar_mm"_s].toDouble(), 100.0);
+        QCOMPARE(logs[1].toObject()[u"bar_mm"_s].toDouble(), 300.0);
+        QCOMPARE(logs[1].toObject()[u"file"_s].toString(), path(u"b-300.csv"_s));
+        QVERIFY(logs[0].toObject()[u"rows"_s].toDouble() > 100 && logs[1].toObject()[u"rows"_s].toDouble() > 100);
+        QVERIFY(readAll(path(u"b-100.csv"_s)).contains("\n# ballbar_calibrated_mm: 100\n"));
+        QVERIFY(readAll(path(u"b-300.csv"_s)).contains("\n# ballbar_calibrated_mm: 300\n"));
+    }
+
+    void assembleBothLogsAndCalibrate()
+    {
+        auto a = assemble({path(u"b-100.csv"_s), path(u"b-300.csv"_s)}, path(u"s.csv"_s));
+        QVERIFY2(a.exitCode == 0, qPrintable(a.err));
+        const QJsonObject j = a.json();
+        QCOMPARE(j[u"measurements"_s].toInt(), 32);
+        QCOMPARE(j[u"missing_poses"_s].toArray(), QJsonArray{});
+        QVERIFY2(std::abs(j[u"clock_offset_s"_s].toDouble() - 31.234) <= 0.010, qPrintable(QString::number(j[u"clock_offset_s"_s].toDouble())));
+        QCOMPARE(j[u"ballbar_logs"_s].toArray().size(), 2);
+
+        const auto session = storage::readSessionFile(path(u"s.csv"_s));
+        QVERIFY2(session, session ? "" : qPrintable(session.error().toString()));
+        QCOMPARE(session->nominalLength, 100.0);
+        const auto params = storage::readParameterFile(path(u"truth.json"_s));
+        QVERIFY2(params, params ? "" : qPrintable(params.error().toString()));
+        model::Machine truth;
+        truth.errors = params->values;
+        const Eigen::Vector3d centre =
+            Eigen::Vector3d(0, 0, 1500) + model::kMmPerUm * Eigen::Vector3d(truth.errors.centre[0], truth.errors.centre[1], truth.errors.centre[2]);
+        // Each pose on its planned bar (the sheet's last column), its length the true one.
+        std::map<double, int> perBar;
+        double worst = 0;
+        for (const model::Measurement& m : session->measurements) {
+            QVERIFY(m.barNominalMm.has_value());
+            ++perBar[*m.barNominalMm];
+            QVERIFY2(std::abs(m.length - *m.barNominalMm) < 1.0, qPrintable(QString::number(m.length)));
+            const model::ToolPose tool = model::forwardKinematics(truth, m.readings());
+            worst = std::max(worst, std::abs((tool.q - centre).norm() - m.length) * 1000.0);
+        }
+        qInfo("worst length error %.4f µm", worst);
+        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
+        std::map<double, int> planned;
+        for (const QByteArray& line : readAll(path(u"poses.csv"_s)).split('\n')) {
+            const QList<QByteArray> cells = line.split(',');
+            if (!line.startsWith('#') && cells.size() == 16 && cells[0] != "pose")
+                ++planned[cells[15].toDouble()];
+        }
+        QCOMPARE(perBar, planned);
+        QCOMPARE(perBar.size(), std::size_t(2));
+        QVERIFY(readAll(path(u"s.csv"_s)).contains(",bar_nominal_mm\n"));
+
+        // The pose sheet (with its bar_mm column) instead of the program: the same measurements.
+        auto fromSheet = assemble({path(u"b-100.csv"_s), path(u"b-300.csv"_s)}, path(u"s2.csv"_s), {u"--poses"_s, path(u"poses.csv"_s)});
+        QVERIFY2(fromSheet.exitCode == 0, qPrintable(fromSheet.err));
+        auto withoutPlanLine = [](const QByteArray& text) {
+            QList<QByteArray> lines = text.split('\n');
+            lines.removeIf([](const QByteArray& l) { return l.startsWith("# program:") || l.startsWith("# poses:"); });
+            return lines;
+        };
+        QCOMPARE(withoutPlanLine(readAll(path(u"s2.csv"_s))), withoutPlanLine(readAll(path(u"s.csv"_s))));
+
+        auto calibrate = runProcess({u"calibrate"_s, path(u"s.csv"_s), u"--out"_s, path(u"model.json"_s)});
+        QVERIFY2(calibrate.exitCode == 0, qPrintable(calibrate.err));
+        auto before = runProcess({u"circle"_s, u"--truth"_s, path(u"truth.json"_s)});
+        auto after = runProcess({u"circle"_s, u"--truth"_s, path(u"truth.json"_s), u"--model"_s, path(u"model.json"_s)});
+        QVERIFY2(before.exitCode == 0 && after.exitCode == 0, qPrintable(before.err + after.err));
+        const double gBefore = before.json()[u"G_um"_s].toDouble(), gAfter = after.json()[u"G_um"_s].toDouble();
+        qInfo("G before %.3f µm, after %.3f µm", gBefore, gAfter);
+        QVERIFY2(gAfter < gBefore / 10, qPrintable(QString::number(gAfter)));
+    }
+
+    void refusals()
+    {
+        const QString out = path(u"refused.csv"_s);
+        const QByteArray b100 = readAll(path(u"b-100.csv"_s)), b300 = readAll(path(u"b-300.csv"_s));
+
+        // The logs out of program order: the 100 mm log starts before the 300 mm one ends.
+        auto swapped = assemble({path(u"b-300.csv"_s), path(u"b-100.csv"_s)}, out);
+        QCOMPARE(swapped.exitCode, 2);
+        const int firstRow100 = lineOf(b100, "time_s") + 1;
+        QVERIFY2(swapped.err.contains(u"b-100.csv:%1:"_s.arg(firstRow100)) && swapped.err.contains(u"not given in program order"_s)
+                     && swapped.err.contains(u"b-300.csv"_s),
+                 qPrintable(swapped.err));
+        QVERIFY(!QFile::exists(out));
+
+        // Overlapping in time: the 100 mm log goes on past the start of the 300 mm one.
+        const QByteArray firstRow300 = b300.split('\n')[lineOf(b300, "time_s")];
+        const double start300 = firstRow300.split(',')[0].toDouble();
+        QVERIFY(writeAll(path(u"b-100-long.csv"_s), b100 + QByteArray::number(start300 + 5.0, 'f', 3) + ",0.5\n"));
+        auto overlap = assemble({path(u"b-100-long.csv"_s), path(u"b-300.csv"_s)}, out);
+        QCOMPARE(overlap.exitCode, 2);
+        QVERIFY2(overlap.err.contains(u"b-300.csv:%1:"_s.arg(lineOf(b300, "time_s") + 1)) && overlap.err.contains(u"overlap in time"_s),
+                 qPrintable(overlap.err));
+        QVERIFY(!QFile::exists(out));
+
+        // A log of a bar the plan does not use: named with the line of its calibrated length.
+        QByteArray b150 = b300;
+        b150.replace("# ballbar_calibrated_mm: 300\n", "# ballbar_calibrated_mm: 150\n");
+        QVERIFY(writeAll(path(u"b-150.csv"_s), b150));
+        auto unused = assemble({path(u"b-100.csv"_s), path(u"b-150.csv"_s)}, out);
+        QCOMPARE(unused.exitCode, 2);
+        QVERIFY2(unused.err.contains(u"b-150.csv:%1:"_s.arg(lineOf(b150, "# ballbar_calibrated_mm"))) && unused.err.contains(u"does not use"_s),
+                 qPrintable(unused.err));
+        QVERIFY(!QFile::exists(out));
+
+        // A log given for the wrong bar: the second group's log claiming the 100 mm bar. Its first
+        // pose's dwell measures about 100 mm where the program has the 300 mm bar: refused with
+        // the pose and its capture line in the program.
+        QByteArray wrong = b300;
+        wrong.replace("# ballbar_calibrated_mm: 300\n", "# ballbar_calibrated_mm: 100\n");
+        QVERIFY(writeAll(path(u"b-wrong.csv"_s), wrong));
+        auto wrongBar = assemble({path(u"b-100.csv"_s), path(u"b-wrong.csv"_s)}, out);
+        QCOMPARE(wrongBar.exitCode, 2);
+        const QByteArray program = readAll(path(u"p.nc"_s));
+        // The first pose on the 300 mm bar: the capture after "change to the 300 mm bar".
+        const QList<QByteArray> lines = program.split('\n');
+        int change = lineOf(program, "M00 (change to the 300 mm bar)"), capture = 0, pose = 0;
+        for (qsizetype i = change; i < lines.size() && capture == 0; ++i)
+            if (const qsizetype at = lines[i].indexOf("(pose "); at >= 0 && lines[i].startsWith("M")) {
+                capture = static_cast<int>(i) + 1;
+                pose = lines[i].mid(at + 6).chopped(1).toInt();
+            }
+        QVERIFY(capture > 0 && pose > 1);
+        QVERIFY2(wrongBar.err.contains(u"p.nc:%1:"_s.arg(capture)) && wrongBar.err.contains(u"pose %1 is planned on the 300 mm bar"_s.arg(pose))
+                     && wrongBar.err.contains(u"b-wrong.csv"_s),
+                 qPrintable(wrongBar.err));
+        QVERIFY(!QFile::exists(out));
+
+        // The same log given twice.
+        auto twice = assemble({path(u"b-100.csv"_s), path(u"b-100.csv"_s)}, out);
+        QCOMPARE(twice.exitCode, 2);
+        QVERIFY2(twice.err.contains(u"given twice"_s), qPrintable(twice.err));
+        QVERIFY(!QFile::exists(out));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestBarsChain)
+#include "tst_barschain.moc"
