@@ -68,6 +68,7 @@ private slots:
     void helpAndParsingFollowTheTable_data();
     void helpAndParsingFollowTheTable();
     void defaultsComeFromTheTable();
+    void onlyRepeatableOptionsRepeat();
 };
 
 void TestCommandTables::initTestCase()
@@ -165,6 +166,38 @@ void TestCommandTables::defaultsComeFromTheTable()
     QVERIFY(cli::helpText(simulate->spec).contains(u"  ball-bar length [0.001, 1000] (default 150)\n"_s));
     QVERIFY(cli::helpText(simulate->spec).contains(u"  measurement poses [20, 2000] (default 32)\n"_s));
     QCOMPARE(args->value(u"plan"_s), u"paper"_s);
+}
+
+void TestCommandTables::onlyRepeatableOptionsRepeat()
+{
+    // `assemble --ballbar-log` (one log per bar, in program order) is the repeatable option: its
+    // values in the order given, the help says so; any other option given twice is refused.
+    const cli::CommandInfo* assemble = cli::findCommand(u"assemble"_s);
+    QVERIFY(assemble);
+    const cli::OptionSpec* logs = assemble->spec.option(u"ballbar-log"_s);
+    QVERIFY(logs && logs->repeatable && logs->required);
+    const QStringList base{u"--machine-log"_s, u"m.csv"_s, u"--centre"_s, u"0,0,1500"_s, u"--out"_s, u"s.csv"_s};
+    const auto args = cli::Arguments::parse(assemble->spec, base + QStringList{u"--ballbar-log"_s, u"b-100.csv"_s,
+                                                                                u"--ballbar-log=b-300.csv"_s});
+    QVERIFY2(args, qPrintable(args ? QString() : args.error().message));
+    QCOMPARE(args->values(u"ballbar-log"_s), (QStringList{u"b-100.csv"_s, u"b-300.csv"_s}));
+    const auto one = cli::Arguments::parse(assemble->spec, base + QStringList{u"--ballbar-log"_s, u"b.csv"_s});
+    QVERIFY(one);
+    QCOMPARE(one->values(u"ballbar-log"_s), QStringList{u"b.csv"_s});
+    QVERIFY(cli::helpText(assemble->spec).contains(u"(may be repeated)"_s));
+    const auto twice = cli::Arguments::parse(assemble->spec, base + QStringList{u"--ballbar-log"_s, u"b.csv"_s, u"--out"_s, u"t.csv"_s});
+    QVERIFY(!twice);
+    QCOMPARE(twice.error().message, u"option --out given twice"_s);
+    int repeatable = 0;
+    for (const cli::CommandInfo& c : cli::commandTable())
+        for (const cli::OptionSpec& o : c.spec.options)
+            repeatable += o.repeatable;
+    QCOMPARE(repeatable, 1);
+    // simulate-recordings on several bars: --out-ballbar names one file per bar with {bar}.
+    const cli::CommandInfo* simulate = cli::findCommand(u"simulate-recordings"_s);
+    QVERIFY(simulate);
+    QVERIFY(simulate->spec.option(u"out-ballbar"_s)->description.contains(u"{bar}"_s));
+    QVERIFY(!simulate->spec.option(u"bar-mm"_s)->required);
 }
 
 QTEST_GUILESS_MAIN(TestCommandTables)
