@@ -228,6 +228,60 @@ private slots:
             QCOMPARE(firstRow, (std::vector<double>{10, 3.5, 150.00123}));
     }
 
+    void plannedPosesOnSeveralBars()
+    {
+        // The M00 stops name the bars ("attach/change to the L mm bar", "remove the L mm bar").
+        QCOMPARE(solver::barStopComment("change to the 300 mm bar")->mm, 300.0);
+        QVERIFY(solver::barStopComment("remove the 100 mm bar")->removal);
+        QVERIFY(!solver::barStopComment("attach the 150.5 mm bar")->removal);
+        QVERIFY(!solver::barStopComment("attach the ball-bar"));
+        QVERIFY(!solver::barStopComment("change to the -3 mm bar"));
+        QVERIFY(!solver::barStopComment("remove the 100 mm bars"));
+
+        const QByteArray head = "(hybridcal measurement program)\n(capture_code: M100)\n(axis_letters: UVWAB)\nG90 G21 G93\n";
+        const QByteArray program = head
+                                   + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the 100 mm bar)\nG04 P2\nM100 (pose 1)\n" // lines 5-8
+                                     "M00 (remove the 100 mm bar)\nG00 U1000 V1001 W1002 A10 B4\nM00 (change to the 300 mm bar)\n"
+                                     "G04 P2\nM100 (pose 2)\nM30\n"; // pose 2 on line 13
+        QVERIFY(writeText(path(u"bars.nc"_s), program));
+        const auto poses = core::readPlannedPosesFromProgram(path(u"bars.nc"_s));
+        QVERIFY2(poses, poses ? "" : qPrintable(poses.error().toString()));
+        QCOMPARE(poses->size(), std::size_t(2));
+        QCOMPARE((*poses)[0].barMm, std::optional<double>(100.0));
+        QCOMPARE((*poses)[1].barMm, std::optional<double>(300.0));
+        QCOMPARE((*poses)[0].line, 8);
+        QCOMPARE((*poses)[1].line, 13);
+        QCOMPARE((*poses)[1].axes[0], 1000.0);
+        // A capture between a removal and the next bar: refused with its line.
+        QVERIFY(writeText(path(u"nobar.nc"_s), head + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the 100 mm bar)\n"
+                                                      "M00 (remove the 100 mm bar)\nG04 P2\nM100 (pose 1)\nM30\n"));
+        const auto noBar = core::readPlannedPosesFromProgram(path(u"nobar.nc"_s));
+        QVERIFY(!noBar);
+        QVERIFY2(noBar.error().toString().contains(u"nobar.nc:9"_s) && noBar.error().toString().contains(u"no bar attached"_s),
+                 qPrintable(noBar.error().toString()));
+        // A single-bar program names no bar.
+        QVERIFY(writeText(path(u"onebar.nc"_s), head + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the ball-bar)\nG04 P2\nM100 (pose 1)\nM30\n"));
+        const auto one = core::readPlannedPosesFromProgram(path(u"onebar.nc"_s));
+        QVERIFY(one && one->size() == 1 && !one->front().barMm);
+
+        // The pose sheet's optional last column bar_mm.
+        const QByteArray sheetHead = "# hybridcal pose sheet\npose,x_mm,y_mm,z_mm,wx,wy,wz,theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm";
+        const QByteArray row = "0,0,1600,0,0,1,0,0,100,10,4,1000,1001,1002";
+        QVERIFY(writeText(path(u"bars.csv"_s), sheetHead + ",bar_mm\n1," + row + ",100\n2," + row + ",300\n"));
+        const auto sheet = core::readPlannedPosesFromSheet(path(u"bars.csv"_s));
+        QVERIFY2(sheet, sheet ? "" : qPrintable(sheet.error().toString()));
+        QCOMPARE((*sheet)[1].barMm, std::optional<double>(300.0));
+        QCOMPARE((*sheet)[1].line, 4);
+        QVERIFY(writeText(path(u"nobars.csv"_s), sheetHead + "\n1," + row + "\n"));
+        const auto plain = core::readPlannedPosesFromSheet(path(u"nobars.csv"_s));
+        QVERIFY(plain && !plain->front().barMm);
+        QVERIFY(writeText(path(u"badbar.csv"_s), sheetHead + ",bar_mm\n1," + row + ",100\n2," + row + ",0\n"));
+        const auto bad = core::readPlannedPosesFromSheet(path(u"badbar.csv"_s));
+        QVERIFY(!bad);
+        QVERIFY2(bad.error().toString().contains(u"badbar.csv:4:"_s) && bad.error().toString().contains(u"bar_mm"_s),
+                 qPrintable(bad.error().toString()));
+    }
+
     void dwellsFollowTheMedianRule()
     {
         // One channel, tolerance 1: −0.9, 0, 0.9 repeated has its median 0 within 1 of every
