@@ -263,34 +263,34 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
         const double end = summary.programSeconds + options.ballbarExtraSeconds;
         const double phase = 0.37 / options.ballbarRateHz; // the two clocks do not tick together
         for (std::size_t log = 0; log < phases.size(); ++log) {
-        const BarPhase& bar = phases[log];
-        if (newLog && !newLog(static_cast<int>(log), bar.mm))
-            return std::unexpected(SolverError{"the ball-bar log could not be written"});
-        const double logEnd = std::min(end, bar.to);
-        for (std::int64_t k = 0;; ++k) {
-            const double machineTime = bar.from + phase + static_cast<double>(k) / options.ballbarRateHz;
-            if (machineTime > logEnd)
-                break;
-            int pose = 0;
-            const model::AxisValues axes = withinStrokes(timeline.axesAt(machineTime, cursor, pose));
-            const auto tool = model::toolPoseAtAxes(truth, axes, seed, &centralLeg);
-            if (!tool)
-                return std::unexpected(SolverError{fmt::format("at {:.3f} s: {}", machineTime, tool.error().message)});
-            seed = centralLeg;
-            double deviation = ((tool->q - centre).norm() - bar.mm) * 1000.0;
-            if (options.ballbarNoiseUm > 0)
-                deviation += options.ballbarNoiseUm * uniform(rng);
-            if (pose > 0 && std::find(options.disturbedPoses.begin(), options.disturbedPoses.end(), pose) != options.disturbedPoses.end())
-                deviation += options.vibrationUm * std::sin(2 * std::numbers::pi * 23.0 * machineTime);
-            if (std::abs(deviation) > options.rangeMm * 1000.0) {
-                ++summary.ballbarOutOfRange;
-                continue;
-            }
-            if (!ballbar({machineTime + options.clockOffsetSeconds, deviation}))
+            const BarPhase& bar = phases[log];
+            if (newLog && !newLog(static_cast<int>(log), bar.mm))
                 return std::unexpected(SolverError{"the ball-bar log could not be written"});
-            ++summary.ballbarRows;
-            ++summary.ballbarRowsPerLog[log];
-        }
+            const double logEnd = std::min(end, bar.to);
+            for (std::int64_t k = 0;; ++k) {
+                const double machineTime = bar.from + phase + static_cast<double>(k) / options.ballbarRateHz;
+                if (machineTime > logEnd)
+                    break;
+                int pose = 0;
+                const model::AxisValues axes = withinStrokes(timeline.axesAt(machineTime, cursor, pose));
+                const auto tool = model::toolPoseAtAxes(truth, axes, seed, &centralLeg);
+                if (!tool)
+                    return std::unexpected(SolverError{fmt::format("at {:.3f} s: {}", machineTime, tool.error().message)});
+                seed = centralLeg;
+                double deviation = ((tool->q - centre).norm() - bar.mm) * 1000.0;
+                if (options.ballbarNoiseUm > 0)
+                    deviation += options.ballbarNoiseUm * uniform(rng);
+                if (pose > 0 && std::find(options.disturbedPoses.begin(), options.disturbedPoses.end(), pose) != options.disturbedPoses.end())
+                    deviation += options.vibrationUm * std::sin(2 * std::numbers::pi * 23.0 * machineTime);
+                if (std::abs(deviation) > options.rangeMm * 1000.0) {
+                    ++summary.ballbarOutOfRange;
+                    continue;
+                }
+                if (!ballbar({machineTime + options.clockOffsetSeconds, deviation}))
+                    return std::unexpected(SolverError{"the ball-bar log could not be written"});
+                ++summary.ballbarRows;
+                ++summary.ballbarRowsPerLog[log];
+            }
         }
     }
     return summary;
