@@ -123,6 +123,17 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     const bool severalLogs = logs.size() > 1;
     std::vector<double> calibratedOf;
     double ballbarBytes = 0;
+    std::vector<double> planBars; // a plan on several bars: its bars in program order
+    if (planned)
+        for (const solver::PlannedPose& p : *planned)
+            if (p.barMm && std::find(planBars.begin(), planBars.end(), *p.barMm) == planBars.end())
+                planBars.push_back(*p.barMm);
+    const auto lengths = [](const std::vector<double>& v) {
+        QStringList names;
+        for (const double b : v)
+            names << QString::number(b, 'g', 12);
+        return names.join(u", ");
+    };
     for (const QString& log : logs) {
         for (const QString& before : logs.mid(0, static_cast<qsizetype>(calibratedOf.size())))
             if (QFileInfo(before).absoluteFilePath() == QFileInfo(log).absoluteFilePath())
@@ -133,21 +144,13 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         calibratedOf.push_back(header.calibratedLengthMm());
         ballbarBytes += std::max<double>(1, static_cast<double>(header.size()));
         // A plan on several bars: each log is one of its bars.
-        std::vector<double> planBars;
-        if (planned)
-            for (const solver::PlannedPose& p : *planned)
-                if (p.barMm && std::find(planBars.begin(), planBars.end(), *p.barMm) == planBars.end())
-                    planBars.push_back(*p.barMm);
         if (!planBars.empty()
             && std::none_of(planBars.begin(), planBars.end(),
                             [&](double b) { return std::abs(header.calibratedLengthMm() - b) <= params.options.rangeMm; })) {
-            QStringList names;
-            for (const double b : planBars)
-                names << QString::number(b, 'g', 12);
             return std::unexpected(fileError(storage::FileError{
                 log, header.calibratedLine(), 1,
                 u"a ball-bar log of the %1 mm bar, which the plan does not use (its bars: %2 mm)"_s.arg(
-                    QString::number(header.calibratedLengthMm(), 'g', 12), names.join(u", "))}));
+                    QString::number(header.calibratedLengthMm(), 'g', 12), lengths(planBars))}));
         }
     }
     const double calibrated = calibratedOf.front();
@@ -217,7 +220,10 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
                         u"its first sample (%1 s) is not after the last of %2 (%3 s, line %4): the ball-bar logs overlap in time or "
                         u"are not given in program order"_s.arg(QString::number(b.time, 'f', 3), QFileInfo(logs[k - 1]).fileName(),
                                                                 QString::number(lastTime, 'f', 3))
-                            .arg(lastLine)}));
+                            .arg(lastLine)
+                            + (planBars.empty() ? QString()
+                                                : u" (the plan runs on the %1 mm bars in this order; these logs are of the %2 mm bars)"_s.arg(
+                                                      lengths(planBars), lengths(calibratedOf)))}));
                 take(b);
                 lastTime = b.time;
                 lastLine = reader.lineNumber();

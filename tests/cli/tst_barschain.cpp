@@ -173,7 +173,8 @@ private slots:
         QCOMPARE(swapped.exitCode, 2);
         const int firstRow100 = lineOf(b100, "time_s") + 1;
         QVERIFY2(swapped.err.contains(u"b-100.csv:%1:"_s.arg(firstRow100)) && swapped.err.contains(u"not given in program order"_s)
-                     && swapped.err.contains(u"b-300.csv"_s),
+                     && swapped.err.contains(u"b-300.csv"_s)
+                     && swapped.err.contains(u"the plan runs on the 100, 300 mm bars in this order; these logs are of the 300, 100 mm bars"_s),
                  qPrintable(swapped.err));
         QVERIFY(!QFile::exists(out));
 
