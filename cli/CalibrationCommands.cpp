@@ -375,11 +375,7 @@ static CommandResult runSimulate(const Arguments& args)
     if (!session)
         return std::unexpected(solverError(session.error()));
     session->nominalLength = planOpts.radius;
-    if (measurementPlan->bars) { // offered several: each pose names its bar, the session's is the first
-        session->nominalLength = measurementPlan->barLengths.front();
-        for (std::size_t k = 0; k < session->measurements.size(); ++k)
-            session->measurements[k].barNominalMm = measurementPlan->barLengths[k];
-    }
+    solver::attachPlanBars(*measurementPlan, *session); // offered several: each pose names its bar
     session->notes.emplace_back("note", QStringLiteral("virtual prototype, %1 plan, %2 poses on the %3 mm hemisphere, tilt <= %4 deg, %5 noise %6 um")
                                             .arg(planKindName(planOpts.kind))
                                             .arg(planOpts.points)

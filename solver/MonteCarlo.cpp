@@ -36,11 +36,12 @@ RunResult runOnce(const model::MachineGeometry& geometry, const MeasurementPlan&
     SimulationOptions sim;
     sim.noise = o.noise;
     sim.seed = rng();
-    const auto session = simulateSession(truth, o.plan.centre, plan.poses, sim);
+    auto session = simulateSession(truth, o.plan.centre, plan.poses, sim);
     if (!session) {
         result.failure = "simulation: " + session.error().message;
         return result;
     }
+    attachPlanBars(plan, *session); // a plan on several bars: each length is checked against its own bar
     IdentificationOptions id;
     id.computeUncertainty = false;
     id.cancel = o.cancel;

@@ -882,6 +882,15 @@ std::vector<double> planBars(const PlanOptions& o)
     return bars;
 }
 
+void attachPlanBars(const MeasurementPlan& plan, model::MeasurementSession& session)
+{
+    if (!plan.bars || plan.barLengths.size() != session.measurements.size())
+        return;
+    session.nominalLength = plan.barLengths.front();
+    for (std::size_t k = 0; k < session.measurements.size(); ++k)
+        session.measurements[k].barNominalMm = plan.barLengths[k];
+}
+
 namespace {
 
 std::expected<MeasurementPlan, SolverError> planOnBars(const model::MachineGeometry& g, const PlanOptions& o)

@@ -124,6 +124,11 @@ struct MeasurementPlan {
 /// The distinct bar lengths of `options` (ascending): `bars`, or `radius` alone.
 std::vector<double> planBars(const PlanOptions& options);
 
+/// A session measured (or simulated) on `plan`: when several bars were offered, each measurement
+/// names its pose's bar and the session's nominal length is the first pose's (as `simulate`
+/// writes it); otherwise the session is left as it is.
+void attachPlanBars(const MeasurementPlan& plan, model::MeasurementSession& session);
+
 /// Every pose is within the strokes and wrist limits; a plan that cannot be filled is an error.
 std::expected<MeasurementPlan, SolverError> planMeasurements(const model::MachineGeometry& geometry,
                                                              const PlanOptions& options);

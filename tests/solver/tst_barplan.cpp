@@ -174,6 +174,36 @@ private slots:
         QVERIFY2(summary.ok(), summary.message.c_str());
     }
 
+    void monteCarloOnSeveralBars()
+    {
+        // A Monte Carlo run measures the plan it chose: with poses on several bars each simulated
+        // length is judged against its own bar (it was judged against the session's median length
+        // and every run failed), and the runs calibrate as well as the prediction says.
+        const model::MachineGeometry g;
+        solver::MonteCarloOptions mc;
+        mc.runs = 40;
+        mc.seed = 3;
+        mc.plan.kind = solver::PlanKind::Optimal;
+        mc.plan.points = 32;
+        mc.plan.candidates = 300;
+        mc.plan.bars = {100, 300};
+        mc.plan.task.noise = mc.noise;
+        mc.circle.points = 72;
+        const solver::MonteCarloSummary s = solver::runMonteCarlo(g, mc);
+        QVERIFY2(s.failures == 0, s.message.c_str());
+        QCOMPARE(s.runs, mc.runs);
+        QVERIFY(s.plan.bars);
+        const std::set<double> used(s.plan.barLengths.begin(), s.plan.barLengths.end());
+        qInfo("bars used %zu, kept %s; G after median %.3g p95 %.3g µm (predicted %.3g / %.3g)", used.size(),
+              s.plan.bars->multiBar ? "several" : "one", s.gAfter.median, s.gAfter.p95,
+              s.plan.bars->multiBar ? s.plan.bars->multiGMedianUm : s.plan.bars->singleGMedianUm,
+              s.plan.bars->multiBar ? s.plan.bars->multiGP95Um : s.plan.bars->singleGP95Um);
+        // 40 runs: the median within 30 % of the linearised prediction, far below G before.
+        const double predicted = s.plan.bars->multiBar ? s.plan.bars->multiGMedianUm : s.plan.bars->singleGMedianUm;
+        QVERIFY(std::abs(s.gAfter.median - predicted) < 0.3 * predicted);
+        QVERIFY(s.gAfter.p95 < 0.2 * s.gBefore.median);
+    }
+
     void bothOutcomesOccur()
     {
         // The rows above cover both choices (the D-optimal plans stay on the 300 mm bar, the
