@@ -250,7 +250,8 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
                 return;
             for (solver::SteadyRun& r : steadiness->finish())
                 out.ballbarRuns.push_back(std::move(r));
-            last = steadiness->lastTime();
+            if (steadiness->lastTime() > last) // an empty log ends nothing
+                last = steadiness->lastTime();
         };
         bool firstLog = true;
         if (const auto pass = ballbarPass(

@@ -271,7 +271,7 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
         AxisBlock stop;
         stop.kind = AxisBlock::Kind::Code;
         stop.text = "M00";
-        stop.comment = bars.size() > 1 ? fmt::format("attach the {:g} mm bar", barOf(order.front())) : std::string("attach the ball-bar");
+        stop.comment = bars.size() > 1 ? fmt::format("attach the {:.12g} mm bar", barOf(order.front())) : std::string("attach the ball-bar");
         program.blocks.push_back(stop);
         ++program.motionBlocks;
     }
@@ -362,7 +362,7 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
             AxisBlock remove;
             remove.kind = AxisBlock::Kind::Code;
             remove.text = "M00";
-            remove.comment = fmt::format("remove the {:g} mm bar", fromBar);
+            remove.comment = fmt::format("remove the {:.12g} mm bar", fromBar);
             program.blocks.push_back(remove);
             const auto next = solve(b.q, b.w, current->axes[3]);
             if (!next)
@@ -370,13 +370,13 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
             AxisBlock rapid;
             rapid.kind = AxisBlock::Kind::Rapid;
             rapid.axes = next->axes;
-            rapid.comment = fmt::format("pose {}, before the {:g} mm bar is attached", k + 1, toBar);
+            rapid.comment = fmt::format("pose {}, before the {:.12g} mm bar is attached", k + 1, toBar);
             program.blocks.push_back(rapid);
             ++program.motionBlocks;
             AxisBlock change;
             change.kind = AxisBlock::Kind::Code;
             change.text = "M00";
-            change.comment = fmt::format("change to the {:g} mm bar", toBar);
+            change.comment = fmt::format("change to the {:.12g} mm bar", toBar);
             program.blocks.push_back(change);
             current = *next;
             addPose(k + 1, *current, b, toIndex);

@@ -207,6 +207,8 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
     summary.programSeconds = t;
     if (phases.empty())
         phases.push_back({0, std::numeric_limits<double>::infinity(), options.barLengthMm});
+    if (phases.size() > 1 && !newLog) // one sink for several bars would mix their calibrated lengths
+        return std::unexpected(SolverError{fmt::format("the program runs on {} bars: each needs its own ball-bar log", phases.size())});
     for (const BarPhase& p : phases)
         summary.bars.push_back(p.mm);
     summary.ballbarRowsPerLog.assign(phases.size(), 0);

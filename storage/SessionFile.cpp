@@ -143,9 +143,13 @@ QByteArray formatSession(const model::MeasurementSession& s)
     const bool withStd = !s.measurements.empty() && std::all_of(s.measurements.begin(), s.measurements.end(), [](const model::Measurement& m) {
         return m.lengthStdUm.has_value() && m.samples.has_value();
     });
-    const bool withBar = !s.measurements.empty() && std::all_of(s.measurements.begin(), s.measurements.end(), [](const model::Measurement& m) {
+    // Any pose on a named bar: the column for all (the others on the session's bar), so that no
+    // pose's bar is lost when only some have one.
+    const bool withBar = std::any_of(s.measurements.begin(), s.measurements.end(), [](const model::Measurement& m) {
         return m.barNominalMm.has_value();
-    });
+    }) && (s.nominalLength > 0 || std::all_of(s.measurements.begin(), s.measurements.end(), [](const model::Measurement& m) {
+        return m.barNominalMm.has_value();
+    }));
     std::vector<std::string_view> columns = sessionColumns();
     if (withStd)
         columns.insert(columns.end(), sessionOptionalColumns().begin(), sessionOptionalColumns().begin() + 2);
@@ -168,7 +172,7 @@ QByteArray formatSession(const model::MeasurementSession& s)
         if (withStd)
             out += ',' + formatNumber(*m.lengthStdUm) + ',' + QByteArray::number(static_cast<qlonglong>(*m.samples));
         if (withBar)
-            out += ',' + formatNumber(*m.barNominalMm);
+            out += ',' + formatNumber(m.barNominalMm.value_or(s.nominalLength));
         out += '\n';
     }
     return out;

@@ -377,6 +377,14 @@ void TestImporters::sessionsOnSeveralBars()
     QVERIFY(again);
     QCOMPARE(again->measurements[1].barNominalMm, std::optional(100.0));
     QCOMPARE(formatSession(*again), written);
+    // Some poses with a bar, some without (rows stored before or by hand): no bar is lost, the
+    // others are written on the session's bar and read back so.
+    model::MeasurementSession partly = *again;
+    partly.measurements[0].barNominalMm.reset();
+    const auto partlyBack = parse(formatSession(partly));
+    QVERIFY(partlyBack);
+    QCOMPARE(partlyBack->measurements[0].barNominalMm, std::optional(150.0));
+    QCOMPARE(partlyBack->measurements[1].barNominalMm, std::optional(100.0));
     const auto zero = parse(head + header + ",bar_nominal_mm\n1,2,1000,4,5,1000,1001,1002,150.001,0\n");
     QVERIFY(!zero);
     QCOMPARE(zero.error().toString(), u"s.csv:4:37: column 'bar_nominal_mm': the ball-bar's nominal length must be positive"_s);
