@@ -4917,6 +4917,10 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <source>Calibration %1: import the circular test measured with its compensation loaded (Import trace…) or use a stored trace; Next links it to the calibration.</source>
         <translation>Kalibrierung %1: den mit geladener Kompensation gemessenen Kreisformtest importieren (Messschrieb importieren…) oder einen gespeicherten Messschrieb verwenden; Weiter verknüpft ihn mit der Kalibrierung.</translation>
     </message>
+    <message>
+        <source>The after-test “%1” cannot be analysed, so it is not linked to calibration %2: %3</source>
+        <translation>Der Test nach der Kompensation „%1“ lässt sich nicht auswerten und wird daher nicht mit Kalibrierung %2 verknüpft: %3</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::WizardText</name>

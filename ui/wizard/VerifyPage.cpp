@@ -125,8 +125,15 @@ bool VerifyPage::validatePage()
             // Imported from a file here: stored as the calibration's after-test.
             test.profileId = s.profile.id;
             test.calibrationId = s.savedCalibrationId;
-            if (const auto analysis = solver::analyseTrace(test.trace))
-                test.figures = core::circularFigures(*analysis);
+            const auto analysis = solver::analyseTrace(test.trace);
+            if (!analysis) { // no figures to store: not a verification
+                showProblem(tr("The after-test “%1” cannot be analysed, so it is not linked to calibration %2: %3")
+                                .arg(test.label)
+                                .arg(s.savedCalibrationId)
+                                .arg(QString::fromStdString(analysis.error().message)));
+                return false;
+            }
+            test.figures = core::circularFigures(*analysis);
             if (auto id = repo.add(test))
                 test.id = *id;
             else
