@@ -210,13 +210,7 @@ std::expected<void, StorageError> CircularTestRepository::linkToCalibration(qint
 
 std::expected<QList<qint64>, StorageError> CircularTestRepository::findBySha256(const QString& sha256)
 {
-    auto q = m_db.run(u"SELECT id FROM circular_tests WHERE source_sha256 = ? AND source_sha256 <> '' ORDER BY id"_s, {sql::text(sha256)});
-    if (!q)
-        return std::unexpected(q.error());
-    QList<qint64> ids;
-    while (q->next())
-        ids.append(q->value(0).toLongLong());
-    return ids;
+    return m_db.ids(u"SELECT id FROM circular_tests WHERE source_sha256 = ? AND source_sha256 <> '' ORDER BY id"_s, {sql::text(sha256)});
 }
 
 std::expected<std::optional<CircularTestRecord>, StorageError> CircularTestRepository::first(const QString& where,

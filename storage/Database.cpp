@@ -544,6 +544,17 @@ std::expected<QSqlQuery, StorageError> Database::run(const QString& sql, std::in
     return query;
 }
 
+std::expected<QList<qint64>, StorageError> Database::ids(const QString& sql, std::initializer_list<QVariant> values)
+{
+    auto q = run(sql, values);
+    if (!q)
+        return std::unexpected(q.error());
+    QList<qint64> out;
+    while (q->next())
+        out.append(q->value(0).toLongLong());
+    return out;
+}
+
 std::expected<void, StorageError> Database::executeFixed(const QString& sql)
 {
     if (auto owned = checkThread(); !owned)

@@ -108,6 +108,8 @@ public:
     std::expected<void, StorageError> exec(QSqlQuery& query, std::initializer_list<QVariant> values = {});
     /// Prepare, bind, execute.
     std::expected<QSqlQuery, StorageError> run(const QString& sql, std::initializer_list<QVariant> values = {});
+    /// Prepare, bind, execute a query of one integer column (ids) and give its values in order.
+    std::expected<QList<qint64>, StorageError> ids(const QString& sql, std::initializer_list<QVariant> values = {});
     /// Execute a fixed statement of ours without values (schema DDL, which PostgreSQL cannot
     /// prepare). Never for text that comes from a user or a file.
     std::expected<void, StorageError> executeFixed(const QString& sql);

@@ -142,13 +142,7 @@ std::expected<QList<SessionSummary>, StorageError> SessionRepository::list(std::
 
 std::expected<QList<qint64>, StorageError> SessionRepository::findBySha256(const QString& sha256)
 {
-    auto q = m_db.run(u"SELECT id FROM sessions WHERE source_sha256 = ? AND source_sha256 <> '' ORDER BY id"_s, {sql::text(sha256)});
-    if (!q)
-        return std::unexpected(q.error());
-    QList<qint64> ids;
-    while (q->next())
-        ids.append(q->value(0).toLongLong());
-    return ids;
+    return m_db.ids(u"SELECT id FROM sessions WHERE source_sha256 = ? AND source_sha256 <> '' ORDER BY id"_s, {sql::text(sha256)});
 }
 
 std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
