@@ -385,38 +385,44 @@ public:
     }
 
     /// φ after adding each candidate to the current state (NaN where `skip` is set).
-    VectorXd criterionWithEach(const std::vector<bool>& skip) const
+    VectorXd criterionWithEach(const std::vector<bool>& skip) const { return criterionWithRange(0, a_.rows(), &skip); }
+
+    /// φ after adding each of the candidates first … first + count − 1 (NaN where `skip` is set).
+    VectorXd criterionWithRange(Eigen::Index first, Eigen::Index count, const std::vector<bool>* skip = nullptr) const
     {
-        const auto n = a_.rows();
+        const auto n = count;
+        const auto a = a_.middleRows(first, count);
+        const auto b = b_.middleRows(3 * first, 3 * count);
+        const auto p = p_.middleRows(3 * first, 3 * count);
         const MatrixXd G = inv2_ * h_;
         const MatrixXd Q = quadratic(G);
         const MatrixXd Omega = w22_ * G - w21_;
         const double trAQ = (inv1_ * Q).trace(), trW2 = (w22_ * inv2_).trace();
         // Every candidate at once (one matrix product each, into buffers kept between calls: a
         // fresh 3n × L result per call costs more in page faults than in arithmetic).
-        V_.noalias() = a_ * inv1_;       // n × L1: rows v_jᵀ = (A₁⁻¹ a_j)ᵀ
+        V_.noalias() = a * inv1_;        // n × L1: rows v_jᵀ = (A₁⁻¹ a_j)ᵀ
         VQ_.noalias() = V_ * Q;
-        Ut_.noalias() = b_ * inv2_;      // 3n × L2: blocks U_jᵀ
+        Ut_.noalias() = b * inv2_;       // 3n × L2: blocks U_jᵀ
         UW_.noalias() = Ut_ * w22_;
-        BG_.noalias() = b_ * G;          // 3n × L1
-        PA_.noalias() = p_ * inv1_;
+        BG_.noalias() = b * G;           // 3n × L1
+        PA_.noalias() = p * inv1_;
         BGA_.noalias() = BG_ * inv1_;
         UOmega_.noalias() = Ut_ * Omega; // blocks E_j = U_jᵀ Ω
         const MatrixXd &V = V_, &VQ = VQ_, &Ut = Ut_, &UW = UW_, &BG = BG_, &PA = PA_, &BGA = BGA_, &UOmega = UOmega_;
         Eigen::Matrix<double, 3, Eigen::Dynamic> Z(3, a_.cols()), ZA(3, a_.cols());
         VectorXd phi(n);
         for (Eigen::Index j = 0; j < n; ++j) {
-            if (skip[static_cast<std::size_t>(j)]) {
+            if (skip && (*skip)[static_cast<std::size_t>(first + j)]) {
                 phi[j] = std::numeric_limits<double>::quiet_NaN();
                 continue;
             }
             const auto v = V.row(j);
-            const double gamma = 1.0 + a_.row(j).dot(v);
+            const double gamma = 1.0 + a.row(j).dot(v);
             const double q = VQ.row(j).dot(v);
             const auto Utj = Ut.middleRows(3 * j, 3);
-            const Eigen::Matrix3d BU = Utj * block(b_, j).transpose();
+            const Eigen::Matrix3d BU = Utj * b.middleRows(3 * j, 3).transpose();
             const Eigen::Matrix3d Sinv = (Eigen::Matrix3d::Identity() + BU).inverse();
-            const auto Pj = block(p_, j);
+            const auto Pj = p.middleRows(3 * j, 3);
             Z.noalias() = Pj - Sinv * (BG.middleRows(3 * j, 3) + BU * Pj);
             ZA.noalias() = PA.middleRows(3 * j, 3) - Sinv * (BGA.middleRows(3 * j, 3) + BU * PA.middleRows(3 * j, 3));
             const auto E = UOmega.middleRows(3 * j, 3);
@@ -662,6 +668,136 @@ std::expected<Eigen::VectorXd, SolverError> relaxedWeights(const TaskSetup& s, c
     return w;
 }
 
+/// Small moves of a plan pose on its own ball-bar sphere (the refinement's candidates): the tip
+/// turned about the centre by `step` towards six directions (tool kept), and the tool turned by
+/// `step` towards six directions (tip kept); only moves on the upper hemisphere and within the
+/// tilt limit (the pool's constraints; reachability is checked by the caller).
+std::vector<TargetPose> poseMoves(const PlanOptions& o, const TargetPose& pose, double bar, double step)
+{
+    std::vector<TargetPose> moves;
+    const double tiltMax = o.tiltLimitDeg * model::kRadPerDeg;
+    const Eigen::Vector3d d = (pose.q - o.centre).normalized();
+    Eigen::Vector3d e1 = Eigen::Vector3d::UnitZ().cross(d);
+    e1 = e1.norm() < 1e-9 ? Eigen::Vector3d::UnitX() : e1.normalized();
+    const Eigen::Vector3d e2 = d.cross(e1);
+    const Eigen::Vector3d w = pose.w.normalized(), f1 = w.unitOrthogonal(), f2 = w.cross(f1);
+    for (int k = 0; k < 6; ++k) {
+        const double psi = k * std::numbers::pi / 3;
+        const Eigen::Vector3d dk = (std::cos(step) * d + std::sin(step) * (std::cos(psi) * e1 + std::sin(psi) * e2)).normalized();
+        if (dk.z() >= 0)
+            moves.push_back(TargetPose{o.centre + bar * dk, pose.w});
+        const Eigen::Vector3d wk = (std::cos(step) * w + std::sin(step) * (std::cos(psi) * f1 + std::sin(psi) * f2)).normalized();
+        if (std::acos(std::clamp(wk.z(), -1.0, 1.0)) <= tiltMax + 1e-12)
+            moves.push_back(TargetPose{pose.q, wk});
+    }
+    return moves;
+}
+
+/// The continuous refinement of a task plan chosen from the pool: each pose in turn is replaced
+/// by the best of its small moves (poseMoves; reachable, and observing nothing outside the pool's
+/// identifiable subspaces, so that the criterion stays the one the plan's identification has)
+/// when that lowers the criterion; rounds repeat with the step halved after a round that gained
+/// less than 0.01 %, down to 1/32 of TaskOptions::refineStepDeg. The criterion of each move is
+/// the exchange's low-rank one on a set of the plan's poses and their moves.
+struct Refined {
+    std::vector<TargetPose> poses;
+    std::vector<model::JointReadings> readings;
+    std::vector<double> bars;
+    double criterionUm2 = 0;
+    int moves = 0, rounds = 0;
+};
+
+std::expected<Refined, SolverError> refineTaskPlan(const model::MachineGeometry& g, const PlanOptions& o, const TaskSetup& s,
+                                                   Refined plan)
+{
+    using Eigen::Index;
+    using Eigen::MatrixXd;
+    const model::Machine nominal{g, {}};
+    const MatrixXd t1 = s.taskMap.leftCols(model::kStage1Count) * s.V1, tl = s.taskMap.rightCols(model::kLegCount) * s.V2;
+    const Index L1 = s.V1.cols(), L2 = s.V2.cols();
+    const auto n = static_cast<Index>(plan.poses.size());
+    double step = o.task.refineStepDeg * model::kRadPerDeg;
+    const double minStep = step / 32 * (1 - 1e-9);
+    std::vector<TargetPose> poses;
+    std::vector<model::JointReadings> readings;
+    std::vector<double> bars;
+    std::vector<Index> first(static_cast<std::size_t>(n)), count(static_cast<std::size_t>(n));
+    MatrixXd a, b, p;
+    while (step >= minStep && plan.rounds < o.task.refineRounds) {
+        if (o.cancel && o.cancel->load())
+            return std::unexpected(kCancelled);
+        ++plan.rounds;
+        poses = plan.poses;
+        readings = plan.readings;
+        bars = plan.bars;
+        for (Index i = 0; i < n; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            first[k] = static_cast<Index>(poses.size());
+            for (const TargetPose& m : poseMoves(o, plan.poses[k], plan.bars[k], step))
+                if (const auto r = reachable(g, m)) {
+                    poses.push_back(m);
+                    readings.push_back(*r);
+                    bars.push_back(plan.bars[k]);
+                }
+            count[k] = static_cast<Index>(poses.size()) - first[k];
+        }
+        const auto m = static_cast<Index>(poses.size());
+        a.resize(m, L1);
+        b.resize(3 * m, L2);
+        p.resize(3 * m, L1);
+        std::vector<bool> outside(static_cast<std::size_t>(m), false);
+        for (Index j = 0; j < m; ++j) {
+            const PoseLinearisation l = linearisePose(nominal, readings[static_cast<std::size_t>(j)], o.centre);
+            a.row(j) = l.stage1 * s.V1;
+            b.middleRows(3 * j, 3) = l.legs * s.V2;
+            p.middleRows(3 * j, 3) = l.platform * s.V1;
+            // A move that observes a direction no pool pose does would change the plan's rank.
+            const double r1 = (l.stage1 - a.row(j) * s.V1.transpose()).norm(), r2 = (l.legs - b.middleRows(3 * j, 3) * s.V2.transpose()).norm();
+            outside[static_cast<std::size_t>(j)] = r1 > 1e-6 * l.stage1.norm() || r2 > 1e-6 * l.legs.norm();
+        }
+        TaskExchange x(a, b, p, t1, tl, s.vb, s.va, 1);
+        std::vector<int> chosen(static_cast<std::size_t>(n));
+        for (Index i = 0; i < n; ++i)
+            chosen[static_cast<std::size_t>(i)] = static_cast<int>(i);
+        if (!x.reset(chosen))
+            return std::unexpected(SolverError{"the task plan's refinement lost the pool's parameters"});
+        const double before = x.criterion();
+        double current = before;
+        for (Index i = 0; i < n; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            if (count[k] == 0 || !x.remove(chosen[k]))
+                continue;
+            const Eigen::VectorXd phi = x.criterionWithRange(first[k], count[k], &outside);
+            Index best = -1;
+            double bestPhi = current * (1.0 - 1e-9);
+            for (Index j = 0; j < count[k]; ++j)
+                if (!outside[static_cast<std::size_t>(first[k] + j)] && phi[j] < bestPhi) {
+                    bestPhi = phi[j];
+                    best = j;
+                }
+            if (best < 0) {
+                x.add(chosen[k]);
+                continue;
+            }
+            chosen[k] = static_cast<int>(first[k] + best);
+            x.add(chosen[k]);
+            current = bestPhi;
+            ++plan.moves;
+        }
+        for (Index i = 0; i < n; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            const auto c = static_cast<std::size_t>(chosen[k]);
+            plan.poses[k] = poses[c];
+            plan.readings[k] = readings[c];
+            plan.bars[k] = bars[c];
+        }
+        plan.criterionUm2 = x.criterion();
+        if (!(plan.criterionUm2 < before * (1 - 1e-4)))
+            step /= 2;
+    }
+    return plan;
+}
+
 std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometry& g, const PlanOptions& o)
 {
     using Eigen::Index;
@@ -720,8 +856,19 @@ std::expected<MeasurementPlan, SolverError> taskPlan(const model::MachineGeometr
         if (!improved)
             break;
     }
-    figures.criterionUm2 = x.criterion();
+    figures.criterionUm2 = figures.poolCriterionUm2 = x.criterion();
     MeasurementPlan plan = planOf(*pool, chosen);
+    if (o.task.refineRounds > 0) {
+        auto refined = refineTaskPlan(g, o, **setup, Refined{plan.poses, plan.readings, plan.barLengths, figures.criterionUm2, 0, 0});
+        if (!refined)
+            return std::unexpected(refined.error());
+        plan.poses = std::move(refined->poses);
+        plan.readings = std::move(refined->readings);
+        plan.barLengths = std::move(refined->bars);
+        figures.criterionUm2 = refined->criterionUm2;
+        figures.refinedMoves = refined->moves;
+        figures.refineRounds = refined->rounds;
+    }
     PredictionOptions prediction;
     prediction.noise = o.task.noise;
     prediction.bounds = o.task.bounds;

@@ -52,6 +52,12 @@ struct TaskOptions {
     /// Task poses whose projections onto the ball-bar sphere join the candidate pool (tool as in
     /// the task and tilted by half and all of the limit four ways); 0: the random pool only.
     int nearCandidates = 0;
+    /// After the exchange over the pool, rounds of the continuous refinement (each pose in turn
+    /// replaced by the best of its small moves on its sphere, tip or tool turned by the step,
+    /// within the same limits, when the criterion drops; the step halves after a round without
+    /// gain, down to 1/32 of refineStepDeg); 0: the pool's plan as it is.
+    int refineRounds = 64;
+    double refineStepDeg = 4.0;
 };
 
 struct PlanOptions {
@@ -96,6 +102,9 @@ struct TaskFigures {
     int exchanges = 0;            ///< poses exchanged after the D-optimal start
     int passes = 0;
     double startCriterionUm2 = 0; ///< the D-optimal start's
+    double poolCriterionUm2 = 0;  ///< after the exchange over the pool (before the refinement; what taskCriterionBound bounds)
+    int refinedMoves = 0;         ///< pose moves the refinement kept
+    int refineRounds = 0;
     double gMedianUm = 0, gP95Um = 0; ///< predicted G of the default circular test (TaskOptions::circle) after calibration
     std::vector<TaskRegionFigures> regions; ///< the task's regions (the circle alone by default)
 };

@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace hc;
@@ -49,6 +50,31 @@ private slots:
         QVERIFY(std::abs(t.criterionUm2 / scratch->noiseUm2 - 1) < 1e-9);
         QCOMPARE(scratch->stage1Rank, 18);
         QCOMPARE(scratch->stage2Rank, 20);
+        // The continuous refinement after the exchange over the pool: it moved poses and lowered
+        // the criterion (measured: 0.01192 → 0.01057 µm²), and every pose is still on its bar's
+        // sphere, on the upper hemisphere, within the tilt limit and the machine's limits.
+        qInfo("pool's plan %.6g µm², refined %.6g µm² by %d moves in %d rounds", t.poolCriterionUm2, t.criterionUm2, t.refinedMoves,
+              t.refineRounds);
+        QVERIFY(t.refinedMoves > 0);
+        QVERIFY(t.criterionUm2 < 0.95 * t.poolCriterionUm2);
+        QVERIFY(t.poolCriterionUm2 < t.startCriterionUm2);
+        const model::Machine nominal{g, {}};
+        for (std::size_t k = 0; k < plan->poses.size(); ++k) {
+            const solver::TargetPose& p = plan->poses[k];
+            QVERIFY(std::abs((p.q - o.centre).norm() - plan->barLengths[k]) < 1e-9);
+            QCOMPARE(plan->barLengths[k], o.radius);
+            QVERIFY(p.q.z() >= o.centre.z() - 1e-9);
+            QVERIFY(std::acos(std::clamp(p.w.normalized().z(), -1.0, 1.0)) <= o.tiltLimitDeg * model::kRadPerDeg + 1e-9);
+            QVERIFY(model::checkLimits(g, plan->readings[k], model::actuatorReadings(nominal, plan->readings[k])).empty());
+            const model::ToolPose tip = model::forwardKinematics(nominal, plan->readings[k]);
+            QVERIFY((tip.q - p.q).norm() < 1e-6);
+        }
+        // Without the refinement the plan is the pool's, with the same criterion.
+        o.task.refineRounds = 0;
+        const auto pooled = solver::planMeasurements(g, o);
+        QVERIFY(pooled && pooled->task);
+        QCOMPARE(pooled->task->refinedMoves, 0);
+        QVERIFY(std::abs(pooled->task->criterionUm2 / t.poolCriterionUm2 - 1) < 1e-12);
         // The unidentifiable directions: after compensation the task sees them hardly at all
         // (±25 arcsec/µm errors against ±0.5 µm noise), so dropping them from the criterion
         // changes no comparison.
@@ -104,8 +130,14 @@ private slots:
         QVERIFY(bound->relaxedUm2 <= 1.001 * bound->lowerUm2);
         QVERIFY(bound->iterations < 2000);
         QVERIFY(bound->support >= 32); // more candidates than poses share the relaxed optimum
-        QVERIFY(task->task->criterionUm2 >= bound->lowerUm2);
-        QVERIFY(task->task->criterionUm2 < 1.10 * bound->lowerUm2);
+        // The bound holds for plans from the pool: the exchange's plan is above it and close; the
+        // refinement leaves the pool (poses moved on the sphere) and may go below it (measured:
+        // 0.944 of it).
+        qInfo("pool's plan %.3f x the bound, refined %.3f x", task->task->poolCriterionUm2 / bound->lowerUm2,
+              task->task->criterionUm2 / bound->lowerUm2);
+        QVERIFY(task->task->poolCriterionUm2 >= bound->lowerUm2);
+        QVERIFY(task->task->poolCriterionUm2 < 1.10 * bound->lowerUm2);
+        QVERIFY(task->task->criterionUm2 < bound->lowerUm2);
         QVERIFY(vo->noiseUm2 > 1.5 * bound->lowerUm2);
         // Fewer poses: the relaxation scales as 1 / points exactly (M(w) is linear in w).
         o.points = 64;
@@ -216,8 +248,11 @@ private slots:
         QVERIFY2(bound, bound ? "" : bound.error().message.c_str());
         qInfo("box bound %.4f um^2 (3-D, per pose): D-optimal %.3f x, task %.3f x", bound->lowerUm2, 3 * vo->noiseUm2 / bound->lowerUm2,
               3 * vt->noiseUm2 / bound->lowerUm2);
-        QVERIFY(3 * vt->noiseUm2 >= bound->lowerUm2);
-        QVERIFY(3 * vt->noiseUm2 < 1.10 * bound->lowerUm2);
+        qInfo("box: pool's plan %.3f x the bound, refined %.3f x", task->task->poolCriterionUm2 / bound->lowerUm2,
+              3 * vt->noiseUm2 / bound->lowerUm2);
+        QVERIFY(task->task->poolCriterionUm2 >= bound->lowerUm2);
+        QVERIFY(task->task->poolCriterionUm2 < 1.10 * bound->lowerUm2);
+        QVERIFY(3 * vt->noiseUm2 <= task->task->poolCriterionUm2 * (1 + 1e-9));
         QVERIFY(3 * vo->noiseUm2 < 1.20 * bound->lowerUm2);
         // Without the tilt the box is closer to the circle's case: more to gain, and gained.
         o.task.regions.front().boxTiltDeg = 0;
@@ -230,7 +265,8 @@ private slots:
         const auto fo = solver::taskVariance(g, optimal->readings, o.centre, *flatMap, o.task.noise);
         QVERIFY(fo);
         qInfo("flat box: bound %.4f, D-optimal %.4f, task %.4f um^2", flatBound->lowerUm2, 3 * fo->noiseUm2, flat->task->criterionUm2);
-        QVERIFY(flat->task->criterionUm2 >= flatBound->lowerUm2);
+        QVERIFY(flat->task->poolCriterionUm2 >= flatBound->lowerUm2);
+        QVERIFY(flat->task->criterionUm2 <= flat->task->poolCriterionUm2 * (1 + 1e-9));
         QVERIFY(flat->task->criterionUm2 < 0.80 * 3 * fo->noiseUm2);
     }
 
