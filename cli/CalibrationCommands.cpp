@@ -314,6 +314,8 @@ QJsonObject taskPlanJson(const solver::MeasurementPlan& plan)
                        {u"criterion_rms_um"_s, std::sqrt(t.criterionUm2)},
                        {u"start_criterion_rms_um"_s, std::sqrt(t.startCriterionUm2)},
                        {u"exchanges"_s, t.exchanges},
+                       {u"pool_criterion_rms_um"_s, std::sqrt(t.poolCriterionUm2)},
+                       {u"refined_moves"_s, t.refinedMoves},
                        {u"regions"_s, regions}};
 }
 
