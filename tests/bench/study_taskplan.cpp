@@ -1,7 +1,7 @@
 // The task plan's study (issue 14): where the predicted error on the task comes from, and how far
 // the plans are from the certified lower bound of the criterion (solver::taskCriterionBound).
 // Run: build/bin/hybridcal-study-taskplan [--points N] [--tilt-deg d] [--candidates N] [--seed N]
-//      [--near N] [--box-tilt-deg d]   (figures in README; not a test)
+//      [--near N] [--box-tilt-deg d] [--bars 100,150,300] [--refine-rounds N] [--refine-step-deg d] [--no-bound 1]   (figures in README; not a test)
 // --box-tilt-deg sets the task to tst_taskplan's work box (±120 × ±120 × 1500–1650 mm, 200 poses).
 
 #include "solver/Planning.h"
@@ -64,6 +64,8 @@ int main(int argc, char** argv)
     const model::MachineGeometry g;
     solver::PlanOptions o;
     o.points = 32;
+    bool noBound = false;
+    o.kind = solver::PlanKind::Task; // the bound's pool (the paper plan takes no several bars)
     for (int i = 1; i + 1 < argc; i += 2) {
         const char* key = argv[i];
         const char* value = argv[i + 1];
@@ -75,6 +77,21 @@ int main(int argc, char** argv)
             o.candidates = std::atoi(value);
         else if (!std::strcmp(key, "--seed"))
             o.seed = std::strtoull(value, nullptr, 10);
+        else if (!std::strcmp(key, "--bars")) { // e.g. 100,150,300: the pool on each bar's sphere
+            o.bars.clear();
+            for (const char* c = value; *c;) {
+                char* end = nullptr;
+                o.bars.push_back(std::strtod(c, &end));
+                c = *end == ',' ? end + 1 : end;
+                if (end == c && *c) // not a number
+                    return 2;
+            }
+        } else if (!std::strcmp(key, "--refine-rounds"))
+            o.task.refineRounds = std::atoi(value);
+        else if (!std::strcmp(key, "--refine-step-deg"))
+            o.task.refineStepDeg = std::atof(value);
+        else if (!std::strcmp(key, "--no-bound"))
+            noBound = std::atoi(value) != 0;
         else if (!std::strcmp(key, "--near"))
             o.task.nearCandidates = std::atoi(value);
         else if (!std::strcmp(key, "--box-tilt-deg")) {
@@ -91,7 +108,8 @@ int main(int argc, char** argv)
         }
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const auto bound = solver::taskCriterionBound(g, o);
+    const auto bound = noBound ? std::expected<solver::TaskCriterionBound, solver::SolverError>(solver::TaskCriterionBound{1, 1, 0, 0})
+                               : solver::taskCriterionBound(g, o);
     if (!bound) {
         std::fprintf(stderr, "%s\n", bound.error().message.c_str());
         return 1;
@@ -123,12 +141,17 @@ int main(int argc, char** argv)
             std::printf("%-8s box: criterion %.5f um2 (3-D, per pose), largest rigid-aligned error median / p95 %.3f / %.3f um\n", name,
                         3 * v->noiseUm2, r->medianUm, r->p95Um);
         }
+        if (plan->task)
+            std::printf("         pool's plan %.5f um2 (%.3f of the bound), refined by %d moves in %d rounds; %s\n", plan->task->poolCriterionUm2,
+                        plan->task->poolCriterionUm2 / bound->lowerUm2, plan->task->refinedMoves, plan->task->refineRounds,
+                        plan->bars ? (plan->bars->multiBar ? "several bars kept" : "single bar kept") : "one bar");
         std::printf("         criterion / bound %.3f\n",
                     (plan->task ? plan->task->criterionUm2 : [&] {
                         // The D-optimal plan's criterion on the same task.
                         solver::PlanOptions t = o;
                         t.kind = solver::PlanKind::Task;
                         t.task.maxPasses = 0;
+                        t.task.refineRounds = 0;
                         const auto start = solver::planMeasurements(g, t);
                         return start && start->task ? start->task->startCriterionUm2 : 0.0;
                     }()) / bound->lowerUm2);
