@@ -101,19 +101,24 @@ private slots:
     {
         QTest::addColumn<int>("kind");
         QTest::addColumn<int>("points");
-        QTest::newRow("optimal 32") << static_cast<int>(solver::PlanKind::Optimal) << 32;
-        QTest::newRow("optimal 60") << static_cast<int>(solver::PlanKind::Optimal) << 60;
-        QTest::newRow("task 32") << static_cast<int>(solver::PlanKind::Task) << 32;
+        QTest::addColumn<int>("refineRounds");
+        const int rounds = solver::TaskOptions{}.refineRounds;
+        QTest::newRow("optimal 32") << static_cast<int>(solver::PlanKind::Optimal) << 32 << rounds;
+        QTest::newRow("optimal 60") << static_cast<int>(solver::PlanKind::Optimal) << 60 << rounds;
+        QTest::newRow("task 32") << static_cast<int>(solver::PlanKind::Task) << 32 << rounds;
+        QTest::newRow("task 32, the pool's plan") << static_cast<int>(solver::PlanKind::Task) << 32 << 0;
     }
 
     void optimalAcrossBars()
     {
         QFETCH(int, kind);
         QFETCH(int, points);
+        QFETCH(int, refineRounds);
         const model::MachineGeometry g;
         solver::PlanOptions o;
         o.kind = static_cast<solver::PlanKind>(kind);
         o.points = points;
+        o.task.refineRounds = refineRounds;
         o.candidates = 600;
         o.bars = {300, 100, 150};
         QElapsedTimer timer;
@@ -206,8 +211,9 @@ private slots:
 
     void bothOutcomesOccur()
     {
-        // The rows above cover both choices (the D-optimal plans stay on the 300 mm bar, the
-        // task plan gains by the short bars): the choice is made, not fixed.
+        // The rows above cover both choices (the D-optimal plans and the refined task plan stay on
+        // the 300 mm bar, measured; the task plan from the pool alone gains by the short bars):
+        // the choice is made, not fixed.
         QCOMPARE(m_outcomes.size(), std::size_t{2});
     }
 
