@@ -327,6 +327,10 @@ void TestCommandLine::taskPlanRegions()
     }
     const double criterion = task.value(u"criterion_rms_um"_s).toDouble();
     QVERIFY2(criterion > low && criterion < high, qPrintable(u"%1 not in (%2, %3)"_s.arg(criterion).arg(low).arg(high)));
+    // The refinement after the pool's exchange: its moves and the pool plan's criterion (never lower).
+    QVERIFY(task.value(u"refined_moves"_s).isDouble());
+    QVERIFY(task.value(u"refined_moves"_s).toInt() >= 0);
+    QVERIFY(task.value(u"pool_criterion_rms_um"_s).toDouble() >= criterion * (1 - 1e-12));
 }
 
 void TestCommandLine::calibrateStoredSession()
