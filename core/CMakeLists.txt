@@ -13,6 +13,7 @@ add_library(hybridcal_core STATIC
   HistoryJob.cpp HistoryJob.h
   AcquireJob.cpp AcquireJob.h
   StoreCalibrationJob.cpp StoreCalibrationJob.h
+  LinkAfterTestJob.cpp LinkAfterTestJob.h
   Tr.h
   ImportJob.cpp ImportJob.h
   CompensateJob.cpp CompensateJob.h

@@ -1,6 +1,7 @@
 #include "tests/storage/StorageTestSupport.h"
 
 #include "core/CalibrationStore.h"
+#include "core/LinkAfterTestJob.h"
 #include "core/TraceImport.h"
 #include "solver/CircularTest.h"
 #include "solver/Planning.h"
@@ -254,6 +255,83 @@ private slots:
         QVERIFY(!missing);
         QVERIFY2(missing.error().contains(u"no session"_s), qPrintable(missing.error()));
         QCOMPARE(rowCounts(db), (QList<qint64>{before[0], before[1], before[2] + 1, before[3]}));
+    }
+
+    /// The Verify page's link (LinkAfterTestJob): stored tests are linked, tests imported on the
+    /// page are analysed and stored, all in one transaction on the job's own connection.
+    void linkAfterTestsIsAllOrNothing_data() { test::addBackendRows(); }
+    void linkAfterTestsIsAllOrNothing()
+    {
+        HC_SCRATCH_DATABASE(scratch);
+        HC_OPEN(db, scratch.location());
+        const auto profiles = storage::ProfileRepository(db).list();
+        QVERIFY(profiles && !profiles->isEmpty());
+        const storage::MachineProfile& profile = profiles->first();
+        const storage::SessionRecord session = sessionRecord(profile.geometry);
+        const auto calibration = core::storeCalibration(db, profile.id, session, summary(), {});
+        const auto other = core::storeCalibration(db, profile.id, session, summary(), {});
+        QVERIFY(calibration && other);
+        storage::CircularTestRepository tests(db);
+        storage::CircularTestRecord later = circularTest(profile.geometry, summary().estimate, u"imported later"_s);
+        later.profileId = profile.id;
+        const auto laterId = tests.add(later);
+        QVERIFY(laterId);
+        storage::CircularTestRecord taken = circularTest(profile.geometry, summary().estimate, u"verifies the other"_s);
+        taken.profileId = profile.id;
+        taken.calibrationId = other->calibrationId;
+        const auto takenId = tests.add(taken);
+        QVERIFY(takenId);
+        const auto before = rowCounts(db);
+        storage::CircularTestRecord storedLater = later;
+        storage::CircularTestRecord storedTaken = taken;
+        storedLater.id = *laterId;
+        storedTaken.id = *takenId;
+        // Imported on the page: not yet analysed (no figures), no profile or calibration.
+        storage::CircularTestRecord imported = circularTest(profile.geometry, summary().estimate, u"imported here"_s);
+        imported.figures = {};
+        core::LinkAfterTestParams params{scratch.location(), profile.id, calibration->calibrationId, {}};
+
+        // One that cannot be analysed: refused before anything is written.
+        storage::CircularTestRecord empty = imported;
+        empty.label = u"no samples"_s;
+        empty.trace.samples.clear();
+        params.tests = {storedLater, empty};
+        auto refused = core::linkAfterTests(params);
+        QVERIFY(!refused);
+        QVERIFY2(refused.error().contains(u"“no samples” cannot be analysed"_s) && refused.error().contains(u"has no samples"_s),
+                 qPrintable(refused.error()));
+        QCOMPARE(rowCounts(db), before);
+        QCOMPARE(tests.get(*laterId)->calibrationId, std::nullopt);
+
+        // One the transaction refuses (it verifies another calibration): the link before it is
+        // rolled back too.
+        params.tests = {storedLater, imported, storedTaken};
+        refused = core::linkAfterTests(params);
+        QVERIFY(!refused);
+        QVERIFY2(refused.error().contains(u"“verifies the other” was not linked"_s) && refused.error().contains(u"already verifies"_s),
+                 qPrintable(refused.error()));
+        QCOMPARE(rowCounts(db), before);
+        QCOMPARE(tests.get(*laterId)->calibrationId, std::nullopt);
+        QCOMPARE(storage::CalibrationRepository(db).get(calibration->calibrationId)->state, storage::CalibrationState::Identified);
+
+        // Both good: linked and stored, analysed on the way, the calibration verified.
+        params.tests = {storedLater, imported};
+        const auto linked = core::linkAfterTests(params);
+        QVERIFY2(linked, linked ? "" : qPrintable(linked.error()));
+        QCOMPARE(linked->size(), 2);
+        QCOMPARE(linked->at(0).id, *laterId);
+        QVERIFY(linked->at(1).id > 0);
+        for (const auto& t : *linked)
+            QCOMPARE(t.calibrationId, std::optional<qint64>(calibration->calibrationId));
+        QCOMPARE(rowCounts(db), (QList<qint64>{before[0], before[1], before[2], before[3] + 1}));
+        const auto stored = tests.get(linked->at(1).id);
+        QVERIFY(stored);
+        QCOMPARE(stored->profileId, profile.id);
+        QCOMPARE(stored->calibrationId, std::optional<qint64>(calibration->calibrationId));
+        QVERIFY(stored->figures.G_um > 0);
+        QCOMPARE(stored->figures.G_um, linked->at(1).figures.G_um);
+        QCOMPARE(tests.get(*laterId)->calibrationId, std::optional<qint64>(calibration->calibrationId));
+        QCOMPARE(storage::CalibrationRepository(db).get(calibration->calibrationId)->state, storage::CalibrationState::Verified);
     }
 };
 

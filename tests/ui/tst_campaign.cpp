@@ -23,6 +23,8 @@
 
 #include <QJsonDocument>
 
+#include <memory>
+
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -124,6 +126,39 @@ int stateColumn(const hc::ui::CalibrationTableModel* model)
             return c;
     return -1;
 }
+
+/// The set-up of the reopen cases: a window on a fresh database with the reference session
+/// imported into the first profile; stored calibrations are opened as a double-click does.
+struct Reopen {
+    std::unique_ptr<MainWindow> window;
+    qint64 profile = 0;
+    qint64 session = 0; ///< 0: the import was refused
+
+    explicit Reopen(const QString& database) : window(std::make_unique<MainWindow>(database))
+    {
+        profile = window->profilesModel()->record(0).id;
+        session = waitForImport(*window, [&] { window->startImport(ImportJobParams::Kind::Session, kSession, profile); });
+    }
+    /// The records reloaded (after writes behind the window's back), the calibrations page shown.
+    hc::ui::CalibrationsPage* showCalibrations()
+    {
+        window->reload();
+        window->showPage(MainWindow::Page::Calibrations);
+        return window->calibrationsPage();
+    }
+    /// Select calibration `id` and double-click it: the wizard it opened, or none.
+    hc::ui::CalibrationWizard* openByDoubleClick(qint64 id)
+    {
+        auto* page = window->calibrationsPage();
+        page->browser()->selectSourceRow(page->rowOf(id));
+        const QModelIndex index = page->browser()->table()->currentIndex();
+        emit page->browser()->table()->doubleClicked(index); // what a double-click emits
+        for (auto* wizard : window->findChildren<hc::ui::CalibrationWizard*>())
+            if (wizard->state().savedCalibrationId == id)
+                return wizard;
+        return nullptr;
+    }
+};
 
 } // namespace
 
@@ -366,10 +401,11 @@ private slots:
 
     void storedCalibrationReopensAtItsNextStep()
     {
-        MainWindow w(m_dir.filePath(u"reopen.sqlite"_s));
-        const qint64 profile = w.profilesModel()->record(0).id;
-        const qint64 session = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Session, kSession, profile); });
-        QVERIFY(session > 0);
+        Reopen bench(m_dir.filePath(u"reopen.sqlite"_s));
+        QVERIFY(bench.session > 0);
+        MainWindow& w = *bench.window;
+        const qint64 profile = bench.profile;
+        const qint64 session = bench.session;
         hc::storage::CalibrationRepository repo(*w.database());
         const auto identified = repo.add(reportedCalibration(session));
         const auto exported = repo.add(reportedCalibration(session));
@@ -382,19 +418,8 @@ private slots:
         const qint64 free = waitForImport(w, [&] { w.startImport(ImportJobParams::Kind::Trace, writeTrace(u"r-free.csv"_s, 0.8), profile); });
         QVERIFY(linked > 0 && free > 0);
         QVERIFY(hc::storage::CircularTestRepository(*w.database()).linkToCalibration(linked, *verified));
-        w.reload();
-        w.showPage(MainWindow::Page::Calibrations);
-        auto* page = w.calibrationsPage();
-        auto openByDoubleClick = [&](qint64 id) -> hc::ui::CalibrationWizard* {
-            page->browser()->selectSourceRow(page->rowOf(id));
-            const QModelIndex index = page->browser()->table()->currentIndex();
-            emit page->browser()->table()->doubleClicked(index); // what a double-click emits
-            const auto wizards = w.findChildren<hc::ui::CalibrationWizard*>();
-            for (auto* wizard : wizards)
-                if (wizard->state().savedCalibrationId == id)
-                    return wizard;
-            return nullptr;
-        };
+        auto* page = bench.showCalibrations();
+        auto openByDoubleClick = [&](qint64 id) { return bench.openByDoubleClick(id); };
 
         // Identified: the review, with the stored report's tables, the session and the model.
         page->browser()->selectSourceRow(page->rowOf(*identified));
@@ -445,8 +470,12 @@ private slots:
         verify->storedTraceButton()->click();
         QCOMPARE(offered, QList<qint64>{free}); // the linked one is not free
         QCOMPARE(repo.get(*exported)->state, CalibrationState::CompensationExported);
-        wizard->next();
-        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Save));
+        wizard->next(); // linked by a job; the page is left once it has committed
+        QVERIFY(verify->linkJob());
+        QVERIFY(!verify->isComplete()); // no second Next while it links
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Verify));
+        QTRY_COMPARE_WITH_TIMEOUT(wizard->currentId(), int(hc::ui::CalibrationWizard::Save), 30000);
+        QVERIFY(!verify->linkJob());
         QCOMPARE(repo.get(*exported)->state, CalibrationState::Verified);
         QCOMPARE(hc::storage::CircularTestRepository(*w.database()).get(free)->calibrationId, std::optional<qint64>(*exported));
         wizard->back();
@@ -482,6 +511,53 @@ private slots:
         dismiss.start(20);
         QVERIFY(!openByDoubleClick(*rejected));
         QVERIFY2(shown.contains(u"bar length wrong"_s), qPrintable(shown));
+    }
+
+    void reopenedVerifyRefusesAnAfterTestThatCannotBeAnalysed()
+    {
+        // The link job analyses a test imported on the page before storing it: one that cannot
+        // be analysed (here: no samples) is refused with the reason, nothing is stored or linked.
+        Reopen bench(m_dir.filePath(u"unanalysable.sqlite"_s));
+        QVERIFY(bench.session > 0);
+        hc::storage::CalibrationRepository repo(*bench.window->database());
+        const auto exported = repo.add(reportedCalibration(bench.session));
+        QVERIFY(exported);
+        QVERIFY(repo.apply(*exported, hc::storage::CalibrationEvent::CompensationExported));
+        bench.showCalibrations();
+        auto* wizard = bench.openByDoubleClick(*exported);
+        QVERIFY(wizard);
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Verify));
+        auto* verify = qobject_cast<hc::ui::VerifyPage*>(wizard->currentPage());
+        QVERIFY(verify);
+        hc::storage::CircularTestRecord empty;
+        empty.label = u"empty after-test"_s;
+        empty.trace = hc::uitest::trace(0, 0, 0, 0);
+        QVERIFY(empty.trace.samples.empty());
+        wizard->state().measuredTests.append(empty);
+        wizard->next();
+        QVERIFY(verify->linkJob());
+        QTRY_VERIFY_WITH_TIMEOUT(!verify->linkJob(), 30000);
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Verify)); // the page is kept
+        QVERIFY(verify->isComplete());
+        const QString status = verify->findChild<QLabel*>(u"verifyStatus"_s)->text();
+        QVERIFY2(status.contains(u"cannot be analysed"_s) && status.contains(u"no samples"_s) && status.contains(u"empty after-test"_s),
+                 qPrintable(status));
+        QCOMPARE(repo.get(*exported)->state, CalibrationState::CompensationExported);
+        QCOMPARE(hc::storage::CircularTestRepository(*bench.window->database()).list()->size(), 0);
+        QCOMPARE(wizard->state().storedTestCount, 0);
+        QCOMPARE(wizard->state().measuredTests.first().id, qint64(0));
+
+        // With a test that can be analysed instead, the same Next stores and links it.
+        wizard->state().measuredTests.first().trace = hc::uitest::trace(2, 1, 0.5);
+        wizard->next();
+        QTRY_COMPARE_WITH_TIMEOUT(wizard->currentId(), int(hc::ui::CalibrationWizard::Save), 30000);
+        QCOMPARE(repo.get(*exported)->state, CalibrationState::Verified);
+        const auto pair = hc::storage::CircularTestRepository(*bench.window->database()).pairForCalibration(*exported);
+        QVERIFY(pair && pair->after);
+        QCOMPARE(pair->after->label, u"empty after-test"_s);
+        QVERIFY(pair->after->figures.G_um > 0); // analysed on the worker
+        QCOMPARE(wizard->state().measuredTests.first().id, pair->after->id);
+        wizard->reject();
     }
 
     void verifyPageTakesAStoredTrace()

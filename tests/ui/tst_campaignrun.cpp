@@ -296,8 +296,8 @@ private slots:
         });
         QTest::mouseClick(verify->storedTraceButton(), Qt::LeftButton);
         QCOMPARE(wizard->state().measuredTests.size(), 2);
-        clickNext(*wizard);
-        QCOMPARE(wizard->currentId(), int(CalibrationWizard::Save));
+        clickNext(*wizard); // the link runs as a job; the page is left once it has committed
+        QTRY_COMPARE_WITH_TIMEOUT(wizard->currentId(), int(CalibrationWizard::Save), 30000);
         QSignalSpy closed(wizard, &QDialog::finished);
         wizard->reject(); // nothing else to save: the link is stored
         QTRY_COMPARE(closed.size(), 1);

@@ -2,9 +2,7 @@
 
 #include "storage/CircularTestRepository.h"
 
-#include "core/TraceImport.h"
-#include "solver/CircularAnalysis.h"
-
+#include "core/LinkAfterTestJob.h"
 #include "core/VerificationJob.h"
 #include "ui/CircularReportViewer.h"
 #include "ui/wizard/CalibrationWizard.h"
@@ -14,6 +12,8 @@
 #include <QInputDialog>
 #include <QPushButton>
 #include <QVBoxLayout>
+
+#include <utility>
 
 using namespace Qt::Literals::StringLiterals;
 
@@ -108,47 +108,67 @@ void VerifyPage::showProblem(const QString& problem)
 
 bool VerifyPage::validatePage()
 {
+    // The link job has committed: the page may be left (it called next() itself).
+    if (std::exchange(m_linked, false))
+        return true;
+    if (m_linkJob)
+        return false; // still linking
     auto& s = m_wizard.state();
     if (!s.reopenedState || s.savedCalibrationId == 0 || s.measuredTests.size() <= s.storedTestCount)
         return true;
-    if (!m_wizard.database()) {
+    if (!m_wizard.database() || m_wizard.databaseLocation().isEmpty()) {
         showProblem(tr("no database is open, so the after-test cannot be linked"));
         return false;
     }
-    storage::CircularTestRepository repo(*m_wizard.database());
-    for (int i = s.storedTestCount; i < s.measuredTests.size(); ++i) {
-        storage::CircularTestRecord& test = s.measuredTests[i];
-        std::expected<void, storage::StorageError> linked;
-        if (test.id != 0) {
-            linked = repo.linkToCalibration(test.id, s.savedCalibrationId);
-        } else {
-            // Imported from a file here: stored as the calibration's after-test.
-            test.profileId = s.profile.id;
-            test.calibrationId = s.savedCalibrationId;
-            const auto analysis = solver::analyseTrace(test.trace);
-            if (!analysis) { // no figures to store: not a verification
-                showProblem(tr("The after-test “%1” cannot be analysed, so it is not linked to calibration %2: %3")
-                                .arg(test.label)
-                                .arg(s.savedCalibrationId)
-                                .arg(QString::fromStdString(analysis.error().message)));
-                return false;
-            }
-            test.figures = core::circularFigures(*analysis);
-            if (auto id = repo.add(test))
-                test.id = *id;
-            else
-                linked = std::unexpected(id.error());
-        }
-        if (!linked) {
-            showProblem(tr("The after-test “%1” was not linked to calibration %2: %3").arg(test.label).arg(s.savedCalibrationId).arg(linked.error().toString()));
-            return false;
-        }
-        test.calibrationId = s.savedCalibrationId;
-        s.storedTestCount = i + 1;
-        s.reopenedState = storage::CalibrationState::Verified;
-    }
-    m_status->setText(tr("Calibration %1 is verified by the circular test after compensation.").arg(s.savedCalibrationId));
-    return true;
+    startLink();
+    return false;
+}
+
+void VerifyPage::startLink()
+{
+    auto& s = m_wizard.state();
+    // Analysed, stored and linked off the UI thread on the worker's own connection; the page
+    // is left once the transaction has committed.
+    core::LinkAfterTestParams params;
+    params.databaseLocation = m_wizard.databaseLocation();
+    params.profileId = s.profile.id;
+    params.calibrationId = s.savedCalibrationId;
+    params.tests = s.measuredTests.mid(s.storedTestCount);
+    core::LinkAfterTestJob* job = core::makeLinkAfterTestJob(std::move(params), this);
+    m_linkJob = job;
+    const int from = s.storedTestCount;
+    const int count = int(s.measuredTests.size()) - from;
+    const qint64 calibrationId = s.savedCalibrationId;
+    connect(job, &core::JobBase::succeeded, this, [this, job, from, count, calibrationId]() {
+        finishLink(job);
+        auto& state = m_wizard.state();
+        const QList<storage::CircularTestRecord>& stored = *job->result();
+        if (state.savedCalibrationId != calibrationId || state.measuredTests.size() != from + count || stored.size() != count)
+            return; // the page's tests changed meanwhile (not possible while the job runs: Next is off)
+        for (int i = 0; i < count; ++i)
+            state.measuredTests[from + i] = stored[i];
+        state.storedTestCount = from + count;
+        state.reopenedState = storage::CalibrationState::Verified;
+        m_status->setText(tr("Calibration %1 is verified by the circular test after compensation.").arg(calibrationId));
+        m_linked = true;
+        m_wizard.next();
+    });
+    connect(job, &core::JobBase::failed, this, [this, job](const QString& message) {
+        finishLink(job);
+        showProblem(message);
+    });
+    connect(job, &core::JobBase::canceled, this, [this, job]() { finishLink(job); });
+    m_status->setText(tr("Linking the circular test after compensation to calibration %1…").arg(s.savedCalibrationId));
+    job->start();
+    emit completeChanged();
+}
+
+void VerifyPage::finishLink(core::LinkAfterTestJob* job)
+{
+    job->deleteLater();
+    if (m_linkJob == job)
+        m_linkJob = nullptr;
+    emit completeChanged();
 }
 
 void VerifyPage::initializePage()
@@ -212,10 +232,17 @@ void VerifyPage::initializePage()
     emit completeChanged();
 }
 
-bool VerifyPage::isComplete() const { return !m_job; }
+bool VerifyPage::isComplete() const { return !m_job && !m_linkJob; }
 
 void VerifyPage::retireRunningJob()
 {
+    if (m_linkJob) {
+        // Closed while linking: deleting the job cancels it before its transaction; a link
+        // already committed stays (the records are reloaded when the wizard closes).
+        m_linkJob->disconnect(this);
+        m_linkJob->deleteLater();
+        m_linkJob = nullptr;
+    }
     if (m_job) {
         // Deleting a job cancels it and never waits for its worker, which ends on its own.
         m_job->disconnect(this);

@@ -6,6 +6,7 @@
 class QLabel;
 class QPushButton;
 
+#include "core/LinkAfterTestJob.h"
 #include "core/VerificationJob.h"
 #include "storage/Records.h"
 
@@ -28,8 +29,9 @@ public:
 
     void initializePage() override;
     bool isComplete() const override;
-    /// A reopened calibration: the tests added here are linked to it (stored first when imported
-    /// from a file) before the page is left; a failure keeps the page.
+    /// A reopened calibration: the tests added here are linked to it (analysed and stored first
+    /// when imported from a file) by a job (LinkAfterTestJob); the page is left when it has
+    /// committed, a failure keeps the page with the reason. Returns false while it runs.
     bool validatePage() override;
     /// The stored tests of a reopened calibration join the page's tests (shown, not stored again).
     void showStoredTests(const QList<storage::CircularTestRecord>& tests);
@@ -51,7 +53,12 @@ public:
         m_askStored = std::move(prompt);
     }
 
+    /// The link started by Next on a reopened calibration, while it runs (tests).
+    core::LinkAfterTestJob* linkJob() const { return m_linkJob; }
+
 private:
+    void startLink();
+    void finishLink(core::LinkAfterTestJob* job);
     /// Each job deletes only itself: a newer one may already be running.
     void finish(core::VerificationJob* job);
     void showResult(const core::VerificationResult& result);
@@ -63,6 +70,8 @@ private:
     QPushButton* m_useStored = nullptr;
     std::function<std::optional<qint64>(const QList<storage::CircularTestRecord>&)> m_askStored;
     QPointer<core::VerificationJob> m_job;
+    QPointer<core::LinkAfterTestJob> m_linkJob;
+    bool m_linked = false; ///< the link has committed: validatePage() lets the page go
     int m_jobGeneration = 0;
 };
 
