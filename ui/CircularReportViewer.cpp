@@ -146,13 +146,17 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(m_verdictTable, 2);
     m_verdictCaption->hide();
     m_verdictTable->hide();
-    sideLayout->addWidget(new QLabel(tr("Diagnostics: plane and machine axes (1σ)"), side));
+    auto* diagnosticsCaption = new QLabel(tr("Diagnostics (1σ; µm unless noted)"), side);
+    diagnosticsCaption->setWordWrap(true);
+    sideLayout->addWidget(diagnosticsCaption);
     sideLayout->addWidget(m_diagnosticsTable, 4);
 
-    // A diagnostic is never cut to "4.…": the columns share the width but none is narrower than
-    // a value ("−173.81 ± 0.02 µm/m"); narrower than that, the table scrolls sideways. (The
-    // figures' values fit the side's minimum width, below.)
-    m_diagnosticsTable->horizontalHeader()->setMinimumSectionSize(m_diagnosticsTable->fontMetrics().horizontalAdvance(u"−173.81 ± 0.02 µm/m"_s) + 12);
+    // Compact: short row names carrying the unit (the full name in their tooltip), so that a
+    // before and an after value fit beside the plot at 1024 px. A diagnostic is never cut to
+    // "4.…": the columns share the width but none is narrower than a value ("−173.81 ± 0.02",
+    // with its unit where the tests' units differ); narrower than that, the table scrolls.
+    m_diagnostics->setCompact(true);
+    m_diagnosticsTable->horizontalHeader()->setMinimumSectionSize(m_diagnosticsTable->fontMetrics().horizontalAdvance(u"−173.81 ± 0.02"_s) + 4);
     m_diagnosticsTable->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
     // The tables never collapse beside the plot, and the window fits a screen narrower than
     // 1024 px (the plot, square, needs the height more than the width); from 1024 px on, the

@@ -85,6 +85,7 @@ public:
     VerdictModel* verdictModel() const { return m_verdicts; }
     /// The verdict table (hidden while no test has a limit).
     QTableView* verdictTable() const { return m_verdictTable; }
+    QTableView* diagnosticsTable() const { return m_diagnosticsTable; }
     QCheckBox* centreToggle() const { return m_centreToggle; }
     /// What is drawn over the tests: nothing, the tests with their fitted axis effects removed,
     /// or the fitted signature of one effect ("backlash of d2", "all axis effects").

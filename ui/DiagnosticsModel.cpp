@@ -106,7 +106,13 @@ const solver::DiagnosticFigure* DiagnosticsModel::figureAt(int row, int column, 
     }
 }
 
-QString DiagnosticsModel::cellText(int row, int column) const
+bool DiagnosticsModel::isCyclicRow(int row)
+{
+    const int r = row - PlaneRowCount;
+    return r >= 0 && r < 5 * AxisFigureCount && r % AxisFigureCount == Cyclic;
+}
+
+QString DiagnosticsModel::valueText(int row, int column, bool withUnit) const
 {
     if (column < 0 || column >= m_entries.size())
         return {};
@@ -116,12 +122,12 @@ QString DiagnosticsModel::cellText(int row, int column) const
     const QLocale locale;
     if (row == ResidualS || row == ResidualD) {
         const double v = row == ResidualS ? e.diagnostics->residualRmsSUm : e.diagnostics->residualRmsDUm;
-        return tr("%1 µm").arg(locale.toString(v, 'f', 3));
+        return withUnit ? tr("%1 µm").arg(locale.toString(v, 'f', 3)) : locale.toString(v, 'f', 3);
     }
     QString unit;
     const solver::DiagnosticFigure* f = figureAt(row, column, &unit);
-    if (!f)
-        return {};
+    if (!f) // an axis without a cyclic term (θ, or central-leg mode): none to show, and why
+        return isCyclicRow(row) ? tr("—") : QString();
     if (!f->value)
         return tr("—");
     const bool fine = unit == tr("ms");
@@ -129,9 +135,12 @@ QString DiagnosticsModel::cellText(int row, int column) const
     // A value that rounds to zero is shown as 0, never as "-0.00".
     const double scale = std::pow(10.0, decimals);
     const double shown = std::round(*f->value * scale) / scale;
-    return tr("%1 ± %2 %3").arg(locale.toString(shown == 0 ? 0.0 : shown, 'f', decimals),
-                                locale.toString(f->sigma.value_or(0), 'f', decimals), unit);
+    const QString value = locale.toString(shown == 0 ? 0.0 : shown, 'f', decimals);
+    const QString sigma = locale.toString(f->sigma.value_or(0), 'f', decimals);
+    return withUnit ? tr("%1 ± %2 %3").arg(value, sigma, unit) : tr("%1 ± %2").arg(value, sigma);
 }
+
+QString DiagnosticsModel::cellText(int row, int column) const { return valueText(row, column, true); }
 
 QString DiagnosticsModel::cellReason(int row, int column) const
 {
@@ -141,7 +150,94 @@ QString DiagnosticsModel::cellReason(int row, int column) const
         return m_entries[column].diagnosticsError;
     QString unit;
     const solver::DiagnosticFigure* f = figureAt(row, column, &unit);
+    if (!f && isCyclicRow(row)) // the same words for every such axis: the notes group them
+        return tr("no cyclic error term: only the screw-driven actuators d1, d2, d3 (in actuator mode) have one");
     return f && !f->value ? QString::fromStdString(f->reason) : QString();
+}
+
+QStringList DiagnosticsModel::missingNotes() const
+{
+    // reason -> the rows it empties, each with the tests it holds for
+    QList<QString> reasons;
+    QList<QList<QPair<int, QStringList>>> rows;
+    for (int r = 0; r < rowCount(); ++r)
+        for (int c = 0; c < m_entries.size(); ++c) {
+            if (cellText(r, c) != tr("—"))
+                continue;
+            const QString why = cellReason(r, c);
+            if (why.isEmpty())
+                continue;
+            qsizetype i = reasons.indexOf(why);
+            if (i < 0) {
+                reasons.append(why);
+                rows.append(QList<QPair<int, QStringList>>());
+                i = reasons.size() - 1;
+            }
+            auto& list = rows[i];
+            if (list.isEmpty() || list.last().first != r)
+                list.append(qMakePair(r, QStringList()));
+            list.last().second << m_entries[c].record.label;
+        }
+    QStringList notes;
+    for (qsizetype i = 0; i < reasons.size(); ++i) {
+        QStringList names;
+        for (const auto& [row, tests] : rows[i])
+            names << (tests.size() == m_entries.size() ? rowName(row) : tr("%1 (%2)").arg(rowName(row), tests.join(u", "_s)));
+        notes << tr("%1: %2").arg(names.join(u"; "_s), reasons[i]);
+    }
+    return notes;
+}
+
+void DiagnosticsModel::setCompact(bool compact)
+{
+    if (compact == m_compact)
+        return;
+    beginResetModel();
+    m_compact = compact;
+    endResetModel();
+}
+
+QString DiagnosticsModel::commonUnit(int row) const
+{
+    if (row == ResidualS || row == ResidualD)
+        return tr("µm");
+    QString common;
+    for (int c = 0; c < m_entries.size(); ++c) {
+        QString unit;
+        const solver::DiagnosticFigure* f = figureAt(row, c, &unit);
+        if (!f || !f->value)
+            continue;
+        if (!common.isEmpty() && common != unit)
+            return {};
+        common = unit;
+    }
+    return common;
+}
+
+QString DiagnosticsModel::shortRowName(int row) const
+{
+    switch (row) {
+    case RadiusDeviation: return tr("Radius dev.");
+    case CentreOffsetX: return tr("Centre offset 1");
+    case CentreOffsetY: return tr("Centre offset 2");
+    case Squareness: return tr("Squareness");
+    case ScaleMismatch: return tr("Scale");
+    case BacklashX: return tr("Backlash 1");
+    case BacklashY: return tr("Backlash 2");
+    case ServoMismatch: return tr("Servo");
+    case ResidualS: return tr("Fit rms S");
+    case ResidualD: return tr("Fit rms D");
+    default: break;
+    }
+    const int r = row - PlaneRowCount;
+    if (r < 0 || r >= 5 * AxisFigureCount)
+        return {};
+    const QString& axis = m_axisNames[static_cast<std::size_t>(r / AxisFigureCount)];
+    switch (r % AxisFigureCount) {
+    case Backlash: return tr("Backlash %1").arg(axis);
+    case Lag: return tr("Lag %1").arg(axis);
+    default: return tr("Cyclic %1").arg(axis);
+    }
 }
 
 QVariant DiagnosticsModel::data(const QModelIndex& index, int role) const
@@ -149,7 +245,7 @@ QVariant DiagnosticsModel::data(const QModelIndex& index, int role) const
     if (!index.isValid() || index.row() >= rowCount() || index.column() >= m_entries.size())
         return {};
     if (role == Qt::DisplayRole)
-        return cellText(index.row(), index.column());
+        return m_compact ? valueText(index.row(), index.column(), commonUnit(index.row()).isEmpty()) : cellText(index.row(), index.column());
     if (role == Qt::ToolTipRole) {
         const QString why = cellReason(index.row(), index.column());
         return why.isEmpty() ? cellText(index.row(), index.column()) : why;
@@ -161,10 +257,17 @@ QVariant DiagnosticsModel::data(const QModelIndex& index, int role) const
 
 QVariant DiagnosticsModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
+    if (orientation == Qt::Vertical && role == Qt::ToolTipRole)
+        return rowName(section);
     if (role != Qt::DisplayRole)
         return {};
-    if (orientation == Qt::Vertical)
-        return rowName(section);
+    if (orientation == Qt::Vertical) {
+        if (!m_compact)
+            return rowName(section);
+        // µm goes without saying (the table's caption says so); another unit is named.
+        const QString unit = commonUnit(section);
+        return unit.isEmpty() || unit == tr("µm") ? shortRowName(section) : tr("%1 (%2)").arg(shortRowName(section), unit);
+    }
     if (section >= 0 && section < m_entries.size())
         return m_entries[section].record.label;
     return {};

@@ -5,6 +5,8 @@
 #include <qcustomplot.h>
 
 #include <QBuffer>
+#include <QFontMetrics>
+#include <QResizeEvent>
 #include <QLocale>
 #include <QVBoxLayout>
 
@@ -153,7 +155,39 @@ int PolarDeviationPlot::legendItemCount() const { return m_legend->itemCount(); 
 QStringList PolarDeviationPlot::curveNames() const { return m_curveNames; }
 QList<double> PolarDeviationPlot::curveValues(int index) const { return m_curveValues.value(index); }
 
-QString PolarDeviationPlot::scaleText() const { return m_scale->text(); }
+QString PolarDeviationPlot::scaleText() const { return m_caption; }
+
+void PolarDeviationPlot::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    layCaption(m_plot->width());
+    m_plot->replot();
+}
+
+void PolarDeviationPlot::layCaption(int width)
+{
+    const QFontMetrics fm(m_scale->font());
+    const int room = std::max(80, width - 12); // the element's margins and a pixel or two
+    QStringList lines;
+    for (const QString& line : m_caption.split(u'\n')) {
+        if (fm.horizontalAdvance(line) <= room) {
+            lines << line;
+            continue;
+        }
+        QString current;
+        for (const QString& word : line.split(u' ')) {
+            const QString longer = current.isEmpty() ? word : current + u' ' + word;
+            if (!current.isEmpty() && fm.horizontalAdvance(longer) > room) {
+                lines << current;
+                current = word;
+            } else {
+                current = longer;
+            }
+        }
+        lines << current;
+    }
+    m_scale->setText(lines.join(u'\n'));
+}
 
 void PolarDeviationPlot::rebuild()
 {
@@ -287,7 +321,7 @@ void PolarDeviationPlot::rebuild()
         m_clipMarks->addToLegend(m_legend);
 
     const QString umDiv = QString::number(m_effectiveUmPerDiv, 'g', 3);
-    m_scale->setText(curves.isEmpty()
+    m_caption = (curves.isEmpty()
                          ? tr("No trace loaded")
                          : m_centreRemoved
                                ? tr("Scale %1 µm/div (radial ticks in µm)\nbold circle: each direction's least-squares circle\n(centre and radius removed), R %2 mm nominal")
@@ -295,18 +329,22 @@ void PolarDeviationPlot::rebuild()
                                : tr("Scale %1 µm/div (radial ticks in µm)\nbold circle: nominal R %2 mm about the instrument centre")
                                      .arg(umDiv, QString::number(radiusMm, 'f', 1)));
     if (m_clipped > 0)
-        m_scale->setText(m_scale->text() + u'\n'
+        m_caption += (u'\n'
                          + (m_clipped == 1 ? tr("One sample beyond the ±%1 µm scale (%2 µm), drawn at the rim as ×: choose a larger scale")
                                            : tr("%n samples beyond the ±%1 µm scale (up to %2 µm), drawn at the rim as ×: choose a larger scale",
                                                 nullptr, m_clipped))
                                .arg(QLocale().toString(rim, 'g', 4), QLocale().toString(clippedMax, 'g', 4)));
+    layCaption(m_plot->width());
     m_plot->replot();
     emit replotted();
 }
 
 QPixmap PolarDeviationPlot::toPixmap(int width, int height)
 {
-    return m_plot->toPixmap(width, height);
+    layCaption(width);
+    QPixmap pixmap = m_plot->toPixmap(width, height);
+    layCaption(m_plot->width());
+    return pixmap;
 }
 
 std::expected<void, QString> PolarDeviationPlot::savePng(const QString& path, int width, int height)
@@ -317,7 +355,7 @@ std::expected<void, QString> PolarDeviationPlot::savePng(const QString& path, in
         return std::unexpected(target.error().message);
     QByteArray png;
     QBuffer buffer(&png);
-    if (!buffer.open(QIODevice::WriteOnly) || !m_plot->toPixmap(width, height).save(&buffer, "PNG"))
+    if (!buffer.open(QIODevice::WriteOnly) || !toPixmap(width, height).save(&buffer, "PNG"))
         return std::unexpected(tr("the image could not be encoded"));
     if (const auto written = storage::writeFileAtomically(path, png); !written)
         return std::unexpected(written.error().message);
@@ -332,8 +370,10 @@ void PolarDeviationPlot::render(QCPPainter& painter, const QRectF& rect)
     painter.translate(rect.topLeft());
     painter.scale(rect.width() / w, rect.height() / h);
     painter.setClipRect(QRect(0, 0, w, h));
+    layCaption(w);
     m_plot->toPainter(&painter, w, h);
     painter.restore();
+    layCaption(m_plot->width());
     m_plot->replot();
 }
 

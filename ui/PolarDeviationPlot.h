@@ -82,13 +82,20 @@ public:
 signals:
     void replotted();
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
     void rebuild();
+    /// Show the caption with its lines broken at spaces where wider than `width` pixels (the
+    /// text element clips what does not fit, on both sides).
+    void layCaption(int width);
 
     QCustomPlot* m_plot = nullptr;
     QCPPolarAxisAngular* m_angular = nullptr;
     QCPTextElement* m_title = nullptr;
     QCPTextElement* m_scale = nullptr;
+    QString m_caption; ///< the scale caption as written (scaleText()); m_scale shows it wrapped
     QCPLegend* m_legend = nullptr;
     QList<QCPPolarGraph*> m_graphs;
     QCPPolarGraph* m_clipMarks = nullptr; ///< one × at the rim per clipped sample

@@ -98,6 +98,18 @@ private slots:
         QVERIFY2(QRegularExpression(u"after\\s+G\\s.*pass"_s).match(verdicts).hasMatch(), qPrintable(verdicts));
         QVERIFY2(QRegularExpression(u"before\\s+overall.*FAIL"_s).match(verdicts).hasMatch(), qPrintable(verdicts));
         QVERIFY2(QRegularExpression(u"after\\s+overall.*pass"_s).match(verdicts).hasMatch(), qPrintable(verdicts));
+
+        // Diagnostics: a figure the test does not have reads "—", never a blank cell, and the
+        // reason is printed under the table (the wrist has no cyclic term, the lag of d1 is the
+        // reference).
+        const QString diagnostics = text.section(u"Diagnostics (1σ)"_s, 1).section(u"Tolerance verdicts"_s, 0, 0);
+        for (const QString& axis : {u"θ4"_s, u"θ5"_s})
+            QVERIFY2(QRegularExpression(u"Cyclic error of %1\\s+—\\s+—\\s*\\n"_s.arg(axis)).match(diagnostics).hasMatch(), qPrintable(diagnostics));
+        QVERIFY2(QRegularExpression(u"— Cyclic error of θ4; Cyclic error of θ5: no cyclic error term: only the screw-driven"_s).match(diagnostics).hasMatch(),
+                 qPrintable(diagnostics));
+        for (const QString& line : diagnostics.split(u'\n'))
+            if (line.trimmed().startsWith(u"Cyclic error of"_s) || line.trimmed().startsWith(u"Servo lag of"_s) || line.trimmed().startsWith(u"Backlash of"_s))
+                QVERIFY2(QRegularExpression(u"\\S+\\s{2,}\\S+.*\\s{2,}\\S+"_s).match(line).hasMatch(), qPrintable(line)); // a value or "—" in both columns
     }
 
     void exportRunsAsAJob()

@@ -9,6 +9,11 @@
 #include <QComboBox>
 
 #include <QAbstractItemModelTester>
+#include <QApplication>
+#include <QScrollBar>
+#include <QTableView>
+
+#include <qcustomplot.h>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -76,7 +81,20 @@ private slots:
         const int cyclic = rowOf(m, u"Cyclic error of d1 / θ1"_s);
         QVERIFY(cyclic >= 0);
         QVERIFY(m.cellText(cyclic, 0).contains(u"±"_s));
-        QVERIFY(m.cellText(cyclic, 1).isEmpty());
+        QCOMPARE(m.cellText(cyclic, 1), u"—"_s); // θ1 of the central-leg test has none, and the tooltip says so
+        const QString noCyclic = m.data(m.index(cyclic, 1), Qt::ToolTipRole).toString();
+        QVERIFY2(noCyclic.startsWith(u"no cyclic error term"_s), qPrintable(noCyclic));
+        QVERIFY2(m.missingNotes().join(u'\n').contains(u"Cyclic error of d1 / θ1 (central); "_s) && m.missingNotes().join(u'\n').contains(u"Cyclic error of θ5: no cyclic error term"_s), qPrintable(m.missingNotes().join(u'\n')));
+        // The viewer's table is compact: the unit in the row name where the tests share it.
+        const int square = ui::DiagnosticsModel::Squareness;
+        QCOMPARE(m.headerData(square, Qt::Vertical).toString(), u"Squareness (µm/m)"_s);
+        QCOMPARE(m.headerData(square, Qt::Vertical, Qt::ToolTipRole).toString(), u"Squareness"_s);
+        QVERIFY2(!m.data(m.index(square, 0)).toString().contains(u"µm"_s) && m.data(m.index(square, 0)).toString().contains(u"±"_s),
+                 qPrintable(m.data(m.index(square, 0)).toString()));
+        QCOMPARE(m.headerData(backlash1, Qt::Vertical).toString(), u"Backlash d1 / θ1"_s); // µm and ″: the unit stays in the cells
+        QCOMPARE(m.headerData(ui::DiagnosticsModel::CentreOffsetX, Qt::Vertical).toString(), u"Centre offset 1"_s); // µm: said by the caption
+        QVERIFY(!m.data(m.index(ui::DiagnosticsModel::CentreOffsetX, 0)).toString().contains(u"µm"_s));
+        QVERIFY(m.data(m.index(backlash1, 1)).toString().endsWith(u"″"_s));
         const int lag2 = rowOf(m, u"Servo lag of d2 / θ2 (relative)"_s);
         QVERIFY(lag2 >= 0);
         QVERIFY2(std::abs(QLocale().toDouble(m.cellText(lag2, 0).section(u' ', 0, 0)) - 0.5) < 0.15, qPrintable(m.cellText(lag2, 0)));
@@ -87,6 +105,41 @@ private slots:
         const auto written = viewer.exportPdf(pdf);
         QVERIFY2(written, qPrintable(written ? QString() : written.error()));
         QVERIFY(QFile(pdf).size() > 1000);
+    }
+
+    /// At 1024×700 the viewer gets about 666 px beside the records list: a before and an after
+    /// diagnostic fit beside the plot without scrolling sideways, and the plot's caption is not
+    /// clipped (broken into lines that fit).
+    void fitsBesideThePlotAt1024()
+    {
+        ui::CircularReportViewer viewer;
+        viewer.resize(666, 560);
+        viewer.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&viewer));
+        QVERIFY(viewer.setTests({simulatedTest(u"before"_s, solver::ServoMode::Actuators), simulatedTest(u"after"_s, solver::ServoMode::Actuators)}));
+        QApplication::processEvents();
+        QTableView* table = viewer.diagnosticsTable();
+        QVERIFY(table->isVisible());
+        QCOMPARE(table->horizontalScrollBar()->maximum(), 0);
+        // No value is cut: each column is at least as wide as its widest cell.
+        for (int c = 0; c < 2; ++c)
+            for (int r = 0; r < table->model()->rowCount(); ++r) {
+                const QString text = table->model()->data(table->model()->index(r, c)).toString();
+                QVERIFY2(table->fontMetrics().horizontalAdvance(text) <= table->columnWidth(c), qPrintable(text));
+            }
+        auto* plot = viewer.findChild<ui::PolarDeviationPlot*>();
+        QVERIFY(plot);
+        auto* custom = plot->findChild<QCustomPlot*>();
+        QVERIFY(custom);
+        QCPTextElement* caption = nullptr;
+        for (int i = 0; i < custom->plotLayout()->elementCount(); ++i)
+            if (auto* t = qobject_cast<QCPTextElement*>(custom->plotLayout()->elementAt(i)); t && t->text().contains(u"µm/div"_s))
+                caption = t;
+        QVERIFY(caption);
+        const QFontMetrics fm(caption->font());
+        for (const QString& line : caption->text().split(u'\n'))
+            QVERIFY2(fm.horizontalAdvance(line) <= custom->width() - 4, qPrintable(line));
+        QVERIFY(plot->scaleText().contains(u"(centre and radius removed), R 150.0 mm nominal"_s)); // as written, unbroken
     }
 
     void overlaysOnThePolarPlot()

@@ -20,7 +20,10 @@
 #include <QLineEdit>
 #include <QSortFilterProxyModel>
 #include <QTableWidget>
+#include <QApplication>
 #include <QTest>
+
+#include <qcustomplot.h>
 
 using namespace hc;
 using namespace Qt::Literals::StringLiterals;
@@ -97,7 +100,41 @@ private slots:
     void diagnosticTrends();
     void machineAndDateFilters();
     void comparisonTable();
+    void marksAndLegendsAreWhole();
 };
+
+void TestHistory::marksAndLegendsAreWhole()
+{
+    // An H of 0.00 and a backlash of 0 sit on the plots' zero: their marks (7 px) must be whole,
+    // above the axis, and no legend may lie over the plotted area.
+    auto h = history();
+    h.tests[0].figures.hysteresis_um = 0.0;
+    h.trends[0].backlash[0] = 0.0;
+    ui::HistoryPage page;
+    page.resize(1000, 560);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    page.setHistory(h);
+    page.setFigure(ui::HistoryPage::Figure::Backlash);
+    QApplication::processEvents();
+    QVERIFY(page.series(u"H after"_s).contains(points({{3, 0.0}}).first()));
+    for (QCustomPlot* plot : {page.figuresPlot(), page.diagnosticsPlot()}) {
+        plot->replot();
+        const QRect area = plot->axisRect()->rect();
+        const double zero = plot->yAxis->coordToPixel(0);
+        QVERIFY2(zero <= area.bottom() - 4, qPrintable(plot->objectName()));
+        QVERIFY(plot->legend->visible());
+        QVERIFY2(!plot->legend->outerRect().intersects(area), qPrintable(plot->objectName()));
+        QVERIFY(plot->legend->outerRect().top() >= area.bottom()); // under the plot
+        for (int i = 0; i < plot->legend->itemCount(); ++i) { // every name whole, none cut at the edge
+            QCPAbstractLegendItem* item = plot->legend->item(i);
+            if (!item)
+                continue; // an empty cell of the grid
+            QVERIFY2(item->outerRect().right() <= plot->width() && item->outerRect().width() >= item->minimumOuterSizeHint().width(),
+                     qPrintable(plot->objectName() + u": "_s + QString::number(i)));
+        }
+    }
+}
 
 void TestHistory::timelineInDateOrder()
 {

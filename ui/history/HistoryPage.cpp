@@ -35,6 +35,23 @@ const QList<QColor>& seriesColours()
     return colours;
 }
 
+/// As many legend columns (up to 3: before, after, limit) as fit the plot's width.
+void fitLegend(QCustomPlot* plot)
+{
+    QCPLegend* legend = plot->legend;
+    int widest = 0;
+    for (int i = 0; i < legend->itemCount(); ++i) // a grid's empty cells count too
+        if (const QCPAbstractLegendItem* item = legend->item(i))
+            widest = std::max(widest, item->minimumOuterSizeHint().width());
+    const int room = plot->width() - legend->margins().left() - legend->margins().right();
+    const int spacing = legend->columnSpacing();
+    const int columns = widest > 0 ? std::clamp((room + spacing) / (widest + spacing), 1, 3) : 3;
+    if (legend->wrap() != columns) {
+        legend->setWrap(columns);
+        legend->setFillOrder(QCPLegend::foColumnsFirst, true); // rearranged for the new wrap
+    }
+}
+
 QCustomPlot* makePlot(const QString& objectName)
 {
     auto* plot = new QCustomPlot;
@@ -47,7 +64,19 @@ QCustomPlot* makePlot(const QString& objectName)
     QFont small = plot->font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
     plot->legend->setFont(small);
-    plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    // Under the plot, one quantity a row (before, after, limit), never over the points.
+    plot->axisRect()->insetLayout()->take(plot->legend);
+    plot->plotLayout()->addElement(1, 0, plot->legend);
+    plot->plotLayout()->setRowStretchFactor(1, 0.001);
+    plot->plotLayout()->setRowSpacing(0);
+    plot->legend->setFillOrder(QCPLegend::foColumnsFirst);
+    plot->legend->setWrap(3);
+    plot->legend->setRowSpacing(0);
+    plot->legend->setColumnSpacing(6);
+    plot->legend->setBorderPen(Qt::NoPen);
+    plot->legend->setMargins(QMargins(4, 0, 4, 2));
+    // Laid out again at every replot, so a resize rearranges the columns too.
+    QObject::connect(plot, &QCustomPlot::beforeReplot, plot, [plot]() { fitLegend(plot); });
     plot->setMinimumSize(240, 200);
     return plot;
 }
@@ -278,8 +307,10 @@ void HistoryPage::plotFigures()
     }
     m_figures->rescaleAxes();
     m_figures->xAxis->setRange(x0 - pad, x1 + pad);
-    m_figures->yAxis->setRangeLower(0);
-    m_figures->yAxis->setRangeUpper(std::max(1.0, m_figures->yAxis->range().upper * 1.15));
+    // The figures are magnitudes from 0; a little room below it keeps a mark at 0 (an H of
+    // 0.00) whole instead of half under the axis.
+    const double upper = std::max(1.0, m_figures->yAxis->range().upper * 1.15);
+    m_figures->yAxis->setRange(-0.04 * upper, upper);
     m_figures->replot();
 }
 

@@ -396,6 +396,9 @@ void circularSection(ReportLayout& out, const Content& c)
         d.rows.append(row);
     }
     out.table(d);
+    // Why a figure reads "—" (the viewer's tooltips): one line per reason.
+    for (const QString& note : diagnostics.missingNotes())
+        out.paragraph(ReportText::tr("— %1").arg(note), QColor(90, 90, 90));
 
     out.heading(ReportText::tr("Tolerance verdicts"));
     const auto& limits = c.data->profile.tolerances;
