@@ -9,6 +9,7 @@
 #include "model/Units.h"
 #include "storage/ParameterFile.h"
 #include "storage/SessionFile.h"
+#include "tests/FileHelpers.h"
 #include "tests/ProcessRunner.h"
 
 #include <QFile>
@@ -22,23 +23,14 @@
 
 using namespace hc;
 using namespace Qt::Literals::StringLiterals;
+using hc::test::readAll;
+using hc::test::writeAll;
 using hc::test::runProcess;
 
 class TestBarsChain final : public QObject {
     Q_OBJECT
     QTemporaryDir m_dir;
     QString path(const QString& name) const { return m_dir.filePath(name); }
-
-    static QByteArray readAll(const QString& file)
-    {
-        QFile f(file);
-        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-    }
-    static bool writeAll(const QString& file, const QByteArray& text)
-    {
-        QFile f(file);
-        return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(text) == text.size();
-    }
 
     /// `assemble` of m.csv with these ball-bar logs against the program, into `out`.
     test::ProcessResult assemble(const QStringList& logs, const QString& out, const QStringList& plan = {})

@@ -5,6 +5,7 @@
 // project wrote, run in time on a machine with errors the identification does not know.
 
 #include "tests/ProcessRunner.h"
+#include "tests/FileHelpers.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -13,18 +14,13 @@
 #include <QTest>
 
 using namespace Qt::Literals::StringLiterals;
+using hc::test::readAll;
 using hc::test::runProcess;
 
 class TestCampaignChain final : public QObject {
     Q_OBJECT
     QTemporaryDir m_dir;
     QString path(const QString& name) const { return m_dir.filePath(name); }
-
-    static QByteArray readAll(const QString& file)
-    {
-        QFile f(file);
-        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-    }
 
 private slots:
     void planToVerifiedModel()

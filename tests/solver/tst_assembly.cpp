@@ -21,6 +21,7 @@
 #include "storage/SessionFile.h"
 #include "tests/MeasurementProgram.h"
 #include "tests/ProcessRunner.h"
+#include "tests/FileHelpers.h"
 #include "tests/TestData.h"
 
 #include <QFile>
@@ -32,19 +33,10 @@
 using namespace hc;
 using namespace Qt::Literals::StringLiterals;
 
+using hc::test::readAll;
+using hc::test::writeAll;
+
 namespace {
-
-bool writeText(const QString& path, const QByteArray& text)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(text) == text.size();
-}
-
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
 
 /// The run a test asks for: a program on the paper prototype and the two logs of it.
 struct Run {
@@ -185,7 +177,7 @@ private slots:
         QFETCH(bool, machine);
         QFETCH(QString, error);
         const QString file = path(u"bad.csv"_s);
-        QVERIFY(writeText(file, text));
+        QVERIFY(writeAll(file, text));
         QString got;
         std::vector<double> firstRow;
         if (machine) {
@@ -243,7 +235,7 @@ private slots:
                                    + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the 100 mm bar)\nG04 P2\nM100 (pose 1)\n" // lines 5-8
                                      "M00 (remove the 100 mm bar)\nG00 U1000 V1001 W1002 A10 B4\nM00 (change to the 300 mm bar)\n"
                                      "G04 P2\nM100 (pose 2)\nM30\n"; // pose 2 on line 13
-        QVERIFY(writeText(path(u"bars.nc"_s), program));
+        QVERIFY(writeAll(path(u"bars.nc"_s), program));
         const auto poses = core::readPlannedPosesFromProgram(path(u"bars.nc"_s));
         QVERIFY2(poses, poses ? "" : qPrintable(poses.error().toString()));
         QCOMPARE(poses->size(), std::size_t(2));
@@ -253,29 +245,29 @@ private slots:
         QCOMPARE((*poses)[1].line, 13);
         QCOMPARE((*poses)[1].axes[0], 1000.0);
         // A capture between a removal and the next bar: refused with its line.
-        QVERIFY(writeText(path(u"nobar.nc"_s), head + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the 100 mm bar)\n"
+        QVERIFY(writeAll(path(u"nobar.nc"_s), head + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the 100 mm bar)\n"
                                                       "M00 (remove the 100 mm bar)\nG04 P2\nM100 (pose 1)\nM30\n"));
         const auto noBar = core::readPlannedPosesFromProgram(path(u"nobar.nc"_s));
         QVERIFY(!noBar);
         QVERIFY2(noBar.error().toString().contains(u"nobar.nc:9"_s) && noBar.error().toString().contains(u"no bar attached"_s),
                  qPrintable(noBar.error().toString()));
         // A single-bar program names no bar.
-        QVERIFY(writeText(path(u"onebar.nc"_s), head + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the ball-bar)\nG04 P2\nM100 (pose 1)\nM30\n"));
+        QVERIFY(writeAll(path(u"onebar.nc"_s), head + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the ball-bar)\nG04 P2\nM100 (pose 1)\nM30\n"));
         const auto one = core::readPlannedPosesFromProgram(path(u"onebar.nc"_s));
         QVERIFY(one && one->size() == 1 && !one->front().barMm);
 
         // The pose sheet's optional last column bar_mm.
         const QByteArray sheetHead = "# hybridcal pose sheet\npose,x_mm,y_mm,z_mm,wx,wy,wz,theta1_deg,theta2_deg,t3_mm,theta4_deg,theta5_deg,d1_mm,d2_mm,d3_mm";
         const QByteArray row = "0,0,1600,0,0,1,0,0,100,10,4,1000,1001,1002";
-        QVERIFY(writeText(path(u"bars.csv"_s), sheetHead + ",bar_mm\n1," + row + ",100\n2," + row + ",300\n"));
+        QVERIFY(writeAll(path(u"bars.csv"_s), sheetHead + ",bar_mm\n1," + row + ",100\n2," + row + ",300\n"));
         const auto sheet = core::readPlannedPosesFromSheet(path(u"bars.csv"_s));
         QVERIFY2(sheet, sheet ? "" : qPrintable(sheet.error().toString()));
         QCOMPARE((*sheet)[1].barMm, std::optional<double>(300.0));
         QCOMPARE((*sheet)[1].line, 4);
-        QVERIFY(writeText(path(u"nobars.csv"_s), sheetHead + "\n1," + row + "\n"));
+        QVERIFY(writeAll(path(u"nobars.csv"_s), sheetHead + "\n1," + row + "\n"));
         const auto plain = core::readPlannedPosesFromSheet(path(u"nobars.csv"_s));
         QVERIFY(plain && !plain->front().barMm);
-        QVERIFY(writeText(path(u"badbar.csv"_s), sheetHead + ",bar_mm\n1," + row + ",100\n2," + row + ",0\n"));
+        QVERIFY(writeAll(path(u"badbar.csv"_s), sheetHead + ",bar_mm\n1," + row + ",100\n2," + row + ",0\n"));
         const auto bad = core::readPlannedPosesFromSheet(path(u"badbar.csv"_s));
         QVERIFY(!bad);
         QVERIFY2(bad.error().toString().contains(u"badbar.csv:4:"_s) && bad.error().toString().contains(u"bar_mm"_s),
@@ -469,7 +461,7 @@ private slots:
                     moved << cells[k];
                 outText += moved.join(',') + "\r\n";
             }
-            return writeText(to, outText);
+            return writeAll(to, outText);
         };
         Run permuted = *run;
         permuted.machineLog = path(u"long-machine-permuted.csv"_s);
@@ -535,7 +527,7 @@ private slots:
         QCOMPARE(strict.exitCode, 2); // --out given twice
         QList<QByteArray> lines = readAll(path(u"cli-b.csv"_s)).split('\n');
         lines[1000] = lines[1000].split(',').front() + ",1x.5"; // line 1001
-        QVERIFY(writeText(path(u"bad-b.csv"_s), lines.join('\n')));
+        QVERIFY(writeAll(path(u"bad-b.csv"_s), lines.join('\n')));
         QVERIFY(QFile::copy(path(u"cli-m.csv"_s), path(u"bad-m.csv"_s)));
         const auto bad = assemble(u"bad"_s, {});
         QCOMPARE(bad.exitCode, 2);

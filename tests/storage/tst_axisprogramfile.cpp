@@ -5,6 +5,7 @@
 #include "model/Units.h"
 #include "storage/AxisProgramFile.h"
 #include "storage/LineReader.h"
+#include "tests/FileHelpers.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -17,19 +18,10 @@ using namespace hc::storage;
 using hc::model::AxisBlock;
 using hc::model::AxisValues;
 
+using hc::test::readAll;
+using hc::test::writeAll;
+
 namespace {
-
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-bool writeText(const QString& path, const QByteArray& text)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(text) == text.size();
-}
 
 AxisBlock feed(const AxisValues& axes, double f)
 {
@@ -51,7 +43,7 @@ class TestAxisProgramFile final : public QObject {
     QString refusal(const QByteArray& body)
     {
         const QString file = path(u"bad.nc"_s);
-        writeText(file, "(hybridcal measurement program)\nG90 G21 G93\n" + body);
+        writeAll(file, "(hybridcal measurement program)\nG90 G21 G93\n" + body);
         const auto r = readAxisProgram(file, {});
         return r ? QString() : r.error().toString();
     }
@@ -181,7 +173,7 @@ private slots:
     void headerIsRequired()
     {
         const QString file = path(u"foreign.nc"_s);
-        QVERIFY(writeText(file, "%\nG90\nG01 U1 V2 W3 A4 B5 F1\nM30\n"));
+        QVERIFY(writeAll(file, "%\nG90\nG01 U1 V2 W3 A4 B5 F1\nM30\n"));
         const auto r = readAxisProgram(file, {});
         QVERIFY(!r);
         QVERIFY(r.error().toString().contains(u"foreign.nc:1:1: not a hybridcal axis program"_s));
@@ -191,7 +183,7 @@ private slots:
     void failedWriteLeavesTheTargetAlone()
     {
         const QString file = path(u"kept.nc"_s);
-        QVERIFY(writeText(file, "old contents\n"));
+        QVERIFY(writeAll(file, "old contents\n"));
         {
             AxisProgramWriter writer(file);
             QVERIFY(writer.open({"compensated", {}}));
@@ -207,7 +199,7 @@ private slots:
     void lineReaderHandlesEndsAndBreaks()
     {
         const QString file = path(u"lines.txt"_s);
-        QVERIFY(writeText(file, "\xEF\xBB\xBFone\r\n\ntwo,  three ,four\nlast"));
+        QVERIFY(writeAll(file, "\xEF\xBB\xBFone\r\n\ntwo,  three ,four\nlast"));
         LineReader reader(file);
         QVERIFY(!reader.openError());
         std::vector<std::string> lines;
@@ -236,7 +228,7 @@ private slots:
         QByteArray text;
         for (int i = 0; i < 200000; ++i)
             text += QByteArray::number(i) + ',' + QByteArray(i % 17, 'x') + '\n';
-        QVERIFY(writeText(file, text));
+        QVERIFY(writeAll(file, text));
         LineReader reader(file);
         std::string_view line;
         int n = 0;

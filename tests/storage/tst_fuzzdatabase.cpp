@@ -8,6 +8,7 @@
 #include "storage/Schema.h"
 #include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
+#include "tests/FileHelpers.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -20,22 +21,8 @@
 
 using namespace Qt::Literals::StringLiterals;
 using namespace hc::storage;
-
-namespace {
-
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-bool writeAll(const QString& path, const QByteArray& bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
-}
-
-} // namespace
+using hc::test::readAll;
+using hc::test::writeAll;
 
 class TestFuzzDatabase final : public QObject {
     Q_OBJECT
