@@ -222,6 +222,22 @@
         <source>reading the machine&apos;s history</source>
         <translation>Historie der Maschine wird gelesen</translation>
     </message>
+    <message>
+        <source>The after-test “%1” cannot be analysed, so it is not linked to calibration %2: %3</source>
+        <translation>Der Test nach der Kompensation „%1“ lässt sich nicht auswerten und wird daher nicht mit Kalibrierung %2 verknüpft: %3</translation>
+    </message>
+    <message>
+        <source>canceled; nothing was linked</source>
+        <translation>abgebrochen; es wurde nichts verknüpft</translation>
+    </message>
+    <message>
+        <source>The after-test “%1” was not linked to calibration %2: %3</source>
+        <translation>Der Test nach der Kompensation „%1“ wurde nicht mit Kalibrierung %2 verknüpft: %3</translation>
+    </message>
+    <message>
+        <source>linking the circular test after compensation</source>
+        <translation>der Kreisformtest nach der Kompensation wird verknüpft</translation>
+    </message>
 </context>
 <context>
     <name>hc::model::ErrorParameters</name>
@@ -1026,6 +1042,10 @@
         <source>State</source>
         <translation>Stand</translation>
     </message>
+    <message>
+        <source>— %1</source>
+        <translation>— %1</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationWizard</name>
@@ -1670,10 +1690,6 @@
         <translation>Umkehrspiel, Schleppfehler und zyklischer Fehler der Ebene und der fünf Maschinenachsen, mit 1σ; eine Kenngröße, die der Test nicht erfassen kann, zeigt — (ihr Tooltip nennt den Grund)</translation>
     </message>
     <message>
-        <source>Diagnostics: plane and machine axes (1σ)</source>
-        <translation>Diagnose: Ebene und Maschinenachsen (1σ)</translation>
-    </message>
-    <message>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -1696,6 +1712,10 @@
     <message>
         <source>Tolerances of the machine profile</source>
         <translation>Toleranzen des Maschinenprofils</translation>
+    </message>
+    <message>
+        <source>Diagnostics (1σ; µm unless noted)</source>
+        <translation>Diagnose (1σ; µm, sofern nicht angegeben)</translation>
     </message>
 </context>
 <context>
@@ -2191,6 +2211,70 @@
     <message>
         <source>%1 ± %2 %3</source>
         <translation>%1 ± %2 %3</translation>
+    </message>
+    <message>
+        <source>%1 ± %2</source>
+        <translation>%1 ± %2</translation>
+    </message>
+    <message>
+        <source>no cyclic error term: only the screw-driven actuators d1, d2, d3 (in actuator mode) have one</source>
+        <translation>kein zyklischer Fehlerterm: nur die Spindelantriebe d1, d2, d3 (im Antriebsmodus) haben einen</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Radius dev.</source>
+        <translation>Radiusabw.</translation>
+    </message>
+    <message>
+        <source>Centre offset 1</source>
+        <translation>Mittelpunkt 1</translation>
+    </message>
+    <message>
+        <source>Centre offset 2</source>
+        <translation>Mittelpunkt 2</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Maßstab</translation>
+    </message>
+    <message>
+        <source>Backlash 1</source>
+        <translation>Umkehrspiel 1</translation>
+    </message>
+    <message>
+        <source>Backlash 2</source>
+        <translation>Umkehrspiel 2</translation>
+    </message>
+    <message>
+        <source>Servo</source>
+        <translation>Servo</translation>
+    </message>
+    <message>
+        <source>Fit rms S</source>
+        <translation>Rest rms S</translation>
+    </message>
+    <message>
+        <source>Fit rms D</source>
+        <translation>Rest rms D</translation>
+    </message>
+    <message>
+        <source>Backlash %1</source>
+        <translation>Umkehrspiel %1</translation>
+    </message>
+    <message>
+        <source>Lag %1</source>
+        <translation>Schleppf. %1</translation>
+    </message>
+    <message>
+        <source>Cyclic %1</source>
+        <translation>Zyklisch %1</translation>
     </message>
 </context>
 <context>
@@ -4902,10 +4986,6 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <translation>keine Datenbank ist geöffnet, daher kann der Test danach nicht verknüpft werden</translation>
     </message>
     <message>
-        <source>The after-test “%1” was not linked to calibration %2: %3</source>
-        <translation>Der Test danach „%1“ wurde nicht mit Kalibrierung %2 verknüpft: %3</translation>
-    </message>
-    <message>
         <source>Calibration %1 is verified by the circular test after compensation.</source>
         <translation>Kalibrierung %1 ist durch den Kreisformtest nach der Kompensation verifiziert.</translation>
     </message>
@@ -4918,8 +4998,8 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <translation>Kalibrierung %1: den mit geladener Kompensation gemessenen Kreisformtest importieren (Messschrieb importieren…) oder einen gespeicherten Messschrieb verwenden; Weiter verknüpft ihn mit der Kalibrierung.</translation>
     </message>
     <message>
-        <source>The after-test “%1” cannot be analysed, so it is not linked to calibration %2: %3</source>
-        <translation>Der Test nach der Kompensation „%1“ lässt sich nicht auswerten und wird daher nicht mit Kalibrierung %2 verknüpft: %3</translation>
+        <source>Linking the circular test after compensation to calibration %1…</source>
+        <translation>Der Kreisformtest nach der Kompensation wird mit Kalibrierung %1 verknüpft…</translation>
     </message>
 </context>
 <context>
