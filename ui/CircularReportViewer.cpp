@@ -151,10 +151,15 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(diagnosticsCaption);
     sideLayout->addWidget(m_diagnosticsTable, 4);
 
-    // Compact: short row names carrying the unit (the full name in their tooltip), so that a
-    // before and an after value fit beside the plot at 1024 px. A diagnostic is never cut to
-    // "4.…": the columns share the width but none is narrower than a value ("−173.81 ± 0.02",
-    // with its unit where the tests' units differ); narrower than that, the table scrolls.
+    // Compact where the full names do not fit (1024 px): short row names carrying the unit (the
+    // full name in their tooltip), so that a before and an after value fit beside the plot. A
+    // diagnostic is never cut to "4.…": the columns share the width but none is narrower than a
+    // value ("−173.81 ± 0.02", with its unit where the tests' units differ); narrower than that,
+    // the table scrolls.
+    {
+        const QFontMetrics fm = m_diagnosticsTable->fontMetrics();
+        m_fullDiagnosticsWidth = fm.horizontalAdvance(m_diagnostics->rowName(DiagnosticsModel::ResidualS)) + 2 * fm.horizontalAdvance(u"−173.81 ± 0.02 µm/m"_s) + 60;
+    }
     m_diagnostics->setCompact(true);
     m_diagnosticsTable->horizontalHeader()->setMinimumSectionSize(m_diagnosticsTable->fontMetrics().horizontalAdvance(u"−173.81 ± 0.02"_s) + 4);
     m_diagnosticsTable->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
@@ -181,6 +186,7 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     layout->addWidget(toolbar);
     layout->addWidget(splitter, 1);
 
+    connect(splitter, &QSplitter::splitterMoved, this, [this]() { updateDiagnosticsCompactness(); });
     connect(m_centreToggle, &QCheckBox::toggled, m_plot, &PolarDeviationPlot::setCentreRemoved);
     connect(m_scale, &QDoubleSpinBox::valueChanged, m_plot, &PolarDeviationPlot::setMicronsPerDivision);
     connect(m_overlay, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
@@ -253,12 +259,20 @@ void CircularReportViewer::resizeEvent(QResizeEvent* event)
 {
     QWidget::resizeEvent(event);
     const QList<int> sizes = m_splitter->sizes();
-    if (sizes.size() != 2 || sizes[1] >= m_sideWidth)
-        return;
-    const int total = sizes[0] + sizes[1];
-    const int side = std::min(m_sideWidth, total - m_plot->minimumWidth());
-    if (side > sizes[1])
-        m_splitter->setSizes({total - side, side});
+    if (sizes.size() == 2 && sizes[1] < m_sideWidth) {
+        const int total = sizes[0] + sizes[1];
+        const int side = std::min(m_sideWidth, total - m_plot->minimumWidth());
+        if (side > sizes[1])
+            m_splitter->setSizes({total - side, side});
+    }
+    updateDiagnosticsCompactness();
+}
+
+void CircularReportViewer::updateDiagnosticsCompactness()
+{
+    const QList<int> sizes = m_splitter->sizes();
+    if (sizes.size() == 2)
+        m_diagnostics->setCompact(sizes[1] < m_fullDiagnosticsWidth);
 }
 
 std::expected<void, QString> CircularReportViewer::addImportedTrace(const storage::CircularTestRecord& record, const QString& path)

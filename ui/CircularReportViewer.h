@@ -105,6 +105,8 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    /// The diagnostics table compact (short row names) only where the full ones do not fit.
+    void updateDiagnosticsCompactness();
     CircularReportContent reportContent() const;
     void refresh();
     void updateOverlayChoices(const QList<CircularReportEntry>& shown);
@@ -138,6 +140,7 @@ private:
     QString m_machineName;
     QString m_calibrationSummary;
     QSplitter* m_splitter = nullptr;
+    int m_fullDiagnosticsWidth = 0; ///< what the table needs with full row names and units in the cells
     int m_sideWidth = 0; ///< what the side's figures table needs for a before and an after value
 };
 

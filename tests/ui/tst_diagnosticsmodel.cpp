@@ -140,6 +140,14 @@ private slots:
         for (const QString& line : caption->text().split(u'\n'))
             QVERIFY2(fm.horizontalAdvance(line) <= custom->width() - 4, qPrintable(line));
         QVERIFY(plot->scaleText().contains(u"(centre and radius removed), R 150.0 mm nominal"_s)); // as written, unbroken
+        QCOMPARE(table->model()->headerData(ui::DiagnosticsModel::Squareness, Qt::Vertical).toString(), u"Squareness (µm/m)"_s); // compact
+
+        // Wide (1920 px): the full row names, the units in the cells.
+        viewer.resize(1500, 900);
+        QApplication::processEvents();
+        QCOMPARE(table->model()->headerData(ui::DiagnosticsModel::Squareness, Qt::Vertical).toString(), u"Squareness"_s);
+        QVERIFY(table->model()->data(table->model()->index(ui::DiagnosticsModel::Squareness, 0)).toString().endsWith(u"µm/m"_s));
+        QCOMPARE(table->horizontalScrollBar()->maximum(), 0);
     }
 
     void overlaysOnThePolarPlot()

@@ -126,6 +126,28 @@ void TestHistory::marksAndLegendsAreWhole()
         QVERIFY(plot->legend->visible());
         QVERIFY2(!plot->legend->outerRect().intersects(area), qPrintable(plot->objectName()));
         QVERIFY(plot->legend->outerRect().top() >= area.bottom()); // under the plot
+        if (plot == page.figuresPlot()) { // coinciding G and G(b) marks: G's is the larger, under G(b)'s
+            auto graphNamed = [plot](const QString& name) -> QCPGraph* {
+                for (int i = 0; i < plot->graphCount(); ++i)
+                    if (plot->graph(i)->name() == name)
+                        return plot->graph(i);
+                return nullptr;
+            };
+            QCPGraph* g = graphNamed(u"G before"_s);
+            QCPGraph* gb = graphNamed(u"G(b) before"_s);
+            QCPGraph* hh = graphNamed(u"H before"_s);
+            QVERIFY(g && gb && hh);
+            QVERIFY(g->scatterStyle().size() > gb->scatterStyle().size() && gb->scatterStyle().size() > hh->scatterStyle().size());
+            QVERIFY(hh->scatterStyle().size() >= 5);
+            int gIndex = -1, gbIndex = -1;
+            for (int i = 0; i < plot->graphCount(); ++i) {
+                if (plot->graph(i) == g)
+                    gIndex = i;
+                if (plot->graph(i) == gb)
+                    gbIndex = i;
+            }
+            QVERIFY(gIndex >= 0 && gIndex < gbIndex); // the larger drawn first, the smaller over it
+        }
         for (int i = 0; i < plot->legend->itemCount(); ++i) { // every name whole, none cut at the edge
             QCPAbstractLegendItem* item = plot->legend->item(i);
             if (!item)

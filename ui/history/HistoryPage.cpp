@@ -82,7 +82,8 @@ QCustomPlot* makePlot(const QString& objectName)
 }
 
 /// Add a series of (time, value) points, drawn hollow before and filled after compensation.
-void addSeries(QCustomPlot* plot, const QString& name, const QVector<double>& x, const QVector<double>& y, const QColor& colour, bool after)
+void addSeries(QCustomPlot* plot, const QString& name, const QVector<double>& x, const QVector<double>& y, const QColor& colour, bool after,
+               double markSize = 7)
 {
     if (x.isEmpty())
         return;
@@ -94,7 +95,7 @@ void addSeries(QCustomPlot* plot, const QString& name, const QVector<double>& x,
     if (!after)
         pen.setStyle(Qt::DotLine);
     g->setPen(pen);
-    g->setScatterStyle(QCPScatterStyle(after ? QCPScatterStyle::ssDisc : QCPScatterStyle::ssCircle, colour, after ? colour : Qt::white, 7));
+    g->setScatterStyle(QCPScatterStyle(after ? QCPScatterStyle::ssDisc : QCPScatterStyle::ssCircle, colour, after ? colour : Qt::white, markSize));
 }
 
 /// A tolerance line across the plotted time span (a dashed two-point graph, named in the legend).
@@ -297,7 +298,9 @@ void HistoryPage::plotFigures()
                     x << double(t.created.toSecsSinceEpoch());
                     y << quantities[q].value(t.figures);
                 }
-            addSeries(m_figures, quantities[q].name + (after ? tr(" after") : tr(" before")), x, y, seriesColours()[q], after);
+            // G and G(b) are often equal: each later quantity's mark is smaller and drawn over
+            // the earlier one, so that coinciding marks show as rings instead of hiding.
+            addSeries(m_figures, quantities[q].name + (after ? tr(" after") : tr(" before")), x, y, seriesColours()[q], after, 11.0 - 3.0 * q);
         }
         if (quantities[q].limit) {
             const QString name = tr("%1 limit").arg(quantities[q].name);
