@@ -146,13 +146,22 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     sideLayout->addWidget(m_verdictTable, 2);
     m_verdictCaption->hide();
     m_verdictTable->hide();
-    sideLayout->addWidget(new QLabel(tr("Diagnostics: plane and machine axes (1σ)"), side));
+    auto* diagnosticsCaption = new QLabel(tr("Diagnostics (1σ; µm unless noted)"), side);
+    diagnosticsCaption->setWordWrap(true);
+    sideLayout->addWidget(diagnosticsCaption);
     sideLayout->addWidget(m_diagnosticsTable, 4);
 
-    // A diagnostic is never cut to "4.…": the columns share the width but none is narrower than
-    // a value ("−173.81 ± 0.02 µm/m"); narrower than that, the table scrolls sideways. (The
-    // figures' values fit the side's minimum width, below.)
-    m_diagnosticsTable->horizontalHeader()->setMinimumSectionSize(m_diagnosticsTable->fontMetrics().horizontalAdvance(u"−173.81 ± 0.02 µm/m"_s) + 12);
+    // Compact where the full names do not fit (1024 px): short row names carrying the unit (the
+    // full name in their tooltip), so that a before and an after value fit beside the plot. A
+    // diagnostic is never cut to "4.…": the columns share the width but none is narrower than a
+    // value ("−173.81 ± 0.02", with its unit where the tests' units differ); narrower than that,
+    // the table scrolls.
+    {
+        const QFontMetrics fm = m_diagnosticsTable->fontMetrics();
+        m_fullDiagnosticsWidth = fm.horizontalAdvance(m_diagnostics->rowName(DiagnosticsModel::ResidualS)) + 2 * fm.horizontalAdvance(u"−173.81 ± 0.02 µm/m"_s) + 60;
+    }
+    m_diagnostics->setCompact(true);
+    m_diagnosticsTable->horizontalHeader()->setMinimumSectionSize(m_diagnosticsTable->fontMetrics().horizontalAdvance(u"−173.81 ± 0.02"_s) + 4);
     m_diagnosticsTable->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
     // The tables never collapse beside the plot, and the window fits a screen narrower than
     // 1024 px (the plot, square, needs the height more than the width); from 1024 px on, the
@@ -177,6 +186,7 @@ CircularReportViewer::CircularReportViewer(QWidget* parent)
     layout->addWidget(toolbar);
     layout->addWidget(splitter, 1);
 
+    connect(splitter, &QSplitter::splitterMoved, this, [this]() { updateDiagnosticsCompactness(); });
     connect(m_centreToggle, &QCheckBox::toggled, m_plot, &PolarDeviationPlot::setCentreRemoved);
     connect(m_scale, &QDoubleSpinBox::valueChanged, m_plot, &PolarDeviationPlot::setMicronsPerDivision);
     connect(m_overlay, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
@@ -249,12 +259,20 @@ void CircularReportViewer::resizeEvent(QResizeEvent* event)
 {
     QWidget::resizeEvent(event);
     const QList<int> sizes = m_splitter->sizes();
-    if (sizes.size() != 2 || sizes[1] >= m_sideWidth)
-        return;
-    const int total = sizes[0] + sizes[1];
-    const int side = std::min(m_sideWidth, total - m_plot->minimumWidth());
-    if (side > sizes[1])
-        m_splitter->setSizes({total - side, side});
+    if (sizes.size() == 2 && sizes[1] < m_sideWidth) {
+        const int total = sizes[0] + sizes[1];
+        const int side = std::min(m_sideWidth, total - m_plot->minimumWidth());
+        if (side > sizes[1])
+            m_splitter->setSizes({total - side, side});
+    }
+    updateDiagnosticsCompactness();
+}
+
+void CircularReportViewer::updateDiagnosticsCompactness()
+{
+    const QList<int> sizes = m_splitter->sizes();
+    if (sizes.size() == 2)
+        m_diagnostics->setCompact(sizes[1] < m_fullDiagnosticsWidth);
 }
 
 std::expected<void, QString> CircularReportViewer::addImportedTrace(const storage::CircularTestRecord& record, const QString& path)
