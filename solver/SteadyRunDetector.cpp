@@ -6,6 +6,13 @@
 
 namespace hc::solver {
 
+namespace {
+
+/// Committed phase: at most this many samples wait for the tree (bounded memory).
+constexpr std::size_t kMaxPendingSamples = 4096;
+
+} // namespace
+
 SteadyRunDetector::SteadyRunDetector(Options options) : m_options(std::move(options))
 {
     m_width = m_options.tolerances.size();
@@ -57,7 +64,30 @@ double SteadyRunDetector::extreme(const Channel& c, bool max) const
     return max ? c.maxQueue.front().second : c.minQueue.front().second;
 }
 
-bool SteadyRunDetector::valid(std::int64_t count) const
+void SteadyRunDetector::syncTree()
+{
+    if (m_committed) {
+        const std::size_t n = m_pending.size() / m_width;
+        for (std::size_t i = 0; i < m_width; ++i) {
+            Channel& c = m_channels[i];
+            for (std::size_t s = 0; s < n; ++s)
+                treeAdd(c, bin(c, m_pending[s * m_width + i]), 1);
+        }
+        m_treeEnd += static_cast<std::int64_t>(n);
+        m_pending.clear();
+        return;
+    }
+    const std::size_t held = m_bufferTimes.size();
+    const auto from = static_cast<std::size_t>(m_treeEnd - m_bufferFirstIndex);
+    for (std::size_t i = 0; i < m_width; ++i) {
+        Channel& c = m_channels[i];
+        for (std::size_t s = from; s < held; ++s)
+            treeAdd(c, bin(c, m_bufferValues[s * m_width + i]), 1);
+    }
+    m_treeEnd = m_bufferFirstIndex + static_cast<std::int64_t>(held);
+}
+
+bool SteadyRunDetector::valid(std::int64_t count)
 {
     if (count <= 1)
         return true;
@@ -68,6 +98,7 @@ bool SteadyRunDetector::valid(std::int64_t count) const
             continue; // every value is within the tolerance of any value between the extremes
         if (range > 2 * c.tolerance + 2 * c.quantum)
             return false;
+        syncTree();
         const double median = count % 2 == 1 ? kth(c, (count + 1) / 2) : 0.5 * (kth(c, count / 2) + kth(c, count / 2 + 1));
         // The median is known to half a bin: the tolerance is widened by one bin.
         if (hi - median > c.tolerance + c.quantum || median - lo > c.tolerance + c.quantum)
@@ -78,10 +109,15 @@ bool SteadyRunDetector::valid(std::int64_t count) const
 
 void SteadyRunDetector::insert(std::int64_t index, const double* values)
 {
+    // The tree later (syncTree): the sample is in the buffer (short phase) or pending.
+    if (m_committed) {
+        m_pending.insert(m_pending.end(), values, values + m_width);
+        if (m_pending.size() >= kMaxPendingSamples * m_width)
+            syncTree();
+    }
     for (std::size_t i = 0; i < m_width; ++i) {
         Channel& c = m_channels[i];
         const double v = values[i];
-        treeAdd(c, bin(c, v), 1);
         if (m_committed) {
             c.min = std::min(c.min, v);
             c.max = std::max(c.max, v);
@@ -100,9 +136,11 @@ void SteadyRunDetector::insert(std::int64_t index, const double* values)
 void SteadyRunDetector::popFront()
 {
     assert(!m_committed && !m_bufferTimes.empty());
+    const bool inTree = m_treeEnd > m_bufferFirstIndex;
     for (std::size_t i = 0; i < m_width; ++i) {
         Channel& c = m_channels[i];
-        treeAdd(c, bin(c, m_bufferValues[i]), -1);
+        if (inTree)
+            treeAdd(c, bin(c, m_bufferValues[i]), -1);
         if (c.minQueue.front().first == m_bufferFirstIndex)
             c.minQueue.pop_front();
         if (c.maxQueue.front().first == m_bufferFirstIndex)
@@ -111,20 +149,21 @@ void SteadyRunDetector::popFront()
     m_bufferTimes.pop_front();
     m_bufferValues.erase(m_bufferValues.begin(), m_bufferValues.begin() + static_cast<std::ptrdiff_t>(m_width));
     ++m_bufferFirstIndex;
+    m_treeEnd = std::max(m_treeEnd, m_bufferFirstIndex);
     --m_count;
 }
 
 void SteadyRunDetector::reanchor(const double* values)
 {
-    const std::size_t n = m_bufferTimes.size();
+    // The tree empties; its samples enter it again on the new anchor when a median is asked for.
+    const auto n = static_cast<std::size_t>(m_treeEnd - m_bufferFirstIndex);
     for (std::size_t i = 0; i < m_width; ++i) {
         Channel& c = m_channels[i];
         for (std::size_t s = 0; s < n; ++s)
             treeAdd(c, bin(c, m_bufferValues[s * m_width + i]), -1);
         c.anchor = values[i];
-        for (std::size_t s = 0; s < n; ++s)
-            treeAdd(c, bin(c, m_bufferValues[s * m_width + i]), 1);
     }
+    m_treeEnd = m_bufferFirstIndex;
 }
 
 void SteadyRunDetector::startWindow(double time, const double* values, double startEdge)
@@ -136,6 +175,8 @@ void SteadyRunDetector::startWindow(double time, const double* values, double st
     m_first = m_last = time;
     m_startEdge = startEdge;
     m_bufferFirstIndex = m_nextIndex;
+    m_treeEnd = m_nextIndex;
+    m_pending.clear();
     for (std::size_t i = 0; i < m_width; ++i) {
         m_channels[i].anchor = values[i];
         m_channels[i].sum = 0;
@@ -161,6 +202,9 @@ void SteadyRunDetector::commit()
             m_channels[i].sum += m_bufferValues[s * m_width + i] - m_channels[i].anchor;
         ++m_averaged;
     }
+    // The samples not yet in the tree wait on as pending ones.
+    const auto from = static_cast<std::size_t>(m_treeEnd - m_bufferFirstIndex);
+    m_pending.assign(m_bufferValues.begin() + static_cast<std::ptrdiff_t>(from * m_width), m_bufferValues.end());
     m_bufferTimes.clear();
     m_bufferValues.clear();
     m_committed = true;
@@ -182,8 +226,10 @@ void SteadyRunDetector::endRun(double endEdge)
         for (std::size_t i = 0; i < m_width; ++i)
             run.mean[i] = m_averaged > 0 ? m_channels[i].anchor + m_channels[i].sum / static_cast<double>(m_averaged) : 0.0;
         m_runs.push_back(std::move(run));
-        for (Channel& c : m_channels)
-            std::fill(c.tree.begin(), c.tree.end(), 0);
+        if (m_treeEnd > m_bufferFirstIndex)
+            for (Channel& c : m_channels)
+                std::fill(c.tree.begin(), c.tree.end(), 0);
+        m_pending.clear();
     } else {
         while (!m_bufferTimes.empty())
             popFront();
@@ -240,8 +286,14 @@ void SteadyRunDetector::add(double time, const double* values)
                 }
                 return;
             }
+            const bool inTree = m_treeEnd > m_nextIndex;
+            if (inTree)
+                m_treeEnd = m_nextIndex;
+            else
+                m_pending.resize(m_pending.size() - m_width);
             for (std::size_t i = 0; i < m_width; ++i) {
-                treeAdd(m_channels[i], bin(m_channels[i], values[i]), -1);
+                if (inTree)
+                    treeAdd(m_channels[i], bin(m_channels[i], values[i]), -1);
                 m_channels[i].min = saved[i].first;
                 m_channels[i].max = saved[i].second;
             }

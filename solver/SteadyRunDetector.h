@@ -5,7 +5,9 @@
 // median over the interval. Constant memory apart from the samples of one interval shorter than
 // the minimum duration: the medians come from a Fenwick tree of counts at tolerance/1000
 // resolution (1 nm for ±1 µm) over ±2.1 tolerances around an anchor, which is all a valid
-// interval can span.
+// interval can span. The tree is filled lazily: a sample enters it only when a median is asked
+// for (the extremes decide most samples, in motion and in a quiet dwell), so that the tree
+// holds the window's samples binned on the current anchor whenever it is read.
 
 #include <cstdint>
 #include <deque>
@@ -57,7 +59,8 @@ private:
     bool inRange(const Channel& c, double x) const;
     void treeAdd(Channel& c, int bin, int delta);
     double kth(const Channel& c, std::int64_t k) const; ///< value of the k-th smallest (1-based)
-    bool valid(std::int64_t count) const;
+    bool valid(std::int64_t count);
+    void syncTree(); ///< the pending samples into the tree
     void startWindow(double time, const double* values, double startEdge);
     void insert(std::int64_t index, const double* values);
     void popFront();
@@ -77,6 +80,10 @@ private:
     std::deque<double> m_bufferTimes;  ///< short phase: the window's samples
     std::deque<double> m_bufferValues; ///< m_width per sample
     std::int64_t m_bufferFirstIndex = 0;
+    /// The tree holds the samples [m_bufferFirstIndex, m_treeEnd); the later ones of the window
+    /// are pending: in the buffer (short phase) or in m_pending (committed phase).
+    std::int64_t m_treeEnd = 0;
+    std::vector<double> m_pending;     ///< committed phase: m_width per sample not yet in the tree
     std::int64_t m_averaged = 0;
     bool m_haveLast = false;
     double m_lastTime = 0, m_minDt = 0;

@@ -317,6 +317,31 @@ private slots:
         }
         shortOne.finish();
         QCOMPARE(shortOne.runs().size(), std::size_t(0));
+        // A dwell much longer than the tree's pending samples (it is filled lazily, 4096 at a
+        // time at most): −0.9, 0, 0.9 needs the median at every sample; a lone 1.5 after 7000
+        // samples still breaks it, and the next run starts after it.
+        solver::SteadyRunDetector longOne({.tolerances = {1.0}, .minDuration = 1.0, .settle = 0.0});
+        for (int k = 0; k < 12000; ++k) {
+            const double v = k == 7000 ? 1.5 : 0.9 * (k % 3 - 1);
+            longOne.add(0.01 * k, &v);
+        }
+        longOne.finish();
+        QCOMPARE(longOne.runs().size(), std::size_t(2));
+        QCOMPARE(longOne.runs()[0].samples, std::int64_t(6999)); // from 0.01 s: −0.9, 0, 0.9, −0.9 has the median −0.45, 1.35 from 0.9
+        QCOMPARE(longOne.runs()[1].first, 70.03);
+        QCOMPARE(longOne.runs()[1].samples, std::int64_t(4997));
+        QVERIFY(std::abs(longOne.runs()[0].mean[0]) < 1e-3);
+        // After 5000 zeros and a 0.9 (within 1 of every value), a 1.8 is 1.8 from the median 0
+        // (read from the tree after its lazy filling): the run ends and the next starts with it.
+        solver::SteadyRunDetector shifted({.tolerances = {1.0}, .minDuration = 1.0, .settle = 0.0});
+        for (int k = 0; k < 6000; ++k) {
+            const double v = k < 5000 ? 0.0 : (k < 5001 ? 0.9 : 1.8);
+            shifted.add(0.01 * k, &v);
+        }
+        shifted.finish();
+        QCOMPARE(shifted.runs().size(), std::size_t(2));
+        QCOMPARE(shifted.runs()[0].samples, std::int64_t(5001));
+        QCOMPARE(shifted.runs()[1].first, 50.01);
     }
 
     void assembledLengthsAgreeWithTheTruthAndCalibrateAsWell()
