@@ -64,6 +64,7 @@ CommandResult runAssemble(const Arguments& args)
     p.options.settleSeconds = *settle;
     p.options.maxStdUm = *maxStd;
     p.options.rangeMm = *range;
+    p.rangeFromProgram = !args.has(u"range-mm"_s); // the program's header range_mm, else 1 mm
     if (args.has(u"clock-offset-s"_s)) {
         const auto offset = args.number(u"clock-offset-s"_s);
         if (!offset)
@@ -94,7 +95,10 @@ CommandResult runAssemble(const Arguments& args)
                        {u"clock_offset_estimated"_s, r.clockOffsetEstimated},
                        {u"max_std_um"_s, r.maxStdUm},
                        {u"machine_rows"_s, static_cast<double>(assembled->machineRows)},
-                       {u"ballbar_rows"_s, static_cast<double>(assembled->ballbarRows)}};
+                       {u"ballbar_rows"_s, static_cast<double>(assembled->ballbarRows)},
+                       {u"window"_s, assembled->programmedWindows > 0 ? u"programmed dwell"_s : u"whole dwell"_s},
+                       {u"programmed_windows"_s, assembled->programmedWindows},
+                       {u"range_mm"_s, assembled->rangeMm}};
     if (!p.laterBallbarLogs.isEmpty()) {
         QJsonArray logs;
         for (const QString& log : ballbarLogs)
@@ -152,6 +156,13 @@ CommandResult runSimulateRecordings(const Arguments& args)
     if (const auto e = firstError(programPath, truthPath, outMachine, outBallbar, centre, rate, ballbarRate, offset, noise,
                                   encoderNoise, machineExtra, ballbarExtra, seed, disturbed))
         return std::unexpected(*e);
+    std::optional<double> liftAfter;
+    if (args.has(u"lift-bar-after-s"_s)) {
+        const auto lift = args.number(u"lift-bar-after-s"_s);
+        if (!lift)
+            return std::unexpected(lift.error());
+        liftAfter = *lift;
+    }
     const auto truth = machineFromParams(*truthPath);
     if (!truth)
         return std::unexpected(truth.error());
@@ -214,6 +225,8 @@ CommandResult runSimulateRecordings(const Arguments& args)
     o.ballbarExtraSeconds = *ballbarExtra;
     o.seed = *seed;
     o.disturbedPoses = *disturbed;
+    if (liftAfter)
+        o.liftBarAfterSeconds = *liftAfter;
     if (const std::string problem = o.validate(); !problem.empty())
         return std::unexpected(CommandError{QString::fromStdString(problem)});
 
@@ -299,7 +312,10 @@ CommandInfo assembleCommand()
                          realOption(u"min-dwell-s"_s, u"s"_s, u"shortest dwell"_s, o.minDwellSeconds, 0.01, 3600),
                          realOption(u"settle-s"_s, u"s"_s, u"left out at the start of each dwell"_s, o.settleSeconds, 0, 3600),
                          realOption(u"max-std-um"_s, u"um"_s, u"largest ball-bar standard deviation of a kept dwell"_s, o.maxStdUm, 1e-6, 1000),
-                         realOption(u"range-mm"_s, u"mm"_s, u"several bars: a length further than this from its pose's bar is refused"_s, o.rangeMm, 1e-3, 10),
+                         realOption(u"range-mm"_s, u"mm"_s,
+                                    u"several bars: a length further than this from its pose's bar is refused (default: the program's "
+                                    u"range_mm, else 1)"_s,
+                                    o.rangeMm, 1e-3, 10),
                          requiredOption(u"out"_s, u"S.csv"_s, u"the session file to write"_s)}},
             &runAssemble};
 }
@@ -325,7 +341,10 @@ CommandInfo simulateRecordingsCommand()
                          realOption(u"machine-extra-s"_s, u"s"_s, u"the machine log goes on this long after M30"_s, 0, 0, 1e5),
                          realOption(u"ballbar-extra-s"_s, u"s"_s, u"the ball-bar log goes on this long after M30"_s, 0, 0, 1e5),
                          valueOption(u"seed"_s, u"N"_s, u"random seed"_s, u"1"_s),
-                         valueOption(u"disturb-pose"_s, u"K[,K…]"_s, u"the bar vibrates during these poses' dwells"_s)}},
+                         valueOption(u"disturb-pose"_s, u"K[,K…]"_s, u"the bar vibrates during these poses' dwells"_s),
+                         optionalReal(u"lift-bar-after-s"_s, u"s"_s,
+                                      u"several bars: each log goes on through the stop that removes its bar, lifted this long into it"_s,
+                                      0, 1e5)}},
             &runSimulateRecordings};
 }
 

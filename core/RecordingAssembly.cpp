@@ -20,17 +20,33 @@ RecordingAssemblyError fileError(const storage::FileError& e) { return {e.toStri
 
 } // namespace
 
-std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromProgram(const QString& path)
+std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromProgram(const QString& path,
+                                                                                                storage::AxisProgramHeader* header)
 {
     std::vector<solver::PlannedPose> poses;
     std::optional<model::AxisValues> last;
+    std::optional<double> dwell; // the G04 since the last motion block
+    bool stopSinceMotion = false;
+    std::optional<std::size_t> captured; // the pose captured since the last motion block
     std::optional<double> bar; // the bar on, when the program names its bars
     bool namesBars = false;
     const auto info = storage::readAxisProgram(path, [&](const model::AxisBlock& b) -> std::expected<void, storage::FileError> {
-        if (b.kind == model::AxisBlock::Kind::Rapid || b.kind == model::AxisBlock::Kind::Feed)
+        if (b.kind == model::AxisBlock::Kind::Rapid || b.kind == model::AxisBlock::Kind::Feed) {
             last = b.axes;
+            dwell.reset();
+            stopSinceMotion = false;
+            captured.reset();
+        } else if (b.kind == model::AxisBlock::Kind::Dwell)
+            dwell = dwell.value_or(0.0) + b.dwellSeconds;
         else if (b.kind == model::AxisBlock::Kind::Code) {
-            if (b.text.starts_with("M00") || b.text.starts_with("M0 "))
+            const bool operatorStop = b.text.starts_with("M00") || b.text.starts_with("M0 ");
+            if (operatorStop) {
+                if (captured)
+                    poses[*captured].stopAfter = true; // it stands on into this stop
+                else
+                    stopSinceMotion = true;
+            }
+            if (operatorStop)
                 if (const auto stop = solver::barStopComment(b.comment)) {
                     namesBars = true;
                     bar = stop->removal ? std::nullopt : std::optional<double>(stop->mm);
@@ -42,13 +58,17 @@ std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedP
                 if (namesBars && !bar)
                     return std::unexpected(storage::FileError{path, b.line, 0, u"capture of pose %1 with no bar attached (after "
                                                                                u"'remove the … mm bar', before the next 'change to the … mm bar')"_s.arg(k)});
-                poses.push_back({.number = k, .axes = *last, .barMm = bar, .line = b.line});
+                poses.push_back({.number = k, .axes = *last, .barMm = bar, .line = b.line, .dwellSeconds = dwell,
+                                 .stopBefore = stopSinceMotion});
+                captured = poses.size() - 1;
             }
         }
         return {};
     });
     if (!info)
         return std::unexpected(info.error());
+    if (header)
+        *header = info->header;
     if (poses.empty())
         return std::unexpected(storage::FileError{path, 0, 0, u"the program has no capture block with a '(pose k)' comment"_s});
     return poses;
@@ -104,13 +124,26 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     const RecordingAssemblyError cancelError{u"cancelled"_s, false};
 
     std::optional<std::vector<solver::PlannedPose>> planned;
+    solver::AssemblyOptions options = params.options;
     if (!params.program.isEmpty() && !params.poses.isEmpty())
         return std::unexpected(RecordingAssemblyError{u"give the program or the pose sheet, not both"_s, true});
     if (!params.program.isEmpty()) {
-        auto p = readPlannedPosesFromProgram(params.program);
+        storage::AxisProgramHeader header;
+        auto p = readPlannedPosesFromProgram(params.program, &header);
         if (!p)
             return std::unexpected(fileError(p.error()));
         planned = std::move(*p);
+        if (params.rangeFromProgram)
+            for (const auto& [key, value] : header.metadata)
+                if (key == "range_mm") {
+                    bool ok = false;
+                    const double range = QString::fromStdString(value).toDouble(&ok);
+                    if (!ok || !(range > 0) || !std::isfinite(range))
+                        return std::unexpected(fileError(storage::FileError{
+                            params.program, 0, 0, u"its header's range_mm '%1' is not a positive number of mm"_s.arg(
+                                                      QString::fromStdString(value).left(40))}));
+                    options.rangeMm = range;
+                }
     } else if (!params.poses.isEmpty()) {
         auto p = readPlannedPosesFromSheet(params.poses);
         if (!p)
@@ -146,7 +179,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         // A plan on several bars: each log is one of its bars.
         if (!planBars.empty()
             && std::none_of(planBars.begin(), planBars.end(),
-                            [&](double b) { return std::abs(header.calibratedLengthMm() - b) <= params.options.rangeMm; })) {
+                            [&](double b) { return std::abs(header.calibratedLengthMm() - b) <= options.rangeMm; })) {
             return std::unexpected(fileError(storage::FileError{
                 log, header.calibratedLine(), 1,
                 u"a ball-bar log of the %1 mm bar, which the plan does not use (its bars: %2 mm)"_s.arg(
@@ -159,7 +192,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         return std::unexpected(fileError(opened.error()));
 
     // Progress: the machine log, then one or two passes over the ball-bar log, by bytes.
-    const bool estimate = !params.options.clockOffsetSeconds.has_value();
+    const bool estimate = !options.clockOffsetSeconds.has_value();
     const double machineBytes = std::max<double>(1, static_cast<double>(machine.size()));
     const double totalBytes = machineBytes + ballbarBytes * (estimate ? 2 : 1);
     double doneBytes = 0;
@@ -169,7 +202,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     };
 
     RecordingAssemblyOutcome out;
-    solver::DwellFinder finder(params.options);
+    solver::DwellFinder finder(options);
     model::MachineSample sample;
     for (qint64 n = 0;; ++n) {
         const auto more = machine.next(sample);
@@ -192,7 +225,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     doneBytes += machineBytes;
     if (out.dwells.empty())
         return std::unexpected(RecordingAssemblyError{
-            QString::fromStdString(solver::assembleSession({}, calibrated, params.centre, planned, params.options, 0).error().message), false});
+            QString::fromStdString(solver::assembleSession({}, calibrated, params.centre, planned, options, 0).error().message), false});
 
     // One pass over the ball-bar logs in order: `begin(k)` before log k's samples. The logs are
     // one instrument clock: each must start after the one before it ends.
@@ -240,7 +273,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         return {};
     };
 
-    double offset = params.options.clockOffsetSeconds.value_or(0.0);
+    double offset = options.clockOffsetSeconds.value_or(0.0);
     if (estimate) {
         // Each log's steady stretches on their own (none spans a bar change).
         std::optional<solver::BallbarSteadiness> steadiness;
@@ -257,7 +290,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         if (const auto pass = ballbarPass(
                 [&](int) {
                     endLog();
-                    steadiness.emplace(params.options);
+                    steadiness.emplace(options);
                 },
                 [&](const model::BallbarSample& b) {
                     if (firstLog) {
@@ -270,14 +303,20 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
             return std::unexpected(pass.error());
         endLog();
         out.estimate = solver::estimateClockOffset(out.dwells, finder.firstTime(), finder.lastTime(), out.ballbarRuns, first, last,
-                                                   params.options);
+                                                   options);
         if (!out.estimate.found)
             return std::unexpected(RecordingAssemblyError{u"the clock offset was not found: %1 (give it with --clock-offset-s)"_s.arg(
                                                               QString::fromStdString(out.estimate.message)),
                                                           false});
         offset = out.estimate.offsetSeconds;
     }
-    solver::DwellBallbarAverager averager(out.dwells, offset, params.options.settleSeconds);
+    // A program: each matched dwell is averaged over its programmed dwell only (the capture
+    // follows the G04; the last pose on a bar stands on into the M00 stop that removes it, when
+    // the bar may be lifted). Without one (or a sheet), over the whole dwell (machine-io §3).
+    if (planned)
+        out.programmedWindows = solver::limitToProgrammedDwells(out.dwells, *planned, options);
+    out.rangeMm = options.rangeMm;
+    solver::DwellBallbarAverager averager(out.dwells, offset, options.settleSeconds);
     if (const auto pass = ballbarPass(
             [&](int k) {
                 if (severalLogs)
@@ -292,7 +331,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
         return std::unexpected(pass.error());
     averager.finish();
 
-    auto assembled = solver::assembleSession(out.dwells, calibrated, params.centre, planned, params.options, params.minimumMeasurements);
+    auto assembled = solver::assembleSession(out.dwells, calibrated, params.centre, planned, options, params.minimumMeasurements);
     if (!assembled)
         return std::unexpected(RecordingAssemblyError{QString::fromStdString(assembled.error().message), false});
     out.result = std::move(*assembled);
@@ -306,7 +345,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
                 m.barNominalMm = d.calibratedMm;
             continue;
         }
-        if (std::abs(m.length - *m.barNominalMm) <= params.options.rangeMm)
+        if (std::abs(m.length - *m.barNominalMm) <= options.rangeMm)
             continue;
         const int pose = out.result.measurementPoses[k].value_or(0);
         int line = 0;
@@ -324,7 +363,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
                 .arg(QString::number(*m.barNominalMm, 'g', 12), QString::number(d.start, 'f', 2), QString::number(d.end, 'f', 2),
                      QString::number(m.length, 'f', 4), QFileInfo(log).fileName(),
                      QString::number(calibratedOf[static_cast<std::size_t>(d.ballbarLog)], 'g', 12),
-                     QString::number(std::abs(m.length - *m.barNominalMm), 'f', 3), QString::number(params.options.rangeMm, 'g', 6))}));
+                     QString::number(std::abs(m.length - *m.barNominalMm), 'f', 3), QString::number(options.rangeMm, 'g', 6))}));
     }
     out.result.clockOffsetSeconds = offset;
     out.result.clockOffsetEstimated = estimate;

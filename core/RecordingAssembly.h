@@ -8,6 +8,7 @@
 #include "model/Measurement.h"
 #include "model/Recording.h"
 #include "solver/Assembly.h"
+#include "storage/AxisProgramFile.h"
 #include "storage/FileError.h"
 
 #include <QString>
@@ -32,6 +33,9 @@ struct RecordingAssemblyParams {
     QString poses;     ///< poses.csv (machine-io §2) instead (optional)
     Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500);
     solver::AssemblyOptions options;
+    /// options.rangeMm is only the default: the program's header `range_mm` (what `program`
+    /// wrote) takes its place when the program has one (an explicit --range-mm: false).
+    bool rangeFromProgram = false;
     int minimumMeasurements = solver::kMinimumAssembledMeasurements;
     /// Called for every row as it is read (the window's display of the streams): each machine
     /// sample, and each ball-bar sample of the last pass (ball-bar clock). Optional.
@@ -53,6 +57,10 @@ struct RecordingAssemblyOutcome {
     solver::ClockOffsetEstimate estimate;       ///< when the offset was estimated
     qint64 machineRows = 0, ballbarRows = 0;
     std::size_t peakBufferedSamples = 0;        ///< the most machine samples held at once
+    /// Dwells averaged only over their programmed dwell, [start + settle, start + G04 P] (the
+    /// program gave each matched pose its G04); 0: every dwell over its whole length.
+    int programmedWindows = 0;
+    double rangeMm = 0;                         ///< the range used (options.rangeMm or the program's)
 };
 
 /// `progress(fraction)` is called now and then (0..1) from the calling thread; `cancel` is
@@ -63,8 +71,10 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
 
 /// The planned poses of a measurement program: the motion block before each capture "(pose k)";
 /// on several bars each pose's bar from the M00 stops before it ("attach the L mm bar",
-/// "change to the L mm bar"; "remove the L mm bar" leaves none until the next).
-std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromProgram(const QString& path);
+/// "change to the L mm bar"; "remove the L mm bar" leaves none until the next), and each pose's
+/// programmed dwell (the G04 P after its motion block). `header`: the program's header.
+std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromProgram(const QString& path,
+                                                                                                storage::AxisProgramHeader* header = nullptr);
 /// The planned poses of a pose sheet (machine-io §2 columns, and the optional last `bar_mm`).
 std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromSheet(const QString& path);
 

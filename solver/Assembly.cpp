@@ -254,7 +254,7 @@ void DwellBallbarAverager::add(const model::BallbarSample& sample)
     if (m_next >= m_dwells.size())
         return;
     const Dwell& d = m_dwells[m_next];
-    if (t < d.start + m_settle)
+    if (t < d.start + m_settle || (d.windowEnd && t > *d.windowEnd))
         return;
     Accumulator& a = m_acc[m_next];
     if (a.n == 0) {
@@ -276,6 +276,41 @@ void DwellBallbarAverager::finish()
     }
 }
 
+std::optional<std::size_t> matchPlannedPose(const Dwell& d, const std::vector<PlannedPose>& planned, const AssemblyOptions& options)
+{
+    std::optional<std::size_t> match;
+    double bestDistance = 1.0;
+    for (std::size_t i = 0; i < planned.size(); ++i) {
+        const PlannedPose& p = planned[i];
+        double distance = 0;
+        for (int k = 0; k < 3; ++k)
+            distance = std::max(distance, std::abs(d.mean[static_cast<std::size_t>(5 + k)] - p.axes[k]) / options.matchToleranceMm);
+        distance = std::max(distance, std::abs(std::remainder(d.mean[3] - p.axes[3], 360.0)) / options.matchToleranceDeg);
+        distance = std::max(distance, std::abs(d.mean[4] - p.axes[4]) / options.matchToleranceDeg);
+        if (distance <= bestDistance) {
+            bestDistance = distance;
+            match = i;
+        }
+    }
+    return match;
+}
+
+int limitToProgrammedDwells(std::vector<Dwell>& dwells, const std::vector<PlannedPose>& planned, const AssemblyOptions& options)
+{
+    int limited = 0;
+    for (Dwell& d : dwells) {
+        d.windowEnd.reset();
+        if (d.machineSamples == 0)
+            continue;
+        if (const auto match = matchPlannedPose(d, planned, options);
+            match && planned[*match].dwellSeconds && planned[*match].stopAfter && !planned[*match].stopBefore) {
+            d.windowEnd = d.start + *planned[*match].dwellSeconds;
+            ++limited;
+        }
+    }
+    return limited;
+}
+
 std::expected<AssemblyResult, SolverError> assembleSession(const std::vector<Dwell>& dwells, double calibratedLengthMm,
                                                            const Eigen::Vector3d& centre,
                                                            const std::optional<std::vector<PlannedPose>>& planned,
@@ -295,24 +330,17 @@ std::expected<AssemblyResult, SolverError> assembleSession(const std::vector<Dwe
         // The planned pose whose commanded axes the readings match (θ4 modulo 360°).
         std::optional<int> pose;
         std::optional<double> poseBar;
-        if (planned) {
-            double bestDistance = 1.0;
-            for (const PlannedPose& p : *planned) {
-                double distance = 0;
-                for (int k = 0; k < 3; ++k)
-                    distance = std::max(distance, std::abs(d.mean[static_cast<std::size_t>(5 + k)] - p.axes[k]) / options.matchToleranceMm);
-                distance = std::max(distance, std::abs(std::remainder(d.mean[3] - p.axes[3], 360.0)) / options.matchToleranceDeg);
-                distance = std::max(distance, std::abs(d.mean[4] - p.axes[4]) / options.matchToleranceDeg);
-                if (distance <= bestDistance) {
-                    bestDistance = distance;
-                    pose = p.number;
-                    poseBar = p.barMm;
-                }
+        if (planned)
+            if (const auto match = matchPlannedPose(d, *planned, options)) {
+                pose = (*planned)[*match].number;
+                poseBar = (*planned)[*match].barMm;
             }
-        }
         std::string reason;
         if (d.machineSamples == 0)
             reason = fmt::format("no machine readings after the first {} s (settling)", options.settleSeconds);
+        else if (d.ballbarSamples == 0 && d.windowEnd && *d.windowEnd <= d.start + options.settleSeconds)
+            reason = fmt::format("the programmed dwell ({:.3g} s) is not longer than the settling time {} s: nothing to average",
+                                 *d.windowEnd - d.start, options.settleSeconds);
         else if (d.ballbarSamples == 0)
             reason = "no ball-bar samples (the bar not attached, out of its range, or not recording)";
         else if (d.ballbarStdUm > options.maxStdUm)

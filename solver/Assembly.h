@@ -41,7 +41,11 @@ struct Dwell {
     double startEdge = 0, endEdge = 0;   ///< halfway to the readings just outside it
     std::array<double, model::kMachineReadingCount> mean{}; ///< readings averaged after the settling time
     std::int64_t machineSamples = 0;     ///< readings in that mean
-    std::int64_t ballbarSamples = 0;     ///< ball-bar samples in [start + settle, end] (machine time)
+    std::int64_t ballbarSamples = 0;     ///< ball-bar samples in [start + settle, end] (machine time), or up to windowEnd
+    /// Machine time the averaging of the ball-bar ends at when the dwell's programmed G04 is
+    /// known (limitToProgrammedDwells: start + P): the machine may stand on after the capture
+    /// (the last pose on a bar dwells on into the M00 stop that removes it).
+    std::optional<double> windowEnd;
     double ballbarMeanUm = 0;            ///< their mean deviation
     double ballbarStdUm = 0;             ///< their standard deviation (n − 1; 0 for one sample)
     /// The calibrated length of the ball-bar log those samples came from (several logs: each
@@ -128,7 +132,21 @@ struct PlannedPose {
     model::AxisValues axes = model::AxisValues::Zero(); ///< d1, d2, d3 (mm), θ4, θ5 (deg)
     std::optional<double> barMm; ///< the bar it is measured with (a program or sheet on several bars)
     int line = 0;                ///< its capture block's or row's line in the plan file
+    std::optional<double> dwellSeconds; ///< its programmed dwell (the G04 P before its capture), when known
+    bool stopBefore = false; ///< an M00 stop between its motion and its G04 (the standstill starts before the G04)
+    bool stopAfter = false;  ///< an M00 stop after its capture, before the next motion (the standstill goes on)
 };
+
+/// The planned pose a dwell's readings match (every commanded axis within the match tolerances,
+/// θ4 modulo 360°; the nearest in tolerance units), as an index into `planned`.
+std::optional<std::size_t> matchPlannedPose(const Dwell& dwell, const std::vector<PlannedPose>& planned, const AssemblyOptions& options);
+
+/// Each dwell that matches a planned pose whose standstill goes on after its capture into an M00
+/// stop (stopAfter, not stopBefore) and that has a programmed dwell gets windowEnd = start + that
+/// dwell: the G04 starts the standstill and the capture follows it; the bar may be lifted in the
+/// stop. The other dwells end with the motion after the capture and are averaged whole. Returns
+/// how many were limited.
+int limitToProgrammedDwells(std::vector<Dwell>& dwells, const std::vector<PlannedPose>& planned, const AssemblyOptions& options);
 
 struct LeftOutDwell {
     double start = 0, end = 0; ///< machine time

@@ -109,6 +109,8 @@ std::string RecordingSimulationOptions::validate() const
         return "the bar length, range, time constant and extra times must be positive";
     if (!centre.allFinite())
         return "the centre must be finite";
+    if (!std::isfinite(liftBarAfterSeconds) || !(liftUmPerSecond > 0) || !std::isfinite(liftUmPerSecond))
+        return "the time the bar is lifted after and its lifting rate must be finite (the rate positive)";
     return {};
 }
 
@@ -137,6 +139,7 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
     struct BarPhase {
         double from = 0, to = std::numeric_limits<double>::infinity();
         double mm = 0;
+        double liftFrom = std::numeric_limits<double>::infinity(); ///< the bar lifted off from here (machine time)
     };
     std::vector<BarPhase> phases;
     bool stopped = false;
@@ -187,8 +190,13 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
             } else if (b.text.starts_with("M00") || b.text.starts_with("M0 ")) {
                 const auto named = barStopComment(b.comment);
                 if (named && named->removal) {
-                    if (!phases.empty())
-                        phases.back().to = std::min(phases.back().to, t);
+                    if (!phases.empty()) {
+                        if (options.liftBarAfterSeconds >= 0) { // recorded on through the stop, the bar lifted in it
+                            phases.back().to = std::min(phases.back().to, t + options.operatorStopSeconds);
+                            phases.back().liftFrom = t + std::min(options.liftBarAfterSeconds, options.operatorStopSeconds);
+                        } else
+                            phases.back().to = std::min(phases.back().to, t);
+                    }
                     rest(options.operatorStopSeconds, 0);
                 } else if (named || !stopped) {
                     // The first stop attaches the bar; a stop naming a bar changes to it.
@@ -284,6 +292,8 @@ std::expected<RecordingSimulationSummary, SolverError> simulateRecordings(const 
                     deviation += options.ballbarNoiseUm * uniform(rng);
                 if (pose > 0 && std::find(options.disturbedPoses.begin(), options.disturbedPoses.end(), pose) != options.disturbedPoses.end())
                     deviation += options.vibrationUm * std::sin(2 * std::numbers::pi * 23.0 * machineTime);
+                if (machineTime > bar.liftFrom)
+                    deviation += options.liftUmPerSecond * (machineTime - bar.liftFrom);
                 if (std::abs(deviation) > options.rangeMm * 1000.0) {
                     ++summary.ballbarOutOfRange;
                     continue;

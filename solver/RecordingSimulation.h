@@ -39,6 +39,11 @@ struct RecordingSimulationOptions {
     double machineExtraSeconds = 0.0; ///< the machine log goes on this long after M30 (machine at rest)
     double ballbarExtraSeconds = 0.0; ///< the ball-bar log goes on this long after M30
     double rangeMm = 1.0;             ///< the instrument's measuring range (± about the calibrated length)
+    /// Negative: each bar's log stops at the M00 stop that removes the bar (as the README
+    /// advises). Otherwise the log goes on through that stop and the bar is lifted this many
+    /// seconds into it: the reading rises by liftUmPerSecond until it leaves the range.
+    double liftBarAfterSeconds = -1;
+    double liftUmPerSecond = 500.0;
     model::RapidRates rapid;
     std::string validate() const;     ///< empty when valid
 };

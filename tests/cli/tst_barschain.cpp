@@ -13,11 +13,13 @@
 
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
+#include <limits>
 #include <map>
 
 using namespace hc;
@@ -58,6 +60,23 @@ class TestBarsChain final : public QObject {
             if (lines[i].startsWith(prefix))
                 return static_cast<int>(i) + 1;
         return 0;
+    }
+
+    /// The largest difference of a session's lengths from the truth (µm).
+    double worstLengthErrorUm(const QString& sessionPath) const
+    {
+        const auto session = storage::readSessionFile(sessionPath);
+        const auto params = storage::readParameterFile(path(u"truth.json"_s));
+        if (!session || !params)
+            return std::numeric_limits<double>::infinity();
+        model::Machine truth;
+        truth.errors = params->values;
+        const Eigen::Vector3d centre =
+            Eigen::Vector3d(0, 0, 1500) + model::kMmPerUm * Eigen::Vector3d(truth.errors.centre[0], truth.errors.centre[1], truth.errors.centre[2]);
+        double worst = 0;
+        for (const model::Measurement& m : session->measurements)
+            worst = std::max(worst, std::abs((model::forwardKinematics(truth, m.readings()).q - centre).norm() - m.length) * 1000.0);
+        return worst;
     }
 
 private slots:
@@ -111,6 +130,10 @@ private slots:
         QCOMPARE(j[u"missing_poses"_s].toArray(), QJsonArray{});
         QVERIFY2(std::abs(j[u"clock_offset_s"_s].toDouble() - 31.234) <= 0.010, qPrintable(QString::number(j[u"clock_offset_s"_s].toDouble())));
         QCOMPARE(j[u"ballbar_logs"_s].toArray().size(), 2);
+        // --range-mm not given: the program header's range_mm (what `program` wrote), not 1 mm.
+        QVERIFY(readAll(path(u"p.nc"_s)).contains("\n(range_mm: 0.5)\n"));
+        QCOMPARE(j[u"range_mm"_s].toDouble(), 0.5);
+        QCOMPARE(j[u"window"_s].toString(), u"programmed dwell"_s); // the last pose on the 100 mm bar
 
         const auto session = storage::readSessionFile(path(u"s.csv"_s));
         QVERIFY2(session, session ? "" : qPrintable(session.error().toString()));
@@ -161,6 +184,38 @@ private slots:
         const double gBefore = before.json()[u"G_um"_s].toDouble(), gAfter = after.json()[u"G_um"_s].toDouble();
         qInfo("G before %.3f µm, after %.3f µm", gBefore, gAfter);
         QVERIFY2(gAfter < gBefore / 10, qPrintable(QString::number(gAfter)));
+    }
+
+    void averagedOnlyOverTheProgrammedDwell()
+    {
+        // The last pose on the 100 mm bar dwells on into "M00 (remove the 100 mm bar)"; here its
+        // log goes on through that stop and the bar is lifted 1 s into it (the readings rise and
+        // leave the range). With the program each dwell is averaged over its G04 only: every
+        // pose measured, at its true length.
+        auto r = runProcess({u"simulate-recordings"_s, u"--program"_s, path(u"p.nc"_s), u"--truth"_s, path(u"truth.json"_s), u"--centre"_s,
+                             u"0,0,1500"_s, u"--out-machine"_s, path(u"m.csv"_s), u"--out-ballbar"_s, path(u"lifted-{bar}.csv"_s),
+                             u"--clock-offset-s"_s, u"31.234"_s, u"--noise-um"_s, u"0.2"_s, u"--encoder-noise-um"_s, u"0.1"_s,
+                             u"--seed"_s, u"7"_s, u"--lift-bar-after-s"_s, u"1"_s});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY(r.json()[u"ballbar_out_of_range"_s].toDouble() > 0); // the lifted bar left its range
+        const QStringList logs{path(u"lifted-100.csv"_s), path(u"lifted-300.csv"_s)};
+        auto a = assemble(logs, path(u"lifted.csv"_s));
+        QVERIFY2(a.exitCode == 0, qPrintable(a.err));
+        QCOMPARE(a.json()[u"window"_s].toString(), u"programmed dwell"_s);
+        QCOMPARE(a.json()[u"programmed_windows"_s].toInt(), 1); // the last pose on the 100 mm bar (the others end with a move)
+        QCOMPARE(a.json()[u"measurements"_s].toInt(), 32);
+        QCOMPARE(a.json()[u"missing_poses"_s].toArray(), QJsonArray{});
+        const double worst = worstLengthErrorUm(path(u"lifted.csv"_s));
+        qInfo("lifted bar, programmed dwell: worst length error %.4f µm", worst);
+        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
+
+        // The same recordings averaged over the whole dwell (the pose sheet has no dwell: the
+        // spec's rule): the lifted samples spoil the last pose on the 100 mm bar.
+        auto whole = assemble(logs, path(u"lifted-whole.csv"_s), {u"--poses"_s, path(u"poses.csv"_s)});
+        QVERIFY2(whole.exitCode == 0, qPrintable(whole.err));
+        QCOMPARE(whole.json()[u"window"_s].toString(), u"whole dwell"_s);
+        const bool spoiled = !whole.json()[u"missing_poses"_s].toArray().isEmpty() || worstLengthErrorUm(path(u"lifted-whole.csv"_s)) >= 0.1;
+        QVERIFY2(spoiled, QJsonDocument(whole.json()).toJson().constData());
     }
 
     void refusals()
@@ -217,8 +272,13 @@ private slots:
             }
         QVERIFY(capture > 0 && pose > 1);
         QVERIFY2(wrongBar.err.contains(u"p.nc:%1:"_s.arg(capture)) && wrongBar.err.contains(u"pose %1 is planned on the 300 mm bar"_s.arg(pose))
-                     && wrongBar.err.contains(u"b-wrong.csv"_s),
+                     && wrongBar.err.contains(u"b-wrong.csv"_s) && wrongBar.err.contains(u"beyond the range 0.5 mm"_s),
                  qPrintable(wrongBar.err));
+        QVERIFY(!QFile::exists(out));
+        // An explicit --range-mm wins over the program's.
+        auto explicitRange = assemble({path(u"b-100.csv"_s), path(u"b-wrong.csv"_s)}, out, {u"--program"_s, path(u"p.nc"_s), u"--range-mm"_s, u"1"_s});
+        QCOMPARE(explicitRange.exitCode, 2);
+        QVERIFY2(explicitRange.err.contains(u"beyond the range 1 mm"_s), qPrintable(explicitRange.err));
         QVERIFY(!QFile::exists(out));
 
         // The same log given twice.

@@ -252,6 +252,42 @@ private slots:
         QCOMPARE((*poses)[0].line, 8);
         QCOMPARE((*poses)[1].line, 13);
         QCOMPARE((*poses)[1].axes[0], 1000.0);
+        // Each pose's G04 and the stops around it: pose 1 between the attach and the removal
+        // stop (both), pose 2 after a change stop.
+        QCOMPARE((*poses)[0].dwellSeconds, std::optional<double>(2.0));
+        QVERIFY((*poses)[0].stopBefore && (*poses)[0].stopAfter);
+        QVERIFY((*poses)[1].stopBefore && !(*poses)[1].stopAfter);
+
+        // Averaged over the programmed dwell only: a standstill the G04 starts and an M00 stop
+        // goes on with (the bar may be lifted in it); not one that starts with a stop.
+        std::vector<solver::PlannedPose> plan(2);
+        plan[0].number = 1;
+        plan[0].axes << 10, 20, 30, 40, 50;
+        plan[0].dwellSeconds = 2.0;
+        plan[0].stopAfter = true;
+        plan[1] = plan[0];
+        plan[1].number = 2;
+        plan[1].axes[0] = 11;
+        plan[1].stopBefore = true;
+        std::vector<solver::Dwell> dwells(2);
+        for (std::size_t k = 0; k < 2; ++k) {
+            dwells[k].start = 100.0 + 10.0 * static_cast<double>(k);
+            dwells[k].end = dwells[k].start + 8.0;
+            dwells[k].machineSamples = 100;
+            dwells[k].mean = {0, 0, 0, 40, 50, 10.0 + static_cast<double>(k), 20, 30};
+        }
+        QCOMPARE(solver::limitToProgrammedDwells(dwells, plan, {}), 1);
+        QCOMPARE(dwells[0].windowEnd, std::optional<double>(102.0));
+        QVERIFY(!dwells[1].windowEnd);
+        solver::DwellBallbarAverager averager(dwells, 0.0, 0.25);
+        for (int i = 0; i <= 180; ++i) { // 100 … 118 s: 1 µm up to 2 s into each dwell, then 50 µm (the bar lifted)
+            const double t = 100.0 + 0.1 * i;
+            averager.add({t, std::fmod(t - 100.0, 10.0) <= 2.0 + 1e-9 ? 1.0 : 50.0});
+        }
+        averager.finish();
+        QCOMPARE(dwells[0].ballbarSamples, std::int64_t(18)); // 100.3 … 102.0 s
+        QCOMPARE(dwells[0].ballbarMeanUm, 1.0);
+        QVERIFY(dwells[1].ballbarMeanUm > 30); // the whole dwell
         // A capture between a removal and the next bar: refused with its line.
         QVERIFY(writeText(path(u"nobar.nc"_s), head + "G00 U918.15 V990.22 W976.05 A-127.2 B3.8\nM00 (attach the 100 mm bar)\n"
                                                       "M00 (remove the 100 mm bar)\nG04 P2\nM100 (pose 1)\nM30\n"));
@@ -538,6 +574,11 @@ private slots:
             QVERIFY2(json.contains(key), qPrintable(key));
         QCOMPARE(json.value(u"measurements"_s).toInt(), 23);
         QCOMPARE(json.value(u"missing_poses"_s).toArray(), QJsonArray{4});
+        // One bar, no stop after a capture: every dwell averaged whole; the program has no
+        // range_mm in its header: --range-mm's default 1 mm.
+        QCOMPARE(json.value(u"window"_s).toString(), u"whole dwell"_s);
+        QCOMPARE(json.value(u"programmed_windows"_s).toInt(), 0);
+        QCOMPARE(json.value(u"range_mm"_s).toDouble(), 1.0);
         const QJsonObject left = json.value(u"left_out"_s).toArray().at(0).toObject();
         QCOMPARE(left.value(u"pose"_s).toInt(), 4);
         QVERIFY(left.value(u"reason"_s).toString().contains(u"standard deviation"_s));
