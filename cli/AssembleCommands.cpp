@@ -232,7 +232,9 @@ CommandResult runSimulateRecordings(const Arguments& args)
 
     const std::vector<std::pair<std::string, std::string>> metadata{
         {"note", "virtual prototype run of " + QFileInfo(*programPath).fileName().toStdString()}};
-    storage::RecordingWriter machineOut(*outMachine);
+    // The logs are saved all or nothing (storage::StagedFiles): each written to a temporary,
+    // then every target replaced, or none.
+    storage::RecordingWriter machineOut(*outMachine, true);
     std::vector<std::unique_ptr<storage::RecordingWriter>> ballbarOut;
     if (const auto opened = machineOut.openMachineLog(metadata); !opened)
         return std::unexpected(CommandError{opened.error().toString()});
@@ -255,7 +257,7 @@ CommandResult runSimulateRecordings(const Arguments& args)
                 logError = u"the program's bar changes could not be followed"_s;
                 return false;
             }
-            ballbarOut.push_back(std::make_unique<storage::RecordingWriter>(ballbarFiles[index]));
+            ballbarOut.push_back(std::make_unique<storage::RecordingWriter>(ballbarFiles[index], true));
             if (auto opened = ballbarOut.back()->openBallbarLog(barMm, metadata); !opened)
                 writeError = opened.error();
             return !writeError;
@@ -268,13 +270,20 @@ CommandResult runSimulateRecordings(const Arguments& args)
         return std::unexpected(CommandError{QString::fromStdString(summary.error().message), 1});
     if (ballbarOut.size() != static_cast<std::size_t>(ballbarFiles.size()))
         return std::unexpected(CommandError{u"the program's bar changes could not be followed"_s, 1});
-    // Every log is complete before any replaces its target.
-    if (const auto committed = machineOut.commit(); !committed)
+    // Every log complete and synced in its temporary before any replaces its target; then all
+    // are renamed, and a failed rename restores the targets renamed before it. What remains is
+    // the window of the renames themselves: a crash between two leaves some logs new.
+    storage::StagedFiles staged;
+    if (const auto written = machineOut.stageInto(staged); !written)
+        return std::unexpected(CommandError{written.error().toString(), 1});
+    for (const auto& log : ballbarOut)
+        if (const auto written = log->stageInto(staged); !written)
+            return std::unexpected(CommandError{written.error().toString(), 1});
+    if (const auto committed = staged.commit(); !committed)
         return std::unexpected(CommandError{committed.error().toString(), 1});
+    staged.finish();
     QJsonArray logs;
     for (std::size_t k = 0; k < ballbarOut.size(); ++k) {
-        if (const auto committed = ballbarOut[k]->commit(); !committed)
-            return std::unexpected(CommandError{committed.error().toString(), 1});
         logs.append(QJsonObject{{u"file"_s, ballbarFiles[static_cast<qsizetype>(k)]},
                                 {u"bar_mm"_s, summary->bars[k]},
                                 {u"rows"_s, static_cast<double>(summary->ballbarRowsPerLog[k])}});

@@ -167,6 +167,18 @@ std::expected<void, FileError> StagedFiles::stage(const QString& path, const QBy
     return {};
 }
 
+std::expected<void, FileError> StagedFiles::adopt(const QString& path, const QString& temporary)
+{
+    if (m_committed)
+        return std::unexpected(FileError{path, 0, 0, u"cannot write: the files were already saved"_s});
+    if (auto target = checkOutputTarget(path); !target) {
+        QFile::remove(temporary);
+        return std::unexpected(target.error());
+    }
+    m_files.append(Entry{QFileInfo(path).absoluteFilePath(), temporary, {}, false});
+    return {};
+}
+
 std::expected<void, FileError> StagedFiles::commit()
 {
     if (m_committed)
@@ -251,7 +263,58 @@ AtomicStreamWriter::AtomicStreamWriter(QString path, qsizetype bufferBytes)
     m_buffer.reserve(m_capacity);
 }
 
-AtomicStreamWriter::~AtomicStreamWriter() = default; // an uncommitted QSaveFile removes its temporary
+AtomicStreamWriter::~AtomicStreamWriter() = default; // an uncommitted QSaveFile or QTemporaryFile removes its temporary
+
+QFileDevice* AtomicStreamWriter::device() const
+{
+    if (m_file)
+        return m_file.get();
+    return m_staged.get();
+}
+
+std::expected<void, FileError> AtomicStreamWriter::openForStaging()
+{
+    if (auto target = checkOutputTarget(m_path); !target)
+        return std::unexpected(target.error());
+    m_staged = std::make_unique<QTemporaryFile>(QFileInfo(m_path).absoluteFilePath() + u".hc-new-XXXXXX"_s);
+    if (!m_staged->open()) {
+        m_error = FileError{m_path, 0, 0, u"cannot write: %1"_s.arg(m_staged->errorString())};
+        m_staged.reset();
+        return std::unexpected(*m_error);
+    }
+    return {};
+}
+
+std::expected<void, FileError> AtomicStreamWriter::stageInto(StagedFiles& files)
+{
+    if (!m_staged) {
+        m_error = FileError{m_path, 0, 0, u"cannot write: the file was not opened for staging"_s};
+        return std::unexpected(*m_error);
+    }
+    if (auto flushed = flushBuffer(); !flushed)
+        return flushed;
+    const auto fail = [&](const QString& why) {
+        m_error = FileError{m_path, 0, 0, u"cannot write: %1"_s.arg(why)};
+        m_staged.reset(); // removes the temporary
+        return std::unexpected(*m_error);
+    };
+    if (!m_staged->flush())
+        return fail(m_staged->errorString());
+    if (::fsync(m_staged->handle()) != 0)
+        return fail(systemError());
+    // The permissions of a new file, not the 0600 of a temporary (as StagedFiles::stage).
+    if (!m_staged->setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup | QFileDevice::ReadOther))
+        return fail(m_staged->errorString());
+    const QString temporary = m_staged->fileName();
+    m_staged->setAutoRemove(false);
+    m_staged->close();
+    m_staged.reset();
+    if (auto adopted = files.adopt(m_path, temporary); !adopted) { // adopt removes it
+        m_error = adopted.error();
+        return std::unexpected(*m_error);
+    }
+    return {};
+}
 
 std::expected<void, FileError> AtomicStreamWriter::open()
 {
@@ -269,15 +332,16 @@ std::expected<void, FileError> AtomicStreamWriter::flushBuffer()
 {
     if (m_error)
         return std::unexpected(*m_error);
-    if (!m_file) {
+    QFileDevice* file = device();
+    if (!file) {
         m_error = FileError{m_path, 0, 0, u"cannot write: the file was not opened"_s};
         return std::unexpected(*m_error);
     }
     qint64 written = 0;
     while (written < m_buffer.size()) {
-        const qint64 n = m_file->write(m_buffer.constData() + written, m_buffer.size() - written);
+        const qint64 n = file->write(m_buffer.constData() + written, m_buffer.size() - written);
         if (n <= 0) {
-            m_error = writeError(m_path, *m_file);
+            m_error = FileError{m_path, 0, 0, u"cannot write: %1"_s.arg(file->errorString())};
             return std::unexpected(*m_error);
         }
         written += n;
@@ -301,6 +365,10 @@ std::expected<void, FileError> AtomicStreamWriter::commit()
 {
     if (auto flushed = flushBuffer(); !flushed)
         return flushed;
+    if (!m_file) {
+        m_error = FileError{m_path, 0, 0, u"cannot write: the file was opened for staging (stageInto)"_s};
+        return std::unexpected(*m_error);
+    }
     if (!m_file->flush() || !m_file->commit()) {
         m_error = writeError(m_path, *m_file);
         return std::unexpected(*m_error);

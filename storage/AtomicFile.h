@@ -16,7 +16,9 @@
 #include <memory>
 #include <optional>
 
+class QFileDevice;
 class QSaveFile;
+class QTemporaryFile;
 
 namespace hc::storage {
 
@@ -46,6 +48,9 @@ public:
 
     /// Write `bytes` to a temporary beside `path`; on failure nothing of this file remains.
     std::expected<void, FileError> stage(const QString& path, const QByteArray& bytes);
+    /// Take over `temporary`, a complete and synced file beside `path` (AtomicStreamWriter::
+    /// stageInto): from now on it is this object's to place or remove.
+    std::expected<void, FileError> adopt(const QString& path, const QString& temporary);
     /// Every staged file replaces its target, or (on the first failure) none does.
     std::expected<void, FileError> commit();
     /// After commit(): the targets return to what they were (new files and folders removed).
@@ -74,6 +79,9 @@ private:
 /// A file written as a stream (programs of a million blocks): bytes are collected in a buffer
 /// of `bufferBytes` and written when it fills, each write checked; nothing replaces the target
 /// until commit() succeeds, and a writer destroyed without commit leaves the target as it was.
+/// Several streams saved together (all or nothing): openForStaging() instead of open(), then
+/// stageInto() one StagedFiles for each and its commit() (StagedFiles: every target replaced, or
+/// on a failure every one restored).
 class AtomicStreamWriter final {
 public:
     explicit AtomicStreamWriter(QString path, qsizetype bufferBytes = 1 << 20);
@@ -85,15 +93,22 @@ public:
     std::expected<void, FileError> open();
     /// Appends bytes; an error as soon as a write fails (later calls keep returning it).
     std::expected<void, FileError> write(QByteArrayView bytes);
+    /// Opens a temporary beside the target for stageInto() (refusing a target that is not a regular file).
+    std::expected<void, FileError> openForStaging();
     /// Writes what is buffered, syncs and renames over the target.
     std::expected<void, FileError> commit();
+    /// After openForStaging(): writes what is buffered, syncs, and hands the temporary to
+    /// `files` (nothing replaced yet). On a failure the temporary is removed.
+    std::expected<void, FileError> stageInto(StagedFiles& files);
     qint64 bytesWritten() const { return m_total; }
 
 private:
     std::expected<void, FileError> flushBuffer();
+    QFileDevice* device() const;
 
     QString m_path;
     std::unique_ptr<QSaveFile> m_file;
+    std::unique_ptr<QTemporaryFile> m_staged;
     QByteArray m_buffer;
     qsizetype m_capacity;
     qint64 m_total = 0;

@@ -238,12 +238,13 @@ std::expected<bool, FileError> BallbarLogReader::next(model::BallbarSample& samp
 }
 
 struct RecordingWriter::Impl {
-    explicit Impl(const QString& path) : out(path) {}
+    Impl(const QString& path, bool staged) : out(path), staged(staged) {}
     AtomicStreamWriter out;
+    bool staged = false;
     QByteArray line;
 };
 
-RecordingWriter::RecordingWriter(const QString& path) : m_impl(std::make_unique<Impl>(path)) {}
+RecordingWriter::RecordingWriter(const QString& path, bool staged) : m_impl(std::make_unique<Impl>(path, staged)) {}
 RecordingWriter::~RecordingWriter() = default;
 
 namespace {
@@ -282,7 +283,7 @@ QByteArray headerRow(const std::vector<std::string_view>& columns)
 
 std::expected<void, FileError> RecordingWriter::open(QByteArray head)
 {
-    if (const auto opened = m_impl->out.open(); !opened)
+    if (const auto opened = m_impl->staged ? m_impl->out.openForStaging() : m_impl->out.open(); !opened)
         return opened;
     return m_impl->out.write(head);
 }
@@ -330,6 +331,11 @@ std::expected<void, FileError> RecordingWriter::write(const model::BallbarSample
 std::expected<void, FileError> RecordingWriter::commit()
 {
     return m_impl->out.commit();
+}
+
+std::expected<void, FileError> RecordingWriter::stageInto(StagedFiles& files)
+{
+    return m_impl->out.stageInto(files);
 }
 
 } // namespace hc::storage

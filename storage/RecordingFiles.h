@@ -20,6 +20,8 @@
 
 namespace hc::storage {
 
+class StagedFiles;
+
 /// Columns of a machine log (time first, then model::MachineSample::readings in order).
 const std::vector<std::string_view>& machineLogColumns();
 /// Columns of a ball-bar log.
@@ -104,7 +106,9 @@ private:
 /// until commit(). Numbers with 12 significant digits (conventions §4), times with 12 too.
 class RecordingWriter final {
 public:
-    explicit RecordingWriter(const QString& path);
+    /// `staged`: saved with others all or nothing, by stageInto() and StagedFiles::commit()
+    /// instead of commit().
+    explicit RecordingWriter(const QString& path, bool staged = false);
     ~RecordingWriter();
     /// Title, metadata (`# key: value`) and the header row.
     std::expected<void, FileError> openMachineLog(const std::vector<std::pair<std::string, std::string>>& metadata = {});
@@ -113,6 +117,8 @@ public:
     std::expected<void, FileError> write(const model::MachineSample& sample);
     std::expected<void, FileError> write(const model::BallbarSample& sample);
     std::expected<void, FileError> commit();
+    /// A staged writer: complete and synced, handed to `files` (AtomicStreamWriter::stageInto).
+    std::expected<void, FileError> stageInto(StagedFiles& files);
     qint64 rowsWritten() const { return m_rows; }
 
 private:

@@ -10,8 +10,11 @@
 #include "storage/ParameterFile.h"
 #include "storage/SessionFile.h"
 #include "tests/ProcessRunner.h"
+#include "tests/SmallDisk.h"
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -216,6 +219,35 @@ private slots:
         QCOMPARE(whole.json()[u"window"_s].toString(), u"whole dwell"_s);
         const bool spoiled = !whole.json()[u"missing_poses"_s].toArray().isEmpty() || worstLengthErrorUm(path(u"lifted-whole.csv"_s)) >= 0.1;
         QVERIFY2(spoiled, QJsonDocument(whole.json()).toJson().constData());
+    }
+
+    void aFailedSaveOfTheLogsKeepsEveryOldFile()
+    {
+        // The two ball-bar logs go to a small disk with room for the first only: the second fails
+        // at its last write, after the machine log and the first log are complete. Every log is
+        // written to a temporary before any target is replaced, so all three old files stay and
+        // no temporary is left.
+        const QString small = path(u"small"_s);
+        QVERIFY(QDir().mkpath(small));
+        const qint64 size100 = QFileInfo(path(u"b-100.csv"_s)).size(), size300 = QFileInfo(path(u"b-300.csv"_s)).size();
+        QVERIFY(size100 > 0 && size300 > 64 * 1024 && size300 < 1024 * 1024); // the second log is written at the save, not before
+        test::SmallDisk disk(small, static_cast<int>((size100 + 16 * 1024) / 1024) + 8); // the two old files, the first log and a little
+        if (!disk.mounted())
+            QSKIP(qPrintable(disk.whyNot()));
+        QVERIFY(writeAll(small + u"/b-100.csv"_s, "old 100\n") && writeAll(small + u"/b-300.csv"_s, "old 300\n"));
+        QVERIFY(writeAll(path(u"m-old.csv"_s), "old machine\n"));
+        auto r = runProcess({u"simulate-recordings"_s, u"--program"_s, path(u"p.nc"_s), u"--truth"_s, path(u"truth.json"_s), u"--centre"_s,
+                             u"0,0,1500"_s, u"--out-machine"_s, path(u"m-old.csv"_s), u"--out-ballbar"_s, small + u"/b-{bar}.csv"_s,
+                             u"--clock-offset-s"_s, u"31.234"_s, u"--noise-um"_s, u"0.2"_s, u"--encoder-noise-um"_s, u"0.1"_s,
+                             u"--seed"_s, u"7"_s});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(u"b-300.csv"_s), qPrintable(r.err));
+        QCOMPARE(readAll(path(u"m-old.csv"_s)), QByteArray("old machine\n"));
+        QCOMPARE(readAll(small + u"/b-100.csv"_s), QByteArray("old 100\n"));
+        QCOMPARE(readAll(small + u"/b-300.csv"_s), QByteArray("old 300\n"));
+        QCOMPARE(QDir(small).entryList(QDir::Files | QDir::Hidden), (QStringList{u"b-100.csv"_s, u"b-300.csv"_s}));
+        for (const QString& name : QDir(m_dir.path()).entryList(QDir::Files | QDir::Hidden))
+            QVERIFY2(!name.contains(u".hc-"_s) && !name.startsWith(u"m-old.csv."_s), qPrintable(name));
     }
 
     void refusals()
