@@ -32,13 +32,13 @@ struct CurrentAxes {
     std::array<bool, 5> prismatic{};
 };
 
-CurrentAxes currentAxes(const std::array<JointMotion<double>, 5>& m, int joints)
+CurrentAxes currentAxes(const std::array<JointMotion<double>, 5>& m, const std::array<RigidTransform<double>, 6>& frames, int joints)
 {
     CurrentAxes c;
     for (int k = 0; k < joints; ++k) {
         const auto i = static_cast<std::size_t>(k);
-        c.direction[i] = carryVector(m, 0, k - 1, m[i].axis.s);
-        c.point[i] = carryPoint(m, 0, k - 1, m[i].axis.s0);
+        c.direction[i] = frames[i].R * m[i].axis.s;
+        c.point[i] = frames[i].apply(m[i].axis.s0);
         c.prismatic[i] = m[i].axis.prismatic;
     }
     return c;
@@ -135,11 +135,13 @@ std::expected<JointReadings, ModelError> nominalInverseKinematics(const MachineG
 
 namespace {
 
-/// ∂(q, w)/∂readings from the joint motions at the readings and the tool pose (q, w) they give.
-Eigen::Matrix<double, 6, 5> jointJacobian(const std::array<JointMotion<double>, 5>& motions, const Eigen::Vector3d& q,
+/// ∂(q, w)/∂readings from the joint motions at the readings, their chain frames (chainFrames()) and
+/// the tool pose (q, w) they give.
+Eigen::Matrix<double, 6, 5> jointJacobian(const std::array<JointMotion<double>, 5>& motions,
+                                          const std::array<RigidTransform<double>, 6>& frames, const Eigen::Vector3d& q,
                                           const Eigen::Vector3d& w)
 {
-    const CurrentAxes c = currentAxes(motions, 5);
+    const CurrentAxes c = currentAxes(motions, frames, 5);
     Eigen::Matrix<double, 6, 5> J;
     for (int k = 0; k < 5; ++k) {
         const auto i = static_cast<std::size_t>(k);
@@ -154,20 +156,17 @@ Eigen::Matrix<double, 6, 5> jointJacobian(const std::array<JointMotion<double>, 
     return J;
 }
 
-/// Tool tip (Eq. 13's q) and approach vector w = R e_z from the joint motions (Eq. 2).
-Eigen::Vector3d toolTipOf(const MachineGeometry& g, const std::array<JointMotion<double>, 5>& motions)
+/// Tool tip (Eq. 13's q) and approach vector w = R e_z from the chain frames (Eq. 2).
+Eigen::Vector3d toolTipOf(const MachineGeometry& g, const std::array<RigidTransform<double>, 6>& frames)
 {
-    return carryPoint(motions, 0, 4, Eigen::Vector3d(0, 0, g.toolLengthFromBase()));
+    return frames[5].apply(Eigen::Vector3d(0, 0, g.toolLengthFromBase()));
 }
-Eigen::Vector3d approachOf(const std::array<JointMotion<double>, 5>& motions)
-{
-    return carryVector(motions, 0, 4, Eigen::Vector3d(Eigen::Vector3d::UnitZ()));
-}
+Eigen::Vector3d approachOf(const std::array<RigidTransform<double>, 6>& frames) { return frames[5].R.col(2); }
 
-/// Platform pose (Eq. 12) from joint motions of which at least the first three are set.
-RigidTransform<double> platformOf(const MachineGeometry& g, const std::array<JointMotion<double>, 5>& motions)
+/// Platform pose (Eq. 12) from chain frames of which at least the first three are set.
+RigidTransform<double> platformOf(const MachineGeometry& g, const std::array<RigidTransform<double>, 6>& frames)
 {
-    return carryFrame(motions, 0, 2, Eigen::Vector3d(0, 0, g.L0));
+    return {frames[3].R, frames[3].apply(Eigen::Vector3d(0, 0, g.L0))};
 }
 
 } // namespace
@@ -175,7 +174,8 @@ RigidTransform<double> platformOf(const MachineGeometry& g, const std::array<Joi
 Eigen::Matrix<double, 6, 5> jointJacobian(const Machine& machine, const JointReadings& readings)
 {
     const auto motions = jointMotions(machine.geometry, serialData(machine), readings.data());
-    return jointJacobian(motions, toolTipOf(machine.geometry, motions), approachOf(motions));
+    const auto frames = chainFrames(motions);
+    return jointJacobian(motions, frames, toolTipOf(machine.geometry, frames), approachOf(frames));
 }
 
 Eigen::Matrix<double, 6, kSerialCount> serialParameterJacobian(const Machine& machine,
@@ -240,8 +240,9 @@ std::expected<IkSolution, ModelError> refineInverse(const Machine& machine, cons
     IkSolution s;
     for (int it = 0; it <= options.maxIterations; ++it) {
         const auto motions = jointMotions(axes, serialData(machine), x.data());
-        const Eigen::Vector3d tip = toolTipOf(machine.geometry, motions);
-        const Eigen::Vector3d approach = approachOf(motions);
+        const auto frames = chainFrames(motions);
+        const Eigen::Vector3d tip = toolTipOf(machine.geometry, frames);
+        const Eigen::Vector3d approach = approachOf(frames);
         const Eigen::Vector3d dq = tip - q;
         const Eigen::Vector3d dw = approach - wt;
         s.positionError = dq.norm();
@@ -250,13 +251,13 @@ std::expected<IkSolution, ModelError> refineInverse(const Machine& machine, cons
         if (s.positionError <= options.positionTolerance && s.approachError <= options.approachTolerance) {
             s.joints = x;
             s.joints[Theta4] = wrapAngle(x[Theta4]);
-            s.actuators = actuatorReadings(machine, platformOf(machine.geometry, motions));
+            s.actuators = actuatorReadings(machine, platformOf(machine.geometry, frames));
             s.violations = checkLimits(machine.geometry, s.joints, s.actuators);
             return s;
         }
         if (it == options.maxIterations)
             break;
-        Eigen::Matrix<double, 6, 5> J = jointJacobian(motions, tip, approach);
+        Eigen::Matrix<double, 6, 5> J = jointJacobian(motions, frames, tip, approach);
         J.bottomRows<3>() *= wScale;
         Eigen::Matrix<double, 6, 1> r;
         r << dq, wScale * dw;
@@ -344,13 +345,15 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
     const auto axes = actualAxes(g, serialData(machine));
     struct Evaluation {
         std::array<JointMotion<double>, 5> motions;
+        std::array<RigidTransform<double>, 6> frames;
         RigidTransform<double> pose;
         Eigen::Vector3d f;
     };
     auto evaluate = [&](const JointReadings& r) {
         Evaluation e;
         e.motions = jointMotions(axes, serialData(machine), r.data(), 3);
-        e.pose = platformOf(g, e.motions);
+        e.frames = chainFrames(e.motions, 3);
+        e.pose = platformOf(g, e.frames);
         e.f = actuatorReadings(machine, e.pose) - actuators;
         return e;
     };
@@ -368,7 +371,7 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
             return s;
         }
         // Jacobian of the leg lengths with respect to θ1, θ2, t3 from the current screw axes.
-        const CurrentAxes c = currentAxes(current.motions, 3);
+        const CurrentAxes c = currentAxes(current.motions, current.frames, 3);
         const RigidTransform<double>& pose = current.pose;
         Eigen::Matrix3d J;
         for (int leg = 0; leg < 3; ++leg) {
@@ -384,11 +387,16 @@ std::expected<ParallelSolution, ModelError> parallelForwardKinematics(const Mach
                 J(leg, k) = n.dot(dP);
             }
         }
-        const Eigen::FullPivLU<Eigen::Matrix3d> lu(J);
-        if (lu.rank() < 3 || std::abs(lu.determinant()) < 1e-12)
+        // The 3×3 system in closed form (adjugate by cross products of the rows, Cramer's rule).
+        // Singular: a determinant below 1e-12, or below 1e-14 of Hadamard's bound (the product of
+        // the row lengths), i.e. rows numerically dependent whatever their scale.
+        const Eigen::Vector3d r0 = J.row(0).transpose(), r1 = J.row(1).transpose(), r2 = J.row(2).transpose();
+        const Eigen::Vector3d c0 = r1.cross(r2), c1 = r2.cross(r0), c2 = r0.cross(r1);
+        const double det = r0.dot(c0);
+        if (!std::isfinite(det) || std::abs(det) < 1e-12 || std::abs(det) < 1e-14 * r0.norm() * r1.norm() * r2.norm())
             return std::unexpected(ModelError{ModelError::Code::OutsideWorkspace,
                                               "the legs are at a singular configuration for these actuator readings"});
-        const Eigen::Vector3d step = lu.solve(f);
+        const Eigen::Vector3d step = (c0 * f[0] + c1 * f[1] + c2 * f[2]) / det;
         // Backtracking keeps Newton from jumping out of the workspace far from the solution.
         double lambda = 1.0;
         JointReadings trial = x;

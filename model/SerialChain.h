@@ -94,6 +94,18 @@ std::array<T, 5> actualJointValues(const R* readings, const T* e)
             T(readings[3]) + e[DTH4] * a, T(readings[4]) + e[DTH5] * a};
 }
 
+/// Sine and cosine of one angle. For double one call of sincos (the same values as std::sin and
+/// std::cos, at about the cost of one); for other scalars (ceres::Jet, AutoDiffScalar) their own.
+template <typename T>
+void sinCos(const T& x, T& s, T& c)
+{
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+}
+inline void sinCos(double x, double& s, double& c) { ::sincos(x, &s, &c); }
+
 /// One joint's screw displacement, ready to apply: axis, joint value and its cosine/sine.
 template <typename T>
 struct JointMotion {
@@ -109,8 +121,6 @@ template <typename T, typename R>
 std::array<JointMotion<T>, 5> jointMotions(const std::array<JointAxis<T>, 5>& axes, const T* serialErrors, const R* readings,
                                            int joints = 5)
 {
-    using std::cos;
-    using std::sin;
     const auto values = actualJointValues<T>(readings, serialErrors);
     std::array<JointMotion<T>, 5> m;
     for (std::size_t k = 0; k < 5; ++k) {
@@ -120,8 +130,12 @@ std::array<JointMotion<T>, 5> jointMotions(const std::array<JointAxis<T>, 5>& ax
             m[k].c = m[k].s = T(std::numeric_limits<double>::quiet_NaN());
             continue;
         }
-        m[k].c = axes[k].prismatic ? T(1.0) : T(cos(values[k]));
-        m[k].s = axes[k].prismatic ? T(0.0) : T(sin(values[k]));
+        if (axes[k].prismatic) {
+            m[k].c = T(1.0);
+            m[k].s = T(0.0);
+        } else {
+            sinCos(values[k], m[k].s, m[k].c);
+        }
     }
     return m;
 }
@@ -170,14 +184,50 @@ Vec3<T> carryVector(const std::array<JointMotion<T>, 5>& m, int first, int last,
     return v;
 }
 
+/// One joint's screw displacement as a transform, the same Rodrigues formula as displaceVector()
+/// in matrix form: revolute [R(s,θ), s0 − R s0; 0 1] with R = c I + s [s]× + (1 − c) s sᵀ, or
+/// prismatic [I, t s; 0 1]. Frames through several joints are then products of these.
+template <typename T>
+RigidTransform<T> jointTransform(const JointMotion<T>& m)
+{
+    RigidTransform<T> t;
+    const Vec3<T>& k = m.axis.s;
+    if (m.axis.prismatic) {
+        t.p = k * m.value;
+        return t;
+    }
+    const T c = m.c, s = m.s, v = T(1.0) - m.c;
+    const T xy = k.x() * k.y() * v, xz = k.x() * k.z() * v, yz = k.y() * k.z() * v;
+    const T sx = k.x() * s, sy = k.y() * s, sz = k.z() * s;
+    t.R << c + k.x() * k.x() * v, xy - sz, xz + sy,
+           xy + sz, c + k.y() * k.y() * v, yz - sx,
+           xz - sy, yz + sx, c + k.z() * k.z() * v;
+    t.p = m.axis.s0 - t.R * m.axis.s0;
+    return t;
+}
+
+/// The chain's frames composed once: frame[k] = A1 ⋯ Ak for k = 0 (identity) .. `joints`. The
+/// space-frame axis of joint k+1 is frame[k] applied to its own axis, the tool frame
+/// frame[5] [I q0; 0 1], the platform frame[3] [I p0; 0 1].
+template <typename T>
+std::array<RigidTransform<T>, 6> chainFrames(const std::array<JointMotion<T>, 5>& m, int joints = 5)
+{
+    std::array<RigidTransform<T>, 6> f;
+    for (int k = 0; k < joints; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        f[i + 1] = k == 0 ? jointTransform(m[0]) : f[i] * jointTransform(m[i]);
+    }
+    return f;
+}
+
 /// The frame [I x0; 0 1] carried through joints first..last: rotation and origin.
 template <typename T>
 RigidTransform<T> carryFrame(const std::array<JointMotion<T>, 5>& m, int first, int last, const Vec3<T>& x0)
 {
     RigidTransform<T> t;
-    t.p = carryPoint(m, first, last, x0);
-    for (int i = 0; i < 3; ++i)
-        t.R.col(i) = carryVector(m, first, last, Vec3<T>(Vec3<T>::Unit(i)));
+    for (int k = first; k <= last; ++k)
+        t = k == first ? jointTransform(m[static_cast<std::size_t>(k)]) : t * jointTransform(m[static_cast<std::size_t>(k)]);
+    t.p = t.apply(x0);
     return t;
 }
 

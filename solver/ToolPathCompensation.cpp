@@ -50,6 +50,68 @@ struct Slerp {
 
 double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
+/// sin and cos of a small angle |y| ≤ 1e-3 by their series, exact to rounding (the next terms
+/// are below 1e-22 relative).
+void smallSinCos(double y, double& s, double& c)
+{
+    const double y2 = y * y;
+    s = y * (1 - y2 / 6 * (1 - y2 / 20 * (1 - y2 / 42)));
+    c = 1 - y2 / 2 * (1 - y2 / 12 * (1 - y2 / 30));
+}
+
+/// The block check's samples of one slerp: the axis at u = k/12 (k = 0 … 12), and the axis at a
+/// parameter t near such a sample. The sines of k ω/12 come from one sine and cosine of ω/12 by
+/// the angle-addition recurrence (rounding grows by an ulp a step, to ~1e-15 at k = 12), the
+/// axis at t from the nearest sample by the addition theorem with the small angle (t − u) ω.
+class SlerpSamples {
+public:
+    static constexpr int kSteps = 12;
+
+    explicit SlerpSamples(const Slerp& slerp) : m_slerp(slerp)
+    {
+        if (slerp.omega < 1e-9)
+            return; // the chord is used (Slerp::operator())
+        double s1, c1;
+        ::sincos(slerp.omega / kSteps, &s1, &c1);
+        m_sin[0] = 0;
+        m_cos[0] = 1;
+        for (std::size_t k = 1; k <= kSteps; ++k) {
+            m_sin[k] = m_sin[k - 1] * c1 + m_cos[k - 1] * s1;
+            m_cos[k] = m_cos[k - 1] * c1 - m_sin[k - 1] * s1;
+        }
+        m_inverseSin = 1.0 / slerp.sinOmega;
+    }
+
+    /// The axis at u = k / 12.
+    Eigen::Vector3d at(int k) const
+    {
+        if (m_slerp.omega < 1e-9)
+            return m_slerp(k / static_cast<double>(kSteps));
+        const auto i = static_cast<std::size_t>(k), j = static_cast<std::size_t>(kSteps - k);
+        return (m_sin[j] * m_inverseSin) * m_slerp.a + (m_sin[i] * m_inverseSin) * m_slerp.b;
+    }
+
+    /// The axis at t, given the sample k / 12 near it.
+    Eigen::Vector3d near(int k, double t) const
+    {
+        const double y = (t - k / static_cast<double>(kSteps)) * m_slerp.omega;
+        if (m_slerp.omega < 1e-9 || std::abs(y) > 1e-3)
+            return m_slerp(t);
+        double sy, cy;
+        smallSinCos(y, sy, cy);
+        const auto i = static_cast<std::size_t>(k), j = static_cast<std::size_t>(kSteps - k);
+        // sin((1 − t) ω) = sin((1 − u) ω − y), sin(t ω) = sin(u ω + y).
+        const double wa = m_sin[j] * cy - m_cos[j] * sy;
+        const double wb = m_sin[i] * cy + m_cos[i] * sy;
+        return (wa * m_inverseSin) * m_slerp.a + (wb * m_inverseSin) * m_slerp.b;
+    }
+
+private:
+    const Slerp& m_slerp;
+    std::array<double, kSteps + 1> m_sin{}, m_cos{};
+    double m_inverseSin = 0;
+};
+
 } // namespace
 
 Eigen::Matrix3d WorkpieceFrame::rotation() const
@@ -97,11 +159,12 @@ BlockDeviation blockDeviation(const model::Machine& machine, const AxisValues& f
                               const IntendedPose& end)
 {
     BlockDeviation result;
-    const Slerp axis(start.w, end.w);
-    constexpr double us[2] = {1.0 / 3.0, 2.0 / 3.0};
+    const Slerp slerpAxis(start.w, end.w);
+    const SlerpSamples axis(slerpAxis);
+    constexpr int samples[2] = {SlerpSamples::kSteps / 3, 2 * SlerpSamples::kSteps / 3};
     std::array<Eigen::Vector3d, 2> gq, gw;
     for (std::size_t k = 0; k < 2; ++k) {
-        const double u = us[k];
+        const double u = samples[k] / static_cast<double>(SlerpSamples::kSteps);
         const AxisValues axes = from + u * (to - from);
         const Eigen::Vector3d seed = centralLegFrom + u * (centralLegTo - centralLegFrom);
         const auto pose = model::toolPoseAtAxes(machine, axes, seed);
@@ -109,24 +172,24 @@ BlockDeviation blockDeviation(const model::Machine& machine, const AxisValues& f
             return result;
         const double weight = 1.0 / (u * (1 - u));
         gq[k] = (pose->q - (start.q + u * (end.q - start.q))) * weight;
-        gw[k] = (pose->w - axis(u)) * weight;
+        gw[k] = (pose->w - axis.at(samples[k])) * weight;
     }
     const Eigen::Vector3d chord = end.q - start.q;
     const double chordLength2 = chord.squaredNorm();
     // The angle between unit vectors a, b is 2 asin(|a − b| / 2), increasing with |a − b|: the
     // largest |a − b| gives the largest angle with one inverse sine instead of one per point.
     double chordMax = 0, axisChordMax = 0;
-    for (int k = 1; k < 12; ++k) {
-        const double u = k / 12.0;
+    for (int k = 1; k < SlerpSamples::kSteps; ++k) {
+        const double u = k / static_cast<double>(SlerpSamples::kSteps);
         const double p = u * (1 - u), slope = 3 * u - 1;
         const Eigen::Vector3d tip = start.q + u * chord + p * (gq[0] + slope * (gq[1] - gq[0]));
-        const Eigen::Vector3d w = (axis(u) + p * (gw[0] + slope * (gw[1] - gw[0]))).normalized();
+        const Eigen::Vector3d w = (axis.at(k) + p * (gw[0] + slope * (gw[1] - gw[0]))).normalized();
         // The nearest point of the intended segment, and the intended axis there.
         double t = u;
         if (chordLength2 > 1e-18)
             t = std::clamp((tip - start.q).dot(chord) / chordLength2, 0.0, 1.0);
         chordMax = std::max(chordMax, (tip - (start.q + t * chord)).norm());
-        axisChordMax = std::max(axisChordMax, (w - axis(t)).norm());
+        axisChordMax = std::max(axisChordMax, (w - axis.near(k, t)).norm());
     }
     result.chordUm = chordMax / model::kMmPerUm;
     result.angleArcsec = 2 * std::asin(std::min(axisChordMax / 2, 1.0)) * kArcsecPerRad;
