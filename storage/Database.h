@@ -53,7 +53,7 @@ enum class Backend { Sqlite, Postgres };
 /// refused.
 class Database final {
 public:
-    static constexpr int kSchemaVersion = 10;
+    static constexpr int kSchemaVersion = 11;
     /// PRAGMA application_id of every SQLite file HybridCal creates: 'HYBC'.
     static constexpr qint32 kApplicationId = 0x48594243;
 

@@ -65,6 +65,28 @@ std::expected<SessionRecord, FileError> sessionFromBytes(const QByteArray& bytes
     s.rows.reserve(static_cast<qsizetype>(parsed->measurements.size()));
     for (const model::Measurement& m : parsed->measurements)
         s.rows.append(MeasurementRow{m, false, QString()});
+    // A session assembled from the machine's recordings (`hybridcal assemble`: its notes name the
+    // logs and their SHA-256) is stored as measured on the machine, with the recordings' checksum.
+    QString machineLog, recordingsSha;
+    QStringList ballbarLogs;
+    bool assembled = false;
+    for (const auto& [key, value] : parsed->notes) {
+        const QString v = QString::fromStdString(value).trimmed();
+        if (key == "source" && v == u"assembled from recordings")
+            assembled = true;
+        else if (key == "machine_log")
+            machineLog = v;
+        else if (key == "ballbar_log")
+            ballbarLogs << v;
+        else if (key == "recordings_sha256" && v.size() == 64
+                 && std::all_of(v.begin(), v.end(), [](QChar c) { return c.isDigit() || (c >= u'a' && c <= u'f'); }))
+            recordingsSha = v;
+    }
+    if (assembled && !machineLog.isEmpty() && !ballbarLogs.isEmpty() && !recordingsSha.isEmpty()) {
+        s.source.kind = SessionSource::Kind::Machine;
+        s.source.fileName = (QStringList{machineLog} + ballbarLogs).join(u" + "_s);
+        s.source.sha256 = recordingsSha;
+    }
     for (const auto& [key, value] : parsed->notes) {
         s.notes.append({QString::fromStdString(key), QString::fromStdString(value)});
         if (key == "operator" && s.operatorName.isEmpty())

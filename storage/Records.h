@@ -65,10 +65,16 @@ struct MachineProfile {
 
 /// Where a session's measurements came from.
 struct SessionSource {
-    enum class Kind { Imported, Simulated };
+    /// Machine: assembled from the machine's recordings (machine-io §3: `hybridcal assemble`, the
+    /// window's "Measure on the machine"); stored as source_kind 'machine'.
+    enum class Kind { Imported, Simulated, Machine };
     Kind kind = Kind::Imported;
-    QString fileName;              ///< imported: the file's name
-    QString sha256;                ///< imported: checksum of the file's bytes (hex)
+    /// imported: the file's name; machine: "<machine log> + <ball-bar log>[ + <ball-bar log>…]"
+    QString fileName;
+    /// imported: checksum of the file's bytes (hex); machine: the SHA-256 of the recordings, the
+    /// machine log's bytes followed by each ball-bar log's in program order, as one stream (the
+    /// `recordings_sha256` note of the assembled session; core::recordingsSha256)
+    QString sha256;
     quint64 seed = 0;              ///< simulated
     std::optional<model::ErrorParameters> truth; ///< simulated: the prototype's true errors
 };
@@ -78,6 +84,9 @@ struct PlanningSettings {
     int points = 32;
     double radiusMm = 150.0;
     double tiltLimitDeg = 30.0;
+    /// A plan across several bars (issue 9): the bars its poses use, ascending (schema 11,
+    /// sessions.plan_bars_mm); empty: the plan lies on radiusMm alone.
+    QList<double> barsMm;
 };
 
 struct MeasurementRow {
@@ -108,7 +117,7 @@ struct SessionSummary {
     QString profileName;
     QDateTime created;
     QString operatorName;
-    QString source;                ///< "imported: file.csv" or "simulated: seed 7"
+    QString source;                ///< "imported: file.csv", "simulated: seed 7" or "machine: m.csv + b.csv"
     int measurements = 0;
     std::optional<qint64> latestCalibrationId;
     std::optional<QDateTime> latestCalibrationAt;

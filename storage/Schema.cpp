@@ -243,6 +243,15 @@ std::expected<void, StorageError> migrateTo10(Database& db)
     return runAll(db, {u"ALTER TABLE measurements ADD COLUMN bar_nominal_mm DOUBLE PRECISION"_s});
 }
 
+std::expected<void, StorageError> migrateTo11(Database& db)
+{
+    // The bars a session's plan used when it ran across several (issue 9: the wizard's "use the
+    // profile's bars"), as a comma list of mm; '' for every older session (a plan on one bar, its
+    // plan_radius_mm). Sessions assembled from recordings are stored with source_kind 'machine'
+    // from now on; the column is text, older rows keep 'imported' and read as before.
+    return runAll(db, {u"ALTER TABLE sessions ADD COLUMN plan_bars_mm TEXT NOT NULL DEFAULT ''"_s});
+}
+
 } // namespace
 
 std::expected<void, StorageError> applyMigration(Database& db, int version)
@@ -258,6 +267,7 @@ std::expected<void, StorageError> applyMigration(Database& db, int version)
     case 8: return migrateTo8(db);
     case 9: return migrateTo9(db);
     case 10: return migrateTo10(db);
+    case 11: return migrateTo11(db);
     default:
         return std::unexpected(StorageError{StorageError::Code::Sql, u"no migration to schema version %1"_s.arg(version)});
     }

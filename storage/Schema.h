@@ -23,7 +23,8 @@ inline constexpr const char16_t* kPaperPrototypeName = u"Paper prototype (Table 
 /// deviation and sample count of each measurement and the clock offset of a session assembled
 /// from recordings; 8 is the profile tolerances (another branch; empty here); 9 adds the state of
 /// each calibration (identified, compensation-exported, verified, rejected; with its reason and
-/// when it changed) and indexes the imports' SHA-256.
+/// when it changed) and indexes the imports' SHA-256; 10 adds each measurement's bar; 11 adds the
+/// bars of a session's plan on several bars (sessions.plan_bars_mm).
 std::expected<void, StorageError> applyMigration(Database& db, int version);
 
 } // namespace hc::storage

@@ -11,11 +11,35 @@ namespace hc::storage {
 
 namespace {
 
-QString sourceKind(SessionSource::Kind k) { return k == SessionSource::Kind::Simulated ? u"simulated"_s : u"imported"_s; }
+QString sourceKind(SessionSource::Kind k)
+{
+    switch (k) {
+    case SessionSource::Kind::Simulated: return u"simulated"_s;
+    case SessionSource::Kind::Machine: return u"machine"_s;
+    case SessionSource::Kind::Imported: break;
+    }
+    return u"imported"_s;
+}
+
+/// The stored text of source_kind; anything else (there is nothing else) reads as imported, as
+/// every database before 'machine' held only 'imported' and 'simulated'.
+SessionSource::Kind sourceKind(const QString& text)
+{
+    if (text == u"simulated")
+        return SessionSource::Kind::Simulated;
+    if (text == u"machine")
+        return SessionSource::Kind::Machine;
+    return SessionSource::Kind::Imported;
+}
 
 QString sourceText(const QString& kind, const QString& file, const QString& seed)
 {
-    return kind == u"simulated" ? u"simulated: seed "_s + seed : u"imported: "_s + file;
+    switch (sourceKind(kind)) {
+    case SessionSource::Kind::Simulated: return u"simulated: seed "_s + seed;
+    case SessionSource::Kind::Machine: return u"machine: "_s + file;
+    case SessionSource::Kind::Imported: break;
+    }
+    return u"imported: "_s + file;
 }
 
 StorageError notFound(qint64 id)
@@ -42,6 +66,9 @@ std::expected<void, StorageError> validate(const SessionRecord& s)
         return refused(u"the planning radius"_s);
     if (!finite(s.planning.tiltLimitDeg))
         return refused(u"the planning tilt limit"_s);
+    for (const double bar : s.planning.barsMm)
+        if (!finite(bar))
+            return refused(u"a bar of the plan"_s);
     if (s.source.truth)
         if (const auto bad = sql::firstNonFinite(*s.source.truth))
             return refused(u"the simulated truth of %1"_s.arg(*bad));
@@ -71,14 +98,14 @@ std::expected<qint64, StorageError> SessionRepository::add(const SessionRecord& 
         auto id = m_db.insert(
             u"INSERT INTO sessions (profile_id, created, operator_name, centre_x_mm, centre_y_mm, centre_z_mm, bar_length_mm, "
             "temperature_c, plan, plan_points, plan_radius_mm, plan_tilt_limit_deg, source_kind, source_file, source_sha256, "
-            "source_seed, source_truth, measurement_count, clock_offset_s) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
+            "source_seed, source_truth, measurement_count, clock_offset_s, plan_bars_mm) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_s,
             {s.profileId, s.created.isValid() ? sql::timestamp(s.created) : sql::now(), sql::text(s.operatorName),
              s.centre.x(), s.centre.y(), s.centre.z(), s.barLengthMm, sql::optionalNumber(s.temperatureC),
              sql::text(s.planning.plan), s.planning.points, s.planning.radiusMm, s.planning.tiltLimitDeg,
              sourceKind(s.source.kind), sql::text(s.source.fileName), sql::text(s.source.sha256),
              QString::number(s.source.seed), s.source.truth ? QVariant(truth) : QVariant(QMetaType::fromType<QString>()),
-             static_cast<int>(s.rows.size()), sql::optionalNumber(s.clockOffsetSeconds)});
+             static_cast<int>(s.rows.size()), sql::optionalNumber(s.clockOffsetSeconds), sql::text(sql::numberList(s.planning.barsMm))});
         if (!id)
             return id;
         auto row = m_db.prepare(
@@ -150,8 +177,8 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
     auto q = m_db.run(
         u"SELECT s.profile_id, p.name, s.created, s.operator_name, s.centre_x_mm, s.centre_y_mm, s.centre_z_mm, "
         "s.bar_length_mm, s.temperature_c, s.plan, s.plan_points, s.plan_radius_mm, s.plan_tilt_limit_deg, "
-        "s.source_kind, s.source_file, s.source_sha256, s.source_seed, s.source_truth, s.measurement_count, s.clock_offset_s "
-        "FROM sessions s JOIN profiles p ON p.id = s.profile_id WHERE s.id = ?"_s,
+        "s.source_kind, s.source_file, s.source_sha256, s.source_seed, s.source_truth, s.measurement_count, s.clock_offset_s, "
+        "s.plan_bars_mm FROM sessions s JOIN profiles p ON p.id = s.profile_id WHERE s.id = ?"_s,
         {id});
     if (!q)
         return std::unexpected(q.error());
@@ -170,7 +197,7 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
     s.planning.points = q->value(10).toInt();
     s.planning.radiusMm = q->value(11).toDouble();
     s.planning.tiltLimitDeg = q->value(12).toDouble();
-    s.source.kind = q->value(13).toString() == u"simulated" ? SessionSource::Kind::Simulated : SessionSource::Kind::Imported;
+    s.source.kind = sourceKind(q->value(13).toString());
     s.source.fileName = q->value(14).toString();
     s.source.sha256 = q->value(15).toString();
     s.source.seed = q->value(16).toString().toULongLong();
@@ -184,6 +211,12 @@ std::expected<SessionRecord, StorageError> SessionRepository::get(qint64 id)
     }
     const int expected = q->value(18).toInt();
     s.clockOffsetSeconds = sql::optionalNumber(q->value(19));
+    const auto bars = sql::numberList(q->value(20).toString());
+    if (!bars)
+        return std::unexpected(StorageError{StorageError::Code::Sql,
+                                            u"session %1 is damaged: the bars of its plan: %2; restore a backup"_s.arg(id).arg(bars.error()),
+                                            std::nullopt});
+    s.planning.barsMm = *bars;
     q->finish();
 
     auto rows = m_db.run(u"SELECT theta1_deg, theta2_deg, t3_mm, theta4_deg, theta5_deg, d1_mm, d2_mm, d3_mm, length_mm, "

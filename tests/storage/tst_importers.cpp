@@ -66,6 +66,7 @@ private slots:
     void acceptedAfterRefusals_data() { test::addBackendRows(); }
     void acceptedAfterRefusals();
     void checksumIsOfTheFileBytes();
+    void assembledSessionIsMeasuredOnTheMachine();
     void notARegularFileRefused();
     void messagesStayShort();
     void unknownProfileMessage_data() { test::addBackendRows(); }
@@ -232,6 +233,34 @@ void TestImporters::checksumIsOfTheFileBytes()
     QVERIFY(a && b);
     QCOMPARE(a->source.sha256, sha256Hex(kMeta + kHeader + kRow1));
     QVERIFY(a->source.sha256 != b->source.sha256);
+}
+
+void TestImporters::assembledSessionIsMeasuredOnTheMachine()
+{
+    // A session `hybridcal assemble` wrote (its notes name the recordings and their SHA-256) is
+    // stored as measured on the machine, with the recordings' checksum; without the checksum, or
+    // without the "assembled" note, it stays an import of its file.
+    const QByteArray sha = "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08";
+    const QByteArray notes = "# source: assembled from recordings\n# machine_log: m.csv\n# ballbar_log: b-100.csv\n"
+                             "# ballbar_log: b-300.csv\n# recordings_sha256: " + sha + "\n";
+    const auto machine = sessionFromBytes(kMeta + notes + kHeader + kRow1, u"s.csv"_s);
+    QVERIFY2(machine, machine ? "" : qPrintable(machine.error().toString()));
+    QCOMPARE(machine->source.kind, SessionSource::Kind::Machine);
+    QCOMPARE(machine->source.fileName, u"m.csv + b-100.csv + b-300.csv"_s);
+    QCOMPARE(machine->source.sha256, QString::fromLatin1(sha));
+    const auto badSha = sessionFromBytes(kMeta + QByteArray(notes).replace(sha, "xyz") + kHeader + kRow1, u"s.csv"_s);
+    const auto notAssembled = sessionFromBytes(kMeta + QByteArray(notes).replace("assembled from recordings", "by hand") + kHeader + kRow1,
+                                               u"s.csv"_s);
+    for (const auto* imported : {&badSha, &notAssembled}) {
+        QVERIFY(imported->has_value());
+        QCOMPARE((*imported)->source.kind, SessionSource::Kind::Imported);
+        QCOMPARE((*imported)->source.fileName, u"s.csv"_s);
+    }
+    const auto noShaWithRows = sessionFromBytes(kMeta + QByteArray(notes).replace("# recordings_sha256: " + sha + "\n", "") + kHeader + kRow1,
+                                                u"s.csv"_s);
+    QVERIFY(noShaWithRows);
+    QCOMPARE(noShaWithRows->source.kind, SessionSource::Kind::Imported);
+    QCOMPARE(noShaWithRows->source.sha256, sha256Hex(kMeta + QByteArray(notes).replace("# recordings_sha256: " + sha + "\n", "") + kHeader + kRow1));
 }
 
 void TestImporters::notARegularFileRefused()

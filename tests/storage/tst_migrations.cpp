@@ -203,6 +203,8 @@ private slots:
     void barsFromVersion9_data() { test::addBackendRows(); }
     void barsFromVersion9();
     void v7CalibrationsGetTheirState();
+    void planBarsAndMachineSourceFromVersion10_data() { test::addBackendRows(); }
+    void planBarsAndMachineSourceFromVersion10();
 };
 
 void TestMigrations::initTestCase()
@@ -310,6 +312,13 @@ void TestMigrations::upgradesShippedV1Fixture()
         if (target >= 10) {
             // Version 10 added each pose's bar: NULL for the old rows (all on the session's bar).
             auto bars = db->run(u"SELECT count(*) FROM measurements WHERE bar_nominal_mm IS NOT NULL"_s);
+            QVERIFY(bars && bars->next());
+            QCOMPARE(bars->value(0).toInt(), 0);
+            bars->finish();
+        }
+        if (target >= 11) {
+            // Version 11 added the bars of a session's plan: '' for the old sessions (one bar).
+            auto bars = db->run(u"SELECT count(*) FROM sessions WHERE plan_bars_mm <> ''"_s);
             QVERIFY(bars && bars->next());
             QCOMPARE(bars->value(0).toInt(), 0);
             bars->finish();
@@ -567,6 +576,70 @@ void TestMigrations::barsFromVersion9()
     for (qsizetype i = 0; i < back->rows.size(); ++i)
         QCOMPARE(back->rows[i].measurement.barNominalMm, std::optional(i % 2 ? 300.0 : 100.0));
     QCOMPARE(sessions.get(old->id)->rows.front().measurement.barNominalMm, std::nullopt);
+}
+
+void TestMigrations::planBarsAndMachineSourceFromVersion10()
+{
+    // A version-10 database upgrades to version 11: its sessions read as before (the imported
+    // one imported, its plan on one bar), and a session measured on the machine with a plan
+    // across three bars is stored as such ('machine', the bars) next to them.
+    HC_SCRATCH_DATABASE(scratch);
+    QVERIFY(!Database::expectedTables(10).value(u"sessions"_s).contains(u"plan_bars_mm"_s));
+    QVERIFY(Database::expectedTables(11).value(u"sessions"_s).contains(u"plan_bars_mm"_s));
+    {
+        Database::Options v1;
+        v1.targetVersion = 1;
+        auto db = Database::open(scratch.location(), v1);
+        QVERIFY2(db, db ? "" : qPrintable(db.error().message));
+        QVERIFY(insertV1Data(*db));
+        QVERIFY(db->migrate(10));
+        QCOMPARE(*db->schemaVersion(), 10);
+        QVERIFY(!db->run(u"SELECT plan_bars_mm FROM sessions"_s).has_value());
+    }
+    HC_OPEN(db, scratch.location());
+    QCOMPARE(*db.schemaVersion(), Database::kSchemaVersion);
+    SessionRepository sessions(db);
+    const auto list = sessions.list();
+    QVERIFY(list && !list->isEmpty());
+    QVERIFY2(list->front().source.startsWith(u"imported: "_s), qPrintable(list->front().source));
+    auto old = sessions.get(list->front().id);
+    QVERIFY2(old, old ? "" : qPrintable(old.error().message));
+    QCOMPARE(old->source.kind, SessionSource::Kind::Imported);
+    QVERIFY(old->planning.barsMm.isEmpty());
+
+    SessionRecord machine = *old;
+    machine.id = 0;
+    machine.source = {};
+    machine.source.kind = SessionSource::Kind::Machine;
+    machine.source.fileName = u"m.csv + b-100.csv + b-300.csv"_s;
+    machine.source.sha256 = u"0123456789abcdef"_s.repeated(4);
+    machine.planning.plan = u"optimal"_s;
+    machine.planning.barsMm = {100.0, 150.0, 300.5};
+    const auto id = sessions.add(machine);
+    QVERIFY2(id, id ? "" : qPrintable(id.error().message));
+    const auto back = sessions.get(*id);
+    QVERIFY2(back, back ? "" : qPrintable(back.error().message));
+    QCOMPARE(back->source.kind, SessionSource::Kind::Machine);
+    QCOMPARE(back->source.fileName, machine.source.fileName);
+    QCOMPARE(back->source.sha256, machine.source.sha256);
+    QCOMPARE(back->planning.barsMm, (QList<double>{100.0, 150.0, 300.5}));
+    QCOMPARE(back->planning.plan, u"optimal"_s);
+    auto kind = db.run(u"SELECT source_kind, plan_bars_mm FROM sessions WHERE id = ?"_s, {*id});
+    QVERIFY(kind && kind->next());
+    QCOMPARE(kind->value(0).toString(), u"machine"_s);
+    QCOMPARE(kind->value(1).toString(), u"100,150,300.5"_s);
+    kind->finish();
+    const auto after = sessions.list();
+    QVERIFY(after && after->size() == list->size() + 1);
+    QCOMPARE(after->back().source, u"machine: m.csv + b-100.csv + b-300.csv"_s);
+    QCOMPARE(sessions.get(old->id)->source.kind, SessionSource::Kind::Imported); // the old one unchanged
+    const auto found = sessions.findBySha256(machine.source.sha256);
+    QVERIFY(found && *found == QList<qint64>{*id});
+    // A damaged bar list is an error, never silently one bar.
+    QVERIFY(db.run(u"UPDATE sessions SET plan_bars_mm = '100,x' WHERE id = ?"_s, {*id}));
+    const auto damaged = sessions.get(*id);
+    QVERIFY(!damaged);
+    QVERIFY2(damaged.error().message.contains(u"the bars of its plan"_s), qPrintable(damaged.error().message));
 }
 
 QTEST_GUILESS_MAIN(TestMigrations)
