@@ -121,26 +121,16 @@ static CommandResult runProgram(const Arguments& args)
         predicted = *g;
     }
     // The bar of the first pose (of the only one, or the shortest of several: the program starts there).
-    const double bar = planned.barLengths.empty() ? plan->radius : *std::min_element(planned.barLengths.begin(), planned.barLengths.end());
+    const double bar = core::programFirstBarMm(planned, plan->radius);
     const auto program = solver::buildMeasurementProgram(geometry, planned, plan->centre, bar, programOptions);
     if (!program)
         return std::unexpected(CommandError{QString::fromStdString(program.error().message), 1});
 
     // The program and the pose sheet, written together or not at all.
-    storage::AxisProgramHeader header;
-    header.kind = "measurement";
-    header.metadata = core::measurementProgramMetadata(profile.name, planKindName(plan->kind), program->poses.size(), plan->centre,
-                                                       bar, *range, plan->tiltLimitDeg, settings);
-    if (planned.bars && planned.bars->multiBar) {
-        std::vector<double> used(planned.barLengths);
-        std::sort(used.begin(), used.end());
-        used.erase(std::unique(used.begin(), used.end()), used.end());
-        std::string list;
-        for (const double b : used)
-            list += (list.empty() ? "" : ",") + fmt::format("{:g}", b);
-        header.metadata.emplace_back("bars_mm", list);
-    }
-    header.metadata.emplace_back("predicted_G_after_p95_um", fmt::format("{:.3g}", predicted.gP95Um));
+    // The same header as the window's export (core::measurementProgramHeader).
+    const storage::AxisProgramHeader header = core::measurementProgramHeader(profile.name, planKindName(plan->kind), planned,
+                                                                             program->poses.size(), plan->centre, plan->radius, *range,
+                                                                             plan->tiltLimitDeg, settings, predicted.gP95Um);
     QList<QPair<QString, QByteArray>> files{{*out, storage::formatAxisProgram(header, program->blocks, settings.letters())}};
     if (args.has(u"poses-out"_s))
         files.append({args.value(u"poses-out"_s), core::formatPoseSheet(*program, plan->centre, bar)});
@@ -162,6 +152,10 @@ static CommandResult runProgram(const Arguments& args)
         {u"path_mm"_s, program->pathMm},
         {u"run_seconds"_s, program->runSeconds},
         {u"max_range_deviation_mm"_s, program->maxRangeDeviationMm},
+        // run_seconds and path_mm include the bar changes' rapids; their operator stops (M00) take
+        // as long as the operator needs and are counted instead.
+        {u"bar_changes"_s, program->barChanges},
+        {u"operator_stops"_s, program->operatorStops},
         {u"observability"_s, core::observabilityJson(planned.indices)},
         {u"predicted"_s, QJsonObject{{u"G_after_median_um"_s, predicted.gMedianUm},
                                      {u"G_after_p95_um"_s, predicted.gP95Um},

@@ -79,6 +79,40 @@ std::vector<std::pair<std::string, std::string>> measurementProgramMetadata(cons
     };
 }
 
+double programFirstBarMm(const solver::MeasurementPlan& plan, double radiusMm)
+{
+    return plan.barLengths.empty() ? radiusMm : *std::min_element(plan.barLengths.begin(), plan.barLengths.end());
+}
+
+storage::AxisProgramHeader measurementProgramHeader(const QString& profileName, const QString& planName,
+                                                    const solver::MeasurementPlan& plan, std::size_t poses,
+                                                    const Eigen::Vector3d& centre, double radiusMm, double rangeMm,
+                                                    double tiltLimitDeg, const storage::ProgramSettings& settings,
+                                                    std::optional<double> predictedP95Um)
+{
+    const auto formatted = [](const char* format, double v) {
+        char buffer[64];
+        const int n = std::snprintf(buffer, sizeof buffer, format, v);
+        return std::string(buffer, static_cast<std::size_t>(std::max(0, n)));
+    };
+    storage::AxisProgramHeader header;
+    header.kind = "measurement";
+    header.metadata = measurementProgramMetadata(profileName, planName, poses, centre, programFirstBarMm(plan, radiusMm), rangeMm,
+                                                 tiltLimitDeg, settings);
+    if (plan.bars && plan.bars->multiBar) {
+        std::vector<double> used(plan.barLengths);
+        std::sort(used.begin(), used.end());
+        used.erase(std::unique(used.begin(), used.end()), used.end());
+        std::string list;
+        for (const double b : used)
+            list += (list.empty() ? "" : ",") + formatted("%g", b);
+        header.metadata.emplace_back("bars_mm", list);
+    }
+    if (predictedP95Um)
+        header.metadata.emplace_back("predicted_G_after_p95_um", formatted("%.3g", *predictedP95Um));
+    return header;
+}
+
 namespace {
 
 Result<ProgramExportResult> exportProgram(const ProgramExportParams& p, JobContext<JobProgress>& context)
@@ -95,21 +129,21 @@ Result<ProgramExportResult> exportProgram(const ProgramExportParams& p, JobConte
     options.rangeMm = p.rangeMm;
     if (const std::string why = options.validate(); !why.empty())
         return std::unexpected(QString::fromStdString(why));
-    const auto program = solver::buildMeasurementProgram(p.geometry, p.plan, p.centre, p.barLengthMm, options);
+    // A plan on several bars starts on its shortest (as `hybridcal program` builds it).
+    const double firstBar = programFirstBarMm(p.plan, p.barLengthMm);
+    const auto program = solver::buildMeasurementProgram(p.geometry, p.plan, p.centre, firstBar, options);
     if (!program)
         return std::unexpected(Tr::tr("the program cannot be built: %1").arg(QString::fromStdString(program.error().message)));
     if (context.isCanceled())
         return std::unexpected(Tr::tr("cancelled; nothing was written"));
     context.report({1, 2, Tr::tr("writing %1").arg(QFileInfo(p.programPath).fileName())});
-    storage::AxisProgramHeader header;
-    header.kind = "measurement";
-    header.metadata = measurementProgramMetadata(p.profileName, p.planName, program->poses.size(), p.centre, p.barLengthMm, p.rangeMm,
-                                                 p.tiltLimitDeg, p.settings);
+    const storage::AxisProgramHeader header = measurementProgramHeader(p.profileName, p.planName, p.plan, program->poses.size(), p.centre,
+                                                                       p.barLengthMm, p.rangeMm, p.tiltLimitDeg, p.settings, p.predictedP95Um);
     QList<QPair<QString, QByteArray>> files{{p.programPath, storage::formatAxisProgram(header, program->blocks, p.settings.letters())}};
     if (!p.posesPath.isEmpty()) {
         if (QFileInfo(p.posesPath).absoluteFilePath() == QFileInfo(p.programPath).absoluteFilePath())
             return std::unexpected(Tr::tr("the program and the pose sheet name the same file"));
-        files.append({p.posesPath, formatPoseSheet(*program, p.centre, p.barLengthMm)});
+        files.append({p.posesPath, formatPoseSheet(*program, p.centre, firstBar)});
     }
     if (const auto written = storage::writeFilesAtomically(files); !written)
         return std::unexpected(written.error().toString());
@@ -120,6 +154,10 @@ Result<ProgramExportResult> exportProgram(const ProgramExportParams& p, JobConte
     result.motionBlocks = program->motionBlocks;
     result.runSeconds = program->runSeconds;
     result.pathMm = program->pathMm;
+    result.barChanges = program->barChanges;
+    for (const solver::ProgramPose& pose : program->poses)
+        if (result.barsMm.isEmpty() || result.barsMm.back() != pose.barMm)
+            result.barsMm.append(pose.barMm);
     return result;
 }
 

@@ -9,6 +9,7 @@
 #include "core/RecordingAssembly.h"
 #include "solver/MeasurementProgram.h"
 #include "solver/Planning.h"
+#include "storage/AxisProgramFile.h"
 #include "storage/Records.h"
 
 #include <QByteArray>
@@ -32,14 +33,28 @@ std::vector<std::pair<std::string, std::string>> measurementProgramMetadata(cons
                                                                            double barLengthMm, double rangeMm, double tiltLimitDeg,
                                                                            const storage::ProgramSettings& settings);
 
+/// The bar a program of `plan` starts on (its header's ballbar_nominal_mm): the shortest of the
+/// plan's bars, or `radiusMm` for a plan that gives no lengths.
+double programFirstBarMm(const solver::MeasurementPlan& plan, double radiusMm);
+
+/// The header of a measurement program exactly as `hybridcal program` writes it: the metadata
+/// above on the program's first bar, `bars_mm` (the bars used, ascending) when the plan kept runs
+/// across several bars, and `predicted_G_after_p95_um` when the prediction is given.
+storage::AxisProgramHeader measurementProgramHeader(const QString& profileName, const QString& planName,
+                                                    const solver::MeasurementPlan& plan, std::size_t poses,
+                                                    const Eigen::Vector3d& centre, double radiusMm, double rangeMm,
+                                                    double tiltLimitDeg, const storage::ProgramSettings& settings,
+                                                    std::optional<double> predictedP95Um);
+
 struct ProgramExportParams {
     model::MachineGeometry geometry;
     solver::MeasurementPlan plan;
     QString planName;              ///< paper | optimal | task
     double tiltLimitDeg = 30.0;
     Eigen::Vector3d centre = Eigen::Vector3d(0, 0, 1500);
-    double barLengthMm = 150.0;
+    double barLengthMm = 150.0;    ///< the plan's radius; a plan on several bars starts on its shortest
     QString profileName;
+    std::optional<double> predictedP95Um; ///< the plan page's prediction, written into the header
     storage::ProgramSettings settings;
     double rangeMm = 0.5;          ///< the transit tolerance (machine-io §2 --range-mm)
     QString programPath;           ///< P.nc
@@ -50,8 +65,10 @@ struct ProgramExportResult {
     QString programPath, posesPath;
     int poses = 0;
     int motionBlocks = 0;
-    double runSeconds = 0;
+    double runSeconds = 0;         ///< solver::MeasurementProgram::runSeconds (bar changes' rapids included, operator stops not)
     double pathMm = 0;
+    int barChanges = 0;            ///< each one two operator stops (M00)
+    QList<double> barsMm;          ///< the bars the program runs on, in run order (one: a single bar)
 };
 
 /// Builds the program on the nominal model and writes it and the pose sheet together or not at

@@ -273,6 +273,7 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
         stop.text = "M00";
         stop.comment = bars.size() > 1 ? fmt::format("attach the {:.12g} mm bar", barOf(order.front())) : std::string("attach the ball-bar");
         program.blocks.push_back(stop);
+        ++program.operatorStops;
         ++program.motionBlocks;
     }
     addPose(1, *current, first, order.front());
@@ -373,6 +374,36 @@ std::expected<MeasurementProgram, SolverError> buildMeasurementProgram(const mod
             rapid.comment = fmt::format("pose {}, before the {:.12g} mm bar is attached", k + 1, toBar);
             program.blocks.push_back(rapid);
             ++program.motionBlocks;
+            // The rapid is part of the run and of the travel: its time at the axes' rates, and the
+            // tip's path under linear interpolation of the axis words (sampled; the tip leaves the
+            // sphere, nothing being attached).
+            const double rapidSeconds = model::blockSeconds(rapid, current->axes, o.rapid);
+            double rapidPathMm = 0;
+            {
+                constexpr int kSamples = 64;
+                Eigen::Vector3d previous = a.q;
+                Eigen::Vector3d seed = current->readings.head<3>();
+                for (int j = 1; j <= kSamples; ++j) {
+                    const double t = static_cast<double>(j) / kSamples;
+                    Eigen::Vector3d tipAt = b.q;
+                    if (j < kSamples) {
+                        Eigen::Vector3d leg;
+                        const auto tool = model::toolPoseAtAxes(nominal, current->axes + t * (next->axes - current->axes), seed, &leg);
+                        if (!tool)
+                            continue; // a sample the model cannot place: the chord to the next one instead
+                        tipAt = tool->q;
+                        seed = leg;
+                    }
+                    rapidPathMm += (tipAt - previous).norm();
+                    previous = tipAt;
+                }
+            }
+            program.runSeconds += rapidSeconds;
+            program.pathMm += rapidPathMm;
+            program.barChangeSeconds += rapidSeconds;
+            program.barChangePathMm += rapidPathMm;
+            ++program.barChanges;
+            program.operatorStops += 2;
             AxisBlock change;
             change.kind = AxisBlock::Kind::Code;
             change.text = "M00";

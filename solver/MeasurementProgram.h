@@ -38,10 +38,18 @@ struct ProgramPose {
 struct MeasurementProgram {
     std::vector<model::AxisBlock> blocks; ///< the program body (no header, no M30)
     std::vector<ProgramPose> poses;       ///< run order; "(pose k)" is poses[k-1]
-    double pathMm = 0;                    ///< tool-tip path with the ball-bar attached (transits)
-    /// Feed blocks, dwells and captures: the run after the operator stop (the first rapid starts
-    /// from wherever the machine is, and the stop lasts as long as the operator needs).
+    /// Tool-tip path after the first operator stop: the transits with the ball-bar attached and,
+    /// on several bars, each bar change's rapid from the last pose on one bar to the first on the
+    /// next (the tip's path under linear interpolation of the axis words).
+    double pathMm = 0;
+    /// Feed blocks, dwells, captures and the bar changes' rapids: the run after the first operator
+    /// stop (the first rapid starts from wherever the machine is). The operator stops (M00) last
+    /// as long as the operator needs and are not in it: see barChanges and operatorStops.
     double runSeconds = 0;
+    int barChanges = 0;                   ///< bar changes (each: M00 remove, a rapid, M00 change to)
+    int operatorStops = 0;                ///< M00 blocks: attach the (first) bar, and two per bar change
+    double barChangePathMm = 0;           ///< the part of pathMm on the bar changes' rapids
+    double barChangeSeconds = 0;          ///< the part of runSeconds on the bar changes' rapids
     int motionBlocks = 0;
     int insertedBlocks = 0;               ///< intermediate transit blocks
     int detours = 0;                      ///< transits routed over the top of the sphere (a direct one left the limits)

@@ -5,8 +5,10 @@
 // right is refused with its file and line, nothing written: logs out of program order, logs
 // overlapping in time, a log of a bar the plan does not use, a log given for the wrong bar.
 
+#include "model/AxisProgram.h"
 #include "model/Kinematics.h"
 #include "model/Units.h"
+#include "storage/AxisProgramFile.h"
 #include "storage/ParameterFile.h"
 #include "storage/SessionFile.h"
 #include "tests/ProcessRunner.h"
@@ -27,6 +29,7 @@ using hc::test::runProcess;
 class TestBarsChain final : public QObject {
     Q_OBJECT
     QTemporaryDir m_dir;
+    QJsonObject m_programJson; ///< what `program --bars 100,300` printed
     QString path(const QString& name) const { return m_dir.filePath(name); }
 
     static QByteArray readAll(const QString& file)
@@ -71,9 +74,78 @@ private slots:
         auto program = runProcess({u"program"_s, u"--plan"_s, u"optimal"_s, u"--points"_s, u"32"_s, u"--bars"_s, u"100,300"_s,
                                    u"--out"_s, path(u"p.nc"_s), u"--poses-out"_s, path(u"poses.csv"_s)});
         QVERIFY2(program.exitCode == 0, qPrintable(program.err));
+        m_programJson = program.json();
         QCOMPARE(program.json()[u"bars"_s].toObject()[u"kept"_s].toString(), u"several bars"_s);
         const QByteArray text = readAll(path(u"p.nc"_s));
         QVERIFY(text.contains("M00 (remove the 100 mm bar)") && text.contains("M00 (change to the 300 mm bar)"));
+    }
+
+    void runTimeAndTravelCountTheBarChanges()
+    {
+        // Recounted from the written program, independently of the solver's sums: the run after
+        // the first operator stop is every feed block's 1/F, every dwell and the rapids at the
+        // axes' rates (the bar change's rapid among them); the travel is the tool tip's path under
+        // linear interpolation of the axis words on the nominal model, sampled; the operator stops
+        // (M00) are counted, not timed.
+        const model::Machine nominal;
+        int stops = 0, changes = 0;
+        bool started = false;
+        model::AxisValues at = model::AxisValues::Zero();
+        std::optional<Eigen::Vector3d> seed;
+        double seconds = 0, feedPathMm = 0, rapidPathMm = 0, rapidSeconds = 0;
+        const auto read = storage::readAxisProgram(path(u"p.nc"_s), [&](const model::AxisBlock& b) -> std::expected<void, storage::FileError> {
+            if (b.kind == model::AxisBlock::Kind::Code && b.text == "M00") {
+                ++stops;
+                changes += b.comment.starts_with("change to the ");
+                started = true;
+            }
+            const bool motion = b.kind == model::AxisBlock::Kind::Feed || b.kind == model::AxisBlock::Kind::Rapid;
+            if (started && (motion || b.kind == model::AxisBlock::Kind::Dwell))
+                seconds += model::blockSeconds(b, at);
+            if (started && motion) {
+                double length = 0;
+                auto previous = model::toolPoseAtAxes(nominal, at, seed);
+                if (!previous)
+                    return std::unexpected(storage::FileError{u"p.nc"_s, b.line, 0, u"block start not placed"_s});
+                for (int j = 1; j <= 64; ++j) {
+                    Eigen::Vector3d leg;
+                    const auto tip = model::toolPoseAtAxes(nominal, at + (b.axes - at) * (j / 64.0), seed, &leg);
+                    if (!tip)
+                        return std::unexpected(storage::FileError{u"p.nc"_s, b.line, 0, u"interpolated pose not placed"_s});
+                    length += (tip->q - previous->q).norm();
+                    previous = tip;
+                    seed = leg;
+                }
+                (b.kind == model::AxisBlock::Kind::Rapid ? rapidPathMm : feedPathMm) += length;
+                if (b.kind == model::AxisBlock::Kind::Rapid)
+                    rapidSeconds += model::blockSeconds(b, at);
+            }
+            if (motion) {
+                at = b.axes;
+                if (!seed) {
+                    Eigen::Vector3d leg;
+                    if (model::toolPoseAtAxes(nominal, at, std::nullopt, &leg))
+                        seed = leg;
+                }
+            }
+            return {};
+        });
+        QVERIFY2(read, read ? "" : qPrintable(read.error().toString()));
+        QCOMPARE(changes, 1);                                   // 100 mm, then 300 mm
+        QCOMPARE(stops, 3);                                     // attach; remove and change to
+        QCOMPARE(m_programJson[u"bar_changes"_s].toInt(), changes);
+        QCOMPARE(m_programJson[u"operator_stops"_s].toInt(), stops);
+        // The bar change's rapid is a real part of the run, ten times the tolerances below: a
+        // figure without it fails.
+        QVERIFY2(rapidSeconds > 0.1 && rapidPathMm > 50.0, qPrintable(u"%1 of %2 s, %3 mm"_s.arg(rapidSeconds).arg(seconds).arg(rapidPathMm)));
+        const double runSeconds = m_programJson[u"run_seconds"_s].toDouble(), pathMm = m_programJson[u"path_mm"_s].toDouble();
+        QVERIFY2(std::abs(runSeconds - seconds) < 0.1 * rapidSeconds,
+                 qPrintable(u"%1 vs %2 s (rapid %3 s)"_s.arg(runSeconds, 0, 'f', 6).arg(seconds, 0, 'f', 6).arg(rapidSeconds)));
+        // The transits' arcs (the solver's) and their interpolated path (ours) differ by far less
+        // than the rapid: a figure without it would be off by rapidPathMm.
+        const double travel = feedPathMm + rapidPathMm;
+        QVERIFY2(std::abs(pathMm - travel) < 0.1 * rapidPathMm && std::abs(pathMm - travel) < 2e-3 * travel,
+                 qPrintable(u"%1 vs %2 mm (rapid %3 mm)"_s.arg(pathMm).arg(travel).arg(rapidPathMm)));
     }
 
     void simulateWritesOneLogPerBar()
