@@ -176,6 +176,23 @@ std::expected<QStringList, QString> renderSnapshots(const QString& directory, st
                     save(&wizard, u"05b-wizard-2-task-plan.png"_s);
                 else
                     problems << QApplication::translate("hc::app::Snapshot", "the task plan did not complete");
+                // The optimal plan across the profile's bars (issue 9), each pose coloured by its bar.
+                auto* optimal = current->findChild<QRadioButton*>(u"optimalPlan"_s);
+                auto* bars = current->findChild<QCheckBox*>(u"profileBars"_s);
+                auto* choice = current->findChild<QLabel*>(u"barChoice"_s);
+                if (optimal && bars && choice) {
+                    optimal->setChecked(true);
+                    if (bars->isEnabled()) {
+                        bars->setChecked(true);
+                        if (waitFor([&]() { return current->isComplete() && !choice->text().isEmpty() && prediction->text().contains(u"95"_s)
+                                                   && comparison->text().contains(u"95"_s); },
+                                    240000))
+                            save(&wizard, u"05c-wizard-2-plan-bars.png"_s);
+                        else
+                            problems << QApplication::translate("hc::app::Snapshot", "the plan on several bars did not complete");
+                        bars->setChecked(false);
+                    }
+                }
                 if (wasPaper)
                     paper->setChecked(true);
                 if (!waitFor([&]() { return current->isComplete(); }, 120000)) {

@@ -5,6 +5,8 @@
 #include "storage/CsvReader.h"
 #include "storage/RecordingFiles.h"
 
+#include <QCryptographicHash>
+#include <QFile>
 #include <QFileInfo>
 
 #include <algorithm>
@@ -334,6 +336,8 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     session.notes.emplace_back("machine_log", QFileInfo(params.machineLog).fileName().toStdString());
     for (const QString& log : logs)
         session.notes.emplace_back("ballbar_log", QFileInfo(log).fileName().toStdString());
+    if (const QString sha = recordingsSha256(params.machineLog, logs); !sha.isEmpty())
+        session.notes.emplace_back("recordings_sha256", sha.toStdString());
     if (!params.program.isEmpty())
         session.notes.emplace_back("program", QFileInfo(params.program).fileName().toStdString());
     if (!params.poses.isEmpty())
@@ -341,6 +345,17 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
     if (progress)
         progress(1.0);
     return out;
+}
+
+QString recordingsSha256(const QString& machineLog, const QStringList& ballbarLogs)
+{
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    for (const QString& path : QStringList{machineLog} + ballbarLogs) {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly) || !hash.addData(&file))
+            return {};
+    }
+    return QString::fromLatin1(hash.result().toHex());
 }
 
 } // namespace hc::core

@@ -64,6 +64,12 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
 /// The planned poses of a measurement program: the motion block before each capture "(pose k)";
 /// on several bars each pose's bar from the M00 stops before it ("attach the L mm bar",
 /// "change to the L mm bar"; "remove the L mm bar" leaves none until the next).
+/// The SHA-256 (hex) of a run's recordings as a session assembled from them records it
+/// (storage::SessionSource::Kind::Machine, the session's `recordings_sha256` note): the machine
+/// log's bytes followed by each ball-bar log's, in program order, as one stream (read in blocks).
+/// Empty when a file cannot be read.
+QString recordingsSha256(const QString& machineLog, const QStringList& ballbarLogs);
+
 std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromProgram(const QString& path);
 /// The planned poses of a pose sheet (machine-io §2 columns, and the optional last `bar_mm`).
 std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromSheet(const QString& path);

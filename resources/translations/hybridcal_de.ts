@@ -91,6 +91,10 @@
         <source>no stored calibration to report</source>
         <translation>keine gespeicherte Kalibrierung für den Bericht</translation>
     </message>
+    <message>
+        <source>the plan on several bars did not complete</source>
+        <translation>der Plan über mehrere Stäbe wurde nicht fertig</translation>
+    </message>
 </context>
 <context>
     <name>hc::core</name>
@@ -572,6 +576,10 @@
         <source>%1 poses ready (measured on the machine: %2; %3 excluded).</source>
         <translation>%1 Posen bereit (an der Maschine gemessen: %2; %3 ausgeschlossen).</translation>
     </message>
+    <message>
+        <source>measured on the machine: %1</source>
+        <translation>auf der Maschine gemessen: %1</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::CalibrationReport</name>
@@ -1025,6 +1033,18 @@
     <message>
         <source>State</source>
         <translation>Stand</translation>
+    </message>
+    <message>
+        <source>measured on the machine, assembled from %1</source>
+        <translation>auf der Maschine gemessen, zusammengesetzt aus %1</translation>
+    </message>
+    <message>
+        <source>task plan</source>
+        <translation>Aufgabenplan</translation>
+    </message>
+    <message>
+        <source>%1: %2 poses on %3 bars (%4 mm), tool tilt up to %5°</source>
+        <translation>%1: %2 Posen auf %3 Stäben (%4 mm), Werkzeugneigung bis %5°</translation>
     </message>
 </context>
 <context>
@@ -3176,6 +3196,38 @@
         <source>&lt;span style=&apos;color:#b00020&apos;&gt;No comparison: %1&lt;/span&gt;</source>
         <translation>&lt;span style=&apos;color:#b00020&apos;&gt;Kein Vergleich: %1&lt;/span&gt;</translation>
     </message>
+    <message>
+        <source>Kept: %1 bars: %2 mm (predicted 95 % within %3 µm; the %4 mm bar alone: %5 µm). The program stops for each bar change.</source>
+        <translation>Gewählt: %1 Stäbe: %2 mm (vorhergesagt 95 % innerhalb %3 µm; der %4-mm-Stab allein: %5 µm). Das Programm hält bei jedem Stabwechsel an.</translation>
+    </message>
+    <message>
+        <source>Kept: the %1 mm bar alone predicts better (95 % within %2 µm; across %3 mm: %4 µm).</source>
+        <translation>Gewählt: der %1-mm-Stab allein sagt ein besseres Ergebnis voraus (95 % innerhalb %2 µm; über %3 mm: %4 µm).</translation>
+    </message>
+    <message>
+        <source>Use the profile&apos;s ba&amp;rs</source>
+        <translation>&amp;Stäbe des Profils verwenden</translation>
+    </message>
+    <message>
+        <source>The profile lists one bar; add its other bars in the profile editor to plan across them</source>
+        <translation>Das Profil nennt einen Stab; tragen Sie die weiteren Stäbe im Profileditor ein, um über sie zu planen</translation>
+    </message>
+    <message>
+        <source>Let the plan use the profile&apos;s bars (%1 mm) where that predicts a better result than one bar alone</source>
+        <translation>Den Plan die Stäbe des Profils (%1 mm) verwenden lassen, wo das ein besseres Ergebnis vorhersagt als ein Stab allein</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s plan lies on one sphere; choose the optimal or the task plan to use the bars (%1 mm)</source>
+        <translation>Der Plan der Veröffentlichung liegt auf einer Kugel; wählen Sie den optimalen oder den Aufgabenplan, um die Stäbe (%1 mm) zu verwenden</translation>
+    </message>
+    <message>
+        <source>%1 mm bar</source>
+        <translation>%1-mm-Stab</translation>
+    </message>
+    <message>
+        <source>poses</source>
+        <translation>Posen</translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::PolarDeviationPlot</name>
@@ -4031,6 +4083,13 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     <message>
         <source>%1 measurements are used; the identification needs at least %2.</source>
         <translation>%1 Messungen werden verwendet; die Identifikation braucht mindestens %2.</translation>
+    </message>
+    <message numerus="yes">
+        <source>It runs on %1 bars in this order: %2 mm, with %n bar change(s), two operator stops (M00) each; the time includes the changes&apos; rapids, not the stops.</source>
+        <translation>
+            <numerusform>Es läuft auf %1 Stäben in dieser Reihenfolge: %2 mm, mit %n Stabwechsel zu je zwei Bedienerhalten (M00); die Zeit enthält die Eilgänge der Wechsel, nicht die Halte.</numerusform>
+            <numerusform>Es läuft auf %1 Stäben in dieser Reihenfolge: %2 mm, mit %n Stabwechseln zu je zwei Bedienerhalten (M00); die Zeit enthält die Eilgänge der Wechsel, nicht die Halte.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

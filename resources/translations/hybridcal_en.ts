@@ -102,6 +102,13 @@
             <numerusform>%n left out</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>It runs on %1 bars in this order: %2 mm, with %n bar change(s), two operator stops (M00) each; the time includes the changes&apos; rapids, not the stops.</source>
+        <translation>
+            <numerusform>It runs on %1 bars in this order: %2 mm, with %n bar change, two operator stops (M00) each; the time includes the changes&apos; rapids, not the stops.</numerusform>
+            <numerusform>It runs on %1 bars in this order: %2 mm, with %n bar changes, two operator stops (M00) each; the time includes the changes&apos; rapids, not the stops.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>hc::ui::ReviewPage</name>

@@ -11,8 +11,10 @@
 #include "storage/AxisProgramFile.h"
 #include "storage/Database.h"
 #include "storage/ProfileRepository.h"
+#include "storage/Schema.h"
 #include "storage/RecordingFiles.h"
 #include "storage/SessionRepository.h"
+#include "tests/ProcessRunner.h"
 #include "ui/acquire/ManualLengthsPanel.h"
 #include "ui/acquire/RecordingPlot.h"
 #include "ui/acquire/RecordingsPanel.h"
@@ -22,6 +24,7 @@
 
 #include <qcustomplot.h>
 
+#include <QCheckBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -34,6 +37,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace hc;
@@ -257,6 +261,134 @@ private slots:
         QVERIFY(std::abs(*stored->clockOffsetSeconds - kOffsetS) <= 0.01);
         for (int r = 0; r < stored->rows.size(); ++r)
             QVERIFY(std::abs(stored->rows[r].measurement.length - s.session->measurements[std::size_t(r)].length) < 1e-9);
+    }
+
+    void multiBarProgramIsTheCommandLines()
+    {
+        // A profile with three bars: the plan page's "use the profile's bars" plans the optimal
+        // plan across them (in a job), says which bars it kept, and the program the acquire page
+        // exports is the one `hybridcal program --bars profile` writes for the same plan, byte
+        // for byte (header, poses, bar stops), with the same pose sheet. The session record keeps
+        // the bars and the machine source and reads them back.
+        const QString dbPath = m_dir.filePath(u"bars.sqlite"_s);
+        auto db = openDb(dbPath);
+        auto prototype = storage::ProfileRepository(db).findByName(QString::fromUtf16(storage::kPaperPrototypeName));
+        QVERIFY(prototype.has_value());
+        storage::MachineProfile three = *prototype;
+        three.id = 0;
+        three.name = u"Three bars"_s;
+        three.ballbar.nominalLengthsMm = {300.0, 100.0, 150.0};
+        const auto added = storage::ProfileRepository(db).add(three);
+        QVERIFY2(added, added ? "" : qPrintable(added.error().toString()));
+        const auto stored = storage::ProfileRepository(db).get(*added);
+        QVERIFY(stored.has_value());
+        CalibrationWizard wizard(QList<storage::MachineProfile>{*stored}, &db);
+        wizard.resize(1024, 700);
+        wizard.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Plan));
+        QWizardPage* plan = wizard.currentPage();
+        auto* bars = plan->findChild<QCheckBox*>(u"profileBars"_s);
+        QVERIFY(bars);
+        QVERIFY(!bars->isEnabled()); // the paper plan lies on one sphere
+        plan->findChild<QRadioButton*>(u"optimalPlan"_s)->setChecked(true);
+        QVERIFY(bars->isEnabled());
+        QVERIFY2(bars->toolTip().contains(u"100, 150, 300 mm"_s), qPrintable(bars->toolTip()));
+        bars->setChecked(true);
+        const ui::CalibrationState& s = wizard.state();
+        QCOMPARE(s.planOptions.bars, (std::vector<double>{100.0, 150.0, 300.0}));
+        QTRY_VERIFY_WITH_TIMEOUT(plan->isComplete() && s.predictedP95Um.has_value(), 240000);
+        QVERIFY(s.plan->bars.has_value());
+        const bool multiBar = s.plan->bars->multiBar;
+        QList<double> used;
+        for (const double b : s.plan->barLengths)
+            if (!used.contains(b))
+                used.append(b);
+        std::sort(used.begin(), used.end());
+        QStringList usedNames;
+        for (const double b : used)
+            usedNames << QString::number(b);
+        const QString choice = plan->findChild<QLabel*>(u"barChoice"_s)->text();
+        QVERIFY2(multiBar ? choice.contains(u"bars: "_s + usedNames.join(u", "_s) + u" mm"_s) : choice.contains(u"bar alone predicts better"_s),
+                 qPrintable(choice));
+        // The plot shows each pose's bar: on several bars one graph per bar in each view, holding
+        // that bar's poses, and a legend naming the bars.
+        auto* plot = plan->findChild<QCustomPlot*>();
+        QVERIFY(plot);
+        for (const double bar : used) {
+            const int onBar = static_cast<int>(std::count(s.plan->barLengths.begin(), s.plan->barLengths.end(), bar));
+            int graphs = 0;
+            for (int g = 0; g < plot->graphCount(); ++g)
+                if (plot->graph(g)->name() == u"%1 mm bar"_s.arg(bar)) {
+                    ++graphs;
+                    QCOMPARE(plot->graph(g)->dataCount(), onBar);
+                }
+            QCOMPARE(graphs, multiBar ? 2 : 0);
+        }
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Acquire));
+        auto* page = qobject_cast<ui::AcquirePage*>(wizard.currentPage());
+        page->findChild<QRadioButton*>(u"measureOnMachine"_s)->setChecked(true);
+        ui::RecordingsPanel* panel = page->recordingsPanel();
+        const QString window = m_dir.filePath(u"window.nc"_s);
+        panel->exportProgramTo(window);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->exportJob()->isRunning(), 60000);
+        QCOMPARE(panel->exportJob()->outcome(), core::JobBase::Outcome::Succeeded);
+        const core::ProgramExportResult exported = *panel->exportJob()->result();
+
+        test::ProcessOptions cliOptions;
+        cliOptions.timeoutMs = 600000;
+        const auto cli = test::runProcess({u"program"_s, u"--plan"_s, u"optimal"_s, u"--points"_s, QString::number(s.planOptions.points),
+                                           u"--bars"_s, u"profile"_s, u"--profile"_s, u"Three bars"_s, u"--db"_s, dbPath, u"--out"_s,
+                                           m_dir.filePath(u"cli.nc"_s), u"--poses-out"_s, m_dir.filePath(u"cli-poses.csv"_s)},
+                                          cliOptions);
+        QVERIFY2(cli.exitCode == 0, qPrintable(cli.err));
+        const auto readAll = [](const QString& file) {
+            QFile f(file);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const QByteArray fromWindow = readAll(window), fromCli = readAll(m_dir.filePath(u"cli.nc"_s));
+        QVERIFY(!fromCli.isEmpty());
+        QCOMPARE(fromWindow, fromCli);
+        QCOMPARE(readAll(m_dir.filePath(u"window-poses.csv"_s)), readAll(m_dir.filePath(u"cli-poses.csv"_s)));
+        QCOMPARE(fromWindow.contains("M00 (change to the "), multiBar);
+        QCOMPARE(exported.barChanges, cli.json()[u"bar_changes"_s].toInt());
+        QCOMPARE(exported.runSeconds, cli.json()[u"run_seconds"_s].toDouble());
+        if (multiBar) {
+            QVERIFY(exported.barChanges >= 1);
+            const QString message = panel->findChild<QLabel*>(u"exportMessage"_s)->text();
+            QVERIFY2(message.contains(u"bar change"_s) && message.contains(usedNames.join(u", "_s) + u" mm"_s), qPrintable(message));
+        }
+
+        // What the plan page stores reads back: a session on this plan, measured on the machine.
+        ui::CalibrationState state = s;
+        model::MeasurementSession session;
+        session.centre = s.centre;
+        const model::Machine nominal{s.profile.geometry, {}};
+        for (std::size_t k = 0; k < s.plan->readings.size(); ++k) {
+            model::Measurement m;
+            m.setReadings(s.plan->readings[k]);
+            m.actuators = model::actuatorReadings(nominal, s.plan->readings[k]);
+            m.length = s.plan->barLengths.empty() ? s.barLengthMm : s.plan->barLengths[k];
+            if (multiBar)
+                m.barNominalMm = s.plan->barLengths[k];
+            session.measurements.push_back(m);
+        }
+        session.nominalLength = session.measurements.front().length;
+        state.session = session;
+        state.source.kind = storage::SessionSource::Kind::Machine;
+        state.source.fileName = u"m.csv + b.csv"_s;
+        const auto id = storage::SessionRepository(db).add(state.sessionRecord());
+        QVERIFY2(id, id ? "" : qPrintable(id.error().toString()));
+        const auto back = storage::SessionRepository(db).get(*id);
+        QVERIFY(back.has_value());
+        QCOMPARE(back->source.kind, storage::SessionSource::Kind::Machine);
+        QCOMPARE(back->planning.plan, u"optimal"_s);
+        QCOMPARE(back->planning.points, s.planOptions.points);
+        QCOMPARE(back->planning.barsMm, multiBar ? used : QList<double>{});
+        const auto list = storage::SessionRepository(db).list();
+        QVERIFY(list && list->back().source == u"machine: m.csv + b.csv"_s);
     }
 
     void hourLongStreamPlotsFast()

@@ -18,6 +18,7 @@ struct MachineRunSetup {
     double barLengthMm = 150.0;
     solver::PlanOptions planOptions;
     std::optional<solver::MeasurementPlan> plan;
+    std::optional<double> predictedP95Um; ///< the plan page's prediction (the program header's)
 };
 
 /// A session measured on the machine, accepted by the operator.

@@ -11,6 +11,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSplitter>
@@ -219,6 +220,7 @@ void RecordingsPanel::exportProgramTo(const QString& programPath)
     p.barLengthMm = m_setup.planOptions.radius;
     p.profileName = m_setup.profile.name;
     p.settings = m_setup.profile.program;
+    p.predictedP95Um = m_setup.predictedP95Um;
     p.programPath = programPath;
     const QFileInfo info(programPath);
     p.posesPath = info.absoluteDir().filePath(info.completeBaseName() + u"-poses.csv"_s);
@@ -227,10 +229,22 @@ void RecordingsPanel::exportProgramTo(const QString& programPath)
     core::ProgramExportJob* job = m_exportJob;
     connect(job, &core::JobBase::succeeded, this, [this, job]() {
         const core::ProgramExportResult& r = *job->result();
-        m_exportMessage->setText(tr("%1 written (%2 poses, %3 min), pose sheet %4.")
-                                     .arg(QDir::toNativeSeparators(r.programPath))
-                                     .arg(r.poses)
-                                     .arg(formatNumber(r.runSeconds / 60.0, 1), QFileInfo(r.posesPath).fileName()));
+        QString text = tr("%1 written (%2 poses, %3 min), pose sheet %4.")
+                           .arg(QDir::toNativeSeparators(r.programPath))
+                           .arg(r.poses)
+                           .arg(formatNumber(r.runSeconds / 60.0, 1), QFileInfo(r.posesPath).fileName());
+        if (r.barChanges > 0) {
+            QStringList bars;
+            for (const double b : r.barsMm)
+                bars << QLocale().toString(b, 'g', 6);
+            text += u' '
+                    + tr("It runs on %1 bars in this order: %2 mm, with %n bar change(s), two operator stops (M00) each; the time includes "
+                         "the changes' rapids, not the stops.",
+                         nullptr, r.barChanges)
+                          .arg(r.barsMm.size())
+                          .arg(bars.join(u", "_s));
+        }
+        m_exportMessage->setText(text);
         m_program->setText(r.programPath);
         m_export->setEnabled(true);
     });
@@ -395,8 +409,11 @@ std::expected<MeasuredSession, QString> RecordingsPanel::session() const
     const core::RecordingLoadResult& r = *m_loaded;
     MeasuredSession measured;
     measured.session = r.outcome.result.session;
-    measured.source.kind = storage::SessionSource::Kind::Imported;
+    measured.source.kind = storage::SessionSource::Kind::Machine;
     measured.source.fileName = r.machineLogName + u" + "_s + r.ballbarLogName;
+    for (const auto& [key, value] : measured.session.notes)
+        if (key == "recordings_sha256")
+            measured.source.sha256 = QString::fromStdString(value);
     for (int i = 0; i < static_cast<int>(r.dwells.size()); ++i) {
         const core::DwellView& v = r.dwells[static_cast<std::size_t>(i)];
         const QTableWidgetItem* use = m_dwells->item(i, Use);

@@ -136,6 +136,8 @@ QString sourceText(const storage::SessionSource& s)
 {
     if (s.kind == storage::SessionSource::Kind::Simulated)
         return ReportText::tr("simulated on the virtual prototype (seed %1)").arg(s.seed);
+    if (s.kind == storage::SessionSource::Kind::Machine)
+        return ReportText::tr("measured on the machine, assembled from %1").arg(s.fileName);
     return s.fileName.isEmpty() ? ReportText::tr("imported") : ReportText::tr("imported from %1").arg(s.fileName);
 }
 
@@ -143,7 +145,20 @@ QString planText(const storage::PlanningSettings& p)
 {
     if (p.plan == u"imported"_s)
         return ReportText::tr("imported with the session (not planned here)");
-    const QString kind = p.plan == u"optimal"_s ? ReportText::tr("optimal plan") : p.plan == u"paper"_s ? ReportText::tr("the paper's plan") : p.plan;
+    const QString kind = p.plan == u"optimal"_s ? ReportText::tr("optimal plan")
+                         : p.plan == u"paper"_s ? ReportText::tr("the paper's plan")
+                         : p.plan == u"task"_s  ? ReportText::tr("task plan")
+                                                : p.plan;
+    if (p.barsMm.size() > 1) {
+        QStringList bars;
+        for (const double b : p.barsMm)
+            bars << QLocale().toString(b, 'g', 6);
+        return ReportText::tr("%1: %2 poses on %3 bars (%4 mm), tool tilt up to %5°")
+            .arg(kind)
+            .arg(p.points)
+            .arg(p.barsMm.size())
+            .arg(bars.join(u", "_s), number(p.tiltLimitDeg, 1));
+    }
     return ReportText::tr("%1: %2 poses, bar %3 mm, tool tilt up to %4°")
         .arg(kind)
         .arg(p.points)

@@ -179,7 +179,7 @@ void AcquirePage::initializePage()
 {
     const auto& s = m_wizard.state();
     m_noise->setValue(s.accuracyUm);
-    const MachineRunSetup setup{s.profile, s.centre, s.barLengthMm, s.planOptions, s.plan};
+    const MachineRunSetup setup{s.profile, s.centre, s.barLengthMm, s.planOptions, s.plan, s.predictedP95Um};
     m_recordings->setSetup(setup);
     m_manual->setSetup(setup);
     if (!s.session) {
@@ -270,9 +270,9 @@ void AcquirePage::show(const core::AcquiredSession& acquired)
     } else {
         m_message->setText(tr("%1 poses ready (%2).")
                                .arg(rows.size())
-                               .arg(s.source.kind == storage::SessionSource::Kind::Simulated
-                                        ? tr("simulated, seed %1").arg(s.source.seed)
-                                        : tr("imported from %1").arg(s.source.fileName)));
+                               .arg(s.source.kind == storage::SessionSource::Kind::Simulated ? tr("simulated, seed %1").arg(s.source.seed)
+                                    : s.source.kind == storage::SessionSource::Kind::Machine   ? tr("measured on the machine: %1").arg(s.source.fileName)
+                                                                                               : tr("imported from %1").arg(s.source.fileName)));
     }
     emit completeChanged();
 }

@@ -9,6 +9,7 @@ namespace hc::ui {
 void CalibrationState::clearPlan()
 {
     plan.reset();
+    predictedP95Um.reset();
     clearSession();
 }
 
@@ -63,6 +64,13 @@ storage::SessionRecord CalibrationState::sessionRecord() const
         record.planning.points = planOptions.points;
         record.planning.radiusMm = planOptions.radius;
         record.planning.tiltLimitDeg = planOptions.tiltLimitDeg;
+        // A plan kept across several bars: the bars its poses use.
+        if (plan && plan->bars && plan->bars->multiBar) {
+            std::vector<double> used(plan->barLengths);
+            std::sort(used.begin(), used.end());
+            used.erase(std::unique(used.begin(), used.end()), used.end());
+            record.planning.barsMm = QList<double>(used.begin(), used.end());
+        }
     }
     // Rows left out of the fit on the review page are stored as excluded, with why.
     const auto& excluded = identification.excludedRows;

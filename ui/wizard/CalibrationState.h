@@ -24,6 +24,11 @@ struct CalibrationState {
     QString operatorName;
     solver::PlanOptions planOptions;
     std::optional<solver::MeasurementPlan> plan;
+    /// The plan page's prediction of the plan (p95 of G after calibration, µm), once computed: the
+    /// exported program's header carries it as `hybridcal program` writes it.
+    std::optional<double> predictedP95Um;
+    /// The plan page's "use the profile's bars" (optimal and task plans; planOptions.bars).
+    bool useProfileBars = false;
     solver::IdentificationOptions identification;  ///< what the identify page solves with
     std::optional<model::MeasurementSession> session;
     storage::SessionSource source;

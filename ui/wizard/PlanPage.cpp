@@ -5,6 +5,7 @@
 
 #include <qcustomplot.h>
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -21,6 +22,38 @@
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
+
+namespace {
+
+QString mm(double v) { return QLocale().toString(v, 'g', 6); }
+
+/// Which bars the plan kept, in words (empty for a plan that was offered one bar).
+QString barChoiceText(const solver::MeasurementPlan& plan)
+{
+    if (!plan.bars)
+        return {};
+    const solver::BarChoice& c = *plan.bars;
+    QStringList offered;
+    for (const double b : c.offeredMm)
+        offered << mm(b);
+    const QString p95 = QLocale().toString(c.multiGP95Um, 'f', 2), singleP95 = QLocale().toString(c.singleGP95Um, 'f', 2);
+    if (c.multiBar) {
+        std::vector<double> used(plan.barLengths);
+        std::sort(used.begin(), used.end());
+        used.erase(std::unique(used.begin(), used.end()), used.end());
+        QStringList names;
+        for (const double b : used)
+            names << mm(b);
+        return PlanPage::tr("Kept: %1 bars: %2 mm (predicted 95 % within %3 µm; the %4 mm bar alone: %5 µm). The program stops for "
+                            "each bar change.")
+            .arg(used.size())
+            .arg(names.join(u", "_s), p95, mm(c.singleBarMm), singleP95);
+    }
+    return PlanPage::tr("Kept: the %1 mm bar alone predicts better (95 % within %2 µm; across %3 mm: %4 µm).")
+        .arg(mm(c.singleBarMm), singleP95, offered.join(u", "_s), p95);
+}
+
+} // namespace
 
 PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     : QWizardPage(parent), m_wizard(wizard), m_preview(new QCustomPlot(this))
@@ -49,6 +82,11 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     controls->addWidget(new QLabel(tr("Tilt limit:"), this));
     m_tilt = doubleSpinBox(this, 0, 90, 30, 1, tr(" °"), u"tiltLimit"_s);
     controls->addWidget(m_tilt);
+    // On a line of its own: the plan kinds and the figures fill the first at 1024 px.
+    auto* barsRow = new QHBoxLayout;
+    m_bars = new QCheckBox(tr("Use the profile's ba&rs"), this);
+    m_bars->setObjectName(u"profileBars"_s);
+    barsRow->addWidget(m_bars);
     m_update = new QPushButton(tr("&Update plan"), this);
     m_update->setObjectName(u"updatePlan"_s);
     controls->addWidget(m_update);
@@ -63,6 +101,12 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     m_prediction->setObjectName(u"prediction"_s);
     m_prediction->setWordWrap(true);
     m_prediction->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_barChoice = new QLabel(this);
+    m_barChoice->setObjectName(u"barChoice"_s);
+    m_barChoice->setWordWrap(true);
+    m_barChoice->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    barsRow->addSpacing(12);
+    barsRow->addWidget(m_barChoice, 1); // which bars the plan kept, beside the option
     m_comparison = new QLabel(this);
     m_comparison->setObjectName(u"comparison"_s);
     m_comparison->setWordWrap(true);
@@ -83,9 +127,17 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     m_preview->plotLayout()->addElement(0, 0, new QCPTextElement(m_preview, tr("Top view (XY)"), QFont(font().family(), 10, QFont::Bold)));
     m_preview->plotLayout()->addElement(0, 1, new QCPTextElement(m_preview, tr("Side view (XZ)"), QFont(font().family(), 10, QFont::Bold)));
     m_preview->plotLayout()->setRowStretchFactor(0, 0.001);
+    m_preview->setAutoAddPlottableToLegend(false);
+    m_legend = new QCPLegend;
+    m_rects[0]->insetLayout()->addElement(m_legend, Qt::AlignTop | Qt::AlignRight);
+    m_legend->setLayer(u"legend"_s);
+    m_legend->setBorderPen(QPen(QColor(180, 180, 180)));
+    m_legend->setFont(QFont(font().family(), 8));
+    m_legend->setVisible(false);
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(controls);
+    layout->addLayout(barsRow);
     layout->addWidget(m_preview, 1);
     layout->addWidget(m_indices);
     layout->addWidget(m_prediction);
@@ -95,9 +147,12 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     // and the other plan's poses and figures leave the page immediately).
     for (QRadioButton* kind : {m_paper, m_optimal, m_task})
         connect(kind, &QRadioButton::toggled, this, [this](bool on) {
-            if (on)
+            if (on) {
+                updateBarsOption();
                 computePlan();
+            }
         });
+    connect(m_bars, &QCheckBox::toggled, this, [this]() { computePlan(); });
     // A new pose count or tilt limit replans after a short pause in typing.
     connect(m_points, &QSpinBox::valueChanged, m_retype, [this]() { m_retype->start(); });
     connect(m_tilt, &QDoubleSpinBox::valueChanged, m_retype, [this]() { m_retype->start(); });
@@ -106,14 +161,45 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
 
 void PlanPage::initializePage()
 {
+    {
+        const QSignalBlocker quiet(m_bars); // the plan below is computed once
+        m_bars->setChecked(m_wizard.state().useProfileBars);
+        updateBarsOption();
+    }
     if (!m_wizard.state().plan)
         computePlan();
+}
+
+std::vector<double> PlanPage::profileBars() const
+{
+    const QList<double>& lengths = m_wizard.state().profile.ballbar.nominalLengthsMm;
+    std::vector<double> bars(lengths.begin(), lengths.end());
+    std::sort(bars.begin(), bars.end());
+    bars.erase(std::unique(bars.begin(), bars.end()), bars.end());
+    return bars;
+}
+
+void PlanPage::updateBarsOption()
+{
+    const std::vector<double> bars = profileBars();
+    QStringList names;
+    for (const double b : bars)
+        names << QLocale().toString(b, 'g', 6);
+    const bool several = bars.size() > 1, planned = !m_paper->isChecked();
+    m_bars->setEnabled(several && planned);
+    m_bars->setToolTip(!several ? tr("The profile lists one bar; add its other bars in the profile editor to plan across them")
+                       : planned ? tr("Let the plan use the profile's bars (%1 mm) where that predicts a better result than one bar alone")
+                                       .arg(names.join(u", "_s))
+                                 : tr("The paper's plan lies on one sphere; choose the optimal or the task plan to use the bars (%1 mm)")
+                                       .arg(names.join(u", "_s)));
 }
 
 bool PlanPage::isComplete() const { return m_wizard.state().plan.has_value() && !(m_job && m_job->isRunning()); }
 
 void PlanPage::clearPreview()
 {
+    m_legend->clearItems();
+    m_legend->setVisible(false);
     for (QCPAxisRect* rect : m_rects)
         for (QCPGraph* g : rect->graphs())
             m_preview->removeGraph(g);
@@ -130,6 +216,7 @@ void PlanPage::computePlan()
     delete m_otherPrediction;
     m_prediction->clear();
     m_comparison->clear();
+    m_barChoice->clear();
     clearPreview();
     s.planOptions.kind = m_task->isChecked() ? solver::PlanKind::Task : m_optimal->isChecked() ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
     s.planOptions.task.noise.ballbarUm = s.planOptions.task.noise.actuatorUm = s.profile.ballbar.accuracyUm;
@@ -137,6 +224,10 @@ void PlanPage::computePlan()
     s.planOptions.tiltLimitDeg = m_tilt->value();
     s.planOptions.radius = s.barLengthMm;
     s.planOptions.centre = s.centre;
+    s.useProfileBars = m_bars->isChecked();
+    s.planOptions.bars.clear();
+    if (m_bars->isEnabled() && m_bars->isChecked() && s.planOptions.kind != solver::PlanKind::Paper)
+        s.planOptions.bars = profileBars();
     if (const std::string invalid = s.planOptions.validate(); !invalid.empty()) {
         m_indices->setText(tr("<span style='color:#b00020'>%1</span>").arg(QString::fromStdString(invalid).toHtmlEscaped()));
         emit completeChanged();
@@ -214,12 +305,32 @@ void PlanPage::showPlan(const core::Result<solver::MeasurementPlan>& plan)
         y << p.q.y();
         z << p.q.z();
     }
+    // The poses by their bar: one colour per bar used (a plan on one bar: one graph).
+    std::vector<double> used(plan->barLengths);
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    const bool severalBars = used.size() > 1;
+    static const QColor kBarColours[] = {QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e), QColor(0x2c, 0xa0, 0x2c),
+                                         QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b)};
+    const int groups = severalBars ? static_cast<int>(used.size()) : 1;
     for (int i = 0; i < 2; ++i) {
         QCPAxisRect* rect = m_rects[i];
-        auto* poses = m_preview->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        poses->setData(x, i == 0 ? y : z, true);
-        poses->setLineStyle(QCPGraph::lsNone);
-        poses->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(0x1f, 0x77, 0xb4), 7));
+        for (int group = 0; group < groups; ++group) {
+            QVector<double> gx, gv;
+            for (qsizetype k = 0; k < x.size(); ++k)
+                if (!severalBars || plan->barLengths[static_cast<std::size_t>(k)] == used[static_cast<std::size_t>(group)]) {
+                    gx << x[k];
+                    gv << (i == 0 ? y[k] : z[k]);
+                }
+            auto* poses = m_preview->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            poses->setData(gx, gv, true);
+            poses->setLineStyle(QCPGraph::lsNone);
+            poses->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, kBarColours[group % std::size(kBarColours)], 7));
+            poses->setName(severalBars ? tr("%1 mm bar").arg(QLocale().toString(used[static_cast<std::size_t>(group)], 'g', 6))
+                                       : tr("poses"));
+            if (i == 0 && severalBars)
+                poses->addToLegend(m_legend);
+        }
         auto* centre = m_preview->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
         centre->setData({s.centre.x()}, {i == 0 ? s.centre.y() : s.centre.z()});
         centre->setLineStyle(QCPGraph::lsNone);
@@ -233,7 +344,9 @@ void PlanPage::showPlan(const core::Result<solver::MeasurementPlan>& plan)
         rect->axis(QCPAxis::atBottom)->setRange(c.x() - half, c.x() + half);
         rect->axis(QCPAxis::atLeft)->setRange(i == 0 ? c.y() - half : c.y() - 0.15 * half, i == 0 ? c.y() + half : c.y() + 1.85 * half);
     }
+    m_legend->setVisible(severalBars);
     m_preview->replot();
+    m_barChoice->setText(barChoiceText(*plan));
     const auto& o = plan->indices;
     m_indices->setText(tr("%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. "
                           "Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).")
@@ -261,6 +374,7 @@ void PlanPage::predict(const solver::MeasurementPlan& plan)
     core::PredictionJob* job = m_predictionJob;
     connect(job, &core::JobBase::succeeded, this, [this, job, noise]() {
         const solver::AccuracyPrediction& p = *job->result();
+        m_wizard.state().predictedP95Um = p.gP95Um;
         m_prediction->setText(tr("Predicted after calibrating with this plan (default circular test, ±%1 µm ball-bar): "
                                  "G median %2 µm, 95 % of machines within %3 µm.")
                                   .arg(QLocale().toString(noise, 'g', 3), QLocale().toString(p.gMedianUm, 'f', 2),
