@@ -36,7 +36,7 @@ QString barChoiceText(const solver::MeasurementPlan& plan)
     QStringList offered;
     for (const double b : c.offeredMm)
         offered << mm(b);
-    const QString p95 = QLocale().toString(c.multiGP95Um, 'f', 2), singleP95 = QLocale().toString(c.singleGP95Um, 'f', 2);
+    const QString p95 = QLocale().toString(c.multiGP95Um, 'f', 3), singleP95 = QLocale().toString(c.singleGP95Um, 'f', 3);
     if (c.multiBar) {
         std::vector<double> used(plan.barLengths);
         std::sort(used.begin(), used.end());
