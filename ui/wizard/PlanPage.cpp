@@ -72,25 +72,28 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     controls->addWidget(m_paper);
     controls->addWidget(m_optimal);
     controls->addWidget(m_task);
-    controls->addSpacing(12);
-    controls->addWidget(new QLabel(tr("Poses:"), this));
+    controls->addStretch(1);
+    // The figures, the update and the bars on a line of their own: with the plan kinds they
+    // would not fit 1024 px (in German).
+    auto* figures = new QHBoxLayout;
+    figures->addWidget(new QLabel(tr("Poses:"), this));
     m_points = new QSpinBox(this);
     m_points->setRange(8, 400);
     m_points->setValue(32);
     m_points->setObjectName(u"points"_s);
-    controls->addWidget(m_points);
-    controls->addWidget(new QLabel(tr("Tilt limit:"), this));
+    figures->addWidget(m_points);
+    figures->addWidget(new QLabel(tr("Tilt limit:"), this));
     m_tilt = doubleSpinBox(this, 0, 90, 30, 1, tr(" °"), u"tiltLimit"_s);
-    controls->addWidget(m_tilt);
-    // On a line of its own: the plan kinds and the figures fill the first at 1024 px.
-    auto* barsRow = new QHBoxLayout;
+    figures->addWidget(m_tilt);
+    figures->addSpacing(12);
     m_bars = new QCheckBox(tr("Use the profile's ba&rs"), this);
     m_bars->setObjectName(u"profileBars"_s);
-    barsRow->addWidget(m_bars);
+    figures->addWidget(m_bars);
+    figures->addSpacing(12);
     m_update = new QPushButton(tr("&Update plan"), this);
     m_update->setObjectName(u"updatePlan"_s);
-    controls->addWidget(m_update);
-    controls->addStretch(1);
+    figures->addWidget(m_update);
+    figures->addStretch(1);
 
     m_indices = new QLabel(this);
     m_indices->setObjectName(u"indices"_s);
@@ -105,8 +108,7 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
     m_barChoice->setObjectName(u"barChoice"_s);
     m_barChoice->setWordWrap(true);
     m_barChoice->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    barsRow->addSpacing(12);
-    barsRow->addWidget(m_barChoice, 1); // which bars the plan kept, beside the option
+    m_barChoice->hide(); // shown when the plan was offered several bars
     m_comparison = new QLabel(this);
     m_comparison->setObjectName(u"comparison"_s);
     m_comparison->setWordWrap(true);
@@ -137,7 +139,8 @@ PlanPage::PlanPage(CalibrationWizard& wizard, QWidget* parent)
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(controls);
-    layout->addLayout(barsRow);
+    layout->addLayout(figures);
+    layout->addWidget(m_barChoice);
     layout->addWidget(m_preview, 1);
     layout->addWidget(m_indices);
     layout->addWidget(m_prediction);
@@ -217,6 +220,7 @@ void PlanPage::computePlan()
     m_prediction->clear();
     m_comparison->clear();
     m_barChoice->clear();
+    m_barChoice->hide();
     clearPreview();
     s.planOptions.kind = m_task->isChecked() ? solver::PlanKind::Task : m_optimal->isChecked() ? solver::PlanKind::Optimal : solver::PlanKind::Paper;
     s.planOptions.task.noise.ballbarUm = s.planOptions.task.noise.actuatorUm = s.profile.ballbar.accuracyUm;
@@ -347,6 +351,7 @@ void PlanPage::showPlan(const core::Result<solver::MeasurementPlan>& plan)
     m_legend->setVisible(severalBars);
     m_preview->replot();
     m_barChoice->setText(barChoiceText(*plan));
+    m_barChoice->setVisible(!m_barChoice->text().isEmpty());
     const auto& o = plan->indices;
     m_indices->setText(tr("%1 poses, all within the strokes and the wrist limit (reachable). Stage-1 rank %2 of %7. "
                           "Observability: O1 = %3, O2 = %4, O3 = %5, O4 = %6 (larger is better).")
