@@ -36,6 +36,8 @@
 #include <QToolButton>
 #include <QToolBar>
 
+#include <algorithm>
+
 using namespace Qt::Literals::StringLiterals;
 
 namespace hc::ui {
@@ -447,14 +449,43 @@ std::expected<QList<qint64>, QString> MainWindow::storedCopiesOf(core::ImportJob
     if (!file.open(QIODevice::ReadOnly))
         return std::unexpected(tr("%1 cannot be read: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
     QCryptographicHash hash(QCryptographicHash::Sha256);
+    // A session assembled from the machine's recordings is stored with the recordings' checksum
+    // (its `# recordings_sha256:` line), not the file's: the header's comment lines are read
+    // (and hashed) one by one for it, the rest in blocks.
+    QString recordingsSha;
+    const bool session = kind == core::ImportJobParams::Kind::Session;
+    while (session && !file.atEnd()) {
+        const QByteArray line = file.readLine(1 << 16);
+        if (line.isEmpty() && file.error() != QFileDevice::NoError)
+            return std::unexpected(tr("%1 cannot be read: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+        hash.addData(line);
+        const QByteArray text = line.trimmed();
+        if (!text.startsWith('#'))
+            break;
+        static constexpr QByteArrayView kKey = "recordings_sha256:";
+        if (const QByteArray rest = text.mid(1).trimmed(); rest.startsWith(kKey)) {
+            const QByteArray value = rest.mid(kKey.size()).trimmed().toLower();
+            if (value.size() == 64 && std::all_of(value.begin(), value.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); }))
+                recordingsSha = QString::fromLatin1(value);
+        }
+    }
     if (!hash.addData(&file))
         return std::unexpected(tr("%1 cannot be read: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
     const QString sha = QString::fromLatin1(hash.result().toHex());
-    const auto ids = kind == core::ImportJobParams::Kind::Session ? storage::SessionRepository(*m_db).findBySha256(sha)
-                                                                   : storage::CircularTestRepository(*m_db).findBySha256(sha);
+    const auto ids = session ? storage::SessionRepository(*m_db).findBySha256(sha) : storage::CircularTestRepository(*m_db).findBySha256(sha);
     if (!ids)
         return std::unexpected(ids.error().toString());
-    return *ids;
+    QList<qint64> copies = *ids;
+    if (!recordingsSha.isEmpty() && recordingsSha != sha) {
+        const auto same = storage::SessionRepository(*m_db).findBySha256(recordingsSha);
+        if (!same)
+            return std::unexpected(same.error().toString());
+        for (const qint64 id : *same)
+            if (!copies.contains(id))
+                copies.append(id);
+        std::sort(copies.begin(), copies.end());
+    }
+    return copies;
 }
 
 void MainWindow::importWithQuestions(core::ImportJobParams::Kind kind, const QString& path,

@@ -87,7 +87,8 @@ public:
                              std::optional<storage::ForeignTraceMapping> foreignMapping = std::nullopt,
                              const QString& secondPath = {});
     void setImportPrompt(std::function<int(ImportDialog&)> ask) { m_askImport = std::move(ask); }
-    /// The stored sessions or tests imported from a file with the same bytes as `path`.
+    /// The stored sessions or tests imported from a file with the same bytes as `path`; for a
+    /// session file assembled from recordings also those stored with its `# recordings_sha256:`.
     std::expected<QList<qint64>, QString> storedCopiesOf(core::ImportJobParams::Kind kind, const QString& path);
     /// Show stored tests in the report viewer (loads their samples).
     void openTests(const QList<qint64>& ids);

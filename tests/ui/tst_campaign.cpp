@@ -26,6 +26,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QCryptographicHash>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -526,6 +527,67 @@ private slots:
         QVERIFY(pair && pair->after);
         QCOMPARE(pair->after->id, after); // linked, not copied
         QCOMPARE(hc::storage::CircularTestRepository(*w.database()).list()->size(), 2); // the stored one and the new "before"
+    }
+
+    void assembledSessionIsKnownByItsRecordings()
+    {
+        // A session file assembled from recordings is stored with the recordings' SHA-256, not
+        // the file's: importing the same file again, or another file of the same recordings
+        // (another note line), is flagged as stored and opens the stored one.
+        MainWindow w(m_dir.filePath(u"assembled.sqlite"_s));
+        const qint64 profile = w.profilesModel()->record(0).id;
+        QFile reference(kSession);
+        QVERIFY(reference.open(QIODevice::ReadOnly));
+        const QByteArray text = reference.readAll();
+        const qsizetype firstLine = text.indexOf('\n') + 1; // "# hybridcal session"
+        const QByteArray head = text.left(firstLine), body = text.mid(firstLine);
+        const QByteArray recordings = QCryptographicHash::hash("the recordings", QCryptographicHash::Sha256).toHex();
+        const QByteArray notes = "# source: assembled from recordings\n# machine_log: m.csv\n# ballbar_log: b-100.csv\n"
+                                 "# ballbar_log: b-150.csv\n# recordings_sha256: "
+                                 + recordings + "\n";
+        const auto write = [&](const QString& name, const QByteArray& text) {
+            QFile f(m_dir.filePath(name));
+            if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size())
+                qFatal("cannot write %s", qPrintable(name));
+            return f.fileName();
+        };
+        const QString assembled = write(u"assembled.csv"_s, head + notes + body);
+        const QString again = write(u"assembled-again.csv"_s, head + notes + "# note: the same run, written once more\n" + body);
+        const QString other = write(u"assembled-other.csv"_s,
+                                    head + QByteArray(notes).replace(recordings, QCryptographicHash::hash("other", QCryptographicHash::Sha256).toHex())
+                                        + body);
+
+        bool warned = true;
+        w.setImportPrompt([&](hc::ui::ImportDialog& dialog) {
+            warned = !dialog.duplicateLabel()->isHidden();
+            return dialog.profileBox()->currentData().toLongLong() == profile ? int(QDialog::Accepted) : int(QDialog::Rejected);
+        });
+        const qint64 first = waitForImport(w, [&] { w.importWithQuestions(ImportJobParams::Kind::Session, assembled); });
+        QVERIFY(first > 0);
+        QVERIFY(!warned);
+        const auto stored = hc::storage::SessionRepository(*w.database()).get(first);
+        QCOMPARE(stored->source.kind, hc::storage::SessionSource::Kind::Machine);
+        QCOMPARE(stored->source.sha256, QString::fromLatin1(recordings));
+
+        QCOMPARE(*w.storedCopiesOf(ImportJobParams::Kind::Session, assembled), QList<qint64>{first});
+        QCOMPARE(*w.storedCopiesOf(ImportJobParams::Kind::Session, again), QList<qint64>{first});
+        QVERIFY(w.storedCopiesOf(ImportJobParams::Kind::Session, other)->isEmpty());
+        QVERIFY(w.storedCopiesOf(ImportJobParams::Kind::Session, kSession)->isEmpty());
+
+        qint64 offered = 0;
+        w.setImportPrompt([&](hc::ui::ImportDialog& dialog) {
+            warned = !dialog.duplicateLabel()->isHidden();
+            offered = dialog.openExistingButton() ? dialog.existingId() : 0;
+            return offered ? int(hc::ui::ImportDialog::OpenExisting) : int(QDialog::Rejected);
+        });
+        for (const QString& file : {assembled, again}) {
+            warned = false;
+            offered = 0;
+            w.importWithQuestions(ImportJobParams::Kind::Session, file);
+            QVERIFY2(warned, qPrintable(file));
+            QCOMPARE(offered, first);
+        }
+        QCOMPARE(w.sessionsModel()->rowCount(), 1); // not imported again
     }
 
     void importAsksAndWarnsOfTheSameFile()
