@@ -93,7 +93,7 @@ void snapshotMeasureOnMachine(ui::CalibrationWizard& wizard, const QString& work
         problems << why;
         return;
     }
-    panel->load(machineLog, ballbarLog, program);
+    panel->load(machineLog, {ballbarLog}, program);
     if (!waitUntil([&]() { return panel->loadJob() && !panel->loadJob()->isRunning(); }, 120000) || !panel->loaded()) {
         problems << QApplication::translate("hc::app::Snapshot", "the simulated recordings were not loaded");
         return;

@@ -121,7 +121,8 @@ Result<ProgramExportResult> exportProgram(const ProgramExportParams& p, JobConte
         return std::unexpected(Tr::tr("there is no plan to export"));
     if (const QString why = p.settings.problem(); !why.isEmpty())
         return std::unexpected(Tr::tr("the profile's program settings are not usable: %1").arg(why));
-    context.report({0, 2, Tr::tr("building the program")});
+    const int steps = !p.predictedP95Um && p.predictWhenMissing ? 3 : 2;
+    context.report({0, steps, Tr::tr("building the program")});
     solver::ProgramOptions options;
     options.dwellSeconds = p.settings.dwellSeconds;
     options.feedMmPerMin = p.settings.feedMmPerMin;
@@ -136,9 +137,21 @@ Result<ProgramExportResult> exportProgram(const ProgramExportParams& p, JobConte
         return std::unexpected(Tr::tr("the program cannot be built: %1").arg(QString::fromStdString(program.error().message)));
     if (context.isCanceled())
         return std::unexpected(Tr::tr("cancelled; nothing was written"));
-    context.report({1, 2, Tr::tr("writing %1").arg(QFileInfo(p.programPath).fileName())});
+    // The header's prediction: the plan page's, or (the export came before it finished) the
+    // same prediction made here, as `hybridcal program` makes it.
+    std::optional<double> predicted = p.predictedP95Um;
+    if (!predicted && p.predictWhenMissing) {
+        context.report({1, steps, Tr::tr("predicting the accuracy after calibration")});
+        const auto g = solver::predictAccuracy(p.geometry, p.plan.readings, p.predictionCentre, *p.predictWhenMissing);
+        if (!g)
+            return std::unexpected(Tr::tr("the prediction failed: %1").arg(QString::fromStdString(g.error().message)));
+        predicted = g->gP95Um;
+        if (context.isCanceled())
+            return std::unexpected(Tr::tr("cancelled; nothing was written"));
+    }
+    context.report({steps - 1, steps, Tr::tr("writing %1").arg(QFileInfo(p.programPath).fileName())});
     const storage::AxisProgramHeader header = measurementProgramHeader(p.profileName, p.planName, p.plan, program->poses.size(), p.centre,
-                                                                       p.barLengthMm, p.rangeMm, p.tiltLimitDeg, p.settings, p.predictedP95Um);
+                                                                       p.barLengthMm, p.rangeMm, p.tiltLimitDeg, p.settings, predicted);
     QList<QPair<QString, QByteArray>> files{{p.programPath, storage::formatAxisProgram(header, program->blocks, p.settings.letters())}};
     if (!p.posesPath.isEmpty()) {
         if (QFileInfo(p.posesPath).absoluteFilePath() == QFileInfo(p.programPath).absoluteFilePath())
@@ -155,6 +168,8 @@ Result<ProgramExportResult> exportProgram(const ProgramExportParams& p, JobConte
     result.runSeconds = program->runSeconds;
     result.pathMm = program->pathMm;
     result.barChanges = program->barChanges;
+    result.predictedP95Um = predicted;
+    result.predictedHere = predicted && !p.predictedP95Um;
     for (const solver::ProgramPose& pose : program->poses)
         if (result.barsMm.isEmpty() || result.barsMm.back() != pose.barMm)
             result.barsMm.append(pose.barMm);
@@ -165,7 +180,10 @@ Result<RecordingLoadResult> loadRecordings(RecordingAssemblyParams params, JobCo
 {
     RecordingLoadResult result;
     result.machineLogName = QFileInfo(params.machineLog).fileName();
-    result.ballbarLogName = QFileInfo(params.ballbarLog).fileName();
+    QStringList ballbarNames{QFileInfo(params.ballbarLog).fileName()};
+    for (const QString& later : params.laterBallbarLogs)
+        ballbarNames << QFileInfo(later).fileName();
+    result.ballbarLogName = ballbarNames.join(u" + "_s);
     params.onMachineSample = [&result](const model::MachineSample& s) {
         for (std::size_t k = 0; k < s.readings.size(); ++k)
             result.machine[k].add(s.time, s.readings[k]);

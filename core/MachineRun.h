@@ -9,6 +9,7 @@
 #include "core/RecordingAssembly.h"
 #include "solver/MeasurementProgram.h"
 #include "solver/Planning.h"
+#include "solver/Prediction.h"
 #include "storage/AxisProgramFile.h"
 #include "storage/Records.h"
 
@@ -55,6 +56,11 @@ struct ProgramExportParams {
     double barLengthMm = 150.0;    ///< the plan's radius; a plan on several bars starts on its shortest
     QString profileName;
     std::optional<double> predictedP95Um; ///< the plan page's prediction, written into the header
+    /// Without the plan page's prediction (the export came first): predict it in the job on the
+    /// plan's readings about `predictionCentre`, as `hybridcal program` does, and write it; a
+    /// prediction that fails writes nothing. Not set: the header goes without the line.
+    std::optional<solver::PredictionOptions> predictWhenMissing;
+    Eigen::Vector3d predictionCentre = Eigen::Vector3d(0, 0, 1500);
     storage::ProgramSettings settings;
     double rangeMm = 0.5;          ///< the transit tolerance (machine-io §2 --range-mm)
     QString programPath;           ///< P.nc
@@ -69,6 +75,8 @@ struct ProgramExportResult {
     double pathMm = 0;
     int barChanges = 0;            ///< each one two operator stops (M00)
     QList<double> barsMm;          ///< the bars the program runs on, in run order (one: a single bar)
+    std::optional<double> predictedP95Um; ///< what the header gives (the prediction passed in or made here)
+    bool predictedHere = false;    ///< the prediction was made by the job (none was passed in)
 };
 
 /// Builds the program on the nominal model and writes it and the pose sheet together or not at
@@ -116,9 +124,10 @@ struct DwellView {
 struct RecordingLoadResult {
     RecordingAssemblyOutcome outcome;
     std::vector<DwellView> dwells;                                        ///< every dwell, in time order
-    StreamEnvelope ballbar;                                               ///< deviation (µm), machine time
+    StreamEnvelope ballbar;                                               ///< deviation (µm), machine time; every log, one clock
     std::array<StreamEnvelope, model::kMachineReadingCount> machine;      ///< the readings, machine time
-    QString machineLogName, ballbarLogName;
+    QString machineLogName;
+    QString ballbarLogName; ///< the ball-bar logs' file names in program order, joined by " + "
 };
 
 /// assembleRecordings() on a worker with progress (0..1000 ‰) and Cancel; a cancelled or refused

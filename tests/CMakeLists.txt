@@ -89,6 +89,7 @@ hybridcal_add_test(ui/tst_foreigntracedialog.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_mainwindow.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_wizard.cpp LIBS hybridcal_ui)
 hybridcal_add_test(ui/tst_measureonmachine.cpp LIBS hybridcal_ui)
+add_dependencies(ui_tst_measureonmachine hybridcal) # runs build/bin/hybridcal program, simulate-recordings and assemble
 hybridcal_add_test(ui/tst_responsiveness.cpp LIBS hybridcal_ui)
 # Measures the event loop's latency: alone, so that other tests do not load the two cores.
 set_tests_properties(ui/tst_responsiveness PROPERTIES RUN_SERIAL TRUE)

@@ -226,6 +226,14 @@
         <source>reading the machine&apos;s history</source>
         <translation>Historie der Maschine wird gelesen</translation>
     </message>
+    <message>
+        <source>predicting the accuracy after calibration</source>
+        <translation>die Genauigkeit nach der Kalibrierung wird vorhergesagt</translation>
+    </message>
+    <message>
+        <source>the prediction failed: %1</source>
+        <translation>die Vorhersage ist fehlgeschlagen: %1</translation>
+    </message>
 </context>
 <context>
     <name>hc::model::ErrorParameters</name>
@@ -3877,16 +3885,8 @@ fetter Kreis: Ausgleichskreis jeder Richtung
         <translation>Den Plan als Achsprogramm für die Maschine schreiben, mit der Posenliste für den Bediener daneben.</translation>
     </message>
     <message>
-        <source>Run the program on the machine with the ball-bar attached, then load the two recordings.</source>
-        <translation>Lassen Sie das Programm mit angesetztem Kugelstab auf der Maschine laufen und laden Sie dann die beiden Aufzeichnungen.</translation>
-    </message>
-    <message>
         <source>machine log (.csv)</source>
         <translation>Maschinenprotokoll (.csv)</translation>
-    </message>
-    <message>
-        <source>ball-bar log (.csv)</source>
-        <translation>Kugelstab-Protokoll (.csv)</translation>
     </message>
     <message>
         <source>program (.nc), to match the poses</source>
@@ -3919,14 +3919,6 @@ fetter Kreis: Ausgleichskreis jeder Richtung
     <message>
         <source>Machine logs (*.csv)</source>
         <translation>Maschinenprotokolle (*.csv)</translation>
-    </message>
-    <message>
-        <source>Ball-bar log:</source>
-        <translation>Kugelstab-Protokoll:</translation>
-    </message>
-    <message>
-        <source>The ball-bar&apos;s stream</source>
-        <translation>Der Datenstrom des Kugelstabs</translation>
     </message>
     <message>
         <source>Ball-bar logs (*.csv)</source>
@@ -4090,6 +4082,54 @@ fetter Kreis: Ausgleichskreis jeder Richtung
             <numerusform>Es läuft auf %1 Stäben in dieser Reihenfolge: %2 mm, mit %n Stabwechsel zu je zwei Bedienerhalten (M00); die Zeit enthält die Eilgänge der Wechsel, nicht die Halte.</numerusform>
             <numerusform>Es läuft auf %1 Stäben in dieser Reihenfolge: %2 mm, mit %n Stabwechseln zu je zwei Bedienerhalten (M00); die Zeit enthält die Eilgänge der Wechsel, nicht die Halte.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Run the program on the machine with the ball-bar attached, then load the machine log and the ball-bar log (one per bar when the program changes bars).</source>
+        <translation>Lassen Sie das Programm mit angesetztem Kugelstab auf der Maschine laufen und laden Sie dann das Maschinenprotokoll und das Kugelstab-Protokoll (eines je Stab, wenn das Programm die Stäbe wechselt).</translation>
+    </message>
+    <message>
+        <source>The ball-bar logs in the order the program ran them: one per bar of a program on several bars</source>
+        <translation>Die Kugelstab-Protokolle in der Reihenfolge, in der das Programm sie durchlief: eines je Stab bei einem Programm über mehrere Stäbe</translation>
+    </message>
+    <message>
+        <source>Add…</source>
+        <translation>Hinzufügen…</translation>
+    </message>
+    <message>
+        <source>Add ball-bar logs after the ones listed</source>
+        <translation>Kugelstab-Protokolle nach den aufgeführten hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Remove the selected ball-bar log</source>
+        <translation>Das ausgewählte Kugelstab-Protokoll entfernen</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Nach oben</translation>
+    </message>
+    <message>
+        <source>Run the selected log earlier</source>
+        <translation>Das ausgewählte Protokoll früher einordnen</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Nach unten</translation>
+    </message>
+    <message>
+        <source>Run the selected log later</source>
+        <translation>Das ausgewählte Protokoll später einordnen</translation>
+    </message>
+    <message>
+        <source>Ball-bar logs:</source>
+        <translation>Kugelstab-Protokolle:</translation>
+    </message>
+    <message>
+        <source>The ball-bar&apos;s streams, in the order the program ran them</source>
+        <translation>Die Datenströme des Kugelstabs, in der Reihenfolge, in der das Programm sie durchlief</translation>
     </message>
 </context>
 <context>

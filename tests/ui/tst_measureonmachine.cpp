@@ -2,7 +2,10 @@
 // exported, recordings simulated on the virtual prototype from that very program, loaded through
 // the page in a job, the dwells and the clock offset shown, one dwell excluded by the operator,
 // the session accepted and stored; a cancelled load stores nothing; a manual paste with a bad
-// cell is refused naming it.
+// cell is refused naming it. A program on several bars exported from the window (before or after
+// the plan page's prediction) is the command's; its recordings, one ball-bar log per bar, load in
+// program order and give the session `hybridcal assemble` gives; a wrong order, the same log
+// twice or a log of a bar the plan does not use is refused naming the file.
 
 #include "core/MachineRun.h"
 #include "core/TruthPresets.h"
@@ -13,8 +16,11 @@
 #include "storage/ProfileRepository.h"
 #include "storage/Schema.h"
 #include "storage/RecordingFiles.h"
+#include "storage/NumberFormat.h"
+#include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
 #include "tests/ProcessRunner.h"
+#include "tests/TestData.h"
 #include "ui/acquire/ManualLengthsPanel.h"
 #include "ui/acquire/RecordingPlot.h"
 #include "ui/acquire/RecordingsPanel.h"
@@ -28,7 +34,10 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
+#include <QListWidget>
+#include <QSet>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
@@ -167,7 +176,7 @@ private slots:
         QVERIFY2(simulated.isEmpty(), qPrintable(simulated));
 
         // 2. A load cancelled at once stores nothing and shows nothing.
-        panel->load(machineLog, ballbarLog, program);
+        panel->load(machineLog, {ballbarLog}, program);
         QVERIFY(panel->loadJob());
         panel->cancelLoad();
         QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 60000);
@@ -182,7 +191,7 @@ private slots:
         QVERIFY(!page->isComplete());
 
         // 3. The real load: the window stays responsive while the job runs.
-        panel->load(machineLog, ballbarLog, program);
+        panel->load(machineLog, {ballbarLog}, program);
         QVERIFY(progress->isVisible());
         QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 60000);
         QVERIFY2(panel->loadJob()->outcome() == core::JobBase::Outcome::Succeeded, qPrintable(panel->loadJob()->errorMessage()));
@@ -352,6 +361,20 @@ private slots:
         QVERIFY(!fromCli.isEmpty());
         QCOMPARE(fromWindow, fromCli);
         QCOMPARE(readAll(m_dir.filePath(u"window-poses.csv"_s)), readAll(m_dir.filePath(u"cli-poses.csv"_s)));
+        // Exported before the plan page's prediction finished: the job predicts it (never the UI
+        // thread) and the header is still the command's, predicted_G_after_p95_um included.
+        QVERIFY(fromCli.contains("(predicted_G_after_p95_um: "));
+        {
+            ui::RecordingsPanel early;
+            early.setSetup(ui::MachineRunSetup{s.profile, s.centre, s.barLengthMm, s.planOptions, s.plan, std::nullopt});
+            early.exportProgramTo(m_dir.filePath(u"early.nc"_s));
+            QVERIFY(early.exportJob());
+            QTRY_VERIFY_WITH_TIMEOUT(!early.exportJob()->isRunning(), 240000);
+            QVERIFY2(early.exportJob()->outcome() == core::JobBase::Outcome::Succeeded, qPrintable(early.exportJob()->errorMessage()));
+            QVERIFY(early.exportJob()->result()->predictedHere);
+            QVERIFY(early.exportJob()->result()->predictedP95Um == s.predictedP95Um);
+            QCOMPARE(readAll(m_dir.filePath(u"early.nc"_s)), fromCli);
+        }
         QCOMPARE(fromWindow.contains("M00 (change to the "), multiBar);
         QCOMPARE(exported.barChanges, cli.json()[u"bar_changes"_s].toInt());
         QCOMPARE(exported.runSeconds, cli.json()[u"run_seconds"_s].toDouble());
@@ -389,6 +412,140 @@ private slots:
         QCOMPARE(back->planning.barsMm, multiBar ? used : QList<double>{});
         const auto list = storage::SessionRepository(db).list();
         QVERIFY(list && list->back().source == u"machine: m.csv + b.csv"_s);
+
+        // The exported program run on the prototype (`simulate-recordings`, one ball-bar log per
+        // bar) and loaded in the window, the logs in the program's order: the session is the one
+        // `hybridcal assemble` gives on the same files, each length on its own bar; a wrong
+        // order is refused naming the file, and nothing is taken.
+        QVERIFY2(multiBar, "the three-bar profile's optimal plan keeps several bars");
+        const QString machineLog = m_dir.filePath(u"bars-m.csv"_s);
+        const QString centreText = QString::fromLatin1(storage::formatNumber(s.centre.x()) + ',' + storage::formatNumber(s.centre.y()) + ','
+                                                       + storage::formatNumber(s.centre.z()));
+        const auto simulated = test::runProcess(
+            {u"simulate-recordings"_s, u"--program"_s, window, u"--truth"_s, referencePath("truth-paper.json"), u"--centre"_s,
+             centreText, u"--out-machine"_s, machineLog, u"--out-ballbar"_s,
+             m_dir.filePath(u"bars-b-{bar}.csv"_s), u"--clock-offset-s"_s, u"3.5"_s, u"--noise-um"_s, u"0.2"_s, u"--seed"_s, u"4"_s},
+            cliOptions);
+        QVERIFY2(simulated.exitCode == 0, qPrintable(simulated.err));
+        QStringList logs; // program order
+        for (const double bar : exported.barsMm)
+            logs << m_dir.filePath(u"bars-b-%1.csv"_s.arg(QString::fromLatin1(storage::formatNumber(bar))));
+        for (const QString& log : logs)
+            QVERIFY2(QFile::exists(log), qPrintable(log));
+        QCOMPARE(logs.size(), exported.barChanges + 1);
+
+        auto* accept = panel->findChild<QPushButton*>(u"acceptRecordings"_s);
+        auto* summary = panel->findChild<QLabel*>(u"recordingSummary"_s);
+        QStringList swapped = logs;
+        swapped.swapItemsAt(0, 1);
+        panel->load(machineLog, swapped, window);
+        QCOMPARE(panel->ballbarLogs(), swapped); // the list shows what is loaded
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 120000);
+        QCOMPARE(panel->loadJob()->outcome(), core::JobBase::Outcome::Failed);
+        QVERIFY(!panel->loaded().has_value());
+        QVERIFY(!accept->isEnabled());
+        QVERIFY(!s.session.has_value());
+        QVERIFY(!page->isComplete());
+        const QString refusal = summary->text();
+        QVERIFY2(refusal.contains(u"were not assembled"_s) && refusal.contains(QFileInfo(swapped[1]).fileName()), qPrintable(refusal));
+        QVERIFY2(!refusal.contains(u'\n'), qPrintable(refusal));
+        QVERIFY2(refusal.contains(u"program order"_s), qPrintable(refusal));
+        // A log of a bar the plan does not use, named.
+        const QString foreign = m_dir.filePath(u"bars-b-foreign.csv"_s);
+        {
+            QFile in(logs[1]), out(foreign);
+            QVERIFY(in.open(QIODevice::ReadOnly) && out.open(QIODevice::WriteOnly));
+            bool replaced = false;
+            while (!in.atEnd()) {
+                QByteArray line = in.readLine();
+                if (!replaced && line.startsWith("# ballbar_calibrated_mm:")) {
+                    line = "# ballbar_calibrated_mm: 250\n";
+                    replaced = true;
+                }
+                out.write(line);
+            }
+            QVERIFY(replaced);
+        }
+        panel->load(machineLog, {logs[0], foreign}, window);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 120000);
+        QCOMPARE(panel->loadJob()->outcome(), core::JobBase::Outcome::Failed);
+        QVERIFY2(summary->text().contains(u"which the plan does not use"_s) && summary->text().contains(u"bars-b-foreign.csv"_s),
+                 qPrintable(summary->text()));
+        QVERIFY(!accept->isEnabled());
+        QVERIFY(!s.session.has_value());
+        // The same log twice, named.
+        panel->load(machineLog, {logs[0], logs[0]}, window);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 120000);
+        QCOMPARE(panel->loadJob()->outcome(), core::JobBase::Outcome::Failed);
+        QVERIFY2(summary->text().contains(u"given twice"_s) && summary->text().contains(QFileInfo(logs[0]).fileName()), qPrintable(summary->text()));
+        QVERIFY(!s.session.has_value());
+
+        // The list's Up / Down put the swapped logs back in program order.
+        panel->load(machineLog, swapped, window);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 120000);
+        auto* logList = panel->findChild<QListWidget*>(u"ballbarLogs"_s);
+        QVERIFY(logList);
+        logList->setCurrentRow(1);
+        QVERIFY(!panel->findChild<QPushButton*>(u"ballbarLogDown"_s)->isEnabled() || logs.size() > 2);
+        panel->findChild<QPushButton*>(u"ballbarLogUp"_s)->click();
+        QCOMPARE(panel->ballbarLogs(), logs);
+        QCOMPARE(logList->currentRow(), 0);
+        QCOMPARE(logList->item(0)->text(), u"1. "_s + QFileInfo(logs[0]).fileName()); // numbered in program order
+        QCOMPARE(logList->item(1)->text(), u"2. "_s + QFileInfo(logs[1]).fileName());
+        QVERIFY(!panel->findChild<QPushButton*>(u"ballbarLogUp"_s)->isEnabled());
+        panel->findChild<QPushButton*>(u"loadRecordings"_s)->click();
+        QVERIFY(panel->loadJob()->isRunning());
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 120000);
+        QVERIFY2(panel->loadJob()->outcome() == core::JobBase::Outcome::Succeeded, qPrintable(panel->loadJob()->errorMessage()));
+        const core::RecordingLoadResult& loaded = *panel->loaded();
+        // The plot holds every log's stream: all the samples of the last pass over the logs.
+        QCOMPARE(loaded.ballbar.count(), loaded.outcome.ballbarRows);
+        QCOMPARE(loaded.ballbarLogName, QFileInfo(logs[0]).fileName() + u" + "_s + QFileInfo(logs[1]).fileName()
+                                            + (logs.size() > 2 ? u" + "_s + QFileInfo(logs[2]).fileName() : QString()));
+        QVERIFY(accept->isEnabled());
+        accept->click();
+        QVERIFY2(page->isComplete(), qPrintable(page->findChild<QLabel*>(u"acquireMessage"_s)->text()));
+        QVERIFY(s.session.has_value());
+
+        QStringList assembleArgs{u"assemble"_s, u"--machine-log"_s, machineLog, u"--centre"_s,
+                                 centreText, u"--program"_s, window,
+                                 u"--out"_s, m_dir.filePath(u"bars-s.csv"_s)};
+        for (const QString& log : logs)
+            assembleArgs << u"--ballbar-log"_s << log;
+        const auto assembled = test::runProcess(assembleArgs, cliOptions);
+        QVERIFY2(assembled.exitCode == 0, qPrintable(assembled.err));
+        const auto assembledSession = storage::readSessionFile(m_dir.filePath(u"bars-s.csv"_s));
+        QVERIFY2(assembledSession, assembledSession ? "" : qPrintable(assembledSession.error().toString()));
+        QString cliSha;
+        for (const auto& [key, value] : assembledSession->notes)
+            if (key == "recordings_sha256")
+                cliSha = QString::fromStdString(value);
+        QCOMPARE(cliSha.size(), 64);
+
+        const auto storedId = storage::SessionRepository(db).add(s.sessionRecord());
+        QVERIFY2(storedId, storedId ? "" : qPrintable(storedId.error().toString()));
+        const auto measured = storage::SessionRepository(db).get(*storedId);
+        QVERIFY(measured.has_value());
+        QCOMPARE(measured->source.kind, storage::SessionSource::Kind::Machine);
+        QCOMPARE(measured->source.sha256, cliSha);
+        QCOMPARE(measured->source.sha256, core::recordingsSha256(machineLog, logs));
+        QCOMPARE(measured->planning.barsMm, used);
+        QCOMPARE(std::size_t(measured->rows.size()), assembledSession->measurements.size());
+        QSet<double> barsSeen;
+        for (int r = 0; r < measured->rows.size(); ++r) {
+            const model::Measurement& mine = measured->rows[r].measurement;
+            const model::Measurement& theirs = assembledSession->measurements[std::size_t(r)];
+            QVERIFY2(std::abs(mine.length - theirs.length) < 1e-9, qPrintable(u"row %1: %2 vs %3"_s.arg(r).arg(mine.length, 0, 'g', 17).arg(theirs.length, 0, 'g', 17)));
+            QCOMPARE(mine.barNominalMm.has_value(), theirs.barNominalMm.has_value());
+            QVERIFY(mine.barNominalMm.has_value());
+            QCOMPARE(*mine.barNominalMm, *theirs.barNominalMm);
+            QVERIFY(std::abs(mine.length - *mine.barNominalMm) < 0.5);
+            barsSeen.insert(*mine.barNominalMm);
+            for (int k = 0; k < 5; ++k)
+                QVERIFY(std::abs(mine.readings()[k] - theirs.readings()[k]) < 1e-9);
+            QVERIFY(!measured->rows[r].excluded);
+        }
+        QCOMPARE(barsSeen.size(), used.size());
     }
 
     void hourLongStreamPlotsFast()

@@ -11,6 +11,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
@@ -49,7 +50,9 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     m_export = new QPushButton(tr("&Export the program…"), this);
     m_export->setObjectName(u"exportProgram"_s);
     m_export->setToolTip(tr("Write the plan as an axis program for the machine, with the operator's pose sheet next to it."));
-    m_exportMessage = new QLabel(tr("Run the program on the machine with the ball-bar attached, then load the two recordings."), this);
+    m_exportMessage = new QLabel(tr("Run the program on the machine with the ball-bar attached, then load the machine log and the ball-bar "
+                                    "log (one per bar when the program changes bars)."),
+                                 this);
     m_exportMessage->setWordWrap(true);
     m_exportMessage->setObjectName(u"exportMessage"_s);
 
@@ -60,7 +63,26 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
         return e;
     };
     m_machineLog = edit(u"machineLog"_s, tr("machine log (.csv)"));
-    m_ballbarLog = edit(u"ballbarLog"_s, tr("ball-bar log (.csv)"));
+    // The ball-bar logs in program order: one, or one per bar of a program on several bars.
+    m_ballbarLogs = new QListWidget(this);
+    m_ballbarLogs->setObjectName(u"ballbarLogs"_s);
+    m_ballbarLogs->setToolTip(tr("The ball-bar logs in the order the program ran them: one per bar of a program on several bars"));
+    m_ballbarLogs->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_ballbarLogs->setTextElideMode(Qt::ElideMiddle);
+    m_ballbarLogs->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // the names, the whole path in each tooltip
+    m_ballbarLogs->setUniformItemSizes(true);
+    // Three logs (a program on three bars) without scrolling, in the height of the two rows beside it.
+    m_ballbarLogs->setFixedHeight(3 * (m_ballbarLogs->fontMetrics().lineSpacing() + 2) + 2 * m_ballbarLogs->frameWidth() + 2);
+    auto logButton = [this](const QString& name, const QString& text, const QString& tip) {
+        auto* b = new QPushButton(text, this);
+        b->setObjectName(name);
+        b->setToolTip(tip);
+        return b;
+    };
+    m_addLog = logButton(u"addBallbarLog"_s, tr("Add…"), tr("Add ball-bar logs after the ones listed"));
+    m_removeLog = logButton(u"removeBallbarLog"_s, tr("Remove"), tr("Remove the selected ball-bar log"));
+    m_logUp = logButton(u"ballbarLogUp"_s, tr("Up"), tr("Run the selected log earlier"));
+    m_logDown = logButton(u"ballbarLogDown"_s, tr("Down"), tr("Run the selected log later"));
     m_program = edit(u"programPath"_s, tr("program (.nc), to match the poses"));
     auto browse = [this](QLineEdit* target, const QString& title, const QString& filter) {
         auto* b = new QPushButton(tr("…"), this);
@@ -103,9 +125,17 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     grid->addWidget(new QLabel(tr("Machine log:"), this), 1, 0);
     grid->addWidget(m_machineLog, 1, 1);
     grid->addWidget(browse(m_machineLog, tr("The controller's axis log"), tr("Machine logs (*.csv)")), 1, 2);
-    grid->addWidget(new QLabel(tr("Ball-bar log:"), this), 1, 3);
-    grid->addWidget(m_ballbarLog, 1, 4);
-    grid->addWidget(browse(m_ballbarLog, tr("The ball-bar's stream"), tr("Ball-bar logs (*.csv)")), 1, 5);
+    auto* logsLabel = new QLabel(tr("Ball-bar logs:"), this);
+    logsLabel->setBuddy(m_ballbarLogs);
+    grid->addWidget(logsLabel, 1, 3, Qt::AlignTop);
+    grid->addWidget(m_ballbarLogs, 1, 4, 2, 1);
+    auto* logButtons = new QGridLayout;
+    logButtons->setSpacing(2);
+    logButtons->addWidget(m_addLog, 0, 0);
+    logButtons->addWidget(m_removeLog, 0, 1);
+    logButtons->addWidget(m_logUp, 1, 0);
+    logButtons->addWidget(m_logDown, 1, 1);
+    grid->addLayout(logButtons, 1, 5, 2, 1, Qt::AlignTop);
     grid->addWidget(new QLabel(tr("Program:"), this), 2, 0);
     grid->addWidget(m_program, 2, 1);
     grid->addWidget(browse(m_program, tr("The program that was run (matches the dwells to the poses)"),
@@ -117,7 +147,7 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     loadRow->addWidget(m_progress, 1);
     loadRow->addWidget(new QLabel(tr("Plot:"), this));
     loadRow->addWidget(m_reading);
-    grid->addLayout(loadRow, 2, 3, 1, 3);
+    grid->addLayout(loadRow, 3, 0, 1, 6);
     grid->setColumnStretch(1, 1);
     grid->setColumnStretch(4, 1);
 
@@ -157,7 +187,16 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     layout->addLayout(bottom);
 
     connect(m_export, &QPushButton::clicked, this, [this]() { chooseExport(); });
-    connect(m_load, &QPushButton::clicked, this, [this]() { load(m_machineLog->text(), m_ballbarLog->text(), m_program->text()); });
+    connect(m_load, &QPushButton::clicked, this, [this]() { load(m_machineLog->text(), ballbarLogs(), m_program->text()); });
+    connect(m_addLog, &QPushButton::clicked, this, [this]() { addBallbarLogs(); });
+    connect(m_removeLog, &QPushButton::clicked, this, [this]() {
+        delete m_ballbarLogs->currentItem();
+        updateLogButtons();
+    });
+    connect(m_logUp, &QPushButton::clicked, this, [this]() { moveBallbarLog(-1); });
+    connect(m_logDown, &QPushButton::clicked, this, [this]() { moveBallbarLog(+1); });
+    connect(m_ballbarLogs, &QListWidget::currentRowChanged, this, [this]() { updateLogButtons(); });
+    updateLogButtons();
     connect(m_cancel, &QPushButton::clicked, this, [this]() { cancelLoad(); });
     connect(m_reading, &QComboBox::currentIndexChanged, this, [this]() { m_plot->setMachineReading(m_reading->currentData().toInt()); });
     connect(m_dwells, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
@@ -172,6 +211,63 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
         }
         emit accepted(*s);
     });
+}
+
+QStringList RecordingsPanel::ballbarLogs() const
+{
+    QStringList logs;
+    for (int i = 0; i < m_ballbarLogs->count(); ++i)
+        logs << m_ballbarLogs->item(i)->data(Qt::UserRole).toString();
+    return logs;
+}
+
+void RecordingsPanel::setBallbarLogs(const QStringList& logs)
+{
+    m_ballbarLogs->clear();
+    for (const QString& log : logs) {
+        auto* item = new QListWidgetItem(m_ballbarLogs);
+        item->setData(Qt::UserRole, log);
+        item->setToolTip(QDir::toNativeSeparators(log));
+    }
+    updateLogButtons();
+}
+
+void RecordingsPanel::addBallbarLogs()
+{
+    const QStringList logs = ballbarLogs();
+    const QString start = logs.isEmpty() ? (m_machineLog->text().isEmpty() ? defaultProgramFolder() : QFileInfo(m_machineLog->text()).absolutePath())
+                                         : QFileInfo(logs.back()).absolutePath();
+    QStringList chosen = QFileDialog::getOpenFileNames(this, tr("The ball-bar's streams, in the order the program ran them"), start,
+                                                       tr("Ball-bar logs (*.csv)"));
+    // Several chosen at once come in name order (b-100.csv, b-150.csv …): put them in program
+    // order with Up and Down if they differ.
+    chosen.sort();
+    if (!chosen.isEmpty())
+        setBallbarLogs(logs + chosen);
+}
+
+void RecordingsPanel::moveBallbarLog(int by)
+{
+    const int from = m_ballbarLogs->currentRow(), to = from + by;
+    if (from < 0 || to < 0 || to >= m_ballbarLogs->count())
+        return;
+    QListWidgetItem* item = m_ballbarLogs->takeItem(from);
+    m_ballbarLogs->insertItem(to, item);
+    m_ballbarLogs->setCurrentRow(to);
+    updateLogButtons();
+}
+
+void RecordingsPanel::updateLogButtons()
+{
+    // Numbered in program order (after a move or a removal too).
+    for (int i = 0; i < m_ballbarLogs->count(); ++i) {
+        QListWidgetItem* item = m_ballbarLogs->item(i);
+        item->setText(u"%1. %2"_s.arg(i + 1).arg(QFileInfo(item->data(Qt::UserRole).toString()).fileName()));
+    }
+    const int row = m_ballbarLogs->currentRow();
+    m_removeLog->setEnabled(row >= 0);
+    m_logUp->setEnabled(row > 0);
+    m_logDown->setEnabled(row >= 0 && row + 1 < m_ballbarLogs->count());
 }
 
 QString RecordingsPanel::defaultProgramFolder()
@@ -221,6 +317,12 @@ void RecordingsPanel::exportProgramTo(const QString& programPath)
     p.profileName = m_setup.profile.name;
     p.settings = m_setup.profile.program;
     p.predictedP95Um = m_setup.predictedP95Um;
+    // Exported before the plan page's prediction finished: the job makes the same one (the plan
+    // page's noise and centre), never the UI thread.
+    solver::PredictionOptions prediction;
+    prediction.noise.ballbarUm = prediction.noise.actuatorUm = m_setup.profile.ballbar.accuracyUm;
+    p.predictWhenMissing = prediction;
+    p.predictionCentre = m_setup.planOptions.centre;
     p.programPath = programPath;
     const QFileInfo info(programPath);
     p.posesPath = info.absoluteDir().filePath(info.completeBaseName() + u"-poses.csv"_s);
@@ -257,23 +359,29 @@ void RecordingsPanel::exportProgramTo(const QString& programPath)
     job->start();
 }
 
-void RecordingsPanel::load(const QString& machineLog, const QString& ballbarLog, const QString& program)
+void RecordingsPanel::load(const QString& machineLog, const QStringList& ballbarLogs, const QString& program)
 {
+    QStringList logs;
+    for (const QString& log : ballbarLogs)
+        if (!log.trimmed().isEmpty())
+            logs << log.trimmed();
     m_machineLog->setText(machineLog);
-    m_ballbarLog->setText(ballbarLog);
+    if (logs != this->ballbarLogs())
+        setBallbarLogs(logs);
     m_program->setText(program);
     m_loaded.reset();
     m_plot->clear();
     m_dwells->setRowCount(0);
     m_accept->setEnabled(false);
     emit discarded();
-    if (machineLog.trimmed().isEmpty() || ballbarLog.trimmed().isEmpty()) {
+    if (machineLog.trimmed().isEmpty() || logs.isEmpty()) {
         message(tr("Choose the machine log and the ball-bar log first."), true);
         return;
     }
     core::RecordingAssemblyParams p;
     p.machineLog = machineLog.trimmed();
-    p.ballbarLog = ballbarLog.trimmed();
+    p.ballbarLog = logs.front();
+    p.laterBallbarLogs = logs.mid(1);
     p.program = program.trimmed();
     p.centre = m_setup.centre;
     delete m_loadJob; // a newer load replaces one still running

@@ -10,6 +10,7 @@
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QTableWidget;
@@ -17,7 +18,8 @@ class QTableWidget;
 namespace hc::ui {
 
 /// "Measure on the machine" with the controller's and the ball-bar's recordings: export the
-/// plan's measurement program and pose sheet, load the two logs in a job (progress, Cancel),
+/// plan's measurement program and pose sheet, load the machine log and the ball-bar logs (one
+/// per bar of a program on several bars, listed in program order) in a job (progress, Cancel),
 /// look at both streams with the dwells found, exclude dwells, and accept the session.
 class RecordingsPanel final : public QWidget {
     Q_OBJECT
@@ -31,8 +33,11 @@ public:
     /// Export without the file dialog (the dialog's choice; tests): the pose sheet goes next to
     /// the program as <name>-poses.csv.
     void exportProgramTo(const QString& programPath);
-    /// Load the two recordings (and match the program's poses when `program` is given).
-    void load(const QString& machineLog, const QString& ballbarLog, const QString& program);
+    /// Load the recordings (and match the program's poses when `program` is given): the machine
+    /// log and the ball-bar logs in program order (the list on the page shows them).
+    void load(const QString& machineLog, const QStringList& ballbarLogs, const QString& program);
+    /// The ball-bar logs as listed, in program order.
+    QStringList ballbarLogs() const;
     void cancelLoad();
 
     core::ProgramExportJob* exportJob() const { return m_exportJob; }
@@ -55,10 +60,16 @@ private:
     void showLoaded();
     void updateDwells();
     void message(const QString& text, bool error = false);
+    void setBallbarLogs(const QStringList& logs);
+    void addBallbarLogs();
+    void moveBallbarLog(int by);
+    void updateLogButtons();
 
     MachineRunSetup m_setup;
     QPushButton *m_export, *m_load, *m_cancel, *m_accept;
-    QLineEdit *m_machineLog, *m_ballbarLog, *m_program;
+    QPushButton *m_addLog, *m_removeLog, *m_logUp, *m_logDown;
+    QLineEdit *m_machineLog, *m_program;
+    QListWidget* m_ballbarLogs;
     QComboBox* m_reading;
     QProgressBar* m_progress;
     RecordingPlot* m_plot;
