@@ -71,8 +71,10 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     m_ballbarLogs->setTextElideMode(Qt::ElideMiddle);
     m_ballbarLogs->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // the names, the whole path in each tooltip
     m_ballbarLogs->setUniformItemSizes(true);
-    // Three logs (a program on three bars) without scrolling, in the height of the two rows beside it.
-    m_ballbarLogs->setFixedHeight(3 * (m_ballbarLogs->fontMetrics().lineSpacing() + 2) + 2 * m_ballbarLogs->frameWidth() + 2);
+    // As tall as the three rows beside it (the machine log, the program, the load buttons), and
+    // never less than three logs (a program on three bars) without scrolling.
+    m_ballbarLogs->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
+    m_ballbarLogs->setMinimumHeight(3 * (m_ballbarLogs->fontMetrics().lineSpacing() + 2) + 2 * m_ballbarLogs->frameWidth() + 2);
     auto logButton = [this](const QString& name, const QString& text, const QString& tip) {
         auto* b = new QPushButton(text, this);
         b->setObjectName(name);
@@ -128,14 +130,14 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     auto* logsLabel = new QLabel(tr("Ball-bar logs:"), this);
     logsLabel->setBuddy(m_ballbarLogs);
     grid->addWidget(logsLabel, 1, 3, Qt::AlignTop);
-    grid->addWidget(m_ballbarLogs, 1, 4, 2, 1);
+    grid->addWidget(m_ballbarLogs, 1, 4, 3, 1);
     auto* logButtons = new QGridLayout;
     logButtons->setSpacing(2);
     logButtons->addWidget(m_addLog, 0, 0);
     logButtons->addWidget(m_removeLog, 0, 1);
     logButtons->addWidget(m_logUp, 1, 0);
     logButtons->addWidget(m_logDown, 1, 1);
-    grid->addLayout(logButtons, 1, 5, 2, 1, Qt::AlignTop);
+    grid->addLayout(logButtons, 1, 5, 3, 1, Qt::AlignTop);
     grid->addWidget(new QLabel(tr("Program:"), this), 2, 0);
     grid->addWidget(m_program, 2, 1);
     grid->addWidget(browse(m_program, tr("The program that was run (matches the dwells to the poses)"),
@@ -147,7 +149,7 @@ RecordingsPanel::RecordingsPanel(QWidget* parent) : QWidget(parent)
     loadRow->addWidget(m_progress, 1);
     loadRow->addWidget(new QLabel(tr("Plot:"), this));
     loadRow->addWidget(m_reading);
-    grid->addLayout(loadRow, 3, 0, 1, 6);
+    grid->addLayout(loadRow, 3, 0, 1, 3);
     grid->setColumnStretch(1, 1);
     grid->setColumnStretch(4, 1);
 
