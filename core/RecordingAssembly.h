@@ -75,6 +75,12 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
 /// programmed dwell (the G04 P after its motion block). `header`: the program's header.
 std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromProgram(const QString& path,
                                                                                                 storage::AxisProgramHeader* header = nullptr);
+/// The SHA-256 (hex) of a run's recordings as a session assembled from them records it
+/// (storage::SessionSource::Kind::Machine, the session's `recordings_sha256` note): the machine
+/// log's bytes followed by each ball-bar log's, in program order, as one stream (read in blocks).
+/// Empty when a file cannot be read.
+QString recordingsSha256(const QString& machineLog, const QStringList& ballbarLogs);
+
 /// The planned poses of a pose sheet (machine-io §2 columns, and the optional last `bar_mm`).
 std::expected<std::vector<solver::PlannedPose>, storage::FileError> readPlannedPosesFromSheet(const QString& path);
 
