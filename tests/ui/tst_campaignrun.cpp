@@ -191,7 +191,7 @@ private slots:
             const QString machineLog = m_dir.filePath(u"machine.csv"_s), ballbarLog = m_dir.filePath(u"ballbar.csv"_s);
             const QString simulated = simulateRecordings(program, truth, wizard->state(), machineLog, ballbarLog);
             QVERIFY2(simulated.isEmpty(), qPrintable(simulated));
-            panel->load(machineLog, ballbarLog, program);
+            panel->load(machineLog, {ballbarLog}, program);
             QVERIFY(panel->loadJob());
             QTRY_VERIFY_WITH_TIMEOUT(!panel->loadJob()->isRunning(), 60000);
             QVERIFY2(panel->loadJob()->outcome() == core::JobBase::Outcome::Succeeded, qPrintable(panel->loadJob()->errorMessage()));
