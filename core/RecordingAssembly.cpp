@@ -4,9 +4,8 @@
 #include "storage/AxisProgramFile.h"
 #include "storage/CsvReader.h"
 #include "storage/RecordingFiles.h"
+#include "storage/Sha256.h"
 
-#include <QCryptographicHash>
-#include <QFile>
 #include <QFileInfo>
 
 #include <algorithm>
@@ -388,13 +387,7 @@ std::expected<RecordingAssemblyOutcome, RecordingAssemblyError> assembleRecordin
 
 QString recordingsSha256(const QString& machineLog, const QStringList& ballbarLogs)
 {
-    QCryptographicHash hash(QCryptographicHash::Sha256);
-    for (const QString& path : QStringList{machineLog} + ballbarLogs) {
-        QFile file(path);
-        if (!file.open(QIODevice::ReadOnly) || !hash.addData(&file))
-            return {};
-    }
-    return QString::fromLatin1(hash.result().toHex());
+    return storage::sha256OfFiles(QStringList{machineLog} + ballbarLogs);
 }
 
 } // namespace hc::core

@@ -26,6 +26,8 @@ add_library(hybridcal_storage STATIC
   Importers.cpp Importers.h
   ProfileFile.cpp ProfileFile.h
   StrictJson.cpp StrictJson.h
+  Sha256.cpp Sha256.h
   ${CMAKE_SOURCE_DIR}/resources/profiles.qrc)
-target_link_libraries(hybridcal_storage PUBLIC hybridcal_model Qt6::Core Qt6::Sql)
+find_package(OpenSSL REQUIRED) # libcrypto: SHA-256 of stored files (storage/Sha256)
+target_link_libraries(hybridcal_storage PUBLIC hybridcal_model Qt6::Core Qt6::Sql PRIVATE OpenSSL::Crypto)
 hybridcal_qt_target(hybridcal_storage) # rcc for resources/profiles.qrc

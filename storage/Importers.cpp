@@ -6,9 +6,9 @@
 #include "storage/Schema.h"
 #include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
+#include "storage/Sha256.h"
 #include "storage/TraceFile.h"
 
-#include <QCryptographicHash>
 #include <QDate>
 #include <QDateTime>
 #include <QRegularExpression>
@@ -40,7 +40,9 @@ CsvLimits csvLimits(const ImportLimits& limits, std::size_t maxRows)
 
 QString sha256Hex(const QByteArray& bytes)
 {
-    return QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+    Sha256 hash;
+    hash.add(bytes);
+    return hash.hex();
 }
 
 StorageError fileRefused(const FileError& error)
@@ -177,8 +179,8 @@ std::expected<CircularTestRecord, FileError> readForeignTraceForImport(const QSt
     auto trace = parseForeignTrace(*bytes, path, mapping);
     if (!trace)
         return std::unexpected(trace.error());
-    QCryptographicHash hash(QCryptographicHash::Sha256);
-    hash.addData(*bytes);
+    Sha256 hash;
+    hash.add(*bytes);
     QString source = QFileInfo(path).fileName();
     if (!secondPath.isEmpty()) {
         if (mapping.directionColumn > 0)
@@ -193,7 +195,7 @@ std::expected<CircularTestRecord, FileError> readForeignTraceForImport(const QSt
             return std::unexpected(otherTrace.error());
         if (auto joined = appendDirection(*trace, *otherTrace, secondPath); !joined)
             return std::unexpected(joined.error());
-        hash.addData(*second);
+        hash.add(*second);
         source += u" + "_s + QFileInfo(secondPath).fileName();
     }
     CircularTestRecord t;
@@ -201,7 +203,7 @@ std::expected<CircularTestRecord, FileError> readForeignTraceForImport(const QSt
     t.label = QFileInfo(path).fileName();
     t.mode = u"measured"_s;
     t.sourceFileName = source;
-    t.sha256 = QString::fromLatin1(hash.result().toHex());
+    t.sha256 = hash.hex();
     t.sampleCount = static_cast<int>(t.trace.samples.size());
     t.created = QDateTime::currentDateTimeUtc(); // a foreign file records no date we read
     return t;

@@ -8,8 +8,10 @@
 #include "storage/Schema.h"
 #include "storage/SessionFile.h"
 #include "storage/SessionRepository.h"
+#include "storage/Sha256.h"
 #include "tests/storage/StorageTestSupport.h"
 
+#include <QCryptographicHash>
 #include <QFile>
 #include <QTest>
 #include <QTemporaryDir>
@@ -66,6 +68,7 @@ private slots:
     void acceptedAfterRefusals_data() { test::addBackendRows(); }
     void acceptedAfterRefusals();
     void checksumIsOfTheFileBytes();
+    void checksumOfFilesIsOneStream();
     void assembledSessionIsMeasuredOnTheMachine();
     void notARegularFileRefused();
     void messagesStayShort();
@@ -233,6 +236,30 @@ void TestImporters::checksumIsOfTheFileBytes()
     QVERIFY(a && b);
     QCOMPARE(a->source.sha256, sha256Hex(kMeta + kHeader + kRow1));
     QVERIFY(a->source.sha256 != b->source.sha256);
+}
+
+void TestImporters::checksumOfFilesIsOneStream()
+{
+    // storage::sha256OfFiles (libcrypto) against Qt's own SHA-256 of the files' bytes joined:
+    // an empty file, one across the 1 MiB read block, a small one; a missing file gives nothing.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    QByteArray big((1 << 20) + 17, Qt::Uninitialized);
+    for (qsizetype i = 0; i < big.size(); ++i)
+        big[i] = static_cast<char>((i * 2654435761u) >> 13);
+    const QList<QByteArray> contents{QByteArray(), big, QByteArrayLiteral("time_s,deviation_um\n0,1.5\n")};
+    QStringList paths;
+    QByteArray joined;
+    for (int k = 0; k < contents.size(); ++k) {
+        paths << dir.filePath(u"f%1"_s.arg(k));
+        QFile f(paths.back());
+        QVERIFY(f.open(QIODevice::WriteOnly) && f.write(contents[k]) == contents[k].size());
+        joined += contents[k];
+    }
+    QCOMPARE(sha256OfFiles(paths), QString::fromLatin1(QCryptographicHash::hash(joined, QCryptographicHash::Sha256).toHex()));
+    QCOMPARE(sha256OfFiles({paths[2]}), sha256Hex(contents[2]));
+    QVERIFY(sha256OfFiles({paths[2], paths[1]}) != sha256OfFiles({paths[1], paths[2]}));
+    QVERIFY(sha256OfFiles({paths[0], dir.filePath(u"missing"_s)}).isEmpty());
 }
 
 void TestImporters::assembledSessionIsMeasuredOnTheMachine()
