@@ -8,6 +8,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -18,12 +19,19 @@ namespace hc::core {
 
 namespace {
 
+/// printf's %.<precision>g in the C locale whatever the process's (Qt sets LC_NUMERIC from the
+/// environment: snprintf would write "0,5" under a German locale, and the readers refuse it).
+std::string gText(double v, int precision)
+{
+    char buffer[64];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, precision);
+    return std::string(buffer, r.ptr);
+}
+
 /// printf's %.12g (what the command line writes with fmt's {:.12g}).
 std::string g12(double v)
 {
-    char buffer[64];
-    const int n = std::snprintf(buffer, sizeof buffer, "%.12g", v);
-    return std::string(buffer, static_cast<std::size_t>(std::max(0, n)));
+    return gText(v, 12);
 }
 
 } // namespace
@@ -90,11 +98,6 @@ storage::AxisProgramHeader measurementProgramHeader(const QString& profileName, 
                                                     double tiltLimitDeg, const storage::ProgramSettings& settings,
                                                     std::optional<double> predictedP95Um)
 {
-    const auto formatted = [](const char* format, double v) {
-        char buffer[64];
-        const int n = std::snprintf(buffer, sizeof buffer, format, v);
-        return std::string(buffer, static_cast<std::size_t>(std::max(0, n)));
-    };
     storage::AxisProgramHeader header;
     header.kind = "measurement";
     header.metadata = measurementProgramMetadata(profileName, planName, poses, centre, programFirstBarMm(plan, radiusMm), rangeMm,
@@ -105,11 +108,11 @@ storage::AxisProgramHeader measurementProgramHeader(const QString& profileName, 
         used.erase(std::unique(used.begin(), used.end()), used.end());
         std::string list;
         for (const double b : used)
-            list += (list.empty() ? "" : ",") + formatted("%g", b);
+            list += (list.empty() ? "" : ",") + gText(b, 6);
         header.metadata.emplace_back("bars_mm", list);
     }
     if (predictedP95Um)
-        header.metadata.emplace_back("predicted_G_after_p95_um", formatted("%.3g", *predictedP95Um));
+        header.metadata.emplace_back("predicted_G_after_p95_um", gText(*predictedP95Um, 3));
     return header;
 }
 

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(g++ cmake ninja-build ccache qt6-base-dev libqt6sql6-sqlite libqt6sql6-psql
   libeigen3-dev libceres-dev libqcustomplot-dev libbenchmark-dev libfmt-dev libssl-dev
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n libqt6svg6
-  xvfb xauth fonts-dejavu-core poppler-utils postgresql ${HYBRIDCAL_EXTRA_PACKAGES:-})
+  xvfb xauth fonts-dejavu-core poppler-utils postgresql locales ${HYBRIDCAL_EXTRA_PACKAGES:-})
 
 missing=()
 for p in "${packages[@]}"; do

@@ -11,6 +11,8 @@
 #include "storage/ProfileRepository.h"
 
 #include <QFile>
+#include <QRegularExpression>
+#include <QDir>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -66,6 +68,38 @@ class TestProgram final : public QObject {
     QString path(const QString& name) const { return m_dir.filePath(name); }
 
 private slots:
+    void headerNumbersInAnyLocale()
+    {
+        // Qt sets LC_NUMERIC from the environment: under a comma-decimal locale printf writes
+        // "0,5", which the readers (assemble's range_mm) refuse. A German locale is compiled here
+        // with localedef (Debian's `locales`, installed by scripts/setup.sh), and checked to be a
+        // comma-decimal one before the program is written under it.
+        const QString locales = path(u"locales"_s);
+        QVERIFY(QDir().mkpath(locales));
+        test::ProcessOptions tool;
+        tool.program = u"localedef"_s;
+        const auto made = test::runProcess({u"-i"_s, u"de_DE"_s, u"-f"_s, u"UTF-8"_s, locales + u"/de_DE.UTF-8"_s}, tool);
+        QVERIFY2(made.exitCode == 0 || QFile::exists(locales + u"/de_DE.UTF-8/LC_NUMERIC"_s), qPrintable(u"localedef: "_s + made.err));
+        test::ProcessOptions german;
+        german.environment.insert(u"LOCPATH"_s, locales);
+        german.environment.insert(u"LC_ALL"_s, u"de_DE.UTF-8"_s);
+        test::ProcessOptions printf = german;
+        printf.program = u"/usr/bin/printf"_s;
+        const auto probe = test::runProcess({u"%.1f"_s, u"0.5"_s}, printf);
+        QCOMPARE(probe.out, QByteArray("0,5")); // the locale is in effect: the check below can fail
+        const QString program = path(u"de.nc"_s);
+        const auto r = test::runProcess({u"program"_s, u"--out"_s, program, u"--points"_s, u"20"_s, u"--dwell-s"_s, u"1.5"_s,
+                                         u"--range-mm"_s, u"0.5"_s}, german);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QByteArray text = readAll(program);
+        for (const char* line : {"(range_mm: 0.5)", "(dwell_s: 1.5)"})
+            QVERIFY2(text.contains(line), line);
+        QRegularExpression prediction(u"\\(predicted_G_after_p95_um: [0-9]+\\.[0-9]+\\)"_s);
+        QVERIFY2(prediction.match(QString::fromLatin1(text)).hasMatch(), text.left(600).constData());
+        const auto header = storage::readAxisProgram(program, [](const model::AxisBlock&) -> std::expected<void, storage::FileError> { return {}; });
+        QVERIFY2(header, header ? "" : qPrintable(header.error().toString()));
+    }
+
     void programAndPoseSheet()
     {
         const QString program = path(u"p.nc"_s), poses = path(u"poses.csv"_s);
