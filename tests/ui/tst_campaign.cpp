@@ -551,6 +551,10 @@ private slots:
         // With a test that can be analysed instead, the same Next stores and links it.
         wizard->state().measuredTests.first().trace = hc::uitest::trace(2, 1, 0.5);
         wizard->next();
+        QVERIFY(verify->linkJob());
+        // Nothing can join the batch while it is being stored.
+        QVERIFY(!verify->storedTraceButton()->isEnabled());
+        QVERIFY(!verify->viewer()->importAction()->isEnabled());
         QTRY_COMPARE_WITH_TIMEOUT(wizard->currentId(), int(hc::ui::CalibrationWizard::Save), 30000);
         QCOMPARE(repo.get(*exported)->state, CalibrationState::Verified);
         const auto pair = hc::storage::CircularTestRepository(*bench.window->database()).pairForCalibration(*exported);
@@ -558,6 +562,49 @@ private slots:
         QCOMPARE(pair->after->label, u"empty after-test"_s);
         QVERIFY(pair->after->figures.G_um > 0); // analysed on the worker
         QCOMPARE(wizard->state().measuredTests.first().id, pair->after->id);
+        wizard->reject();
+    }
+
+    void linkCommittedAfterBackIsKeptOnce()
+    {
+        // Back while the link job runs: the committed records are written back (never stored a
+        // second time by the next Next) and the wizard does not move on from another page.
+        Reopen bench(m_dir.filePath(u"linkback.sqlite"_s));
+        QVERIFY(bench.session > 0);
+        hc::storage::CalibrationRepository repo(*bench.window->database());
+        // Identified: the wizard opens at the review, so the verify page has a page before it.
+        const auto exported = repo.add(reportedCalibration(bench.session));
+        QVERIFY(exported);
+        bench.showCalibrations();
+        auto* wizard = bench.openByDoubleClick(*exported);
+        QVERIFY(wizard);
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Review));
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(hc::ui::CalibrationWizard::Verify));
+        auto* verify = qobject_cast<hc::ui::VerifyPage*>(wizard->currentPage());
+        QVERIFY(verify);
+        hc::storage::CircularTestRecord after;
+        after.label = u"after, linked while away"_s;
+        after.trace = hc::uitest::trace(2, 1, 0.5);
+        wizard->state().measuredTests.append(after);
+        wizard->next();
+        QVERIFY(verify->linkJob());
+        const int verifyId = wizard->currentId();
+        wizard->back();
+        QVERIFY(wizard->currentId() != verifyId);
+        const int away = wizard->currentId();
+        QTRY_VERIFY_WITH_TIMEOUT(!verify->linkJob(), 30000);
+        QCOMPARE(wizard->currentId(), away); // not moved from the page shown
+        QCOMPARE(repo.get(*exported)->state, CalibrationState::Verified);
+        hc::storage::CircularTestRepository tests(*bench.window->database());
+        QCOMPARE(tests.list()->size(), 1);
+        QCOMPARE(wizard->state().storedTestCount, 1);
+        QVERIFY(wizard->state().measuredTests.first().id > 0);
+        wizard->next(); // back on the verify page
+        QCOMPARE(wizard->currentId(), verifyId);
+        wizard->next(); // nothing left to link: on to Save at once
+        QTRY_COMPARE_WITH_TIMEOUT(wizard->currentId(), int(hc::ui::CalibrationWizard::Save), 30000);
+        QCOMPARE(tests.list()->size(), 1);
         wizard->reject();
     }
 

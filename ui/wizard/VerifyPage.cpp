@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <utility>
 
 using namespace Qt::Literals::StringLiterals;
@@ -136,6 +137,7 @@ void VerifyPage::startLink()
     params.tests = s.measuredTests.mid(s.storedTestCount);
     core::LinkAfterTestJob* job = core::makeLinkAfterTestJob(std::move(params), this);
     m_linkJob = job;
+    setAddingTests(false);
     const int from = s.storedTestCount;
     const int count = int(s.measuredTests.size()) - from;
     const qint64 calibrationId = s.savedCalibrationId;
@@ -143,13 +145,18 @@ void VerifyPage::startLink()
         finishLink(job);
         auto& state = m_wizard.state();
         const QList<storage::CircularTestRecord>& stored = *job->result();
-        if (state.savedCalibrationId != calibrationId || state.measuredTests.size() != from + count || stored.size() != count)
-            return; // the page's tests changed meanwhile (not possible while the job runs: Next is off)
+        // The transaction has committed: its records are written back whatever happened on the
+        // page meanwhile (adding tests is off while the job runs), so that they are never stored
+        // twice; the page only moves on when it is still the one shown (Back stays possible).
+        if (state.savedCalibrationId != calibrationId || state.measuredTests.size() < from + count || stored.size() != count)
+            return;
         for (int i = 0; i < count; ++i)
             state.measuredTests[from + i] = stored[i];
-        state.storedTestCount = from + count;
+        state.storedTestCount = std::max(state.storedTestCount, from + count);
         state.reopenedState = storage::CalibrationState::Verified;
         m_status->setText(tr("Calibration %1 is verified by the circular test after compensation.").arg(calibrationId));
+        if (m_wizard.currentPage() != this)
+            return;
         m_linked = true;
         m_wizard.next();
     });
@@ -168,7 +175,15 @@ void VerifyPage::finishLink(core::LinkAfterTestJob* job)
     job->deleteLater();
     if (m_linkJob == job)
         m_linkJob = nullptr;
+    setAddingTests(true);
     emit completeChanged();
+}
+
+void VerifyPage::setAddingTests(bool on)
+{
+    // While a link job runs, no test may be added to the batch it stores.
+    m_useStored->setEnabled(on);
+    m_viewer->importAction()->setEnabled(on);
 }
 
 void VerifyPage::initializePage()
@@ -242,6 +257,7 @@ void VerifyPage::retireRunningJob()
         m_linkJob->disconnect(this);
         m_linkJob->deleteLater();
         m_linkJob = nullptr;
+        setAddingTests(true);
     }
     if (m_job) {
         // Deleting a job cancels it and never waits for its worker, which ends on its own.

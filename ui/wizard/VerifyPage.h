@@ -59,6 +59,7 @@ public:
 private:
     void startLink();
     void finishLink(core::LinkAfterTestJob* job);
+    void setAddingTests(bool on);
     /// Each job deletes only itself: a newer one may already be running.
     void finish(core::VerificationJob* job);
     void showResult(const core::VerificationResult& result);
