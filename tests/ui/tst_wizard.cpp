@@ -330,6 +330,41 @@ private slots:
         QCOMPARE(stored->planning.points, 32);
     }
 
+    void assembledSessionFileIsAnImportedPlan()
+    {
+        // A session file `hybridcal assemble` wrote is stored as measured on the machine (source
+        // kind Machine), but it came from a file: its plan is "imported", not the plan page's.
+        QFile reference(QStringLiteral(HYBRIDCAL_TEST_DATA "/reference/session-paper-32.csv"));
+        QVERIFY(reference.open(QIODevice::ReadOnly));
+        QByteArray bytes = reference.readAll();
+        const QByteArray notes = "# source: assembled from recordings\n# machine_log: m.csv\n# ballbar_log: b.csv\n"
+                                 "# recordings_sha256: 9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08\n";
+        bytes.insert(bytes.indexOf('\n') + 1, notes);
+        const QString file = m_dir.filePath(u"assembled.csv"_s);
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly) && out.write(bytes) == bytes.size());
+        out.close();
+        auto db = openDb(m_dir.filePath(u"assembled.sqlite"_s));
+        auto profiles = hc::storage::ProfileRepository(db).list();
+        CalibrationWizard wizard(*profiles, &db);
+        wizard.show();
+        wizard.next();
+        QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 60000);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(CalibrationWizard::Acquire));
+        auto* page = wizard.currentPage();
+        page->findChild<QRadioButton*>()->setChecked(true);
+        page->findChild<QLineEdit*>(u"sessionPath"_s)->setText(file);
+        QTest::mouseClick(page->findChild<QPushButton*>(u"acquire"_s), Qt::LeftButton);
+        QTRY_VERIFY2(page->isComplete(), qPrintable(page->findChild<QLabel*>(u"acquireMessage"_s)->text()));
+        QCOMPARE(wizard.state().source.kind, hc::storage::SessionSource::Kind::Machine);
+        QVERIFY(wizard.state().sessionFromFile);
+        const auto record = wizard.state().sessionRecord();
+        QCOMPARE(record.planning.plan, u"imported"_s);
+        QCOMPARE(record.planning.points, 32);
+        QCOMPARE(record.source.fileName, u"m.csv + b.csv"_s);
+    }
+
     void planPageShowsThePredictionAndFollowsThePlan()
     {
         // machine-io §2: the plan page predicts G after calibration and updates it as the plan

@@ -226,7 +226,7 @@ void AcquirePage::acquire()
     m_job = core::makeAcquireJob(std::move(params), this);
     core::AcquireJob* job = m_job;
     const bool importing = m_import->isChecked();
-    connect(job, &core::JobBase::succeeded, this, [this, job]() { show(*job->result()); });
+    connect(job, &core::JobBase::succeeded, this, [this, job, importing]() { show(*job->result(), importing); });
     connect(job, &core::JobBase::failed, this, [this, importing](const QString& message) {
         auto& state = m_wizard.state();
         if (importing) {
@@ -250,13 +250,14 @@ void AcquirePage::cleanupPage()
     m_acquire->setEnabled(true);
 }
 
-void AcquirePage::show(const core::AcquiredSession& acquired)
+void AcquirePage::show(const core::AcquiredSession& acquired, bool fromFile)
 {
     m_acquire->setEnabled(true);
     auto& s = m_wizard.state();
     s.session = acquired.session;
     s.source = acquired.source;
-    if (acquired.source.kind == storage::SessionSource::Kind::Imported) {
+    s.sessionFromFile = fromFile;
+    if (fromFile) {
         s.centre = s.session->centre;
         s.rejectedRows.clear();
     }

@@ -49,7 +49,7 @@ private:
 
     void fail(const QString& text);
     void acquire();
-    void show(const core::AcquiredSession& acquired);
+    void show(const core::AcquiredSession& acquired, bool fromFile);
     void take(const MeasuredSession& measured, bool fromRecordings);
     void showPoses();
     void updateMode();

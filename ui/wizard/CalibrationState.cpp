@@ -17,6 +17,7 @@ void CalibrationState::clearSession()
 {
     session.reset();
     source = {};
+    sessionFromFile = false;
     storedSessionId = 0;
     identification.excludedRows.clear(); // row numbers of the session that is gone
     excludedReasons.clear();
@@ -51,7 +52,7 @@ storage::SessionRecord CalibrationState::sessionRecord() const
         return record;
     record.centre = session->centre;
     record.clockOffsetSeconds = session->clockOffsetSeconds;
-    if (source.kind == storage::SessionSource::Kind::Imported) {
+    if (sessionFromFile) {
         // The file describes the session; the plan page had no part in it.
         record.planning.plan = u"imported"_s;
         record.planning.points = int(session->measurements.size());

@@ -32,6 +32,9 @@ struct CalibrationState {
     solver::IdentificationOptions identification;  ///< what the identify page solves with
     std::optional<model::MeasurementSession> session;
     storage::SessionSource source;
+    /// The session was read from a file (an import, whatever its source kind: a session assembled
+    /// from recordings is kind Machine): the file describes its set-up; the plan page had no part.
+    bool sessionFromFile = false;
     QString rejectedRows;                 ///< why rows of an import were refused
     /// Session rows (1-based) excluded when the session was taken (the acquire page's dwells the
     /// operator excluded), with why; rows excluded on review without an entry here say so.

@@ -138,6 +138,7 @@ std::expected<void, QString> CalibrationWizard::openStoredSession(const storage:
     }
     m_state.session = std::move(session);
     m_state.source = record.source;
+    m_state.sessionFromFile = record.planning.plan == u"imported"_s;
     m_state.storedSessionId = record.id;
     setStartId(Identify);
     return {};
