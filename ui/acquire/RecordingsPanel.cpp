@@ -385,6 +385,7 @@ void RecordingsPanel::load(const QString& machineLog, const QStringList& ballbar
     p.ballbarLog = logs.front();
     p.laterBallbarLogs = logs.mid(1);
     p.program = program.trimmed();
+    p.rangeFromProgram = true; // as `assemble` without --range-mm: the program's header range_mm
     p.centre = m_setup.centre;
     delete m_loadJob; // a newer load replaces one still running
     m_loadJob = core::makeRecordingLoadJob(std::move(p), this);
