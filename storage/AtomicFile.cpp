@@ -21,6 +21,19 @@ namespace hc::storage {
 
 namespace {
 
+/// What a staged file gets before it replaces `target`: the permissions of the file it
+/// replaces (a 0600 log stays 0600), or rw-r--r-- for a new one.
+QFileDevice::Permissions replacementPermissions(const QString& target)
+{
+    constexpr QFileDevice::Permissions kMask = QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner
+                                               | QFileDevice::ReadGroup | QFileDevice::WriteGroup | QFileDevice::ExeGroup
+                                               | QFileDevice::ReadOther | QFileDevice::WriteOther | QFileDevice::ExeOther;
+    const QFileInfo existing(target);
+    if (existing.exists() && existing.isFile())
+        return existing.permissions() & kMask;
+    return QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup | QFileDevice::ReadOther;
+}
+
 FileError writeError(const QString& path, const QSaveFile& file, const QString& suffix = {})
 {
     return FileError{path, 0, 0, u"cannot write: %1%2"_s.arg(file.errorString(), suffix)};
@@ -157,8 +170,8 @@ std::expected<void, FileError> StagedFiles::stage(const QString& path, const QBy
         return fail(file.errorString());
     if (::fsync(file.handle()) != 0)
         return fail(systemError());
-    // The permissions of a new file, not the 0600 of a temporary.
-    if (!file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup | QFileDevice::ReadOther))
+    // The permissions of the file replaced (or of a new file), not the 0600 of a temporary.
+    if (!file.setPermissions(replacementPermissions(info.absoluteFilePath())))
         return fail(file.errorString());
     file.setAutoRemove(false);
     file.close();
@@ -302,8 +315,8 @@ std::expected<void, FileError> AtomicStreamWriter::stageInto(StagedFiles& files)
         return fail(m_staged->errorString());
     if (::fsync(m_staged->handle()) != 0)
         return fail(systemError());
-    // The permissions of a new file, not the 0600 of a temporary (as StagedFiles::stage).
-    if (!m_staged->setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup | QFileDevice::ReadOther))
+    // The permissions of the file replaced or of a new file, not the 0600 of a temporary (as StagedFiles::stage).
+    if (!m_staged->setPermissions(replacementPermissions(m_path)))
         return fail(m_staged->errorString());
     const QString temporary = m_staged->fileName();
     m_staged->setAutoRemove(false);

@@ -69,6 +69,36 @@ private slots:
         QVERIFY(QFileInfo(a).permissions() & QFileDevice::ReadOther);
     }
 
+    void aReplacedFileKeepsItsPermissions()
+    {
+        // A file staged over an existing one keeps that file's permissions (a 0600 log is not
+        // widened to 0644), by stage() and by a staged stream; a new file gets rw-r--r--.
+        QTemporaryDir dir;
+        const QString privateFile = dir.filePath(u"private.csv"_s), streamed = dir.filePath(u"streamed.csv"_s);
+        const QString made = dir.filePath(u"made.csv"_s);
+        const auto owner = QFileDevice::ReadOwner | QFileDevice::WriteOwner;
+        for (const QString& path : {privateFile, streamed}) {
+            write(path, "before");
+            QVERIFY(QFile::setPermissions(path, owner));
+        }
+        hc::storage::StagedFiles files;
+        QVERIFY(files.stage(privateFile, "after").has_value());
+        QVERIFY(files.stage(made, "made").has_value());
+        hc::storage::AtomicStreamWriter stream(streamed);
+        QVERIFY(stream.openForStaging().has_value());
+        QVERIFY(stream.write("after").has_value());
+        QVERIFY(stream.stageInto(files).has_value());
+        QVERIFY(files.commit().has_value());
+        files.finish();
+        const auto mask = QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup | QFileDevice::WriteGroup
+                          | QFileDevice::ReadOther | QFileDevice::WriteOther;
+        QCOMPARE(contents(privateFile), QByteArray("after"));
+        QCOMPARE(contents(streamed), QByteArray("after"));
+        QCOMPARE(QFileInfo(privateFile).permissions() & mask, owner);
+        QCOMPARE(QFileInfo(streamed).permissions() & mask, owner);
+        QCOMPARE(QFileInfo(made).permissions() & mask, owner | QFileDevice::ReadGroup | QFileDevice::ReadOther);
+    }
+
     void notCommittedLeavesNothing()
     {
         QTemporaryDir dir;
