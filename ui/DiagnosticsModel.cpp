@@ -46,19 +46,23 @@ void DiagnosticsModel::setEntries(const QList<CircularReportEntry>& entries)
 int DiagnosticsModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : PlaneRowCount + 5 * AxisFigureCount; }
 int DiagnosticsModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : int(m_entries.size()); }
 
-QString DiagnosticsModel::rowName(int row) const
+QString DiagnosticsModel::rowName(int row) const { return name(row, false); }
+QString DiagnosticsModel::shortRowName(int row) const { return name(row, true); }
+
+QString DiagnosticsModel::name(int row, bool compact) const
 {
+    // Each row's full name and the short one of the compact table, side by side.
     switch (row) {
-    case RadiusDeviation: return tr("Radius deviation");
-    case CentreOffsetX: return tr("Centre offset, first axis");
-    case CentreOffsetY: return tr("Centre offset, second axis");
+    case RadiusDeviation: return compact ? tr("Radius dev.") : tr("Radius deviation");
+    case CentreOffsetX: return compact ? tr("Centre offset 1") : tr("Centre offset, first axis");
+    case CentreOffsetY: return compact ? tr("Centre offset 2") : tr("Centre offset, second axis");
     case Squareness: return tr("Squareness");
-    case ScaleMismatch: return tr("Scale mismatch");
-    case BacklashX: return tr("Backlash, first axis");
-    case BacklashY: return tr("Backlash, second axis");
-    case ServoMismatch: return tr("Servo mismatch");
-    case ResidualS: return tr("Residual of the axis fit on S (rms)");
-    case ResidualD: return tr("Residual of the axis fit on D (rms)");
+    case ScaleMismatch: return compact ? tr("Scale") : tr("Scale mismatch");
+    case BacklashX: return compact ? tr("Backlash 1") : tr("Backlash, first axis");
+    case BacklashY: return compact ? tr("Backlash 2") : tr("Backlash, second axis");
+    case ServoMismatch: return compact ? tr("Servo") : tr("Servo mismatch");
+    case ResidualS: return compact ? tr("Fit rms S") : tr("Residual of the axis fit on S (rms)");
+    case ResidualD: return compact ? tr("Fit rms D") : tr("Residual of the axis fit on D (rms)");
     default: break;
     }
     const int r = row - PlaneRowCount;
@@ -66,9 +70,9 @@ QString DiagnosticsModel::rowName(int row) const
         return {};
     const QString& axis = m_axisNames[static_cast<std::size_t>(r / AxisFigureCount)];
     switch (r % AxisFigureCount) {
-    case Backlash: return tr("Backlash of %1").arg(axis);
-    case Lag: return tr("Servo lag of %1 (relative)").arg(axis);
-    default: return tr("Cyclic error of %1").arg(axis);
+    case Backlash: return (compact ? tr("Backlash %1") : tr("Backlash of %1")).arg(axis);
+    case Lag: return (compact ? tr("Lag %1") : tr("Servo lag of %1 (relative)")).arg(axis);
+    default: return (compact ? tr("Cyclic %1") : tr("Cyclic error of %1")).arg(axis);
     }
 }
 
@@ -212,32 +216,6 @@ QString DiagnosticsModel::commonUnit(int row) const
         common = unit;
     }
     return common;
-}
-
-QString DiagnosticsModel::shortRowName(int row) const
-{
-    switch (row) {
-    case RadiusDeviation: return tr("Radius dev.");
-    case CentreOffsetX: return tr("Centre offset 1");
-    case CentreOffsetY: return tr("Centre offset 2");
-    case Squareness: return tr("Squareness");
-    case ScaleMismatch: return tr("Scale");
-    case BacklashX: return tr("Backlash 1");
-    case BacklashY: return tr("Backlash 2");
-    case ServoMismatch: return tr("Servo");
-    case ResidualS: return tr("Fit rms S");
-    case ResidualD: return tr("Fit rms D");
-    default: break;
-    }
-    const int r = row - PlaneRowCount;
-    if (r < 0 || r >= 5 * AxisFigureCount)
-        return {};
-    const QString& axis = m_axisNames[static_cast<std::size_t>(r / AxisFigureCount)];
-    switch (r % AxisFigureCount) {
-    case Backlash: return tr("Backlash %1").arg(axis);
-    case Lag: return tr("Lag %1").arg(axis);
-    default: return tr("Cyclic %1").arg(axis);
-    }
 }
 
 QVariant DiagnosticsModel::data(const QModelIndex& index, int role) const

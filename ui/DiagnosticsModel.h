@@ -48,6 +48,7 @@ public:
     QString commonUnit(int row) const;
 
 private:
+    QString name(int row, bool compact) const;
     /// The figure of `row` in `column`, or nullptr when the row has none there.
     const solver::DiagnosticFigure* figureAt(int row, int column, QString* unit) const;
 
